@@ -1,0 +1,98 @@
+# dessin — build, test, install, benchmark.
+# Sources are picked up by folder: src/base (shared helpers), src/geom (the geometry kernel,
+# no Lisp), src/lisp (the interpreter), src/bind (Lisp builtins over the kernel), src/main.c.
+
+CC      ?= cc
+OPT     ?= -O2
+CFLAGS  ?= $(OPT) -g
+override CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Isrc
+override LDLIBS  += -lm
+PREFIX  ?= /usr/local
+BUILD   ?= build
+
+BASE_SRC := $(wildcard src/base/*.c)
+GEOM_SRC := $(wildcard src/geom/*.c)
+LISP_SRC := $(wildcard src/lisp/*.c)
+BIND_SRC := $(wildcard src/bind/*.c)
+LIB_SRC  := $(BASE_SRC) $(GEOM_SRC) $(LISP_SRC) $(BIND_SRC)
+LIB_OBJ  := $(LIB_SRC:src/%.c=$(BUILD)/%.o)
+KERNEL_OBJ := $(filter $(BUILD)/base/% $(BUILD)/geom/%,$(LIB_OBJ))
+
+UNIT_SRC := $(wildcard tests/unit/test_*.c)
+UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
+BENCH_SRC := $(wildcard tests/bench/bench_*.c)
+BENCH_BIN := $(BENCH_SRC:tests/bench/%.c=$(BUILD)/bench/%)
+
+# The library folder the binary looks in first; `make install` bakes in the installed one.
+LISPDIR ?= $(CURDIR)/lisp
+
+.PHONY: all test sanitize stress install bench clean
+
+all: dessin
+
+dessin: $(LIB_OBJ) $(BUILD)/main.o
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+$(BUILD)/main.o: src/main.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -DDESSIN_LISPDIR='"$(LISPDIR)"' -MMD -MP -c -o $@ $<
+
+$(BUILD)/%.o: src/%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -MMD -MP -c -o $@ $<
+
+# Unit tests named test_geom_* link the kernel alone (proof it needs no interpreter);
+# the others link the whole program but main.
+$(BUILD)/tests/test_geom_%: tests/unit/test_geom_%.c $(KERNEL_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Itests/unit -o $@ $^ $(LDLIBS)
+
+$(BUILD)/tests/%: tests/unit/%.c $(LIB_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Itests/unit -o $@ $^ $(LDLIBS)
+
+$(BUILD)/bench/bench_geom_%: tests/bench/bench_geom_%.c $(KERNEL_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Itests/unit -o $@ $^ $(LDLIBS)
+
+$(BUILD)/bench/%: tests/bench/%.c $(LIB_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Itests/unit -o $@ $^ $(LDLIBS)
+
+test: dessin $(UNIT_BIN)
+	@sh tests/run.sh ./dessin $(BUILD)/tests
+
+# The whole suite under AddressSanitizer and UBSan, in its own build folder.
+sanitize:
+	$(MAKE) BUILD=build-san OPT=-O1 \
+	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+	  LDFLAGS="-fsanitize=address,undefined" DESSIN_BIN=./dessin-san dessin-san-test
+
+dessin-san-test: $(LIB_OBJ) $(BUILD)/main.o $(UNIT_BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o dessin-san $(LIB_OBJ) $(BUILD)/main.o $(LDLIBS)
+	@ASAN_OPTIONS=detect_leaks=0 sh tests/run.sh ./dessin-san $(BUILD)/tests
+
+# The whole suite with a collection at every allocation.
+stress:
+	$(MAKE) BUILD=build-stress CFLAGS="-O1 -g -DSTRESS_GC" dessin-stress-test
+
+dessin-stress-test: $(LIB_OBJ) $(BUILD)/main.o $(UNIT_BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o dessin-stress $(LIB_OBJ) $(BUILD)/main.o $(LDLIBS)
+	@sh tests/run.sh ./dessin-stress $(BUILD)/tests
+
+bench: dessin $(BENCH_BIN)
+	@sh tests/bench/run.sh ./dessin $(BUILD)/bench
+
+install:
+	$(MAKE) LISPDIR=$(PREFIX)/share/dessin/lisp BUILD=build-install dessin-install
+
+dessin-install: $(LIB_OBJ) $(BUILD)/main.o
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $(BUILD)/dessin $^ $(LDLIBS)
+	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/dessin/lisp
+	cp $(BUILD)/dessin $(DESTDIR)$(PREFIX)/bin/dessin
+	cp lisp/*.lisp $(DESTDIR)$(PREFIX)/share/dessin/lisp/
+
+clean:
+	rm -rf build build-san build-stress build-install dessin dessin-san dessin-stress
+
+-include $(LIB_OBJ:.o=.d) $(BUILD)/main.d

@@ -1,0 +1,256 @@
+/* lisp.h — the interpreter's public interface: values, allocation and GC rooting, errors,
+ * calling, printing, and the way builtins are defined. Every file of src/lisp and src/bind
+ * file is written against this header; the geometry kernel never includes it. */
+#ifndef DESSIN_LISP_H
+#define DESSIN_LISP_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+/* ---------------------------------------------------------------------------------------
+ * Values: one tagged machine word.
+ *   ...xxx1  fixnum, 63-bit signed, value = (intptr_t)v >> 1
+ *   ...x010  character, code = v >> 3
+ *   ...x000  pointer to a heap object (8-aligned), which starts with an ObjHeader
+ * NIL and T are symbols (heap objects); compare with ==.
+ * ------------------------------------------------------------------------------------- */
+typedef uintptr_t V;
+
+#define FIXNUM_BITS 63
+#define FIXNUM_MAX ((intptr_t)(((uintptr_t)1 << 61) - 1) * 2 + 1)   /* 2^62 - 1 */
+#define FIXNUM_MIN (-FIXNUM_MAX - 1)
+
+#define IS_FIXNUM(v)    (((v) & 1) != 0)
+#define FIXNUM_VAL(v)   ((intptr_t)(v) >> 1)
+#define MAKE_FIXNUM(n)  ((V)(((uintptr_t)(intptr_t)(n) << 1) | 1))
+#define IS_CHAR(v)      (((v) & 7) == 2)
+#define CHAR_VAL(v)     ((int)((v) >> 3))
+#define MAKE_CHAR(c)    ((V)(((uintptr_t)(unsigned)(c) << 3) | 2))
+#define IS_PTR(v)       (((v) & 7) == 0)
+
+/* Heap object types. OT_OPAQUE objects carry a type descriptor (plates, solids, ...). */
+typedef enum {
+    OT_CONS = 1, OT_SYMBOL, OT_STRING, OT_DOUBLE, OT_RATIO, OT_VECTOR,
+    OT_BUILTIN, OT_CLOSURE, OT_HASHTABLE, OT_STREAM, OT_CONDITION, OT_OPAQUE,
+    OT_INTERNAL  /* evaluator-private objects (compiled code, environments, ...) */
+} ObjType;
+
+typedef struct ObjHeader {
+    uint8_t type;      /* ObjType */
+    uint8_t mark;      /* GC mark bit */
+    uint16_t flags;    /* per-type flags */
+    uint32_t aux;      /* per-type small field */
+} ObjHeader;
+
+typedef struct { ObjHeader h; V car, cdr; } Cons;
+typedef struct { ObjHeader h; double d; } Double;
+typedef struct { ObjHeader h; intptr_t num, den; } Ratio;   /* den > 1, gcd(num,den) = 1 */
+typedef struct { ObjHeader h; size_t len, cap; char *data; } String;   /* bytes; data NUL-ended */
+typedef struct { ObjHeader h; size_t len; V *items; } Vector;
+
+enum { SYM_SPECIAL = 1, SYM_CONSTANT = 2, SYM_KEYWORD = 4, SYM_MACRO = 8 };
+typedef struct Symbol {
+    ObjHeader h;       /* flags: SYM_* */
+    V name;            /* a String */
+    V value;           /* global (special) value, or UNBOUND */
+    V function;        /* global function (builtin, closure or macro closure), or UNBOUND */
+    V plist;
+    V doc_var;         /* docstring of the variable, or NIL */
+} Symbol;
+
+/* A builtin function. fn receives its arguments in argv[0..argc-1], which the caller keeps
+ * rooted for the duration of the call. min/max count positional arguments; max = -1 means
+ * &rest (or &key, parsed by the builtin with lisp_parse_keys). */
+typedef V (*BuiltinFn)(int argc, V *argv);
+enum { BF_MULTIPLE_VALUES = 1 };   /* the builtin sets the values itself with lisp_values() */
+typedef struct {
+    ObjHeader h;       /* flags: BF_* */
+    BuiltinFn fn;
+    int min, max;
+    const char *name;      /* Lisp name, upper case, e.g. "SOLID-VOLUME" */
+    const char *arglist;   /* as printed by (help 'f), e.g. "(solid &key level)" */
+    const char *doc;
+} Builtin;
+
+struct StrBuf;
+
+/* Opaque objects: the hook through which the binding layer adds plates, solids, ...
+ * The descriptor is a static struct; data is owned by the object and freed by free_data
+ * when the object is collected. mark is called during GC to mark any Lisp values the data
+ * holds (may be NULL). */
+typedef struct OpaqueType {
+    const char *name;                          /* type name, e.g. "PLATE" (for type-of, typecase) */
+    void (*print)(V obj, struct StrBuf *out);  /* writes e.g. "#<plate 6 ...>" */
+    void (*mark)(void *data);                  /* call lisp_mark on held values */
+    void (*free_data)(void *data);
+} OpaqueType;
+typedef struct { ObjHeader h; const OpaqueType *type; void *data; } Opaque;
+
+/* Hash tables (open addressing; keys[i] == UNBOUND marks an empty slot, TOMBSTONE a deleted). */
+enum { HT_EQ, HT_EQL, HT_EQUAL, HT_EQUALP };
+typedef struct { ObjHeader h; int test; size_t count, used, cap; V *keys, *vals; } HashTable;
+
+/* Distinguished immediates that are never Lisp-visible values. */
+#define UNBOUND   ((V)0x06)   /* tag 110: not a fixnum, char or pointer */
+#define TOMBSTONE ((V)0x0e)
+
+#define OBJ(v)        ((ObjHeader *)(v))
+#define OBJ_TYPE(v)   (IS_PTR(v) ? OBJ(v)->type : 0)
+#define IS_CONS(v)    (IS_PTR(v) && OBJ(v)->type == OT_CONS)
+#define IS_SYMBOL(v)  (IS_PTR(v) && OBJ(v)->type == OT_SYMBOL)
+#define IS_STRING(v)  (IS_PTR(v) && OBJ(v)->type == OT_STRING)
+#define IS_DOUBLE(v)  (IS_PTR(v) && OBJ(v)->type == OT_DOUBLE)
+#define IS_RATIO(v)   (IS_PTR(v) && OBJ(v)->type == OT_RATIO)
+#define IS_VECTOR(v)  (IS_PTR(v) && OBJ(v)->type == OT_VECTOR)
+#define IS_HASHTABLE(v) (IS_PTR(v) && OBJ(v)->type == OT_HASHTABLE)
+#define IS_OPAQUE(v)  (IS_PTR(v) && OBJ(v)->type == OT_OPAQUE)
+#define IS_OPAQUE_OF(v, t) (IS_OPAQUE(v) && ((Opaque *)(v))->type == (t))
+#define IS_FUNCTION(v) (IS_PTR(v) && (OBJ(v)->type == OT_BUILTIN || OBJ(v)->type == OT_CLOSURE))
+
+#define CAR(v)  (((Cons *)(v))->car)
+#define CDR(v)  (((Cons *)(v))->cdr)
+#define SYM(v)  ((Symbol *)(v))
+#define STR(v)  ((String *)(v))
+#define VEC(v)  ((Vector *)(v))
+#define DBL(v)  (((Double *)(v))->d)
+#define OPAQUE_DATA(v) (((Opaque *)(v))->data)
+
+extern V NIL, T;
+#define NILP(v) ((v) == NIL)
+#define BOOL(c) ((c) ? T : NIL)
+
+/* ---------------------------------------------------------------------------------------
+ * Allocation. Any allocation may collect garbage. A C function that holds a heap value in a
+ * local across an allocation must root it first:
+ *     V list = NIL, item = NIL;
+ *     GC_PROTECT2(list, item);
+ *     ...
+ *     GC_UNPROTECT(2);
+ * (roots are pointers to the C variables; the collector does not move objects).
+ * Builtin arguments (argv) are already rooted by the caller.
+ * ------------------------------------------------------------------------------------- */
+extern V **gc_root_stack;
+extern size_t gc_root_top, gc_root_cap;
+void gc_root_grow(void);
+#define GC_PROTECT(a) do { if (gc_root_top + 1 > gc_root_cap) gc_root_grow(); \
+        gc_root_stack[gc_root_top++] = &(a); } while (0)
+#define GC_PROTECT2(a, b) do { GC_PROTECT(a); GC_PROTECT(b); } while (0)
+#define GC_PROTECT3(a, b, c) do { GC_PROTECT2(a, b); GC_PROTECT(c); } while (0)
+#define GC_PROTECT4(a, b, c, d) do { GC_PROTECT2(a, b); GC_PROTECT2(c, d); } while (0)
+#define GC_UNPROTECT(n) (gc_root_top -= (n))
+/* Non-local exits (lisp errors) restore gc_root_top to the value saved by the handler. */
+
+V lisp_cons(V car, V cdr);
+V lisp_make_double(double d);          /* signals floating-point-overflow on inf, error on NaN */
+V lisp_make_integer(intptr_t n);       /* fixnum, or "integer overflow" arithmetic-error */
+V lisp_make_ratio(intptr_t num, intptr_t den);   /* normalised: may return a fixnum */
+V lisp_make_string(const char *s, size_t len);
+V lisp_make_cstring(const char *s);
+V lisp_make_vector(size_t len, V fill);
+V lisp_make_hashtable(int test, size_t cap);
+V lisp_make_opaque(const OpaqueType *type, void *data);
+V lisp_intern(const char *name);       /* in CL-USER; name is used as given (pass upper case) */
+V lisp_keyword(const char *name);      /* :NAME */
+V lisp_list(int n, ...);               /* (list a b c) */
+V lisp_make_builtin(const char *name, BuiltinFn fn, int min, int max,
+                    const char *arglist, const char *doc, int flags);
+void lisp_mark(V v);                   /* for OpaqueType.mark and evaluator internals */
+void *lisp_alloc_raw(size_t bytes);    /* malloc that counts toward the GC trigger and
+                                          signals storage-condition on failure */
+void lisp_gc(void);
+
+/* ---------------------------------------------------------------------------------------
+ * Builtin definition. In a .c file:
+ *     DEFUN("SOLID-VOLUME", solid_volume, 1, 1, "(solid)",
+ *           "Return the signed volume of SOLID's posed polyhedron.")
+ *     { ... argv[0] ... }
+ * and in that file's registration function (called once at start-up from lisp_init via the
+ * list in builtins.c — add your init function there):
+ *     void init_geometry_builtins(void) { REGISTER(solid_volume); ... }
+ * ------------------------------------------------------------------------------------- */
+#define DEFUN(lname, cname, min, max, arglist, doc) \
+    static V bi_##cname(int argc, V *argv); \
+    static const struct BuiltinSpec spec_##cname = { lname, bi_##cname, min, max, arglist, doc, 0 }; \
+    static V bi_##cname(int argc, V *argv)
+#define DEFUN_MV(lname, cname, min, max, arglist, doc) \
+    static V bi_##cname(int argc, V *argv); \
+    static const struct BuiltinSpec spec_##cname = { lname, bi_##cname, min, max, arglist, doc, BF_MULTIPLE_VALUES }; \
+    static V bi_##cname(int argc, V *argv)
+#define REGISTER(cname) lisp_register(&spec_##cname)
+struct BuiltinSpec { const char *name; BuiltinFn fn; int min, max; const char *arglist, *doc; int flags; };
+void lisp_register(const struct BuiltinSpec *spec);   /* sets the symbol's function cell */
+
+/* Parse keyword arguments argv[start..argc-1] against names (upper case, without colon,
+ * NULL-terminated). out[i] gets the value, or UNBOUND when absent. An odd count or an
+ * unknown keyword is a program-error naming fn. */
+void lisp_parse_keys(const char *fn, int argc, V *argv, int start,
+                     const char *const *names, V *out);
+
+/* Multiple values: return lisp_values(n, vals) from a DEFUN_MV builtin. */
+V lisp_values(int n, const V *vals);
+#define MV_LIMIT 64
+extern int mv_count;
+extern V mv_values[MV_LIMIT];
+
+/* ---------------------------------------------------------------------------------------
+ * Errors: non-local exits by longjmp through the handler chain. All of these are noreturn.
+ * Condition types are symbols (ERROR, TYPE-ERROR, PROGRAM-ERROR, ARITHMETIC-ERROR,
+ * DIVISION-BY-ZERO, FLOATING-POINT-OVERFLOW, UNBOUND-VARIABLE, UNDEFINED-FUNCTION,
+ * FILE-ERROR, READER-ERROR, GEOMETRY-ERROR, STORAGE-CONDITION, SIMPLE-ERROR, CELL-ERROR).
+ * ------------------------------------------------------------------------------------- */
+_Noreturn void lisp_error(const char *ctype, const char *fmt, ...);   /* ctype: "FILE-ERROR" etc. */
+_Noreturn void lisp_type_error(const char *fn, const char *arg, V got, const char *expected);
+/* e.g. lisp_type_error("SOLID-VOLUME", "SOLID", argv[0], "SOLID") gives
+ * "SOLID-VOLUME: argument SOLID: the value 5 is not of type SOLID" */
+_Noreturn void lisp_signal_condition(V condition);
+V lisp_make_condition(const char *ctype, V message_string);
+
+/* ---------------------------------------------------------------------------------------
+ * Checked argument access for builtins (signal type-error naming fn and arg).
+ * ------------------------------------------------------------------------------------- */
+intptr_t lisp_check_fixnum(const char *fn, const char *arg, V v);
+double   lisp_check_real(const char *fn, const char *arg, V v);     /* any real -> double */
+const char *lisp_check_string(const char *fn, const char *arg, V v); /* string contents */
+int      lisp_is_real(V v);
+double   lisp_to_double(V v);             /* v a real */
+const char *lisp_designator_name(V v);    /* string or symbol name, else NULL */
+
+/* ---------------------------------------------------------------------------------------
+ * Evaluation and calling.
+ * ------------------------------------------------------------------------------------- */
+V lisp_eval(V form);
+V lisp_funcall(V fn, int argc, V *argv);   /* fn: function object or symbol */
+V lisp_funcall1(V fn, V a);
+V lisp_funcall2(V fn, V a, V b);
+int lisp_eql(V a, V b);
+int lisp_equal(V a, V b);
+int lisp_equalp(V a, V b);
+intptr_t lisp_list_length(V list);         /* -1 if not a proper list */
+
+/* ---------------------------------------------------------------------------------------
+ * Text: a growable byte buffer, the printer, and output streams.
+ * ------------------------------------------------------------------------------------- */
+typedef struct StrBuf { char *data; size_t len, cap; } StrBuf;
+void sb_init(StrBuf *b);
+void sb_free(StrBuf *b);
+void sb_putc(StrBuf *b, char c);
+void sb_puts(StrBuf *b, const char *s);
+void sb_write(StrBuf *b, const char *s, size_t n);
+void sb_printf(StrBuf *b, const char *fmt, ...);
+
+void lisp_print_to(StrBuf *out, V v, int escape);   /* escape=1: prin1, 0: princ */
+V lisp_print_to_string(V v, int escape);
+
+V lisp_stdout(void);                                /* current *standard-output* stream */
+void lisp_stream_write(V stream, const char *s, size_t n);
+
+/* ---------------------------------------------------------------------------------------
+ * Start-up.
+ * ------------------------------------------------------------------------------------- */
+void lisp_init(int argc, char **argv);
+const char *lisp_library_dir(void);     /* the folder of the Lisp library */
+int lisp_load_file(const char *path);   /* 0 ok; errors propagate as Lisp errors */
+
+#endif
