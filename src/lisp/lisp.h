@@ -142,6 +142,8 @@ void gc_root_grow(void);
 #define GC_UNPROTECT(n) (gc_root_top -= (n))
 /* Non-local exits (lisp errors) restore gc_root_top to the value saved by the handler. */
 
+/* A new heap object of `size` bytes (header included), header initialised, rest zeroed. */
+ObjHeader *lisp_alloc_object(ObjType type, size_t size);
 V lisp_cons(V car, V cdr);
 V lisp_make_double(double d);          /* signals floating-point-overflow on inf, error on NaN */
 V lisp_make_integer(intptr_t n);       /* fixnum, or "integer overflow" arithmetic-error */
