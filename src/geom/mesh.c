@@ -1,0 +1,141 @@
+/* mesh.c — the kernel's one error path (geom_fail / geom_error_message) and the life cycle
+ * of the shared types: freeing and deep-copying meshes and models. Every copy either
+ * succeeds completely or leaves the destination zeroed, so callers never see half a copy. */
+#include "geom/mesh.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* One message per thread, so a kernel used from two threads keeps each failure's text. */
+static _Thread_local char geom_message[512];
+
+int geom_fail(int code, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(geom_message, sizeof geom_message, fmt, ap);
+    va_end(ap);
+    return code;
+}
+
+const char *geom_error_message(void)
+{
+    return geom_message;
+}
+
+void mesh_free(Mesh *m)
+{
+    if (!m) return;
+    free(m->xyz);
+    free(m->fstart);
+    free(m->fv);
+    free(m->vpart);
+    memset(m, 0, sizeof *m);
+}
+
+/* malloc that copies n bytes of src; NULL src or n == 0 gives NULL with *ok untouched. */
+static void *dup_bytes(const void *src, size_t n, int *ok)
+{
+    if (!src || n == 0) return NULL;
+    void *p = malloc(n);
+    if (!p) { *ok = 0; return NULL; }
+    memcpy(p, src, n);
+    return p;
+}
+
+static char *dup_string(const char *s, int *ok)
+{
+    if (!s) return NULL;
+    return dup_bytes(s, strlen(s) + 1, ok);
+}
+
+int mesh_copy(const Mesh *src, Mesh *dst)
+{
+    Mesh m = {0};
+    int ok = 1;
+    if (!src || !dst || src->nv < 0 || src->nf < 0)
+        return geom_fail(GEOM_EINVAL, "mesh_copy: bad mesh argument");
+    m.nv = src->nv;
+    m.nf = src->nf;
+    m.xyz = dup_bytes(src->xyz, 3 * (size_t)src->nv * sizeof(double), &ok);
+    if (src->fstart) {
+        m.fstart = dup_bytes(src->fstart, ((size_t)src->nf + 1) * sizeof(int), &ok);
+        m.fv = dup_bytes(src->fv, (size_t)src->fstart[src->nf] * sizeof(int), &ok);
+    }
+    m.vpart = dup_bytes(src->vpart, (size_t)src->nv * sizeof(int), &ok);
+    if (!ok) {
+        mesh_free(&m);
+        memset(dst, 0, sizeof *dst);
+        return geom_fail(GEOM_ENOMEM, "mesh_copy: out of memory (%d vertices, %d faces)",
+                         src->nv, src->nf);
+    }
+    *dst = m;
+    return GEOM_OK;
+}
+
+void model_free(Model *m)
+{
+    if (!m) return;
+    mesh_free(&m->mesh);
+    free(m->rest);
+    for (int i = 0; i < m->nparts; i++) free(m->parts[i].name);
+    free(m->parts);
+    for (int i = 0; i < m->nrings; i++) free(m->rings[i].v);
+    free(m->rings);
+    for (int i = 0; i < m->nnamed; i++) free(m->named[i].name);
+    free(m->named);
+    for (int i = 0; i < m->njoints; i++) free(m->joints[i].name);
+    free(m->joints);
+    memset(m, 0, sizeof *m);
+}
+
+int model_copy(const Model *src, Model *dst)
+{
+    Model m = {0};
+    int ok = 1;
+    if (!src || !dst || src->nparts < 0 || src->nrings < 0 || src->nnamed < 0 || src->njoints < 0)
+        return geom_fail(GEOM_EINVAL, "model_copy: bad model argument");
+    int rc = mesh_copy(&src->mesh, &m.mesh);
+    if (rc) {
+        memset(dst, 0, sizeof *dst);
+        return rc;
+    }
+    m.rest = dup_bytes(src->rest, 3 * (size_t)src->mesh.nv * sizeof(double), &ok);
+
+    /* Copy the arrays of structs first, then replace each owned pointer in them; the
+     * counts are set only once the array exists, so model_free never walks garbage. */
+    m.parts = dup_bytes(src->parts, (size_t)src->nparts * sizeof(Part), &ok);
+    if (m.parts) {
+        m.nparts = src->nparts;
+        for (int i = 0; i < m.nparts; i++) m.parts[i].name = NULL;
+        for (int i = 0; i < m.nparts; i++) m.parts[i].name = dup_string(src->parts[i].name, &ok);
+    }
+    m.rings = dup_bytes(src->rings, (size_t)src->nrings * sizeof(Ring), &ok);
+    if (m.rings) {
+        m.nrings = src->nrings;
+        for (int i = 0; i < m.nrings; i++) m.rings[i].v = NULL;
+        for (int i = 0; i < m.nrings; i++)
+            m.rings[i].v = dup_bytes(src->rings[i].v, (size_t)src->rings[i].n * sizeof(int), &ok);
+    }
+    m.named = dup_bytes(src->named, (size_t)src->nnamed * sizeof(NamedFace), &ok);
+    if (m.named) {
+        m.nnamed = src->nnamed;
+        for (int i = 0; i < m.nnamed; i++) m.named[i].name = NULL;
+        for (int i = 0; i < m.nnamed; i++) m.named[i].name = dup_string(src->named[i].name, &ok);
+    }
+    m.joints = dup_bytes(src->joints, (size_t)src->njoints * sizeof(Joint), &ok);
+    if (m.joints) {
+        m.njoints = src->njoints;
+        for (int i = 0; i < m.njoints; i++) m.joints[i].name = NULL;
+        for (int i = 0; i < m.njoints; i++) m.joints[i].name = dup_string(src->joints[i].name, &ok);
+    }
+    if (!ok) {
+        model_free(&m);
+        memset(dst, 0, sizeof *dst);
+        return geom_fail(GEOM_ENOMEM, "model_copy: out of memory");
+    }
+    *dst = m;
+    return GEOM_OK;
+}
