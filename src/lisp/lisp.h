@@ -172,14 +172,19 @@ void lisp_gc(void);
  * list in builtins.c — add your init function there):
  *     void init_geometry_builtins(void) { REGISTER(solid_volume); ... }
  * ------------------------------------------------------------------------------------- */
+#if defined(__GNUC__)
+#define LISP_UNUSED __attribute__((unused))
+#else
+#define LISP_UNUSED
+#endif
 #define DEFUN(lname, cname, min, max, arglist, doc) \
     static V bi_##cname(int argc, V *argv); \
     static const struct BuiltinSpec spec_##cname = { lname, bi_##cname, min, max, arglist, doc, 0 }; \
-    static V bi_##cname(int argc, V *argv)
+    static V bi_##cname(LISP_UNUSED int argc, LISP_UNUSED V *argv)
 #define DEFUN_MV(lname, cname, min, max, arglist, doc) \
     static V bi_##cname(int argc, V *argv); \
     static const struct BuiltinSpec spec_##cname = { lname, bi_##cname, min, max, arglist, doc, BF_MULTIPLE_VALUES }; \
-    static V bi_##cname(int argc, V *argv)
+    static V bi_##cname(LISP_UNUSED int argc, LISP_UNUSED V *argv)
 #define REGISTER(cname) lisp_register(&spec_##cname)
 struct BuiltinSpec { const char *name; BuiltinFn fn; int min, max; const char *arglist, *doc; int flags; };
 void lisp_register(const struct BuiltinSpec *spec);   /* sets the symbol's function cell */
