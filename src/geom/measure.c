@@ -1,0 +1,398 @@
+/* measure.c — volume, area, centroid, bounds and Euler characteristic of meshes; faces near
+ * a point and the nearest vertex; and the closed region between two rings of a solid, whose
+ * volume posing holds. */
+#include "geom/measure.h"
+#include "geom/vec3.h"
+
+#include <float.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define XYZ(m, v) ((m)->xyz + 3 * (v))
+
+void face_centroid(const Mesh *m, int f, double c[3])
+{
+    const int *fv = MESH_FACE(m, f);
+    int d = MESH_DEGREE(m, f);
+    c[0] = c[1] = c[2] = 0;
+    for (int i = 0; i < d; i++) v3_add(c, c, XYZ(m, fv[i]));
+    v3_scale(c, c, 1.0 / d);
+}
+
+double mesh_volume(const Mesh *m)
+{
+    double vol = 0;
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int d = MESH_DEGREE(m, f);
+        double c[3], s = 0;
+        face_centroid(m, f, c);
+        for (int i = 0; i < d; i++) s += v3_det(c, XYZ(m, fv[i]), XYZ(m, fv[(i + 1) % d]));
+        vol += s;
+    }
+    return vol / 6;
+}
+
+double mesh_area(const Mesh *m)
+{
+    double area = 0;
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int d = MESH_DEGREE(m, f);
+        double c[3];
+        face_centroid(m, f, c);
+        for (int i = 0; i < d; i++) {
+            double a[3], b[3], x[3];
+            v3_sub(a, XYZ(m, fv[i]), c);
+            v3_sub(b, XYZ(m, fv[(i + 1) % d]), c);
+            v3_cross(x, a, b);
+            area += v3_len(x);
+        }
+    }
+    return area / 2;
+}
+
+void mesh_vertex_mean(const Mesh *m, double c[3])
+{
+    c[0] = c[1] = c[2] = 0;
+    if (m->nv == 0) return;
+    for (int v = 0; v < m->nv; v++) v3_add(c, c, XYZ(m, v));
+    v3_scale(c, c, 1.0 / m->nv);
+}
+
+void mesh_bounds(const Mesh *m, double lo[3], double hi[3])
+{
+    lo[0] = lo[1] = lo[2] = hi[0] = hi[1] = hi[2] = 0;
+    for (int v = 0; v < m->nv; v++)
+        for (int k = 0; k < 3; k++) {
+            double x = XYZ(m, v)[k];
+            if (v == 0 || x < lo[k]) lo[k] = x;
+            if (v == 0 || x > hi[k]) hi[k] = x;
+        }
+}
+
+void mesh_centroid(const Mesh *m, double c[3])
+{
+    double o[3], lo[3], hi[3], acc[3] = {0, 0, 0}, vol = 0;
+    mesh_vertex_mean(m, o);
+    mesh_bounds(m, lo, hi);
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int d = MESH_DEGREE(m, f);
+        double fc[3];
+        face_centroid(m, f, fc);
+        v3_sub(fc, fc, o);
+        for (int i = 0; i < d; i++) {
+            double a[3], b[3];
+            v3_sub(a, XYZ(m, fv[i]), o);
+            v3_sub(b, XYZ(m, fv[(i + 1) % d]), o);
+            double t = v3_det(fc, a, b);       /* 6 x the tetrahedron (o, fc, a, b) */
+            vol += t;
+            for (int k = 0; k < 3; k++) acc[k] += t * (fc[k] + a[k] + b[k]);
+        }
+    }
+    double box = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+    if (!(fabs(vol) / 6 > 1e-12 * box) || vol == 0) { v3_copy(c, o); return; }
+    for (int k = 0; k < 3; k++) c[k] = o[k] + acc[k] / (4 * vol);
+}
+
+/* ----- edges ------------------------------------------------------------------------------
+ * Directed edges as sorted (from, to, face) records: enough for counting edges and for
+ * finding the face across an edge, without a hash table. */
+typedef struct DirEdge { int a, b, f; } DirEdge;
+
+static int dir_edge_cmp(const void *x, const void *y)
+{
+    const DirEdge *p = x, *q = y;
+    if (p->a != q->a) return p->a < q->a ? -1 : 1;
+    if (p->b != q->b) return p->b < q->b ? -1 : 1;
+    return (p->f > q->f) - (p->f < q->f);
+}
+
+/* All directed edges of m, sorted; *count = fstart[nf]. NULL on allocation failure. */
+static DirEdge *directed_edges(const Mesh *m, int *count)
+{
+    int ne = m->fstart[m->nf];
+    DirEdge *e = malloc(sizeof(DirEdge) * (size_t)(ne ? ne : 1));
+    if (!e) return NULL;
+    int k = 0;
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int d = MESH_DEGREE(m, f);
+        for (int i = 0; i < d; i++) e[k++] = (DirEdge){fv[i], fv[(i + 1) % d], f};
+    }
+    qsort(e, (size_t)ne, sizeof *e, dir_edge_cmp);
+    *count = ne;
+    return e;
+}
+
+/* The first record of edge a->b, or -1. */
+static int find_edge(const DirEdge *e, int ne, int a, int b)
+{
+    int lo = 0, hi = ne;
+    while (lo < hi) {
+        int mid = lo + (hi - lo) / 2;
+        if (e[mid].a < a || (e[mid].a == a && e[mid].b < b)) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo < ne && e[lo].a == a && e[lo].b == b ? lo : -1;
+}
+
+int mesh_euler(const Mesh *m, int *euler)
+{
+    int ne;
+    DirEdge *e = directed_edges(m, &ne);
+    if (!e) return geom_fail(GEOM_ENOMEM, "solid-euler: out of memory");
+    /* Undirected: normalise each record so a < b, sort again, count distinct pairs. */
+    for (int i = 0; i < ne; i++)
+        if (e[i].a > e[i].b) { int t = e[i].a; e[i].a = e[i].b; e[i].b = t; }
+    for (int i = 0; i < ne; i++) e[i].f = 0;
+    qsort(e, (size_t)ne, sizeof *e, dir_edge_cmp);
+    int edges = 0;
+    for (int i = 0; i < ne; i++)
+        if (i == 0 || e[i].a != e[i - 1].a || e[i].b != e[i - 1].b) edges++;
+    free(e);
+    *euler = m->nv - edges + m->nf;
+    return GEOM_OK;
+}
+
+/* ----- proximity --------------------------------------------------------------------------- */
+
+/* Squared distance from p to triangle abc (Ericson, Real-Time Collision Detection 5.1.5). */
+static double point_triangle_dist2(const double p[3], const double a[3], const double b[3], const double c[3])
+{
+    double ab[3], ac[3], ap[3], bp[3], cp[3], q[3];
+    v3_sub(ab, b, a); v3_sub(ac, c, a); v3_sub(ap, p, a);
+    double d1 = v3_dot(ab, ap), d2 = v3_dot(ac, ap);
+    if (d1 <= 0 && d2 <= 0) return v3_dist2(p, a);
+    v3_sub(bp, p, b);
+    double d3 = v3_dot(ab, bp), d4 = v3_dot(ac, bp);
+    if (d3 >= 0 && d4 <= d3) return v3_dist2(p, b);
+    double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) { v3_axpy(q, a, d1 / (d1 - d3), ab); return v3_dist2(p, q); }
+    v3_sub(cp, p, c);
+    double d5 = v3_dot(ab, cp), d6 = v3_dot(ac, cp);
+    if (d6 >= 0 && d5 <= d6) return v3_dist2(p, c);
+    double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) { v3_axpy(q, a, d2 / (d2 - d6), ac); return v3_dist2(p, q); }
+    double va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+        double bc[3];
+        v3_sub(bc, c, b);
+        v3_axpy(q, b, (d4 - d3) / ((d4 - d3) + (d5 - d6)), bc);
+        return v3_dist2(p, q);
+    }
+    double den = va + vb + vc;
+    if (den == 0) {   /* a degenerate triangle: the nearest of its edges' ends suffices */
+        double d = v3_dist2(p, a);
+        if (v3_dist2(p, b) < d) d = v3_dist2(p, b);
+        if (v3_dist2(p, c) < d) d = v3_dist2(p, c);
+        return d;
+    }
+    double v = vb / den, w = vc / den;
+    v3_axpy(q, a, v, ab);
+    v3_axpy(q, q, w, ac);
+    return v3_dist2(p, q);
+}
+
+double face_distance(const Mesh *m, int f, const double p[3])
+{
+    const int *fv = MESH_FACE(m, f);
+    int d = MESH_DEGREE(m, f);
+    double c[3], best = INFINITY;
+    face_centroid(m, f, c);
+    for (int i = 0; i < d; i++) {
+        double t = point_triangle_dist2(p, c, XYZ(m, fv[i]), XYZ(m, fv[(i + 1) % d]));
+        if (t < best) best = t;
+    }
+    return sqrt(best);
+}
+
+int mesh_faces_near(const Mesh *m, const double p[3], double r, int **faces, int *count)
+{
+    *faces = NULL;
+    *count = 0;
+    if (!v3_finite(p)) return geom_fail(GEOM_EINVAL, "faces-near: POINT is not finite");
+    if (!isfinite(r) || r < 0) return geom_fail(GEOM_EINVAL, "faces-near: RADIUS must be finite and >= 0");
+    int n = 0, *out = NULL;
+    for (int f = 0; f < m->nf; f++) {
+        if (face_distance(m, f, p) > r) continue;
+        if (!out) {
+            out = malloc(sizeof(int) * (size_t)m->nf);
+            if (!out) return geom_fail(GEOM_ENOMEM, "faces-near: out of memory");
+        }
+        out[n++] = f;
+    }
+    *faces = out;
+    *count = n;
+    return GEOM_OK;
+}
+
+int mesh_nearest_vertex(const Mesh *m, const double p[3])
+{
+    int best = -1;
+    double bd = INFINITY;
+    for (int v = 0; v < m->nv; v++) {
+        double d = v3_dist2(XYZ(m, v), p);
+        if (d < bd) bd = d, best = v;
+    }
+    return best;
+}
+
+/* ----- the region between two rings ------------------------------------------------------- */
+
+static int find_root(int *parent, int x)
+{
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+}
+
+int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int **vmap)
+{
+    static const char *fn = "model_region";
+    const Mesh *m = &model->mesh;
+    memset(region, 0, sizeof *region);
+    if (vmap) *vmap = NULL;
+    if (ring_a < 0 || ring_a >= model->nrings || ring_b < 0 || ring_b >= model->nrings)
+        return geom_fail(GEOM_EINVAL, "%s: ring index out of range (%d, %d of %d)", fn, ring_a, ring_b, model->nrings);
+    if (ring_a == ring_b) return geom_fail(GEOM_EINVAL, "%s: the two rings are the same ring %d", fn, ring_a);
+    const Ring *ring[2] = {&model->rings[ring_a], &model->rings[ring_b]};
+    int ringno[2] = {ring_a, ring_b};
+
+    int ne, rc = GEOM_OK;
+    DirEdge *e = directed_edges(m, &ne);
+    int *parent = malloc(sizeof(int) * (size_t)(m->nf ? m->nf : 1));
+    char *cut = calloc((size_t)(ne ? ne : 1), 1);           /* per directed-edge record */
+    char *onring = calloc((size_t)(m->nv ? m->nv : 1), 1);
+    int *newv = malloc(sizeof(int) * (size_t)(m->nv ? m->nv : 1));
+    char *inreg = NULL;
+    if (!e || !parent || !cut || !onring || !newv) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+
+    for (int r = 0; r < 2; r++) {
+        if (ring[r]->n < 3) { rc = geom_fail(GEOM_EINVAL, "%s: ring %d has %d vertices", fn, ringno[r], ring[r]->n); goto done; }
+        for (int i = 0; i < ring[r]->n; i++) {
+            int v = ring[r]->v[i];
+            if (v < 0 || v >= m->nv) { rc = geom_fail(GEOM_EINVAL, "%s: ring %d has a bad vertex %d", fn, ringno[r], v); goto done; }
+            if (onring[v]) { rc = geom_fail(GEOM_EINVAL, "%s: vertex %d is on both rings (or twice on one)", fn, v); goto done; }
+            onring[v] = (char)(r + 1);
+        }
+        for (int i = 0; i < ring[r]->n; i++) {
+            int u = ring[r]->v[i], w = ring[r]->v[(i + 1) % ring[r]->n], hit = 0;
+            for (int dir = 0; dir < 2; dir++) {
+                int a = dir ? w : u, b = dir ? u : w;
+                for (int k = find_edge(e, ne, a, b); k >= 0 && k < ne && e[k].a == a && e[k].b == b; k++) cut[k] = 1, hit = 1;
+            }
+            if (!hit) { rc = geom_fail(GEOM_EINVAL, "%s: ring %d is not a loop of edges (%d-%d is no edge)", fn, ringno[r], u, w); goto done; }
+        }
+    }
+
+    /* Faces connected across uncut edges form the pieces of the cut surface. */
+    for (int f = 0; f < m->nf; f++) parent[f] = f;
+    for (int k = 0; k < ne; k++) {
+        if (cut[k]) continue;
+        int t = find_edge(e, ne, e[k].b, e[k].a);
+        if (t < 0) { rc = geom_fail(GEOM_EINVAL, "%s: the solid is not closed (edge %d-%d has one face)", fn, e[k].a, e[k].b); goto done; }
+        int x = find_root(parent, e[k].f), y = find_root(parent, e[t].f);
+        if (x != y) parent[x] = y;
+    }
+    /* The piece that borders both rings. */
+    char *touch = calloc((size_t)(m->nf ? m->nf : 1), 1);   /* per root: bit 1 ring a, 2 ring b */
+    if (!touch) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    for (int k = 0; k < ne; k++)
+        if (cut[k]) touch[find_root(parent, e[k].f)] |= (char)onring[e[k].a];
+    int piece = -1, pieces = 0;
+    for (int f = 0; f < m->nf; f++)
+        if (parent[f] == f && touch[f] == 3) piece = f, pieces++;
+    free(touch);
+    if (pieces != 1) {
+        rc = geom_fail(GEOM_EINVAL, pieces ? "%s: rings %d and %d do not bound one region"
+                                           : "%s: no region lies between rings %d and %d", fn, ring_a, ring_b);
+        goto done;
+    }
+
+    inreg = calloc((size_t)(m->nf ? m->nf : 1), 1);
+    if (!inreg) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    int nf = 0, nfv = 0;
+    for (int f = 0; f < m->nf; f++)
+        if (find_root(parent, f) == piece) inreg[f] = 1, nf++, nfv += MESH_DEGREE(m, f);
+
+    /* Each loop edge must be used by the region on exactly one side, all the same way round;
+     * the cap runs against that way. */
+    int capdir[2];
+    for (int r = 0; r < 2; r++) {
+        int n = ring[r]->n, fwd = 0, back = 0;
+        for (int i = 0; i < n; i++) {
+            int u = ring[r]->v[i], w = ring[r]->v[(i + 1) % n];
+            int kf = find_edge(e, ne, u, w), kb = find_edge(e, ne, w, u);
+            int uf = kf >= 0 && inreg[e[kf].f], ub = kb >= 0 && inreg[e[kb].f];
+            if (uf == ub) { rc = geom_fail(GEOM_EINVAL, "%s: rings %d and %d do not bound one region", fn, ring_a, ring_b); goto done; }
+            if (uf) fwd++; else back++;
+        }
+        if (fwd && back) { rc = geom_fail(GEOM_EINVAL, "%s: the region's faces are not consistently oriented at ring %d", fn, ringno[r]); goto done; }
+        capdir[r] = fwd ? -1 : 1;
+        nf++;
+        nfv += n;
+    }
+
+    for (int v = 0; v < m->nv; v++) newv[v] = -1;
+    for (int f = 0; f < m->nf; f++)
+        if (inreg[f])
+            for (int i = 0; i < MESH_DEGREE(m, f); i++) newv[MESH_FACE(m, f)[i]] = 0;
+    int nv = 0;
+    for (int v = 0; v < m->nv; v++)
+        if (newv[v] == 0) newv[v] = nv++;
+
+    region->xyz = malloc(sizeof(double) * 3 * (size_t)nv);
+    region->fstart = malloc(sizeof(int) * (size_t)(nf + 1));
+    region->fv = malloc(sizeof(int) * (size_t)nfv);
+    if (m->vpart) region->vpart = malloc(sizeof(int) * (size_t)nv);
+    int *map = vmap ? malloc(sizeof(int) * (size_t)nv) : NULL;
+    if (!region->xyz || !region->fstart || !region->fv || (m->vpart && !region->vpart) || (vmap && !map)) {
+        free(map);
+        mesh_free(region);
+        rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+        goto done;
+    }
+    region->nv = nv;
+    region->nf = nf;
+    for (int v = 0; v < m->nv; v++) {
+        int k = newv[v];
+        if (k < 0) continue;
+        v3_copy(region->xyz + 3 * k, XYZ(m, v));
+        if (region->vpart) region->vpart[k] = m->vpart[v];
+        if (map) map[k] = v;
+    }
+    int f2 = 0, at = 0;
+    for (int f = 0; f < m->nf; f++) {
+        if (!inreg[f]) continue;
+        region->fstart[f2++] = at;
+        for (int i = 0; i < MESH_DEGREE(m, f); i++) region->fv[at++] = newv[MESH_FACE(m, f)[i]];
+    }
+    for (int r = 0; r < 2; r++) {
+        int n = ring[r]->n;
+        region->fstart[f2++] = at;
+        for (int i = 0; i < n; i++)
+            region->fv[at++] = newv[ring[r]->v[capdir[r] > 0 ? i : n - 1 - i]];
+    }
+    region->fstart[f2] = at;
+    if (vmap) *vmap = map;
+
+done:
+    free(e);
+    free(parent);
+    free(cut);
+    free(onring);
+    free(newv);
+    free(inreg);
+    return rc;
+}
+
+int model_region_volume(const Model *m, int ring_a, int ring_b, double *volume)
+{
+    Mesh region;
+    int rc = model_region(m, ring_a, ring_b, &region, NULL);
+    if (rc) return rc;
+    *volume = mesh_volume(&region);
+    mesh_free(&region);
+    return GEOM_OK;
+}
