@@ -1,0 +1,1134 @@
+/* pose.c — posing a solid (SPEC 5.3): joint frames from the trunk outward, the child subtree
+ * and the joint ring turned about the pivot, the muscle effect on the connection plates, the
+ * control plates' common scale that keeps each joint region's volume, and linear blend
+ * skinning on the same solid for comparison. Always recomputed from the rest positions. */
+#include "geom/pose.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ----- small vector and transform algebra ---------------------------------------------- */
+
+static void vsub(double r[3], const double a[3], const double b[3])
+{ r[0] = a[0] - b[0]; r[1] = a[1] - b[1]; r[2] = a[2] - b[2]; }
+static double vdot(const double a[3], const double b[3])
+{ return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static double vnormalize(double a[3])
+{
+    double l = sqrt(vdot(a, a));
+    if (l > 0) { a[0] /= l; a[1] /= l; a[2] /= l; }
+    return l;
+}
+static int vfinite(const double a[3]) { return isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]); }
+
+/* x' = r x + t, r row-major. */
+typedef struct Xform { double r[9], t[3]; } Xform;
+
+static const Xform xform_identity = {{1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}};
+
+static void xform_point(const Xform *x, const double p[3], double out[3])
+{
+    double q[3];
+    for (int i = 0; i < 3; i++)
+        q[i] = x->r[3 * i] * p[0] + x->r[3 * i + 1] * p[1] + x->r[3 * i + 2] * p[2] + x->t[i];
+    out[0] = q[0]; out[1] = q[1]; out[2] = q[2];
+}
+
+static void mat_mul(const double a[9], const double b[9], double out[9])
+{
+    double c[9];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+    memcpy(out, c, sizeof c);
+}
+
+/* a after b: x -> a(b(x)). */
+static Xform xform_compose(const Xform *a, const Xform *b)
+{
+    Xform c;
+    mat_mul(a->r, b->r, c.r);
+    xform_point(a, b->t, c.t);
+    return c;
+}
+
+/* sin and cos of an angle in degrees, exact at multiples of 90 so that quarter turns give
+ * the coordinates one computes by hand. */
+static void deg_sincos(double deg, double *s, double *c)
+{
+    double q = fmod(deg, 360.0);
+    if (q < 0) q += 360.0;
+    if (q == 0)   { *s = 0;  *c = 1;  return; }
+    if (q == 90)  { *s = 1;  *c = 0;  return; }
+    if (q == 180) { *s = 0;  *c = -1; return; }
+    if (q == 270) { *s = -1; *c = 0;  return; }
+    double a = deg * (3.14159265358979323846 / 180.0);
+    *s = sin(a);
+    *c = cos(a);
+}
+
+/* R = Rz(az) Ry(ay) Rx(ax): x applied first. */
+static void joint_matrix(const double deg[3], double k, double r[9])
+{
+    double sx, cx, sy, cy, sz, cz;
+    deg_sincos(k * deg[0], &sx, &cx);
+    deg_sincos(k * deg[1], &sy, &cy);
+    deg_sincos(k * deg[2], &sz, &cz);
+    double rx[9] = {1, 0, 0, 0, cx, -sx, 0, sx, cx};
+    double ry[9] = {cy, 0, sy, 0, 1, 0, -sy, 0, cy};
+    double rz[9] = {cz, -sz, 0, sz, cz, 0, 0, 0, 1};
+    double t[9];
+    mat_mul(ry, rx, t);
+    mat_mul(rz, t, r);
+}
+
+/* Rotation about pivot p: x -> p + R (x - p). */
+static Xform xform_about(const double r[9], const double p[3])
+{
+    Xform x;
+    memcpy(x.r, r, sizeof x.r);
+    for (int i = 0; i < 3; i++) x.t[i] = p[i] - (r[3 * i] * p[0] + r[3 * i + 1] * p[1] + r[3 * i + 2] * p[2]);
+    return x;
+}
+
+/* ----- the model, checked once per call ------------------------------------------------ */
+
+static const char *joint_label(const Model *m, int j)
+{
+    return m->joints[j].name ? m->joints[j].name : "(unnamed)";
+}
+
+static int check_model(const char *fn, const Model *m)
+{
+    const Mesh *me = &m->mesh;
+    if (me->nv < 0 || (me->nv > 0 && (!me->xyz || !m->rest)))
+        return geom_fail(GEOM_EINVAL, "%s: the solid has no positions", fn);
+    if (m->njoints > 0 && !me->vpart)
+        return geom_fail(GEOM_EINVAL, "%s: the solid has no part ids", fn);
+    if (m->nparts < 0 || m->nrings < 0 || m->njoints < 0 || (m->nparts && !m->parts)
+        || (m->nrings && !m->rings) || (m->njoints && !m->joints))
+        return geom_fail(GEOM_EINVAL, "%s: malformed solid", fn);
+    for (int p = 0; p < m->nparts; p++)
+        if (m->parts[p].joint < -1 || m->parts[p].joint >= m->njoints)
+            return geom_fail(GEOM_EINVAL, "%s: part %d names joint %d of %d", fn, p,
+                             m->parts[p].joint, m->njoints);
+    if (me->vpart)
+        for (int v = 0; v < me->nv; v++) {
+            int q = me->vpart[v];
+            if (q >= m->nparts || q < -m->njoints)
+                return geom_fail(GEOM_EINVAL, "%s: vertex %d has part id %d", fn, v, q);
+        }
+    for (int r = 0; r < m->nrings; r++) {
+        const Ring *g = &m->rings[r];
+        int lim = g->role == RING_JOINT ? m->njoints : m->nparts;
+        if (g->role < RING_PLATE || g->role > RING_JOINT || g->owner < 0 || g->owner >= lim
+            || g->n < 1 || !g->v)
+            return geom_fail(GEOM_EINVAL, "%s: malformed ring %d", fn, r);
+        for (int i = 0; i < g->n; i++)
+            if (g->v[i] < 0 || g->v[i] >= me->nv)
+                return geom_fail(GEOM_EINVAL, "%s: ring %d names vertex %d of %d", fn, r,
+                                 g->v[i], me->nv);
+    }
+    for (int j = 0; j < m->njoints; j++) {
+        const Joint *J = &m->joints[j];
+        const char *nm = joint_label(m, j);
+        if (J->parent_part < 0 || J->parent_part >= m->nparts || J->child_part < 0
+            || J->child_part >= m->nparts || J->parent_part == J->child_part)
+            return geom_fail(GEOM_EINVAL, "%s: joint %s has bad parts %d and %d", fn, nm,
+                             J->parent_part, J->child_part);
+        if (m->parts[J->child_part].joint != j)
+            return geom_fail(GEOM_EINVAL, "%s: joint %s: its child part %s hangs below another joint",
+                             fn, nm, m->parts[J->child_part].name ? m->parts[J->child_part].name : "?");
+        if (J->ring < 0 || J->ring >= m->nrings || m->rings[J->ring].role != RING_JOINT
+            || m->rings[J->ring].owner != j)
+            return geom_fail(GEOM_EINVAL, "%s: joint %s has no joint ring", fn, nm);
+        if (J->parent_ring < 0 || J->parent_ring >= m->nrings
+            || m->rings[J->parent_ring].role == RING_JOINT
+            || m->rings[J->parent_ring].owner != J->parent_part)
+            return geom_fail(GEOM_EINVAL, "%s: joint %s: its parent connection ring is not a ring of its parent part",
+                             fn, nm);
+        if (J->child_ring < 0 || J->child_ring >= m->nrings
+            || m->rings[J->child_ring].role == RING_JOINT
+            || m->rings[J->child_ring].owner != J->child_part)
+            return geom_fail(GEOM_EINVAL, "%s: joint %s: its child connection ring is not a ring of its child part",
+                             fn, nm);
+        if (!vfinite(J->pivot) || !isfinite(J->coefficient) || !vfinite(J->angle))
+            return geom_fail(GEOM_EINVAL, "%s: joint %s has a non-finite pivot, coefficient or angle",
+                             fn, nm);
+        if (J->volume_level < 0 || J->volume_level > POSE_MAX_VOLUME_LEVEL)
+            return geom_fail(GEOM_EINVAL, "%s: joint %s: volume level %d is not in 0..%d", fn, nm,
+                             J->volume_level, POSE_MAX_VOLUME_LEVEL);
+    }
+    return GEOM_OK;
+}
+
+/* ----- frames: the transform of every part and joint ring, trunk outward ---------------- */
+
+typedef struct Frames {
+    Xform *part;     /* nparts: where each part's rest positions go */
+    Xform *child;    /* njoints: the child side of each joint (parent's motion, then R_J) */
+    Xform *ring;     /* njoints: the joint ring (parent's motion, then R(coefficient angles)) */
+    int *order;      /* njoints: joints from the trunk outward */
+} Frames;
+
+static void frames_free(Frames *f)
+{
+    free(f->part); free(f->child); free(f->ring); free(f->order);
+    memset(f, 0, sizeof *f);
+}
+
+static int frames_compute(const char *fn, const Model *m, Frames *f)
+{
+    memset(f, 0, sizeof *f);
+    int np = m->nparts, nj = m->njoints;
+    f->part = malloc(((size_t)np + 1) * sizeof(Xform));
+    f->child = malloc(((size_t)nj + 1) * sizeof(Xform));
+    f->ring = malloc(((size_t)nj + 1) * sizeof(Xform));
+    f->order = malloc(((size_t)nj + 1) * sizeof(int));
+    char *done = calloc((size_t)nj + 1, 1);
+    if (!f->part || !f->child || !f->ring || !f->order || !done) {
+        free(done);
+        frames_free(f);
+        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    }
+    /* A joint is ready once its parent part's joint is placed; each pass places at least one
+     * joint unless the tree has a cycle. */
+    int placed = 0;
+    while (placed < nj) {
+        int progress = 0;
+        for (int j = 0; j < nj; j++) {
+            if (done[j]) continue;
+            const Joint *J = &m->joints[j];
+            int pj = m->parts[J->parent_part].joint;
+            if (pj >= 0 && !done[pj]) continue;
+            const Xform *pa = pj >= 0 ? &f->child[pj] : &xform_identity;
+            double r[9];
+            joint_matrix(J->angle, 1.0, r);
+            Xform local = xform_about(r, J->pivot);
+            f->child[j] = xform_compose(pa, &local);
+            joint_matrix(J->angle, J->coefficient, r);
+            local = xform_about(r, J->pivot);
+            f->ring[j] = xform_compose(pa, &local);
+            done[j] = 1;
+            f->order[placed++] = j;
+            progress = 1;
+        }
+        if (!progress) {
+            int j = 0;
+            while (done[j]) j++;
+            free(done);
+            frames_free(f);
+            return geom_fail(GEOM_EINVAL, "%s: the joints form a cycle through joint %s", fn,
+                             joint_label(m, j));
+        }
+    }
+    free(done);
+    for (int p = 0; p < np; p++) {
+        int j = m->parts[p].joint;
+        f->part[p] = j >= 0 ? f->child[j] : xform_identity;
+    }
+    return GEOM_OK;
+}
+
+static const Xform *vertex_xform(const Model *m, const Frames *f, int v)
+{
+    int q = m->mesh.vpart ? m->mesh.vpart[v] : 0;
+    if (q >= 0) return m->nparts ? &f->part[q] : &xform_identity;
+    return &f->ring[-1 - q];
+}
+
+/* ----- rings along parts --------------------------------------------------------------- */
+
+typedef struct Layout {
+    int *pstart, *plist;   /* per part, its non-joint rings sorted by seq (CSR) */
+    int *pos;              /* nrings: position of a part ring in its part's list, -1 else */
+    double *center;        /* 3*nrings: rest centroids */
+    int *serves;           /* nrings: the joint a control plate serves, or -1 */
+} Layout;
+
+static void layout_free(Layout *L)
+{
+    free(L->pstart); free(L->plist); free(L->pos); free(L->center); free(L->serves);
+    memset(L, 0, sizeof *L);
+}
+
+static void ring_centroid(const Ring *g, const double *xyz, double c[3])
+{
+    c[0] = c[1] = c[2] = 0;
+    for (int i = 0; i < g->n; i++)
+        for (int k = 0; k < 3; k++) c[k] += xyz[3 * g->v[i] + k];
+    for (int k = 0; k < 3; k++) c[k] /= g->n;
+}
+
+static int part_count(const Layout *L, int p) { return L->pstart[p + 1] - L->pstart[p]; }
+
+/* An end ring: the first or last of a part with at least two rings. */
+static int is_end_ring(const Model *m, const Layout *L, int r)
+{
+    int p = m->rings[r].owner, n = part_count(L, p);
+    return n >= 2 && (L->pos[r] == 0 || L->pos[r] == n - 1);
+}
+
+static int layout_build(const char *fn, const Model *m, Layout *L)
+{
+    memset(L, 0, sizeof *L);
+    int np = m->nparts, nr = m->nrings;
+    L->pstart = calloc((size_t)np + 2, sizeof(int));
+    L->plist = malloc(((size_t)nr + 1) * sizeof(int));
+    L->pos = malloc(((size_t)nr + 1) * sizeof(int));
+    L->center = malloc(3 * ((size_t)nr + 1) * sizeof(double));
+    L->serves = malloc(((size_t)nr + 1) * sizeof(int));
+    if (!L->pstart || !L->plist || !L->pos || !L->center || !L->serves) {
+        layout_free(L);
+        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    }
+    for (int r = 0; r < nr; r++) {
+        L->pos[r] = -1;
+        L->serves[r] = -1;
+        ring_centroid(&m->rings[r], m->rest, L->center + 3 * r);
+        if (m->rings[r].role != RING_JOINT) L->pstart[m->rings[r].owner + 1]++;
+    }
+    for (int p = 0; p < np; p++) L->pstart[p + 1] += L->pstart[p];
+    int *fill = calloc((size_t)np + 1, sizeof(int));
+    if (!fill) { layout_free(L); return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); }
+    for (int r = 0; r < nr; r++) {
+        if (m->rings[r].role == RING_JOINT) continue;
+        int p = m->rings[r].owner;
+        /* insertion by seq keeps equal seqs in ring order; parts have few rings */
+        int *list = L->plist + L->pstart[p], k = fill[p]++;
+        while (k > 0 && m->rings[list[k - 1]].seq > m->rings[r].seq) { list[k] = list[k - 1]; k--; }
+        list[k] = r;
+    }
+    free(fill);
+    for (int p = 0; p < np; p++)
+        for (int k = L->pstart[p]; k < L->pstart[p + 1]; k++) L->pos[L->plist[k]] = k - L->pstart[p];
+
+    /* Each control plate serves the nearest joint whose connection ring in its part is an
+     * end ring (the part's rings are then ordered along that joint). */
+    for (int r = 0; r < nr; r++) {
+        if (m->rings[r].role != RING_CONTROL) continue;
+        int p = m->rings[r].owner, best = -1;
+        double bestd = 0;
+        for (int j = 0; j < m->njoints; j++) {
+            const Joint *J = &m->joints[j];
+            int conn = J->parent_part == p ? J->parent_ring : J->child_part == p ? J->child_ring : -1;
+            if (conn < 0 || !is_end_ring(m, L, conn)) continue;
+            double d[3];
+            vsub(d, L->center + 3 * r, L->center + 3 * J->ring);
+            double dd = vdot(d, d);
+            if (best < 0 || dd < bestd) { best = j; bestd = dd; }
+        }
+        L->serves[r] = best;
+    }
+    return GEOM_OK;
+}
+
+/* The unit direction in which a connection ring of part p moves "toward joint j": along the
+ * part's axis for an end ring, toward the joint ring's centroid for a side ring. */
+static int toward_joint(const Model *m, const Layout *L, int r, int j, double d[3])
+{
+    int p = m->rings[r].owner, n = part_count(L, p);
+    const int *list = L->plist + L->pstart[p];
+    if (is_end_ring(m, L, r)) {
+        int other = L->pos[r] == 0 ? list[n - 1] : list[0];
+        vsub(d, L->center + 3 * r, L->center + 3 * other);
+    } else {
+        vsub(d, L->center + 3 * m->joints[j].ring, L->center + 3 * r);
+    }
+    return vnormalize(d) > 0;
+}
+
+/* ----- muscle effect ------------------------------------------------------------------- */
+
+MuscleEffect muscle_effect_none(void)
+{
+    MuscleEffect e = {0, 0, 1, 1};
+    return e;
+}
+
+void muscle_effect_add(MuscleEffect *sum, const MuscleEffect *axis)
+{
+    sum->parent_shift += axis->parent_shift;
+    sum->child_shift += axis->child_shift;
+    sum->parent_scale += axis->parent_scale - 1;
+    sum->child_scale += axis->child_scale - 1;
+}
+
+/* Moves ring r by `shift` along d and scales it about its centroid by s, in place on local
+ * (rest-frame) positions. */
+static void ring_shift_scale(const Ring *g, double *xyz, const double d[3], double shift, double s)
+{
+    double c[3];
+    ring_centroid(g, xyz, c);
+    for (int i = 0; i < g->n; i++) {
+        double *p = xyz + 3 * g->v[i];
+        for (int k = 0; k < 3; k++) p[k] = c[k] + shift * d[k] + s * (p[k] - c[k]);
+    }
+}
+
+static int apply_muscles(const char *fn, const Model *m, const Layout *L,
+                         const MuscleEffect *effects, double *local)
+{
+    if (!effects) return GEOM_OK;
+    for (int j = 0; j < m->njoints; j++) {
+        const MuscleEffect *e = &effects[j];
+        const Joint *J = &m->joints[j];
+        if (!isfinite(e->parent_shift) || !isfinite(e->child_shift) || !isfinite(e->parent_scale)
+            || !isfinite(e->child_scale) || e->parent_scale <= 0 || e->child_scale <= 0)
+            return geom_fail(GEOM_EINVAL, "%s: joint %s: the muscle effect needs finite shifts and positive scales",
+                             fn, joint_label(m, j));
+        double d[3];
+        int side[2] = {J->parent_ring, J->child_ring};
+        double shift[2] = {e->parent_shift, e->child_shift}, scale[2] = {e->parent_scale, e->child_scale};
+        for (int k = 0; k < 2; k++) {
+            if (shift[k] == 0 && scale[k] == 1) continue;
+            if (!toward_joint(m, L, side[k], j, d)) {
+                if (shift[k] != 0)
+                    return geom_fail(GEOM_EINVAL, "%s: joint %s: the %s part has no axis to shift along",
+                                     fn, joint_label(m, j), k ? "child" : "parent");
+                d[0] = d[1] = d[2] = 0;
+            }
+            ring_shift_scale(&m->rings[side[k]], local, d, shift[k], scale[k]);
+        }
+    }
+    return GEOM_OK;
+}
+
+/* ----- joint regions ------------------------------------------------------------------- */
+
+typedef struct Region {
+    int ring_a, ring_b;        /* R_A and R_B (level 0) */
+    int nrings; int *rings;    /* the region's rings in order, end ring first and last */
+    int nctrl; int *ctrl;      /* the control rings serving the joint */
+    int nf; int *fstart, *fv;  /* the region's faces, the two caps last */
+    int nv; int *verts;        /* its distinct vertices */
+} Region;
+
+static void region_free(Region *R)
+{
+    free(R->rings); free(R->ctrl); free(R->fstart); free(R->fv); free(R->verts);
+    memset(R, 0, sizeof *R);
+}
+
+/* The rings of one side of joint j (part p, connection ring conn), from the outermost ring
+ * to conn; *steps_out counts rings beyond conn at level 0, *nctrl adds that side's control
+ * plates to ctrl (if not NULL). */
+static int side_rings(const Model *m, const Layout *L, int j, int conn, int extend,
+                      int *out, int *ring_end, int *ctrl, int *nctrl)
+{
+    int p = m->rings[conn].owner, n = part_count(L, p);
+    const int *list = L->plist + L->pstart[p];
+    int at = L->pos[conn], steps = 0;
+    if (is_end_ring(m, L, conn)) {
+        int away = at == 0 ? 1 : -1, maxs = away > 0 ? n - 1 - at : at, far = -1;
+        for (int s = 0; s <= maxs; s++) {
+            int r = list[at + away * s];
+            if (m->rings[r].role == RING_CONTROL && L->serves[r] == j) {
+                far = s;
+                if (ctrl) ctrl[(*nctrl)++] = r;
+            }
+        }
+        steps = far >= 0 ? (far + 1 < maxs ? far + 1 : maxs) : maxs;
+        *ring_end = list[at + away * steps];
+        if (extend && steps < maxs) steps++;
+        for (int s = steps; s >= 0; s--) *out++ = list[at + away * s];
+    } else {
+        *ring_end = conn;
+        *out = conn;
+    }
+    return steps + 1;
+}
+
+static int cmp_ll(const void *a, const void *b)
+{
+    long long x = *(const long long *)a, y = *(const long long *)b;
+    return (x > y) - (x < y);
+}
+
+static int region_build(const char *fn, const Model *m, const Layout *L, int j, int level,
+                        Region *R)
+{
+    memset(R, 0, sizeof *R);
+    const Joint *J = &m->joints[j];
+    const Mesh *me = &m->mesh;
+    int nr = m->nrings;
+    int *tmp = malloc(((size_t)nr + 2) * sizeof(int));
+    R->rings = malloc(((size_t)nr + 2) * sizeof(int));
+    R->ctrl = malloc(((size_t)nr + 2) * sizeof(int));
+    int *mark = calloc((size_t)me->nv + 1, sizeof(int));   /* 1 + position in R->rings */
+    int *rpos = malloc(((size_t)me->nv + 1) * sizeof(int)); /* position within its ring */
+    long long *keys = NULL;
+    int rc = GEOM_OK;
+    if (!tmp || !R->rings || !R->ctrl || !mark || !rpos) goto nomem;
+
+    int na = side_rings(m, L, j, J->parent_ring, level > 0, tmp, &R->ring_a, R->ctrl, &R->nctrl);
+    for (int k = 0; k < na; k++) R->rings[R->nrings++] = tmp[k];
+    R->rings[R->nrings++] = J->ring;
+    int nb = side_rings(m, L, j, J->child_ring, level > 0, tmp, &R->ring_b, R->ctrl, &R->nctrl);
+    for (int k = nb - 1; k >= 0; k--) R->rings[R->nrings++] = tmp[k];
+
+    for (int k = 0; k < R->nrings; k++) {
+        const Ring *g = &m->rings[R->rings[k]];
+        for (int i = 0; i < g->n; i++) { mark[g->v[i]] = k + 1; rpos[g->v[i]] = i; }
+    }
+    /* The faces between the rings: all their vertices in the region, not all on one ring
+     * (a face on one ring is an end face, replaced by the cap). */
+    int nf = 0, nfv = 0;
+    for (int pass = 0; pass < 2; pass++) {
+        nf = nfv = 0;
+        for (int f = 0; f < me->nf; f++) {
+            const int *fv = MESH_FACE(me, f);
+            int d = MESH_DEGREE(me, f), in = 1, same = 1;
+            for (int i = 0; i < d && in; i++) {
+                if (!mark[fv[i]]) in = 0;
+                else if (mark[fv[i]] != mark[fv[0]]) same = 0;
+            }
+            if (!in || same) continue;
+            if (pass) {
+                R->fstart[nf] = nfv;
+                memcpy(R->fv + nfv, fv, (size_t)d * sizeof(int));
+            }
+            nf++;
+            nfv += d;
+        }
+        if (!pass) {
+            int capn = m->rings[R->rings[0]].n + m->rings[R->rings[R->nrings - 1]].n;
+            R->fstart = malloc(((size_t)nf + 3) * sizeof(int));
+            R->fv = malloc(((size_t)nfv + capn + 1) * sizeof(int));
+            if (!R->fstart || !R->fv) goto nomem;
+        }
+    }
+    /* Flat caps on the two end rings, wound against the band faces along them. */
+    for (int e = 0; e < 2; e++) {
+        int k = e ? R->nrings - 1 : 0;
+        const Ring *g = &m->rings[R->rings[k]];
+        int fwd = 0, back = 0;
+        for (int f = 0; f < nf; f++) {
+            int s = R->fstart[f], d = (f + 1 < nf ? R->fstart[f + 1] : nfv) - s;
+            for (int i = 0; i < d; i++) {
+                int a = R->fv[s + i], b = R->fv[s + (i + 1) % d];
+                if (mark[a] != k + 1 || mark[b] != k + 1) continue;
+                if (rpos[b] == (rpos[a] + 1) % g->n) fwd++;
+                else if (rpos[a] == (rpos[b] + 1) % g->n) back++;
+            }
+        }
+        if ((fwd > 0) == (back > 0)) {
+            rc = geom_fail(GEOM_EINVAL, "%s: joint %s: the region's end ring %d is not a loop of its faces",
+                           fn, joint_label(m, j), R->rings[k]);
+            goto done;
+        }
+        R->fstart[nf] = nfv;
+        for (int i = 0; i < g->n; i++) R->fv[nfv++] = fwd ? g->v[g->n - 1 - i] : g->v[i];
+        nf++;
+    }
+    R->fstart[nf] = nfv;
+    R->nf = nf;
+
+    /* The region must be closed: every directed edge met once, and its reverse once. */
+    keys = malloc(((size_t)nfv + 1) * sizeof(long long));
+    if (!keys) goto nomem;
+    long long nvl = me->nv;
+    for (int f = 0; f < nf; f++) {
+        int s = R->fstart[f], d = R->fstart[f + 1] - s;
+        for (int i = 0; i < d; i++) keys[s + i] = R->fv[s + i] * nvl + R->fv[s + (i + 1) % d];
+    }
+    qsort(keys, (size_t)nfv, sizeof *keys, cmp_ll);
+    int open = 0;
+    for (int i = 0; i < nfv; i++) {
+        long long a = keys[i] / nvl, b = keys[i] % nvl, rev = b * nvl + a;
+        if ((i > 0 && keys[i - 1] == keys[i])
+            || !bsearch(&rev, keys, (size_t)nfv, sizeof *keys, cmp_ll)) open++;
+    }
+    if (open) {
+        rc = geom_fail(GEOM_EINVAL, "%s: joint %s: the joint region is not a closed polyhedron (%d open edges)",
+                       fn, joint_label(m, j), open);
+        goto done;
+    }
+    /* its distinct vertices, for subdivision */
+    R->verts = malloc(((size_t)me->nv + 1) * sizeof(int));
+    if (!R->verts) goto nomem;
+    for (int k = 0; k < R->nrings; k++) {
+        const Ring *g = &m->rings[R->rings[k]];
+        for (int i = 0; i < g->n; i++)
+            if (mark[g->v[i]] > 0) { R->verts[R->nv++] = g->v[i]; mark[g->v[i]] = -mark[g->v[i]]; }
+    }
+    goto done;
+nomem:
+    rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+done:
+    free(tmp); free(mark); free(rpos); free(keys);
+    if (rc) region_free(R);
+    return rc;
+}
+
+/* The SPEC's volume: per face, with c its vertex mean, sum det(c, v_i, v_i+1) / 6. */
+static double loops_volume(int nf, const int *fstart, const int *fv, const double *xyz)
+{
+    double vol = 0;
+    for (int f = 0; f < nf; f++) {
+        int s = fstart[f], d = fstart[f + 1] - s;
+        double c[3] = {0, 0, 0};
+        for (int i = 0; i < d; i++)
+            for (int k = 0; k < 3; k++) c[k] += xyz[3 * fv[s + i] + k];
+        for (int k = 0; k < 3; k++) c[k] /= d;
+        for (int i = 0; i < d; i++) {
+            const double *a = xyz + 3 * fv[s + i], *b = xyz + 3 * fv[s + (i + 1) % d];
+            vol += c[0] * (a[1] * b[2] - a[2] * b[1]) + c[1] * (a[2] * b[0] - a[0] * b[2])
+                 + c[2] * (a[0] * b[1] - a[1] * b[0]);
+        }
+    }
+    return vol / 6;
+}
+
+/* Doo-Sabin refinement of a region (closed, oriented, manifold), one step at a time: one new
+ * vertex per face corner, then an F-face per face, an E-face per edge, a V-face per vertex.
+ * Kept here until the kernel's own subdivision lands. */
+typedef struct EdgeKey { long long key; int corner; } EdgeKey;
+
+static int cmp_edgekey(const void *a, const void *b)
+{
+    long long x = ((const EdgeKey *)a)->key, y = ((const EdgeKey *)b)->key;
+    return (x > y) - (x < y);
+}
+
+static int doo_sabin_step(const Mesh *in, Mesh *out)
+{
+    int nv = in->nv, nf = in->nf, nc = in->fstart[nf];
+    int *cface = malloc(((size_t)nc + 1) * sizeof(int));
+    int *twin = malloc(((size_t)nc + 1) * sizeof(int));
+    int *atv = malloc(((size_t)nv + 1) * sizeof(int));
+    EdgeKey *keys = malloc(((size_t)nc + 1) * sizeof(EdgeKey));
+    Mesh o = {0};
+    int rc = GEOM_OK;
+    if (!cface || !twin || !atv || !keys) goto nomem;
+    for (int f = 0; f < nf; f++)
+        for (int c = in->fstart[f]; c < in->fstart[f + 1]; c++) cface[c] = f;
+#define NEXTC(c) ((c) + 1 < in->fstart[cface[c] + 1] ? (c) + 1 : in->fstart[cface[c]])
+#define PREVC(c) ((c) > in->fstart[cface[c]] ? (c) - 1 : in->fstart[cface[c] + 1] - 1)
+    for (int c = 0; c < nc; c++) {
+        keys[c].key = (long long)in->fv[c] * nv + in->fv[NEXTC(c)];
+        keys[c].corner = c;
+    }
+    qsort(keys, (size_t)nc, sizeof *keys, cmp_edgekey);
+    for (int v = 0; v < nv; v++) atv[v] = -1;
+    for (int c = 0; c < nc; c++) {
+        int a = in->fv[c], b = in->fv[NEXTC(c)];
+        EdgeKey k = {(long long)b * nv + a, 0};
+        EdgeKey *t = bsearch(&k, keys, (size_t)nc, sizeof *keys, cmp_edgekey);
+        if (!t) { rc = geom_fail(GEOM_EINVAL, "doo_sabin_step: the region has an open edge"); goto done; }
+        twin[c] = t->corner;
+        atv[a] = c;
+    }
+    int ne = nc / 2, nfo = nf + ne + nv, nfv = nc + 4 * ne + nc;
+    o.nv = nc;
+    o.nf = 0;
+    o.xyz = malloc(3 * ((size_t)nc + 1) * sizeof(double));
+    o.fstart = malloc(((size_t)nfo + 1) * sizeof(int));
+    o.fv = malloc(((size_t)nfv + 1) * sizeof(int));
+    if (!o.xyz || !o.fstart || !o.fv) goto nomem;
+    for (int f = 0; f < nf; f++) {
+        int s = in->fstart[f], n = in->fstart[f + 1] - s;
+        for (int i = 0; i < n; i++) {
+            double *p = o.xyz + 3 * (s + i);
+            p[0] = p[1] = p[2] = 0;
+            for (int j = 0; j < n; j++) {
+                double w = i == j ? (n + 5.0) / (4.0 * n)
+                                  : (3 + 2 * cos(2 * 3.14159265358979323846 * (i - j) / n)) / (4.0 * n);
+                const double *q = in->xyz + 3 * in->fv[s + j];
+                for (int k = 0; k < 3; k++) p[k] += w * q[k];
+            }
+        }
+    }
+    int w = 0;
+    for (int f = 0; f < nf; f++) {
+        o.fstart[o.nf++] = w;
+        for (int c = in->fstart[f]; c < in->fstart[f + 1]; c++) o.fv[w++] = c;
+    }
+    for (int c = 0; c < nc; c++) {
+        if (in->fv[c] > in->fv[NEXTC(c)]) continue;
+        int d = twin[c];
+        o.fstart[o.nf++] = w;
+        o.fv[w++] = NEXTC(c); o.fv[w++] = c; o.fv[w++] = NEXTC(d); o.fv[w++] = d;
+    }
+    for (int v = 0; v < nv; v++) {
+        if (atv[v] < 0) continue;
+        o.fstart[o.nf++] = w;
+        int c = atv[v], guard = 0;
+        do { o.fv[w++] = c; c = twin[PREVC(c)]; } while (c != atv[v] && ++guard < nc);
+    }
+#undef NEXTC
+#undef PREVC
+    o.fstart[o.nf] = w;
+    *out = o;
+    goto done;
+nomem:
+    rc = geom_fail(GEOM_ENOMEM, "doo_sabin_step: out of memory");
+done:
+    if (rc) mesh_free(&o);
+    free(cface); free(twin); free(atv); free(keys);
+    return rc;
+}
+
+static int region_subdivide(const Mesh *in, int levels, Mesh *out)
+{
+    Mesh cur = *in, next;
+    for (int l = 0; l < levels; l++) {
+        int rc = doo_sabin_step(&cur, &next);
+        if (l > 0) mesh_free(&cur);
+        if (rc) return rc;
+        cur = next;
+    }
+    *out = cur;
+    return GEOM_OK;
+}
+
+/* Scratch for evaluating one region at a subdivision level. */
+typedef struct RegionEval {
+    const Region *R;
+    int level;
+    int nv_model;
+    int *map;          /* model vertex -> region vertex (level > 0) */
+    int *fvc;          /* faces renumbered */
+    double *xyzc;      /* region vertex positions */
+} RegionEval;
+
+static void region_eval_free(RegionEval *E)
+{
+    free(E->map); free(E->fvc); free(E->xyzc);
+    memset(E, 0, sizeof *E);
+}
+
+static int region_eval_init(const char *fn, const Region *R, int level, int nv_model, RegionEval *E)
+{
+    memset(E, 0, sizeof *E);
+    E->R = R;
+    E->level = level;
+    E->nv_model = nv_model;
+    if (level == 0) return GEOM_OK;
+    E->map = malloc(((size_t)nv_model + 1) * sizeof(int));
+    E->fvc = malloc(((size_t)R->fstart[R->nf] + 1) * sizeof(int));
+    E->xyzc = malloc(3 * ((size_t)R->nv + 1) * sizeof(double));
+    if (!E->map || !E->fvc || !E->xyzc) {
+        region_eval_free(E);
+        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    }
+    for (int i = 0; i < R->nv; i++) E->map[R->verts[i]] = i;
+    for (int i = 0; i < R->fstart[R->nf]; i++) E->fvc[i] = E->map[R->fv[i]];
+    return GEOM_OK;
+}
+
+static int region_eval(const RegionEval *E, const double *xyz, double *vol)
+{
+    const Region *R = E->R;
+    if (E->level == 0) {
+        *vol = loops_volume(R->nf, R->fstart, R->fv, xyz);
+        return GEOM_OK;
+    }
+    for (int i = 0; i < R->nv; i++) memcpy(E->xyzc + 3 * i, xyz + 3 * R->verts[i], 3 * sizeof(double));
+    Mesh in = {R->nv, R->nf, E->xyzc, R->fstart, E->fvc, NULL}, out = {0};
+    int rc = region_subdivide(&in, E->level, &out);
+    if (rc) return rc;
+    *vol = loops_volume(out.nf, out.fstart, out.fv, out.xyz);
+    mesh_free(&out);
+    return GEOM_OK;
+}
+
+/* ----- the volume solve ---------------------------------------------------------------- */
+
+typedef struct ScaleProblem {
+    const RegionEval *E;
+    const Model *m;
+    const Region *R;
+    double *xyz;          /* posed positions, the control rings rewritten per trial */
+    double *base;         /* the control vertices' positions at factor 1 */
+    double *center;       /* 3 per control ring */
+    double target;
+    int rc;
+} ScaleProblem;
+
+static double scale_residual(ScaleProblem *P, double s)
+{
+    int b = 0;
+    for (int k = 0; k < P->R->nctrl; k++) {
+        const Ring *g = &P->m->rings[P->R->ctrl[k]];
+        const double *c = P->center + 3 * k;
+        for (int i = 0; i < g->n; i++, b++)
+            for (int q = 0; q < 3; q++)
+                P->xyz[3 * g->v[i] + q] = c[q] + s * (P->base[3 * b + q] - c[q]);
+    }
+    double vol = 0;
+    int rc = region_eval(P->E, P->xyz, &vol);
+    if (rc && !P->rc) P->rc = rc;
+    return vol - P->target;
+}
+
+/* Brent's method on a bracket [a, b] with f(a), f(b) of opposite signs. */
+static double brent(ScaleProblem *P, double a, double b, double fa, double fb, double ftol)
+{
+    double c = a, fc = fa, d = b - a, e = d;
+    for (int it = 0; it < 200 && !P->rc; it++) {
+        if ((fb > 0) == (fc > 0)) { c = a; fc = fa; d = e = b - a; }
+        if (fabs(fc) < fabs(fb)) { a = b; b = c; c = a; fa = fb; fb = fc; fc = fa; }
+        double tol = 2e-16 * fabs(b) + 1e-16, xm = 0.5 * (c - b);
+        if (fabs(fb) <= ftol || fabs(xm) <= tol) return b;
+        if (fabs(e) >= tol && fabs(fa) > fabs(fb)) {
+            double s = fb / fa, p, q, r;
+            if (a == c) { p = 2 * xm * s; q = 1 - s; }
+            else {
+                q = fa / fc; r = fb / fc;
+                p = s * (2 * xm * q * (q - r) - (b - a) * (r - 1));
+                q = (q - 1) * (r - 1) * (s - 1);
+            }
+            if (p > 0) q = -q;
+            p = fabs(p);
+            if (2 * p < fmin(3 * xm * q - fabs(tol * q), fabs(e * q))) { e = d; d = p / q; }
+            else { d = xm; e = d; }
+        } else { d = xm; e = d; }
+        a = b; fa = fb;
+        b += fabs(d) > tol ? d : (xm > 0 ? tol : -tol);
+        fb = scale_residual(P, b);
+    }
+    return b;
+}
+
+/* Finds the factor nearest 1 in [POSE_SCALE_MIN, POSE_SCALE_MAX] and leaves the control
+ * rings of R scaled by it in xyz. */
+static int solve_scale(const char *fn, const Model *m, int j, const Region *R,
+                       const RegionEval *E, double target, double *xyz, double *factor)
+{
+    int nb = 0;
+    for (int k = 0; k < R->nctrl; k++) nb += m->rings[R->ctrl[k]].n;
+    ScaleProblem P = {E, m, R, xyz, malloc(3 * ((size_t)nb + 1) * sizeof(double)),
+                      malloc(3 * ((size_t)R->nctrl + 1) * sizeof(double)), target, 0};
+    if (!P.base || !P.center) {
+        free(P.base); free(P.center);
+        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    }
+    int b = 0;
+    for (int k = 0; k < R->nctrl; k++) {
+        const Ring *g = &m->rings[R->ctrl[k]];
+        ring_centroid(g, xyz, P.center + 3 * k);
+        for (int i = 0; i < g->n; i++, b++) memcpy(P.base + 3 * b, xyz + 3 * g->v[i], 3 * sizeof(double));
+    }
+    double ftol = 1e-13 * fabs(target), s = 1, f1 = scale_residual(&P, 1);
+    int found = fabs(f1) <= ftol;
+    /* Bracket by steps growing away from 1, first in the direction that should help
+     * (a lost volume wants larger plates), then the other. */
+    static const double steps[] = {1.02, 1.05, 1.1, 1.2, 1.4, 1.7, 2.1, 2.6, 3.3, 4.2, 5.0};
+    int nsteps = (int)(sizeof steps / sizeof steps[0]);
+    for (int pass = 0; pass < 2 && !found && !P.rc; pass++) {
+        int up = (f1 < 0) == (pass == 0);
+        double prev = 1, fprev = f1;
+        for (int k = 0; k < nsteps && !found && !P.rc; k++) {
+            double t = up ? steps[k] : 1 / steps[k];
+            if (t > POSE_SCALE_MAX) t = POSE_SCALE_MAX;
+            if (t < POSE_SCALE_MIN) t = POSE_SCALE_MIN;
+            double ft = scale_residual(&P, t);
+            if (fabs(ft) <= ftol) { s = t; found = 1; }
+            else if ((ft > 0) != (fprev > 0)) { s = brent(&P, prev, t, fprev, ft, ftol); found = 1; }
+            prev = t; fprev = ft;
+        }
+    }
+    double fs = found && !P.rc ? scale_residual(&P, s) : 0;
+    int rc = P.rc;
+    free(P.base); free(P.center);
+    if (rc) return rc;
+    if (!found || !(fabs(fs) <= 1e-10 * fabs(target)))
+        return geom_fail(GEOM_EINVAL, "%s: joint %s: no control-plate scale in [%g, %g] keeps the joint region's volume",
+                         fn, joint_label(m, j), POSE_SCALE_MIN, POSE_SCALE_MAX);
+    *factor = s;
+    return GEOM_OK;
+}
+
+/* ----- posing -------------------------------------------------------------------------- */
+
+static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effects, double *out)
+{
+    int rc = check_model(fn, m);
+    if (rc) return rc;
+    int nv = m->mesh.nv;
+    Layout L;
+    Frames F;
+    if ((rc = layout_build(fn, m, &L))) return rc;
+    if ((rc = frames_compute(fn, m, &F))) { layout_free(&L); return rc; }
+    double *local = malloc(3 * ((size_t)nv + 1) * sizeof(double));
+    Region *regions = calloc((size_t)m->njoints + 1, sizeof(Region));
+    RegionEval *evals = calloc((size_t)m->njoints + 1, sizeof(RegionEval));
+    double *target = calloc((size_t)m->njoints + 1, sizeof(double));
+    int *owner = NULL;
+    if (!local || !regions || !evals || !target) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    memcpy(local, m->rest, 3 * (size_t)nv * sizeof(double));
+    if ((rc = apply_muscles(fn, m, &L, effects, local))) goto done;
+    for (int v = 0; v < nv; v++) xform_point(vertex_xform(m, &F, v), local + 3 * v, out + 3 * v);
+
+    /* Volume: each joint with control plates, trunk outward. Regions that contain another
+     * joint's control plates couple the solves; then sweep until all hold together. */
+    int coupled = 0;
+    owner = malloc(((size_t)nv + 1) * sizeof(int));
+    if (!owner) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    for (int v = 0; v < nv; v++) owner[v] = -1;
+    for (int r = 0; r < m->nrings; r++)
+        if (m->rings[r].role == RING_CONTROL && L.serves[r] >= 0)
+            for (int i = 0; i < m->rings[r].n; i++) owner[m->rings[r].v[i]] = L.serves[r];
+    for (int k = 0; k < m->njoints; k++) {
+        int j = F.order[k];
+        int level = m->joints[j].volume_level;
+        if ((rc = region_build(fn, m, &L, j, level, &regions[j]))) goto done;
+        if (regions[j].nctrl == 0) continue;
+        if ((rc = region_eval_init(fn, &regions[j], level, nv, &evals[j]))) goto done;
+        if ((rc = region_eval(&evals[j], m->rest, &target[j]))) goto done;
+        for (int i = 0; i < regions[j].nv; i++) {
+            int o = owner[regions[j].verts[i]];
+            if (o >= 0 && o != j) coupled = 1;
+        }
+    }
+    for (int sweep = 0; sweep < (coupled ? 50 : 1); sweep++) {
+        int moved = 0;
+        for (int k = 0; k < m->njoints; k++) {
+            int j = F.order[k];
+            if (regions[j].nctrl == 0) continue;
+            if (sweep > 0) {
+                double vol;
+                if ((rc = region_eval(&evals[j], out, &vol))) goto done;
+                if (fabs(vol - target[j]) <= 1e-13 * fabs(target[j])) continue;
+            }
+            double s;
+            if ((rc = solve_scale(fn, m, j, &regions[j], &evals[j], target[j], out, &s))) goto done;
+            moved = 1;
+        }
+        if (!moved) break;
+    }
+done:
+    for (int j = 0; regions && evals && j < m->njoints; j++) {
+        region_eval_free(&evals[j]);
+        region_free(&regions[j]);
+    }
+    free(regions); free(evals); free(target); free(owner); free(local);
+    frames_free(&F);
+    layout_free(&L);
+    return rc;
+}
+
+int pose_apply(Model *m, const MuscleEffect *effects)
+{
+    if (!m) return geom_fail(GEOM_EINVAL, "pose_apply: no solid");
+    double *out = malloc(3 * ((size_t)(m->mesh.nv > 0 ? m->mesh.nv : 0) + 1) * sizeof(double));
+    if (!out) return geom_fail(GEOM_ENOMEM, "pose_apply: out of memory");
+    int rc = pose_compute("pose_apply", m, effects, out);
+    if (!rc) memcpy(m->mesh.xyz, out, 3 * (size_t)m->mesh.nv * sizeof(double));
+    free(out);
+    return rc;
+}
+
+int pose_set_angle(Model *m, int joint, int axis, double degrees)
+{
+    static const char names[] = "xyz";
+    if (!m || joint < 0 || joint >= m->njoints)
+        return geom_fail(GEOM_EINVAL, "pose_set_angle: no joint %d", joint);
+    Joint *J = &m->joints[joint];
+    if (axis < 0 || axis > 2)
+        return geom_fail(GEOM_EINVAL, "pose_set_angle: axis %d is not 0 (x), 1 (y) or 2 (z)", axis);
+    if (!isfinite(degrees))
+        return geom_fail(GEOM_EINVAL, "pose_set_angle: joint %s: the angle is not finite", joint_label(m, joint));
+    if (J->axes && !(J->axes & (1 << axis)))
+        return geom_fail(GEOM_EINVAL, "pose_set_angle: joint %s does not turn about %c",
+                         joint_label(m, joint), names[axis]);
+    const double *lim = J->limits[axis];
+    if (lim[0] < lim[1] && (degrees < lim[0] || degrees > lim[1]))
+        return geom_fail(GEOM_EINVAL, "pose_set_angle: joint %s: %g degrees about %c is outside [%g, %g]",
+                         joint_label(m, joint), degrees, names[axis], lim[0], lim[1]);
+    J->angle[axis] = degrees;
+    return GEOM_OK;
+}
+
+int pose_rotate_joint(Model *m, int joint, int axis, double degrees, const MuscleEffect *effects)
+{
+    if (!m || joint < 0 || joint >= m->njoints)
+        return geom_fail(GEOM_EINVAL, "pose_rotate_joint: no joint %d", joint);
+    double old = axis >= 0 && axis <= 2 ? m->joints[joint].angle[axis] : 0;
+    int rc = pose_set_angle(m, joint, axis, degrees);
+    if (rc) return rc;
+    rc = pose_apply(m, effects);
+    if (rc) m->joints[joint].angle[axis] = old;
+    return rc;
+}
+
+void pose_reset(Model *m)
+{
+    if (!m) return;
+    for (int j = 0; j < m->njoints; j++)
+        m->joints[j].angle[0] = m->joints[j].angle[1] = m->joints[j].angle[2] = 0;
+    if (m->mesh.nv > 0 && m->mesh.xyz && m->rest)
+        memcpy(m->mesh.xyz, m->rest, 3 * (size_t)m->mesh.nv * sizeof(double));
+}
+
+int pose_move_vertex(Model *m, int index, const double d[3], const MuscleEffect *effects)
+{
+    if (!m || index < 0 || index >= m->mesh.nv)
+        return geom_fail(GEOM_EINVAL, "pose_move_vertex: no vertex %d", index);
+    if (!d || !vfinite(d))
+        return geom_fail(GEOM_EINVAL, "pose_move_vertex: the displacement is not finite");
+    double *p = m->rest + 3 * index, old[3] = {p[0], p[1], p[2]};
+    for (int k = 0; k < 3; k++) p[k] += d[k];
+    int rc = pose_apply(m, effects);
+    if (rc) memcpy(p, old, sizeof old);
+    return rc;
+}
+
+int pose_joint_frame(const Model *m, int joint, double r[9], double pivot[3])
+{
+    if (!m || joint < 0 || joint >= m->njoints)
+        return geom_fail(GEOM_EINVAL, "pose_joint_frame: no joint %d", joint);
+    int rc = check_model("pose_joint_frame", m);
+    Frames F;
+    if (rc || (rc = frames_compute("pose_joint_frame", m, &F))) return rc;
+    const Xform *pa = &F.part[m->joints[joint].parent_part];
+    if (r) memcpy(r, pa->r, sizeof pa->r);
+    if (pivot) xform_point(pa, m->joints[joint].pivot, pivot);
+    frames_free(&F);
+    return GEOM_OK;
+}
+
+int joint_region_volume(const Model *m, int joint, int level, const double *xyz, double *volume)
+{
+    static const char fn[] = "joint_region_volume";
+    if (!m || joint < 0 || joint >= m->njoints)
+        return geom_fail(GEOM_EINVAL, "%s: no joint %d", fn, joint);
+    if (level < 0) level = m->joints[joint].volume_level;
+    if (level > POSE_MAX_VOLUME_LEVEL)
+        return geom_fail(GEOM_EINVAL, "%s: level %d is not in 0..%d", fn, level, POSE_MAX_VOLUME_LEVEL);
+    int rc = check_model(fn, m);
+    if (rc) return rc;
+    Layout L;
+    Region R;
+    RegionEval E;
+    if ((rc = layout_build(fn, m, &L))) return rc;
+    if (!(rc = region_build(fn, m, &L, joint, level, &R))) {
+        if (!(rc = region_eval_init(fn, &R, level, m->mesh.nv, &E))) {
+            rc = region_eval(&E, xyz ? xyz : m->mesh.xyz, volume);
+            region_eval_free(&E);
+        }
+        region_free(&R);
+    }
+    layout_free(&L);
+    return rc;
+}
+
+int joint_region_rings(const Model *m, int joint, int *ring_a, int *ring_b, int *ncontrol)
+{
+    static const char fn[] = "joint_region_rings";
+    if (!m || joint < 0 || joint >= m->njoints)
+        return geom_fail(GEOM_EINVAL, "%s: no joint %d", fn, joint);
+    int rc = check_model(fn, m);
+    if (rc) return rc;
+    Layout L;
+    Region R;
+    if ((rc = layout_build(fn, m, &L))) return rc;
+    if (!(rc = region_build(fn, m, &L, joint, 0, &R))) {
+        if (ring_a) *ring_a = R.ring_a;
+        if (ring_b) *ring_b = R.ring_b;
+        if (ncontrol) *ncontrol = R.nctrl;
+        region_free(&R);
+    }
+    layout_free(&L);
+    return rc;
+}
+
+/* ----- linear blend skinning ----------------------------------------------------------- */
+
+void lbs_weights_free(LbsWeights *w)
+{
+    if (!w) return;
+    free(w->joint);
+    free(w->w);
+    memset(w, 0, sizeof *w);
+}
+
+int lbs_weights(const Model *m, double falloff, LbsWeights *out)
+{
+    static const char fn[] = "lbs_weights";
+    if (!m || !out) return geom_fail(GEOM_EINVAL, "%s: no solid", fn);
+    if (!isfinite(falloff)) return geom_fail(GEOM_EINVAL, "%s: falloff is not finite", fn);
+    int rc = check_model(fn, m);
+    if (rc) return rc;
+    Layout L;
+    if ((rc = layout_build(fn, m, &L))) return rc;
+    int nv = m->mesh.nv;
+    LbsWeights W = {nv, malloc(((size_t)nv + 1) * sizeof(int)), malloc(((size_t)nv + 1) * sizeof(double))};
+    double *axis = malloc(3 * ((size_t)m->njoints + 1) * sizeof(double));
+    double *width = malloc(((size_t)m->njoints + 1) * sizeof(double));
+    if (!W.joint || !W.w || !axis || !width) {
+        lbs_weights_free(&W); free(axis); free(width); layout_free(&L);
+        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    }
+    for (int j = 0; j < m->njoints; j++) {
+        const Joint *J = &m->joints[j];
+        double *d = axis + 3 * j;
+        /* into B: the opposite of "toward the joint" for B's connection ring */
+        if (!toward_joint(m, &L, J->child_ring, j, d)) d[0] = d[1] = d[2] = 0;
+        for (int k = 0; k < 3; k++) d[k] = -d[k];
+        double g[3];
+        vsub(g, L.center + 3 * J->child_ring, L.center + 3 * J->parent_ring);
+        width[j] = falloff > 0 ? falloff : sqrt(vdot(g, g));
+    }
+    for (int v = 0; v < nv; v++) {
+        const double *p = m->rest + 3 * v;
+        int q = m->mesh.vpart ? m->mesh.vpart[v] : 0, best = -1;
+        double bestd = 0;
+        if (q < 0) best = -1 - q;
+        else
+            for (int j = 0; j < m->njoints; j++) {
+                const Joint *J = &m->joints[j];
+                if (J->parent_part != q && J->child_part != q) continue;
+                double d[3];
+                vsub(d, p, L.center + 3 * J->ring);
+                double dd = vdot(d, d);
+                if (best < 0 || dd < bestd) { best = j; bestd = dd; }
+            }
+        W.joint[v] = best;
+        W.w[v] = 0;
+        if (best < 0) continue;
+        double d[3];
+        vsub(d, p, L.center + 3 * m->joints[best].ring);
+        double t = width[best] > 0 ? vdot(d, axis + 3 * best) / width[best] + 0.5 : (vdot(d, axis + 3 * best) > 0);
+        t = t < 0 ? 0 : t > 1 ? 1 : t;
+        W.w[v] = t * t * (3 - 2 * t);
+    }
+    free(axis); free(width);
+    layout_free(&L);
+    *out = W;
+    return GEOM_OK;
+}
+
+int pose_apply_lbs(Model *m, const LbsWeights *w)
+{
+    static const char fn[] = "pose_apply_lbs";
+    if (!m) return geom_fail(GEOM_EINVAL, "%s: no solid", fn);
+    int rc = check_model(fn, m);
+    if (rc) return rc;
+    LbsWeights own = {0};
+    if (!w) {
+        if ((rc = lbs_weights(m, 0, &own))) return rc;
+        w = &own;
+    }
+    if (w->nv != m->mesh.nv) {
+        lbs_weights_free(&own);
+        return geom_fail(GEOM_EINVAL, "%s: the weights are for %d vertices, the solid has %d", fn, w->nv, m->mesh.nv);
+    }
+    Frames F;
+    if ((rc = frames_compute(fn, m, &F))) { lbs_weights_free(&own); return rc; }
+    for (int v = 0; v < m->mesh.nv; v++) {
+        int j = w->joint[v];
+        const double *p = m->rest + 3 * v;
+        double *o = m->mesh.xyz + 3 * v;
+        if (j < 0 || j >= m->njoints) { xform_point(vertex_xform(m, &F, v), p, o); continue; }
+        double a[3], b[3], t = w->w[v];
+        xform_point(&F.part[m->joints[j].parent_part], p, a);
+        xform_point(&F.child[j], p, b);
+        for (int k = 0; k < 3; k++) o[k] = (1 - t) * a[k] + t * b[k];
+    }
+    frames_free(&F);
+    lbs_weights_free(&own);
+    return GEOM_OK;
+}

@@ -1,0 +1,120 @@
+/* pose.h — posing a solid (SPEC 5.3): joint rotations from the trunk outward, the joint ring
+ * turned by its coefficient, the muscle effect on the connection plates, control plates that
+ * keep each joint region's volume, and linear blend skinning on the same solid for comparison.
+ *
+ * Posing never accumulates: every call recomputes m->mesh.xyz from m->rest and the joints'
+ * absolute angles, so pose(a) then pose(b) is exactly pose(b).
+ *
+ * Conventions. Angles are degrees about the joint frame's x, y, z axes, positive by the
+ * right-hand rule; with several axes R = Rz * Ry * Rx (x applied first). At rest the joint
+ * frame is parallel to the world with its origin at the pivot; it moves with the parent part.
+ * The joint tree: a joint's parent joint is parts[joint.parent_part].joint (-1 at the trunk).
+ *
+ * The rule, for each joint J between parent part A and child part B:
+ *  1. every vertex of a part hanging below J (B and all beyond) turns by R_J about the pivot,
+ *     composed with A's own motion;
+ *  2. J's ring turns about the pivot by R(coefficient x angles), composed with A's motion;
+ *  3. the muscle effect: A's connection ring (J.parent_ring) moves by parent_shift along A's
+ *     axis and B's (J.child_ring) by child_shift along B's axis, positive toward the joint,
+ *     each then scaled about its centroid by parent_scale / child_scale. A part's axis is the
+ *     line through the centroids of its end rings (lowest and highest seq), at rest. A
+ *     connection ring that is not an end ring of its part (a side face such as a chest's
+ *     shoulder) moves along the line from its centroid to the centroid of J's ring instead;
+ *  4. volume: see joint_region_volume. The control plates serving J are scaled about their
+ *     centroids by one common factor in [POSE_SCALE_MIN, POSE_SCALE_MAX] chosen so that J's
+ *     region keeps its rest volume (relative error below 1e-9; the solve aims at 1e-13).
+ *     A joint with no control plate on either side keeps no volume.
+ * Everything outside the regions moves rigidly, so while regions do not overlap the whole
+ * solid's volume does not change with the pose. */
+#ifndef DESSIN_POSE_H
+#define DESSIN_POSE_H
+
+#include "geom/mesh.h"
+
+#define POSE_SCALE_MIN 0.2
+#define POSE_SCALE_MAX 5.0
+#define POSE_MAX_VOLUME_LEVEL 8
+
+/* The summed effect of a joint's muscle function over its non-zero axes. */
+typedef struct MuscleEffect {
+    double parent_shift, child_shift;   /* along the part axes, positive toward the joint */
+    double parent_scale, child_scale;   /* about the ring centroids; 1 = unchanged */
+} MuscleEffect;
+
+/* The effect of no muscle: shifts 0, scales 1. */
+MuscleEffect muscle_effect_none(void);
+/* Adds one axis's effect to a sum started at muscle_effect_none(): shifts add, and scales
+ * add their departures from 1 (scale = 1 + sum(s_axis - 1)). */
+void muscle_effect_add(MuscleEffect *sum, const MuscleEffect *axis);
+
+/* Recomputes m->mesh.xyz from m->rest and every joint's angle[] by the rule above.
+ * effects: njoints entries (the effect for each joint's current angles), or NULL for none.
+ * On failure (bad model, bad effect, no volume-keeping scale) m->mesh.xyz is untouched and
+ * the message names the joint. */
+int pose_apply(Model *m, const MuscleEffect *effects);
+
+/* Checks and sets one angle (axis 0 = x, 1 = y, 2 = z) without reposing. A joint whose
+ * axes mask is 0 allows every axis; limits[axis] with min < max bound the angle (equal
+ * bounds mean no limit). */
+int pose_set_angle(Model *m, int joint, int axis, double degrees);
+
+/* pose_set_angle then pose_apply; on failure the angle and the pose are as before. */
+int pose_rotate_joint(Model *m, int joint, int axis, double degrees, const MuscleEffect *effects);
+
+/* Every angle 0 and the posed positions equal to the rest positions. */
+void pose_reset(Model *m);
+
+/* Moves rest position INDEX by d and reposes; on failure nothing changes. */
+int pose_move_vertex(Model *m, int index, const double d[3], const MuscleEffect *effects);
+
+/* The joint's frame as posed now: its rotation (the parent part's, row-major, without the
+ * joint's own angles) and its pivot's posed position. Either output may be NULL. */
+int pose_joint_frame(const Model *m, int joint, double r[9], double pivot[3]);
+
+/* ----- joint regions -----------------------------------------------------------------------
+ * A control plate (RING_CONTROL) serves the nearest joint of its part: among the joints whose
+ * connection ring in that part is one of the part's end rings, the one whose ring centroid is
+ * closest to the plate's centroid at rest (ties: the lower joint index). Counting along A's
+ * rings (seq order) away from J, R_A is the ring just beyond the farthest control plate of A
+ * serving J, or A's far end ring when A has none; R_B likewise in B. When J's connection ring
+ * is not an end ring of A (a side face: the rings of A are not ordered along J), R_A is that
+ * connection ring itself and no control plate of A serves J.
+ *
+ * The region of J is the closed polyhedron of the mesh faces between the rings R_A .. A's
+ * connection ring, J's ring, B's connection ring .. R_B, capped flat at its two end rings.
+ * At level K > 0 the region reaches one ring further on each side (when the part has one) and
+ * is subdivided K times by Doo-Sabin: Doo-Sabin's surface near a ring depends on the faces on
+ * both sides of it, and with one band of rigid faces inside the region the change of the
+ * region's level-K volume is exactly the change of the whole solid's level-K surface.
+ *
+ * The region's volume for the positions xyz (NULL: the posed m->mesh.xyz; m->rest gives the
+ * rest volume) at subdivision level `level` (< 0: the joint's own volume_level). */
+int joint_region_volume(const Model *m, int joint, int level, const double *xyz, double *volume);
+
+/* The region's end rings R_A and R_B (ring indices) and the number of control plates serving
+ * the joint. Outputs may be NULL. */
+int joint_region_rings(const Model *m, int joint, int *ring_a, int *ring_b, int *ncontrol);
+
+/* ----- linear blend skinning ---------------------------------------------------------------
+ * Each vertex follows one joint J (the nearest, by J's ring centroid at rest, among the joints
+ * of the vertex's part; a joint ring's vertices follow their joint) with weight w for J's
+ * child transform and 1 - w for its parent's:
+ *     x' = (1 - w) T_A x + w T_B x,   w = smoothstep(t / falloff + 1/2)
+ * where t is the vertex's distance from J's ring centroid along B's axis, positive into B.
+ * So the band is falloff wide, centred on the joint ring. falloff <= 0 takes, per joint, the
+ * distance between the centroids of its two connection rings (the band spans the glue bands
+ * on both sides of the joint ring). A vertex of a part with no joint has w = 0, joint -1. */
+typedef struct LbsWeights {
+    int nv;
+    int *joint;      /* nv: the joint each vertex follows, or -1 */
+    double *w;       /* nv: the child transform's weight */
+} LbsWeights;
+
+int  lbs_weights(const Model *m, double falloff, LbsWeights *out);
+void lbs_weights_free(LbsWeights *w);
+
+/* Poses by linear blend skinning from the rest positions and the joints' angles: no joint
+ * ring coefficient, no muscles, no volume keeping. w NULL: lbs_weights(m, 0). */
+int pose_apply_lbs(Model *m, const LbsWeights *w);
+
+#endif

@@ -1,0 +1,367 @@
+/* Tests of posing (SPEC 5.3) on hand-built hexagonal arms: rotations about the pivot with
+ * hand-computed coordinates, the joint ring's coefficient, frames that move with the parent,
+ * reproducible poses, muscle shifts, volume kept by the control plates, and LBS beside it. */
+#include "check.h"
+#include "arm_model.h"
+#include "geom/pose.h"
+
+#include <stdio.h>
+
+static void ring_center(const Model *m, int r, double c[3])
+{
+    const Ring *g = &m->rings[r];
+    c[0] = c[1] = c[2] = 0;
+    for (int i = 0; i < g->n; i++)
+        for (int k = 0; k < 3; k++) c[k] += m->mesh.xyz[3 * g->v[i] + k] / g->n;
+}
+
+static int same_points(const double *a, const double *b, int n, double tol)
+{
+    for (int i = 0; i < 3 * n; i++)
+        if (!(fabs(a[i] - b[i]) <= tol)) return 0;
+    return 1;
+}
+
+static double reld(double a, double b) { return fabs(a - b) / fabs(b); }
+
+static void test_quarter_turn_about_origin(void)
+{
+    enum { P = RING_PLATE, N = RING_CONNECTION, J = RING_JOINT };
+    const RingSpec rs[] = {{-8, 1, 0, P}, {-4, 1, 0, N}, {0, 1, 0, J}, {1, 1, 1, N}, {5, 1, 1, P}};
+    static const char *const parts[] = {"a", "b"};
+    static const char *const joints[] = {"j"};
+    Model m;
+    arm_build(&m, rs, 5, 6, parts, 2, joints, 1);
+    CHECK_INT("rotate-joint z 90 ok", GEOM_OK, pose_rotate_joint(&m, 0, 2, 90, NULL));
+    double c[3];
+    ring_center(&m, 3, c);
+    CHECK_NEAR("child centroid (1,0,0) -> x 0", 0, c[0], 1e-15);
+    CHECK_NEAR("child centroid (1,0,0) -> y 1", 1, c[1], 1e-15);
+    CHECK_NEAR("child centroid (1,0,0) -> z 0", 0, c[2], 1e-15);
+    const double *v = m.mesh.xyz + 3 * (3 * 6 + 0);     /* rest (1, 1, 0) */
+    CHECK("child vertex (1,1,0) -> (-1,1,0)", v[0] == -1 && v[1] == 1 && v[2] == 0);
+    v = m.mesh.xyz + 3 * (4 * 6 + 0);                   /* rest (5, 1, 0) */
+    CHECK("child vertex (5,1,0) -> (-1,5,0)", v[0] == -1 && v[1] == 5 && v[2] == 0);
+    CHECK("parent part does not move", same_points(m.mesh.xyz, m.rest, 12, 0));
+    /* the joint ring turns by 0.5 x 90 = 45 degrees: (0, 1, 0) -> (-sin 45, cos 45, 0) */
+    v = m.mesh.xyz + 3 * (2 * 6 + 0);
+    CHECK_NEAR("joint ring vertex x at 45", -sqrt(0.5), v[0], 1e-15);
+    CHECK_NEAR("joint ring vertex y at 45", sqrt(0.5), v[1], 1e-15);
+    /* x applied first: x 90 then z 90 takes (5,1,0) -> (5,0,1) -> (0,5,1) */
+    CHECK_INT("set x 90", GEOM_OK, pose_rotate_joint(&m, 0, 0, 90, NULL));
+    v = m.mesh.xyz + 3 * (4 * 6 + 0);
+    CHECK_NEAR("R = Rz Ry Rx: x", 0, v[0], 1e-15);
+    CHECK_NEAR("R = Rz Ry Rx: y", 5, v[1], 1e-15);
+    CHECK_NEAR("R = Rz Ry Rx: z", 1, v[2], 1e-15);
+    model_free(&m);
+}
+
+static void test_frame_moves_with_parent(void)
+{
+    enum { P = RING_PLATE, N = RING_CONNECTION, J = RING_JOINT };
+    const RingSpec rs[] = {
+        {-8, 2, 0, P}, {-4, 2, 0, N}, {0, 2, 0, J},
+        {4, 2, 1, N}, {8, 2, 1, P}, {12, 2, 1, P}, {16, 2, 1, N}, {20, 2, 1, J},
+        {24, 2, 2, N}, {28, 2, 2, P}, {32, 2, 2, P},
+    };
+    static const char *const parts[] = {"chest", "upper", "forearm"};
+    static const char *const joints[] = {"shoulder", "elbow"};
+    Model m;
+    arm_build(&m, rs, 11, 6, parts, 3, joints, 2);
+    CHECK_INT("shoulder z 90", GEOM_OK, pose_rotate_joint(&m, 0, 2, 90, NULL));
+    CHECK_INT("elbow y 90", GEOM_OK, pose_rotate_joint(&m, 1, 1, 90, NULL));
+    double r[9], p[3], c[3];
+    CHECK_INT("elbow frame", GEOM_OK, pose_joint_frame(&m, 1, r, p));
+    CHECK("elbow pivot follows the shoulder: (20,0,0) -> (0,20,0)", p[0] == 0 && p[1] == 20 && p[2] == 0);
+    CHECK("elbow frame turned with the shoulder (Rz 90)",
+          r[0] == 0 && r[1] == -1 && r[2] == 0 && r[3] == 1 && r[4] == 0 && r[5] == 0 && r[8] == 1);
+    ring_center(&m, 8, c);
+    /* (24,0,0): elbow Ry 90 about (20,0,0) -> (20,0,-4); shoulder Rz 90 -> (0,20,-4) */
+    CHECK_NEAR("forearm centroid x", 0, c[0], 1e-14);
+    CHECK_NEAR("forearm centroid y", 20, c[1], 1e-14);
+    CHECK_NEAR("forearm centroid z", -4, c[2], 1e-14);
+    ring_center(&m, 6, c);
+    CHECK_NEAR("upper end centroid (16,0,0) -> (0,16,0)", 0, fabs(c[0]) + fabs(c[1] - 16) + fabs(c[2]), 1e-14);
+    CHECK("chest stays", same_points(m.mesh.xyz, m.rest, 12, 0));
+    double a1;
+    CHECK("joint angles kept", m.joints[1].angle[1] == 90 && m.joints[0].angle[2] == 90);
+    /* elbow alone: the pivot is at rest */
+    m.joints[0].angle[2] = 0;
+    CHECK_INT("shoulder back to 0", GEOM_OK, pose_apply(&m, NULL));
+    CHECK_INT("elbow frame at rest", GEOM_OK, pose_joint_frame(&m, 1, NULL, p));
+    CHECK("elbow pivot at rest", p[0] == 20 && p[1] == 0 && p[2] == 0);
+    ring_center(&m, 8, c);
+    a1 = c[2];
+    CHECK_NEAR("forearm centroid after elbow alone z", -4, a1, 1e-14);
+    model_free(&m);
+}
+
+static void test_joint_ring_coefficient(void)
+{
+    Model m;
+    arm_make(&m, 2);
+    for (int t = 0; t < 2; t++) {
+        double coef = t ? 0.25 : 0.5, ang = t ? 80 : 60, a = coef * ang * 3.14159265358979323846 / 180;
+        m.joints[0].coefficient = coef;
+        CHECK_INT("elbow y ok", GEOM_OK, pose_rotate_joint(&m, 0, 1, ang, NULL));
+        double worst = 0;
+        for (int i = 0; i < 6; i++) {
+            int v = 5 * 6 + i;
+            const double *q = m.rest + 3 * v, *p = m.mesh.xyz + 3 * v;
+            double dx = q[0] - 20, e[3] = {20 + cos(a) * dx + sin(a) * q[2], q[1], -sin(a) * dx + cos(a) * q[2]};
+            for (int k = 0; k < 3; k++) worst = fmax(worst, fabs(p[k] - e[k]));
+        }
+        char name[80];
+        snprintf(name, sizeof name, "joint ring turns by %g x %g = %g degrees", coef, ang, coef * ang);
+        CHECK_NEAR(name, 0, worst, 1e-13);
+    }
+    model_free(&m);
+}
+
+static void test_child_turns_and_regions(void)
+{
+    Model m;
+    arm_make(&m, 2);
+    int ra, rb, nc;
+    CHECK_INT("region rings ok", GEOM_OK, joint_region_rings(&m, 0, &ra, &rb, &nc));
+    CHECK_INT("R_A is the ring beyond the upper control plate (x = 8)", 2, ra);
+    CHECK_INT("R_B is the ring beyond the forearm control plate (x = 32)", 8, rb);
+    CHECK_INT("two control plates serve the elbow", 2, nc);
+    CHECK_INT("elbow y 90", GEOM_OK, pose_rotate_joint(&m, 0, 1, 90, NULL));
+    double c[3];
+    ring_center(&m, 10, c);
+    CHECK_NEAR("forearm end (40,0,0) -> (20,0,-20): x", 20, c[0], 1e-13);
+    CHECK_NEAR("forearm end (40,0,0) -> (20,0,-20): z", -20, c[2], 1e-13);
+    const double *v = m.mesh.xyz + 3 * (10 * 6 + 1), *q = m.rest + 3 * (10 * 6 + 1);
+    CHECK_NEAR("forearm vertex: x' = 20 + z", 20 + q[2], v[0], 1e-13);
+    CHECK_NEAR("forearm vertex: z' = -(x - 20)", -(q[0] - 20), v[2], 1e-13);
+    CHECK("upper plates outside the region stay", same_points(m.mesh.xyz, m.rest, 18, 0));
+    CHECK("upper connection ring stays", same_points(m.mesh.xyz + 3 * 24, m.rest + 3 * 24, 6, 0));
+    double r0 = hypot(m.rest[3 * 18 + 1], m.rest[3 * 18 + 2]), r1 = hypot(m.mesh.xyz[3 * 18 + 1], m.mesh.xyz[3 * 18 + 2]);
+    printf("PASS control plate radius at 90: rest %.6f posed %.6f\n", r0, r1);
+    CHECK("upper control plate scaled up to keep volume", r1 > r0 * 1.001);
+    model_free(&m);
+}
+
+static void test_reproducible(void)
+{
+    Model m;
+    arm_make(&m, 2);
+    int nv = m.mesh.nv;
+    MuscleEffect e1 = {0.3, 0.7, 1.1, 0.9}, e2 = {-1.0, 1.5, 0.95, 1.05};
+    double *direct = malloc(3 * (size_t)nv * sizeof(double));
+    m.joints[0].angle[1] = 120;
+    m.joints[0].angle[0] = 10;
+    CHECK_INT("pose b", GEOM_OK, pose_apply(&m, &e2));
+    memcpy(direct, m.mesh.xyz, 3 * (size_t)nv * sizeof(double));
+    pose_reset(&m);
+    CHECK("reset gives the rest positions", same_points(m.mesh.xyz, m.rest, nv, 0));
+    CHECK("reset zeroes the angles", m.joints[0].angle[0] == 0 && m.joints[0].angle[1] == 0);
+    m.joints[0].angle[1] = 45;
+    CHECK_INT("pose a", GEOM_OK, pose_apply(&m, &e1));
+    CHECK("pose a differs from pose b", !same_points(m.mesh.xyz, direct, nv, 1e-6));
+    m.joints[0].angle[1] = 120;
+    m.joints[0].angle[0] = 10;
+    CHECK_INT("pose b after a", GEOM_OK, pose_apply(&m, &e2));
+    CHECK("pose(a) then pose(b) == pose(b)", memcmp(m.mesh.xyz, direct, 3 * (size_t)nv * sizeof(double)) == 0);
+    free(direct);
+    model_free(&m);
+}
+
+static void test_muscle_shifts(void)
+{
+    Model m;
+    arm_make(&m, 2);
+    MuscleEffect e = {1.5, 2.0, 1.2, 1.0};
+    CHECK_INT("muscle at 0 degrees", GEOM_OK, pose_apply(&m, &e));
+    double c[3];
+    ring_center(&m, 4, c);
+    CHECK_NEAR("parent plate moves +1.5 toward the joint (x 16 -> 17.5)", 17.5, c[0], 1e-13);
+    ring_center(&m, 6, c);
+    CHECK_NEAR("child plate moves 2 toward the joint (x 24 -> 22)", 22, c[0], 1e-13);
+    const double *v = m.mesh.xyz + 3 * (4 * 6);
+    CHECK("parent plate scaled 1.2 about its centroid: (16,2,0) -> (17.5,2.4,0)",
+          fabs(v[0] - 17.5) < 1e-13 && fabs(v[1] - 2.4) < 1e-13 && fabs(v[2]) < 1e-13);
+    v = m.mesh.xyz + 3 * (6 * 6);
+    CHECK("child plate keeps its size: (24,2,0) -> (22,2,0)",
+          fabs(v[0] - 22) < 1e-13 && fabs(v[1] - 2) < 1e-13);
+    CHECK("other plates do not shift", same_points(m.mesh.xyz, m.rest, 18, 0)
+          && same_points(m.mesh.xyz + 3 * 48, m.rest + 3 * 48, 18, 0));
+    CHECK("joint ring does not shift", same_points(m.mesh.xyz + 3 * 30, m.rest + 3 * 30, 6, 0));
+
+    /* bent 90 about y: the child's axis turns with it */
+    m.joints[0].angle[1] = 90;
+    CHECK_INT("muscle at 90 degrees", GEOM_OK, pose_apply(&m, &e));
+    ring_center(&m, 4, c);
+    CHECK_NEAR("parent plate still at x 17.5", 17.5, c[0], 1e-13);
+    ring_center(&m, 6, c);
+    CHECK("child plate (22,0,0) turned: (20,0,-2)", fabs(c[0] - 20) < 1e-13 && fabs(c[1]) < 1e-13 && fabs(c[2] + 2) < 1e-13);
+
+    /* sums over axes */
+    MuscleEffect s = muscle_effect_none(), ax = {0.5, -0.25, 1.1, 0.8};
+    muscle_effect_add(&s, &ax);
+    muscle_effect_add(&s, &ax);
+    CHECK("effects summed over axes",
+          s.parent_shift == 1.0 && s.child_shift == -0.5 && fabs(s.parent_scale - 1.2) < 1e-15 && fabs(s.child_scale - 0.6) < 1e-15);
+    model_free(&m);
+}
+
+static void test_volume_kept(void)
+{
+    Model m, lbs;
+    arm_make(&m, 2);
+    arm_make(&lbs, 2);
+    double vrest = arm_volume(&m.mesh), rrest;
+    CHECK_INT("rest region volume", GEOM_OK, joint_region_volume(&m, 0, 0, m.rest, &rrest));
+    printf("PASS arm rest volume %.12g, elbow region %.12g\n", vrest, rrest);
+    LbsWeights w;
+    CHECK_INT("lbs weights", GEOM_OK, lbs_weights(&lbs, 0, &w));
+    for (int a = 0; a <= 150; a += 30) {
+        /* a muscle as in the paper: the upper plate moves away, the forearm's toward */
+        MuscleEffect e = {-0.5 * a / 90.0, 1.0 * a / 90.0, 1, 1};
+        m.joints[0].angle[1] = a;
+        char name[120];
+        snprintf(name, sizeof name, "pose elbow %d", a);
+        CHECK_INT(name, GEOM_OK, pose_apply(&m, &e));
+        double rv, wv = arm_volume(&m.mesh);
+        joint_region_volume(&m, 0, 0, NULL, &rv);
+        snprintf(name, sizeof name, "region volume at %d: rest %.12g posed %.12g", a, rrest, rv);
+        CHECK(name, reld(rv, rrest) < 1e-9);
+        snprintf(name, sizeof name, "solid volume at %d: rest %.12g posed %.12g", a, vrest, wv);
+        CHECK(name, reld(wv, vrest) < 1e-9);
+        lbs.joints[0].angle[1] = a;
+        CHECK_INT("lbs pose", GEOM_OK, pose_apply_lbs(&lbs, &w));
+        double lv = arm_volume(&lbs.mesh);
+        snprintf(name, sizeof name, "lbs volume at %d: rest %.12g posed %.12g (%+.3f %%)", a, vrest, lv,
+                 100 * (lv - vrest) / vrest);
+        CHECK(name, a == 0 ? reld(lv, vrest) < 1e-12 : reld(lv, vrest) > 1e-3);
+    }
+    lbs_weights_free(&w);
+    model_free(&lbs);
+    model_free(&m);
+}
+
+static void test_no_control_plates(void)
+{
+    Model m;
+    arm_make(&m, 2);
+    m.rings[3].role = RING_PLATE;
+    m.rings[7].role = RING_PLATE;
+    int ra, rb, nc;
+    CHECK_INT("region rings ok", GEOM_OK, joint_region_rings(&m, 0, &ra, &rb, &nc));
+    CHECK("no control plate: the region runs to the far end rings", ra == 0 && rb == 10 && nc == 0);
+    double v0 = arm_volume(&m.mesh);
+    m.joints[0].angle[1] = 90;
+    CHECK_INT("pose without control plates", GEOM_OK, pose_apply(&m, NULL));
+    double v1 = arm_volume(&m.mesh);
+    char name[120];
+    snprintf(name, sizeof name, "no control plate keeps no volume: rest %.9g posed %.9g", v0, v1);
+    CHECK(name, reld(v1, v0) > 1e-3);
+    model_free(&m);
+}
+
+static void test_volume_level(void)
+{
+    Model m;
+    arm_make(&m, 2);
+    m.joints[0].volume_level = 3;
+    double rest3;
+    CHECK_INT("rest level-3 region volume", GEOM_OK, joint_region_volume(&m, 0, 3, m.rest, &rest3));
+    for (int a = 45; a <= 135; a += 45) {
+        m.joints[0].angle[1] = a;
+        CHECK_INT("pose with volume level 3", GEOM_OK, pose_apply(&m, NULL));
+        double v3;
+        joint_region_volume(&m, 0, -1, NULL, &v3);
+        char name[120];
+        snprintf(name, sizeof name, "level-3 region volume at %d: rest %.12g posed %.12g", a, rest3, v3);
+        CHECK(name, reld(v3, rest3) < 1e-9);
+    }
+    model_free(&m);
+}
+
+static void test_lbs_weights(void)
+{
+    Model m;
+    arm_make(&m, 2);
+    LbsWeights w;
+    CHECK_INT("lbs weights", GEOM_OK, lbs_weights(&m, 0, &w));
+    CHECK("far upper vertex follows the parent", w.joint[0] == 0 && w.w[0] == 0);
+    CHECK("far forearm vertex follows the child", w.joint[60] == 0 && w.w[60] == 1);
+    CHECK_NEAR("joint ring vertex halfway", 0.5, w.w[30], 1e-15);
+    lbs_weights_free(&w);
+    CHECK_INT("lbs weights falloff 16", GEOM_OK, lbs_weights(&m, 16, &w));
+    /* connection ring of the forearm at x 24: t = 4/16 + 1/2 = 3/4, smoothstep = 27/32 */
+    CHECK_NEAR("falloff 16: forearm connection ring weight", 27.0 / 32, w.w[36], 1e-15);
+    CHECK_NEAR("falloff 16: upper connection ring weight", 5.0 / 32, w.w[24], 1e-15);
+    m.joints[0].angle[1] = 90;
+    CHECK_INT("lbs pose", GEOM_OK, pose_apply_lbs(&m, &w));
+    const double *v = m.mesh.xyz + 3 * 60, *q = m.rest + 3 * 60;
+    CHECK("lbs: a far forearm vertex turns rigidly", fabs(v[0] - (20 + q[2])) < 1e-13 && fabs(v[2] + (q[0] - 20)) < 1e-13);
+    v = m.mesh.xyz + 3 * 30;   /* joint ring vertex (20, 2, 0) at w = 1/2 stays (20, 2, 0) */
+    CHECK("lbs: joint ring vertex is the mean of both transforms", fabs(v[0] - 20) < 1e-13 && fabs(v[1] - 2) < 1e-13);
+    LbsWeights bad = {5, w.joint, w.w};
+    CHECK_INT("lbs weights of another solid refused", GEOM_EINVAL, pose_apply_lbs(&m, &bad));
+    lbs_weights_free(&w);
+    model_free(&m);
+}
+
+static void test_errors(void)
+{
+    Model m;
+    arm_make(&m, 2);
+    int nv = m.mesh.nv;
+    CHECK_INT("unknown joint", GEOM_EINVAL, pose_rotate_joint(&m, 3, 1, 10, NULL));
+    CHECK_INT("axis 3", GEOM_EINVAL, pose_set_angle(&m, 0, 3, 10));
+    CHECK_INT("NaN angle", GEOM_EINVAL, pose_set_angle(&m, 0, 1, NAN));
+    m.joints[0].axes = AXIS_Y;
+    CHECK_INT("axis not allowed", GEOM_EINVAL, pose_set_angle(&m, 0, 0, 10));
+    CHECK("message names the joint", strstr(geom_error_message(), "elbow") != NULL);
+    m.joints[0].limits[1][0] = 0;
+    m.joints[0].limits[1][1] = 150;
+    CHECK_INT("outside the limits", GEOM_EINVAL, pose_set_angle(&m, 0, 1, 160));
+    CHECK_INT("inside the limits", GEOM_OK, pose_rotate_joint(&m, 0, 1, 30, NULL));
+    double *before = malloc(3 * (size_t)nv * sizeof(double));
+    memcpy(before, m.mesh.xyz, 3 * (size_t)nv * sizeof(double));
+    MuscleEffect zero = {0, 0, 0, 1};
+    CHECK_INT("zero muscle scale", GEOM_EINVAL, pose_rotate_joint(&m, 0, 1, 60, &zero));
+    CHECK("failed pose leaves the pose and the angle", memcmp(before, m.mesh.xyz, 3 * (size_t)nv * sizeof(double)) == 0
+          && m.joints[0].angle[1] == 30);
+    MuscleEffect huge = {0, 0, 5, 5};
+    int rc = pose_rotate_joint(&m, 0, 1, 60, &huge);
+    CHECK_INT("no volume-keeping scale in range", GEOM_EINVAL, rc);
+    CHECK("its message names the joint", strstr(geom_error_message(), "elbow") != NULL);
+    printf("PASS message: %s\n", geom_error_message());
+    CHECK("and leaves the pose", memcmp(before, m.mesh.xyz, 3 * (size_t)nv * sizeof(double)) == 0);
+    m.parts[0].joint = 0;     /* the upper arm below its own elbow */
+    CHECK_INT("cycle in the joint tree", GEOM_EINVAL, pose_apply(&m, NULL));
+    CHECK("cycle message", strstr(geom_error_message(), "cycle") != NULL);
+    m.parts[0].joint = -1;
+    m.joints[0].volume_level = -1;
+    CHECK_INT("negative volume level", GEOM_EINVAL, pose_apply(&m, NULL));
+    m.joints[0].volume_level = 0;
+    double d[3] = {0, 0, 1};
+    CHECK_INT("move-vertex bad index", GEOM_EINVAL, pose_move_vertex(&m, nv, d, NULL));
+    CHECK_INT("move-vertex", GEOM_OK, pose_move_vertex(&m, 60, d, NULL));
+    CHECK_NEAR("move-vertex edits the rest position", m.rest[3 * 60 + 2] - 1, 0, 1e-15);
+    /* posed at 30 about y: a rest move of +z turns into (sin 30, 0, cos 30) */
+    CHECK_NEAR("move-vertex reposes: x", before[3 * 60] + 0.5, m.mesh.xyz[3 * 60], 1e-12);
+    CHECK_NEAR("move-vertex reposes: z", before[3 * 60 + 2] + sqrt(0.75), m.mesh.xyz[3 * 60 + 2], 1e-12);
+    free(before);
+    model_free(&m);
+}
+
+int main(void)
+{
+    test_quarter_turn_about_origin();
+    test_frame_moves_with_parent();
+    test_joint_ring_coefficient();
+    test_child_turns_and_regions();
+    test_reproducible();
+    test_muscle_shifts();
+    test_volume_kept();
+    test_no_control_plates();
+    test_volume_level();
+    test_lbs_weights();
+    test_errors();
+    return check_status();
+}
