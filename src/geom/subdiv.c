@@ -1,0 +1,385 @@
+/* subdiv.c — Doo–Sabin and Catmull–Clark refinement over flat arrays. The Doo–Sabin step is
+ * a single pass over the faces that scatters each corner's new point and its place in the
+ * F-, E- and V-faces; the tables of the next level follow from the construction, so edges are
+ * searched for only once, at level 0. The stencil (doosabin_weights) is kept apart from the
+ * topology so it can be read against the paper's formula (1). */
+#include "geom/subdiv.h"
+
+#include <limits.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+
+/* ----- the stencil --------------------------------------------------------------------- */
+
+static double snapped_cos(int k, int n)
+{
+    /* cos(2 pi k / n) with the exact values a dyadic mesh needs to come out exact */
+    k %= n;
+    if (k == 0) return 1.0;
+    if (4 * k == n || 4 * k == 3 * n) return 0.0;
+    if (2 * k == n) return -1.0;
+    if (6 * k == n || 6 * k == 5 * n) return 0.5;
+    if (3 * k == n || 3 * k == 2 * n) return -0.5;
+    return cos(2.0 * PI * k / n);
+}
+
+void doosabin_weights(int n, double *w)
+{
+    w[0] = (n + 5.0) / (4.0 * n);
+    for (int k = 1; k < n; k++) w[k] = (3.0 + 2.0 * snapped_cos(k, n)) / (4.0 * n);
+}
+
+/* Weight tables for the small degrees, w + table_off(n) holding n weights; larger faces use
+ * the O(n) form of the same sum (see face_points_large). */
+#define DS_TABLE_MAX 16
+#define TABLE_OFF(n) ((n) * ((n) - 1) / 2)
+typedef struct Stencil { double w[TABLE_OFF(DS_TABLE_MAX + 1)]; } Stencil;
+
+static void stencil_init(Stencil *s)
+{
+    for (int n = 3; n <= DS_TABLE_MAX; n++) doosabin_weights(n, s->w + TABLE_OFF(n));
+}
+
+/* v'_i = sum_j W_ij v_j written out for a quad: W = 9/16, 3/16, 1/16, 3/16. */
+static inline void face_points_quad(const double *w, const double *xyz, const int *f, double *out)
+{
+    const double *p0 = xyz + 3 * (size_t)f[0], *p1 = xyz + 3 * (size_t)f[1];
+    const double *p2 = xyz + 3 * (size_t)f[2], *p3 = xyz + 3 * (size_t)f[3];
+    const double a = w[0], b = w[1], c = w[2];
+    for (int k = 0; k < 3; k++) {
+        double x0 = p0[k], x1 = p1[k], x2 = p2[k], x3 = p3[k];
+        out[0 + k] = a * x0 + b * (x1 + x3) + c * x2;
+        out[3 + k] = a * x1 + b * (x2 + x0) + c * x3;
+        out[6 + k] = a * x2 + b * (x3 + x1) + c * x0;
+        out[9 + k] = a * x3 + b * (x0 + x2) + c * x1;
+    }
+}
+
+static inline void face_points_table(const double *w, int n, const double *xyz, const int *f,
+                                     double *out)
+{
+    for (int i = 0; i < n; i++) {
+        double x = 0, y = 0, z = 0;
+        for (int j = 0; j < n; j++) {
+            int k = i - j < 0 ? i - j + n : i - j;
+            const double *p = xyz + 3 * (size_t)f[j];
+            x += w[k] * p[0];
+            y += w[k] * p[1];
+            z += w[k] * p[2];
+        }
+        out[3 * i] = x;
+        out[3 * i + 1] = y;
+        out[3 * i + 2] = z;
+    }
+}
+
+/* The same sum for large n in O(n): since cos t(i-j) = cos ti cos tj + sin ti sin tj,
+ * v'_i = v_i/4 + 3/4 centroid + (cos ti C + sin ti S) / 2n, with C = sum cos tj v_j and
+ * S = sum sin tj v_j. */
+static void face_points_large(int n, const double *xyz, const int *f, double *out)
+{
+    double c[3] = {0, 0, 0}, C[3] = {0, 0, 0}, S[3] = {0, 0, 0};
+    for (int j = 0; j < n; j++) {
+        const double *p = xyz + 3 * (size_t)f[j];
+        double cj = snapped_cos(j, n), sj = snapped_cos(j * 4 + 3 * n, 4 * n);  /* sin = cos(t - pi/2) */
+        for (int k = 0; k < 3; k++) {
+            c[k] += p[k];
+            C[k] += cj * p[k];
+            S[k] += sj * p[k];
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        const double *p = xyz + 3 * (size_t)f[i];
+        double ci = snapped_cos(i, n), si = snapped_cos(i * 4 + 3 * n, 4 * n);
+        for (int k = 0; k < 3; k++)
+            out[3 * i + k] = 0.25 * p[k] + 0.75 * c[k] / n + (ci * C[k] + si * S[k]) / (2.0 * n);
+    }
+}
+
+/* ----- memory accounting for the benchmark -------------------------------------------- */
+
+static _Thread_local long long peak_bytes;
+
+long long subdivide_peak_bytes(void) { return peak_bytes; }
+
+static long long mesh_bytes(const Mesh *m)
+{
+    if (!m || !m->fstart) return 0;
+    return (long long)m->nv * (3 * sizeof(double) + (m->vpart ? sizeof(int) : 0)) +
+           ((long long)m->nf + 1 + m->fstart[m->nf]) * (long long)sizeof(int);
+}
+
+static long long topo_bytes(const Topology *t)
+{
+    if (!t || !t->cedge) return 0;
+    long long n = 2LL * t->nc + t->nv + 1;
+    if (t->vfan) n += t->nc + 6LL * t->ne;
+    return n * (long long)sizeof(int);
+}
+
+/* ----- Doo–Sabin ----------------------------------------------------------------------- */
+
+static int alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int parts, const char *who)
+{
+    memset(m, 0, sizeof *m);
+    if (nv > INT_MAX || nf >= INT_MAX || nc > INT_MAX)
+        return geom_fail(GEOM_ETOOBIG, "%s: %lld faces / %lld corners exceed the index range",
+                         who, nf, nc);
+    m->xyz = malloc((size_t)(3 * nv + 1) * sizeof(double));
+    m->fstart = malloc((size_t)(nf + 1) * sizeof(int));
+    m->fv = malloc((size_t)(nc + 1) * sizeof(int));
+    m->vpart = parts ? malloc((size_t)(nv + 1) * sizeof(int)) : NULL;
+    if (!m->xyz || !m->fstart || !m->fv || (parts && !m->vpart)) {
+        mesh_free(m);
+        return geom_fail(GEOM_ENOMEM, "%s: out of memory for %lld faces", who, nf);
+    }
+    m->nv = (int)nv;
+    m->nf = (int)nf;
+    return GEOM_OK;
+}
+
+int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout)
+{
+    const int nv = in->nv, nf = in->nf, nc = t->nc, ne = t->ne;
+    const long long onc = 2LL * nc + 4LL * ne;
+    int rc = alloc_mesh(out, nc, (long long)nf + ne + nv, onc, in->vpart != NULL, "doosabin_step");
+    if (rc) return rc;
+    int *cedge2 = NULL, *fanpos2 = NULL, *vstart2 = NULL;
+    if (tout) {
+        memset(tout, 0, sizeof *tout);
+        cedge2 = malloc((size_t)onc * sizeof(int));
+        fanpos2 = malloc((size_t)onc * sizeof(int));
+        vstart2 = malloc(((size_t)nc + 1) * sizeof(int));
+        if (!cedge2 || !fanpos2 || !vstart2) {
+            free(cedge2); free(fanpos2); free(vstart2); mesh_free(out);
+            return geom_fail(GEOM_ENOMEM, "doosabin_step: out of memory");
+        }
+    }
+    Stencil st;
+    stencil_init(&st);
+
+    const int *fs = in->fstart, *fv = in->fv, *cedge = t->cedge, *fanpos = t->fanpos;
+    const int *vpart = in->vpart;
+    const double *xyz = in->xyz;
+    double *oxyz = out->xyz;
+    int *ofs = out->fstart, *ofv = out->fv, *ovp = out->vpart;
+    const int ebase = nc, vbase = nc + 4 * ne;
+
+    /* face starts: F-faces keep the input's, then quads, then the fans */
+    memcpy(ofs, fs, (size_t)nf * sizeof(int));
+    for (int e = 0; e < ne; e++) ofs[nf + e] = ebase + 4 * e;
+    for (int v = 0; v <= nv; v++) ofs[nf + ne + v] = vbase + t->vstart[v];
+
+    for (int f = 0; f < nf; f++) {
+        const int base = fs[f], n = fs[f + 1] - base;
+        const int *face = fv + base;
+        double *op = oxyz + 3 * (size_t)base;
+        if (n == 4) face_points_quad(st.w + TABLE_OFF(4), xyz, face, op);
+        else if (n <= DS_TABLE_MAX) face_points_table(st.w + TABLE_OFF(n), n, xyz, face, op);
+        else face_points_large(n, xyz, face, op);
+
+        int prev = base + n - 1;
+        for (int c = base; c < base + n; prev = c, c++) {
+            const int next = c + 1 < base + n ? c + 1 : base;
+            const int ce = cedge[c], e = ce >> 1, s = ce & 1;
+            const int eq = ebase + 4 * e + 2 * s;     /* this side's half of the E-face */
+            const int vq = vbase + fanpos[c];         /* this corner's place in its V-face */
+            ofv[c] = c;
+            ofv[eq] = next;
+            ofv[eq + 1] = c;
+            ofv[vq] = c;
+            if (ovp) ovp[c] = vpart[face[c - base]];
+            if (cedge2) {
+                /* Output edges are numbered by their E-face corner (side 0); the F- or
+                 * V-face corner across is side 1. Output vertex c has valence 4, its fan
+                 * F(c), E-corner of prev's edge, V(c), E-corner of c's edge. */
+                const int pe = cedge[prev] >> 1, ps = cedge[prev] & 1;
+                const int pq = ebase + 4 * pe + 2 * ps;
+                cedge2[eq] = 2 * (4 * e + 2 * s);
+                cedge2[eq + 1] = 2 * (4 * e + 2 * s + 1);
+                cedge2[c] = 2 * (4 * e + 2 * s) + 1;
+                cedge2[vq] = 2 * (4 * pe + 2 * (1 - ps) + 1) + 1;
+                fanpos2[c] = 4 * c;
+                fanpos2[pq] = 4 * c + 1;
+                fanpos2[vq] = 4 * c + 2;
+                fanpos2[eq + 1] = 4 * c + 3;
+            }
+        }
+    }
+    if (tout) {
+        for (int v = 0; v <= nc; v++) vstart2[v] = 4 * v;
+        tout->nv = nc;
+        tout->nf = out->nf;
+        tout->nc = (int)onc;
+        tout->ne = 4 * ne;
+        tout->cedge = cedge2;
+        tout->fanpos = fanpos2;
+        tout->vstart = vstart2;
+    }
+    return GEOM_OK;
+}
+
+int doosabin_step(const Mesh *in, const Topology *t, Mesh *out)
+{
+    return doosabin_refine(in, t, out, NULL);
+}
+
+/* ----- Catmull–Clark ------------------------------------------------------------------- */
+
+int catmull_clark_step(const Mesh *in, const Topology *t, Mesh *out)
+{
+    const int nv = in->nv, nf = in->nf, nc = t->nc, ne = t->ne;
+    const long long onv = (long long)nv + ne + nf;
+    int rc = alloc_mesh(out, onv, nc, 4LL * nc, in->vpart != NULL, "catmull_clark_step");
+    if (rc) return rc;
+    const int *fs = in->fstart, *fv = in->fv, *cedge = t->cedge;
+    const double *xyz = in->xyz;
+    double *vp = out->xyz, *ep = out->xyz + 3 * (size_t)nv, *fp = out->xyz + 3 * ((size_t)nv + ne);
+    memset(out->xyz, 0, 3 * (size_t)(nv + ne) * sizeof(double));
+
+    /* vertex slots first gather sum(face points) + sum(edge neighbours) */
+    for (int f = 0; f < nf; f++) {
+        const int base = fs[f], n = fs[f + 1] - base;
+        double c[3] = {0, 0, 0};
+        for (int i = 0; i < n; i++)
+            for (int k = 0; k < 3; k++) c[k] += xyz[3 * (size_t)fv[base + i] + k];
+        for (int k = 0; k < 3; k++) fp[3 * (size_t)f + k] = c[k] /= n;
+        for (int i = 0; i < n; i++) {
+            const int a = fv[base + i], b = fv[base + (i + 1 < n ? i + 1 : 0)];
+            const int e = cedge[base + i] >> 1;
+            for (int k = 0; k < 3; k++) {
+                vp[3 * (size_t)a + k] += c[k] + xyz[3 * (size_t)b + k];
+                ep[3 * (size_t)e + k] += 0.25 * (xyz[3 * (size_t)a + k] + c[k]);
+            }
+        }
+    }
+    /* v' = (n-2)/n v + (sum face points + sum neighbours) / n^2 */
+    for (int v = 0; v < nv; v++) {
+        const double n = TOPO_VALENCE(t, v);
+        for (int k = 0; k < 3; k++)
+            vp[3 * (size_t)v + k] = (n - 2) / n * xyz[3 * (size_t)v + k] + vp[3 * (size_t)v + k] / (n * n);
+    }
+    int *ofv = out->fv;
+    for (int f = 0; f < nf; f++) {
+        const int base = fs[f], n = fs[f + 1] - base;
+        for (int i = 0; i < n; i++) {
+            const int c = base + i, p = i ? c - 1 : base + n - 1;
+            out->fstart[c] = 4 * c;
+            ofv[4 * c] = fv[c];
+            ofv[4 * c + 1] = nv + (cedge[c] >> 1);
+            ofv[4 * c + 2] = nv + ne + f;
+            ofv[4 * c + 3] = nv + (cedge[p] >> 1);
+        }
+    }
+    out->fstart[nc] = 4 * nc;
+    if (out->vpart) {
+        int *ovp = out->vpart;
+        memcpy(ovp, in->vpart, (size_t)nv * sizeof(int));
+        for (int e = 0; e < ne; e++) ovp[nv + e] = in->vpart[t->ev[2 * e]];
+        for (int f = 0; f < nf; f++) ovp[nv + ne + f] = in->vpart[fv[fs[f]]];
+    }
+    return GEOM_OK;
+}
+
+/* ----- several levels ------------------------------------------------------------------ */
+
+/* Counts after each level; returns 0, or -1 when faces pass cap or corners pass cmax. */
+static int count_levels(const Mesh *in, const Topology *t, int levels, int scheme,
+                        long long cap, long long cmax, long long *faces)
+{
+    long long v = in->nv, e = t->ne, f = in->nf, c = t->nc;
+    *faces = f;
+    for (int l = 0; l < levels; l++) {
+        long long v2, e2, f2, c2;
+        if (scheme == SUBDIV_DOO_SABIN) {
+            v2 = c; e2 = 4 * e; f2 = f + e + v; c2 = 2 * c + 4 * e;
+        } else {
+            v2 = v + e + f; e2 = 2 * e + c; f2 = c; c2 = 4 * c;
+        }
+        v = v2; e = e2; f = f2; c = c2;
+        if (f > cap || c > cmax) return -1;
+    }
+    *faces = f;
+    return 0;
+}
+
+long long subdivide_face_count(const Mesh *in, const Topology *t, int levels, int scheme,
+                               long long cap)
+{
+    long long f;
+    if (cap > LLONG_MAX / 64) cap = LLONG_MAX / 64;
+    return count_levels(in, t, levels, scheme, cap, LLONG_MAX / 32, &f) ? -1 : f;
+}
+
+int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, Mesh *out)
+{
+    static const char *who = "mesh_subdivide";
+    if (!out) return geom_fail(GEOM_EINVAL, "%s: no output mesh", who);
+    memset(out, 0, sizeof *out);
+    if (!in) return geom_fail(GEOM_EINVAL, "%s: no input mesh", who);
+    if (levels < 0) return geom_fail(GEOM_EINVAL, "%s: levels must be >= 0, not %d", who, levels);
+    if (scheme != SUBDIV_DOO_SABIN && scheme != SUBDIV_CATMULL_CLARK)
+        return geom_fail(GEOM_EINVAL, "%s: unknown scheme %d", who, scheme);
+    if (max_faces < 0) max_faces = 0;
+    peak_bytes = 0;
+
+    Topology t;
+    int rc = topology_build_for(in, &t, who);
+    if (rc) return rc;
+    long long faces = subdivide_face_count(in, &t, levels, scheme, max_faces);
+    if (faces < 0) {
+        long long want = subdivide_face_count(in, &t, levels, scheme, LLONG_MAX);
+        topology_free(&t);
+        if (want < 0)
+            return geom_fail(GEOM_ETOOBIG, "%s: %d levels would make more faces than can be counted (limit %lld)",
+                             who, levels, max_faces);
+        return geom_fail(GEOM_ETOOBIG, "%s: %d levels would make %lld faces, over the limit of %lld",
+                         who, levels, want, max_faces);
+    }
+    /* indices are int: every level's corner count must fit */
+    long long fits;
+    if (count_levels(in, &t, levels, scheme, INT_MAX - 1, INT_MAX - 1, &fits)) {
+        topology_free(&t);
+        return geom_fail(GEOM_ETOOBIG, "%s: %d levels would make %lld faces, beyond the kernel's index range",
+                         who, levels, faces);
+    }
+    if (levels == 0) {
+        topology_free(&t);
+        return mesh_copy(in, out);
+    }
+
+    Mesh cur = *in;      /* borrowed at level 0, owned after */
+    int owned = 0;
+    long long held = topo_bytes(&t);
+    for (int l = 0; l < levels; l++) {
+        const int last = l == levels - 1;
+        Mesh next;
+        Topology tn = {0};
+        if (scheme == SUBDIV_DOO_SABIN)
+            rc = doosabin_refine(&cur, &t, &next, last ? NULL : &tn);
+        else
+            rc = catmull_clark_step(&cur, &t, &next);
+        if (!rc) {
+            long long now = held + mesh_bytes(&next) + topo_bytes(&tn);
+            if (now > peak_bytes) peak_bytes = now;
+        }
+        topology_free(&t);
+        if (owned) mesh_free(&cur);
+        if (rc) return rc;
+        cur = next;
+        owned = 1;
+        if (!last && scheme == SUBDIV_CATMULL_CLARK) {
+            rc = topology_build_for(&cur, &tn, who);
+            if (rc) { mesh_free(&cur); return rc; }
+        }
+        t = tn;
+        held = mesh_bytes(&cur) + topo_bytes(&t);
+        if (held > peak_bytes) peak_bytes = held;
+    }
+    topology_free(&t);
+    *out = cur;
+    return GEOM_OK;
+}

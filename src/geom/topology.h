@@ -1,0 +1,65 @@
+/* topology.h — adjacency of a Mesh as flat integer tables (no half-edge structs), built once
+ * per mesh, and the validity check that reports every kind of defect with its count.
+ *
+ * Corners: corner c is position c of mesh->fv, i.e. vertex fv[c] inside its face; it starts
+ * the directed edge fv[c] -> fv[next(c)] of that face. An undirected edge has two corners
+ * (sides 0 and 1; topology_build makes side 0 the lower corner index); the vertex fan of v lists the corners at v
+ * in the order c -> twin(prev(c)), which is the loop of the Doo–Sabin V-face of v. */
+#ifndef DESSIN_TOPOLOGY_H
+#define DESSIN_TOPOLOGY_H
+
+#include "geom/mesh.h"
+
+typedef struct Topology {
+    int nv, nf, nc, ne;  /* vertices, faces, corners (= fstart[nf]), undirected edges */
+    /* The tables every refinement step needs (a step can make them for its output): */
+    int *cedge;      /* nc: 2*e + side: corner c is side `side` of edge e */
+    int *fanpos;     /* nc: index of corner c in the concatenated vertex fans */
+    int *vstart;     /* nv+1: v's fan is positions vstart[v] .. vstart[v+1]-1; valence = length */
+    /* The full tables, made by topology_build (NULL in a table set made by a step): */
+    int *vfan;       /* nc: the corners of every fan, fan of v at vstart[v] */
+    int *ev;         /* 2*ne: edge endpoints, ev[2e] -> ev[2e+1] is side 0's direction */
+    int *ef;         /* 2*ne: the face of side 0 and of side 1 */
+    int *efi;        /* 2*ne: the edge's position in each face (it starts at that corner) */
+} Topology;
+
+#define TOPO_VALENCE(t, v) ((t)->vstart[(v) + 1] - (t)->vstart[(v)])
+
+/* Counts of everything mesh_check looks at. The manifold-vertex and unused-vertex counts are
+ * only computed when every edge is manifold and consistently oriented (else they are 0). */
+typedef struct MeshCheck {
+    int nv, nf, ne;             /* ne: distinct undirected edges */
+    long long euler;            /* nv - ne + nf */
+    int bad_index_faces;        /* faces naming a vertex outside 0 .. nv-1 (edges not analysed) */
+    int small_faces;            /* faces of degree < 3 */
+    int repeated_vertex_faces;  /* faces using one vertex twice */
+    int nonfinite_vertices;     /* vertices with a NaN or infinite coordinate */
+    int boundary_edges;         /* edges used by one face */
+    int nonmanifold_edges;      /* edges used by more than two faces */
+    int misoriented_edges;      /* edges used twice in the same direction */
+    int nonmanifold_vertices;   /* vertices whose faces form more than one fan */
+    int unused_vertices;        /* vertices in no face */
+} MeshCheck;
+
+/* Fills *r; returns GEOM_OK whatever defects it finds (GEOM_EINVAL for a malformed fstart,
+ * GEOM_ENOMEM). mesh_check_ok says whether r describes a closed oriented manifold. */
+int  mesh_check(const Mesh *m, MeshCheck *r);
+int  mesh_check_ok(const MeshCheck *r);
+/* "2 boundary edges, 1 non-manifold edge" (or "no defects"); returns the length. */
+int  mesh_check_describe(const MeshCheck *r, char *buf, size_t size);
+
+/* All tables of a closed oriented manifold mesh; otherwise GEOM_EINVAL naming the defects
+ * with their counts ("topology_build: 4 boundary edges"). */
+int  topology_build(const Mesh *m, Topology *t);
+/* The same, with the message naming `who` (the caller's function) instead. */
+int  topology_build_for(const Mesh *m, Topology *t, const char *who);
+void topology_free(Topology *t);
+
+/* The corner on the other side of corner c's edge, using the full tables. */
+static inline int topology_twin(const Mesh *m, const Topology *t, int c)
+{
+    int s = t->cedge[c] ^ 1;
+    return m->fstart[t->ef[s]] + t->efi[s];
+}
+
+#endif

@@ -1,0 +1,402 @@
+/* Tests of subdivision: the Doo–Sabin cube worked by hand, counts and histograms on meshes
+ * of face degree and valence 3 to 8, closedness and orientation at every level, the step's
+ * points against a slow reference sum, the refined tables against freshly built ones,
+ * planarity, volume convergence, Catmull–Clark, the face guard and refused inputs. */
+#include "check.h"
+#include "geom/subdiv.h"
+#include "shapes.h"
+
+#include <limits.h>
+#include <stdio.h>
+
+static char label[200];
+#define L(...) (snprintf(label, sizeof label, __VA_ARGS__), label)
+
+/* the reference: formula (1) summed directly with the library cosine, no tables */
+static double reference_error(const Mesh *in, const Mesh *out)
+{
+    double worst = 0;
+    for (int f = 0; f < in->nf; f++) {
+        int n = MESH_DEGREE(in, f);
+        const int *fv = MESH_FACE(in, f);
+        for (int i = 0; i < n; i++) {
+            double p[3] = {0, 0, 0};
+            for (int j = 0; j < n; j++) {
+                double w = i == j ? (n + 5.0) / (4.0 * n)
+                                  : (3 + 2 * cos(2 * SHAPE_PI * (i - j) / n)) / (4.0 * n);
+                for (int k = 0; k < 3; k++) p[k] += w * in->xyz[3 * fv[j] + k];
+            }
+            const double *q = out->xyz + 3 * (in->fstart[f] + i);
+            for (int k = 0; k < 3; k++)
+                if (fabs(p[k] - q[k]) > worst) worst = fabs(p[k] - q[k]);
+        }
+    }
+    return worst;
+}
+
+static void histogram(const Mesh *m, long long h[16])
+{
+    memset(h, 0, 16 * sizeof h[0]);
+    for (int f = 0; f < m->nf; f++) {
+        int n = MESH_DEGREE(m, f);
+        h[n < 15 ? n : 15]++;
+    }
+}
+
+/* twin of each corner from a table set that has only cedge */
+static int *twins(const Topology *t)
+{
+    int *ec = malloc(2 * (size_t)t->ne * sizeof(int)), *tw = malloc((size_t)t->nc * sizeof(int));
+    for (int c = 0; c < t->nc; c++) ec[t->cedge[c]] = c;
+    for (int c = 0; c < t->nc; c++) tw[c] = ec[t->cedge[c] ^ 1];
+    free(ec);
+    return tw;
+}
+
+/* the tables doosabin_refine makes equal those topology_build finds, up to edge numbering
+ * and the starting corner of each fan */
+static int refined_table_errors(const Mesh *m, const Topology *r, const Topology *b)
+{
+    int bad = 0;
+    int *tr = twins(r), *tb = twins(b);
+    for (int c = 0; c < m->fstart[m->nf]; c++) bad += tr[c] != tb[c];
+    int *fan = malloc((size_t)r->nc * sizeof(int));
+    for (int c = 0; c < r->nc; c++) fan[r->fanpos[c]] = c;
+    for (int v = 0; v < m->nv; v++) {
+        int n = TOPO_VALENCE(r, v);
+        if (n != TOPO_VALENCE(b, v)) { bad++; continue; }
+        int lo = r->vstart[v], k0 = -1;
+        for (int k = 0; k < n; k++) if (fan[lo + k] == b->vfan[b->vstart[v]]) k0 = k;
+        if (k0 < 0) { bad++; continue; }
+        for (int k = 0; k < n; k++) bad += fan[lo + (k0 + k) % n] != b->vfan[b->vstart[v] + k];
+    }
+    free(fan); free(tr); free(tb);
+    return bad;
+}
+
+/* closed, manifold, every edge used once each way, outward: returns its edge count or -1 */
+static int sound(const Mesh *m, long long *euler)
+{
+    MeshCheck r;
+    if (mesh_check(m, &r) || !mesh_check_ok(&r)) return -1;
+    *euler = r.euler;
+    return r.ne;
+}
+
+static void doosabin_levels(const char *name, Mesh m, int levels)
+{
+    Mesh cur = m;
+    double vol = shape_volume(&cur), dprev = -1;
+    long long euler0 = 0;
+    int ok = sound(&cur, &euler0) >= 0;
+    CHECK(L("%s: input is sound", name), ok);
+    Topology t = {0};
+    topology_build(&cur, &t);
+    for (int l = 1; l <= levels && ok; l++) {
+        /* level 1 steps with built tables, later levels with the ones the step made */
+        Topology tr, tb;
+        MeshCheck r;
+        mesh_check(&cur, &r);
+        Mesh out;
+        CHECK_INT(L("%s L%d: step ok", name, l), GEOM_OK, doosabin_refine(&cur, &t, &out, &tr));
+        CHECK_INT(L("%s L%d: V' = 2E", name, l), 2LL * r.ne, out.nv);
+        CHECK_INT(L("%s L%d: F' = F + E + V", name, l), (long long)r.nf + r.ne + r.nv, out.nf);
+        long long e2 = 0;
+        int ne2 = sound(&out, &e2);
+        CHECK(L("%s L%d: closed, manifold, oriented", name, l), ne2 >= 0);
+        CHECK_INT(L("%s L%d: E' = 4E", name, l), 4LL * r.ne, ne2);
+        CHECK_INT(L("%s L%d: Euler characteristic kept", name, l), euler0, e2);
+
+        long long h[16], h2[16];
+        histogram(&cur, h);
+        for (int v = 0; v < cur.nv; v++) {
+            int n = TOPO_VALENCE(&t, v);
+            h[n < 15 ? n : 15]++;
+        }
+        h[4] += r.ne;
+        histogram(&out, h2);
+        CHECK(L("%s L%d: degree histogram as predicted", name, l), memcmp(h, h2, sizeof h) == 0);
+        CHECK(L("%s L%d: points match formula (1)", name, l), reference_error(&cur, &out) < 1e-13);
+
+        CHECK_INT(L("%s L%d: rebuilt tables", name, l), GEOM_OK, topology_build(&out, &tb));
+        CHECK_INT(L("%s L%d: refined tables agree", name, l), 0, refined_table_errors(&out, &tr, &tb));
+        CHECK_INT(L("%s L%d: refined edge count", name, l), tb.ne, tr.ne);
+
+        double v2 = shape_volume(&out);
+        CHECK(L("%s L%d: volume positive and decreasing", name, l), v2 > 0 && v2 < vol);
+        if (dprev > 0)
+            CHECK(L("%s L%d: volume converging", name, l), vol - v2 < dprev);
+        dprev = vol - v2;
+        vol = v2;
+
+        Mesh viaapi;
+        CHECK_INT(L("%s L%d: mesh_subdivide ok", name, l), GEOM_OK,
+                  mesh_subdivide(&m, l, SUBDIV_DOO_SABIN, 100000000, &viaapi));
+        CHECK(L("%s L%d: mesh_subdivide gives the same mesh", name, l),
+              viaapi.nv == out.nv && viaapi.nf == out.nf &&
+              memcmp(viaapi.xyz, out.xyz, 3 * (size_t)out.nv * sizeof(double)) == 0 &&
+              memcmp(viaapi.fstart, out.fstart, ((size_t)out.nf + 1) * sizeof(int)) == 0 &&
+              memcmp(viaapi.fv, out.fv, (size_t)out.fstart[out.nf] * sizeof(int)) == 0);
+        mesh_free(&viaapi);
+        topology_free(&t);
+        t = tr;
+        topology_free(&tb);
+        if (cur.xyz != m.xyz) mesh_free(&cur);
+        cur = out;
+    }
+    topology_free(&t);
+    if (cur.xyz != m.xyz) mesh_free(&cur);
+    mesh_free(&m);
+}
+
+static void cube_by_hand(void)
+{
+    Mesh cube = shape_cube(0), out;
+    CHECK_INT("cube: one step", GEOM_OK, mesh_subdivide(&cube, 1, SUBDIV_DOO_SABIN, 1000, &out));
+    CHECK_INT("cube: 24 vertices", 24, out.nv);
+    CHECK_INT("cube: 26 faces", 26, out.nf);
+    int quads = 0, tris = 0;
+    for (int f = 0; f < out.nf; f++) {
+        int n = MESH_DEGREE(&out, f);
+        if (f < 6 + 12) quads += n == 4;
+        else tris += n == 3;
+    }
+    CHECK_INT("cube: 6 F-faces and 12 E-faces, all quads", 18, quads);
+    CHECK_INT("cube: 8 V-faces, all triangles", 8, tris);
+    /* corner (0,0,0) of the bottom face is corner 0 of face 0: 9/16 (0,0,0) + 3/16 (0,1,0)
+     * + 1/16 (1,1,0) + 3/16 (1,0,0) */
+    CHECK("cube: (1/4,1/4,0) exactly", out.xyz[0] == 0.25 && out.xyz[1] == 0.25 && out.xyz[2] == 0);
+    int exact = 1;
+    for (int v = 0; v < out.nv; v++)
+        for (int k = 0; k < 3; k++) {
+            double x = out.xyz[3 * v + k];
+            exact &= x == 0 || x == 1 || x == 0.25 || x == 0.75;
+        }
+    CHECK("cube: every coordinate is 0, 1/4, 3/4 or 1", exact);
+    /* The result is the cube cut by the 12 planes y+z = 1/4 (and their mirror images) and
+     * the 8 planes x+y+z = 1/2. Per corner, in [0,1/2]^3, the cut is the tetrahedron
+     * x+y+z < 1/2 (1/48) plus three wedge ends y+z < 1/4 outside it (1/64 - 1/96 each,
+     * disjoint): 7/192. Eight corners remove 7/24. */
+    double vol = shape_volume(&out);
+    CHECK("cube: volume below 1", vol < 1);
+    CHECK_NEAR("cube: volume 17/24", 17.0 / 24, vol, 1e-15);
+    /* a V-face is a corner-cut triangle on the plane x + y + z = 1/2 */
+    const int *vf = MESH_FACE(&out, 18);
+    double s[3];
+    for (int i = 0; i < 3; i++) s[i] = out.xyz[3 * vf[i]] + out.xyz[3 * vf[i] + 1] + out.xyz[3 * vf[i] + 2];
+    CHECK("cube: the V-face of vertex 0 lies on x+y+z = 1/2", s[0] == 0.5 && s[1] == 0.5 && s[2] == 0.5);
+    int part[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    cube.vpart = malloc(sizeof part);
+    memcpy(cube.vpart, part, sizeof part);
+    mesh_free(&out);
+    mesh_subdivide(&cube, 1, SUBDIV_DOO_SABIN, 1000, &out);
+    int inherit = out.vpart != NULL;
+    for (int c = 0; inherit && c < 24; c++) inherit = out.vpart[c] == part[cube.fv[c]];
+    CHECK("cube: new vertices keep the part of their vertex", inherit);
+    mesh_free(&out);
+    mesh_free(&cube);
+}
+
+static void weights(void)
+{
+    double w[8];
+    doosabin_weights(4, w);
+    CHECK("weights n=4: 9/16 3/16 1/16 3/16", w[0] == 9.0 / 16 && w[1] == 3.0 / 16 && w[2] == 1.0 / 16 && w[3] == 3.0 / 16);
+    doosabin_weights(3, w);
+    CHECK("weights n=3: 2/3 1/6 1/6", fabs(w[0] - 2.0 / 3) < 1e-16 && w[1] == 1.0 / 6 && w[2] == 1.0 / 6);
+    for (int n = 3; n <= 8; n++) {
+        double s = 0, ww[8];
+        doosabin_weights(n, ww);
+        for (int k = 0; k < n; k++) s += ww[k];
+        CHECK_NEAR(L("weights n=%d sum to 1", n), 1.0, s, 1e-15);
+    }
+}
+
+/* a big face (degree 20 > the table size) uses the O(n) sum: compare with formula (1) */
+static void large_faces(void)
+{
+    Mesh p = shape_prism(20), out;
+    Topology t;
+    topology_build(&p, &t);
+    doosabin_step(&p, &t, &out);
+    CHECK("prism 20: points of the 20-gons match formula (1)", reference_error(&p, &out) < 1e-13);
+    mesh_free(&out);
+    topology_free(&t);
+    mesh_free(&p);
+}
+
+static void planar_patch(void)
+{
+    /* a slab whose top is a 6 x 6 grid of unit squares at z = 1 */
+    Builder b = {0};
+    int n = 6, id[7][7][2];
+    for (int k = 0; k < 2; k++)
+        for (int i = 0; i <= n; i++)
+            for (int j = 0; j <= n; j++) id[i][j][k] = sb_vertex(&b, i, j, k);
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            sb_quad(&b, id[i][j][1], id[i + 1][j][1], id[i + 1][j + 1][1], id[i][j + 1][1]);
+            sb_quad(&b, id[i][j][0], id[i][j + 1][0], id[i + 1][j + 1][0], id[i + 1][j][0]);
+        }
+    for (int i = 0; i < n; i++) {
+        sb_quad(&b, id[i][0][0], id[i + 1][0][0], id[i + 1][0][1], id[i][0][1]);
+        sb_quad(&b, id[i + 1][n][0], id[i][n][0], id[i][n][1], id[i + 1][n][1]);
+        sb_quad(&b, id[0][i + 1][0], id[0][i][0], id[0][i][1], id[0][i + 1][1]);
+        sb_quad(&b, id[n][i][0], id[n][i + 1][0], id[n][i + 1][1], id[n][i][1]);
+    }
+    Mesh slab = sb_done(&b);
+    long long e;
+    CHECK("slab: input is sound", sound(&slab, &e) >= 0);
+    for (int l = 1; l <= 3; l++) {
+        Mesh out;
+        mesh_subdivide(&slab, l, SUBDIV_DOO_SABIN, 1000000, &out);
+        int inside = 0, flat = 1;
+        for (int v = 0; v < out.nv; v++) {
+            const double *p = out.xyz + 3 * v;
+            if (p[2] > 0.5 && p[0] > 1.5 && p[0] < n - 1.5 && p[1] > 1.5 && p[1] < n - 1.5) {
+                inside++;
+                flat &= fabs(p[2] - 1) < 1e-15;
+            }
+        }
+        CHECK(L("slab L%d: the regular top patch stays planar (%d points)", l, inside), inside > 0 && flat);
+        mesh_free(&out);
+    }
+    mesh_free(&slab);
+}
+
+static void catmull_clark(void)
+{
+    Mesh cube = shape_cube(0), out;
+    CHECK_INT("cc cube: one step", GEOM_OK, mesh_subdivide(&cube, 1, SUBDIV_CATMULL_CLARK, 1000, &out));
+    CHECK_INT("cc cube: V' = V + E + F = 26", 26, out.nv);
+    CHECK_INT("cc cube: F' = sum of degrees = 24", 24, out.nf);
+    CHECK_NEAR("cc cube: vertex point x = 2/9", 2.0 / 9, out.xyz[0], 1e-15);
+    CHECK_NEAR("cc cube: vertex point z = 2/9", 2.0 / 9, out.xyz[2], 1e-15);
+    long long e = 0;
+    CHECK_INT("cc cube: E' = 2E + C = 48", 48, sound(&out, &e));
+    CHECK_INT("cc cube: Euler characteristic kept", 2, e);
+    /* the edge point of 0-2 (the first edge): (0,0,0)+(0,1,0)+(.5,.5,0)+(0,.5,.5) over 4 */
+    Topology t;
+    topology_build(&cube, &t);
+    int ed = -1;
+    for (int i = 0; i < t.ne; i++)
+        if ((t.ev[2 * i] == 0 && t.ev[2 * i + 1] == 2) || (t.ev[2 * i] == 2 && t.ev[2 * i + 1] == 0)) ed = i;
+    const double *p = out.xyz + 3 * (8 + ed);
+    CHECK("cc cube: edge point (0, 1/2, 1/8... )", ed >= 0 && p[0] == 0.125 && p[1] == 0.5 && p[2] == 0.125);
+    topology_free(&t);
+    mesh_free(&out);
+
+    const char *names[] = {"cc prism 5", "cc antiprism 7", "cc pyramid 8", "cc split cube"};
+    Mesh shapes[] = {shape_prism(5), shape_antiprism(7), shape_pyramid(8), shape_cube(1)};
+    for (int s = 0; s < 4; s++) {
+        Mesh cur = shapes[s];
+        double vol = shape_volume(&cur);
+        for (int l = 1; l <= 3; l++) {
+            MeshCheck r;
+            mesh_check(&cur, &r);
+            int corners = cur.fstart[cur.nf];
+            Mesh next;
+            mesh_subdivide(&cur, 1, SUBDIV_CATMULL_CLARK, 10000000, &next);
+            CHECK_INT(L("%s L%d: V' = V + E + F", names[s], l), (long long)r.nv + r.ne + r.nf, next.nv);
+            CHECK_INT(L("%s L%d: F' = sum of degrees", names[s], l), corners, next.nf);
+            long long e2 = 0;
+            CHECK_INT(L("%s L%d: E' = 2E + C, sound", names[s], l), 2LL * r.ne + corners, sound(&next, &e2));
+            CHECK_INT(L("%s L%d: Euler characteristic kept", names[s], l), 2, e2);
+            double v2 = shape_volume(&next);
+            CHECK(L("%s L%d: volume positive and decreasing", names[s], l), v2 > 0 && v2 < vol);
+            vol = v2;
+            mesh_free(&cur);
+            cur = next;
+        }
+        mesh_free(&cur);
+    }
+    mesh_free(&cube);
+}
+
+static void guard_and_refusals(void)
+{
+    Mesh cube = shape_cube(0), out;
+    /* cube: F = 6, 26, 98, 386 after 0..3 steps */
+    CHECK_INT("guard: 386 faces allowed at the limit 386", GEOM_OK,
+              mesh_subdivide(&cube, 3, SUBDIV_DOO_SABIN, 386, &out));
+    CHECK_INT("guard: level 3 has 386 faces", 386, out.nf);
+    mesh_free(&out);
+    CHECK_INT("guard: refused at the limit 385", GEOM_ETOOBIG,
+              mesh_subdivide(&cube, 3, SUBDIV_DOO_SABIN, 385, &out));
+    CHECK_STR("guard: message names the count",
+              "mesh_subdivide: 3 levels would make 386 faces, over the limit of 385", geom_error_message());
+    CHECK("guard: nothing allocated", out.xyz == NULL && out.fv == NULL && subdivide_peak_bytes() == 0);
+    /* 25 levels would need about 10^16 faces: refused at once, without trying to allocate */
+    CHECK_INT("guard: 25 levels under the largest limit refused", GEOM_ETOOBIG,
+              mesh_subdivide(&cube, 25, SUBDIV_DOO_SABIN, LLONG_MAX, &out));
+    CHECK("guard: index range named", strstr(geom_error_message(), "index range") != NULL);
+    CHECK_INT("guard: catmull-clark 24^... limit", GEOM_ETOOBIG,
+              mesh_subdivide(&cube, 2, SUBDIV_CATMULL_CLARK, 95, &out));
+    CHECK_INT("levels 0 copies", GEOM_OK, mesh_subdivide(&cube, 0, SUBDIV_DOO_SABIN, 10, &out));
+    CHECK("levels 0 copy is equal", out.nf == 6 && out.nv == 8 && out.xyz != cube.xyz &&
+          memcmp(out.xyz, cube.xyz, 24 * sizeof(double)) == 0);
+    mesh_free(&out);
+    CHECK_INT("negative levels refused", GEOM_EINVAL, mesh_subdivide(&cube, -1, SUBDIV_DOO_SABIN, 10, &out));
+    CHECK_INT("unknown scheme refused", GEOM_EINVAL, mesh_subdivide(&cube, 1, 7, 10, &out));
+
+    cube.nf = 5;
+    CHECK_INT("open mesh refused", GEOM_EINVAL, mesh_subdivide(&cube, 1, SUBDIV_DOO_SABIN, 1000, &out));
+    CHECK_STR("open mesh: message names the count",
+              "mesh_subdivide: the mesh is not a closed oriented manifold: 4 boundary edges", geom_error_message());
+    CHECK("open mesh: nothing returned", out.xyz == NULL && out.nf == 0);
+    cube.nf = 6;
+    mesh_free(&cube);
+
+    /* a fin on the cube: a non-manifold edge and two boundary edges */
+    Builder b = {0};
+    Mesh c2 = shape_cube(0);
+    for (int v = 0; v < 8; v++) sb_vertex(&b, c2.xyz[3 * v], c2.xyz[3 * v + 1], c2.xyz[3 * v + 2]);
+    for (int f = 0; f < 6; f++) sb_face(&b, MESH_DEGREE(&c2, f), MESH_FACE(&c2, f));
+    int fin = sb_vertex(&b, 0.5, -1, -1);
+    sb_tri(&b, 0, 1, fin);
+    Mesh finm = sb_done(&b);
+    CHECK_INT("non-manifold mesh refused", GEOM_EINVAL, mesh_subdivide(&finm, 1, SUBDIV_CATMULL_CLARK, 1000, &out));
+    CHECK_STR("non-manifold: message names the counts",
+              "mesh_subdivide: the mesh is not a closed oriented manifold: 2 boundary edges, 1 non-manifold edge",
+              geom_error_message());
+    mesh_free(&finm);
+    mesh_free(&c2);
+}
+
+static void peak_memory(void)
+{
+    Mesh tor = shape_torus(40, 30, 3, 1), out;
+    mesh_subdivide(&tor, 3, SUBDIV_DOO_SABIN, 100000000, &out);
+    long long peak = subdivide_peak_bytes();
+    CHECK(L("peak memory of 3 levels: %lld bytes for %d faces, under 100 per face", peak, out.nf),
+          peak > 0 && peak < 100LL * out.nf);
+    mesh_free(&out);
+    mesh_free(&tor);
+}
+
+int main(void)
+{
+    weights();
+    cube_by_hand();
+    for (int n = 3; n <= 8; n++) {
+        char name[40];
+        snprintf(name, sizeof name, "prism %d", n);
+        doosabin_levels(name, shape_prism(n), n <= 4 ? 3 : 2);
+        snprintf(name, sizeof name, "antiprism %d", n);
+        doosabin_levels(name, shape_antiprism(n), 2);
+        snprintf(name, sizeof name, "pyramid %d", n);
+        doosabin_levels(name, shape_pyramid(n), 2);
+        snprintf(name, sizeof name, "bipyramid %d", n);
+        doosabin_levels(name, shape_bipyramid(n), 2);
+    }
+    doosabin_levels("octahedron", shape_bipyramid(4), 4);
+    doosabin_levels("cube", shape_cube(0), 5);
+    doosabin_levels("split cube", shape_cube(1), 3);
+    doosabin_levels("torus", shape_torus(8, 6, 3, 1), 2);
+    large_faces();
+    planar_patch();
+    catmull_clark();
+    guard_and_refusals();
+    peak_memory();
+    return check_status();
+}
