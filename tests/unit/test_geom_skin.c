@@ -228,7 +228,6 @@ int main(void)
 
     /* the region between two rings of a 4-plate prism */
     Plate z1 = ngon(6, 1, 1, 0), z3 = ngon(6, 1, 3, 0);
-    b = ngon(6, 1, 2, 0);
     const Plate *four[4] = {&a, &z1, &b, &z3};
     CHECK_INT("4-plate skins", GEOM_OK, skin(four, 4, "x", 1, 1, &m));
     Mesh reg;
