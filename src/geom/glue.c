@@ -2,6 +2,7 @@
  * the trunk side's loop, the band of quads, parts, rings and joints carried over and wired),
  * and connection: merging a disk of faces into one named connection face. */
 #include "geom/glue.h"
+#include "geom/topology.h"
 #include "geom/vec3.h"
 
 #include <stdlib.h>
@@ -563,6 +564,16 @@ int glue(const Model *const *solids, int ns, const char *at, Model *out)
         if (rc) return rc;
         cur = next;
     }
+    /* Inputs that were not closed manifolds (a mesh read from a file) leave a result that is
+     * not one either: say so here rather than in the first subdivision. */
+    MeshCheck chk;
+    rc = mesh_check(&cur.mesh, &chk);
+    if (!rc && !mesh_check_ok(&chk)) {
+        char what[200];
+        mesh_check_describe(&chk, what, sizeof what);
+        rc = geom_fail(GEOM_EINVAL, "glue: the result is not a closed oriented manifold (%s)", what);
+    }
+    if (rc) { model_free(&cur); return rc; }
     *out = cur;
     return GEOM_OK;
 }

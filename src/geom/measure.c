@@ -2,6 +2,7 @@
  * a point and the nearest vertex; and the closed region between two rings of a solid, whose
  * volume posing holds. */
 #include "geom/measure.h"
+#include "geom/topology.h"
 #include "geom/vec3.h"
 
 #include <float.h>
@@ -97,8 +98,9 @@ void mesh_centroid(const Mesh *m, double c[3])
 }
 
 /* ----- edges ------------------------------------------------------------------------------
- * Directed edges as sorted (from, to, face) records: enough for counting edges and for
- * finding the face across an edge, without a hash table. */
+ * Directed edges as sorted (from, to, face) records: enough for finding the face across an
+ * edge, and unlike the topology tables they tolerate the open or non-manifold meshes whose
+ * defects region building reports. */
 typedef struct DirEdge { int a, b, f; } DirEdge;
 
 static int dir_edge_cmp(const void *x, const void *y)
@@ -140,19 +142,10 @@ static int find_edge(const DirEdge *e, int ne, int a, int b)
 
 int mesh_euler(const Mesh *m, int *euler)
 {
-    int ne;
-    DirEdge *e = directed_edges(m, &ne);
-    if (!e) return geom_fail(GEOM_ENOMEM, "solid-euler: out of memory");
-    /* Undirected: normalise each record so a < b, sort again, count distinct pairs. */
-    for (int i = 0; i < ne; i++)
-        if (e[i].a > e[i].b) { int t = e[i].a; e[i].a = e[i].b; e[i].b = t; }
-    for (int i = 0; i < ne; i++) e[i].f = 0;
-    qsort(e, (size_t)ne, sizeof *e, dir_edge_cmp);
-    int edges = 0;
-    for (int i = 0; i < ne; i++)
-        if (i == 0 || e[i].a != e[i - 1].a || e[i].b != e[i - 1].b) edges++;
-    free(e);
-    *euler = m->nv - edges + m->nf;
+    MeshCheck r;
+    int rc = mesh_check(m, &r);
+    if (rc) return rc;
+    *euler = (int)r.euler;
     return GEOM_OK;
 }
 
@@ -259,7 +252,7 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
     const Ring *ring[2] = {&model->rings[ring_a], &model->rings[ring_b]};
     int ringno[2] = {ring_a, ring_b};
 
-    int ne, rc = GEOM_OK;
+    int ne = 0, rc = GEOM_OK;
     DirEdge *e = directed_edges(m, &ne);
     int *parent = malloc(sizeof(int) * (size_t)(m->nf ? m->nf : 1));
     char *cut = calloc((size_t)(ne ? ne : 1), 1);           /* per directed-edge record */

@@ -30,7 +30,7 @@ void mesh_centroid(const Mesh *m, double c[3]);
 /* Bounding box corners (all 0 for an empty mesh). */
 void mesh_bounds(const Mesh *m, double lo[3], double hi[3]);
 
-/* Euler characteristic V - E + F, E counting each undirected edge once. */
+/* Euler characteristic V - E + F, E counting each undirected edge once (mesh_check's). */
 int mesh_euler(const Mesh *m, int *euler);
 
 /* Distance from p to face f (the polygon fanned into triangles about its centroid). */

@@ -3,6 +3,7 @@
 #ifndef DESSIN_GEOMCHECK_H
 #define DESSIN_GEOMCHECK_H
 #include "geom/mesh.h"
+#include "geom/topology.h"
 #include <math.h>
 #include <stdlib.h>
 
@@ -33,6 +34,13 @@ static int closed_oriented(const Mesh *m)
     free(a);
     free(b);
     return ok;
+}
+
+/* closed_oriented, and mesh_check (which also looks at vertex fans) agrees. */
+static int solid_ok(const Mesh *m)
+{
+    MeshCheck r;
+    return closed_oriented(m) && mesh_check(m, &r) == GEOM_OK && mesh_check_ok(&r);
 }
 
 static int edge_count(const Mesh *m)

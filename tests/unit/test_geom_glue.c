@@ -51,7 +51,7 @@ int main(void)
     CHECK_INT("null solid builds", GEOM_OK, null_solid(&h, &js, &n));
     CHECK_INT("null V", 6, n.mesh.nv);
     CHECK_INT("null F", 2, n.mesh.nf);
-    CHECK("null closed oriented", closed_oriented(&n.mesh));
+    CHECK("null closed oriented", solid_ok(&n.mesh));
     CHECK_INT("null E", 6, edge_count(&n.mesh));
     CHECK_INT("null euler", 2, euler(&n.mesh));
     CHECK_NEAR("null volume", 0, mesh_volume(&n.mesh), 1e-15);
@@ -88,7 +88,7 @@ int main(void)
     CHECK_INT("glued F = 8 + 8 - 2 + 6", 20, g.mesh.nf);
     CHECK_INT("glued E", 42, edge_count(&g.mesh));
     CHECK_INT("glued euler", 2, euler(&g.mesh));
-    CHECK("glued closed oriented", closed_oriented(&g.mesh));
+    CHECK("glued closed oriented", solid_ok(&g.mesh));
     CHECK_NEAR("glued volume = 5 x hexagon", 5 * HEX, mesh_volume(&g.mesh), 1e-13);
     CHECK_NEAR("glued area", 2 * HEX + 6 * 5, mesh_area(&g.mesh), 1e-12);
     CHECK_INT("glued parts", 2, g.nparts);
@@ -129,7 +129,7 @@ int main(void)
     const Model *ac60[2] = {&a, &c60};
     CHECK_INT("glue rotated", GEOM_OK, glue(ac60, 2, NULL, &g));
     CHECK_NEAR("rotated glue volume", 5 * HEX, mesh_volume(&g.mesh), 1e-13);
-    CHECK("rotated glue closed oriented", closed_oriented(&g.mesh));
+    CHECK("rotated glue closed oriented", solid_ok(&g.mesh));
     model_free(&g);
     model_free(&c60);
 
@@ -139,7 +139,7 @@ int main(void)
     CHECK_INT("jointed V", 30, g.mesh.nv);
     CHECK_INT("jointed F = 6 + 1 + 6 + 6 + 6 + 1", 26, g.mesh.nf);
     CHECK_INT("jointed euler", 2, euler(&g.mesh));
-    CHECK("jointed closed oriented", closed_oriented(&g.mesh));
+    CHECK("jointed closed oriented", solid_ok(&g.mesh));
     CHECK_NEAR("jointed volume = 5 x hexagon", 5 * HEX, mesh_volume(&g.mesh), 1e-13);
     CHECK_INT("jointed parts", 2, g.nparts);
     CHECK_INT("jointed joints", 1, g.njoints);
@@ -188,7 +188,7 @@ int main(void)
     CHECK_INT("hand vertices vpart", 2, g2.mesh.vpart[g2.mesh.nv - 1]);
     CHECK_INT("wrist ring vertices vpart", -2, g2.mesh.vpart[30]);
     CHECK_INT("elbow unchanged", 2, g2.joints[0].ring);
-    CHECK("two-joint closed oriented", closed_oriented(&g2.mesh));
+    CHECK("two-joint closed oriented", solid_ok(&g2.mesh));
     CHECK_NEAR("two-joint volume", 8 * HEX, mesh_volume(&g2.mesh), 1e-12);
     model_free(&g2);
     model_free(&n3);
@@ -205,7 +205,7 @@ int main(void)
     CHECK_INT("6-8 F = 8 + 10 - 2 + 8", 24, g.mesh.nf);
     CHECK_INT("6-8 E", 52, edge_count(&g.mesh));
     CHECK_INT("6-8 euler", 2, euler(&g.mesh));
-    CHECK("6-8 closed oriented", closed_oriented(&g.mesh));
+    CHECK("6-8 closed oriented", solid_ok(&g.mesh));
     int pent = 0;
     for (int f = 0; f < g.mesh.nf; f++) pent += MESH_DEGREE(&g.mesh, f) == 5;
     CHECK_INT("6-8 two pentagons in A", 2, pent);
@@ -230,7 +230,7 @@ int main(void)
     CHECK_INT("8-6 V = 16 - 2 + 12", 26, g.mesh.nv);
     CHECK_INT("8-6 F = 10 + 8 - 2 + 6", 22, g.mesh.nf);
     CHECK_INT("8-6 euler", 2, euler(&g.mesh));
-    CHECK("8-6 closed oriented", closed_oriented(&g.mesh));
+    CHECK("8-6 closed oriented", solid_ok(&g.mesh));
     CHECK_INT("8-6 A's end ring shrank", 6, g.rings[1].n);
     CHECK_NEAR("8-6 volume = sliced volume", sliced_volume(&g.mesh), mesh_volume(&g.mesh), 1e-12);
     model_free(&g);
@@ -243,7 +243,7 @@ int main(void)
     CHECK_INT("glue at an unknown face", GEOM_EINVAL, glue(bad, 2, "nowhere", &g));
     CHECK("unknown face message", strstr(geom_error_message(), "nowhere") != NULL);
     CHECK_INT("glue at start", GEOM_OK, glue(bad, 2, "start", &g));
-    CHECK("glue at start closed oriented", closed_oriented(&g.mesh));
+    CHECK("glue at start closed oriented", solid_ok(&g.mesh));
     CHECK_INT("glue at start: named faces", 1, g.nnamed);
     CHECK_INT("glue at start: B's end kept", 1, model_find_face(&g, "end") >= 0);
     model_free(&g);
@@ -276,7 +276,7 @@ int main(void)
     CHECK_INT("connection V", 23, con.mesh.nv);
     CHECK_INT("connection F", 15, con.mesh.nf);
     CHECK_INT("connection euler", 2, euler(&con.mesh));
-    CHECK("connection closed oriented", closed_oriented(&con.mesh));
+    CHECK("connection closed oriented", solid_ok(&con.mesh));
     CHECK_NEAR("connection volume still 8", 8, mesh_volume(&con.mesh), 1e-14);
     int sf = model_find_face(&con, "shoulder");
     CHECK_INT("shoulder is the last face", 14, sf);
@@ -301,7 +301,7 @@ int main(void)
         skin(pp, 2, "arm", 1, 1, &arm);
         const Model *ba[2] = {&con, &arm};
         CHECK_INT("glue at shoulder", GEOM_OK, glue(ba, 2, "shoulder", &body));
-        CHECK("body closed oriented", closed_oriented(&body.mesh));
+        CHECK("body closed oriented", solid_ok(&body.mesh));
         CHECK_INT("body euler", 2, euler(&body.mesh));
         CHECK_INT("body F = 15 + 10 - 2 + 8", 31, body.mesh.nf);
         CHECK_INT("shoulder name consumed", -1, model_find_face(&body, "shoulder"));
@@ -332,7 +332,7 @@ int main(void)
     CHECK_INT("one face names it", GEOM_OK, connection(&box, one, 1, "neck", &con));
     CHECK_INT("one face: F unchanged", 18, con.mesh.nf);
     CHECK_INT("one face: named", 17, model_find_face(&con, "neck"));
-    CHECK("one face closed oriented", closed_oriented(&con.mesh));
+    CHECK("one face closed oriented", solid_ok(&con.mesh));
     model_free(&con);
     model_free(&box);
     plate_free(&s0);

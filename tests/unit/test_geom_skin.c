@@ -6,6 +6,7 @@
 #include "geom/measure.h"
 #include "geom/plate.h"
 #include "geom/skin.h"
+#include "geom/subdiv.h"
 #include <stdlib.h>
 
 #define SQ3 1.7320508075688772
@@ -63,7 +64,7 @@ int main(void)
     CHECK_INT("prism euler", 2, chi);
     CHECK_INT("prism quads", 6, count_degree(&m.mesh, 4));
     CHECK_INT("prism hexagons", 2, count_degree(&m.mesh, 6));
-    CHECK("prism closed oriented", closed_oriented(&m.mesh));
+    CHECK("prism closed oriented", solid_ok(&m.mesh));
     CHECK_NEAR("prism volume 3 sqrt 3", 3 * SQ3, mesh_volume(&m.mesh), 1e-14);
     CHECK_NEAR("prism sliced volume", 3 * SQ3, sliced_volume(&m.mesh), 1e-13);
     CHECK_NEAR("prism area", 3 * SQ3 + 12, mesh_area(&m.mesh), 1e-13);
@@ -129,7 +130,7 @@ int main(void)
     /* without align the twist stays: the side faces are not the prism's */
     CHECK_INT("no-align skins", GEOM_OK, skin(ab2, 2, "x", 1, 0, &unaligned));
     CHECK("no-align: twisted faces differ", !same_faces(&m.mesh, &unaligned.mesh));
-    CHECK("no-align: closed oriented", closed_oriented(&unaligned.mesh));
+    CHECK("no-align: closed oriented", solid_ok(&unaligned.mesh));
     model_free(&unaligned);
     plate_free(&b2);
     /* reversed winding fixed: a clockwise top plate */
@@ -142,7 +143,7 @@ int main(void)
     const Plate *arev[2] = {&a, &rev};
     CHECK_INT("reversed skins", GEOM_OK, skin(arev, 2, "x", 1, 1, &unaligned));
     CHECK("reversed: same faces", same_faces(&m.mesh, &unaligned.mesh));
-    CHECK("reversed: closed oriented", closed_oriented(&unaligned.mesh));
+    CHECK("reversed: closed oriented", solid_ok(&unaligned.mesh));
     CHECK_NEAR("reversed: volume", 3 * SQ3, mesh_volume(&unaligned.mesh), 1e-14);
     CHECK_INT("reversed: ring keeps plate order", 7, unaligned.rings[1].v[1]);
     model_free(&unaligned);
@@ -156,13 +157,13 @@ int main(void)
     const Plate *both[2] = {&reva, &rev};
     CHECK_INT("clockwise no-align skins", GEOM_OK, skin(both, 2, "x", 1, 0, &unaligned));
     CHECK_NEAR("clockwise no-align volume positive", 3 * SQ3, mesh_volume(&unaligned.mesh), 1e-14);
-    CHECK("clockwise no-align closed oriented", closed_oriented(&unaligned.mesh));
+    CHECK("clockwise no-align closed oriented", solid_ok(&unaligned.mesh));
     model_free(&unaligned);
     /* plates in the opposite direction (from z = 2 down to 0) */
     const Plate *down[2] = {&b, &a};
     CHECK_INT("downward skins", GEOM_OK, skin(down, 2, "x", 1, 1, &unaligned));
     CHECK_NEAR("downward volume", 3 * SQ3, mesh_volume(&unaligned.mesh), 1e-14);
-    CHECK("downward closed oriented", closed_oriented(&unaligned.mesh));
+    CHECK("downward closed oriented", solid_ok(&unaligned.mesh));
     model_free(&unaligned);
     plate_free(&rev);
     plate_free(&reva);
@@ -172,7 +173,7 @@ int main(void)
     CHECK_INT("open skins", GEOM_OK, skin(ab, 2, "x", 0, 1, &m));
     CHECK_INT("open F", 6, m.mesh.nf);
     CHECK_INT("open named", 0, m.nnamed);
-    CHECK("open is not closed", !closed_oriented(&m.mesh));
+    CHECK("open is not closed", !solid_ok(&m.mesh));
     CHECK_INT("open euler", GEOM_OK, mesh_euler(&m.mesh, &chi));
     CHECK_INT("open euler 0", 0, chi);
     CHECK_NEAR("open area", 12, mesh_area(&m.mesh), 1e-13);
@@ -186,7 +187,7 @@ int main(void)
     CHECK_NEAR("frustum sliced volume", 10.5 * SQ3, sliced_volume(&m.mesh), 1e-12);
     /* slant height of a side trapezoid: sqrt(3^2 + (sqrt3/2)^2), parallel sides 1 and 2 */
     CHECK_NEAR("frustum area", 1.5 * SQ3 + 6 * SQ3 + 6 * 1.5 * sqrt(9 + 0.75), mesh_area(&m.mesh), 1e-12);
-    CHECK("frustum closed oriented", closed_oriented(&m.mesh));
+    CHECK("frustum closed oriented", solid_ok(&m.mesh));
     model_free(&m);
 
     /* three plates with a control plate in the middle */
@@ -213,7 +214,7 @@ int main(void)
     CHECK_INT("6-8 E", 26, edge_count(&m.mesh));
     CHECK_INT("6-8 euler ok", GEOM_OK, mesh_euler(&m.mesh, &chi));
     CHECK_INT("6-8 euler", 2, chi);
-    CHECK("6-8 closed oriented", closed_oriented(&m.mesh));
+    CHECK("6-8 closed oriented", solid_ok(&m.mesh));
     /* first band face: hexagon 0 -> octagon 1 is a triangle (1/8 < 1/6) */
     CHECK_INT("6-8 face 0 degree", 3, MESH_DEGREE(&m.mesh, 0));
     CHECK_INT("6-8 face 0 = (h0, o1, o0)", 1, MESH_FACE(&m.mesh, 0)[0] == 0 && MESH_FACE(&m.mesh, 0)[1] == 7 && MESH_FACE(&m.mesh, 0)[2] == 6);
@@ -223,6 +224,14 @@ int main(void)
     double a6 = 1.5 * SQ3, a8 = 2 * sqrt(2.0);
     CHECK("6-8 volume within 3% of the frustum formula", fabs(v68 - (a6 + a8 + sqrt(a6 * a8)) / 3) < 0.03 * v68);
     CHECK("6-8 volume positive", v68 > a6 && v68 < a8);
+    /* the octagon started one vertex later is the same point set: align finds the same band */
+    Model m2;
+    Plate oct45 = ngon(8, 1, 1, 45);
+    const Plate *h845[2] = {&a, &oct45};
+    CHECK_INT("6-8 rotated start skins", GEOM_OK, skin(h845, 2, "x", 1, 1, &m2));
+    CHECK("6-8 rotated start: same faces", same_faces(&m.mesh, &m2.mesh));
+    model_free(&m2);
+    plate_free(&oct45);
     model_free(&m);
     plate_free(&oct);
 
@@ -235,9 +244,21 @@ int main(void)
     CHECK_INT("region 1-2", GEOM_OK, model_region(&m, 1, 2, &reg, &vmap));
     CHECK_INT("region 1-2 F", 8, reg.nf);
     CHECK_INT("region 1-2 V", 12, reg.nv);
-    CHECK("region 1-2 closed oriented", closed_oriented(&reg));
+    CHECK("region 1-2 closed oriented", solid_ok(&reg));
     CHECK_NEAR("region 1-2 volume", 1.5 * SQ3, mesh_volume(&reg), 1e-14);
     CHECK_INT("region vmap", 6, vmap[0]);
+    CHECK_INT("region caps last: ring 1's cap", 6, MESH_DEGREE(&reg, 6));
+    {
+        /* the region is a standalone solid: one Doo-Sabin step gives V' = 2E, F' = F + E + V */
+        Mesh sub;
+        CHECK_INT("region subdivides", GEOM_OK, mesh_subdivide(&reg, 1, SUBDIV_DOO_SABIN, 1000000, &sub));
+        CHECK_INT("region level 1 V", 36, sub.nv);
+        CHECK_INT("region level 1 F", 38, sub.nf);
+        CHECK("region level 1 closed", solid_ok(&sub));
+        double vs = mesh_volume(&sub);
+        CHECK("region level 1 volume shrinks", vs > 0 && vs < 1.5 * SQ3);
+        mesh_free(&sub);
+    }
     free(vmap);
     mesh_free(&reg);
     double rv;
