@@ -1,0 +1,736 @@
+/* png.c — the PNG and PPM writers and the deflate compressor under PNG: LZ77 over a 32 KiB
+ * window with hash chains and one-step lazy matching, then per block whichever of stored,
+ * fixed-Huffman or dynamic-Huffman coding is smallest. No clocks, no unset bytes: the same
+ * pixels always give the same file. */
+#include "geom/png.h"
+#include "geom/atomic.h"
+#include "geom/mesh.h"
+
+#include <ctype.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ----- checksums ------------------------------------------------------------------------ */
+
+static uint32_t crc_table[256];
+static int crc_ready;
+
+uint32_t crc32_update(uint32_t crc, const void *p, size_t n)
+{
+    if (!crc_ready) {
+        for (uint32_t i = 0; i < 256; i++) {
+            uint32_t c = i;
+            for (int k = 0; k < 8; k++) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+            crc_table[i] = c;
+        }
+        crc_ready = 1;
+    }
+    const unsigned char *b = p;
+    crc = ~crc;
+    while (n--) crc = crc_table[(crc ^ *b++) & 0xFF] ^ (crc >> 8);
+    return ~crc;
+}
+
+uint32_t adler32_update(uint32_t adler, const void *p, size_t n)
+{
+    const unsigned char *b = p;
+    uint32_t s1 = adler & 0xFFFF, s2 = adler >> 16;
+    while (n) {
+        size_t k = n < 5552 ? n : 5552;   /* the longest run that cannot overflow 32 bits */
+        n -= k;
+        while (k--) { s1 += *b++; s2 += s1; }
+        s1 %= 65521; s2 %= 65521;
+    }
+    return s2 << 16 | s1;
+}
+
+/* ----- deflate -------------------------------------------------------------------------- */
+
+enum {
+    WSIZE = 32768,              /* deflate's window */
+    CHUNK = 131072,             /* new bytes matched per pass */
+    BUFCAP = WSIZE + CHUNK,
+    HASH_BITS = 15,
+    MAX_CHAIN = 48,
+    NICE_LEN = 128,             /* a match this long is taken without looking further */
+    LAZY_LEN = 32,              /* only shorter matches are worth trying one byte later */
+    BLOCK_SYMS = 16384,
+    MIN_MATCH = 3, MAX_MATCH = 258
+};
+
+static const unsigned short len_base[29] = {3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27,
+    31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+static const unsigned char len_extra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3,
+    3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+static const unsigned short dist_base[30] = {1, 2, 3, 4, 5, 7, 9, 13, 17, 25, 33, 49, 65, 97,
+    129, 193, 257, 385, 513, 769, 1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
+static const unsigned char dist_extra[30] = {0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7,
+    7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
+static const unsigned char cl_order[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13,
+    2, 14, 1, 15};
+
+static unsigned char len_code[MAX_MATCH + 1];   /* match length -> code - 257 */
+static int tables_ready;
+
+static void init_tables(void)
+{
+    if (tables_ready) return;
+    for (int c = 0; c < 29; c++) {
+        int top = c == 28 ? 258 : len_base[c] + (1 << len_extra[c]) - 1;
+        for (int l = len_base[c]; l <= top; l++) len_code[l] = (unsigned char)c;
+    }
+    len_code[258] = 28;    /* 258 has its own code, not 227 + 31 */
+    tables_ready = 1;
+}
+
+static int dist_code(int d)
+{
+    int v = d - 1;
+    if (v < 4) return v;
+    int nb = 31;
+    while (!(v >> nb)) nb--;
+    return 2 * nb + ((v >> (nb - 1)) & 1);
+}
+
+struct Deflate {
+    DeflateEmit emit;
+    void *ctx;
+    int error;
+    uint32_t adler;
+    int started, finished;
+    /* window and matcher */
+    unsigned char *buf;        /* BUFCAP bytes: history then new data */
+    int len, start;            /* bytes held; where the unmatched bytes begin */
+    int *head, *prev;
+    /* symbols of the block being gathered: literal (dist 0) or match (length, dist) */
+    unsigned short *sym_len, *sym_dist;
+    int nsym;
+    /* bits out */
+    uint64_t bits;
+    int nbits;
+    unsigned char *out;
+    size_t nout, capout;
+};
+
+static void out_byte(Deflate *d, unsigned char b)
+{
+    if (d->nout == d->capout) {
+        size_t cap = d->capout ? 2 * d->capout : 65536 + 1024;
+        unsigned char *p = realloc(d->out, cap);
+        if (!p) { if (!d->error) d->error = GEOM_ENOMEM; d->nout = 0; return; }
+        d->out = p; d->capout = cap;
+    }
+    d->out[d->nout++] = b;
+}
+
+static void put_bits(Deflate *d, uint32_t v, int n)
+{
+    d->bits |= (uint64_t)v << d->nbits;
+    d->nbits += n;
+    while (d->nbits >= 8) {
+        out_byte(d, (unsigned char)d->bits);
+        d->bits >>= 8;
+        d->nbits -= 8;
+    }
+}
+
+static void align_byte(Deflate *d)
+{
+    if (d->nbits > 0) put_bits(d, 0, 8 - d->nbits);
+}
+
+static void flush_out(Deflate *d, int all)
+{
+    if (d->error) { d->nout = 0; return; }
+    if (d->nout && (all || d->nout >= 65536)) {
+        int e = d->emit(d->ctx, d->out, d->nout);
+        if (e) d->error = e;
+        d->nout = 0;
+    }
+}
+
+/* Code lengths of a Huffman code for FREQ, none over LIMIT bits: build it, and while it is
+ * too deep halve the counts (keeping every used symbol used) and build again. Ties break by
+ * symbol number, so the code depends on the counts alone. */
+typedef struct { uint32_t f; int s; } Leaf;
+
+static int leaf_cmp(const void *a, const void *b)
+{
+    const Leaf *x = a, *y = b;
+    if (x->f != y->f) return x->f < y->f ? -1 : 1;
+    return x->s - y->s;
+}
+
+static void huff_lengths(const uint32_t *freq, int n, int limit, unsigned char *len)
+{
+    Leaf leaf[288];
+    uint32_t w[2 * 288];
+    int parent[2 * 288];
+    uint32_t f[288];
+    int nl = 0;
+    memset(len, 0, (size_t)n);
+    for (int i = 0; i < n; i++) { f[i] = freq[i]; if (f[i]) nl++; }
+    if (nl == 0) return;
+    if (nl == 1) {
+        for (int i = 0; i < n; i++) if (f[i]) len[i] = 1;
+        return;
+    }
+    for (;;) {
+        nl = 0;
+        for (int i = 0; i < n; i++) if (f[i]) { leaf[nl].f = f[i]; leaf[nl].s = i; nl++; }
+        qsort(leaf, (size_t)nl, sizeof leaf[0], leaf_cmp);
+        /* two queues: sorted leaves 0..nl-1, internal nodes nl.. in the order made */
+        for (int i = 0; i < nl; i++) w[i] = leaf[i].f;
+        int li = 0, ii = nl, ni = nl;
+        for (int k = 0; k < nl - 1; k++) {
+            int pick[2];
+            for (int t = 0; t < 2; t++) {
+                if (li < nl && (ii >= ni || w[li] <= w[ii])) pick[t] = li++;
+                else pick[t] = ii++;
+            }
+            w[ni] = w[pick[0]] + w[pick[1]];
+            parent[pick[0]] = parent[pick[1]] = ni;
+            ni++;
+        }
+        int root = ni - 1, maxd = 0;
+        int depth[2 * 288];
+        depth[root] = 0;
+        for (int i = root - 1; i >= 0; i--) {      /* parents come after their children */
+            depth[i] = depth[parent[i]] + 1;
+            if (i < nl && depth[i] > maxd) maxd = depth[i];
+        }
+        if (maxd <= limit) {
+            for (int i = 0; i < nl; i++) len[leaf[i].s] = (unsigned char)depth[i];
+            return;
+        }
+        for (int i = 0; i < n; i++) if (f[i]) f[i] = (f[i] >> 1) | 1;
+    }
+}
+
+/* A complete code needs two symbols at least; decoders may refuse a lone one-bit code. */
+static void make_complete(unsigned char *len, int n)
+{
+    int used = 0;
+    for (int i = 0; i < n; i++) used += len[i] != 0;
+    if (used == 0) { len[0] = len[1] = 1; }
+    else if (used == 1) { if (len[0]) len[1] = 1; else len[0] = 1; }
+}
+
+static void canonical_codes(const unsigned char *len, int n, uint16_t *code)
+{
+    int count[16] = {0}, next[16];
+    for (int i = 0; i < n; i++) count[len[i]]++;
+    count[0] = 0;
+    int c = 0;
+    for (int b = 1; b < 16; b++) { c = (c + count[b - 1]) << 1; next[b] = c; }
+    for (int i = 0; i < n; i++) {
+        if (!len[i]) { code[i] = 0; continue; }
+        int v = next[len[i]]++, r = 0;
+        for (int k = 0; k < len[i]; k++) { r = (r << 1) | (v & 1); v >>= 1; }
+        code[i] = (uint16_t)r;     /* deflate sends Huffman codes first bit first */
+    }
+}
+
+static void fixed_lengths(unsigned char *ll, unsigned char *dl)
+{
+    for (int i = 0; i < 288; i++) ll[i] = i < 144 ? 8 : i < 256 ? 9 : i < 280 ? 7 : 8;
+    for (int i = 0; i < 30; i++) dl[i] = 5;
+}
+
+static void put_symbols(Deflate *d, int s0, int s1, const unsigned char *ll_len,
+                        const unsigned char *d_len)
+{
+    uint16_t llc[288], dc[30];
+    canonical_codes(ll_len, 288, llc);
+    canonical_codes(d_len, 30, dc);
+    for (int i = s0; i < s1; i++) {
+        int dist = d->sym_dist[i], l = d->sym_len[i];
+        if (!dist) { put_bits(d, llc[l], ll_len[l]); continue; }
+        int lc = len_code[l];
+        put_bits(d, llc[257 + lc], ll_len[257 + lc]);
+        if (len_extra[lc]) put_bits(d, (uint32_t)(l - len_base[lc]), len_extra[lc]);
+        int dcode = dist_code(dist);
+        put_bits(d, dc[dcode], d_len[dcode]);
+        if (dist_extra[dcode]) put_bits(d, (uint32_t)(dist - dist_base[dcode]), dist_extra[dcode]);
+    }
+    put_bits(d, llc[256], ll_len[256]);
+}
+
+/* One block: symbols s0..s1 standing for raw bytes buf[r0..r1). */
+static void write_block(Deflate *d, int s0, int s1, int r0, int r1, int final)
+{
+    uint32_t llf[288] = {0}, df[30] = {0};
+    uint64_t extra = 0;
+    for (int i = s0; i < s1; i++) {
+        if (!d->sym_dist[i]) { llf[d->sym_len[i]]++; continue; }
+        int lc = len_code[d->sym_len[i]], dcode = dist_code(d->sym_dist[i]);
+        llf[257 + lc]++;
+        df[dcode]++;
+        extra += len_extra[lc] + dist_extra[dcode];
+    }
+    llf[256] = 1;
+
+    unsigned char ll_len[288], d_len[30];
+    huff_lengths(llf, 286, 15, ll_len);
+    ll_len[286] = ll_len[287] = 0;
+    make_complete(ll_len, 286);
+    huff_lengths(df, 30, 15, d_len);
+    make_complete(d_len, 30);
+    int hlit = 286, hdist = 30;
+    while (hlit > 257 && !ll_len[hlit - 1]) hlit--;
+    while (hdist > 1 && !d_len[hdist - 1]) hdist--;
+
+    /* the code lengths, run-length coded with 16 (repeat), 17 and 18 (zeros) */
+    unsigned char all[286 + 30], cl_sym[286 + 30], cl_ext[286 + 30];
+    int nall = 0, ncl = 0;
+    for (int i = 0; i < hlit; i++) all[nall++] = ll_len[i];
+    for (int i = 0; i < hdist; i++) all[nall++] = d_len[i];
+    for (int i = 0; i < nall;) {
+        int v = all[i], run = 1;
+        while (i + run < nall && all[i + run] == v) run++;
+        if (v == 0 && run >= 3) {
+            int r = run > 138 ? 138 : run;
+            if (r >= 11) { cl_sym[ncl] = 18; cl_ext[ncl++] = (unsigned char)(r - 11); }
+            else { cl_sym[ncl] = 17; cl_ext[ncl++] = (unsigned char)(r - 3); }
+            i += r;
+        } else if (v != 0 && run >= 4) {
+            cl_sym[ncl] = (unsigned char)v; cl_ext[ncl++] = 0;
+            int r = run - 1 > 6 ? 6 : run - 1;
+            cl_sym[ncl] = 16; cl_ext[ncl++] = (unsigned char)(r - 3);
+            i += 1 + r;
+        } else {
+            cl_sym[ncl] = (unsigned char)v; cl_ext[ncl++] = 0;
+            i++;
+        }
+    }
+    uint32_t clf[19] = {0};
+    for (int i = 0; i < ncl; i++) clf[cl_sym[i]]++;
+    unsigned char cl_len[19];
+    huff_lengths(clf, 19, 7, cl_len);
+    make_complete(cl_len, 19);
+    int hclen = 19;
+    while (hclen > 4 && !cl_len[cl_order[hclen - 1]]) hclen--;
+
+    uint64_t dyn = 3 + 14 + 3 * (uint64_t)hclen + extra;
+    for (int i = 0; i < ncl; i++)
+        dyn += cl_len[cl_sym[i]] + (cl_sym[i] == 16 ? 2 : cl_sym[i] == 17 ? 3 : cl_sym[i] == 18 ? 7 : 0);
+    for (int i = 0; i < 286; i++) dyn += (uint64_t)llf[i] * ll_len[i];
+    for (int i = 0; i < 30; i++) dyn += (uint64_t)df[i] * d_len[i];
+
+    unsigned char fl[288], fd[30];
+    fixed_lengths(fl, fd);
+    uint64_t fix = 3 + extra;
+    for (int i = 0; i < 286; i++) fix += (uint64_t)llf[i] * fl[i];
+    for (int i = 0; i < 30; i++) fix += (uint64_t)df[i] * 5;
+
+    int nraw = r1 - r0, pieces = nraw ? (nraw + 65534) / 65535 : 1;
+    uint64_t sto = (uint64_t)pieces * (3 + 7 + 32) + 8 * (uint64_t)nraw;
+
+    if (sto < fix && sto < dyn) {
+        int at = r0;
+        for (int p = 0; p < pieces; p++) {
+            int n = r1 - at > 65535 ? 65535 : r1 - at;
+            put_bits(d, (uint32_t)(final && p == pieces - 1), 1);
+            put_bits(d, 0, 2);
+            align_byte(d);
+            put_bits(d, (uint32_t)n, 16);
+            put_bits(d, (uint32_t)(~n & 0xFFFF), 16);
+            for (int k = 0; k < n; k++) out_byte(d, d->buf[at + k]);
+            at += n;
+        }
+    } else if (fix <= dyn) {
+        put_bits(d, (uint32_t)final, 1);
+        put_bits(d, 1, 2);
+        put_symbols(d, s0, s1, fl, fd);
+    } else {
+        put_bits(d, (uint32_t)final, 1);
+        put_bits(d, 2, 2);
+        put_bits(d, (uint32_t)(hlit - 257), 5);
+        put_bits(d, (uint32_t)(hdist - 1), 5);
+        put_bits(d, (uint32_t)(hclen - 4), 4);
+        for (int i = 0; i < hclen; i++) put_bits(d, cl_len[cl_order[i]], 3);
+        uint16_t clc[19];
+        canonical_codes(cl_len, 19, clc);
+        for (int i = 0; i < ncl; i++) {
+            int s = cl_sym[i];
+            put_bits(d, clc[s], cl_len[s]);
+            if (s == 16) put_bits(d, cl_ext[i], 2);
+            else if (s == 17) put_bits(d, cl_ext[i], 3);
+            else if (s == 18) put_bits(d, cl_ext[i], 7);
+        }
+        memset(ll_len + 286, 0, 2);
+        put_symbols(d, s0, s1, ll_len, d_len);
+    }
+    flush_out(d, 0);
+}
+
+static inline unsigned hash3(const unsigned char *p)
+{
+    return ((unsigned)p[0] << 10 ^ (unsigned)p[1] << 5 ^ p[2]) & ((1u << HASH_BITS) - 1);
+}
+
+static inline void insert(Deflate *d, int p)
+{
+    if (p + MIN_MATCH > d->len) return;
+    unsigned h = hash3(d->buf + p);
+    d->prev[p] = d->head[h];
+    d->head[h] = p;
+}
+
+static int longest_match(Deflate *d, int p, int *dist)
+{
+    if (p + MIN_MATCH > d->len) return 0;
+    const unsigned char *b = d->buf;
+    int maxlen = d->len - p < MAX_MATCH ? d->len - p : MAX_MATCH;
+    int best = MIN_MATCH - 1, chain = MAX_CHAIN;
+    for (int c = d->head[hash3(b + p)]; c >= 0 && p - c <= WSIZE && chain--; c = d->prev[c]) {
+        if (b[c + best] != b[p + best] || b[c] != b[p] || b[c + 1] != b[p + 1]) continue;
+        int l = 2;
+        while (l < maxlen && b[c + l] == b[p + l]) l++;
+        if (l > best) {
+            best = l;
+            *dist = p - c;
+            if (l >= maxlen || l >= NICE_LEN) break;
+        }
+    }
+    return best >= MIN_MATCH ? best : 0;
+}
+
+static void add_sym(Deflate *d, int len, int dist)
+{
+    d->sym_len[d->nsym] = (unsigned short)len;
+    d->sym_dist[d->nsym] = (unsigned short)dist;
+    d->nsym++;
+}
+
+/* Matches the new bytes buf[start..len) against everything held, writes their blocks, then
+ * keeps the last WSIZE bytes as the next pass's history. */
+static void compress_pass(Deflate *d, int final)
+{
+    for (int i = 0; i < 1 << HASH_BITS; i++) d->head[i] = -1;
+    for (int p = 0; p < d->start; p++) insert(d, p);
+    d->nsym = 0;
+    int p = d->start, block_raw = d->start;
+    int cached_at = -1, cached_len = 0, cached_dist = 0;
+    int wrote_final = 0;
+    while (p < d->len) {
+        int dist = 0, l;
+        if (cached_at == p) { l = cached_len; dist = cached_dist; }
+        else l = longest_match(d, p, &dist);
+        insert(d, p);
+        if (l && l < LAZY_LEN && p + 1 < d->len) {
+            int d2 = 0, l2 = longest_match(d, p + 1, &d2);
+            cached_at = p + 1; cached_len = l2; cached_dist = d2;
+            if (l2 > l) l = 0;
+        }
+        if (l) {
+            add_sym(d, l, dist);
+            for (int k = 1; k < l; k++) insert(d, p + k);
+            p += l;
+        } else {
+            add_sym(d, d->buf[p], 0);
+            p++;
+        }
+        if (d->nsym >= BLOCK_SYMS) {
+            int last = final && p >= d->len;
+            write_block(d, 0, d->nsym, block_raw, p, last);
+            wrote_final |= last;
+            d->nsym = 0; block_raw = p;
+        }
+    }
+    if (d->nsym > 0) {
+        write_block(d, 0, d->nsym, block_raw, p, final);
+        d->nsym = 0;
+        wrote_final |= final;
+    }
+    if (final && !wrote_final) {          /* nothing left to carry the final bit */
+        put_bits(d, 1, 1);
+        put_bits(d, 1, 2);
+        put_bits(d, 0, 7);                /* end of block, fixed code 0000000 */
+    }
+    int keep = d->len < WSIZE ? d->len : WSIZE;
+    memmove(d->buf, d->buf + d->len - keep, (size_t)keep);
+    d->len = d->start = keep;
+}
+
+Deflate *deflate_new(DeflateEmit emit, void *ctx)
+{
+    init_tables();
+    Deflate *d = calloc(1, sizeof *d);
+    if (!d) return NULL;
+    d->emit = emit;
+    d->ctx = ctx;
+    d->adler = 1;
+    d->buf = calloc(BUFCAP, 1);
+    d->head = malloc(sizeof(int) << HASH_BITS);
+    d->prev = malloc(sizeof(int) * BUFCAP);
+    d->sym_len = malloc(sizeof(unsigned short) * BLOCK_SYMS);
+    d->sym_dist = malloc(sizeof(unsigned short) * BLOCK_SYMS);
+    if (!d->buf || !d->head || !d->prev || !d->sym_len || !d->sym_dist) {
+        deflate_free(d);
+        return NULL;
+    }
+    return d;
+}
+
+void deflate_free(Deflate *d)
+{
+    if (!d) return;
+    free(d->buf); free(d->head); free(d->prev);
+    free(d->sym_len); free(d->sym_dist); free(d->out);
+    free(d);
+}
+
+static void start_stream(Deflate *d)
+{
+    if (d->started) return;
+    d->started = 1;
+    out_byte(d, 0x78);      /* deflate, 32 KiB window */
+    out_byte(d, 0x9C);      /* default level; (0x789C % 31) == 0 */
+}
+
+int deflate_feed(Deflate *d, const unsigned char *p, size_t n)
+{
+    start_stream(d);
+    d->adler = adler32_update(d->adler, p, n);
+    while (n && !d->error) {
+        size_t room = (size_t)(BUFCAP - d->len);
+        size_t k = n < room ? n : room;
+        memcpy(d->buf + d->len, p, k);
+        d->len += (int)k;
+        p += k; n -= k;
+        if (d->len == BUFCAP) compress_pass(d, 0);
+    }
+    return d->error;
+}
+
+int deflate_finish(Deflate *d)
+{
+    start_stream(d);
+    if (d->finished) return d->error;
+    d->finished = 1;
+    compress_pass(d, 1);
+    align_byte(d);
+    for (int s = 24; s >= 0; s -= 8) out_byte(d, (unsigned char)(d->adler >> s));
+    flush_out(d, 1);
+    return d->error;
+}
+
+typedef struct { unsigned char *p; size_t n, cap; } MemOut;
+
+static int mem_emit(void *ctx, const unsigned char *p, size_t n)
+{
+    MemOut *m = ctx;
+    if (m->n + n > m->cap) {
+        size_t cap = m->cap ? m->cap : 1024;
+        while (cap < m->n + n) cap *= 2;
+        unsigned char *q = realloc(m->p, cap);
+        if (!q) return GEOM_ENOMEM;
+        m->p = q; m->cap = cap;
+    }
+    memcpy(m->p + m->n, p, n);
+    m->n += n;
+    return 0;
+}
+
+int zlib_compress(const unsigned char *in, size_t n, unsigned char **out, size_t *outn)
+{
+    MemOut m = {0};
+    Deflate *d = deflate_new(mem_emit, &m);
+    if (!d) return geom_fail(GEOM_ENOMEM, "zlib_compress: out of memory");
+    int e = deflate_feed(d, in, n);
+    if (!e) e = deflate_finish(d);
+    deflate_free(d);
+    if (e) { free(m.p); return geom_fail(e, "zlib_compress: out of memory"); }
+    *out = m.p;
+    *outn = m.n;
+    return 0;
+}
+
+/* ----- image files ---------------------------------------------------------------------- */
+
+struct ImageFile {
+    AtomicFile af;
+    const char *who;
+    int ppm, width, height, rows;
+    Deflate *z;
+    unsigned char *prior, *cand;   /* previous row; 5 candidate filtered rows */
+    int error;
+};
+
+static void put32(unsigned char *p, uint32_t v)
+{
+    p[0] = (unsigned char)(v >> 24); p[1] = (unsigned char)(v >> 16);
+    p[2] = (unsigned char)(v >> 8); p[3] = (unsigned char)v;
+}
+
+static int write_chunk(ImageFile *im, const char *type, const unsigned char *data, size_t n)
+{
+    unsigned char h[8];
+    put32(h, (uint32_t)n);
+    memcpy(h + 4, type, 4);
+    uint32_t crc = crc32_update(0, h + 4, 4);
+    crc = crc32_update(crc, data, n);
+    unsigned char t[4];
+    put32(t, crc);
+    int e = atomic_write(&im->af, h, 8, im->who);
+    if (!e) e = atomic_write(&im->af, data, n, im->who);
+    if (!e) e = atomic_write(&im->af, t, 4, im->who);
+    return e;
+}
+
+static int idat_emit(void *ctx, const unsigned char *p, size_t n)
+{
+    return write_chunk(ctx, "IDAT", p, n);
+}
+
+int image_is_ppm(const char *path)
+{
+    size_t n = strlen(path);
+    if (n < 4) return 0;
+    const char *e = path + n - 4;
+    return e[0] == '.' && tolower((unsigned char)e[1]) == 'p' &&
+           tolower((unsigned char)e[2]) == 'p' && tolower((unsigned char)e[3]) == 'm';
+}
+
+void image_abort(ImageFile *im)
+{
+    if (!im) return;
+    atomic_abort(&im->af);
+    deflate_free(im->z);
+    free(im->prior);
+    free(im->cand);
+    free(im);
+}
+
+int image_begin(ImageFile **out, const char *path, int width, int height, const char *who)
+{
+    *out = NULL;
+    if (width < 1 || height < 1 || width > 65535 || height > 65535)
+        return geom_fail(GEOM_EINVAL, "%s: image size %dx%d out of range", who, width, height);
+    ImageFile *im = calloc(1, sizeof *im);
+    if (!im) return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+    im->who = who;
+    im->ppm = image_is_ppm(path);
+    im->width = width;
+    im->height = height;
+    if (!im->ppm) {
+        size_t rb = (size_t)width * 3 + 1;
+        im->prior = calloc(rb, 1);
+        im->cand = calloc(rb * 5, 1);
+        im->z = deflate_new(idat_emit, im);
+        if (!im->prior || !im->cand || !im->z) {
+            deflate_free(im->z); free(im->prior); free(im->cand); free(im);
+            return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+        }
+    }
+    int e = atomic_open(&im->af, path, who);
+    if (e) {
+        deflate_free(im->z); free(im->prior); free(im->cand); free(im);
+        return e;
+    }
+    if (im->ppm) {
+        char h[64];
+        int n = snprintf(h, sizeof h, "P6\n%d %d\n255\n", width, height);
+        e = atomic_write(&im->af, h, (size_t)n, who);
+    } else {
+        static const unsigned char sig[8] = {137, 80, 78, 71, 13, 10, 26, 10};
+        unsigned char ihdr[13];
+        put32(ihdr, (uint32_t)width);
+        put32(ihdr + 4, (uint32_t)height);
+        ihdr[8] = 8;      /* bits per sample */
+        ihdr[9] = 2;      /* RGB */
+        ihdr[10] = ihdr[11] = ihdr[12] = 0;   /* deflate, adaptive filters, no interlace */
+        e = atomic_write(&im->af, sig, 8, who);
+        if (!e) e = write_chunk(im, "IHDR", ihdr, 13);
+    }
+    if (e) { image_abort(im); return e; }
+    *out = im;
+    return 0;
+}
+
+static int paeth(int a, int b, int c)
+{
+    int p = a + b - c, pa = abs(p - a), pb = abs(p - b), pc = abs(p - c);
+    return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+}
+
+/* Filters the row five ways and keeps the one with the least sum of |byte as signed|, the
+ * usual heuristic: small residues compress best. */
+static const unsigned char *filter_row(ImageFile *im, const unsigned char *row)
+{
+    size_t n = (size_t)im->width * 3, rb = n + 1;
+    const unsigned char *up = im->prior + 1;
+    unsigned long best_sum = (unsigned long)-1;
+    int best = 0;
+    for (int t = 0; t < 5; t++) {
+        unsigned char *o = im->cand + rb * (size_t)t;
+        o[0] = (unsigned char)t;
+        unsigned long sum = 0;
+        for (size_t i = 0; i < n; i++) {
+            int a = i >= 3 ? row[i - 3] : 0, b = up[i], c = i >= 3 ? up[i - 3] : 0, pred;
+            switch (t) {
+            case 0: pred = 0; break;
+            case 1: pred = a; break;
+            case 2: pred = b; break;
+            case 3: pred = (a + b) >> 1; break;
+            default: pred = paeth(a, b, c); break;
+            }
+            unsigned char v = (unsigned char)(row[i] - pred);
+            o[i + 1] = v;
+            sum += v < 128 ? v : 256 - v;
+        }
+        if (sum < best_sum) { best_sum = sum; best = t; }
+    }
+    return im->cand + rb * (size_t)best;
+}
+
+int image_row(ImageFile *im, const unsigned char *rgb)
+{
+    if (im->error) return im->error;
+    if (im->rows >= im->height)
+        return im->error = geom_fail(GEOM_EINVAL, "%s: more rows than the height", im->who);
+    size_t n = (size_t)im->width * 3;
+    int e;
+    if (im->ppm) {
+        e = atomic_write(&im->af, rgb, n, im->who);
+    } else {
+        const unsigned char *f = filter_row(im, rgb);
+        e = deflate_feed(im->z, f, n + 1);
+        if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);
+        memcpy(im->prior + 1, rgb, n);
+    }
+    im->rows++;
+    return im->error = e;
+}
+
+int image_end(ImageFile *im)
+{
+    int e = im->error;
+    if (!e && im->rows != im->height)
+        e = geom_fail(GEOM_EINVAL, "%s: %d rows written of %d", im->who, im->rows, im->height);
+    if (!e && !im->ppm) {
+        e = deflate_finish(im->z);
+        if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);
+        if (!e) e = write_chunk(im, "IEND", NULL, 0);
+    }
+    if (e) { image_abort(im); return e; }
+    e = atomic_commit(&im->af, im->who);
+    deflate_free(im->z);
+    free(im->prior);
+    free(im->cand);
+    free(im);
+    return e;
+}
+
+int image_write(const char *path, int width, int height, const unsigned char *rgb,
+                const char *who)
+{
+    ImageFile *im;
+    int e = image_begin(&im, path, width, height, who);
+    if (e) return e;
+    for (int y = 0; y < height && !e; y++)
+        e = image_row(im, rgb + (size_t)y * (size_t)width * 3);
+    if (e) { image_abort(im); return e; }
+    return image_end(im);
+}

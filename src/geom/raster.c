@@ -1,0 +1,810 @@
+/* raster.c — the picture of a mesh: faces fan-triangulated and rasterized into a z-buffer
+ * with exact integer edge functions (a top-left fill rule, so neighbouring triangles
+ * neither overlap nor leave cracks), shading deferred to one pass per visible sample, then
+ * lines, then a box filter down to pixels. The image is made in bands of rows, so memory
+ * stays bounded at any size, and each band goes straight to the file. */
+#include "geom/raster.h"
+#include "geom/png.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SUB 256                     /* fixed point: 8 bits below a sample */
+#define GUARD 2097152.0             /* samples outside the picture drawn without clipping */
+#define BAND_SAMPLES (1 << 22)      /* samples held at once (about 21 bytes each) */
+#define BACK_BIT (1 << 30)
+
+typedef int (*RowSink)(void *ctx, const unsigned char *rgb);
+
+typedef struct Scene {
+    const Mesh *m;
+    const RenderOptions *o;
+    Camera cam;
+    int S, SW, SH;                  /* samples per pixel axis; the sample grid */
+    double sf, scx, scy;            /* focal and centre on the sample grid */
+    int depth_only;
+    /* per vertex */
+    int32_t *X, *Y;                 /* fixed-point sample positions */
+    float *K, *Q;                   /* depth key (larger = nearer, affine on the screen) and
+                                       perspective weight (1/depth; 1 for orthographic) */
+    unsigned char *simple;          /* in front of the near plane and inside the guard band */
+    float *N, *FN, *C;              /* vertex normals, face normals, vertex colours (linear) */
+    /* the band */
+    int by0, by1;
+    float *zb, *b1, *b2;
+    int32_t *fid, *tri;
+    unsigned char *line;
+    /* shading */
+    float L1[3], L2[3], H1[3];
+    float bg[3], linec[5][3], linea[5];
+    double bias;
+} Scene;
+
+static const double palette[8][3] = {
+    {0.85, 0.68, 0.56}, {0.55, 0.70, 0.85}, {0.62, 0.80, 0.55}, {0.90, 0.80, 0.45},
+    {0.80, 0.55, 0.70}, {0.50, 0.78, 0.76}, {0.88, 0.58, 0.45}, {0.70, 0.65, 0.88}};
+
+static double srgb_to_linear(double c)
+{
+    return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+}
+
+static double linear_to_srgb(double c)
+{
+    return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1 / 2.4) - 0.055;
+}
+
+static int64_t floor_div(int64_t a, int64_t b)
+{
+    int64_t q = a / b;
+    return (a % b != 0 && (a < 0) != (b < 0)) ? q - 1 : q;
+}
+
+double render_depth_bias(const Camera *c)
+{
+    return 0.006 * c->scale;
+}
+
+/* ----- vertex data ---------------------------------------------------------------------- */
+
+static void project_view(const Scene *s, const double v[3], double *sx, double *sy, float *k,
+                         float *q)
+{
+    if (s->cam.ortho) {
+        *sx = s->scx + s->sf * v[0];
+        *sy = s->scy - s->sf * v[1];
+        *k = (float)-v[2];
+        *q = 1;
+    } else {
+        *sx = s->scx + s->sf * v[0] / v[2];
+        *sy = s->scy - s->sf * v[1] / v[2];
+        *k = *q = (float)(1 / v[2]);
+    }
+}
+
+static int32_t fixed(double x) { return (int32_t)floor(x * SUB + 0.5); }
+
+static int inside_guard(const Scene *s, double sx, double sy)
+{
+    return sx >= -GUARD && sx <= s->SW + GUARD && sy >= -GUARD && sy <= s->SH + GUARD;
+}
+
+static void project_vertices(Scene *s)
+{
+    const Mesh *m = s->m;
+    for (int v = 0; v < m->nv; v++) {
+        double cv[3], sx, sy;
+        camera_to_view(&s->cam, m->xyz + 3 * v, cv);
+        s->simple[v] = 0;
+        s->X[v] = s->Y[v] = 0;
+        s->K[v] = s->Q[v] = 0;
+        if (!s->cam.ortho && cv[2] < s->cam.near) continue;
+        project_view(s, cv, &sx, &sy, &s->K[v], &s->Q[v]);
+        if (!inside_guard(s, sx, sy)) continue;
+        s->X[v] = fixed(sx);
+        s->Y[v] = fixed(sy);
+        s->simple[v] = 1;
+    }
+}
+
+/* Vertex normals: the sum of the area-weighted (Newell) normals of every face around the
+ * vertex, whatever part the faces belong to. A glued seam is one smooth surface, and its
+ * vertices are shared by faces of both parts, so averaging across the seam is what keeps it
+ * smooth; parts differ in colour only. */
+static void compute_normals(Scene *s)
+{
+    const Mesh *m = s->m;
+    double *acc = calloc((size_t)m->nv * 3 + 1, sizeof *acc);
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int n = MESH_DEGREE(m, f);
+        double nx = 0, ny = 0, nz = 0;
+        for (int i = 0; i < n; i++) {
+            const double *a = m->xyz + 3 * fv[i], *b = m->xyz + 3 * fv[(i + 1) % n];
+            nx += (a[1] - b[1]) * (a[2] + b[2]);
+            ny += (a[2] - b[2]) * (a[0] + b[0]);
+            nz += (a[0] - b[0]) * (a[1] + b[1]);
+        }
+        double l = sqrt(nx * nx + ny * ny + nz * nz);
+        float *fn = s->FN + 3 * f;
+        if (l > 0) { fn[0] = (float)(nx / l); fn[1] = (float)(ny / l); fn[2] = (float)(nz / l); }
+        else { fn[0] = (float)s->cam.back[0]; fn[1] = (float)s->cam.back[1]; fn[2] = (float)s->cam.back[2]; }
+        if (acc)
+            for (int i = 0; i < n; i++) {
+                double *p = acc + 3 * fv[i];
+                p[0] += nx; p[1] += ny; p[2] += nz;
+            }
+    }
+    for (int v = 0; v < m->nv; v++) {
+        double *p = acc ? acc + 3 * v : NULL;
+        double l = p ? sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) : 0;
+        float *n = s->N + 3 * v;
+        if (l > 0) { n[0] = (float)(p[0] / l); n[1] = (float)(p[1] / l); n[2] = (float)(p[2] / l); }
+        else { n[0] = (float)s->cam.back[0]; n[1] = (float)s->cam.back[1]; n[2] = (float)s->cam.back[2]; }
+    }
+    free(acc);
+}
+
+static void part_color(const RenderOptions *o, int p, double c[3])
+{
+    const double *src = o->color;
+    if (o->part_colors && p < o->npart_colors) src = o->part_colors + 3 * p;
+    else if (!o->part_colors && o->palette) src = palette[p % 8];
+    for (int k = 0; k < 3; k++) c[k] = srgb_to_linear(src[k]);
+}
+
+/* Vertex colours from parts. A joint ring's vertices belong to no part; they take the mean
+ * colour of their part neighbours, so the colour changes smoothly across a joint. */
+static int compute_colors(Scene *s)
+{
+    const Mesh *m = s->m;
+    const RenderOptions *o = s->o;
+    double base[3], cache[64][3];
+    int cached[64] = {0}, joints = 0;
+    part_color(o, 0, base);
+    for (int v = 0; v < m->nv; v++) {
+        int p = m->vpart ? m->vpart[v] : 0;
+        double c[3];
+        if (p < 0) { joints = 1; c[0] = base[0]; c[1] = base[1]; c[2] = base[2]; }
+        else if (p < 64) {
+            if (!cached[p]) { part_color(o, p, cache[p]); cached[p] = 1; }
+            memcpy(c, cache[p], sizeof c);
+        } else part_color(o, p, c);
+        for (int k = 0; k < 3; k++) s->C[3 * v + k] = (float)c[k];
+    }
+    if (!joints) return 0;
+    double *acc = calloc((size_t)m->nv * 4, sizeof *acc);
+    if (!acc) return GEOM_ENOMEM;
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int n = MESH_DEGREE(m, f);
+        for (int i = 0; i < n; i++) {
+            if (m->vpart[fv[i]] >= 0) continue;
+            for (int j = 0; j < n; j++) {
+                if (m->vpart[fv[j]] < 0) continue;
+                double *a = acc + 4 * fv[i];
+                for (int k = 0; k < 3; k++) a[k] += s->C[3 * fv[j] + k];
+                a[3] += 1;
+            }
+        }
+    }
+    for (int v = 0; v < m->nv; v++)
+        if (m->vpart[v] < 0 && acc[4 * v + 3] > 0)
+            for (int k = 0; k < 3; k++) s->C[3 * v + k] = (float)(acc[4 * v + k] / acc[4 * v + 3]);
+    free(acc);
+    return 0;
+}
+
+static void normalize3(float *v)
+{
+    float l = sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (l > 0) { v[0] /= l; v[1] /= l; v[2] /= l; }
+}
+
+/* Lights move with the camera, so every view is lit alike: a key light from the upper left
+ * in front, a weaker fill from the right, the viewer far away for the highlight. */
+static void setup_lights(Scene *s)
+{
+    const Camera *c = &s->cam;
+    for (int k = 0; k < 3; k++) {
+        s->L1[k] = (float)(-0.50 * c->right[k] + 0.60 * c->up[k] + 0.65 * c->back[k]);
+        s->L2[k] = (float)(0.65 * c->right[k] - 0.10 * c->up[k] + 0.75 * c->back[k]);
+    }
+    normalize3(s->L1);
+    normalize3(s->L2);
+    for (int k = 0; k < 3; k++) s->H1[k] = s->L1[k] + (float)c->back[k];
+    normalize3(s->H1);
+    const RenderOptions *o = s->o;
+    for (int k = 0; k < 3; k++) {
+        s->bg[k] = (float)srgb_to_linear(o->background[k]);
+        /* codes: 1 wire hidden, 2 overlay hidden, 3 wire visible, 4 overlay visible */
+        s->linec[1][k] = s->linec[3][k] = (float)srgb_to_linear(o->line_color[k]);
+        s->linec[2][k] = s->linec[4][k] = (float)srgb_to_linear(o->overlay_color[k]);
+        s->linec[0][k] = 0;
+    }
+    s->linea[0] = 0;
+    s->linea[1] = s->linea[2] = 0.28f;
+    s->linea[3] = s->linea[4] = 1.0f;
+}
+
+/* ----- triangles ------------------------------------------------------------------------ */
+
+/* Rasterizes one triangle of face FACE (fan triangle K) into the band. B, when given, maps
+ * the triangle's corners to barycentric coordinates of the unclipped fan triangle. */
+static void raster_tri(Scene *s, const int32_t *X, const int32_t *Y, const float *K,
+                       const float *Q, int32_t face, int32_t k, const float (*B)[3])
+{
+    int64_t x0 = X[0], y0 = Y[0], x1 = X[1], y1 = Y[1], x2 = X[2], y2 = Y[2];
+    int64_t area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
+    if (area == 0) return;
+    int64_t minx = x0 < x1 ? x0 : x1, maxx = x0 > x1 ? x0 : x1;
+    int64_t miny = y0 < y1 ? y0 : y1, maxy = y0 > y1 ? y0 : y1;
+    if (x2 < minx) minx = x2;
+    if (x2 > maxx) maxx = x2;
+    if (y2 < miny) miny = y2;
+    if (y2 > maxy) maxy = y2;
+    int64_t i0 = floor_div(minx - SUB / 2 + SUB - 1, SUB), i1 = floor_div(maxx - SUB / 2, SUB);
+    int64_t j0 = floor_div(miny - SUB / 2 + SUB - 1, SUB), j1 = floor_div(maxy - SUB / 2, SUB);
+    if (i0 < 0) i0 = 0;
+    if (i1 > s->SW - 1) i1 = s->SW - 1;
+    if (j0 < s->by0) j0 = s->by0;
+    if (j1 > s->by1 - 1) j1 = s->by1 - 1;
+    if (i0 > i1 || j0 > j1) return;
+
+    /* w_i = A_i x + B_i y + C_i, the edge opposite corner i, equal to area at corner i */
+    const int64_t xs[3] = {x0, x1, x2}, ys[3] = {y0, y1, y2};
+    int64_t A[3], Bq[3], C[3];
+    for (int e = 0; e < 3; e++) {
+        int a = (e + 1) % 3, b = (e + 2) % 3;
+        A[e] = ys[a] - ys[b];
+        Bq[e] = xs[b] - xs[a];
+        C[e] = ys[b] * xs[a] - xs[b] * ys[a];
+    }
+    /* a triangle seen from outside (counter-clockwise) has negative area on this y-down grid */
+    int back = area > 0;
+    if (area < 0) {
+        area = -area;
+        for (int e = 0; e < 3; e++) { A[e] = -A[e]; Bq[e] = -Bq[e]; C[e] = -C[e]; }
+    }
+    /* top-left rule: a sample on an edge belongs to the one triangle whose edge normal
+     * points this way, so a shared edge is drawn exactly once */
+    for (int e = 0; e < 3; e++)
+        if (!(A[e] > 0 || (A[e] == 0 && Bq[e] > 0))) C[e] -= 1;
+
+    const float inv = 1.0f / (float)area;
+    const float k0 = K[0], dk1 = K[1] - K[0], dk2 = K[2] - K[0];
+    const int32_t tk = k | (back ? BACK_BIT : 0);
+    const int64_t px0 = i0 * SUB + SUB / 2;
+    const int64_t s0 = A[0] * SUB, s1 = A[1] * SUB, s2 = A[2] * SUB;   /* one sample right */
+    for (int64_t j = j0; j <= j1; j++) {
+        int64_t py = j * SUB + SUB / 2;
+        int64_t w0 = A[0] * px0 + Bq[0] * py + C[0];
+        int64_t w1 = A[1] * px0 + Bq[1] * py + C[1];
+        int64_t w2 = A[2] * px0 + Bq[2] * py + C[2];
+        size_t row = (size_t)(j - s->by0) * (size_t)s->SW;
+        for (int64_t i = i0; i <= i1; i++, w0 += s0, w1 += s1, w2 += s2) {
+            if ((w0 | w1 | w2) < 0) continue;
+            float l1 = (float)w1 * inv, l2 = (float)w2 * inv;
+            float key = k0 + l1 * dk1 + l2 * dk2;
+            size_t idx = row + (size_t)i;
+            if (!(key > s->zb[idx])) continue;
+            s->zb[idx] = key;
+            if (s->depth_only) continue;
+            float l0 = 1 - l1 - l2;
+            float q0 = Q[0] * l0, q1 = Q[1] * l1, q2 = Q[2] * l2, qs = q0 + q1 + q2;
+            float m0 = q0 / qs, m1 = q1 / qs, m2 = q2 / qs;
+            if (B) {
+                float n1 = m0 * B[0][1] + m1 * B[1][1] + m2 * B[2][1];
+                float n2 = m0 * B[0][2] + m1 * B[1][2] + m2 * B[2][2];
+                m1 = n1; m2 = n2;
+            }
+            s->fid[idx] = face;
+            s->tri[idx] = tk;
+            s->b1[idx] = m1;
+            s->b2[idx] = m2;
+        }
+    }
+}
+
+/* A triangle with a corner behind the near plane or far outside the picture: clipped in
+ * camera space against the near plane and the guard band, then drawn as a fan whose corners
+ * remember where they lie in the original triangle. */
+typedef struct { double v[3]; float b[3]; } ClipVert;
+
+static int clip_plane(const ClipVert *in, int n, ClipVert *out, const double pl[4])
+{
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+        const ClipVert *a = &in[i], *b = &in[(i + 1) % n];
+        double da = pl[0] * a->v[0] + pl[1] * a->v[1] + pl[2] * a->v[2] + pl[3];
+        double db = pl[0] * b->v[0] + pl[1] * b->v[1] + pl[2] * b->v[2] + pl[3];
+        if (da >= 0) out[m++] = *a;
+        if ((da >= 0) != (db >= 0)) {
+            double t = da / (da - db);
+            ClipVert *c = &out[m++];
+            for (int k = 0; k < 3; k++) {
+                c->v[k] = a->v[k] + t * (b->v[k] - a->v[k]);
+                c->b[k] = (float)(a->b[k] + t * (b->b[k] - a->b[k]));
+            }
+        }
+    }
+    return m;
+}
+
+static void clip_tri(Scene *s, const int *vi, int32_t face, int32_t k)
+{
+    ClipVert buf[2][16];
+    int n = 3;
+    for (int i = 0; i < 3; i++) {
+        camera_to_view(&s->cam, s->m->xyz + 3 * vi[i], buf[0][i].v);
+        for (int j = 0; j < 3; j++) buf[0][i].b[j] = i == j;
+    }
+    /* inside >= 0: near plane, then sx >= -G, sx <= SW+G, sy >= -G, sy <= SH+G */
+    double planes[5][4];
+    int np = 0;
+    double g = GUARD * 0.5, f = s->sf;
+    if (s->cam.ortho) {
+        double px[4][4] = {{f, 0, 0, s->scx + g}, {-f, 0, 0, s->SW + g - s->scx},
+                           {0, -f, 0, s->scy + g}, {0, f, 0, s->SH + g - s->scy}};
+        memcpy(planes, px, sizeof px);
+        np = 4;
+    } else {
+        double pp[5][4] = {{0, 0, 1, -s->cam.near}, {f, 0, s->scx + g, 0},
+                           {-f, 0, s->SW + g - s->scx, 0}, {0, -f, s->scy + g, 0},
+                           {0, f, s->SH + g - s->scy, 0}};
+        memcpy(planes, pp, sizeof pp);
+        np = 5;
+    }
+    int cur = 0;
+    for (int p = 0; p < np && n >= 3; p++) {
+        n = clip_plane(buf[cur], n, buf[1 - cur], planes[p]);
+        cur = 1 - cur;
+    }
+    if (n < 3) return;
+    int32_t X[16], Y[16];
+    float Kv[16], Qv[16];
+    for (int i = 0; i < n; i++) {
+        double sx, sy;
+        project_view(s, buf[cur][i].v, &sx, &sy, &Kv[i], &Qv[i]);
+        X[i] = fixed(sx);
+        Y[i] = fixed(sy);
+    }
+    for (int i = 1; i + 1 < n; i++) {
+        int c[3] = {0, i, i + 1};
+        int32_t tx[3], ty[3];
+        float tkk[3], tq[3], tb[3][3];
+        for (int j = 0; j < 3; j++) {
+            tx[j] = X[c[j]]; ty[j] = Y[c[j]]; tkk[j] = Kv[c[j]]; tq[j] = Qv[c[j]];
+            memcpy(tb[j], buf[cur][c[j]].b, sizeof tb[j]);
+        }
+        raster_tri(s, tx, ty, tkk, tq, face, k, (const float (*)[3])tb);
+    }
+}
+
+static void raster_faces(Scene *s)
+{
+    const Mesh *m = s->m;
+    int64_t band_lo = (int64_t)s->by0 * SUB - SUB, band_hi = (int64_t)s->by1 * SUB + SUB;
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int n = MESH_DEGREE(m, f);
+        int a = fv[0];
+        for (int k = 0; k + 2 < n; k++) {
+            int vi[3] = {a, fv[k + 1], fv[k + 2]};
+            if (!(s->simple[vi[0]] && s->simple[vi[1]] && s->simple[vi[2]])) {
+                clip_tri(s, vi, f, k);
+                continue;
+            }
+            int32_t X[3] = {s->X[vi[0]], s->X[vi[1]], s->X[vi[2]]};
+            int32_t Y[3] = {s->Y[vi[0]], s->Y[vi[1]], s->Y[vi[2]]};
+            if ((Y[0] < band_lo && Y[1] < band_lo && Y[2] < band_lo) ||
+                (Y[0] > band_hi && Y[1] > band_hi && Y[2] > band_hi))
+                continue;
+            float K[3] = {s->K[vi[0]], s->K[vi[1]], s->K[vi[2]]};
+            float Q[3] = {s->Q[vi[0]], s->Q[vi[1]], s->Q[vi[2]]};
+            raster_tri(s, X, Y, K, Q, f, k, NULL);
+        }
+    }
+}
+
+/* ----- lines ---------------------------------------------------------------------------- */
+
+static double key_depth(const Scene *s, double key)
+{
+    return s->cam.ortho ? -key : 1 / key;
+}
+
+static void plot(Scene *s, int64_t i, int64_t j, double key, unsigned char vis, unsigned char hid)
+{
+    if (i < 0 || i >= s->SW || j < s->by0 || j >= s->by1) return;
+    size_t idx = (size_t)(j - s->by0) * (size_t)s->SW + (size_t)i;
+    float z = s->zb[idx];
+    unsigned char code = vis;
+    if (z != -HUGE_VALF && key_depth(s, key) > key_depth(s, z) + s->bias) code = hid;
+    if (code > s->line[idx]) s->line[idx] = code;
+}
+
+/* One segment between camera-space points, HW samples either side of its axis, with square
+ * caps so that segments meet without notches. */
+static void draw_segment(Scene *s, const double *pa, const double *pb, double hw,
+                         unsigned char vis, unsigned char hid)
+{
+    double a[3], b[3];
+    memcpy(a, pa, sizeof a);
+    memcpy(b, pb, sizeof b);
+    if (!s->cam.ortho) {
+        double nr = s->cam.near;
+        if (a[2] < nr && b[2] < nr) return;
+        if (a[2] < nr || b[2] < nr) {
+            double t = (nr - a[2]) / (b[2] - a[2]);
+            double c[3];
+            for (int k = 0; k < 3; k++) c[k] = a[k] + t * (b[k] - a[k]);
+            if (a[2] < nr) memcpy(a, c, sizeof a); else memcpy(b, c, sizeof b);
+        }
+    }
+    double x0, y0, x1, y1;
+    float fk0, fk1, q;
+    project_view(s, a, &x0, &y0, &fk0, &q);
+    project_view(s, b, &x1, &y1, &fk1, &q);
+    double k0 = fk0, k1 = fk1;
+    /* clip to the band (grown by the half width) in screen space: the key is affine there */
+    double lo[2] = {-hw - 2, s->by0 - hw - 2}, hi[2] = {s->SW + hw + 2, s->by1 + hw + 2};
+    double t0 = 0, t1 = 1, d[2] = {x1 - x0, y1 - y0}, p0[2] = {x0, y0};
+    for (int ax = 0; ax < 2; ax++) {
+        if (d[ax] == 0) {
+            if (p0[ax] < lo[ax] || p0[ax] > hi[ax]) return;
+            continue;
+        }
+        double ta = (lo[ax] - p0[ax]) / d[ax], tb = (hi[ax] - p0[ax]) / d[ax];
+        if (ta > tb) { double t = ta; ta = tb; tb = t; }
+        if (ta > t0) t0 = ta;
+        if (tb < t1) t1 = tb;
+        if (t0 > t1) return;
+    }
+    double cx0 = x0 + t0 * d[0], cy0 = y0 + t0 * d[1], cx1 = x0 + t1 * d[0], cy1 = y0 + t1 * d[1];
+    double ck0 = k0 + t0 * (k1 - k0), ck1 = k0 + t1 * (k1 - k0);
+    /* caps only at the real ends */
+    double len = hypot(d[0], d[1]);
+    double cap0 = t0 == 0 ? hw : 0, cap1 = t1 == 1 ? hw : 0;
+    double dx = cx1 - cx0, dy = cy1 - cy0;
+    if (len < 1e-9) {
+        for (int64_t j = (int64_t)ceil(cy0 - hw - 0.5); j <= (int64_t)floor(cy0 + hw - 0.5); j++)
+            for (int64_t i = (int64_t)ceil(cx0 - hw - 0.5); i <= (int64_t)floor(cx0 + hw - 0.5); i++)
+                plot(s, i, j, ck0, vis, hid);
+        return;
+    }
+    int xmajor = fabs(dx) >= fabs(dy);
+    double ux = d[0] / len, uy = d[1] / len;
+    double sx0 = cx0 - cap0 * ux, sy0 = cy0 - cap0 * uy, sx1 = cx1 + cap1 * ux, sy1 = cy1 + cap1 * uy;
+    double ma0 = xmajor ? sx0 : sy0, ma1 = xmajor ? sx1 : sy1;
+    double mi0 = xmajor ? sy0 : sx0, mi1 = xmajor ? sy1 : sx1;
+    if (ma0 > ma1) {
+        double t = ma0; ma0 = ma1; ma1 = t;
+        t = mi0; mi0 = mi1; mi1 = t;
+    }
+    double major_len = ma1 - ma0;
+    double slope = major_len > 0 ? (mi1 - mi0) / major_len : 0;
+    double hwm = hw * sqrt(1 + slope * slope);
+    int64_t lo_m = (int64_t)ceil(ma0 - 0.5), hi_m = (int64_t)floor(ma1 - 0.5);
+    int64_t lim = xmajor ? s->SW : s->by1;
+    int64_t low = xmajor ? 0 : s->by0;
+    if (lo_m < low) lo_m = low;
+    if (hi_m > lim - 1) hi_m = lim - 1;
+    double kd = ck1 - ck0, seg = xmajor ? dx : dy, start = xmajor ? cx0 : cy0;
+    for (int64_t u = lo_m; u <= hi_m; u++) {
+        double c = u + 0.5;
+        double mc = mi0 + slope * (c - ma0);
+        double t = seg != 0 ? (c - start) / seg : 0;
+        if (t < 0) t = 0;
+        if (t > 1) t = 1;
+        double key = ck0 + t * kd;
+        int64_t v0 = (int64_t)ceil(mc - hwm - 0.5), v1 = (int64_t)floor(mc + hwm - 0.5);
+        for (int64_t v = v0; v <= v1; v++) {
+            if (xmajor) plot(s, u, v, key, vis, hid);
+            else plot(s, v, u, key, vis, hid);
+        }
+    }
+}
+
+static void draw_edges(Scene *s, const Mesh *m, const double *cv, double hw, unsigned char vis,
+                       unsigned char hid)
+{
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int n = MESH_DEGREE(m, f);
+        for (int i = 0; i < n; i++) {
+            int a = fv[i], b = fv[(i + 1) % n];
+            /* each edge of a closed mesh is met twice: drawn both times from its lower
+             * end it covers the same samples, and the line buffer keeps the maximum, so
+             * the second draw changes nothing (and an open edge, met once, is drawn) */
+            if (a > b) { int t = a; a = b; b = t; }
+            draw_segment(s, cv + 3 * a, cv + 3 * b, hw, vis, hid);
+        }
+    }
+}
+
+/* ----- shading -------------------------------------------------------------------------- */
+
+static inline void shade(const Scene *s, size_t idx, float out[3])
+{
+    const Mesh *m = s->m;
+    int f = s->fid[idx], tk = s->tri[idx], k = tk & (BACK_BIT - 1);
+    const int *fv = MESH_FACE(m, f);
+    int a = fv[0], b = fv[k + 1], c = fv[k + 2];
+    float m1 = s->b1[idx], m2 = s->b2[idx], m0 = 1 - m1 - m2;
+    float n[3];
+    if (s->o->flat) memcpy(n, s->FN + 3 * f, sizeof n);
+    else {
+        const float *na = s->N + 3 * a, *nb = s->N + 3 * b, *nc = s->N + 3 * c;
+        for (int i = 0; i < 3; i++) n[i] = m0 * na[i] + m1 * nb[i] + m2 * nc[i];
+        normalize3(n);
+    }
+    if (tk & BACK_BIT) { n[0] = -n[0]; n[1] = -n[1]; n[2] = -n[2]; }
+    float d1 = n[0] * s->L1[0] + n[1] * s->L1[1] + n[2] * s->L1[2];
+    float d2 = n[0] * s->L2[0] + n[1] * s->L2[1] + n[2] * s->L2[2];
+    float h = n[0] * s->H1[0] + n[1] * s->H1[1] + n[2] * s->H1[2];
+    if (d1 < 0) d1 = 0;
+    if (d2 < 0) d2 = 0;
+    if (h < 0) h = 0;
+    float h2 = h * h, h4 = h2 * h2, h8 = h4 * h4, h16 = h8 * h8, h32 = h16 * h16;
+    float light = 0.10f + 0.82f * d1 + 0.30f * d2, spec = 0.20f * h32;
+    const float *ca = s->C + 3 * a, *cb = s->C + 3 * b, *cc = s->C + 3 * c;
+    for (int i = 0; i < 3; i++)
+        out[i] = (m0 * ca[i] + m1 * cb[i] + m2 * cc[i]) * light + spec;
+}
+
+/* ----- the pass over bands -------------------------------------------------------------- */
+
+static void scene_free(Scene *s)
+{
+    free(s->X); free(s->Y); free(s->K); free(s->Q); free(s->simple);
+    free(s->N); free(s->FN); free(s->C);
+    free(s->zb); free(s->b1); free(s->b2); free(s->fid); free(s->tri); free(s->line);
+}
+
+static int scene_init(Scene *s, const Mesh *m, const RenderOptions *o, const Camera *cam,
+                      int samples, int depth_only, const char *who)
+{
+    memset(s, 0, sizeof *s);
+    s->m = m;
+    s->o = o;
+    s->cam = *cam;
+    s->S = samples;
+    s->SW = cam->width * samples;
+    s->SH = cam->height * samples;
+    s->sf = cam->focal * samples;
+    s->scx = cam->cx * samples;
+    s->scy = cam->cy * samples;
+    s->depth_only = depth_only;
+    s->bias = render_depth_bias(cam);
+    size_t nv = (size_t)m->nv + 1, nf = (size_t)m->nf + 1;
+    s->X = malloc(nv * sizeof *s->X);
+    s->Y = malloc(nv * sizeof *s->Y);
+    s->K = malloc(nv * sizeof *s->K);
+    s->Q = malloc(nv * sizeof *s->Q);
+    s->simple = malloc(nv);
+    int band = BAND_SAMPLES / s->SW;
+    band -= band % samples;
+    if (band < samples) band = samples;
+    if (band > s->SH) band = s->SH;
+    size_t bs = (size_t)band * (size_t)s->SW;
+    s->zb = malloc(bs * sizeof *s->zb);
+    int ok = s->X && s->Y && s->K && s->Q && s->simple && s->zb;
+    if (!depth_only) {
+        s->N = malloc(nv * 3 * sizeof *s->N);
+        s->FN = malloc(nf * 3 * sizeof *s->FN);
+        s->C = malloc(nv * 3 * sizeof *s->C);
+        s->b1 = malloc(bs * sizeof *s->b1);
+        s->b2 = malloc(bs * sizeof *s->b2);
+        s->fid = malloc(bs * sizeof *s->fid);
+        s->tri = malloc(bs * sizeof *s->tri);
+        s->line = malloc(bs);
+        ok = ok && s->N && s->FN && s->C && s->b1 && s->b2 && s->fid && s->tri && s->line;
+    }
+    if (!ok) {
+        scene_free(s);
+        return geom_fail(GEOM_ENOMEM, "%s: out of memory for a %dx%d picture", who, cam->width,
+                         cam->height);
+    }
+    s->by1 = band;      /* remembered as the band height until the first band starts */
+    project_vertices(s);
+    if (!depth_only) {
+        compute_normals(s);
+        if (compute_colors(s)) {
+            scene_free(s);
+            return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+        }
+        setup_lights(s);
+    }
+    return 0;
+}
+
+static void clear_band(Scene *s)
+{
+    size_t n = (size_t)(s->by1 - s->by0) * (size_t)s->SW;
+    for (size_t i = 0; i < n; i++) s->zb[i] = -HUGE_VALF;
+    if (!s->depth_only) {
+        memset(s->fid, 0xFF, n * sizeof *s->fid);
+        memset(s->line, 0, n);
+        /* never read where fid < 0, but cleared so that no byte depends on memory's past */
+        memset(s->tri, 0, n * sizeof *s->tri);
+        memset(s->b1, 0, n * sizeof *s->b1);
+        memset(s->b2, 0, n * sizeof *s->b2);
+    }
+}
+
+static double *view_coords(const Camera *c, const Mesh *m)
+{
+    double *cv = malloc(((size_t)m->nv * 3 + 1) * sizeof *cv);
+    if (cv)
+        for (int v = 0; v < m->nv; v++) camera_to_view(c, m->xyz + 3 * v, cv + 3 * v);
+    return cv;
+}
+
+static int render_run(const Mesh *m, const RenderOptions *o, RowSink sink, void *ctx,
+                      const char *who)
+{
+    Camera cam;
+    camera_fit(&cam, m, o);
+    Scene s;
+    int e = scene_init(&s, m, o, &cam, o->samples, 0, who);
+    if (e) return e;
+    int band = s.by1, S = s.S, W = o->width;
+    double *wire_cv = o->wireframe ? view_coords(&cam, m) : NULL;
+    double *over_cv = o->overlay ? view_coords(&cam, o->overlay) : NULL;
+    unsigned char *row = malloc((size_t)W * 3);
+    unsigned char *lut = malloc(65536);
+    if ((o->wireframe && !wire_cv) || (o->overlay && !over_cv) || !row || !lut) {
+        free(wire_cv); free(over_cv); free(row); free(lut); scene_free(&s);
+        return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+    }
+    for (int i = 0; i < 65536; i++) {
+        double v = linear_to_srgb(i / 65535.0);
+        lut[i] = (unsigned char)floor(v * 255 + 0.5);
+    }
+    double lw = o->line_width > 0 ? o->line_width : fmax(1.0, fmin(o->width, o->height) / 600.0);
+    double hw = 0.5 * lw * S;
+    const float inv = 1.0f / (float)(S * S);
+    for (s.by0 = 0; s.by0 < s.SH && !e; s.by0 += band) {
+        s.by1 = s.by0 + band < s.SH ? s.by0 + band : s.SH;
+        clear_band(&s);
+        raster_faces(&s);
+        if (wire_cv) draw_edges(&s, m, wire_cv, hw, 3, 1);
+        if (over_cv) draw_edges(&s, o->overlay, over_cv, hw, 4, 2);
+        for (int y = s.by0 / S; y < s.by1 / S && !e; y++) {
+            for (int x = 0; x < W; x++) {
+                float acc[3] = {0, 0, 0};
+                for (int sy = 0; sy < S; sy++) {
+                    size_t base = (size_t)(y * S + sy - s.by0) * (size_t)s.SW + (size_t)x * S;
+                    for (int sx = 0; sx < S; sx++) {
+                        size_t idx = base + (size_t)sx;
+                        float c[3];
+                        if (s.fid[idx] < 0) memcpy(c, s.bg, sizeof c);
+                        else shade(&s, idx, c);
+                        unsigned char lc = s.line[idx];
+                        if (lc) {
+                            float a = s.linea[lc];
+                            for (int k = 0; k < 3; k++) c[k] += a * (s.linec[lc][k] - c[k]);
+                        }
+                        acc[0] += c[0]; acc[1] += c[1]; acc[2] += c[2];
+                    }
+                }
+                for (int k = 0; k < 3; k++) {
+                    float v = acc[k] * inv;
+                    int q = v <= 0 ? 0 : v >= 1 ? 65535 : (int)(v * 65535.0f + 0.5f);
+                    row[3 * x + k] = lut[q];
+                }
+            }
+            e = sink(ctx, row);
+        }
+    }
+    free(wire_cv); free(over_cv); free(row); free(lut);
+    scene_free(&s);
+    return e;
+}
+
+/* ----- entry points --------------------------------------------------------------------- */
+
+static int file_sink(void *ctx, const unsigned char *rgb) { return image_row(ctx, rgb); }
+
+int render_file(const Mesh *m, const RenderOptions *o, const char *path)
+{
+    int e = render_check(m, o, "render");
+    if (e) return e;
+    ImageFile *im;
+    if ((e = image_begin(&im, path, o->width, o->height, "render"))) return e;
+    e = render_run(m, o, file_sink, im, "render");
+    if (e) { image_abort(im); return e; }
+    return image_end(im);
+}
+
+typedef struct { unsigned char *p; size_t stride, row; } MemSink;
+
+static int mem_sink(void *ctx, const unsigned char *rgb)
+{
+    MemSink *ms = ctx;
+    memcpy(ms->p + ms->row++ * ms->stride, rgb, ms->stride);
+    return 0;
+}
+
+int render_pixels(const Mesh *m, const RenderOptions *o, unsigned char **rgb, const char *who)
+{
+    *rgb = NULL;
+    int e = render_check(m, o, who);
+    if (e) return e;
+    MemSink ms = {malloc((size_t)o->width * o->height * 3), (size_t)o->width * 3, 0};
+    if (!ms.p) return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+    if ((e = render_run(m, o, mem_sink, &ms, who))) { free(ms.p); return e; }
+    *rgb = ms.p;
+    return 0;
+}
+
+int render_depth_map(const Mesh *m, const Camera *c, float **depth, const char *who)
+{
+    *depth = NULL;
+    RenderOptions o;
+    render_options_default(&o);
+    Scene s;
+    int e = scene_init(&s, m, &o, c, 1, 1, who);
+    if (e) return e;
+    size_t n = (size_t)c->width * (size_t)c->height;
+    float *d = malloc(n * sizeof *d);
+    if (!d) { scene_free(&s); return geom_fail(GEOM_ENOMEM, "%s: out of memory", who); }
+    int band = s.by1;
+    for (s.by0 = 0; s.by0 < s.SH; s.by0 += band) {
+        s.by1 = s.by0 + band < s.SH ? s.by0 + band : s.SH;
+        clear_band(&s);
+        raster_faces(&s);
+        size_t off = (size_t)s.by0 * (size_t)s.SW, cnt = (size_t)(s.by1 - s.by0) * (size_t)s.SW;
+        for (size_t i = 0; i < cnt; i++) {
+            float k = s.zb[i];
+            d[off + i] = k == -HUGE_VALF ? HUGE_VALF : (float)key_depth(&s, k);
+        }
+    }
+    scene_free(&s);
+    *depth = d;
+    return 0;
+}
+
+int render_pick(const Mesh *m, const RenderOptions *o, double x, double y, int *vertex)
+{
+    *vertex = -1;
+    int e = render_check(m, o, "pick");
+    if (e) return e;
+    if (!isfinite(x) || !isfinite(y))
+        return geom_fail(GEOM_EINVAL, "pick: the pixel position is not finite");
+    Camera cam;
+    camera_fit(&cam, m, o);
+    float *depth;
+    if ((e = render_depth_map(m, &cam, &depth, "pick"))) return e;
+    double bias = render_depth_bias(&cam);
+    double best = HUGE_VAL, best_depth = HUGE_VAL;
+    int W = o->width, H = o->height;
+    for (int v = 0; v < m->nv; v++) {
+        double px, py, dv;
+        if (!camera_project(&cam, m->xyz + 3 * v, &px, &py, &dv)) continue;
+        if (!cam.ortho && dv < cam.near) continue;
+        if (!(px >= 0 && px < W && py >= 0 && py < H)) continue;
+        /* visible when the surface at some pixel around it is not nearer than the vertex:
+         * the vertex lies on the surface, so its own pixel may be a neighbour's face */
+        int i = (int)px, j = (int)py, seen = 0;
+        for (int dj = -1; dj <= 1 && !seen; dj++)
+            for (int di = -1; di <= 1 && !seen; di++) {
+                int a = i + di, b = j + dj;
+                if (a < 0 || a >= W || b < 0 || b >= H) continue;
+                float z = depth[(size_t)b * W + a];
+                if (z == HUGE_VALF || dv <= z + bias) seen = 1;
+            }
+        if (!seen) continue;
+        double d2 = (px - x - 0.5) * (px - x - 0.5) + (py - y - 0.5) * (py - y - 0.5);
+        if (d2 < best || (d2 == best && dv < best_depth)) {
+            best = d2;
+            best_depth = dv;
+            *vertex = v;
+        }
+    }
+    free(depth);
+    return 0;
+}

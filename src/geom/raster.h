@@ -1,0 +1,34 @@
+/* raster.h — pictures of meshes: a z-buffered triangle rasterizer with interpolated
+ * (smooth) or per-face (flat) normals, key and fill lights with a soft specular term,
+ * supersampling, wireframe and overlay lines, and vertex picking with the same camera.
+ * Options are in camera.h (RenderOptions, render_options_default). */
+#ifndef DESSIN_RASTER_H
+#define DESSIN_RASTER_H
+
+#include "geom/camera.h"
+
+/* `render`: the picture of M as a PNG file, or a binary PPM when PATH ends in ".ppm".
+ * Checks everything first (bad options: GEOM_EINVAL and no file touched); writes
+ * atomically. The same mesh and options always give the same bytes. */
+int render_file(const Mesh *m, const RenderOptions *o, const char *path);
+
+/* The same picture in memory: *RGB gets width*height*3 bytes (rows top to bottom) that the
+ * caller frees. WHO names the calling function in messages. */
+int render_pixels(const Mesh *m, const RenderOptions *o, unsigned char **rgb, const char *who);
+
+/* `pick`: the vertex of M drawn nearest to the centre of pixel (X, Y) -- the point
+ * (X + 0.5, Y + 0.5) in the coordinates of camera.h -- in the picture render_file would draw,
+ * among the vertices that are in the picture and not hidden by the surface. *VERTEX is -1
+ * when no vertex is visible. Ties go to the nearer vertex, then the lower index. */
+int render_pick(const Mesh *m, const RenderOptions *o, double x, double y, int *vertex);
+
+/* The depth (distance along the view axis) of the surface at each pixel centre of the
+ * picture the camera sees, +infinity where there is no surface: width*height floats in
+ * *DEPTH, rows top to bottom, freed by the caller. Used for visibility by pick and SVG. */
+int render_depth_map(const Mesh *m, const Camera *c, float **depth, const char *who);
+
+/* How far behind the surface a point on it may seem to be and still count as visible:
+ * interpolation across a pixel moves the depth a little near edges and silhouettes. */
+double render_depth_bias(const Camera *c);
+
+#endif
