@@ -1,0 +1,632 @@
+/* meshio.c — the mesh file formats: buffered, atomic writers (OFF, OBJ, PLY, binary STL)
+ * that print coordinates with the one shortest round-trip formatter, and line-counting OFF
+ * and OBJ readers that reject malformed input with the line it is on. */
+#include "geom/meshio.h"
+#include "base/numfmt.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* ----- atomic buffered output ---------------------------------------------------------- */
+
+typedef struct Out {
+    const char *who, *path;
+    char *tmp;         /* the temporary's name */
+    int fd, err;       /* err: the first errno met */
+    size_t n;
+    char buf[1 << 16];
+} Out;
+
+static Out *out_open(const char *who, const char *path, int *rc)
+{
+    Out *o = malloc(sizeof *o);
+    size_t len = strlen(path);
+    char *tmp = malloc(len + 11);
+    if (!o || !tmp) {
+        free(o); free(tmp);
+        *rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+        return NULL;
+    }
+    memcpy(tmp, path, len);
+    memcpy(tmp + len, ".tmpXXXXXX", 11);
+    int fd = mkstemp(tmp);
+    if (fd < 0) {
+        *rc = geom_fail(GEOM_EIO, "%s: cannot create a file beside \"%s\": %s", who, path, strerror(errno));
+        free(o); free(tmp);
+        return NULL;
+    }
+    /* mkstemp makes the file private; give it the mode an ordinary create would */
+    mode_t mask = umask(0);
+    umask(mask);
+    fchmod(fd, 0666 & ~mask);
+    o->who = who; o->path = path; o->tmp = tmp; o->fd = fd; o->err = 0; o->n = 0;
+    return o;
+}
+
+static void out_flush(Out *o)
+{
+    size_t done = 0;
+    while (done < o->n && !o->err) {
+        ssize_t k = write(o->fd, o->buf + done, o->n - done);
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) { o->err = k < 0 ? errno : EIO; break; }
+        done += (size_t)k;
+    }
+    o->n = 0;
+}
+
+static inline void out_bytes(Out *o, const void *p, size_t n)
+{
+    if (o->n + n > sizeof o->buf) out_flush(o);
+    if (n > sizeof o->buf) { o->err = o->err ? o->err : EINVAL; return; }
+    memcpy(o->buf + o->n, p, n);
+    o->n += n;
+}
+
+static inline void out_str(Out *o, const char *s) { out_bytes(o, s, strlen(s)); }
+static inline void out_char(Out *o, char c) { out_bytes(o, &c, 1); }
+
+static inline void out_double(Out *o, double x)
+{
+    char b[NUMFMT_BUFSIZE];
+    out_bytes(o, b, numfmt_plain(x, b));
+}
+
+static inline void out_int(Out *o, long long v)
+{
+    char b[24], *p = b + sizeof b;
+    unsigned long long u = v < 0 ? 0ULL - (unsigned long long)v : (unsigned long long)v;
+    do { *--p = (char)('0' + u % 10); u /= 10; } while (u);
+    if (v < 0) *--p = '-';
+    out_bytes(o, p, (size_t)(b + sizeof b - p));
+}
+
+static inline void out_le(Out *o, uint64_t v, int bytes)
+{
+    unsigned char b[8];
+    for (int i = 0; i < bytes; i++) b[i] = (unsigned char)(v >> (8 * i));
+    out_bytes(o, b, (size_t)bytes);
+}
+
+static inline void out_f64(Out *o, double x) { uint64_t u; memcpy(&u, &x, 8); out_le(o, u, 8); }
+static inline void out_f32(Out *o, float x) { uint32_t u; memcpy(&u, &x, 4); out_le(o, u, 4); }
+
+/* Completes the file (rename over PATH) or, after any error, removes the temporary. */
+static int out_close(Out *o)
+{
+    out_flush(o);
+    if (close(o->fd) && !o->err) o->err = errno;
+    if (!o->err && rename(o->tmp, o->path)) o->err = errno;
+    int rc = GEOM_OK;
+    if (o->err) {
+        unlink(o->tmp);
+        rc = geom_fail(GEOM_EIO, "%s: cannot write \"%s\": %s", o->who, o->path, strerror(o->err));
+    }
+    free(o->tmp);
+    free(o);
+    return rc;
+}
+
+/* What every writer needs of its mesh: indices in range, degrees >= 3, finite points. */
+static int check_writable(const Mesh *m, const char *who, const char *path)
+{
+    if (!m || !path || m->nv < 0 || m->nf < 0 || (m->nv && !m->xyz) || !m->fstart ||
+        (m->nf && !m->fv))
+        return geom_fail(GEOM_EINVAL, "%s: bad mesh or path argument", who);
+    for (int v = 0; v < 3 * m->nv; v++)
+        if (!isfinite(m->xyz[v]))
+            return geom_fail(GEOM_EINVAL, "%s: vertex %d has a non-finite coordinate", who, v / 3);
+    for (int f = 0; f < m->nf; f++) {
+        if (MESH_DEGREE(m, f) < 3)
+            return geom_fail(GEOM_EINVAL, "%s: face %d has %d vertices", who, f, MESH_DEGREE(m, f));
+        const int *fv = MESH_FACE(m, f);
+        for (int i = 0; i < MESH_DEGREE(m, f); i++)
+            if (fv[i] < 0 || fv[i] >= m->nv)
+                return geom_fail(GEOM_EINVAL, "%s: face %d names vertex %d of %d", who, f, fv[i], m->nv);
+    }
+    return GEOM_OK;
+}
+
+static void out_point(Out *o, const char *prefix, const double *p)
+{
+    out_str(o, prefix);
+    out_double(o, p[0]); out_char(o, ' ');
+    out_double(o, p[1]); out_char(o, ' ');
+    out_double(o, p[2]); out_char(o, '\n');
+}
+
+/* ----- writers ------------------------------------------------------------------------- */
+
+int mesh_write_off(const Mesh *m, const char *path)
+{
+    int rc = check_writable(m, "mesh_write_off", path);
+    if (rc) return rc;
+    Out *o = out_open("mesh_write_off", path, &rc);
+    if (!o) return rc;
+    out_str(o, "OFF\n");
+    out_int(o, m->nv); out_char(o, ' ');
+    out_int(o, m->nf); out_str(o, " 0\n");
+    for (int v = 0; v < m->nv; v++) out_point(o, "", m->xyz + 3 * (size_t)v);
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int n = MESH_DEGREE(m, f);
+        out_int(o, n);
+        for (int i = 0; i < n; i++) { out_char(o, ' '); out_int(o, fv[i]); }
+        out_char(o, '\n');
+    }
+    return out_close(o);
+}
+
+/* Smooth normals: each vertex gets the sum of its faces' area vectors, normalised. */
+static double *vertex_normals(const Mesh *m)
+{
+    double *n = calloc(3 * (size_t)m->nv + 1, sizeof *n);
+    if (!n) return NULL;
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int d = MESH_DEGREE(m, f);
+        double c[3] = {0, 0, 0}, a[3] = {0, 0, 0};
+        for (int i = 0; i < d; i++)
+            for (int k = 0; k < 3; k++) c[k] += m->xyz[3 * (size_t)fv[i] + k] / d;
+        for (int i = 0; i < d; i++) {
+            const double *p = m->xyz + 3 * (size_t)fv[i], *q = m->xyz + 3 * (size_t)fv[(i + 1) % d];
+            double u[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+            double w[3] = {q[0] - c[0], q[1] - c[1], q[2] - c[2]};
+            a[0] += (u[1] * w[2] - u[2] * w[1]) / 2;
+            a[1] += (u[2] * w[0] - u[0] * w[2]) / 2;
+            a[2] += (u[0] * w[1] - u[1] * w[0]) / 2;
+        }
+        for (int i = 0; i < d; i++)
+            for (int k = 0; k < 3; k++) n[3 * (size_t)fv[i] + k] += a[k];
+    }
+    for (int v = 0; v < m->nv; v++) {
+        double *p = n + 3 * (size_t)v, len = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        if (len > 0) { p[0] /= len; p[1] /= len; p[2] /= len; }
+    }
+    return n;
+}
+
+static int face_part(const Mesh *m, int f)
+{
+    if (!m->vpart) return 0;
+    const int *fv = MESH_FACE(m, f);
+    for (int i = 0; i < MESH_DEGREE(m, f); i++)
+        if (m->vpart[fv[i]] >= 0) return m->vpart[fv[i]];
+    return -1;
+}
+
+int mesh_write_obj(const Mesh *m, const char *path, int normals,
+                   const char *const *part_names, int nparts)
+{
+    static const char *who = "mesh_write_obj";
+    int rc = check_writable(m, who, path);
+    if (rc) return rc;
+    if (part_names && nparts < 0) return geom_fail(GEOM_EINVAL, "%s: nparts is %d", who, nparts);
+    for (int i = 0; part_names && i < nparts; i++) {
+        const char *s = part_names[i];
+        if (!s || !*s || strpbrk(s, "\n\r"))
+            return geom_fail(GEOM_EINVAL, "%s: part name %d is empty or holds a line break", who, i);
+    }
+    for (int v = 0; part_names && m->vpart && v < m->nv; v++)
+        if (m->vpart[v] >= nparts)
+            return geom_fail(GEOM_EINVAL, "%s: vertex %d is in part %d of %d", who, v, m->vpart[v], nparts);
+    double *nrm = NULL;
+    if (normals && !(nrm = vertex_normals(m))) return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+    Out *o = out_open(who, path, &rc);
+    if (!o) { free(nrm); return rc; }
+    for (int v = 0; v < m->nv; v++) out_point(o, "v ", m->xyz + 3 * (size_t)v);
+    for (int v = 0; nrm && v < m->nv; v++) out_point(o, "vn ", nrm + 3 * (size_t)v);
+    int group = INT_MIN;
+    for (int f = 0; f < m->nf; f++) {
+        if (part_names) {
+            int g = face_part(m, f);
+            if (g != group) {
+                out_str(o, "g ");
+                out_str(o, g >= 0 && g < nparts ? part_names[g] : "joint");
+                out_char(o, '\n');
+                group = g;
+            }
+        }
+        const int *fv = MESH_FACE(m, f);
+        out_char(o, 'f');
+        for (int i = 0; i < MESH_DEGREE(m, f); i++) {
+            out_char(o, ' ');
+            out_int(o, fv[i] + 1LL);
+            if (nrm) { out_str(o, "//"); out_int(o, fv[i] + 1LL); }
+        }
+        out_char(o, '\n');
+    }
+    free(nrm);
+    return out_close(o);
+}
+
+int mesh_write_ply(const Mesh *m, const char *path, int binary)
+{
+    int rc = check_writable(m, "mesh_write_ply", path);
+    if (rc) return rc;
+    int maxdeg = 0;
+    for (int f = 0; f < m->nf; f++) if (MESH_DEGREE(m, f) > maxdeg) maxdeg = MESH_DEGREE(m, f);
+    const int wide = maxdeg > 255;
+    Out *o = out_open("mesh_write_ply", path, &rc);
+    if (!o) return rc;
+    out_str(o, binary ? "ply\nformat binary_little_endian 1.0\n" : "ply\nformat ascii 1.0\n");
+    out_str(o, "comment written by dessin\nelement vertex ");
+    out_int(o, m->nv);
+    out_str(o, "\nproperty double x\nproperty double y\nproperty double z\nelement face ");
+    out_int(o, m->nf);
+    out_str(o, wide ? "\nproperty list int int vertex_indices\nend_header\n"
+                    : "\nproperty list uchar int vertex_indices\nend_header\n");
+    for (int v = 0; v < m->nv; v++) {
+        const double *p = m->xyz + 3 * (size_t)v;
+        if (binary) { out_f64(o, p[0]); out_f64(o, p[1]); out_f64(o, p[2]); }
+        else out_point(o, "", p);
+    }
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int n = MESH_DEGREE(m, f);
+        if (binary) {
+            out_le(o, (uint32_t)n, wide ? 4 : 1);
+            for (int i = 0; i < n; i++) out_le(o, (uint32_t)fv[i], 4);
+        } else {
+            out_int(o, n);
+            for (int i = 0; i < n; i++) { out_char(o, ' '); out_int(o, fv[i]); }
+            out_char(o, '\n');
+        }
+    }
+    return out_close(o);
+}
+
+int mesh_write_stl(const Mesh *m, const char *path)
+{
+    int rc = check_writable(m, "mesh_write_stl", path);
+    if (rc) return rc;
+    long long tris = 0;
+    for (int f = 0; f < m->nf; f++) tris += MESH_DEGREE(m, f) - 2;
+    if (tris > UINT32_MAX)
+        return geom_fail(GEOM_EINVAL, "mesh_write_stl: %lld triangles do not fit an STL file", tris);
+    Out *o = out_open("mesh_write_stl", path, &rc);
+    if (!o) return rc;
+    char header[80];
+    memset(header, ' ', sizeof header);
+    memcpy(header, "binary STL written by dessin", 28);   /* must not start with "solid" */
+    out_bytes(o, header, sizeof header);
+    out_le(o, (uint64_t)tris, 4);
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        const double *a = m->xyz + 3 * (size_t)fv[0];
+        for (int i = 1; i + 1 < MESH_DEGREE(m, f); i++) {
+            const double *b = m->xyz + 3 * (size_t)fv[i], *c = m->xyz + 3 * (size_t)fv[i + 1];
+            double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+            double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+            double nrm[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+            double len = sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+            for (int k = 0; k < 3; k++) out_f32(o, len > 0 ? (float)(nrm[k] / len) : 0.0f);
+            for (int k = 0; k < 3; k++) out_f32(o, (float)a[k]);
+            for (int k = 0; k < 3; k++) out_f32(o, (float)b[k]);
+            for (int k = 0; k < 3; k++) out_f32(o, (float)c[k]);
+            out_le(o, 0, 2);
+        }
+    }
+    return out_close(o);
+}
+
+/* ----- readers ------------------------------------------------------------------------- */
+
+typedef struct Parse {
+    const char *who, *name;
+    const char *p, *end;     /* the rest of the text */
+    const char *ls, *le;     /* the current line, comment removed */
+    int line;
+    Mesh m;
+    size_t vcap, fcap, ccap;
+} Parse;
+
+static int parse_fail(Parse *ps, const char *what, ...)
+{
+    char msg[300];
+    va_list ap;
+    va_start(ap, what);
+    vsnprintf(msg, sizeof msg, what, ap);
+    va_end(ap);
+    mesh_free(&ps->m);
+    return geom_fail(GEOM_EFORMAT, "%s: %s: line %d: %s", ps->who, ps->name, ps->line ? ps->line : 1, msg);
+}
+
+/* Advances to the next line; 0 at the end of the text. */
+static int next_line(Parse *ps)
+{
+    if (ps->p >= ps->end) return 0;
+    const char *s = ps->p, *e = memchr(s, '\n', (size_t)(ps->end - s));
+    if (!e) e = ps->end;
+    ps->p = e < ps->end ? e + 1 : e;
+    ps->line++;
+    const char *hash = memchr(s, '#', (size_t)(e - s));
+    ps->ls = s;
+    ps->le = hash ? hash : e;
+    return 1;
+}
+
+/* Next token of the line into tok (NUL-ended, at most 63 chars); 0 when none, -1 too long. */
+static int next_token(Parse *ps, char tok[64])
+{
+    const char *s = ps->ls;
+    while (s < ps->le && (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\f' || *s == '\v')) s++;
+    const char *e = s;
+    while (e < ps->le && !(*e == ' ' || *e == '\t' || *e == '\r' || *e == '\f' || *e == '\v')) e++;
+    ps->ls = e;
+    if (e == s) return 0;
+    if (e - s > 63) return -1;
+    memcpy(tok, s, (size_t)(e - s));
+    tok[e - s] = 0;
+    return 1;
+}
+
+static int blank_line(Parse *ps)
+{
+    const char *s = ps->ls;
+    while (s < ps->le && (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\f' || *s == '\v')) s++;
+    return s == ps->le;
+}
+
+static int parse_double(const char *tok, double *x)
+{
+    char *end;
+    errno = 0;
+    *x = strtod(tok, &end);
+    return end != tok && *end == 0 && isfinite(*x);
+}
+
+/* A decimal integer (optional sign) that fits a long long range check against INT_MAX. */
+static int parse_int(const char *tok, const char *stop, long long *v)
+{
+    const char *s = tok;
+    int neg = 0;
+    if (*s == '-' || *s == '+') neg = *s++ == '-';
+    if (s == stop || !(*s >= '0' && *s <= '9')) return 0;
+    long long x = 0;
+    for (; s < stop && *s; s++) {
+        if (!(*s >= '0' && *s <= '9')) return 0;
+        x = x * 10 + (*s - '0');
+        if (x > INT_MAX) return 0;
+    }
+    *v = neg ? -x : x;
+    return 1;
+}
+
+static int grow(void **p, size_t *cap, size_t need, size_t size)
+{
+    if (need <= *cap) return 1;
+    size_t c = *cap ? *cap : 64;
+    while (c < need) c *= 2;
+    void *q = realloc(*p, c * size);
+    if (!q) return 0;
+    *p = q;
+    *cap = c;
+    return 1;
+}
+
+static int add_vertex(Parse *ps, const double *p)
+{
+    if (ps->m.nv == INT_MAX) return parse_fail(ps, "too many vertices");
+    if (!grow((void **)&ps->m.xyz, &ps->vcap, 3 * ((size_t)ps->m.nv + 1), sizeof(double)))
+        return parse_fail(ps, "out of memory");
+    memcpy(ps->m.xyz + 3 * (size_t)ps->m.nv++, p, 3 * sizeof(double));
+    return GEOM_OK;
+}
+
+static int begin_face(Parse *ps)
+{
+    if (ps->m.nf >= INT_MAX - 1) return parse_fail(ps, "too many faces");
+    if (!grow((void **)&ps->m.fstart, &ps->fcap, (size_t)ps->m.nf + 2, sizeof(int)))
+        return parse_fail(ps, "out of memory");
+    if (ps->m.nf == 0) ps->m.fstart[0] = 0;
+    ps->m.fstart[ps->m.nf + 1] = ps->m.fstart[ps->m.nf];
+    return GEOM_OK;
+}
+
+static int add_corner(Parse *ps, int v)
+{
+    size_t used = (size_t)ps->m.fstart[ps->m.nf + 1];
+    if (used >= INT_MAX) return parse_fail(ps, "too many face corners");
+    if (!grow((void **)&ps->m.fv, &ps->ccap, used + 1, sizeof(int)))
+        return parse_fail(ps, "out of memory");
+    ps->m.fv[used] = v;
+    ps->m.fstart[ps->m.nf + 1] = (int)used + 1;
+    return GEOM_OK;
+}
+
+static int finish(Parse *ps, Mesh *out)
+{
+    if (ps->m.nf == 0) return parse_fail(ps, "no faces in the file");
+    if (!ps->m.xyz) ps->m.xyz = malloc(sizeof(double));
+    *out = ps->m;
+    return GEOM_OK;
+}
+
+static void parse_init(Parse *ps, const char *who, const char *name, const char *text, size_t len)
+{
+    memset(ps, 0, sizeof *ps);
+    ps->who = who;
+    ps->name = name ? name : "(text)";
+    ps->p = text;
+    ps->end = text + len;
+}
+
+int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
+{
+    Parse ps;
+    char tok[64];
+    long long counts[3] = {-1, -1, 0};
+    int have = 0, rc, t;
+    if (!out) return geom_fail(GEOM_EINVAL, "mesh_read_off: no output mesh");
+    memset(out, 0, sizeof *out);
+    parse_init(&ps, "mesh_read_off", name, text, len);
+
+    /* header: OFF, then nv nf [ne] on that line or the next non-blank one */
+    while (next_line(&ps) && blank_line(&ps)) {}
+    if (ps.line == 0 || next_token(&ps, tok) != 1 || strcmp(tok, "OFF") != 0)
+        return parse_fail(&ps, "expected the header \"OFF\"");
+    for (;;) {
+        while (have < 3 && (t = next_token(&ps, tok)) != 0) {
+            if (t < 0 || !parse_int(tok, tok + strlen(tok), &counts[have]) || counts[have] < 0)
+                return parse_fail(&ps, "expected the vertex, face and edge counts, found \"%.20s\"", tok);
+            have++;
+        }
+        if (have >= 2) break;
+        if (have == 1) return parse_fail(&ps, "expected the face count after the vertex count");
+        if (!next_line(&ps)) return parse_fail(&ps, "expected the vertex, face and edge counts");
+    }
+    if (next_token(&ps, tok)) return parse_fail(&ps, "unexpected text after the counts");
+    const long long nv = counts[0], nf = counts[1];
+    for (long long v = 0; v < nv; v++) {
+        do {
+            if (!next_line(&ps))
+                return parse_fail(&ps, "the file ends after %lld of %lld vertices", v, nv);
+        } while (blank_line(&ps));
+        double p[3];
+        for (int k = 0; k < 3; k++) {
+            t = next_token(&ps, tok);
+            if (t == 0) return parse_fail(&ps, "vertex %lld needs 3 coordinates, found %d", v, k);
+            if (t < 0 || !parse_double(tok, &p[k]))
+                return parse_fail(&ps, "vertex %lld: \"%.20s\" is not a finite number", v, tok);
+        }
+        if ((rc = add_vertex(&ps, p))) return rc;
+    }
+    for (long long f = 0; f < nf; f++) {
+        do {
+            if (!next_line(&ps))
+                return parse_fail(&ps, "the file ends after %lld of %lld faces", f, nf);
+        } while (blank_line(&ps));
+        long long n;
+        t = next_token(&ps, tok);
+        if (t != 1 || !parse_int(tok, tok + strlen(tok), &n))
+            return parse_fail(&ps, "face %lld: expected its vertex count", f);
+        if (n < 3) return parse_fail(&ps, "face %lld has %lld vertices (3 or more needed)", f, n);
+        if ((rc = begin_face(&ps))) return rc;
+        for (long long i = 0; i < n; i++) {
+            long long v;
+            t = next_token(&ps, tok);
+            if (t == 0) return parse_fail(&ps, "face %lld lists %lld of its %lld vertices", f, i, n);
+            if (t < 0 || !parse_int(tok, tok + strlen(tok), &v))
+                return parse_fail(&ps, "face %lld: \"%.20s\" is not a vertex index", f, tok);
+            if (v < 0 || v >= nv)
+                return parse_fail(&ps, "face %lld: vertex index %lld out of range 0..%lld", f, v, nv - 1);
+            if ((rc = add_corner(&ps, (int)v))) return rc;
+        }
+        ps.m.nf++;
+    }
+    while (next_line(&ps))
+        if (!blank_line(&ps)) return parse_fail(&ps, "unexpected text after the last face");
+    return finish(&ps, out);
+}
+
+int mesh_parse_obj(const char *text, size_t len, const char *name, Mesh *out)
+{
+    Parse ps;
+    char tok[64];
+    int rc, t;
+    if (!out) return geom_fail(GEOM_EINVAL, "mesh_read_obj: no output mesh");
+    memset(out, 0, sizeof *out);
+    parse_init(&ps, "mesh_read_obj", name, text, len);
+    while (next_line(&ps)) {
+        t = next_token(&ps, tok);
+        if (t == 0) continue;
+        if (t < 0) continue;                  /* an unknown long keyword: skipped */
+        if (strcmp(tok, "v") == 0) {
+            double p[3];
+            for (int k = 0; k < 3; k++) {
+                t = next_token(&ps, tok);
+                if (t == 0) return parse_fail(&ps, "v needs 3 coordinates, found %d", k);
+                if (t < 0 || !parse_double(tok, &p[k]))
+                    return parse_fail(&ps, "v: \"%.20s\" is not a finite number", tok);
+            }
+            if ((rc = add_vertex(&ps, p))) return rc;
+        } else if (strcmp(tok, "f") == 0) {
+            if ((rc = begin_face(&ps))) return rc;
+            int n = 0;
+            while ((t = next_token(&ps, tok)) != 0) {
+                long long v;
+                const char *slash = t > 0 ? strchr(tok, '/') : NULL;
+                if (t < 0 || !parse_int(tok, slash ? slash : tok + strlen(tok), &v))
+                    return parse_fail(&ps, "f: \"%.20s\" is not a vertex reference", tok);
+                for (const char *s = slash; s && *s; s++)
+                    if (!(*s == '/' || *s == '-' || (*s >= '0' && *s <= '9')))
+                        return parse_fail(&ps, "f: \"%.20s\" is not a vertex reference", tok);
+                if (v == 0) return parse_fail(&ps, "f: vertex index 0 (indices start at 1)");
+                long long idx = v > 0 ? v - 1 : ps.m.nv + v;
+                if (idx < 0 || idx >= ps.m.nv)
+                    return parse_fail(&ps, "f: vertex %lld does not exist (%d defined so far)", v, ps.m.nv);
+                if ((rc = add_corner(&ps, (int)idx))) return rc;
+                n++;
+            }
+            if (n < 3) return parse_fail(&ps, "f has %d vertices (3 or more needed)", n);
+            ps.m.nf++;
+        }
+        /* vt, vn, vp, g, o, s, usemtl, mtllib, l and the rest carry nothing a Mesh holds */
+    }
+    return finish(&ps, out);
+}
+
+/* The whole file in memory, NUL-ended. */
+static char *slurp(const char *who, const char *path, size_t *len, int *rc)
+{
+    if (!path) { *rc = geom_fail(GEOM_EINVAL, "%s: no path", who); return NULL; }
+    FILE *f = fopen(path, "rb");
+    if (!f) { *rc = geom_fail(GEOM_EIO, "%s: cannot open \"%s\": %s", who, path, strerror(errno)); return NULL; }
+    size_t cap = 1 << 16, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        if (n + 1 >= cap) {
+            char *b = realloc(buf, cap * 2);
+            if (!b) { free(buf); buf = NULL; break; }
+            buf = b;
+            cap *= 2;
+        }
+        size_t k = fread(buf + n, 1, cap - n - 1, f);
+        n += k;
+        if (k == 0) break;
+    }
+    if (!buf) { fclose(f); *rc = geom_fail(GEOM_ENOMEM, "%s: out of memory reading \"%s\"", who, path); return NULL; }
+    if (ferror(f)) {
+        *rc = geom_fail(GEOM_EIO, "%s: cannot read \"%s\": %s", who, path, strerror(errno));
+        fclose(f); free(buf);
+        return NULL;
+    }
+    fclose(f);
+    buf[n] = 0;
+    *len = n;
+    return buf;
+}
+
+int mesh_read_off(const char *path, Mesh *out)
+{
+    size_t len;
+    int rc;
+    if (out) memset(out, 0, sizeof *out);
+    char *text = slurp("mesh_read_off", path, &len, &rc);
+    if (!text) return rc;
+    rc = mesh_parse_off(text, len, path, out);
+    free(text);
+    return rc;
+}
+
+int mesh_read_obj(const char *path, Mesh *out)
+{
+    size_t len;
+    int rc;
+    if (out) memset(out, 0, sizeof *out);
+    char *text = slurp("mesh_read_obj", path, &len, &rc);
+    if (!text) return rc;
+    rc = mesh_parse_obj(text, len, path, out);
+    free(text);
+    return rc;
+}
