@@ -3,24 +3,17 @@
  * control plates' common scale that keeps each joint region's volume, and linear blend
  * skinning on the same solid for comparison. Always recomputed from the rest positions. */
 #include "geom/pose.h"
+#include "geom/measure.h"
+#include "geom/plate.h"
+#include "geom/subdiv.h"
+#include "geom/vec3.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 /* ----- small vector and transform algebra ---------------------------------------------- */
-
-static void vsub(double r[3], const double a[3], const double b[3])
-{ r[0] = a[0] - b[0]; r[1] = a[1] - b[1]; r[2] = a[2] - b[2]; }
-static double vdot(const double a[3], const double b[3])
-{ return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-static double vnormalize(double a[3])
-{
-    double l = sqrt(vdot(a, a));
-    if (l > 0) { a[0] /= l; a[1] /= l; a[2] /= l; }
-    return l;
-}
-static int vfinite(const double a[3]) { return isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]); }
 
 /* x' = r x + t, r row-major. */
 typedef struct Xform { double r[9], t[3]; } Xform;
@@ -53,32 +46,15 @@ static Xform xform_compose(const Xform *a, const Xform *b)
     return c;
 }
 
-/* sin and cos of an angle in degrees, exact at multiples of 90 so that quarter turns give
- * the coordinates one computes by hand. */
-static void deg_sincos(double deg, double *s, double *c)
-{
-    double q = fmod(deg, 360.0);
-    if (q < 0) q += 360.0;
-    if (q == 0)   { *s = 0;  *c = 1;  return; }
-    if (q == 90)  { *s = 1;  *c = 0;  return; }
-    if (q == 180) { *s = 0;  *c = -1; return; }
-    if (q == 270) { *s = -1; *c = 0;  return; }
-    double a = deg * (3.14159265358979323846 / 180.0);
-    *s = sin(a);
-    *c = cos(a);
-}
-
-/* R = Rz(az) Ry(ay) Rx(ax): x applied first. */
+/* R = Rz(k az) Ry(k ay) Rx(k ax): x applied first. geom_rotation is exact at multiples of
+ * 90 degrees, so quarter turns give the coordinates one computes by hand. */
 static void joint_matrix(const double deg[3], double k, double r[9])
 {
-    double sx, cx, sy, cy, sz, cz;
-    deg_sincos(k * deg[0], &sx, &cx);
-    deg_sincos(k * deg[1], &sy, &cy);
-    deg_sincos(k * deg[2], &sz, &cz);
-    double rx[9] = {1, 0, 0, 0, cx, -sx, 0, sx, cx};
-    double ry[9] = {cy, 0, sy, 0, 1, 0, -sy, 0, cy};
-    double rz[9] = {cz, -sz, 0, sz, cz, 0, 0, 0, 1};
-    double t[9];
+    static const double ax[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    double rx[9], ry[9], rz[9], t[9];
+    geom_rotation(ax[0], k * deg[0], rx);
+    geom_rotation(ax[1], k * deg[1], ry);
+    geom_rotation(ax[2], k * deg[2], rz);
     mat_mul(ry, rx, t);
     mat_mul(rz, t, r);
 }
@@ -133,27 +109,28 @@ static int check_model(const char *fn, const Model *m)
     for (int j = 0; j < m->njoints; j++) {
         const Joint *J = &m->joints[j];
         const char *nm = joint_label(m, j);
-        if (J->parent_part < 0 || J->parent_part >= m->nparts || J->child_part < 0
-            || J->child_part >= m->nparts || J->parent_part == J->child_part)
+        /* -1 on a side: a null solid not yet glued there (nothing to move or hold) */
+        if (J->parent_part < -1 || J->parent_part >= m->nparts || J->child_part < -1
+            || J->child_part >= m->nparts || (J->parent_part >= 0 && J->parent_part == J->child_part))
             return geom_fail(GEOM_EINVAL, "%s: joint %s has bad parts %d and %d", fn, nm,
                              J->parent_part, J->child_part);
-        if (m->parts[J->child_part].joint != j)
+        if (J->child_part >= 0 && m->parts[J->child_part].joint != j)
             return geom_fail(GEOM_EINVAL, "%s: joint %s: its child part %s hangs below another joint",
                              fn, nm, m->parts[J->child_part].name ? m->parts[J->child_part].name : "?");
         if (J->ring < 0 || J->ring >= m->nrings || m->rings[J->ring].role != RING_JOINT
             || m->rings[J->ring].owner != j)
             return geom_fail(GEOM_EINVAL, "%s: joint %s has no joint ring", fn, nm);
-        if (J->parent_ring < 0 || J->parent_ring >= m->nrings
+        if (J->parent_part >= 0 && (J->parent_ring < 0 || J->parent_ring >= m->nrings
             || m->rings[J->parent_ring].role == RING_JOINT
-            || m->rings[J->parent_ring].owner != J->parent_part)
+            || m->rings[J->parent_ring].owner != J->parent_part))
             return geom_fail(GEOM_EINVAL, "%s: joint %s: its parent connection ring is not a ring of its parent part",
                              fn, nm);
-        if (J->child_ring < 0 || J->child_ring >= m->nrings
+        if (J->child_part >= 0 && (J->child_ring < 0 || J->child_ring >= m->nrings
             || m->rings[J->child_ring].role == RING_JOINT
-            || m->rings[J->child_ring].owner != J->child_part)
+            || m->rings[J->child_ring].owner != J->child_part))
             return geom_fail(GEOM_EINVAL, "%s: joint %s: its child connection ring is not a ring of its child part",
                              fn, nm);
-        if (!vfinite(J->pivot) || !isfinite(J->coefficient) || !vfinite(J->angle))
+        if (!v3_finite(J->pivot) || !isfinite(J->coefficient) || !v3_finite(J->angle))
             return geom_fail(GEOM_EINVAL, "%s: joint %s has a non-finite pivot, coefficient or angle",
                              fn, nm);
         if (J->volume_level < 0 || J->volume_level > POSE_MAX_VOLUME_LEVEL)
@@ -200,7 +177,7 @@ static int frames_compute(const char *fn, const Model *m, Frames *f)
         for (int j = 0; j < nj; j++) {
             if (done[j]) continue;
             const Joint *J = &m->joints[j];
-            int pj = m->parts[J->parent_part].joint;
+            int pj = J->parent_part >= 0 ? m->parts[J->parent_part].joint : -1;
             if (pj >= 0 && !done[pj]) continue;
             const Xform *pa = pj >= 0 ? &f->child[pj] : &xform_identity;
             double r[9];
@@ -263,11 +240,12 @@ static void ring_centroid(const Ring *g, const double *xyz, double c[3])
 
 static int part_count(const Layout *L, int p) { return L->pstart[p + 1] - L->pstart[p]; }
 
-/* An end ring: the first or last of a part with at least two rings. */
+/* An end ring: the first or last of a part's ordered rings (seq >= 0; glue and connection
+ * give a side face seq -1), the part having at least two. */
 static int is_end_ring(const Model *m, const Layout *L, int r)
 {
     int p = m->rings[r].owner, n = part_count(L, p);
-    return n >= 2 && (L->pos[r] == 0 || L->pos[r] == n - 1);
+    return L->pos[r] >= 0 && n >= 2 && (L->pos[r] == 0 || L->pos[r] == n - 1);
 }
 
 static int layout_build(const char *fn, const Model *m, Layout *L)
@@ -287,13 +265,13 @@ static int layout_build(const char *fn, const Model *m, Layout *L)
         L->pos[r] = -1;
         L->serves[r] = -1;
         ring_centroid(&m->rings[r], m->rest, L->center + 3 * r);
-        if (m->rings[r].role != RING_JOINT) L->pstart[m->rings[r].owner + 1]++;
+        if (m->rings[r].role != RING_JOINT && m->rings[r].seq >= 0) L->pstart[m->rings[r].owner + 1]++;
     }
     for (int p = 0; p < np; p++) L->pstart[p + 1] += L->pstart[p];
     int *fill = calloc((size_t)np + 1, sizeof(int));
     if (!fill) { layout_free(L); return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); }
     for (int r = 0; r < nr; r++) {
-        if (m->rings[r].role == RING_JOINT) continue;
+        if (m->rings[r].role == RING_JOINT || m->rings[r].seq < 0) continue;
         int p = m->rings[r].owner;
         /* insertion by seq keeps equal seqs in ring order; parts have few rings */
         int *list = L->plist + L->pstart[p], k = fill[p]++;
@@ -313,10 +291,11 @@ static int layout_build(const char *fn, const Model *m, Layout *L)
         for (int j = 0; j < m->njoints; j++) {
             const Joint *J = &m->joints[j];
             int conn = J->parent_part == p ? J->parent_ring : J->child_part == p ? J->child_ring : -1;
+            if (J->parent_part < 0 || J->child_part < 0) conn = -1;
             if (conn < 0 || !is_end_ring(m, L, conn)) continue;
             double d[3];
-            vsub(d, L->center + 3 * r, L->center + 3 * J->ring);
-            double dd = vdot(d, d);
+            v3_sub(d, L->center + 3 * r, L->center + 3 * J->ring);
+            double dd = v3_dot(d, d);
             if (best < 0 || dd < bestd) { best = j; bestd = dd; }
         }
         L->serves[r] = best;
@@ -332,11 +311,11 @@ static int toward_joint(const Model *m, const Layout *L, int r, int j, double d[
     const int *list = L->plist + L->pstart[p];
     if (is_end_ring(m, L, r)) {
         int other = L->pos[r] == 0 ? list[n - 1] : list[0];
-        vsub(d, L->center + 3 * r, L->center + 3 * other);
+        v3_sub(d, L->center + 3 * r, L->center + 3 * other);
     } else {
-        vsub(d, L->center + 3 * m->joints[j].ring, L->center + 3 * r);
+        v3_sub(d, L->center + 3 * m->joints[j].ring, L->center + 3 * r);
     }
-    return vnormalize(d) > 0;
+    return v3_normalize(d) > 0;
 }
 
 /* ----- muscle effect ------------------------------------------------------------------- */
@@ -382,7 +361,7 @@ static int apply_muscles(const char *fn, const Model *m, const Layout *L,
         int side[2] = {J->parent_ring, J->child_ring};
         double shift[2] = {e->parent_shift, e->child_shift}, scale[2] = {e->parent_scale, e->child_scale};
         for (int k = 0; k < 2; k++) {
-            if (shift[k] == 0 && scale[k] == 1) continue;
+            if ((shift[k] == 0 && scale[k] == 1) || (k ? J->child_part : J->parent_part) < 0) continue;
             if (!toward_joint(m, L, side[k], j, d)) {
                 if (shift[k] != 0)
                     return geom_fail(GEOM_EINVAL, "%s: joint %s: the %s part has no axis to shift along",
@@ -398,356 +377,165 @@ static int apply_muscles(const char *fn, const Model *m, const Layout *L,
 /* ----- joint regions ------------------------------------------------------------------- */
 
 typedef struct Region {
-    int ring_a, ring_b;        /* R_A and R_B (level 0) */
-    int nrings; int *rings;    /* the region's rings in order, end ring first and last */
+    int ring_a, ring_b;        /* R_A and R_B (as at level 0) */
+    int cut_a, cut_b;          /* the rings the region is cut at (one further at level > 0) */
+    int level;
     int nctrl; int *ctrl;      /* the control rings serving the joint */
-    int nf; int *fstart, *fv;  /* the region's faces, the two caps last */
-    int nv; int *verts;        /* its distinct vertices */
+    Mesh mesh;                 /* the closed region, caps included (model_region) */
+    int *vmap;                 /* region vertex -> model vertex */
 } Region;
 
 static void region_free(Region *R)
 {
-    free(R->rings); free(R->ctrl); free(R->fstart); free(R->fv); free(R->verts);
+    free(R->ctrl);
+    free(R->vmap);
+    mesh_free(&R->mesh);
     memset(R, 0, sizeof *R);
 }
 
-/* The rings of one side of joint j (part p, connection ring conn), from the outermost ring
- * to conn; *steps_out counts rings beyond conn at level 0, *nctrl adds that side's control
- * plates to ctrl (if not NULL). */
-static int side_rings(const Model *m, const Layout *L, int j, int conn, int extend,
-                      int *out, int *ring_end, int *ctrl, int *nctrl)
+/* One side of joint j, the connection ring conn in its part: the ring just beyond the
+ * farthest control plate serving j counting away from j (the far end ring without one),
+ * and the ring one further for level > 0 (when the part has one). A side ring (not an end
+ * ring of its part) is its own end. The side's control plates are appended to ctrl. */
+static void side_end(const Model *m, const Layout *L, int j, int conn, int *end, int *cut,
+                     int *ctrl, int *nctrl)
 {
     int p = m->rings[conn].owner, n = part_count(L, p);
     const int *list = L->plist + L->pstart[p];
-    int at = L->pos[conn], steps = 0;
-    if (is_end_ring(m, L, conn)) {
-        int away = at == 0 ? 1 : -1, maxs = away > 0 ? n - 1 - at : at, far = -1;
-        for (int s = 0; s <= maxs; s++) {
-            int r = list[at + away * s];
-            if (m->rings[r].role == RING_CONTROL && L->serves[r] == j) {
-                far = s;
-                if (ctrl) ctrl[(*nctrl)++] = r;
+    int at = L->pos[conn];
+    if (!is_end_ring(m, L, conn)) {
+        *end = *cut = conn;
+        return;
+    }
+    int away = at == 0 ? 1 : -1, maxs = away > 0 ? n - 1 - at : at, far = -1;
+    for (int s = 0; s <= maxs; s++) {
+        int r = list[at + away * s];
+        if (m->rings[r].role == RING_CONTROL && L->serves[r] == j) {
+            far = s;
+            ctrl[(*nctrl)++] = r;
+        }
+    }
+    int steps = far >= 0 ? (far + 1 < maxs ? far + 1 : maxs) : maxs;
+    *end = list[at + away * steps];
+    *cut = list[at + away * (steps < maxs ? steps + 1 : steps)];
+}
+
+/* model_region on the faces whose vertices all lie on the region's rings: the same region
+ * when every region face has its vertices on rings (as skin and glue leave them), at the cost
+ * of the region rather than of the solid. Anything else falls back to the whole solid. */
+static int region_cut(const Model *m, const Layout *L, int j, Region *R)
+{
+    const Mesh *me = &m->mesh;
+    const Joint *J = &m->joints[j];
+    char *mark = calloc((size_t)me->nv + 1, 1);
+    int *fstart = malloc(((size_t)me->nf + 1) * sizeof(int));
+    int *fv = malloc(((size_t)(me->nf ? me->fstart[me->nf] : 0) + 1) * sizeof(int));
+    int rc = -1;
+    if (mark && fstart && fv) {
+        int side[2][2] = {{J->parent_ring, R->cut_a}, {J->child_ring, R->cut_b}};
+        for (int k = 0; k < 2; k++) {
+            int p = m->rings[side[k][0]].owner, a = L->pos[side[k][0]], b = L->pos[side[k][1]];
+            if (a > b) { int t = a; a = b; b = t; }
+            for (int q = a; q <= b; q++) {
+                /* a side ring (pos -1) is its own end: mark just that ring */
+                const Ring *g = &m->rings[q < 0 ? side[k][0] : L->plist[L->pstart[p] + q]];
+                for (int i = 0; i < g->n; i++) mark[g->v[i]] = 1;
             }
         }
-        steps = far >= 0 ? (far + 1 < maxs ? far + 1 : maxs) : maxs;
-        *ring_end = list[at + away * steps];
-        if (extend && steps < maxs) steps++;
-        for (int s = steps; s >= 0; s--) *out++ = list[at + away * s];
-    } else {
-        *ring_end = conn;
-        *out = conn;
+        const Ring *g = &m->rings[J->ring];
+        for (int i = 0; i < g->n; i++) mark[g->v[i]] = 1;
+        int nf = 0, w = 0;
+        for (int f = 0; f < me->nf; f++) {
+            const int *v = MESH_FACE(me, f);
+            int d = MESH_DEGREE(me, f), in = 1;
+            for (int i = 0; i < d && in; i++) in = mark[v[i]];
+            if (!in) continue;
+            fstart[nf++] = w;
+            for (int i = 0; i < d; i++) fv[w++] = v[i];
+        }
+        fstart[nf] = w;
+        Model sub = *m;
+        sub.mesh.nf = nf;
+        sub.mesh.fstart = fstart;
+        sub.mesh.fv = fv;
+        rc = model_region(&sub, R->cut_a, R->cut_b, &R->mesh, &R->vmap);
     }
-    return steps + 1;
+    free(mark); free(fstart); free(fv);
+    if (rc) rc = model_region(m, R->cut_a, R->cut_b, &R->mesh, &R->vmap);
+    return rc;
 }
 
-static int cmp_ll(const void *a, const void *b)
-{
-    long long x = *(const long long *)a, y = *(const long long *)b;
-    return (x > y) - (x < y);
-}
-
+/* need_mesh 0 stops before cutting the region when no control plate serves the joint
+ * (posing then has nothing to solve). */
 static int region_build(const char *fn, const Model *m, const Layout *L, int j, int level,
-                        Region *R)
+                        int need_mesh, Region *R)
 {
     memset(R, 0, sizeof *R);
     const Joint *J = &m->joints[j];
-    const Mesh *me = &m->mesh;
-    int nr = m->nrings;
-    int *tmp = malloc(((size_t)nr + 2) * sizeof(int));
-    R->rings = malloc(((size_t)nr + 2) * sizeof(int));
-    R->ctrl = malloc(((size_t)nr + 2) * sizeof(int));
-    int *mark = calloc((size_t)me->nv + 1, sizeof(int));   /* 1 + position in R->rings */
-    int *rpos = malloc(((size_t)me->nv + 1) * sizeof(int)); /* position within its ring */
-    long long *keys = NULL;
-    int rc = GEOM_OK;
-    if (!tmp || !R->rings || !R->ctrl || !mark || !rpos) goto nomem;
-
-    int na = side_rings(m, L, j, J->parent_ring, level > 0, tmp, &R->ring_a, R->ctrl, &R->nctrl);
-    for (int k = 0; k < na; k++) R->rings[R->nrings++] = tmp[k];
-    R->rings[R->nrings++] = J->ring;
-    int nb = side_rings(m, L, j, J->child_ring, level > 0, tmp, &R->ring_b, R->ctrl, &R->nctrl);
-    for (int k = nb - 1; k >= 0; k--) R->rings[R->nrings++] = tmp[k];
-
-    for (int k = 0; k < R->nrings; k++) {
-        const Ring *g = &m->rings[R->rings[k]];
-        for (int i = 0; i < g->n; i++) { mark[g->v[i]] = k + 1; rpos[g->v[i]] = i; }
+    R->level = level;
+    R->ctrl = malloc(((size_t)m->nrings + 1) * sizeof(int));
+    if (!R->ctrl) return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    if (J->parent_part < 0 || J->child_part < 0) {
+        R->ring_a = R->ring_b = R->cut_a = R->cut_b = -1;
+        if (!need_mesh) return GEOM_OK;
+        region_free(R);
+        return geom_fail(GEOM_EINVAL, "%s: joint %s is not glued on both sides, so it has no region",
+                         fn, joint_label(m, j));
     }
-    /* The faces between the rings: all their vertices in the region, not all on one ring
-     * (a face on one ring is an end face, replaced by the cap). */
-    int nf = 0, nfv = 0;
-    for (int pass = 0; pass < 2; pass++) {
-        nf = nfv = 0;
-        for (int f = 0; f < me->nf; f++) {
-            const int *fv = MESH_FACE(me, f);
-            int d = MESH_DEGREE(me, f), in = 1, same = 1;
-            for (int i = 0; i < d && in; i++) {
-                if (!mark[fv[i]]) in = 0;
-                else if (mark[fv[i]] != mark[fv[0]]) same = 0;
-            }
-            if (!in || same) continue;
-            if (pass) {
-                R->fstart[nf] = nfv;
-                memcpy(R->fv + nfv, fv, (size_t)d * sizeof(int));
-            }
-            nf++;
-            nfv += d;
-        }
-        if (!pass) {
-            int capn = m->rings[R->rings[0]].n + m->rings[R->rings[R->nrings - 1]].n;
-            R->fstart = malloc(((size_t)nf + 3) * sizeof(int));
-            R->fv = malloc(((size_t)nfv + capn + 1) * sizeof(int));
-            if (!R->fstart || !R->fv) goto nomem;
-        }
+    side_end(m, L, j, J->parent_ring, &R->ring_a, &R->cut_a, R->ctrl, &R->nctrl);
+    side_end(m, L, j, J->child_ring, &R->ring_b, &R->cut_b, R->ctrl, &R->nctrl);
+    if (level == 0) { R->cut_a = R->ring_a; R->cut_b = R->ring_b; }
+    if (!need_mesh && R->nctrl == 0) return GEOM_OK;
+    int rc = region_cut(m, L, j, R);
+    if (rc) {
+        char why[256];
+        snprintf(why, sizeof why, "%s", geom_error_message());
+        region_free(R);
+        return geom_fail(rc, "%s: joint %s: no joint region (%s)", fn, joint_label(m, j), why);
     }
-    /* Flat caps on the two end rings, wound against the band faces along them. */
-    for (int e = 0; e < 2; e++) {
-        int k = e ? R->nrings - 1 : 0;
-        const Ring *g = &m->rings[R->rings[k]];
-        int fwd = 0, back = 0;
-        for (int f = 0; f < nf; f++) {
-            int s = R->fstart[f], d = (f + 1 < nf ? R->fstart[f + 1] : nfv) - s;
-            for (int i = 0; i < d; i++) {
-                int a = R->fv[s + i], b = R->fv[s + (i + 1) % d];
-                if (mark[a] != k + 1 || mark[b] != k + 1) continue;
-                if (rpos[b] == (rpos[a] + 1) % g->n) fwd++;
-                else if (rpos[a] == (rpos[b] + 1) % g->n) back++;
-            }
-        }
-        if ((fwd > 0) == (back > 0)) {
-            rc = geom_fail(GEOM_EINVAL, "%s: joint %s: the region's end ring %d is not a loop of its faces",
-                           fn, joint_label(m, j), R->rings[k]);
-            goto done;
-        }
-        R->fstart[nf] = nfv;
-        for (int i = 0; i < g->n; i++) R->fv[nfv++] = fwd ? g->v[g->n - 1 - i] : g->v[i];
-        nf++;
-    }
-    R->fstart[nf] = nfv;
-    R->nf = nf;
-
-    /* The region must be closed: every directed edge met once, and its reverse once. */
-    keys = malloc(((size_t)nfv + 1) * sizeof(long long));
-    if (!keys) goto nomem;
-    long long nvl = me->nv;
-    for (int f = 0; f < nf; f++) {
-        int s = R->fstart[f], d = R->fstart[f + 1] - s;
-        for (int i = 0; i < d; i++) keys[s + i] = R->fv[s + i] * nvl + R->fv[s + (i + 1) % d];
-    }
-    qsort(keys, (size_t)nfv, sizeof *keys, cmp_ll);
-    int open = 0;
-    for (int i = 0; i < nfv; i++) {
-        long long a = keys[i] / nvl, b = keys[i] % nvl, rev = b * nvl + a;
-        if ((i > 0 && keys[i - 1] == keys[i])
-            || !bsearch(&rev, keys, (size_t)nfv, sizeof *keys, cmp_ll)) open++;
-    }
-    if (open) {
-        rc = geom_fail(GEOM_EINVAL, "%s: joint %s: the joint region is not a closed polyhedron (%d open edges)",
-                       fn, joint_label(m, j), open);
-        goto done;
-    }
-    /* its distinct vertices, for subdivision */
-    R->verts = malloc(((size_t)me->nv + 1) * sizeof(int));
-    if (!R->verts) goto nomem;
-    for (int k = 0; k < R->nrings; k++) {
-        const Ring *g = &m->rings[R->rings[k]];
-        for (int i = 0; i < g->n; i++)
-            if (mark[g->v[i]] > 0) { R->verts[R->nv++] = g->v[i]; mark[g->v[i]] = -mark[g->v[i]]; }
-    }
-    goto done;
-nomem:
-    rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
-done:
-    free(tmp); free(mark); free(rpos); free(keys);
-    if (rc) region_free(R);
-    return rc;
-}
-
-/* The SPEC's volume: per face, with c its vertex mean, sum det(c, v_i, v_i+1) / 6. */
-static double loops_volume(int nf, const int *fstart, const int *fv, const double *xyz)
-{
-    double vol = 0;
-    for (int f = 0; f < nf; f++) {
-        int s = fstart[f], d = fstart[f + 1] - s;
-        double c[3] = {0, 0, 0};
-        for (int i = 0; i < d; i++)
-            for (int k = 0; k < 3; k++) c[k] += xyz[3 * fv[s + i] + k];
-        for (int k = 0; k < 3; k++) c[k] /= d;
-        for (int i = 0; i < d; i++) {
-            const double *a = xyz + 3 * fv[s + i], *b = xyz + 3 * fv[s + (i + 1) % d];
-            vol += c[0] * (a[1] * b[2] - a[2] * b[1]) + c[1] * (a[2] * b[0] - a[0] * b[2])
-                 + c[2] * (a[0] * b[1] - a[1] * b[0]);
-        }
-    }
-    return vol / 6;
-}
-
-/* Doo-Sabin refinement of a region (closed, oriented, manifold), one step at a time: one new
- * vertex per face corner, then an F-face per face, an E-face per edge, a V-face per vertex.
- * Kept here until the kernel's own subdivision lands. */
-typedef struct EdgeKey { long long key; int corner; } EdgeKey;
-
-static int cmp_edgekey(const void *a, const void *b)
-{
-    long long x = ((const EdgeKey *)a)->key, y = ((const EdgeKey *)b)->key;
-    return (x > y) - (x < y);
-}
-
-static int doo_sabin_step(const Mesh *in, Mesh *out)
-{
-    int nv = in->nv, nf = in->nf, nc = in->fstart[nf];
-    int *cface = malloc(((size_t)nc + 1) * sizeof(int));
-    int *twin = malloc(((size_t)nc + 1) * sizeof(int));
-    int *atv = malloc(((size_t)nv + 1) * sizeof(int));
-    EdgeKey *keys = malloc(((size_t)nc + 1) * sizeof(EdgeKey));
-    Mesh o = {0};
-    int rc = GEOM_OK;
-    if (!cface || !twin || !atv || !keys) goto nomem;
-    for (int f = 0; f < nf; f++)
-        for (int c = in->fstart[f]; c < in->fstart[f + 1]; c++) cface[c] = f;
-#define NEXTC(c) ((c) + 1 < in->fstart[cface[c] + 1] ? (c) + 1 : in->fstart[cface[c]])
-#define PREVC(c) ((c) > in->fstart[cface[c]] ? (c) - 1 : in->fstart[cface[c] + 1] - 1)
-    for (int c = 0; c < nc; c++) {
-        keys[c].key = (long long)in->fv[c] * nv + in->fv[NEXTC(c)];
-        keys[c].corner = c;
-    }
-    qsort(keys, (size_t)nc, sizeof *keys, cmp_edgekey);
-    for (int v = 0; v < nv; v++) atv[v] = -1;
-    for (int c = 0; c < nc; c++) {
-        int a = in->fv[c], b = in->fv[NEXTC(c)];
-        EdgeKey k = {(long long)b * nv + a, 0};
-        EdgeKey *t = bsearch(&k, keys, (size_t)nc, sizeof *keys, cmp_edgekey);
-        if (!t) { rc = geom_fail(GEOM_EINVAL, "doo_sabin_step: the region has an open edge"); goto done; }
-        twin[c] = t->corner;
-        atv[a] = c;
-    }
-    int ne = nc / 2, nfo = nf + ne + nv, nfv = nc + 4 * ne + nc;
-    o.nv = nc;
-    o.nf = 0;
-    o.xyz = malloc(3 * ((size_t)nc + 1) * sizeof(double));
-    o.fstart = malloc(((size_t)nfo + 1) * sizeof(int));
-    o.fv = malloc(((size_t)nfv + 1) * sizeof(int));
-    if (!o.xyz || !o.fstart || !o.fv) goto nomem;
-    for (int f = 0; f < nf; f++) {
-        int s = in->fstart[f], n = in->fstart[f + 1] - s;
-        for (int i = 0; i < n; i++) {
-            double *p = o.xyz + 3 * (s + i);
-            p[0] = p[1] = p[2] = 0;
-            for (int j = 0; j < n; j++) {
-                double w = i == j ? (n + 5.0) / (4.0 * n)
-                                  : (3 + 2 * cos(2 * 3.14159265358979323846 * (i - j) / n)) / (4.0 * n);
-                const double *q = in->xyz + 3 * in->fv[s + j];
-                for (int k = 0; k < 3; k++) p[k] += w * q[k];
-            }
-        }
-    }
-    int w = 0;
-    for (int f = 0; f < nf; f++) {
-        o.fstart[o.nf++] = w;
-        for (int c = in->fstart[f]; c < in->fstart[f + 1]; c++) o.fv[w++] = c;
-    }
-    for (int c = 0; c < nc; c++) {
-        if (in->fv[c] > in->fv[NEXTC(c)]) continue;
-        int d = twin[c];
-        o.fstart[o.nf++] = w;
-        o.fv[w++] = NEXTC(c); o.fv[w++] = c; o.fv[w++] = NEXTC(d); o.fv[w++] = d;
-    }
-    for (int v = 0; v < nv; v++) {
-        if (atv[v] < 0) continue;
-        o.fstart[o.nf++] = w;
-        int c = atv[v], guard = 0;
-        do { o.fv[w++] = c; c = twin[PREVC(c)]; } while (c != atv[v] && ++guard < nc);
-    }
-#undef NEXTC
-#undef PREVC
-    o.fstart[o.nf] = w;
-    *out = o;
-    goto done;
-nomem:
-    rc = geom_fail(GEOM_ENOMEM, "doo_sabin_step: out of memory");
-done:
-    if (rc) mesh_free(&o);
-    free(cface); free(twin); free(atv); free(keys);
-    return rc;
-}
-
-static int region_subdivide(const Mesh *in, int levels, Mesh *out)
-{
-    Mesh cur = *in, next;
-    for (int l = 0; l < levels; l++) {
-        int rc = doo_sabin_step(&cur, &next);
-        if (l > 0) mesh_free(&cur);
-        if (rc) return rc;
-        cur = next;
-    }
-    *out = cur;
     return GEOM_OK;
 }
 
-/* Scratch for evaluating one region at a subdivision level. */
-typedef struct RegionEval {
-    const Region *R;
-    int level;
-    int nv_model;
-    int *map;          /* model vertex -> region vertex (level > 0) */
-    int *fvc;          /* faces renumbered */
-    double *xyzc;      /* region vertex positions */
-} RegionEval;
-
-static void region_eval_free(RegionEval *E)
+/* The region's surface for model positions xyz: the region itself at level 0, else its
+ * level-K Doo-Sabin refinement (a new mesh either way). */
+static int region_surface(Region *R, const double *xyz, Mesh *out)
 {
-    free(E->map); free(E->fvc); free(E->xyzc);
-    memset(E, 0, sizeof *E);
+    for (int k = 0; k < R->mesh.nv; k++) v3_copy(R->mesh.xyz + 3 * k, xyz + 3 * R->vmap[k]);
+    return R->level == 0 ? mesh_copy(&R->mesh, out) : mesh_subdivide(&R->mesh, R->level, SUBDIV_DOO_SABIN, POSE_MAX_FACES, out);
 }
 
-static int region_eval_init(const char *fn, const Region *R, int level, int nv_model, RegionEval *E)
+static int region_volume(Region *R, const double *xyz, double *vol)
 {
-    memset(E, 0, sizeof *E);
-    E->R = R;
-    E->level = level;
-    E->nv_model = nv_model;
-    if (level == 0) return GEOM_OK;
-    E->map = malloc(((size_t)nv_model + 1) * sizeof(int));
-    E->fvc = malloc(((size_t)R->fstart[R->nf] + 1) * sizeof(int));
-    E->xyzc = malloc(3 * ((size_t)R->nv + 1) * sizeof(double));
-    if (!E->map || !E->fvc || !E->xyzc) {
-        region_eval_free(E);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
-    }
-    for (int i = 0; i < R->nv; i++) E->map[R->verts[i]] = i;
-    for (int i = 0; i < R->fstart[R->nf]; i++) E->fvc[i] = E->map[R->fv[i]];
-    return GEOM_OK;
-}
-
-static int region_eval(const RegionEval *E, const double *xyz, double *vol)
-{
-    const Region *R = E->R;
-    if (E->level == 0) {
-        *vol = loops_volume(R->nf, R->fstart, R->fv, xyz);
+    if (R->level == 0) {
+        for (int k = 0; k < R->mesh.nv; k++) v3_copy(R->mesh.xyz + 3 * k, xyz + 3 * R->vmap[k]);
+        *vol = mesh_volume(&R->mesh);
         return GEOM_OK;
     }
-    for (int i = 0; i < R->nv; i++) memcpy(E->xyzc + 3 * i, xyz + 3 * R->verts[i], 3 * sizeof(double));
-    Mesh in = {R->nv, R->nf, E->xyzc, R->fstart, E->fvc, NULL}, out = {0};
-    int rc = region_subdivide(&in, E->level, &out);
+    Mesh out = {0};
+    int rc = region_surface(R, xyz, &out);
     if (rc) return rc;
-    *vol = loops_volume(out.nf, out.fstart, out.fv, out.xyz);
+    *vol = mesh_volume(&out);
     mesh_free(&out);
     return GEOM_OK;
 }
 
-/* ----- the volume solve ---------------------------------------------------------------- */
+/* ----- the volume solve ----------------------------------------------------------------
+ * Subdivision is linear in the positions and the control vertices are affine in the factor
+ * s, so the region's surface at any s is S(1) + (s - 1) (S(2) - S(1)): two refinements per
+ * solve, and each trial is one volume sum. */
 
 typedef struct ScaleProblem {
-    const RegionEval *E;
     const Model *m;
-    const Region *R;
-    double *xyz;          /* posed positions, the control rings rewritten per trial */
+    Region *R;
+    double *xyz;          /* model positions; set_controls rewrites the control rings */
     double *base;         /* the control vertices' positions at factor 1 */
     double *center;       /* 3 per control ring */
+    Mesh surf;            /* the region's surface, positions rewritten per trial */
+    double *s1, *ds;      /* its positions at factor 1 and their change per unit factor */
     double target;
-    int rc;
 } ScaleProblem;
 
-static double scale_residual(ScaleProblem *P, double s)
+static void set_controls(ScaleProblem *P, double s)
 {
     int b = 0;
     for (int k = 0; k < P->R->nctrl; k++) {
@@ -757,17 +545,19 @@ static double scale_residual(ScaleProblem *P, double s)
             for (int q = 0; q < 3; q++)
                 P->xyz[3 * g->v[i] + q] = c[q] + s * (P->base[3 * b + q] - c[q]);
     }
-    double vol = 0;
-    int rc = region_eval(P->E, P->xyz, &vol);
-    if (rc && !P->rc) P->rc = rc;
-    return vol - P->target;
+}
+
+static double scale_residual(ScaleProblem *P, double s)
+{
+    for (int i = 0; i < 3 * P->surf.nv; i++) P->surf.xyz[i] = P->s1[i] + (s - 1) * P->ds[i];
+    return mesh_volume(&P->surf) - P->target;
 }
 
 /* Brent's method on a bracket [a, b] with f(a), f(b) of opposite signs. */
 static double brent(ScaleProblem *P, double a, double b, double fa, double fb, double ftol)
 {
     double c = a, fc = fa, d = b - a, e = d;
-    for (int it = 0; it < 200 && !P->rc; it++) {
+    for (int it = 0; it < 200; it++) {
         if ((fb > 0) == (fc > 0)) { c = a; fc = fa; d = e = b - a; }
         if (fabs(fc) < fabs(fb)) { a = b; b = c; c = a; fa = fb; fb = fc; fc = fa; }
         double tol = 2e-16 * fabs(b) + 1e-16, xm = 0.5 * (c - b);
@@ -794,33 +584,43 @@ static double brent(ScaleProblem *P, double a, double b, double fa, double fb, d
 
 /* Finds the factor nearest 1 in [POSE_SCALE_MIN, POSE_SCALE_MAX] and leaves the control
  * rings of R scaled by it in xyz. */
-static int solve_scale(const char *fn, const Model *m, int j, const Region *R,
-                       const RegionEval *E, double target, double *xyz, double *factor)
+static int solve_scale(const char *fn, const Model *m, int j, Region *R,
+                       double target, double *xyz, double *factor)
 {
-    int nb = 0;
+    int nb = 0, rc = GEOM_OK;
     for (int k = 0; k < R->nctrl; k++) nb += m->rings[R->ctrl[k]].n;
-    ScaleProblem P = {E, m, R, xyz, malloc(3 * ((size_t)nb + 1) * sizeof(double)),
-                      malloc(3 * ((size_t)R->nctrl + 1) * sizeof(double)), target, 0};
-    if (!P.base || !P.center) {
-        free(P.base); free(P.center);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
-    }
+    ScaleProblem P = {m, R, xyz, malloc(3 * ((size_t)nb + 1) * sizeof(double)),
+                      malloc(3 * ((size_t)R->nctrl + 1) * sizeof(double)), {0}, NULL, NULL, target};
+    Mesh two = {0};
+    if (!P.base || !P.center) goto nomem;
     int b = 0;
     for (int k = 0; k < R->nctrl; k++) {
         const Ring *g = &m->rings[R->ctrl[k]];
         ring_centroid(g, xyz, P.center + 3 * k);
-        for (int i = 0; i < g->n; i++, b++) memcpy(P.base + 3 * b, xyz + 3 * g->v[i], 3 * sizeof(double));
+        for (int i = 0; i < g->n; i++, b++) v3_copy(P.base + 3 * b, xyz + 3 * g->v[i]);
     }
-    double ftol = 1e-13 * fabs(target), s = 1, f1 = scale_residual(&P, 1);
+    set_controls(&P, 2);
+    if ((rc = region_surface(R, xyz, &two))) goto done;
+    set_controls(&P, 1);
+    if ((rc = region_surface(R, xyz, &P.surf))) goto done;
+    P.s1 = malloc(3 * ((size_t)P.surf.nv + 1) * sizeof(double));
+    P.ds = malloc(3 * ((size_t)P.surf.nv + 1) * sizeof(double));
+    if (!P.s1 || !P.ds) goto nomem;
+    for (int i = 0; i < 3 * P.surf.nv; i++) {
+        P.s1[i] = P.surf.xyz[i];
+        P.ds[i] = two.xyz[i] - P.surf.xyz[i];
+    }
+
+    double ftol = 1e-14 * fabs(target), s = 1, f1 = scale_residual(&P, 1);
     int found = fabs(f1) <= ftol;
     /* Bracket by steps growing away from 1, first in the direction that should help
      * (a lost volume wants larger plates), then the other. */
     static const double steps[] = {1.02, 1.05, 1.1, 1.2, 1.4, 1.7, 2.1, 2.6, 3.3, 4.2, 5.0};
     int nsteps = (int)(sizeof steps / sizeof steps[0]);
-    for (int pass = 0; pass < 2 && !found && !P.rc; pass++) {
+    for (int pass = 0; pass < 2 && !found; pass++) {
         int up = (f1 < 0) == (pass == 0);
         double prev = 1, fprev = f1;
-        for (int k = 0; k < nsteps && !found && !P.rc; k++) {
+        for (int k = 0; k < nsteps && !found; k++) {
             double t = up ? steps[k] : 1 / steps[k];
             if (t > POSE_SCALE_MAX) t = POSE_SCALE_MAX;
             if (t < POSE_SCALE_MIN) t = POSE_SCALE_MIN;
@@ -830,15 +630,24 @@ static int solve_scale(const char *fn, const Model *m, int j, const Region *R,
             prev = t; fprev = ft;
         }
     }
-    double fs = found && !P.rc ? scale_residual(&P, s) : 0;
-    int rc = P.rc;
-    free(P.base); free(P.center);
-    if (rc) return rc;
-    if (!found || !(fabs(fs) <= 1e-10 * fabs(target)))
-        return geom_fail(GEOM_EINVAL, "%s: joint %s: no control-plate scale in [%g, %g] keeps the joint region's volume",
-                         fn, joint_label(m, j), POSE_SCALE_MIN, POSE_SCALE_MAX);
+    /* the answer is checked on the region itself, not on the interpolation */
+    set_controls(&P, found ? s : 1);
+    double vol = 0;
+    if (found && (rc = region_volume(R, xyz, &vol))) goto done;
+    if (!found || !(fabs(vol - target) <= 1e-10 * fabs(target))) {
+        rc = geom_fail(GEOM_EINVAL, "%s: joint %s: no control-plate scale in [%g, %g] keeps the joint region's volume",
+                       fn, joint_label(m, j), POSE_SCALE_MIN, POSE_SCALE_MAX);
+        goto done;
+    }
     *factor = s;
-    return GEOM_OK;
+    goto done;
+nomem:
+    rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+done:
+    free(P.base); free(P.center); free(P.s1); free(P.ds);
+    mesh_free(&P.surf);
+    mesh_free(&two);
+    return rc;
 }
 
 /* ----- posing -------------------------------------------------------------------------- */
@@ -854,10 +663,9 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     if ((rc = frames_compute(fn, m, &F))) { layout_free(&L); return rc; }
     double *local = malloc(3 * ((size_t)nv + 1) * sizeof(double));
     Region *regions = calloc((size_t)m->njoints + 1, sizeof(Region));
-    RegionEval *evals = calloc((size_t)m->njoints + 1, sizeof(RegionEval));
     double *target = calloc((size_t)m->njoints + 1, sizeof(double));
     int *owner = NULL;
-    if (!local || !regions || !evals || !target) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (!local || !regions || !target) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
     memcpy(local, m->rest, 3 * (size_t)nv * sizeof(double));
     if ((rc = apply_muscles(fn, m, &L, effects, local))) goto done;
     for (int v = 0; v < nv; v++) xform_point(vertex_xform(m, &F, v), local + 3 * v, out + 3 * v);
@@ -874,12 +682,11 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     for (int k = 0; k < m->njoints; k++) {
         int j = F.order[k];
         int level = m->joints[j].volume_level;
-        if ((rc = region_build(fn, m, &L, j, level, &regions[j]))) goto done;
+        if ((rc = region_build(fn, m, &L, j, level, 0, &regions[j]))) goto done;
         if (regions[j].nctrl == 0) continue;
-        if ((rc = region_eval_init(fn, &regions[j], level, nv, &evals[j]))) goto done;
-        if ((rc = region_eval(&evals[j], m->rest, &target[j]))) goto done;
-        for (int i = 0; i < regions[j].nv; i++) {
-            int o = owner[regions[j].verts[i]];
+        if ((rc = region_volume(&regions[j], m->rest, &target[j]))) goto done;
+        for (int i = 0; i < regions[j].mesh.nv; i++) {
+            int o = owner[regions[j].vmap[i]];
             if (o >= 0 && o != j) coupled = 1;
         }
     }
@@ -890,21 +697,18 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
             if (regions[j].nctrl == 0) continue;
             if (sweep > 0) {
                 double vol;
-                if ((rc = region_eval(&evals[j], out, &vol))) goto done;
+                if ((rc = region_volume(&regions[j], out, &vol))) goto done;
                 if (fabs(vol - target[j]) <= 1e-13 * fabs(target[j])) continue;
             }
             double s;
-            if ((rc = solve_scale(fn, m, j, &regions[j], &evals[j], target[j], out, &s))) goto done;
+            if ((rc = solve_scale(fn, m, j, &regions[j], target[j], out, &s))) goto done;
             moved = 1;
         }
         if (!moved) break;
     }
 done:
-    for (int j = 0; regions && evals && j < m->njoints; j++) {
-        region_eval_free(&evals[j]);
-        region_free(&regions[j]);
-    }
-    free(regions); free(evals); free(target); free(owner); free(local);
+    for (int j = 0; regions && j < m->njoints; j++) region_free(&regions[j]);
+    free(regions); free(target); free(owner); free(local);
     frames_free(&F);
     layout_free(&L);
     return rc;
@@ -967,7 +771,7 @@ int pose_move_vertex(Model *m, int index, const double d[3], const MuscleEffect 
 {
     if (!m || index < 0 || index >= m->mesh.nv)
         return geom_fail(GEOM_EINVAL, "pose_move_vertex: no vertex %d", index);
-    if (!d || !vfinite(d))
+    if (!d || !v3_finite(d))
         return geom_fail(GEOM_EINVAL, "pose_move_vertex: the displacement is not finite");
     double *p = m->rest + 3 * index, old[3] = {p[0], p[1], p[2]};
     for (int k = 0; k < 3; k++) p[k] += d[k];
@@ -983,7 +787,8 @@ int pose_joint_frame(const Model *m, int joint, double r[9], double pivot[3])
     int rc = check_model("pose_joint_frame", m);
     Frames F;
     if (rc || (rc = frames_compute("pose_joint_frame", m, &F))) return rc;
-    const Xform *pa = &F.part[m->joints[joint].parent_part];
+    int pp = m->joints[joint].parent_part;
+    const Xform *pa = pp >= 0 ? &F.part[pp] : &xform_identity;
     if (r) memcpy(r, pa->r, sizeof pa->r);
     if (pivot) xform_point(pa, m->joints[joint].pivot, pivot);
     frames_free(&F);
@@ -1002,13 +807,9 @@ int joint_region_volume(const Model *m, int joint, int level, const double *xyz,
     if (rc) return rc;
     Layout L;
     Region R;
-    RegionEval E;
     if ((rc = layout_build(fn, m, &L))) return rc;
-    if (!(rc = region_build(fn, m, &L, joint, level, &R))) {
-        if (!(rc = region_eval_init(fn, &R, level, m->mesh.nv, &E))) {
-            rc = region_eval(&E, xyz ? xyz : m->mesh.xyz, volume);
-            region_eval_free(&E);
-        }
+    if (!(rc = region_build(fn, m, &L, joint, level, 1, &R))) {
+        rc = region_volume(&R, xyz ? xyz : m->mesh.xyz, volume);
         region_free(&R);
     }
     layout_free(&L);
@@ -1025,7 +826,7 @@ int joint_region_rings(const Model *m, int joint, int *ring_a, int *ring_b, int 
     Layout L;
     Region R;
     if ((rc = layout_build(fn, m, &L))) return rc;
-    if (!(rc = region_build(fn, m, &L, joint, 0, &R))) {
+    if (!(rc = region_build(fn, m, &L, joint, 0, 0, &R))) {
         if (ring_a) *ring_a = R.ring_a;
         if (ring_b) *ring_b = R.ring_b;
         if (ncontrol) *ncontrol = R.nctrl;
@@ -1066,11 +867,14 @@ int lbs_weights(const Model *m, double falloff, LbsWeights *out)
         const Joint *J = &m->joints[j];
         double *d = axis + 3 * j;
         /* into B: the opposite of "toward the joint" for B's connection ring */
-        if (!toward_joint(m, &L, J->child_ring, j, d)) d[0] = d[1] = d[2] = 0;
+        if (J->child_part < 0 || !toward_joint(m, &L, J->child_ring, j, d)) d[0] = d[1] = d[2] = 0;
         for (int k = 0; k < 3; k++) d[k] = -d[k];
         double g[3];
-        vsub(g, L.center + 3 * J->child_ring, L.center + 3 * J->parent_ring);
-        width[j] = falloff > 0 ? falloff : sqrt(vdot(g, g));
+        if (J->parent_part >= 0 && J->child_part >= 0)
+            v3_sub(g, L.center + 3 * J->child_ring, L.center + 3 * J->parent_ring);
+        else
+            g[0] = g[1] = g[2] = 0;
+        width[j] = falloff > 0 ? falloff : sqrt(v3_dot(g, g));
     }
     for (int v = 0; v < nv; v++) {
         const double *p = m->rest + 3 * v;
@@ -1080,18 +884,19 @@ int lbs_weights(const Model *m, double falloff, LbsWeights *out)
         else
             for (int j = 0; j < m->njoints; j++) {
                 const Joint *J = &m->joints[j];
-                if (J->parent_part != q && J->child_part != q) continue;
+                if ((J->parent_part != q && J->child_part != q) || J->parent_part < 0 || J->child_part < 0)
+                    continue;
                 double d[3];
-                vsub(d, p, L.center + 3 * J->ring);
-                double dd = vdot(d, d);
+                v3_sub(d, p, L.center + 3 * J->ring);
+                double dd = v3_dot(d, d);
                 if (best < 0 || dd < bestd) { best = j; bestd = dd; }
             }
         W.joint[v] = best;
         W.w[v] = 0;
         if (best < 0) continue;
         double d[3];
-        vsub(d, p, L.center + 3 * m->joints[best].ring);
-        double t = width[best] > 0 ? vdot(d, axis + 3 * best) / width[best] + 0.5 : (vdot(d, axis + 3 * best) > 0);
+        v3_sub(d, p, L.center + 3 * m->joints[best].ring);
+        double t = width[best] > 0 ? v3_dot(d, axis + 3 * best) / width[best] + 0.5 : (v3_dot(d, axis + 3 * best) > 0);
         t = t < 0 ? 0 : t > 1 ? 1 : t;
         W.w[v] = t * t * (3 - 2 * t);
     }
@@ -1124,7 +929,8 @@ int pose_apply_lbs(Model *m, const LbsWeights *w)
         double *o = m->mesh.xyz + 3 * v;
         if (j < 0 || j >= m->njoints) { xform_point(vertex_xform(m, &F, v), p, o); continue; }
         double a[3], b[3], t = w->w[v];
-        xform_point(&F.part[m->joints[j].parent_part], p, a);
+        int pp = m->joints[j].parent_part;
+        xform_point(pp >= 0 ? &F.part[pp] : &xform_identity, p, a);
         xform_point(&F.child[j], p, b);
         for (int k = 0; k < 3; k++) o[k] = (1 - t) * a[k] + t * b[k];
     }

@@ -25,7 +25,10 @@
  *     region keeps its rest volume (relative error below 1e-9; the solve aims at 1e-13).
  *     A joint with no control plate on either side keeps no volume.
  * Everything outside the regions moves rigidly, so while regions do not overlap the whole
- * solid's volume does not change with the pose. */
+ * solid's volume does not change with the pose. (A side connection ring is its region's end:
+ * a parent shift or scale there deforms the part outside the region, whose volume is then
+ * not kept; the region's is.) A joint glued on one side only (parent or child part -1) turns
+ * its ring and anything below it, has no muscle effect on the missing side and no region. */
 #ifndef DESSIN_POSE_H
 #define DESSIN_POSE_H
 
@@ -34,6 +37,7 @@
 #define POSE_SCALE_MIN 0.2
 #define POSE_SCALE_MAX 5.0
 #define POSE_MAX_VOLUME_LEVEL 8
+#define POSE_MAX_FACES 20000000LL   /* a region refined past this is GEOM_ETOOBIG */
 
 /* The summed effect of a joint's muscle function over its non-zero axes. */
 typedef struct MuscleEffect {

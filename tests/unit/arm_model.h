@@ -91,25 +91,6 @@ static void arm_build(Model *m, const RingSpec *rs, int nrings, int sides,
     free(seq);
 }
 
-/* The SPEC's volume of a mesh: per face, with c its vertex mean, sum det(c, v_i, v_i+1)/6. */
-static double arm_volume(const Mesh *me)
-{
-    double vol = 0;
-    for (int f = 0; f < me->nf; f++) {
-        const int *fv = MESH_FACE(me, f);
-        int d = MESH_DEGREE(me, f);
-        double c[3] = {0, 0, 0};
-        for (int i = 0; i < d; i++)
-            for (int k = 0; k < 3; k++) c[k] += me->xyz[3 * fv[i] + k] / d;
-        for (int i = 0; i < d; i++) {
-            const double *a = me->xyz + 3 * fv[i], *b = me->xyz + 3 * fv[(i + 1) % d];
-            vol += c[0] * (a[1] * b[2] - a[2] * b[1]) + c[1] * (a[2] * b[0] - a[0] * b[2])
-                 + c[2] * (a[0] * b[1] - a[1] * b[0]);
-        }
-    }
-    return vol / 6;
-}
-
 /* The test arm: upper (plates at x = 0, 4, 8, control 12, connection 16), the elbow ring at
  * 20, forearm (connection 24, control 28, plates 32, 36, 40); hexagons of radius r. */
 static void arm_make(Model *m, double r)

@@ -3,6 +3,7 @@
  * reproducible poses, muscle shifts, volume kept by the control plates, and LBS beside it. */
 #include "check.h"
 #include "arm_model.h"
+#include "geom/measure.h"
 #include "geom/pose.h"
 
 #include <stdio.h>
@@ -211,7 +212,7 @@ static void test_volume_kept(void)
     Model m, lbs;
     arm_make(&m, 2);
     arm_make(&lbs, 2);
-    double vrest = arm_volume(&m.mesh), rrest;
+    double vrest = mesh_volume(&m.mesh), rrest;
     CHECK_INT("rest region volume", GEOM_OK, joint_region_volume(&m, 0, 0, m.rest, &rrest));
     printf("PASS arm rest volume %.12g, elbow region %.12g\n", vrest, rrest);
     LbsWeights w;
@@ -223,7 +224,7 @@ static void test_volume_kept(void)
         char name[120];
         snprintf(name, sizeof name, "pose elbow %d", a);
         CHECK_INT(name, GEOM_OK, pose_apply(&m, &e));
-        double rv, wv = arm_volume(&m.mesh);
+        double rv, wv = mesh_volume(&m.mesh);
         joint_region_volume(&m, 0, 0, NULL, &rv);
         snprintf(name, sizeof name, "region volume at %d: rest %.12g posed %.12g", a, rrest, rv);
         CHECK(name, reld(rv, rrest) < 1e-9);
@@ -231,7 +232,7 @@ static void test_volume_kept(void)
         CHECK(name, reld(wv, vrest) < 1e-9);
         lbs.joints[0].angle[1] = a;
         CHECK_INT("lbs pose", GEOM_OK, pose_apply_lbs(&lbs, &w));
-        double lv = arm_volume(&lbs.mesh);
+        double lv = mesh_volume(&lbs.mesh);
         snprintf(name, sizeof name, "lbs volume at %d: rest %.12g posed %.12g (%+.3f %%)", a, vrest, lv,
                  100 * (lv - vrest) / vrest);
         CHECK(name, a == 0 ? reld(lv, vrest) < 1e-12 : reld(lv, vrest) > 1e-3);
@@ -250,10 +251,10 @@ static void test_no_control_plates(void)
     int ra, rb, nc;
     CHECK_INT("region rings ok", GEOM_OK, joint_region_rings(&m, 0, &ra, &rb, &nc));
     CHECK("no control plate: the region runs to the far end rings", ra == 0 && rb == 10 && nc == 0);
-    double v0 = arm_volume(&m.mesh);
+    double v0 = mesh_volume(&m.mesh);
     m.joints[0].angle[1] = 90;
     CHECK_INT("pose without control plates", GEOM_OK, pose_apply(&m, NULL));
-    double v1 = arm_volume(&m.mesh);
+    double v1 = mesh_volume(&m.mesh);
     char name[120];
     snprintf(name, sizeof name, "no control plate keeps no volume: rest %.9g posed %.9g", v0, v1);
     CHECK(name, reld(v1, v0) > 1e-3);

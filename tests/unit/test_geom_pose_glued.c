@@ -1,0 +1,250 @@
+/* Posing solids built the way a script builds them -- regular plates skinned into parts, glued
+ * through null solids: the elbow keeps the region's and the whole solid's volume at every
+ * angle (LBS does not), :volume-level 3 keeps the level-3 surface's volume, and a shoulder on
+ * a side connection face of a chest keeps its region with the chest's ring as R_A. */
+#include "check.h"
+#include "geom/glue.h"
+#include "geom/measure.h"
+#include "geom/plate.h"
+#include "geom/pose.h"
+#include "geom/skin.h"
+#include "geom/subdiv.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const double XN[3] = {1, 0, 0}, ZN[3] = {0, 0, 1};
+
+/* A part of hexagons (radius r) at the given x positions along +x; control marks one. */
+static int tube(const char *name, const double *xs, int n, int control, double r, Model *out)
+{
+    Plate p[8];
+    const Plate *pp[8];
+    for (int i = 0; i < n; i++) {
+        double c[3] = {xs[i], 0, 0};
+        if (plate_regular(6, r, 0, c, XN, 0, i == control, &p[i])) return 1;
+        pp[i] = &p[i];
+    }
+    int rc = skin(pp, n, name, 1, 1, out);
+    for (int i = 0; i < n; i++) plate_free(&p[i]);
+    return rc;
+}
+
+static int joint_solid(const char *name, double x, double r, const double *pivot, Model *out)
+{
+    Plate p;
+    double c[3] = {x, 0, 0};
+    if (plate_regular(6, r, 0, c, XN, 0, 0, &p)) return 1;
+    JointSpec s;
+    null_solid_defaults(&s);
+    s.name = name;
+    if (pivot) { s.has_pivot = 1; for (int k = 0; k < 3; k++) s.pivot[k] = pivot[k]; }
+    int rc = null_solid(&p, &s, out);
+    plate_free(&p);
+    return rc;
+}
+
+/* upper: x 0, 4, 8, 12 (control), 16; elbow at 20; forearm: 24, 28 (control), 32, 36, 40 */
+static int glued_arm(Model *arm, const double *pivot)
+{
+    static const double up[] = {0, 4, 8, 12, 16}, fo[] = {24, 28, 32, 36, 40};
+    Model u, e, f;
+    if (tube("upper", up, 5, 3, 2, &u) || joint_solid("elbow", 20, 2, pivot, &e) || tube("forearm", fo, 5, 1, 2, &f))
+        return 1;
+    const Model *s[3] = {&u, &e, &f};
+    int rc = glue(s, 3, NULL, arm);
+    model_free(&u); model_free(&e); model_free(&f);
+    return rc;
+}
+
+static double level_volume(const Mesh *m, int levels)
+{
+    Mesh out;
+    if (mesh_subdivide(m, levels, SUBDIV_DOO_SABIN, 20000000LL, &out)) return NAN;
+    double v = mesh_volume(&out);
+    mesh_free(&out);
+    return v;
+}
+
+static double reld(double a, double b) { return fabs(a - b) / fabs(b); }
+
+static void test_glued_elbow(const double *pivot, const char *label)
+{
+    Model m;
+    char name[160];
+    snprintf(name, sizeof name, "%s: skin + null solid + glue", label);
+    CHECK_INT(name, GEOM_OK, glued_arm(&m, pivot));
+    if (m.njoints != 1) { CHECK("one joint", 0); return; }
+    const Joint *J = &m.joints[0];
+    CHECK("glue wired the elbow", J->parent_part == 0 && J->child_part == 1 && m.parts[1].joint == 0);
+    int ra, rb, nc;
+    CHECK_INT("region rings", GEOM_OK, joint_region_rings(&m, 0, &ra, &rb, &nc));
+    CHECK("R_A is upper's plate at x 8, R_B forearm's at x 32",
+          m.rings[ra].owner == 0 && m.rings[ra].seq == 2 && m.rings[rb].owner == 1 && m.rings[rb].seq == 2 && nc == 2);
+    double v0 = mesh_volume(&m.mesh), r0;
+    joint_region_volume(&m, 0, 0, m.rest, &r0);
+    Model lbs;
+    model_copy(&m, &lbs);
+    LbsWeights w;
+    lbs_weights(&lbs, 16, &w);
+    for (int a = 0; a <= 150; a += 30) {
+        MuscleEffect e = {-0.5 * a / 90.0, 1.0 * a / 90.0, 1, 1};
+        m.joints[0].angle[1] = a;
+        snprintf(name, sizeof name, "%s: pose elbow %d", label, a);
+        CHECK_INT(name, GEOM_OK, pose_apply(&m, &e));
+        double rv, wv = mesh_volume(&m.mesh);
+        joint_region_volume(&m, 0, 0, NULL, &rv);
+        snprintf(name, sizeof name, "%s: region volume at %d: rest %.12g posed %.12g", label, a, r0, rv);
+        CHECK(name, reld(rv, r0) < 1e-9);
+        snprintf(name, sizeof name, "%s: solid volume at %d: rest %.12g posed %.12g", label, a, v0, wv);
+        CHECK(name, reld(wv, v0) < 1e-9);
+        lbs.joints[0].angle[1] = a;
+        pose_apply_lbs(&lbs, &w);
+        double lv = mesh_volume(&lbs.mesh);
+        snprintf(name, sizeof name, "%s: lbs volume at %d: rest %.12g posed %.12g (%+.2f %%)", label, a, v0, lv,
+                 100 * (lv - v0) / v0);
+        CHECK(name, a == 0 ? reld(lv, v0) < 1e-12 : reld(lv, v0) > 1e-3);
+    }
+    lbs_weights_free(&w);
+    model_free(&lbs);
+
+    /* :volume-level 3 holds the level-3 surface the user sees */
+    pose_reset(&m);
+    m.joints[0].volume_level = 3;
+    double s0 = level_volume(&m.mesh, 3);
+    for (int a = 45; a <= 135; a += 45) {
+        m.joints[0].angle[1] = a;
+        snprintf(name, sizeof name, "%s: pose at %d with volume level 3", label, a);
+        CHECK_INT(name, GEOM_OK, pose_apply(&m, NULL));
+        double s = level_volume(&m.mesh, 3);
+        snprintf(name, sizeof name, "%s: level-3 surface volume at %d: rest %.12g posed %.12g", label, a, s0, s);
+        CHECK(name, reld(s, s0) < 1e-6);
+    }
+    model_free(&m);
+}
+
+/* A chest of octagons along z with a side face "shoulder" (two quads merged into a hexagon
+ * facing +x), the shoulder joint and an upper arm glued to it. */
+static void test_side_shoulder(void)
+{
+    Plate p[4];
+    const Plate *pp[4];
+    for (int i = 0; i < 4; i++) {
+        double c[3] = {0, 0, 4.0 * i};
+        plate_regular(8, 4, 0, c, ZN, -22.5, 0, &p[i]);
+        pp[i] = &p[i];
+    }
+    Model chest, face;
+    CHECK_INT("chest skinned", GEOM_OK, skin(pp, 4, "chest", 1, 1, &chest));
+    for (int i = 0; i < 4; i++) plate_free(&p[i]);
+    /* the two band faces between plates 1 and 2 whose centroids lie furthest along +x */
+    int faces[2], nfound = 0;
+    double best[2] = {-1e9, -1e9};
+    for (int f = 0; f < chest.mesh.nf; f++) {
+        double c[3];
+        face_centroid(&chest.mesh, f, c);
+        if (MESH_DEGREE(&chest.mesh, f) != 4 || c[2] < 4.5 || c[2] > 7.5) continue;
+        if (c[0] + 0.01 * c[1] > best[0]) { best[1] = best[0]; faces[1] = faces[0]; best[0] = c[0] + 0.01 * c[1]; faces[0] = f; nfound++; }
+        else if (c[0] + 0.01 * c[1] > best[1]) { best[1] = c[0] + 0.01 * c[1]; faces[1] = f; nfound++; }
+    }
+    CHECK("two side faces found", nfound >= 2);
+    CHECK_INT("connection face", GEOM_OK, connection(&chest, faces, 2, "shoulder", &face));
+    /* the shoulder face's centroid, for the joint and the arm to line up with */
+    int sf = model_find_face(&face, "shoulder");
+    double c[3];
+    face_centroid(&face.mesh, sf, c);
+    Model joint, upper, body;
+    Plate jp;
+    double jc[3] = {c[0] + 2, c[1], c[2]};
+    plate_regular(6, 1.8, 0, jc, XN, 0, 0, &jp);
+    JointSpec s;
+    null_solid_defaults(&s);
+    s.name = "shoulder";
+    null_solid(&jp, &s, &joint);
+    plate_free(&jp);
+    Plate up[4];
+    const Plate *upp[4];
+    for (int i = 0; i < 4; i++) {
+        double uc[3] = {c[0] + 4 + 4 * i, c[1], c[2]};
+        plate_regular(6, 1.8, 0, uc, XN, 0, i == 1, &up[i]);
+        upp[i] = &up[i];
+    }
+    skin(upp, 4, "upper", 1, 1, &upper);
+    for (int i = 0; i < 4; i++) plate_free(&up[i]);
+    const Model *parts[3] = {&face, &joint, &upper};
+    CHECK_INT("glue at the shoulder face", GEOM_OK, glue(parts, 3, "shoulder", &body));
+    int ra, rb, nc;
+    CHECK_INT("shoulder region rings", GEOM_OK, joint_region_rings(&body, 0, &ra, &rb, &nc));
+    CHECK("side face: R_A is the chest's connection ring itself", ra == body.joints[0].parent_ring);
+    CHECK("R_B is the upper arm's ring beyond its control plate", body.rings[rb].owner == 1 && body.rings[rb].seq == 2);
+    CHECK_INT("one control plate serves the shoulder", 1, nc);
+    double v0 = mesh_volume(&body.mesh), r0;
+    joint_region_volume(&body, 0, 0, body.rest, &r0);
+    for (int a = 30; a <= 90; a += 30) {
+        body.joints[0].angle[1] = -a;       /* the arm swings down */
+        body.joints[0].angle[2] = a / 3.0;
+        /* A side ring is its region's end: a parent shift there would deform the chest
+         * outside the region, so only the arm's plate moves here. */
+        MuscleEffect e = {0, 0.5 * a / 90, 1, 1.1};
+        char name[160];
+        snprintf(name, sizeof name, "pose shoulder %d", a);
+        CHECK_INT(name, GEOM_OK, pose_apply(&body, &e));
+        double rv, wv = mesh_volume(&body.mesh);
+        joint_region_volume(&body, 0, 0, NULL, &rv);
+        snprintf(name, sizeof name, "shoulder region volume at %d: rest %.12g posed %.12g", a, r0, rv);
+        CHECK(name, reld(rv, r0) < 1e-9);
+        snprintf(name, sizeof name, "chest and arm volume at %d: rest %.12g posed %.12g", a, v0, wv);
+        CHECK(name, reld(wv, v0) < 1e-9);
+    }
+    /* the chest's ring moved toward the joint ring's centroid (its side-face axis) */
+    body.joints[0].angle[1] = body.joints[0].angle[2] = 0;
+    MuscleEffect e = {0.5, 0, 1, 1};
+    double before[3], after[3], jr[3];
+    const Ring *g = &body.rings[body.joints[0].parent_ring], *jg = &body.rings[body.joints[0].ring];
+    before[0] = before[1] = before[2] = after[0] = after[1] = after[2] = jr[0] = jr[1] = jr[2] = 0;
+    for (int i = 0; i < g->n; i++)
+        for (int k = 0; k < 3; k++) before[k] += body.rest[3 * g->v[i] + k] / g->n;
+    for (int i = 0; i < jg->n; i++)
+        for (int k = 0; k < 3; k++) jr[k] += body.rest[3 * jg->v[i] + k] / jg->n;
+    CHECK_INT("side shift", GEOM_OK, pose_apply(&body, &e));
+    for (int i = 0; i < g->n; i++)
+        for (int k = 0; k < 3; k++) after[k] += body.mesh.xyz[3 * g->v[i] + k] / g->n;
+    double d[3] = {jr[0] - before[0], jr[1] - before[1], jr[2] - before[2]}, l = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    CHECK_NEAR("side ring shifted 0.5 toward the joint ring: x", before[0] + 0.5 * d[0] / l, after[0], 1e-12);
+    CHECK_NEAR("side ring shifted 0.5 toward the joint ring: z", before[2] + 0.5 * d[2] / l, after[2], 1e-12);
+    model_free(&chest); model_free(&face); model_free(&joint); model_free(&upper); model_free(&body);
+}
+
+/* A joint glued on one side only: the ring still turns by its coefficient; there is no
+ * region to measure. */
+static void test_half_glued(void)
+{
+    static const double up[] = {0, 4, 8};
+    Model u, e, m;
+    tube("upper", up, 3, -1, 2, &u);
+    joint_solid("elbow", 12, 2, NULL, &e);
+    const Model *s[2] = {&u, &e};
+    CHECK_INT("glue upper + elbow", GEOM_OK, glue(s, 2, NULL, &m));
+    CHECK("elbow has no child yet", m.njoints == 1 && m.joints[0].child_part == -1);
+    CHECK_INT("half-glued joint poses", GEOM_OK, pose_rotate_joint(&m, 0, 2, 90, NULL));
+    const Ring *g = &m.rings[m.joints[0].ring];
+    const double *p = m.mesh.xyz + 3 * g->v[0], *q = m.rest + 3 * g->v[0];
+    /* turned 45 degrees about z through (12, 0, 0) */
+    double ex = 12 + sqrt(0.5) * (q[0] - 12) - sqrt(0.5) * q[1], ey = sqrt(0.5) * (q[0] - 12) + sqrt(0.5) * q[1];
+    CHECK("its ring turns by the coefficient", fabs(p[0] - ex) < 1e-12 && fabs(p[1] - ey) < 1e-12);
+    double v;
+    CHECK_INT("no region without a child", GEOM_EINVAL, joint_region_volume(&m, 0, 0, NULL, &v));
+    CHECK("message says why", strstr(geom_error_message(), "not glued") != NULL);
+    model_free(&u); model_free(&e); model_free(&m);
+}
+
+int main(void)
+{
+    test_half_glued();
+    test_glued_elbow(NULL, "centred pivot");
+    const double inside[3] = {20, 0, -1.8};   /* near the surface on the inside of the bend */
+    test_glued_elbow(inside, "off-centre pivot");
+    test_side_shoulder();
+    return check_status();
+}
