@@ -6,6 +6,7 @@
 #include "geom/subdiv.h"
 
 #include <limits.h>
+#include <pthread.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,6 +36,7 @@ void doosabin_weights(int n, double *w)
 /* Weight tables for the small degrees, w + table_off(n) holding n weights; larger faces use
  * the O(n) form of the same sum (see face_points_large). */
 #define DS_TABLE_MAX 16
+#define DS_MAX_THREADS 8
 #define TABLE_OFF(n) ((n) * ((n) - 1) / 2)
 typedef struct Stencil { double w[TABLE_OFF(DS_TABLE_MAX + 1)]; } Stencil;
 
@@ -141,44 +143,43 @@ static int alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int par
     return GEOM_OK;
 }
 
-int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout)
-{
-    const int nv = in->nv, nf = in->nf, nc = t->nc, ne = t->ne;
-    const long long onc = 2LL * nc + 4LL * ne;
-    int rc = alloc_mesh(out, nc, (long long)nf + ne + nv, onc, in->vpart != NULL, "doosabin_step");
-    if (rc) return rc;
-    int *cedge2 = NULL, *fanpos2 = NULL, *vstart2 = NULL;
-    if (tout) {
-        memset(tout, 0, sizeof *tout);
-        cedge2 = malloc((size_t)onc * sizeof(int));
-        fanpos2 = malloc((size_t)onc * sizeof(int));
-        vstart2 = malloc(((size_t)nc + 1) * sizeof(int));
-        if (!cedge2 || !fanpos2 || !vstart2) {
-            free(cedge2); free(fanpos2); free(vstart2); mesh_free(out);
-            return geom_fail(GEOM_ENOMEM, "doosabin_step: out of memory");
-        }
-    }
-    Stencil st;
-    stencil_init(&st);
+/* One share of a step: faces [f0, f1) and slices of the face-start and fan-start tables.
+ * Every output slot is written by exactly one input corner, so shares never collide. */
+typedef struct DsJob {
+    const Mesh *in;
+    const Topology *t;
+    Mesh *out;
+    int *cedge2, *fanpos2, *vstart2;
+    const Stencil *st;
+    int f0, f1, e0, e1, v0, v1, c0, c1;
+} DsJob;
 
+static void ds_faces(const DsJob *j)
+{
+    const Mesh *in = j->in;
+    const Topology *t = j->t;
+    const int nf = in->nf, nc = t->nc, ne = t->ne;
     const int *fs = in->fstart, *fv = in->fv, *cedge = t->cedge, *fanpos = t->fanpos;
     const int *vpart = in->vpart;
-    const double *xyz = in->xyz;
-    double *oxyz = out->xyz;
-    int *ofs = out->fstart, *ofv = out->fv, *ovp = out->vpart;
+    const double *xyz = in->xyz, *w = j->st->w;
+    double *oxyz = j->out->xyz;
+    int *ofs = j->out->fstart, *ofv = j->out->fv, *ovp = j->out->vpart;
+    int *cedge2 = j->cedge2, *fanpos2 = j->fanpos2;
     const int ebase = nc, vbase = nc + 4 * ne;
 
-    /* face starts: F-faces keep the input's, then quads, then the fans */
-    memcpy(ofs, fs, (size_t)nf * sizeof(int));
-    for (int e = 0; e < ne; e++) ofs[nf + e] = ebase + 4 * e;
-    for (int v = 0; v <= nv; v++) ofs[nf + ne + v] = vbase + t->vstart[v];
+    /* face starts: F-faces keep the input's, then the quads, then the fans */
+    if (j->f1 > j->f0) memcpy(ofs + j->f0, fs + j->f0, (size_t)(j->f1 - j->f0) * sizeof(int));
+    for (int e = j->e0; e < j->e1; e++) ofs[nf + e] = ebase + 4 * e;
+    for (int v = j->v0; v < j->v1; v++) ofs[nf + ne + v] = vbase + t->vstart[v];
+    if (j->vstart2)
+        for (int c = j->c0; c < j->c1; c++) j->vstart2[c] = 4 * c;
 
-    for (int f = 0; f < nf; f++) {
+    for (int f = j->f0; f < j->f1; f++) {
         const int base = fs[f], n = fs[f + 1] - base;
         const int *face = fv + base;
         double *op = oxyz + 3 * (size_t)base;
-        if (n == 4) face_points_quad(st.w + TABLE_OFF(4), xyz, face, op);
-        else if (n <= DS_TABLE_MAX) face_points_table(st.w + TABLE_OFF(n), n, xyz, face, op);
+        if (n == 4) face_points_quad(w + TABLE_OFF(4), xyz, face, op);
+        else if (n <= DS_TABLE_MAX) face_points_table(w + TABLE_OFF(n), n, xyz, face, op);
         else face_points_large(n, xyz, face, op);
 
         int prev = base + n - 1;
@@ -209,8 +210,71 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
             }
         }
     }
+}
+
+static void *ds_thread(void *job)
+{
+    ds_faces(job);
+    return NULL;
+}
+
+/* Threads a large step may use (1 = none). Faulting in fresh pages is a large part of a
+ * step's cost, and it is shared out with the faces. */
+static int step_threads = 2;
+#define THREAD_MIN_CORNERS (1 << 16)
+
+void subdivide_set_threads(int n)
+{
+    step_threads = n < 1 ? 1 : n > DS_MAX_THREADS ? DS_MAX_THREADS : n;
+}
+
+int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout)
+{
+    const int nv = in->nv, nf = in->nf, nc = t->nc, ne = t->ne;
+    const long long onc = 2LL * nc + 4LL * ne;
+    int rc = alloc_mesh(out, nc, (long long)nf + ne + nv, onc, in->vpart != NULL, "doosabin_step");
+    if (rc) return rc;
+    int *cedge2 = NULL, *fanpos2 = NULL, *vstart2 = NULL;
     if (tout) {
-        for (int v = 0; v <= nc; v++) vstart2[v] = 4 * v;
+        memset(tout, 0, sizeof *tout);
+        cedge2 = malloc((size_t)onc * sizeof(int));
+        fanpos2 = malloc((size_t)onc * sizeof(int));
+        vstart2 = malloc(((size_t)nc + 1) * sizeof(int));
+        if (!cedge2 || !fanpos2 || !vstart2) {
+            free(cedge2); free(fanpos2); free(vstart2); mesh_free(out);
+            return geom_fail(GEOM_ENOMEM, "doosabin_step: out of memory");
+        }
+    }
+    Stencil st;
+    stencil_init(&st);
+
+    int nj = nc >= THREAD_MIN_CORNERS ? step_threads : 1;
+    DsJob job[DS_MAX_THREADS];
+    for (int k = 0, f = 0; k < nj; k++) {
+        /* cut the faces where the corners reach the next share */
+        long long goal = (long long)nc * (k + 1) / nj;
+        int lo = f, hi = nf;
+        while (lo < hi) {
+            int mid = lo + (hi - lo) / 2;
+            if (in->fstart[mid] < goal) lo = mid + 1; else hi = mid;
+        }
+        if (k == nj - 1) lo = nf;
+        job[k] = (DsJob){ in, t, out, cedge2, fanpos2, vstart2, &st, f, lo,
+                          (int)((long long)ne * k / nj), (int)((long long)ne * (k + 1) / nj),
+                          (int)((long long)(nv + 1) * k / nj), (int)((long long)(nv + 1) * (k + 1) / nj),
+                          (int)((long long)(nc + 1) * k / nj), (int)((long long)(nc + 1) * (k + 1) / nj) };
+        f = lo;
+    }
+    pthread_t th[DS_MAX_THREADS];
+    int started[DS_MAX_THREADS] = {0};
+    for (int k = 1; k < nj; k++) started[k] = pthread_create(&th[k], NULL, ds_thread, &job[k]) == 0;
+    ds_faces(&job[0]);
+    for (int k = 1; k < nj; k++) {
+        if (started[k]) pthread_join(th[k], NULL);
+        else ds_faces(&job[k]);
+    }
+    out->fstart[nf] = in->fstart[nf];
+    if (tout) {
         tout->nv = nc;
         tout->nf = out->nf;
         tout->nc = (int)onc;

@@ -58,12 +58,13 @@ static long rss_growth_kb(const Mesh *m, int levels, int scheme)
     return grow;
 }
 
-static void run(const char *name, const Mesh *m, int levels, int scheme)
+typedef struct Case { const char *name; const Mesh *m; int levels, scheme; long rss_kb; } Case;
+
+/* median milliseconds of up to 11 runs (at least 3, or until 400 ms are spent) */
+static double time_case(const Case *c, int *faces, long long *peak)
 {
-    double t[11];
-    int reps = 0, faces = 0;
-    long long peak = 0;
-    double total = 0;
+    double t[11], total = 0;
+    int reps = 0;
     while (reps < 11 && (reps < 3 || total < 400)) {
         /* tiny cases: time a batch, so the clock's resolution does not matter */
         int batch = 1;
@@ -72,12 +73,12 @@ static void run(const char *name, const Mesh *m, int levels, int scheme)
             t0 = now_ms();
             for (int b = 0; b < batch; b++) {
                 Mesh out;
-                if (mesh_subdivide(m, levels, scheme, 1LL << 40, &out)) {
-                    printf("%s: %s\n", name, geom_error_message());
-                    return;
+                if (mesh_subdivide(c->m, c->levels, c->scheme, 1LL << 40, &out)) {
+                    printf("%s: %s\n", c->name, geom_error_message());
+                    return -1;
                 }
-                faces = out.nf;
-                peak = subdivide_peak_bytes();
+                *faces = out.nf;
+                *peak = subdivide_peak_bytes();
                 mesh_free(&out);
             }
             t1 = now_ms();
@@ -88,30 +89,44 @@ static void run(const char *name, const Mesh *m, int levels, int scheme)
         total += t1 - t0;
     }
     qsort(t, (size_t)reps, sizeof t[0], cmp_double);
-    double ms = t[reps / 2];
-    long rss = rss_growth_kb(m, levels, scheme);
-    printf("%-14s %5d %10d %10.3f %9.1f %10.1f %10.1f\n", name, levels, faces, ms,
-           ms * 1e6 / faces, (double)peak / faces, rss < 0 ? -1.0 : rss * 1024.0 / faces);
+    return t[reps / 2];
 }
 
 int main(void)
 {
     Mesh trunk = shape_trunk(22, 7);     /* 21 x 7 quads and two heptagons: 149 faces */
     Mesh torus = shape_torus(125, 160, 30, 10);   /* 20,000 quads */
-    printf("mesh_subdivide, Doo-Sabin unless marked; median of up to 11 runs\n");
-    printf("(kernel B/face: arrays held at the peak, input excluded; "
-           "RSS B/face: growth of a fresh child's max resident set)\n\n");
-    printf("%-14s %5s %10s %10s %9s %10s %10s\n", "mesh", "level", "faces", "ms", "ns/face",
-           "kernel B/f", "RSS B/f");
-    char name[64];
-    snprintf(name, sizeof name, "trunk %d", trunk.nf);
-    for (int l = 1; l <= 6; l++) run(name, &trunk, l, SUBDIV_DOO_SABIN);
-    snprintf(name, sizeof name, "torus %d", torus.nf);
-    for (int l = 1; l <= 4; l++) run(name, &torus, l, SUBDIV_DOO_SABIN);
-    snprintf(name, sizeof name, "trunk %d cc", trunk.nf);
-    run(name, &trunk, 5, SUBDIV_CATMULL_CLARK);
-    snprintf(name, sizeof name, "torus %d cc", torus.nf);
-    run(name, &torus, 3, SUBDIV_CATMULL_CLARK);
+    Case cases[] = {
+        {"trunk 149", &trunk, 1, SUBDIV_DOO_SABIN, 0}, {"trunk 149", &trunk, 2, SUBDIV_DOO_SABIN, 0},
+        {"trunk 149", &trunk, 3, SUBDIV_DOO_SABIN, 0}, {"trunk 149", &trunk, 4, SUBDIV_DOO_SABIN, 0},
+        {"trunk 149", &trunk, 5, SUBDIV_DOO_SABIN, 0}, {"trunk 149", &trunk, 6, SUBDIV_DOO_SABIN, 0},
+        {"torus 20000", &torus, 1, SUBDIV_DOO_SABIN, 0}, {"torus 20000", &torus, 2, SUBDIV_DOO_SABIN, 0},
+        {"torus 20000", &torus, 3, SUBDIV_DOO_SABIN, 0}, {"torus 20000", &torus, 4, SUBDIV_DOO_SABIN, 0},
+        {"trunk 149 cc", &trunk, 5, SUBDIV_CATMULL_CLARK, 0},
+        {"torus 20000 cc", &torus, 3, SUBDIV_CATMULL_CLARK, 0},
+    };
+    const int n = (int)(sizeof cases / sizeof cases[0]);
+    /* resident-set growth first, while this process is still small */
+    for (int i = 0; i < n; i++) cases[i].rss_kb = rss_growth_kb(cases[i].m, cases[i].levels, cases[i].scheme);
+
+    printf("mesh_subdivide (validation, tables and every step), Doo-Sabin unless marked cc;\n"
+           "median of up to 11 runs, with 1 thread and with 2 threads per step\n"
+           "kernel B/f: bytes of the arrays held at the peak (input excluded), counted by the kernel\n"
+           "RSS B/f: growth of the maximum resident set of a fresh child process doing the same call\n\n");
+    printf("%-14s %5s %9s %9s %9s %9s %9s %10s %8s\n", "mesh", "level", "faces", "ms 1thr", "ns/f 1thr",
+           "ms 2thr", "ns/f 2thr", "kernel B/f", "RSS B/f");
+    for (int i = 0; i < n; i++) {
+        int faces = 0;
+        long long peak = 0;
+        subdivide_set_threads(1);
+        double ms1 = time_case(&cases[i], &faces, &peak);
+        subdivide_set_threads(2);
+        double ms2 = time_case(&cases[i], &faces, &peak);
+        if (ms1 < 0 || ms2 < 0) continue;
+        printf("%-14s %5d %9d %9.3f %9.1f %9.3f %9.1f %10.1f %8.1f\n", cases[i].name, cases[i].levels,
+               faces, ms1, ms1 * 1e6 / faces, ms2, ms2 * 1e6 / faces, (double)peak / faces,
+               cases[i].rss_kb < 0 ? -1.0 : cases[i].rss_kb * 1024.0 / faces);
+    }
     mesh_free(&trunk);
     mesh_free(&torus);
     return 0;

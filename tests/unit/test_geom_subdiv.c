@@ -374,6 +374,27 @@ static void peak_memory(void)
     mesh_free(&tor);
 }
 
+static void threads_agree(void)
+{
+    Mesh tor = shape_torus(60, 50, 3, 1), one, two;
+    subdivide_set_threads(1);
+    mesh_subdivide(&tor, 3, SUBDIV_DOO_SABIN, 100000000, &one);
+    subdivide_set_threads(2);
+    mesh_subdivide(&tor, 3, SUBDIV_DOO_SABIN, 100000000, &two);
+    CHECK(L("threads: 1 and 2 threads give the same %d faces", two.nf),
+          one.nf == two.nf && one.nv == two.nv && two.nf > 100000 &&
+          memcmp(one.xyz, two.xyz, 3 * (size_t)one.nv * sizeof(double)) == 0 &&
+          memcmp(one.fstart, two.fstart, ((size_t)one.nf + 1) * sizeof(int)) == 0 &&
+          memcmp(one.fv, two.fv, (size_t)one.fstart[one.nf] * sizeof(int)) == 0);
+    long long e = -1;
+    /* 3000 quads have 6000 edges; E' = 4E three times */
+    CHECK_INT("threads: the threaded result is sound, 384000 edges", 384000, sound(&two, &e));
+    CHECK_INT("threads: torus Euler characteristic 0", 0, e);
+    mesh_free(&one);
+    mesh_free(&two);
+    mesh_free(&tor);
+}
+
 int main(void)
 {
     weights();
@@ -398,5 +419,6 @@ int main(void)
     catmull_clark();
     guard_and_refusals();
     peak_memory();
+    threads_agree();
     return check_status();
 }
