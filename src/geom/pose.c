@@ -725,12 +725,12 @@ int pose_apply(Model *m, const MuscleEffect *effects)
     return rc;
 }
 
-int pose_set_angle(Model *m, int joint, int axis, double degrees)
+int pose_check_angle(const Model *m, int joint, int axis, double degrees)
 {
     static const char names[] = "xyz";
     if (!m || joint < 0 || joint >= m->njoints)
         return geom_fail(GEOM_EINVAL, "pose_set_angle: no joint %d", joint);
-    Joint *J = &m->joints[joint];
+    const Joint *J = &m->joints[joint];
     if (axis < 0 || axis > 2)
         return geom_fail(GEOM_EINVAL, "pose_set_angle: axis %d is not 0 (x), 1 (y) or 2 (z)", axis);
     if (!isfinite(degrees))
@@ -742,8 +742,14 @@ int pose_set_angle(Model *m, int joint, int axis, double degrees)
     if (lim[0] < lim[1] && (degrees < lim[0] || degrees > lim[1]))
         return geom_fail(GEOM_EINVAL, "pose_set_angle: joint %s: %g degrees about %c is outside [%g, %g]",
                          joint_label(m, joint), degrees, names[axis], lim[0], lim[1]);
-    J->angle[axis] = degrees;
     return GEOM_OK;
+}
+
+int pose_set_angle(Model *m, int joint, int axis, double degrees)
+{
+    int rc = pose_check_angle(m, joint, axis, degrees);
+    if (!rc) m->joints[joint].angle[axis] = degrees;
+    return rc;
 }
 
 int pose_rotate_joint(Model *m, int joint, int axis, double degrees, const MuscleEffect *effects)

@@ -61,6 +61,8 @@ int pose_apply(Model *m, const MuscleEffect *effects);
  * axes mask is 0 allows every axis; limits[axis] with min < max bound the angle (equal
  * bounds mean no limit). */
 int pose_set_angle(Model *m, int joint, int axis, double degrees);
+/* The same checks without setting (to check a whole pose before changing anything). */
+int pose_check_angle(const Model *m, int joint, int axis, double degrees);
 
 /* pose_set_angle then pose_apply; on failure the angle and the pose are as before. */
 int pose_rotate_joint(Model *m, int joint, int axis, double degrees, const MuscleEffect *effects);

@@ -351,8 +351,46 @@ static void test_errors(void)
     model_free(&m);
 }
 
+/* The elbow has no control plate in the forearm, so its region runs over the forearm and
+ * contains the wrist's control plate: the two solves are coupled and must hold together. */
+static void test_coupled_regions(void)
+{
+    enum { P = RING_PLATE, C = RING_CONTROL, N = RING_CONNECTION, J = RING_JOINT };
+    const RingSpec rs[] = {
+        {0, 2, 0, P}, {4, 2, 0, C}, {8, 2, 0, N}, {12, 2, 0, J},
+        {16, 2, 1, N}, {20, 2, 1, P}, {24, 2, 1, C}, {28, 2, 1, N}, {32, 2, 1, J},
+        {36, 2, 2, N}, {40, 2, 2, C}, {44, 2, 2, P},
+    };
+    static const char *const parts[] = {"upper", "forearm", "hand"};
+    static const char *const joints[] = {"elbow", "wrist"};
+    Model m;
+    arm_build(&m, rs, 12, 6, parts, 3, joints, 2);
+    int ra, rb, nc;
+    joint_region_rings(&m, 0, &ra, &rb, &nc);
+    CHECK("elbow region runs to the forearm's far end", ra == 0 && rb == 7 && nc == 1);
+    joint_region_rings(&m, 1, &ra, &rb, &nc);
+    CHECK("wrist region from the forearm plate beyond its control plate", ra == 5 && rb == 11 && nc == 2);
+    double r0[2];
+    joint_region_volume(&m, 0, 0, m.rest, &r0[0]);
+    joint_region_volume(&m, 1, 0, m.rest, &r0[1]);
+    m.joints[0].angle[1] = 100;
+    m.joints[1].angle[1] = 60;
+    m.joints[1].angle[0] = 20;
+    MuscleEffect e[2] = {{-0.5, 1, 1, 1}, {0.3, 0.6, 1, 0.9}};
+    CHECK_INT("coupled pose", GEOM_OK, pose_apply(&m, e));
+    for (int j = 0; j < 2; j++) {
+        double v;
+        joint_region_volume(&m, j, 0, NULL, &v);
+        char name[120];
+        snprintf(name, sizeof name, "coupled %s region: rest %.12g posed %.12g", joints[j], r0[j], v);
+        CHECK(name, reld(v, r0[j]) < 1e-9);
+    }
+    model_free(&m);
+}
+
 int main(void)
 {
+    test_coupled_regions();
     test_quarter_turn_about_origin();
     test_frame_moves_with_parent();
     test_joint_ring_coefficient();
