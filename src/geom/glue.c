@@ -25,7 +25,6 @@ void null_solid_defaults(JointSpec *s)
     s->name = "joint";
     s->coefficient = 0.5;
     s->axes = AXIS_X | AXIS_Y | AXIS_Z;
-    for (int k = 0; k < 3; k++) s->limits[k][0] = -180, s->limits[k][1] = 180;
     s->muscle = -1;
 }
 
@@ -34,7 +33,9 @@ int null_solid(const Plate *p, const JointSpec *spec, Model *out)
     memset(out, 0, sizeof *out);
     JointSpec def;
     if (!spec) null_solid_defaults(&def), spec = &def;
-    if (!p || p->n < 3) return geom_fail(GEOM_EINVAL, "null-solid: PLATE is not a plate");
+    if (!p || p->n < 3 || !p->xyz) return geom_fail(GEOM_EINVAL, "null-solid: PLATE is not a plate");
+    int bad = plate_check_points("null-solid", p->xyz, p->n);
+    if (bad) return bad;
     if (!isfinite(spec->coefficient))
         return geom_fail(GEOM_EINVAL, "null-solid: COEFFICIENT is not finite");
     if (spec->has_pivot && !v3_finite(spec->pivot)) return geom_fail(GEOM_EINVAL, "null-solid: PIVOT is not finite");

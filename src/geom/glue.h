@@ -13,7 +13,7 @@ typedef struct JointSpec {
     double pivot[3];
     double coefficient;      /* 0.5 */
     int axes;                /* AXIS_X | AXIS_Y | AXIS_Z */
-    double limits[3][2];     /* -180 .. 180 on each axis */
+    double limits[3][2];     /* [axis][min, max] degrees; min == max (the default 0, 0): no limit */
     int volume_level;        /* 0: hold the control polyhedron's region volume */
     int muscle;              /* -1: none */
 } JointSpec;
@@ -46,7 +46,8 @@ int model_find_face(const Model *m, const char *name);
  *  - vertices, faces and rings of A come first, then B's, then the band's quads. Parts, rings
  *    and joints are concatenated with B's indices shifted;
  *  - the ring on each glued loop becomes RING_CONNECTION (a joint ring stays RING_JOINT); a
- *    glued face that was no ring's loop leaves a new RING_CONNECTION ring (seq -1);
+ *    glued face that was no ring's loop leaves a new RING_CONNECTION ring (seq -1: a
+ *    side face, not one of the part's ordered rings);
  *  - a glued joint ring wires its joint: gluing A to a null solid's start sets the joint's
  *    parent_part (the part owning A's face) and parent_ring; gluing a null solid's end to B
  *    sets child_part and child_ring, and every part of B with joint -1 now hangs below it;
@@ -61,9 +62,10 @@ int glue(const Model *const *solids, int nsolids, const char *at, Model *out);
  * face named name: the disk's boundary loop, oriented as the faces were, starting at its
  * lowest vertex index. The other faces keep their order; the new face is the last. Vertices
  * inside the disk are removed and indices compacted; rings lose the removed vertices (a ring
- * left with fewer than 3 is dropped); the boundary loop becomes a RING_CONNECTION ring
- * (owner the part of most of its vertices, seq -1), the last ring. A named face in the set,
- * or a name already used, is GEOM_EINVAL. */
+ * left with fewer than 3 is dropped); the boundary loop becomes a RING_CONNECTION ring, the
+ * last ring: owner the part of most of its vertices, seq -1 -- a side face, not one of the
+ * rings ordered along the part (posing moves it toward its joint rather than along the part's
+ * axis). A named face in the set, or a name already used, is GEOM_EINVAL. */
 int connection(const Model *m, const int *faces, int nfaces, const char *name, Model *out);
 
 #endif

@@ -335,10 +335,35 @@ void points_scale(double *xyz, int n, double s, const double center[3])
     }
 }
 
-void plate_translate(Plate *p, const double d[3])
+/* After a transform: huge factors or offsets can overflow to infinity. */
+static int check_result(const char *fn, const double *xyz, int n)
 {
+    for (int i = 0; i < n; i++)
+        if (!v3_finite(xyz + 3 * i)) return geom_fail(GEOM_EINVAL, "%s: the result has a non-finite coordinate", fn);
+    return GEOM_OK;
+}
+
+static int check_plate_result(const char *fn, const Plate *p)
+{
+    int rc = check_result(fn, p->xyz, p->n);
+    if (!rc) rc = check_result(fn, p->center, 1);
+    return rc;
+}
+
+static int check_model_result(const char *fn, const Model *m)
+{
+    int rc = check_result(fn, m->mesh.xyz, m->mesh.nv);
+    if (!rc && m->rest) rc = check_result(fn, m->rest, m->mesh.nv);
+    for (int j = 0; !rc && j < m->njoints; j++) rc = check_result(fn, m->joints[j].pivot, 1);
+    return rc;
+}
+
+int plate_translate(Plate *p, const double d[3])
+{
+    if (!v3_finite(d)) return geom_fail(GEOM_EINVAL, "translate: the offset is not finite");
     points_translate(p->xyz, p->n, d);
     points_translate(p->center, 1, d);
+    return check_plate_result("translate", p);
 }
 
 static int check_scale(double s, const double center[3])
@@ -354,7 +379,7 @@ int plate_scale(Plate *p, double s, const double center[3])
     if (rc) return rc;
     points_scale(p->xyz, p->n, s, center);
     points_scale(p->center, 1, s, center);
-    return GEOM_OK;
+    return check_plate_result("scale", p);
 }
 
 int plate_rotate(Plate *p, const double axis[3], double degrees, const double center[3])
@@ -365,14 +390,16 @@ int plate_rotate(Plate *p, const double axis[3], double degrees, const double ce
     if (!v3_finite(center)) return geom_fail(GEOM_EINVAL, "rotate: the center is not finite");
     points_rotate(p->xyz, p->n, r, center);
     points_rotate(p->center, 1, r, center);
-    return GEOM_OK;
+    return check_plate_result("rotate", p);
 }
 
-void model_translate(Model *m, const double d[3])
+int model_translate(Model *m, const double d[3])
 {
+    if (!v3_finite(d)) return geom_fail(GEOM_EINVAL, "translate: the offset is not finite");
     points_translate(m->mesh.xyz, m->mesh.nv, d);
     if (m->rest) points_translate(m->rest, m->mesh.nv, d);
     for (int j = 0; j < m->njoints; j++) points_translate(m->joints[j].pivot, 1, d);
+    return check_model_result("translate", m);
 }
 
 int model_scale(Model *m, double s, const double center[3])
@@ -389,7 +416,7 @@ int model_scale(Model *m, double s, const double center[3])
             for (int i = 1, j = d - 1; i < j; i++, j--) { int t = v[i]; v[i] = v[j]; v[j] = t; }
         }
     }
-    return GEOM_OK;
+    return check_model_result("scale", m);
 }
 
 int model_rotate(Model *m, const double axis[3], double degrees, const double center[3])
@@ -401,5 +428,5 @@ int model_rotate(Model *m, const double axis[3], double degrees, const double ce
     points_rotate(m->mesh.xyz, m->mesh.nv, r, center);
     if (m->rest) points_rotate(m->rest, m->mesh.nv, r, center);
     for (int j = 0; j < m->njoints; j++) points_rotate(m->joints[j].pivot, 1, r, center);
-    return GEOM_OK;
+    return check_model_result("rotate", m);
 }

@@ -83,14 +83,16 @@ void points_rotate(double *xyz, int n, const double r[9], const double center[3]
 void points_translate(double *xyz, int n, const double d[3]);
 void points_scale(double *xyz, int n, double s, const double center[3]);
 
-/* In place. The centroid moves with the points. Scale s must be finite and non-zero. */
-void plate_translate(Plate *p, const double d[3]);
+/* In place (transform a copy to keep the original). The centroid moves with the points.
+ * Scale s must be finite and non-zero. A result that overflows to infinity is GEOM_EINVAL
+ * and leaves the object unusable, so callers transform a copy they can drop. */
+int  plate_translate(Plate *p, const double d[3]);
 int  plate_scale(Plate *p, double s, const double center[3]);
 int  plate_rotate(Plate *p, const double axis[3], double degrees, const double center[3]);
 
 /* In place, on rest and posed positions and joint pivots alike. A negative scale mirrors the
  * solid, so its faces are reversed to stay outward. */
-void model_translate(Model *m, const double d[3]);
+int  model_translate(Model *m, const double d[3]);
 int  model_scale(Model *m, double s, const double center[3]);
 int  model_rotate(Model *m, const double axis[3], double degrees, const double center[3]);
 

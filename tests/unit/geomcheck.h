@@ -9,7 +9,7 @@
 
 /* 1 when every directed edge occurs once and its reverse once, and no face repeats a
  * vertex: closed, manifold at edges, consistently oriented. Quadratic, for small meshes. */
-static int closed_oriented(const Mesh *m)
+static inline int closed_oriented(const Mesh *m)
 {
     int ne = m->fstart[m->nf];
     int *a = malloc(sizeof(int) * (size_t)ne), *b = malloc(sizeof(int) * (size_t)ne), k = 0, ok = 1;
@@ -37,19 +37,19 @@ static int closed_oriented(const Mesh *m)
 }
 
 /* closed_oriented, and mesh_check (which also looks at vertex fans) agrees. */
-static int solid_ok(const Mesh *m)
+static inline int solid_ok(const Mesh *m)
 {
     MeshCheck r;
     return closed_oriented(m) && mesh_check(m, &r) == GEOM_OK && mesh_check_ok(&r);
 }
 
-static int edge_count(const Mesh *m)
+static inline int edge_count(const Mesh *m)
 {
     return m->fstart[m->nf] / 2;   /* closed: every edge twice */
 }
 
 /* Signed area at height z of the solid's section, faces fanned about their centroids. */
-static double section_area(const Mesh *m, double z)
+static inline double section_area(const Mesh *m, double z)
 {
     double area = 0;
     for (int f = 0; f < m->nf; f++) {
@@ -83,7 +83,7 @@ static double section_area(const Mesh *m, double z)
     return area;
 }
 
-static int dbl_cmp(const void *x, const void *y)
+static inline int dbl_cmp(const void *x, const void *y)
 {
     double a = *(const double *)x, b = *(const double *)y;
     return (a > b) - (a < b);
@@ -92,7 +92,7 @@ static int dbl_cmp(const void *x, const void *y)
 /* Volume by integrating section areas over z: between consecutive heights of vertices and
  * face centroids the area is quadratic, so two-point Gauss is exact there. Independent of
  * the kernel's divergence-theorem formula. */
-static double sliced_volume(const Mesh *m)
+static inline double sliced_volume(const Mesh *m)
 {
     double *zs = malloc(sizeof(double) * (size_t)(m->nv + m->nf));
     int n = 0;

@@ -238,6 +238,32 @@ int main(void)
     model_free(&c6);
     model_free(&b8);
 
+    /* shrinking a loop whose faces below are triangles: a 6-to-8 skin's octagon top glued to
+     * a hexagonal prism loses two loop vertices, and the two triangles under the collapsed
+     * edges go: A keeps 14 - 2 faces */
+    {
+        Plate p6 = ngon(6, 1, 0, 0), p8 = ngon(8, 1, 1, 0);
+        const Plate *pp[2] = {&p6, &p8};
+        Model t68, top = prism(6, 2, 3, "top");
+        skin(pp, 2, "t68", 1, 1, &t68);
+        const Model *tt[2] = {&t68, &top};
+        CHECK_INT("glue 6-8 skin to a hexagon", GEOM_OK, glue(tt, 2, NULL, &g));
+        CHECK_INT("collapse V = 14 - 2 + 12", 24, g.mesh.nv);
+        CHECK_INT("collapse F = 12 - 1 + 8 - 1 + 6", 24, g.mesh.nf);
+        CHECK_INT("collapse E", 46, edge_count(&g.mesh));
+        CHECK_INT("collapse euler", 2, euler(&g.mesh));
+        CHECK("collapse closed oriented", solid_ok(&g.mesh));
+        CHECK_INT("collapse: A's top ring now 6", 6, g.rings[1].n);
+        CHECK_INT("collapse: A's bottom ring still 6", 6, g.rings[0].n);
+        CHECK_NEAR("collapse volume = sliced volume", sliced_volume(&g.mesh), mesh_volume(&g.mesh), 1e-12);
+        CHECK_INT("collapse named", 2, g.nnamed);
+        model_free(&g);
+        model_free(&t68);
+        model_free(&top);
+        plate_free(&p6);
+        plate_free(&p8);
+    }
+
     /* glue at a named face, and errors */
     const Model *bad[2] = {&a, &c};
     CHECK_INT("glue at an unknown face", GEOM_EINVAL, glue(bad, 2, "nowhere", &g));
@@ -284,6 +310,7 @@ int main(void)
     CHECK_INT("connection ring", RING_CONNECTION, con.rings[con.nrings - 1].role);
     CHECK_INT("connection ring size", 8, con.rings[con.nrings - 1].n);
     CHECK_INT("connection ring owner", 0, con.rings[con.nrings - 1].owner);
+    CHECK_INT("connection ring seq: a side face", -1, con.rings[con.nrings - 1].seq);
     CHECK_INT("middle plate ring lost the vertex", 7, con.rings[1].n);
     CHECK_INT("start and end kept", 1, model_find_face(&con, "start") >= 0 && model_find_face(&con, "end") >= 0);
     double fc[3];

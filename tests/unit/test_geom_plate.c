@@ -172,6 +172,15 @@ int main(void)
     CHECK_NEAR("scaled p0 x", 0, p.xyz[0], 1e-15);
     CHECK_NEAR("scaled perimeter", 12, points_perimeter(p.xyz, 6), 1e-14);
     CHECK_INT("scale 0 rejected", GEOM_EINVAL, plate_scale(&p, 0, o));
+    {
+        Plate w;
+        plate_copy(&h, &w);
+        const double inf[3] = {INFINITY, 0, 0};
+        CHECK_INT("infinite offset rejected", GEOM_EINVAL, plate_translate(&w, inf));
+        CHECK_INT("overflowing scale rejected", GEOM_EINVAL, plate_scale(&w, 1e308, about));
+        CHECK("overflow message", contains(geom_error_message(), "non-finite"));
+        plate_free(&w);
+    }
     CHECK_NEAR("original untouched", 1, h.xyz[0], 0);
     plate_free(&p);
     plate_free(&h);
