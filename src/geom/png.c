@@ -51,9 +51,10 @@ enum {
     CHUNK = 131072,             /* new bytes matched per pass */
     BUFCAP = WSIZE + CHUNK,
     HASH_BITS = 15,
-    MAX_CHAIN = 48,
-    NICE_LEN = 128,             /* a match this long is taken without looking further */
-    LAZY_LEN = 32,              /* only shorter matches are worth trying one byte later */
+    MAX_CHAIN = 16,
+    GOOD_LEN = 16,              /* with a match this long in hand, look only a quarter as far */
+    NICE_LEN = 96,              /* a match this long is taken without looking further */
+    LAZY_LEN = 16,              /* only shorter matches are worth trying one byte later */
     BLOCK_SYMS = 16384,
     MIN_MATCH = 3, MAX_MATCH = 258
 };
@@ -377,23 +378,37 @@ static inline void insert(Deflate *d, int p)
     d->head[h] = p;
 }
 
-static int longest_match(Deflate *d, int p, int *dist)
+/* The longest earlier match for buf[p..] within the window; HAVE is the length of a match
+ * already found (for the lazy look one byte on), which shortens the search. */
+static int longest_match(Deflate *d, int p, int have, int *dist)
 {
     if (p + MIN_MATCH > d->len) return 0;
     const unsigned char *b = d->buf;
     int maxlen = d->len - p < MAX_MATCH ? d->len - p : MAX_MATCH;
-    int best = MIN_MATCH - 1, chain = MAX_CHAIN;
+    int best = have > MIN_MATCH - 1 ? have : MIN_MATCH - 1;
+    int chain = have >= GOOD_LEN ? MAX_CHAIN / 4 : MAX_CHAIN;
+    int found = 0;
     for (int c = d->head[hash3(b + p)]; c >= 0 && p - c <= WSIZE && chain--; c = d->prev[c]) {
+        if (best >= maxlen) break;
         if (b[c + best] != b[p + best] || b[c] != b[p] || b[c + 1] != b[p + 1]) continue;
         int l = 2;
+        while (l + 8 <= maxlen) {
+            uint64_t x, y;
+            memcpy(&x, b + c + l, 8);
+            memcpy(&y, b + p + l, 8);
+            if (x != y) break;
+            l += 8;
+        }
         while (l < maxlen && b[c + l] == b[p + l]) l++;
         if (l > best) {
             best = l;
             *dist = p - c;
+            found = 1;
             if (l >= maxlen || l >= NICE_LEN) break;
+            if (l >= GOOD_LEN && chain > MAX_CHAIN / 4) chain = MAX_CHAIN / 4;
         }
     }
-    return best >= MIN_MATCH ? best : 0;
+    return found && best >= MIN_MATCH ? best : 0;
 }
 
 static void add_sym(Deflate *d, int len, int dist)
@@ -416,10 +431,10 @@ static void compress_pass(Deflate *d, int final)
     while (p < d->len) {
         int dist = 0, l;
         if (cached_at == p) { l = cached_len; dist = cached_dist; }
-        else l = longest_match(d, p, &dist);
+        else l = longest_match(d, p, 0, &dist);
         insert(d, p);
         if (l && l < LAZY_LEN && p + 1 < d->len) {
-            int d2 = 0, l2 = longest_match(d, p + 1, &d2);
+            int d2 = 0, l2 = longest_match(d, p + 1, l, &d2);
             cached_at = p + 1; cached_len = l2; cached_dist = d2;
             if (l2 > l) l = 0;
         }
@@ -666,20 +681,28 @@ static const unsigned char *filter_row(ImageFile *im, const unsigned char *row)
     for (int t = 0; t < 5; t++) {
         unsigned char *o = im->cand + rb * (size_t)t;
         o[0] = (unsigned char)t;
-        unsigned long sum = 0;
-        for (size_t i = 0; i < n; i++) {
-            int a = i >= 3 ? row[i - 3] : 0, b = up[i], c = i >= 3 ? up[i - 3] : 0, pred;
-            switch (t) {
-            case 0: pred = 0; break;
-            case 1: pred = a; break;
-            case 2: pred = b; break;
-            case 3: pred = (a + b) >> 1; break;
-            default: pred = paeth(a, b, c); break;
-            }
-            unsigned char v = (unsigned char)(row[i] - pred);
-            o[i + 1] = v;
-            sum += v < 128 ? v : 256 - v;
+        o++;
+        size_t i = 0;
+        switch (t) {
+        case 0: memcpy(o, row, n); break;
+        case 1:
+            for (; i < 3 && i < n; i++) o[i] = row[i];
+            for (; i < n; i++) o[i] = (unsigned char)(row[i] - row[i - 3]);
+            break;
+        case 2:
+            for (; i < n; i++) o[i] = (unsigned char)(row[i] - up[i]);
+            break;
+        case 3:
+            for (; i < 3 && i < n; i++) o[i] = (unsigned char)(row[i] - (up[i] >> 1));
+            for (; i < n; i++) o[i] = (unsigned char)(row[i] - ((row[i - 3] + up[i]) >> 1));
+            break;
+        default:
+            for (; i < 3 && i < n; i++) o[i] = (unsigned char)(row[i] - up[i]);   /* paeth(0, b, 0) = b */
+            for (; i < n; i++) o[i] = (unsigned char)(row[i] - paeth(row[i - 3], up[i], up[i - 3]));
+            break;
         }
+        unsigned long sum = 0;
+        for (i = 0; i < n; i++) sum += o[i] < 128 ? o[i] : 256 - o[i];
         if (sum < best_sum) { best_sum = sum; best = t; }
     }
     return im->cand + rb * (size_t)best;
