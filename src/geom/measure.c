@@ -258,8 +258,8 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
     char *cut = calloc((size_t)(ne ? ne : 1), 1);           /* per directed-edge record */
     char *onring = calloc((size_t)(m->nv ? m->nv : 1), 1);
     int *newv = malloc(sizeof(int) * (size_t)(m->nv ? m->nv : 1));
-    char *inreg = NULL;
-    if (!e || !parent || !cut || !onring || !newv) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    char *inreg = NULL, *open_face = calloc((size_t)(m->nf ? m->nf : 1), 1);
+    if (!e || !parent || !cut || !onring || !newv || !open_face) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
 
     for (int r = 0; r < 2; r++) {
         if (ring[r]->n < 3) { rc = geom_fail(GEOM_EINVAL, "%s: ring %d has %d vertices", fn, ringno[r], ring[r]->n); goto done; }
@@ -284,7 +284,11 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
     for (int k = 0; k < ne; k++) {
         if (cut[k]) continue;
         int t = find_edge(e, ne, e[k].b, e[k].a);
-        if (t < 0) { rc = geom_fail(GEOM_EINVAL, "%s: the solid is not closed (edge %d-%d has one face)", fn, e[k].a, e[k].b); goto done; }
+        if (t < 0) {
+            /* an open edge matters only if it ends up inside the region */
+            open_face[e[k].f] = 1;
+            continue;
+        }
         int x = find_root(parent, e[k].f), y = find_root(parent, e[t].f);
         if (x != y) parent[x] = y;
     }
@@ -307,7 +311,10 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
     if (!inreg) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
     int nf = 0, nfv = 0;
     for (int f = 0; f < m->nf; f++)
-        if (find_root(parent, f) == piece) inreg[f] = 1, nf++, nfv += MESH_DEGREE(m, f);
+        if (find_root(parent, f) == piece) {
+            if (open_face[f]) { rc = geom_fail(GEOM_EINVAL, "%s: the region between rings %d and %d is not closed (face %d has an edge with no face across)", fn, ring_a, ring_b, f); goto done; }
+            inreg[f] = 1, nf++, nfv += MESH_DEGREE(m, f);
+        }
 
     /* Each loop edge must be used by the region on exactly one side, all the same way round;
      * the cap runs against that way. */
@@ -377,6 +384,7 @@ done:
     free(onring);
     free(newv);
     free(inreg);
+    free(open_face);
     return rc;
 }
 

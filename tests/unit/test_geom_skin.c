@@ -177,6 +177,9 @@ int main(void)
     CHECK_INT("open euler", GEOM_OK, mesh_euler(&m.mesh, &chi));
     CHECK_INT("open euler 0", 0, chi);
     CHECK_NEAR("open area", 12, mesh_area(&m.mesh), 1e-13);
+    double orv;
+    CHECK_INT("open tube: region between its end rings", GEOM_OK, model_region_volume(&m, 0, 1, &orv));
+    CHECK_NEAR("open tube region = the capped prism", 3 * SQ3, orv, 1e-14);
     model_free(&m);
 
     /* frustum: hexagons of radius 1 and 2, height 3: h/3 (A1 + A2 + sqrt(A1 A2)) = 10.5 sqrt 3 */
@@ -266,6 +269,20 @@ int main(void)
     CHECK_NEAR("region 2-0 volume", 3 * SQ3, rv, 1e-14);
     CHECK_INT("region 0-3", GEOM_OK, model_region_volume(&m, 0, 3, &rv));
     CHECK_NEAR("region 0-3 volume = whole", mesh_volume(&m.mesh), rv, 1e-14);
+    {
+        /* a hole between rings 1 and 2 (face 6 gone) opens that region only */
+        Model holed;
+        model_copy(&m, &holed);
+        int d6 = MESH_DEGREE(&holed.mesh, 6), s6 = holed.mesh.fstart[6];
+        memmove(holed.mesh.fv + s6, holed.mesh.fv + s6 + d6, sizeof(int) * (size_t)(holed.mesh.fstart[holed.mesh.nf] - s6 - d6));
+        for (int f = 6; f < holed.mesh.nf; f++) holed.mesh.fstart[f] = holed.mesh.fstart[f + 1] - d6;
+        holed.mesh.nf--;
+        CHECK_INT("holed region rejected", GEOM_EINVAL, model_region_volume(&holed, 1, 2, &rv));
+        CHECK("holed region message", strstr(geom_error_message(), "not closed") != NULL);
+        CHECK_INT("region away from the hole", GEOM_OK, model_region_volume(&holed, 2, 3, &rv));
+        CHECK_NEAR("region away from the hole volume", 1.5 * SQ3, rv, 1e-14);
+        model_free(&holed);
+    }
     CHECK_INT("region same ring rejected", GEOM_EINVAL, model_region_volume(&m, 1, 1, &rv));
     CHECK_INT("region bad ring rejected", GEOM_EINVAL, model_region_volume(&m, 1, 9, &rv));
     model_free(&m);
