@@ -248,6 +248,16 @@ static int is_end_ring(const Model *m, const Layout *L, int r)
     return L->pos[r] >= 0 && n >= 2 && (L->pos[r] == 0 || L->pos[r] == n - 1);
 }
 
+typedef struct RingKey { int part, seq, ring; } RingKey;
+
+static int ringkey_cmp(const void *a, const void *b)
+{
+    const RingKey *x = a, *y = b;
+    if (x->part != y->part) return x->part < y->part ? -1 : 1;
+    if (x->seq != y->seq) return x->seq < y->seq ? -1 : 1;
+    return (x->ring > y->ring) - (x->ring < y->ring);
+}
+
 static int layout_build(const char *fn, const Model *m, Layout *L)
 {
     memset(L, 0, sizeof *L);
@@ -268,17 +278,16 @@ static int layout_build(const char *fn, const Model *m, Layout *L)
         if (m->rings[r].role != RING_JOINT && m->rings[r].seq >= 0) L->pstart[m->rings[r].owner + 1]++;
     }
     for (int p = 0; p < np; p++) L->pstart[p + 1] += L->pstart[p];
-    int *fill = calloc((size_t)np + 1, sizeof(int));
-    if (!fill) { layout_free(L); return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); }
-    for (int r = 0; r < nr; r++) {
-        if (m->rings[r].role == RING_JOINT || m->rings[r].seq < 0) continue;
-        int p = m->rings[r].owner;
-        /* insertion by seq keeps equal seqs in ring order; parts have few rings */
-        int *list = L->plist + L->pstart[p], k = fill[p]++;
-        while (k > 0 && m->rings[list[k - 1]].seq > m->rings[r].seq) { list[k] = list[k - 1]; k--; }
-        list[k] = r;
-    }
-    free(fill);
+    /* sorted by (part, seq, ring index), so equal seqs keep ring order */
+    RingKey *keys = malloc(((size_t)nr + 1) * sizeof *keys);
+    if (!keys) { layout_free(L); return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); }
+    int nk = 0;
+    for (int r = 0; r < nr; r++)
+        if (m->rings[r].role != RING_JOINT && m->rings[r].seq >= 0)
+            keys[nk++] = (RingKey){m->rings[r].owner, m->rings[r].seq, r};
+    qsort(keys, (size_t)nk, sizeof *keys, ringkey_cmp);
+    for (int k = 0; k < nk; k++) L->plist[k] = keys[k].ring;
+    free(keys);
     for (int p = 0; p < np; p++)
         for (int k = L->pstart[p]; k < L->pstart[p + 1]; k++) L->pos[L->plist[k]] = k - L->pstart[p];
 
@@ -652,6 +661,14 @@ done:
 
 /* ----- posing -------------------------------------------------------------------------- */
 
+static int check_finite(const char *fn, const double *xyz, int nv)
+{
+    for (int i = 0; i < 3 * nv; i++)
+        if (!isfinite(xyz[i]))
+            return geom_fail(GEOM_EINVAL, "%s: the pose leaves vertex %d at a non-finite position", fn, i / 3);
+    return GEOM_OK;
+}
+
 static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effects, double *out)
 {
     int rc = check_model(fn, m);
@@ -669,6 +686,7 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     memcpy(local, m->rest, 3 * (size_t)nv * sizeof(double));
     if ((rc = apply_muscles(fn, m, &L, effects, local))) goto done;
     for (int v = 0; v < nv; v++) xform_point(vertex_xform(m, &F, v), local + 3 * v, out + 3 * v);
+    if ((rc = check_finite(fn, out, nv))) goto done;
 
     /* Volume: each joint with control plates, trunk outward. Regions that contain another
      * joint's control plates couple the solves; then sweep until all hold together. */
@@ -706,6 +724,7 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
         }
         if (!moved) break;
     }
+    if ((rc = check_finite(fn, out, nv))) goto done;
 done:
     for (int j = 0; regions && j < m->njoints; j++) region_free(&regions[j]);
     free(regions); free(target); free(owner); free(local);
@@ -781,7 +800,8 @@ int pose_move_vertex(Model *m, int index, const double d[3], const MuscleEffect 
         return geom_fail(GEOM_EINVAL, "pose_move_vertex: the displacement is not finite");
     double *p = m->rest + 3 * index, old[3] = {p[0], p[1], p[2]};
     for (int k = 0; k < 3; k++) p[k] += d[k];
-    int rc = pose_apply(m, effects);
+    int rc = v3_finite(p) ? pose_apply(m, effects)
+                          : geom_fail(GEOM_EINVAL, "pose_move_vertex: vertex %d would leave the finite range", index);
     if (rc) memcpy(p, old, sizeof old);
     return rc;
 }

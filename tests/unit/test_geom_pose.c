@@ -347,6 +347,15 @@ static void test_errors(void)
     /* posed at 30 about y: a rest move of +z turns into (sin 30, 0, cos 30) */
     CHECK_NEAR("move-vertex reposes: x", before[3 * 60] + 0.5, m.mesh.xyz[3 * 60], 1e-12);
     CHECK_NEAR("move-vertex reposes: z", before[3 * 60 + 2] + sqrt(0.75), m.mesh.xyz[3 * 60 + 2], 1e-12);
+    double far[3] = {0, 0, 1.5e308};
+    CHECK_INT("move-vertex far", GEOM_OK, pose_move_vertex(&m, 60, far, NULL));
+    double keep = m.rest[3 * 60 + 2];
+    CHECK_INT("move-vertex to infinity refused", GEOM_EINVAL, pose_move_vertex(&m, 60, far, NULL));
+    CHECK("and the rest position kept", m.rest[3 * 60 + 2] == keep);
+    m.joints[0].pivot[0] = 1.7e308;      /* at 150 degrees p - R p = 1.87 p overflows */
+    m.joints[0].angle[1] = 150;
+    CHECK_INT("a pose that overflows is refused", GEOM_EINVAL, pose_apply(&m, NULL));
+    CHECK("overflow message", strstr(geom_error_message(), "non-finite") != NULL);
     free(before);
     model_free(&m);
 }

@@ -20,7 +20,7 @@ static const double XN[3] = {1, 0, 0}, ZN[3] = {0, 0, 1};
 static int tube(const char *name, const double *xs, int n, int control, double r, Model *out)
 {
     Plate p[8];
-    const Plate *pp[8];
+    const Plate *pp[8] = {0};
     for (int i = 0; i < n; i++) {
         double c[3] = {xs[i], 0, 0};
         if (plate_regular(6, r, 0, c, XN, 0, i == control, &p[i])) return 1;
@@ -129,7 +129,7 @@ static void test_glued_elbow(const double *pivot, const char *label)
 static void test_side_shoulder(void)
 {
     Plate p[4];
-    const Plate *pp[4];
+    const Plate *pp[4] = {0};
     for (int i = 0; i < 4; i++) {
         double c[3] = {0, 0, 4.0 * i};
         plate_regular(8, 4, 0, c, ZN, -22.5, 0, &p[i]);
@@ -164,7 +164,7 @@ static void test_side_shoulder(void)
     null_solid(&jp, &s, &joint);
     plate_free(&jp);
     Plate up[4];
-    const Plate *upp[4];
+    const Plate *upp[4] = {0};
     for (int i = 0; i < 4; i++) {
         double uc[3] = {c[0] + 4 + 4 * i, c[1], c[2]};
         plate_regular(6, 1.8, 0, uc, XN, 0, i == 1, &up[i]);
