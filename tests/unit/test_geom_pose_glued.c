@@ -10,6 +10,7 @@
 #include "geom/skin.h"
 #include "geom/subdiv.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -239,8 +240,154 @@ static void test_half_glued(void)
     model_free(&u); model_free(&e); model_free(&m);
 }
 
+/* The faces of the band between z0 and z1 whose centroids lie furthest along dir (two). */
+#define PI 3.14159265358979323846
+
+static int side_faces(const Model *m, double z0, double z1, const double dir[3], int faces[2])
+{
+    double best[2] = {-1e9, -1e9};
+    int n = 0;
+    for (int f = 0; f < m->mesh.nf; f++) {
+        double c[3];
+        face_centroid(&m->mesh, f, c);
+        if (MESH_DEGREE(&m->mesh, f) != 4 || c[2] < z0 || c[2] > z1) continue;
+        double k = c[0] * dir[0] + 0.01 * c[1];
+        if (k > best[0]) { best[1] = best[0]; faces[1] = faces[0]; best[0] = k; faces[0] = f; n++; }
+        else if (k > best[1]) { best[1] = k; faces[1] = f; n++; }
+    }
+    return n >= 2;
+}
+
+/* shoulder at c + 2d, upper c + d {4, 8 (control), 12, 16 (control), 20}, elbow c + 24d,
+ * forearm c + d {28, 32 (control), 36, 40}: the upper arm's two control plates serve the
+ * shoulder and the elbow, so the regions meet at the ring at 12 without overlapping */
+static int glue_arm(const Model *trunk, const char *face, const char *side, double dx, Model *out)
+{
+    int f = model_find_face(trunk, face);
+    double c[3], d[3] = {dx, 0, 0};
+    face_centroid(&trunk->mesh, f, c);
+    static const double ux[] = {4, 8, 12, 16, 20}, fx[] = {28, 32, 36, 40};
+    Plate up[5], fp[4], sp, ep;
+    const Plate *upp[5] = {0}, *fpp[4] = {0};
+    for (int i = 0; i < 5; i++) {
+        double q[3] = {c[0] + ux[i] * dx, c[1], c[2]};
+        plate_regular(6, 1.8, 0, q, d, 0, i == 1 || i == 3, &up[i]);
+        upp[i] = &up[i];
+    }
+    for (int i = 0; i < 4; i++) {
+        double q[3] = {c[0] + fx[i] * dx, c[1], c[2]};
+        plate_regular(6, 1.6, 0, q, d, 0, i == 1, &fp[i]);
+        fpp[i] = &fp[i];
+    }
+    double sq[3] = {c[0] + 2 * dx, c[1], c[2]}, eq[3] = {c[0] + 24 * dx, c[1], c[2]};
+    plate_regular(6, 1.8, 0, sq, d, 0, 0, &sp);
+    plate_regular(6, 1.7, 0, eq, d, 0, 0, &ep);
+    char sn[32], en[32], un[32], fn[32];
+    snprintf(sn, sizeof sn, "%s-shoulder", side); snprintf(en, sizeof en, "%s-elbow", side);
+    snprintf(un, sizeof un, "%s-upper", side);    snprintf(fn, sizeof fn, "%s-forearm", side);
+    JointSpec js;
+    null_solid_defaults(&js);
+    Model sj, ej, ua, fa;
+    js.name = sn;
+    null_solid(&sp, &js, &sj);
+    js.name = en;
+    null_solid(&ep, &js, &ej);
+    skin(upp, 5, un, 1, 1, &ua);
+    skin(fpp, 4, fn, 1, 1, &fa);
+    const Model *chain[5] = {trunk, &sj, &ua, &ej, &fa};
+    int rc = glue(chain, 5, face, out);
+    for (int i = 0; i < 5; i++) plate_free(&up[i]);
+    for (int i = 0; i < 4; i++) plate_free(&fp[i]);
+    plate_free(&sp); plate_free(&ep);
+    model_free(&sj); model_free(&ej); model_free(&ua); model_free(&fa);
+    return rc;
+}
+
+static int joint_named(const Model *m, const char *name)
+{
+    for (int j = 0; j < m->njoints; j++)
+        if (strcmp(m->joints[j].name, name) == 0) return j;
+    return -1;
+}
+
+/* A chest with a shoulder face on each side and two arms: the joint tree branches at the
+ * chest; every region keeps its volume, so the whole body does; each elbow follows its own
+ * shoulder only. */
+static void test_two_arms(void)
+{
+    static const double XP[3] = {1, 0, 0}, XM[3] = {-1, 0, 0};
+    Plate p[5];
+    const Plate *pp[5] = {0};
+    for (int i = 0; i < 5; i++) {
+        double c[3] = {0, 0, 4.0 * i};
+        plate_regular(8, 5, 0, c, ZN, -22.5, 0, &p[i]);
+        pp[i] = &p[i];
+    }
+    Model chest, c1, c2, b1, body;
+    skin(pp, 5, "chest", 1, 1, &chest);
+    for (int i = 0; i < 5; i++) plate_free(&p[i]);
+    int f[2];
+    CHECK("right shoulder faces", side_faces(&chest, 8.5, 11.5, XP, f));
+    CHECK_INT("right shoulder face", GEOM_OK, connection(&chest, f, 2, "right-shoulder", &c1));
+    CHECK("left shoulder faces", side_faces(&c1, 8.5, 11.5, XM, f));
+    CHECK_INT("left shoulder face", GEOM_OK, connection(&c1, f, 2, "left-shoulder", &c2));
+    CHECK_INT("right arm glued", GEOM_OK, glue_arm(&c2, "right-shoulder", "right", 1, &b1));
+    CHECK_INT("left arm glued", GEOM_OK, glue_arm(&b1, "left-shoulder", "left", -1, &body));
+    int rs = joint_named(&body, "right-shoulder"), re = joint_named(&body, "right-elbow");
+    int ls = joint_named(&body, "left-shoulder"), le = joint_named(&body, "left-elbow");
+    CHECK("four joints", body.njoints == 4 && rs >= 0 && re >= 0 && ls >= 0 && le >= 0);
+    if (body.njoints != 4 || rs < 0 || re < 0 || ls < 0 || le < 0) return;
+    CHECK("both shoulders hang from the chest",
+          body.joints[rs].parent_part == body.joints[ls].parent_part
+          && body.parts[body.joints[rs].parent_part].joint == -1);
+    CHECK("each elbow below its own shoulder",
+          body.parts[body.joints[re].parent_part].joint == rs && body.parts[body.joints[le].parent_part].joint == ls);
+    int ra, rb, nc;
+    joint_region_rings(&body, re, &ra, &rb, &nc);
+    CHECK("elbow region from the upper arm's middle ring", body.rings[ra].seq == 2 && nc == 2);
+    joint_region_rings(&body, rs, &ra, &rb, &nc);
+    CHECK("shoulder region to the same ring", body.rings[rb].seq == 2 && nc == 1);
+
+    double r0[4], v0 = mesh_volume(&body.mesh);
+    for (int j = 0; j < 4; j++) joint_region_volume(&body, j, 0, body.rest, &r0[j]);
+    double elbow_rest[3];
+    pose_joint_frame(&body, le, NULL, elbow_rest);
+    body.joints[rs].angle[2] = 40;  body.joints[rs].angle[1] = -30;
+    body.joints[re].angle[1] = 90;
+    body.joints[ls].angle[0] = 20;  body.joints[ls].angle[2] = -50;
+    body.joints[le].angle[1] = 60;
+    MuscleEffect e[4];
+    for (int j = 0; j < 4; j++) e[j] = muscle_effect_none();
+    e[re] = (MuscleEffect){-0.4, 0.8, 1, 1};
+    e[le] = (MuscleEffect){-0.3, 0.5, 0.95, 1.05};
+    e[rs].child_shift = 0.3;
+    CHECK_INT("pose both arms", GEOM_OK, pose_apply(&body, e));
+    for (int j = 0; j < 4; j++) {
+        double v;
+        joint_region_volume(&body, j, 0, NULL, &v);
+        char name[160];
+        snprintf(name, sizeof name, "%s region: rest %.12g posed %.12g", body.joints[j].name, r0[j], v);
+        CHECK(name, reld(v, r0[j]) < 1e-9);
+    }
+    char name[160];
+    double v = mesh_volume(&body.mesh);
+    snprintf(name, sizeof name, "two-armed body volume: rest %.12g posed %.12g", v0, v);
+    CHECK(name, reld(v, v0) < 1e-9);
+    /* the left elbow's pivot turned with the left shoulder alone: Rz(-50) Rx(20) about its pivot */
+    double pl[3], r[9], sx = sin(20 * PI / 180), cx = cos(20 * PI / 180), sz = sin(-50 * PI / 180), cz = cos(-50 * PI / 180);
+    pose_joint_frame(&body, le, r, pl);
+    const double *sp = body.joints[ls].pivot;
+    double d[3] = {elbow_rest[0] - sp[0], elbow_rest[1] - sp[1], elbow_rest[2] - sp[2]};
+    double x1[3] = {d[0], cx * d[1] - sx * d[2], sx * d[1] + cx * d[2]};
+    double x2[3] = {sp[0] + cz * x1[0] - sz * x1[1], sp[1] + sz * x1[0] + cz * x1[1], sp[2] + x1[2]};
+    CHECK("left elbow pivot follows the left shoulder only",
+          fabs(pl[0] - x2[0]) < 1e-12 && fabs(pl[1] - x2[1]) < 1e-12 && fabs(pl[2] - x2[2]) < 1e-12);
+    model_free(&chest); model_free(&c1); model_free(&c2); model_free(&b1); model_free(&body);
+}
+
 int main(void)
 {
+    test_two_arms();
     test_half_glued();
     test_glued_elbow(NULL, "centred pivot");
     const double inside[3] = {20, 0, -1.8};   /* near the surface on the inside of the bend */
