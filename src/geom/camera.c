@@ -225,4 +225,25 @@ void camera_fit(Camera *c, const Mesh *m, const RenderOptions *o)
     c->cy = H / 2;
     c->near = 1e-3 * d;
     if (c->near > 1e-2 * radius) c->near = 1e-2 * radius;
+    if (o->distance > 0 || !any) return;
+    /* The eye's distance sets the perspective; now centre what it sees and zoom until it
+     * fills the inner frame, as orthographic framing does. */
+    double umin = HUGE_VAL, umax = -HUGE_VAL, vmin = HUGE_VAL, vmax = -HUGE_VAL;
+    EACH_VERTEX(m, o, p, {
+        double v[3];
+        camera_to_view(c, p, v);
+        if (v[2] > 0) {
+            double u = v[0] / v[2], w = v[1] / v[2];
+            if (u < umin) umin = u; if (u > umax) umax = u;
+            if (w < vmin) vmin = w; if (w > vmax) vmax = w;
+        }
+    });
+    if (!(umax >= umin && vmax >= vmin)) return;
+    double f = HUGE_VAL;
+    if (umax > umin) f = W * inner / (umax - umin);
+    if (vmax > vmin && H * inner / (vmax - vmin) < f) f = H * inner / (vmax - vmin);
+    if (f == HUGE_VAL) return;
+    c->focal = f;
+    c->cx = W / 2 - f * 0.5 * (umin + umax);
+    c->cy = H / 2 + f * 0.5 * (vmin + vmax);
 }

@@ -549,7 +549,7 @@ static inline void shade(const Scene *s, size_t idx, float out[3])
     if (d2 < 0) d2 = 0;
     if (h < 0) h = 0;
     float h2 = h * h, h4 = h2 * h2, h8 = h4 * h4, h16 = h8 * h8, h32 = h16 * h16;
-    float light = 0.10f + 0.82f * d1 + 0.30f * d2, spec = 0.20f * h32;
+    float light = 0.12f + 0.80f * d1 + 0.36f * d2, spec = 0.20f * h32;
     const float *ca = s->C + 3 * a, *cb = s->C + 3 * b, *cc = s->C + 3 * c;
     for (int i = 0; i < 3; i++)
         out[i] = (m0 * ca[i] + m1 * cb[i] + m2 * cc[i]) * light + spec;
