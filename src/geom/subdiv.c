@@ -117,7 +117,7 @@ static long long mesh_bytes(const Mesh *m)
 static long long topo_bytes(const Topology *t)
 {
     if (!t || !t->cedge) return 0;
-    long long n = 2LL * t->nc + t->nv + 1;
+    long long n = t->refined ? 2LL * t->rf_nc : 2LL * t->nc + t->nv + 1;
     if (t->vfan) n += t->nc + 6LL * t->ne;
     return n * (long long)sizeof(int);
 }
@@ -149,10 +149,12 @@ typedef struct DsJob {
     const Mesh *in;
     const Topology *t;
     Mesh *out;
-    int *cedge2, *fanpos2, *vstart2;
+    int *cedge2;
     const Stencil *st;
-    int f0, f1, e0, e1, v0, v1, c0, c1;
+    int f0, f1, e0, e1, v0, v1;
 } DsJob;
+
+enum { KIND_TABLE, KIND_F, KIND_E, KIND_V };
 
 static void ds_faces(const DsJob *j)
 {
@@ -164,15 +166,17 @@ static void ds_faces(const DsJob *j)
     const double *xyz = in->xyz, *w = j->st->w;
     double *oxyz = j->out->xyz;
     int *ofs = j->out->fstart, *ofv = j->out->fv, *ovp = j->out->vpart;
-    int *cedge2 = j->cedge2, *fanpos2 = j->fanpos2;
+    int *cedge2 = j->cedge2;
     const int ebase = nc, vbase = nc + 4 * ne;
+    const int rnf = t->rf_nf, rne = t->rf_ne, vshift = 4 * t->rf_ne;
 
     /* face starts: F-faces keep the input's, then the quads, then the fans */
     if (j->f1 > j->f0) memcpy(ofs + j->f0, fs + j->f0, (size_t)(j->f1 - j->f0) * sizeof(int));
     for (int e = j->e0; e < j->e1; e++) ofs[nf + e] = ebase + 4 * e;
-    for (int v = j->v0; v < j->v1; v++) ofs[nf + ne + v] = vbase + t->vstart[v];
-    if (j->vstart2)
-        for (int c = j->c0; c < j->c1; c++) j->vstart2[c] = 4 * c;
+    if (t->vstart)
+        for (int v = j->v0; v < j->v1; v++) ofs[nf + ne + v] = vbase + t->vstart[v];
+    else
+        for (int v = j->v0; v < j->v1; v++) ofs[nf + ne + v] = vbase + 4 * v;
 
     for (int f = j->f0; f < j->f1; f++) {
         const int base = fs[f], n = fs[f + 1] - base;
@@ -182,33 +186,38 @@ static void ds_faces(const DsJob *j)
         else if (n <= DS_TABLE_MAX) face_points_table(w + TABLE_OFF(n), n, xyz, face, op);
         else face_points_large(n, xyz, face, op);
 
-        int prev = base + n - 1;
-        for (int c = base; c < base + n; prev = c, c++) {
-            const int next = c + 1 < base + n ? c + 1 : base;
-            const int ce = cedge[c], e = ce >> 1, s = ce & 1;
+        /* where this face's corners find their edges and fan places (topology.h) */
+        const int kind = !t->refined ? KIND_TABLE : f < rnf ? KIND_F : f < rnf + rne ? KIND_E : KIND_V;
+        const int *ced = kind == KIND_V ? cedge - vshift : cedge;
+        const int eface = 4 * (f - rnf);
+#define CEDGE(c, i) (kind == KIND_E ? 2 * (eface + (i)) : ced[c])
+#define FANPOS(c, i) (kind == KIND_TABLE ? fanpos[c] : \
+                      4 * fv[c] + (kind == KIND_F ? 0 : kind == KIND_V ? 2 : ((i) & 1) ? 3 : 1))
+        int pce = CEDGE(base + n - 1, n - 1);
+        for (int i = 0; i < n; i++) {
+            const int c = base + i, next = i + 1 < n ? c + 1 : base;
+            const int ce = CEDGE(c, i), e = ce >> 1, s = ce & 1;
             const int eq = ebase + 4 * e + 2 * s;     /* this side's half of the E-face */
-            const int vq = vbase + fanpos[c];         /* this corner's place in its V-face */
+            const int fp = FANPOS(c, i);
+            const int vq = vbase + fp;                /* this corner's place in its V-face */
             ofv[c] = c;
             ofv[eq] = next;
             ofv[eq + 1] = c;
             ofv[vq] = c;
-            if (ovp) ovp[c] = vpart[face[c - base]];
+            if (ovp) ovp[c] = vpart[face[i]];
             if (cedge2) {
-                /* Output edges are numbered by their E-face corner (side 0); the F- or
-                 * V-face corner across is side 1. Output vertex c has valence 4, its fan
-                 * F(c), E-corner of prev's edge, V(c), E-corner of c's edge. */
-                const int pe = cedge[prev] >> 1, ps = cedge[prev] & 1;
-                const int pq = ebase + 4 * pe + 2 * ps;
-                cedge2[eq] = 2 * (4 * e + 2 * s);
-                cedge2[eq + 1] = 2 * (4 * e + 2 * s + 1);
+                /* The output's edges are numbered by their E-face corner (side 0); the F-
+                 * or V-face corner across is side 1: F(c) faces E-corner 2s of c's edge,
+                 * V(c) faces E-corner 2(1-ps)+1 of prev's edge. Only the F- and V-corners
+                 * are stored (topology.h). */
+                const int pe = pce >> 1, ps = pce & 1;
                 cedge2[c] = 2 * (4 * e + 2 * s) + 1;
-                cedge2[vq] = 2 * (4 * pe + 2 * (1 - ps) + 1) + 1;
-                fanpos2[c] = 4 * c;
-                fanpos2[pq] = 4 * c + 1;
-                fanpos2[vq] = 4 * c + 2;
-                fanpos2[eq + 1] = 4 * c + 3;
+                cedge2[nc + fp] = 2 * (4 * pe + 2 * (1 - ps) + 1) + 1;
             }
+            pce = ce;
         }
+#undef CEDGE
+#undef FANPOS
     }
 }
 
@@ -234,14 +243,12 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
     const long long onc = 2LL * nc + 4LL * ne;
     int rc = alloc_mesh(out, nc, (long long)nf + ne + nv, onc, in->vpart != NULL, "doosabin_step");
     if (rc) return rc;
-    int *cedge2 = NULL, *fanpos2 = NULL, *vstart2 = NULL;
+    int *cedge2 = NULL;
     if (tout) {
         memset(tout, 0, sizeof *tout);
-        cedge2 = malloc((size_t)onc * sizeof(int));
-        fanpos2 = malloc((size_t)onc * sizeof(int));
-        vstart2 = malloc(((size_t)nc + 1) * sizeof(int));
-        if (!cedge2 || !fanpos2 || !vstart2) {
-            free(cedge2); free(fanpos2); free(vstart2); mesh_free(out);
+        cedge2 = malloc(2 * ((size_t)nc + 1) * sizeof(int));
+        if (!cedge2) {
+            mesh_free(out);
             return geom_fail(GEOM_ENOMEM, "doosabin_step: out of memory");
         }
     }
@@ -259,10 +266,9 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
             if (in->fstart[mid] < goal) lo = mid + 1; else hi = mid;
         }
         if (k == nj - 1) lo = nf;
-        job[k] = (DsJob){ in, t, out, cedge2, fanpos2, vstart2, &st, f, lo,
+        job[k] = (DsJob){ in, t, out, cedge2, &st, f, lo,
                           (int)((long long)ne * k / nj), (int)((long long)ne * (k + 1) / nj),
-                          (int)((long long)(nv + 1) * k / nj), (int)((long long)(nv + 1) * (k + 1) / nj),
-                          (int)((long long)(nc + 1) * k / nj), (int)((long long)(nc + 1) * (k + 1) / nj) };
+                          (int)((long long)(nv + 1) * k / nj), (int)((long long)(nv + 1) * (k + 1) / nj) };
         f = lo;
     }
     pthread_t th[DS_MAX_THREADS];
@@ -273,15 +279,16 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
         if (started[k]) pthread_join(th[k], NULL);
         else ds_faces(&job[k]);
     }
-    out->fstart[nf] = in->fstart[nf];
     if (tout) {
         tout->nv = nc;
         tout->nf = out->nf;
         tout->nc = (int)onc;
         tout->ne = 4 * ne;
         tout->cedge = cedge2;
-        tout->fanpos = fanpos2;
-        tout->vstart = vstart2;
+        tout->refined = 1;
+        tout->rf_nf = nf;
+        tout->rf_ne = ne;
+        tout->rf_nc = nc;
     }
     return GEOM_OK;
 }

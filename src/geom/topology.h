@@ -12,8 +12,8 @@
 
 typedef struct Topology {
     int nv, nf, nc, ne;  /* vertices, faces, corners (= fstart[nf]), undirected edges */
-    /* The tables every refinement step needs (a step can make them for its output): */
-    int *cedge;      /* nc: 2*e + side: corner c is side `side` of edge e */
+    /* The tables every refinement step needs: */
+    int *cedge;      /* 2*e + side: corner c is side `side` of edge e */
     int *fanpos;     /* nc: index of corner c in the concatenated vertex fans */
     int *vstart;     /* nv+1: v's fan is positions vstart[v] .. vstart[v+1]-1; valence = length */
     /* The full tables, made by topology_build (NULL in a table set made by a step): */
@@ -21,9 +21,33 @@ typedef struct Topology {
     int *ev;         /* 2*ne: edge endpoints, ev[2e] -> ev[2e+1] is side 0's direction */
     int *ef;         /* 2*ne: the face of side 0 and of side 1 */
     int *efi;        /* 2*ne: the edge's position in each face (it starts at that corner) */
+    /* Tables made by a Doo–Sabin step for its output (refined = 1) hold only what does not
+     * follow from the layout: fanpos and vstart are NULL (every vertex has valence 4, its
+     * fan at 4v .. 4v+3), and cedge lists the F-face corners [0, rf_nc) then the V-face
+     * corners (shifted down by 4 rf_ne); an E-face corner's edge is its own index among
+     * the E-face corners, side 0. rf_* are the counts of the mesh that step refined: faces
+     * [0, rf_nf) are F-faces, the next rf_ne E-faces, the rest V-faces. Read these tables
+     * through topology_cedge and topology_fanpos. */
+    int refined, rf_nf, rf_ne, rf_nc;
 } Topology;
 
-#define TOPO_VALENCE(t, v) ((t)->vstart[(v) + 1] - (t)->vstart[(v)])
+#define TOPO_VALENCE(t, v) ((t)->vstart ? (t)->vstart[(v) + 1] - (t)->vstart[(v)] : 4)
+
+/* Corner c (position i in face f) of either kind of table set: its 2*edge + side, and its
+ * place in the fans (the fan of v starts at vstart[v], or 4v). */
+static inline int topology_cedge(const Topology *t, int f, int c, int i)
+{
+    if (!t->refined || f < t->rf_nf) return t->cedge[c];
+    if (f < t->rf_nf + t->rf_ne) return 2 * (4 * (f - t->rf_nf) + i);
+    return t->cedge[c - 4 * t->rf_ne];
+}
+
+static inline int topology_fanpos(const Topology *t, const int *fv, int f, int c, int i)
+{
+    if (!t->refined) return t->fanpos[c];
+    int slot = f < t->rf_nf ? 0 : f < t->rf_nf + t->rf_ne ? (i & 1 ? 3 : 1) : 2;
+    return 4 * fv[c] + slot;
+}
 
 /* Counts of everything mesh_check looks at. The manifold-vertex and unused-vertex counts are
  * only computed when every edge is manifold and consistently oriented (else they are 0). */

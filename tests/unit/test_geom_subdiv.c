@@ -43,12 +43,23 @@ static void histogram(const Mesh *m, long long h[16])
     }
 }
 
-/* twin of each corner from a table set that has only cedge */
-static int *twins(const Topology *t)
+/* every corner's 2*edge + side and fan place, read through the accessors of topology.h */
+static void corner_tables(const Mesh *m, const Topology *t, int *ce, int *fp)
 {
-    int *ec = malloc(2 * (size_t)t->ne * sizeof(int)), *tw = malloc((size_t)t->nc * sizeof(int));
-    for (int c = 0; c < t->nc; c++) ec[t->cedge[c]] = c;
-    for (int c = 0; c < t->nc; c++) tw[c] = ec[t->cedge[c] ^ 1];
+    for (int f = 0; f < m->nf; f++)
+        for (int c = m->fstart[f]; c < m->fstart[f + 1]; c++) {
+            ce[c] = topology_cedge(t, f, c, c - m->fstart[f]);
+            fp[c] = topology_fanpos(t, m->fv, f, c, c - m->fstart[f]);
+        }
+}
+
+/* twin of each corner from its edge numbers */
+static int *twins(const int *ce, int nc, int ne)
+{
+    int *ec = malloc(2 * (size_t)ne * sizeof(int)), *tw = malloc((size_t)nc * sizeof(int));
+    for (int i = 0; i < 2 * ne; i++) ec[i] = -1;
+    for (int c = 0; c < nc; c++) ec[ce[c]] = c;
+    for (int c = 0; c < nc; c++) tw[c] = ec[ce[c] ^ 1];
     free(ec);
     return tw;
 }
@@ -57,20 +68,26 @@ static int *twins(const Topology *t)
  * and the starting corner of each fan */
 static int refined_table_errors(const Mesh *m, const Topology *r, const Topology *b)
 {
-    int bad = 0;
-    int *tr = twins(r), *tb = twins(b);
-    for (int c = 0; c < m->fstart[m->nf]; c++) bad += tr[c] != tb[c];
-    int *fan = malloc((size_t)r->nc * sizeof(int));
-    for (int c = 0; c < r->nc; c++) fan[r->fanpos[c]] = c;
+    int bad = 0, nc = m->fstart[m->nf];
+    int *ce = malloc((size_t)nc * sizeof(int)), *fp = malloc((size_t)nc * sizeof(int));
+    int *ceb = malloc((size_t)nc * sizeof(int)), *fpb = malloc((size_t)nc * sizeof(int));
+    corner_tables(m, r, ce, fp);
+    corner_tables(m, b, ceb, fpb);
+    int *tr = twins(ce, nc, r->ne), *tb = twins(ceb, nc, b->ne);
+    for (int c = 0; c < nc; c++) bad += tr[c] != tb[c];
+    int *fan = malloc((size_t)nc * sizeof(int));
+    for (int c = 0; c < nc; c++) fan[c] = -1;
+    for (int c = 0; c < nc; c++) fan[fp[c]] = c;
+    for (int c = 0; c < nc; c++) bad += fan[c] < 0;     /* fan places are a permutation */
     for (int v = 0; v < m->nv; v++) {
         int n = TOPO_VALENCE(r, v);
         if (n != TOPO_VALENCE(b, v)) { bad++; continue; }
-        int lo = r->vstart[v], k0 = -1;
+        int lo = r->vstart ? r->vstart[v] : 4 * v, k0 = -1;
         for (int k = 0; k < n; k++) if (fan[lo + k] == b->vfan[b->vstart[v]]) k0 = k;
         if (k0 < 0) { bad++; continue; }
         for (int k = 0; k < n; k++) bad += fan[lo + (k0 + k) % n] != b->vfan[b->vstart[v] + k];
     }
-    free(fan); free(tr); free(tb);
+    free(fan); free(tr); free(tb); free(ce); free(fp); free(ceb); free(fpb);
     return bad;
 }
 
