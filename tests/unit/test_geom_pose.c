@@ -397,8 +397,39 @@ static void test_coupled_regions(void)
     model_free(&m);
 }
 
+/* A malformed solid is refused with a message, never walked into. */
+static void test_malformed(void)
+{
+    Model m;
+    arm_make(&m, 2);
+    m.joints[0].parent_ring = 99;
+    CHECK_INT("parent ring out of range", GEOM_EINVAL, pose_apply(&m, NULL));
+    m.joints[0].parent_ring = 7;          /* a forearm ring */
+    CHECK_INT("parent ring of the wrong part", GEOM_EINVAL, pose_apply(&m, NULL));
+    CHECK("names the joint", strstr(geom_error_message(), "elbow") != NULL);
+    m.joints[0].parent_ring = 4;
+    m.rings[2].v[0] = 1000;
+    CHECK_INT("ring vertex out of range", GEOM_EINVAL, pose_apply(&m, NULL));
+    m.rings[2].v[0] = 12;
+    m.mesh.vpart[3] = 5;
+    CHECK_INT("part id out of range", GEOM_EINVAL, pose_apply(&m, NULL));
+    m.mesh.vpart[3] = 0;
+    m.joints[0].ring = 4;                 /* not a joint ring */
+    CHECK_INT("joint ring of the wrong role", GEOM_EINVAL, joint_region_volume(&m, 0, 0, NULL, &(double){0}));
+    m.joints[0].ring = 5;
+    m.joints[0].angle[1] = INFINITY;
+    CHECK_INT("infinite angle", GEOM_EINVAL, pose_apply(&m, NULL));
+    m.joints[0].angle[1] = 0;
+    CHECK_INT("region level too deep", GEOM_EINVAL, joint_region_volume(&m, 0, POSE_MAX_VOLUME_LEVEL + 1, NULL, &(double){0}));
+    CHECK_INT("no joint 1", GEOM_EINVAL, joint_region_rings(&m, 1, NULL, NULL, NULL));
+    CHECK_INT("repaired solid poses", GEOM_OK, pose_apply(&m, NULL));
+    CHECK("and sits at rest", memcmp(m.mesh.xyz, m.rest, 3 * (size_t)m.mesh.nv * sizeof(double)) == 0);
+    model_free(&m);
+}
+
 int main(void)
 {
+    test_malformed();
     test_coupled_regions();
     test_quarter_turn_about_origin();
     test_frame_moves_with_parent();
