@@ -116,7 +116,12 @@ static void arm_table(double pivot_z)
     printf("  %-40s %19s %19s %19s\n", "method", "45 deg", "90 deg", "135 deg");
     for (int meth = 0; meth < NMETHODS; meth++) {
         printf("  %-40s", names[meth]);
-        for (int a = 0; a < 3; a++) printf("  %+8.3f%% (%+6.2f%%)", 100 * change[meth][a], 100 * level0[meth][a]);
+        for (int a = 0; a < 3; a++) {
+            double c = change[meth][a];
+            /* a kept volume shows its residue rather than a signed zero */
+            if (fabs(c) < 5e-6) printf("  %9.0e (%+6.2f%%)", c, 100 * level0[meth][a]);
+            else printf("  %+8.3f%% (%+6.2f%%)", 100 * c, 100 * level0[meth][a]);
+        }
         printf("\n");
     }
     double worst = 0;
