@@ -14,7 +14,9 @@ typedef struct Plate {
     int control;        /* 1 for a deformation-control plate */
 } Plate;
 
-#define PLATE_MAX_POINTS (1 << 20)
+/* Far beyond any cross section a modeller draws, and small enough that the quadratic steps
+ * (twist alignment, resampling, partner search) stay well under a second. */
+#define PLATE_MAX_POINTS 10000
 
 /* Checks a ring of points for use as a plate: n >= 3, finite coordinates, no repeated
  * consecutive points (the last and first count as consecutive), not all collinear, and a

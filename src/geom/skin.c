@@ -23,12 +23,14 @@ static void loop_fractions(const double *xyz, const int *ord, int n, double *f)
     for (int k = 1; k < n; k++) f[k] = total > 0 ? f[k] / total : (double)k / n;
 }
 
-/* The point at arc fraction t of a walked loop, relative to centre c. */
+/* The point at arc fraction t of a walked loop, relative to centre c. *k is where to start
+ * looking (and is left at the segment found), so increasing fractions scan the loop once. */
 static void point_at_fraction(const Plate *p, const int *ord, const double *f, double t,
-                              const double c[3], double out[3])
+                              const double c[3], double out[3], int *at)
 {
-    int n = p->n, k = 0;
+    int n = p->n, k = *at;
     while (k + 1 < n && f[k + 1] <= t) k++;
+    *at = k;
     double f1 = k + 1 < n ? f[k + 1] : 1.0, s = f1 > f[k] ? (t - f[k]) / (f1 - f[k]) : 0;
     const double *a = p->xyz + 3 * ord[k], *b = p->xyz + 3 * ord[(k + 1) % n];
     double d[3];
@@ -61,10 +63,11 @@ static int best_start(const Plate *prev, const int *prev_ord, const Plate *cur, 
             }
         } else {
             loop_fractions(cur->xyz, ord, n, f);
+            int at = 0;
             for (int k = 0; k < n; k++) {
                 double a[3], b[3];
                 v3_sub(a, cur->xyz + 3 * ord[k], cur->center);
-                point_at_fraction(prev, prev_ord, fprev, f[k], prev->center, b);
+                point_at_fraction(prev, prev_ord, fprev, f[k], prev->center, b, &at);
                 cost += v3_dist2(a, b);
             }
         }

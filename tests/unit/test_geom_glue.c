@@ -264,6 +264,41 @@ int main(void)
         plate_free(&p8);
     }
 
+    /* a 6-gon joint ring before an 8-gon forearm: the chain so far (A + elbow) is the trunk
+     * side, so the joint ring grows to 8, and the A-to-elbow band quads under the two split
+     * edges become pentagons */
+    {
+        Model c8 = prism(8, 3, 5, "fore8");
+        const Model *anc8[3] = {&a, &n, &c8};
+        CHECK_INT("glue 6, joint 6, 8", GEOM_OK, glue(anc8, 3, NULL, &g));
+        CHECK("6-joint-8 closed oriented", solid_ok(&g.mesh));
+        CHECK_INT("6-joint-8 V = 12 + 6 + 2 + 16", 36, g.mesh.nv);
+        CHECK_INT("6-joint-8 F = 7 + 6 + 9 + 8", 30, g.mesh.nf);
+        CHECK_INT("6-joint-8 euler", 2, euler(&g.mesh));
+        CHECK_INT("joint ring grew to 8", 8, g.rings[g.joints[0].ring].n);
+        CHECK_INT("new joint ring vertices belong to the joint", -1, g.mesh.vpart[18]);
+        int pent = 0;
+        for (int f = 0; f < g.mesh.nf; f++) pent += MESH_DEGREE(&g.mesh, f) == 5;
+        CHECK_INT("6-joint-8 two pentagons", 2, pent);
+        CHECK_INT("6-joint-8 child part", 1, g.joints[0].child_part);
+        CHECK_INT("6-joint-8 child ring size", 8, g.rings[g.joints[0].child_ring].n);
+        CHECK_INT("6-joint-8 parent ring size", 6, g.rings[g.joints[0].parent_ring].n);
+        CHECK_NEAR("6-joint-8 volume = sliced", sliced_volume(&g.mesh), mesh_volume(&g.mesh), 1e-12);
+        model_free(&g);
+        /* a joint solid first: glue(elbow, forearm) grows the joint ring in both its faces */
+        const Model *n8[2] = {&n, &c8};
+        CHECK_INT("glue joint 6 to 8", GEOM_OK, glue(n8, 2, NULL, &g));
+        CHECK("joint-8 closed oriented", solid_ok(&g.mesh));
+        CHECK_INT("joint-8 V", 24, g.mesh.nv);
+        CHECK_INT("joint-8 F = 1 + 9 + 8", 18, g.mesh.nf);
+        CHECK_INT("joint-8 start face has 8", 8, MESH_DEGREE(&g.mesh, model_find_face(&g, "start")));
+        CHECK_INT("joint-8 no parent", -1, g.joints[0].parent_part);
+        CHECK_INT("joint-8 child", 0, g.joints[0].child_part);
+        CHECK_INT("joint-8 forearm below the joint", 0, g.parts[0].joint);
+        model_free(&g);
+        model_free(&c8);
+    }
+
     /* glue at a named face, and errors */
     const Model *bad[2] = {&a, &c};
     CHECK_INT("glue at an unknown face", GEOM_EINVAL, glue(bad, 2, "nowhere", &g));
