@@ -56,6 +56,9 @@ int main(void)
     CHECK_INT("null euler", 2, euler(&n.mesh));
     CHECK_NEAR("null volume", 0, mesh_volume(&n.mesh), 1e-15);
     CHECK_NEAR("null area = both faces", 2 * HEX, mesh_area(&n.mesh), 1e-14);
+    double nc[3];
+    mesh_centroid(&n.mesh, nc);
+    CHECK_NEAR("null centroid = vertex mean (no volume)", 2.5, nc[2], 1e-15);
     CHECK_INT("null parts", 0, n.nparts);
     CHECK_INT("null joints", 1, n.njoints);
     CHECK_STR("joint name", "elbow", n.joints[0].name);
@@ -91,6 +94,10 @@ int main(void)
     CHECK("glued closed oriented", solid_ok(&g.mesh));
     CHECK_NEAR("glued volume = 5 x hexagon", 5 * HEX, mesh_volume(&g.mesh), 1e-13);
     CHECK_NEAR("glued area", 2 * HEX + 6 * 5, mesh_area(&g.mesh), 1e-12);
+    double gc[3];
+    mesh_centroid(&g.mesh, gc);
+    CHECK_NEAR("glued volume centroid z", 2.5, gc[2], 1e-14);
+    CHECK_NEAR("glued volume centroid x", 0, gc[0], 1e-14);
     CHECK_INT("glued parts", 2, g.nparts);
     CHECK_STR("part 1 name", "fore", g.parts[1].name);
     CHECK_INT("glued vpart of B", 1, g.mesh.vpart[13]);

@@ -191,6 +191,12 @@ int main(void)
     /* slant height of a side trapezoid: sqrt(3^2 + (sqrt3/2)^2), parallel sides 1 and 2 */
     CHECK_NEAR("frustum area", 1.5 * SQ3 + 6 * SQ3 + 6 * 1.5 * sqrt(9 + 0.75), mesh_area(&m.mesh), 1e-12);
     CHECK("frustum closed oriented", solid_ok(&m.mesh));
+    /* the volume centroid of a frustum of similar bases: h (A1 + 2 sqrt(A1 A2) + 3 A2) /
+     * (4 (A1 + sqrt(A1 A2) + A2)) = 3 x 17 / 28, not the vertex mean 1.5 */
+    mesh_centroid(&m.mesh, c);
+    CHECK_NEAR("frustum volume centroid z", 51.0 / 28, c[2], 1e-14);
+    mesh_vertex_mean(&m.mesh, c);
+    CHECK_NEAR("frustum vertex mean z", 1.5, c[2], 1e-15);
     model_free(&m);
 
     /* three plates with a control plate in the middle */
