@@ -13,10 +13,19 @@
 
 #define SUB 256                     /* fixed point: 8 bits below a sample */
 #define GUARD 2097152.0             /* samples outside the picture drawn without clipping */
-#define BAND_SAMPLES (1 << 22)      /* samples held at once (about 21 bytes each) */
+#define BAND_SAMPLES (1L << 22)     /* samples held at once by default (21 bytes each) */
 #define BACK_BIT (1 << 30)
 
 typedef int (*RowSink)(void *ctx, const unsigned char *rgb);
+
+static long band_limit = BAND_SAMPLES;
+
+long render_set_band_limit(long samples)
+{
+    long old = band_limit;
+    band_limit = samples > 0 ? samples : BAND_SAMPLES;
+    return old;
+}
 
 typedef struct Scene {
     const Mesh *m;
@@ -427,7 +436,9 @@ static void plot(Scene *s, int64_t i, int64_t j, double key, unsigned char vis, 
 }
 
 /* One segment between camera-space points, HW samples either side of its axis, with square
- * caps so that segments meet without notches. */
+ * caps so that segments meet without notches. Which samples it covers and at what depth
+ * follow from the whole segment, never from the part of it in the band, so the picture
+ * does not depend on how it is cut into bands. */
 static void draw_segment(Scene *s, const double *pa, const double *pb, double hw,
                          unsigned char vis, unsigned char hid)
 {
@@ -449,57 +460,52 @@ static void draw_segment(Scene *s, const double *pa, const double *pb, double hw
     project_view(s, a, &x0, &y0, &fk0, &q);
     project_view(s, b, &x1, &y1, &fk1, &q);
     double k0 = fk0, k1 = fk1;
-    /* clip to the band (grown by the half width) in screen space: the key is affine there */
-    double lo[2] = {-hw - 2, s->by0 - hw - 2}, hi[2] = {s->SW + hw + 2, s->by1 + hw + 2};
-    double t0 = 0, t1 = 1, d[2] = {x1 - x0, y1 - y0}, p0[2] = {x0, y0};
-    for (int ax = 0; ax < 2; ax++) {
-        if (d[ax] == 0) {
-            if (p0[ax] < lo[ax] || p0[ax] > hi[ax]) return;
-            continue;
-        }
-        double ta = (lo[ax] - p0[ax]) / d[ax], tb = (hi[ax] - p0[ax]) / d[ax];
-        if (ta > tb) { double t = ta; ta = tb; tb = t; }
-        if (ta > t0) t0 = ta;
-        if (tb < t1) t1 = tb;
-        if (t0 > t1) return;
-    }
-    double cx0 = x0 + t0 * d[0], cy0 = y0 + t0 * d[1], cx1 = x0 + t1 * d[0], cy1 = y0 + t1 * d[1];
-    double ck0 = k0 + t0 * (k1 - k0), ck1 = k0 + t1 * (k1 - k0);
-    /* caps only at the real ends */
-    double len = hypot(d[0], d[1]);
-    double cap0 = t0 == 0 ? hw : 0, cap1 = t1 == 1 ? hw : 0;
-    double dx = cx1 - cx0, dy = cy1 - cy0;
+    double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
+    double bx0 = -hw - 2, bx1 = s->SW + hw + 2, by0 = s->by0 - hw - 2, by1 = s->by1 + hw + 2;
+    if ((x0 < bx0 && x1 < bx0) || (x0 > bx1 && x1 > bx1) || (y0 < by0 && y1 < by0) ||
+        (y0 > by1 && y1 > by1))
+        return;
     if (len < 1e-9) {
-        for (int64_t j = (int64_t)ceil(cy0 - hw - 0.5); j <= (int64_t)floor(cy0 + hw - 0.5); j++)
-            for (int64_t i = (int64_t)ceil(cx0 - hw - 0.5); i <= (int64_t)floor(cx0 + hw - 0.5); i++)
-                plot(s, i, j, ck0, vis, hid);
+        for (int64_t j = (int64_t)ceil(y0 - hw - 0.5); j <= (int64_t)floor(y0 + hw - 0.5); j++)
+            for (int64_t i = (int64_t)ceil(x0 - hw - 0.5); i <= (int64_t)floor(x0 + hw - 0.5); i++)
+                plot(s, i, j, k0, vis, hid);
         return;
     }
     int xmajor = fabs(dx) >= fabs(dy);
-    double ux = d[0] / len, uy = d[1] / len;
-    double sx0 = cx0 - cap0 * ux, sy0 = cy0 - cap0 * uy, sx1 = cx1 + cap1 * ux, sy1 = cy1 + cap1 * uy;
+    double ux = dx / len, uy = dy / len;
+    double sx0 = x0 - hw * ux, sy0 = y0 - hw * uy, sx1 = x1 + hw * ux, sy1 = y1 + hw * uy;
     double ma0 = xmajor ? sx0 : sy0, ma1 = xmajor ? sx1 : sy1;
     double mi0 = xmajor ? sy0 : sx0, mi1 = xmajor ? sy1 : sx1;
     if (ma0 > ma1) {
         double t = ma0; ma0 = ma1; ma1 = t;
         t = mi0; mi0 = mi1; mi1 = t;
     }
-    double major_len = ma1 - ma0;
-    double slope = major_len > 0 ? (mi1 - mi0) / major_len : 0;
+    double slope = (mi1 - mi0) / (ma1 - ma0);     /* |slope| <= 1 */
     double hwm = hw * sqrt(1 + slope * slope);
-    int64_t lo_m = (int64_t)ceil(ma0 - 0.5), hi_m = (int64_t)floor(ma1 - 0.5);
-    int64_t lim = xmajor ? s->SW : s->by1;
-    int64_t low = xmajor ? 0 : s->by0;
-    if (lo_m < low) lo_m = low;
-    if (hi_m > lim - 1) hi_m = lim - 1;
-    double kd = ck1 - ck0, seg = xmajor ? dx : dy, start = xmajor ? cx0 : cy0;
+    /* the major range that can reach the band: the picture's or band's extent along the
+     * major axis, and where the minor coordinate lies within the other extent */
+    double lo = ma0, hi = ma1;
+    double mlo = xmajor ? by0 - hwm : bx0 - hwm, mhi = xmajor ? by1 + hwm : bx1 + hwm;
+    double alo = xmajor ? bx0 : by0, ahi = xmajor ? bx1 : by1;
+    if (lo < alo) lo = alo;
+    if (hi > ahi) hi = ahi;
+    if (slope != 0) {
+        double c0 = ma0 + (mlo - mi0) / slope, c1 = ma0 + (mhi - mi0) / slope;
+        if (c0 > c1) { double t = c0; c0 = c1; c1 = t; }
+        if (lo < c0 - 2) lo = c0 - 2;
+        if (hi > c1 + 2) hi = c1 + 2;
+    } else if (mi0 < mlo || mi0 > mhi) return;
+    if (lo > hi) return;
+    int64_t lo_m = (int64_t)ceil(lo - 0.5), hi_m = (int64_t)floor(hi - 0.5);
+    double seg = xmajor ? dx : dy, start = xmajor ? x0 : y0, kd = k1 - k0;
     for (int64_t u = lo_m; u <= hi_m; u++) {
         double c = u + 0.5;
+        if (c < ma0 || c > ma1) continue;
         double mc = mi0 + slope * (c - ma0);
-        double t = seg != 0 ? (c - start) / seg : 0;
+        double t = (c - start) / seg;
         if (t < 0) t = 0;
         if (t > 1) t = 1;
-        double key = ck0 + t * kd;
+        double key = k0 + t * kd;
         int64_t v0 = (int64_t)ceil(mc - hwm - 0.5), v1 = (int64_t)floor(mc + hwm - 0.5);
         for (int64_t v = v0; v <= v1; v++) {
             if (xmajor) plot(s, u, v, key, vis, hid);
@@ -585,7 +591,8 @@ static int scene_init(Scene *s, const Mesh *m, const RenderOptions *o, const Cam
     s->K = malloc(nv * sizeof *s->K);
     s->Q = malloc(nv * sizeof *s->Q);
     s->simple = malloc(nv);
-    int band = BAND_SAMPLES / s->SW;
+    long band_rows = band_limit / s->SW;
+    int band = band_rows > s->SH ? s->SH : (int)band_rows;
     band -= band % samples;
     if (band < samples) band = samples;
     if (band > s->SH) band = s->SH;

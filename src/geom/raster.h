@@ -31,4 +31,9 @@ int render_depth_map(const Mesh *m, const Camera *c, float **depth, const char *
  * interpolation across a pixel moves the depth a little near edges and silhouettes. */
 double render_depth_bias(const Camera *c);
 
+/* The picture is made in bands of rows holding about this many samples at a time (about 21
+ * bytes each; default 4,194,304); less memory means more passes over the faces. The
+ * picture does not depend on it. Returns the previous limit; 0 restores the default. */
+long render_set_band_limit(long samples);
+
 #endif

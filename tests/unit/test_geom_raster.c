@@ -479,6 +479,63 @@ static void test_sphere(void)
     mesh_free(&s);
 }
 
+static void test_bands_and_sizes(void)
+{
+    Mesh s, ctl;
+    make_sphere(&s, 40, 20, 1);
+    make_sphere(&ctl, 6, 3, 1.2);
+    RenderOptions o;
+    render_options_default(&o);
+    o.width = 200; o.height = 150;
+    o.samples = 3;
+    o.wireframe = 1;
+    o.overlay = &ctl;
+    view_named("three-quarter", &o.azimuth, &o.elevation, "render");
+    unsigned char *whole, *thin, *odd;
+    render_pixels(&s, &o, &whole, "render");
+    render_set_band_limit(600 * 3);       /* one picture row per band */
+    render_pixels(&s, &o, &thin, "render");
+    render_set_band_limit(600 * 7);       /* two rows (6 sample rows) per band */
+    render_pixels(&s, &o, &odd, "render");
+    int v1, v2;
+    render_pick(&s, &o, 90, 70, &v2);
+    render_set_band_limit(0);
+    render_pick(&s, &o, 90, 70, &v1);
+    CHECK("bands of one row give the same picture", memcmp(whole, thin, 200 * 150 * 3) == 0);
+    CHECK("bands of two rows give the same picture", memcmp(whole, odd, 200 * 150 * 3) == 0);
+    CHECK("pick does not depend on bands", v1 == v2 && v1 >= 0);
+    free(whole); free(thin); free(odd);
+
+    unsigned char *img;
+    o.width = 16384; o.height = 1; o.samples = 4;
+    CHECK_INT("a 16384x1 picture at 4x4 samples", 0, render_pixels(&s, &o, &img, "render"));
+    free(img);
+    o.width = 1; o.height = 16384;
+    CHECK_INT("a 1x16384 picture", 0, render_pixels(&s, &o, &img, "render"));
+    free(img);
+    o.width = o.height = 1; o.samples = 1;
+    CHECK_INT("a 1x1 picture", 0, render_pixels(&s, &o, &img, "render"));
+    CHECK("a 1x1 picture of a sphere is surface", img && !(img[0] == 255 && img[1] == 255 && img[2] == 255));
+    free(img);
+    Mesh empty;
+    memset(&empty, 0, sizeof empty);
+    o.width = 8; o.height = 4; o.overlay = NULL;
+    CHECK_INT("an empty mesh renders", 0, render_pixels(&empty, &o, &img, "render"));
+    int allbg = 1;
+    for (int i = 0; i < 8 * 4 * 3; i++) allbg &= img[i] == 255;
+    CHECK("an empty mesh gives only background", allbg);
+    free(img);
+    int v;
+    CHECK_INT("pick on an empty mesh", 0, render_pick(&empty, &o, 1, 1, &v));
+    CHECK_INT("pick on an empty mesh finds nothing", -1, v);
+    o.background[0] = 0; o.background[1] = 0.5; o.background[2] = 1;
+    render_pixels(&empty, &o, &img, "render");
+    CHECK("background colour as given (sRGB)", img[0] == 0 && abs(img[1] - 128) <= 1 && img[2] == 255);
+    free(img);
+    mesh_free(&s);
+    mesh_free(&ctl);
+}
+
 int main(void)
 {
     snprintf(dir, sizeof dir, "%s/dessin-raster-%ld", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp", (long)getpid());
@@ -488,6 +545,7 @@ int main(void)
     test_lines();
     test_determinism();
     test_pick();
+    test_bands_and_sizes();
     test_sphere();
     rmdir(dir);
     return check_status();
