@@ -34,7 +34,7 @@ int null_solid(const Plate *p, const JointSpec *spec, Model *out)
     JointSpec def;
     if (!spec) null_solid_defaults(&def), spec = &def;
     if (!p || p->n < 3 || !p->xyz) return geom_fail(GEOM_EINVAL, "null-solid: PLATE is not a plate");
-    int bad = plate_check_points("null-solid", p->xyz, p->n);
+    int bad = plate_check_points("null-solid: PLATE", p->xyz, p->n);
     if (bad) return bad;
     if (!isfinite(spec->coefficient))
         return geom_fail(GEOM_EINVAL, "null-solid: COEFFICIENT is not finite");

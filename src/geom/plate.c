@@ -84,7 +84,7 @@ int plate_check_points(const char *fn, const double *xyz, int n)
 int plate_make(const double *xyz, int n, const double *center, int control, Plate *out)
 {
     memset(out, 0, sizeof *out);
-    int rc = plate_check_points("plate", xyz, n);
+    int rc = plate_check_points("plate: POINTS", xyz, n);
     if (rc) return rc;
     if (center && !v3_finite(center)) return geom_fail(GEOM_EINVAL, "plate: the center is not finite");
     out->xyz = malloc(sizeof(double) * 3 * (size_t)n);
@@ -150,7 +150,7 @@ int plate_regular(int n, double radius, double radius_y, const double center[3],
         v3_axpy(p, center, radius * c, u);
         v3_axpy(P(xyz, k), p, radius_y * s, v);
     }
-    int rc = plate_check_points("regular-plate", xyz, n);
+    int rc = plate_check_points("regular-plate: the points", xyz, n);
     if (rc) { free(xyz); return rc; }
     out->n = n;
     out->xyz = xyz;
@@ -283,7 +283,7 @@ int plate_resample(const Plate *p, int n, Plate *out)
         free(gone);
     }
     resample_plan_free(&plan);
-    rc = plate_check_points("resample-plate", xyz, n);
+    rc = plate_check_points("resample-plate: the result", xyz, n);
     if (rc) { free(xyz); return rc; }
     out->n = n;
     out->xyz = xyz;

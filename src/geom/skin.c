@@ -5,6 +5,7 @@
 #include "geom/measure.h"
 #include "geom/vec3.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -93,7 +94,9 @@ int skin(const Plate *const *plates, int np, const char *name, int caps, int ali
     int nv = 0, maxn = 0;
     for (int i = 0; i < np; i++) {
         if (!plates[i] || plates[i]->n < 3 || !plates[i]->xyz) return geom_fail(GEOM_EINVAL, "skin: plate %d is not a plate", i);
-        int bad = plate_check_points("skin", plates[i]->xyz, plates[i]->n);
+        char who[40];
+        snprintf(who, sizeof who, "skin: plate %d", i);
+        int bad = plate_check_points(who, plates[i]->xyz, plates[i]->n);
         if (bad) return bad;
         if (!v3_finite(plates[i]->center)) return geom_fail(GEOM_EINVAL, "skin: plate %d has a non-finite centroid", i);
         nv += plates[i]->n;

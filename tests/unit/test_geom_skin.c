@@ -294,6 +294,15 @@ int main(void)
     model_free(&m);
 
     CHECK_INT("one plate rejected", GEOM_EINVAL, skin(ab, 1, "x", 1, 1, &m));
+    {
+        Plate broken;
+        plate_copy(&b, &broken);
+        broken.xyz[4] = NAN;
+        const Plate *ab3[2] = {&a, &broken};
+        CHECK_INT("a non-finite plate rejected", GEOM_EINVAL, skin(ab3, 2, "x", 1, 1, &m));
+        CHECK_STR("its message names skin and the plate", "skin: plate 1: point 1 has a non-finite coordinate", geom_error_message());
+        plate_free(&broken);
+    }
     plate_free(&a);
     plate_free(&b);
     plate_free(&z1);
