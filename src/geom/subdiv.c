@@ -15,7 +15,7 @@
 
 /* ----- the stencil --------------------------------------------------------------------- */
 
-static double snapped_cos(int k, int n)
+static double snapped_cos(long long k, long long n)
 {
     /* cos(2 pi k / n) with the exact values a dyadic mesh needs to come out exact */
     k %= n;
@@ -24,7 +24,7 @@ static double snapped_cos(int k, int n)
     if (2 * k == n) return -1.0;
     if (6 * k == n || 6 * k == 5 * n) return 0.5;
     if (3 * k == n || 3 * k == 2 * n) return -0.5;
-    return cos(2.0 * PI * k / n);
+    return cos(2.0 * PI * (double)k / (double)n);
 }
 
 void doosabin_weights(int n, double *w)
@@ -86,7 +86,7 @@ static void face_points_large(int n, const double *xyz, const int *f, double *ou
     double c[3] = {0, 0, 0}, C[3] = {0, 0, 0}, S[3] = {0, 0, 0};
     for (int j = 0; j < n; j++) {
         const double *p = xyz + 3 * (size_t)f[j];
-        double cj = snapped_cos(j, n), sj = snapped_cos(j * 4 + 3 * n, 4 * n);  /* sin = cos(t - pi/2) */
+        double cj = snapped_cos(j, n), sj = snapped_cos(4LL * j + 3LL * n, 4LL * n);  /* sin = cos(t - pi/2) */
         for (int k = 0; k < 3; k++) {
             c[k] += p[k];
             C[k] += cj * p[k];
@@ -95,7 +95,7 @@ static void face_points_large(int n, const double *xyz, const int *f, double *ou
     }
     for (int i = 0; i < n; i++) {
         const double *p = xyz + 3 * (size_t)f[i];
-        double ci = snapped_cos(i, n), si = snapped_cos(i * 4 + 3 * n, 4 * n);
+        double ci = snapped_cos(i, n), si = snapped_cos(4LL * i + 3LL * n, 4LL * n);
         for (int k = 0; k < 3; k++)
             out[3 * i + k] = 0.25 * p[k] + 0.75 * c[k] / n + (ci * C[k] + si * S[k]) / (2.0 * n);
     }

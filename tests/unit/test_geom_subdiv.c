@@ -299,7 +299,7 @@ static void catmull_clark(void)
     for (int i = 0; i < t.ne; i++)
         if ((t.ev[2 * i] == 0 && t.ev[2 * i + 1] == 2) || (t.ev[2 * i] == 2 && t.ev[2 * i + 1] == 0)) ed = i;
     const double *p = out.xyz + 3 * (8 + ed);
-    CHECK("cc cube: edge point (0, 1/2, 1/8... )", ed >= 0 && p[0] == 0.125 && p[1] == 0.5 && p[2] == 0.125);
+    CHECK("cc cube: edge point of 0-2 is (1/8, 1/2, 1/8)", ed >= 0 && p[0] == 0.125 && p[1] == 0.5 && p[2] == 0.125);
     topology_free(&t);
     mesh_free(&out);
 
@@ -347,7 +347,7 @@ static void guard_and_refusals(void)
     CHECK_INT("guard: 25 levels under the largest limit refused", GEOM_ETOOBIG,
               mesh_subdivide(&cube, 25, SUBDIV_DOO_SABIN, LLONG_MAX, &out));
     CHECK("guard: index range named", strstr(geom_error_message(), "index range") != NULL);
-    CHECK_INT("guard: catmull-clark 24^... limit", GEOM_ETOOBIG,
+    CHECK_INT("guard: catmull-clark 2 levels (96 faces) refused at 95", GEOM_ETOOBIG,
               mesh_subdivide(&cube, 2, SUBDIV_CATMULL_CLARK, 95, &out));
     CHECK_INT("levels 0 copies", GEOM_OK, mesh_subdivide(&cube, 0, SUBDIV_DOO_SABIN, 10, &out));
     CHECK("levels 0 copy is equal", out.nf == 6 && out.nv == 8 && out.xyz != cube.xyz &&
@@ -389,6 +389,29 @@ static void peak_memory(void)
           peak > 0 && peak < 100LL * out.nf);
     mesh_free(&out);
     mesh_free(&tor);
+}
+
+/* Doo–Sabin volume approaches its limit geometrically, each step taking off a quarter of
+ * what the previous one did: the extrapolated limits v_L - d_L/3 agree */
+static void volume_limit(const char *name, Mesh m)
+{
+    double v[7], lim[7];
+    v[0] = shape_volume(&m);
+    for (int l = 1; l <= 6; l++) {
+        Mesh o;
+        mesh_subdivide(&m, l, SUBDIV_DOO_SABIN, 100000000, &o);
+        v[l] = shape_volume(&o);
+        mesh_free(&o);
+    }
+    for (int l = 3; l <= 6; l++) {
+        double ratio = (v[l - 1] - v[l]) / (v[l - 2] - v[l - 1]);
+        CHECK(L("%s: volume step %d is a quarter of the one before (%.4f)", name, l, ratio),
+              ratio > 0.24 && ratio < 0.26);
+        lim[l] = v[l] - (v[l - 1] - v[l]) / 3;
+    }
+    CHECK(L("%s: extrapolated limits agree (%.9g, %.9g)", name, lim[5], lim[6]),
+          fabs(lim[6] - lim[5]) < 1e-6 * fabs(lim[6]) && lim[6] < v[6]);
+    mesh_free(&m);
 }
 
 static void threads_agree(void)
@@ -437,5 +460,7 @@ int main(void)
     guard_and_refusals();
     peak_memory();
     threads_agree();
+    volume_limit("cube", shape_cube(0));
+    volume_limit("trunk", shape_trunk(22, 7));
     return check_status();
 }
