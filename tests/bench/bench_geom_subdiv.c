@@ -61,16 +61,26 @@ static long rss_growth_kb(const Mesh *m, int levels, int scheme)
 typedef struct Case { const char *name; const Mesh *m; int levels, scheme; long rss_kb; } Case;
 
 /* median milliseconds of up to 11 runs (at least 3, or until 400 ms are spent) */
-static double time_case(const Case *c, int *faces, long long *peak)
+static double cpu_ms(void)
 {
-    double t[11], total = 0;
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return (ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1e3 +
+           (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e3;
+}
+
+/* median wall milliseconds; *cpu gets the median CPU milliseconds (user + system) */
+static double time_case(const Case *c, int *faces, long long *peak, double *cpu)
+{
+    double t[11], u[11], total = 0;
     int reps = 0;
     while (reps < 11 && (reps < 3 || total < 400)) {
         /* tiny cases: time a batch, so the clock's resolution does not matter */
         int batch = 1;
-        double t0, t1;
+        double t0, t1, c0;
         for (;;) {
             t0 = now_ms();
+            c0 = cpu_ms();
             for (int b = 0; b < batch; b++) {
                 Mesh out;
                 if (mesh_subdivide(c->m, c->levels, c->scheme, 1LL << 40, &out)) {
@@ -85,10 +95,13 @@ static double time_case(const Case *c, int *faces, long long *peak)
             if (t1 - t0 > 2 || batch >= 1 << 16) break;
             batch *= 4;
         }
+        u[reps] = (cpu_ms() - c0) / batch;
         t[reps++] = (t1 - t0) / batch;
         total += t1 - t0;
     }
     qsort(t, (size_t)reps, sizeof t[0], cmp_double);
+    qsort(u, (size_t)reps, sizeof u[0], cmp_double);
+    *cpu = u[reps / 2];
     return t[reps / 2];
 }
 
@@ -110,21 +123,24 @@ int main(void)
     for (int i = 0; i < n; i++) cases[i].rss_kb = rss_growth_kb(cases[i].m, cases[i].levels, cases[i].scheme);
 
     printf("mesh_subdivide (validation, tables and every step), Doo-Sabin unless marked cc;\n"
-           "median of up to 11 runs, with 1 thread and with 2 threads per step\n"
+           "median of up to 11 runs, with 1 thread and with 2 threads per step; cpu: user + system\n"
+           "time of the 1-thread runs (what the machine's other load does not inflate)\n"
            "kernel B/f: bytes of the arrays held at the peak (input excluded), counted by the kernel\n"
            "RSS B/f: growth of the maximum resident set of a fresh child process doing the same call\n\n");
-    printf("%-14s %5s %9s %9s %9s %9s %9s %10s %8s\n", "mesh", "level", "faces", "ms 1thr", "ns/f 1thr",
-           "ms 2thr", "ns/f 2thr", "kernel B/f", "RSS B/f");
+    printf("%-14s %5s %9s %9s %9s %9s %9s %9s %10s %8s\n", "mesh", "level", "faces", "ms 1thr",
+           "ns/f 1thr", "cpu ns/f", "ms 2thr", "ns/f 2thr", "kernel B/f", "RSS B/f");
     for (int i = 0; i < n; i++) {
         int faces = 0;
         long long peak = 0;
+        double cpu1, cpu2;
         subdivide_set_threads(1);
-        double ms1 = time_case(&cases[i], &faces, &peak);
+        double ms1 = time_case(&cases[i], &faces, &peak, &cpu1);
         subdivide_set_threads(2);
-        double ms2 = time_case(&cases[i], &faces, &peak);
+        double ms2 = time_case(&cases[i], &faces, &peak, &cpu2);
         if (ms1 < 0 || ms2 < 0) continue;
-        printf("%-14s %5d %9d %9.3f %9.1f %9.3f %9.1f %10.1f %8.1f\n", cases[i].name, cases[i].levels,
-               faces, ms1, ms1 * 1e6 / faces, ms2, ms2 * 1e6 / faces, (double)peak / faces,
+        printf("%-14s %5d %9d %9.3f %9.1f %9.1f %9.3f %9.1f %10.1f %8.1f\n", cases[i].name,
+               cases[i].levels, faces, ms1, ms1 * 1e6 / faces, cpu1 * 1e6 / faces, ms2,
+               ms2 * 1e6 / faces, (double)peak / faces,
                cases[i].rss_kb < 0 ? -1.0 : cases[i].rss_kb * 1024.0 / faces);
     }
     mesh_free(&trunk);
