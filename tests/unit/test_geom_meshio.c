@@ -84,6 +84,17 @@ static void exact_bytes(void)
     CHECK_INT("cube obj: written", GEOM_OK, mesh_write_obj(&cube, path_in("cube.obj"), 0, names, 2));
     CHECK_STR("cube obj: exact bytes with groups", cube_obj, read_all(path_in("cube.obj"), &len));
 
+    /* joint-ring vertices (vpart < 0) belong to no part: a face of them only is "joint" */
+    for (int v = 4; v < 8; v++) cube.vpart[v] = -1;
+    CHECK_INT("cube obj joint group: written", GEOM_OK, mesh_write_obj(&cube, path_in("cubej.obj"), 0, names, 2));
+    CHECK("cube obj joint group: faces of ring vertices only in g joint",
+          strstr(read_all(path_in("cubej.obj"), &len),
+                 "g lower\nf 1 3 4 2\ng joint\nf 5 6 8 7\ng lower\nf 1 2 6 5\n") != NULL);
+    cube.vpart[4] = 2;
+    CHECK_INT("cube obj: part id beyond the names refused", GEOM_EINVAL,
+              mesh_write_obj(&cube, path_in("cubex.obj"), 0, names, 2));
+    for (int v = 4; v < 8; v++) cube.vpart[v] = 1;
+
     CHECK_INT("cube obj normals: written", GEOM_OK, mesh_write_obj(&cube, path_in("cuben.obj"), 1, NULL, 0));
     const char *t = read_all(path_in("cuben.obj"), &len);
     CHECK("cube obj normals: corner 0 points along -(1,1,1)",
