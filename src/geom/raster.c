@@ -41,6 +41,8 @@ typedef struct Scene {
     unsigned char *simple;          /* in front of the near plane and inside the guard band */
     float *N, *FN, *C;              /* vertex normals, face normals, vertex colours (linear) */
     /* the band */
+    int band, nbands;               /* sample rows per band; bands in the picture */
+    uint16_t *fb0, *fb1;            /* per face: the first and last band it may touch */
     int by0, by1;
     float *zb, *b1, *b2;
     int32_t *fid, *tri;
@@ -396,7 +398,9 @@ static void raster_faces(Scene *s)
 {
     const Mesh *m = s->m;
     int64_t band_lo = (int64_t)s->by0 * SUB - SUB, band_hi = (int64_t)s->by1 * SUB + SUB;
+    int b = s->by0 / s->band;
     for (int f = 0; f < m->nf; f++) {
+        if (s->fb0 && (b < s->fb0[f] || b > s->fb1[f])) continue;
         const int *fv = MESH_FACE(m, f);
         int n = MESH_DEGREE(m, f);
         int a = fv[0];
@@ -566,8 +570,37 @@ static inline void shade(const Scene *s, size_t idx, float out[3])
 static void scene_free(Scene *s)
 {
     free(s->X); free(s->Y); free(s->K); free(s->Q); free(s->simple);
-    free(s->N); free(s->FN); free(s->C);
+    free(s->N); free(s->FN); free(s->C); free(s->fb0); free(s->fb1);
     free(s->zb); free(s->b1); free(s->b2); free(s->fid); free(s->tri); free(s->line);
+}
+
+/* Which bands each face may touch, so that a band's pass skips the others in a glance. */
+static int bin_faces(Scene *s)
+{
+    const Mesh *m = s->m;
+    s->fb0 = malloc(sizeof *s->fb0 * (size_t)m->nf);
+    s->fb1 = malloc(sizeof *s->fb1 * (size_t)m->nf);
+    if (!s->fb0 || !s->fb1) return GEOM_ENOMEM;
+    int last = s->nbands - 1;
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int n = MESH_DEGREE(m, f), simple = 1;
+        int32_t lo = INT32_MAX, hi = INT32_MIN;
+        for (int i = 0; i < n; i++) {
+            int v = fv[i];
+            if (!s->simple[v]) { simple = 0; break; }
+            if (s->Y[v] < lo) lo = s->Y[v];
+            if (s->Y[v] > hi) hi = s->Y[v];
+        }
+        if (!simple) { s->fb0[f] = 0; s->fb1[f] = (uint16_t)last; continue; }
+        int64_t r0 = floor_div(lo, SUB) - 1, r1 = floor_div(hi, SUB) + 1;
+        int64_t b0 = r0 < 0 ? 0 : r0 / s->band, b1 = r1 < 0 ? -1 : r1 / s->band;
+        if (b1 > last) b1 = last;
+        if (b1 < b0) { s->fb0[f] = 1; s->fb1[f] = 0; continue; }   /* in no band */
+        s->fb0[f] = (uint16_t)b0;
+        s->fb1[f] = (uint16_t)b1;
+    }
+    return 0;
 }
 
 static int scene_init(Scene *s, const Mesh *m, const RenderOptions *o, const Camera *cam,
@@ -616,7 +649,13 @@ static int scene_init(Scene *s, const Mesh *m, const RenderOptions *o, const Cam
                          cam->height);
     }
     s->by1 = band;      /* remembered as the band height until the first band starts */
+    s->band = band;
+    s->nbands = (s->SH + band - 1) / band;
     project_vertices(s);
+    if (s->nbands > 1 && m->nf > 0 && bin_faces(s)) {
+        scene_free(s);
+        return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+    }
     if (!depth_only) {
         compute_normals(s);
         if (compute_colors(s)) {

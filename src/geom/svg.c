@@ -12,7 +12,9 @@
 #include <string.h>
 
 #define WHO "write-svg"
-#define DEPTH_SCALE 2      /* the z-buffer's resolution over the picture's */
+/* the z-buffer's resolution over the picture's: finer for better visibility near
+ * silhouettes, but not for pictures so large that the buffer would not fit (16 M pixels) */
+static int depth_scale(int w, int h) { return (long long)w * h <= (1LL << 22) ? 2 : 1; }
 
 typedef struct { float x0, y0, x1, y1; } Seg;
 
@@ -99,11 +101,12 @@ int svg_write(const Mesh *m, const RenderOptions *o, const char *path)
     Camera cam, dcam;
     camera_fit(&cam, m, o);
     dcam = cam;
-    dcam.width *= DEPTH_SCALE;
-    dcam.height *= DEPTH_SCALE;
-    dcam.focal *= DEPTH_SCALE;
-    dcam.cx *= DEPTH_SCALE;
-    dcam.cy *= DEPTH_SCALE;
+    const int DS = depth_scale(o->width, o->height);
+    dcam.width *= DS;
+    dcam.height *= DS;
+    dcam.focal *= DS;
+    dcam.cx *= DS;
+    dcam.cy *= DS;
     float *depth;
     if ((e = render_depth_map(m, &dcam, &depth, WHO))) return e;
     double bias = render_depth_bias(&cam);
@@ -165,7 +168,7 @@ int svg_write(const Mesh *m, const RenderOptions *o, const char *path)
                 for (int q = 0; q < 3; q++) p[q] = wa[q] + t * (wb[q] - wa[q]);
                 double px, py, d;
                 camera_project(&cam, p, &px, &py, &d);
-                v = visible_at(depth, DW, DH, px * DEPTH_SCALE, py * DEPTH_SCALE, d, bias);
+                v = visible_at(depth, DW, DH, px * DS, py * DS, d, bias);
             }
             if (i == pieces || (run_vis >= 0 && v != run_vis)) {
                 double t = (double)i / pieces;

@@ -21,7 +21,7 @@ static const double XN[3] = {1, 0, 0};
 static int tube(const char *name, const double *xs, const double *rs, int n, int control, Model *out)
 {
     Plate p[8];
-    const Plate *pp[8];
+    const Plate *pp[8] = {0};
     for (int i = 0; i < n; i++) {
         double c[3] = {xs[i], 0, 0};
         if (plate_regular(6, rs[i], 0, c, XN, 0, i == control, &p[i])) return 1;
