@@ -50,7 +50,8 @@ typedef struct { ObjHeader h; intptr_t num, den; } Ratio;   /* den > 1, gcd(num,
 typedef struct { ObjHeader h; size_t len, cap; char *data; } String;   /* bytes; data NUL-ended */
 typedef struct { ObjHeader h; size_t len; V *items; } Vector;
 
-enum { SYM_SPECIAL = 1, SYM_CONSTANT = 2, SYM_KEYWORD = 4, SYM_MACRO = 8 };
+enum { SYM_SPECIAL = 1, SYM_CONSTANT = 2, SYM_KEYWORD = 4, SYM_MACRO = 8,
+       SYM_UNINTERNED = 16 /* made by gensym/make-symbol: prints as #:NAME */ };
 typedef struct Symbol {
     ObjHeader h;       /* flags: SYM_* */
     V name;            /* a String */
@@ -259,5 +260,21 @@ void lisp_stream_write(V stream, const char *s, size_t n);
 void lisp_init(int argc, char **argv);
 const char *lisp_library_dir(void);     /* the folder of the Lisp library */
 int lisp_load_file(const char *path);   /* 0 ok; errors propagate as Lisp errors */
+
+/* ---------------------------------------------------------------------------------------
+ * More of the core, for library files.
+ * ------------------------------------------------------------------------------------- */
+/* A macro whose expander is C: expander(1, &form) returns the expansion of the whole form. */
+void lisp_define_macro(const char *name, BuiltinFn expander, const char *arglist, const char *doc);
+V lisp_condition_message(V condition);   /* a string: what (format nil "~a" c) prints */
+V lisp_function_name(V fn);              /* a closure's or builtin's name symbol, or NIL */
+/* Streams (struct Stream and the ST_* kinds are in core.h). NIL and T designate
+ * *standard-output*; a non-output stream is a type-error naming fn. */
+V lisp_make_stream(int kind, FILE *fp, V name, int owns_fp);
+V lisp_output_stream(const char *fn, V designator);
+int lisp_stream_column(V stream);
+int lisp_typep(V v, V type);
+V lisp_apply_list(V fn, V args);
+V lisp_make_symbol(V name);              /* uninterned; the caller sets SYM_UNINTERNED */
 
 #endif

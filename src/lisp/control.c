@@ -1,0 +1,286 @@
+/* control.c — non-local exits, dynamic bindings and conditions: the chain of exit frames
+ * (catch, block, tagbody, unwind-protect, handler-case, top level) that every longjmp goes
+ * through, special-variable binding, the condition type hierarchy, error and signal. */
+#include "core.h"
+#include <stdlib.h>
+#include <string.h>
+
+ExitFrame *exit_top;
+V last_condition;
+int call_depth;
+char *cstack_limit;
+volatile int lisp_interrupted;
+
+/* ---- special bindings (shallow: the symbol's value cell holds the current value) ---- */
+typedef struct { V sym, old; } SpecialBinding;
+static SpecialBinding *specials;
+static size_t special_cap;
+size_t special_top;
+
+void special_bind(V sym, V value)
+{
+    if (special_top == special_cap) {
+        size_t cap = special_cap ? special_cap * 2 : 1024;
+        SpecialBinding *s = realloc(specials, cap * sizeof *s);
+        if (!s) lisp_error("STORAGE-CONDITION", "out of memory");
+        specials = s;
+        special_cap = cap;
+    }
+    specials[special_top].sym = sym;
+    specials[special_top].old = SYM(sym)->value;
+    special_top++;
+    SYM(sym)->value = value;
+}
+
+void special_unbind_to(size_t depth)
+{
+    while (special_top > depth) {
+        special_top--;
+        SYM(specials[special_top].sym)->value = specials[special_top].old;
+    }
+}
+
+void gc_mark_frames(void)
+{
+    for (size_t i = 0; i < special_top; i++) {
+        lisp_mark(specials[i].sym);
+        lisp_mark(specials[i].old);
+    }
+    for (ExitFrame *f = exit_top; f; f = f->prev) {
+        lisp_mark(f->tag);
+        lisp_mark(f->result);
+    }
+    lisp_mark(last_condition);
+}
+
+/* ---- exit frames ---- */
+void frame_push(ExitFrame *f, FrameKind kind, V tag)
+{
+    f->prev = exit_top;
+    f->kind = kind;
+    f->tag = tag;
+    f->sp = vs_sp;
+    f->roots = gc_root_top;
+    f->specials = special_top;
+    f->depth = call_depth;
+    f->inhibit = gc_inhibit;
+    f->result = NIL;
+    f->index = 0;
+    f->target = NULL;
+    exit_top = f;
+}
+
+void frame_pop(ExitFrame *f) { exit_top = f->prev; }
+
+void frame_restore(ExitFrame *f)
+{
+    exit_top = f->prev;
+    vs_sp = f->sp;
+    gc_root_top = f->roots;
+    special_unbind_to(f->specials);
+    call_depth = f->depth;
+    gc_inhibit = f->inhibit;
+}
+
+_Noreturn void unwind_to(ExitFrame *target, V value)
+{
+    for (ExitFrame *f = exit_top; f && f != target; f = f->prev) {
+        if (f->kind == FR_UNWIND) {
+            f->target = target;
+            f->result = value;
+            longjmp(f->jb, 1);
+        }
+    }
+    target->result = value;
+    longjmp(target->jb, 1);
+}
+
+/* ---- the condition hierarchy: each type's parent is on its plist ---- */
+static V S_PARENT;
+
+static void deftype_condition(const char *name, const char *parent)
+{
+    V s = lisp_intern(name);
+    V p = parent ? lisp_intern(parent) : NIL;
+    SYM(s)->plist = lisp_cons(S_PARENT, lisp_cons(p, SYM(s)->plist));
+}
+
+static V condition_parent(V type)
+{
+    for (V p = SYM(type)->plist; IS_CONS(p) && IS_CONS(CDR(p)); p = CDR(CDR(p)))
+        if (CAR(p) == S_PARENT) return CAR(CDR(p));
+    return UNBOUND;
+}
+
+int is_condition_type(V sym) { return IS_SYMBOL(sym) && condition_parent(sym) != UNBOUND; }
+
+int condition_typep(V ctype, V want)
+{
+    if (want == T) return 1;
+    for (V t = ctype; IS_SYMBOL(t) && !NILP(t); ) {
+        if (t == want) return 1;
+        V p = condition_parent(t);
+        if (p == UNBOUND) return 0;
+        t = p;
+    }
+    return 0;
+}
+
+void conditions_init(void)
+{
+    S_PARENT = lisp_intern("%CONDITION-PARENT");
+    static const char *const table[][2] = {
+        {"CONDITION", NULL}, {"SERIOUS-CONDITION", "CONDITION"}, {"ERROR", "SERIOUS-CONDITION"},
+        {"WARNING", "CONDITION"}, {"SIMPLE-CONDITION", "CONDITION"},
+        {"SIMPLE-WARNING", "WARNING"}, {"STYLE-WARNING", "WARNING"},
+        {"SIMPLE-ERROR", "ERROR"}, {"TYPE-ERROR", "ERROR"}, {"PROGRAM-ERROR", "ERROR"},
+        {"CONTROL-ERROR", "ERROR"}, {"ARITHMETIC-ERROR", "ERROR"},
+        {"DIVISION-BY-ZERO", "ARITHMETIC-ERROR"}, {"FLOATING-POINT-OVERFLOW", "ARITHMETIC-ERROR"},
+        {"CELL-ERROR", "ERROR"}, {"UNBOUND-VARIABLE", "CELL-ERROR"},
+        {"UNDEFINED-FUNCTION", "CELL-ERROR"}, {"FILE-ERROR", "ERROR"},
+        {"STREAM-ERROR", "ERROR"}, {"END-OF-FILE", "STREAM-ERROR"}, {"PARSE-ERROR", "ERROR"},
+        {"READER-ERROR", "ERROR"}, {"GEOMETRY-ERROR", "ERROR"},
+        {"STORAGE-CONDITION", "SERIOUS-CONDITION"},
+    };
+    for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
+        deftype_condition(table[i][0], table[i][1]);
+}
+
+V lisp_make_condition(const char *ctype, V message)
+{
+    GC_PROTECT(message);
+    V type = lisp_intern(ctype);
+    Condition *c = (Condition *)lisp_alloc_object(OT_CONDITION, sizeof(Condition));
+    c->type = type;
+    c->message = message;
+    c->initargs = NIL;
+    GC_UNPROTECT(1);
+    return (V)c;
+}
+
+V lisp_condition_message(V c)
+{
+    if (IS_PTR(c) && OBJ(c)->type == OT_CONDITION && IS_STRING(COND(c)->message))
+        return COND(c)->message;
+    if (IS_PTR(c) && OBJ(c)->type == OT_CONDITION) {
+        StrBuf b;
+        sb_init(&b);
+        sb_printf(&b, "Condition of type %s was signalled.", STR(SYM(COND(c)->type)->name)->data);
+        V s = lisp_make_string(b.data, b.len);
+        sb_free(&b);
+        return s;
+    }
+    return lisp_make_cstring("");
+}
+
+/* ---- backtrace: names of the closures active when an error was signalled ---- */
+extern V *call_stack;
+static char backtrace_text[512];
+const char *lisp_backtrace(void) { return backtrace_text; }
+
+static void snapshot_backtrace(void)
+{
+    StrBuf b;
+    sb_init(&b);
+    int shown = 0;
+    for (int i = call_depth - 1; i >= 0 && shown < 8; i--) {
+        const char *nm = lisp_func_name_cstr(call_stack[i]);
+        if (!nm) continue;
+        if (shown) sb_puts(&b, " <- ");
+        sb_puts(&b, nm);
+        shown++;
+    }
+    if (shown && call_depth > shown) sb_puts(&b, " ...");
+    size_t n = b.len < sizeof backtrace_text - 1 ? b.len : sizeof backtrace_text - 1;
+    if (n) memcpy(backtrace_text, b.data, n);
+    backtrace_text[n] = 0;
+    sb_free(&b);
+}
+
+/* ---- signalling ---- */
+static int clause_matches(V spec, V ctype)
+{
+    if (IS_SYMBOL(spec)) return condition_typep(ctype, spec);
+    if (IS_CONS(spec) && IS_SYMBOL(CAR(spec)) && !strcmp(STR(SYM(CAR(spec))->name)->data, "OR")) {
+        for (V l = CDR(spec); IS_CONS(l); l = CDR(l))
+            if (clause_matches(CAR(l), ctype)) return 1;
+    }
+    return 0;
+}
+
+/* Hands c to the innermost handler-case clause that accepts it; returns if none does. */
+void lisp_signal_to_handlers(V c)
+{
+    V ctype = COND(c)->type;
+    for (ExitFrame *f = exit_top; f; f = f->prev) {
+        if (f->kind != FR_HANDLER) continue;
+        int i = 0;
+        for (V l = f->tag; IS_CONS(l); l = CDR(l), i++) {
+            if (clause_matches(CAR(l), ctype)) {
+                f->index = i;
+                unwind_to(f, c);
+            }
+        }
+    }
+}
+
+_Noreturn void lisp_signal_condition(V c)
+{
+    lisp_signal_to_handlers(c);
+    snapshot_backtrace();
+    last_condition = c;
+    for (ExitFrame *f = exit_top; f; f = f->prev)
+        if (f->kind == FR_TOPLEVEL) unwind_to(f, c);
+    V m = lisp_condition_message(c);
+    fprintf(stderr, "dessin: unhandled error: %s\n", STR(m)->data);
+    exit(1);
+}
+
+_Noreturn void lisp_error(const char *ctype, const char *fmt, ...)
+{
+    StrBuf b;
+    sb_init(&b);
+    va_list ap;
+    va_start(ap, fmt);
+    char tmp[1024];
+    vsnprintf(tmp, sizeof tmp, fmt, ap);
+    va_end(ap);
+    gc_inhibit++;
+    V msg = lisp_make_cstring(tmp);
+    V c = lisp_make_condition(ctype, msg);
+    gc_inhibit--;
+    sb_free(&b);
+    lisp_signal_condition(c);
+}
+
+_Noreturn void lisp_type_error(const char *fn, const char *arg, V got, const char *expected)
+{
+    V s = lisp_print_to_string(got, 1);
+    GC_PROTECT(s);
+    StrBuf b;
+    sb_init(&b);
+    sb_printf(&b, "%s: argument %s: the value %s is not of type %s", fn, arg, STR(s)->data, expected);
+    V msg = lisp_make_string(b.data, b.len);
+    sb_free(&b);
+    GC_PROTECT(msg);
+    V c = lisp_make_condition("TYPE-ERROR", msg);
+    GC_PROTECT(c);
+    V ia = lisp_list(4, lisp_keyword("DATUM"), got, lisp_keyword("EXPECTED-TYPE"), lisp_intern(expected));
+    COND(c)->initargs = ia;
+    GC_UNPROTECT(3);
+    lisp_signal_condition(c);
+}
+
+_Noreturn void lisp_stack_overflow(void)
+{
+    /* leave room for the handler to run: unwinding restores the depth */
+    lisp_error("STORAGE-CONDITION", "stack overflow");
+}
+
+void lisp_check_interrupt(void)
+{
+    if (lisp_interrupted) {
+        lisp_interrupted = 0;
+        lisp_error("ERROR", "interrupted");
+    }
+}

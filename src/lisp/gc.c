@@ -1,0 +1,262 @@
+/* gc.c — heap allocation and the precise, non-moving mark-sweep collector. Small objects
+ * live in size-class chunks with free lists; large ones are malloc'd one by one. Roots are
+ * the value stack, the C root stack of lisp.h, interned symbols and the evaluator's state. */
+#include "core.h"
+#include <stdlib.h>
+#include <string.h>
+
+#define CLASS_STEP 8
+#define MAX_SMALL 256
+#define NCLASSES (MAX_SMALL / CLASS_STEP + 1)
+#define CHUNK_BYTES (128 * 1024)
+
+typedef struct Chunk { struct Chunk *next; size_t objsize, count; char *data; } Chunk;
+typedef struct FreeObj { ObjHeader h; struct FreeObj *next; } FreeObj;
+
+static Chunk *chunks[NCLASSES];
+static FreeObj *freelist[NCLASSES];
+static ObjHeader **bigs;
+static size_t nbigs, capbigs;
+
+static size_t bytes_since_gc, gc_threshold = 8u << 20, live_bytes;
+int gc_inhibit;
+
+V **gc_root_stack;
+size_t gc_root_top, gc_root_cap;
+
+void gc_root_grow(void)
+{
+    size_t cap = gc_root_cap ? gc_root_cap * 2 : 1024;
+    V **s = realloc(gc_root_stack, cap * sizeof *s);
+    if (!s) { fputs("dessin: out of memory (root stack)\n", stderr); abort(); }
+    gc_root_stack = s;
+    gc_root_cap = cap;
+}
+
+static void out_of_memory(void)
+{
+    lisp_error("STORAGE-CONDITION", "out of memory");
+}
+
+static void refill(int cls)
+{
+    size_t size = (size_t)cls * CLASS_STEP;
+    Chunk *c = malloc(sizeof *c);
+    char *data = malloc(CHUNK_BYTES);
+    if (!c || !data) { free(c); free(data); out_of_memory(); }
+    c->objsize = size;
+    c->count = CHUNK_BYTES / size;
+    c->data = data;
+    c->next = chunks[cls];
+    chunks[cls] = c;
+    for (size_t i = c->count; i-- > 0;) {
+        FreeObj *f = (FreeObj *)(data + i * size);
+        f->h.type = 0;
+        f->next = freelist[cls];
+        freelist[cls] = f;
+    }
+}
+
+static inline void maybe_collect(size_t size)
+{
+#ifdef STRESS_GC
+    (void)size;
+    if (!gc_inhibit) lisp_gc();
+#else
+    bytes_since_gc += size;
+    if (bytes_since_gc > gc_threshold && !gc_inhibit) lisp_gc();
+#endif
+}
+
+ObjHeader *lisp_alloc_object(ObjType type, size_t size)
+{
+    size = (size + 7) & ~(size_t)7;
+    maybe_collect(size);
+    ObjHeader *h;
+    if (size <= MAX_SMALL) {
+        int cls = (int)(size / CLASS_STEP);
+        if (!freelist[cls]) refill(cls);
+        FreeObj *f = freelist[cls];
+        freelist[cls] = f->next;
+        h = (ObjHeader *)f;
+        memset(h, 0, size);
+    } else {
+        if (nbigs == capbigs) {
+            size_t cap = capbigs ? capbigs * 2 : 256;
+            ObjHeader **nb = realloc(bigs, cap * sizeof *nb);
+            if (!nb) out_of_memory();
+            bigs = nb;
+            capbigs = cap;
+        }
+        h = calloc(1, size);
+        if (!h) out_of_memory();
+        bigs[nbigs++] = h;
+    }
+    h->type = (uint8_t)type;
+    return h;
+}
+
+V lisp_cons(V car, V cdr)
+{
+#ifdef STRESS_GC
+    if (!gc_inhibit) {
+#else
+    bytes_since_gc += sizeof(Cons);
+    if (bytes_since_gc > gc_threshold && !gc_inhibit) {
+#endif
+        GC_PROTECT2(car, cdr);
+        lisp_gc();
+        GC_UNPROTECT(2);
+    }
+    int cls = sizeof(Cons) / CLASS_STEP;
+    if (!freelist[cls]) refill(cls);
+    FreeObj *f = freelist[cls];
+    freelist[cls] = f->next;
+    Cons *c = (Cons *)f;
+    c->h = (ObjHeader){ .type = OT_CONS };
+    c->car = car;
+    c->cdr = cdr;
+    return (V)c;
+}
+
+void *lisp_alloc_raw(size_t bytes)
+{
+    maybe_collect(bytes);
+    void *p = malloc(bytes ? bytes : 1);
+    if (!p) out_of_memory();
+    return p;
+}
+
+/* ---- marking, with an explicit gray stack so long lists do not recurse ---- */
+static V *gray;
+static size_t ngray, capgray;
+
+static void gray_push(V v)
+{
+    if (ngray == capgray) {
+        size_t cap = capgray ? capgray * 2 : 4096;
+        V *g = realloc(gray, cap * sizeof *g);
+        if (!g) { fputs("dessin: out of memory while collecting\n", stderr); abort(); }
+        gray = g;
+        capgray = cap;
+    }
+    gray[ngray++] = v;
+}
+
+void lisp_mark(V v)
+{
+    if (!IS_PTR(v) || v == 0) return;
+    ObjHeader *h = OBJ(v);
+    if (h->mark) return;
+    h->mark = 1;
+    gray_push(v);
+}
+
+static void trace(V v)
+{
+    ObjHeader *h = OBJ(v);
+    switch (h->type) {
+    case OT_CONS:
+        lisp_mark(CAR(v));
+        lisp_mark(CDR(v));
+        break;
+    case OT_SYMBOL: {
+        Symbol *s = SYM(v);
+        lisp_mark(s->name); lisp_mark(s->value); lisp_mark(s->function);
+        lisp_mark(s->plist); lisp_mark(s->doc_var);
+        break;
+    }
+    case OT_VECTOR:
+        for (size_t i = 0; i < VEC(v)->len; i++) lisp_mark(VEC(v)->items[i]);
+        break;
+    case OT_CLOSURE:
+        lisp_mark(CLO(v)->lambda); lisp_mark(CLO(v)->env); lisp_mark(CLO(v)->name);
+        break;
+    case OT_HASHTABLE: {
+        HashTable *t = (HashTable *)v;
+        for (size_t i = 0; i < t->cap; i++) {
+            if (t->keys) lisp_mark(t->keys[i]);
+            if (t->vals) lisp_mark(t->vals[i]);
+        }
+        break;
+    }
+    case OT_STREAM:
+        lisp_mark(STREAM(v)->name);
+        break;
+    case OT_CONDITION:
+        lisp_mark(COND(v)->type); lisp_mark(COND(v)->message); lisp_mark(COND(v)->initargs);
+        break;
+    case OT_OPAQUE: {
+        Opaque *o = (Opaque *)v;
+        if (o->type && o->type->mark && o->data) o->type->mark(o->data);
+        break;
+    }
+    case OT_INTERNAL: {
+        Node *n = NODE(v);
+        for (uint32_t i = 0; i < h->aux; i++) lisp_mark(n->a[i]);
+        break;
+    }
+    default:
+        break;
+    }
+}
+
+static void finalize(ObjHeader *h)
+{
+    switch (h->type) {
+    case OT_STRING: free(((String *)h)->data); break;
+    case OT_VECTOR: free(((Vector *)h)->items); break;
+    case OT_HASHTABLE: free(((HashTable *)h)->keys); free(((HashTable *)h)->vals); break;
+    case OT_OPAQUE: {
+        Opaque *o = (Opaque *)h;
+        if (o->type && o->type->free_data && o->data) o->type->free_data(o->data);
+        break;
+    }
+    case OT_STREAM: {
+        Stream *s = (Stream *)h;
+        if (s->owns_fp && s->fp) fclose(s->fp);
+        sb_free(&s->buf);
+        break;
+    }
+    default: break;
+    }
+}
+
+extern void symbols_mark(void);
+
+void lisp_gc(void)
+{
+    ngray = 0;
+    for (V *p = vs_base; p < vs_sp; p++) lisp_mark(*p);
+    for (size_t i = 0; i < gc_root_top; i++) lisp_mark(*gc_root_stack[i]);
+    for (int i = 0; i < MV_LIMIT; i++) lisp_mark(mv_values[i]);
+    symbols_mark();
+    gc_mark_frames();
+    eval_mark_roots();
+    while (ngray) trace(gray[--ngray]);
+
+    size_t live = 0;
+    for (int cls = 1; cls < NCLASSES; cls++) {
+        FreeObj *fl = NULL;
+        for (Chunk *c = chunks[cls]; c; c = c->next) {
+            for (size_t i = 0; i < c->count; i++) {
+                ObjHeader *h = (ObjHeader *)(c->data + i * c->objsize);
+                if (h->type && h->mark) { h->mark = 0; live += c->objsize; continue; }
+                if (h->type) { finalize(h); h->type = 0; }
+                ((FreeObj *)h)->next = fl;
+                fl = (FreeObj *)h;
+            }
+        }
+        freelist[cls] = fl;
+    }
+    size_t j = 0;
+    for (size_t i = 0; i < nbigs; i++) {
+        ObjHeader *h = bigs[i];
+        if (h->mark) { h->mark = 0; bigs[j++] = h; live += 256; }
+        else { finalize(h); free(h); }
+    }
+    nbigs = j;
+    live_bytes = live;
+    bytes_since_gc = 0;
+    gc_threshold = live * 2 > (8u << 20) ? live * 2 : (8u << 20);
+}

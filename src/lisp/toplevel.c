@@ -1,0 +1,226 @@
+/* toplevel.c — evaluation of top-level forms as scripts, load and the REPL need it: read one
+ * form at a time (so output comes before a later reader error), remember where each form
+ * started, catch any error at the top and report it as FILE:LINE:COL: error: MESSAGE. */
+#include "core.h"
+#if __has_include("lisp/reader.h")
+#include "lisp/reader.h"
+#define HAVE_READER 1
+#endif
+#include <stdlib.h>
+#include <string.h>
+
+V lisp_condition_message(V c);
+const char *lisp_backtrace(void);
+
+/* the start of the top-level form being evaluated, for error messages */
+typedef struct { char file[512]; int line, col; } Location;
+static Location cur_loc = { "", 0, 0 };
+
+void lisp_set_location(const char *file, int line, int col)
+{
+    snprintf(cur_loc.file, sizeof cur_loc.file, "%s", file ? file : "");
+    cur_loc.line = line;
+    cur_loc.col = col;
+}
+
+/* "FILE:LINE:COL: error: MESSAGE" and the backtrace, on stderr */
+void lisp_report_error(V condition)
+{
+    fflush(stdout);
+    V m = lisp_condition_message(condition);
+    const char *msg = STR(m)->data;
+    /* reader errors carry their own location at the front of the message */
+    if (IS_PTR(condition) && OBJ(condition)->type == OT_CONDITION
+        && condition_typep(COND(condition)->type, lisp_intern("READER-ERROR"))
+        && strstr(msg, ": ") && msg[0] != ' ') {
+        const char *p = strchr(msg, ':');
+        if (p && p[1] >= '0' && p[1] <= '9') {
+            const char *q = strstr(msg, ": ");
+            fprintf(stderr, "%.*s: error: %s\n", (int)(q - msg), msg, q + 2);
+            goto trace;
+        }
+    }
+    if (cur_loc.line > 0) fprintf(stderr, "%s:%d:%d: error: %s\n", cur_loc.file, cur_loc.line, cur_loc.col, msg);
+    else fprintf(stderr, "%s: error: %s\n", cur_loc.file[0] ? cur_loc.file : "dessin", msg);
+trace:
+    if (lisp_backtrace()[0]) fprintf(stderr, "  backtrace: %s\n", lisp_backtrace());
+    fflush(stderr);
+}
+
+/* Evaluate FORM with a top-level catch. Returns 0, or 1 after an error (last_condition). */
+int lisp_run_toplevel_form(V form, V *result)
+{
+    ExitFrame f;
+    GC_PROTECT(form);
+    frame_push(&f, FR_TOPLEVEL, NIL);
+    if (setjmp(f.jb)) {
+        frame_restore(&f);
+        GC_UNPROTECT(1);
+        return 1;
+    }
+    V r = lisp_eval(form);
+    frame_pop(&f);
+    GC_UNPROTECT(1);
+    if (result) *result = r;
+    return 0;
+}
+
+#ifdef HAVE_READER
+static void note_form_location(V form, ReadSource *src, int line, int col)
+{
+    const char *f;
+    int l, c;
+    if (IS_CONS(form) && reader_location(form, &f, &l, &c)) lisp_set_location(f, l, c);
+    else lisp_set_location(src->file, line, col);
+}
+
+/* Read and evaluate a stream of forms. Errors propagate; the file is closed and the
+ * location restored on the way out. */
+int lisp_load_stream(FILE *fp, const char *name)
+{
+    Location saved = cur_loc;
+    ReadSource src;
+    reader_source_file(&src, name, fp);
+    ExitFrame f;
+    size_t depth = special_top;
+    special_bind(S_LOAD_PATHNAME, lisp_make_cstring(name));
+    special_bind(lisp_intern("*LOAD-TRUENAME*"), SYM(S_LOAD_PATHNAME)->value);
+    frame_push(&f, FR_UNWIND, NIL);
+    if (setjmp(f.jb)) {
+        frame_restore(&f);
+        fclose(fp);
+        unwind_to(f.target, f.result);
+    }
+    for (;;) {
+        V form = NIL;
+        int line = src.line, col = src.col;
+        int k = reader_read(&src, READ_TRACK, &form);
+        if (k != READ_FORM) break;
+        note_form_location(form, &src, line, col);
+        GC_PROTECT(form);
+        lisp_eval(form);
+        GC_UNPROTECT(1);
+    }
+    frame_pop(&f);
+    special_unbind_to(depth);
+    fclose(fp);
+    cur_loc = saved;
+    return 0;
+}
+
+int lisp_load_file(const char *path)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp) lisp_error("FILE-ERROR", "LOAD: cannot open %s", path);
+    return lisp_load_stream(fp, path);
+}
+
+/* A script: each form at the top level; the first error ends it. Returns the exit status. */
+int lisp_run_script(FILE *fp, const char *name)
+{
+    ReadSource src;
+    reader_source_file(&src, name, fp);
+    special_bind(S_LOAD_PATHNAME, lisp_make_cstring(name));
+    for (;;) {
+        V form = NIL;
+        int line = src.line, col = src.col;
+        ExitFrame f;
+        frame_push(&f, FR_TOPLEVEL, NIL);
+        if (setjmp(f.jb)) {
+            frame_restore(&f);
+            lisp_report_error(last_condition);
+            return 1;
+        }
+        int k = reader_read(&src, READ_TRACK, &form);
+        frame_pop(&f);
+        if (k != READ_FORM) break;
+        note_form_location(form, &src, line, col);
+        if (lisp_run_toplevel_form(form, NULL)) {
+            lisp_report_error(last_condition);
+            return 1;
+        }
+    }
+    fflush(stdout);
+    return 0;
+}
+
+/* Forms from a string (-e). print_values: print each form's values with prin1. */
+int lisp_run_string(const char *text, const char *name, int print_values, V *last)
+{
+    ReadSource src;
+    reader_source_text(&src, name, text, strlen(text), 0);
+    for (;;) {
+        V form = NIL;
+        int line = src.line, col = src.col;
+        ExitFrame f;
+        frame_push(&f, FR_TOPLEVEL, NIL);
+        if (setjmp(f.jb)) {
+            frame_restore(&f);
+            lisp_report_error(last_condition);
+            return 1;
+        }
+        int k = reader_read(&src, READ_TRACK, &form);
+        frame_pop(&f);
+        if (k != READ_FORM) break;
+        note_form_location(form, &src, line, col);
+        V r = NIL;
+        if (lisp_run_toplevel_form(form, &r)) {
+            lisp_report_error(last_condition);
+            return 1;
+        }
+        if (last) *last = r;
+        if (print_values) {
+            int n = mv_count;
+            V out = lisp_stdout();
+            for (int i = 0; i < n; i++) {
+                V v = i == 0 ? r : mv_values[i];
+                if (STREAM(out)->column) lisp_stream_write(out, "\n", 1);
+                StrBuf b;
+                sb_init(&b);
+                lisp_print_to(&b, v, 1);
+                sb_putc(&b, '\n');
+                lisp_stream_write(out, b.data, b.len);
+                sb_free(&b);
+            }
+        }
+    }
+    return 0;
+}
+
+#else
+int lisp_load_stream(FILE *fp, const char *name)
+{
+    fclose(fp);
+    lisp_error("ERROR", "LOAD: %s: this build has no reader", name);
+}
+int lisp_load_file(const char *path) { lisp_error("ERROR", "LOAD: %s: this build has no reader", path); }
+int lisp_run_script(FILE *fp, const char *name)
+{
+    (void)fp;
+    fprintf(stderr, "%s: error: this build has no reader\n", name);
+    return 1;
+}
+int lisp_run_string(const char *text, const char *name, int print_values, V *last)
+{
+    (void)text; (void)print_values; (void)last;
+    fprintf(stderr, "%s: error: this build has no reader\n", name);
+    return 1;
+}
+#endif
+
+DEFUN("%FORM-LOCATION", form_location, 1, 1, "(form)",
+      "Where FORM was read, as \"FILE:LINE\", if it is part of the form being loaded; else NIL.")
+{
+#ifdef HAVE_READER
+    const char *f;
+    int l, c;
+    if (IS_CONS(argv[0]) && reader_location(argv[0], &f, &l, &c)) {
+        char buf[600];
+        snprintf(buf, sizeof buf, "%s:%d", f, l);
+        return lisp_make_cstring(buf);
+    }
+#endif
+    return NIL;
+}
+
+void init_toplevel(void) { REGISTER(form_location); }

@@ -1,0 +1,412 @@
+/* value.c — the object constructors of lisp.h: symbols and their interning, strings,
+ * vectors, builtins, multiple values, keyword parsing, checked argument access, equality
+ * (eq/eql/equal/equalp) and the byte buffer StrBuf. */
+#include "core.h"
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+
+V NIL, T;
+int mv_count = 1;
+V mv_values[MV_LIMIT];
+
+/* ---- StrBuf ---- */
+void sb_init(StrBuf *b) { b->data = NULL; b->len = b->cap = 0; }
+void sb_free(StrBuf *b) { free(b->data); sb_init(b); }
+static void sb_reserve(StrBuf *b, size_t extra)
+{
+    if (b->len + extra + 1 <= b->cap) return;
+    size_t cap = b->cap ? b->cap * 2 : 64;
+    while (cap < b->len + extra + 1) cap *= 2;
+    char *d = realloc(b->data, cap);
+    if (!d) lisp_error("STORAGE-CONDITION", "out of memory");
+    b->data = d;
+    b->cap = cap;
+}
+void sb_write(StrBuf *b, const char *s, size_t n)
+{
+    sb_reserve(b, n);
+    memcpy(b->data + b->len, s, n);
+    b->len += n;
+    b->data[b->len] = 0;
+}
+void sb_putc(StrBuf *b, char c) { sb_write(b, &c, 1); }
+void sb_puts(StrBuf *b, const char *s) { sb_write(b, s, strlen(s)); }
+void sb_printf(StrBuf *b, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    char tmp[256];
+    int n = vsnprintf(tmp, sizeof tmp, fmt, ap);
+    va_end(ap);
+    if (n < 0) return;
+    if ((size_t)n < sizeof tmp) { sb_write(b, tmp, (size_t)n); return; }
+    sb_reserve(b, (size_t)n);
+    va_start(ap, fmt);
+    vsnprintf(b->data + b->len, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+    b->len += (size_t)n;
+}
+
+/* ---- strings and vectors ---- */
+V lisp_make_string(const char *s, size_t len)
+{
+    char *data = lisp_alloc_raw(len + 1);
+    if (len) memcpy(data, s, len);
+    data[len] = 0;
+    String *str;
+    /* data is not a Lisp value, so an allocation here cannot lose it; free it if we fail */
+    str = (String *)lisp_alloc_object(OT_STRING, sizeof(String));
+    str->data = data;
+    str->len = len;
+    str->cap = len + 1;
+    return (V)str;
+}
+V lisp_make_cstring(const char *s) { return lisp_make_string(s, strlen(s)); }
+
+V lisp_make_vector(size_t len, V fill)
+{
+    GC_PROTECT(fill);
+    V *items = lisp_alloc_raw((len ? len : 1) * sizeof(V));
+    for (size_t i = 0; i < len; i++) items[i] = fill;
+    Vector *v = (Vector *)lisp_alloc_object(OT_VECTOR, sizeof(Vector));
+    v->items = items;
+    v->len = len;
+    GC_UNPROTECT(1);
+    return (V)v;
+}
+
+V lisp_make_hashtable(int test, size_t cap)
+{
+    if (cap < 8) cap = 8;
+    V *keys = lisp_alloc_raw(cap * sizeof(V));
+    V *vals = lisp_alloc_raw(cap * sizeof(V));
+    for (size_t i = 0; i < cap; i++) { keys[i] = UNBOUND; vals[i] = NIL; }
+    HashTable *t = (HashTable *)lisp_alloc_object(OT_HASHTABLE, sizeof(HashTable));
+    t->test = test;
+    t->cap = cap;
+    t->keys = keys;
+    t->vals = vals;
+    return (V)t;
+}
+
+V lisp_make_opaque(const OpaqueType *type, void *data)
+{
+    Opaque *o = (Opaque *)lisp_alloc_object(OT_OPAQUE, sizeof(Opaque));
+    o->type = type;
+    o->data = data;
+    return (V)o;
+}
+
+V lisp_list(int n, ...)
+{
+    V items[64];
+    va_list ap;
+    va_start(ap, n);
+    for (int i = 0; i < n && i < 64; i++) items[i] = va_arg(ap, V);
+    va_end(ap);
+    V r = NIL;
+    for (int i = 0; i < n; i++) GC_PROTECT(items[i]);
+    GC_PROTECT(r);
+    for (int i = n; i-- > 0;) r = lisp_cons(items[i], r);
+    GC_UNPROTECT(n + 1);
+    return r;
+}
+
+/* ---- symbols: one table for CL-USER and one for keywords ---- */
+typedef struct { V *slots; size_t count, cap; } SymTable;
+static SymTable symtab, kwtab;
+
+static uint64_t hash_bytes(const char *s, size_t n)
+{
+    uint64_t h = 1469598103934665603ull;
+    for (size_t i = 0; i < n; i++) { h ^= (unsigned char)s[i]; h *= 1099511628211ull; }
+    return h;
+}
+
+static void table_insert(SymTable *t, V sym)
+{
+    String *nm = STR(SYM(sym)->name);
+    size_t i = hash_bytes(nm->data, nm->len) & (t->cap - 1);
+    while (t->slots[i]) i = (i + 1) & (t->cap - 1);
+    t->slots[i] = sym;
+    t->count++;
+}
+
+static void table_grow(SymTable *t)
+{
+    SymTable old = *t;
+    t->cap = old.cap ? old.cap * 2 : 4096;
+    t->slots = calloc(t->cap, sizeof(V));
+    if (!t->slots) { fputs("dessin: out of memory (symbols)\n", stderr); abort(); }
+    t->count = 0;
+    for (size_t i = 0; i < old.cap; i++) if (old.slots[i]) table_insert(t, old.slots[i]);
+    free(old.slots);
+}
+
+V lisp_make_symbol(V name)
+{
+    GC_PROTECT(name);
+    Symbol *s = (Symbol *)lisp_alloc_object(OT_SYMBOL, sizeof(Symbol));
+    s->name = name;
+    s->value = UNBOUND;
+    s->function = UNBOUND;
+    s->plist = NIL ? NIL : 0;
+    s->doc_var = NIL ? NIL : 0;
+    GC_UNPROTECT(1);
+    return (V)s;
+}
+
+static V intern_in(SymTable *t, const char *name, size_t n, int keyword)
+{
+    if ((t->count + 1) * 2 > t->cap) table_grow(t);
+    size_t i = hash_bytes(name, n) & (t->cap - 1);
+    while (t->slots[i]) {
+        String *nm = STR(SYM(t->slots[i])->name);
+        if (nm->len == n && memcmp(nm->data, name, n) == 0) return t->slots[i];
+        i = (i + 1) & (t->cap - 1);
+    }
+    gc_inhibit++;
+    V sym = lisp_make_symbol(lisp_make_string(name, n));
+    gc_inhibit--;
+    if (keyword) {
+        SYM(sym)->h.flags |= SYM_KEYWORD | SYM_CONSTANT;
+        SYM(sym)->value = sym;
+    }
+    t->slots[i] = sym;
+    t->count++;
+    return sym;
+}
+
+V lisp_intern_n(const char *name, size_t n) { return intern_in(&symtab, name, n, 0); }
+V lisp_intern(const char *name) { return intern_in(&symtab, name, strlen(name), 0); }
+V lisp_keyword_n(const char *name, size_t n) { return intern_in(&kwtab, name, n, 1); }
+V lisp_keyword(const char *name) { return intern_in(&kwtab, name, strlen(name), 1); }
+
+void symbols_mark(void)
+{
+    for (size_t i = 0; i < symtab.cap; i++) if (symtab.slots[i]) lisp_mark(symtab.slots[i]);
+    for (size_t i = 0; i < kwtab.cap; i++) if (kwtab.slots[i]) lisp_mark(kwtab.slots[i]);
+}
+
+void symbols_each(void (*fn)(V sym, void *ctx), void *ctx)
+{
+    for (size_t i = 0; i < symtab.cap; i++) if (symtab.slots[i]) fn(symtab.slots[i], ctx);
+}
+
+/* NIL must exist before any symbol gets NIL as its plist */
+void symbols_init(void)
+{
+    NIL = lisp_intern("NIL");
+    SYM(NIL)->plist = NIL;
+    SYM(NIL)->doc_var = NIL;
+    SYM(NIL)->value = NIL;
+    SYM(NIL)->h.flags |= SYM_CONSTANT | SYM_SPECIAL;
+    T = lisp_intern("T");
+    SYM(T)->plist = NIL;
+    SYM(T)->doc_var = NIL;
+    SYM(T)->value = T;
+    SYM(T)->h.flags |= SYM_CONSTANT | SYM_SPECIAL;
+}
+
+/* ---- builtins ---- */
+V lisp_make_builtin(const char *name, BuiltinFn fn, int min, int max,
+                    const char *arglist, const char *doc, int flags)
+{
+    Builtin *b = (Builtin *)lisp_alloc_object(OT_BUILTIN, sizeof(Builtin));
+    b->h.flags = (uint16_t)flags;
+    b->fn = fn;
+    b->min = min;
+    b->max = max;
+    b->name = name;
+    b->arglist = arglist;
+    b->doc = doc;
+    return (V)b;
+}
+
+void lisp_register(const struct BuiltinSpec *spec)
+{
+    V sym = lisp_intern(spec->name);
+    GC_PROTECT(sym);
+    V fn = lisp_make_builtin(spec->name, spec->fn, spec->min, spec->max, spec->arglist,
+                             spec->doc, spec->flags);
+    SYM(sym)->function = fn;
+    SYM(sym)->h.flags &= (uint16_t)~SYM_MACRO;
+    GC_UNPROTECT(1);
+}
+
+V lisp_values(int n, const V *vals)
+{
+    if (n > MV_LIMIT) n = MV_LIMIT;
+    for (int i = 0; i < n; i++) mv_values[i] = vals[i];
+    mv_count = n;
+    return n ? vals[0] : NIL;
+}
+
+const char *lisp_designator_name(V v)
+{
+    if (IS_STRING(v)) return STR(v)->data;
+    if (IS_SYMBOL(v)) return STR(SYM(v)->name)->data;
+    return NULL;
+}
+
+void lisp_parse_keys(const char *fn, int argc, V *argv, int start,
+                     const char *const *names, V *out)
+{
+    int n = 0;
+    while (names[n]) out[n] = UNBOUND, n++;
+    if ((argc - start) % 2 != 0)
+        lisp_error("PROGRAM-ERROR", "%s: odd number of keyword arguments", fn);
+    for (int i = start; i < argc; i += 2) {
+        V k = argv[i];
+        int found = 0;
+        if (IS_SYMBOL(k) && (SYM(k)->h.flags & SYM_KEYWORD)) {
+            const char *kn = STR(SYM(k)->name)->data;
+            for (int j = 0; j < n; j++)
+                if (strcmp(kn, names[j]) == 0) {
+                    if (out[j] == UNBOUND) out[j] = argv[i + 1];
+                    found = 1;
+                    break;
+                }
+        }
+        if (!found) {
+            V s = lisp_print_to_string(k, 1);
+            lisp_error("PROGRAM-ERROR", "%s: unknown keyword argument %s", fn, STR(s)->data);
+        }
+    }
+}
+
+/* ---- checked access ---- */
+intptr_t lisp_check_fixnum(const char *fn, const char *arg, V v)
+{
+    if (!IS_FIXNUM(v)) lisp_type_error(fn, arg, v, "FIXNUM");
+    return FIXNUM_VAL(v);
+}
+int lisp_is_real(V v) { return IS_FIXNUM(v) || IS_DOUBLE(v) || IS_RATIO(v); }
+double lisp_to_double(V v)
+{
+    if (IS_FIXNUM(v)) return (double)FIXNUM_VAL(v);
+    if (IS_DOUBLE(v)) return DBL(v);
+    if (IS_RATIO(v)) return (double)((Ratio *)v)->num / (double)((Ratio *)v)->den;
+    return 0.0;
+}
+double lisp_check_real(const char *fn, const char *arg, V v)
+{
+    if (!lisp_is_real(v)) lisp_type_error(fn, arg, v, "REAL");
+    return lisp_to_double(v);
+}
+const char *lisp_check_string(const char *fn, const char *arg, V v)
+{
+    if (!IS_STRING(v)) lisp_type_error(fn, arg, v, "STRING");
+    return STR(v)->data;
+}
+
+/* ---- equality ---- */
+int lisp_eql(V a, V b)
+{
+    if (a == b) return 1;
+    if (!IS_PTR(a) || !IS_PTR(b)) return 0;
+    if (OBJ(a)->type != OBJ(b)->type) return 0;
+    if (OBJ(a)->type == OT_DOUBLE) return memcmp(&DBL(a), &DBL(b), sizeof(double)) == 0;
+    if (OBJ(a)->type == OT_RATIO)
+        return ((Ratio *)a)->num == ((Ratio *)b)->num && ((Ratio *)a)->den == ((Ratio *)b)->den;
+    return 0;
+}
+
+int lisp_equal(V a, V b)
+{
+    for (;;) {
+        if (lisp_eql(a, b)) return 1;
+        if (IS_CONS(a) && IS_CONS(b)) {
+            CHECK_CSTACK();
+            if (!lisp_equal(CAR(a), CAR(b))) return 0;
+            a = CDR(a);
+            b = CDR(b);
+            continue;
+        }
+        if (IS_STRING(a) && IS_STRING(b))
+            return STR(a)->len == STR(b)->len && memcmp(STR(a)->data, STR(b)->data, STR(a)->len) == 0;
+        return 0;
+    }
+}
+
+static int is_number(V v) { return lisp_is_real(v); }
+
+/* numeric = for equalp: exact between rationals, through doubles otherwise */
+static int num_equal(V a, V b)
+{
+    if (IS_DOUBLE(a) || IS_DOUBLE(b)) return lisp_to_double(a) == lisp_to_double(b);
+    return lisp_eql(a, b);
+}
+
+static int char_fold(int c) { return (c >= 'a' && c <= 'z') ? c - 32 : c; }
+
+int lisp_equalp(V a, V b)
+{
+    if (a == b) return 1;
+    if (is_number(a) && is_number(b)) return num_equal(a, b);
+    if (IS_CHAR(a) && IS_CHAR(b)) return char_fold(CHAR_VAL(a)) == char_fold(CHAR_VAL(b));
+    if (IS_CONS(a) && IS_CONS(b)) {
+        CHECK_CSTACK();
+        while (IS_CONS(a) && IS_CONS(b)) {
+            if (!lisp_equalp(CAR(a), CAR(b))) return 0;
+            a = CDR(a);
+            b = CDR(b);
+        }
+        return lisp_equalp(a, b);
+    }
+    if (IS_STRING(a) && IS_STRING(b)) {
+        if (STR(a)->len != STR(b)->len) return 0;
+        for (size_t i = 0; i < STR(a)->len; i++)
+            if (char_fold((unsigned char)STR(a)->data[i]) != char_fold((unsigned char)STR(b)->data[i]))
+                return 0;
+        return 1;
+    }
+    if (IS_VECTOR(a) && IS_VECTOR(b)) {
+        if (VEC(a)->len != VEC(b)->len) return 0;
+        CHECK_CSTACK();
+        for (size_t i = 0; i < VEC(a)->len; i++)
+            if (!lisp_equalp(VEC(a)->items[i], VEC(b)->items[i])) return 0;
+        return 1;
+    }
+    if (IS_HASHTABLE(a) && IS_HASHTABLE(b)) {
+        HashTable *x = (HashTable *)a, *y = (HashTable *)b;
+        if (x->count != y->count || x->test != y->test) return 0;
+        for (size_t i = 0; i < x->cap; i++) {
+            V k = x->keys[i];
+            if (k == UNBOUND || k == TOMBSTONE) continue;
+            int found = 0;
+            for (size_t j = 0; j < y->cap; j++) {
+                V k2 = y->keys[j];
+                if (k2 == UNBOUND || k2 == TOMBSTONE) continue;
+                if (lisp_equalp(k, k2)) {
+                    if (!lisp_equalp(x->vals[i], y->vals[j])) return 0;
+                    found = 1;
+                    break;
+                }
+            }
+            if (!found) return 0;
+        }
+        return 1;
+    }
+    return 0;
+}
+
+intptr_t lisp_list_length(V list)
+{
+    intptr_t n = 0;
+    V slow = list;
+    while (IS_CONS(list)) {
+        n++;
+        list = CDR(list);
+        if (!(n & 1)) { slow = CDR(slow); if (slow == list && IS_CONS(list)) return -1; }
+    }
+    return NILP(list) ? n : -1;
+}
+
+V list_reverse_in_place(V l)
+{
+    V r = NIL;
+    while (IS_CONS(l)) { V next = CDR(l); CDR(l) = r; r = l; l = next; }
+    return r;
+}
