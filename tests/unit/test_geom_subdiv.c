@@ -91,6 +91,52 @@ static int refined_table_errors(const Mesh *m, const Topology *r, const Topology
     return bad;
 }
 
+/* What each output face is, checked from first principles: output vertex c is input corner
+ * c. An F-face is its face's corners in order; an E-face holds the two corners at a and at b
+ * of the two faces on an edge a-b; a V-face holds every corner at one vertex, once each.
+ * Returns the number of faces that are not so. */
+static int face_meaning_errors(const Mesh *in, const Mesh *out)
+{
+    int nc = in->fstart[in->nf], bad = 0;
+    int *cf = malloc((size_t)nc * sizeof(int)), *count = calloc((size_t)in->nv, sizeof(int));
+    for (int f = 0; f < in->nf; f++)
+        for (int c = in->fstart[f]; c < in->fstart[f + 1]; c++) cf[c] = f;
+    for (int c = 0; c < nc; c++) count[in->fv[c]]++;
+    MeshCheck r;
+    mesh_check(in, &r);
+    for (int g = 0; g < out->nf; g++) {
+        const int *v = MESH_FACE(out, g);
+        int n = MESH_DEGREE(out, g);
+        if (g < in->nf) {
+            bad += n != MESH_DEGREE(in, g);
+            for (int i = 0; i < n && i < MESH_DEGREE(in, g); i++) bad += v[i] != in->fstart[g] + i;
+        } else if (g < in->nf + r.ne) {
+            if (n != 4) { bad++; continue; }
+            /* two faces, two vertices, each pair once; the vertices adjacent in both faces */
+            int f1 = cf[v[0]], f2 = -1, a = in->fv[v[0]], b = -1, ok = 1;
+            for (int i = 1; i < 4; i++) {
+                if (cf[v[i]] != f1) { if (f2 < 0) f2 = cf[v[i]]; else ok &= cf[v[i]] == f2; }
+                if (in->fv[v[i]] != a) { if (b < 0) b = in->fv[v[i]]; else ok &= in->fv[v[i]] == b; }
+            }
+            int seen = 0;
+            for (int i = 0; i < 4; i++)
+                seen |= 1 << ((cf[v[i]] == f1) * 2 + (in->fv[v[i]] == a));
+            ok &= f2 >= 0 && f2 != f1 && b >= 0 && seen == 15;
+            bad += !ok;
+        } else {
+            int x = in->fv[v[0]], ok = n == count[x];
+            for (int i = 0; i < n; i++) {
+                ok &= in->fv[v[i]] == x;
+                for (int k = 0; k < i; k++) ok &= v[k] != v[i];
+            }
+            bad += !ok;
+        }
+    }
+    free(cf);
+    free(count);
+    return bad;
+}
+
 /* closed, manifold, every edge used once each way, outward: returns its edge count or -1 */
 static int sound(const Mesh *m, long long *euler)
 {
@@ -134,6 +180,7 @@ static void doosabin_levels(const char *name, Mesh m, int levels)
         histogram(&out, h2);
         CHECK(L("%s L%d: degree histogram as predicted", name, l), memcmp(h, h2, sizeof h) == 0);
         CHECK(L("%s L%d: points match formula (1)", name, l), reference_error(&cur, &out) < 1e-13);
+        CHECK_INT(L("%s L%d: F-, E- and V-faces hold the right corners", name, l), 0, face_meaning_errors(&cur, &out));
 
         CHECK_INT(L("%s L%d: rebuilt tables", name, l), GEOM_OK, topology_build(&out, &tb));
         CHECK_INT(L("%s L%d: refined tables agree", name, l), 0, refined_table_errors(&out, &tr, &tb));
