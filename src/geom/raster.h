@@ -7,6 +7,14 @@
 
 #include "geom/camera.h"
 
+/* From Lisp (SPEC 5.6): (render S PATH &key width height view azimuth elevation distance
+ * fov shading color background wireframe overlay samples) fills a RenderOptions from
+ * render_options_default: view through view_named (then azimuth / elevation override its
+ * pair), shading :flat sets flat, color either one colour (color) or per part
+ * (part_colors indexed by part id, vpart), overlay another solid's mesh; then
+ * render_file(&solid->mesh, &opts, path). write-svg and pick take the same struct. Every
+ * check is made here, once: the caller passes what the user gave. */
+
 /* `render`: the picture of M as a PNG file, or a binary PPM when PATH ends in ".ppm".
  * Checks everything first (bad options: GEOM_EINVAL and no file touched); writes
  * atomically. The same mesh and options always give the same bytes. */

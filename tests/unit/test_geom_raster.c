@@ -8,6 +8,7 @@
 #include "geom/raster.h"
 #include "geom/vec3.h"
 
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,6 +29,16 @@ static unsigned char *slurp(const char *path, size_t *n)
     *n = fread(p, 1, (size_t)len, f);
     fclose(f);
     return p;
+}
+
+static int count_files(const char *d)
+{
+    DIR *dp = opendir(d);
+    int n = 0;
+    struct dirent *e;
+    while (dp && (e = readdir(dp))) if (e->d_name[0] != '.') n++;
+    if (dp) closedir(dp);
+    return n;
 }
 
 /* vertex i = (x, y, z) with x = bit 0, y = bit 1, z = bit 2, each -1 or +1 */
@@ -350,6 +361,14 @@ static void test_determinism(void)
     char nodir[300];
     snprintf(nodir, sizeof nodir, "%s/missing/x.png", dir);
     CHECK_INT("an unwritable path is a file error", GEOM_EIO, render_file(&s, &o, nodir));
+    char sub[300];
+    snprintf(sub, sizeof sub, "%s/adir.png", dir);
+    mkdir(sub, 0755);
+    CHECK_INT("rendering over a directory is a file error", GEOM_EIO, render_file(&s, &o, sub));
+    struct stat st;
+    CHECK("the directory is left as it was", stat(sub, &st) == 0 && S_ISDIR(st.st_mode));
+    rmdir(sub);
+    CHECK_INT("no temporary left behind: only the old picture in the folder", 1, count_files(dir));
     fc = slurp(a, &nc);
     CHECK("the old file is still intact", fc && nc == na);
     free(fc);
