@@ -3,8 +3,9 @@
  *
  * Corners: corner c is position c of mesh->fv, i.e. vertex fv[c] inside its face; it starts
  * the directed edge fv[c] -> fv[next(c)] of that face. An undirected edge has two corners
- * (sides 0 and 1; topology_build makes side 0 the lower corner index); the vertex fan of v lists the corners at v
- * in the order c -> twin(prev(c)), which is the loop of the Doo–Sabin V-face of v. */
+ * (sides 0 and 1; topology_build makes side 0 the lower corner index); the vertex fan of v
+ * lists the corners at v in the order c -> twin(prev(c)), which is the loop of the
+ * Doo–Sabin V-face of v. */
 #ifndef DESSIN_TOPOLOGY_H
 #define DESSIN_TOPOLOGY_H
 
