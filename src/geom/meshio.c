@@ -461,6 +461,17 @@ static void parse_init(Parse *ps, const char *who, const char *name, const char 
     ps->end = text + len;
 }
 
+/* OFF, or its variants whose extra per-vertex values (colours, normals, texture
+ * coordinates) are ignored anyway: [ST][C][N]OFF */
+static int off_header(const char *tok)
+{
+    size_t n = strlen(tok);
+    if (n < 3 || strcmp(tok + n - 3, "OFF") != 0) return 0;
+    for (size_t i = 0; i + 3 < n; i++)
+        if (!strchr("STCN", tok[i])) return 0;
+    return 1;
+}
+
 int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
 {
     Parse ps;
@@ -473,8 +484,12 @@ int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
 
     /* header: OFF, then nv nf [ne] on that line or the next non-blank one */
     while (next_line(&ps) && blank_line(&ps)) {}
-    if (ps.line == 0 || next_token(&ps, tok) != 1 || strcmp(tok, "OFF") != 0)
+    if (ps.line == 0 || next_token(&ps, tok) != 1 || !off_header(tok))
         return parse_fail(&ps, "expected the header \"OFF\"");
+    const char *after = ps.ls;
+    if (next_token(&ps, tok) == 1 && strcmp(tok, "BINARY") == 0)
+        return parse_fail(&ps, "binary OFF is not read, only text");
+    ps.ls = after;    /* a count on the header line is read below */
     for (;;) {
         while (have < 3 && (t = next_token(&ps, tok)) != 0) {
             if (t < 0 || !parse_int(tok, tok + strlen(tok), &counts[have]) || counts[have] < 0)

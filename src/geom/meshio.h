@@ -30,7 +30,8 @@ int mesh_write_ply(const Mesh *m, const char *path, int binary);
  * normal (0 for a degenerate triangle), coordinates as float. */
 int mesh_write_stl(const Mesh *m, const char *path);
 
-/* Readers: any face degree >= 3. OFF: the "OFF" header (counts on it or on the next line),
+/* Readers: any face degree >= 3. OFF: the "OFF" header (also COFF, NOFF, STOFF ..., whose
+ * extra values are ignored; not binary OFF), counts on it or on the next line,
  * `#` comments, extra values after a vertex or face (colours) ignored. OBJ: `v` (extra
  * values ignored), `f` with a, a/b, a/b/c, a//c forms (texture and normal indices
  * ignored), negative indices counting back from the last vertex, `#` comments; other

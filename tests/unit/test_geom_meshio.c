@@ -193,6 +193,10 @@ static void readers(void)
     CHECK_INT("off counts on the header line, colours: read", GEOM_OK, mesh_parse_off(off, strlen(off), "t.off", &m));
     CHECK("off: 4 vertices, 4 faces", m.nv == 4 && m.nf == 4 && m.fv[5] == 3);
     mesh_free(&m);
+    const char *coff = "COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 1 0 0 1\n0 1 0 1 0 0 1\n3 0 1 2\n";
+    CHECK_INT("coff: read, colours ignored", GEOM_OK, mesh_parse_off(coff, strlen(coff), "c.off", &m));
+    CHECK("coff: 3 vertices, 1 face", m.nv == 3 && m.nf == 1 && m.xyz[3] == 1 && m.xyz[4] == 0);
+    mesh_free(&m);
     const char *hexa = "OFF\n5 1 0\n0 0 0\n1 0 0\n2 1 0\n1 2 0\n0 1 0\n5 0 1 2 3 4\n";
     CHECK_INT("off pentagon: read", GEOM_OK, mesh_parse_off(hexa, strlen(hexa), "p.off", &m));
     CHECK_INT("off pentagon: degree 5", 5, MESH_DEGREE(&m, 0));
@@ -200,6 +204,8 @@ static void readers(void)
 
     static const struct { const char *text, *message; } bad_off[] = {
         { "OF\n", "mesh_read_off: b.off: line 1: expected the header \"OFF\"" },
+        { "4OFF\n", "mesh_read_off: b.off: line 1: expected the header \"OFF\"" },
+        { "\n\nOFF BINARY\n", "mesh_read_off: b.off: line 3: binary OFF is not read, only text" },
         { "", "mesh_read_off: b.off: line 1: expected the header \"OFF\"" },
         { "OFF\n3 1 0\n0 0 0\n1 0 x\n0 1 0\n3 0 1 2\n", "mesh_read_off: b.off: line 4: vertex 1: \"x\" is not a finite number" },
         { "OFF\n3 1 0\n0 0 0\n1 0\n", "mesh_read_off: b.off: line 4: vertex 1 needs 3 coordinates, found 2" },
