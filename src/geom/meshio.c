@@ -3,25 +3,23 @@
  * and OBJ readers that reject malformed input with the line it is on. */
 #include "geom/meshio.h"
 #include "base/numfmt.h"
+#include "geom/atomic.h"
 
 #include <errno.h>
 #include <stdarg.h>
-#include <fcntl.h>
 #include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
-/* ----- atomic buffered output ---------------------------------------------------------- */
+/* ----- buffered output into an atomic file (atomic.h) -------------------------------- */
 
 typedef struct Out {
-    const char *who, *path;
-    char *tmp;         /* the temporary's name */
-    int fd, err;       /* err: the first errno met */
+    const char *who;
+    AtomicFile af;
+    int err;           /* a write failed (atomic_write has set the message) */
     size_t n;
     char buf[1 << 16];
 } Out;
@@ -29,46 +27,30 @@ typedef struct Out {
 static Out *out_open(const char *who, const char *path, int *rc)
 {
     Out *o = malloc(sizeof *o);
-    size_t len = strlen(path);
-    char *tmp = malloc(len + 11);
-    if (!o || !tmp) {
-        free(o); free(tmp);
+    if (!o) {
         *rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
         return NULL;
     }
-    memcpy(tmp, path, len);
-    memcpy(tmp + len, ".tmpXXXXXX", 11);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        *rc = geom_fail(GEOM_EIO, "%s: cannot create a file beside \"%s\": %s", who, path, strerror(errno));
-        free(o); free(tmp);
+    if ((*rc = atomic_open(&o->af, path, who))) {
+        free(o);
         return NULL;
     }
-    /* mkstemp makes the file private; give it the mode an ordinary create would */
-    mode_t mask = umask(0);
-    umask(mask);
-    fchmod(fd, 0666 & ~mask);
-    o->who = who; o->path = path; o->tmp = tmp; o->fd = fd; o->err = 0; o->n = 0;
+    o->who = who;
+    o->err = 0;
+    o->n = 0;
     return o;
 }
 
 static void out_flush(Out *o)
 {
-    size_t done = 0;
-    while (done < o->n && !o->err) {
-        ssize_t k = write(o->fd, o->buf + done, o->n - done);
-        if (k < 0 && errno == EINTR) continue;
-        if (k <= 0) { o->err = k < 0 ? errno : EIO; break; }
-        done += (size_t)k;
-    }
+    if (o->n && !o->err && atomic_write(&o->af, o->buf, o->n, o->who)) o->err = 1;
     o->n = 0;
 }
 
 static inline void out_bytes(Out *o, const void *p, size_t n)
 {
     if (o->n + n > sizeof o->buf) out_flush(o);
-    if (n > sizeof o->buf) { o->err = o->err ? o->err : EINVAL; return; }
-    memcpy(o->buf + o->n, p, n);
+    memcpy(o->buf + o->n, p, n);     /* n is never more than a number or a header line */
     o->n += n;
 }
 
@@ -100,18 +82,19 @@ static inline void out_le(Out *o, uint64_t v, int bytes)
 static inline void out_f64(Out *o, double x) { uint64_t u; memcpy(&u, &x, 8); out_le(o, u, 8); }
 static inline void out_f32(Out *o, float x) { uint32_t u; memcpy(&u, &x, 4); out_le(o, u, 4); }
 
-/* Completes the file (rename over PATH) or, after any error, removes the temporary. */
+/* Completes the file (renamed over PATH) or, after any error, removes the temporary. */
 static int out_close(Out *o)
 {
     out_flush(o);
-    if (close(o->fd) && !o->err) o->err = errno;
-    if (!o->err && rename(o->tmp, o->path)) o->err = errno;
-    int rc = GEOM_OK;
+    int rc;
     if (o->err) {
-        unlink(o->tmp);
-        rc = geom_fail(GEOM_EIO, "%s: cannot write \"%s\": %s", o->who, o->path, strerror(o->err));
+        char why[400];
+        snprintf(why, sizeof why, "%s", geom_error_message());
+        atomic_abort(&o->af);
+        rc = geom_fail(GEOM_EIO, "%s", why);
+    } else {
+        rc = atomic_commit(&o->af, o->who);
     }
-    free(o->tmp);
     free(o);
     return rc;
 }
