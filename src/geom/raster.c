@@ -787,30 +787,86 @@ int render_pixels(const Mesh *m, const RenderOptions *o, unsigned char **rgb, co
     return 0;
 }
 
-int render_depth_map(const Mesh *m, const Camera *c, float **depth, const char *who)
+/* The z-buffer of M seen by C, one pixel per pixel, handed band by band to ROWS as
+ * depths (+infinity where there is no surface). */
+typedef int (*DepthRows)(void *ctx, int y0, int y1, const float *depth);
+
+static int depth_bands(const Mesh *m, const Camera *c, DepthRows rows, void *ctx, const char *who)
 {
-    *depth = NULL;
     RenderOptions o;
     render_options_default(&o);
     Scene s;
     int e = scene_init(&s, m, &o, c, 1, 1, who);
     if (e) return e;
-    size_t n = (size_t)c->width * (size_t)c->height;
-    float *d = malloc(n * sizeof *d);
-    if (!d) { scene_free(&s); return geom_fail(GEOM_ENOMEM, "%s: out of memory", who); }
     int band = s.by1;
-    for (s.by0 = 0; s.by0 < s.SH; s.by0 += band) {
+    float *d = malloc((size_t)band * (size_t)s.SW * sizeof *d);
+    if (!d) { scene_free(&s); return geom_fail(GEOM_ENOMEM, "%s: out of memory", who); }
+    for (s.by0 = 0; s.by0 < s.SH && !e; s.by0 += band) {
         s.by1 = s.by0 + band < s.SH ? s.by0 + band : s.SH;
         clear_band(&s);
         raster_faces(&s);
-        size_t off = (size_t)s.by0 * (size_t)s.SW, cnt = (size_t)(s.by1 - s.by0) * (size_t)s.SW;
+        size_t cnt = (size_t)(s.by1 - s.by0) * (size_t)s.SW;
         for (size_t i = 0; i < cnt; i++) {
             float k = s.zb[i];
-            d[off + i] = k == -HUGE_VALF ? HUGE_VALF : (float)key_depth(&s, k);
+            d[i] = k == -HUGE_VALF ? HUGE_VALF : (float)key_depth(&s, k);
         }
+        e = rows(ctx, s.by0, s.by1, d);
     }
+    free(d);
     scene_free(&s);
-    *depth = d;
+    return e;
+}
+
+typedef struct { float *map; int width; } FullMap;
+
+static int copy_rows(void *ctx, int y0, int y1, const float *depth)
+{
+    FullMap *fm = ctx;
+    memcpy(fm->map + (size_t)y0 * fm->width, depth, (size_t)(y1 - y0) * fm->width * sizeof *depth);
+    return 0;
+}
+
+int render_depth_map(const Mesh *m, const Camera *c, float **depth, const char *who)
+{
+    *depth = NULL;
+    FullMap fm = {malloc((size_t)c->width * (size_t)c->height * sizeof(float)), c->width};
+    if (!fm.map) return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+    int e = depth_bands(m, c, copy_rows, &fm, who);
+    if (e) { free(fm.map); return e; }
+    *depth = fm.map;
+    return 0;
+}
+
+/* pick's candidates: the vertices in the picture, bucketed by pixel row, each seen once a
+ * band shows the surface at one of its 3x3 pixels not nearer than it */
+typedef struct {
+    int n, width, height;
+    int *vertex, *px, *py;
+    double *depth;
+    unsigned char *seen;
+    int *row_start, *by_row;     /* candidates of row r: by_row[row_start[r] .. row_start[r+1]) */
+    double bias;
+} PickSet;
+
+static int pick_rows(void *ctx, int y0, int y1, const float *depth)
+{
+    PickSet *ps = ctx;
+    int r0 = y0 > 0 ? y0 - 1 : 0, r1 = y1 < ps->height ? y1 : ps->height - 1;
+    for (int r = r0; r <= r1; r++)
+        for (int k = ps->row_start[r]; k < ps->row_start[r + 1]; k++) {
+            int c = ps->by_row[k];
+            if (ps->seen[c]) continue;
+            for (int dj = -1; dj <= 1 && !ps->seen[c]; dj++) {
+                int b = r + dj;
+                if (b < y0 || b >= y1) continue;
+                for (int di = -1; di <= 1; di++) {
+                    int a = ps->px[c] + di;
+                    if (a < 0 || a >= ps->width) continue;
+                    float z = depth[(size_t)(b - y0) * ps->width + a];
+                    if (z == HUGE_VALF || ps->depth[c] <= z + ps->bias) { ps->seen[c] = 1; break; }
+                }
+            }
+        }
     return 0;
 }
 
@@ -823,34 +879,57 @@ int render_pick(const Mesh *m, const RenderOptions *o, double x, double y, int *
         return geom_fail(GEOM_EINVAL, "pick: the pixel position is not finite");
     Camera cam;
     camera_fit(&cam, m, o);
-    float *depth;
-    if ((e = render_depth_map(m, &cam, &depth, "pick"))) return e;
-    double bias = render_depth_bias(&cam);
-    double best = HUGE_VAL, best_depth = HUGE_VAL;
     int W = o->width, H = o->height;
+    PickSet ps = {0, W, H, NULL, NULL, NULL, NULL, NULL, NULL, NULL, render_depth_bias(&cam)};
+    size_t nv = (size_t)m->nv + 1;
+    ps.vertex = malloc(nv * sizeof *ps.vertex);
+    ps.px = malloc(nv * sizeof *ps.px);
+    ps.py = malloc(nv * sizeof *ps.py);
+    ps.depth = malloc(nv * sizeof *ps.depth);
+    ps.seen = calloc(nv, 1);
+    ps.row_start = calloc((size_t)H + 2, sizeof *ps.row_start);
+    ps.by_row = malloc(nv * sizeof *ps.by_row);
+    double *fx = malloc(nv * sizeof *fx), *fy = malloc(nv * sizeof *fy);
+    if (!ps.vertex || !ps.px || !ps.py || !ps.depth || !ps.seen || !ps.row_start || !ps.by_row || !fx || !fy) {
+        e = geom_fail(GEOM_ENOMEM, "pick: out of memory");
+        goto done;
+    }
     for (int v = 0; v < m->nv; v++) {
         double px, py, dv;
         if (!camera_project(&cam, m->xyz + 3 * v, &px, &py, &dv)) continue;
         if (!cam.ortho && dv < cam.near) continue;
         if (!(px >= 0 && px < W && py >= 0 && py < H)) continue;
-        /* visible when the surface at some pixel around it is not nearer than the vertex:
-         * the vertex lies on the surface, so its own pixel may be a neighbour's face */
-        int i = (int)px, j = (int)py, seen = 0;
-        for (int dj = -1; dj <= 1 && !seen; dj++)
-            for (int di = -1; di <= 1 && !seen; di++) {
-                int a = i + di, b = j + dj;
-                if (a < 0 || a >= W || b < 0 || b >= H) continue;
-                float z = depth[(size_t)b * W + a];
-                if (z == HUGE_VALF || dv <= z + bias) seen = 1;
-            }
-        if (!seen) continue;
-        double d2 = (px - x - 0.5) * (px - x - 0.5) + (py - y - 0.5) * (py - y - 0.5);
-        if (d2 < best || (d2 == best && dv < best_depth)) {
+        int c = ps.n++;
+        ps.vertex[c] = v;
+        ps.px[c] = (int)px;
+        ps.py[c] = (int)py;
+        ps.depth[c] = dv;
+        fx[c] = px;
+        fy[c] = py;
+        ps.row_start[ps.py[c] + 1]++;
+    }
+    for (int r = 0; r < H; r++) ps.row_start[r + 1] += ps.row_start[r];
+    {
+        int *fill = calloc((size_t)H + 1, sizeof *fill);
+        if (!fill) { e = geom_fail(GEOM_ENOMEM, "pick: out of memory"); goto done; }
+        for (int c = 0; c < ps.n; c++) ps.by_row[ps.row_start[ps.py[c]] + fill[ps.py[c]]++] = c;
+        free(fill);
+    }
+    /* visible when the surface at some pixel around it is not nearer than the vertex: the
+     * vertex lies on the surface, so its own pixel may show a neighbouring face */
+    if (ps.n && (e = depth_bands(m, &cam, pick_rows, &ps, "pick"))) goto done;
+    double best = HUGE_VAL, best_depth = HUGE_VAL;
+    for (int c = 0; c < ps.n; c++) {
+        if (!ps.seen[c]) continue;
+        double d2 = (fx[c] - x - 0.5) * (fx[c] - x - 0.5) + (fy[c] - y - 0.5) * (fy[c] - y - 0.5);
+        if (d2 < best || (d2 == best && ps.depth[c] < best_depth)) {
             best = d2;
-            best_depth = dv;
-            *vertex = v;
+            best_depth = ps.depth[c];
+            *vertex = ps.vertex[c];
         }
     }
-    free(depth);
-    return 0;
+done:
+    free(ps.vertex); free(ps.px); free(ps.py); free(ps.depth); free(ps.seen);
+    free(ps.row_start); free(ps.by_row); free(fx); free(fy);
+    return e;
 }
