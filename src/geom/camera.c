@@ -167,13 +167,12 @@ void camera_fit(Camera *c, const Mesh *m, const RenderOptions *o)
         any = 1;
     });
     if (!any) { lo[0] = lo[1] = lo[2] = -1; hi[0] = hi[1] = hi[2] = 1; }
-    double centre[3], radius = 0;
-    for (int k = 0; k < 3; k++) {
-        centre[k] = 0.5 * (lo[k] + hi[k]);
-        radius += (hi[k] - lo[k]) * (hi[k] - lo[k]);
-    }
-    radius = 0.5 * sqrt(radius);
+    double centre[3];
+    for (int k = 0; k < 3; k++) centre[k] = 0.5 * lo[k] + 0.5 * hi[k];
+    /* hypot: no overflow or underflow for coordinates near the ends of the double range */
+    double radius = 0.5 * hypot(hypot(hi[0] - lo[0], hi[1] - lo[1]), hi[2] - lo[2]);
     if (!(radius > 0)) radius = 1;
+    if (!isfinite(radius)) radius = 1e300;   /* extents past the double range: draw something */
     c->scale = 2 * radius;
     double W = o->width, H = o->height;
     double inner = 1 - 2 * MARGIN;

@@ -86,12 +86,12 @@ static void project_view(const Scene *s, const double v[3], double *sx, double *
     if (s->cam.ortho) {
         *sx = s->scx + s->sf * v[0];
         *sy = s->scy - s->sf * v[1];
-        *k = (float)-v[2];
+        *k = (float)(-v[2] / s->cam.scale);
         *q = 1;
     } else {
         *sx = s->scx + s->sf * v[0] / v[2];
         *sy = s->scy - s->sf * v[1] / v[2];
-        *k = *q = (float)(1 / v[2]);
+        *k = *q = (float)(s->cam.scale / v[2]);
     }
 }
 
@@ -128,12 +128,15 @@ static void compute_normals(Scene *s)
 {
     const Mesh *m = s->m;
     double *acc = calloc((size_t)m->nv * 3 + 1, sizeof *acc);
+    /* in units of the framed size, so that products neither overflow nor underflow */
+    const double sc = 1 / s->cam.scale;
     for (int f = 0; f < m->nf; f++) {
         const int *fv = MESH_FACE(m, f);
         int n = MESH_DEGREE(m, f);
         double nx = 0, ny = 0, nz = 0;
-        for (int i = 0; i < n; i++) {
-            const double *a = m->xyz + 3 * fv[i], *b = m->xyz + 3 * fv[(i + 1) % n];
+        for (int i = 0, j = n - 1; i < n; j = i++) {
+            const double *pb = m->xyz + 3 * fv[i], *pa = m->xyz + 3 * fv[j];
+            double a[3] = {pa[0] * sc, pa[1] * sc, pa[2] * sc}, b[3] = {pb[0] * sc, pb[1] * sc, pb[2] * sc};
             nx += (a[1] - b[1]) * (a[2] + b[2]);
             ny += (a[2] - b[2]) * (a[0] + b[0]);
             nz += (a[0] - b[0]) * (a[1] + b[1]);
@@ -379,6 +382,7 @@ static void clip_tri(Scene *s, const int *vi, int32_t face, int32_t k)
     for (int i = 0; i < n; i++) {
         double sx, sy;
         project_view(s, buf[cur][i].v, &sx, &sy, &Kv[i], &Qv[i]);
+        if (!inside_guard(s, sx, sy)) return;     /* only where arithmetic has run out */
         X[i] = fixed(sx);
         Y[i] = fixed(sy);
     }
@@ -426,7 +430,7 @@ static void raster_faces(Scene *s)
 
 static double key_depth(const Scene *s, double key)
 {
-    return s->cam.ortho ? -key : 1 / key;
+    return s->cam.ortho ? -key * s->cam.scale : s->cam.scale / key;
 }
 
 static void plot(Scene *s, int64_t i, int64_t j, double key, unsigned char vis, unsigned char hid)
@@ -739,7 +743,7 @@ static int render_run(const Mesh *m, const RenderOptions *o, RowSink sink, void 
                 }
                 for (int k = 0; k < 3; k++) {
                     float v = acc[k] * inv;
-                    int q = v <= 0 ? 0 : v >= 1 ? 65535 : (int)(v * 65535.0f + 0.5f);
+                    int q = !(v > 0) ? 0 : v >= 1 ? 65535 : (int)(v * 65535.0f + 0.5f);
                     row[3 * x + k] = lut[q];
                 }
             }

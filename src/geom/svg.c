@@ -45,6 +45,7 @@ static int edge_cmp(const void *a, const void *b)
 /* hundredths, rounded half away from zero, printed without printf's float formatting */
 static int put_num(char *buf, double v)
 {
+    if (!(fabs(v) < 1e12)) v = v < 0 ? -1e12 : 1e12;   /* far off the page either way */
     long long h = (long long)(v < 0 ? -floor(-v * 100 + 0.5) : floor(v * 100 + 0.5));
     int n = 0;
     if (h < 0) { buf[n++] = '-'; h = -h; }

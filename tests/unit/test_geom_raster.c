@@ -553,6 +553,31 @@ static void test_bands_and_sizes(void)
     free(img);
     mesh_free(&s);
     mesh_free(&ctl);
+
+    /* the same cube at 2^-900, 1 and 2^900: every step scales exactly, so the pictures must
+     * be the same bytes, and nothing may overflow or underflow on the way */
+    int same = 1, ok = 1;
+    unsigned char *ref[2] = {NULL, NULL};
+    for (int e2 = -900; e2 <= 900; e2 += 900)
+        for (int pr = 0; pr < 2; pr++) {
+            Mesh c;
+            make_cube(&c, ldexp(1, e2));
+            render_options_default(&o);
+            o.width = o.height = 64;
+            o.fov = pr ? 30 : 0;
+            o.wireframe = 1;
+            view_named("three-quarter", &o.azimuth, &o.elevation, "render");
+            unsigned char *im;
+            if (render_pixels(&c, &o, &im, "render")) { ok = 0; mesh_free(&c); continue; }
+            if (e2 == -900) { ref[pr] = im; mesh_free(&c); continue; }
+            if (!ref[pr] || memcmp(im, ref[pr], 64 * 64 * 3) != 0) same = 0;
+            free(im);
+            mesh_free(&c);
+        }
+    free(ref[0]);
+    free(ref[1]);
+    CHECK("tiny and huge coordinates render", ok);
+    CHECK("a cube at 2^-900, 1 and 2^900 gives the same picture, orthographic and perspective", same);
 }
 
 int main(void)
