@@ -1,0 +1,15 @@
+/* printer.h — prin1 and princ text of every value, as SBCL prints it. The entry points are
+ * lisp_print_to and lisp_print_to_string of lisp.h; this header adds the pieces other
+ * printers (format's ~s, error messages) reuse. */
+#ifndef DESSIN_PRINTER_H
+#define DESSIN_PRINTER_H
+
+#include "lisp/lisp.h"
+
+/* Objects nested deeper than this (through cars) print as "..." instead of risking the C stack. */
+#define PRINT_DEPTH_LIMIT 10000
+
+/* A symbol's name, with |...| escaping when prin1 needs it (no package prefix). */
+void print_symbol_name(StrBuf *out, const char *name, size_t len, int escape);
+
+#endif
