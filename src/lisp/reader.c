@@ -173,7 +173,8 @@ _Noreturn static void read_error_at(Reader *r, int line, int col, const char *fm
 _Noreturn static void read_eof_in(Reader *r, int line, int col, const char *what)
 {
     if (r->flags & READ_ALLOW_INCOMPLETE) longjmp(r->incomplete, 1);
-    read_error_at(r, line, col, "end of file inside %s", what);
+    if (r->flags & READ_TRACK) loc_clear();
+    lisp_error("END-OF-FILE", "%s:%d:%d: end of file inside %s", r->src->file, line, col, what);
 }
 
 /* ---------------------------------------------------------------------------------------

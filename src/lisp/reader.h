@@ -33,7 +33,8 @@ void reader_source_file(ReadSource *s, const char *file, FILE *fp);
 
 /* Read the next form into *out (READ_FORM), or report the end of input (READ_EOF: only
  * whitespace and comments were left) or an unfinished form. A syntax error signals
- * READER-ERROR with "FILE:LINE:COL: ..." in its message. For a FILE* source, the character
+ * READER-ERROR with "FILE:LINE:COL: ..." in its message; the end of input inside a form (without
+ * READ_ALLOW_INCOMPLETE) signals END-OF-FILE, as in SBCL. For a FILE* source, the character
  * after the form is left unread in the FILE. */
 int reader_read(ReadSource *s, int flags, V *out);
 

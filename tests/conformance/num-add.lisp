@@ -1,0 +1,8 @@
+(print (+))
+(print (+ 1))
+(print (+ 1 2 3))
+(print (+ -5 5))
+(print (+ 1/2 1/3))
+(print (+ 1/2 1/2))
+(print (+ 1 0.5))
+(print (+ 1/2 0.5))

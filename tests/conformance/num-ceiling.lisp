@@ -1,0 +1,5 @@
+(print (multiple-value-list (ceiling 7 2)))
+(print (multiple-value-list (ceiling -7 2)))
+(print (multiple-value-list (ceiling 7 -2)))
+(print (multiple-value-list (ceiling -7 -2)))
+(print (multiple-value-list (ceiling 6 3)))

@@ -1,0 +1,6 @@
+(print (+ 1 1.0))
+(print (* 1/2 2.0))
+(print (- 1/3 0.0))
+(print (/ 3 1.5))
+(print (integerp (+ 1/2 1/2)))
+(print (floatp (+ 1 0.0)))

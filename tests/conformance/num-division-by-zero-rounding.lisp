@@ -1,0 +1,5 @@
+(print (handler-case (floor 1 0) (division-by-zero () 'div0)))
+(print (handler-case (mod 5 0) (division-by-zero () 'div0)))
+(print (handler-case (rem 5 0.0) (division-by-zero () 'div0)))
+(print (handler-case (round 1/2 0) (division-by-zero () 'div0)))
+(print (handler-case (log 0) (division-by-zero () 'div0)))

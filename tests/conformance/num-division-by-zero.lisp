@@ -1,0 +1,5 @@
+(print (handler-case (/ 1 0) (division-by-zero () 'div0)))
+(print (handler-case (/ 1.0 0.0) (division-by-zero () 'div0)))
+(print (handler-case (/ 1/2 0) (division-by-zero () 'div0)))
+(print (handler-case (/ 0) (division-by-zero () 'div0)))
+(print (handler-case (/ 5 0.0) (arithmetic-error () 'arith)))

@@ -1,0 +1,7 @@
+(print (eql 1 1))
+(print (eql 1 1.0))
+(print (eql 1/2 1/2))
+(print (eql 0.5 0.5))
+(print (eql 0.0 -0.0))
+(print (equal 1/2 (/ 2 4)))
+(print (equalp 1 1.0))

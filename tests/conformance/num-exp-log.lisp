@@ -1,0 +1,8 @@
+(print (exp 0.0))
+(print (exp 1.0))
+(print (exp -1.0))
+(print (log 1.0))
+(print (log 10.0))
+(print (log 8.0 2.0))
+(print (log 100.0 10.0))
+(print (log 2.718281828459045))

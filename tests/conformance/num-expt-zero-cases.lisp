@@ -1,0 +1,6 @@
+(print (expt 0 5))
+(print (expt 0.0 2))
+(print (expt 5 0))
+(print (expt 5/7 0))
+(print (expt 2.5 0))
+(print (handler-case (expt 0 -1) (division-by-zero () 'div0)))

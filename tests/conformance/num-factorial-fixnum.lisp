@@ -1,0 +1,3 @@
+(defun fact (n) (if (< n 2) 1 (* n (fact (- n 1)))))
+(print (fact 10))
+(print (fact 20))

@@ -1,0 +1,6 @@
+(print (float 1 1.0))
+(print (float 1/3 1.0))
+(print (float 1.5))
+(print (float -7 1.0))
+(print (float 1/8 1.0))
+(print (float 123456789 1.0))

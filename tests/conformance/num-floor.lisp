@@ -1,0 +1,6 @@
+(print (multiple-value-list (floor 7 2)))
+(print (multiple-value-list (floor -7 2)))
+(print (multiple-value-list (floor 7 -2)))
+(print (multiple-value-list (floor -7 -2)))
+(print (multiple-value-list (floor 6 3)))
+(print (multiple-value-list (floor 5)))

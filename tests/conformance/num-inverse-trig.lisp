@@ -1,0 +1,8 @@
+(print (asin 1.0))
+(print (acos 1.0))
+(print (acos 0.0))
+(print (atan 1.0))
+(print (atan 1.0 1.0))
+(print (atan -1.0 -1.0))
+(print (atan 0.0 -1.0))
+(print (asin 0.5))

@@ -1,0 +1,7 @@
+(print (isqrt 0))
+(print (isqrt 1))
+(print (isqrt 15))
+(print (isqrt 16))
+(print (isqrt 17))
+(print (isqrt 4611686018427387903))
+(print (isqrt 1000000))

@@ -1,0 +1,7 @@
+(print (max 3 1 4 1 5))
+(print (min 3 1 4 1 5))
+(print (max 1 2.0))
+(print (max 2 1.0))
+(print (min -1/2 -0.4))
+(print (max 7))
+(print (min 1/3 1/4))

@@ -1,0 +1,5 @@
+(print (mod 5.5 2))
+(print (rem -5.5 2))
+(print (mod -1/2 1/3))
+(print (rem 7/2 1))
+(print (mod -0.5 1))

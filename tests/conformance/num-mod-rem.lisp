@@ -1,0 +1,7 @@
+(print (mod -7 3))
+(print (rem -7 3))
+(print (mod 7 -3))
+(print (rem 7 -3))
+(print (mod 7 3))
+(print (mod -7 -3))
+(print (mod 6 3))

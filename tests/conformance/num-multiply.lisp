@@ -1,0 +1,7 @@
+(print (*))
+(print (* 2 3 4))
+(print (* 2/3 3/2))
+(print (* 1/2 4))
+(print (* 2 0.5))
+(print (* -1 5))
+(print (* 1/3 0.3))

@@ -1,0 +1,6 @@
+(print (numerator 6/4))
+(print (denominator 6/4))
+(print (numerator -1/3))
+(print (denominator -1/3))
+(print (numerator 5))
+(print (denominator 5))

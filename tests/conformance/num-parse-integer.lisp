@@ -1,0 +1,5 @@
+(print (multiple-value-list (parse-integer "123")))
+(print (multiple-value-list (parse-integer "  -42  ")))
+(print (multiple-value-list (parse-integer "+7")))
+(print (multiple-value-list (parse-integer "ff" :radix 16)))
+(print (multiple-value-list (parse-integer "1010" :radix 2)))

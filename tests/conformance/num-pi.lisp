@@ -1,0 +1,4 @@
+(print pi)
+(print (* 2 pi))
+(print (/ pi 4))
+(print (floatp pi))

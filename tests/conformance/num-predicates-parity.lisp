@@ -1,0 +1,6 @@
+(print (evenp 0))
+(print (evenp 4))
+(print (evenp -3))
+(print (oddp 7))
+(print (oddp -7))
+(print (oddp 0))

@@ -1,0 +1,6 @@
+(print (/ 4 2))
+(print (/ 10 15))
+(print (+ 1/6 1/3))
+(print (* 4/3 3/4))
+(print (integerp (* 2/3 3/2)))
+(print (- 1/2 1/2))

@@ -1,0 +1,5 @@
+(print (multiple-value-list (round 5/2)))
+(print (multiple-value-list (round 7/2)))
+(print (multiple-value-list (round -5/2)))
+(print (multiple-value-list (round 1/3)))
+(print (multiple-value-list (round 2/3)))

@@ -1,0 +1,7 @@
+(print (round 0.5))
+(print (round 1.5))
+(print (round 2.5))
+(print (round -0.5))
+(print (round -1.5))
+(print (round 2.4))
+(print (round 2.6))

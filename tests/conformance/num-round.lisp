@@ -1,0 +1,6 @@
+(print (multiple-value-list (round 7 2)))
+(print (multiple-value-list (round 5 2)))
+(print (multiple-value-list (round -5 2)))
+(print (multiple-value-list (round -7 2)))
+(print (multiple-value-list (round 8 3)))
+(print (multiple-value-list (round 7 -3)))

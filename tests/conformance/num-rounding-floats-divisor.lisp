@@ -1,0 +1,5 @@
+(print (multiple-value-list (floor 7.5 2)))
+(print (multiple-value-list (floor -7.5 2)))
+(print (multiple-value-list (truncate 7 2.0)))
+(print (multiple-value-list (ceiling 1.0 0.25)))
+(print (multiple-value-list (round 10.0 4)))

@@ -1,0 +1,7 @@
+(print (multiple-value-list (floor 2.5)))
+(print (multiple-value-list (floor -2.5)))
+(print (multiple-value-list (ceiling 2.5)))
+(print (multiple-value-list (truncate -2.5)))
+(print (multiple-value-list (round 2.5)))
+(print (multiple-value-list (round 3.5)))
+(print (multiple-value-list (round -2.5)))

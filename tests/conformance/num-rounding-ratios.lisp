@@ -1,0 +1,6 @@
+(print (multiple-value-list (floor 7/2)))
+(print (multiple-value-list (ceiling 7/2)))
+(print (multiple-value-list (truncate -7/2)))
+(print (multiple-value-list (floor -7/2)))
+(print (multiple-value-list (floor 7/2 1/3)))
+(print (multiple-value-list (floor 5 1/2)))

@@ -1,0 +1,6 @@
+(print (sqrt 4.0))
+(print (sqrt 2.0))
+(print (sqrt 2.25))
+(print (sqrt 0.0))
+(print (sqrt 1d10))
+(print (sqrt 0.01))

@@ -1,0 +1,7 @@
+(print (- 5))
+(print (- 10 3 2))
+(print (- 1/2))
+(print (- 1/2 1/3))
+(print (- 1 1.5))
+(print (- 0.0))
+(print (- 3 3.0))

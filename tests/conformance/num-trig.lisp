@@ -1,0 +1,7 @@
+(print (sin 0.0))
+(print (cos 0.0))
+(print (sin 1.0))
+(print (cos 1.0))
+(print (tan 1.0))
+(print (sin (/ pi 2)))
+(print (cos pi))

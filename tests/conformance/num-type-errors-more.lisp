@@ -1,0 +1,5 @@
+(print (handler-case (numerator 0.5) (type-error () 'type-error)))
+(print (handler-case (isqrt -1) (type-error () 'type-error)))
+(print (handler-case (1+ nil) (type-error () 'type-error)))
+(print (handler-case (max 1 :a) (type-error () 'type-error)))
+(print (handler-case (zerop "0") (type-error () 'type-error)))

@@ -1,0 +1,6 @@
+(print (handler-case (+ 1 'a) (type-error () 'type-error)))
+(print (handler-case (< 1 "2") (type-error () 'type-error)))
+(print (handler-case (sqrt 'x) (type-error () 'type-error)))
+(print (handler-case (evenp 1.5) (type-error () 'type-error)))
+(print (handler-case (gcd 1/2) (type-error () 'type-error)))
+(print (handler-case (floor 'a) (type-error () 'type-error)))

@@ -1,0 +1,5 @@
+(print (typep 1 'integer))
+(print (typep 1/2 'ratio))
+(print (typep 1/2 'rational))
+(print (typep 1.5 'float))
+(print (typep 1 'number))

@@ -1,0 +1,8 @@
+(print (code-char 0))
+(print (code-char 7))
+(print (code-char 8))
+(print (code-char 27))
+(print (code-char 127))
+(print (code-char 13))
+(print (code-char 12))
+(print (code-char 1))

@@ -1,0 +1,6 @@
+(princ #\a)
+(princ #\Space)
+(princ #\b)
+(princ #\Newline)
+(princ #\()
+(terpri)

@@ -1,0 +1,7 @@
+(print 0)
+(print -1)
+(print 123456789)
+(prin1 42)
+(terpri)
+(princ -7)
+(terpri)

@@ -1,0 +1,6 @@
+(print -0.0)
+(print 0.0)
+(print (- 0.0))
+(print (* -1 0.0))
+(print (eql 0.0 -0.0))
+(print (= 0.0 -0.0))

@@ -1,0 +1,7 @@
+(print 1.0)
+(print 0.1)
+(print 1.5)
+(print -2.75)
+(print 3.141592653589793)
+(print 123456.789)
+(print 0.001)

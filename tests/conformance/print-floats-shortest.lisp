@@ -1,0 +1,6 @@
+(print (+ 0.1 0.2))
+(print (/ 1.0 3))
+(print (* 1.1 1.1))
+(print 100.0)
+(print 1e6)
+(print (sqrt 2.0))

@@ -1,0 +1,4 @@
+(print '#'car)
+(print (list 'function 'f))
+(print '(#'a #'b))
+(print ''#'c)

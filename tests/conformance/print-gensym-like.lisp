@@ -1,0 +1,2 @@
+(print (symbolp (gensym)))
+(print (eq (gensym) (gensym)))

@@ -1,0 +1,6 @@
+(print :foo)
+(print :|lower|)
+(print :|with space|)
+(princ :foo)
+(terpri)
+(prin1 :a-b)

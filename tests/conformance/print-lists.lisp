@@ -1,0 +1,5 @@
+(print '(1 2 3))
+(print '(a (b c) (d (e))))
+(print (list 1 "s" #\c 'sym 1.5 1/2))
+(print (list nil nil))
+(print '((nil)))

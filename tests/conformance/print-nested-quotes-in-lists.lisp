@@ -1,0 +1,2 @@
+(print '(list 'a #'car))
+(print '(f '(1 2) #'(lambda (x) x)))

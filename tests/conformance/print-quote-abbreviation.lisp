@@ -1,0 +1,6 @@
+(print ''a)
+(print '(quote (a b)))
+(print (list 'quote 'x))
+(print '(a 'b))
+(print ''''a)
+(princ ''x)

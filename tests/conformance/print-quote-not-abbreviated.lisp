@@ -1,0 +1,5 @@
+(print (list 'quote))
+(print (list 'quote 'a 'b))
+(print (cons 'quote 'a))
+(print (list 'function))
+(print (cons 'function 'x))

@@ -1,0 +1,5 @@
+(print 1/3)
+(print -2/7)
+(princ 22/7)
+(terpri)
+(prin1 (/ 10 4))

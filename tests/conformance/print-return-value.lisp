@@ -1,0 +1,3 @@
+(print (print 5))
+(print (prin1 'x))
+(print (princ "s"))

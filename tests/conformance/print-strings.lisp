@@ -1,0 +1,8 @@
+(print "hello")
+(prin1 "a\"b")
+(terpri)
+(princ "a\"b")
+(terpri)
+(prin1 "back\\slash")
+(terpri)
+(princ "back\\slash")

@@ -1,0 +1,6 @@
+(print '|.|)
+(print '|..|)
+(print '|...|)
+(print '||)
+(print '|a.b|)
+(print 'a.b)

@@ -1,0 +1,7 @@
+(print '|lower|)
+(print '|Mixed|)
+(print '|with space|)
+(print '|a(b|)
+(print '|semi;colon|)
+(print '|bar\|bar|)
+(print '|back\\slash|)

@@ -1,0 +1,6 @@
+(print '|A#|)
+(print '|#A|)
+(print '|A:B|)
+(print '|a'b|)
+(print '|a,b|)
+(print '|a`b|)

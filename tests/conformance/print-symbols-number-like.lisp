@@ -1,0 +1,7 @@
+(print '|1|)
+(print '|1.5|)
+(print '|1/2|)
+(print '|1E5|)
+(print '|.5|)
+(print '|-3|)
+(print '|10.|)

@@ -1,0 +1,7 @@
+(print 'abc)
+(print 'a-b-c)
+(print '*global*)
+(print '+)
+(print '1+)
+(print 'nil)
+(print 't)

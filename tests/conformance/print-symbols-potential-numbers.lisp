@@ -1,0 +1,7 @@
+(print '|1A|)
+(print '|1AB|)
+(print '|1-|)
+(print '|+.|)
+(print '|/1|)
+(print '|1E+|)
+(print '|_1|)

@@ -1,0 +1,7 @@
+(princ '|lower|)
+(terpri)
+(princ '|with space|)
+(terpri)
+(princ 'abc)
+(terpri)
+(princ '|1|)

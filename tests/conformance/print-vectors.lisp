@@ -1,0 +1,5 @@
+(print (vector 1 2 3))
+(print (vector))
+(print (vector "a" #\b 'c))
+(print (vector (vector 1) (list 2)))
+(princ (vector "a" #\b))

@@ -1,0 +1,6 @@
+(defmacro swap (a b)
+  (let ((tmp (gensym)))
+    `(let ((,tmp ,a)) (setq ,a ,b) (setq ,b ,tmp))))
+(let ((p 1) (q 2)) (swap p q) (print (list p q)))
+(defmacro my-list (&rest xs) `(list ,@xs))
+(print (my-list 1 (+ 1 1) 3))

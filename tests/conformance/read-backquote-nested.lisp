@@ -1,0 +1,7 @@
+(let ((x 'outer))
+  (print (eval ``(a ,',x))))
+(print (eval (let ((y 2)) ``(,,y ,',y b))))
+(defmacro make-adder-macro (name n)
+  `(defmacro ,name (x) `(+ ,x ,,n)))
+(make-adder-macro add5 5)
+(print (add5 10))

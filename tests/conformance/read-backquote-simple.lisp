@@ -1,0 +1,6 @@
+(let ((x 1) (y 'b))
+  (print `(a ,x ,y))
+  (print `(x ,x))
+  (print `x)
+  (print `(1 2 3))
+  (print `,x))

@@ -1,0 +1,6 @@
+(let ((l '(1 2 3)) (e '()))
+  (print `(a ,@l b))
+  (print `(,@l))
+  (print `(,@l . tail))
+  (print `(a ,@e b))
+  (print `(,@l ,@l)))

@@ -1,0 +1,5 @@
+(print (char-code #\Space))
+(print (char-code #\Newline))
+(print (char-code #\Tab))
+(print (char-code #\a))
+(print (char-code #\\))

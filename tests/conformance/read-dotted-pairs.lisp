@@ -1,0 +1,5 @@
+(print '(a . b))
+(print '(a b . c))
+(print '(a . (b c)))
+(print '(a . nil))
+(print (cdr '(1 . 2)))

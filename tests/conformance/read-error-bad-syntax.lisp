@@ -1,0 +1,5 @@
+(print (handler-case (read-from-string "...") (reader-error () 'reader-error)))
+(print (handler-case (read-from-string "#\\Bogus") (reader-error () 'reader-error)))
+(print (handler-case (read-from-string "1/0") (error () 'error)))
+(print (handler-case (read-from-string ",x") (reader-error () 'reader-error)))
+(print (handler-case (read-from-string "nopackage:x") (error () 'error)))

@@ -1,0 +1,3 @@
+(print (handler-case (read-from-string ")") (reader-error () 'reader-error)))
+(print (handler-case (read-from-string "(a . b c)") (reader-error () 'reader-error)))
+(print (handler-case (read-from-string "(. a)") (reader-error () 'reader-error)))

@@ -1,0 +1,3 @@
+(print (handler-case (read-from-string "(") (error () 'caught)))
+(print (handler-case (read-from-string ")") (error () 'caught)))
+(print (ignore-errors (read-from-string "#<")))

@@ -1,0 +1,5 @@
+(print 1e3)
+(print 1.5e-3)
+(print 2E10)
+(print -3.0e+2)
+(print 1e0)

@@ -1,0 +1,6 @@
+(print 1.5)
+(print -2.25)
+(print .5)
+(print -.5)
+(print 0.0)
+(print 100.0)

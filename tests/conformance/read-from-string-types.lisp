@@ -1,0 +1,7 @@
+(print (read-from-string "1/2"))
+(print (read-from-string "1.5"))
+(print (read-from-string "\"s\""))
+(print (read-from-string "#\\x"))
+(print (read-from-string "#(1 2)"))
+(print (read-from-string ":k"))
+(print (read-from-string "'q"))

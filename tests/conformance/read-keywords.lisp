@@ -1,0 +1,5 @@
+(print :foo)
+(print :Bar)
+(print (eq :a :A))
+(print (symbol-name :key))
+(print :|lower|)

@@ -1,0 +1,5 @@
+(print ())
+(print (eq () nil))
+(print 'nil)
+(print '(nil))
+(print t)

@@ -1,0 +1,6 @@
+(print (list (integerp 1) (floatp 1.0) (typep 1/2 'ratio)))
+(print (symbolp '1+))
+(print (symbolp '+.))
+(print (symbolp '1a))
+(print (numberp '-1))
+(print (symbolp '-))

@@ -1,0 +1,5 @@
+(print 'cl:car)
+(print (eq 'cl:car 'car))
+(print 'cl-user::x)
+(print 'common-lisp:list)
+(print 'keyword:k)

@@ -1,0 +1,5 @@
+(print ''a)
+(print '(quote a))
+(print (car ''a))
+(print '''a)
+(print '(a 'b))

@@ -1,0 +1,6 @@
+(print #x1F)
+(print #XfF)
+(print #b1010)
+(print #o777)
+(print #x-10)
+(print #b1/10)

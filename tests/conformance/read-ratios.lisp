@@ -1,0 +1,6 @@
+(print 3/4)
+(print 4/6)
+(print -6/4)
+(print 6/3)
+(print 0/5)
+(print +1/2)

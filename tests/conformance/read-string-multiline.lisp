@@ -1,0 +1,3 @@
+(print "line one
+line two")
+(princ "tab	here")

@@ -1,0 +1,5 @@
+(print "plain")
+(print "with \"quotes\"")
+(print "back\\slash")
+(print "")
+(print "\a\b")

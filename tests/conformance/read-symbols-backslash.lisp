@@ -1,0 +1,4 @@
+(print 'foo\bar)
+(print (symbol-name 'a\ b))
+(print 'a\(b)
+(print (symbol-name '\1))

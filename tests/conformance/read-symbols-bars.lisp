@@ -1,0 +1,5 @@
+(print '|Mixed Case|)
+(print (symbol-name '|abc|))
+(print '|ABC|)
+(print (eq '|ABC| 'abc))
+(print '||)

@@ -1,0 +1,8 @@
+(print '+)
+(print '-)
+(print '1+)
+(print '*x*)
+(print '<=)
+(print 'a.b)
+(print '%foo)
+(print '&rest)

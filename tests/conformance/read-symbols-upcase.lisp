@@ -1,0 +1,4 @@
+(print 'foo)
+(print 'FooBar)
+(print (eq 'abc 'ABC))
+(print (symbol-name 'hello-world))

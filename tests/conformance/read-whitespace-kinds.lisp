@@ -1,0 +1,4 @@
+(print '(a	b
+cd))
+(print (read-from-string "  	
+ x"))
