@@ -406,6 +406,7 @@ DEFUN("REM", rem, 2, 2, "(number divisor)",
 
 DEFUN("+", plus, 0, -1, "(&rest numbers)", "Return the sum of NUMBERS (0 for none).")
 {
+    if (argc == 2) return num_add_fast(argv[0], argv[1]);
     if (argc == 0) return MAKE_FIXNUM(0);
     check_number("+", argv[0]);
     V acc = argv[0];
@@ -418,6 +419,7 @@ DEFUN("+", plus, 0, -1, "(&rest numbers)", "Return the sum of NUMBERS (0 for non
 DEFUN("-", minus, 1, -1, "(number &rest more-numbers)",
       "Return NUMBER minus the sum of MORE-NUMBERS, or the negation of NUMBER alone.")
 {
+    if (argc == 2) return num_sub_fast(argv[0], argv[1]);
     if (argc == 1) return num_negate(argv[0]);
     V acc = argv[0];
     GC_PROTECT(acc);
@@ -428,6 +430,7 @@ DEFUN("-", minus, 1, -1, "(number &rest more-numbers)",
 
 DEFUN("*", times, 0, -1, "(&rest numbers)", "Return the product of NUMBERS (1 for none).")
 {
+    if (argc == 2) return num_mul_fast(argv[0], argv[1]);
     if (argc == 0) return MAKE_FIXNUM(1);
     check_number("*", argv[0]);
     V acc = argv[0];
@@ -493,6 +496,7 @@ DEFUN("MIN", min, 1, -1, "(number &rest more-numbers)",
 
 DEFUN("=", num_eq, 1, -1, "(number &rest more-numbers)", "True if all the arguments are numerically equal.")
 {
+    if (argc == 2 && IS_FIXNUM(argv[0]) && IS_FIXNUM(argv[1])) return BOOL(argv[0] == argv[1]);
     for (int i = 0; i < argc; i++) check_number("=", argv[i]);
     for (int i = 1; i < argc; i++) if (num_cmp(argv[0], argv[i]) != 0) return NIL;
     return T;
@@ -510,6 +514,10 @@ DEFUN("/=", num_ne, 1, -1, "(number &rest more-numbers)", "True if no two argume
 #define DEFCMP(lname, cname, test, doc) \
     DEFUN(lname, cname, 1, -1, "(number &rest more-numbers)", doc) \
     { \
+        if (argc == 2 && IS_FIXNUM(argv[0]) && IS_FIXNUM(argv[1])) { \
+            int c = ((intptr_t)argv[0] > (intptr_t)argv[1]) - ((intptr_t)argv[0] < (intptr_t)argv[1]); \
+            return BOOL(test); \
+        } \
         check_reals(lname, argc, argv); \
         for (int i = 1; i < argc; i++) { int c = num_cmp(argv[i - 1], argv[i]); if (!(test)) return NIL; } \
         return T; \

@@ -64,6 +64,7 @@ static void print_symbol(StrBuf *out, V sym, int escape)
 {
     String *name = STR(SYM(sym)->name);
     if (escape && (SYM(sym)->h.flags & SYM_KEYWORD)) sb_putc(out, ':');
+    else if (escape && (SYM(sym)->h.flags & SYM_UNINTERNED)) sb_puts(out, "#:");
     print_symbol_name(out, name->data, name->len, escape);
 }
 
@@ -220,4 +221,8 @@ V lisp_print_to_string(V v, int escape)
     V s = lisp_make_string(b.data ? b.data : "", b.len);
     sb_free(&b);
     return s;
+}
+
+void init_printer(void)
+{
 }

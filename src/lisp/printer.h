@@ -12,4 +12,8 @@
 /* A symbol's name, with |...| escaping when prin1 needs it (no package prefix). */
 void print_symbol_name(StrBuf *out, const char *name, size_t len, int escape);
 
+/* The printer defines no builtins (print, prin1, princ are written on lisp_print_to with the
+ * streams); this keeps the start-up list of init functions uniform. */
+void init_printer(void);
+
 #endif

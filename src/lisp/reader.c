@@ -681,9 +681,10 @@ static V bq_expand(Reader *r, V x, int line, int col)
 
 static V read_vector(Reader *r, int line, int col)
 {
-    V list = read_list_body(r, line, col, 0);
+    V list = read_list_body(r, line, col, 1);   /* #(a . (b)) is #(A B), as in SBCL */
     GC_PROTECT(list);
     intptr_t n = lisp_list_length(list);
+    if (n < 0) read_error_at(r, line, col, "a dotted list cannot be a vector");
     V vec = lisp_make_vector((size_t)n, NIL);
     size_t i = 0;
     for (V p = list; IS_CONS(p); p = CDR(p)) VEC(vec)->items[i++] = CAR(p);

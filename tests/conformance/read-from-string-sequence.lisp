@@ -1,7 +1,5 @@
-(let ((s "1 (2 3) four") (pos 0) (out nil))
-  (loop
-    (multiple-value-bind (x p) (read-from-string s nil :eof :start pos)
-      (when (eq x :eof) (return))
-      (push x out)
-      (setq pos p)))
-  (print (reverse out)))
+(defun read-all (s pos acc)
+  (multiple-value-bind (x p) (read-from-string s nil :eof :start pos)
+    (if (eq x :eof) (reverse acc) (read-all s p (cons x acc)))))
+(print (read-all "1 (2 3) four" 0 nil))
+(print (read-all "  " 0 nil))

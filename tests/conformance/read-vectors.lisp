@@ -1,5 +1,5 @@
 (print #(1 2 3))
 (print #())
 (print #(a "s" #\c (1 2) #(3)))
-(print (aref #(10 20 30) 1))
-(print (length #(1 2)))
+(print '#(x . (y)))
+(print (read-from-string "#( 1   2 )"))
