@@ -59,7 +59,12 @@ static void test_fuzz(void)
     srand(12345);
     char buf[96];
     int forms = 0, errors = 0, roundtrip_bad = 0, roundtrip_checked = 0;
-    for (int iter = 0; iter < 40000; iter++) {
+#ifdef STRESS_GC
+    const int iterations = 5000;   /* a collection at every allocation makes each one slow */
+#else
+    const int iterations = 40000;
+#endif
+    for (int iter = 0; iter < iterations; iter++) {
         size_t len = (size_t)(rand() % (int)sizeof buf);
         for (size_t i = 0; i < len; i++)
             buf[i] = (rand() % 4 == 0) ? (char)(rand() % 256)
@@ -81,8 +86,10 @@ static void test_fuzz(void)
         sb_free(&a);
         sb_free(&b);
     }
-    CHECK("fuzz: random bytes give values and errors, never a crash", forms > 1000 && errors > 1000);
-    CHECK("fuzz: printed forms read back to the same text", roundtrip_checked > 1000 && roundtrip_bad == 0);
+    CHECK("fuzz: random bytes give values and errors, never a crash",
+          forms > iterations / 40 && errors > iterations / 40);
+    CHECK("fuzz: printed forms read back to the same text",
+          roundtrip_checked > iterations / 40 && roundtrip_bad == 0);
 }
 
 static void test_deep_nesting(void)
@@ -212,7 +219,9 @@ static void test_numbers(void)
     CHECK_INT("tiny double > 0", 1, num_cmp(d, MAKE_FIXNUM(0)));
     CHECK_INT("tiny double < 1/4611686018427387903", -1, num_cmp(d, lisp_make_ratio(1, FIXNUM_MAX)));
     CHECK("= 1 1.0", num_equal(one, num("1.0")) && !num_eql(one, num("1.0")));
-    CHECK("eql 0.0 -0.0 is false", !num_eql(num("0.0"), num("-0.0")) && num_equal(num("0.0"), num("-0.0")));
+    third = num("0.0");
+    d = num("-0.0");
+    CHECK("eql 0.0 -0.0 is false, = is true", !num_eql(third, d) && num_equal(third, d));
     third = lisp_make_ratio(6, -4);
     CHECK("6/-4 normalises to -3/2", IS_RATIO(third) && RATIO(third)->num == -3 && RATIO(third)->den == 2);
     CHECK("4/2 is the fixnum 2", lisp_make_ratio(4, 2) == two);

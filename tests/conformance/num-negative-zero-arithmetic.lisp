@@ -1,0 +1,6 @@
+(print (+ -0.0 0))
+(print (+ -0.0 -0.0))
+(print (* -0.0 5))
+(print (- 0.0 0.0))
+(print (abs -0.0))
+(print (max -0.0 0.0))

@@ -1,0 +1,5 @@
+(print (sqrt 16.0))
+(print (sqrt (float 1/4 1.0)))
+(print (sqrt 0.0))
+(print (sqrt 6.25))
+(print (* (sqrt 2.0) (sqrt 2.0)))

@@ -1,0 +1,6 @@
+(print 1d15)
+(print 1d16)
+(print 123456789012345680.0)
+(print 5e6)
+(print 9999999.5)
+(print -1e7)

@@ -1,0 +1,5 @@
+(print (make-symbol "FOO"))
+(print (make-symbol "lower"))
+(princ (make-symbol "BAR"))
+(terpri)
+(print (symbol-name (make-symbol "X")))

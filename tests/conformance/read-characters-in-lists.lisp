@@ -1,0 +1,4 @@
+(print '(#\a #\b))
+(print '(#\( #\)))
+(print (list #\Space #\Tab))
+(print '#(#\x #\;))

@@ -1,0 +1,2 @@
+(print 'last)
+; no newline after this comment

@@ -1,0 +1,5 @@
+(print 'a|b|c)
+(print 'ab\c)
+(print '|a\|b|)
+(print (symbol-name 'x|y z|w))
+(print '\:)

@@ -1,0 +1,5 @@
+(print (read-from-string "-17"))
+(print (read-from-string "+3/9"))
+(print (read-from-string ".25e1"))
+(print (read-from-string ":Key"))
+(print (read-from-string "|a b|"))
