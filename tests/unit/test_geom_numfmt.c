@@ -29,11 +29,24 @@ int main(void)
     CHECK_STR("plain 1e-7", "1e-07", plain(1e-7));
     CHECK_STR("plain 1e20", "1e+20", plain(1e20));
     CHECK_STR("plain 0.001", "0.001", plain(0.001));
+    /* exact ties between two 17-digit decimals round up, as SBCL prints them */
+    CHECK_STR("lisp tie 31206290569411.5625", "3.1206290569411563e13", lisp(31206290569411.5625));
+    CHECK_STR("lisp tie 1864168644624103.25", "1.8641686446241033e15", lisp(1864168644624103.25));
+    CHECK_STR("plain tie rounds up too", "31206290569411.563", plain(31206290569411.5625));
+    /* subnormals keep 53 bits of precision in SBCL's printer */
+    CHECK_STR("lisp smallest subnormal", "4.9406564584124654e-324", lisp(4.9406564584124654e-324));
+    CHECK_STR("lisp subnormal 1e-310", "9.99999999999997e-311", lisp(1e-310));
+    CHECK_STR("lisp subnormal 2.5e-320", "2.4999721679567075e-320", lisp(2.5e-320));
+    CHECK_STR("lisp smallest normal", "2.2250738585072014e-308", lisp(2.2250738585072014e-308));
+    /* at a power of two the gap below is narrower: the shortest text may lie above */
+    CHECK_STR("lisp 2^-1017", "7.120236347223045e-307", lisp(ldexp(1.0, -1017)));
+    CHECK_STR("lisp subnormal 2^-1037", "6.790386531088872e-313", lisp(ldexp(1.0, -1037)));
     /* every text reads back to the same double */
     int ok = 1;
     srand(7);
     for (int i = 0; i < 20000; i++) {
         double x = ((double)rand() / RAND_MAX - 0.5) * pow(10.0, rand() % 40 - 20);
+        if (i % 10 == 0) x = ldexp((double)rand(), -1074 + rand() % 60);   /* subnormals */
         char b[NUMFMT_BUFSIZE];
         numfmt_plain(x, b);
         if (strtod(b, NULL) != x) ok = 0;
