@@ -111,6 +111,11 @@ static void test_deflate(void)
     for (size_t i = 32768; i < 600000; i++) buf[i] = buf[i - 32768];
     roundtrip("period 32768", buf, 600000, types, &zn);
     CHECK("zlib period 32768 finds the far matches", zn < 60000);
+    /* input ending exactly where a pass ends: the final block is an empty one */
+    for (size_t i = 0; i < 600000; i++) buf[i] = (unsigned char)(i % 251 ^ (i >> 9));
+    roundtrip("exactly one pass (163840 bytes)", buf, 163840, types, NULL);
+    roundtrip("exactly two passes (294912 bytes)", buf, 163840 + 131072, types, NULL);
+    roundtrip("one byte past a pass", buf, 163841, types, NULL);
     memset(buf, 7, 131072 * 2);
     roundtrip("two passes of one byte", buf, 131072 * 2, types, &zn);
     CHECK("zlib constant input is tiny", zn < 1200);

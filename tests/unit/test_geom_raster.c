@@ -258,6 +258,55 @@ static void test_cube_shading(void)
     mesh_free(&cube);
 }
 
+/* a flat-shaded cube face-on, rotated in the picture so its edges are slanted: one sample
+ * per pixel gives two colours only, 4x4 samples give blends along the edges */
+static void test_antialiasing(void)
+{
+    Mesh cube;
+    make_cube(&cube, 1);
+    RenderOptions o;
+    render_options_default(&o);
+    o.width = o.height = 64;
+    o.fov = 0;
+    o.flat = 1;
+    o.azimuth = 0;
+    o.elevation = 0;
+    /* turn the cube 20 degrees about y, the view axis: its front face becomes a slanted square */
+    Mesh t = cube;
+    double xyz[24];
+    for (int i = 0; i < 8; i++) {
+        double x = cube.xyz[3 * i], z = cube.xyz[3 * i + 2], a = 20 * GEOM_PI / 180;
+        xyz[3 * i] = x * cos(a) - z * sin(a);
+        xyz[3 * i + 1] = cube.xyz[3 * i + 1];
+        xyz[3 * i + 2] = x * sin(a) + z * cos(a);
+    }
+    t.xyz = xyz;
+    unsigned char *one, *many;
+    o.samples = 1;
+    render_pixels(&t, &o, &one, "render");
+    o.samples = 4;
+    render_pixels(&t, &o, &many, "render");
+    unsigned char face[3];
+    memcpy(face, px(one, 64, 32, 32), 3);
+    int others = 0, blends = 0, inside_same = 1;
+    for (int i = 0; i < 64 * 64; i++) {
+        const unsigned char *p = one + 3 * i, *q = many + 3 * i;
+        int bg = p[0] == 255 && p[1] == 255 && p[2] == 255;
+        if (!bg && memcmp(p, face, 3) != 0) others++;
+        int qbg = q[0] == 255 && q[1] == 255 && q[2] == 255;
+        if (!qbg && memcmp(q, face, 3) != 0) blends++;
+    }
+    for (int y = 24; y < 40; y++)
+        for (int x = 24; x < 40; x++)
+            if (memcmp(px(many, 64, x, y), face, 3) != 0) inside_same = 0;
+    CHECK_INT("one sample: every pixel is the face or the background", 0, others);
+    CHECK("4x4 samples: edge pixels are blends", blends > 40);
+    CHECK("4x4 samples: inside the face the colour is unchanged", inside_same);
+    free(one);
+    free(many);
+    mesh_free(&cube);
+}
+
 static void test_lines(void)
 {
     Mesh cube;
@@ -586,6 +635,7 @@ int main(void)
     mkdir(dir, 0755);
     test_views();
     test_cube_shading();
+    test_antialiasing();
     test_lines();
     test_determinism();
     test_pick();
