@@ -147,6 +147,23 @@ int main(void)
     o.samples = 1;
     check_picture("level-3 arm, front, orthographic, one sample", &s3, &o, 0);
 
+    /* pick on the control solid sees the picture of its surface drawn over by it */
+    render_options_default(&o);
+    view_angles(VIEW_THREE_QUARTER, &o.azimuth, &o.elevation);
+    Camera with, alone;
+    o.overlay = &arm.mesh;
+    camera_fit(&with, &s3, &o);
+    o.overlay = NULL;
+    camera_fit(&alone, &arm.mesh, &o);
+    CHECK("surface with its control overlay frames exactly as the control alone",
+          memcmp(&with, &alone, sizeof with) == 0);
+    int ix, iy, v;
+    double fx, fy;
+    camera_project(&with, arm.mesh.xyz + 3 * 7, &fx, &fy, NULL);
+    ix = (int)fx; iy = (int)fy;
+    render_pick(&arm.mesh, &o, ix, iy, &v);
+    CHECK_INT("pick at a control vertex drawn in the overlaid picture finds it", 7, v);
+
     Mesh cube;
     memset(&cube, 0, sizeof cube);
     static const int faces[24] = {0, 4, 6, 2, 1, 3, 7, 5, 0, 1, 5, 4, 2, 6, 7, 3, 0, 2, 3, 1, 4, 5, 7, 6};
