@@ -29,13 +29,18 @@ void lisp_report_error(V condition)
     fflush(stdout);
     V m = lisp_condition_message(condition);
     const char *msg = STR(m)->data;
-    /* reader errors carry their own location at the front of the message */
-    if (IS_PTR(condition) && OBJ(condition)->type == OT_CONDITION
-        && condition_typep(COND(condition)->type, lisp_intern("READER-ERROR"))
-        && strstr(msg, ": ") && msg[0] != ' ') {
-        const char *p = strchr(msg, ':');
-        if (p && p[1] >= '0' && p[1] <= '9') {
-            const char *q = strstr(msg, ": ");
+    /* reader errors carry their own location at the front: FILE:LINE:COL: text */
+    const char *q = strstr(msg, ": ");
+    if (q) {
+        const char *p = q;
+        int digits = 0, colons = 0;
+        while (p > msg && colons < 2) {
+            p--;
+            if (*p >= '0' && *p <= '9') digits++;
+            else if (*p == ':' && digits) { colons++; digits = 0; }
+            else break;
+        }
+        if (colons == 2) {
             fprintf(stderr, "%.*s: error: %s\n", (int)(q - msg), msg, q + 2);
             goto trace;
         }
