@@ -1,0 +1,1 @@
+(print (block outer (block inner (return-from outer 'out)) 'not-here))

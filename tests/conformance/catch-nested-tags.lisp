@@ -1,0 +1,1 @@
+(print (catch 'a (catch 'b (throw 'a 'to-a)) 'after-b))

@@ -1,0 +1,1 @@
+(defconstant +k+ 42) (print +k+) (print (+ +k+ 1))

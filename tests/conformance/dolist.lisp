@@ -1,0 +1,1 @@
+(dolist (x '(1 2 3)) (princ x) (princ " ")) (terpri) (print (dolist (x '(a b) 'done)))

@@ -1,0 +1,1 @@
+(print (ecase 2 (1 'a) (2 'b)))

@@ -1,0 +1,1 @@
+(print (defun foo () 1)) (print (foo))

@@ -1,0 +1,1 @@
+(print (identity 'x)) (print (mapcar #'identity '(1 2 3)))

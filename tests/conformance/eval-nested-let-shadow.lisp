@@ -1,0 +1,1 @@
+(let ((x 'outer)) (let ((x 'inner)) (print x)) (print x))

@@ -1,0 +1,1 @@
+(let ((k 3)) (flet ((scale (x) (* k x))) (print (scale 5))))

@@ -1,0 +1,1 @@
+(defun g () 'global) (print (flet ((g () 'local)) (g))) (print (g))

@@ -1,0 +1,1 @@
+(print (handler-case (+ 1 2) (error () 'failed)))

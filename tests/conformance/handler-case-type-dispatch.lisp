@@ -1,0 +1,1 @@
+(defun try (thunk) (handler-case (funcall thunk) (division-by-zero () 'div0) (type-error () 'type) (error () 'other))) (print (list (try (lambda () (/ 1 0))) (try (lambda () (car 5))) (try (lambda () (error "x"))) (try (lambda () 'fine))))

@@ -1,0 +1,1 @@
+(print (handler-case (no-such-function-here 1) (undefined-function () 'undefined)))

@@ -1,0 +1,1 @@
+(defun f (&key a) a) (print (f :a 1 :a 2))

@@ -1,0 +1,1 @@
+(defmacro my-and (&rest forms) (cond ((null forms) t) ((null (cdr forms)) (car forms)) (t `(if ,(car forms) (my-and ,@(cdr forms)) nil)))) (print (my-and 1 2 3)) (print (my-and 1 nil 3)) (print (my-and))

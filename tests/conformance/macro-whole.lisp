@@ -1,0 +1,1 @@
+(defmacro w (&whole form x) `(list ',form ,x)) (print (w 5))

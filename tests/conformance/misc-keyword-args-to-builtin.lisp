@@ -1,0 +1,1 @@
+(let ((s (make-string-output-stream))) (write 'sym :stream s) (print (get-output-stream-string s)))

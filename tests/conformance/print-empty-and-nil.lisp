@@ -1,0 +1,1 @@
+(print nil) (print '()) (print '(nil)) (print (list nil 'nil '())) (princ nil) (terpri)

@@ -1,0 +1,1 @@
+(princ "x") (print (fresh-line)) (print (fresh-line))

@@ -1,0 +1,1 @@
+(print '("a" ("b" ("c")) . "d")) (princ '("a" ("b"))) (terpri)

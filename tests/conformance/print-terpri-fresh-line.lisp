@@ -1,0 +1,1 @@
+(princ "a") (fresh-line) (fresh-line) (princ "b") (terpri) (fresh-line) (princ "c") (terpri) (print (fresh-line))

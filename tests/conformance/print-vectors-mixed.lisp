@@ -1,0 +1,1 @@
+(print #(1 2 3)) (print #()) (print #(a "b" #\c (d))) (princ #("s" #\c)) (terpri)

@@ -1,0 +1,1 @@
+(print (with-output-to-string (s) (princ 'abc s) (write-string " def" s) (terpri s)))

@@ -1,0 +1,1 @@
+(setf (get 'thing 'color) 'red) (print (get 'thing 'color)) (print (get 'thing 'size 'none))

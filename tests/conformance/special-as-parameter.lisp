@@ -1,0 +1,1 @@
+(defvar *p* 'global) (defun show () *p*) (defun with-p (*p*) (show)) (print (with-p 'param)) (print (show))

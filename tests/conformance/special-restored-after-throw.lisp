@@ -1,0 +1,1 @@
+(defvar *d* 0) (catch 'out (let ((*d* 1)) (throw 'out nil))) (print *d*)

@@ -1,0 +1,1 @@
+(print :foo) (print (eq :foo (intern "FOO" "KEYWORD"))) (print (symbol-value :bar))

@@ -1,0 +1,1 @@
+(dolist (x '(1 2 3)) (when (= x 2) (go skip)) (princ x) skip) (terpri)

@@ -1,0 +1,1 @@
+(print (tagbody 1 2)) (print (tagbody a (go b) b))

@@ -1,0 +1,1 @@
+(print (handler-case (unwind-protect (error "oops") (princ "cleanup-ran ")) (error () 'handled)))

@@ -1,0 +1,1 @@
+(print (unwind-protect (progn (princ "body ") 'value) (princ "cleanup ")))

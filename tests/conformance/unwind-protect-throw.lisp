@@ -1,0 +1,1 @@
+(print (catch 'x (unwind-protect (throw 'x 'thrown) (princ "cleaned "))))
