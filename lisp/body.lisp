@@ -1,0 +1,335 @@
+;;; body.lisp -- the human figure: (make-body &key ...) builds one solid, head to feet, from
+;;; plates, the way the paper designs it: the chest skinned from seven sagittal sections, its
+;;; neck, abdomen and shoulder connection faces, the abdomen's deformation-control plate, arms
+;;; from hexagons, legs from octagons, and null solids at the joints, whose coefficients and
+;;; muscle functions come from the joint table in muscles.lisp.
+;;;
+;;; Numbers are centimetres in the figure's frame: x toward its right, y toward its front,
+;;; z up, the origin on the floor between the feet.  They are an average man's (ANSUR II
+;;; means, 175.6 cm), placed by eye on the front and side views of the rendered figure.
+
+(require "muscles")
+
+(defvar *body-scale* 1.0
+  "Every coordinate of the figure is multiplied by this while MAKE-BODY builds it.")
+
+(defun bp (x y z)
+  "A point of the figure, scaled by *BODY-SCALE*."
+  (list (* *body-scale* x) (* *body-scale* y) (* *body-scale* z)))
+
+(defun fatten (r n)
+  "The control radius that gives a subdivided N-gon ring of radius about R: Doo-Sabin
+rounds a regular N-gon to a curve through its edge midpoints, cos(pi/N) of its radius."
+  (/ r (cos (/ pi n))))
+
+(defun ring (n center rx ry &key (normal '(0 0 1)) control (start-angle 0))
+  "An N-gon ellipse plate whose subdivided ring has semi-axes RX and RY (along the plane's
+u and v axes: x and y for a horizontal plate, y and z for one facing x) about CENTER,
+a point (x y z) in figure centimetres."
+  (regular-plate n (* *body-scale* (fatten rx n))
+                 :radius-y (* *body-scale* (fatten ry n))
+                 :center (apply #'bp center) :normal normal
+                 :control control :start-angle start-angle))
+
+(defun section (x yz &key control)
+  "A sagittal section: the plate in the plane x = X through the points YZ, a list of (y z)."
+  (plate (mapcar (lambda (p) (bp x (first p) (second p))) yz) :control control))
+
+(defun mirror-x (pts)
+  "The points PTS mirrored in the plane x = 0."
+  (mapcar (lambda (p) (list (- (first p)) (second p) (third p))) pts))
+
+;;; ---------------------------------------------------------------------------------------
+;;; Picking faces by their vertices
+
+(defun same-point-p (a b)
+  (< (+ (abs (- (first a) (first b))) (abs (- (second a) (second b)))
+        (abs (- (third a) (third b))))
+     1d-6))
+
+(defun faces-among (solid points)
+  "Indices of SOLID's faces all of whose vertices are among POINTS."
+  (let* ((verts (coerce (solid-vertices solid) 'vector))
+         (inside (map 'vector
+                      (lambda (v) (some (lambda (p) (same-point-p v p)) points))
+                      verts))
+         (result nil)
+         (i 0))
+    (dolist (f (solid-faces solid))
+      (when (every (lambda (k) (aref inside k)) f)
+        (push i result))
+      (setq i (+ i 1)))
+    (nreverse result)))
+
+(defun section-points (sections indices)
+  "The points at positions INDICES of each plate in SECTIONS."
+  (let ((result nil))
+    (dolist (s sections)
+      (let ((pts (plate-points s)))
+        (dolist (k indices) (push (nth k pts) result))))
+    result))
+
+(defun merge-faces (solid sections indices name)
+  "SOLID with the faces spanned by the points INDICES of SECTIONS merged into the face NAME."
+  (let ((faces (faces-among solid (section-points sections indices))))
+    (when (null faces)
+      (error "make-body: no faces found for the connection face ~a" name))
+    (connection solid faces :name name)))
+
+;;; ---------------------------------------------------------------------------------------
+;;; The trunk
+
+;; Each chest section runs bottom-front, front, top-front, top, top-back, back, bottom-back,
+;; as (x ((y z) ...)).  The top vertex is single, so the top strip of the three middle
+;; sections merges into an octagon (the neck face); the bottom edge of the five middle
+;; sections gives the abdomen face, a 10-gon.  The outer sections are the shoulder caps,
+;; sized to the top of the upper arm (the arms are out).
+(defparameter *chest-sections*
+  '((0.0  ((10.5 109.0) (13.0 126.0) (7.0 145.0) (0.0 147.5) (-7.0 151.0) (-12.0 131.0) (-10.0 109.0)))
+    (7.0  ((8.5 109.0) (13.3 126.5) (5.0 146.0) (0.0 148.5) (-5.0 150.0) (-11.8 131.0) (-9.5 109.0)))
+    (14.0 ((4.0 110.0) (12.0 127.0) (5.5 142.5) (0.0 146.5) (-6.0 145.5) (-11.0 131.0) (-4.5 110.0)))
+    (18.5 ((4.0 133.5) (6.0 139.5) (3.5 145.0) (-1.0 147.0) (-5.5 145.5) (-8.0 139.5) (-5.0 133.5))))
+  "The right half of the chest's seven sagittal sections (the left half is its mirror).")
+
+(defparameter *chest-control-x* 16.5
+  "Where the chest's two control plates stand, between its last section and the shoulder cap.")
+
+(defun chest-control-section ()
+  "The right underarm section, interpolated between the two outer sections at
+*CHEST-CONTROL-X*: the chest's control plate for the right shoulder, so that the
+shoulder's joint region stops at the chest's x = 14 section instead of taking in the
+whole trunk."
+  (let* ((a (third *chest-sections*))
+         (b (fourth *chest-sections*))
+         (u (/ (- *chest-control-x* (first a)) (- (first b) (first a)))))
+    (list *chest-control-x*
+          (mapcar (lambda (p q)
+                    (list (+ (first p) (* u (- (first q) (first p))))
+                          (+ (second p) (* u (- (second q) (second p))))))
+                  (second a) (second b)))))
+
+(defun chest-plates ()
+  "The seven sagittal heptagons, from the figure's left side to its right, with the two
+control sections under the arms (nine plates)."
+  (let* ((secs (append (subseq *chest-sections* 0 3)
+                       (list (append (chest-control-section) '(t)))
+                       (last *chest-sections*)))
+         (right (mapcar (lambda (s) (section (first s) (second s) :control (third s))) secs))
+         (left (mapcar (lambda (s) (section (- (first s)) (second s) :control (third s)))
+                       (reverse (rest secs)))))
+    (append left right)))
+
+(defun make-chest ()
+  "The chest: seven sagittal sections (and two control sections) skinned from left to
+right, the caps :start and :end the shoulder faces, and the connection faces neck (an
+octagon) and abdomen (a 10-gon)."
+  (let* ((plates (chest-plates))
+         (chest (skin plates :name "chest"))
+         (middle3 (subseq plates 3 6))
+         (middle5 (subseq plates 2 7)))
+    (setq chest (merge-faces chest middle3 '(2 3 4) "neck"))
+    (merge-faces chest middle5 '(0 6) "abdomen")))
+
+;; The pelvis: six sagittal hexagons from the left hip to the right, each running top-front,
+;; front, bottom-front, bottom-back, buttock, top-back.  Its top strip is the waist face
+;; (a 12-gon), its bottom strip two leg faces with the crotch between them.
+(defparameter *pelvis-sections*
+  '((2.5  ((9.0 98.0) (9.5 90.0) (4.0 80.5) (-9.0 80.5) (-16.0 88.0) (-12.5 98.0)))
+    (9.5  ((8.5 98.0) (9.5 89.0) (5.5 81.5) (-10.0 81.5) (-16.5 88.5) (-11.5 98.0)))
+    (17.0 ((5.0 98.0) (5.5 90.0) (2.5 83.0) (-7.5 83.0) (-11.5 89.0) (-7.0 98.0))))
+  "The right half of the pelvis's six sagittal sections.")
+
+(defun pelvis-plates ()
+  (let ((right (mapcar (lambda (s) (section (first s) (second s))) *pelvis-sections*))
+        (left (mapcar (lambda (s) (section (- (first s)) (second s)))
+                      (reverse *pelvis-sections*))))
+    (append left right)))
+
+(defun make-pelvis ()
+  "The pelvis, skinned from its left side to its right; its caps are renamed away, its top
+strip is the face \"start\" (so it can be glued below the waist) and its bottom strip gives
+the faces left-leg and right-leg."
+  (let* ((plates (pelvis-plates))
+         (pelvis (skin plates :name "pelvis")))
+    (setq pelvis (rename-face pelvis "start" "left-side"))
+    (setq pelvis (rename-face pelvis "end" "right-side"))
+    (setq pelvis (merge-faces pelvis plates '(0 5) "start"))
+    (setq pelvis (merge-faces pelvis (subseq plates 0 3) '(2 3) "left-leg"))
+    (merge-faces pelvis (subseq plates 3 6) '(2 3) "right-leg")))
+
+(defun make-abdomen ()
+  "The abdomen: three 12-gons below the chest; the middle one (the paper's Q6) is the
+deformation-control plate that keeps the waist's volume."
+  (skin (list (ring 12 '(0 0.0 106.0) 15.0 10.0)
+              (ring 12 '(0 -0.5 102.5) 15.2 10.5 :control t)
+              (ring 12 '(0 -1.0 99.5) 15.6 10.5))
+        :name "abdomen"))
+
+;;; ---------------------------------------------------------------------------------------
+;;; Joints
+
+(defun make-joint (kind side plate pivot)
+  "The null solid of joint KIND (a symbol of the joint table) on SIDE (:right, :left or
+nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
+  (null-solid plate
+              :name (if side
+                        (format nil "~(~a~)-~(~a~)" side kind)
+                        (format nil "~(~a~)" kind))
+              :pivot (apply #'bp pivot)
+              :coefficient (joint-coefficient kind)
+              :axes (joint-axes kind)
+              :limits (joint-limits kind (or side :right))
+              :muscle (joint-muscle kind)))
+
+(defun side-name (side part)
+  (format nil "~(~a~)-~a" side part))
+
+;;; ---------------------------------------------------------------------------------------
+;;; Arms (out along x: the rest pose is a T-pose, palms down)
+
+;; Upper arm, forearm and hand plates of the right arm as (x y z depth height control):
+;; each a hexagon facing x, DEPTH its semi-axis along y, HEIGHT along z.
+(defparameter *upper-arm* '((21.0 -1.0 140.5 5.6 5.9 nil) (26.0 -1.0 140.5 5.3 5.3 t)
+                            (33.0 -1.0 140.5 5.0 4.8 nil) (39.0 -1.0 140.5 4.4 4.2 t)
+                            (42.0 -1.2 140.5 4.1 3.9 nil)))
+(defparameter *forearm* '((46.0 -1.2 140.5 4.2 4.0 nil) (50.0 -1.0 140.5 4.6 4.0 t)
+                          (60.0 -0.8 140.5 3.6 3.0 nil) (66.0 -0.6 140.5 3.0 2.3 t)
+                          (69.5 -0.5 140.5 2.8 2.0 nil)))
+(defparameter *hand* '((73.5 -0.2 140.3 3.5 1.8 nil) (78.0 0.3 140.2 4.6 1.6 nil)
+                       (83.5 0.5 140.0 4.3 1.3 nil) (89.0 0.3 139.9 2.8 0.9 nil)))
+(defparameter *arm-joints*
+  ;; (kind x depth height pivot)
+  '((shoulder 19.5 5.8 6.0 (15.5 -1.0 141.0))
+    (elbow 44.0 4.1 3.9 (44.0 -2.0 140.5))
+    (wrist 71.4 2.8 2.0 (71.4 -0.5 140.5))))
+
+(defun arm-ring (spec sign)
+  (let ((x (* sign (first spec))))
+    (ring 6 (list x (second spec) (third spec)) (fourth spec) (fifth spec)
+          :normal (list sign 0 0) :control (nth 5 spec))))
+
+(defun make-arm-chain (side)
+  "The solids of one arm, shoulder to fingertips, ready to glue onto the chest."
+  (let ((sign (if (eq side :right) 1 -1)))
+    (flet ((joint (kind)
+             (let* ((spec (assoc kind *arm-joints*))
+                    (x (* sign (second spec)))
+                    (pivot (fifth spec))
+                    (z (third pivot)))
+               (make-joint kind side
+                           (ring 6 (list x (second pivot) z) (third spec) (fourth spec)
+                                 :normal (list sign 0 0))
+                           (list (* sign (first pivot)) (second pivot) z))))
+           (part (specs name)
+             (skin (mapcar (lambda (s) (arm-ring s sign)) specs)
+                   :name (side-name side name))))
+      (list (joint 'shoulder) (part *upper-arm* "upper-arm")
+            (joint 'elbow) (part *forearm* "forearm")
+            (joint 'wrist) (part *hand* "hand")))))
+
+;;; ---------------------------------------------------------------------------------------
+;;; Legs
+
+;; Thigh and shank plates of the right leg as (x y z width depth control): horizontal
+;; octagons, WIDTH the semi-axis along x, DEPTH along y.
+(defparameter *thigh* '((9.4 -1.8 77.0 8.6 9.2 nil) (9.0 -1.6 72.0 8.2 8.8 t)
+                        (8.2 -1.2 64.0 7.6 8.0 nil) (7.0 -1.0 56.0 6.4 6.6 t)
+                        (6.5 -1.0 52.0 5.9 6.1 nil)))
+(defparameter *shank* '((6.2 -1.2 45.5 5.6 5.7 nil) (5.8 -2.2 37.0 5.6 6.1 t)
+                        (5.1 -3.4 25.0 4.4 4.7 nil) (4.3 -4.6 14.0 3.5 3.6 t)
+                        (4.1 -5.0 10.5 3.4 3.7 nil)))
+(defparameter *leg-joints*
+  ;; (kind (x y z) width depth pivot): the ring's centre and semi-axes, the pivot
+  '((hip (9.5 -1.8 80.0) 8.8 9.4 (7.7 0.0 89.4))
+    (knee (6.3 -1.0 48.8) 5.8 5.9 (6.2 -1.0 48.8))
+    (ankle (4.0 -5.0 7.8) 3.5 3.9 (4.0 -5.0 6.2))))
+
+;; The foot: plates turning from horizontal (under the ankle) to vertical planes facing
+;; forward, as (x y z tilt width length): TILT 0 is horizontal, 90 faces +y; WIDTH is the
+;; semi-axis along x, LENGTH along the plate's other axis.  The first reaches back into
+;; the heel.
+(defparameter *foot* '((4.0 -5.6 3.6 22 3.6 6.6) (4.3 2.0 2.6 55 4.5 3.2)
+                       (4.6 7.5 2.0 90 5.0 2.0) (4.8 12.5 1.2 90 3.6 1.1)))
+
+(defun tilted-ring (spec sign)
+  (let* ((a (* pi (/ (fourth spec) 180)))
+         (normal (list 0 (sin a) (- (cos a)))))
+    (ring 8 (list (* sign (first spec)) (second spec) (third spec))
+          (fifth spec) (nth 5 spec) :normal normal)))
+
+(defun make-leg-chain (side)
+  "The solids of one leg, hip to toes, ready to glue below the pelvis."
+  (let ((sign (if (eq side :right) 1 -1)))
+    (flet ((joint (kind)
+             (let* ((spec (assoc kind *leg-joints*))
+                    (pivot (fifth spec))
+                    (c (second spec)))
+               (make-joint kind side
+                           (ring 8 (list (* sign (first c)) (second c) (third c))
+                                 (third spec) (fourth spec) :normal '(0 0 -1))
+                           (list (* sign (first pivot)) (second pivot) (third pivot)))))
+           (part (specs name)
+             (skin (mapcar (lambda (s)
+                             (ring 8 (list (* sign (first s)) (second s) (third s))
+                                   (fourth s) (fifth s) :control (nth 5 s)))
+                           specs)
+                   :name (side-name side name))))
+      (list (joint 'hip) (part *thigh* "thigh")
+            (joint 'knee) (part *shank* "shank")
+            (joint 'ankle)
+            (skin (mapcar (lambda (s) (tilted-ring s sign)) *foot*)
+                  :name (side-name side "foot"))))))
+
+;;; ---------------------------------------------------------------------------------------
+;;; Neck and head
+
+(defun make-neck ()
+  (skin (list (ring 8 '(0 -0.8 150.6) 6.1 6.3)
+              (ring 8 '(0 -0.6 152.0) 5.9 6.1 :control t)
+              (ring 8 '(0 -0.4 153.4) 5.8 6.1))
+        :name "neck"))
+
+;; Head plates from the jaw to the crown: (n y z width depth), horizontal, the face forward.
+(defparameter *head* '((8 2.8 155.9 5.7 6.6) (10 1.6 158.5 6.8 9.2) (10 1.0 163.0 7.3 9.9)
+                       (10 0.8 168.0 7.6 10.0) (10 0.6 172.5 6.4 8.4) (8 0.4 175.8 3.4 4.4)))
+
+(defun make-head ()
+  (skin (mapcar (lambda (s)
+                  (ring (first s) (list 0 (second s) (third s)) (fourth s) (fifth s)
+                        :start-angle (/ 180 (first s))))
+                *head*)
+        :name "head"))
+
+;;; ---------------------------------------------------------------------------------------
+
+(defun make-trunk ()
+  "The trunk alone: chest, abdomen and pelvis glued, the neck, shoulder and leg faces
+closed.  (The paper's trunk polyhedron.)"
+  (glue (make-chest) (make-abdomen)
+        (make-joint 'waist nil (ring 12 '(0 -1.0 98.8) 15.7 10.5 :normal '(0 0 -1)) '(0 -4.0 99.0))
+        (make-pelvis)
+        :at "abdomen"))
+
+(defun make-body (&key (height 175.6))
+  "Build the whole figure as one solid, standing with its ARMS OUT (a T-pose, palms down):
+head, neck, chest, abdomen, pelvis, upper arms, forearms, hands, thighs, shanks and feet,
+glued through the joints neck, waist, right-/left-shoulder, -elbow, -wrist, -hip, -knee
+and -ankle (coefficients, axes, limits and muscle functions from *joint-table* in
+muscles.lisp).  HEIGHT (cm, default 175.6) scales the whole figure.
+
+The rest pose has the arms along x, so lowering the right arm to the side is +80 about y
+and the left arm's -80; a right elbow flexes forward with +z (upward with -y), a left with
+-z (+y); knees bend with negative x, hips lift the thigh forward with positive x."
+  (let* ((*body-scale* (/ height 175.6))
+         (body (make-chest)))
+    (setq body (apply #'glue body (make-arm-chain :right)))
+    (setq body (apply #'glue body (append (make-arm-chain :left) (list :at "start"))))
+    (setq body (glue body (make-neck)
+                     (make-joint 'neck nil (ring 8 '(0 -0.2 154.6) 5.8 6.2) '(0 -1.5 156.0))
+                     (make-head) :at "neck"))
+    (setq body (glue body (make-abdomen)
+                     (make-joint 'waist nil (ring 12 '(0 -1.0 98.8) 15.7 10.5 :normal '(0 0 -1)) '(0 -4.0 99.0))
+                     (make-pelvis)
+                     :at "abdomen"))
+    (setq body (apply #'glue body (append (make-leg-chain :right) (list :at "right-leg"))))
+    (apply #'glue body (append (make-leg-chain :left) (list :at "left-leg")))))

@@ -1,0 +1,118 @@
+;;; muscles.lisp -- the joint table and the muscle deformation functions of the body
+;;; (lisp/body.lisp).  Everything here is meant to be tuned by eye: change a number, rebuild
+;;; the figure, pose it, render, look.
+;;;
+;;; A muscle function takes the joint's axis and angle in degrees and returns the property
+;;; list (:parent-shift m1 :child-shift m2 :parent-scale s1 :child-scale s2) the modeller
+;;; applies to the connection plates on either side of the joint: a shift moves a plate along
+;;; its part's axis, positive toward the joint; a scale grows it about its centroid.  The
+;;; control plates then rescale so that the joint region keeps its volume.
+;;;
+;;; Angles are those of the right side.  The figure's left side is its mirror image in the
+;;; plane x = 0, and a mirror keeps a rotation about x but turns one about y or z the other
+;;; way, so the left joints get the same table with the y and z limits negated (see
+;;; JOINT-LIMITS) and the muscle functions look only at the size of a hinge's angle.
+
+(defun flex-fraction (degrees full)
+  "How far a hinge is bent, 0 at rest and 1 at FULL degrees either way."
+  (/ (abs degrees) full))
+
+(defun elbow-muscle (axis degrees)
+  "The paper's elbow (Fig. 7b): flexed, the upper arm's plate next to the elbow moves away
+from it (m1 < 0) and the forearm's plate slides toward and onto the elbow ring (m2 > 0),
+which makes the crease on the inside of the elbow.  Twisting the forearm about its own
+axis (x) leaves the plates alone."
+  (if (eq axis :x)
+      nil
+      (let ((f (flex-fraction degrees 90)))
+        (list :parent-shift (* -0.6 f)
+              :child-shift (* 1.6 f)
+              :child-scale (+ 1 (* 0.06 f))))))
+
+(defun knee-muscle (axis degrees)
+  "The knee works like the elbow: bent, the thigh's plate above the knee moves up and away
+and the shank's plate slides up onto the knee ring (the crease at the back of the knee)."
+  (if (eq axis :x)
+      (let ((f (flex-fraction degrees 90)))
+        (list :parent-shift (* -0.6 f)
+              :child-shift (* 1.5 f)
+              :child-scale (+ 1 (* 0.04 f))))
+      nil))
+
+(defun shoulder-muscle (axis degrees)
+  "Raising or lowering the arm about y draws the deltoid plate in toward the shoulder a
+little and rounds it; swinging it forward or back (z) does the same, less."
+  (let ((f (flex-fraction degrees 90)))
+    (case axis
+      (:y (list :child-shift (* 0.8 f) :child-scale (+ 1 (* 0.05 f))))
+      (:z (list :child-shift (* 0.5 f)))
+      (t nil))))
+
+(defun hip-muscle (axis degrees)
+  "Lifting the thigh forward (x) pulls its top plate in toward the groin."
+  (if (eq axis :x)
+      (list :child-shift (* 0.8 (flex-fraction degrees 90)))
+      nil))
+
+(defun wrist-muscle (axis degrees)
+  "A bent wrist draws the hand's first plate in toward the wrist ring."
+  (if (eq axis :x)
+      nil
+      (list :child-shift (* 0.4 (flex-fraction degrees 90)))))
+
+(defun ankle-muscle (axis degrees)
+  "Pointing or lifting the foot draws its first plate in toward the ankle ring."
+  (if (eq axis :x)
+      (list :child-shift (* 0.3 (flex-fraction degrees 45)))
+      nil))
+
+(defun neck-muscle (axis degrees)
+  "Nodding or tilting the head shortens the neck plate on the inside of the bend a little."
+  (if (eq axis :z)
+      nil
+      (list :child-shift (* 0.3 (flex-fraction degrees 45)))))
+
+(defun waist-muscle (axis degrees)
+  "Bending at the waist draws the abdomen's lowest plate down toward the waist ring.  (The
+pelvis side of the waist is a side face of the pelvis, the end of the joint region: a
+shift there would deform the pelvis, so it is left alone.)"
+  (if (eq axis :z)
+      nil
+      (list :parent-shift (* 0.4 (flex-fraction degrees 45)))))
+
+;;; The joint table: (joint coefficient axes limits muscle), for the right side and the
+;;; midline.  COEFFICIENT is the joint rotation coefficient (the ring turns by this times the
+;;; angle; the paper's elbow has 0.5).  LIMITS are (axis min max) in degrees from the rest
+;;; pose -- the figure stands with its arms out (a T-pose), so lowering the right arm to the
+;;; side is +80 to +90 about y, and the right elbow flexes forward about z (+) or, as in the
+;;; paper's figure, upward about y (-).  Ranges follow the usual clinical tables.
+(defparameter *joint-table*
+  '((neck     0.5 (:x :y :z) ((:x -45 45) (:y -45 45) (:z -60 60))    neck-muscle)
+    (waist    0.5 (:x :y :z) ((:x -80 30) (:y -35 35) (:z -40 40))    waist-muscle)
+    (shoulder 0.5 (:x :y :z) ((:x -90 90) (:y -90 95) (:z -60 120))   shoulder-muscle)
+    (elbow    0.5 (:x :y :z) ((:x -80 80) (:y -150 10) (:z -10 150))  elbow-muscle)
+    (wrist    0.5 (:x :y :z) ((:x -80 80) (:y -70 80) (:z -30 20))    wrist-muscle)
+    (hip      0.5 (:x :y :z) ((:x -15 120) (:y -45 30) (:z -45 45))   hip-muscle)
+    (knee     0.5 (:x)       ((:x -140 0))                            knee-muscle)
+    (ankle    0.5 (:x :y)    ((:x -50 20) (:y -25 35))                ankle-muscle))
+  "(joint coefficient axes limits muscle) for every kind of joint of the body, right side.")
+
+(defun joint-entry (kind)
+  "The joint table's entry for KIND (a symbol such as ELBOW)."
+  (or (assoc kind *joint-table* :test #'string-equal)
+      (error "joint-entry: no joint ~a in *joint-table*" kind)))
+
+(defun joint-coefficient (kind) (second (joint-entry kind)))
+(defun joint-axes (kind) (third (joint-entry kind)))
+(defun joint-muscle (kind) (fifth (joint-entry kind)))
+
+(defun joint-limits (kind &optional (side :right))
+  "KIND's limits for SIDE: the left side's y and z ranges are the right's mirrored."
+  (let ((limits (fourth (joint-entry kind))))
+    (if (eq side :left)
+        (mapcar (lambda (l)
+                  (if (eq (first l) :x)
+                      l
+                      (list (first l) (- (third l)) (- (second l)))))
+                limits)
+        limits)))
