@@ -37,7 +37,7 @@ typedef struct Scene {
     /* per vertex */
     int32_t *X, *Y;                 /* fixed-point sample positions */
     float *K, *Q;                   /* depth key (larger = nearer, affine on the screen) and
-                                       perspective weight (1/depth; 1 for orthographic) */
+                                       perspective weight (scale/depth; 1 for orthographic) */
     unsigned char *simple;          /* in front of the near plane and inside the guard band */
     float *N, *FN, *C;              /* vertex normals, face normals, vertex colours (linear) */
     /* the band */
@@ -563,7 +563,7 @@ static inline void shade(const Scene *s, size_t idx, float out[3])
     if (d2 < 0) d2 = 0;
     if (h < 0) h = 0;
     float h2 = h * h, h4 = h2 * h2, h8 = h4 * h4, h16 = h8 * h8, h32 = h16 * h16;
-    float light = 0.12f + 0.80f * d1 + 0.36f * d2, spec = 0.20f * h32;
+    float light = 0.16f + 0.78f * d1 + 0.38f * d2, spec = 0.20f * h32;
     const float *ca = s->C + 3 * a, *cb = s->C + 3 * b, *cc = s->C + 3 * c;
     for (int i = 0; i < 3; i++)
         out[i] = (m0 * ca[i] + m1 * cb[i] + m2 * cc[i]) * light + spec;
