@@ -39,8 +39,9 @@ int view_angles(int view, double *az, double *el)
 int view_named(const char *name, double *az, double *el, const char *who)
 {
     static const char *names[] = {"front", "back", "left", "right", "top", "three-quarter"};
+    const char *given = name[0] == ':' ? name + 1 : name;     /* a keyword's printed name */
     for (int v = 0; v < 6; v++) {
-        const char *a = names[v], *b = name;
+        const char *a = names[v], *b = given;
         while (*a && tolower((unsigned char)*b) == *a) { a++; b++; }
         if (!*a && !*b) return view_angles(v, az, el);
     }

@@ -36,7 +36,8 @@ typedef struct RenderOptions {
 void render_options_default(RenderOptions *o);
 
 /* The azimuth and elevation of a named view; NAME is "front", "back", "left", "right",
- * "top" or "three-quarter", without regard to case. 0, or GEOM_EINVAL naming WHO. */
+ * "top" or "three-quarter", without regard to case, with or without a leading colon.
+ * 0, or GEOM_EINVAL naming WHO. */
 int view_angles(int view, double *azimuth, double *elevation);
 int view_named(const char *name, double *azimuth, double *elevation, const char *who);
 

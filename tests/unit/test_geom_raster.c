@@ -169,6 +169,9 @@ static void test_views(void)
     p[0] = 1; p[1] = 0;
     camera_project(&c, p, &x, &y, NULL);
     CHECK("back view: the figure's right is on the image's right", x > 50);
+    double az2, el2;
+    CHECK("view names with a colon and in any case",
+          view_named(":Three-Quarter", &az2, &el2, "render") == 0 && az2 == 30 && el2 == 15);
     CHECK_INT("unknown view refused", GEOM_EINVAL, view_named("side", &o.azimuth, &o.elevation, "render"));
     CHECK("unknown view message names it", strstr(geom_error_message(), "render: unknown view side") != NULL);
 
