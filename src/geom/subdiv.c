@@ -227,9 +227,10 @@ static void *ds_thread(void *job)
     return NULL;
 }
 
-/* Threads a large step may use (1 = none). Faulting in fresh pages is a large part of a
- * step's cost, and it is shared out with the faces. */
-static int step_threads = 2;
+/* Threads a large step may use (1 = none). On the 2-core machine the benchmark runs on they
+ * gain little, since faulting in fresh pages (most of a large step's cost) hardly runs in
+ * parallel there, so one is the default. */
+static int step_threads = 1;
 #define THREAD_MIN_CORNERS (1 << 16)
 
 void subdivide_set_threads(int n)
