@@ -227,11 +227,11 @@ static void *ds_thread(void *job)
     return NULL;
 }
 
-/* Threads a large step may use (1 = none). On the 2-core machine the benchmark runs on they
- * gain little, since faulting in fresh pages (most of a large step's cost) hardly runs in
- * parallel there, so one is the default. */
-static int step_threads = 1;
-#define THREAD_MIN_CORNERS (1 << 16)
+/* Threads a large step may use (1 = none). Two take 20-30 % off a large step on an idle
+ * 2-core machine (faulting in fresh pages, most of the cost, runs partly in parallel) and
+ * cost little when the other core is busy; small steps are not worth a thread. */
+static int step_threads = 2;
+#define THREAD_MIN_CORNERS (1 << 17)
 
 void subdivide_set_threads(int n)
 {

@@ -41,7 +41,7 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
 /* One Catmull–Clark step; t needs the full tables (topology_build). */
 int catmull_clark_step(const Mesh *in, const Topology *t, Mesh *out);
 
-/* How many threads one large Doo–Sabin step may use, 1 to 8 (default 1). The result does
+/* How many threads one large Doo–Sabin step may use, 1 to 8 (default 2). The result does
  * not depend on it: each output value is written by exactly one input corner. */
 void subdivide_set_threads(int n);
 

@@ -31,8 +31,9 @@ static long maxrss_kb(void)
     return ru.ru_maxrss;
 }
 
-/* RSS growth of one mesh_subdivide in a child that starts with only the input resident */
-static long rss_growth_kb(const Mesh *m, int levels, int scheme)
+/* RSS growth of one mesh_subdivide in a child that starts with only the input resident;
+ * *cold_ms gets that call's time: every page it writes is new to the process */
+static long rss_growth_kb(const Mesh *m, int levels, int scheme, double *cold_ms)
 {
     int fd[2];
     if (pipe(fd)) return -1;
@@ -42,23 +43,26 @@ static long rss_growth_kb(const Mesh *m, int levels, int scheme)
         close(fd[0]);
         long before = maxrss_kb();
         Mesh out;
-        long grow = -1;
+        double r[2] = {-1, -1}, t0 = now_ms();
         if (mesh_subdivide(m, levels, scheme, 1LL << 40, &out) == GEOM_OK) {
-            grow = maxrss_kb() - before;
+            r[1] = now_ms() - t0;
+            r[0] = (double)(maxrss_kb() - before);
             mesh_free(&out);
         }
-        if (write(fd[1], &grow, sizeof grow) != sizeof grow) _exit(1);
+        if (write(fd[1], r, sizeof r) != sizeof r) _exit(1);
         _exit(0);
     }
     close(fd[1]);
-    long grow = -1;
-    if (read(fd[0], &grow, sizeof grow) != sizeof grow) grow = -1;
+    double r[2] = {-1, -1};
+    if (read(fd[0], r, sizeof r) != sizeof r) r[0] = -1;
+    long grow = (long)r[0];
+    *cold_ms = r[1];
     close(fd[0]);
     waitpid(pid, NULL, 0);
     return grow;
 }
 
-typedef struct Case { const char *name; const Mesh *m; int levels, scheme; long rss_kb; } Case;
+typedef struct Case { const char *name; const Mesh *m; int levels, scheme; long rss_kb; double cold_ms; } Case;
 
 /* median milliseconds of up to 11 runs (at least 3, or until 400 ms are spent) */
 static double cpu_ms(void)
@@ -110,25 +114,27 @@ int main(void)
     Mesh trunk = shape_trunk(22, 7);     /* 21 x 7 quads and two heptagons: 149 faces */
     Mesh torus = shape_torus(125, 160, 30, 10);   /* 20,000 quads */
     Case cases[] = {
-        {"trunk 149", &trunk, 1, SUBDIV_DOO_SABIN, 0}, {"trunk 149", &trunk, 2, SUBDIV_DOO_SABIN, 0},
-        {"trunk 149", &trunk, 3, SUBDIV_DOO_SABIN, 0}, {"trunk 149", &trunk, 4, SUBDIV_DOO_SABIN, 0},
-        {"trunk 149", &trunk, 5, SUBDIV_DOO_SABIN, 0}, {"trunk 149", &trunk, 6, SUBDIV_DOO_SABIN, 0},
-        {"torus 20000", &torus, 1, SUBDIV_DOO_SABIN, 0}, {"torus 20000", &torus, 2, SUBDIV_DOO_SABIN, 0},
-        {"torus 20000", &torus, 3, SUBDIV_DOO_SABIN, 0}, {"torus 20000", &torus, 4, SUBDIV_DOO_SABIN, 0},
-        {"trunk 149 cc", &trunk, 5, SUBDIV_CATMULL_CLARK, 0},
-        {"torus 20000 cc", &torus, 3, SUBDIV_CATMULL_CLARK, 0},
+        {"trunk 149", &trunk, 1, SUBDIV_DOO_SABIN, 0, 0}, {"trunk 149", &trunk, 2, SUBDIV_DOO_SABIN, 0, 0},
+        {"trunk 149", &trunk, 3, SUBDIV_DOO_SABIN, 0, 0}, {"trunk 149", &trunk, 4, SUBDIV_DOO_SABIN, 0, 0},
+        {"trunk 149", &trunk, 5, SUBDIV_DOO_SABIN, 0, 0}, {"trunk 149", &trunk, 6, SUBDIV_DOO_SABIN, 0, 0},
+        {"torus 20000", &torus, 1, SUBDIV_DOO_SABIN, 0, 0}, {"torus 20000", &torus, 2, SUBDIV_DOO_SABIN, 0, 0},
+        {"torus 20000", &torus, 3, SUBDIV_DOO_SABIN, 0, 0}, {"torus 20000", &torus, 4, SUBDIV_DOO_SABIN, 0, 0},
+        {"trunk 149 cc", &trunk, 5, SUBDIV_CATMULL_CLARK, 0, 0},
+        {"torus 20000 cc", &torus, 3, SUBDIV_CATMULL_CLARK, 0, 0},
     };
     const int n = (int)(sizeof cases / sizeof cases[0]);
     /* resident-set growth first, while this process is still small */
-    for (int i = 0; i < n; i++) cases[i].rss_kb = rss_growth_kb(cases[i].m, cases[i].levels, cases[i].scheme);
+    for (int i = 0; i < n; i++)
+        cases[i].rss_kb = rss_growth_kb(cases[i].m, cases[i].levels, cases[i].scheme, &cases[i].cold_ms);
 
     printf("mesh_subdivide (validation, tables and every step), Doo-Sabin unless marked cc;\n"
            "median of up to 11 runs, with 1 thread and with 2 threads per step; cpu: user + system\n"
            "time of the 1-thread runs (what the machine's other load does not inflate)\n"
            "kernel B/f: bytes of the arrays held at the peak (input excluded), counted by the kernel\n"
-           "RSS B/f: growth of the maximum resident set of a fresh child process doing the same call\n\n");
-    printf("%-14s %5s %9s %9s %9s %9s %9s %9s %10s %8s\n", "mesh", "level", "faces", "ms 1thr",
-           "ns/f 1thr", "cpu ns/f", "ms 2thr", "ns/f 2thr", "kernel B/f", "RSS B/f");
+           "RSS B/f: growth of the maximum resident set of a fresh child process doing the same call;\n"
+           "cold ns/f: that call's time, every page it writes new to the process (1 thread)\n\n");
+    printf("%-14s %5s %9s %9s %9s %9s %9s %9s %9s %10s %8s\n", "mesh", "level", "faces", "ms 1thr",
+           "ns/f 1thr", "cpu ns/f", "ms 2thr", "ns/f 2thr", "cold ns/f", "kernel B/f", "RSS B/f");
     for (int i = 0; i < n; i++) {
         int faces = 0;
         long long peak = 0;
@@ -138,9 +144,9 @@ int main(void)
         subdivide_set_threads(2);
         double ms2 = time_case(&cases[i], &faces, &peak, &cpu2);
         if (ms1 < 0 || ms2 < 0) continue;
-        printf("%-14s %5d %9d %9.3f %9.1f %9.1f %9.3f %9.1f %10.1f %8.1f\n", cases[i].name,
+        printf("%-14s %5d %9d %9.3f %9.1f %9.1f %9.3f %9.1f %9.1f %10.1f %8.1f\n", cases[i].name,
                cases[i].levels, faces, ms1, ms1 * 1e6 / faces, cpu1 * 1e6 / faces, ms2,
-               ms2 * 1e6 / faces, (double)peak / faces,
+               ms2 * 1e6 / faces, cases[i].cold_ms * 1e6 / faces, (double)peak / faces,
                cases[i].rss_kb < 0 ? -1.0 : cases[i].rss_kb * 1024.0 / faces);
     }
     mesh_free(&trunk);
