@@ -257,6 +257,16 @@ static void cube_by_hand(void)
     int inherit = out.vpart != NULL;
     for (int c = 0; inherit && c < 24; c++) inherit = out.vpart[c] == part[cube.fv[c]];
     CHECK("cube: new vertices keep the part of their vertex", inherit);
+    /* and so on down the levels: vertex c of level L is corner c of level L-1 */
+    for (int l = 2; l <= 4; l++) {
+        Mesh next;
+        mesh_subdivide(&cube, l, SUBDIV_DOO_SABIN, 100000, &next);
+        int ok = next.vpart != NULL && next.nv == out.fstart[out.nf];
+        for (int c = 0; ok && c < next.nv; c++) ok = next.vpart[c] == out.vpart[out.fv[c]];
+        CHECK(L("cube L%d: parts inherited through every level", l), ok);
+        mesh_free(&out);
+        out = next;
+    }
     mesh_free(&out);
     mesh_free(&cube);
 }
@@ -464,6 +474,8 @@ static void volume_limit(const char *name, Mesh m)
 static void threads_agree(void)
 {
     Mesh tor = shape_torus(60, 50, 3, 1), one, two;
+    tor.vpart = malloc((size_t)tor.nv * sizeof(int));
+    for (int v = 0; v < tor.nv; v++) tor.vpart[v] = v % 3;
     subdivide_set_threads(1);
     mesh_subdivide(&tor, 3, SUBDIV_DOO_SABIN, 100000000, &one);
     subdivide_set_threads(2);
@@ -472,7 +484,8 @@ static void threads_agree(void)
           one.nf == two.nf && one.nv == two.nv && two.nf > 100000 &&
           memcmp(one.xyz, two.xyz, 3 * (size_t)one.nv * sizeof(double)) == 0 &&
           memcmp(one.fstart, two.fstart, ((size_t)one.nf + 1) * sizeof(int)) == 0 &&
-          memcmp(one.fv, two.fv, (size_t)one.fstart[one.nf] * sizeof(int)) == 0);
+          memcmp(one.fv, two.fv, (size_t)one.fstart[one.nf] * sizeof(int)) == 0 &&
+          memcmp(one.vpart, two.vpart, (size_t)one.nv * sizeof(int)) == 0);
     long long e = -1;
     /* 3000 quads have 6000 edges; E' = 4E three times */
     CHECK_INT("threads: the threaded result is sound, 384000 edges", 384000, sound(&two, &e));
