@@ -39,6 +39,8 @@ typedef struct Scene {
     float *K, *Q;                   /* depth key (larger = nearer, affine on the screen) and
                                        perspective weight (scale/depth; 1 for orthographic) */
     unsigned char *simple;          /* in front of the near plane and inside the guard band */
+    int *ear, *etri;                /* per face -1 (fan), or its first triangle in etri (3
+                                       vertices each); NULL when every face is a fan */
     float *N, *FN, *C;              /* vertex normals, face normals, vertex colours (linear) */
     /* the band */
     int band, nbands;               /* sample rows per band; bands in the picture */
@@ -243,6 +245,136 @@ static void setup_lights(Scene *s)
     s->linea[3] = s->linea[4] = 1.0f;
 }
 
+/* ----- which triangles a face is made of ------------------------------------------------ */
+
+/* Fan triangle K of face F, or its K-th ear-clipped triangle when a fan would not cover it. */
+static inline void face_tri(const Scene *s, int f, int k, int vi[3])
+{
+    if (s->ear && s->ear[f] >= 0) {
+        const int *t = s->etri + 3 * (s->ear[f] + k);
+        vi[0] = t[0]; vi[1] = t[1]; vi[2] = t[2];
+        return;
+    }
+    const int *fv = MESH_FACE(s->m, f);
+    vi[0] = fv[0]; vi[1] = fv[k + 1]; vi[2] = fv[k + 2];
+}
+
+typedef struct { int n, cap; int *t; } TriList;
+
+static int tri_push(TriList *l, int a, int b, int c)
+{
+    if (l->n + 3 > l->cap) {
+        int cap = l->cap ? 2 * l->cap : 768;
+        int *p = realloc(l->t, sizeof *p * (size_t)cap);
+        if (!p) return GEOM_ENOMEM;
+        l->t = p; l->cap = cap;
+    }
+    l->t[l->n++] = a; l->t[l->n++] = b; l->t[l->n++] = c;
+    return 0;
+}
+
+/* Ear clipping in the face's Newell plane. A fan from the first corner covers a convex face
+ * exactly but not a concave one (a merged connection face can be), where it would leave
+ * holes and spill over its neighbours. Faces too degenerate to clip fall back to the fan. */
+static int ear_clip(const Mesh *m, const int *fv, int n, double sc, TriList *out)
+{
+    double nx = 0, ny = 0, nz = 0;
+    for (int i = 0, j = n - 1; i < n; j = i++) {
+        const double *a = m->xyz + 3 * fv[j], *b = m->xyz + 3 * fv[i];
+        nx += (a[1] - b[1]) * (a[2] + b[2]) * sc * sc;
+        ny += (a[2] - b[2]) * (a[0] + b[0]) * sc * sc;
+        nz += (a[0] - b[0]) * (a[1] + b[1]) * sc * sc;
+    }
+    int d = fabs(nx) >= fabs(ny) && fabs(nx) >= fabs(nz) ? 0 : fabs(ny) >= fabs(nz) ? 1 : 2;
+    int ua = (d + 1) % 3, va = (d + 2) % 3;
+    double sg = (d == 0 ? nx : d == 1 ? ny : nz) >= 0 ? 1 : -1;
+    double u[256], v[256];
+    int idx[256], cnt = n;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (int i = 0; i < n; i++) {
+        const double *p = m->xyz + 3 * fv[i];
+        u[i] = p[ua] * sc;
+        v[i] = p[va] * sc * sg;      /* mirrored when the face looks down the axis */
+        idx[i] = i;
+        lo = fmin(lo, fmin(u[i], v[i]));
+        hi = fmax(hi, fmax(u[i], v[i]));
+    }
+    double eps = 1e-12 * (hi - lo) * (hi - lo);
+    int convex = 1;
+    for (int i = 0; i < n && convex; i++) {
+        int p = (i + n - 1) % n, q = (i + 1) % n;
+        double cr = (u[i] - u[p]) * (v[q] - v[i]) - (v[i] - v[p]) * (u[q] - u[i]);
+        if (cr < -eps) convex = 0;
+    }
+    if (convex) return 1;        /* the fan is right */
+    while (cnt > 3) {
+        int found = 0;
+        for (int i = 0; i < cnt && !found; i++) {
+            int a = idx[(i + cnt - 1) % cnt], b = idx[i], c = idx[(i + 1) % cnt];
+            double cr = (u[b] - u[a]) * (v[c] - v[b]) - (v[b] - v[a]) * (u[c] - u[b]);
+            if (cr <= eps) continue;
+            int blocked = 0;
+            for (int j = 0; j < cnt && !blocked; j++) {
+                int q = idx[j];
+                if (q == a || q == b || q == c) continue;
+                double w0 = (u[b] - u[a]) * (v[q] - v[a]) - (v[b] - v[a]) * (u[q] - u[a]);
+                double w1 = (u[c] - u[b]) * (v[q] - v[b]) - (v[c] - v[b]) * (u[q] - u[b]);
+                double w2 = (u[a] - u[c]) * (v[q] - v[c]) - (v[a] - v[c]) * (u[q] - u[c]);
+                if (w0 >= -eps && w1 >= -eps && w2 >= -eps) blocked = 1;
+            }
+            if (blocked) continue;
+            if (tri_push(out, fv[a], fv[b], fv[c])) return GEOM_ENOMEM;
+            for (int j = i; j + 1 < cnt; j++) idx[j] = idx[j + 1];
+            cnt--;
+            found = 1;
+        }
+        if (!found) break;
+    }
+    for (int i = 1; i + 1 < cnt; i++)       /* the last ear, or the rest as a fan */
+        if (tri_push(out, fv[idx[0]], fv[idx[i]], fv[idx[i + 1]])) return GEOM_ENOMEM;
+    return 0;
+}
+
+/* Decides each face's triangles: a fan unless the face is concave. A quad needs only the
+ * right diagonal: the one whose two triangles face the same way. */
+static int triangulate_faces(Scene *s)
+{
+    const Mesh *m = s->m;
+    const double sc = 1 / s->cam.scale;
+    TriList l = {0, 0, NULL};
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int n = MESH_DEGREE(m, f), start = l.n / 3, e = 0, fan = 1;
+        if (n == 4) {
+            const double *a = m->xyz + 3 * fv[0], *b = m->xyz + 3 * fv[1];
+            const double *c = m->xyz + 3 * fv[2], *d = m->xyz + 3 * fv[3];
+            double ab[3], ac[3], ad[3], n1[3], n2[3];
+            for (int k = 0; k < 3; k++) { ab[k] = (b[k] - a[k]) * sc; ac[k] = (c[k] - a[k]) * sc; ad[k] = (d[k] - a[k]) * sc; }
+            n1[0] = ab[1] * ac[2] - ab[2] * ac[1]; n1[1] = ab[2] * ac[0] - ab[0] * ac[2]; n1[2] = ab[0] * ac[1] - ab[1] * ac[0];
+            n2[0] = ac[1] * ad[2] - ac[2] * ad[1]; n2[1] = ac[2] * ad[0] - ac[0] * ad[2]; n2[2] = ac[0] * ad[1] - ac[1] * ad[0];
+            if (n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2] < 0) {
+                fan = 0;
+                e = tri_push(&l, fv[1], fv[2], fv[3]);
+                if (!e) e = tri_push(&l, fv[1], fv[3], fv[0]);
+            }
+        } else if (n > 4 && n <= 256) {
+            int r = ear_clip(m, fv, n, sc, &l);
+            if (r == GEOM_ENOMEM) e = r;
+            fan = r == 1;
+        }
+        if (e) { free(l.t); return e; }
+        if (fan) continue;
+        if (!s->ear) {
+            s->ear = malloc(sizeof *s->ear * (size_t)m->nf);
+            if (!s->ear) { free(l.t); return GEOM_ENOMEM; }
+            for (int g = 0; g < m->nf; g++) s->ear[g] = -1;
+        }
+        s->ear[f] = start;
+    }
+    s->etri = l.t;
+    return 0;
+}
+
 /* ----- triangles ------------------------------------------------------------------------ */
 
 /* Rasterizes one triangle of face FACE (fan triangle K) into the band. B, when given, maps
@@ -405,11 +537,10 @@ static void raster_faces(Scene *s)
     int b = s->by0 / s->band;
     for (int f = 0; f < m->nf; f++) {
         if (s->fb0 && (b < s->fb0[f] || b > s->fb1[f])) continue;
-        const int *fv = MESH_FACE(m, f);
         int n = MESH_DEGREE(m, f);
-        int a = fv[0];
         for (int k = 0; k + 2 < n; k++) {
-            int vi[3] = {a, fv[k + 1], fv[k + 2]};
+            int vi[3];
+            face_tri(s, f, k, vi);
             if (!(s->simple[vi[0]] && s->simple[vi[1]] && s->simple[vi[2]])) {
                 clip_tri(s, vi, f, k);
                 continue;
@@ -543,10 +674,10 @@ static void draw_edges(Scene *s, const Mesh *m, const double *cv, double hw, uns
 
 static inline void shade(const Scene *s, size_t idx, float out[3])
 {
-    const Mesh *m = s->m;
     int f = s->fid[idx], tk = s->tri[idx], k = tk & (BACK_BIT - 1);
-    const int *fv = MESH_FACE(m, f);
-    int a = fv[0], b = fv[k + 1], c = fv[k + 2];
+    int vi[3];
+    face_tri(s, f, k, vi);
+    int a = vi[0], b = vi[1], c = vi[2];
     float m1 = s->b1[idx], m2 = s->b2[idx], m0 = 1 - m1 - m2;
     float n[3];
     if (s->o->flat) memcpy(n, s->FN + 3 * f, sizeof n);
@@ -574,7 +705,7 @@ static inline void shade(const Scene *s, size_t idx, float out[3])
 static void scene_free(Scene *s)
 {
     free(s->X); free(s->Y); free(s->K); free(s->Q); free(s->simple);
-    free(s->N); free(s->FN); free(s->C); free(s->fb0); free(s->fb1);
+    free(s->N); free(s->FN); free(s->C); free(s->fb0); free(s->fb1); free(s->ear); free(s->etri);
     free(s->zb); free(s->b1); free(s->b2); free(s->fid); free(s->tri); free(s->line);
 }
 
@@ -656,7 +787,7 @@ static int scene_init(Scene *s, const Mesh *m, const RenderOptions *o, const Cam
     s->band = band;
     s->nbands = (s->SH + band - 1) / band;
     project_vertices(s);
-    if (s->nbands > 1 && m->nf > 0 && bin_faces(s)) {
+    if (triangulate_faces(s) || (s->nbands > 1 && m->nf > 0 && bin_faces(s))) {
         scene_free(s);
         return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
     }

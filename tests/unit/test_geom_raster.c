@@ -310,6 +310,47 @@ static void test_antialiasing(void)
     mesh_free(&cube);
 }
 
+/* a U-shaped face: a fan from its first corner would cover the notch between the prongs */
+static void test_concave_face(void)
+{
+    double xyz[] = {0, 0, 0, 3, 0, 0, 3, 0, 2, 2, 0, 2, 2, 0, 1, 1, 0, 1, 1, 0, 2, 0, 0, 2};
+    int fstart[2] = {0, 8}, fv[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+    Mesh u = {8, 1, xyz, fstart, fv, NULL};
+    RenderOptions o;
+    render_options_default(&o);
+    o.width = 90; o.height = 60;
+    o.fov = 0;
+    for (int rev = 0; rev < 2; rev++) {
+        if (rev) for (int i = 0; i < 4; i++) { int t = fv[i]; fv[i] = fv[7 - i]; fv[7 - i] = t; }
+        unsigned char *img;
+        render_pixels(&u, &o, &img, "render");
+        int nx, ny, lx, ly, rx, ry, bx, by;
+        proj(&u, &o, 1.5, 0, 1.6, &nx, &ny);    /* the notch */
+        proj(&u, &o, 0.5, 0, 1.5, &lx, &ly);    /* a prong */
+        proj(&u, &o, 2.5, 0, 1.5, &rx, &ry);    /* the other prong */
+        proj(&u, &o, 1.5, 0, 0.5, &bx, &by);    /* the base */
+        const unsigned char *n = px(img, 90, nx, ny);
+        char name[100];
+        snprintf(name, sizeof name, "concave face%s: the notch stays background", rev ? " (reversed)" : "");
+        CHECK(name, n[0] == 255 && n[1] == 255 && n[2] == 255);
+        snprintf(name, sizeof name, "concave face%s: prongs and base drawn", rev ? " (reversed)" : "");
+        CHECK(name, lum(px(img, 90, lx, ly)) < 700 && lum(px(img, 90, rx, ry)) < 700 && lum(px(img, 90, bx, by)) < 700);
+        free(img);
+    }
+    /* a concave quad (a dart) whose reflex corner is not on the fan's diagonal */
+    double dq[] = {0, 0, 0, 2, 0, 1, 0, 0, 3, 0.8, 0, 1};
+    int qs[2] = {0, 4}, qv[4] = {0, 1, 2, 3};
+    Mesh q = {4, 1, dq, qs, qv, NULL};
+    unsigned char *img;
+    render_pixels(&q, &o, &img, "render");
+    int ox, oy, ix, iy;
+    proj(&q, &o, 0.4, 0, 1, &ox, &oy);          /* in the dart's notch, outside the quad */
+    proj(&q, &o, 1.2, 0, 1, &ix, &iy);          /* inside */
+    CHECK("concave quad: the notch stays background", lum(px(img, 90, ox, oy)) == 765);
+    CHECK("concave quad: its inside drawn", lum(px(img, 90, ix, iy)) < 700);
+    free(img);
+}
+
 static void test_lines(void)
 {
     Mesh cube;
@@ -639,6 +680,7 @@ int main(void)
     test_views();
     test_cube_shading();
     test_antialiasing();
+    test_concave_face();
     test_lines();
     test_determinism();
     test_pick();
