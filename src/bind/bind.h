@@ -1,0 +1,30 @@
+/* bind.h — what the builtins over the geometry kernel share: the plate and solid object
+ * types, argument conversion (points, names, axes) and the mapping of kernel error codes to
+ * Lisp conditions. Checks happen here, once; the kernel may assume valid input. */
+#ifndef DESSIN_BIND_H
+#define DESSIN_BIND_H
+
+#include "lisp/lisp.h"
+#include "geom/mesh.h"
+
+/* A point argument: a list (x y z) or a vector #(x y z) of finite reals. */
+void bind_point(const char *fn, const char *arg, V v, double out[3]);
+V    bind_make_point(const double p[3]);
+/* A list of points: returns a malloc'd array of 3*n doubles, n in *n. */
+double *bind_points(const char *fn, const char *arg, V list, int *n);
+/* A name: a string or a symbol (symbols give their name in lower case). Returns a malloc'd copy. */
+char *bind_name(const char *fn, const char *arg, V v);
+/* A finite real. */
+double bind_real(const char *fn, const char *arg, V v);
+/* A non-negative fixnum no greater than max. */
+int bind_count(const char *fn, const char *arg, V v, int max);
+/* An axis: :x :y :z or a direction (x y z); the unit direction in dir. Returns the axis index
+ * 0..2 for :x :y :z, or -1 for a general direction. */
+int bind_axis(const char *fn, const char *arg, V v, double dir[3]);
+/* A generalised boolean from an optional keyword value (UNBOUND gives dflt). */
+int bind_flag(V v, int dflt);
+/* Turn a kernel error code into the Lisp condition SPEC names. */
+_Noreturn void bind_geom_error(const char *fn, int code);
+#define BIND_CHECK(fn, call) do { int rc_ = (call); if (rc_) bind_geom_error(fn, rc_); } while (0)
+
+#endif

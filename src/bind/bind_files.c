@@ -1,0 +1,137 @@
+/* bind_files — mesh and model files from Lisp (SPEC 5.5): write-obj, write-off, write-ply,
+ * write-stl, read-off, read-obj, and save-model / load-model, which keep a solid with its
+ * parts, rings, joints and pose as a Lisp form. Every writer is atomic. */
+#include "bind/bind_types.h"
+#include "base/numfmt.h"
+#include "geom/atomic.h"
+#include "geom/meshio.h"
+#include "geom/pose.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static const char *path_arg(const char *fn, V v)
+{
+    const char *p = lisp_check_string(fn, "PATH", v);
+    if (!*p) lisp_error("FILE-ERROR", "%s: PATH is empty", fn);
+    return p;
+}
+
+/* Part names of a solid as a C array (borrowed pointers) in a scratch object: root it. */
+static V part_names(const char *fn, const SolidObj *s, const char *const **names)
+{
+    V box = bind_scratch(sizeof(char *) * (size_t)(s->m.nparts ? s->m.nparts : 1), fn);
+    const char **a = bind_scratch_ptr(box);
+    for (int i = 0; i < s->m.nparts; i++) a[i] = s->m.parts[i].name;
+    *names = a;
+    return box;
+}
+
+DEFUN("WRITE-OBJ", write_obj, 2, -1, "(solid path &key normals)",
+      "Write SOLID's posed polyhedron to PATH as Wavefront OBJ: v lines, vn smooth normals\n"
+      "when NORMALS is true, a g line per run of faces of one part, f lines (1-based). The\n"
+      "file is written atomically; coordinates read back to the same doubles. Returns PATH.")
+{
+    static const char *const keys[] = { "NORMALS", NULL };
+    V kv[1];
+    lisp_parse_keys("WRITE-OBJ", argc, argv, 2, keys, kv);
+    const SolidObj *s = bind_solid_arg("WRITE-OBJ", "SOLID", argv[0]);
+    const char *path = path_arg("WRITE-OBJ", argv[1]);
+    const char *const *names;
+    V box = part_names("WRITE-OBJ", s, &names);
+    GC_PROTECT(box);
+    BIND_CHECK("WRITE-OBJ", mesh_write_obj(&s->m.mesh, path, bind_flag(kv[0], 0),
+                                           s->m.nparts ? names : NULL, s->m.nparts));
+    GC_UNPROTECT(1);
+    return argv[1];
+}
+
+DEFUN("WRITE-OFF", write_off, 2, 2, "(solid path)",
+      "Write SOLID's posed polyhedron to PATH as OFF, atomically. Returns PATH.")
+{
+    const SolidObj *s = bind_solid_arg("WRITE-OFF", "SOLID", argv[0]);
+    BIND_CHECK("WRITE-OFF", mesh_write_off(&s->m.mesh, path_arg("WRITE-OFF", argv[1])));
+    return argv[1];
+}
+
+DEFUN("WRITE-PLY", write_ply, 2, -1, "(solid path &key binary)",
+      "Write SOLID's posed polyhedron to PATH as PLY (binary little-endian when BINARY is\n"
+      "true, else ASCII), atomically. Returns PATH.")
+{
+    static const char *const keys[] = { "BINARY", NULL };
+    V kv[1];
+    lisp_parse_keys("WRITE-PLY", argc, argv, 2, keys, kv);
+    const SolidObj *s = bind_solid_arg("WRITE-PLY", "SOLID", argv[0]);
+    BIND_CHECK("WRITE-PLY", mesh_write_ply(&s->m.mesh, path_arg("WRITE-PLY", argv[1]), bind_flag(kv[0], 0)));
+    return argv[1];
+}
+
+DEFUN("WRITE-STL", write_stl, 2, 2, "(solid path)",
+      "Write SOLID's posed polyhedron to PATH as binary STL, faces fanned into triangles,\n"
+      "atomically. Returns PATH.")
+{
+    const SolidObj *s = bind_solid_arg("WRITE-STL", "SOLID", argv[0]);
+    BIND_CHECK("WRITE-STL", mesh_write_stl(&s->m.mesh, path_arg("WRITE-STL", argv[1])));
+    return argv[1];
+}
+
+/* A solid of one part around a mesh read from a file. */
+static V solid_from_mesh(const char *fn, Mesh *mesh, const char *path)
+{
+    Model m;
+    memset(&m, 0, sizeof m);
+    m.mesh = *mesh;
+    size_t bytes = sizeof(double) * 3 * (size_t)mesh->nv;
+    m.rest = malloc(bytes ? bytes : 1);
+    m.mesh.vpart = calloc((size_t)(mesh->nv ? mesh->nv : 1), sizeof(int));
+    m.parts = calloc(1, sizeof(Part));
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    char *name = strdup(base);
+    if (name) { char *dot = strrchr(name, '.'); if (dot && dot != name) *dot = 0; }
+    if (!m.rest || !m.mesh.vpart || !m.parts || !name) {
+        free(name);
+        model_free(&m);
+        lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
+    }
+    memcpy(m.rest, mesh->xyz, bytes);
+    m.nparts = 1;
+    m.parts[0].name = name;
+    m.parts[0].joint = -1;
+    V muscles = NIL, r;
+    GC_PROTECT(muscles);
+    muscles = lisp_make_vector(0, NIL);
+    r = bind_wrap_solid(&m, name, muscles);
+    GC_UNPROTECT(1);
+    return r;
+}
+
+DEFUN("READ-OFF", read_off, 1, 1, "(path)",
+      "Read an OFF file into a solid of one part (named after the file). A malformed file\n"
+      "is a file-error naming its line.")
+{
+    const char *path = path_arg("READ-OFF", argv[0]);
+    Mesh mesh;
+    BIND_CHECK("READ-OFF", mesh_read_off(path, &mesh));
+    return solid_from_mesh("READ-OFF", &mesh, path);
+}
+
+DEFUN("READ-OBJ", read_obj, 1, 1, "(path)",
+      "Read a Wavefront OBJ file (v and f lines; other statements skipped) into a solid of\n"
+      "one part (named after the file). A malformed file is a file-error naming its line.")
+{
+    const char *path = path_arg("READ-OBJ", argv[0]);
+    Mesh mesh;
+    BIND_CHECK("READ-OBJ", mesh_read_obj(path, &mesh));
+    return solid_from_mesh("READ-OBJ", &mesh, path);
+}
+
+void init_bind_files(void)
+{
+    REGISTER(write_obj);
+    REGISTER(write_off);
+    REGISTER(write_ply);
+    REGISTER(write_stl);
+    REGISTER(read_off);
+    REGISTER(read_obj);
+}

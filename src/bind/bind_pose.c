@@ -1,0 +1,313 @@
+/* bind_pose — posing from Lisp (SPEC 5.3): rotate-joint, pose, joint-angle, reset-pose,
+ * joint-region-volume, move-vertex, skin-weights and the :lbs method. The muscle functions
+ * are Lisp: they are all called first, so an error in one leaves the solid as it was. */
+#include "bind/bind_types.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const axis_names[3] = { "X", "Y", "Z" };
+
+static int axis_arg(const char *fn, V v)
+{
+    for (int i = 0; i < 3; i++)
+        if (v == lisp_keyword(axis_names[i])) return i;
+    lisp_type_error(fn, "AXIS", v, "(MEMBER :X :Y :Z)");
+}
+
+/* Reads one muscle function's answer, a property list, into e; fn and joint name it. */
+static void read_muscle_plist(const char *fn, const char *joint, V plist, MuscleEffect *e)
+{
+    static const char *const keys[] = { "PARENT-SHIFT", "CHILD-SHIFT", "PARENT-SCALE", "CHILD-SCALE" };
+    *e = muscle_effect_none();
+    intptr_t len = lisp_list_length(plist);
+    if (len < 0 || len % 2)
+        lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned a value that is not a property list", fn, joint);
+    for (V p = plist; IS_CONS(p); p = CDR(CDR(p))) {
+        V key = CAR(p), val = CAR(CDR(p));
+        int k = -1;
+        for (int i = 0; i < 4; i++)
+            if (key == lisp_keyword(keys[i])) k = i;
+        if (k < 0)
+            lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned an unknown key (expected :parent-shift :child-shift :parent-scale :child-scale)", fn, joint);
+        if (!lisp_is_real(val) || !isfinite(lisp_to_double(val)))
+            lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned a %s that is not a finite real", fn, joint, keys[k]);
+        double d = lisp_to_double(val);
+        if (k >= 2 && !(d > 0))
+            lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned a %s that is not positive", fn, joint, keys[k]);
+        switch (k) {
+        case 0: e->parent_shift = d; break;
+        case 1: e->child_shift = d; break;
+        case 2: e->parent_scale = d; break;
+        default: e->child_scale = d; break;
+        }
+    }
+}
+
+/* The summed muscle effect of every joint for the angles `angles` (3 per joint). Calls Lisp;
+ * returns a malloc'd array the caller frees, NULL when the solid has no joints. */
+static MuscleEffect *muscle_effects(const char *fn, SolidObj *s, const double *angles)
+{
+    int nj = s->m.njoints;
+    if (nj == 0) return NULL;
+    V box = bind_scratch(sizeof(MuscleEffect) * (size_t)nj, fn);
+    GC_PROTECT(box);
+    MuscleEffect *eff = bind_scratch_ptr(box);
+    for (int j = 0; j < nj; j++) {
+        eff[j] = muscle_effect_none();
+        V muscle = VEC(s->muscles)->items[j];
+        if (NILP(muscle)) continue;
+        for (int a = 0; a < 3; a++) {
+            double deg = angles[3 * j + a];
+            if (deg == 0) continue;
+            V args[2] = { lisp_keyword(axis_names[a]), NIL };
+            GC_PROTECT2(args[0], args[1]);
+            args[1] = lisp_make_double(deg);
+            V plist = lisp_funcall(muscle, 2, args);
+            GC_PROTECT(plist);
+            MuscleEffect one;
+            read_muscle_plist(fn, s->m.joints[j].name, plist, &one);
+            GC_UNPROTECT(3);
+            muscle_effect_add(&eff[j], &one);
+        }
+    }
+    GC_UNPROTECT(1);
+    return bind_scratch_take(box);
+}
+
+/* Before posing: joints without their own :volume-level follow *volume-level*. */
+static void apply_volume_level_default(const char *fn, SolidObj *s)
+{
+    V vl = bind_special("*VOLUME-LEVEL*");
+    int level = 0;
+    if (IS_FIXNUM(vl) && FIXNUM_VAL(vl) >= 0 && FIXNUM_VAL(vl) <= POSE_MAX_VOLUME_LEVEL) level = (int)FIXNUM_VAL(vl);
+    else if (vl != UNBOUND && !NILP(vl))
+        lisp_error("TYPE-ERROR", "%s: *VOLUME-LEVEL* must be an integer from 0 to %d", fn, POSE_MAX_VOLUME_LEVEL);
+    for (int j = 0; j < s->m.njoints; j++)
+        if (!s->level_given || !s->level_given[j]) s->m.joints[j].volume_level = level;
+}
+
+static int method_arg(const char *fn, V v)
+{
+    if (v == UNBOUND || v == lisp_keyword("PLATES")) return 0;
+    if (v == lisp_keyword("LBS")) return 1;
+    lisp_type_error(fn, "METHOD", v, "(MEMBER :PLATES :LBS)");
+}
+
+/* Poses s for the angles `angles` (3 per joint) by the method; on failure the solid keeps
+ * its angles and pose. */
+static void repose(const char *fn, SolidObj *s, const double *angles, int lbs)
+{
+    int nj = s->m.njoints;
+    /* muscle functions may signal: call them all before anything of the solid changes */
+    MuscleEffect *eff = lbs ? NULL : muscle_effects(fn, s, angles);
+    if (!lbs) apply_volume_level_default(fn, s);
+    double *old = malloc(sizeof(double) * 3 * (size_t)(nj ? nj : 1));
+    if (!old) { free(eff); lisp_error("STORAGE-CONDITION", "%s: out of memory", fn); }
+    for (int j = 0; j < nj; j++) memcpy(old + 3 * j, s->m.joints[j].angle, sizeof(double) * 3);
+    int rc = 0;
+    if (lbs) {
+        for (int j = 0; j < nj; j++) memcpy(s->m.joints[j].angle, angles + 3 * j, sizeof(double) * 3);
+        if (s->lbs.nv != s->m.mesh.nv) {
+            lbs_weights_free(&s->lbs);
+            rc = lbs_weights(&s->m, 0, &s->lbs);
+        }
+        if (rc == 0) rc = pose_apply_lbs(&s->m, &s->lbs);
+    } else {
+        for (int j = 0; j < nj; j++) memcpy(s->m.joints[j].angle, angles + 3 * j, sizeof(double) * 3);
+        rc = pose_apply(&s->m, eff);
+    }
+    free(eff);
+    if (rc) {
+        for (int j = 0; j < nj; j++) memcpy(s->m.joints[j].angle, old + 3 * j, sizeof(double) * 3);
+        free(old);
+        bind_geom_error(fn, rc);
+    }
+    free(old);
+    s->lbs_posed = lbs;
+}
+
+/* The solid's current angles, copied (3 per joint) into a scratch object (root it). */
+static V current_angles(const char *fn, const SolidObj *s)
+{
+    int nj = s->m.njoints;
+    V box = bind_scratch(sizeof(double) * 3 * (size_t)nj, fn);
+    double *a = bind_scratch_ptr(box);
+    for (int j = 0; j < nj; j++) memcpy(a + 3 * j, s->m.joints[j].angle, sizeof(double) * 3);
+    return box;
+}
+
+/* Checks an angle against the joint's axes and limits (pose_set_angle's rule) on a scratch
+ * copy of the angles. */
+static void check_angle(const char *fn, SolidObj *s, int j, int axis, double deg, double *angles)
+{
+    int rc = pose_check_angle(&s->m, j, axis, deg);
+    if (rc) bind_geom_error(fn, rc);
+    angles[3 * j + axis] = deg;
+}
+
+DEFUN("ROTATE-JOINT", rotate_joint, 4, -1, "(solid joint axis degrees &key (method :plates))",
+      "Set JOINT's angle about AXIS (:x :y :z of the joint frame, which moves with the parent\n"
+      "part) to DEGREES from the rest pose, and repose SOLID from its rest positions, joints\n"
+      "from the trunk outward: the child parts turn about the pivot, the joint ring by the\n"
+      "coefficient times the angle, the muscle function shifts and scales the connection\n"
+      "plates, and the control plates scale to keep each joint region's rest volume.\n"
+      "METHOD :lbs poses by linear blend skinning instead, for comparison. Returns SOLID.")
+{
+    static const char *const keys[] = { "METHOD", NULL };
+    V kv[1];
+    lisp_parse_keys("ROTATE-JOINT", argc, argv, 4, keys, kv);
+    SolidObj *s = bind_solid_arg("ROTATE-JOINT", "SOLID", argv[0]);
+    int j = bind_joint_arg("ROTATE-JOINT", s, argv[1]);
+    int axis = axis_arg("ROTATE-JOINT", argv[2]);
+    double deg = bind_real("ROTATE-JOINT", "DEGREES", argv[3]);
+    int lbs = method_arg("ROTATE-JOINT", kv[0]);
+    V box = current_angles("ROTATE-JOINT", s);
+    GC_PROTECT(box);
+    double *angles = bind_scratch_ptr(box);
+    check_angle("ROTATE-JOINT", s, j, axis, deg, angles);
+    repose("ROTATE-JOINT", s, angles, lbs);
+    GC_UNPROTECT(1);
+    return argv[0];
+}
+
+DEFUN("POSE", pose, 2, -1, "(solid settings &key (method :plates))",
+      "Set several joint angles at once -- SETTINGS is a list of (joint axis degrees) -- and\n"
+      "repose SOLID once. Returns SOLID.")
+{
+    static const char *const keys[] = { "METHOD", NULL };
+    V kv[1];
+    lisp_parse_keys("POSE", argc, argv, 2, keys, kv);
+    SolidObj *s = bind_solid_arg("POSE", "SOLID", argv[0]);
+    int lbs = method_arg("POSE", kv[0]);
+    if (lisp_list_length(argv[1]) < 0) lisp_type_error("POSE", "SETTINGS", argv[1], "LIST of (joint axis degrees)");
+    for (V l = argv[1]; IS_CONS(l); l = CDR(l))
+        if (lisp_list_length(CAR(l)) != 3) lisp_type_error("POSE", "SETTINGS", CAR(l), "(joint axis degrees)");
+    V box = current_angles("POSE", s);
+    GC_PROTECT(box);
+    double *angles = bind_scratch_ptr(box);
+    for (V l = argv[1]; IS_CONS(l); l = CDR(l)) {
+        V e = CAR(l);
+        int j = bind_joint_arg("POSE", s, CAR(e));
+        int axis = axis_arg("POSE", CAR(CDR(e)));
+        double deg = bind_real("POSE", "DEGREES", CAR(CDR(CDR(e))));
+        check_angle("POSE", s, j, axis, deg, angles);
+    }
+    repose("POSE", s, angles, lbs);
+    GC_UNPROTECT(1);
+    return argv[0];
+}
+
+DEFUN("JOINT-ANGLE", joint_angle, 3, 3, "(solid joint axis)",
+      "Return JOINT's current angle about AXIS in degrees, from the rest pose.")
+{
+    SolidObj *s = bind_solid_arg("JOINT-ANGLE", "SOLID", argv[0]);
+    int j = bind_joint_arg("JOINT-ANGLE", s, argv[1]);
+    int axis = axis_arg("JOINT-ANGLE", argv[2]);
+    double a = s->m.joints[j].angle[axis];
+    if (a == floor(a) && fabs(a) < 1e15) return MAKE_FIXNUM((intptr_t)a);
+    return lisp_make_double(a);
+}
+
+DEFUN("RESET-POSE", reset_pose, 1, 1, "(solid)",
+      "Set every joint angle of SOLID to 0 and its posed positions to the rest positions.\n"
+      "Returns SOLID.")
+{
+    SolidObj *s = bind_solid_arg("RESET-POSE", "SOLID", argv[0]);
+    pose_reset(&s->m);
+    s->lbs_posed = 0;
+    return argv[0];
+}
+
+DEFUN("JOINT-REGION-VOLUME", joint_region_volume_, 2, -1, "(solid joint &key level rest)",
+      "Return the volume of JOINT's region: the closed polyhedron of the rings from just\n"
+      "beyond the parent part's control plate to just beyond the child part's, capped flat,\n"
+      "as posed now (REST true: at rest), after LEVEL subdivision steps (default the joint's\n"
+      "volume level).")
+{
+    static const char *const keys[] = { "LEVEL", "REST", NULL };
+    V kv[2];
+    lisp_parse_keys("JOINT-REGION-VOLUME", argc, argv, 2, keys, kv);
+    SolidObj *s = bind_solid_arg("JOINT-REGION-VOLUME", "SOLID", argv[0]);
+    int j = bind_joint_arg("JOINT-REGION-VOLUME", s, argv[1]);
+    int level = -1;
+    if (kv[0] != UNBOUND && !NILP(kv[0])) level = bind_count("JOINT-REGION-VOLUME", "LEVEL", kv[0], POSE_MAX_VOLUME_LEVEL);
+    else apply_volume_level_default("JOINT-REGION-VOLUME", s);
+    double vol;
+    BIND_CHECK("JOINT-REGION-VOLUME",
+               joint_region_volume(&s->m, j, level, bind_flag(kv[1], 0) ? s->m.rest : NULL, &vol));
+    return lisp_make_double(vol);
+}
+
+DEFUN("MOVE-VERTEX", move_vertex, 5, 5, "(solid index dx dy dz)",
+      "Move the rest position of SOLID's vertex INDEX by (DX DY DZ) and repose: the paper\n"
+      "fixes odd faces by picking a vertex and moving it. Returns SOLID.")
+{
+    SolidObj *s = bind_solid_arg("MOVE-VERTEX", "SOLID", argv[0]);
+    if (!IS_FIXNUM(argv[1]) || FIXNUM_VAL(argv[1]) < 0 || FIXNUM_VAL(argv[1]) >= s->m.mesh.nv)
+        lisp_type_error("MOVE-VERTEX", "INDEX", argv[1], "vertex index of the solid");
+    double d[3];
+    d[0] = bind_real("MOVE-VERTEX", "DX", argv[2]);
+    d[1] = bind_real("MOVE-VERTEX", "DY", argv[3]);
+    d[2] = bind_real("MOVE-VERTEX", "DZ", argv[4]);
+    V box = current_angles("MOVE-VERTEX", s);
+    GC_PROTECT(box);
+    double *angles = bind_scratch_ptr(box);
+    MuscleEffect *eff = s->lbs_posed ? NULL : muscle_effects("MOVE-VERTEX", s, angles);
+    if (!s->lbs_posed) apply_volume_level_default("MOVE-VERTEX", s);
+    int rc = pose_move_vertex(&s->m, (int)FIXNUM_VAL(argv[1]), d, eff);
+    free(eff);
+    if (rc == 0 && s->lbs_posed) {
+        lbs_weights_free(&s->lbs);
+        rc = lbs_weights(&s->m, 0, &s->lbs);
+        if (rc == 0) rc = pose_apply_lbs(&s->m, &s->lbs);
+    }
+    GC_UNPROTECT(1);
+    if (rc) bind_geom_error("MOVE-VERTEX", rc);
+    return argv[0];
+}
+
+DEFUN("SKIN-WEIGHTS", skin_weights, 1, -1, "(solid &key falloff)",
+      "Compute SOLID's linear-blend-skinning weights, used by (rotate-joint ... :method :lbs):\n"
+      "each vertex follows its part's nearest joint with weight w = smoothstep(t/FALLOFF + 1/2)\n"
+      "for the child's transform, t its distance from the joint ring along the child part's\n"
+      "axis. FALLOFF (default: per joint, the distance between its two connection rings) is\n"
+      "the width of the blend band. Returns a vector of the weights, one per vertex.")
+{
+    static const char *const keys[] = { "FALLOFF", NULL };
+    V kv[1];
+    lisp_parse_keys("SKIN-WEIGHTS", argc, argv, 1, keys, kv);
+    SolidObj *s = bind_solid_arg("SKIN-WEIGHTS", "SOLID", argv[0]);
+    double falloff = 0;
+    if (kv[0] != UNBOUND && !NILP(kv[0])) {
+        falloff = bind_real("SKIN-WEIGHTS", "FALLOFF", kv[0]);
+        if (!(falloff > 0)) lisp_error("GEOMETRY-ERROR", "SKIN-WEIGHTS: FALLOFF must be positive");
+    }
+    LbsWeights w;
+    BIND_CHECK("SKIN-WEIGHTS", lbs_weights(&s->m, falloff, &w));
+    lbs_weights_free(&s->lbs);
+    s->lbs = w;
+    V vec = lisp_make_vector((size_t)w.nv, NIL);
+    GC_PROTECT(vec);
+    for (int i = 0; i < w.nv; i++) {
+        V d = lisp_make_double(w.w[i]);
+        VEC(vec)->items[i] = d;
+    }
+    GC_UNPROTECT(1);
+    return vec;
+}
+
+void init_bind_pose(void)
+{
+    REGISTER(rotate_joint);
+    REGISTER(pose);
+    REGISTER(joint_angle);
+    REGISTER(reset_pose);
+    REGISTER(joint_region_volume_);
+    REGISTER(move_vertex);
+    REGISTER(skin_weights);
+    bind_define_special("*VOLUME-LEVEL*", MAKE_FIXNUM(0),
+                        "The subdivision level whose joint-region volume posing holds, for joints\n"
+                        "made without :volume-level. 0, the default, is the paper's rule.");
+}

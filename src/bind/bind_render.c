@@ -1,0 +1,163 @@
+/* bind_render — pictures from Lisp (SPEC 5.6): render (PNG or PPM), write-svg, and pick,
+ * which uses the very same camera as render. One parser turns the keywords into the
+ * kernel's RenderOptions for all three. */
+#include "bind/bind_types.h"
+#include "geom/raster.h"
+#include "geom/svg.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+enum { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE, K_FOV, K_SHADING,
+       K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES, K_HIDDEN, K_NKEYS };
+static const char *const render_keys[] = { "WIDTH", "HEIGHT", "VIEW", "AZIMUTH", "ELEVATION",
+    "DISTANCE", "FOV", "SHADING", "COLOR", "BACKGROUND", "WIREFRAME", "OVERLAY", "SAMPLES",
+    "HIDDEN", NULL };
+
+static void color_arg(const char *fn, const char *arg, V v, double rgb[3])
+{
+    bind_point(fn, arg, v, rgb);
+    for (int i = 0; i < 3; i++)
+        if (rgb[i] < 0 || rgb[i] > 1)
+            lisp_error("TYPE-ERROR", "%s: %s components must be reals from 0 to 1", fn, arg);
+}
+
+static int size_arg(const char *fn, const char *arg, V v)
+{
+    if (!IS_FIXNUM(v)) lisp_type_error(fn, arg, v, "INTEGER");
+    intptr_t n = FIXNUM_VAL(v);
+    if (n < 1 || n > 16384) lisp_error("TYPE-ERROR", "%s: %s must be from 1 to 16384, not %ld", fn, arg, (long)n);
+    return (int)n;
+}
+
+/* Fills o from the keyword values kv (K_NKEYS of them). Part colours go into a scratch
+ * object returned (rooted by the caller), or NIL. */
+static V parse_options(const char *fn, const SolidObj *s, V *kv, RenderOptions *o)
+{
+    render_options_default(o);
+    if (kv[K_WIDTH] != UNBOUND) o->width = size_arg(fn, "WIDTH", kv[K_WIDTH]);
+    if (kv[K_HEIGHT] != UNBOUND) o->height = size_arg(fn, "HEIGHT", kv[K_HEIGHT]);
+    if (kv[K_VIEW] != UNBOUND && !NILP(kv[K_VIEW])) {
+        const char *vn = lisp_designator_name(kv[K_VIEW]);
+        if (!vn || !IS_SYMBOL(kv[K_VIEW]))
+            lisp_type_error(fn, "VIEW", kv[K_VIEW], "(MEMBER :FRONT :BACK :LEFT :RIGHT :TOP :THREE-QUARTER)");
+        BIND_CHECK(fn, view_named(vn, &o->azimuth, &o->elevation, fn));
+    }
+    if (kv[K_AZIMUTH] != UNBOUND) o->azimuth = bind_real(fn, "AZIMUTH", kv[K_AZIMUTH]);
+    if (kv[K_ELEVATION] != UNBOUND) o->elevation = bind_real(fn, "ELEVATION", kv[K_ELEVATION]);
+    if (kv[K_DISTANCE] != UNBOUND) o->distance = bind_real(fn, "DISTANCE", kv[K_DISTANCE]);
+    if (kv[K_FOV] != UNBOUND) o->fov = bind_real(fn, "FOV", kv[K_FOV]);
+    if (kv[K_SHADING] != UNBOUND) {
+        if (kv[K_SHADING] == lisp_keyword("FLAT")) o->flat = 1;
+        else if (kv[K_SHADING] == lisp_keyword("SMOOTH")) o->flat = 0;
+        else lisp_type_error(fn, "SHADING", kv[K_SHADING], "(MEMBER :SMOOTH :FLAT)");
+    }
+    if (kv[K_BACKGROUND] != UNBOUND) color_arg(fn, "BACKGROUND", kv[K_BACKGROUND], o->background);
+    if (kv[K_SAMPLES] != UNBOUND) {
+        if (!IS_FIXNUM(kv[K_SAMPLES]) || FIXNUM_VAL(kv[K_SAMPLES]) < 1 || FIXNUM_VAL(kv[K_SAMPLES]) > 4)
+            lisp_type_error(fn, "SAMPLES", kv[K_SAMPLES], "(INTEGER 1 4)");
+        o->samples = (int)FIXNUM_VAL(kv[K_SAMPLES]);
+    }
+    o->wireframe = bind_flag(kv[K_WIREFRAME], 0);
+    o->hidden = bind_flag(kv[K_HIDDEN], 0);
+    if (kv[K_OVERLAY] != UNBOUND && !NILP(kv[K_OVERLAY]))
+        o->overlay = &bind_solid_arg(fn, "OVERLAY", kv[K_OVERLAY])->m.mesh;
+    V c = kv[K_COLOR];
+    if (c == UNBOUND || NILP(c)) return NIL;
+    if (c == lisp_keyword("PARTS")) { o->palette = 1; return NIL; }
+    int np = s->m.nparts;
+    if (IS_CONS(c) && lisp_is_real(CAR(c))) {      /* one colour (r g b) */
+        color_arg(fn, "COLOR", c, o->color);
+        return NIL;
+    }
+    if (!IS_CONS(c) && !IS_FUNCTION(c) && !IS_SYMBOL(c))
+        lisp_type_error(fn, "COLOR", c, "colour (r g b), list of colours, :PARTS or function of a part name");
+    V box = bind_scratch(sizeof(double) * 3 * (size_t)(np ? np : 1), fn);
+    GC_PROTECT(box);
+    double *pc = bind_scratch_ptr(box);
+    V l = c;
+    for (int i = 0; i < np; i++) {
+        double rgb[3] = { o->color[0], o->color[1], o->color[2] };
+        if (IS_CONS(c)) {                            /* a list of colours, one per part */
+            if (IS_CONS(l)) { color_arg(fn, "COLOR", CAR(l), rgb); l = CDR(l); }
+        } else {                                     /* a function of the part name */
+            V name = lisp_make_cstring(s->m.parts[i].name);
+            V r = lisp_funcall1(c, name);
+            if (!NILP(r)) color_arg(fn, "COLOR", r, rgb);
+        }
+        memcpy(pc + 3 * i, rgb, sizeof rgb);
+    }
+    o->part_colors = pc;
+    o->npart_colors = np;
+    GC_UNPROTECT(1);
+    return box;
+}
+
+DEFUN("RENDER", render, 2, -1,
+      "(solid path &key width height view azimuth elevation distance fov shading color\n"
+      " background wireframe overlay samples)",
+      "Draw SOLID to PATH, a PNG (a binary PPM when PATH ends in .ppm), with the program's own\n"
+      "rasterizer: z-buffer, smooth shading by interpolated vertex normals (SHADING :flat for\n"
+      "one normal per face), a key and a fill light with a soft specular term, SAMPLES x\n"
+      "SAMPLES supersampling (default 2), the bounding box framed. VIEW is :front :back :left\n"
+      ":right :top or :three-quarter, or give AZIMUTH and ELEVATION in degrees; DISTANCE and\n"
+      "FOV (0 = orthographic) set the camera. COLOR is (r g b) in 0..1, a list of colours one\n"
+      "per part, :parts for a palette, or a function of the part name. OVERLAY draws another\n"
+      "solid's edges over the surface (hidden ones dimmed); WIREFRAME draws SOLID's own.\n"
+      "Default 800 x 800. The same input gives the same bytes. Returns PATH.")
+{
+    V kv[K_NKEYS];
+    lisp_parse_keys("RENDER", argc, argv, 2, render_keys, kv);
+    if (kv[K_HIDDEN] != UNBOUND) lisp_error("PROGRAM-ERROR", "RENDER: unknown keyword :HIDDEN");
+    const SolidObj *s = bind_solid_arg("RENDER", "SOLID", argv[0]);
+    const char *path = lisp_check_string("RENDER", "PATH", argv[1]);
+    RenderOptions o;
+    V box = parse_options("RENDER", s, kv, &o);
+    GC_PROTECT(box);
+    BIND_CHECK("RENDER", render_file(&s->m.mesh, &o, path));
+    GC_UNPROTECT(1);
+    return argv[1];
+}
+
+DEFUN("PICK", pick, 3, -1, "(solid x y &key view width height azimuth elevation distance fov)",
+      "Return the index of SOLID's control vertex drawn nearest to pixel (X, Y) -- x right,\n"
+      "y down from the top-left corner -- in the picture RENDER would draw with the same view\n"
+      "options, among the vertices not hidden by the surface; NIL when none is visible.")
+{
+    V kv[K_NKEYS];
+    lisp_parse_keys("PICK", argc, argv, 3, render_keys, kv);
+    const SolidObj *s = bind_solid_arg("PICK", "SOLID", argv[0]);
+    double x = bind_real("PICK", "X", argv[1]), y = bind_real("PICK", "Y", argv[2]);
+    RenderOptions o;
+    V box = parse_options("PICK", s, kv, &o);
+    GC_PROTECT(box);
+    int v;
+    BIND_CHECK("PICK", render_pick(&s->m.mesh, &o, x, y, &v));
+    GC_UNPROTECT(1);
+    return v < 0 ? NIL : MAKE_FIXNUM(v);
+}
+
+DEFUN("WRITE-SVG", write_svg, 2, -1,
+      "(solid path &key view azimuth elevation distance fov width height hidden)",
+      "Write SOLID's edges to PATH as an SVG line drawing seen with RENDER's camera and view\n"
+      "options: visible edges solid, hidden ones dashed when HIDDEN is true (else left out).\n"
+      "The file is written atomically. Returns PATH.")
+{
+    V kv[K_NKEYS];
+    lisp_parse_keys("WRITE-SVG", argc, argv, 2, render_keys, kv);
+    const SolidObj *s = bind_solid_arg("WRITE-SVG", "SOLID", argv[0]);
+    const char *path = lisp_check_string("WRITE-SVG", "PATH", argv[1]);
+    RenderOptions o;
+    V box = parse_options("WRITE-SVG", s, kv, &o);
+    GC_PROTECT(box);
+    BIND_CHECK("WRITE-SVG", svg_write(&s->m.mesh, &o, path));
+    GC_UNPROTECT(1);
+    return argv[1];
+}
+
+void init_bind_render(void)
+{
+    REGISTER(write_svg);
+    REGISTER(render);
+    REGISTER(pick);
+}

@@ -1,0 +1,518 @@
+/* bind_solid — the solid builtins of SPEC 5.2 and 5.4: skin, null-solid, glue, connection,
+ * subdivide, and the solid-* queries. Construction returns new solids; inputs are untouched. */
+#include "bind/bind_types.h"
+#include "geom/measure.h"
+#include "geom/skin.h"
+#include "geom/glue.h"
+#include "geom/subdiv.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* A vector of n NILs: the muscle table of a solid whose joints have no muscle function. */
+static V no_muscles(int n)
+{
+    return lisp_make_vector((size_t)n, NIL);
+}
+
+DEFUN("SKIN", skin, 1, -1, "(plates &key name (caps t) (align t))",
+      "Return the cylinder-like solid skinned through PLATES (a list of at least two plates)\n"
+      "in order: quads between plates of equal size, a band of quads and triangles matched by\n"
+      "arc length between plates of different sizes. With ALIGN each plate starts at the\n"
+      "vertex of least twist and plates winding against the skin direction are reversed.\n"
+      "With CAPS the first and last plates close the ends as the faces :start and :end (its\n"
+      "connection faces). The solid has one part, NAME (default \"solid\"); every plate leaves a\n"
+      "ring in it, control plates as control rings.")
+{
+    static const char *const keys[] = { "NAME", "CAPS", "ALIGN", NULL };
+    V kv[3];
+    lisp_parse_keys("SKIN", argc, argv, 1, keys, kv);
+    intptr_t np = lisp_list_length(argv[0]);
+    if (np < 0) lisp_type_error("SKIN", "PLATES", argv[0], "LIST of plates");
+    if (np < 2) lisp_error("GEOMETRY-ERROR", "SKIN: PLATES has %ld plates; skinning needs at least 2", (long)np);
+    const Plate **plates = malloc(sizeof *plates * (size_t)np);
+    if (!plates) lisp_error("STORAGE-CONDITION", "SKIN: out of memory");
+    int i = 0;
+    for (V p = argv[0]; IS_CONS(p); p = CDR(p)) {
+        if (!IS_OPAQUE_OF(CAR(p), &plate_type)) {
+            free(plates);
+            lisp_type_error("SKIN", "PLATES", CAR(p), "PLATE");
+        }
+        plates[i++] = OPAQUE_DATA(CAR(p));
+    }
+    char *name = kv[0] == UNBOUND ? strdup("solid") : NULL;
+    if (!name) {
+        /* bind_name may signal; free the plate table first by copying the name out */
+        if (!IS_STRING(kv[0]) && !(IS_SYMBOL(kv[0]) && !NILP(kv[0]))) {
+            free(plates);
+            lisp_type_error("SKIN", "NAME", kv[0], "STRING or SYMBOL");
+        }
+        name = bind_name("SKIN", "NAME", kv[0]);
+    }
+    Model m;
+    int rc = skin((const Plate *const *)plates, (int)np, name, bind_flag(kv[1], 1), bind_flag(kv[2], 1), &m);
+    free(plates);
+    if (rc) { free(name); bind_geom_error("SKIN", rc); }
+    V muscles = NIL, r;
+    GC_PROTECT(muscles);
+    muscles = no_muscles(0);
+    r = bind_wrap_solid(&m, name, muscles);
+    GC_UNPROTECT(1);
+    free(name);
+    return r;
+}
+
+
+/* Copy a name argument (string or symbol) without leaking when it is wrong. */
+static char *name_arg(const char *fn, V v, const char *dflt)
+{
+    if (v == UNBOUND || NILP(v)) return strdup(dflt);
+    return bind_name(fn, "NAME", v);
+}
+
+static int axis_of_keyword(V v)
+{
+    if (v == lisp_keyword("X")) return 0;
+    if (v == lisp_keyword("Y")) return 1;
+    if (v == lisp_keyword("Z")) return 2;
+    return -1;
+}
+
+DEFUN("NULL-SOLID", null_solid, 1, -1,
+      "(plate &key name pivot (coefficient 0.5) muscle axes limits volume-level)",
+      "Return the joint solid on PLATE: a zero-thickness polyhedron of two faces (:start and\n"
+      "and :end) on one ring, carrying a joint named NAME. PIVOT is the rotation origin\n"
+      "(default the plate's centroid); the ring turns by COEFFICIENT times the joint angle;\n"
+      "MUSCLE is a function of (axis degrees) returning a property list (:parent-shift m1\n"
+      ":child-shift m2 :parent-scale s1 :child-scale s2); AXES a list of the allowed axes\n"
+      "(:x :y :z; default all); LIMITS a list of (axis min max) in degrees; VOLUME-LEVEL K\n"
+      "holds the volume of the joint region after K subdivision steps (default\n"
+      "*volume-level*, read when the solid is posed). A joint keeps its region's volume only\n"
+      "if a control plate lies on at least one side of it.")
+{
+    static const char *const keys[] = { "NAME", "PIVOT", "COEFFICIENT", "MUSCLE", "AXES",
+                                        "LIMITS", "VOLUME-LEVEL", NULL };
+    V kv[7];
+    lisp_parse_keys("NULL-SOLID", argc, argv, 1, keys, kv);
+    const Plate *p = bind_plate_arg("NULL-SOLID", "PLATE", argv[0]);
+    JointSpec spec;
+    null_solid_defaults(&spec);
+    if (kv[1] != UNBOUND && !NILP(kv[1])) { bind_point("NULL-SOLID", "PIVOT", kv[1], spec.pivot); spec.has_pivot = 1; }
+    if (kv[2] != UNBOUND) spec.coefficient = bind_real("NULL-SOLID", "COEFFICIENT", kv[2]);
+    if (kv[3] != UNBOUND && !NILP(kv[3]) && !IS_FUNCTION(kv[3]) && !IS_SYMBOL(kv[3]))
+        lisp_type_error("NULL-SOLID", "MUSCLE", kv[3], "FUNCTION or SYMBOL");
+    if (kv[4] != UNBOUND && !NILP(kv[4])) {
+        V axes = kv[4];
+        if (IS_SYMBOL(axes)) axes = lisp_cons(axes, NIL);
+        if (lisp_list_length(axes) < 0) lisp_type_error("NULL-SOLID", "AXES", kv[4], "LIST of :X :Y :Z");
+        spec.axes = 0;
+        for (V a = axes; IS_CONS(a); a = CDR(a)) {
+            int k = axis_of_keyword(CAR(a));
+            if (k < 0) lisp_type_error("NULL-SOLID", "AXES", CAR(a), "axis :X, :Y or :Z");
+            spec.axes |= 1 << k;
+        }
+    }
+    if (kv[5] != UNBOUND && !NILP(kv[5])) {
+        if (lisp_list_length(kv[5]) < 0) lisp_type_error("NULL-SOLID", "LIMITS", kv[5], "LIST of (axis min max)");
+        for (V l = kv[5]; IS_CONS(l); l = CDR(l)) {
+            V e = CAR(l);
+            if (lisp_list_length(e) != 3) lisp_type_error("NULL-SOLID", "LIMITS", e, "(axis min max)");
+            int k = axis_of_keyword(CAR(e));
+            if (k < 0) lisp_type_error("NULL-SOLID", "LIMITS", CAR(e), "axis :X, :Y or :Z");
+            double lo = bind_real("NULL-SOLID", "LIMITS", CAR(CDR(e)));
+            double hi = bind_real("NULL-SOLID", "LIMITS", CAR(CDR(CDR(e))));
+            if (lo > hi) lisp_error("GEOMETRY-ERROR", "NULL-SOLID: LIMITS for an axis has min %g above max %g", lo, hi);
+            spec.limits[k][0] = lo;
+            spec.limits[k][1] = hi;
+        }
+    }
+    int level_given = kv[6] != UNBOUND && !NILP(kv[6]);
+    if (level_given) spec.volume_level = bind_count("NULL-SOLID", "VOLUME-LEVEL", kv[6], POSE_MAX_VOLUME_LEVEL);
+    char *name = name_arg("NULL-SOLID", kv[0], "joint");
+    spec.name = name;
+    spec.muscle = 0;
+    Model m;
+    int rc = null_solid(p, &spec, &m);
+    if (rc) { free(name); bind_geom_error("NULL-SOLID", rc); }
+    V muscles = NIL, r;
+    GC_PROTECT(muscles);
+    muscles = lisp_make_vector(1, kv[3] == UNBOUND ? NIL : kv[3]);
+    r = bind_wrap_solid(&m, name, muscles);
+    GC_UNPROTECT(1);
+    free(name);
+    ((SolidObj *)OPAQUE_DATA(r))->level_given[0] = (unsigned char)level_given;
+    return r;
+}
+
+DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
+      "Return one solid joining A, B and MORE in order: A's :end face (or the face named AT)\n"
+      "to B's :start, B's :end to the next solid's :start, and so on. Both faces go and each\n"
+      "vertex of one loop is joined to its partner on the other by a band of quads (the\n"
+      "cyclic offset of least summed squared distance); when the loops differ in size the\n"
+      "trunk-side loop is resampled to match. Gluing through a null solid leaves its ring\n"
+      "as a joint between the two parts, the later solid's parts its children.")
+{
+    int n = 0;
+    V at = UNBOUND;
+    for (int i = 0; i < argc; i++) {
+        if (argv[i] == lisp_keyword("AT")) {
+            if (i + 1 >= argc) lisp_error("PROGRAM-ERROR", "GLUE: :AT needs a value");
+            at = argv[++i];
+            continue;
+        }
+        if (IS_SYMBOL(argv[i]) && (SYM(argv[i])->h.flags & SYM_KEYWORD))
+            lisp_error("PROGRAM-ERROR", "GLUE: unknown keyword %s", STR(SYM(argv[i])->name)->data);
+        bind_solid_arg("GLUE", n == 0 ? "A" : n == 1 ? "B" : "MORE", argv[i]);
+        n++;
+    }
+    if (n < 2) lisp_error("PROGRAM-ERROR", "GLUE: needs at least two solids");
+    const Model **models = malloc(sizeof *models * (size_t)n);
+    const SolidObj **objs = malloc(sizeof *objs * (size_t)n);
+    if (!models || !objs) { free(models); free(objs); lisp_error("STORAGE-CONDITION", "GLUE: out of memory"); }
+    int k = 0, njoints = 0;
+    for (int i = 0; i < argc; i++) {
+        if (argv[i] == lisp_keyword("AT")) { i++; continue; }
+        objs[k] = OPAQUE_DATA(argv[i]);
+        models[k] = &objs[k]->m;
+        njoints += models[k]->njoints;
+        k++;
+    }
+    char *atname = NULL;
+    if (at != UNBOUND && !NILP(at)) {
+        if (!IS_STRING(at) && !IS_SYMBOL(at)) { free(models); free(objs); lisp_type_error("GLUE", "AT", at, "STRING or SYMBOL"); }
+        atname = bind_name("GLUE", "AT", at);
+    }
+    Model m;
+    int rc = glue(models, n, atname, &m);
+    free(atname);
+    if (rc) { free(models); free(objs); bind_geom_error("GLUE", rc); }
+    /* the joints were concatenated in argument order: so are their muscles and levels */
+    unsigned char *given = calloc((size_t)(njoints ? njoints : 1), 1);
+    V muscles = NIL, r = NIL;
+    GC_PROTECT2(muscles, r);
+    muscles = lisp_make_vector((size_t)njoints, NIL);
+    int j = 0;
+    for (int i = 0; i < n; i++)
+        for (int q = 0; q < models[i]->njoints; q++, j++) {
+            VEC(muscles)->items[j] = VEC(objs[i]->muscles)->items[q];
+            if (given && objs[i]->level_given) given[j] = objs[i]->level_given[q];
+        }
+    r = bind_wrap_solid(&m, objs[0]->name, muscles);
+    SolidObj *s = OPAQUE_DATA(r);
+    if (given && s->level_given) memcpy(s->level_given, given, (size_t)njoints);
+    free(given);
+    free(models);
+    free(objs);
+    GC_UNPROTECT(2);
+    return r;
+}
+
+DEFUN("CONNECTION", connection, 2, -1, "(solid faces &key name)",
+      "Return a new solid in which the faces FACES of SOLID (a list of face indices forming\n"
+      "a disk) are one face named NAME (default \"connection\"), to be glued like :end. This is\n"
+      "how a chest gets its shoulder and neck connection faces.")
+{
+    static const char *const keys[] = { "NAME", NULL };
+    V kv[1];
+    lisp_parse_keys("CONNECTION", argc, argv, 2, keys, kv);
+    const SolidObj *s = bind_solid_arg("CONNECTION", "SOLID", argv[0]);
+    intptr_t nf = lisp_list_length(argv[1]);
+    if (nf < 1) lisp_type_error("CONNECTION", "FACES", argv[1], "non-empty LIST of face indices");
+    for (V l = argv[1]; IS_CONS(l); l = CDR(l)) {
+        if (!IS_FIXNUM(CAR(l)) || FIXNUM_VAL(CAR(l)) < 0 || FIXNUM_VAL(CAR(l)) >= s->m.mesh.nf)
+            lisp_type_error("CONNECTION", "FACES", CAR(l), "face index of the solid");
+    }
+    int *faces = malloc(sizeof(int) * (size_t)nf);
+    if (!faces) lisp_error("STORAGE-CONDITION", "CONNECTION: out of memory");
+    int i = 0;
+    for (V l = argv[1]; IS_CONS(l); l = CDR(l)) faces[i++] = (int)FIXNUM_VAL(CAR(l));
+    if (kv[0] != UNBOUND && !NILP(kv[0]) && !IS_STRING(kv[0]) && !IS_SYMBOL(kv[0])) {
+        free(faces);
+        lisp_type_error("CONNECTION", "NAME", kv[0], "STRING or SYMBOL");
+    }
+    char *name = name_arg("CONNECTION", kv[0], "connection");
+    Model m;
+    int rc = connection(&s->m, faces, (int)nf, name, &m);
+    free(faces);
+    free(name);
+    if (rc) bind_geom_error("CONNECTION", rc);
+    return bind_wrap_solid_like(&m, s);
+}
+
+DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :doo-sabin))",
+      "Return a new solid: LEVELS steps of Doo-Sabin refinement of SOLID's posed polyhedron\n"
+      "(SCHEME :catmull-clark for the bicubic scheme). Each face of degree n gives new\n"
+      "vertices v'_i = sum_j W_ij v_j, W_ii = (n+5)/4n, W_ij = (3 + 2cos(2pi(i-j)/n))/4n, and\n"
+      "F-, E- and V-faces; V' = 2E, E' = 4E, F' = F + E + V. New vertices keep their part.\n"
+      "The result has SOLID's parts but no joints, rings or connection faces. Boundaries and\n"
+      "non-manifold edges are a geometry-error; a result over *max-faces* faces is refused\n"
+      "with a storage-condition before any memory is taken.")
+{
+    const SolidObj *s = bind_solid_arg("SUBDIVIDE", "SOLID", argv[0]);
+    int levels = 1, first_key = 1;
+    if (argc >= 2 && !(IS_SYMBOL(argv[1]) && (SYM(argv[1])->h.flags & SYM_KEYWORD))) {
+        levels = bind_count("SUBDIVIDE", "LEVELS", argv[1], 64);
+        first_key = 2;
+    }
+    static const char *const keys[] = { "SCHEME", NULL };
+    V kv[1];
+    lisp_parse_keys("SUBDIVIDE", argc, argv, first_key, keys, kv);
+    int scheme = SUBDIV_DOO_SABIN;
+    if (kv[0] != UNBOUND) {
+        if (kv[0] == lisp_keyword("DOO-SABIN")) scheme = SUBDIV_DOO_SABIN;
+        else if (kv[0] == lisp_keyword("CATMULL-CLARK")) scheme = SUBDIV_CATMULL_CLARK;
+        else lisp_type_error("SUBDIVIDE", "SCHEME", kv[0], "(MEMBER :DOO-SABIN :CATMULL-CLARK)");
+    }
+    V mf = bind_special("*MAX-FACES*");
+    long long max_faces = IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0 ? (long long)FIXNUM_VAL(mf) : 20000000LL;
+    Model m;
+    memset(&m, 0, sizeof m);
+    BIND_CHECK("SUBDIVIDE", mesh_subdivide(&s->m.mesh, levels, scheme, max_faces, &m.mesh));
+    size_t bytes = sizeof(double) * 3 * (size_t)m.mesh.nv;
+    m.rest = malloc(bytes ? bytes : 1);
+    m.parts = calloc((size_t)(s->m.nparts ? s->m.nparts : 1), sizeof(Part));
+    int ok = m.rest && m.parts;
+    if (ok) {
+        memcpy(m.rest, m.mesh.xyz, bytes);
+        m.nparts = s->m.nparts;
+        for (int i = 0; i < m.nparts && ok; i++) {
+            m.parts[i].name = strdup(s->m.parts[i].name);
+            m.parts[i].joint = -1;
+            if (!m.parts[i].name) ok = 0;
+        }
+    }
+    if (!ok) { model_free(&m); lisp_error("STORAGE-CONDITION", "SUBDIVIDE: out of memory"); }
+    /* joint-ring vertices (part -1 - j) are given to the joint's child part, or 0 */
+    if (m.mesh.vpart)
+        for (int v = 0; v < m.mesh.nv; v++)
+            if (m.mesh.vpart[v] < 0) {
+                int j = -1 - m.mesh.vpart[v];
+                int part = j < s->m.njoints ? s->m.joints[j].child_part : -1;
+                if (part < 0 && j < s->m.njoints) part = s->m.joints[j].parent_part;
+                m.mesh.vpart[v] = part < 0 ? 0 : part;
+            }
+    V muscles = NIL, r;
+    GC_PROTECT(muscles);
+    muscles = no_muscles(0);
+    r = bind_wrap_solid(&m, s->name, muscles);
+    GC_UNPROTECT(1);
+    return r;
+}
+
+DEFUN("RENAME-FACE", rename_face, 3, 3, "(solid old new)",
+      "Return a new solid in which SOLID's connection face named OLD is named NEW. GLUE joins\n"
+      "A's :end (or :at) face to B's :start, so renaming lets any face of B be the one glued:\n"
+      "e.g. a pelvis skinned from side to side gets its top face renamed to \"start\".")
+{
+    const SolidObj *s = bind_solid_arg("RENAME-FACE", "SOLID", argv[0]);
+    if (!IS_STRING(argv[1]) && !(IS_SYMBOL(argv[1]) && !NILP(argv[1])))
+        lisp_type_error("RENAME-FACE", "OLD", argv[1], "STRING or SYMBOL");
+    if (!IS_STRING(argv[2]) && !(IS_SYMBOL(argv[2]) && !NILP(argv[2])))
+        lisp_type_error("RENAME-FACE", "NEW", argv[2], "STRING or SYMBOL");
+    char *old = bind_name("RENAME-FACE", "OLD", argv[1]);
+    char *nw = bind_name("RENAME-FACE", "NEW", argv[2]);
+    int from = model_find_face(&s->m, old), clash = model_find_face(&s->m, nw);
+    if (from < 0 || (clash >= 0 && clash != from)) {
+        free(old); free(nw);
+        lisp_error("GEOMETRY-ERROR", from < 0 ? "RENAME-FACE: %s has no face named %s"
+                                              : "RENAME-FACE: %s already has a face named %s",
+                   s->name, STR(lisp_print_to_string(from < 0 ? argv[1] : argv[2], 0))->data);
+    }
+    free(old);
+    Model m;
+    int rc = model_copy(&s->m, &m);
+    if (rc) { free(nw); bind_geom_error("RENAME-FACE", rc); }
+    for (int i = 0; i < m.nnamed; i++)
+        if (m.named[i].face == from) { free(m.named[i].name); m.named[i].name = nw; nw = NULL; break; }
+    free(nw);
+    return bind_wrap_solid_like(&m, s);
+}
+
+/* ----- queries ------------------------------------------------------------------------------ */
+
+static const SolidObj *solid_of(const char *fn, V v) { return bind_solid_arg(fn, "SOLID", v); }
+
+static V name_list(int n, char *const *names, size_t stride)
+{
+    V list = NIL, s = NIL;
+    GC_PROTECT2(list, s);
+    for (int i = n - 1; i >= 0; i--) {
+        s = lisp_make_cstring(*(char *const *)((const char *)names + stride * (size_t)i));
+        list = lisp_cons(s, list);
+    }
+    GC_UNPROTECT(2);
+    return list;
+}
+
+DEFUN("SOLID-PARTS", solid_parts, 1, 1, "(solid)",
+      "Return the names of SOLID's parts, trunk first, as strings (a symbol given as a name\n"
+      "gives its name in lower case).")
+{
+    const SolidObj *s = solid_of("SOLID-PARTS", argv[0]);
+    if (s->m.nparts == 0) return NIL;
+    return name_list(s->m.nparts, &s->m.parts[0].name, sizeof(Part));
+}
+
+DEFUN("SOLID-JOINTS", solid_joints, 1, 1, "(solid)",
+      "Return the names of SOLID's joints, in the order they were glued, as strings.")
+{
+    const SolidObj *s = solid_of("SOLID-JOINTS", argv[0]);
+    if (s->m.njoints == 0) return NIL;
+    return name_list(s->m.njoints, &s->m.joints[0].name, sizeof(Joint));
+}
+
+DEFUN("SOLID-FACE-NAMES", solid_face_names, 1, 1, "(solid)",
+      "Return the names of SOLID's connection faces still free (e.g. \"start\" \"end\").")
+{
+    const SolidObj *s = solid_of("SOLID-FACE-NAMES", argv[0]);
+    if (s->m.nnamed == 0) return NIL;
+    return name_list(s->m.nnamed, &s->m.named[0].name, sizeof(NamedFace));
+}
+
+DEFUN("SOLID-VERTEX-COUNT", solid_vertex_count, 1, 1, "(solid)", "Return the number of SOLID's vertices.")
+{
+    return MAKE_FIXNUM(solid_of("SOLID-VERTEX-COUNT", argv[0])->m.mesh.nv);
+}
+
+DEFUN("SOLID-FACE-COUNT", solid_face_count, 1, 1, "(solid)", "Return the number of SOLID's faces.")
+{
+    return MAKE_FIXNUM(solid_of("SOLID-FACE-COUNT", argv[0])->m.mesh.nf);
+}
+
+DEFUN("SOLID-EULER", solid_euler, 1, 1, "(solid)",
+      "Return SOLID's Euler characteristic V - E + F (2 for a closed solid without holes).")
+{
+    int e;
+    BIND_CHECK("SOLID-EULER", mesh_euler(&solid_of("SOLID-EULER", argv[0])->m.mesh, &e));
+    return MAKE_FIXNUM(e);
+}
+
+DEFUN("SOLID-EDGE-COUNT", solid_edge_count, 1, 1, "(solid)", "Return the number of SOLID's edges.")
+{
+    const Mesh *m = &solid_of("SOLID-EDGE-COUNT", argv[0])->m.mesh;
+    int e;
+    BIND_CHECK("SOLID-EDGE-COUNT", mesh_euler(m, &e));
+    return MAKE_FIXNUM(m->nv + m->nf - e);
+}
+
+DEFUN("SOLID-VERTICES", solid_vertices, 1, 1, "(solid)",
+      "Return SOLID's posed vertices as a list of points (x y z), in vertex-index order.")
+{
+    const Mesh *m = &solid_of("SOLID-VERTICES", argv[0])->m.mesh;
+    V list = NIL, pt = NIL;
+    GC_PROTECT2(list, pt);
+    for (int i = m->nv - 1; i >= 0; i--) {
+        pt = bind_make_point(m->xyz + 3 * i);
+        list = lisp_cons(pt, list);
+    }
+    GC_UNPROTECT(2);
+    return list;
+}
+
+DEFUN("SOLID-FACES", solid_faces, 1, 1, "(solid)",
+      "Return SOLID's faces as lists of vertex indices, each counter-clockwise seen from outside.")
+{
+    const Mesh *m = &solid_of("SOLID-FACES", argv[0])->m.mesh;
+    V list = NIL, face = NIL;
+    GC_PROTECT2(list, face);
+    for (int f = m->nf - 1; f >= 0; f--) {
+        face = NIL;
+        const int *fv = MESH_FACE(m, f);
+        for (int k = MESH_DEGREE(m, f) - 1; k >= 0; k--) face = lisp_cons(MAKE_FIXNUM(fv[k]), face);
+        list = lisp_cons(face, list);
+    }
+    GC_UNPROTECT(2);
+    return list;
+}
+
+DEFUN("SOLID-VOLUME", solid_volume, 1, 1, "(solid)",
+      "Return the signed volume of SOLID's posed polyhedron, face by face from each face's\n"
+      "centroid c: the sum of det(c, v_i, v_i+1) / 6 (exact for planar faces).")
+{
+    return lisp_make_double(mesh_volume(&solid_of("SOLID-VOLUME", argv[0])->m.mesh));
+}
+
+DEFUN("SOLID-AREA", solid_area, 1, 1, "(solid)",
+      "Return the surface area of SOLID's posed polyhedron: the sum over faces and edges of\n"
+      "|(v_i - c) x (v_i+1 - c)| / 2, c the face centroid.")
+{
+    return lisp_make_double(mesh_area(&solid_of("SOLID-AREA", argv[0])->m.mesh));
+}
+
+DEFUN("SOLID-CENTROID", solid_centroid, 1, 1, "(solid)",
+      "Return the centroid (x y z) of the region SOLID encloses (the vertex mean for a solid\n"
+      "of no volume, such as a null solid).")
+{
+    double c[3];
+    mesh_centroid(&solid_of("SOLID-CENTROID", argv[0])->m.mesh, c);
+    return bind_make_point(c);
+}
+
+DEFUN("SOLID-BOUNDS", solid_bounds, 1, 1, "(solid)",
+      "Return the corners ((xmin ymin zmin) (xmax ymax zmax)) of SOLID's bounding box.")
+{
+    double lo[3], hi[3];
+    mesh_bounds(&solid_of("SOLID-BOUNDS", argv[0])->m.mesh, lo, hi);
+    V a = NIL, b = NIL;
+    GC_PROTECT2(a, b);
+    a = bind_make_point(lo);
+    b = bind_make_point(hi);
+    V r = lisp_list(2, a, b);
+    GC_UNPROTECT(2);
+    return r;
+}
+
+DEFUN("FACES-NEAR", faces_near, 3, 3, "(solid point radius)",
+      "Return the indices of SOLID's faces that come within RADIUS of POINT, ascending.")
+{
+    const Mesh *m = &solid_of("FACES-NEAR", argv[0])->m.mesh;
+    double p[3];
+    bind_point("FACES-NEAR", "POINT", argv[1], p);
+    double r = bind_real("FACES-NEAR", "RADIUS", argv[2]);
+    if (r < 0) lisp_error("GEOMETRY-ERROR", "FACES-NEAR: RADIUS must not be negative");
+    int *faces = NULL, n = 0;
+    BIND_CHECK("FACES-NEAR", mesh_faces_near(m, p, r, &faces, &n));
+    V list = NIL;
+    GC_PROTECT(list);
+    for (int i = n - 1; i >= 0; i--) list = lisp_cons(MAKE_FIXNUM(faces[i]), list);
+    GC_UNPROTECT(1);
+    free(faces);
+    return list;
+}
+
+DEFUN("NEAREST-VERTEX", nearest_vertex, 2, 2, "(solid point)",
+      "Return the index of SOLID's vertex nearest POINT (the lowest index on a tie).")
+{
+    const Mesh *m = &solid_of("NEAREST-VERTEX", argv[0])->m.mesh;
+    double p[3];
+    bind_point("NEAREST-VERTEX", "POINT", argv[1], p);
+    int v = mesh_nearest_vertex(m, p);
+    return v < 0 ? NIL : MAKE_FIXNUM(v);
+}
+
+void init_bind_solid(void)
+{
+    REGISTER(skin);
+    REGISTER(null_solid);
+    REGISTER(glue);
+    REGISTER(connection);
+    REGISTER(rename_face);
+    REGISTER(subdivide);
+    bind_define_special("*MAX-FACES*", MAKE_FIXNUM(20000000),
+                        "The largest face count SUBDIVIDE will make; more is a storage-condition.");
+    REGISTER(solid_parts);
+    REGISTER(solid_joints);
+    REGISTER(solid_face_names);
+    REGISTER(solid_vertex_count);
+    REGISTER(solid_face_count);
+    REGISTER(solid_edge_count);
+    REGISTER(solid_euler);
+    REGISTER(solid_vertices);
+    REGISTER(solid_faces);
+    REGISTER(solid_volume);
+    REGISTER(solid_area);
+    REGISTER(solid_centroid);
+    REGISTER(solid_bounds);
+    REGISTER(faces_near);
+    REGISTER(nearest_vertex);
+}

@@ -1,0 +1,171 @@
+/* bind_types — the Lisp object types PLATE and SOLID: each wraps the kernel struct it owns,
+ * prints itself, and frees the kernel memory when the collector frees the object. */
+#include "bind/bind_types.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+static void plate_print(V obj, StrBuf *out)
+{
+    const Plate *p = OPAQUE_DATA(obj);
+    sb_printf(out, "#<plate %d%s center ", p->n, p->control ? " control" : "");
+    V c = bind_make_point(p->center);
+    lisp_print_to(out, c, 1);
+    sb_putc(out, '>');
+}
+
+static void plate_free_data(void *data)
+{
+    plate_free(data);
+    free(data);
+}
+
+const OpaqueType plate_type = { "PLATE", plate_print, NULL, plate_free_data };
+
+static void solid_print(V obj, StrBuf *out)
+{
+    const SolidObj *s = OPAQUE_DATA(obj);
+    sb_printf(out, "#<solid %s parts:%d faces:%d>", s->name, s->m.nparts, s->m.mesh.nf);
+}
+
+static void solid_mark(void *data)
+{
+    SolidObj *s = data;
+    lisp_mark(s->muscles);
+}
+
+static void solid_free_data(void *data)
+{
+    SolidObj *s = data;
+    model_free(&s->m);
+    free(s->name);
+    free(s->level_given);
+    lbs_weights_free(&s->lbs);
+    free(s);
+}
+
+const OpaqueType solid_type = { "SOLID", solid_print, solid_mark, solid_free_data };
+
+Plate *bind_plate_arg(const char *fn, const char *arg, V v)
+{
+    if (!IS_OPAQUE_OF(v, &plate_type)) lisp_type_error(fn, arg, v, "PLATE");
+    return OPAQUE_DATA(v);
+}
+
+SolidObj *bind_solid_arg(const char *fn, const char *arg, V v)
+{
+    if (!IS_OPAQUE_OF(v, &solid_type)) lisp_type_error(fn, arg, v, "SOLID");
+    return OPAQUE_DATA(v);
+}
+
+V bind_wrap_plate(Plate *p)
+{
+    Plate *box = malloc(sizeof *box);
+    if (!box) {
+        plate_free(p);
+        lisp_error("STORAGE-CONDITION", "out of memory for a plate");
+    }
+    *box = *p;
+    return lisp_make_opaque(&plate_type, box);
+}
+
+V bind_wrap_solid(Model *m, const char *name, V muscles)
+{
+    SolidObj *s = calloc(1, sizeof *s);
+    char *nm = strdup(name ? name : "solid");
+    if (!s || !nm) {
+        free(s); free(nm);
+        model_free(m);
+        lisp_error("STORAGE-CONDITION", "out of memory for a solid");
+    }
+    s->m = *m;
+    s->name = nm;
+    if (m->njoints > 0) {
+        s->level_given = calloc((size_t)m->njoints, 1);
+        if (!s->level_given) {
+            free(s); free(nm);
+            model_free(m);
+            lisp_error("STORAGE-CONDITION", "out of memory for a solid");
+        }
+    }
+    s->muscles = muscles;
+    GC_PROTECT(muscles);
+    V obj = lisp_make_opaque(&solid_type, s);
+    GC_UNPROTECT(1);
+    return obj;
+}
+
+V bind_special(const char *name)
+{
+    V sym = lisp_intern(name);
+    return SYM(sym)->value;
+}
+
+void bind_define_special(const char *name, V value, const char *doc)
+{
+    V sym = lisp_intern(name);
+    SYM(sym)->h.flags |= SYM_SPECIAL;
+    if (SYM(sym)->value == UNBOUND) SYM(sym)->value = value;
+    if (doc) SYM(sym)->doc_var = lisp_make_cstring(doc);
+}
+
+V bind_wrap_solid_like(Model *m, const SolidObj *like)
+{
+    V muscles = like->muscles;
+    V r = bind_wrap_solid(m, like->name, muscles);
+    SolidObj *s = OPAQUE_DATA(r);
+    if (s->level_given && like->level_given && m->njoints == like->m.njoints)
+        memcpy(s->level_given, like->level_given, (size_t)m->njoints);
+    return r;
+}
+
+int bind_joint_arg(const char *fn, const SolidObj *s, V v)
+{
+    if (IS_FIXNUM(v)) {
+        intptr_t j = FIXNUM_VAL(v);
+        if (j < 0 || j >= s->m.njoints)
+            lisp_error("GEOMETRY-ERROR", "%s: %s has no joint %ld", fn, s->name, (long)j);
+        return (int)j;
+    }
+    const char *name = lisp_designator_name(v);
+    if (!name || NILP(v)) lisp_type_error(fn, "JOINT", v, "joint name (STRING or SYMBOL)");
+    for (int j = 0; j < s->m.njoints; j++)
+        if (strcasecmp(s->m.joints[j].name, name) == 0) return j;
+    lisp_error("GEOMETRY-ERROR", "%s: %s has no joint named %s", fn, s->name, name);
+}
+
+static void scratch_print(V obj, StrBuf *out) { (void)obj; sb_puts(out, "#<scratch>"); }
+static void scratch_free(void *data) { free(data); }
+static const OpaqueType scratch_type = { "SCRATCH", scratch_print, NULL, scratch_free };
+
+V bind_scratch(size_t bytes, const char *fn)
+{
+    void *p = calloc(1, bytes ? bytes : 1);
+    if (!p) lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
+    return lisp_make_opaque(&scratch_type, p);
+}
+
+void *bind_scratch_ptr(V scratch) { return OPAQUE_DATA(scratch); }
+
+void *bind_scratch_take(V scratch)
+{
+    void *p = OPAQUE_DATA(scratch);
+    ((Opaque *)scratch)->data = NULL;
+    return p;
+}
+
+static void model_scratch_free(void *data)
+{
+    if (!data) return;
+    model_free(data);
+    free(data);
+}
+static const OpaqueType model_scratch_type = { "SCRATCH", scratch_print, NULL, model_scratch_free };
+
+V bind_model_scratch(const char *fn)
+{
+    Model *m = calloc(1, sizeof *m);
+    if (!m) lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
+    return lisp_make_opaque(&model_scratch_type, m);
+}

@@ -1,0 +1,48 @@
+/* bind_types.h — the PLATE and SOLID object types of the Lisp interface. */
+#ifndef DESSIN_BIND_TYPES_H
+#define DESSIN_BIND_TYPES_H
+
+#include "bind/bind.h"
+#include "geom/plate.h"
+#include "geom/pose.h"
+
+/* A solid: the kernel model plus what only Lisp knows — its name and the muscle function of
+ * each joint (a vector of function designators or NIL, one per joint; joint.muscle indexes
+ * it) — and the LBS weights once computed. */
+typedef struct SolidObj {
+    Model m;
+    char *name;
+    V muscles;
+    unsigned char *level_given;  /* per joint: 1 if :volume-level was given, else
+                                    the joint follows *volume-level* when posed */
+    LbsWeights lbs;              /* skin-weights, once computed (lbs.nv == 0 before) */
+    int lbs_posed;               /* 1 while the current pose was made by :method :lbs */
+} SolidObj;
+
+extern const OpaqueType plate_type, solid_type;
+
+Plate *bind_plate_arg(const char *fn, const char *arg, V v);
+SolidObj *bind_solid_arg(const char *fn, const char *arg, V v);
+/* Wrap kernel structs in new Lisp objects; the object takes ownership (the struct is
+ * moved, not copied). */
+V bind_wrap_plate(Plate *p);
+V bind_wrap_solid(Model *m, const char *name, V muscles);
+/* A new solid object for model m that keeps LIKE's name, muscles and volume-level flags
+ * (m has LIKE's joints, in the same order). */
+V bind_wrap_solid_like(Model *m, const SolidObj *like);
+/* The index of the joint named by v (a string or symbol, without regard to case, or an
+ * index), or a geometry-error naming fn. */
+int bind_joint_arg(const char *fn, const SolidObj *s, V v);
+/* A malloc'd buffer owned by a Lisp object, so that a Lisp error between its allocation
+ * and its release does not leak it: the collector frees it with the object. Keep the
+ * object rooted while using the buffer; bind_scratch_take detaches the buffer. */
+V bind_scratch(size_t bytes, const char *fn);
+void *bind_scratch_ptr(V scratch);
+void *bind_scratch_take(V scratch);
+/* A scratch object holding a zeroed Model, freed with model_free. */
+V bind_model_scratch(const char *fn);
+/* The value of a special variable the binding defines (*max-faces*, *volume-level*). */
+V bind_special(const char *name);
+void bind_define_special(const char *name, V value, const char *doc);
+
+#endif

@@ -1,0 +1,65 @@
+;;; Pictures from Lisp (SPEC 5.6): render, write-svg, pick, and their bad arguments.
+;;; Pixel-level checks of the rasterizer are in the C unit tests; these check the binding.
+
+(defun tmp (name) (format nil "/tmp/dessin-render-~a-~a" (get-internal-real-time) name))
+
+(defun square (z)
+  (plate (list (list 0 0 z) (list 1 0 z) (list 1 1 z) (list 0 1 z))))
+
+(defun cube () (skin (list (square 0) (square 1)) :name "cube"))
+
+(defun first-line (path)
+  (with-open-file (f path) (read-line f nil "")))
+
+(deftest render-writes-a-png ()
+  (let ((path (tmp "cube.png")))
+    (is-equal path (render (cube) path :width 64 :height 48))
+    (is (probe-file path))
+    ;; the PNG signature: \211 P N G \r \n
+    (is (search "PNG" (first-line path)))))
+
+(deftest render-writes-a-ppm-by-extension ()
+  (let ((path (tmp "cube.ppm")))
+    (render (cube) path :width 32 :height 16 :samples 1)
+    (is-equal "P6" (first-line path))))
+
+(deftest render-options ()
+  (let ((c (cube)))
+    (is (render c (tmp "a.png") :width 40 :height 40 :view :three-quarter :shading :flat
+                :color '(0.8 0.2 0.2) :background '(1 1 1) :wireframe t :samples 1))
+    (is (render (subdivide c 2) (tmp "b.png") :width 40 :height 40 :overlay c :azimuth 30
+                :elevation 20 :fov 0))
+    (is (render c (tmp "c.png") :width 40 :height 40 :color (lambda (name) (declare (ignore name)) '(0 0 1))))
+    (is (render c (tmp "d.png") :width 40 :height 40 :color :parts))))
+
+(deftest render-bad-arguments-write-nothing ()
+  (let ((path (tmp "bad.png")))
+    (signals type-error (render (cube) path :width 0))
+    (signals type-error (render (cube) path :width 16385))
+    (signals error (render (cube) path :view :sideways))
+    (signals type-error (render (cube) path :color '(2 0 0)))
+    (signals program-error (render (cube) path :colour '(1 0 0)))
+    (signals type-error (render 5 path))
+    (is (not (probe-file path)))
+    (signals file-error (render (cube) "/nonexistent-folder/x.png" :width 8 :height 8))))
+
+(deftest svg-is-written ()
+  (let ((path (tmp "cube.svg")))
+    (write-svg (cube) path :view :three-quarter :hidden t)
+    (is (search "<svg" (with-open-file (f path)
+                         (let ((a (read-line f nil ""))) (concatenate 'string a (read-line f nil ""))))))))
+
+(deftest pick-finds-the-vertex-drawn-there ()
+  ;; seen from the front (from +y), with orthographic projection, the cube fills the
+  ;; middle; the picture's top-left corner region shows the cube's top front-left
+  ;; ... so pick at the centre of the picture gives a front vertex or nothing
+  (let* ((c (cube))
+         (v (pick c 0 0 :width 100 :height 100 :fov 0)))
+    (is (or (null v) (integerp v))))
+  (let* ((c (cube))
+         (all (loop for x from 0 below 100 by 5
+                    append (loop for y from 0 below 100 by 5
+                                 for v = (pick c x y :width 100 :height 100 :view :three-quarter)
+                                 when v collect v))))
+    ;; from three-quarters above, seven of the cube's eight corners are visible
+    (is-equal 7 (length (remove-duplicates all)))))
