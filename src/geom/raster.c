@@ -5,6 +5,7 @@
  * stays bounded at any size, and each band goes straight to the file. */
 #include "geom/raster.h"
 #include "geom/png.h"
+#include "geom/vec3.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -349,10 +350,14 @@ static int triangulate_faces(Scene *s)
             const double *a = m->xyz + 3 * fv[0], *b = m->xyz + 3 * fv[1];
             const double *c = m->xyz + 3 * fv[2], *d = m->xyz + 3 * fv[3];
             double ab[3], ac[3], ad[3], n1[3], n2[3];
-            for (int k = 0; k < 3; k++) { ab[k] = (b[k] - a[k]) * sc; ac[k] = (c[k] - a[k]) * sc; ad[k] = (d[k] - a[k]) * sc; }
-            n1[0] = ab[1] * ac[2] - ab[2] * ac[1]; n1[1] = ab[2] * ac[0] - ab[0] * ac[2]; n1[2] = ab[0] * ac[1] - ab[1] * ac[0];
-            n2[0] = ac[1] * ad[2] - ac[2] * ad[1]; n2[1] = ac[2] * ad[0] - ac[0] * ad[2]; n2[2] = ac[0] * ad[1] - ac[1] * ad[0];
-            if (n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2] < 0) {
+            for (int k = 0; k < 3; k++) {
+                ab[k] = (b[k] - a[k]) * sc;
+                ac[k] = (c[k] - a[k]) * sc;
+                ad[k] = (d[k] - a[k]) * sc;
+            }
+            v3_cross(n1, ab, ac);
+            v3_cross(n2, ac, ad);
+            if (v3_dot(n1, n2) < 0) {
                 fan = 0;
                 e = tri_push(&l, fv[1], fv[2], fv[3]);
                 if (!e) e = tri_push(&l, fv[1], fv[3], fv[0]);
