@@ -64,8 +64,14 @@ static MuscleEffect *muscle_effects(const char *fn, SolidObj *s, const double *a
             V args[2] = { lisp_keyword(axis_names[a]), NIL };
             GC_PROTECT2(args[0], args[1]);
             args[1] = lisp_make_double(deg);
-            V plist = lisp_funcall(muscle, 2, args);
+            V plist = NIL, cond = NIL;
             GC_PROTECT(plist);
+            if (lisp_funcall_catching(muscle, 2, args, &plist, &cond)) {
+                GC_PROTECT(cond);
+                V msg = lisp_condition_message(cond);
+                lisp_error(lisp_condition_type_name(cond), "%s: the muscle function of joint %s: %s",
+                           fn, s->m.joints[j].name, STR(msg)->data);
+            }
             MuscleEffect one;
             read_muscle_plist(fn, s->m.joints[j].name, plist, &one);
             GC_UNPROTECT(3);

@@ -232,6 +232,12 @@ V lisp_eval(V form);
 V lisp_funcall(V fn, int argc, V *argv);   /* fn: function object or symbol */
 V lisp_funcall1(V fn, V a);
 V lisp_funcall2(V fn, V a, V b);
+/* lisp_funcall that catches any error: returns 0 with the value in *result, or 1 with the
+ * condition in *condition (the stacks restored as they were). For C code that must add
+ * context to an error raised by user code it calls (e.g. the joint of a muscle function). */
+int lisp_funcall_catching(V fn, int argc, V *argv, V *result, V *condition);
+/* The name of a condition's type, e.g. "TYPE-ERROR". */
+const char *lisp_condition_type_name(V condition);
 int lisp_eql(V a, V b);
 int lisp_equal(V a, V b);
 int lisp_equalp(V a, V b);
