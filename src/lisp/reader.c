@@ -725,6 +725,18 @@ static int read_dispatch(Reader *r, V *out, int line, int col)
     case '|':
         skip_block_comment(r, line, col);
         return R_NONE;
+    case ':': {   /* #:NAME, an uninterned symbol, as the printer writes gensyms */
+        int c2 = getch(r);
+        if (c2 == EOF) read_eof_in(r, line, col, "a #: symbol");
+        TokenInfo ti;
+        read_token(r, c2, line, col, &ti);
+        if (ti.colons) read_error_at(r, line, col, "a #: symbol cannot have a package prefix");
+        V name = lisp_make_string(tok, tok_len);
+        V sym = lisp_make_symbol(name);
+        SYM(sym)->h.flags |= SYM_UNINTERNED;
+        *out = sym;
+        return R_OBJ;
+    }
     case 'x': case 'X': *out = read_radix(r, 16, line, col); return R_OBJ;
     case 'o': case 'O': *out = read_radix(r, 8, line, col); return R_OBJ;
     case 'b': case 'B': *out = read_radix(r, 2, line, col); return R_OBJ;

@@ -1,0 +1,5 @@
+(print (read-from-string "#:foo"))
+(print (eq (read-from-string "#:foo") (read-from-string "#:foo")))
+(print (symbol-name (read-from-string "#:|Bar|")))
+(print (symbolp (read-from-string "#:x")))
+(print (eq (read-from-string "#:car") 'car))
