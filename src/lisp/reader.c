@@ -503,7 +503,16 @@ static V read_list_body(Reader *r, int line, int col, int dots_ok)
         if (k == R_CLOSE) break;
         if (k == R_DOT) {
             if (!dots_ok || NILP(head)) read_error_at(r, il, ic, "dot context error");
-            item = read_object(r, line, col, "a list");
+            for (;;) {
+                skip_whitespace_and_comments(r);
+                int tl = r->src->line, tc = r->src->col;
+                int k1 = read_item(r, &item);
+                if (k1 == R_OBJ) break;
+                if (k1 == R_NONE) continue;
+                if (k1 == R_EOF) read_eof_in(r, line, col, "a list");
+                read_error_at(r, tl, tc, k1 == R_CLOSE ? "nothing after the dot in a list"
+                                                       : "two dots in a list");
+            }
             CDR(tail) = item;
             for (;;) {
                 V extra = NIL;

@@ -1,0 +1,6 @@
+(print (handler-case (read-from-string "(a .)") (reader-error () 'reader-error)))
+(print (handler-case (read-from-string "(a . . b)") (reader-error () 'reader-error)))
+(print (handler-case (read-from-string ".") (reader-error () 'reader-error)))
+(print (handler-case (read-from-string "(a . b . c)") (reader-error () 'reader-error)))
+(print (read-from-string "(a .b)"))
+(print (read-from-string "(a . .5)"))
