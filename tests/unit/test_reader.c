@@ -7,6 +7,7 @@
 #include "check.h"
 #include "lisp/core.h"
 #include "lisp/numbers.h"
+#include "lisp/printer.h"
 #include "lisp/reader.h"
 
 /* Read every form of text; returns forms read, or -1 after a Lisp error (kind in *err). */
@@ -103,6 +104,20 @@ static void test_deep_nesting(void)
     CHECK_STR("deep nesting is a reader-error", err, "READER-ERROR");
     free(s);
     CHECK_INT("20 levels read", 1, read_all("((((((((((((((((((((x))))))))))))))))))))", 41, 0, NULL, NULL, 0));
+}
+
+static void test_deep_printing(void)
+{
+    V x = NIL;
+    GC_PROTECT(x);
+    for (int i = 0; i < 100000; i++) x = lisp_cons(x, NIL);
+    StrBuf b;
+    sb_init(&b);
+    lisp_print_to(&b, x, 1);
+    CHECK("a list nested 100000 deep prints, cut at the depth limit",
+          b.len > 2 * PRINT_DEPTH_LIMIT && b.len < 3 * PRINT_DEPTH_LIMIT && strstr(b.data, "(...)"));
+    sb_free(&b);
+    GC_UNPROTECT(1);
 }
 
 static void test_incomplete(void)
@@ -233,6 +248,7 @@ int main(int argc, char **argv)
     lisp_init(argc, argv);
     test_fuzz();
     test_deep_nesting();
+    test_deep_printing();
     test_incomplete();
     test_locations();
     test_numbers();
