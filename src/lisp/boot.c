@@ -8,8 +8,6 @@
 #endif
 
 static const char prelude[] =
-"(defun endp (list) \"True if LIST is empty; an error if it is not a list.\"\n"
-"  (if (listp list) (null list) (error 'type-error :datum list :expected-type 'list)))\n"
 ";; control\n"
 "(defmacro when (test &body body) \"Evaluate BODY if TEST is true.\" `(if ,test (progn ,@body) nil))\n"
 "(defmacro unless (test &body body) \"Evaluate BODY if TEST is false.\" `(if ,test nil (progn ,@body)))\n"

@@ -3,6 +3,7 @@
  * them), closures capture flat vectors of boxes. The result is a tree of Nodes, each with
  * its own exec function, run against a frame of the value stack. */
 #include "core.h"
+#include "lisp/numbers.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -64,12 +65,18 @@ _Noreturn static void undefined_function(V name)
     lisp_error("UNDEFINED-FUNCTION", "undefined function %s", STR(s)->data);
 }
 
+_Noreturn static void builtin_count_error(Builtin *b, int argc)
+{
+    char want[64];
+    if (b->max == b->min) snprintf(want, sizeof want, "%d", b->min);
+    else if (b->max < 0) snprintf(want, sizeof want, "at least %d", b->min);
+    else snprintf(want, sizeof want, "%d to %d", b->min, b->max);
+    lisp_error("PROGRAM-ERROR", "%s: wrong number of arguments: %d (wants %s)", b->name, argc, want);
+}
+
 static inline V call_builtin(Builtin *b, int argc, V *args)
 {
-    if (argc < b->min || (b->max >= 0 && argc > b->max))
-        lisp_error("PROGRAM-ERROR", "%s: wrong number of arguments: %d (expected %s%d%s)",
-                   b->name, argc, b->max == b->min ? "" : "at least ", b->min,
-                   b->max > b->min ? (b->max == b->min ? "" : " and at most some") : "");
+    if (argc < b->min || (b->max >= 0 && argc > b->max)) builtin_count_error(b, argc);
     V r = b->fn(argc, args);
     if (!(b->h.flags & BF_MULTIPLE_VALUES)) mv_count = 1;
     return r;
@@ -484,6 +491,107 @@ static V x_callf(Node *n, V *fp)
     V r = call_on_stack(*base, argc, args);
     vs_sp = base;
     return r;
+}
+
+
+/* ---- open-coded calls of a few primitives: a[0] symbol, a[1..] arguments, a[last] the
+ * builtin the symbol named at compile time; a redefinition falls back to a real call ---- */
+static V fallback_call(Node *n, int argc, V *vals)
+{
+    V *base = vs_sp;
+    VS_NEED(argc + 2);
+    *vs_sp++ = NIL;
+    V *args = vs_sp;
+    for (int i = 0; i < argc; i++) *vs_sp++ = vals[i];
+    V fn = SYM(n->a[0])->function;
+    if (fn == UNBOUND || (SYM(n->a[0])->h.flags & SYM_MACRO)) undefined_function(n->a[0]);
+    V r = call_on_stack(fn, argc, args);
+    vs_sp = base;
+    return r;
+}
+
+#define OPEN2(cname, expr) \
+    static V cname(Node *n, V *fp) \
+    { \
+        V a = EXEC(n->a[1], fp); \
+        *vs_sp++ = a; \
+        V b = EXEC(n->a[2], fp); \
+        vs_sp--; \
+        mv_count = 1; \
+        if (SYM(n->a[0])->function != n->a[3]) { V v[2] = { a, b }; return fallback_call(n, 2, v); } \
+        return (expr); \
+    }
+#define OPEN1(cname, expr) \
+    static V cname(Node *n, V *fp) \
+    { \
+        V a = EXEC(n->a[1], fp); \
+        mv_count = 1; \
+        if (SYM(n->a[0])->function != n->a[2]) return fallback_call(n, 1, &a); \
+        return (expr); \
+    }
+static inline V car_checked(V a)
+{
+    if (IS_CONS(a)) return CAR(a);
+    if (NILP(a)) return NIL;
+    lisp_type_error("CAR", "LIST", a, "LIST");
+}
+static inline V cdr_checked(V a)
+{
+    if (IS_CONS(a)) return CDR(a);
+    if (NILP(a)) return NIL;
+    lisp_type_error("CDR", "LIST", a, "LIST");
+}
+static inline V endp_checked(V a)
+{
+    if (IS_CONS(a)) return NIL;
+    if (NILP(a)) return T;
+    lisp_type_error("ENDP", "LIST", a, "LIST");
+}
+OPEN2(x_add2, num_add_fast(a, b))
+OPEN2(x_sub2, num_sub_fast(a, b))
+OPEN2(x_mul2, num_mul_fast(a, b))
+OPEN2(x_lt2, BOOL(num_lt_fast(a, b)))
+OPEN2(x_gt2, BOOL(num_lt_fast(b, a)))
+OPEN2(x_le2, BOOL(!num_lt_fast(b, a)))
+OPEN2(x_ge2, BOOL(!num_lt_fast(a, b)))
+OPEN2(x_numeq2, BOOL(num_eq_fast(a, b)))
+OPEN2(x_eq2, BOOL(a == b))
+OPEN2(x_eql2, BOOL(lisp_eql(a, b)))
+OPEN2(x_cons2, lisp_cons(a, b))
+OPEN1(x_add1, num_add_fast(a, MAKE_FIXNUM(1)))
+OPEN1(x_sub1, num_sub_fast(a, MAKE_FIXNUM(1)))
+OPEN1(x_car, car_checked(a))
+OPEN1(x_cdr, cdr_checked(a))
+OPEN1(x_null, BOOL(NILP(a)))
+OPEN1(x_endp, endp_checked(a))
+OPEN1(x_zerop, IS_FIXNUM(a) ? BOOL(a == MAKE_FIXNUM(0)) : fallback_call(n, 1, &a))
+
+typedef struct { const char *name; int argc; ExecFn fn; } OpenCoded;
+static const OpenCoded open_coded[] = {
+    { "+", 2, x_add2 }, { "-", 2, x_sub2 }, { "*", 2, x_mul2 }, { "<", 2, x_lt2 },
+    { ">", 2, x_gt2 }, { "<=", 2, x_le2 }, { ">=", 2, x_ge2 }, { "=", 2, x_numeq2 },
+    { "EQ", 2, x_eq2 }, { "EQL", 2, x_eql2 }, { "CONS", 2, x_cons2 },
+    { "1+", 1, x_add1 }, { "1-", 1, x_sub1 }, { "CAR", 1, x_car }, { "CDR", 1, x_cdr },
+    { "FIRST", 1, x_car }, { "REST", 1, x_cdr }, { "NULL", 1, x_null }, { "NOT", 1, x_null },
+    { "ENDP", 1, x_endp }, { "ZEROP", 1, x_zerop },
+};
+
+/* the open-coded node for (op args...), or 0 */
+static V open_code(V op, int argc)
+{
+    V fn = SYM(op)->function;
+    if (!IS_PTR(fn) || OBJ(fn)->type != OT_BUILTIN) return 0;
+    const char *nm = STR(SYM(op)->name)->data;
+    for (size_t i = 0; i < sizeof open_coded / sizeof open_coded[0]; i++) {
+        if (open_coded[i].argc != argc || strcmp(open_coded[i].name, nm)) continue;
+        /* only while the symbol still names the builtin of that name */
+        if (strcmp(((Builtin *)fn)->name, nm)) return 0;
+        Node *n = new_node(open_coded[i].fn, 2 + argc);
+        n->a[0] = op;
+        n->a[1 + argc] = fn;
+        return (V)n;
+    }
+    return 0;
 }
 
 /* (function name) for a global function */
@@ -1741,6 +1849,8 @@ static V compile(V form, Env *env, int mv)
             return compile(expansion, env, mv);
         }
         int argc = (int)lisp_list_length(CDR(form));
+        V oc = argc <= 2 ? open_code(op, argc) : 0;
+        if (oc) return compile_args(NODE(oc), 1, CDR(form), env);
         Node *n = new_node(x_callg, 1 + argc);
         n->a[0] = op;
         return compile_args(n, 1, CDR(form), env);

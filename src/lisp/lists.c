@@ -307,6 +307,11 @@ DEFUN("IDENTITY", identity, 1, 1, "(object)", "Return OBJECT.") { return argv[0]
 /* ---- predicates ---- */
 DEFUN("NULL", null, 1, 1, "(object)", "True if OBJECT is NIL.") { return BOOL(NILP(argv[0])); }
 DEFUN("NOT", not, 1, 1, "(object)", "True if OBJECT is NIL.") { return BOOL(NILP(argv[0])); }
+DEFUN("ENDP", endp, 1, 1, "(list)", "True if LIST is empty; an error if it is not a list.")
+{
+    if (!NILP(argv[0]) && !IS_CONS(argv[0])) lisp_type_error("ENDP", "LIST", argv[0], "LIST");
+    return BOOL(NILP(argv[0]));
+}
 DEFUN("ATOM", atom, 1, 1, "(object)", "True if OBJECT is not a cons.") { return BOOL(!IS_CONS(argv[0])); }
 DEFUN("CONSP", consp, 1, 1, "(object)", "True if OBJECT is a cons.") { return BOOL(IS_CONS(argv[0])); }
 DEFUN("LISTP", listp, 1, 1, "(object)", "True if OBJECT is a cons or NIL.") { return BOOL(IS_CONS(argv[0]) || NILP(argv[0])); }
@@ -371,7 +376,7 @@ void init_lists(void)
     REGISTER(butlast); REGISTER(copy_list); REGISTER(copy_tree);
     REGISTER(mapcar); REGISTER(mapc); REGISTER(mapcan); REGISTER(maplist); REGISTER(mapl);
     REGISTER(funcall); REGISTER(apply); REGISTER(identity);
-    REGISTER(null); REGISTER(not); REGISTER(atom); REGISTER(consp); REGISTER(listp);
+    REGISTER(null); REGISTER(not); REGISTER(endp); REGISTER(atom); REGISTER(consp); REGISTER(listp);
     REGISTER(symbolp); REGISTER(stringp); REGISTER(characterp); REGISTER(functionp);
     REGISTER(vectorp); REGISTER(keywordp); REGISTER(eq); REGISTER(eql); REGISTER(equal);
     REGISTER(equalp); REGISTER(rplaca); REGISTER(rplacd);
