@@ -1,0 +1,5 @@
+(print (list (char "abc" 0) (char "abc" 2) (schar "xyz" 1)))
+(let ((s (make-string 3 :initial-element #\a)))
+  (setf (char s 1) #\b)
+  (print s))
+(terpri)

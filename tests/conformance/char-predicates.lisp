@@ -1,0 +1,5 @@
+(print (list (alpha-char-p #\a) (alpha-char-p #\1) (alpha-char-p #\Space)))
+(print (list (upper-case-p #\A) (upper-case-p #\a) (upper-case-p #\1)))
+(print (list (lower-case-p #\a) (lower-case-p #\A) (lower-case-p #\1)))
+(print (list (alphanumericp #\_) (alphanumericp #\9) (graphic-char-p #\a) (graphic-char-p #\Newline)))
+(terpri)

@@ -1,0 +1,8 @@
+(print (coerce 1/2 'double-float))
+(print (coerce 3 'double-float))
+(print (coerce 2.5 'double-float))
+(print (coerce 7 t))
+(print (coerce "a" 'character))
+(print (coerce 'x 'character))
+(print (funcall (coerce 'car 'function) '(1 2)))
+(terpri)

@@ -1,0 +1,5 @@
+(let* ((l '(1 2 3)) (v (coerce l 'vector)) (l2 (coerce v 'list)))
+  (print (list v l2 (equal l l2))))
+(print (coerce (coerce "hello" 'list) 'string))
+(print (coerce (list #\a #\b) 'simple-string))
+(terpri)

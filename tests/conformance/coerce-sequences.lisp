@@ -1,0 +1,8 @@
+(print (coerce '(#\a #\b) 'string))
+(print (coerce "abc" 'list))
+(print (coerce '(1 2) 'vector))
+(print (coerce #(1 2) 'list))
+(print (coerce "ab" 'vector))
+(print (coerce #(#\x #\y) 'string))
+(print (coerce nil 'string))
+(terpri)

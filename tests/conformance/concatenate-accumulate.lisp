@@ -1,0 +1,5 @@
+(let ((s ""))
+  (dotimes (i 5) (setq s (concatenate 'string s (princ-to-string i) "-")))
+  (print s)
+  (print (length s)))
+(terpri)

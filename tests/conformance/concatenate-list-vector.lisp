@@ -1,0 +1,5 @@
+(print (concatenate 'list "ab" '(1) #(2 3)))
+(print (concatenate 'vector "ab" '(1)))
+(print (concatenate 'list))
+(print (concatenate 'vector '(1 2) '(3)))
+(terpri)

@@ -1,0 +1,5 @@
+(print (concatenate 'string "ab" "cd" "" "e"))
+(print (concatenate 'string "ab" '(#\c) #(#\d)))
+(print (concatenate 'string))
+(print (concatenate 'simple-string "a" "b"))
+(terpri)

@@ -1,0 +1,6 @@
+(defun parse-digits (s radix)
+  (let ((n 0))
+    (dotimes (i (length s) n)
+      (setq n (+ (* n radix) (digit-char-p (char s i) radix))))))
+(print (list (parse-digits "1234" 10) (parse-digits "ff" 16) (parse-digits "777" 8) (parse-digits "zz" 36)))
+(terpri)

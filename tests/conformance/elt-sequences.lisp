@@ -1,0 +1,7 @@
+(print (list (elt '(a b c) 1) (elt #(a b c) 2) (elt "abc" 0)))
+(let ((l (list 1 2 3)) (v (vector 1 2 3)) (s (make-string 2 :initial-element #\a)))
+  (setf (elt l 0) 'x)
+  (setf (elt v 2) 'y)
+  (setf (elt s 1) #\b)
+  (print (list l v s)))
+(terpri)

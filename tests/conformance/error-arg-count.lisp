@@ -1,0 +1,5 @@
+(print (handler-case (apply #'char-code nil) (program-error () 'program-error)))
+(print (handler-case (apply #'string-trim '(" ")) (program-error () 'program-error)))
+(print (handler-case (apply #'char '("a" 0 1)) (program-error () 'program-error)))
+(print (handler-case (apply #'string-upcase '("a" :start)) (program-error () 'program-error)))
+(terpri)

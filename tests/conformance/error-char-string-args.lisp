@@ -1,0 +1,7 @@
+(print (handler-case (string-trim 5 "abc") (type-error () 'type-error)))
+(print (handler-case (string-capitalize 1.5) (type-error () 'type-error)))
+(print (handler-case (make-string 'a) (type-error () 'type-error)))
+(print (handler-case (char-downcase "A") (type-error () 'type-error)))
+(print (handler-case (digit-char-p 5) (type-error () 'type-error)))
+(print (handler-case (upper-case-p nil) (type-error () 'type-error)))
+(terpri)

@@ -1,0 +1,7 @@
+(print (handler-case (char-code 5) (type-error () 'type-error)))
+(print (handler-case (code-char -1) (type-error () 'type-error)))
+(print (handler-case (char= #\a "a") (type-error () 'type-error)))
+(print (handler-case (alpha-char-p "a") (type-error () 'type-error)))
+(print (handler-case (char-upcase 'a) (type-error () 'type-error)))
+(print (handler-case (digit-char-p #\1 99) (type-error () 'type-error)))
+(terpri)

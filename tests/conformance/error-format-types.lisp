@@ -1,0 +1,7 @@
+(defvar *c1* "~{~a~}")
+(defvar *c2* "~d ~d")
+(print (handler-case (format nil *c1* '(1 . 2)) (type-error () 'type-error)))
+(print (handler-case (format nil *c2* 1) (error () 'error)))
+(print (handler-case (format nil "~:[a~;b~]") (error () 'error)))
+(print (handler-case (format nil 'foo) (type-error () 'type-error)))
+(terpri)

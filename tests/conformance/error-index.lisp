@@ -1,0 +1,7 @@
+(print (handler-case (char "abc" 3) (type-error () 'type-error)))
+(print (handler-case (aref #(1 2 3) 3) (type-error () 'type-error)))
+(print (handler-case (aref '(1 2) 0) (type-error () 'type-error)))
+(print (handler-case (elt '(a b c) 3) (type-error () 'type-error)))
+(print (handler-case (elt #(a b) -1) (type-error () 'type-error)))
+(print (handler-case (elt 5 0) (type-error () 'type-error)))
+(terpri)

@@ -1,0 +1,5 @@
+(print (handler-case (make-string -1) (type-error () 'type-error)))
+(print (handler-case (make-string 2 :initial-element 5) (type-error () 'type-error)))
+(print (handler-case (make-array -1) (type-error () 'type-error)))
+(print (handler-case (make-array 2 :initial-contents '(a b c)) (error () 'error)))
+(terpri)

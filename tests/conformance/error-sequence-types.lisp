@@ -1,0 +1,8 @@
+(print (handler-case (concatenate 'string "ab" '(1)) (type-error () 'type-error)))
+(print (handler-case (concatenate 'list "ab" 5) (type-error () 'type-error)))
+(print (handler-case (coerce '(1 2) 'string) (type-error () 'type-error)))
+(print (handler-case (coerce 5 'list) (type-error () 'type-error)))
+(print (handler-case (coerce 1.5 'integer) (type-error () 'type-error)))
+(print (handler-case (map 'string #'identity '(1 2)) (type-error () 'type-error)))
+(print (handler-case (length 5) (type-error () 'type-error)))
+(terpri)

@@ -1,0 +1,5 @@
+(print (handler-case (string= "abc" "abd" :end1 10) (error () 'error)))
+(print (handler-case (string< "abc" "abd" :start1 2 :end1 1) (error () 'error)))
+(print (handler-case (string-upcase "abc" :end 5) (error () 'error)))
+(print (handler-case (string= "abc" "abc" :start3 1) (program-error () 'program-error)))
+(terpri)

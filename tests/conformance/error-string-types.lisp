@@ -1,0 +1,6 @@
+(print (handler-case (string-upcase 5) (type-error () 'type-error)))
+(print (handler-case (string= 1 "a") (type-error () 'type-error)))
+(print (handler-case (string-trim " " 5) (type-error () 'type-error)))
+(print (handler-case (string 5) (type-error () 'type-error)))
+(print (handler-case (char 'abc 0) (type-error () 'type-error)))
+(terpri)

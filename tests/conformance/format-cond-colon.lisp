@@ -1,0 +1,1 @@
+(format t "~:[no~;yes~] ~:[no~;yes~] ~:[no~;yes~]~%" nil t 0)

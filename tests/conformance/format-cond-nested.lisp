@@ -1,0 +1,2 @@
+(dotimes (i 3)
+  (format t "~[zero~;~:[odd-false~;one-true~]~;two~]~%" i (= i 1)))

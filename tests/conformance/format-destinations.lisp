@@ -1,0 +1,6 @@
+(print (format nil "~a+~a" 1 2))
+(print (format t "to stdout "))
+(print (format *standard-output* "to a stream "))
+(terpri)
+(print (length (format nil "~10a" "")))
+(terpri)

@@ -1,0 +1,8 @@
+(defvar *ctl* "~a ~a")
+(print (handler-case (format nil *ctl* 1) (error () 'error)))
+(print (handler-case (format nil "~{~a~}" 5) (type-error () 'type-error)))
+(print (handler-case (format nil "~[a~;b~]" 'x) (error () 'error)))
+(print (handler-case (format nil (identity 5)) (type-error () 'type-error)))
+(print (handler-case (format 5 "x") (type-error () 'type-error)))
+(print (handler-case (format nil "~c" "a") (error () (quote error))))
+(terpri)

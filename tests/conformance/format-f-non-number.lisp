@@ -1,0 +1,1 @@
+(format t "[~f][~6f]~%" 'foo "ab")

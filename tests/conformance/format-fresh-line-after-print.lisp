@@ -1,0 +1,8 @@
+(princ "abc")
+(format t "~&line~%")
+(prin1 42)
+(terpri)
+(format t "~&next~%")
+(write-string "tail")
+(format t "~&")
+(format t "done~%")

@@ -1,0 +1,5 @@
+(print (format nil "~&x"))
+(print (format nil "a~&b"))
+(print (format nil "a~%~&b"))
+(print (format nil "~3%x~2&y"))
+(terpri)

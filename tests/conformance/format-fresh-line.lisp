@@ -1,0 +1,6 @@
+(format t "~&start~%")
+(format t "~&after newline~%")
+(format t "no newline")
+(format t "~&fresh~%")
+(format t "x~&~&y~%")
+(format t "~2&two~%")

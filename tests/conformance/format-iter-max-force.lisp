@@ -1,0 +1,5 @@
+(format t "~2{~a~}|~%" '(1 2 3 4))
+(format t "~0{~a~}|~%" '(1 2))
+(format t "~{x~:}|~%" nil)
+(format t "~{x~}|~%" nil)
+(format t "~1{~a~:}|~%" '(9 8))

@@ -1,0 +1,5 @@
+(defun items (l) (format nil "~{~a~#[~; and ~:;, ~]~}" l))
+(print (items '(a)))
+(print (items '(a b)))
+(print (items '(a b c)))
+(terpri)

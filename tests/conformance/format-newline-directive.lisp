@@ -1,0 +1,6 @@
+(format t "a~
+              b~:
+   c~@
+     d~%")
+(format t "one ~
+     two~%")

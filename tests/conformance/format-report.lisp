@@ -1,0 +1,5 @@
+(let ((rows '(("arm" 12 0.5) ("leg" 7 12.25) ("torso" 123 3.0))))
+  (format t "~&~10a ~5@a ~8@a~%" "part" "faces" "volume")
+  (dolist (r rows)
+    (format t "~10a ~5d ~8,2f~%" (first r) (second r) (third r)))
+  (format t "~{~a~^, ~}~%" (mapcar #'first rows)))

@@ -1,0 +1,6 @@
+(format t "~a ~* ~a~%" 1 2 3)
+(format t "~a ~2* ~a~%" 1 2 3 4)
+(format t "~a ~:* ~a~%" 1)
+(format t "~a ~a ~2:* ~a ~a~%" 1 2)
+(format t "~a ~a ~a ~1@* ~a~%" 1 2 3)
+(format t "~a ~@* ~a~%" 9)

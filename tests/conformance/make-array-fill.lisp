@@ -1,0 +1,5 @@
+(let ((v (make-array 6)))
+  (dotimes (i 6) (setf (aref v i) (* i i)))
+  (print v)
+  (print (map 'list #'1+ v)))
+(terpri)

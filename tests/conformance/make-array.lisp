@@ -1,0 +1,6 @@
+(print (make-array 3))
+(print (make-array 3 :initial-element 'x))
+(print (make-array '(2) :initial-contents '(a b)))
+(print (make-array 2 :initial-contents "hi"))
+(print (make-array 0))
+(terpri)

@@ -1,0 +1,5 @@
+(print (make-string 3 :initial-element #\z))
+(print (length (make-string 5)))
+(print (char-code (char (make-string 2) 0)))
+(print (make-string 0))
+(terpri)

@@ -1,0 +1,5 @@
+(print (map 'list #'+ '(1 2 3) #(10 20)))
+(print (map 'list #'list "ab" '(1 2 3)))
+(print (map 'list #'char-code "AB"))
+(print (map 'list (lambda (x) (* x x)) #(1 2 3)))
+(terpri)

@@ -1,0 +1,5 @@
+(print (map 'vector #'char-upcase "abc"))
+(print (map 'string #'char-upcase '(#\a #\b)))
+(print (map 'string (lambda (c) (if (char= c #\-) #\_ c)) "a-b-c"))
+(print (map 'vector #'+ '(1 2) '(10 20) '(100 200)))
+(terpri)

@@ -1,0 +1,5 @@
+(print (prin1-to-string "a\"b"))
+(print (princ-to-string "a\"b"))
+(print (list (prin1-to-string #\x) (princ-to-string #\x) (prin1-to-string 'sym) (princ-to-string 1.5)))
+(print (prin1-to-string '(1 "x" #\y)))
+(terpri)

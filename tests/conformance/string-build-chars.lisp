@@ -1,0 +1,5 @@
+(let ((s (make-string 5 :initial-element #\.)))
+  (dotimes (i 5) (when (evenp i) (setf (char s i) (code-char (+ 65 i)))))
+  (print s)
+  (print (string-downcase s)))
+(terpri)

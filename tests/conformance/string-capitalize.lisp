@@ -1,0 +1,3 @@
+(print (string-capitalize "hello WORLD foo-bar 3abc"))
+(print (string-capitalize "x"))
+(terpri)

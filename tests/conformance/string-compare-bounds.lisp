@@ -1,0 +1,6 @@
+(print (string< "xabc" "abd" :start1 1))
+(print (string< "hello world" "hello there" :start1 6 :start2 6))
+(print (string> "aaz" "aay" :end1 3 :end2 3))
+(print (string= "abcdef" "cde" :start1 2 :end1 5))
+(print (string<= "abc" "abcd" :end2 3))
+(terpri)

@@ -1,0 +1,2 @@
+(print (list (string #\a) (string 'foo) (string "bar") (string :key)))
+(terpri)

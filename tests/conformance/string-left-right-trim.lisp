@@ -1,0 +1,5 @@
+(print (string-left-trim " x" "x x ab "))
+(print (string-right-trim " x" "x x ab x "))
+(print (string-left-trim "ab" "ababc"))
+(print (string-right-trim '(#\Space #\Tab) (format nil "end~c ~c" #\Tab #\Tab)))
+(terpri)

@@ -1,0 +1,6 @@
+(print (string-trim " " "  ab c  "))
+(print (string-trim '(#\a #\b) "abxyzba"))
+(print (string-trim " " "   "))
+(print (string-trim "" "abc"))
+(print (string-trim #(#\x) "xxaxx"))
+(terpri)

@@ -1,0 +1,6 @@
+(let ((v (vector 'a 'b 'c 'd)) (acc nil))
+  (dotimes (i (length v)) (push (elt v i) acc))
+  (print acc)
+  (dotimes (i (length v)) (setf (elt v i) i))
+  (print v))
+(terpri)
