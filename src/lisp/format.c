@@ -279,19 +279,28 @@ static V next_arg(const Out *o, const Tok *t, Args *a)
     return a->v[a->pos++];
 }
 
+/* Counts and widths beyond this are refused rather than filling memory. */
+#define PARAM_LIMIT 100000000
+
+static intptr_t param_checked(const Out *o, const Tok *t, intptr_t v)
+{
+    if (v > PARAM_LIMIT || v < -PARAM_LIMIT) ctl_error(o->c, t->pos, "a parameter is too large");
+    return v;
+}
+
 /* Parameter i of t as an integer (def when absent). */
 static intptr_t param_int(const Out *o, const Tok *t, Args *a, int i, intptr_t def)
 {
     if (i >= t->np) return def;
     const Param *p = &t->p[i];
     switch (p->kind) {
-    case PK_INT: return p->n;
+    case PK_INT: return param_checked(o, t, p->n);
     case PK_CHAR: return p->n;
     case PK_COUNT: return a->n - a->pos;
     case PK_ARG: {
         V v = next_arg(o, t, a);
         if (NILP(v)) return def;
-        if (IS_FIXNUM(v)) return FIXNUM_VAL(v);
+        if (IS_FIXNUM(v)) return param_checked(o, t, FIXNUM_VAL(v));
         if (IS_CHAR(v)) return CHAR_VAL(v);
         lisp_type_error("FORMAT", "V parameter", v, "INTEGER");
     }
@@ -309,7 +318,7 @@ static intptr_t param_opt(const Out *o, const Tok *t, Args *a, int i)
     if (t->p[i].kind == PK_ARG) {
         V v = next_arg(o, t, a);
         if (NILP(v)) return FMT_NONE;
-        if (IS_FIXNUM(v)) return FIXNUM_VAL(v);
+        if (IS_FIXNUM(v)) return param_checked(o, t, FIXNUM_VAL(v));
         if (IS_CHAR(v)) return CHAR_VAL(v);
         lisp_type_error("FORMAT", "V parameter", v, "INTEGER");
     }
@@ -416,6 +425,10 @@ static void dir_float(const Out *o, const Tok *t, Args *a)
     mark = ch != 'F' ? param_char(o, t, a, pi + 3, -1) : -1;
     if (w != FMT_NONE && w < 0) w = FMT_NONE;
     if (d != FMT_NONE && d < 0) ctl_error(o->c, t->pos, "the digit count must not be negative");
+    /* the digits come from exact arithmetic whose size grows with these */
+    if ((d != FMT_NONE && d > 10000) || (e != FMT_NONE && e > 10000) ||
+        (k != FMT_NONE && (k > 10000 || k < -10000)))
+        ctl_error(o->c, t->pos, "too many digits asked for");
     V v = next_arg(o, t, a);
     double x;
     int single;
@@ -492,6 +505,7 @@ static void case_convert(StrBuf *b, size_t from, int colon, int at)
 }
 
 static int interpret(const Out *o, int from, int to, Args *a, Args *outer);
+V lisp_output_stream(const char *fn, V d);   /* io.c: checks that a stream is for output */
 
 /* Turns a list argument into an argument vector (the list stays reachable from the caller's
  * arguments, so its elements need no extra rooting). */
@@ -765,8 +779,10 @@ DEFUN("FORMAT", format, 2, -1, "(destination control-string &rest args)",
     if (!IS_STRING(ctl)) lisp_type_error("FORMAT", "CONTROL-STRING", ctl, "STRING");
     V stream = NIL;
     if (dest == T) stream = lisp_stdout();
-    else if (IS_STREAM(dest)) stream = dest;
-    else if (!NILP(dest)) lisp_type_error("FORMAT", "DESTINATION", dest, "(OR BOOLEAN STREAM)");
+    else if (!NILP(dest)) {
+        if (!IS_STREAM(dest)) lisp_type_error("FORMAT", "DESTINATION", dest, "(OR BOOLEAN STREAM)");
+        stream = lisp_output_stream("FORMAT", dest);
+    }
     scratch_sweep();
     StrBuf *buf = scratch_strbuf();
     V guard = NIL;
