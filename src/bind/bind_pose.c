@@ -216,6 +216,23 @@ DEFUN("JOINT-ANGLE", joint_angle, 3, 3, "(solid joint axis)",
     return lisp_make_double(a);
 }
 
+DEFUN("%SET-JOINT-ANGLE", set_joint_angle, 4, 4, "(solid joint axis degrees)",
+      "The setf expander of JOINT-ANGLE: (setf (joint-angle S J AXIS) DEG) is\n"
+      "(rotate-joint S J AXIS DEG) by the plate method, and returns DEG.")
+{
+    SolidObj *s = bind_solid_arg("(SETF JOINT-ANGLE)", "SOLID", argv[0]);
+    int j = bind_joint_arg("(SETF JOINT-ANGLE)", s, argv[1]);
+    int axis = axis_arg("(SETF JOINT-ANGLE)", argv[2]);
+    double deg = bind_real("(SETF JOINT-ANGLE)", "DEGREES", argv[3]);
+    V box = current_angles("(SETF JOINT-ANGLE)", s);
+    GC_PROTECT(box);
+    double *angles = bind_scratch_ptr(box);
+    check_angle("(SETF JOINT-ANGLE)", s, j, axis, deg, angles);
+    repose("(SETF JOINT-ANGLE)", s, angles, 0);
+    GC_UNPROTECT(1);
+    return argv[3];
+}
+
 DEFUN("RESET-POSE", reset_pose, 1, 1, "(solid)",
       "Set every joint angle of SOLID to 0 and its posed positions to the rest positions.\n"
       "Returns SOLID.")
@@ -309,6 +326,7 @@ void init_bind_pose(void)
     REGISTER(rotate_joint);
     REGISTER(pose);
     REGISTER(joint_angle);
+    REGISTER(set_joint_angle);
     REGISTER(reset_pose);
     REGISTER(joint_region_volume_);
     REGISTER(move_vertex);

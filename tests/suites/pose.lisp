@@ -74,6 +74,13 @@
     (rotate-joint b "elbow" :y 100)
     (is-equal (solid-vertices b) (solid-vertices a))))
 
+(deftest setf-joint-angle-rotates-the-joint ()
+  (let ((a (make-arm)) (b (make-arm)))
+    (is-equal 45 (setf (joint-angle a "elbow" :y) 45))
+    (rotate-joint b "elbow" :y 45)
+    (is-equal (solid-vertices b) (solid-vertices a))
+    (is-equal 45 (joint-angle a "elbow" :y))))
+
 (deftest reset-pose-gives-the-rest-positions ()
   (let* ((a (make-arm)) (rest (solid-vertices a)))
     (rotate-joint a "elbow" :y 70)
