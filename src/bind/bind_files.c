@@ -75,35 +75,20 @@ DEFUN("WRITE-STL", write_stl, 2, 2, "(solid path)",
     return argv[1];
 }
 
-/* A solid of one part around a mesh read from a file. */
+/* A solid of one part, named after the file, around a mesh read from it. */
 static V solid_from_mesh(const char *fn, Mesh *mesh, const char *path)
 {
-    Model m;
-    memset(&m, 0, sizeof m);
-    m.mesh = *mesh;
-    size_t bytes = sizeof(double) * 3 * (size_t)mesh->nv;
-    m.rest = malloc(bytes ? bytes : 1);
-    m.mesh.vpart = calloc((size_t)(mesh->nv ? mesh->nv : 1), sizeof(int));
-    m.parts = calloc(1, sizeof(Part));
     const char *base = strrchr(path, '/');
     base = base ? base + 1 : path;
-    char *name = strdup(base);
-    if (name) { char *dot = strrchr(name, '.'); if (dot && dot != name) *dot = 0; }
-    if (!m.rest || !m.mesh.vpart || !m.parts || !name) {
-        free(name);
-        model_free(&m);
-        lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
-    }
-    memcpy(m.rest, mesh->xyz, bytes);
-    m.nparts = 1;
-    m.parts[0].name = name;
-    m.parts[0].joint = -1;
-    V muscles = NIL, r;
-    GC_PROTECT(muscles);
-    muscles = lisp_make_vector(0, NIL);
-    r = bind_wrap_solid(&m, name, muscles);
-    GC_UNPROTECT(1);
-    return r;
+    size_t len = strlen(base);
+    const char *dot = strrchr(base, '.');
+    if (dot && dot != base) len = (size_t)(dot - base);
+    char name[256];
+    if (len >= sizeof name) len = sizeof name - 1;
+    memcpy(name, base, len);
+    name[len] = 0;
+    const char *names[1] = { name };
+    return bind_wrap_mesh(fn, mesh, name, names, 1);
 }
 
 DEFUN("READ-OFF", read_off, 1, 1, "(path)",

@@ -265,37 +265,24 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
     }
     V mf = bind_special("*MAX-FACES*");
     long long max_faces = IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0 ? (long long)FIXNUM_VAL(mf) : 20000000LL;
-    Model m;
-    memset(&m, 0, sizeof m);
-    BIND_CHECK("SUBDIVIDE", mesh_subdivide(&s->m.mesh, levels, scheme, max_faces, &m.mesh));
-    size_t bytes = sizeof(double) * 3 * (size_t)m.mesh.nv;
-    m.rest = malloc(bytes ? bytes : 1);
-    m.parts = calloc((size_t)(s->m.nparts ? s->m.nparts : 1), sizeof(Part));
-    int ok = m.rest && m.parts;
-    if (ok) {
-        memcpy(m.rest, m.mesh.xyz, bytes);
-        m.nparts = s->m.nparts;
-        for (int i = 0; i < m.nparts && ok; i++) {
-            m.parts[i].name = strdup(s->m.parts[i].name);
-            m.parts[i].joint = -1;
-            if (!m.parts[i].name) ok = 0;
-        }
-    }
-    if (!ok) { model_free(&m); lisp_error("STORAGE-CONDITION", "SUBDIVIDE: out of memory"); }
-    /* joint-ring vertices (part -1 - j) are given to the joint's child part, or 0 */
-    if (m.mesh.vpart)
-        for (int v = 0; v < m.mesh.nv; v++)
-            if (m.mesh.vpart[v] < 0) {
-                int j = -1 - m.mesh.vpart[v];
-                int part = j < s->m.njoints ? s->m.joints[j].child_part : -1;
-                if (part < 0 && j < s->m.njoints) part = s->m.joints[j].parent_part;
-                m.mesh.vpart[v] = part < 0 ? 0 : part;
+    Mesh out;
+    BIND_CHECK("SUBDIVIDE", mesh_subdivide(&s->m.mesh, levels, scheme, max_faces, &out));
+    /* joint-ring vertices (part -1 - j) are given to the joint's child part, or its parent */
+    if (out.vpart)
+        for (int v = 0; v < out.nv; v++)
+            if (out.vpart[v] < 0) {
+                int j = -1 - out.vpart[v], part = -1;
+                if (j < s->m.njoints) {
+                    part = s->m.joints[j].child_part;
+                    if (part < 0) part = s->m.joints[j].parent_part;
+                }
+                out.vpart[v] = part < 0 ? 0 : part;
             }
-    V muscles = NIL, r;
-    GC_PROTECT(muscles);
-    muscles = no_muscles(0);
-    r = bind_wrap_solid(&m, s->name, muscles);
-    GC_UNPROTECT(1);
+    const char **names = malloc(sizeof(char *) * (size_t)(s->m.nparts ? s->m.nparts : 1));
+    if (!names) { mesh_free(&out); lisp_error("STORAGE-CONDITION", "SUBDIVIDE: out of memory"); }
+    for (int i = 0; i < s->m.nparts; i++) names[i] = s->m.parts[i].name;
+    V r = bind_wrap_mesh("SUBDIVIDE", &out, s->name, names, s->m.nparts);
+    free(names);
     return r;
 }
 

@@ -169,3 +169,35 @@ V bind_model_scratch(const char *fn)
     if (!m) lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
     return lisp_make_opaque(&model_scratch_type, m);
 }
+
+V bind_wrap_mesh(const char *fn, Mesh *mesh, const char *name, const char *const *part_names, int nparts)
+{
+    Model m;
+    memset(&m, 0, sizeof m);
+    m.mesh = *mesh;
+    memset(mesh, 0, sizeof *mesh);
+    size_t bytes = sizeof(double) * 3 * (size_t)m.mesh.nv;
+    m.rest = malloc(bytes ? bytes : 1);
+    if (!m.mesh.vpart) m.mesh.vpart = calloc((size_t)(m.mesh.nv ? m.mesh.nv : 1), sizeof(int));
+    m.parts = calloc((size_t)(nparts ? nparts : 1), sizeof(Part));
+    int ok = m.rest && m.mesh.vpart && m.parts;
+    if (ok) {
+        memcpy(m.rest, m.mesh.xyz, bytes);
+        m.nparts = nparts;
+        for (int i = 0; i < nparts && ok; i++) {
+            m.parts[i].name = strdup(part_names[i]);
+            m.parts[i].joint = -1;
+            if (!m.parts[i].name) ok = 0;
+        }
+    }
+    if (!ok) {
+        model_free(&m);
+        lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
+    }
+    V muscles = NIL, r;
+    GC_PROTECT(muscles);
+    muscles = lisp_make_vector(0, NIL);
+    r = bind_wrap_solid(&m, name, muscles);
+    GC_UNPROTECT(1);
+    return r;
+}

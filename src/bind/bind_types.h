@@ -27,6 +27,9 @@ SolidObj *bind_solid_arg(const char *fn, const char *arg, V v);
  * moved, not copied). */
 V bind_wrap_plate(Plate *p);
 V bind_wrap_solid(Model *m, const char *name, V muscles);
+/* A solid without joints around MESH (moved into it, MESH zeroed): rest = posed positions,
+ * parts named PART_NAMES (vpart all 0 when the mesh has none). */
+V bind_wrap_mesh(const char *fn, Mesh *mesh, const char *name, const char *const *part_names, int nparts);
 /* A new solid object for model m that keeps LIKE's name, muscles and volume-level flags
  * (m has LIKE's joints, in the same order). */
 V bind_wrap_solid_like(Model *m, const SolidObj *like);
