@@ -370,6 +370,19 @@ static void dir_print(const Out *o, const Tok *t, Args *a, int escape)
     scratch_done(tmp);
 }
 
+/* The digits of |n| in radix, least significant first; returns their count. */
+static int radix_digits(intptr_t n, int radix, char *digits)
+{
+    uintptr_t m = n < 0 ? (uintptr_t)0 - (uintptr_t)n : (uintptr_t)n;
+    int nd = 0;
+    do {
+        int d = (int)(m % (uintptr_t)radix);
+        digits[nd++] = (char)(d < 10 ? '0' + d : 'A' + d - 10);
+        m /= (uintptr_t)radix;
+    } while (m);
+    return nd;
+}
+
 static void dir_integer(const Out *o, const Tok *t, Args *a, int radix)
 {
     intptr_t mincol = param_int(o, t, a, 0, 0);
@@ -377,19 +390,23 @@ static void dir_integer(const Out *o, const Tok *t, Args *a, int radix)
     int commachar = param_char(o, t, a, 2, ',');
     intptr_t interval = param_int(o, t, a, 3, 3);
     V v = next_arg(o, t, a);
-    if (!IS_FIXNUM(v)) {       /* CL prints a non-integer as ~A would, without padding */
+    if (IS_RATIO(v)) {         /* CL prints a ratio in the radix, without padding */
+        char num[80], den[80];
+        intptr_t nm = ((Ratio *)v)->num;
+        int nn = radix_digits(nm, radix, num), dn = radix_digits(((Ratio *)v)->den, radix, den);
+        if (nm < 0) sb_putc(o->out, '-');
+        while (nn > 0) sb_putc(o->out, num[--nn]);
+        sb_putc(o->out, '/');
+        while (dn > 0) sb_putc(o->out, den[--dn]);
+        return;
+    }
+    if (!IS_FIXNUM(v)) {       /* and any other non-integer as ~A would, without padding */
         lisp_print_to(o->out, v, 0);
         return;
     }
     intptr_t n = FIXNUM_VAL(v);
-    uintptr_t m = n < 0 ? (uintptr_t)0 - (uintptr_t)n : (uintptr_t)n;
     char digits[80];
-    int nd = 0;
-    do {
-        int d = (int)(m % (uintptr_t)radix);
-        digits[nd++] = (char)(d < 10 ? '0' + d : 'A' + d - 10);
-        m /= (uintptr_t)radix;
-    } while (m);
+    int nd = radix_digits(n, radix, digits);
     char text[200];
     int len = 0;
     if (n < 0) text[len++] = '-';
