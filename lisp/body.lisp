@@ -85,9 +85,9 @@ a point (x y z) in figure centimetres."
 ;; sections gives the abdomen face, a 10-gon.  The outer sections are the shoulder caps,
 ;; sized to the top of the upper arm (the arms are out).
 (defparameter *chest-sections*
-  '((0.0  ((10.5 109.0) (13.0 126.0) (7.0 145.0) (0.0 147.5) (-7.0 151.0) (-12.0 131.0) (-10.0 109.0)))
-    (7.0  ((8.5 109.0) (13.3 126.5) (5.0 146.0) (0.0 148.5) (-5.0 150.0) (-11.8 131.0) (-9.5 109.0)))
-    (14.0 ((4.0 110.0) (12.0 127.0) (5.5 142.5) (0.0 146.5) (-6.0 145.5) (-11.0 131.0) (-4.5 110.0)))
+  '((0.0  ((10.5 112.0) (13.0 126.0) (7.0 145.0) (0.0 147.5) (-7.0 151.0) (-12.0 131.0) (-10.0 112.0)))
+    (7.0  ((8.5 112.0) (13.3 126.5) (5.0 146.0) (0.0 148.5) (-5.0 150.0) (-11.8 131.0) (-9.5 112.0)))
+    (14.0 ((4.0 112.5) (12.0 127.0) (5.5 142.5) (0.0 146.5) (-6.0 145.5) (-11.0 131.0) (-4.5 112.5)))
     (18.5 ((4.0 133.5) (6.0 139.5) (3.5 145.0) (-1.0 147.0) (-5.5 145.5) (-8.0 139.5) (-5.0 133.5))))
   "The right half of the chest's seven sagittal sections (the left half is its mirror).")
 
@@ -134,9 +134,9 @@ octagon) and abdomen (a 10-gon)."
 ;; front, bottom-front, bottom-back, buttock, top-back.  Its top strip is the waist face
 ;; (a 12-gon), its bottom strip two leg faces with the crotch between them.
 (defparameter *pelvis-sections*
-  '((2.5  ((9.0 98.0) (9.5 90.0) (4.0 80.5) (-9.0 80.5) (-16.0 88.0) (-12.5 98.0)))
-    (9.5  ((8.5 98.0) (9.5 89.0) (5.5 81.5) (-10.0 81.5) (-16.5 88.5) (-11.5 98.0)))
-    (17.0 ((5.0 98.0) (5.5 90.0) (2.5 83.0) (-7.5 83.0) (-11.5 89.0) (-7.0 98.0))))
+  '((2.5  ((9.2 94.5) (9.3 88.5) (5.0 80.5) (-10.0 80.5) (-15.0 87.5) (-11.4 94.5)))
+    (9.5  ((8.6 94.5) (9.2 88.0) (7.0 81.0) (-11.5 81.0) (-15.5 88.0) (-10.8 94.5)))
+    (17.0 ((4.0 92.0) (5.0 87.5) (2.5 83.5) (-7.0 83.5) (-11.0 87.5) (-6.0 92.0))))
   "The right half of the pelvis's six sagittal sections.")
 
 (defun pelvis-plates ()
@@ -160,9 +160,9 @@ the faces left-leg and right-leg."
 (defun make-abdomen ()
   "The abdomen: three 12-gons below the chest; the middle one (the paper's Q6) is the
 deformation-control plate that keeps the waist's volume."
-  (skin (list (ring 12 '(0 0.0 106.0) 15.0 10.0)
-              (ring 12 '(0 -0.5 102.5) 15.2 10.5 :control t)
-              (ring 12 '(0 -1.0 99.5) 15.6 10.5))
+  (skin (list (ring 12 '(0 0.0 107.0) 14.3 10.0)
+              (ring 12 '(0 -0.5 103.2) 14.6 10.2 :control t)
+              (ring 12 '(0 -1.0 99.6) 15.0 10.2))
         :name "abdomen"))
 
 ;;; ---------------------------------------------------------------------------------------
@@ -227,6 +227,17 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
             (joint 'elbow) (part *forearm* "forearm")
             (joint 'wrist) (part *hand* "hand")))))
 
+;; The right arm of the body on a stub of shoulder, for studying the arm alone.
+(defun make-arm ()
+  "The body's right arm -- upper arm, forearm and hand, glued through the joints
+right-shoulder, right-elbow and right-wrist -- on a short hexagonal prism, the part
+shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAKE-BODY."
+  (apply #'glue
+         (skin (list (ring 6 '(11.0 -1.0 140.5) 6.0 6.2 :normal '(1 0 0))
+                     (ring 6 '(17.0 -1.0 140.5) 6.2 6.4 :normal '(1 0 0)))
+               :name "shoulder-stub")
+         (make-arm-chain :right)))
+
 ;;; ---------------------------------------------------------------------------------------
 ;;; Legs
 
@@ -240,7 +251,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
                         (4.1 -5.0 10.5 3.4 3.7 nil)))
 (defparameter *leg-joints*
   ;; (kind (x y z) width depth pivot): the ring's centre and semi-axes, the pivot
-  '((hip (9.5 -1.8 80.0) 8.8 9.4 (7.7 0.0 89.4))
+  '((hip (9.5 -2.0 79.3) 8.9 9.6 (7.7 0.0 89.4))
     (knee (6.3 -1.0 48.8) 5.8 5.9 (6.2 -1.0 48.8))
     (ankle (4.0 -5.0 7.8) 3.5 3.9 (4.0 -5.0 6.2))))
 
@@ -306,7 +317,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
   "The trunk alone: chest, abdomen and pelvis glued, the neck, shoulder and leg faces
 closed.  (The paper's trunk polyhedron.)"
   (glue (make-chest) (make-abdomen)
-        (make-joint 'waist nil (ring 12 '(0 -1.0 98.8) 15.7 10.5 :normal '(0 0 -1)) '(0 -4.0 99.0))
+        (make-joint 'waist nil (ring 12 '(0 -1.2 97.0) 15.2 10.0 :normal '(0 0 -1)) '(0 -4.0 97.5))
         (make-pelvis)
         :at "abdomen"))
 
@@ -328,7 +339,7 @@ and the left arm's -80; a right elbow flexes forward with +z (upward with -y), a
                      (make-joint 'neck nil (ring 8 '(0 -0.2 154.6) 5.8 6.2) '(0 -1.5 156.0))
                      (make-head) :at "neck"))
     (setq body (glue body (make-abdomen)
-                     (make-joint 'waist nil (ring 12 '(0 -1.0 98.8) 15.7 10.5 :normal '(0 0 -1)) '(0 -4.0 99.0))
+                     (make-joint 'waist nil (ring 12 '(0 -1.2 97.0) 15.2 10.0 :normal '(0 0 -1)) '(0 -4.0 97.5))
                      (make-pelvis)
                      :at "abdomen"))
     (setq body (apply #'glue body (append (make-leg-chain :right) (list :at "right-leg"))))

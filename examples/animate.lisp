@@ -1,0 +1,31 @@
+;;; animate.lisp -- an elbow flexing from 0 to 140 degrees as numbered frames
+;;; (elbow-000.png ... elbow-140.png).  At each frame it prints the volume of the elbow's
+;;; joint region posed by the paper's method -- the muscle function moves the connection
+;;; plates, the control plates rescale to hold the rest volume -- beside the same region
+;;; posed by linear blend skinning, which holds nothing; and the smooth surface's volume
+;;; (two subdivisions) for both.
+;;; Run from the repository root:  ./dessin examples/animate.lisp [OUTPUT-FOLDER]
+
+(require "body")
+
+(defun out (name) (format nil "~a/~a" (or (first *args*) ".") name))
+
+(let* ((arm (make-arm))
+       (region0 (joint-region-volume arm "right-elbow"))
+       (surface0 (solid-volume (subdivide arm 2))))
+  (skin-weights arm)
+  (rotate-joint arm "right-shoulder" :y 30)
+  (format t "elbow region at rest ~,2f cm^3, arm surface ~,2f cm^3~%" region0 surface0)
+  (format t "angle  region: plates       lbs  |  surface: plates       lbs~%")
+  (dolist (angle '(0 10 20 30 40 50 60 70 80 90 100 110 120 130 140))
+    (rotate-joint arm "right-elbow" :y (- angle))
+    (let* ((region (joint-region-volume arm "right-elbow"))
+           (surface (subdivide arm 2))
+           (path (out (format nil "elbow-~3,'0d.png" angle))))
+      (render surface path :view :front :width 400 :height 400)
+      (let ((volume (solid-volume surface)))
+        (rotate-joint arm "right-elbow" :y (- angle) :method :lbs)
+        (format t "~5d  ~14,2f ~9,2f  |  ~15,2f ~9,2f   wrote ~a~%"
+                angle region (joint-region-volume arm "right-elbow")
+                volume (solid-volume (subdivide arm 2)) path))
+      (rotate-joint arm "right-elbow" :y (- angle)))))

@@ -1,0 +1,111 @@
+;;; The human figure of lisp/body.lisp: it builds as one closed solid with the expected parts
+;;; and joints, a person's volume and height, keeps its volume in any pose and subdivides.
+
+(require "body")
+
+(defvar *body* (make-body) "One figure, built once for the checks that only read it.")
+
+(defun relative (a b) (abs (/ (- a b) b)))
+
+(deftest body-parts-and-joints ()
+  (is-equal '("chest" "right-upper-arm" "right-forearm" "right-hand"
+              "left-upper-arm" "left-forearm" "left-hand" "neck" "head" "abdomen" "pelvis"
+              "right-thigh" "right-shank" "right-foot" "left-thigh" "left-shank" "left-foot")
+            (solid-parts *body*))
+  (is-equal '("right-shoulder" "right-elbow" "right-wrist" "left-shoulder" "left-elbow"
+              "left-wrist" "neck" "waist" "right-hip" "right-knee" "right-ankle"
+              "left-hip" "left-knee" "left-ankle")
+            (solid-joints *body*)))
+
+(deftest body-is-closed-genus-0 ()
+  ;; a tree of cylinders glued end to end is a sphere
+  (is-equal 2 (solid-euler *body*))
+  (is-equal 2 (- (+ (solid-vertex-count *body*) (solid-face-count *body*))
+                 (solid-edge-count *body*)))
+  ;; every edge of a closed surface has two faces: 2E = sum of the face degrees
+  (is-equal (* 2 (solid-edge-count *body*))
+            (reduce #'+ (mapcar #'length (solid-faces *body*)))))
+
+(deftest body-counts ()
+  (is-equal 714 (solid-face-count *body*))
+  (is-equal 714 (solid-vertex-count *body*))
+  (is-equal 136 (solid-face-count (make-trunk))))
+
+(deftest body-volume-is-a-persons ()
+  ;; a 176 cm man is about 70-85 L; the control polyhedron is larger than its surface
+  (let ((litres (/ (solid-volume *body*) 1000)))
+    (is (< 65 litres 85))))
+
+(deftest body-height-and-span ()
+  (let ((bounds (solid-bounds *body*)))
+    (is-near 175.6 (- (third (second bounds)) (third (first bounds))) 1.0)
+    (is (< (abs (third (first bounds))) 0.5))
+    ;; arms out: the span is fingertip to fingertip, symmetric
+    (is-near 178.0 (- (first (second bounds)) (first (first bounds))) 4.0)
+    (is-near 0.0 (+ (first (second bounds)) (first (first bounds))) 1d-9)))
+
+(deftest body-left-is-the-mirror-of-the-right ()
+  (let ((pts (solid-vertices *body*)))
+    (dolist (p pts)
+      (unless (some (lambda (q) (and (< (abs (+ (first p) (first q))) 1d-9)
+                                     (< (abs (- (second p) (second q))) 1d-9)
+                                     (< (abs (- (third p) (third q))) 1d-9)))
+                    pts)
+        (is-equal "a mirrored partner" p)))
+    (is t)))
+
+(deftest body-height-option-scales ()
+  (let* ((small (make-body :height 162.8))
+         (bounds (solid-bounds small))
+         (k (/ 162.8 175.6)))
+    (is-near (* k 175.6) (- (third (second bounds)) (third (first bounds))) 1.0)
+    (is-near (* k k k) (/ (solid-volume small) (solid-volume *body*)) 1d-9)))
+
+(deftest body-every-joint-keeps-volume ()
+  (let* ((body (make-body))
+         (v0 (solid-volume body))
+         (regions (mapcar (lambda (j) (joint-region-volume body j)) (solid-joints body))))
+    (pose body '(("right-shoulder" :y 60) ("left-shoulder" :y -60)
+                 ("right-shoulder" :z 20) ("left-shoulder" :x 15)
+                 ("right-elbow" :z 45) ("left-elbow" :y 50)
+                 ("right-wrist" :y 20) ("left-wrist" :z -15)
+                 ("neck" :x -20) ("neck" :z 15) ("waist" :x -15) ("waist" :y 10)
+                 ("right-hip" :x 30) ("left-hip" :z 10)
+                 ("right-knee" :x -40) ("left-knee" :x -60)
+                 ("right-ankle" :x 10) ("left-ankle" :x -10)))
+    (is (< (relative (solid-volume body) v0) 1d-9))
+    (is-equal 2 (solid-euler body))
+    (let ((i 0))
+      (dolist (j (solid-joints body))
+        (is (< (relative (joint-region-volume body j) (nth i regions)) 1d-9))
+        (setq i (+ i 1))))
+    (reset-pose body)
+    (is-near v0 (solid-volume body) 1d-6)))
+
+(deftest body-limbs-follow-their-joints ()
+  (let* ((body (make-body))
+         (tip (nearest-vertex body '(89 0 140))))
+    ;; lowering the right arm 90 degrees about y brings the fingertips below the shoulder
+    (rotate-joint body "right-shoulder" :y 90)
+    (let ((p (nth tip (solid-vertices body))))
+      (is (< (abs (- (first p) 15.5)) 3))
+      (is (< (third p) 70)))
+    ;; the limits of the joint table hold: a knee does not bend forward
+    (signals error (rotate-joint body "right-knee" :x 30))))
+
+(deftest body-subdivides ()
+  (let ((s (subdivide *body* 2)))
+    (is-equal 2 (solid-euler s))
+    (is-equal (solid-parts *body*) (solid-parts s))
+    (is (< 10000 (solid-face-count s) 12000))
+    (let ((litres (/ (solid-volume s) 1000)))
+      (is (< 62 litres (/ (solid-volume *body*) 1000))))))
+
+(deftest muscle-functions ()
+  (is-equal nil (elbow-muscle :x 40))
+  (is-near -0.6 (getf (elbow-muscle :z 90) :parent-shift))
+  (is-near 1.6 (getf (elbow-muscle :y -90) :child-shift))
+  (is-equal (joint-limits 'shoulder :right)
+            (mapcar (lambda (l) (if (eq (first l) :x) l (list (first l) (- (third l)) (- (second l)))))
+                    (joint-limits 'shoulder :left)))
+  (signals error (joint-entry 'tail)))
