@@ -40,6 +40,32 @@ a point (x y z) in figure centimetres."
   (mapcar (lambda (p) (list (- (first p)) (second p) (third p))) pts))
 
 ;;; ---------------------------------------------------------------------------------------
+;;; Small list helpers (the figure needs only these few)
+
+(defun slice (list start end)
+  "The elements of LIST from index START up to, not including, END."
+  (let ((result nil) (i 0))
+    (dolist (x list)
+      (when (and (<= start i) (< i end)) (push x result))
+      (setq i (+ i 1)))
+    (nreverse result)))
+
+(defun any-p (predicate list)
+  "True when PREDICATE holds for some element of LIST."
+  (dolist (x list nil)
+    (when (funcall predicate x) (return t))))
+
+(defun all-p (predicate list)
+  "True when PREDICATE holds for every element of LIST."
+  (dolist (x list t)
+    (unless (funcall predicate x) (return nil))))
+
+(defun entry (key table)
+  "The element of TABLE whose first element is the symbol or string KEY, ignoring case."
+  (dolist (e table nil)
+    (when (string-equal (first e) key) (return e))))
+
+;;; ---------------------------------------------------------------------------------------
 ;;; Picking faces by their vertices
 
 (defun same-point-p (a b)
@@ -49,14 +75,13 @@ a point (x y z) in figure centimetres."
 
 (defun faces-among (solid points)
   "Indices of SOLID's faces all of whose vertices are among POINTS."
-  (let* ((verts (coerce (solid-vertices solid) 'vector))
-         (inside (map 'vector
-                      (lambda (v) (some (lambda (p) (same-point-p v p)) points))
-                      verts))
+  (let* ((inside (coerce (mapcar (lambda (v) (any-p (lambda (p) (same-point-p v p)) points))
+                                 (solid-vertices solid))
+                         'vector))
          (result nil)
          (i 0))
     (dolist (f (solid-faces solid))
-      (when (every (lambda (k) (aref inside k)) f)
+      (when (all-p (lambda (k) (aref inside k)) f)
         (push i result))
       (setq i (+ i 1)))
     (nreverse result)))
@@ -111,7 +136,7 @@ whole trunk."
 (defun chest-plates ()
   "The seven sagittal heptagons, from the figure's left side to its right, with the two
 control sections under the arms (nine plates)."
-  (let* ((secs (append (subseq *chest-sections* 0 3)
+  (let* ((secs (append (slice *chest-sections* 0 3)
                        (list (append (chest-control-section) '(t)))
                        (last *chest-sections*)))
          (right (mapcar (lambda (s) (section (first s) (second s) :control (third s))) secs))
@@ -125,8 +150,8 @@ right, the caps :start and :end the shoulder faces, and the connection faces nec
 octagon) and abdomen (a 10-gon)."
   (let* ((plates (chest-plates))
          (chest (skin plates :name "chest"))
-         (middle3 (subseq plates 3 6))
-         (middle5 (subseq plates 2 7)))
+         (middle3 (slice plates 3 6))
+         (middle5 (slice plates 2 7)))
     (setq chest (merge-faces chest middle3 '(2 3 4) "neck"))
     (merge-faces chest middle5 '(0 6) "abdomen")))
 
@@ -154,8 +179,8 @@ the faces left-leg and right-leg."
     (setq pelvis (rename-face pelvis "start" "left-side"))
     (setq pelvis (rename-face pelvis "end" "right-side"))
     (setq pelvis (merge-faces pelvis plates '(0 5) "start"))
-    (setq pelvis (merge-faces pelvis (subseq plates 0 3) '(2 3) "left-leg"))
-    (merge-faces pelvis (subseq plates 3 6) '(2 3) "right-leg")))
+    (setq pelvis (merge-faces pelvis (slice plates 0 3) '(2 3) "left-leg"))
+    (merge-faces pelvis (slice plates 3 6) '(2 3) "right-leg")))
 
 (defun make-abdomen ()
   "The abdomen: three 12-gons below the chest; the middle one (the paper's Q6) is the
@@ -212,7 +237,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
   "The solids of one arm, shoulder to fingertips, ready to glue onto the chest."
   (let ((sign (if (eq side :right) 1 -1)))
     (flet ((joint (kind)
-             (let* ((spec (assoc kind *arm-joints*))
+             (let* ((spec (entry kind *arm-joints*))
                     (x (* sign (second spec)))
                     (pivot (fifth spec))
                     (z (third pivot)))
@@ -272,7 +297,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
   "The solids of one leg, hip to toes, ready to glue below the pelvis."
   (let ((sign (if (eq side :right) 1 -1)))
     (flet ((joint (kind)
-             (let* ((spec (assoc kind *leg-joints*))
+             (let* ((spec (entry kind *leg-joints*))
                     (pivot (fifth spec))
                     (c (second spec)))
                (make-joint kind side

@@ -99,7 +99,8 @@ shift there would deform the pelvis, so it is left alone.)"
 
 (defun joint-entry (kind)
   "The joint table's entry for KIND (a symbol such as ELBOW)."
-  (or (assoc kind *joint-table* :test #'string-equal)
+  (or (dolist (e *joint-table* nil)
+        (when (string-equal (first e) kind) (return e)))
       (error "joint-entry: no joint ~a in *joint-table*" kind)))
 
 (defun joint-coefficient (kind) (second (joint-entry kind)))

@@ -7,6 +7,11 @@
 
 (defun relative (a b) (abs (/ (- a b) b)))
 
+(defun plist-value (plist key)
+  (cond ((null plist) nil)
+        ((eq (first plist) key) (second plist))
+        (t (plist-value (rest (rest plist)) key))))
+
 (deftest body-parts-and-joints ()
   (is-equal '("chest" "right-upper-arm" "right-forearm" "right-hand"
               "left-upper-arm" "left-forearm" "left-hand" "neck" "head" "abdomen" "pelvis"
@@ -24,7 +29,7 @@
                  (solid-edge-count *body*)))
   ;; every edge of a closed surface has two faces: 2E = sum of the face degrees
   (is-equal (* 2 (solid-edge-count *body*))
-            (reduce #'+ (mapcar #'length (solid-faces *body*)))))
+            (apply #'+ (mapcar #'length (solid-faces *body*)))))
 
 (deftest body-counts ()
   (is-equal 714 (solid-face-count *body*))
@@ -47,7 +52,7 @@
 (deftest body-left-is-the-mirror-of-the-right ()
   (let ((pts (solid-vertices *body*)))
     (dolist (p pts)
-      (unless (some (lambda (q) (and (< (abs (+ (first p) (first q))) 1d-9)
+      (unless (any-p (lambda (q) (and (< (abs (+ (first p) (first q))) 1d-9)
                                      (< (abs (- (second p) (second q))) 1d-9)
                                      (< (abs (- (third p) (third q))) 1d-9)))
                     pts)
@@ -103,8 +108,8 @@
 
 (deftest muscle-functions ()
   (is-equal nil (elbow-muscle :x 40))
-  (is-near -0.6 (getf (elbow-muscle :z 90) :parent-shift))
-  (is-near 1.6 (getf (elbow-muscle :y -90) :child-shift))
+  (is-near -0.6 (plist-value (elbow-muscle :z 90) :parent-shift))
+  (is-near 1.6 (plist-value (elbow-muscle :y -90) :child-shift))
   (is-equal (joint-limits 'shoulder :right)
             (mapcar (lambda (l) (if (eq (first l) :x) l (list (first l) (- (third l)) (- (second l)))))
                     (joint-limits 'shoulder :left)))
