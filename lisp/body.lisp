@@ -110,8 +110,8 @@ a point (x y z) in figure centimetres."
 ;; sections gives the abdomen face, a 10-gon.  The outer sections are the shoulder caps,
 ;; sized to the top of the upper arm (the arms are out).
 (defparameter *chest-sections*
-  '((0.0  ((10.5 112.0) (13.0 126.0) (7.0 145.0) (0.0 147.5) (-7.0 151.0) (-12.0 131.0) (-10.0 112.0)))
-    (7.0  ((8.5 112.0) (13.3 126.5) (5.0 146.0) (0.0 148.5) (-5.0 150.0) (-11.8 131.0) (-9.5 112.0)))
+  '((0.0  ((10.5 112.0) (13.0 126.0) (7.0 145.0) (0.0 147.5) (-7.0 149.5) (-12.0 131.0) (-10.0 112.0)))
+    (7.0  ((8.5 112.0) (13.3 126.5) (5.0 146.0) (0.0 148.5) (-5.0 149.0) (-11.8 131.0) (-9.5 112.0)))
     (14.0 ((4.0 112.5) (12.0 127.0) (5.5 142.5) (0.0 146.5) (-6.0 145.5) (-11.0 131.0) (-4.5 112.5)))
     (18.5 ((4.0 133.5) (6.0 139.5) (3.5 145.0) (-1.0 147.0) (-5.5 145.5) (-8.0 139.5) (-5.0 133.5))))
   "The right half of the chest's seven sagittal sections (the left half is its mirror).")
@@ -220,8 +220,8 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
 (defparameter *forearm* '((46.0 -1.2 140.5 4.2 4.0 nil) (50.0 -1.0 140.5 4.6 4.0 t)
                           (60.0 -0.8 140.5 3.6 3.0 nil) (66.0 -0.6 140.5 3.0 2.3 t)
                           (69.5 -0.5 140.5 2.8 2.0 nil)))
-(defparameter *hand* '((73.5 -0.2 140.3 3.5 1.8 nil) (78.0 0.3 140.2 4.6 1.6 nil)
-                       (83.5 0.5 140.0 4.3 1.3 nil) (89.0 0.3 139.9 2.8 0.9 nil)))
+(defparameter *hand* '((73.5 -0.2 140.3 3.6 2.0 nil) (78.0 0.3 140.2 4.9 2.0 nil)
+                       (83.5 0.5 140.0 4.6 1.6 nil) (89.0 0.3 139.9 3.2 1.0 nil)))
 (defparameter *arm-joints*
   ;; (kind x depth height pivot)
   '((shoulder 19.5 5.8 6.0 (15.5 -1.0 141.0))
@@ -320,19 +320,21 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 ;;; Neck and head
 
 (defun make-neck ()
-  (skin (list (ring 8 '(0 -0.8 150.6) 6.1 6.3)
-              (ring 8 '(0 -0.6 152.0) 5.9 6.1 :control t)
-              (ring 8 '(0 -0.4 153.4) 5.8 6.1))
+  (skin (list (ring 8 '(0 -0.8 151.0) 6.1 6.3 :normal '(0 -0.2 1))
+              (ring 8 '(0 -0.6 152.4) 5.9 6.1 :control t)
+              (ring 8 '(0 -0.4 153.5) 5.8 6.1 :normal '(0 0.2 1)))
         :name "neck"))
 
-;; Head plates from the jaw to the crown: (n y z width depth), horizontal, the face forward.
-(defparameter *head* '((8 2.8 155.9 5.7 6.6) (10 1.6 158.5 6.8 9.2) (10 1.0 163.0 7.3 9.9)
+;; Head plates from the jaw to the crown: (n y z width depth [tilt]), horizontal but for the
+;; jaw, whose plane runs down from the nape to the chin (normal (0 tilt 1)).
+(defparameter *head* '((10 2.6 155.8 5.8 6.8 0.3) (10 1.6 158.5 6.8 9.2) (10 1.0 163.0 7.3 9.9)
                        (10 0.8 168.0 7.6 10.0) (10 0.6 172.5 6.4 8.4) (8 0.4 175.8 3.4 4.4)))
 
 (defun make-head ()
   (skin (mapcar (lambda (s)
                   (ring (first s) (list 0 (second s) (third s)) (fourth s) (fifth s)
-                        :start-angle (/ 180 (first s))))
+                        :start-angle (if (= (first s) 10) 18 0)
+                        :normal (list 0 (or (nth 5 s) 0) 1)))
                 *head*)
         :name "head"))
 
@@ -361,7 +363,8 @@ and the left arm's -80; a right elbow flexes forward with +z (upward with -y), a
     (setq body (apply #'glue body (make-arm-chain :right)))
     (setq body (apply #'glue body (append (make-arm-chain :left) (list :at "start"))))
     (setq body (glue body (make-neck)
-                     (make-joint 'neck nil (ring 8 '(0 -0.2 154.6) 5.8 6.2) '(0 -1.5 156.0))
+                     (make-joint 'neck nil (ring 8 '(0 -0.2 155.0) 5.8 6.2 :normal '(0 0.35 1))
+                                 '(0 -1.5 156.0))
                      (make-head) :at "neck"))
     (setq body (glue body (make-abdomen)
                      (make-joint 'waist nil (ring 12 '(0 -1.2 97.0) 15.2 10.0 :normal '(0 0 -1)) '(0 -4.0 97.5))
