@@ -1,0 +1,465 @@
+/* files.c — file and string streams for scripts: open/close (output written to a temporary
+ * beside the file and renamed over it at close, so an error mid-write leaves the old file),
+ * read-line/read-char/read from any input stream, probe-file, delete-file, and the macros
+ * with-open-file, with-output-to-string and with-input-from-string. */
+#define _XOPEN_SOURCE 700   /* realpath */
+#include "core.h"
+#include "reader.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+V lisp_make_stream(int kind, FILE *fp, V name, int owns_fp);
+
+/* ---- output files written atomically ------------------------------------------------ */
+
+typedef struct { Stream *stream; FILE *fp; char *tmp, *final; } Pending;
+static Pending *pending;
+static size_t npending, cap_pending;
+
+static Pending *find_pending(Stream *s)
+{
+    for (size_t i = 0; i < npending; i++)
+        if (pending[i].stream == s && pending[i].fp == s->fp) return &pending[i];
+    return NULL;
+}
+
+static void drop_pending(Pending *p)
+{
+    free(p->tmp);
+    free(p->final);
+    *p = pending[--npending];
+}
+
+_Noreturn static void file_error(const char *fn, const char *path, const char *what)
+{
+    lisp_error("FILE-ERROR", "%s: %s %s: %s", fn, what, path, strerror(errno));
+}
+
+static const char *path_arg(const char *fn, V p)
+{
+    if (!IS_STRING(p)) lisp_type_error(fn, "PATHNAME", p, "STRING");
+    return STR(p)->data;
+}
+
+static int file_exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0;
+}
+
+/* a temporary in the same folder, so that rename() replaces the file in one step */
+static FILE *open_temporary(const char *path, char **tmp_out)
+{
+    size_t n = strlen(path);
+    char *tmp = malloc(n + 16);
+    if (!tmp) lisp_error("STORAGE-CONDITION", "out of memory");
+    memcpy(tmp, path, n);
+    memcpy(tmp + n, ".tmp-XXXXXX", 12);
+    int fd = mkstemp(tmp);
+    if (fd < 0) { free(tmp); return NULL; }
+    mode_t mask = umask(0);
+    umask(mask);
+    fchmod(fd, 0666 & ~mask);
+    FILE *fp = fdopen(fd, "w");
+    if (!fp) { close(fd); unlink(tmp); free(tmp); return NULL; }
+    *tmp_out = tmp;
+    return fp;
+}
+
+static int kw_is(V v, const char *name)
+{
+    return IS_SYMBOL(v) && (SYM(v)->h.flags & SYM_KEYWORD) && strcmp(STR(SYM(v)->name)->data, name) == 0;
+}
+
+static const char *kw_name(V v) { return IS_SYMBOL(v) ? STR(SYM(v)->name)->data : "?"; }
+
+DEFUN("OPEN", open, 1, -1,
+      "(filename &key direction if-exists if-does-not-exist element-type external-format)",
+      "Open the file FILENAME for :INPUT (the default) or :OUTPUT and return a stream. Output "
+      "goes to a temporary that replaces the file when the stream is closed.")
+{
+    static const char *const kk[] = { "DIRECTION", "IF-EXISTS", "IF-DOES-NOT-EXIST",
+                                      "ELEMENT-TYPE", "EXTERNAL-FORMAT", NULL };
+    V k[5];
+    lisp_parse_keys("OPEN", argc, argv, 1, kk, k);
+    const char *path = path_arg("OPEN", argv[0]);
+    V dir = k[0] == UNBOUND ? lisp_keyword("INPUT") : k[0];
+    int exists = file_exists(path);
+    if (kw_is(dir, "INPUT")) {
+        V dne = k[2] == UNBOUND ? lisp_keyword("ERROR") : k[2];
+        if (!exists) {
+            if (NILP(dne)) return NIL;
+            if (kw_is(dne, "ERROR")) { errno = ENOENT; file_error("OPEN", path, "cannot open"); }
+            if (!kw_is(dne, "CREATE"))
+                lisp_error("PROGRAM-ERROR", "OPEN: bad :IF-DOES-NOT-EXIST %s", kw_name(dne));
+            FILE *c = fopen(path, "a");
+            if (!c) file_error("OPEN", path, "cannot create");
+            fclose(c);
+        }
+        FILE *fp = fopen(path, "r");
+        if (!fp) file_error("OPEN", path, "cannot open");
+        return lisp_make_stream(ST_FILE_IN, fp, argv[0], 1);
+    }
+    if (!kw_is(dir, "OUTPUT"))
+        lisp_error("PROGRAM-ERROR", "OPEN: :DIRECTION %s is not supported (use :INPUT or :OUTPUT)",
+                   kw_name(dir));
+    V ie = k[1] == UNBOUND ? lisp_keyword("ERROR") : k[1];
+    V dne = k[2] == UNBOUND ? lisp_keyword("CREATE") : k[2];
+    if (!exists) {
+        if (NILP(dne)) return NIL;
+        if (kw_is(dne, "ERROR")) { errno = ENOENT; file_error("OPEN", path, "cannot open"); }
+        if (!kw_is(dne, "CREATE"))
+            lisp_error("PROGRAM-ERROR", "OPEN: bad :IF-DOES-NOT-EXIST %s", kw_name(dne));
+    } else {
+        if (NILP(ie)) return NIL;
+        if (kw_is(ie, "ERROR")) { errno = EEXIST; file_error("OPEN", path, "cannot open"); }
+        if (kw_is(ie, "APPEND") || kw_is(ie, "OVERWRITE")) {
+            FILE *fp = fopen(path, kw_is(ie, "APPEND") ? "a" : "r+");
+            if (!fp) file_error("OPEN", path, "cannot open");
+            return lisp_make_stream(ST_FILE_OUT, fp, argv[0], 1);
+        }
+        if (!(kw_is(ie, "SUPERSEDE") || kw_is(ie, "NEW-VERSION") || kw_is(ie, "RENAME") ||
+              kw_is(ie, "RENAME-AND-DELETE")))
+            lisp_error("PROGRAM-ERROR", "OPEN: bad :IF-EXISTS %s", kw_name(ie));
+    }
+    char *tmp = NULL;
+    FILE *fp = open_temporary(path, &tmp);
+    if (!fp) file_error("OPEN", path, "cannot write");
+    if (npending == cap_pending) {
+        size_t nc = cap_pending ? cap_pending * 2 : 8;
+        Pending *np = realloc(pending, nc * sizeof *np);
+        if (!np) { fclose(fp); unlink(tmp); free(tmp); lisp_error("STORAGE-CONDITION", "out of memory"); }
+        pending = np;
+        cap_pending = nc;
+    }
+    V s = lisp_make_stream(ST_FILE_OUT, fp, argv[0], 1);
+    char *final = strdup(path);
+    if (!final) { fclose(fp); unlink(tmp); free(tmp); lisp_error("STORAGE-CONDITION", "out of memory"); }
+    pending[npending++] = (Pending){ STREAM(s), fp, tmp, final };
+    return s;
+}
+
+static V input_stream(const char *fn, V d)
+{
+    if (d == UNBOUND || NILP(d) || d == T) d = SYM(lisp_intern("*STANDARD-INPUT*"))->value;
+    if (!IS_STREAM(d) || (OBJ(d)->flags != ST_FILE_IN && OBJ(d)->flags != ST_STRING_IN))
+        lisp_type_error(fn, "STREAM", d, "INPUT-STREAM");
+    if (OBJ(d)->flags == ST_FILE_IN && !STREAM(d)->fp)
+        lisp_error("STREAM-ERROR", "%s: the stream is closed", fn);
+    return d;
+}
+
+DEFUN("CLOSE", close, 1, -1, "(stream &key abort)",
+      "Close STREAM. An output file takes its new contents now, unless ABORT, which leaves the "
+      "file as it was. Returns T.")
+{
+    static const char *const kk[] = { "ABORT", NULL };
+    V k[1];
+    lisp_parse_keys("CLOSE", argc, argv, 1, kk, k);
+    if (!IS_STREAM(argv[0])) lisp_type_error("CLOSE", "STREAM", argv[0], "STREAM");
+    Stream *s = STREAM(argv[0]);
+    int abort = k[0] != UNBOUND && !NILP(k[0]);
+    if (!s->fp || (s->h.flags != ST_FILE_OUT && s->h.flags != ST_FILE_IN)) return T;
+    if (s->fp == stdout || s->fp == stderr || s->fp == stdin) return T;
+    Pending *p = find_pending(s);
+    int bad = fclose(s->fp) != 0;
+    s->fp = NULL;
+    s->owns_fp = 0;
+    if (p) {
+        int err = 0;
+        if (abort || bad) unlink(p->tmp);
+        else if (rename(p->tmp, p->final) != 0) { err = errno; unlink(p->tmp); }
+        char path[4096];
+        snprintf(path, sizeof path, "%s", p->final);
+        drop_pending(p);
+        if (bad && !abort) { errno = EIO; file_error("CLOSE", path, "cannot write"); }
+        if (err) { errno = err; file_error("CLOSE", path, "cannot replace"); }
+    }
+    return T;
+}
+
+/* ---- reading ------------------------------------------------------------------------ */
+
+static int stream_getc(Stream *s)
+{
+    if (s->h.flags == ST_STRING_IN) return s->pos < s->buf.len ? (unsigned char)s->buf.data[s->pos++] : EOF;
+    return getc(s->fp);
+}
+
+static void stream_ungetc(Stream *s, int c)
+{
+    if (c == EOF) return;
+    if (s->h.flags == ST_STRING_IN) { if (s->pos > 0) s->pos--; }
+    else ungetc(c, s->fp);
+}
+
+static V eof_result(const char *fn, V stream, int argc, V *argv, int eof_at)
+{
+    int error_p = argc <= eof_at || !NILP(argv[eof_at]);
+    (void)stream;
+    if (error_p) lisp_error("END-OF-FILE", "%s: end of file on the stream", fn);
+    return argc > eof_at + 1 ? argv[eof_at + 1] : NIL;
+}
+
+DEFUN_MV("READ-LINE", read_line, 0, 4, "(&optional stream eof-error-p eof-value recursive-p)",
+         "Read a line from STREAM; the line without its newline, and true if the file ended "
+         "before a newline.")
+{
+    V st = input_stream("READ-LINE", argc > 0 ? argv[0] : UNBOUND);
+    Stream *s = STREAM(st);
+    StrBuf b;
+    sb_init(&b);
+    int c, any = 0;
+    while ((c = stream_getc(s)) != EOF && c != '\n') { sb_putc(&b, (char)c); any = 1; }
+    if (c == EOF && !any) {
+        sb_free(&b);
+        V r = eof_result("READ-LINE", st, argc, argv, 1);
+        V vals[2] = { r, T };
+        return lisp_values(2, vals);
+    }
+    V line = lisp_make_string(b.data ? b.data : "", b.len);
+    sb_free(&b);
+    V vals[2] = { line, BOOL(c == EOF) };
+    return lisp_values(2, vals);
+}
+
+DEFUN("READ-CHAR", read_char, 0, 4, "(&optional stream eof-error-p eof-value recursive-p)",
+      "Read one character from STREAM.")
+{
+    V st = input_stream("READ-CHAR", argc > 0 ? argv[0] : UNBOUND);
+    int c = stream_getc(STREAM(st));
+    if (c == EOF) return eof_result("READ-CHAR", st, argc, argv, 1);
+    return MAKE_CHAR(c);
+}
+
+DEFUN("PEEK-CHAR", peek_char, 0, 5, "(&optional peek-type stream eof-error-p eof-value recursive-p)",
+      "The next character of STREAM, left unread; with PEEK-TYPE T, after skipping whitespace.")
+{
+    V st = input_stream("PEEK-CHAR", argc > 1 ? argv[1] : UNBOUND);
+    Stream *s = STREAM(st);
+    int skip = argc > 0 && argv[0] == T;
+    int c;
+    do c = stream_getc(s); while (skip && (c == ' ' || c == '\t' || c == '\n' || c == '\r'));
+    if (c == EOF) return eof_result("PEEK-CHAR", st, argc, argv, 2);
+    stream_ungetc(s, c);
+    return MAKE_CHAR(c);
+}
+
+DEFUN("UNREAD-CHAR", unread_char, 1, 2, "(character &optional stream)",
+      "Put CHARACTER, the last one read, back on STREAM.")
+{
+    if (!IS_CHAR(argv[0])) lisp_type_error("UNREAD-CHAR", "CHARACTER", argv[0], "CHARACTER");
+    V st = input_stream("UNREAD-CHAR", argc > 1 ? argv[1] : UNBOUND);
+    stream_ungetc(STREAM(st), CHAR_VAL(argv[0]));
+    return NIL;
+}
+
+DEFUN("READ", read, 0, 4, "(&optional stream eof-error-p eof-value recursive-p)",
+      "Read the next form from STREAM.")
+{
+    V st = input_stream("READ", argc > 0 ? argv[0] : UNBOUND);
+    Stream *s = STREAM(st);
+    ReadSource src;
+    const char *name = IS_STRING(s->name) ? STR(s->name)->data : "stream";
+    V out = NIL;
+    int r;
+    if (s->h.flags == ST_STRING_IN) {
+        reader_source_text(&src, name, s->buf.data ? s->buf.data : "", s->buf.len, s->pos);
+        r = reader_read(&src, 0, &out);
+        s->pos = src.pos;
+    } else {
+        reader_source_file(&src, name, s->fp);
+        r = reader_read(&src, 0, &out);
+    }
+    if (r != READ_FORM) return eof_result("READ", st, argc, argv, 1);
+    return out;
+}
+
+DEFUN("MAKE-STRING-INPUT-STREAM", make_string_input_stream, 1, 3,
+      "(string &optional start end)", "A stream reading the characters of STRING.")
+{
+    const char *text = lisp_check_string("MAKE-STRING-INPUT-STREAM", "STRING", argv[0]);
+    size_t len = STR(argv[0])->len, start = 0, end = len;
+    if (argc > 1 && !NILP(argv[1])) {
+        intptr_t v = lisp_check_fixnum("MAKE-STRING-INPUT-STREAM", "START", argv[1]);
+        if (v < 0 || (size_t)v > len) lisp_type_error("MAKE-STRING-INPUT-STREAM", "START", argv[1], "INDEX");
+        start = (size_t)v;
+    }
+    if (argc > 2 && !NILP(argv[2])) {
+        intptr_t v = lisp_check_fixnum("MAKE-STRING-INPUT-STREAM", "END", argv[2]);
+        if (v < (intptr_t)start || (size_t)v > len) lisp_type_error("MAKE-STRING-INPUT-STREAM", "END", argv[2], "INDEX");
+        end = (size_t)v;
+    }
+    V s = lisp_make_stream(ST_STRING_IN, NULL, NIL, 0);
+    text = STR(argv[0])->data;
+    sb_write(&STREAM(s)->buf, text + start, end - start);
+    return s;
+}
+
+/* ---- files -------------------------------------------------------------------------- */
+
+DEFUN("PROBE-FILE", probe_file, 1, 1, "(pathname)",
+      "The absolute name of the file PATHNAME if it exists, else NIL.")
+{
+    (void)argc;
+    const char *path = path_arg("PROBE-FILE", argv[0]);
+    if (!file_exists(path)) return NIL;
+    char *real = realpath(path, NULL);
+    if (!real) return NIL;
+    V r = lisp_make_cstring(real);
+    free(real);
+    return r;
+}
+
+DEFUN("DELETE-FILE", delete_file, 1, 1, "(pathname)", "Delete the file PATHNAME; return T.")
+{
+    (void)argc;
+    const char *path = path_arg("DELETE-FILE", argv[0]);
+    if (unlink(path) != 0) file_error("DELETE-FILE", path, "cannot delete");
+    return T;
+}
+
+DEFUN("FILE-LENGTH", file_length, 1, 1, "(stream)", "The length in bytes of a file stream's file.")
+{
+    (void)argc;
+    if (!IS_STREAM(argv[0]) || !STREAM(argv[0])->fp)
+        lisp_type_error("FILE-LENGTH", "STREAM", argv[0], "FILE-STREAM");
+    struct stat st;
+    fflush(STREAM(argv[0])->fp);
+    if (fstat(fileno(STREAM(argv[0])->fp), &st) != 0) return NIL;
+    return MAKE_FIXNUM(st.st_size);
+}
+
+/* ---- macros ------------------------------------------------------------------------- */
+
+/* The expansions cons a little; each piece is rooted on `hold` until the whole is built. */
+static V hold;
+static V H(V x) { GC_PROTECT(x); hold = lisp_cons(x, hold); GC_UNPROTECT(1); return x; }
+static V hcons(V a, V b) { return H(lisp_cons(a, b)); }
+static V hl2(V a, V b) { return hcons(a, hcons(b, NIL)); }
+static V hl3(V a, V b, V c) { return hcons(a, hl2(b, c)); }
+static V sy(const char *n) { return lisp_intern(n); }
+
+/* leading (declare ...) forms of a body go into the LET */
+static void split_body(V body, V *decls, V *forms)
+{
+    V d = NIL;
+    while (IS_CONS(body) && IS_CONS(CAR(body)) && CAR(CAR(body)) == sy("DECLARE")) {
+        d = hcons(CAR(body), d);
+        body = CDR(body);
+    }
+    V r = NIL;
+    for (; IS_CONS(d); d = CDR(d)) r = hcons(CAR(d), r);
+    *decls = r;
+    *forms = body;
+}
+
+static V with_spec(const char *fn, V form, V *var, V *rest, V *body)
+{
+    if (lisp_list_length(form) < 2 || !IS_CONS(CAR(CDR(form))) || !IS_SYMBOL(CAR(CAR(CDR(form)))))
+        lisp_error("PROGRAM-ERROR", "%s: the form must start (%s (VAR ...) ...)", fn, fn);
+    V spec = CAR(CDR(form));
+    *var = CAR(spec);
+    *rest = CDR(spec);
+    *body = CDR(CDR(form));
+    return spec;
+}
+
+static V append2(V decls, V tail)
+{
+    if (!IS_CONS(decls)) return tail;
+    return hcons(CAR(decls), append2(CDR(decls), tail));
+}
+
+/* (let ((var (open ...)) (abort t)) decls
+ *   (unwind-protect (multiple-value-prog1 (progn body) (setq abort nil))
+ *     (when var (close var :abort abort)))) */
+static V expand_with_open_file(V form)
+{
+    V var, rest, body, decls, forms;
+    with_spec("WITH-OPEN-FILE", form, &var, &rest, &body);
+    if (!IS_CONS(rest)) lisp_error("PROGRAM-ERROR", "WITH-OPEN-FILE: the file name is missing");
+    split_body(body, &decls, &forms);
+    V abort = H(lisp_funcall(sy("GENSYM"), 0, NULL));
+    V binds = hl2(hl2(var, hcons(sy("OPEN"), rest)), hl2(abort, T));
+    V protected_form = hl3(sy("MULTIPLE-VALUE-PROG1"), hcons(sy("PROGN"), forms),
+                           hl3(sy("SETQ"), abort, NIL));
+    V cleanup = hl3(sy("WHEN"), var,
+                    hcons(sy("CLOSE"), hcons(var, hl2(lisp_keyword("ABORT"), abort))));
+    V up = hl3(sy("UNWIND-PROTECT"), protected_form, cleanup);
+    return hcons(sy("LET"), hcons(binds, append2(decls, hcons(up, NIL))));
+}
+
+/* (let ((var (make-string-output-stream))) decls body (get-output-stream-string var)) */
+static V expand_with_output_to_string(V form)
+{
+    V var, rest, body, decls, forms;
+    with_spec("WITH-OUTPUT-TO-STRING", form, &var, &rest, &body);
+    split_body(body, &decls, &forms);
+    V binds = hcons(hl2(var, hcons(sy("MAKE-STRING-OUTPUT-STREAM"), NIL)), NIL);
+    V tail = hcons(hl2(sy("GET-OUTPUT-STREAM-STRING"), var), NIL);
+    V prog = hcons(sy("PROGN"), forms);
+    return hcons(sy("LET"), hcons(binds, append2(decls, hcons(prog, tail))));
+}
+
+/* (let ((var (make-string-input-stream string start end))) decls body) */
+static V expand_with_input_from_string(V form)
+{
+    V var, rest, body, decls, forms;
+    with_spec("WITH-INPUT-FROM-STRING", form, &var, &rest, &body);
+    if (!IS_CONS(rest)) lisp_error("PROGRAM-ERROR", "WITH-INPUT-FROM-STRING: the string is missing");
+    split_body(body, &decls, &forms);
+    V start = NIL, end = NIL;
+    for (V l = CDR(rest); IS_CONS(l) && IS_CONS(CDR(l)); l = CDR(CDR(l))) {
+        if (kw_is(CAR(l), "START")) start = CAR(CDR(l));
+        else if (kw_is(CAR(l), "END")) end = CAR(CDR(l));
+        else lisp_error("PROGRAM-ERROR", "WITH-INPUT-FROM-STRING: unsupported option %s",
+                        kw_name(CAR(l)));
+    }
+    V mk = hcons(sy("MAKE-STRING-INPUT-STREAM"), hl3(CAR(rest), start, end));
+    V binds = hcons(hl2(var, mk), NIL);
+    return hcons(sy("LET"), hcons(binds, append2(decls, forms)));
+}
+
+static V run_expander(V (*fn)(V), V form)
+{
+    V saved = hold;
+    GC_PROTECT(saved);
+    hold = NIL;
+    GC_PROTECT(hold);
+    V r = fn(form);
+    GC_UNPROTECT(2);
+    hold = saved;
+    return r;
+}
+
+DEFUN("WITH-OPEN-FILE", with_open_file, 1, 1, "((stream filename &rest options) &body body)",
+      "Run BODY with STREAM open on FILENAME (OPEN's options), closing it afterwards; an "
+      "output file keeps its old contents if BODY exits abnormally.")
+{ (void)argc; return run_expander(expand_with_open_file, argv[0]); }
+
+DEFUN("WITH-OUTPUT-TO-STRING", with_output_to_string, 1, 1, "((var) &body body)",
+      "Run BODY with VAR bound to a string output stream; return the string written.")
+{ (void)argc; return run_expander(expand_with_output_to_string, argv[0]); }
+
+DEFUN("WITH-INPUT-FROM-STRING", with_input_from_string, 1, 1,
+      "((var string &key start end) &body body)",
+      "Run BODY with VAR bound to a stream reading STRING.")
+{ (void)argc; return run_expander(expand_with_input_from_string, argv[0]); }
+
+void init_files(void)
+{
+    hold = NIL;
+    REGISTER(open); REGISTER(close); REGISTER(read_line); REGISTER(read_char);
+    REGISTER(peek_char); REGISTER(unread_char); REGISTER(read);
+    REGISTER(make_string_input_stream); REGISTER(probe_file); REGISTER(delete_file);
+    REGISTER(file_length);
+    REGISTER(with_open_file); REGISTER(with_output_to_string); REGISTER(with_input_from_string);
+    SYM(lisp_intern("WITH-OPEN-FILE"))->h.flags |= SYM_MACRO;
+    SYM(lisp_intern("WITH-OUTPUT-TO-STRING"))->h.flags |= SYM_MACRO;
+    SYM(lisp_intern("WITH-INPUT-FROM-STRING"))->h.flags |= SYM_MACRO;
+}

@@ -1,0 +1,1395 @@
+/* sequences.c — the CL sequence and list library over lists, vectors and strings: searching,
+ * removing, counting, reducing, sorting (SBCL's algorithms, so equal elements land where SBCL
+ * puts them), subsequences, mapping predicates, property lists and list sets. */
+#include "lisp.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- sequence access ---------------------------------------------------------------- */
+
+enum { SK_LIST, SK_VECTOR, SK_STRING };
+
+static int seq_kind(const char *fn, V s)
+{
+    if (NILP(s) || IS_CONS(s)) return SK_LIST;
+    if (IS_VECTOR(s)) return SK_VECTOR;
+    if (IS_STRING(s)) return SK_STRING;
+    lisp_type_error(fn, "SEQUENCE", s, "SEQUENCE");
+}
+
+static size_t seq_length(const char *fn, V s)
+{
+    switch (seq_kind(fn, s)) {
+    case SK_VECTOR: return VEC(s)->len;
+    case SK_STRING: return STR(s)->len;
+    default: {
+        intptr_t n = lisp_list_length(s);
+        if (n < 0) lisp_type_error(fn, "SEQUENCE", s, "PROPER LIST");
+        return (size_t)n;
+    }
+    }
+}
+
+/* element i of a vector or string */
+static V vref(V s, size_t i)
+{
+    if (IS_STRING(s)) return MAKE_CHAR((unsigned char)STR(s)->data[i]);
+    return VEC(s)->items[i];
+}
+
+static void vset(const char *fn, V s, size_t i, V x)
+{
+    if (IS_STRING(s)) {
+        if (!IS_CHAR(x)) lisp_type_error(fn, "NEW-ELEMENT", x, "CHARACTER");
+        STR(s)->data[i] = (char)CHAR_VAL(x);
+    } else {
+        VEC(s)->items[i] = x;
+    }
+}
+
+/* a fresh sequence like s (vector or string) of length n */
+static V make_like(V s, size_t n)
+{
+    if (IS_STRING(s)) {
+        char *blank = malloc(n + 1);
+        if (!blank) lisp_error("STORAGE-CONDITION", "out of memory");
+        memset(blank, ' ', n);
+        V r = lisp_make_string(blank, n);
+        free(blank);
+        return r;
+    }
+    return lisp_make_vector(n, NIL);
+}
+
+static void check_list(const char *fn, const char *arg, V l)
+{
+    if (!NILP(l) && !IS_CONS(l)) lisp_type_error(fn, arg, l, "LIST");
+}
+
+/* dotted list tails are a type-error, as in SBCL */
+static V list_next(const char *fn, const char *arg, V l)
+{
+    l = CDR(l);
+    if (!NILP(l) && !IS_CONS(l)) lisp_type_error(fn, arg, l, "LIST");
+    return l;
+}
+#define LIST_NEXT(fn, arg, l) ((l) = list_next(fn, arg, l))
+
+/* :start / :end, checked against the length */
+static void bounds(const char *fn, V vstart, V vend, size_t len, size_t *start, size_t *end)
+{
+    intptr_t s = 0, e = (intptr_t)len;
+    if (vstart != UNBOUND && !NILP(vstart)) {
+        if (!IS_FIXNUM(vstart) || FIXNUM_VAL(vstart) < 0)
+            lisp_type_error(fn, "START", vstart, "(INTEGER 0)");
+        s = FIXNUM_VAL(vstart);
+    }
+    if (vend != UNBOUND && !NILP(vend)) {
+        if (!IS_FIXNUM(vend) || FIXNUM_VAL(vend) < 0)
+            lisp_type_error(fn, "END", vend, "(OR NULL (INTEGER 0))");
+        e = FIXNUM_VAL(vend);
+    }
+    if (s > e || e > (intptr_t)len)
+        lisp_error("TYPE-ERROR", "%s: the bounding indices %ld and %ld are bad for a sequence "
+                   "of length %lu", fn, (long)s, (long)e, (unsigned long)len);
+    *start = (size_t)s;
+    *end = (size_t)e;
+}
+
+/* ---- tests and keys ----------------------------------------------------------------- */
+
+enum { TF_CALL, TF_EQL, TF_EQ, TF_EQUAL, TF_EQUALP };
+
+typedef struct {
+    V test;        /* function designator, when fast == TF_CALL */
+    V key;         /* NIL: identity */
+    int fast;
+    int negate;    /* :test-not */
+} Test;
+
+static int is_builtin_named(V f, const char *name)
+{
+    V sym = lisp_intern(name);
+    return f == sym || f == SYM(sym)->function;
+}
+
+static V norm_key(V key)
+{
+    if (key == UNBOUND || NILP(key) || is_builtin_named(key, "IDENTITY")) return NIL;
+    return key;
+}
+
+static void make_test(const char *fn, V test, V test_not, V key, Test *t)
+{
+    if (test != UNBOUND && test_not != UNBOUND)
+        lisp_error("PROGRAM-ERROR", "%s: both :TEST and :TEST-NOT were supplied", fn);
+    t->negate = 0;
+    if (test_not != UNBOUND) { test = test_not; t->negate = 1; }
+    t->key = norm_key(key);
+    t->test = test;
+    t->fast = TF_CALL;
+    if (test == UNBOUND || is_builtin_named(test, "EQL")) t->fast = TF_EQL;
+    else if (is_builtin_named(test, "EQ")) t->fast = TF_EQ;
+    else if (is_builtin_named(test, "EQUAL")) t->fast = TF_EQUAL;
+    else if (is_builtin_named(test, "EQUALP")) t->fast = TF_EQUALP;
+}
+
+static V apply_key(V key, V x) { return NILP(key) ? x : lisp_funcall1(key, x); }
+
+/* (test item keyed) where keyed already has the key applied */
+static int test2(Test *t, V item, V keyed)
+{
+    int r;
+    switch (t->fast) {
+    case TF_EQ: r = item == keyed; break;
+    case TF_EQL: r = lisp_eql(item, keyed); break;
+    case TF_EQUAL: r = lisp_equal(item, keyed); break;
+    case TF_EQUALP: r = lisp_equalp(item, keyed); break;
+    default: r = !NILP(lisp_funcall2(t->test, item, keyed)); break;
+    }
+    return t->negate ? !r : r;
+}
+
+static int test_elt(Test *t, V item, V elt) { return test2(t, item, apply_key(t->key, elt)); }
+
+/* -if / -if-not predicates are a Test whose item slot is unused */
+static void make_pred(V pred, V key, int negate, Test *t)
+{
+    t->test = pred;
+    t->key = norm_key(key);
+    t->fast = TF_CALL;
+    t->negate = negate;
+}
+
+static int pred_elt(Test *t, V elt)
+{
+    int r = !NILP(lisp_funcall1(t->test, apply_key(t->key, elt)));
+    return t->negate ? !r : r;
+}
+
+/* One matcher for the item/-if/-if-not families. */
+typedef struct { Test t; int is_pred; V item; } Match;
+static int match(Match *m, V elt) { return m->is_pred ? pred_elt(&m->t, elt) : test_elt(&m->t, m->item, elt); }
+
+static const char *const KEYS_TKN[] = { "TEST", "TEST-NOT", "KEY", NULL };
+
+/* Parses the keywords of an item function (with test/test-not) or predicate function. */
+enum { KI_FROM_END, KI_TEST, KI_TEST_NOT, KI_START, KI_END, KI_COUNT, KI_KEY, KI_N };
+static const char *const KEYS_ITEM[] = { "FROM-END", "TEST", "TEST-NOT", "START", "END",
+                                         "COUNT", "KEY", NULL };
+static const char *const KEYS_PRED[] = { "FROM-END", "START", "END", "COUNT", "KEY", NULL };
+static const char *const KEYS_ITEM_NC[] = { "FROM-END", "TEST", "TEST-NOT", "START", "END",
+                                            "KEY", NULL };
+static const char *const KEYS_PRED_NC[] = { "FROM-END", "START", "END", "KEY", NULL };
+
+/* kind: 0 item, 1 -if, 2 -if-not. Fills k[KI_*]. */
+static void parse_match(const char *fn, int argc, V *argv, int kind, int with_count,
+                        Match *m, V *k)
+{
+    V raw[KI_N];
+    for (int i = 0; i < KI_N; i++) k[i] = UNBOUND;
+    if (kind == 0) {
+        lisp_parse_keys(fn, argc, argv, 2, with_count ? KEYS_ITEM : KEYS_ITEM_NC, raw);
+        k[KI_FROM_END] = raw[0]; k[KI_TEST] = raw[1]; k[KI_TEST_NOT] = raw[2];
+        k[KI_START] = raw[3]; k[KI_END] = raw[4];
+        if (with_count) { k[KI_COUNT] = raw[5]; k[KI_KEY] = raw[6]; } else k[KI_KEY] = raw[5];
+        make_test(fn, k[KI_TEST], k[KI_TEST_NOT], k[KI_KEY], &m->t);
+        m->is_pred = 0;
+        m->item = argv[0];
+    } else {
+        lisp_parse_keys(fn, argc, argv, 2, with_count ? KEYS_PRED : KEYS_PRED_NC, raw);
+        k[KI_FROM_END] = raw[0]; k[KI_START] = raw[1]; k[KI_END] = raw[2];
+        if (with_count) { k[KI_COUNT] = raw[3]; k[KI_KEY] = raw[4]; } else k[KI_KEY] = raw[3];
+        make_pred(argv[0], k[KI_KEY], kind == 2, &m->t);
+        m->is_pred = 1;
+        m->item = NIL;
+    }
+}
+
+static int truthy(V v) { return v != UNBOUND && !NILP(v); }
+
+/* :count as a limit; NIL or absent = unlimited; negative counts as 0 */
+static size_t count_limit(const char *fn, V c)
+{
+    if (c == UNBOUND || NILP(c)) return (size_t)-1;
+    if (!IS_FIXNUM(c)) lisp_type_error(fn, "COUNT", c, "(OR NULL INTEGER)");
+    return FIXNUM_VAL(c) < 0 ? 0 : (size_t)FIXNUM_VAL(c);
+}
+
+/* The elements start..end of a list, as a fresh vector (for from-end work). */
+static V list_to_vector(V l, size_t start, size_t end)
+{
+    V v = lisp_make_vector(end - start, NIL);
+    for (size_t i = 0; i < start; i++) l = CDR(l);
+    for (size_t i = start; i < end; i++, l = CDR(l)) VEC(v)->items[i - start] = CAR(l);
+    return v;
+}
+
+/* ---- member, assoc, rassoc ---------------------------------------------------------- */
+
+static V member_impl(const char *fn, int argc, V *argv, int kind)
+{
+    Match m;
+    V k[3];
+    if (kind == 0) {
+        lisp_parse_keys(fn, argc, argv, 2, KEYS_TKN, k);
+        make_test(fn, k[0], k[1], k[2], &m.t);
+        m.is_pred = 0;
+        m.item = argv[0];
+    } else {
+        static const char *const kk[] = { "KEY", NULL };
+        lisp_parse_keys(fn, argc, argv, 2, kk, k);
+        make_pred(argv[0], k[0], kind == 2, &m.t);
+        m.is_pred = 1;
+    }
+    V l = argv[1];
+    check_list(fn, "LIST", l);
+    for (; !NILP(l); LIST_NEXT(fn, "LIST", l))
+        if (match(&m, CAR(l))) return l;
+    return NIL;
+}
+
+DEFUN("MEMBER", member, 2, -1, "(item list &key key test test-not)",
+      "Return the tail of LIST whose first element satisfies the test against ITEM, or NIL.")
+{ return member_impl("MEMBER", argc, argv, 0); }
+DEFUN("MEMBER-IF", member_if, 2, -1, "(predicate list &key key)",
+      "Return the tail of LIST whose first element satisfies PREDICATE, or NIL.")
+{ return member_impl("MEMBER-IF", argc, argv, 1); }
+DEFUN("MEMBER-IF-NOT", member_if_not, 2, -1, "(predicate list &key key)",
+      "Return the tail of LIST whose first element does not satisfy PREDICATE, or NIL.")
+{ return member_impl("MEMBER-IF-NOT", argc, argv, 2); }
+
+static V assoc_impl(const char *fn, int argc, V *argv, int kind, int use_cdr)
+{
+    Match m;
+    V k[3];
+    if (kind == 0) {
+        lisp_parse_keys(fn, argc, argv, 2, KEYS_TKN, k);
+        make_test(fn, k[0], k[1], k[2], &m.t);
+        m.is_pred = 0;
+        m.item = argv[0];
+    } else {
+        static const char *const kk[] = { "KEY", NULL };
+        lisp_parse_keys(fn, argc, argv, 2, kk, k);
+        make_pred(argv[0], k[0], kind == 2, &m.t);
+        m.is_pred = 1;
+    }
+    V l = argv[1];
+    check_list(fn, "ALIST", l);
+    for (; !NILP(l); LIST_NEXT(fn, "ALIST", l)) {
+        V pair = CAR(l);
+        if (NILP(pair)) continue;
+        if (!IS_CONS(pair)) lisp_type_error(fn, "ALIST", pair, "LIST");
+        if (match(&m, use_cdr ? CDR(pair) : CAR(pair))) return pair;
+    }
+    return NIL;
+}
+
+DEFUN("ASSOC", assoc, 2, -1, "(item alist &key key test test-not)",
+      "Return the first pair of ALIST whose car satisfies the test against ITEM, or NIL.")
+{ return assoc_impl("ASSOC", argc, argv, 0, 0); }
+DEFUN("ASSOC-IF", assoc_if, 2, -1, "(predicate alist &key key)",
+      "Return the first pair of ALIST whose car satisfies PREDICATE, or NIL.")
+{ return assoc_impl("ASSOC-IF", argc, argv, 1, 0); }
+DEFUN("ASSOC-IF-NOT", assoc_if_not, 2, -1, "(predicate alist &key key)",
+      "Return the first pair of ALIST whose car does not satisfy PREDICATE, or NIL.")
+{ return assoc_impl("ASSOC-IF-NOT", argc, argv, 2, 0); }
+DEFUN("RASSOC", rassoc, 2, -1, "(item alist &key key test test-not)",
+      "Return the first pair of ALIST whose cdr satisfies the test against ITEM, or NIL.")
+{ return assoc_impl("RASSOC", argc, argv, 0, 1); }
+DEFUN("RASSOC-IF", rassoc_if, 2, -1, "(predicate alist &key key)",
+      "Return the first pair of ALIST whose cdr satisfies PREDICATE, or NIL.")
+{ return assoc_impl("RASSOC-IF", argc, argv, 1, 1); }
+DEFUN("RASSOC-IF-NOT", rassoc_if_not, 2, -1, "(predicate alist &key key)",
+      "Return the first pair of ALIST whose cdr does not satisfy PREDICATE, or NIL.")
+{ return assoc_impl("RASSOC-IF-NOT", argc, argv, 2, 1); }
+
+/* ---- find, position, count ---------------------------------------------------------- */
+
+/* mode 0: find, 1: position, 2: count */
+static V search_impl(const char *fn, int argc, V *argv, int kind, int mode)
+{
+    Match m;
+    V k[KI_N];
+    parse_match(fn, argc, argv, kind, 0, &m, k);
+    V seq = argv[1];
+    int sk = seq_kind(fn, seq);
+    size_t len = seq_length(fn, seq), start, end;
+    bounds(fn, k[KI_START], k[KI_END], len, &start, &end);
+    int from_end = truthy(k[KI_FROM_END]);
+    intptr_t found = -1, count = 0;
+    V found_elt = NIL;
+    if (sk == SK_LIST) {
+        V l = seq;
+        for (size_t i = 0; i < start; i++) l = CDR(l);
+        for (size_t i = start; i < end; i++, l = CDR(l)) {
+            if (match(&m, CAR(l))) {
+                count++;
+                found = (intptr_t)i;
+                found_elt = CAR(l);
+                if (!from_end && mode != 2) break;
+            }
+        }
+    } else if (from_end && mode != 2) {
+        for (size_t i = end; i > start; i--) {
+            V x = vref(seq, i - 1);
+            if (match(&m, x)) { found = (intptr_t)(i - 1); found_elt = x; break; }
+        }
+    } else {
+        for (size_t i = start; i < end; i++) {
+            V x = vref(seq, i);
+            if (match(&m, x)) {
+                count++;
+                if (found < 0) { found = (intptr_t)i; found_elt = x; if (mode != 2) break; }
+            }
+        }
+    }
+    if (mode == 2) return MAKE_FIXNUM(count);
+    if (found < 0) return NIL;
+    return mode == 0 ? found_elt : MAKE_FIXNUM(found);
+}
+
+#define SEARCH_FN(LN, CN, KIND, MODE, ARGS, DOC) \
+    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return search_impl(LN, argc, argv, KIND, MODE); }
+
+SEARCH_FN("FIND", find, 0, 0, "(item sequence &key from-end test test-not start end key)",
+          "Return the first element of SEQUENCE satisfying the test against ITEM, or NIL.")
+SEARCH_FN("FIND-IF", find_if, 1, 0, "(predicate sequence &key from-end start end key)",
+          "Return the first element of SEQUENCE satisfying PREDICATE, or NIL.")
+SEARCH_FN("FIND-IF-NOT", find_if_not, 2, 0, "(predicate sequence &key from-end start end key)",
+          "Return the first element of SEQUENCE not satisfying PREDICATE, or NIL.")
+SEARCH_FN("POSITION", position, 0, 1, "(item sequence &key from-end test test-not start end key)",
+          "Return the index of the first element of SEQUENCE satisfying the test, or NIL.")
+SEARCH_FN("POSITION-IF", position_if, 1, 1, "(predicate sequence &key from-end start end key)",
+          "Return the index of the first element of SEQUENCE satisfying PREDICATE, or NIL.")
+SEARCH_FN("POSITION-IF-NOT", position_if_not, 2, 1,
+          "(predicate sequence &key from-end start end key)",
+          "Return the index of the first element of SEQUENCE not satisfying PREDICATE, or NIL.")
+SEARCH_FN("COUNT", count, 0, 2, "(item sequence &key from-end test test-not start end key)",
+          "Return how many elements of SEQUENCE satisfy the test against ITEM.")
+SEARCH_FN("COUNT-IF", count_if, 1, 2, "(predicate sequence &key from-end start end key)",
+          "Return how many elements of SEQUENCE satisfy PREDICATE.")
+SEARCH_FN("COUNT-IF-NOT", count_if_not, 2, 2, "(predicate sequence &key from-end start end key)",
+          "Return how many elements of SEQUENCE do not satisfy PREDICATE.")
+
+/* ---- remove, delete, substitute ----------------------------------------------------- */
+
+/* Marks which of the elements start..end go: at most `limit`, the last ones if from_end.
+ * The marks are a byte array indexed from start. */
+static unsigned char *mark_matches(Match *m, V seq, int sk, size_t start, size_t end,
+                                   size_t limit, int from_end, size_t *nmarked)
+{
+    size_t n = end - start, hits = 0;
+    unsigned char *mk = calloc(n ? n : 1, 1);
+    if (!mk) lisp_error("STORAGE-CONDITION", "out of memory");
+    if (sk == SK_LIST) {
+        V l = seq;
+        for (size_t i = 0; i < start; i++) l = CDR(l);
+        for (size_t i = 0; i < n; i++, l = CDR(l))
+            if (match(m, CAR(l))) { mk[i] = 1; hits++; }
+        if (hits > limit) {
+            /* keep only the first (or last) `limit` marks */
+            size_t keep = 0;
+            if (from_end) {
+                for (size_t i = n; i > 0; i--)
+                    if (mk[i - 1]) { if (keep < limit) keep++; else mk[i - 1] = 0; }
+            } else {
+                for (size_t i = 0; i < n; i++)
+                    if (mk[i]) { if (keep < limit) keep++; else mk[i] = 0; }
+            }
+            hits = limit;
+        }
+    } else if (from_end) {
+        for (size_t i = n; i > 0 && hits < limit; i--)
+            if (match(m, vref(seq, start + i - 1))) { mk[i - 1] = 1; hits++; }
+    } else {
+        for (size_t i = 0; i < n && hits < limit; i++)
+            if (match(m, vref(seq, start + i))) { mk[i] = 1; hits++; }
+    }
+    *nmarked = hits;
+    return mk;
+}
+
+/* The matcher may call Lisp, which may signal; the mark array is then leaked, which is
+ * bounded by the sequence length and rare. */
+static V remove_impl(const char *fn, int argc, V *argv, int kind, int destructive)
+{
+    Match m;
+    V k[KI_N];
+    parse_match(fn, argc, argv, kind, 1, &m, k);
+    V seq = argv[1];
+    int sk = seq_kind(fn, seq);
+    size_t len = seq_length(fn, seq), start, end, nm;
+    bounds(fn, k[KI_START], k[KI_END], len, &start, &end);
+    size_t limit = count_limit(fn, k[KI_COUNT]);
+    unsigned char *mk = mark_matches(&m, seq, sk, start, end, limit, truthy(k[KI_FROM_END]), &nm);
+    V result;
+    if (nm == 0 && destructive) { free(mk); return seq; }
+    if (sk == SK_LIST) {
+        if (destructive) {
+            /* splice the marked cells out, keeping the others in place */
+            V head = seq, prev = NIL, l = seq;
+            for (size_t i = 0; l != NIL; i++) {
+                V next = CDR(l);
+                if (i >= start && i < end && mk[i - start]) {
+                    if (NILP(prev)) head = next; else CDR(prev) = next;
+                } else {
+                    prev = l;
+                }
+                l = next;
+            }
+            result = head;
+        } else {
+            /* a fresh list, as SBCL's REMOVE never shares structure with its argument */
+            V head = NIL, tail = NIL, l = seq;
+            GC_PROTECT(head);
+            for (size_t i = 0; !NILP(l); i++, l = CDR(l)) {
+                if (i >= start && i < end && mk[i - start]) continue;
+                V c = lisp_cons(CAR(l), NIL);
+                if (NILP(head)) head = c; else CDR(tail) = c;
+                tail = c;
+            }
+            if (NILP(head)) head = l; else CDR(tail) = l;
+            GC_UNPROTECT(1);
+            result = head;
+        }
+    } else {
+        size_t rlen = len - nm, j = 0;
+        if (destructive) {
+            /* SBCL shifts the kept elements down in place, then returns a fresh shorter copy */
+            for (size_t i = 0; i < len; i++)
+                if (!(i >= start && i < end && mk[i - start])) {
+                    vset(fn, seq, j, vref(seq, i));
+                    j++;
+                }
+            result = make_like(seq, rlen);
+            for (size_t i = 0; i < rlen; i++) vset(fn, result, i, vref(seq, i));
+        } else {
+            result = make_like(seq, rlen);
+            for (size_t i = 0; i < len; i++)
+                if (!(i >= start && i < end && mk[i - start])) vset(fn, result, j++, vref(seq, i));
+        }
+    }
+    free(mk);
+    return result;
+}
+
+#define REMOVE_FN(LN, CN, KIND, DESTR, ARGS, DOC) \
+    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return remove_impl(LN, argc, argv, KIND, DESTR); }
+
+REMOVE_FN("REMOVE", remove, 0, 0, "(item sequence &key from-end test test-not start end count key)",
+          "Return a copy of SEQUENCE without the elements satisfying the test against ITEM.")
+REMOVE_FN("REMOVE-IF", remove_if, 1, 0, "(predicate sequence &key from-end start end count key)",
+          "Return a copy of SEQUENCE without the elements satisfying PREDICATE.")
+REMOVE_FN("REMOVE-IF-NOT", remove_if_not, 2, 0,
+          "(predicate sequence &key from-end start end count key)",
+          "Return a copy of SEQUENCE keeping only the elements satisfying PREDICATE.")
+REMOVE_FN("DELETE", delete, 0, 1, "(item sequence &key from-end test test-not start end count key)",
+          "Like REMOVE, but may modify SEQUENCE.")
+REMOVE_FN("DELETE-IF", delete_if, 1, 1, "(predicate sequence &key from-end start end count key)",
+          "Like REMOVE-IF, but may modify SEQUENCE.")
+REMOVE_FN("DELETE-IF-NOT", delete_if_not, 2, 1,
+          "(predicate sequence &key from-end start end count key)",
+          "Like REMOVE-IF-NOT, but may modify SEQUENCE.")
+
+/* (substitute new old seq ...): argv[0] is NEW; matching is against argv[1]. */
+static V substitute_impl(const char *fn, int argc, V *argv, int kind, int destructive)
+{
+    Match m;
+    V k[KI_N];
+    parse_match(fn, argc - 1, argv + 1, kind, 1, &m, k);
+    V newv = argv[0], seq = argv[2];
+    int sk = seq_kind(fn, seq);
+    size_t len = seq_length(fn, seq), start, end, nm;
+    bounds(fn, k[KI_START], k[KI_END], len, &start, &end);
+    size_t limit = count_limit(fn, k[KI_COUNT]);
+    unsigned char *mk = mark_matches(&m, seq, sk, start, end, limit, truthy(k[KI_FROM_END]), &nm);
+    V result = seq;
+    if (sk == SK_LIST) {
+        if (destructive) {
+            V l = seq;
+            for (size_t i = 0; i < end; i++, l = CDR(l))
+                if (i >= start && mk[i - start]) CAR(l) = newv;
+        } else {
+            V head = NIL, tail = NIL, l = seq;
+            GC_PROTECT(head);
+            for (size_t i = 0; !NILP(l); i++, l = CDR(l)) {
+                V c = lisp_cons((i >= start && i < end && mk[i - start]) ? newv : CAR(l), NIL);
+                if (NILP(head)) head = c; else CDR(tail) = c;
+                tail = c;
+            }
+            GC_UNPROTECT(1);
+            result = head;
+        }
+    } else {
+        if (!destructive) {
+            result = make_like(seq, len);
+            for (size_t i = 0; i < len; i++) vset(fn, result, i, vref(seq, i));
+        }
+        for (size_t i = start; i < end; i++) if (mk[i - start]) vset(fn, result, i, newv);
+    }
+    free(mk);
+    return result;
+}
+
+DEFUN("SUBSTITUTE", substitute, 3, -1,
+      "(new old sequence &key from-end test test-not start end count key)",
+      "Return a copy of SEQUENCE with the elements matching OLD replaced by NEW.")
+{ return substitute_impl("SUBSTITUTE", argc, argv, 0, 0); }
+DEFUN("SUBSTITUTE-IF", substitute_if, 3, -1,
+      "(new predicate sequence &key from-end start end count key)",
+      "Return a copy of SEQUENCE with the elements satisfying PREDICATE replaced by NEW.")
+{ return substitute_impl("SUBSTITUTE-IF", argc, argv, 1, 0); }
+DEFUN("NSUBSTITUTE", nsubstitute, 3, -1,
+      "(new old sequence &key from-end test test-not start end count key)",
+      "Like SUBSTITUTE, modifying SEQUENCE.")
+{ return substitute_impl("NSUBSTITUTE", argc, argv, 0, 1); }
+DEFUN("NSUBSTITUTE-IF", nsubstitute_if, 3, -1,
+      "(new predicate sequence &key from-end start end count key)",
+      "Like SUBSTITUTE-IF, modifying SEQUENCE.")
+{ return substitute_impl("NSUBSTITUTE-IF", argc, argv, 1, 1); }
+
+/* ---- remove-duplicates -------------------------------------------------------------- */
+
+static V remdup_impl(const char *fn, int argc, V *argv, int destructive)
+{
+    static const char *const kk[] = { "FROM-END", "TEST", "TEST-NOT", "START", "END", "KEY", NULL };
+    V k[6];
+    lisp_parse_keys(fn, argc, argv, 1, kk, k);
+    Test t;
+    make_test(fn, k[1], k[2], k[5], &t);
+    V seq = argv[0], elts = NIL, keyed = NIL, result = NIL;
+    int sk = seq_kind(fn, seq);
+    size_t len = seq_length(fn, seq), start, end;
+    bounds(fn, k[3], k[4], len, &start, &end);
+    int from_end = truthy(k[0]);
+    size_t n = end - start;
+    GC_PROTECT3(elts, keyed, result);
+    elts = sk == SK_LIST ? list_to_vector(seq, start, end) : NIL;
+    keyed = lisp_make_vector(n, NIL);
+    for (size_t i = 0; i < n; i++) {
+        V x = sk == SK_LIST ? VEC(elts)->items[i] : vref(seq, start + i);
+        VEC(keyed)->items[i] = apply_key(t.key, x);
+    }
+    unsigned char *drop = calloc(n ? n : 1, 1);
+    if (!drop) lisp_error("STORAGE-CONDITION", "out of memory");
+    size_t ndrop = 0;
+    V *kv = VEC(keyed)->items;
+    for (size_t i = 0; i < n; i++) {
+        if (from_end) {
+            /* drop i if an earlier element matches it */
+            for (size_t j = 0; j < i; j++)
+                if (!drop[j] && test2(&t, kv[j], kv[i])) { drop[i] = 1; ndrop++; break; }
+        } else {
+            /* drop i if a later element matches it */
+            for (size_t j = i + 1; j < n; j++)
+                if (test2(&t, kv[i], kv[j])) { drop[i] = 1; ndrop++; break; }
+        }
+    }
+    if (ndrop == 0 && destructive) { free(drop); GC_UNPROTECT(3); return seq; }
+    if (sk == SK_LIST) {
+        V head = NIL, tail = NIL, l = seq;
+        GC_PROTECT(head);
+        if (destructive) {
+            V prev = NIL;
+            head = seq;
+            for (size_t i = 0; l != NIL; i++) {
+                V next = CDR(l);
+                if (i >= start && i < end && drop[i - start]) {
+                    if (NILP(prev)) head = next; else CDR(prev) = next;
+                } else prev = l;
+                l = next;
+            }
+        } else {
+            for (size_t i = 0; !NILP(l); i++, l = CDR(l)) {
+                if (i >= start && i < end && drop[i - start]) continue;
+                V c = lisp_cons(CAR(l), NIL);
+                if (NILP(head)) head = c; else CDR(tail) = c;
+                tail = c;
+            }
+        }
+        result = head;
+        GC_UNPROTECT(1);
+    } else {
+        result = make_like(seq, len - ndrop);
+        size_t j = 0;
+        for (size_t i = 0; i < len; i++)
+            if (!(i >= start && i < end && drop[i - start])) vset(fn, result, j++, vref(seq, i));
+    }
+    free(drop);
+    GC_UNPROTECT(3);
+    return result;
+}
+
+DEFUN("REMOVE-DUPLICATES", remove_duplicates, 1, -1,
+      "(sequence &key from-end test test-not start end key)",
+      "Return a copy of SEQUENCE without duplicates; the last occurrence stays unless FROM-END.")
+{ return remdup_impl("REMOVE-DUPLICATES", argc, argv, 0); }
+DEFUN("DELETE-DUPLICATES", delete_duplicates, 1, -1,
+      "(sequence &key from-end test test-not start end key)",
+      "Like REMOVE-DUPLICATES, but may modify SEQUENCE.")
+{ return remdup_impl("DELETE-DUPLICATES", argc, argv, 1); }
+
+/* ---- reduce ------------------------------------------------------------------------- */
+
+DEFUN("REDUCE", reduce, 2, -1, "(function sequence &key key from-end start end initial-value)",
+      "Combine the elements of SEQUENCE with FUNCTION, left to right (or right to left with "
+      "FROM-END), starting from INITIAL-VALUE when given.")
+{
+    static const char *const kk[] = { "KEY", "FROM-END", "START", "END", "INITIAL-VALUE", NULL };
+    V k[5];
+    lisp_parse_keys("REDUCE", argc, argv, 2, kk, k);
+    V fn = argv[0], seq = argv[1], key = norm_key(k[0]), acc = NIL, elts = NIL, x = NIL;
+    int sk = seq_kind("REDUCE", seq);
+    size_t len = seq_length("REDUCE", seq), start, end;
+    bounds("REDUCE", k[2], k[3], len, &start, &end);
+    int from_end = truthy(k[1]);
+    size_t n = end - start;
+    if (n == 0) return k[4] != UNBOUND ? k[4] : lisp_funcall(fn, 0, NULL);
+    GC_PROTECT3(acc, elts, x);
+    if (sk == SK_LIST && !from_end) {
+        V l = seq;
+        for (size_t i = 0; i < start; i++) l = CDR(l);
+        size_t i = 0;
+        if (k[4] != UNBOUND) acc = k[4];
+        else { acc = apply_key(key, CAR(l)); l = CDR(l); i = 1; }
+        for (; i < n; i++, l = CDR(l)) {
+            x = apply_key(key, CAR(l));
+            acc = lisp_funcall2(fn, acc, x);
+        }
+    } else {
+        elts = sk == SK_LIST ? list_to_vector(seq, start, end) : seq;
+        size_t off = sk == SK_LIST ? 0 : start;
+        if (!from_end) {
+            size_t i = 0;
+            if (k[4] != UNBOUND) acc = k[4];
+            else { acc = apply_key(key, vref(elts, off)); i = 1; }
+            for (; i < n; i++) {
+                x = apply_key(key, vref(elts, off + i));
+                acc = lisp_funcall2(fn, acc, x);
+            }
+        } else {
+            size_t i = n;
+            if (k[4] != UNBOUND) acc = k[4];
+            else { acc = apply_key(key, vref(elts, off + n - 1)); i = n - 1; }
+            for (; i > 0; i--) {
+                x = apply_key(key, vref(elts, off + i - 1));
+                acc = lisp_funcall2(fn, x, acc);
+            }
+        }
+    }
+    GC_UNPROTECT(3);
+    return acc;
+}
+
+/* ---- sort --------------------------------------------------------------------------- */
+
+typedef struct { V pred, key; } Order;
+
+static int before(Order *o, V a, V b)
+{
+    if (NILP(o->key)) return !NILP(lisp_funcall2(o->pred, a, b));
+    V ka = NIL, kb = NIL;
+    GC_PROTECT2(ka, kb);
+    ka = lisp_funcall1(o->key, a);
+    kb = lisp_funcall1(o->key, b);
+    int r = !NILP(lisp_funcall2(o->pred, ka, kb));
+    GC_UNPROTECT(2);
+    return r;
+}
+
+/* Destructive merge of two non-empty sorted lists; elements of l1 precede equal ones of l2.
+ * The caller roots the heads of both lists; the unmerged remainders are rooted here. */
+static V merge_lists(Order *o, V l1, V l2, V *tailp)
+{
+    Cons hdr;
+    GC_PROTECT2(l1, l2);
+    V tail = (V)&hdr;
+    hdr.cdr = NIL;
+    for (;;) {
+        if (before(o, CAR(l2), CAR(l1))) {
+            CDR(tail) = l2; tail = l2; l2 = CDR(l2);
+            if (NILP(l2)) { CDR(tail) = l1; break; }
+        } else {
+            CDR(tail) = l1; tail = l1; l1 = CDR(l1);
+            if (NILP(l1)) { CDR(tail) = l2; break; }
+        }
+    }
+    GC_UNPROTECT(2);
+    if (tailp) { while (!NILP(CDR(tail))) tail = CDR(tail); *tailp = tail; }
+    return hdr.cdr;
+}
+
+/* The cells being sorted are cut into pieces that no Lisp value reaches; they are kept
+ * alive by a rooted vector of all cells made before sorting starts. */
+typedef struct { V list, tail, rest; } Run;
+
+static Run sort_rec(Order *o, V list, size_t size)
+{
+    Run r;
+    if (size == 1) {
+        r.list = list; r.tail = list; r.rest = CDR(list); CDR(list) = NIL;
+        return r;
+    }
+    if (size == 2) {
+        V second = CDR(list);
+        if (before(o, CAR(second), CAR(list))) { V t = CAR(list); CAR(list) = CAR(second); CAR(second) = t; }
+        r.list = list; r.tail = second; r.rest = CDR(second); CDR(second) = NIL;
+        return r;
+    }
+    if (size == 3) {
+        V second = CDR(list), third = CDR(second);
+        V x = CAR(list), y = CAR(second), z = CAR(third);
+        if (before(o, y, x)) { V t = x; x = y; y = t; }
+        if (before(o, z, y)) {
+            if (before(o, z, x)) { V t = x; x = z; z = y; y = t; }   /* (rotatef x z y) */
+            else { V t = z; z = y; y = t; }
+        }
+        CAR(list) = x; CAR(second) = y; CAR(third) = z;
+        r.list = list; r.tail = third; r.rest = CDR(third); CDR(third) = NIL;
+        return r;
+    }
+    size_t half = size >> 1;
+    Run a = sort_rec(o, list, half);
+    Run b = sort_rec(o, a.rest, size - half);
+    if (size >= 8) {
+        /* already in order, or wholly reversed: join in constant time */
+        if (!before(o, CAR(b.list), CAR(a.tail))) {
+            CDR(a.tail) = b.list;
+            r.list = a.list; r.tail = b.tail; r.rest = b.rest;
+            return r;
+        }
+        if (before(o, CAR(b.tail), CAR(a.list))) {
+            CDR(b.tail) = a.list;
+            r.list = b.list; r.tail = a.tail; r.rest = b.rest;
+            return r;
+        }
+    }
+    r.list = merge_lists(o, a.list, b.list, NULL);
+    r.tail = NILP(CDR(a.tail)) ? a.tail : b.tail;
+    r.rest = b.rest;
+    return r;
+}
+
+static V sort_list(Order *o, V list, size_t len)
+{
+    if (NILP(list)) return NIL;
+    V cells = lisp_make_vector(len, NIL);
+    GC_PROTECT(cells);
+    V l = list;
+    for (size_t i = 0; i < len; i++, l = CDR(l)) VEC(cells)->items[i] = l;
+    Run r = sort_rec(o, list, len);
+    GC_UNPROTECT(1);
+    return r.list;
+}
+
+/* SBCL's unstable vector sort: a 1-based heapsort. */
+static void heapify(Order *o, V *a, size_t i, size_t size)
+{
+    for (;;) {
+        size_t left = 2 * i;
+        if (left > size) return;
+        size_t large = before(o, a[i], a[left]) ? left : i;
+        size_t right = left + 1, largest = large;
+        if (right <= size && before(o, a[large], a[right])) largest = right;
+        if (largest == i) return;
+        V t = a[i]; a[i] = a[largest]; a[largest] = t;
+        i = largest;
+    }
+}
+
+static void heapsort_vec(Order *o, V vec, size_t n)
+{
+    V *a = VEC(vec)->items - 1;   /* 1-based view */
+    for (size_t i = n / 2; i >= 1; i--) heapify(o, a, i, n);
+    for (size_t size = n; size >= 2;) {
+        V t = a[1]; a[1] = a[size]; a[size] = t;
+        size--;
+        heapify(o, a, 1, size);
+    }
+}
+
+/* SBCL's stable vector sort: bottom-up merges back and forth with a temporary vector. */
+static void merge_runs(Order *o, V *src, V *dst, size_t s1, size_t e1, size_t e2)
+{
+    size_t i = s1, j = e1, t = s1;
+    while (i < e1 && j < e2) {
+        if (before(o, src[j], src[i])) dst[t++] = src[j++];
+        else dst[t++] = src[i++];
+    }
+    while (i < e1) dst[t++] = src[i++];
+    while (j < e2) dst[t++] = src[j++];
+}
+
+static void stable_sort_vec(Order *o, V vec, size_t len)
+{
+    if (len < 2) return;
+    V temp = lisp_make_vector(len, NIL);
+    GC_PROTECT(temp);
+    V *vv = VEC(vec)->items, *tv = VEC(temp)->items;
+    int to_temp = 1;
+    for (size_t n = 1;; n *= 2) {
+        size_t s1 = 0;
+        V *src = to_temp ? vv : tv, *dst = to_temp ? tv : vv;
+        for (size_t unsorted = 0;;) {
+            s1 = unsorted;
+            size_t e1 = s1 + n;
+            if (e1 < len) {
+                size_t e2 = e1 + n > len ? len : e1 + n;
+                unsorted = e2;
+                merge_runs(o, src, dst, s1, e1, e2);
+                if (unsorted == len) break;
+            } else {
+                for (size_t i = s1; i < len; i++) dst[i] = src[i];
+                break;
+            }
+        }
+        if (s1 == 0) {
+            if (to_temp) memcpy(vv, tv, len * sizeof(V));
+            break;
+        }
+        to_temp = !to_temp;
+    }
+    GC_UNPROTECT(1);
+}
+
+static V sort_impl(const char *fn, int argc, V *argv, int stable)
+{
+    static const char *const kk[] = { "KEY", NULL };
+    V k[1];
+    lisp_parse_keys(fn, argc, argv, 2, kk, k);
+    Order o = { argv[1], norm_key(k[0]) };
+    V seq = argv[0];
+    int sk = seq_kind(fn, seq);
+    size_t len = seq_length(fn, seq);
+    if (sk == SK_LIST) return sort_list(&o, seq, len);
+    if (sk == SK_STRING) {
+        /* sort the characters as a vector, then write them back */
+        V tmp = lisp_make_vector(len, NIL);
+        GC_PROTECT(tmp);
+        for (size_t i = 0; i < len; i++) VEC(tmp)->items[i] = vref(seq, i);
+        if (stable) stable_sort_vec(&o, tmp, len); else heapsort_vec(&o, tmp, len);
+        for (size_t i = 0; i < len && i < STR(seq)->len; i++)
+            STR(seq)->data[i] = (char)CHAR_VAL(VEC(tmp)->items[i]);
+        GC_UNPROTECT(1);
+        return seq;
+    }
+    if (stable) stable_sort_vec(&o, seq, len); else heapsort_vec(&o, seq, len);
+    return seq;
+}
+
+DEFUN("SORT", sort, 2, -1, "(sequence predicate &key key)",
+      "Sort SEQUENCE destructively by PREDICATE and return it; lists sort stably, vectors not.")
+{ return sort_impl("SORT", argc, argv, 0); }
+DEFUN("STABLE-SORT", stable_sort, 2, -1, "(sequence predicate &key key)",
+      "Sort SEQUENCE destructively by PREDICATE, keeping equal elements in their order.")
+{ return sort_impl("STABLE-SORT", argc, argv, 1); }
+
+DEFUN("MERGE", merge, 4, -1, "(result-type sequence1 sequence2 predicate &key key)",
+      "Merge two sorted sequences destructively into one of RESULT-TYPE (list or vector).")
+{
+    static const char *const kk[] = { "KEY", NULL };
+    V k[1];
+    lisp_parse_keys("MERGE", argc, argv, 4, kk, k);
+    Order o = { argv[3], norm_key(k[0]) };
+    V a = argv[1], b = argv[2];
+    V rt = argv[0];
+    const char *rtn = IS_SYMBOL(rt) ? STR(SYM(rt)->name)->data : "";
+    check_list("MERGE", "SEQUENCE1", a);
+    check_list("MERGE", "SEQUENCE2", b);
+    if (strcmp(rtn, "LIST") != 0)
+        lisp_error("TYPE-ERROR", "MERGE: result type %s is not supported (use LIST)", rtn);
+    if (NILP(a)) return b;
+    if (NILP(b)) return a;
+    return merge_lists(&o, a, b, NULL);
+}
+
+/* ---- subseq, copy-seq, fill, replace ------------------------------------------------ */
+
+static V subseq(const char *fn, V seq, V vstart, V vend)
+{
+    int sk = seq_kind(fn, seq);
+    size_t start, end;
+    if (sk == SK_LIST) {
+        /* count only as far as needed so that a long list is not walked twice */
+        size_t len = seq_length(fn, seq);
+        bounds(fn, vstart, vend, len, &start, &end);
+        V l = seq, head = NIL, tail = NIL;
+        for (size_t i = 0; i < start; i++) l = CDR(l);
+        GC_PROTECT(head);
+        for (size_t i = start; i < end; i++, l = CDR(l)) {
+            V c = lisp_cons(CAR(l), NIL);
+            if (NILP(head)) head = c; else CDR(tail) = c;
+            tail = c;
+        }
+        GC_UNPROTECT(1);
+        return head;
+    }
+    bounds(fn, vstart, vend, seq_length(fn, seq), &start, &end);
+    if (sk == SK_STRING) return lisp_make_string(STR(seq)->data + start, end - start);
+    V r = lisp_make_vector(end - start, NIL);
+    for (size_t i = start; i < end; i++) VEC(r)->items[i - start] = VEC(seq)->items[i];
+    return r;
+}
+
+DEFUN("SUBSEQ", subseq, 2, 3, "(sequence start &optional end)",
+      "Return a fresh copy of the elements of SEQUENCE from START below END.")
+{
+    if (!IS_FIXNUM(argv[1])) lisp_type_error("SUBSEQ", "START", argv[1], "(INTEGER 0)");
+    return subseq("SUBSEQ", argv[0], argv[1], argc > 2 ? argv[2] : NIL);
+}
+
+DEFUN("%SET-SUBSEQ", set_subseq, 3, 4, "(sequence start [end] new)",
+      "Replace the elements of SEQUENCE from START with those of NEW; return NEW.")
+{
+    V seq = argv[0], newv = argv[argc - 1];
+    V vend = argc == 4 ? argv[2] : NIL;
+    size_t len = seq_length("SUBSEQ", seq), start, end;
+    bounds("SUBSEQ", argv[1], vend, len, &start, &end);
+    size_t nlen = seq_length("SUBSEQ", newv);
+    int nk = seq_kind("SUBSEQ", newv);
+    V nl = newv, l = seq;
+    if (IS_CONS(seq)) for (size_t i = 0; i < start; i++) l = CDR(l);
+    for (size_t i = 0; i < nlen && start + i < end; i++) {
+        V x;
+        if (nk == SK_LIST) { x = CAR(nl); nl = CDR(nl); } else x = vref(newv, i);
+        if (IS_CONS(seq)) { CAR(l) = x; l = CDR(l); } else vset("SUBSEQ", seq, start + i, x);
+    }
+    return newv;
+}
+
+DEFUN("COPY-SEQ", copy_seq, 1, 1, "(sequence)", "Return a fresh copy of SEQUENCE.")
+{ (void)argc; return subseq("COPY-SEQ", argv[0], MAKE_FIXNUM(0), NIL); }
+
+DEFUN("FILL", fill, 2, -1, "(sequence item &key start end)",
+      "Set the elements of SEQUENCE from START below END to ITEM; return SEQUENCE.")
+{
+    static const char *const kk[] = { "START", "END", NULL };
+    V k[2];
+    lisp_parse_keys("FILL", argc, argv, 2, kk, k);
+    V seq = argv[0];
+    int sk = seq_kind("FILL", seq);
+    size_t start, end;
+    bounds("FILL", k[0], k[1], seq_length("FILL", seq), &start, &end);
+    if (sk == SK_LIST) {
+        V l = seq;
+        for (size_t i = 0; i < end; i++, l = CDR(l)) if (i >= start) CAR(l) = argv[1];
+    } else {
+        for (size_t i = start; i < end; i++) vset("FILL", seq, i, argv[1]);
+    }
+    return seq;
+}
+
+DEFUN("REPLACE", replace, 2, -1, "(sequence1 sequence2 &key start1 end1 start2 end2)",
+      "Copy elements of SEQUENCE2 into SEQUENCE1; return SEQUENCE1.")
+{
+    static const char *const kk[] = { "START1", "END1", "START2", "END2", NULL };
+    V k[4], src = NIL;
+    lisp_parse_keys("REPLACE", argc, argv, 2, kk, k);
+    V s1 = argv[0], s2 = argv[1];
+    size_t a0, a1, b0, b1;
+    bounds("REPLACE", k[0], k[1], seq_length("REPLACE", s1), &a0, &a1);
+    bounds("REPLACE", k[2], k[3], seq_length("REPLACE", s2), &b0, &b1);
+    size_t n = a1 - a0 < b1 - b0 ? a1 - a0 : b1 - b0;
+    GC_PROTECT(src);
+    /* copy the source first so that overlapping ranges of one sequence work */
+    src = seq_kind("REPLACE", s2) == SK_LIST ? list_to_vector(s2, b0, b0 + n) : subseq("REPLACE", s2, MAKE_FIXNUM(b0), MAKE_FIXNUM(b0 + n));
+    if (seq_kind("REPLACE", s1) == SK_LIST) {
+        V l = s1;
+        for (size_t i = 0; i < a0; i++) l = CDR(l);
+        for (size_t i = 0; i < n; i++, l = CDR(l)) CAR(l) = vref(src, i);
+    } else {
+        for (size_t i = 0; i < n; i++) vset("REPLACE", s1, a0 + i, vref(src, i));
+    }
+    GC_UNPROTECT(1);
+    return s1;
+}
+
+/* ---- search, mismatch --------------------------------------------------------------- */
+
+static V seq_as_vector(const char *fn, V s, size_t *len)
+{
+    *len = seq_length(fn, s);
+    if (seq_kind(fn, s) == SK_LIST) return list_to_vector(s, 0, *len);
+    return s;
+}
+
+DEFUN("SEARCH", search, 2, -1,
+      "(sequence1 sequence2 &key from-end test test-not key start1 end1 start2 end2)",
+      "Return the index in SEQUENCE2 where a subsequence matching SEQUENCE1 starts, or NIL.")
+{
+    static const char *const kk[] = { "FROM-END", "TEST", "TEST-NOT", "KEY", "START1", "END1",
+                                      "START2", "END2", NULL };
+    V k[8], a = NIL, b = NIL;
+    lisp_parse_keys("SEARCH", argc, argv, 2, kk, k);
+    Test t;
+    make_test("SEARCH", k[1], k[2], k[3], &t);
+    GC_PROTECT2(a, b);
+    size_t la, lb, a0, a1, b0, b1;
+    a = seq_as_vector("SEARCH", argv[0], &la);
+    b = seq_as_vector("SEARCH", argv[1], &lb);
+    bounds("SEARCH", k[4], k[5], la, &a0, &a1);
+    bounds("SEARCH", k[6], k[7], lb, &b0, &b1);
+    size_t n = a1 - a0;
+    intptr_t found = -1;
+    for (size_t s = b0; s + n <= b1; s++) {
+        size_t i = 0;
+        for (; i < n; i++) {
+            V ka = NIL;
+            GC_PROTECT(ka);
+            ka = apply_key(t.key, vref(a, a0 + i));
+            int ok = test_elt(&t, ka, vref(b, s + i));
+            GC_UNPROTECT(1);
+            if (!ok) break;
+        }
+        if (i == n) { found = (intptr_t)s; if (!truthy(k[0])) break; }
+    }
+    GC_UNPROTECT(2);
+    return found < 0 ? NIL : MAKE_FIXNUM(found);
+}
+
+DEFUN("MISMATCH", mismatch, 2, -1,
+      "(sequence1 sequence2 &key from-end test test-not key start1 end1 start2 end2)",
+      "Return the index in SEQUENCE1 of the first place the sequences differ, or NIL.")
+{
+    static const char *const kk[] = { "FROM-END", "TEST", "TEST-NOT", "KEY", "START1", "END1",
+                                      "START2", "END2", NULL };
+    V k[8], a = NIL, b = NIL;
+    lisp_parse_keys("MISMATCH", argc, argv, 2, kk, k);
+    Test t;
+    make_test("MISMATCH", k[1], k[2], k[3], &t);
+    GC_PROTECT2(a, b);
+    size_t la, lb, a0, a1, b0, b1;
+    a = seq_as_vector("MISMATCH", argv[0], &la);
+    b = seq_as_vector("MISMATCH", argv[1], &lb);
+    bounds("MISMATCH", k[4], k[5], la, &a0, &a1);
+    bounds("MISMATCH", k[6], k[7], lb, &b0, &b1);
+    V result = NIL;
+    int from_end = truthy(k[0]);
+    size_t na = a1 - a0, nb = b1 - b0, n = na < nb ? na : nb, i;
+    for (i = 0; i < n; i++) {
+        size_t ia = from_end ? a1 - 1 - i : a0 + i, ib = from_end ? b1 - 1 - i : b0 + i;
+        V ka = NIL;
+        GC_PROTECT(ka);
+        ka = apply_key(t.key, vref(a, ia));
+        int ok = test_elt(&t, ka, vref(b, ib));
+        GC_UNPROTECT(1);
+        if (!ok) break;
+    }
+    if (i < n || na != nb) result = MAKE_FIXNUM(from_end ? a1 - i : a0 + i);
+    GC_UNPROTECT(2);
+    return result;
+}
+
+/* ---- every, some, notany, notevery -------------------------------------------------- */
+
+/* mode: 0 every, 1 some, 2 notany, 3 notevery */
+static V mapping_pred(const char *fn, int argc, V *argv, int mode)
+{
+    int ns = argc - 1;
+    V pred = argv[0];
+    size_t n = (size_t)-1;
+    for (int s = 0; s < ns; s++) {
+        size_t len = seq_length(fn, argv[1 + s]);
+        if (len < n) n = len;
+    }
+    V args = lisp_make_vector((size_t)ns, NIL), cursors = NIL;
+    GC_PROTECT2(args, cursors);
+    cursors = lisp_make_vector((size_t)ns, NIL);
+    for (int s = 0; s < ns; s++) VEC(cursors)->items[s] = argv[1 + s];
+    V result = (mode == 0 || mode == 2) ? T : NIL;
+    for (size_t i = 0; i < n; i++) {
+        for (int s = 0; s < ns; s++) {
+            V sq = argv[1 + s];
+            if (NILP(sq) || IS_CONS(sq)) {
+                V c = VEC(cursors)->items[s];
+                VEC(args)->items[s] = CAR(c);
+                VEC(cursors)->items[s] = CDR(c);
+            } else {
+                VEC(args)->items[s] = vref(sq, i);
+            }
+        }
+        V r = lisp_funcall(pred, ns, VEC(args)->items);
+        if (mode == 0 && NILP(r)) { result = NIL; break; }
+        if (mode == 1 && !NILP(r)) { result = r; break; }
+        if (mode == 2 && !NILP(r)) { result = NIL; break; }
+        if (mode == 3 && NILP(r)) { result = T; break; }
+    }
+    GC_UNPROTECT(2);
+    return result;
+}
+
+DEFUN("EVERY", every, 2, -1, "(predicate sequence &rest sequences)",
+      "True if PREDICATE is true of every element (of every set of elements, taken in step).")
+{ return mapping_pred("EVERY", argc, argv, 0); }
+DEFUN("SOME", some, 2, -1, "(predicate sequence &rest sequences)",
+      "The first true value of PREDICATE over the elements, or NIL.")
+{ return mapping_pred("SOME", argc, argv, 1); }
+DEFUN("NOTANY", notany, 2, -1, "(predicate sequence &rest sequences)",
+      "True if PREDICATE is false of every element.")
+{ return mapping_pred("NOTANY", argc, argv, 2); }
+DEFUN("NOTEVERY", notevery, 2, -1, "(predicate sequence &rest sequences)",
+      "True if PREDICATE is false of some element.")
+{ return mapping_pred("NOTEVERY", argc, argv, 3); }
+
+/* ---- property lists ----------------------------------------------------------------- */
+
+static void plist_error(const char *fn, V plist)
+{
+    V s = lisp_print_to_string(plist, 1);
+    lisp_error("SIMPLE-ERROR", "%s: malformed property list: %s", fn, STR(s)->data);
+}
+
+DEFUN("GETF", getf, 2, 3, "(plist indicator &optional default)",
+      "The value after INDICATOR in the property list PLIST, or DEFAULT (NIL).")
+{
+    V l = argv[0];
+    for (; IS_CONS(l); l = CDR(CDR(l))) {
+        if (!IS_CONS(CDR(l))) plist_error("GETF", argv[0]);
+        if (CAR(l) == argv[1]) return CAR(CDR(l));
+    }
+    if (!NILP(l)) plist_error("GETF", argv[0]);
+    return argc > 2 ? argv[2] : NIL;
+}
+
+DEFUN("%PUTF", putf, 3, 3, "(plist indicator value)",
+      "Set INDICATOR's value in PLIST, destructively; return the plist (new if it grew).")
+{
+    (void)argc;
+    V l = argv[0];
+    for (; IS_CONS(l); l = CDR(CDR(l))) {
+        if (!IS_CONS(CDR(l))) plist_error("GETF", argv[0]);
+        if (CAR(l) == argv[1]) { CAR(CDR(l)) = argv[2]; return argv[0]; }
+    }
+    if (!NILP(l)) plist_error("GETF", argv[0]);
+    V tail = lisp_cons(argv[2], argv[0]);
+    GC_PROTECT(tail);
+    V r = lisp_cons(argv[1], tail);
+    GC_UNPROTECT(1);
+    return r;
+}
+
+DEFUN("%REMF", remf, 2, 2, "(plist indicator)",
+      "Remove INDICATOR from PLIST destructively; return the new plist (T/NIL as 2nd value).")
+{
+    (void)argc;
+    V l = argv[0], prev = NIL;
+    for (; IS_CONS(l); prev = CDR(l), l = CDR(CDR(l))) {
+        if (!IS_CONS(CDR(l))) plist_error("REMF", argv[0]);
+        if (CAR(l) == argv[1]) {
+            if (NILP(prev)) return CDR(CDR(l));
+            CDR(prev) = CDR(CDR(l));
+            return argv[0];
+        }
+    }
+    return argv[0];
+}
+
+DEFUN_MV("GET-PROPERTIES", get_properties, 2, 2, "(plist indicator-list)",
+         "Find the first indicator of PLIST that is in INDICATOR-LIST: its indicator, value "
+         "and tail.")
+{
+    (void)argc;
+    V l = argv[0];
+    for (; IS_CONS(l) && IS_CONS(CDR(l)); l = CDR(CDR(l)))
+        for (V i = argv[1]; IS_CONS(i); i = CDR(i))
+            if (CAR(i) == CAR(l)) {
+                V vals[3] = { CAR(l), CAR(CDR(l)), l };
+                return lisp_values(3, vals);
+            }
+    V vals[3] = { NIL, NIL, NIL };
+    return lisp_values(3, vals);
+}
+
+/* ---- list sets ---------------------------------------------------------------------- */
+
+/* is (key x) in list under t (with t's key applied to list elements)? */
+static int in_set(Test *t, V kx, V list)
+{
+    for (V l = list; IS_CONS(l); l = CDR(l))
+        if (test_elt(t, kx, CAR(l))) return 1;
+    return 0;
+}
+
+static void set_args(const char *fn, int argc, V *argv, Test *t)
+{
+    V k[3];
+    lisp_parse_keys(fn, argc, argv, 2, KEYS_TKN, k);
+    make_test(fn, k[0], k[1], k[2], t);
+    check_list(fn, "LIST1", argv[0]);
+    check_list(fn, "LIST2", argv[1]);
+    if (lisp_list_length(argv[0]) < 0) lisp_type_error(fn, "LIST1", argv[0], "PROPER LIST");
+    if (lisp_list_length(argv[1]) < 0) lisp_type_error(fn, "LIST2", argv[1], "PROPER LIST");
+}
+
+/* the elements of `from` not in (or in) `other`, pushed onto `acc` in order */
+static V push_filtered(Test *t, V from, V other, int want_in, V acc)
+{
+    V kx = NIL;
+    GC_PROTECT2(acc, kx);
+    for (V l = from; IS_CONS(l); l = CDR(l)) {
+        kx = apply_key(t->key, CAR(l));
+        if (in_set(t, kx, other) == want_in) acc = lisp_cons(CAR(l), acc);
+    }
+    GC_UNPROTECT(2);
+    return acc;
+}
+
+/* SBCL's union: the shorter list is the start, and the longer one's new elements are pushed
+ * onto it (so a large union comes out in the same order as a small one). */
+static V union_impl(const char *fn, int argc, V *argv)
+{
+    Test t;
+    set_args(fn, argc, argv, &t);
+    intptr_t n1 = lisp_list_length(argv[0]), n2 = lisp_list_length(argv[1]);
+    V shorter = n1 < n2 ? argv[0] : argv[1], longer = n1 < n2 ? argv[1] : argv[0];
+    /* elements pushed are tested against the original shorter list only */
+    V acc = shorter, kx = NIL;
+    GC_PROTECT2(acc, kx);
+    for (V l = longer; IS_CONS(l); l = CDR(l)) {
+        kx = apply_key(t.key, CAR(l));
+        if (!in_set(&t, kx, shorter)) acc = lisp_cons(CAR(l), acc);
+    }
+    GC_UNPROTECT(2);
+    return acc;
+}
+
+DEFUN("UNION", union, 2, -1, "(list1 list2 &key key test test-not)",
+      "A list of the elements in LIST1 or LIST2 (in SBCL's order).")
+{ return union_impl("UNION", argc, argv); }
+DEFUN("NUNION", nunion, 2, -1, "(list1 list2 &key key test test-not)",
+      "Like UNION; may reuse the lists.")
+{ return union_impl("NUNION", argc, argv); }
+
+DEFUN("INTERSECTION", intersection, 2, -1, "(list1 list2 &key key test test-not)",
+      "A list of the elements of LIST1 that are in LIST2 (in SBCL's order: reversed).")
+{
+    Test t;
+    set_args("INTERSECTION", argc, argv, &t);
+    return push_filtered(&t, argv[0], argv[1], 1, NIL);
+}
+DEFUN("NINTERSECTION", nintersection, 2, -1, "(list1 list2 &key key test test-not)",
+      "Like INTERSECTION; may reuse LIST1.")
+{
+    Test t;
+    set_args("NINTERSECTION", argc, argv, &t);
+    return push_filtered(&t, argv[0], argv[1], 1, NIL);
+}
+
+DEFUN("SET-DIFFERENCE", set_difference, 2, -1, "(list1 list2 &key key test test-not)",
+      "A list of the elements of LIST1 that are not in LIST2.")
+{
+    Test t;
+    set_args("SET-DIFFERENCE", argc, argv, &t);
+    if (NILP(argv[1])) return argv[0];
+    return push_filtered(&t, argv[0], argv[1], 0, NIL);
+}
+DEFUN("NSET-DIFFERENCE", nset_difference, 2, -1, "(list1 list2 &key key test test-not)",
+      "Like SET-DIFFERENCE; may reuse LIST1.")
+{
+    Test t;
+    set_args("NSET-DIFFERENCE", argc, argv, &t);
+    if (NILP(argv[1])) return argv[0];
+    return push_filtered(&t, argv[0], argv[1], 0, NIL);
+}
+
+DEFUN("SET-EXCLUSIVE-OR", set_exclusive_or, 2, -1, "(list1 list2 &key key test test-not)",
+      "A list of the elements in exactly one of LIST1 and LIST2.")
+{
+    Test t;
+    set_args("SET-EXCLUSIVE-OR", argc, argv, &t);
+    V acc = push_filtered(&t, argv[0], argv[1], 0, NIL);
+    GC_PROTECT(acc);
+    acc = push_filtered(&t, argv[1], argv[0], 0, acc);
+    GC_UNPROTECT(1);
+    return acc;
+}
+
+DEFUN("SUBSETP", subsetp, 2, -1, "(list1 list2 &key key test test-not)",
+      "True if every element of LIST1 is in LIST2.")
+{
+    Test t;
+    set_args("SUBSETP", argc, argv, &t);
+    V kx = NIL;
+    GC_PROTECT(kx);
+    for (V l = argv[0]; IS_CONS(l); l = CDR(l)) {
+        kx = apply_key(t.key, CAR(l));
+        if (!in_set(&t, kx, argv[1])) { GC_UNPROTECT(1); return NIL; }
+    }
+    GC_UNPROTECT(1);
+    return T;
+}
+
+DEFUN("ADJOIN", adjoin, 2, -1, "(item list &key key test test-not)",
+      "LIST with ITEM consed on the front unless already a member.")
+{
+    V k[3], kx = NIL;
+    Test t;
+    lisp_parse_keys("ADJOIN", argc, argv, 2, KEYS_TKN, k);
+    make_test("ADJOIN", k[0], k[1], k[2], &t);
+    check_list("ADJOIN", "LIST", argv[1]);
+    GC_PROTECT(kx);
+    kx = apply_key(t.key, argv[0]);
+    int present = in_set(&t, kx, argv[1]);
+    GC_UNPROTECT(1);
+    return present ? argv[1] : lisp_cons(argv[0], argv[1]);
+}
+
+DEFUN("ACONS", acons, 3, 3, "(key datum alist)", "Return ((KEY . DATUM) . ALIST).")
+{
+    (void)argc;
+    V pair = lisp_cons(argv[0], argv[1]);
+    GC_PROTECT(pair);
+    V r = lisp_cons(pair, argv[2]);
+    GC_UNPROTECT(1);
+    return r;
+}
+
+DEFUN("PAIRLIS", pairlis, 2, 3, "(keys data &optional alist)",
+      "Pair KEYS with DATA onto ALIST (the last key first, as SBCL does).")
+{
+    V acc = argc > 2 ? argv[2] : NIL, pair = NIL;
+    V ks = argv[0], ds = argv[1];
+    check_list("PAIRLIS", "KEYS", ks);
+    check_list("PAIRLIS", "DATA", ds);
+    if (lisp_list_length(ks) != lisp_list_length(ds) || lisp_list_length(ks) < 0)
+        lisp_error("SIMPLE-ERROR", "PAIRLIS: the lists of keys and data are of unequal length");
+    GC_PROTECT2(acc, pair);
+    for (; IS_CONS(ks); ks = CDR(ks), ds = CDR(ds)) {
+        pair = lisp_cons(CAR(ks), CAR(ds));
+        acc = lisp_cons(pair, acc);
+    }
+    GC_UNPROTECT(2);
+    return acc;
+}
+
+DEFUN("ENDP", endp, 1, 1, "(list)", "True if LIST is empty; an error if it is not a list.")
+{
+    (void)argc;
+    check_list("ENDP", "LIST", argv[0]);
+    return BOOL(NILP(argv[0]));
+}
+
+void init_sequences(void)
+{
+    REGISTER(endp);
+    REGISTER(member); REGISTER(member_if); REGISTER(member_if_not);
+    REGISTER(assoc); REGISTER(assoc_if); REGISTER(assoc_if_not);
+    REGISTER(rassoc); REGISTER(rassoc_if); REGISTER(rassoc_if_not);
+    REGISTER(find); REGISTER(find_if); REGISTER(find_if_not);
+    REGISTER(position); REGISTER(position_if); REGISTER(position_if_not);
+    REGISTER(count); REGISTER(count_if); REGISTER(count_if_not);
+    REGISTER(remove); REGISTER(remove_if); REGISTER(remove_if_not);
+    REGISTER(delete); REGISTER(delete_if); REGISTER(delete_if_not);
+    REGISTER(substitute); REGISTER(substitute_if); REGISTER(nsubstitute); REGISTER(nsubstitute_if);
+    REGISTER(remove_duplicates); REGISTER(delete_duplicates);
+    REGISTER(reduce); REGISTER(sort); REGISTER(stable_sort); REGISTER(merge);
+    REGISTER(subseq); REGISTER(set_subseq); REGISTER(copy_seq); REGISTER(fill); REGISTER(replace);
+    REGISTER(search); REGISTER(mismatch);
+    REGISTER(every); REGISTER(some); REGISTER(notany); REGISTER(notevery);
+    REGISTER(getf); REGISTER(putf); REGISTER(remf); REGISTER(get_properties);
+    REGISTER(union); REGISTER(nunion); REGISTER(intersection); REGISTER(nintersection);
+    REGISTER(set_difference); REGISTER(nset_difference); REGISTER(set_exclusive_or);
+    REGISTER(subsetp); REGISTER(adjoin); REGISTER(acons); REGISTER(pairlis);
+}

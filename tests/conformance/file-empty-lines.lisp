@@ -1,0 +1,8 @@
+(defparameter *path* (format nil "/tmp/dessin-conf-el-~a.txt" (random 1000000 (make-random-state t))))
+(with-open-file (s *path* :direction :output :if-exists :supersede)
+  (format s "a~%~%b~%~%"))
+(with-open-file (s *path*)
+  (print (loop for l = (read-line s nil) while l collect l)))
+(with-open-file (s *path* :direction :output :if-exists :supersede))
+(with-open-file (s *path*) (print (read-line s nil 'empty)))
+(delete-file *path*)

@@ -1,0 +1,10 @@
+(defmacro try (form)
+  `(print (handler-case ,form
+            (file-error () 'file-error)
+            (type-error () 'type-error)
+            (error () 'error))))
+(try (with-open-file (s "/nonexistent-dir-dessin/x.txt" :direction :output) (print 1 s)))
+(try (open 42))
+(try (read-line 5))
+(try (delete-file "/tmp/dessin-nonexistent-file-9191.txt"))
+(try (with-open-file (s "/tmp/dessin-nonexistent-file-9191.txt") (read-line s)))

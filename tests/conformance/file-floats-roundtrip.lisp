@@ -1,0 +1,6 @@
+(defparameter *path* (format nil "/tmp/dessin-conf-fl-~a.txt" (random 1000000 (make-random-state t))))
+(with-open-file (s *path* :direction :output :if-exists :supersede)
+  (dolist (x '(0.1 1.0e10 -2.5 1/3 7)) (print x s)))
+(with-open-file (s *path*)
+  (print (loop for x = (read s nil nil) while x collect x)))
+(delete-file *path*)

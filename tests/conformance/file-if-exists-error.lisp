@@ -1,0 +1,8 @@
+(defparameter *path* (format nil "/tmp/dessin-conf-ie-~a.txt" (random 1000000 (make-random-state t))))
+(with-open-file (s *path* :direction :output :if-exists :supersede)
+  (write-line "x" s))
+(print (handler-case (with-open-file (s *path* :direction :output) (write-line "y" s) 'written)
+         (file-error () 'file-error)))
+(print (with-open-file (s *path* :direction :output :if-exists nil) s))
+(with-open-file (s *path*) (print (read-line s)))
+(delete-file *path*)

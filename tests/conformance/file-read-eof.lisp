@@ -1,0 +1,6 @@
+(with-input-from-string (s "(a b)")
+  (print (read s))
+  (print (read s nil 'eof))
+  (print (handler-case (read s) (end-of-file () 'end-of-file))))
+(with-input-from-string (s "")
+  (print (read-line s nil 'empty)))

@@ -1,0 +1,12 @@
+(print (with-output-to-string (s) (write-string "abc" s) (princ 42 s)))
+(print (with-output-to-string (s)))
+(with-input-from-string (s "hello world 42")
+  (print (read s))
+  (print (read s))
+  (print (read s))
+  (print (read s nil 'end)))
+(with-input-from-string (s "line1
+line2")
+  (print (read-line s))
+  (print (read-line s))
+  (print (read-line s nil 'eof)))

@@ -1,0 +1,7 @@
+(defparameter *path* (format nil "/tmp/dessin-conf-val-~a.txt" (random 1000000 (make-random-state t))))
+(print (with-open-file (s *path* :direction :output :if-exists :supersede)
+         (write-line "x" s)
+         'result))
+(print (with-open-file (s *path*) (values (read-line s) 'second)))
+(print (multiple-value-list (with-open-file (s *path*) (values 1 2))))
+(delete-file *path*)

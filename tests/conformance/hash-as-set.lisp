@@ -1,0 +1,7 @@
+(defun unique (list)
+  (let ((seen (make-hash-table :test 'equal)) (out nil))
+    (dolist (x list (nreverse out))
+      (unless (gethash x seen)
+        (setf (gethash x seen) t)
+        (push x out)))))
+(print (unique '("a" "b" "a" (1) (1) 3 3)))

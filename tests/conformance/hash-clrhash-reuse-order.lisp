@@ -1,0 +1,5 @@
+(let ((h (make-hash-table)))
+  (dolist (k '(1 2 3)) (setf (gethash k h) k))
+  (clrhash h)
+  (dolist (k '(9 8 7)) (setf (gethash k h) k))
+  (let ((acc nil)) (maphash (lambda (k v) (declare (ignore v)) (push k acc)) h) (print (reverse acc))))

@@ -1,0 +1,6 @@
+(let ((h (make-hash-table)))
+  (print (multiple-value-list (gethash 'x h 'dflt)))
+  (setf (gethash 'x h) nil)
+  (print (multiple-value-list (gethash 'x h 'dflt)))
+  (multiple-value-bind (v found) (gethash 'x h)
+    (print (list v found))))

@@ -1,0 +1,8 @@
+(let ((h (make-hash-table :test 'eq))
+      (k (list 1)))
+  (setf (gethash k h) 'found)
+  (setf (gethash 'sym h) 's)
+  (print (gethash k h))
+  (print (gethash (list 1) h))
+  (print (gethash 'sym h))
+  (print (hash-table-test h)))

@@ -1,0 +1,8 @@
+(let ((h (make-hash-table :test #'equal)))
+  (setf (gethash '(1 2) h) 'a)
+  (setf (gethash (list 1 2 3) h) 'b)
+  (setf (gethash '(x (y z)) h) 'c)
+  (print (gethash (list 1 2) h))
+  (print (gethash '(1 2 3) h))
+  (print (gethash (list 'x (list 'y 'z)) h))
+  (print (gethash '(1) h)))

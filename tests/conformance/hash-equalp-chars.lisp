@@ -1,0 +1,7 @@
+(let ((h (make-hash-table :test 'equalp)))
+  (setf (gethash #\a h) 1)
+  (print (gethash #\A h))
+  (setf (gethash '(1 2.0) h) 'l)
+  (print (gethash '(1.0 2) h))
+  (setf (gethash 1/2 h) 'half)
+  (print (gethash 0.5 h)))

@@ -1,0 +1,12 @@
+(defmacro try (form)
+  `(print (handler-case ,form
+            (type-error () 'type-error)
+            (program-error () 'program-error)
+            (error () 'error))))
+(try (gethash 1 '(1 2)))
+(try (remhash 1 5))
+(try (hash-table-count nil))
+(try (maphash #'list 'x))
+(try (make-hash-table :bogus 1))
+(try (make-hash-table :test))
+(try (clrhash "abc"))

@@ -1,0 +1,7 @@
+(let ((h (make-hash-table)))
+  (dotimes (i 200) (setf (gethash (- 1000 (* 3 i)) h) i))
+  (print (hash-table-count h))
+  (let ((keys nil))
+    (maphash (lambda (k v) (declare (ignore v)) (push k keys)) h)
+    (print (subseq (reverse keys) 0 8))
+    (print (subseq keys 0 4))))

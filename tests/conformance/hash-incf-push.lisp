@@ -1,0 +1,8 @@
+(let ((h (make-hash-table :test 'equal)))
+  (dolist (w '("a" "b" "a" "c" "a" "b"))
+    (incf (gethash w h 0)))
+  (print (list (gethash "a" h) (gethash "b" h) (gethash "c" h)))
+  (let ((g (make-hash-table)))
+    (push 1 (gethash 'k g))
+    (push 2 (gethash 'k g))
+    (print (gethash 'k g))))

@@ -1,0 +1,5 @@
+(let ((h (make-hash-table)))
+  (setf (gethash 'a h) 1 (gethash 'b h) 2 (gethash 'c h) 3)
+  (print (loop for k being the hash-keys of h collect k))
+  (print (loop for v being the hash-values of h sum v))
+  (print (loop for k being each hash-key in h using (hash-value v) collect (cons k v))))

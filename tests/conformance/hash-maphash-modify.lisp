@@ -1,0 +1,6 @@
+(let ((h (make-hash-table)))
+  (dotimes (i 6) (setf (gethash i h) i))
+  (maphash (lambda (k v) (if (evenp k) (remhash k h) (setf (gethash k h) (* 10 v)))) h)
+  (let ((acc nil))
+    (maphash (lambda (k v) (push (cons k v) acc)) h)
+    (print (reverse acc))))

@@ -1,0 +1,6 @@
+(let ((h (make-hash-table :test 'equal)))
+  (dolist (k '("zeta" "alpha" "mid" "beta")) (setf (gethash k h) (length k)))
+  (setf (gethash "alpha" h) 99)
+  (let ((acc nil))
+    (maphash (lambda (k v) (push (cons k v) acc)) h)
+    (print (reverse acc))))

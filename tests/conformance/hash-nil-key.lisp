@@ -1,0 +1,6 @@
+(let ((h (make-hash-table)))
+  (setf (gethash nil h) 'nothing)
+  (setf (gethash t h) 'truth)
+  (print (gethash nil h))
+  (print (gethash t h))
+  (print (multiple-value-list (gethash '() h))))

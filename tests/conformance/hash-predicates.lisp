@@ -1,0 +1,7 @@
+(let ((h (make-hash-table :test 'equal :size 100)))
+  (print (hash-table-p h))
+  (print (hash-table-p '(1)))
+  (print (hash-table-test h))
+  (print (hash-table-test (make-hash-table)))
+  (print (hash-table-count h))
+  (print (typep h 'hash-table)))

@@ -1,0 +1,5 @@
+(let ((h (make-hash-table)))
+  (print (setf (gethash 'a h) 5))
+  (print (setf (gethash 'a h) 6))
+  (print (hash-table-count h))
+  (print (gethash 'a h)))

@@ -1,0 +1,7 @@
+(let ((outer (make-hash-table)))
+  (setf (gethash 'inner outer) (make-hash-table))
+  (setf (gethash 'x (gethash 'inner outer)) 42)
+  (print (gethash 'x (gethash 'inner outer))))
+(let ((h (make-hash-table :test 'equal)))
+  (setf (gethash "k" h) (list 1 2 3))
+  (print (gethash "k" h)))

@@ -1,0 +1,7 @@
+(let ((h (make-hash-table :test 'equal))
+      (v (vector 1 2)))
+  (setf (gethash v h) 'v)
+  (print (gethash v h))
+  (print (gethash (vector 1 2) h))
+  (setf (gethash "ab" h) 's)
+  (print (gethash (copy-seq "ab") h)))

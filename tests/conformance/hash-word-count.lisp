@@ -1,0 +1,7 @@
+(defun word-counts (words)
+  (let ((h (make-hash-table :test #'equal)))
+    (dolist (w words) (setf (gethash w h) (1+ (gethash w h 0))))
+    (let ((acc nil))
+      (maphash (lambda (k v) (push (list k v) acc)) h)
+      (sort acc #'> :key #'second))))
+(print (word-counts '("the" "cat" "the" "hat" "the" "cat")))

@@ -1,0 +1,8 @@
+(print (loop for x in '(1 2 3 4) sum x))
+(print (loop for x in '(1 2 3 4) count (evenp x)))
+(print (loop for x in '(3 9 2 7) maximize x))
+(print (loop for x in '(3 9 2 7) minimize x))
+(print (loop for x in '(-3 -9 -2) maximize x))
+(print (loop for x in nil sum x))
+(print (loop for x in nil maximize x))
+(print (loop for x in '(1.5 2.5) sum x))

@@ -1,0 +1,6 @@
+(print (loop for x in '((1 2) (3) () (4 5)) append x))
+(print (loop for x in '(1 2 3) nconc (list x x)))
+(print (loop for x in '(a b) append (list x) into r finally (return r)))
+(let ((src '(1 2)))
+  (print (loop repeat 2 append src))
+  (print src))

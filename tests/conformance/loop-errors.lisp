@@ -1,0 +1,8 @@
+(defmacro try (form)
+  `(print (handler-case (eval ',form)
+            (program-error () 'program-error)
+            (type-error () 'type-error)
+            (error () 'error))))
+(try (loop for x in '(1 2 . 3) collect x))
+(try (loop for x across 5 collect x))
+(try (loop for i from 1 to 'a collect i))

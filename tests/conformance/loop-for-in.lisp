@@ -1,0 +1,5 @@
+(print (loop for x in '(1 2 3) collect (* x x)))
+(print (loop for x in nil collect x))
+(print (loop for x in '(1 2 3 4 5) by #'cddr collect x))
+(print (loop for (a b) in '((1 2) (3 4)) collect (+ a b)))
+(print (loop for (k . v) in '((a . 1) (b . 2)) collect v))

@@ -1,0 +1,5 @@
+(let ((n 0))
+  (print (loop repeat (progn (incf n) 3) collect n))
+  (print n))
+(print (loop repeat 2.5 collect 'x))
+(print (loop repeat -1 collect 'x))

@@ -1,0 +1,6 @@
+(print (loop repeat 3 collect 'x))
+(print (loop repeat 0 collect 'x))
+(print (loop for i from 1 while (< i 5) collect i))
+(print (loop for i from 1 until (> i 3) collect i))
+(print (loop for x in '(2 4 5 6) while (evenp x) collect x))
+(let ((n 0)) (loop while (< n 5) do (incf n)) (print n))

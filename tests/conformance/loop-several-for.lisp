@@ -1,0 +1,5 @@
+(print (loop for x in '(a b c d) for i from 1 collect (list i x)))
+(print (loop for x in '(a b c) for y in '(1 2) collect (cons x y)))
+(print (loop for i from 1 to 3 for x in '(a b) finally (return (list i x))))
+(print (loop for i from 1 to 3 finally (return i)))
+(print (loop for x in '(1 2 3) finally (return x)))

@@ -1,0 +1,5 @@
+(let ((i 0))
+  (print (loop (incf i) (when (> i 4) (return (* i 2))))))
+(let ((acc nil) (n 3))
+  (loop (when (zerop n) (return)) (push n acc) (decf n))
+  (print acc))

@@ -1,0 +1,5 @@
+(print (loop with x = 10 for i below 3 collect (+ x i)))
+(print (loop with a = 1 and b = 2 repeat 1 collect (list a b)))
+(print (loop with s = 0 for i from 1 to 4 do (setq s (+ s i)) finally (return s)))
+(print (loop with (a b) = '(1 2) repeat 1 return (+ a b)))
+(print (loop with x repeat 1 collect x))

@@ -1,0 +1,5 @@
+(print (acons 'a 1 nil))
+(print (acons 'b 2 '((a . 1))))
+(print (pairlis '(a b c) '(1 2 3)))
+(print (pairlis '(x) '(9) '((y . 8))))
+(print (pairlis nil nil))

@@ -1,0 +1,5 @@
+(print (assoc 'b '((a . 1) (b . 2) (c . 3))))
+(print (assoc 'z '((a . 1))))
+(print (assoc "b" '(("a" . 1) ("b" . 2)) :test #'equal))
+(print (assoc 2 '(nil (1 . one) (2 . two))))
+(print (cdr (assoc 'c '((a . 1) (b . 2) (c . 3)))))

@@ -1,0 +1,6 @@
+(let ((al (list (cons 'a 1) (cons 'b 2))))
+  (setf (cdr (assoc 'b al)) 20)
+  (print al)
+  (push (cons 'c 3) al)
+  (print (assoc 'c al))
+  (print (mapcar #'car al)))

@@ -1,0 +1,8 @@
+(let* ((a (list 1 2 3)) (b (copy-seq a)))
+  (print (equal a b))
+  (print (eq a b)))
+(print (fill (list 1 2 3 4) 0))
+(print (fill (vector 1 2 3 4) 'x :start 1 :end 3))
+(print (fill (make-string 3) #\z))
+(print (replace (list 1 2 3 4 5) '(a b c) :start1 1))
+(print (replace (copy-seq "abcdef") "XY" :start1 2 :start2 0))

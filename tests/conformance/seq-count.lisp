@@ -1,0 +1,7 @@
+(print (count 1 '(1 2 1 3 1)))
+(print (count #\a "banana"))
+(print (count-if #'evenp #(1 2 3 4 6)))
+(print (count-if-not #'evenp '(1 2 3 4 6)))
+(print (count 1 '(1 2 1 3 1) :start 1))
+(print (count 'a '((a) (b) (a)) :key #'car))
+(print (count 3 '(1 2 3 4 5) :test #'<))

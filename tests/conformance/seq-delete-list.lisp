@@ -1,0 +1,8 @@
+(let ((l (list 1 2 3 2 1)))
+  (print (delete 2 l))
+  (print l))
+(let ((l (list 1 2 1)))
+  (print (delete 1 l)))
+(print (delete-if #'oddp (list 1 2 3 4 5)))
+(print (delete-if-not #'oddp (list 1 2 3 4 5)))
+(print (delete 1 (list 1 1 1)))

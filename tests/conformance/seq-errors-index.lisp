@@ -1,0 +1,10 @@
+(defmacro try (form)
+  `(print (handler-case ,form
+            (type-error () 'type-error)
+            (error () 'error))))
+(try (position 1 #(1 2 3) :start 5))
+(try (find 1 #(1 2 3) :end 4))
+(try (count 1 "abc" :start -1))
+(try (remove 1 '(1 2) :start 'a))
+(try (subseq #(1 2 3) 1 9))
+(try (reduce #'+ '(1 2) :end 3))

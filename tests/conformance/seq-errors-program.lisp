@@ -1,0 +1,11 @@
+(defmacro try (form)
+  `(print (handler-case ,form
+            (program-error () 'program-error)
+            (type-error () 'type-error)
+            (error () 'error))))
+(try (remove 1 '(1 2) :foo 3))
+(try (find 1 '(1 2) :key))
+(try (member 1 '(1) :test))
+(try (sort (list 1 2) #'< :bogus 1))
+(try (reduce #'+ '(1 2) :start))
+(try (remove-duplicates '(1 2) :count 1))

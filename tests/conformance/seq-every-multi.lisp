@@ -1,0 +1,6 @@
+(print (every #'< '(1 2 3) '(2 3 4)))
+(print (every #'< '(1 2 3) '(2 3 1)))
+(print (some #'> '(1 2 3) '(3 2 1)))
+(print (every #'char= "abc" "abd"))
+(print (every #'= '(1 2) '(1 2 3 4)))
+(print (notany #'= #(1 2) #(2 1)))

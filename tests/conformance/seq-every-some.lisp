@@ -1,0 +1,8 @@
+(print (every #'evenp '(2 4 6)))
+(print (every #'evenp '(2 3 6)))
+(print (every #'evenp nil))
+(print (some #'evenp '(1 3 4)))
+(print (some (lambda (x) (and (> x 2) (* x 10))) '(1 2 3 4)))
+(print (some #'evenp #()))
+(print (notany #'evenp '(1 3 5)))
+(print (notevery #'evenp '(2 4 5)))

@@ -1,0 +1,5 @@
+(print (find-if #'evenp '(1 3 6 8)))
+(print (find-if #'evenp '(1 3 6 8) :from-end t))
+(print (find-if-not #'evenp '(2 4 5 6)))
+(print (find-if #'evenp #(1 3 6 8) :start 3))
+(print (find-if #'evenp '(1 2 3 4) :end 1))

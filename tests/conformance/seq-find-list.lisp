@@ -1,0 +1,6 @@
+(print (find 3 '(1 2 3 4)))
+(print (find 9 '(1 2 3)))
+(print (find 'b '((a 1) (b 2) (c 3)) :key #'car))
+(print (find 2 '(1 2 3 4) :test #'<))
+(print (find 1.0 '(1 2 3)))
+(print (find 1.0 '(1 2 3) :test #'=))

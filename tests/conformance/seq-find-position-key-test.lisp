@@ -1,0 +1,5 @@
+(print (find 3 '((a 1) (b 3) (c 3)) :key #'second :from-end t))
+(print (position 3 '((a 1) (b 3) (c 3)) :key #'second :from-end t))
+(print (find 10 '(1 5 12 20) :test #'<))
+(print (position 10 #(1 5 12 20) :test #'< :from-end t))
+(print (find "B" '("a" "b") :test #'string-equal))

@@ -1,0 +1,5 @@
+(print (find #\c "abcd"))
+(print (find #\C "abcd"))
+(print (find #\C "abcd" :test #'char-equal))
+(print (find 5 #(1 5 9)))
+(print (find-if #'upper-case-p "abCdE" :from-end t))

@@ -1,0 +1,6 @@
+(print (intersection '(1 2 3 4) '(3 4 5 6)))
+(print (intersection '(a b c) '(c b)))
+(print (intersection '(1 2) '(3 4)))
+(print (intersection '((a . 1) (b . 2)) '((b . 9)) :key #'car))
+(print (intersection '("x" "y") '("y" "x") :test #'equal))
+(print (nintersection (list 1 2 3 4) (list 4 3)))

@@ -1,0 +1,5 @@
+(print (member 2 '(1 2 3)))
+(print (member 5 '(1 2 3)))
+(print (member "b" '("a" "b" "c")))
+(print (member "b" '("a" "b" "c") :test #'string=))
+(print (member "b" '("a" "b" "c") :test 'equal))

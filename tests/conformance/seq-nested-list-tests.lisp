@@ -1,0 +1,5 @@
+(print (member '(1 2) '((0) (1 2) (3)) :test #'equal))
+(print (assoc '(k) '(((k) . found)) :test #'equal))
+(print (position '(b) '((a) (b)) :test #'equal))
+(print (count "x" '("x" "y" "x") :test #'string=))
+(print (remove '(1) '((1) (2) (1)) :test #'equal))

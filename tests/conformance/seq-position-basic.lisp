@@ -1,0 +1,6 @@
+(print (position 3 '(1 2 3 4 3)))
+(print (position 3 '(1 2 3 4 3) :from-end t))
+(print (position 7 '(1 2)))
+(print (position #\b "abcb"))
+(print (position #\b "abcb" :from-end t))
+(print (position 2 #(1 2 3 2 1) :start 2))

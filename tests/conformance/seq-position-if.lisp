@@ -1,0 +1,5 @@
+(print (position-if #'oddp '(2 4 5 7)))
+(print (position-if #'oddp '(2 4 5 7) :from-end t))
+(print (position-if-not #'oddp '(1 3 4)))
+(print (position-if #'plusp #(-1 -2 3 4) :start 3))
+(print (position-if #'plusp '((a . -1) (b . 3)) :key #'cdr))

@@ -1,0 +1,5 @@
+(print (position 'z '(a b c)))
+(print (position-if #'null '(a b nil c)))
+(print (position 3 '(1 2 3) :end 2))
+(print (find nil '(a nil b)))
+(print (position nil '(a nil b)))

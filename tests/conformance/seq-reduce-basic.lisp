@@ -1,0 +1,6 @@
+(print (reduce #'+ '(1 2 3 4)))
+(print (reduce #'+ #(1 2 3 4)))
+(print (reduce #'+ nil))
+(print (reduce #'* nil))
+(print (reduce #'+ '(7)))
+(print (reduce #'max '(3 9 2)))

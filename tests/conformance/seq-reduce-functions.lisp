@@ -1,0 +1,5 @@
+(print (reduce #'append '((1) (2 3) (4))))
+(print (reduce (lambda (a b) (+ (* a 10) b)) '(1 2 3)))
+(print (reduce #'min #(4 2 8)))
+(print (reduce #'+ '(1 2 3) :initial-value 100))
+(print (reduce (lambda (acc x) (cons x acc)) '(1 2 3) :initial-value nil))

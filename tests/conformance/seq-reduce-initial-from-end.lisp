@@ -1,0 +1,7 @@
+(print (reduce #'list '(1 2 3 4)))
+(print (reduce #'list '(1 2 3 4) :from-end t))
+(print (reduce #'list '(1 2 3 4) :initial-value 0))
+(print (reduce #'list '(1 2 3 4) :from-end t :initial-value 0))
+(print (reduce #'cons '(1 2 3) :from-end t :initial-value nil))
+(print (reduce #'list nil :initial-value 'x))
+(print (reduce #'list '(a) :initial-value 'x :from-end t))

@@ -1,0 +1,5 @@
+(print (remove 1 '(1 2 1 3 1)))
+(print (remove 9 '(1 2)))
+(print (remove #\a "banana"))
+(print (remove 2 #(1 2 3 2)))
+(print (remove "a" '("a" "b" "a") :test #'string=))

@@ -1,0 +1,6 @@
+(print (remove 1 '(1 2 1 3 1) :count 1))
+(print (remove 1 '(1 2 1 3 1) :count 2))
+(print (remove 1 '(1 2 1 3 1) :count 2 :from-end t))
+(print (remove 1 '(1 2 1 3 1) :count 0))
+(print (remove 1 #(1 2 1 3 1) :count 1 :from-end t))
+(print (remove #\a "abracadabra" :count 3 :from-end t))

@@ -1,0 +1,6 @@
+(print (remove-duplicates '("a" "A" "b" "a") :test #'string=))
+(print (remove-duplicates '("a" "A" "b" "a") :test #'string-equal))
+(print (remove-duplicates '((a . 1) (b . 2) (a . 3)) :key #'car))
+(print (remove-duplicates '((a . 1) (b . 2) (a . 3)) :key #'car :from-end t))
+(print (remove-duplicates '((1 2) (1 2) (3)) :test #'equal))
+(print (remove-duplicates '(1 2 1 2 1) :start 1 :end 4))

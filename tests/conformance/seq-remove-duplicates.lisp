@@ -1,0 +1,5 @@
+(print (remove-duplicates '(1 2 1 3 2 4)))
+(print (remove-duplicates '(1 2 1 3 2 4) :from-end t))
+(print (remove-duplicates "abracadabra"))
+(print (remove-duplicates "abracadabra" :from-end t))
+(print (remove-duplicates #(3 1 3 2 1)))

@@ -1,0 +1,6 @@
+(print (remove-if #'evenp '(1 2 3 4 5 6)))
+(print (remove-if-not #'evenp '(1 2 3 4 5 6)))
+(print (remove-if #'evenp #(1 2 3 4)))
+(print (remove-if #'upper-case-p "HeLLo"))
+(print (remove-if #'minusp '((a . 1) (b . -2) (c . 3)) :key #'cdr))
+(print (remove-if #'evenp '(2 4 6 7 8) :count 2 :from-end t))

@@ -1,0 +1,5 @@
+(let* ((l (list 1 2 3 4 5))
+       (r (remove 2 l)))
+  (print r)
+  (print (eq (cddr r) (cdddr l)))
+  (print l))

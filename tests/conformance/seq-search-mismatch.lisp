@@ -1,0 +1,8 @@
+(print (search "lo" "hello world"))
+(print (search "xyz" "hello"))
+(print (search '(2 3) '(1 2 3 4 2 3)))
+(print (search '(2 3) '(1 2 3 4 2 3) :from-end t))
+(print (mismatch "abcd" "abxd"))
+(print (mismatch "abc" "abc"))
+(print (mismatch "abc" "ab"))
+(print (mismatch '(1 2 3) '(1 2 4) :from-end t))

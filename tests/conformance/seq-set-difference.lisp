@@ -1,0 +1,6 @@
+(print (set-difference '(1 2 3 4) '(3 4 5 6)))
+(print (set-difference '(1 2 3) nil))
+(print (set-difference '(a b c) '(a b c)))
+(print (set-difference '((a . 1) (b . 2)) '((a . 5)) :key #'car))
+(print (nset-difference (list 1 2 3 4) (list 2)))
+(print (set-exclusive-or '(1 2 3 4) '(3 4 5 6)))

@@ -1,0 +1,10 @@
+(defmacro try (form)
+  `(print (handler-case ,form
+            (type-error () 'type-error)
+            (error () 'error))))
+(try (union 5 '(1)))
+(try (intersection '(1) 'a))
+(try (set-difference "ab" '(1)))
+(try (adjoin 1 2))
+(try (pairlis 'a '(1)))
+(try (getf '(:a 1 :b) :c))

@@ -1,0 +1,5 @@
+(print (sort (list 5 3 8 1 9 2) #'<))
+(print (sort (list 5 3 8 1 9 2) #'>))
+(print (sort (list "pear" "apple" "fig") #'string<))
+(print (sort (list) #'<))
+(print (sort (list 1) #'<))

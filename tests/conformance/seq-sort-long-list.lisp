@@ -1,0 +1,6 @@
+(let ((l nil))
+  (dotimes (i 1000) (push (mod (* i 7919) 1009) l))
+  (let ((s (sort l #'<)))
+    (print (length s))
+    (print (subseq s 0 10))
+    (print (every #'<= s (cdr s)))))

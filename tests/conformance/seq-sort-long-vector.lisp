@@ -1,0 +1,6 @@
+(let ((v (make-array 500)))
+  (dotimes (i 500) (setf (aref v i) (mod (* i 37) 101)))
+  (sort v #'<)
+  (print (aref v 0))
+  (print (aref v 499))
+  (print (subseq v 0 12)))

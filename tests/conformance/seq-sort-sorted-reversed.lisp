@@ -1,0 +1,5 @@
+(print (sort (list 1 2 3 4 5 6 7 8 9 10 11 12) #'<))
+(print (sort (list 12 11 10 9 8 7 6 5 4 3 2 1) #'<))
+(let ((l (list 12 11 10 9 8 7 6 5 4 3 2 1)))
+  (sort l #'<)
+  (print l))

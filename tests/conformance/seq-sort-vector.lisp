@@ -1,0 +1,6 @@
+(print (sort (vector 5 3 8 1 9 2) #'<))
+(let ((v (vector 3 1 2)))
+  (sort v #'<)
+  (print v))
+(print (sort (copy-seq "hello") #'char<))
+(print (sort (vector) #'<))

@@ -1,0 +1,8 @@
+(print (reverse "abc"))
+(print (remove #\l "hello"))
+(print (position #\o "hello world" :from-end t))
+(print (count-if #'alpha-char-p "a1b2c3"))
+(print (remove-if-not #'digit-char-p "a1b2c3"))
+(print (find-if #'digit-char-p "abc"))
+(print (reduce #'+ "abc" :key #'char-code))
+(print (every #'lower-case-p "abc"))

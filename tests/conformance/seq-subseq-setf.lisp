@@ -1,0 +1,6 @@
+(let ((s (copy-seq "hello")))
+  (setf (subseq s 0 2) "HE")
+  (print s))
+(let ((l (list 1 2 3 4)))
+  (setf (subseq l 1 3) '(a b c))
+  (print l))

@@ -1,0 +1,7 @@
+(print (subseq '(a b c d e) 1 3))
+(print (subseq '(a b c d e) 2))
+(print (subseq "hello world" 6))
+(print (subseq "hello" 1 3))
+(print (subseq #(1 2 3 4) 1 3))
+(print (subseq '(1 2) 2))
+(print (subseq "abc" 0 0))

@@ -1,0 +1,6 @@
+(print (substitute 0 1 '(1 2 1 3)))
+(print (substitute 0 1 '(1 2 1 3) :count 1 :from-end t))
+(print (substitute #\- #\space "a b c"))
+(print (substitute-if 'x #'evenp '(1 2 3 4)))
+(print (nsubstitute 9 1 (list 1 2 1)))
+(print (nsubstitute-if 0 #'minusp (vector 1 -2 3 -4)))

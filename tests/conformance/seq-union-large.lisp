@@ -1,0 +1,6 @@
+(let* ((a (loop for i below 70 collect i))
+       (b (loop for i from 60 below 140 collect i))
+       (u (union a b)))
+  (print (length u))
+  (print (subseq u 0 12))
+  (print (last u 5)))

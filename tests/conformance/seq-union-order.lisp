@@ -1,0 +1,6 @@
+(print (union '(1 2 3 4) '(3 4 5 6)))
+(print (union '(a b) '(b c d)))
+(print (union '(a b c) '(d)))
+(print (union nil '(1 2)))
+(print (union '(1 2) nil))
+(print (union '("a" "b") '("b" "c") :test #'string=))
