@@ -391,7 +391,7 @@ static V accumulate(V kw, V form, V it)
         V better = L3(S(kind == ACC_MAX ? ">" : "<"), g, var);
         return L3(S("LET"), L1(L2(g, form)),
                   L3(S("WHEN"), L3(S("OR"), flag, better),
-                     L3(S("SETQ"), var, kcons(g, L2(flag, NIL)))));
+                     kcons(S("SETQ"), kcons(var, kcons(g, L2(flag, NIL))))));
     }
     }
 }

@@ -1138,7 +1138,7 @@ DEFUN("NOTEVERY", notevery, 2, -1, "(predicate sequence &rest sequences)",
 static void plist_error(const char *fn, V plist)
 {
     V s = lisp_print_to_string(plist, 1);
-    lisp_error("SIMPLE-ERROR", "%s: malformed property list: %s", fn, STR(s)->data);
+    lisp_error("TYPE-ERROR", "%s: malformed property list: %s", fn, STR(s)->data);
 }
 
 DEFUN("GETF", getf, 2, 3, "(plist indicator &optional default)",
@@ -1171,19 +1171,39 @@ DEFUN("%PUTF", putf, 3, 3, "(plist indicator value)",
 }
 
 DEFUN("%REMF", remf, 2, 2, "(plist indicator)",
-      "Remove INDICATOR from PLIST destructively; return the new plist (T/NIL as 2nd value).")
+      "Remove INDICATOR from PLIST destructively: (new-plist . removed-p), for REMF.")
 {
     (void)argc;
-    V l = argv[0], prev = NIL;
+    V l = argv[0], prev = NIL, result = argv[0];
+    int found = 0;
     for (; IS_CONS(l); prev = CDR(l), l = CDR(CDR(l))) {
         if (!IS_CONS(CDR(l))) plist_error("REMF", argv[0]);
         if (CAR(l) == argv[1]) {
-            if (NILP(prev)) return CDR(CDR(l));
-            CDR(prev) = CDR(CDR(l));
-            return argv[0];
+            if (NILP(prev)) result = CDR(CDR(l)); else CDR(prev) = CDR(CDR(l));
+            found = 1;
+            break;
         }
     }
-    return argv[0];
+    return lisp_cons(result, BOOL(found));
+}
+
+DEFUN("REMF", remf_macro, 1, 1, "(place indicator)",
+      "Remove INDICATOR and its value from the property list in PLACE; true if it was there.")
+{
+    (void)argc;
+    V form = argv[0];
+    if (lisp_list_length(form) != 3) lisp_error("PROGRAM-ERROR", "REMF: wants a place and an indicator");
+    V place = CAR(CDR(form)), ind = CAR(CDR(CDR(form)));
+    V g = lisp_funcall(lisp_intern("GENSYM"), 0, NULL), a = NIL, b = NIL, c = NIL;
+    GC_PROTECT4(g, a, b, c);
+    a = lisp_list(3, lisp_intern("%REMF"), place, ind);       /* (%remf place ind) */
+    a = lisp_list(1, lisp_list(2, g, a));                      /* ((g (%remf ...))) */
+    b = lisp_list(2, lisp_intern("CAR"), g);
+    b = lisp_list(3, lisp_intern("SETF"), place, b);           /* (setf place (car g)) */
+    c = lisp_list(2, lisp_intern("CDR"), g);
+    V r = lisp_list(4, lisp_intern("LET"), a, b, c);
+    GC_UNPROTECT(4);
+    return r;
 }
 
 DEFUN_MV("GET-PROPERTIES", get_properties, 2, 2, "(plist indicator-list)",
@@ -1364,16 +1384,254 @@ DEFUN("PAIRLIS", pairlis, 2, 3, "(keys data &optional alist)",
     return acc;
 }
 
-DEFUN("ENDP", endp, 1, 1, "(list)", "True if LIST is empty; an error if it is not a list.")
+/* ---- list helpers ------------------------------------------------------------------ */
+
+DEFUN("MAKE-LIST", make_list, 1, -1, "(size &key initial-element)",
+      "A fresh list of SIZE elements, each INITIAL-ELEMENT (NIL).")
+{
+    static const char *const kk[] = { "INITIAL-ELEMENT", NULL };
+    V k[1];
+    lisp_parse_keys("MAKE-LIST", argc, argv, 1, kk, k);
+    if (!IS_FIXNUM(argv[0]) || FIXNUM_VAL(argv[0]) < 0)
+        lisp_type_error("MAKE-LIST", "SIZE", argv[0], "(INTEGER 0)");
+    V init = k[0] == UNBOUND ? NIL : k[0], l = NIL;
+    GC_PROTECT(l);
+    for (intptr_t i = 0; i < FIXNUM_VAL(argv[0]); i++) l = lisp_cons(init, l);
+    GC_UNPROTECT(1);
+    return l;
+}
+
+DEFUN("LIST-LENGTH", list_length, 1, 1, "(list)",
+      "The length of LIST, or NIL if it is circular.")
 {
     (void)argc;
-    check_list("ENDP", "LIST", argv[0]);
-    return BOOL(NILP(argv[0]));
+    check_list("LIST-LENGTH", "LIST", argv[0]);
+    V slow = argv[0], fast = argv[0];
+    intptr_t n = 0;
+    for (;;) {
+        if (NILP(fast)) return MAKE_FIXNUM(n);
+        if (!IS_CONS(fast)) lisp_type_error("LIST-LENGTH", "LIST", argv[0], "PROPER LIST");
+        fast = CDR(fast); n++;
+        if (NILP(fast)) return MAKE_FIXNUM(n);
+        if (!IS_CONS(fast)) lisp_type_error("LIST-LENGTH", "LIST", argv[0], "PROPER LIST");
+        fast = CDR(fast); n++;
+        slow = CDR(slow);
+        if (fast == slow) return NIL;
+    }
+}
+
+DEFUN("TAILP", tailp, 2, 2, "(object list)", "True if OBJECT is a tail of LIST (eql).")
+{
+    (void)argc;
+    V l = argv[1];
+    for (; IS_CONS(l); l = CDR(l)) if (lisp_eql(l, argv[0])) return T;
+    return BOOL(lisp_eql(l, argv[0]));
+}
+
+DEFUN("LDIFF", ldiff, 2, 2, "(list object)",
+      "A fresh copy of LIST up to the tail OBJECT.")
+{
+    (void)argc;
+    V head = NIL, tail = NIL, l = argv[0];
+    GC_PROTECT(head);
+    for (; IS_CONS(l) && !lisp_eql(l, argv[1]); l = CDR(l)) {
+        V c = lisp_cons(CAR(l), NIL);
+        if (NILP(head)) head = c; else CDR(tail) = c;
+        tail = c;
+    }
+    if (!NILP(tail) && !lisp_eql(l, argv[1])) CDR(tail) = l;
+    GC_UNPROTECT(1);
+    return head;
+}
+
+DEFUN("REVAPPEND", revappend, 2, 2, "(list tail)", "(append (reverse LIST) TAIL).")
+{
+    (void)argc;
+    check_list("REVAPPEND", "LIST", argv[0]);
+    V acc = argv[1];
+    GC_PROTECT(acc);
+    for (V l = argv[0]; IS_CONS(l); l = CDR(l)) acc = lisp_cons(CAR(l), acc);
+    GC_UNPROTECT(1);
+    return acc;
+}
+
+DEFUN("NRECONC", nreconc, 2, 2, "(list tail)", "(nconc (nreverse LIST) TAIL).")
+{
+    (void)argc;
+    check_list("NRECONC", "LIST", argv[0]);
+    V acc = argv[1], l = argv[0];
+    while (IS_CONS(l)) { V n = CDR(l); CDR(l) = acc; acc = l; l = n; }
+    return acc;
+}
+
+DEFUN("COPY-ALIST", copy_alist, 1, 1, "(alist)", "A copy of ALIST with fresh pairs.")
+{
+    (void)argc;
+    check_list("COPY-ALIST", "ALIST", argv[0]);
+    V head = NIL, tail = NIL, p = NIL;
+    GC_PROTECT2(head, p);
+    for (V l = argv[0]; IS_CONS(l); l = CDR(l)) {
+        p = IS_CONS(CAR(l)) ? lisp_cons(CAR(CAR(l)), CDR(CAR(l))) : CAR(l);
+        V c = lisp_cons(p, NIL);
+        if (NILP(head)) head = c; else CDR(tail) = c;
+        tail = c;
+    }
+    GC_UNPROTECT(2);
+    return head;
+}
+
+/* subst and friends: mode 0 subst (item test), 1 subst-if, 2 sublis */
+static V subst_tree(Match *m, V newv, V alist, int mode, V tree, int destructive, int depth)
+{
+    if (depth > 100000) lisp_error("STORAGE-CONDITION", "SUBST: the tree is too deep");
+    if (mode == 2) {
+        V kt = NIL;
+        GC_PROTECT(kt);
+        kt = apply_key(m->t.key, tree);
+        for (V l = alist; IS_CONS(l); l = CDR(l))
+            if (IS_CONS(CAR(l)) && test2(&m->t, CAR(CAR(l)), kt)) { GC_UNPROTECT(1); return CDR(CAR(l)); }
+        GC_UNPROTECT(1);
+    } else if (match(m, tree)) {
+        return newv;
+    }
+    if (!IS_CONS(tree)) return tree;
+    V a = NIL, d = NIL;
+    GC_PROTECT3(tree, a, d);
+    a = subst_tree(m, newv, alist, mode, CAR(tree), destructive, depth + 1);
+    d = subst_tree(m, newv, alist, mode, CDR(tree), destructive, depth + 1);
+    V r;
+    if (destructive) { CAR(tree) = a; CDR(tree) = d; r = tree; }
+    else r = (a == CAR(tree) && d == CDR(tree)) ? tree : lisp_cons(a, d);
+    GC_UNPROTECT(3);
+    return r;
+}
+
+static V subst_impl(const char *fn, int argc, V *argv, int mode, int destructive)
+{
+    Match m;
+    V k[3];
+    if (mode == 1) {
+        static const char *const kk[] = { "KEY", NULL };
+        lisp_parse_keys(fn, argc, argv, 3, kk, k);
+        make_pred(argv[1], k[0], 0, &m.t);
+        m.is_pred = 1;
+        m.item = NIL;
+    } else {
+        lisp_parse_keys(fn, argc, argv, mode == 2 ? 2 : 3, KEYS_TKN, k);
+        make_test(fn, k[0], k[1], k[2], &m.t);
+        m.is_pred = 0;
+        m.item = mode == 2 ? NIL : argv[1];
+    }
+    if (mode == 2) return subst_tree(&m, NIL, argv[0], 2, argv[1], destructive, 0);
+    return subst_tree(&m, argv[0], NIL, mode, argv[2], destructive, 0);
+}
+
+DEFUN("SUBST", subst, 3, -1, "(new old tree &key key test test-not)",
+      "A copy of TREE with every subtree matching OLD replaced by NEW.")
+{ return subst_impl("SUBST", argc, argv, 0, 0); }
+DEFUN("SUBST-IF", subst_if, 3, -1, "(new predicate tree &key key)",
+      "A copy of TREE with every subtree satisfying PREDICATE replaced by NEW.")
+{ return subst_impl("SUBST-IF", argc, argv, 1, 0); }
+DEFUN("NSUBST", nsubst, 3, -1, "(new old tree &key key test test-not)",
+      "Like SUBST, modifying TREE.")
+{ return subst_impl("NSUBST", argc, argv, 0, 1); }
+DEFUN("SUBLIS", sublis, 2, -1, "(alist tree &key key test test-not)",
+      "A copy of TREE with each subtree that is a key of ALIST replaced by its value.")
+{ return subst_impl("SUBLIS", argc, argv, 2, 0); }
+
+static int tree_equal(Test *t, V a, V b, int depth)
+{
+    if (depth > 100000) lisp_error("STORAGE-CONDITION", "TREE-EQUAL: the tree is too deep");
+    if (IS_CONS(a) && IS_CONS(b))
+        return tree_equal(t, CAR(a), CAR(b), depth + 1) && tree_equal(t, CDR(a), CDR(b), depth + 1);
+    if (IS_CONS(a) || IS_CONS(b)) return 0;
+    return test2(t, a, b);
+}
+
+DEFUN("TREE-EQUAL", tree_equal, 2, -1, "(tree1 tree2 &key test test-not)",
+      "True if the trees have the same shape and their leaves match under TEST (EQL).")
+{
+    static const char *const kk[] = { "TEST", "TEST-NOT", NULL };
+    V k[2];
+    Test t;
+    lisp_parse_keys("TREE-EQUAL", argc, argv, 2, kk, k);
+    make_test("TREE-EQUAL", k[0], k[1], UNBOUND, &t);
+    return BOOL(tree_equal(&t, argv[0], argv[1], 0));
+}
+
+DEFUN("NBUTLAST", nbutlast, 1, 2, "(list &optional n)",
+      "LIST without its last N (1) elements, cutting LIST itself.")
+{
+    check_list("NBUTLAST", "LIST", argv[0]);
+    intptr_t n = argc > 1 ? lisp_check_fixnum("NBUTLAST", "N", argv[1]) : 1;
+    intptr_t len = lisp_list_length(argv[0]);
+    if (len < 0) lisp_type_error("NBUTLAST", "LIST", argv[0], "PROPER LIST");
+    if (n < 0) lisp_type_error("NBUTLAST", "N", argv[1], "(INTEGER 0)");
+    if (n >= len) return NIL;
+    V l = argv[0];
+    for (intptr_t i = 1; i < len - n; i++) l = CDR(l);
+    CDR(l) = NIL;
+    return argv[0];
+}
+
+DEFUN("MAPCON", mapcon, 2, -1, "(function list &rest lists)",
+      "Call FUNCTION on successive tails of the lists and NCONC the results.")
+{
+    int nl = argc - 1;
+    V tails = lisp_make_vector((size_t)nl, NIL), result = NIL, last = NIL, r = NIL;
+    GC_PROTECT3(tails, result, r);
+    for (int i = 0; i < nl; i++) {
+        check_list("MAPCON", "LIST", argv[1 + i]);
+        VEC(tails)->items[i] = argv[1 + i];
+    }
+    for (;;) {
+        for (int i = 0; i < nl; i++) if (!IS_CONS(VEC(tails)->items[i])) goto done;
+        r = lisp_funcall(argv[0], nl, VEC(tails)->items);
+        for (int i = 0; i < nl; i++) VEC(tails)->items[i] = CDR(VEC(tails)->items[i]);
+        if (IS_CONS(r)) {
+            if (NILP(result)) result = r; else CDR(last) = r;
+            last = r;
+            while (IS_CONS(CDR(last))) last = CDR(last);
+        }
+    }
+done:
+    GC_UNPROTECT(3);
+    return result;
+}
+
+DEFUN("MAKE-SEQUENCE", make_sequence, 2, -1, "(type size &key initial-element)",
+      "A new sequence of TYPE (LIST, VECTOR or STRING) and SIZE.")
+{
+    static const char *const kk[] = { "INITIAL-ELEMENT", NULL };
+    V k[1];
+    lisp_parse_keys("MAKE-SEQUENCE", argc, argv, 2, kk, k);
+    if (!IS_FIXNUM(argv[1]) || FIXNUM_VAL(argv[1]) < 0)
+        lisp_type_error("MAKE-SEQUENCE", "SIZE", argv[1], "(INTEGER 0)");
+    size_t n = (size_t)FIXNUM_VAL(argv[1]);
+    V type = IS_CONS(argv[0]) ? CAR(argv[0]) : argv[0];
+    const char *tn = IS_SYMBOL(type) ? STR(SYM(type)->name)->data : "";
+    V init = k[0];
+    if (!strcmp(tn, "LIST")) {
+        V l = NIL;
+        GC_PROTECT(l);
+        for (size_t i = 0; i < n; i++) l = lisp_cons(init == UNBOUND ? NIL : init, l);
+        GC_UNPROTECT(1);
+        return l;
+    }
+    if (!strcmp(tn, "STRING") || !strcmp(tn, "SIMPLE-STRING")) {
+        if (init != UNBOUND && !IS_CHAR(init))
+            lisp_type_error("MAKE-SEQUENCE", "INITIAL-ELEMENT", init, "CHARACTER");
+        V r = make_like(lisp_make_string("", 0), n);
+        if (init != UNBOUND) memset(STR(r)->data, CHAR_VAL(init), n);
+        return r;
+    }
+    if (!strcmp(tn, "VECTOR") || !strcmp(tn, "SIMPLE-VECTOR") || !strcmp(tn, "ARRAY"))
+        return lisp_make_vector(n, init == UNBOUND ? MAKE_FIXNUM(0) : init);
+    lisp_type_error("MAKE-SEQUENCE", "TYPE", argv[0], "(MEMBER LIST VECTOR STRING)");
 }
 
 void init_sequences(void)
 {
-    REGISTER(endp);
     REGISTER(member); REGISTER(member_if); REGISTER(member_if_not);
     REGISTER(assoc); REGISTER(assoc_if); REGISTER(assoc_if_not);
     REGISTER(rassoc); REGISTER(rassoc_if); REGISTER(rassoc_if_not);
@@ -1388,8 +1646,14 @@ void init_sequences(void)
     REGISTER(subseq); REGISTER(set_subseq); REGISTER(copy_seq); REGISTER(fill); REGISTER(replace);
     REGISTER(search); REGISTER(mismatch);
     REGISTER(every); REGISTER(some); REGISTER(notany); REGISTER(notevery);
-    REGISTER(getf); REGISTER(putf); REGISTER(remf); REGISTER(get_properties);
+    REGISTER(getf); REGISTER(putf); REGISTER(remf); REGISTER(remf_macro);
+    SYM(lisp_intern("REMF"))->h.flags |= SYM_MACRO;
+    REGISTER(get_properties);
     REGISTER(union); REGISTER(nunion); REGISTER(intersection); REGISTER(nintersection);
     REGISTER(set_difference); REGISTER(nset_difference); REGISTER(set_exclusive_or);
     REGISTER(subsetp); REGISTER(adjoin); REGISTER(acons); REGISTER(pairlis);
+    REGISTER(make_list); REGISTER(list_length); REGISTER(tailp); REGISTER(ldiff);
+    REGISTER(revappend); REGISTER(nreconc); REGISTER(copy_alist); REGISTER(subst);
+    REGISTER(subst_if); REGISTER(nsubst); REGISTER(sublis); REGISTER(tree_equal);
+    REGISTER(nbutlast); REGISTER(mapcon); REGISTER(make_sequence);
 }

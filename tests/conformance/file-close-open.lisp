@@ -1,4 +1,4 @@
-(defparameter *path* (format nil "/tmp/dessin-conf-oc-~a.txt" (random 1000000 (make-random-state t))))
+(defparameter *path* (format nil "/tmp/dessin-conf-oc-~a.txt" (get-internal-real-time)))
 (let ((s (open *path* :direction :output :if-exists :supersede)))
   (write-string "data" s)
   (print (close s)))

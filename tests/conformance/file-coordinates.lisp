@@ -1,4 +1,4 @@
-(defparameter *path* (format nil "/tmp/dessin-conf-coord-~a.txt" (random 1000000 (make-random-state t))))
+(defparameter *path* (format nil "/tmp/dessin-conf-coord-~a.txt" (get-internal-real-time)))
 (with-open-file (out *path* :direction :output :if-exists :supersede)
   (dolist (p '((0.0 1.5 2.0) (1.25 -3.0 0.5) (2.0 2.0 2.0)))
     (format out "~{~a~^ ~}~%" p)))

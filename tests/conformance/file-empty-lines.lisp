@@ -1,4 +1,4 @@
-(defparameter *path* (format nil "/tmp/dessin-conf-el-~a.txt" (random 1000000 (make-random-state t))))
+(defparameter *path* (format nil "/tmp/dessin-conf-el-~a.txt" (get-internal-real-time)))
 (with-open-file (s *path* :direction :output :if-exists :supersede)
   (format s "a~%~%b~%~%"))
 (with-open-file (s *path*)

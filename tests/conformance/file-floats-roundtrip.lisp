@@ -1,4 +1,4 @@
-(defparameter *path* (format nil "/tmp/dessin-conf-fl-~a.txt" (random 1000000 (make-random-state t))))
+(defparameter *path* (format nil "/tmp/dessin-conf-fl-~a.txt" (get-internal-real-time)))
 (with-open-file (s *path* :direction :output :if-exists :supersede)
   (dolist (x '(0.1 1.0e10 -2.5 1/3 7)) (print x s)))
 (with-open-file (s *path*)

@@ -1,4 +1,4 @@
-(defparameter *path* (format nil "/tmp/dessin-conf-ie-~a.txt" (random 1000000 (make-random-state t))))
+(defparameter *path* (format nil "/tmp/dessin-conf-ie-~a.txt" (get-internal-real-time)))
 (with-open-file (s *path* :direction :output :if-exists :supersede)
   (write-line "x" s))
 (print (handler-case (with-open-file (s *path* :direction :output) (write-line "y" s) 'written)

@@ -1,4 +1,4 @@
-(defparameter *path* (format nil "/tmp/dessin-conf-forms-~a.lisp" (random 1000000 (make-random-state t))))
+(defparameter *path* (format nil "/tmp/dessin-conf-forms-~a.lisp" (get-internal-real-time)))
 (with-open-file (s *path* :direction :output :if-exists :supersede)
   (print '(1 2 3) s)
   (print "a string" s)

@@ -1,4 +1,4 @@
-(defparameter *path* (format nil "/tmp/dessin-conf-rlv-~a.txt" (random 1000000 (make-random-state t))))
+(defparameter *path* (format nil "/tmp/dessin-conf-rlv-~a.txt" (get-internal-real-time)))
 (with-open-file (s *path* :direction :output :if-exists :supersede)
   (write-string "one" s) (terpri s) (write-string "two" s))
 (with-open-file (s *path*)

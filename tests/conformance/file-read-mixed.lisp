@@ -1,4 +1,4 @@
-(defparameter *path* (format nil "/tmp/dessin-conf-mix-~a.txt" (random 1000000 (make-random-state t))))
+(defparameter *path* (format nil "/tmp/dessin-conf-mix-~a.txt" (get-internal-real-time)))
 (with-open-file (s *path* :direction :output :if-exists :supersede)
   (format s "3~%1.5 2.5 3.5~%name here~%"))
 (with-open-file (s *path*)

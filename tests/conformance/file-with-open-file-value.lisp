@@ -1,4 +1,4 @@
-(defparameter *path* (format nil "/tmp/dessin-conf-val-~a.txt" (random 1000000 (make-random-state t))))
+(defparameter *path* (format nil "/tmp/dessin-conf-val-~a.txt" (get-internal-real-time)))
 (print (with-open-file (s *path* :direction :output :if-exists :supersede)
          (write-line "x" s)
          'result))

@@ -1,4 +1,4 @@
-(defparameter *path* (format nil "/tmp/dessin-conf-lines-~a.txt" (random 1000000 (make-random-state t))))
+(defparameter *path* (format nil "/tmp/dessin-conf-lines-~a.txt" (get-internal-real-time)))
 (with-open-file (s *path* :direction :output :if-exists :supersede)
   (write-line "first line" s)
   (write-string "second" s)
