@@ -13,7 +13,7 @@
   (format t "body: ~a parts, ~a joints, ~a faces, ~a vertices, volume ~,1f L~%"
           (length (solid-parts body)) (length (solid-joints body))
           (solid-face-count body) (solid-vertex-count body) (/ rest-volume 1000))
-  (pose body '(("right-shoulder" :y 78) ("left-shoulder" :y -78)
+  (pose body '(("right-shoulder" :y 82) ("left-shoulder" :y -82)
                ("right-shoulder" :z 6) ("left-shoulder" :z -6)
                ("right-elbow" :z 20) ("left-elbow" :z -12)
                ("neck" :z 10)

@@ -224,7 +224,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
                        (83.5 0.5 140.0 4.6 1.6 nil) (89.0 0.3 139.9 3.2 1.0 nil)))
 (defparameter *arm-joints*
   ;; (kind x depth height pivot)
-  '((shoulder 19.5 5.8 6.0 (15.5 -1.0 141.0))
+  '((shoulder 19.5 5.8 6.0 (18.0 -1.0 140.5))
     (elbow 44.0 4.1 3.9 (44.0 -2.0 140.5))
     (wrist 71.4 2.8 2.0 (71.4 -0.5 140.5))))
 
@@ -268,7 +268,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 
 ;; Thigh and shank plates of the right leg as (x y z width depth control): horizontal
 ;; octagons, WIDTH the semi-axis along x, DEPTH along y.
-(defparameter *thigh* '((9.4 -1.8 77.0 8.6 9.2 nil) (9.0 -1.6 72.0 8.2 8.8 t)
+(defparameter *thigh* '((9.4 -1.8 77.0 8.3 8.9 nil) (9.0 -1.6 72.0 8.2 8.8 t)
                         (8.2 -1.2 64.0 7.6 8.0 nil) (7.0 -1.0 56.0 6.4 6.6 t)
                         (6.5 -1.0 52.0 5.9 6.1 nil)))
 (defparameter *shank* '((6.2 -1.2 45.5 5.6 5.7 nil) (5.8 -2.2 37.0 5.6 6.1 t)
@@ -276,7 +276,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
                         (4.1 -5.0 10.5 3.4 3.7 nil)))
 (defparameter *leg-joints*
   ;; (kind (x y z) width depth pivot): the ring's centre and semi-axes, the pivot
-  '((hip (9.5 -2.0 79.3) 8.9 9.6 (7.7 0.0 89.4))
+  '((hip (9.5 -2.0 79.3) 8.6 9.3 (7.7 0.0 89.4))
     (knee (6.3 -1.0 48.8) 5.8 5.9 (6.2 -1.0 48.8))
     (ankle (4.0 -5.0 7.8) 3.5 3.9 (4.0 -5.0 6.2))))
 

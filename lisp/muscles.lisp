@@ -40,11 +40,13 @@ and the shank's plate slides up onto the knee ring (the crease at the back of th
       nil))
 
 (defun shoulder-muscle (axis degrees)
-  "Raising or lowering the arm about y draws the deltoid plate in toward the shoulder a
-little and rounds it; swinging it forward or back (z) does the same, less."
+  "Raising or lowering the arm about y draws the chest's shoulder cap in and shrinks it
+(so no corner of the chest stands above a lowered arm), and draws the deltoid plate in
+toward the shoulder and rounds it; swinging the arm forward or back (z) does less."
   (let ((f (flex-fraction degrees 90)))
     (case axis
-      (:y (list :child-shift (* 0.8 f) :child-scale (+ 1 (* 0.05 f))))
+      (:y (list :parent-shift (* -0.5 f) :parent-scale (- 1 (* 0.06 f))
+                :child-shift (* 0.8 f) :child-scale (+ 1 (* 0.05 f))))
       (:z (list :child-shift (* 0.5 f)))
       (t nil))))
 
