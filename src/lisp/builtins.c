@@ -406,6 +406,7 @@ static V make_condition_from(const char *fn, V type, V args)
         lisp_error("TYPE-ERROR", "%s: %s does not name a condition type", fn, STR(s)->data);
     }
     if (lisp_list_length(args) % 2) lisp_error("PROGRAM-ERROR", "%s: odd number of initargs", fn);
+    GC_PROTECT(args);
     V c = lisp_make_condition(STR(SYM(type)->name)->data, NIL);
     GC_PROTECT(c);
     COND(c)->initargs = args;
@@ -427,7 +428,7 @@ static V make_condition_from(const char *fn, V type, V args)
         GC_UNPROTECT(1);
     }
     COND(c)->message = msg;
-    GC_UNPROTECT(1);
+    GC_UNPROTECT(2);
     return c;
 }
 
@@ -566,7 +567,9 @@ void lisp_describe_function(V out, V sym)
     sb_init(&b);
     V fn = SYM(sym)->function;
     V al = lisp_function_arglist(fn);
+    GC_PROTECT(al);
     V doc = lisp_function_doc(fn);
+    GC_UNPROTECT(1);
     const char *nm = STR(SYM(sym)->name)->data;
     const char *a = STR(al)->data;
     /* "(name args...)": the arglist string is itself parenthesised */

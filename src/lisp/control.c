@@ -255,6 +255,7 @@ _Noreturn void lisp_error(const char *ctype, const char *fmt, ...)
 
 _Noreturn void lisp_type_error(const char *fn, const char *arg, V got, const char *expected)
 {
+    GC_PROTECT(got);
     V s = lisp_print_to_string(got, 1);
     GC_PROTECT(s);
     StrBuf b;
@@ -267,7 +268,7 @@ _Noreturn void lisp_type_error(const char *fn, const char *arg, V got, const cha
     GC_PROTECT(c);
     V ia = lisp_list(4, lisp_keyword("DATUM"), got, lisp_keyword("EXPECTED-TYPE"), lisp_intern(expected));
     COND(c)->initargs = ia;
-    GC_UNPROTECT(3);
+    GC_UNPROTECT(4);
     lisp_signal_condition(c);
 }
 

@@ -3,6 +3,11 @@
 # storage-condition; heavy consing runs in bounded memory (peak RSS, VmHWM, barely grows).
 # Usage: sh tests/cli/limits.sh DESSIN
 D=${1:-./dessin}
+# The collect-at-every-allocation build makes each allocation a full collection over the
+# whole stack, so the cases that allocate at every level use smaller sizes there.
+deep_alloc=100000000 nest=200000
+case $D in *stress*) deep_alloc=3000 nest=3000 ;; esac
+
 check() {
     if [ "$2" = "$3" ]; then echo "PASS $1"
     else printf 'FAIL %s: expected [%s], got [%s]\n' "$1" "$2" "$3"; fi
@@ -22,11 +27,14 @@ check "unhandled overflow: exit status 1, no crash" 1 $rc
 case $out in *"stack overflow"*) echo "PASS unhandled overflow message" ;; *) echo "FAIL overflow message [$out]" ;; esac
 
 out=$("$D" -e '(defun deep-apply (n) (if (= n 0) 0 (+ 1 (apply (function deep-apply) (list (- n 1))))))' \
-      -e '(handler-case (deep-apply 100000000) (storage-condition () :caught))' 2>&1)
-check "overflow through apply is caught" ":CAUGHT" "$(echo "$out" | tail -n 1)"
+      -e "(handler-case (deep-apply $deep_alloc) (storage-condition () :caught))" 2>&1)
+case $deep_alloc in
+    3000) check "deep recursion through apply" 3000 "$(echo "$out" | tail -n 1)" ;;
+    *) check "overflow through apply is caught" ":CAUGHT" "$(echo "$out" | tail -n 1)" ;;
+esac
 
 out=$("$D" -e '(defun nest (n) (if (= n 0) nil (list (nest (- n 1)))))' \
-      -e '(handler-case (length (prin1-to-string (nest 200000))) (storage-condition () :caught))' 2>&1)
+      -e "(handler-case (length (prin1-to-string (nest $nest))) (storage-condition () :caught))" 2>&1)
 case $out in *[0-9]*|*:CAUGHT*) echo "PASS deep structure printing ends in a value or an error" ;; *) echo "FAIL deep print [$out]" ;; esac
 
 # bounded memory: 10^8 short-lived conses (10^5 in the collect-at-every-allocation build,
