@@ -159,9 +159,9 @@ octagon) and abdomen (a 10-gon)."
 ;; front, bottom-front, bottom-back, buttock, top-back.  Its top strip is the waist face
 ;; (a 12-gon), its bottom strip two leg faces with the crotch between them.
 (defparameter *pelvis-sections*
-  '((2.5  ((9.2 94.5) (9.3 88.5) (5.0 80.5) (-10.0 80.5) (-15.0 87.5) (-11.4 94.5)))
-    (9.5  ((8.6 94.5) (9.2 88.0) (7.0 81.0) (-11.5 81.0) (-15.5 88.0) (-10.8 94.5)))
-    (17.0 ((4.0 92.0) (5.0 87.5) (2.5 83.5) (-7.0 83.5) (-11.0 87.5) (-6.0 92.0))))
+  '((2.5  ((9.2 94.5) (9.3 88.5) (6.5 80.5) (-10.0 80.5) (-15.0 87.5) (-11.4 94.5)))
+    (9.5  ((8.6 94.5) (9.2 88.0) (8.0 81.0) (-11.5 81.0) (-15.5 88.0) (-10.8 94.5)))
+    (17.0 ((4.0 92.0) (5.0 87.5) (4.0 83.5) (-7.0 83.5) (-11.0 87.5) (-6.0 92.0))))
   "The right half of the pelvis's six sagittal sections.")
 
 (defun pelvis-plates ()
@@ -268,7 +268,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 
 ;; Thigh and shank plates of the right leg as (x y z width depth control): horizontal
 ;; octagons, WIDTH the semi-axis along x, DEPTH along y.
-(defparameter *thigh* '((9.4 -1.8 77.0 8.3 8.9 nil) (9.0 -1.6 72.0 8.2 8.8 t)
+(defparameter *thigh* '((9.1 -1.8 77.0 7.7 8.9 nil) (8.8 -1.6 72.0 7.6 8.6 t)
                         (8.2 -1.2 64.0 7.6 8.0 nil) (7.0 -1.0 56.0 6.4 6.6 t)
                         (6.5 -1.0 52.0 5.9 6.1 nil)))
 (defparameter *shank* '((6.2 -1.2 45.5 5.6 5.7 nil) (5.8 -2.2 37.0 5.6 6.1 t)
@@ -276,7 +276,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
                         (4.1 -5.0 10.5 3.4 3.7 nil)))
 (defparameter *leg-joints*
   ;; (kind (x y z) width depth pivot): the ring's centre and semi-axes, the pivot
-  '((hip (9.5 -2.0 79.3) 8.6 9.3 (7.7 0.0 89.4))
+  '((hip (9.3 -2.0 79.3) 8.0 9.3 (7.7 0.0 89.4))
     (knee (6.3 -1.0 48.8) 5.8 5.9 (6.2 -1.0 48.8))
     (ankle (4.0 -5.0 7.8) 3.5 3.9 (4.0 -5.0 6.2))))
 
@@ -327,7 +327,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 
 ;; Head plates from the jaw to the crown: (n y z width depth [tilt]), horizontal but for the
 ;; jaw, whose plane runs down from the nape to the chin (normal (0 tilt 1)).
-(defparameter *head* '((10 2.6 155.8 5.8 6.8 0.3) (10 1.6 158.5 6.8 9.2) (10 1.0 163.0 7.3 9.9)
+(defparameter *head* '((10 1.6 155.8 5.9 8.0 0.3) (10 1.6 158.5 6.8 9.2) (10 1.0 163.0 7.3 9.9)
                        (10 0.8 168.0 7.6 10.0) (10 0.6 172.5 6.4 8.4) (8 0.4 175.8 3.4 4.4)))
 
 (defun make-head ()
@@ -337,6 +337,22 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
                         :normal (list 0 (or (nth 5 s) 0) 1)))
                 *head*)
         :name "head"))
+
+;; The paper fixes odd faces by picking a vertex on the display and moving it: so are the
+;; nose and the brow made, on the head's rings.  Each touch is (near (dx dy dz)): the
+;; control vertex nearest NEAR (figure centimetres) moves by (dx dy dz).
+(defparameter *touches*
+  '(((0 11.3 163.0) (0 2.2 -0.9))       ; the nose, at the eye ring's front vertex
+    ((0 11.3 158.5) (0 0.5 0))          ; the upper lip under it
+    ((0 11.3 168.0) (0 0.3 0))))        ; the brow
+
+(defun touch-up (body)
+  "BODY with the vertices of *TOUCHES* moved (scaled by *BODY-SCALE*)."
+  (dolist (tch *touches* body)
+    (let ((d (second tch)))
+      (move-vertex body (nearest-vertex body (apply #'bp (first tch)))
+                   (* *body-scale* (first d)) (* *body-scale* (second d))
+                   (* *body-scale* (third d))))))
 
 ;;; ---------------------------------------------------------------------------------------
 
@@ -371,4 +387,4 @@ and the left arm's -80; a right elbow flexes forward with +z (upward with -y), a
                      (make-pelvis)
                      :at "abdomen"))
     (setq body (apply #'glue body (append (make-leg-chain :right) (list :at "right-leg"))))
-    (apply #'glue body (append (make-leg-chain :left) (list :at "left-leg")))))
+    (touch-up (apply #'glue body (append (make-leg-chain :left) (list :at "left-leg"))))))
