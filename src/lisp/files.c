@@ -1,7 +1,7 @@
 /* files.c — file and string streams for scripts: open/close (output written to a temporary
  * beside the file and renamed over it at close, so an error mid-write leaves the old file),
  * read-line/read-char/read from any input stream, probe-file, delete-file, and the macros
- * with-open-file, with-output-to-string and with-input-from-string. */
+ * with-open-file and with-input-from-string. */
 #define _XOPEN_SOURCE 700   /* realpath */
 #include "core.h"
 #include "reader.h"
@@ -394,18 +394,6 @@ static V expand_with_open_file(V form)
     return hcons(sy("LET"), hcons(binds, append2(decls, hcons(up, NIL))));
 }
 
-/* (let ((var (make-string-output-stream))) decls body (get-output-stream-string var)) */
-static V expand_with_output_to_string(V form)
-{
-    V var, rest, body, decls, forms;
-    with_spec("WITH-OUTPUT-TO-STRING", form, &var, &rest, &body);
-    split_body(body, &decls, &forms);
-    V binds = hcons(hl2(var, hcons(sy("MAKE-STRING-OUTPUT-STREAM"), NIL)), NIL);
-    V tail = hcons(hl2(sy("GET-OUTPUT-STREAM-STRING"), var), NIL);
-    V prog = hcons(sy("PROGN"), forms);
-    return hcons(sy("LET"), hcons(binds, append2(decls, hcons(prog, tail))));
-}
-
 /* (let ((var (make-string-input-stream string start end))) decls body) */
 static V expand_with_input_from_string(V form)
 {
@@ -442,10 +430,6 @@ DEFUN("WITH-OPEN-FILE", with_open_file, 1, 1, "((stream filename &rest options) 
       "output file keeps its old contents if BODY exits abnormally.")
 { (void)argc; return run_expander(expand_with_open_file, argv[0]); }
 
-DEFUN("WITH-OUTPUT-TO-STRING", with_output_to_string, 1, 1, "((var) &body body)",
-      "Run BODY with VAR bound to a string output stream; return the string written.")
-{ (void)argc; return run_expander(expand_with_output_to_string, argv[0]); }
-
 DEFUN("WITH-INPUT-FROM-STRING", with_input_from_string, 1, 1,
       "((var string &key start end) &body body)",
       "Run BODY with VAR bound to a stream reading STRING.")
@@ -458,8 +442,7 @@ void init_files(void)
     REGISTER(peek_char); REGISTER(unread_char); REGISTER(read);
     REGISTER(make_string_input_stream); REGISTER(probe_file); REGISTER(delete_file);
     REGISTER(file_length);
-    REGISTER(with_open_file); REGISTER(with_output_to_string); REGISTER(with_input_from_string);
+    REGISTER(with_open_file); REGISTER(with_input_from_string);
     SYM(lisp_intern("WITH-OPEN-FILE"))->h.flags |= SYM_MACRO;
-    SYM(lisp_intern("WITH-OUTPUT-TO-STRING"))->h.flags |= SYM_MACRO;
     SYM(lisp_intern("WITH-INPUT-FROM-STRING"))->h.flags |= SYM_MACRO;
 }

@@ -328,7 +328,9 @@ DEFUN("MAKE-HASH-TABLE", make_hash_table, 0, -1,
     }
     if (size < 8) size = 8;
     V t = lisp_make_hashtable(test, size);
-    ensure_index((HashTable *)t);
+    GC_PROTECT(t);
+    ensure_index((HashTable *)t);   /* allocates: the new table must be rooted */
+    GC_UNPROTECT(1);
     return t;
 }
 
