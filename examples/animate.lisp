@@ -14,7 +14,6 @@
        (region0 (joint-region-volume arm "right-elbow"))
        (surface0 (solid-volume (subdivide arm 2))))
   (skin-weights arm)
-  (rotate-joint arm "right-shoulder" :y 30)
   (format t "elbow region at rest ~,2f cm^3, arm surface ~,2f cm^3~%" region0 surface0)
   (format t "angle  region: plates       lbs  |  surface: plates       lbs~%")
   (dolist (angle '(0 10 20 30 40 50 60 70 80 90 100 110 120 130 140))
