@@ -68,7 +68,8 @@ DEFUN("NTHCDR", nthcdr, 2, 2, "(n list)", "Return LIST after N applications of C
 {
     intptr_t n = index_arg("NTHCDR", argv[0]);
     V l = argv[1];
-    for (intptr_t i = 0; i < n; i++) l = cdr_of("NTHCDR", l);
+    /* stop at the end: a huge N on a short list must not spin through NILs */
+    for (intptr_t i = 0; i < n && !NILP(l); i++) l = cdr_of("NTHCDR", l);
     return l;
 }
 
