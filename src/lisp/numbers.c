@@ -383,6 +383,9 @@ DEFUN_MV("ROUND", round, 1, 2, "(number &optional (divisor 1))",
 DEFUN("MOD", mod, 2, 2, "(number divisor)",
       "Return the remainder of (floor NUMBER DIVISOR): it has the sign of DIVISOR.")
 {
+    /* the remainder by -1 is 0 even where the quotient (of the most negative fixnum)
+     * would overflow */
+    if (IS_FIXNUM(argv[0]) && argv[1] == MAKE_FIXNUM(-1)) return MAKE_FIXNUM(0);
     V out[2] = { NIL, NIL };
     GC_PROTECT2(out[0], out[1]);
     divide("MOD", RM_FLOOR, argv[0], argv[1], out);
@@ -393,6 +396,9 @@ DEFUN("MOD", mod, 2, 2, "(number divisor)",
 DEFUN("REM", rem, 2, 2, "(number divisor)",
       "Return the remainder of (truncate NUMBER DIVISOR): it has the sign of NUMBER.")
 {
+    /* the remainder by -1 is 0 even where the quotient (of the most negative fixnum)
+     * would overflow */
+    if (IS_FIXNUM(argv[0]) && argv[1] == MAKE_FIXNUM(-1)) return MAKE_FIXNUM(0);
     V out[2] = { NIL, NIL };
     GC_PROTECT2(out[0], out[1]);
     divide("REM", RM_TRUNC, argv[0], argv[1], out);
