@@ -138,8 +138,8 @@ DEFUN("TRANSLATE", translate, 4, 4, "(x dx dy dz)",
     double d[3];
     for (int i = 0; i < 3; i++) d[i] = bind_real("TRANSLATE", i == 0 ? "DX" : i == 1 ? "DY" : "DZ", argv[1 + i]);
     V r = copy_object("TRANSLATE", argv[0]);
-    if (IS_OPAQUE_OF(r, &plate_type)) plate_translate(OPAQUE_DATA(r), d);
-    else model_translate(&((SolidObj *)OPAQUE_DATA(r))->m, d);
+    if (IS_OPAQUE_OF(r, &plate_type)) BIND_CHECK("TRANSLATE", plate_translate(OPAQUE_DATA(r), d));
+    else BIND_CHECK("TRANSLATE", model_translate(&((SolidObj *)OPAQUE_DATA(r))->m, d));
     return r;
 }
 

@@ -343,18 +343,39 @@ static int check_result(const char *fn, const double *xyz, int n)
     return GEOM_OK;
 }
 
+/* A huge offset or a tiny factor can also round distinct points onto one another (a unit
+ * plate moved by 1e308): the result must still be a plate. */
 static int check_plate_result(const char *fn, const Plate *p)
 {
     int rc = check_result(fn, p->xyz, p->n);
     if (!rc) rc = check_result(fn, p->center, 1);
+    if (!rc) rc = plate_check_points(fn, p->xyz, p->n);
     return rc;
 }
 
-static int check_model_result(const char *fn, const Model *m)
+/* Face edges whose two ends are the same point, in xyz. */
+static int collapsed_edges(const Mesh *m, const double *xyz)
+{
+    int n = 0;
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int d = MESH_DEGREE(m, f);
+        for (int i = 0; i < d; i++) {
+            const double *a = xyz + 3 * fv[i], *b = xyz + 3 * fv[(i + 1) % d];
+            n += a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+        }
+    }
+    return n;
+}
+
+/* before: collapsed_edges of the posed points before the transform */
+static int check_model_result(const char *fn, const Model *m, int before)
 {
     int rc = check_result(fn, m->mesh.xyz, m->mesh.nv);
     if (!rc && m->rest) rc = check_result(fn, m->rest, m->mesh.nv);
     for (int j = 0; !rc && j < m->njoints; j++) rc = check_result(fn, m->joints[j].pivot, 1);
+    if (!rc && collapsed_edges(&m->mesh, m->mesh.xyz) > before)
+        rc = geom_fail(GEOM_EINVAL, "%s: the result has edges of zero length (the transform is too large or too small for the solid)", fn);
     return rc;
 }
 
@@ -395,15 +416,17 @@ int plate_rotate(Plate *p, const double axis[3], double degrees, const double ce
 
 int model_translate(Model *m, const double d[3])
 {
+    int before = collapsed_edges(&m->mesh, m->mesh.xyz);
     if (!v3_finite(d)) return geom_fail(GEOM_EINVAL, "translate: the offset is not finite");
     points_translate(m->mesh.xyz, m->mesh.nv, d);
     if (m->rest) points_translate(m->rest, m->mesh.nv, d);
     for (int j = 0; j < m->njoints; j++) points_translate(m->joints[j].pivot, 1, d);
-    return check_model_result("translate", m);
+    return check_model_result("translate", m, before);
 }
 
 int model_scale(Model *m, double s, const double center[3])
 {
+    int before = collapsed_edges(&m->mesh, m->mesh.xyz);
     int rc = check_scale(s, center);
     if (rc) return rc;
     points_scale(m->mesh.xyz, m->mesh.nv, s, center);
@@ -416,11 +439,12 @@ int model_scale(Model *m, double s, const double center[3])
             for (int i = 1, j = d - 1; i < j; i++, j--) { int t = v[i]; v[i] = v[j]; v[j] = t; }
         }
     }
-    return check_model_result("scale", m);
+    return check_model_result("scale", m, before);
 }
 
 int model_rotate(Model *m, const double axis[3], double degrees, const double center[3])
 {
+    int before = collapsed_edges(&m->mesh, m->mesh.xyz);
     double r[9];
     int rc = geom_rotation(axis, degrees, r);
     if (rc) return rc;
@@ -428,5 +452,5 @@ int model_rotate(Model *m, const double axis[3], double degrees, const double ce
     points_rotate(m->mesh.xyz, m->mesh.nv, r, center);
     if (m->rest) points_rotate(m->rest, m->mesh.nv, r, center);
     for (int j = 0; j < m->njoints; j++) points_rotate(m->joints[j].pivot, 1, r, center);
-    return check_model_result("rotate", m);
+    return check_model_result("rotate", m, before);
 }

@@ -2,6 +2,7 @@
  * of degenerate rings, and the rigid transforms. */
 #include "check.h"
 #include "geom/plate.h"
+#include "shapes.h"
 #include <stdlib.h>
 
 #define SQ3 1.7320508075688772
@@ -180,6 +181,43 @@ int main(void)
         CHECK_INT("overflowing scale rejected", GEOM_EINVAL, plate_scale(&w, 1e308, about));
         CHECK("overflow message", contains(geom_error_message(), "non-finite"));
         plate_free(&w);
+    }
+    {
+        /* a huge offset or a tiny factor rounds the points of a unit plate onto one another */
+        Plate w;
+        plate_copy(&h, &w);
+        const double far[3] = {1e308, 1e308, 1e308};
+        CHECK_INT("offset that collapses the plate rejected", GEOM_EINVAL, plate_translate(&w, far));
+        CHECK("collapse message names the repeat", contains(geom_error_message(), "translate: point 1 repeats point 0"));
+        plate_free(&w);
+        plate_copy(&h, &w);
+        CHECK_INT("factor that collapses the plate rejected", GEOM_EINVAL, plate_scale(&w, 1e-320, o));
+        CHECK("collapse by scale message", contains(geom_error_message(), "scale: point"));
+        plate_free(&w);
+        plate_copy(&h, &w);
+        const double big[3] = {1e6, -1e6, 3};
+        CHECK_INT("a large offset that keeps the points apart is fine", GEOM_OK, plate_translate(&w, big));
+        plate_free(&w);
+    }
+    {
+        /* a solid squashed to a point the same way */
+        Model m;
+        memset(&m, 0, sizeof m);
+        m.mesh = shape_cube(0);
+        const double far[3] = {1e308, 1e308, 1e308};
+        CHECK_INT("offset that collapses a solid rejected", GEOM_EINVAL, model_translate(&m, far));
+        CHECK("solid collapse message", contains(geom_error_message(), "zero length"));
+        model_free(&m);
+        memset(&m, 0, sizeof m);
+        m.mesh = shape_cube(0);
+        CHECK_INT("a tiny factor is fine once", GEOM_OK, model_scale(&m, 1e-200, o));
+        CHECK_INT("and collapses the solid the second time", GEOM_EINVAL, model_scale(&m, 1e-200, o));
+        model_free(&m);
+        memset(&m, 0, sizeof m);
+        m.mesh = shape_cube(0);
+        CHECK_INT("an ordinary solid offset is fine", GEOM_OK, model_translate(&m, d));
+        CHECK_INT("an ordinary solid scale is fine", GEOM_OK, model_scale(&m, 1e-3, o));
+        model_free(&m);
     }
     CHECK_NEAR("original untouched", 1, h.xyz[0], 0);
     plate_free(&p);
