@@ -685,16 +685,32 @@ DEFUN("REDUCE", reduce, 2, -1, "(function sequence &key key from-end start end i
 
 /* ---- sort --------------------------------------------------------------------------- */
 
-typedef struct { V pred, key; } Order;
+/* fast: 1 when the predicate is the builtin < and 2 when it is >, compared inline on fixnums */
+typedef struct { V pred, key; int fast; } Order;
+
+static void order_init(Order *o, V pred, V key)
+{
+    o->pred = pred;
+    o->key = norm_key(key);
+    o->fast = is_builtin_named(pred, "<") ? 1 : is_builtin_named(pred, ">") ? 2 : 0;
+}
 
 static int before(Order *o, V a, V b)
 {
-    if (NILP(o->key)) return !NILP(lisp_funcall2(o->pred, a, b));
+    if (NILP(o->key)) {
+        if (o->fast && IS_FIXNUM(a) && IS_FIXNUM(b))
+            return o->fast == 1 ? (intptr_t)a < (intptr_t)b : (intptr_t)a > (intptr_t)b;
+        return !NILP(lisp_funcall2(o->pred, a, b));
+    }
     V ka = NIL, kb = NIL;
     GC_PROTECT2(ka, kb);
     ka = lisp_funcall1(o->key, a);
     kb = lisp_funcall1(o->key, b);
-    int r = !NILP(lisp_funcall2(o->pred, ka, kb));
+    int r;
+    if (o->fast && IS_FIXNUM(ka) && IS_FIXNUM(kb))
+        r = o->fast == 1 ? (intptr_t)ka < (intptr_t)kb : (intptr_t)ka > (intptr_t)kb;
+    else
+        r = !NILP(lisp_funcall2(o->pred, ka, kb));
     GC_UNPROTECT(2);
     return r;
 }
@@ -859,7 +875,8 @@ static V sort_impl(const char *fn, int argc, V *argv, int stable)
     static const char *const kk[] = { "KEY", NULL };
     V k[1];
     lisp_parse_keys(fn, argc, argv, 2, kk, k);
-    Order o = { argv[1], norm_key(k[0]) };
+    Order o;
+    order_init(&o, argv[1], k[0]);
     V seq = argv[0];
     int sk = seq_kind(fn, seq);
     size_t len = seq_length(fn, seq);
@@ -892,7 +909,8 @@ DEFUN("MERGE", merge, 4, -1, "(result-type sequence1 sequence2 predicate &key ke
     static const char *const kk[] = { "KEY", NULL };
     V k[1];
     lisp_parse_keys("MERGE", argc, argv, 4, kk, k);
-    Order o = { argv[3], norm_key(k[0]) };
+    Order o;
+    order_init(&o, argv[3], k[0]);
     V a = argv[1], b = argv[2];
     V rt = argv[0];
     const char *rtn = IS_SYMBOL(rt) ? STR(SYM(rt)->name)->data : "";
