@@ -276,7 +276,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
                         (4.1 -5.0 10.5 3.4 3.7 nil)))
 (defparameter *leg-joints*
   ;; (kind (x y z) width depth pivot): the ring's centre and semi-axes, the pivot
-  '((hip (9.3 -2.0 79.3) 8.0 9.3 (7.7 0.0 89.4))
+  '((hip (9.3 -2.0 79.3) 8.0 9.3 (8.5 2.5 82.0))
     (knee (6.3 -1.0 48.8) 5.8 5.9 (6.2 -1.0 48.8))
     (ankle (4.0 -5.0 7.8) 3.5 3.9 (4.0 -5.0 6.2))))
 
@@ -374,13 +374,16 @@ muscles.lisp).  HEIGHT (cm, default 175.6) scales the whole figure.
 The rest pose has the arms along x, so lowering the right arm to the side is +80 about y
 and the left arm's -80; a right elbow flexes forward with +z (upward with -y), a left with
 -z (+y); knees bend with negative x, hips lift the thigh forward with positive x."
+  (unless (and (realp height) (< 50 height 300))
+    (error "make-body: HEIGHT must be a stature in centimetres between 50 and 300, got ~s"
+           height))
   (let* ((*body-scale* (/ height 175.6))
          (body (make-chest)))
     (setq body (apply #'glue body (make-arm-chain :right)))
     (setq body (apply #'glue body (append (make-arm-chain :left) (list :at "start"))))
     (setq body (glue body (make-neck)
                      (make-joint 'neck nil (ring 8 '(0 -0.2 155.0) 5.8 6.2 :normal '(0 0.35 1))
-                                 '(0 -1.5 156.0))
+                                 '(0 0.5 155.5))
                      (make-head) :at "neck"))
     (setq body (glue body (make-abdomen)
                      (make-joint 'waist nil (ring 12 '(0 -1.2 97.0) 15.2 10.0 :normal '(0 0 -1)) '(0 -4.0 97.5))
