@@ -30,63 +30,93 @@ typedef struct Reader {
 
 /* ---------------------------------------------------------------------------------------
  * The location table: cons -> line, column, for the latest tracked top-level form. The form
- * itself is kept alive through s_location_form, so no entry can name a freed cons.
+ * itself is kept alive through s_location_form, so no entry can name a freed cons. Reading
+ * only appends to an array; the hash index over it is built when a lookup needs it, so a
+ * large data form costs no hashing unless something asks where its inner conses were.
  * ------------------------------------------------------------------------------------- */
 
 typedef struct { V cons; int line, col; } Location;
-static Location *loc_table;
-static size_t loc_cap, loc_count;
+static Location *loc_entries;
+static size_t loc_count, loc_entries_cap;
+static size_t *loc_index;            /* entry number + 1, or 0 for an empty slot */
+static size_t loc_index_cap, loc_indexed;
+static int loc_index_bits;
+static V loc_top_form;               /* the tracked form itself, answered without the index */
+static int loc_top_line, loc_top_col;
 static char *loc_file;
-
-static size_t loc_hash(V cons, size_t cap)
-{
-    return (size_t)(((uint64_t)cons >> 4) * 0x9E3779B97F4A7C15ull >> 20) & (cap - 1);
-}
 
 static void loc_clear(void)
 {
-    if (loc_table) memset(loc_table, 0, loc_cap * sizeof *loc_table);
     loc_count = 0;
+    loc_indexed = 0;
+    loc_top_form = 0;
     if (s_location_form) SYM(s_location_form)->value = NIL;
-}
-
-static void loc_insert(Location *tab, size_t cap, Location e)
-{
-    size_t i = loc_hash(e.cons, cap);
-    while (tab[i].cons != 0 && tab[i].cons != e.cons) i = (i + 1) & (cap - 1);
-    tab[i] = e;
 }
 
 static void loc_record(V cons, int line, int col)
 {
-    if (2 * (loc_count + 1) > loc_cap) {
-        size_t ncap = loc_cap ? 2 * loc_cap : 1024;
-        Location *nt = calloc(ncap, sizeof *nt);
-        if (!nt) return;   /* locations are a convenience: lose them rather than fail */
-        for (size_t i = 0; i < loc_cap; i++)
-            if (loc_table[i].cons) loc_insert(nt, ncap, loc_table[i]);
-        free(loc_table);
-        loc_table = nt;
-        loc_cap = ncap;
+    if (loc_count == loc_entries_cap) {
+        size_t ncap = loc_entries_cap ? 2 * loc_entries_cap : 1024;
+        Location *n = realloc(loc_entries, ncap * sizeof *n);
+        if (!n) return;   /* locations are a convenience: lose them rather than fail */
+        loc_entries = n;
+        loc_entries_cap = ncap;
     }
-    loc_insert(loc_table, loc_cap, (Location){ cons, line, col });
-    loc_count++;
+    loc_entries[loc_count++] = (Location){ cons, line, col };
+}
+
+/* Fibonacci hashing: the top bits of the product, which every bit of the address feeds. */
+static size_t loc_slot(V cons)
+{
+    return (size_t)(((uint64_t)cons * 0x9E3779B97F4A7C15ull) >> (64 - loc_index_bits));
+}
+
+static int loc_index_update(void)
+{
+    if (loc_indexed == loc_count) return 1;
+    if (loc_indexed == 0 || 2 * loc_count > loc_index_cap) {
+        int bits = 10;
+        while (((size_t)1 << bits) < 2 * loc_count) bits++;
+        size_t cap = (size_t)1 << bits;
+        if (cap != loc_index_cap) {
+            free(loc_index);
+            loc_index = calloc(cap, sizeof *loc_index);
+            if (!loc_index) { loc_index_cap = 0; return 0; }
+            loc_index_cap = cap;
+            loc_index_bits = bits;
+        } else {
+            memset(loc_index, 0, cap * sizeof *loc_index);
+        }
+        loc_indexed = 0;
+    }
+    for (; loc_indexed < loc_count; loc_indexed++) {
+        size_t i = loc_slot(loc_entries[loc_indexed].cons);
+        while (loc_index[i] != 0) i = (i + 1) & (loc_index_cap - 1);
+        loc_index[i] = loc_indexed + 1;
+    }
+    return 1;
 }
 
 int reader_location(V form, const char **file, int *line, int *col)
 {
-    if (!loc_table || !IS_CONS(form)) return 0;
-    size_t i = loc_hash(form, loc_cap);
-    while (loc_table[i].cons != 0) {
-        if (loc_table[i].cons == form) {
-            if (file) *file = loc_file ? loc_file : "";
-            if (line) *line = loc_table[i].line;
-            if (col) *col = loc_table[i].col;
-            return 1;
-        }
-        i = (i + 1) & (loc_cap - 1);
+    if (!IS_CONS(form) || loc_count == 0) return 0;
+    int l, c;
+    if (form == loc_top_form) {
+        l = loc_top_line;
+        c = loc_top_col;
+    } else {
+        if (!loc_index_update()) return 0;
+        size_t i = loc_slot(form), k;
+        while ((k = loc_index[i]) != 0 && loc_entries[k - 1].cons != form)
+            i = (i + 1) & (loc_index_cap - 1);
+        if (k == 0) return 0;
+        l = loc_entries[k - 1].line;
+        c = loc_entries[k - 1].col;
     }
-    return 0;
+    if (file) *file = loc_file ? loc_file : "";
+    if (line) *line = l;
+    if (col) *col = c;
+    return 1;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -123,7 +153,7 @@ static int peekc(Reader *r)
 {
     ReadSource *s = r->src;
     if (s->text) return s->pos < s->len ? (unsigned char)s->text[s->pos] : EOF;
-    if (s->peeked == -2) s->peeked = s->fp ? getc(s->fp) : EOF;
+    if (s->peeked == -2) s->peeked = s->fp ? getc_unlocked(s->fp) : EOF;   /* one reader per FILE */
     return s->peeked;
 }
 
@@ -850,8 +880,11 @@ int reader_read(ReadSource *s, int flags, V *out)
         }
     }
     V v = NIL;
-    int result;
+    int result, top_line = s->line, top_col = s->col;
     for (;;) {
+        skip_whitespace_and_comments(&r);
+        top_line = s->line;
+        top_col = s->col;
         int k = read_item(&r, &v);
         if (k == R_NONE) continue;
         if (k == R_EOF) { result = READ_EOF; break; }
@@ -865,7 +898,12 @@ int reader_read(ReadSource *s, int flags, V *out)
     if (s->fp && s->peeked >= 0) { ungetc(s->peeked, s->fp); s->peeked = -2; }
     if (result == READ_FORM) {
         *out = v;
-        if ((flags & READ_TRACK) && s_location_form) SYM(s_location_form)->value = v;
+        if ((flags & READ_TRACK) && s_location_form && IS_CONS(v)) {
+            SYM(s_location_form)->value = v;
+            loc_top_form = v;
+            loc_top_line = top_line;
+            loc_top_col = top_col;
+        }
     }
     return result;
 }
