@@ -110,9 +110,9 @@ a point (x y z) in figure centimetres."
 ;; sections gives the abdomen face, a 10-gon.  The outer sections are the shoulder caps,
 ;; sized to the top of the upper arm (the arms are out).
 (defparameter *chest-sections*
-  '((0.0  ((10.5 112.0) (13.0 126.0) (7.0 145.0) (0.0 147.5) (-7.0 149.5) (-12.0 131.0) (-10.0 112.0)))
-    (7.0  ((8.5 112.0) (13.3 126.5) (5.0 146.0) (0.0 148.5) (-5.0 149.0) (-11.8 131.0) (-9.5 112.0)))
-    (14.0 ((4.0 112.5) (12.0 127.0) (5.5 142.5) (0.0 146.5) (-6.0 145.5) (-11.0 131.0) (-4.5 112.5)))
+  '((0.0  ((10.5 112.0) (13.8 126.0) (7.0 145.0) (0.0 147.5) (-7.0 149.5) (-12.8 131.0) (-10.5 112.0)))
+    (7.0  ((8.5 112.0) (14.0 126.5) (5.0 146.0) (0.0 148.5) (-5.0 149.0) (-12.6 131.0) (-10.0 112.0)))
+    (14.0 ((4.0 112.5) (12.6 127.0) (5.5 142.5) (0.0 146.5) (-6.0 145.5) (-11.6 131.0) (-4.5 112.5)))
     (18.5 ((4.0 133.5) (6.0 139.5) (3.5 145.0) (-1.0 147.0) (-5.5 145.5) (-8.0 139.5) (-5.0 133.5))))
   "The right half of the chest's seven sagittal sections (the left half is its mirror).")
 
@@ -159,9 +159,9 @@ octagon) and abdomen (a 10-gon)."
 ;; front, bottom-front, bottom-back, buttock, top-back.  Its top strip is the waist face
 ;; (a 12-gon), its bottom strip two leg faces with the crotch between them.
 (defparameter *pelvis-sections*
-  '((2.5  ((9.2 94.5) (9.3 88.5) (6.5 80.5) (-10.0 80.5) (-15.0 87.5) (-11.4 94.5)))
-    (9.5  ((8.6 94.5) (9.2 88.0) (8.0 81.0) (-11.5 81.0) (-15.5 88.0) (-10.8 94.5)))
-    (17.0 ((4.0 92.0) (5.0 87.5) (4.0 83.5) (-7.0 83.5) (-11.0 87.5) (-6.0 92.0))))
+  '((2.5  ((9.2 94.5) (9.3 88.5) (6.5 80.5) (-10.0 80.5) (-13.6 87.5) (-11.4 94.5)))
+    (9.5  ((8.6 94.5) (9.2 88.0) (8.0 81.0) (-11.5 81.0) (-14.8 88.0) (-10.8 94.5)))
+    (16.5 ((4.0 92.0) (5.0 87.5) (4.0 83.5) (-7.0 83.5) (-9.5 87.5) (-6.0 92.0))))
   "The right half of the pelvis's six sagittal sections.")
 
 (defun pelvis-plates ()
@@ -185,8 +185,8 @@ the faces left-leg and right-leg."
 (defun make-abdomen ()
   "The abdomen: three 12-gons below the chest; the middle one (the paper's Q6) is the
 deformation-control plate that keeps the waist's volume."
-  (skin (list (ring 12 '(0 0.0 107.0) 14.3 10.0)
-              (ring 12 '(0 -0.5 103.2) 14.6 10.2 :control t)
+  (skin (list (ring 12 '(0 0.0 107.0) 14.3 10.4)
+              (ring 12 '(0 -0.5 103.2) 14.6 10.5 :control t)
               (ring 12 '(0 -1.0 99.6) 15.0 10.2))
         :name "abdomen"))
 
@@ -268,7 +268,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 
 ;; Thigh and shank plates of the right leg as (x y z width depth control): horizontal
 ;; octagons, WIDTH the semi-axis along x, DEPTH along y.
-(defparameter *thigh* '((9.1 -1.8 77.0 7.7 8.9 nil) (8.8 -1.6 72.0 7.6 8.6 t)
+(defparameter *thigh* '((9.2 -1.8 77.0 7.3 8.9 nil) (8.8 -1.6 72.0 7.4 8.6 t)
                         (8.2 -1.2 64.0 7.6 8.0 nil) (7.0 -1.0 56.0 6.4 6.6 t)
                         (6.5 -1.0 52.0 5.9 6.1 nil)))
 (defparameter *shank* '((6.2 -1.2 45.5 5.6 5.7 nil) (5.8 -2.2 37.0 5.6 6.1 t)
@@ -276,7 +276,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
                         (4.1 -5.0 10.5 3.4 3.7 nil)))
 (defparameter *leg-joints*
   ;; (kind (x y z) width depth pivot): the ring's centre and semi-axes, the pivot
-  '((hip (9.3 -2.0 79.3) 8.0 9.3 (8.5 2.5 82.0))
+  '((hip (9.4 -2.0 79.3) 7.1 9.3 (8.5 2.5 82.0))
     (knee (6.3 -1.0 48.8) 5.8 5.9 (6.2 -1.0 48.8))
     (ankle (4.0 -5.0 7.8) 3.5 3.9 (4.0 -5.0 6.2))))
 
