@@ -117,3 +117,29 @@
             (mapcar (lambda (l) (if (eq (first l) :x) l (list (first l) (- (third l)) (- (second l)))))
                     (joint-limits 'shoulder :left)))
   (signals error (joint-entry 'tail)))
+
+(defun degree-counts (solid)
+  "An alist (degree . how many faces) of SOLID's faces, by ascending degree."
+  (let ((counts nil))
+    (dolist (f (solid-faces solid))
+      (let ((cell (assoc (length f) counts)))
+        (if cell (rplacd cell (+ (cdr cell) 1)) (push (cons (length f) 1) counts))))
+    (sort counts #'< :key #'car)))
+
+(deftest chest-of-sagittal-sections ()
+  (let ((chest (make-chest)))
+    (is-equal '("start" "end" "neck" "abdomen") (solid-face-names chest))
+    ;; nine sections of seven points: 8 strips of 7 quads, the two 7-gon caps (shoulder
+    ;; faces), the neck octagon from the 4 quads round the middle section's top vertex
+    ;; (which goes) and the abdomen 10-gon from the 4 bottom quads of the five middle ones
+    (is-equal '((4 . 48) (7 . 2) (8 . 1) (10 . 1)) (degree-counts chest))
+    (is-equal 62 (solid-vertex-count chest))
+    (is-equal 2 (solid-euler chest))))
+
+(deftest pelvis-faces ()
+  (let ((pelvis (make-pelvis)))
+    (is-equal '("left-side" "right-side" "start" "left-leg" "right-leg")
+              (solid-face-names pelvis))
+    ;; six hexagonal sections: 5 strips of 6 quads, 2 caps, the 12-gon top from 5 quads,
+    ;; two hexagonal leg faces from 2 quads each, one crotch quad between them
+    (is-equal '((4 . 21) (6 . 4) (12 . 1)) (degree-counts pelvis))))
