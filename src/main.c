@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <dirent.h>
 
 #ifndef DESSIN_LISPDIR
 #define DESSIN_LISPDIR "lisp"
@@ -190,6 +191,23 @@ static int cmp_sym(const void *a, const void *b)
 }
 static int print_doc(void)
 {
+    /* the library's functions too: require every file of the library folder */
+    DIR *dir = opendir(lisp_library_dir());
+    if (dir) {
+        struct dirent *e;
+        while ((e = readdir(dir))) {
+            size_t n = strlen(e->d_name);
+            if (n < 6 || strcmp(e->d_name + n - 5, ".lisp") || n > 200) continue;
+            char expr[300];
+            snprintf(expr, sizeof expr, "(require \"%.*s\")", (int)(n - 5), e->d_name);
+            V out = SYM(S_STDOUT_VAR)->value;
+            /* loading prints nothing of its own into the reference */
+            SYM(S_STDOUT_VAR)->value = lisp_make_stream(ST_STRING_OUT, NULL, NIL, 0);
+            lisp_run_string(expr, "--doc", 0, NULL);
+            SYM(S_STDOUT_VAR)->value = out;
+        }
+        closedir(dir);
+    }
     SymList l = { 0 };
     symbols_each(collect_fbound, &l);
     qsort(l.items, l.n, sizeof(V), cmp_sym);

@@ -539,7 +539,14 @@ V lisp_function_arglist(V fn)
         return lisp_make_cstring(((Builtin *)fn)->arglist ? ((Builtin *)fn)->arglist : "()");
     if (IS_PTR(fn) && OBJ(fn)->type == OT_CLOSURE) {
         V ll = ((LambdaHead *)CLO(fn)->lambda)->arglist;
-        return lisp_print_to_string(NILP(ll) ? NIL : ll, 0);
+        if (NILP(ll)) return lisp_make_cstring("()");
+        V s = lisp_print_to_string(ll, 0);
+        /* lower case, as the builtins' argument lists are written */
+        for (size_t i = 0; i < STR(s)->len; i++) {
+            char c = STR(s)->data[i];
+            if (c >= 'A' && c <= 'Z') STR(s)->data[i] = (char)(c + 32);
+        }
+        return s;
     }
     return lisp_make_cstring("()");
 }

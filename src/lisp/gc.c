@@ -119,9 +119,12 @@ V lisp_cons(V car, V cdr)
     return (V)c;
 }
 
+/* Raw memory only counts toward the next collection, which happens at the next object
+ * allocation: callers fill the data of objects they are still building and need not root
+ * them across this call. */
 void *lisp_alloc_raw(size_t bytes)
 {
-    maybe_collect(bytes);
+    bytes_since_gc += bytes;
     void *p = malloc(bytes ? bytes : 1);
     if (!p) out_of_memory();
     return p;

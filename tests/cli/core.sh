@@ -108,3 +108,19 @@ esac
 # --doc lists builtins with their docstrings
 case $("$D" --doc) in *"(car list)"*"Return the first element"*) echo "PASS --doc" ;; *) echo "FAIL --doc" ;; esac
 case $("$D" -e "(help 'mapcar)") in *"(mapcar function list &rest more-lists)"*) echo "PASS (help 'mapcar)" ;; *) echo "FAIL help" ;; esac
+
+# Ctrl-C (SIGINT) stops a running evaluation; the REPL goes on with the next form
+mkfifo "$t/in"
+("$D" < "$t/in" > "$t/int.out" 2> "$t/int.err" & echo $! > "$t/int.pid"; wait) &
+exec 3> "$t/in"
+echo '(defun spin () (do () (nil)))' >&3
+echo '(spin)' >&3
+sleep 1
+kill -INT "$(cat "$t/int.pid")"
+sleep 1
+echo '(+ 40 2)' >&3
+exec 3>&-
+wait
+check "SIGINT interrupts the evaluation, the REPL continues" "SPIN
+42" "$(cat "$t/int.out")"
+case $(cat "$t/int.err") in *interrupted*) echo "PASS SIGINT reports interrupted" ;; *) echo "FAIL SIGINT report [$(cat "$t/int.err")]" ;; esac
