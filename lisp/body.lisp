@@ -220,8 +220,8 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
 (defparameter *forearm* '((46.0 -1.2 140.5 4.2 4.0 nil) (50.0 -1.0 140.5 4.6 4.0 t)
                           (60.0 -0.8 140.5 3.6 3.0 nil) (66.0 -0.6 140.5 3.0 2.3 t)
                           (69.5 -0.5 140.5 2.8 2.0 nil)))
-(defparameter *hand* '((73.5 -0.2 140.3 3.6 2.0 nil) (78.0 0.3 140.2 4.9 2.0 nil)
-                       (83.5 0.5 140.0 4.6 1.6 nil) (89.0 0.3 139.9 3.2 1.0 nil)))
+(defparameter *hand* '((73.5 -0.2 140.3 3.4 2.0 nil) (78.0 0.3 140.2 4.4 1.9 nil)
+                       (83.5 0.5 140.0 4.2 1.5 nil) (89.0 0.3 139.9 2.9 1.0 nil)))
 (defparameter *arm-joints*
   ;; (kind x depth height pivot)
   '((shoulder 19.5 5.8 6.0 (18.0 -1.0 140.5))
