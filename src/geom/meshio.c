@@ -338,8 +338,13 @@ static int next_line(Parse *ps)
     return 1;
 }
 
-/* Next token of the line into tok (NUL-ended, at most 63 chars); 0 when none, -1 too long. */
-static int next_token(Parse *ps, char tok[64])
+/* Room for any number a program writes (a coordinate printed with 100 decimals included). */
+#define TOKEN_MAX 512
+
+/* Next token of the line into tok (NUL-ended, at most TOKEN_MAX - 1 chars); 0 when none, -1
+ * too long or holding a NUL byte, tok then holding its start so that messages show what was
+ * there. */
+static int next_token(Parse *ps, char tok[TOKEN_MAX])
 {
     const char *s = ps->ls;
     while (s < ps->le && (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\f' || *s == '\v')) s++;
@@ -347,10 +352,12 @@ static int next_token(Parse *ps, char tok[64])
     while (e < ps->le && !(*e == ' ' || *e == '\t' || *e == '\r' || *e == '\f' || *e == '\v')) e++;
     ps->ls = e;
     if (e == s) return 0;
-    if (e - s > 63) return -1;
-    memcpy(tok, s, (size_t)(e - s));
-    tok[e - s] = 0;
-    return 1;
+    size_t n = (size_t)(e - s) < TOKEN_MAX ? (size_t)(e - s) : TOKEN_MAX - 1;
+    memcpy(tok, s, n);
+    tok[n] = 0;
+    /* a NUL inside a token would hide the rest of it from strtod and the index parser */
+    if (memchr(s, 0, (size_t)(e - s))) return -1;
+    return (size_t)(e - s) < TOKEN_MAX ? 1 : -1;
 }
 
 static int blank_line(Parse *ps)
@@ -458,7 +465,7 @@ static int off_header(const char *tok)
 int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
 {
     Parse ps;
-    char tok[64];
+    char tok[TOKEN_MAX];
     long long counts[3] = {-1, -1, 0};
     int have = 0, rc, t;
     if (!out) return geom_fail(GEOM_EINVAL, "mesh_read_off: no output mesh");
@@ -530,7 +537,7 @@ int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
 int mesh_parse_obj(const char *text, size_t len, const char *name, Mesh *out)
 {
     Parse ps;
-    char tok[64];
+    char tok[TOKEN_MAX];
     int rc, t;
     if (!out) return geom_fail(GEOM_EINVAL, "mesh_read_obj: no output mesh");
     memset(out, 0, sizeof *out);
