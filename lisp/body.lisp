@@ -13,36 +13,32 @@
 (defvar *body-scale* 1.0
   "Every coordinate of the figure is multiplied by this while MAKE-BODY builds it.")
 
-(defun bp (x y z)
+(defun body-point (x y z)
   "A point of the figure, scaled by *BODY-SCALE*."
   (list (* *body-scale* x) (* *body-scale* y) (* *body-scale* z)))
 
-(defun fatten (r n)
-  "The control radius that gives a subdivided N-gon ring of radius about R: Doo-Sabin
+(defun body-fatten (r n)
+  "The control radius that gives a subdivided N-gon body-ring of radius about R: Doo-Sabin
 rounds a regular N-gon to a curve through its edge midpoints, cos(pi/N) of its radius."
   (/ r (cos (/ pi n))))
 
-(defun ring (n center rx ry &key (normal '(0 0 1)) control (start-angle 0))
-  "An N-gon ellipse plate whose subdivided ring has semi-axes RX and RY (along the plane's
+(defun body-ring (n center rx ry &key (normal '(0 0 1)) control (start-angle 0))
+  "An N-gon ellipse plate whose subdivided body-ring has semi-axes RX and RY (along the plane's
 u and v axes: x and y for a horizontal plate, y and z for one facing x) about CENTER,
 a point (x y z) in figure centimetres."
-  (regular-plate n (* *body-scale* (fatten rx n))
-                 :radius-y (* *body-scale* (fatten ry n))
-                 :center (apply #'bp center) :normal normal
+  (regular-plate n (* *body-scale* (body-fatten rx n))
+                 :radius-y (* *body-scale* (body-fatten ry n))
+                 :center (apply #'body-point center) :normal normal
                  :control control :start-angle start-angle))
 
-(defun section (x yz &key control)
+(defun body-section (x yz &key control)
   "A sagittal section: the plate in the plane x = X through the points YZ, a list of (y z)."
-  (plate (mapcar (lambda (p) (bp x (first p) (second p))) yz) :control control))
-
-(defun mirror-x (pts)
-  "The points PTS mirrored in the plane x = 0."
-  (mapcar (lambda (p) (list (- (first p)) (second p) (third p))) pts))
+  (plate (mapcar (lambda (p) (body-point x (first p) (second p))) yz) :control control))
 
 ;;; ---------------------------------------------------------------------------------------
 ;;; Small list helpers (the figure needs only these few)
 
-(defun slice (list start end)
+(defun body-slice (list start end)
   "The elements of LIST from index START up to, not including, END."
   (let ((result nil) (i 0))
     (dolist (x list)
@@ -50,17 +46,17 @@ a point (x y z) in figure centimetres."
       (setq i (+ i 1)))
     (nreverse result)))
 
-(defun any-p (predicate list)
+(defun body-any-p (predicate list)
   "True when PREDICATE holds for some element of LIST."
   (dolist (x list nil)
     (when (funcall predicate x) (return t))))
 
-(defun all-p (predicate list)
+(defun body-all-p (predicate list)
   "True when PREDICATE holds for every element of LIST."
   (dolist (x list t)
     (unless (funcall predicate x) (return nil))))
 
-(defun entry (key table)
+(defun body-entry (key table)
   "The element of TABLE whose first element is the symbol or string KEY, ignoring case."
   (dolist (e table nil)
     (when (string-equal (first e) key) (return e))))
@@ -68,25 +64,25 @@ a point (x y z) in figure centimetres."
 ;;; ---------------------------------------------------------------------------------------
 ;;; Picking faces by their vertices
 
-(defun same-point-p (a b)
+(defun body-same-point-p (a b)
   (< (+ (abs (- (first a) (first b))) (abs (- (second a) (second b)))
         (abs (- (third a) (third b))))
      1d-6))
 
-(defun faces-among (solid points)
+(defun body-faces-among (solid points)
   "Indices of SOLID's faces all of whose vertices are among POINTS."
-  (let* ((inside (coerce (mapcar (lambda (v) (any-p (lambda (p) (same-point-p v p)) points))
+  (let* ((inside (coerce (mapcar (lambda (v) (body-any-p (lambda (p) (body-same-point-p v p)) points))
                                  (solid-vertices solid))
                          'vector))
          (result nil)
          (i 0))
     (dolist (f (solid-faces solid))
-      (when (all-p (lambda (k) (aref inside k)) f)
+      (when (body-all-p (lambda (k) (aref inside k)) f)
         (push i result))
       (setq i (+ i 1)))
     (nreverse result)))
 
-(defun section-points (sections indices)
+(defun body-section-points (sections indices)
   "The points at positions INDICES of each plate in SECTIONS."
   (let ((result nil))
     (dolist (s sections)
@@ -94,9 +90,9 @@ a point (x y z) in figure centimetres."
         (dolist (k indices) (push (nth k pts) result))))
     result))
 
-(defun merge-faces (solid sections indices name)
+(defun body-merge-faces (solid sections indices name)
   "SOLID with the faces spanned by the points INDICES of SECTIONS merged into the face NAME."
-  (let ((faces (faces-among solid (section-points sections indices))))
+  (let ((faces (body-faces-among solid (body-section-points sections indices))))
     (when (null faces)
       (error "make-body: no faces found for the connection face ~a" name))
     (connection solid faces :name name)))
@@ -104,7 +100,7 @@ a point (x y z) in figure centimetres."
 ;;; ---------------------------------------------------------------------------------------
 ;;; The trunk
 
-;; Each chest section runs bottom-front, front, top-front, top, top-back, back, bottom-back,
+;; Each chest body-section runs bottom-front, front, top-front, top, top-back, back, bottom-back,
 ;; as (x ((y z) ...)).  The top vertex is single, so the top strip of the three middle
 ;; sections merges into an octagon (the neck face); the bottom edge of the five middle
 ;; sections gives the abdomen face, a 10-gon.  The outer sections are the shoulder caps,
@@ -117,12 +113,12 @@ a point (x y z) in figure centimetres."
   "The right half of the chest's seven sagittal sections (the left half is its mirror).")
 
 (defparameter *chest-control-x* 16.5
-  "Where the chest's two control plates stand, between its last section and the shoulder cap.")
+  "Where the chest's two control plates stand, between its last body-section and the shoulder cap.")
 
 (defun chest-control-section ()
   "The right underarm section, interpolated between the two outer sections at
 *CHEST-CONTROL-X*: the chest's control plate for the right shoulder, so that the
-shoulder's joint region stops at the chest's x = 14 section instead of taking in the
+shoulder's joint region stops at the chest's x = 14 body-section instead of taking in the
 whole trunk."
   (let* ((a (third *chest-sections*))
          (b (fourth *chest-sections*))
@@ -136,11 +132,11 @@ whole trunk."
 (defun chest-plates ()
   "The seven sagittal heptagons, from the figure's left side to its right, with the two
 control sections under the arms (nine plates)."
-  (let* ((secs (append (slice *chest-sections* 0 3)
+  (let* ((secs (append (body-slice *chest-sections* 0 3)
                        (list (append (chest-control-section) '(t)))
                        (last *chest-sections*)))
-         (right (mapcar (lambda (s) (section (first s) (second s) :control (third s))) secs))
-         (left (mapcar (lambda (s) (section (- (first s)) (second s) :control (third s)))
+         (right (mapcar (lambda (s) (body-section (first s) (second s) :control (third s))) secs))
+         (left (mapcar (lambda (s) (body-section (- (first s)) (second s) :control (third s)))
                        (reverse (rest secs)))))
     (append left right)))
 
@@ -150,10 +146,10 @@ right, the caps :start and :end the shoulder faces, and the connection faces nec
 octagon) and abdomen (a 10-gon)."
   (let* ((plates (chest-plates))
          (chest (skin plates :name "chest"))
-         (middle3 (slice plates 3 6))
-         (middle5 (slice plates 2 7)))
-    (setq chest (merge-faces chest middle3 '(2 3 4) "neck"))
-    (merge-faces chest middle5 '(0 6) "abdomen")))
+         (middle3 (body-slice plates 3 6))
+         (middle5 (body-slice plates 2 7)))
+    (setq chest (body-merge-faces chest middle3 '(2 3 4) "neck"))
+    (body-merge-faces chest middle5 '(0 6) "abdomen")))
 
 ;; The pelvis: six sagittal hexagons from the left hip to the right, each running top-front,
 ;; front, bottom-front, bottom-back, buttock, top-back.  Its top strip is the waist face
@@ -165,8 +161,8 @@ octagon) and abdomen (a 10-gon)."
   "The right half of the pelvis's six sagittal sections.")
 
 (defun pelvis-plates ()
-  (let ((right (mapcar (lambda (s) (section (first s) (second s))) *pelvis-sections*))
-        (left (mapcar (lambda (s) (section (- (first s)) (second s)))
+  (let ((right (mapcar (lambda (s) (body-section (first s) (second s))) *pelvis-sections*))
+        (left (mapcar (lambda (s) (body-section (- (first s)) (second s)))
                       (reverse *pelvis-sections*))))
     (append left right)))
 
@@ -178,16 +174,16 @@ the faces left-leg and right-leg."
          (pelvis (skin plates :name "pelvis")))
     (setq pelvis (rename-face pelvis "start" "left-side"))
     (setq pelvis (rename-face pelvis "end" "right-side"))
-    (setq pelvis (merge-faces pelvis plates '(0 5) "start"))
-    (setq pelvis (merge-faces pelvis (slice plates 0 3) '(2 3) "left-leg"))
-    (merge-faces pelvis (slice plates 3 6) '(2 3) "right-leg")))
+    (setq pelvis (body-merge-faces pelvis plates '(0 5) "start"))
+    (setq pelvis (body-merge-faces pelvis (body-slice plates 0 3) '(2 3) "left-leg"))
+    (body-merge-faces pelvis (body-slice plates 3 6) '(2 3) "right-leg")))
 
 (defun make-abdomen ()
   "The abdomen: three 12-gons below the chest; the middle one (the paper's Q6) is the
 deformation-control plate that keeps the waist's volume."
-  (skin (list (ring 12 '(0 0.0 107.0) 14.3 10.4)
-              (ring 12 '(0 -0.5 103.2) 14.6 10.5 :control t)
-              (ring 12 '(0 -1.0 99.6) 15.0 10.2))
+  (skin (list (body-ring 12 '(0 0.0 107.0) 14.3 10.4)
+              (body-ring 12 '(0 -0.5 103.2) 14.6 10.5 :control t)
+              (body-ring 12 '(0 -1.0 99.6) 15.0 10.2))
         :name "abdomen"))
 
 ;;; ---------------------------------------------------------------------------------------
@@ -200,13 +196,13 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
               :name (if side
                         (format nil "~(~a~)-~(~a~)" side kind)
                         (format nil "~(~a~)" kind))
-              :pivot (apply #'bp pivot)
+              :pivot (apply #'body-point pivot)
               :coefficient (joint-coefficient kind)
               :axes (joint-axes kind)
               :limits (joint-limits kind (or side :right))
               :muscle (joint-muscle kind)))
 
-(defun side-name (side part)
+(defun body-side-name (side part)
   (format nil "~(~a~)-~a" side part))
 
 ;;; ---------------------------------------------------------------------------------------
@@ -228,26 +224,26 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
     (elbow 44.0 4.1 3.9 (44.0 -2.0 140.5))
     (wrist 71.4 2.8 2.0 (71.4 -0.5 140.5))))
 
-(defun arm-ring (spec sign)
+(defun body-arm-ring (spec sign)
   (let ((x (* sign (first spec))))
-    (ring 6 (list x (second spec) (third spec)) (fourth spec) (fifth spec)
+    (body-ring 6 (list x (second spec) (third spec)) (fourth spec) (fifth spec)
           :normal (list sign 0 0) :control (nth 5 spec))))
 
 (defun make-arm-chain (side)
   "The solids of one arm, shoulder to fingertips, ready to glue onto the chest."
   (let ((sign (if (eq side :right) 1 -1)))
     (flet ((joint (kind)
-             (let* ((spec (entry kind *arm-joints*))
+             (let* ((spec (body-entry kind *arm-joints*))
                     (x (* sign (second spec)))
                     (pivot (fifth spec))
                     (z (third pivot)))
                (make-joint kind side
-                           (ring 6 (list x (second pivot) z) (third spec) (fourth spec)
+                           (body-ring 6 (list x (second pivot) z) (third spec) (fourth spec)
                                  :normal (list sign 0 0))
                            (list (* sign (first pivot)) (second pivot) z))))
            (part (specs name)
-             (skin (mapcar (lambda (s) (arm-ring s sign)) specs)
-                   :name (side-name side name))))
+             (skin (mapcar (lambda (s) (body-arm-ring s sign)) specs)
+                   :name (body-side-name side name))))
       (list (joint 'shoulder) (part *upper-arm* "upper-arm")
             (joint 'elbow) (part *forearm* "forearm")
             (joint 'wrist) (part *hand* "hand")))))
@@ -258,8 +254,8 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
 right-shoulder, right-elbow and right-wrist -- on a short hexagonal prism, the part
 shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAKE-BODY."
   (apply #'glue
-         (skin (list (ring 6 '(11.0 -1.0 140.5) 6.0 6.2 :normal '(1 0 0))
-                     (ring 6 '(17.0 -1.0 140.5) 6.2 6.4 :normal '(1 0 0)))
+         (skin (list (body-ring 6 '(11.0 -1.0 140.5) 6.0 6.2 :normal '(1 0 0))
+                     (body-ring 6 '(17.0 -1.0 140.5) 6.2 6.4 :normal '(1 0 0)))
                :name "shoulder-stub")
          (make-arm-chain :right)))
 
@@ -287,42 +283,42 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 (defparameter *foot* '((4.0 -5.6 3.6 22 3.6 6.6) (4.3 2.0 2.6 55 4.5 3.2)
                        (4.6 7.5 2.0 90 5.0 2.0) (4.8 12.5 1.2 90 3.6 1.1)))
 
-(defun tilted-ring (spec sign)
+(defun body-tilted-ring (spec sign)
   (let* ((a (* pi (/ (fourth spec) 180)))
          (normal (list 0 (sin a) (- (cos a)))))
-    (ring 8 (list (* sign (first spec)) (second spec) (third spec))
+    (body-ring 8 (list (* sign (first spec)) (second spec) (third spec))
           (fifth spec) (nth 5 spec) :normal normal)))
 
 (defun make-leg-chain (side)
   "The solids of one leg, hip to toes, ready to glue below the pelvis."
   (let ((sign (if (eq side :right) 1 -1)))
     (flet ((joint (kind)
-             (let* ((spec (entry kind *leg-joints*))
+             (let* ((spec (body-entry kind *leg-joints*))
                     (pivot (fifth spec))
                     (c (second spec)))
                (make-joint kind side
-                           (ring 8 (list (* sign (first c)) (second c) (third c))
+                           (body-ring 8 (list (* sign (first c)) (second c) (third c))
                                  (third spec) (fourth spec) :normal '(0 0 -1))
                            (list (* sign (first pivot)) (second pivot) (third pivot)))))
            (part (specs name)
              (skin (mapcar (lambda (s)
-                             (ring 8 (list (* sign (first s)) (second s) (third s))
+                             (body-ring 8 (list (* sign (first s)) (second s) (third s))
                                    (fourth s) (fifth s) :control (nth 5 s)))
                            specs)
-                   :name (side-name side name))))
+                   :name (body-side-name side name))))
       (list (joint 'hip) (part *thigh* "thigh")
             (joint 'knee) (part *shank* "shank")
             (joint 'ankle)
-            (skin (mapcar (lambda (s) (tilted-ring s sign)) *foot*)
-                  :name (side-name side "foot"))))))
+            (skin (mapcar (lambda (s) (body-tilted-ring s sign)) *foot*)
+                  :name (body-side-name side "foot"))))))
 
 ;;; ---------------------------------------------------------------------------------------
 ;;; Neck and head
 
 (defun make-neck ()
-  (skin (list (ring 8 '(0 -0.8 151.0) 6.1 6.3 :normal '(0 -0.2 1))
-              (ring 8 '(0 -0.6 152.4) 5.9 6.1 :control t)
-              (ring 8 '(0 -0.4 153.5) 5.8 6.1 :normal '(0 0.2 1)))
+  (skin (list (body-ring 8 '(0 -0.8 151.0) 6.1 6.3 :normal '(0 -0.2 1))
+              (body-ring 8 '(0 -0.6 152.4) 5.9 6.1 :control t)
+              (body-ring 8 '(0 -0.4 153.5) 5.8 6.1 :normal '(0 0.2 1)))
         :name "neck"))
 
 ;; Head plates from the jaw to the crown: (n y z width depth [tilt]), horizontal but for the
@@ -332,7 +328,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 
 (defun make-head ()
   (skin (mapcar (lambda (s)
-                  (ring (first s) (list 0 (second s) (third s)) (fourth s) (fifth s)
+                  (body-ring (first s) (list 0 (second s) (third s)) (fourth s) (fifth s)
                         :start-angle (if (= (first s) 10) 18 0)
                         :normal (list 0 (or (nth 5 s) 0) 1)))
                 *head*)
@@ -346,11 +342,11 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
     ((0 11.3 158.5) (0 0.5 0))          ; the upper lip under it
     ((0 11.3 168.0) (0 0.3 0))))        ; the brow
 
-(defun touch-up (body)
+(defun body-touch-up (body)
   "BODY with the vertices of *TOUCHES* moved (scaled by *BODY-SCALE*)."
   (dolist (tch *touches* body)
     (let ((d (second tch)))
-      (move-vertex body (nearest-vertex body (apply #'bp (first tch)))
+      (move-vertex body (nearest-vertex body (apply #'body-point (first tch)))
                    (* *body-scale* (first d)) (* *body-scale* (second d))
                    (* *body-scale* (third d))))))
 
@@ -360,7 +356,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
   "The trunk alone: chest, abdomen and pelvis glued, the neck, shoulder and leg faces
 closed.  (The paper's trunk polyhedron.)"
   (glue (make-chest) (make-abdomen)
-        (make-joint 'waist nil (ring 12 '(0 -1.2 97.0) 15.2 10.0 :normal '(0 0 -1)) '(0 -4.0 97.5))
+        (make-joint 'waist nil (body-ring 12 '(0 -1.2 97.0) 15.2 10.0 :normal '(0 0 -1)) '(0 -4.0 97.5))
         (make-pelvis)
         :at "abdomen"))
 
@@ -382,12 +378,12 @@ and the left arm's -80; a right elbow flexes forward with +z (upward with -y), a
     (setq body (apply #'glue body (make-arm-chain :right)))
     (setq body (apply #'glue body (append (make-arm-chain :left) (list :at "start"))))
     (setq body (glue body (make-neck)
-                     (make-joint 'neck nil (ring 8 '(0 -0.2 155.0) 5.8 6.2 :normal '(0 0.35 1))
+                     (make-joint 'neck nil (body-ring 8 '(0 -0.2 155.0) 5.8 6.2 :normal '(0 0.35 1))
                                  '(0 0.5 155.5))
                      (make-head) :at "neck"))
     (setq body (glue body (make-abdomen)
-                     (make-joint 'waist nil (ring 12 '(0 -1.2 97.0) 15.2 10.0 :normal '(0 0 -1)) '(0 -4.0 97.5))
+                     (make-joint 'waist nil (body-ring 12 '(0 -1.2 97.0) 15.2 10.0 :normal '(0 0 -1)) '(0 -4.0 97.5))
                      (make-pelvis)
                      :at "abdomen"))
     (setq body (apply #'glue body (append (make-leg-chain :right) (list :at "right-leg"))))
-    (touch-up (apply #'glue body (append (make-leg-chain :left) (list :at "left-leg"))))))
+    (body-touch-up (apply #'glue body (append (make-leg-chain :left) (list :at "left-leg"))))))

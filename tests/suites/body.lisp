@@ -52,7 +52,7 @@
 (deftest body-left-is-the-mirror-of-the-right ()
   (let ((pts (solid-vertices *body*)))
     (dolist (p pts)
-      (unless (any-p (lambda (q) (and (< (abs (+ (first p) (first q))) 1d-9)
+      (unless (body-any-p (lambda (q) (and (< (abs (+ (first p) (first q))) 1d-9)
                                      (< (abs (- (second p) (second q))) 1d-9)
                                      (< (abs (- (third p) (third q))) 1d-9)))
                     pts)
