@@ -18,12 +18,12 @@
   (list (* *body-scale* x) (* *body-scale* y) (* *body-scale* z)))
 
 (defun body-fatten (r n)
-  "The control radius that gives a subdivided N-gon body-ring of radius about R: Doo-Sabin
+  "The control radius that gives a subdivided N-gon ring of radius about R: Doo-Sabin
 rounds a regular N-gon to a curve through its edge midpoints, cos(pi/N) of its radius."
   (/ r (cos (/ pi n))))
 
 (defun body-ring (n center rx ry &key (normal '(0 0 1)) control (start-angle 0))
-  "An N-gon ellipse plate whose subdivided body-ring has semi-axes RX and RY (along the plane's
+  "An N-gon ellipse plate whose subdivided ring has semi-axes RX and RY (along the plane's
 u and v axes: x and y for a horizontal plate, y and z for one facing x) about CENTER,
 a point (x y z) in figure centimetres."
   (regular-plate n (* *body-scale* (body-fatten rx n))
@@ -100,7 +100,7 @@ a point (x y z) in figure centimetres."
 ;;; ---------------------------------------------------------------------------------------
 ;;; The trunk
 
-;; Each chest body-section runs bottom-front, front, top-front, top, top-back, back, bottom-back,
+;; Each chest section runs bottom-front, front, top-front, top, top-back, back, bottom-back,
 ;; as (x ((y z) ...)).  The top vertex is single, so the top strip of the three middle
 ;; sections merges into an octagon (the neck face); the bottom edge of the five middle
 ;; sections gives the abdomen face, a 10-gon.  The outer sections are the shoulder caps,
@@ -113,12 +113,12 @@ a point (x y z) in figure centimetres."
   "The right half of the chest's seven sagittal sections (the left half is its mirror).")
 
 (defparameter *chest-control-x* 16.5
-  "Where the chest's two control plates stand, between its last body-section and the shoulder cap.")
+  "Where the chest's two control plates stand, between its last section and the shoulder cap.")
 
 (defun chest-control-section ()
   "The right underarm section, interpolated between the two outer sections at
 *CHEST-CONTROL-X*: the chest's control plate for the right shoulder, so that the
-shoulder's joint region stops at the chest's x = 14 body-section instead of taking in the
+shoulder's joint region stops at the chest's x = 14 section instead of taking in the
 whole trunk."
   (let* ((a (third *chest-sections*))
          (b (fourth *chest-sections*))
@@ -227,7 +227,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
 (defun body-arm-ring (spec sign)
   (let ((x (* sign (first spec))))
     (body-ring 6 (list x (second spec) (third spec)) (fourth spec) (fifth spec)
-          :normal (list sign 0 0) :control (nth 5 spec))))
+               :normal (list sign 0 0) :control (nth 5 spec))))
 
 (defun make-arm-chain (side)
   "The solids of one arm, shoulder to fingertips, ready to glue onto the chest."
@@ -238,8 +238,11 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
                     (pivot (fifth spec))
                     (z (third pivot)))
                (make-joint kind side
+                           ;; a null solid's plate faces along the chain, from the
+                           ;; earlier solid to the later, so glue pairs its loops
+                           ;; with the neighbours' without a twist
                            (body-ring 6 (list x (second pivot) z) (third spec) (fourth spec)
-                                 :normal (list sign 0 0))
+                                      :normal (list sign 0 0))
                            (list (* sign (first pivot)) (second pivot) z))))
            (part (specs name)
              (skin (mapcar (lambda (s) (body-arm-ring s sign)) specs)
@@ -287,7 +290,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
   (let* ((a (* pi (/ (fourth spec) 180)))
          (normal (list 0 (sin a) (- (cos a)))))
     (body-ring 8 (list (* sign (first spec)) (second spec) (third spec))
-          (fifth spec) (nth 5 spec) :normal normal)))
+               (fifth spec) (nth 5 spec) :normal normal)))
 
 (defun make-leg-chain (side)
   "The solids of one leg, hip to toes, ready to glue below the pelvis."
@@ -298,12 +301,12 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
                     (c (second spec)))
                (make-joint kind side
                            (body-ring 8 (list (* sign (first c)) (second c) (third c))
-                                 (third spec) (fourth spec) :normal '(0 0 -1))
+                                      (third spec) (fourth spec) :normal '(0 0 -1))
                            (list (* sign (first pivot)) (second pivot) (third pivot)))))
            (part (specs name)
              (skin (mapcar (lambda (s)
                              (body-ring 8 (list (* sign (first s)) (second s) (third s))
-                                   (fourth s) (fifth s) :control (nth 5 s)))
+                                        (fourth s) (fifth s) :control (nth 5 s)))
                            specs)
                    :name (body-side-name side name))))
       (list (joint 'hip) (part *thigh* "thigh")
@@ -316,6 +319,8 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 ;;; Neck and head
 
 (defun make-neck ()
+  "The neck: three octagons, tilted like the chest's neck face below and the jaw above;
+the middle one is the control plate of the neck joint."
   (skin (list (body-ring 8 '(0 -0.8 151.0) 6.1 6.3 :normal '(0 -0.2 1))
               (body-ring 8 '(0 -0.6 152.4) 5.9 6.1 :control t)
               (body-ring 8 '(0 -0.4 153.5) 5.8 6.1 :normal '(0 0.2 1)))
@@ -327,10 +332,11 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
                        (10 0.8 168.0 7.6 10.0) (10 0.6 172.5 6.4 8.4) (8 0.4 175.8 3.4 4.4)))
 
 (defun make-head ()
+  "The head: the rings of *HEAD*, each with a vertex straight ahead (for the nose)."
   (skin (mapcar (lambda (s)
                   (body-ring (first s) (list 0 (second s) (third s)) (fourth s) (fifth s)
-                        :start-angle (if (= (first s) 10) 18 0)
-                        :normal (list 0 (or (nth 5 s) 0) 1)))
+                             :start-angle (if (= (first s) 10) 18 0)
+                             :normal (list 0 (or (nth 5 s) 0) 1)))
                 *head*)
         :name "head"))
 
@@ -352,13 +358,23 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 
 ;;; ---------------------------------------------------------------------------------------
 
+(defun make-waist-joint ()
+  "The waist's null solid, between the abdomen and the pelvis (its plate faces down, the
+way the chain runs)."
+  (make-joint 'waist nil (body-ring 12 '(0 -1.2 97.0) 15.2 10.0 :normal '(0 0 -1))
+              '(0 -4.0 97.5)))
+
+(defun make-neck-joint ()
+  "The neck's null solid, between the neck and the head, tilted like the jaw.  Its pivot
+is under the jaw, where nodding from -45 to 45 degrees neither stretches nor squeezes the
+joint region much, so the neck's control plate stays near its rest size."
+  (make-joint 'neck nil (body-ring 8 '(0 -0.2 155.0) 5.8 6.2 :normal '(0 0.35 1))
+              '(0 0.5 155.5)))
+
 (defun make-trunk ()
-  "The trunk alone: chest, abdomen and pelvis glued, the neck, shoulder and leg faces
-closed.  (The paper's trunk polyhedron.)"
-  (glue (make-chest) (make-abdomen)
-        (make-joint 'waist nil (body-ring 12 '(0 -1.2 97.0) 15.2 10.0 :normal '(0 0 -1)) '(0 -4.0 97.5))
-        (make-pelvis)
-        :at "abdomen"))
+  "The trunk alone: chest, abdomen, waist joint and pelvis glued, the neck, shoulder and
+leg faces left closed.  (The paper's trunk polyhedron.)"
+  (glue (make-chest) (make-abdomen) (make-waist-joint) (make-pelvis) :at "abdomen"))
 
 (defun make-body (&key (height 175.6))
   "Build the whole figure as one solid, standing with its ARMS OUT (a T-pose, palms down):
@@ -369,7 +385,9 @@ muscles.lisp).  HEIGHT (cm, default 175.6) scales the whole figure.
 
 The rest pose has the arms along x, so lowering the right arm to the side is +80 about y
 and the left arm's -80; a right elbow flexes forward with +z (upward with -y), a left with
--z (+y); knees bend with negative x, hips lift the thigh forward with positive x."
+-z (+y); knees bend with negative x, hips lift the thigh forward with positive x, the head
+nods forward with negative x.  The joint tree runs from the chest: arms from the shoulders,
+the head from the neck joint, and pelvis and legs from the waist."
   (unless (and (realp height) (< 50 height 300))
     (error "make-body: HEIGHT must be a stature in centimetres between 50 and 300, got ~s"
            height))
@@ -377,13 +395,9 @@ and the left arm's -80; a right elbow flexes forward with +z (upward with -y), a
          (body (make-chest)))
     (setq body (apply #'glue body (make-arm-chain :right)))
     (setq body (apply #'glue body (append (make-arm-chain :left) (list :at "start"))))
-    (setq body (glue body (make-neck)
-                     (make-joint 'neck nil (body-ring 8 '(0 -0.2 155.0) 5.8 6.2 :normal '(0 0.35 1))
-                                 '(0 0.5 155.5))
-                     (make-head) :at "neck"))
-    (setq body (glue body (make-abdomen)
-                     (make-joint 'waist nil (body-ring 12 '(0 -1.2 97.0) 15.2 10.0 :normal '(0 0 -1)) '(0 -4.0 97.5))
-                     (make-pelvis)
-                     :at "abdomen"))
+    ;; the neck is glued straight onto the chest and the joint is above it: parts glued
+    ;; without a null solid between them do not follow each other's joints
+    (setq body (glue body (make-neck) (make-neck-joint) (make-head) :at "neck"))
+    (setq body (glue body (make-abdomen) (make-waist-joint) (make-pelvis) :at "abdomen"))
     (setq body (apply #'glue body (append (make-leg-chain :right) (list :at "right-leg"))))
     (body-touch-up (apply #'glue body (append (make-leg-chain :left) (list :at "left-leg"))))))

@@ -69,7 +69,7 @@ toward the shoulder and rounds it; swinging the arm forward or back (z) does les
       nil))
 
 (defun neck-muscle (axis degrees)
-  "Nodding or tilting the head shortens the neck plate on the inside of the bend a little."
+  "Nodding or tilting the head draws the jaw's plate in toward the neck ring a little."
   (if (eq axis :z)
       nil
       (list :child-shift (* 0.3 (flex-fraction degrees 45)))))
