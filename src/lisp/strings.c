@@ -360,12 +360,13 @@ DEF_CHARP("GRAPHIC-CHAR-P", graphic_char_p, c >= 32 && c < 127, "True when CHARA
 
 /* ---- printing to strings ----------------------------------------------------------------- */
 
-static const char *const wts_keys[] = { "ESCAPE", NULL };
-DEFUN("WRITE-TO-STRING", write_to_string, 1, -1, "(object &key (escape t))",
+static const char *const wts_keys[] = { "ESCAPE", "PRETTY", NULL };
+DEFUN("WRITE-TO-STRING", write_to_string, 1, -1, "(object &key (escape t) pretty)",
       "The text WRITE would write for OBJECT, as a string: like PRIN1-TO-STRING, or "
-      "PRINC-TO-STRING when :escape is NIL.")
+      "PRINC-TO-STRING when :escape is NIL. :pretty is accepted and has no effect, since "
+      "dessin never breaks a printed form across lines.")
 {
-    V k[1];
+    V k[2];
     lisp_parse_keys("WRITE-TO-STRING", argc, argv, 1, wts_keys, k);
     return lisp_print_to_string(argv[0], k[0] == UNBOUND || !NILP(k[0]));
 }
