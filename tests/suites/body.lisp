@@ -93,11 +93,17 @@
 (deftest body-limbs-follow-their-joints ()
   (let* ((body (make-body))
          (tip (nearest-vertex body '(89 0 140))))
-    ;; lowering the right arm 90 degrees about y brings the fingertips below the shoulder
+    ;; lowering the right arm 90 degrees about y (+y turns +x toward -z) swings the
+    ;; fingertips down about the shoulder's pivot (18, -1, 140.5): 71 cm below it
     (rotate-joint body "right-shoulder" :y 90)
     (let ((p (nth tip (solid-vertices body))))
-      (is (< (abs (- (first p) 15.5)) 3))
-      (is (< (third p) 70)))
+      (is-near 18.4 (first p) 1d-9)
+      (is-near 69.5 (third p) 1d-9))
+    ;; the left arm is the mirror image: -90 brings it down on the other side
+    (rotate-joint body "left-shoulder" :y -90)
+    (let ((p (nth (nearest-vertex body '(-18.4 -1.3743157806499138 69.5)) (solid-vertices body))))
+      (is-near -18.4 (first p) 1d-9)
+      (is-near 69.5 (third p) 1d-9))
     ;; the limits of the joint table hold: a knee does not bend forward
     (signals error (rotate-joint body "right-knee" :x 30))))
 
