@@ -1495,6 +1495,27 @@ static V compile_handler_case(V form, Env *env, int mv)
     V clauses = CDR(CDR(form));
     intptr_t nc = lisp_list_length(clauses);
     if (nc < 0) syntax_error("HANDLER-CASE", "malformed clauses", form);
+    /* a :no-error clause receives the form's values when nothing was signalled (CLHS) */
+    V noerr = NIL, others = NIL;
+    for (V l = clauses; IS_CONS(l); l = CDR(l)) {
+        V c = CAR(l);
+        if (IS_CONS(c) && CAR(c) == lisp_keyword("NO-ERROR") && NILP(noerr)) noerr = c;
+        else others = lisp_cons(c, others);
+    }
+    if (!NILP(noerr)) {
+        if (!IS_CONS(CDR(noerr))) syntax_error("HANDLER-CASE", "malformed :no-error clause", noerr);
+        V err_block = lisp_make_symbol(lisp_make_cstring("ERROR-RETURN"));
+        V normal_block = lisp_make_symbol(lisp_make_cstring("NORMAL-RETURN"));
+        V inner = lisp_cons(lisp_intern("HANDLER-CASE"),
+                            lisp_cons(lisp_list(3, lisp_intern("RETURN-FROM"), normal_block, CAR(CDR(form))),
+                                      list_reverse_in_place(others)));
+        V lam = lisp_cons(S_LAMBDA, CDR(noerr));
+        V expansion = lisp_list(3, lisp_intern("BLOCK"), err_block,
+            lisp_list(3, lisp_intern("MULTIPLE-VALUE-CALL"), lisp_list(2, S_FUNCTION, lam),
+                lisp_list(3, lisp_intern("BLOCK"), normal_block,
+                    lisp_list(3, lisp_intern("RETURN-FROM"), err_block, inner))));
+        return compile(expansion, env, mv);
+    }
     Node *n = new_node(x_handler_case, (int)(2 + nc));
     n->a[0] = compile(CAR(CDR(form)), env, mv);
     V types = NIL;

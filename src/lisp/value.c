@@ -2,6 +2,7 @@
  * vectors, builtins, multiple values, keyword parsing, checked argument access, equality
  * (eq/eql/equal/equalp) and the byte buffer StrBuf. */
 #include "core.h"
+#include "lisp/numbers.h"
 #include <stdlib.h>
 #include <string.h>
 #include <math.h>
@@ -307,9 +308,7 @@ int lisp_eql(V a, V b)
     if (a == b) return 1;
     if (!IS_PTR(a) || !IS_PTR(b)) return 0;
     if (OBJ(a)->type != OBJ(b)->type) return 0;
-    if (OBJ(a)->type == OT_DOUBLE) return memcmp(&DBL(a), &DBL(b), sizeof(double)) == 0;
-    if (OBJ(a)->type == OT_RATIO)
-        return ((Ratio *)a)->num == ((Ratio *)b)->num && ((Ratio *)a)->den == ((Ratio *)b)->den;
+    if (OBJ(a)->type == OT_DOUBLE || OBJ(a)->type == OT_RATIO) return num_eql(a, b);
     return 0;
 }
 
@@ -330,21 +329,12 @@ int lisp_equal(V a, V b)
     }
 }
 
-static int is_number(V v) { return lisp_is_real(v); }
-
-/* numeric = for equalp: exact between rationals, through doubles otherwise */
-static int num_equal(V a, V b)
-{
-    if (IS_DOUBLE(a) || IS_DOUBLE(b)) return lisp_to_double(a) == lisp_to_double(b);
-    return lisp_eql(a, b);
-}
-
 static int char_fold(int c) { return (c >= 'a' && c <= 'z') ? c - 32 : c; }
 
 int lisp_equalp(V a, V b)
 {
     if (a == b) return 1;
-    if (is_number(a) && is_number(b)) return num_equal(a, b);
+    if (IS_NUMBER(a) && IS_NUMBER(b)) return num_equal(a, b);   /* = : exact across types */
     if (IS_CHAR(a) && IS_CHAR(b)) return char_fold(CHAR_VAL(a)) == char_fold(CHAR_VAL(b));
     if (IS_CONS(a) && IS_CONS(b)) {
         CHECK_CSTACK();
