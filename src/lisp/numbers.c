@@ -315,7 +315,8 @@ static void divide(const char *fn, RoundMode mode, V x, V y, V out[2])
         double a = num_to_double(x), b = num_to_double(y);
         double t = trunc(a / b);
         q = fix_from_double(t);
-        double rem = a - t * b;
+        /* the quotient is an integer, so (* q divisor) has no sign of zero: (rem -0.0 5) is -0.0 */
+        double rem = a - (double)FIXNUM_VAL(q) * b;
         if (rem != 0.0) {
             int up = 0, down = 0;
             if (mode == RM_FLOOR) down = b < 0 ? a > 0 : a < 0;

@@ -10,40 +10,96 @@
 #include "lisp/numbers.h"
 #include "lisp/reader.h"
 
-static int is_letter(int c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
-static int is_digit(int c) { return c >= '0' && c <= '9'; }
+/* Whether prin1 must write a symbol name between bars: it holds a character the reader
+ * would not take as it is (lower case, whitespace, macro characters, ':', '#', bytes beyond
+ * ASCII), or it could be read as a number -- a "potential number" of CLHS 2.3.1.1, which
+ * includes names like 1A and 1.5E3X that are no actual number. The states follow SBCL's
+ * printer so that the same names get bars. */
+enum { A_DIGIT = 1, A_UPPER = 2, A_LOWER = 4, A_SIGN = 8, A_EXT = 16, A_DOT = 32,
+       A_SLASH = 64, A_OTHER = 128, A_FUNNY = 256 };
 
-/* CLHS 2.3.1.1 potential numbers (upper-case names only reach here): such a name must be
- * escaped even when it is not an actual number, e.g. |1A| and |1.5E3X|. */
-static int potential_number(const char *s, size_t n)
+static int char_attribute(unsigned char c)
 {
-    if (n == 0) return 0;
-    int digit = 0;
-    for (size_t i = 0; i < n; i++) {
-        int c = (unsigned char)s[i];
-        if (is_digit(c)) digit = 1;
-        else if (is_letter(c)) {
-            if (i + 1 < n && is_letter((unsigned char)s[i + 1])) return 0;
-        } else if (!strchr("+-/.^_", c)) return 0;
-    }
-    if (!digit) return 0;
-    int first = (unsigned char)s[0];
-    if (!(is_digit(first) || strchr("+-.^_", first))) return 0;
-    return s[n - 1] != '+' && s[n - 1] != '-';
+    if (c >= '0' && c <= '9') return A_DIGIT;
+    if (c >= 'A' && c <= 'Z') return A_UPPER;
+    if (c >= 'a' && c <= 'z') return A_LOWER;
+    if (c == '+' || c == '-') return A_SIGN;
+    if (c == '^' || c == '_') return A_EXT;
+    if (c == '.') return A_DOT;
+    if (c == '/') return A_SLASH;
+    if (c && strchr("!@$%&*=~[]{}?<>", c)) return A_OTHER;
+    return A_FUNNY;
 }
 
-static int needs_bars(const char *s, size_t n)
+static int needs_bars(const char *name, size_t n)
 {
-    if (n == 0) return 1;
-    int dots = 1;
-    for (size_t i = 0; i < n; i++) {
-        int c = (unsigned char)s[i];
-        if (c != '.') dots = 0;
-        if (c <= ' ' || c >= 127 || (c >= 'a' && c <= 'z') || strchr("()'\";`,|\\:#", c))
-            return 1;
-    }
-    if (dots) return 1;
-    return reader_token_is_number(s, n) || potential_number(s, n);
+    const unsigned char *s = (const unsigned char *)name;
+    size_t i = 0;
+    int a = 0;
+    /* take the next character into a and go to STATE; at the end of the name, the answer is
+     * "bars unless the last character is a sign" when AT_END, else "no bars" */
+#define NEXT(state, at_end) do { \
+        if (i == n) return (at_end) ? !(a & A_SIGN) : 0; \
+        a = char_attribute(s[i++]); \
+        goto state; \
+    } while (0)
+    NEXT(start, 1);
+start:
+    if (a & A_DIGIT) NEXT(digit, 1);
+    if (a & (A_UPPER | A_OTHER | A_SLASH)) NEXT(other, 0);
+    if (a & A_DOT) NEXT(dot_found, 1);
+    if (a & (A_SIGN | A_EXT)) NEXT(start_stuff, 0);
+    return 1;
+other:   /* no number: only characters the reader would change or stop at need bars */
+    for (size_t k = i - 1; k < n; k++)
+        if (char_attribute(s[k]) & (A_LOWER | A_FUNNY)) return 1;
+    return 0;
+dot_found:   /* leading dots */
+    if (a & A_UPPER) NEXT(start_dot_marker, 0);
+    if (a & A_DIGIT) NEXT(dot_digit, 1);
+    if (a & A_OTHER) NEXT(other, 0);
+    if (a & (A_EXT | A_SLASH | A_SIGN)) NEXT(start_dot_stuff, 0);
+    if (a & A_DOT) NEXT(dot_found, 1);
+    return 1;
+start_stuff:   /* signs and extension characters before any digit or dot */
+    if (a & A_DIGIT) NEXT(digit, 1);
+    if (a & A_OTHER) NEXT(other, 0);
+    if (a & A_UPPER) NEXT(start_marker, 0);
+    if (a & A_DOT) NEXT(start_dot_stuff, 0);
+    if (a & (A_SIGN | A_EXT | A_SLASH)) NEXT(start_stuff, 0);
+    return 1;
+start_marker:   /* a letter there: a second one ends any number */
+    if (a & A_UPPER) NEXT(other, 0);
+    goto start_stuff;
+start_dot_stuff:   /* leading stuff with a dot and no digit yet */
+    if (a & A_UPPER) NEXT(start_dot_stuff, 0);
+    if (a & A_DIGIT) NEXT(dot_digit, 1);
+    if (a & (A_SIGN | A_EXT | A_DOT | A_SLASH)) NEXT(start_dot_stuff, 0);
+    if (a & A_OTHER) NEXT(other, 0);
+    return 1;
+start_dot_marker:
+    if (a & A_UPPER) NEXT(other, 0);
+    goto start_dot_stuff;
+dot_digit:   /* digits with a dot somewhere */
+    if (a & A_UPPER) NEXT(dot_marker, 1);
+    if (a & A_DIGIT) NEXT(dot_digit, 1);
+    if (a & A_OTHER) NEXT(other, 0);
+    if (a & (A_SIGN | A_EXT | A_DOT | A_SLASH)) NEXT(dot_digit, 1);
+    return 1;
+dot_marker:
+    if (a & A_UPPER) NEXT(other, 0);
+    goto dot_digit;
+digit:   /* digits, no dot */
+    if (a & A_DIGIT) NEXT(digit, 1);
+    if (a & A_OTHER) NEXT(other, 0);
+    if (a & A_UPPER) NEXT(marker, 1);
+    if (a & (A_EXT | A_SLASH | A_SIGN)) NEXT(digit, 1);
+    if (a & A_DOT) NEXT(dot_digit, 1);
+    return 1;
+marker:   /* a letter after digits: an exponent marker, unless another letter follows */
+    if (a & A_UPPER) NEXT(other, 0);
+    goto digit;
+#undef NEXT
 }
 
 void print_symbol_name(StrBuf *out, const char *name, size_t len, int escape)

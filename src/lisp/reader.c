@@ -336,11 +336,6 @@ static int number_syntax(const char *s, size_t n, int radix)
     return i == n && i > e0 ? NUM_FLOAT : NUM_NONE;
 }
 
-int reader_token_is_number(const char *s, size_t n)
-{
-    return number_syntax(s, n, 10) != NUM_NONE;
-}
-
 /* Parse digits s[0..n) (optionally signed) in radix; 0 on overflow of the fixnum range. */
 static int parse_fixnum(const char *s, size_t n, int radix, intptr_t *out)
 {
@@ -397,6 +392,10 @@ static V make_number(Reader *r, const char *s, size_t n, int kind, int radix, in
 static V make_symbol_token(Reader *r, TokenInfo *ti, int line, int col)
 {
     if (ti->colons == 0) return lisp_intern(tok);
+    /* "foo:" at the end of the input: the name after the package marker is still to come */
+    if (tok_len > 0 && tok[tok_len - 1] == ':' && peekc(r) == EOF
+        && (ti->colon == (int)tok_len - 1 || (ti->colon == (int)tok_len - 2 && ti->colons == 2)))
+        read_eof_in(r, line, col, "a symbol");
     if (ti->colon == 0) {
         const char *name = tok + 1;
         if (*name == ':') name++;
@@ -748,7 +747,20 @@ static V read_radix(Reader *r, int radix, int line, int col)
 static int read_dispatch(Reader *r, V *out, int line, int col)
 {
     int c = getch(r);
+    int numarg = -1;   /* the decimal argument of #NNr (ignored, as SBCL does, by #' #| #x) */
+    while (c >= '0' && c <= '9') {
+        numarg = (numarg < 0 ? 0 : numarg) * 10 + (c - '0');
+        if (numarg > 1000) numarg = 1000;
+        c = getch(r);
+    }
     if (c == EOF) read_eof_in(r, line, col, "a # form");
+    if (c == 'r' || c == 'R') {
+        if (numarg < 2 || numarg > 36) read_error_at(r, line, col, "#r needs a radix from 2 to 36");
+        *out = read_radix(r, numarg, line, col);
+        return R_OBJ;
+    }
+    if (numarg >= 0 && !strchr("'|xXoObB", c))
+        read_error_at(r, line, col, "a numeric argument to #%c is not supported", c > ' ' && c < 127 ? c : '?');
     switch (c) {
     case '\'': {
         V f = read_object(r, line, col, "a #' form");
@@ -770,6 +782,8 @@ static int read_dispatch(Reader *r, V *out, int line, int col)
         TokenInfo ti;
         read_token(r, c2, line, col, &ti);
         if (ti.colons) read_error_at(r, line, col, "a #: symbol cannot have a package prefix");
+        if (!ti.escaped && number_syntax(tok, tok_len, 10) != NUM_NONE)
+            read_error_at(r, line, col, "#:%s: a number cannot be a symbol name", tok);
         V name = lisp_make_string(tok, tok_len);
         V sym = lisp_make_symbol(name);
         SYM(sym)->h.flags |= SYM_UNINTERNED;

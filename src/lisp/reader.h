@@ -42,9 +42,6 @@ int reader_read(ReadSource *s, int flags, V *out);
  * FORM is one of its conses, 0 otherwise. *file stays valid until the next tracked read. */
 int reader_location(V form, const char **file, int *line, int *col);
 
-/* Whether the reader would take the text as a number (the printer escapes such symbols). */
-int reader_token_is_number(const char *s, size_t n);
-
 /* SBCL's name of a character code ("Space", "Newline", "Nul", ...), or NULL for a graphic one. */
 const char *reader_char_name(int code);
 

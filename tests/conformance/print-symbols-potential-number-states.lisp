@@ -1,0 +1,8 @@
+(print '|-Z.CX5|)
+(print '|1AB|)
+(print '|1E+|)
+(print '|.5A|)
+(print '|+A.B|)
+(print '|^^|)
+(print '|1^2|)
+(print '|A1.5|)

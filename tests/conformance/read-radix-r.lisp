@@ -1,0 +1,5 @@
+(print #3r12)
+(print #16rFF)
+(print #2r-101/11)
+(print #36rZZ)
+(print (handler-case (read-from-string "#1r0") (reader-error () 'reader-error)))
