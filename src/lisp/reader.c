@@ -233,6 +233,7 @@ typedef struct {
     int colon;          /* index of the first unescaped ':' or -1 */
     int colons;         /* how many unescaped ':' */
     int only_dots;      /* every character an unescaped '.' */
+    int name_after_colon;   /* something (even ||) follows the last unescaped ':' */
 } TokenInfo;
 
 /* Read the rest of a token whose first character c has been taken. */
@@ -245,7 +246,9 @@ static void read_token(Reader *r, int c, int line, int col, TokenInfo *ti)
     ti->colon = -1;
     ti->colons = 0;
     ti->only_dots = 1;
+    ti->name_after_colon = 0;
     for (;;) {
+        ti->name_after_colon = 1;
         if (c == '\\') {
             int e = getch(r);
             if (e == EOF) read_eof_in(r, line, col, "a symbol");
@@ -269,6 +272,7 @@ static void read_token(Reader *r, int c, int line, int col, TokenInfo *ti)
             if (c == ':') {
                 if (ti->colon < 0) ti->colon = (int)tok_len;
                 ti->colons++;
+                ti->name_after_colon = 0;
             }
             if (c != '.') ti->only_dots = 0;
             tok_put((char)(c >= 'a' && c <= 'z' ? c - 'a' + 'A' : c));
@@ -393,7 +397,7 @@ static V make_symbol_token(Reader *r, TokenInfo *ti, int line, int col)
 {
     if (ti->colons == 0) return lisp_intern(tok);
     /* "foo:" at the end of the input: the name after the package marker is still to come */
-    if (tok_len > 0 && tok[tok_len - 1] == ':' && peekc(r) == EOF
+    if (!ti->name_after_colon && peekc(r) == EOF
         && (ti->colon == (int)tok_len - 1 || (ti->colon == (int)tok_len - 2 && ti->colons == 2)))
         read_eof_in(r, line, col, "a symbol");
     if (ti->colon == 0) {
