@@ -1,0 +1,5 @@
+(defvar *ctl* "~a/~a")
+(print (loop for args in '((1 2) (1) () (a b))
+             collect (handler-case (apply #'format nil *ctl* args)
+                       (error () 'error))))
+(terpri)
