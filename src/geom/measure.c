@@ -188,17 +188,39 @@ static double point_triangle_dist2(const double p[3], const double a[3], const d
     return v3_dist2(p, q);
 }
 
+/* The power of two 2^k that brings coordinates of magnitude up to M near 1, or k = 0 when
+ * their squares can neither overflow nor underflow: distances of points 1e300 apart are
+ * then found as they are for points 1 apart (ldexp scales exactly). */
+static int safe_exponent(double M)
+{
+    if (M > 1e-100 && M < 1e100) return 0;
+    return M > 0 && isfinite(M) ? -ilogb(M) : 0;
+}
+
+static double max_abs(const double *a, double M)
+{
+    for (int k = 0; k < 3; k++) if (fabs(a[k]) > M) M = fabs(a[k]);
+    return M;
+}
+
 double face_distance(const Mesh *m, int f, const double p[3])
 {
     const int *fv = MESH_FACE(m, f);
     int d = MESH_DEGREE(m, f);
     double c[3], best = INFINITY;
     face_centroid(m, f, c);
+    double M = max_abs(p, max_abs(c, 0));
+    for (int i = 0; i < d; i++) M = max_abs(XYZ(m, fv[i]), M);
+    int e = safe_exponent(M);
+    double sp[3], sc[3], sa[3], sb[3];
+    for (int k = 0; k < 3; k++) sp[k] = ldexp(p[k], e), sc[k] = ldexp(c[k], e);
     for (int i = 0; i < d; i++) {
-        double t = point_triangle_dist2(p, c, XYZ(m, fv[i]), XYZ(m, fv[(i + 1) % d]));
+        const double *a = XYZ(m, fv[i]), *b = XYZ(m, fv[(i + 1) % d]);
+        for (int k = 0; k < 3; k++) sa[k] = ldexp(a[k], e), sb[k] = ldexp(b[k], e);
+        double t = point_triangle_dist2(sp, sc, sa, sb);
         if (t < best) best = t;
     }
-    return sqrt(best);
+    return ldexp(sqrt(best), -e);
 }
 
 int mesh_faces_near(const Mesh *m, const double p[3], double r, int **faces, int *count)
@@ -225,8 +247,14 @@ int mesh_nearest_vertex(const Mesh *m, const double p[3])
 {
     int best = -1;
     double bd = INFINITY;
+    double M = max_abs(p, 0);
+    for (int v = 0; v < m->nv; v++) M = max_abs(XYZ(m, v), M);
+    int e = safe_exponent(M);
+    double sp[3] = {ldexp(p[0], e), ldexp(p[1], e), ldexp(p[2], e)};
     for (int v = 0; v < m->nv; v++) {
-        double d = v3_dist2(XYZ(m, v), p);
+        const double *q = XYZ(m, v);
+        double sq[3] = {ldexp(q[0], e), ldexp(q[1], e), ldexp(q[2], e)};
+        double d = v3_dist2(sq, sp);
         if (d < bd) bd = d, best = v;
     }
     return best;

@@ -35,7 +35,47 @@ double points_perimeter(const double *xyz, int n)
     return s;
 }
 
+/* The power of two 2^k that brings coordinates of magnitude up to M near 1, or k = 0 when
+ * squares and products of them can neither overflow nor underflow. Scaling by ldexp is
+ * exact, subnormal coordinates included. */
+static int safe_exponent(double M)
+{
+    if (M > 1e-100 && M < 1e100) return 0;
+    return M > 0 && isfinite(M) ? -ilogb(M) : 0;
+}
+
+static double *scaled_copy(const double *xyz, int n, int k)
+{
+    double *q = malloc(sizeof(double) * 3 * (size_t)n);
+    if (q) for (int i = 0; i < 3 * n; i++) q[i] = ldexp(xyz[i], k);
+    return q;
+}
+
+static double max_abs_coord(const double *xyz, int n)
+{
+    double M = 0;
+    for (int i = 0; i < 3 * n; i++)
+        if (isfinite(xyz[i]) && fabs(xyz[i]) > M) M = fabs(xyz[i]);
+    return M;
+}
+
+static int check_points(const char *fn, const double *xyz, int n);
+
+/* The checks are relative to the ring's size, so they are made on a copy brought near unit
+ * size: points 1e300 apart must not look repeated because their squared distance
+ * overflows, nor points 1e-300 apart because it underflows. */
 int plate_check_points(const char *fn, const double *xyz, int n)
+{
+    int k = n >= 3 && n <= PLATE_MAX_POINTS ? safe_exponent(max_abs_coord(xyz, n)) : 0;
+    if (k == 0) return check_points(fn, xyz, n);
+    double *q = scaled_copy(xyz, n, k);
+    if (!q) return geom_fail(GEOM_ENOMEM, "%s: out of memory for %d points", fn, n);
+    int rc = check_points(fn, q, n);
+    free(q);
+    return rc;
+}
+
+static int check_points(const char *fn, const double *xyz, int n)
 {
     if (n < 3) return geom_fail(GEOM_EINVAL, "%s: a plate needs at least 3 points, got %d", fn, n);
     if (n > PLATE_MAX_POINTS)
@@ -97,6 +137,13 @@ int plate_make(const double *xyz, int n, const double *center, int control, Plat
         double c[3] = {0, 0, 0};
         for (int i = 0; i < n; i++) v3_add(c, c, P(xyz, i));
         v3_scale(out->center, c, 1.0 / n);
+        if (!v3_finite(out->center)) {
+            /* the sum overflowed (points near the largest double): divide first */
+            c[0] = c[1] = c[2] = 0;
+            for (int i = 0; i < n; i++)
+                for (int k = 0; k < 3; k++) c[k] += P(xyz, i)[k] / n;
+            v3_copy(out->center, c);
+        }
     }
     return GEOM_OK;
 }
@@ -176,7 +223,12 @@ int plate_copy(const Plate *src, Plate *dst)
 
 void plate_normal(const Plate *p, double nrm[3])
 {
-    points_newell(p->xyz, p->n, nrm);
+    /* a ring so large (or small) that the products overflow (underflow): the same
+     * direction from a copy brought near unit size */
+    int k = safe_exponent(max_abs_coord(p->xyz, p->n));
+    double *q = k ? scaled_copy(p->xyz, p->n, k) : NULL;
+    points_newell(q ? q : p->xyz, p->n, nrm);
+    free(q);
     v3_normalize(nrm);
 }
 

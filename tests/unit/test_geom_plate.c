@@ -191,7 +191,8 @@ int main(void)
         CHECK("collapse message names the repeat", contains(geom_error_message(), "translate: point 1 repeats point 0"));
         plate_free(&w);
         plate_copy(&h, &w);
-        CHECK_INT("factor that collapses the plate rejected", GEOM_EINVAL, plate_scale(&w, 1e-320, o));
+        CHECK_INT("a plate 1e-200 across is a plate", GEOM_OK, plate_scale(&w, 1e-200, o));
+        CHECK_INT("factor that collapses the plate rejected", GEOM_EINVAL, plate_scale(&w, 1e-200, o));
         CHECK("collapse by scale message", contains(geom_error_message(), "scale: point"));
         plate_free(&w);
         plate_copy(&h, &w);
