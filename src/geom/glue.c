@@ -497,6 +497,11 @@ static int glue_pair(const Model *a0, int fa0, const Model *b, int fb, Model *ou
         j->child_ring = conn_b;
         for (int i = npa; i < r.nparts; i++)
             if (r.parts[i].joint < 0) r.parts[i].joint = ji;
+    } else if (!joint_b && part_a >= 0) {
+        /* glued directly: B's trunk-group parts move with the part they are glued to */
+        int ji = r.parts[part_a].joint;
+        for (int i = npa; i < r.nparts; i++)
+            if (r.parts[i].joint < 0) r.parts[i].joint = ji;
     }
     /* named faces: B's names win over A's equal ones */
     int nn = 0;
@@ -537,6 +542,40 @@ nomem:
     return geom_fail(GEOM_ENOMEM, "glue: out of memory");
 }
 
+/* The Newell normal (not normalised) of face f at rest. */
+static void face_normal_rest(const Model *m, int f, double nrm[3])
+{
+    const double *x = rest_of(m);
+    const int *fv = MESH_FACE(&m->mesh, f);
+    int n = MESH_DEGREE(&m->mesh, f);
+    nrm[0] = nrm[1] = nrm[2] = 0;
+    for (int i = 0; i < n; i++) {
+        const double *p = x + 3 * fv[i], *q = x + 3 * fv[(i + 1) % n];
+        nrm[0] += (p[1] - q[1]) * (p[2] + q[2]);
+        nrm[1] += (p[2] - q[2]) * (p[0] + q[0]);
+        nrm[2] += (p[0] - q[0]) * (p[1] + q[1]);
+    }
+}
+
+/* A null solid's two faces are one plate seen from both sides, so either may be the one
+ * glued: the one facing the face it meets (outward normals opposed) is. When its "start"
+ * faces the same way as A's face, the copy in *swapped has the two names exchanged and the
+ * function returns 1. */
+static int orient_null_solid(const Model *a, int fa, const Model *b, int fb, Model *swapped, int *rc)
+{
+    *rc = GEOM_OK;
+    if (b->nparts != 0 || b->njoints != 1 || b->mesh.nf != 2 || b->nnamed != 2) return 0;
+    double na[3], nb[3];
+    face_normal_rest(a, fa, na);
+    face_normal_rest(b, fb, nb);
+    if (na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2] <= 0) return 0;
+    if ((*rc = model_copy(b, swapped))) return 0;
+    char *t = swapped->named[0].name;
+    swapped->named[0].name = swapped->named[1].name;
+    swapped->named[1].name = t;
+    return 1;
+}
+
 int glue(const Model *const *solids, int ns, const char *at, Model *out)
 {
     memset(out, 0, sizeof *out);
@@ -559,8 +598,16 @@ int glue(const Model *const *solids, int ns, const char *at, Model *out)
             model_free(&cur);
             return geom_fail(GEOM_EINVAL, "glue: solid %d has no face named start", i + 1);
         }
-        Model next;
-        rc = glue_pair(&cur, fa, solids[i], fb, &next);
+        Model next, flipped;
+        int flip = orient_null_solid(&cur, fa, solids[i], fb, &flipped, &rc);
+        if (rc) { model_free(&cur); return rc; }
+        if (flip) {
+            fb = model_find_face(&flipped, "start");
+            rc = glue_pair(&cur, fa, &flipped, fb, &next);
+            model_free(&flipped);
+        } else {
+            rc = glue_pair(&cur, fa, solids[i], fb, &next);
+        }
         model_free(&cur);
         if (rc) return rc;
         cur = next;

@@ -127,3 +127,13 @@
     (signals type-error (rotate-joint a "elbow" :y 10 :method :magic))
     (signals type-error (rotate-joint 5 "elbow" :y 10))
     (signals program-error (rotate-joint a "elbow" :y))))
+
+(deftest a-part-glued-directly-moves-with-its-joint ()
+  ;; the hand is glued straight onto the forearm: it hangs below the elbow too
+  (let ((arm (glue (skin (list (hexz 0) (hexz 8)) :name "upper")
+                   (null-solid (hexz 10) :name "elbow")
+                   (skin (list (hexz 12) (hexz 20)) :name "fore")
+                   (skin (list (hexz 22) (hexz 26)) :name "hand"))))
+    (rotate-joint arm "elbow" :y 90)
+    ;; (1 0 26) about (0 0 10) by +90 about y goes to (16 0 9)
+    (is-equal '(16.0 0.8660254037844387 11.0) (second (solid-bounds arm)))))

@@ -158,3 +158,16 @@
   (let ((c (unit-cube)))
     (is-equal 0 (nearest-vertex c '(-1 -1 -1)))
     (is (= 3 (length (faces-near c '(0 0 0) 0.01))))))
+
+(deftest glue-turns-a-null-solid-that-faces-backwards ()
+  ;; a null solid's two faces are one plate seen from both sides: whichever faces the
+  ;; earlier solid is glued to it, so the arm is the same either way
+  (flet ((arm (normal)
+           (glue (skin (list (hex 0) (hex 2)) :name "upper")
+                 (null-solid (regular-plate 6 1.0 :center '(0 0 3) :normal normal) :name "elbow")
+                 (skin (list (hex 4) (hex 6)) :name "fore"))))
+    (let ((forward (arm '(0 0 1))) (backward (arm '(0 0 -1))))
+      (is-near (solid-volume forward) (solid-volume backward) 1d-12)
+      (is-near (* 6 1.5 (sqrt 3)) (solid-volume backward) 1d-12)
+      (is-equal 2 (solid-euler backward))
+      (is-equal '("start" "end") (solid-face-names backward)))))
