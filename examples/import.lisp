@@ -1,12 +1,17 @@
 ;;; import.lisp -- an outside mesh read, subdivided and rendered: examples/frame.off, a
 ;;; square picture frame of 16 quads written by hand (a torus: Euler characteristic 0),
 ;;; rounded by Doo-Sabin subdivision into a smooth ring.
-;;; Run from the repository root:  ./dessin examples/import.lisp [OUTPUT-FOLDER]
+;;; Run it as  ./dessin examples/import.lisp [OUTPUT-FOLDER]  (from any folder: the mesh is
+;;; found beside this script).
 
 (defun out (name) (format nil "~a/~a" (or (first *args*) ".") name))
 
-(let ((mesh (read-off "examples/frame.off")))
-  (format t "read examples/frame.off: ~a vertices, ~a faces, ~a edges, Euler characteristic ~a, volume ~,3f~%"
+(defun beside-this-script (name)
+  (let ((slash (position #\/ *load-pathname* :from-end t)))
+    (concatenate 'string (if slash (subseq *load-pathname* 0 (1+ slash)) "") name)))
+
+(let ((mesh (read-off (beside-this-script "frame.off"))))
+  (format t "read frame.off: ~a vertices, ~a faces, ~a edges, Euler characteristic ~a, volume ~,3f~%"
           (solid-vertex-count mesh) (solid-face-count mesh) (solid-edge-count mesh)
           (solid-euler mesh) (solid-volume mesh))
   (dolist (level '(1 2 3))
