@@ -1,5 +1,5 @@
-/* files.c — file and string streams for scripts: open/close (output written to a temporary
- * beside the file and renamed over it at close, so an error mid-write leaves the old file),
+/* files.c — file and string streams for scripts: open/close (with-open-file's output written
+ * to a temporary renamed over the file at close, so an error mid-write leaves the old file),
  * read-line/read-char/read from any input stream, probe-file, delete-file, and the macros
  * with-open-file and with-input-from-string. */
 #define _XOPEN_SOURCE 700   /* realpath */
@@ -77,10 +77,9 @@ static int kw_is(V v, const char *name)
 
 static const char *kw_name(V v) { return IS_SYMBOL(v) ? STR(SYM(v)->name)->data : "?"; }
 
-DEFUN("OPEN", open, 1, -1,
-      "(filename &key direction if-exists if-does-not-exist element-type external-format)",
-      "Open the file FILENAME for :INPUT (the default) or :OUTPUT and return a stream. Output "
-      "goes to a temporary that replaces the file when the stream is closed.")
+/* OPEN writes straight to the file, as SBCL does; WITH-OPEN-FILE opens through
+ * %OPEN-ATOMIC, whose output goes to a temporary that replaces the file at close. */
+static V open_file(int argc, V *argv, int atomic)
 {
     static const char *const kk[] = { "DIRECTION", "IF-EXISTS", "IF-DOES-NOT-EXIST",
                                       "ELEMENT-TYPE", "EXTERNAL-FORMAT", NULL };
@@ -126,6 +125,11 @@ DEFUN("OPEN", open, 1, -1,
               kw_is(ie, "RENAME-AND-DELETE")))
             lisp_error("PROGRAM-ERROR", "OPEN: bad :IF-EXISTS %s", kw_name(ie));
     }
+    if (!atomic) {
+        FILE *fp = fopen(path, "w");
+        if (!fp) file_error("OPEN", path, "cannot write");
+        return lisp_make_stream(ST_FILE_OUT, fp, argv[0], 1);
+    }
     char *tmp = NULL;
     FILE *fp = open_temporary(path, &tmp);
     if (!fp) file_error("OPEN", path, "cannot write");
@@ -142,6 +146,18 @@ DEFUN("OPEN", open, 1, -1,
     pending[npending++] = (Pending){ STREAM(s), fp, tmp, final };
     return s;
 }
+
+DEFUN("OPEN", open, 1, -1,
+      "(filename &key direction if-exists if-does-not-exist element-type external-format)",
+      "Open the file FILENAME for :INPUT (the default) or :OUTPUT (:IF-EXISTS :ERROR, "
+      ":SUPERSEDE, :APPEND, :OVERWRITE or NIL) and return a stream.")
+{ return open_file(argc, argv, 0); }
+
+DEFUN("%OPEN-ATOMIC", open_atomic, 1, -1,
+      "(filename &key direction if-exists if-does-not-exist element-type external-format)",
+      "OPEN for WITH-OPEN-FILE: new output goes to a temporary beside the file, which "
+      "replaces it when the stream is closed (and is deleted if the body exits abnormally).")
+{ return open_file(argc, argv, 1); }
 
 static V input_stream(const char *fn, V d)
 {
@@ -375,7 +391,7 @@ static V append2(V decls, V tail)
     return hcons(CAR(decls), append2(CDR(decls), tail));
 }
 
-/* (let ((var (open ...)) (abort t)) decls
+/* (let ((var (%open-atomic ...)) (abort t)) decls
  *   (unwind-protect (multiple-value-prog1 (progn body) (setq abort nil))
  *     (when var (close var :abort abort)))) */
 static V expand_with_open_file(V form)
@@ -385,7 +401,7 @@ static V expand_with_open_file(V form)
     if (!IS_CONS(rest)) lisp_error("PROGRAM-ERROR", "WITH-OPEN-FILE: the file name is missing");
     split_body(body, &decls, &forms);
     V abort = H(lisp_funcall(sy("GENSYM"), 0, NULL));
-    V binds = hl2(hl2(var, hcons(sy("OPEN"), rest)), hl2(abort, T));
+    V binds = hl2(hl2(var, hcons(sy("%OPEN-ATOMIC"), rest)), hl2(abort, T));
     V protected_form = hl3(sy("MULTIPLE-VALUE-PROG1"), hcons(sy("PROGN"), forms),
                            hl3(sy("SETQ"), abort, NIL));
     V cleanup = hl3(sy("WHEN"), var,
@@ -438,7 +454,7 @@ DEFUN("WITH-INPUT-FROM-STRING", with_input_from_string, 1, 1,
 void init_files(void)
 {
     hold = NIL;
-    REGISTER(open); REGISTER(close); REGISTER(read_line); REGISTER(read_char);
+    REGISTER(open); REGISTER(open_atomic); REGISTER(close); REGISTER(read_line); REGISTER(read_char);
     REGISTER(peek_char); REGISTER(unread_char); REGISTER(read);
     REGISTER(make_string_input_stream); REGISTER(probe_file); REGISTER(delete_file);
     REGISTER(file_length);

@@ -59,3 +59,11 @@ printf '(with-open-file (s "%s/missing/y.txt" :direction :output) (print 1 s))\n
 err=$("$D" "$t/wmissing.lisp" 2>&1 >/dev/null)
 case $err in *"$t/missing/y.txt"*) echo "PASS output file error names the path" ;;
     *) echo "FAIL output file error message: [$err]" ;; esac
+
+# a plain OPEN writes to the file itself, as SBCL does, even if the stream is never closed
+cat > "$t/plain.lisp" <<EOF2
+(defparameter *s* (open "$t/plain.txt" :direction :output :if-exists :supersede))
+(write-line "unclosed" *s*)
+EOF2
+"$D" "$t/plain.lisp" > /dev/null 2>&1
+check "unclosed OPEN stream is written at exit" "unclosed" "$(cat "$t/plain.txt" 2>/dev/null)"
