@@ -343,6 +343,16 @@ static V x_lref(Node *n, V *fp) { return fp[n->h.flags >> 1]; }
 static V x_bref(Node *n, V *fp) { return CAR(fp[n->h.flags >> 1]); }
 static V x_fref(Node *n, V *fp) { return CAR(VEC(CLO(fp[-1])->env)->items[n->h.flags >> 1]); }
 
+/* Variable references and constants are the commonest operands: read them in place rather
+ * than through an indirect call. */
+static inline V EVAL(V node, V *fp)
+{
+    Node *n = NODE(node);
+    if (n->exec == x_lref) return fp[n->h.flags >> 1];
+    if (n->exec == x_const) return n->a[0];
+    return n->exec(n, fp);
+}
+
 _Noreturn static void unbound_variable(V sym)
 {
     lisp_error("UNBOUND-VARIABLE", "the variable %s is unbound", STR(SYM(sym)->name)->data);
@@ -354,7 +364,7 @@ static V x_gref(Node *n, V *fp)
     if (v == UNBOUND) unbound_variable(n->a[0]);
     return v;
 }
-static V x_lset(Node *n, V *fp) { return fp[n->h.flags >> 1] = EXEC(n->a[0], fp); }
+static V x_lset(Node *n, V *fp) { return fp[n->h.flags >> 1] = EVAL(n->a[0], fp); }
 static V x_bset(Node *n, V *fp) { V v = EXEC(n->a[0], fp); CAR(fp[n->h.flags >> 1]) = v; return v; }
 static V x_fset(Node *n, V *fp)
 {
@@ -375,7 +385,7 @@ static V x_sv(Node *n, V *fp) { V v = EXEC(n->a[0], fp); mv_count = 1; return v;
 
 static V x_if(Node *n, V *fp)
 {
-    return NILP(EXEC(n->a[0], fp)) ? EXEC(n->a[2], fp) : EXEC(n->a[1], fp);
+    return NILP(EVAL(n->a[0], fp)) ? EXEC(n->a[2], fp) : EXEC(n->a[1], fp);
 }
 static V x_progn(Node *n, V *fp)
 {
@@ -472,7 +482,7 @@ static V x_callg(Node *n, V *fp)
     VS_NEED(argc + 2);
     *vs_sp++ = NIL;
     V *args = vs_sp;
-    for (int i = 0; i < argc; i++) { V v = EXEC(n->a[1 + i], fp); *vs_sp++ = v; }
+    for (int i = 0; i < argc; i++) { V v = EVAL(n->a[1 + i], fp); *vs_sp++ = v; }
     V fn = SYM(n->a[0])->function;
     if (fn == UNBOUND || (SYM(n->a[0])->h.flags & SYM_MACRO)) undefined_function(n->a[0]);
     V r = call_on_stack(fn, argc, args);
@@ -487,7 +497,7 @@ static V x_callf(Node *n, V *fp)
     V fn = EXEC(n->a[0], fp);
     *vs_sp++ = fn;
     V *args = vs_sp;
-    for (int i = 0; i < argc; i++) { V v = EXEC(n->a[1 + i], fp); *vs_sp++ = v; }
+    for (int i = 0; i < argc; i++) { V v = EVAL(n->a[1 + i], fp); *vs_sp++ = v; }
     V r = call_on_stack(*base, argc, args);
     vs_sp = base;
     return r;
@@ -513,9 +523,9 @@ static V fallback_call(Node *n, int argc, V *vals)
 #define OPEN2(cname, expr) \
     static V cname(Node *n, V *fp) \
     { \
-        V a = EXEC(n->a[1], fp); \
+        V a = EVAL(n->a[1], fp); \
         *vs_sp++ = a; \
-        V b = EXEC(n->a[2], fp); \
+        V b = EVAL(n->a[2], fp); \
         vs_sp--; \
         mv_count = 1; \
         if (SYM(n->a[0])->function != n->a[3]) { V v[2] = { a, b }; return fallback_call(n, 2, v); } \
@@ -524,7 +534,7 @@ static V fallback_call(Node *n, int argc, V *vals)
 #define OPEN1(cname, expr) \
     static V cname(Node *n, V *fp) \
     { \
-        V a = EXEC(n->a[1], fp); \
+        V a = EVAL(n->a[1], fp); \
         mv_count = 1; \
         if (SYM(n->a[0])->function != n->a[2]) return fallback_call(n, 1, &a); \
         return (expr); \
