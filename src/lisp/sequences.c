@@ -375,14 +375,24 @@ SEARCH_FN("COUNT-IF-NOT", count_if_not, 2, 2, "(predicate sequence &key from-end
 
 /* ---- remove, delete, substitute ----------------------------------------------------- */
 
+/* n zero bytes in a Lisp string, so that the marks are reclaimed by the collector even when
+ * a test function signals; the caller roots *holder. */
+static unsigned char *byte_marks(size_t n, V *holder)
+{
+    char *zeros = calloc(n ? n : 1, 1);
+    if (!zeros) lisp_error("STORAGE-CONDITION", "out of memory");
+    *holder = lisp_make_string(zeros, n);
+    free(zeros);
+    return (unsigned char *)STR(*holder)->data;
+}
+
 /* Marks which of the elements start..end go: at most `limit`, the last ones if from_end.
  * The marks are a byte array indexed from start. */
 static unsigned char *mark_matches(Match *m, V seq, int sk, size_t start, size_t end,
-                                   size_t limit, int from_end, size_t *nmarked)
+                                   size_t limit, int from_end, size_t *nmarked, V *holder)
 {
     size_t n = end - start, hits = 0;
-    unsigned char *mk = calloc(n ? n : 1, 1);
-    if (!mk) lisp_error("STORAGE-CONDITION", "out of memory");
+    unsigned char *mk = byte_marks(n, holder);
     if (sk == SK_LIST) {
         V l = seq;
         for (size_t i = 0; i < start; i++) l = CDR(l);
@@ -411,8 +421,6 @@ static unsigned char *mark_matches(Match *m, V seq, int sk, size_t start, size_t
     return mk;
 }
 
-/* The matcher may call Lisp, which may signal; the mark array is then leaked, which is
- * bounded by the sequence length and rare. */
 static V remove_impl(const char *fn, int argc, V *argv, int kind, int destructive)
 {
     Match m;
@@ -423,9 +431,12 @@ static V remove_impl(const char *fn, int argc, V *argv, int kind, int destructiv
     size_t len = seq_length(fn, seq), start, end, nm;
     bounds(fn, k[KI_START], k[KI_END], len, &start, &end);
     size_t limit = count_limit(fn, k[KI_COUNT]);
-    unsigned char *mk = mark_matches(&m, seq, sk, start, end, limit, truthy(k[KI_FROM_END]), &nm);
+    V marks = NIL;
+    GC_PROTECT(marks);
+    unsigned char *mk = mark_matches(&m, seq, sk, start, end, limit, truthy(k[KI_FROM_END]), &nm,
+                                     &marks);
     V result;
-    if (nm == 0 && destructive) { free(mk); return seq; }
+    if (nm == 0 && destructive) { GC_UNPROTECT(1); return seq; }
     if (sk == SK_LIST) {
         if (destructive) {
             /* splice the marked cells out, keeping the others in place */
@@ -471,7 +482,7 @@ static V remove_impl(const char *fn, int argc, V *argv, int kind, int destructiv
                 if (!(i >= start && i < end && mk[i - start])) vset(fn, result, j++, vref(seq, i));
         }
     }
-    free(mk);
+    GC_UNPROTECT(1);
     return result;
 }
 
@@ -504,8 +515,10 @@ static V substitute_impl(const char *fn, int argc, V *argv, int kind, int destru
     size_t len = seq_length(fn, seq), start, end, nm;
     bounds(fn, k[KI_START], k[KI_END], len, &start, &end);
     size_t limit = count_limit(fn, k[KI_COUNT]);
-    unsigned char *mk = mark_matches(&m, seq, sk, start, end, limit, truthy(k[KI_FROM_END]), &nm);
-    V result = seq;
+    V marks = NIL, result = seq;
+    GC_PROTECT2(marks, result);
+    unsigned char *mk = mark_matches(&m, seq, sk, start, end, limit, truthy(k[KI_FROM_END]), &nm,
+                                     &marks);
     if (sk == SK_LIST) {
         if (destructive) {
             V l = seq;
@@ -529,7 +542,7 @@ static V substitute_impl(const char *fn, int argc, V *argv, int kind, int destru
         }
         for (size_t i = start; i < end; i++) if (mk[i - start]) vset(fn, result, i, newv);
     }
-    free(mk);
+    GC_UNPROTECT(2);
     return result;
 }
 
@@ -559,21 +572,20 @@ static V remdup_impl(const char *fn, int argc, V *argv, int destructive)
     lisp_parse_keys(fn, argc, argv, 1, kk, k);
     Test t;
     make_test(fn, k[1], k[2], k[5], &t);
-    V seq = argv[0], elts = NIL, keyed = NIL, result = NIL;
+    V seq = argv[0], elts = NIL, keyed = NIL, result = NIL, marks = NIL;
     int sk = seq_kind(fn, seq);
     size_t len = seq_length(fn, seq), start, end;
     bounds(fn, k[3], k[4], len, &start, &end);
     int from_end = truthy(k[0]);
     size_t n = end - start;
-    GC_PROTECT3(elts, keyed, result);
+    GC_PROTECT4(elts, keyed, result, marks);
     elts = sk == SK_LIST ? list_to_vector(seq, start, end) : NIL;
     keyed = lisp_make_vector(n, NIL);
     for (size_t i = 0; i < n; i++) {
         V x = sk == SK_LIST ? VEC(elts)->items[i] : vref(seq, start + i);
         VEC(keyed)->items[i] = apply_key(t.key, x);
     }
-    unsigned char *drop = calloc(n ? n : 1, 1);
-    if (!drop) lisp_error("STORAGE-CONDITION", "out of memory");
+    unsigned char *drop = byte_marks(n, &marks);
     size_t ndrop = 0;
     V *kv = VEC(keyed)->items;
     for (size_t i = 0; i < n; i++) {
@@ -587,7 +599,7 @@ static V remdup_impl(const char *fn, int argc, V *argv, int destructive)
                 if (test2(&t, kv[i], kv[j])) { drop[i] = 1; ndrop++; break; }
         }
     }
-    if (ndrop == 0 && destructive) { free(drop); GC_UNPROTECT(3); return seq; }
+    if (ndrop == 0 && destructive) { GC_UNPROTECT(4); return seq; }
     if (sk == SK_LIST) {
         V head = NIL, tail = NIL, l = seq;
         GC_PROTECT(head);
@@ -617,8 +629,7 @@ static V remdup_impl(const char *fn, int argc, V *argv, int destructive)
         for (size_t i = 0; i < len; i++)
             if (!(i >= start && i < end && drop[i - start])) vset(fn, result, j++, vref(seq, i));
     }
-    free(drop);
-    GC_UNPROTECT(3);
+    GC_UNPROTECT(4);
     return result;
 }
 
