@@ -74,7 +74,7 @@ static uint32_t hash_equal(V v, int depth)
     if (IS_CONS(v)) {
         uint32_t h = 17;
         int n = 0;
-        for (; IS_CONS(v) && n < 8; v = CDR(v), n++)
+        for (; IS_CONS(v) && n < 16; v = CDR(v), n++)
             h = h * 31 + (depth < 4 ? hash_equal(CAR(v), depth + 1) : 7);
         if (!IS_CONS(v) && !NILP(v)) h = h * 31 + hash_equal(v, depth + 1);
         return mix64(h);
@@ -107,7 +107,7 @@ static uint32_t hash_equalp(V v, int depth)
     if (IS_CONS(v)) {
         uint32_t h = 19;
         int n = 0;
-        for (; IS_CONS(v) && n < 8; v = CDR(v), n++)
+        for (; IS_CONS(v) && n < 16; v = CDR(v), n++)
             h = h * 31 + (depth < 4 ? hash_equalp(CAR(v), depth + 1) : 7);
         if (!IS_CONS(v) && !NILP(v)) h = h * 31 + hash_equalp(v, depth + 1);
         return mix64(h);
