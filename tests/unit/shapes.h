@@ -1,5 +1,5 @@
 /* shapes.h — closed, outward-oriented test meshes built by hand (prisms, antiprisms,
- * pyramids, bipyramids, cubes, a torus, a capped trunk) and a reference volume, for the
+ * pyramids, bipyramids, cubes (unit and centred), a torus, a capped trunk) and a reference volume, for the
  * kernel's unit tests and benchmarks. */
 #ifndef DESSIN_TEST_SHAPES_H
 #define DESSIN_TEST_SHAPES_H
@@ -130,6 +130,18 @@ static inline Mesh shape_cube(int split_top)
     sb_quad(&b, 2, 6, 7, 3);    /* y = 1 */
     sb_quad(&b, 0, 4, 6, 2);    /* x = 0 */
     sb_quad(&b, 1, 3, 7, 5);    /* x = 1 */
+    return sb_done(&b);
+}
+
+/* the cube [-s,s]^3: vertex i has x = bit 0, y = bit 1, z = bit 2 of i (0 gives -s, 1 gives
+ * +s), every vertex in part 0 */
+static inline Mesh shape_centred_cube(double s)
+{
+    static const int faces[24] = {0, 4, 6, 2, 1, 3, 7, 5, 0, 1, 5, 4, 2, 6, 7, 3, 0, 2, 3, 1, 4, 5, 7, 6};
+    Builder b = {0};
+    for (int i = 0; i < 8; i++) sb_vertex(&b, i & 1 ? s : -s, i & 2 ? s : -s, i & 4 ? s : -s);
+    for (int f = 0; f < 6; f++) sb_face(&b, 4, faces + 4 * f);
+    b.m.vpart = calloc(8, sizeof(int));
     return sb_done(&b);
 }
 

@@ -2,12 +2,12 @@
  * (inflate.h), checksums against published values, exact bytes of a one-pixel PNG, and
  * atomic replacement of files. */
 #include "check.h"
+#include "files.h"
 #include "inflate.h"
 #include "geom/atomic.h"
 #include "geom/mesh.h"
 #include "geom/png.h"
 
-#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,29 +15,6 @@
 #include <unistd.h>
 
 static char dir[256];
-
-static unsigned char *slurp(const char *path, size_t *n)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long len = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    unsigned char *p = malloc((size_t)len + 1);
-    *n = fread(p, 1, (size_t)len, f);
-    fclose(f);
-    return p;
-}
-
-static int count_files(const char *d)
-{
-    DIR *dp = opendir(d);
-    int n = 0;
-    struct dirent *e;
-    while ((e = readdir(dp))) if (e->d_name[0] != '.') n++;
-    closedir(dp);
-    return n;
-}
 
 static uint32_t rng = 12345;
 static unsigned next_rand(void) { rng = rng * 1103515245u + 12345u; return rng >> 16; }

@@ -2,13 +2,14 @@
  * determinism, pick, bad options, and a tessellated sphere checked for cracks and
  * speckles. With DESSIN_PICTURES=FOLDER set, the pictures are also written there to look at. */
 #include "check.h"
+#include "shapes.h"
+#include "files.h"
 #include "inflate.h"
 #include "geom/camera.h"
 #include "geom/mesh.h"
 #include "geom/raster.h"
 #include "geom/vec3.h"
 
-#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,49 +18,6 @@
 #include <unistd.h>
 
 static char dir[256];
-
-static unsigned char *slurp(const char *path, size_t *n)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long len = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    unsigned char *p = malloc((size_t)len + 1);
-    *n = fread(p, 1, (size_t)len, f);
-    fclose(f);
-    return p;
-}
-
-static int count_files(const char *d)
-{
-    DIR *dp = opendir(d);
-    int n = 0;
-    struct dirent *e;
-    while (dp && (e = readdir(dp))) if (e->d_name[0] != '.') n++;
-    if (dp) closedir(dp);
-    return n;
-}
-
-/* vertex i = (x, y, z) with x = bit 0, y = bit 1, z = bit 2, each -1 or +1 */
-static void make_cube(Mesh *m, double s)
-{
-    static const int faces[24] = {0, 4, 6, 2, 1, 3, 7, 5, 0, 1, 5, 4, 2, 6, 7, 3, 0, 2, 3, 1, 4, 5, 7, 6};
-    memset(m, 0, sizeof *m);
-    m->nv = 8; m->nf = 6;
-    m->xyz = malloc(24 * sizeof(double));
-    m->fstart = malloc(7 * sizeof(int));
-    m->fv = malloc(24 * sizeof(int));
-    m->vpart = malloc(8 * sizeof(int));
-    for (int i = 0; i < 8; i++) {
-        m->xyz[3 * i] = s * (i & 1 ? 1 : -1);
-        m->xyz[3 * i + 1] = s * (i & 2 ? 1 : -1);
-        m->xyz[3 * i + 2] = s * (i & 4 ? 1 : -1);
-        m->vpart[i] = 0;
-    }
-    for (int f = 0; f <= 6; f++) m->fstart[f] = 4 * f;
-    memcpy(m->fv, faces, sizeof faces);
-}
 
 /* a UV sphere of NU x NV quads, triangles at the poles, faces turned outward */
 static void make_sphere(Mesh *m, int nu, int nv, double r)
@@ -121,8 +79,7 @@ static void proj(const Mesh *m, const RenderOptions *o, double x, double y, doub
 
 static void test_views(void)
 {
-    Mesh cube;
-    make_cube(&cube, 1);
+    Mesh cube = shape_centred_cube(1);
     RenderOptions o;
     render_options_default(&o);
     o.width = o.height = 100;
@@ -199,8 +156,7 @@ static void test_views(void)
 
 static void test_cube_shading(void)
 {
-    Mesh cube;
-    make_cube(&cube, 1);
+    Mesh cube = shape_centred_cube(1);
     RenderOptions o;
     render_options_default(&o);
     o.width = o.height = 120;
@@ -265,8 +221,7 @@ static void test_cube_shading(void)
  * per pixel gives two colours only, 4x4 samples give blends along the edges */
 static void test_antialiasing(void)
 {
-    Mesh cube;
-    make_cube(&cube, 1);
+    Mesh cube = shape_centred_cube(1);
     RenderOptions o;
     render_options_default(&o);
     o.width = o.height = 64;
@@ -353,8 +308,7 @@ static void test_concave_face(void)
 
 static void test_lines(void)
 {
-    Mesh cube;
-    make_cube(&cube, 1);
+    Mesh cube = shape_centred_cube(1);
     RenderOptions o;
     render_options_default(&o);
     o.width = o.height = 160;
@@ -471,8 +425,7 @@ static void test_determinism(void)
 
 static void test_pick(void)
 {
-    Mesh cube;
-    make_cube(&cube, 1);
+    Mesh cube = shape_centred_cube(1);
     RenderOptions o;
     render_options_default(&o);
     o.width = o.height = 200;
@@ -653,8 +606,7 @@ static void test_bands_and_sizes(void)
     unsigned char *ref[2] = {NULL, NULL};
     for (int e2 = -900; e2 <= 900; e2 += 900)
         for (int pr = 0; pr < 2; pr++) {
-            Mesh c;
-            make_cube(&c, ldexp(1, e2));
+            Mesh c = shape_centred_cube(ldexp(1, e2));
             render_options_default(&o);
             o.width = o.height = 64;
             o.fov = pr ? 30 : 0;

@@ -1,6 +1,8 @@
 /* write-svg: edges counted visible and hidden on a cube whose answer is known, the file's
  * header, deterministic output, bad options refused with nothing written. */
 #include "check.h"
+#include "files.h"
+#include "shapes.h"
 #include "geom/mesh.h"
 #include "geom/svg.h"
 
@@ -9,20 +11,6 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long len = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *p = malloc((size_t)len + 1);
-    size_t n = fread(p, 1, (size_t)len, f);
-    p[n] = 0;
-    fclose(f);
-    return p;
-}
 
 static int count(const char *s, const char *what)
 {
@@ -42,23 +30,6 @@ static int lines_in_group(const char *s, const char *mark)
     return n;
 }
 
-static void make_cube(Mesh *m)
-{
-    static const int faces[24] = {0, 4, 6, 2, 1, 3, 7, 5, 0, 1, 5, 4, 2, 6, 7, 3, 0, 2, 3, 1, 4, 5, 7, 6};
-    memset(m, 0, sizeof *m);
-    m->nv = 8; m->nf = 6;
-    m->xyz = malloc(24 * sizeof(double));
-    m->fstart = malloc(7 * sizeof(int));
-    m->fv = malloc(24 * sizeof(int));
-    for (int i = 0; i < 8; i++) {
-        m->xyz[3 * i] = i & 1 ? 1 : -1;
-        m->xyz[3 * i + 1] = i & 2 ? 1 : -1;
-        m->xyz[3 * i + 2] = i & 4 ? 1 : -1;
-    }
-    for (int f = 0; f <= 6; f++) m->fstart[f] = 4 * f;
-    memcpy(m->fv, faces, sizeof faces);
-}
-
 int main(void)
 {
     char dir[256], path[300], path2[300];
@@ -66,15 +37,14 @@ int main(void)
     mkdir(dir, 0755);
     snprintf(path, sizeof path, "%s/cube.svg", dir);
     snprintf(path2, sizeof path2, "%s/cube2.svg", dir);
-    Mesh cube;
-    make_cube(&cube);
+    Mesh cube = shape_centred_cube(1);
     RenderOptions o;
     render_options_default(&o);
     o.width = 300; o.height = 200;
     view_named("three-quarter", &o.azimuth, &o.elevation, "write-svg");
     o.hidden = 1;
     CHECK_INT("write-svg three-quarter", 0, svg_write(&cube, &o, path));
-    char *s = slurp(path);
+    char *s = (char *)slurp(path, NULL);
     const char *head = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
                        "width=\"300\" height=\"200\" viewBox=\"0 0 300 200\">\n"
                        "<rect width=\"300\" height=\"200\" fill=\"#ffffff\"/>\n";
@@ -87,7 +57,7 @@ int main(void)
 
     o.hidden = 0;
     svg_write(&cube, &o, path);
-    s = slurp(path);
+    s = (char *)slurp(path, NULL);
     CHECK_INT("without hidden: 9 lines", 9, s ? count(s, "<line") : -1);
     CHECK("without hidden: no dashes", s && !strstr(s, "dasharray"));
     free(s);
@@ -95,11 +65,11 @@ int main(void)
     view_named("front", &o.azimuth, &o.elevation, "write-svg");
     o.hidden = 1;
     svg_write(&cube, &o, path);
-    s = slurp(path);
+    s = (char *)slurp(path, NULL);
     CHECK_INT("front cube: 4 visible edges (the front face)", 4, s ? count(s, "<line") - lines_in_group(s, "stroke-dasharray") : -1);
     CHECK_INT("front cube: 8 hidden edges", 8, s ? lines_in_group(s, "stroke-dasharray") : -1);
     svg_write(&cube, &o, path2);
-    char *s2 = slurp(path2);
+    char *s2 = (char *)slurp(path2, NULL);
     CHECK("write-svg twice gives the same text", s && s2 && strcmp(s, s2) == 0);
     free(s2);
 
@@ -109,7 +79,7 @@ int main(void)
     o.width = 300;
     o.elevation = 120;
     CHECK_INT("write-svg bad elevation refused", GEOM_EINVAL, svg_write(&cube, &o, path));
-    char *s3 = slurp(path);
+    char *s3 = (char *)slurp(path, NULL);
     CHECK("refused: the old file untouched", s && s3 && strcmp(s, s3) == 0);
     free(s3);
     free(s);
