@@ -2,6 +2,7 @@
  * joints wired across a null solid, a 6-gon face glued to an 8-gon face, and a disk of faces
  * merged into one named connection face. Every result is checked closed and oriented. */
 #include "check.h"
+#include "plates.h"
 #include "geomcheck.h"
 #include "geom/glue.h"
 #include "geom/measure.h"
@@ -11,14 +12,6 @@
 
 #define SQ3 1.7320508075688772
 #define HEX (1.5 * SQ3)   /* area of the regular hexagon of radius 1 */
-
-static Plate ngon(int n, double r, double z, double start)
-{
-    Plate p;
-    double c[3] = {0, 0, z}, nz[3] = {0, 0, 1};
-    if (plate_regular(n, r, 0, c, nz, start, 0, &p)) abort();
-    return p;
-}
 
 /* a prism of n-gons of radius 1 from z0 to z1 */
 static Model prism(int n, double z0, double z1, const char *name)

@@ -4,6 +4,7 @@
  * its neighbours) and determinism. With DESSIN_PICTURES=FOLDER set, 800x800 pictures are
  * written there to look at. */
 #include "check.h"
+#include "plates.h"
 #include "geom/glue.h"
 #include "geom/plate.h"
 #include "geom/pose.h"
@@ -17,20 +18,6 @@
 #include <string.h>
 
 static const double XN[3] = {1, 0, 0};
-
-static int tube(const char *name, const double *xs, const double *rs, int n, int control, Model *out)
-{
-    Plate p[8];
-    const Plate *pp[8] = {0};
-    for (int i = 0; i < n; i++) {
-        double c[3] = {xs[i], 0, 0};
-        if (plate_regular(6, rs[i], 0, c, XN, 0, i == control, &p[i])) return 1;
-        pp[i] = &p[i];
-    }
-    int rc = skin(pp, n, name, 1, 1, out);
-    for (int i = 0; i < n; i++) plate_free(&p[i]);
-    return rc;
-}
 
 /* upper arm along +x from the shoulder, elbow at x 20, forearm to the wrist */
 static int bent_arm(Model *arm, double degrees)

@@ -3,6 +3,7 @@
  * angle (LBS does not), :volume-level 3 keeps the level-3 surface's volume, and a shoulder on
  * a side connection face of a chest keeps its region with the chest's ring as R_A. */
 #include "check.h"
+#include "plates.h"
 #include "geom/glue.h"
 #include "geom/measure.h"
 #include "geom/plate.h"
@@ -16,21 +17,7 @@
 #include <string.h>
 
 static const double XN[3] = {1, 0, 0}, ZN[3] = {0, 0, 1};
-
-/* A part of hexagons (radius r) at the given x positions along +x; control marks one. */
-static int tube(const char *name, const double *xs, int n, int control, double r, Model *out)
-{
-    Plate p[8];
-    const Plate *pp[8] = {0};
-    for (int i = 0; i < n; i++) {
-        double c[3] = {xs[i], 0, 0};
-        if (plate_regular(6, r, 0, c, XN, 0, i == control, &p[i])) return 1;
-        pp[i] = &p[i];
-    }
-    int rc = skin(pp, n, name, 1, 1, out);
-    for (int i = 0; i < n; i++) plate_free(&p[i]);
-    return rc;
-}
+static const double R2[8] = {2, 2, 2, 2, 2, 2, 2, 2};   /* the radius of every plate of a tube */
 
 static int joint_solid(const char *name, double x, double r, const double *pivot, Model *out)
 {
@@ -51,7 +38,7 @@ static int glued_arm(Model *arm, const double *pivot)
 {
     static const double up[] = {0, 4, 8, 12, 16}, fo[] = {24, 28, 32, 36, 40};
     Model u, e, f;
-    if (tube("upper", up, 5, 3, 2, &u) || joint_solid("elbow", 20, 2, pivot, &e) || tube("forearm", fo, 5, 1, 2, &f))
+    if (tube("upper", up, R2, 5, 3, &u) || joint_solid("elbow", 20, 2, pivot, &e) || tube("forearm", fo, R2, 5, 1, &f))
         return 1;
     const Model *s[3] = {&u, &e, &f};
     int rc = glue(s, 3, NULL, arm);
@@ -223,7 +210,7 @@ static void test_half_glued(void)
 {
     static const double up[] = {0, 4, 8};
     Model u, e, m;
-    tube("upper", up, 3, -1, 2, &u);
+    tube("upper", up, R2, 3, -1, &u);
     joint_solid("elbow", 12, 2, NULL, &e);
     const Model *s[2] = {&u, &e};
     CHECK_INT("glue upper + elbow", GEOM_OK, glue(s, 2, NULL, &m));

@@ -2,6 +2,7 @@
  * to 8-gon band, twist alignment, winding repair, rings and named faces; and the measures
  * (centroid, bounds, Euler, proximity, the region between two rings). */
 #include "check.h"
+#include "plates.h"
 #include "geomcheck.h"
 #include "geom/measure.h"
 #include "geom/plate.h"
@@ -10,14 +11,6 @@
 #include <stdlib.h>
 
 #define SQ3 1.7320508075688772
-
-static Plate ngon(int n, double r, double z, double start)
-{
-    Plate p;
-    double c[3] = {0, 0, z}, nz[3] = {0, 0, 1};
-    if (plate_regular(n, r, 0, c, nz, start, 0, &p)) abort();
-    return p;
-}
 
 static int count_degree(const Mesh *m, int d)
 {
