@@ -126,6 +126,10 @@ static const char *const op_names[] = { "+", "-", "*", "/" };
 static V arith(int op, V a, V b)
 {
     const char *fn = op_names[op];
+    if (IS_DOUBLE(a) && IS_DOUBLE(b) && op != OP_DIV) {   /* the float loops' case, first */
+        double x = DBL(a), y = DBL(b);
+        return lisp_make_double(op == OP_ADD ? x + y : op == OP_SUB ? x - y : x * y);
+    }
     check_number(fn, a);
     check_number(fn, b);
     if (IS_DOUBLE(a) || IS_DOUBLE(b)) {
@@ -227,6 +231,7 @@ static int cmp_double_rat(double x, intptr_t n, intptr_t d)
 int num_cmp(V a, V b)
 {
     if (IS_FIXNUM(a) && IS_FIXNUM(b)) return (FIXNUM_VAL(a) > FIXNUM_VAL(b)) - (FIXNUM_VAL(a) < FIXNUM_VAL(b));
+    if (IS_DOUBLE(a) && IS_DOUBLE(b)) return (DBL(a) > DBL(b)) - (DBL(a) < DBL(b));
     check_number("<", a);
     check_number("<", b);
     if (IS_DOUBLE(a) && IS_DOUBLE(b)) return (DBL(a) > DBL(b)) - (DBL(a) < DBL(b));
