@@ -110,11 +110,16 @@ static void test_deep_printing(void)
 {
     V x = NIL;
     GC_PROTECT(x);
-    for (int i = 0; i < 100000; i++) x = lisp_cons(x, NIL);
+#ifdef STRESS_GC
+    const int depth = PRINT_DEPTH_LIMIT + 2000;   /* each cons is a whole collection there */
+#else
+    const int depth = 100000;
+#endif
+    for (int i = 0; i < depth; i++) x = lisp_cons(x, NIL);
     StrBuf b;
     sb_init(&b);
     lisp_print_to(&b, x, 1);
-    CHECK("a list nested 100000 deep prints, cut at the depth limit",
+    CHECK("a list nested deeper than the limit prints, cut at the limit",
           b.len > 2 * PRINT_DEPTH_LIMIT && b.len < 3 * PRINT_DEPTH_LIMIT && strstr(b.data, "(...)"));
     sb_free(&b);
     GC_UNPROTECT(1);
