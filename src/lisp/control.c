@@ -228,6 +228,7 @@ _Noreturn void lisp_signal_condition(V c)
 {
     lisp_signal_to_handlers(c);
     snapshot_backtrace();
+    eval_snapshot_location();
     last_condition = c;
     for (ExitFrame *f = exit_top; f; f = f->prev)
         if (f->kind == FR_TOPLEVEL) unwind_to(f, c);

@@ -23,7 +23,7 @@ typedef struct { ObjHeader h; V lambda; V env; V name; } Closure;
 enum { CLO_MACRO = 1 };
 
 /* Internal heap objects (OT_INTERNAL) have their kind in h.flags. */
-enum { IK_NODE = 1 };
+enum { IK_NODE = 1, IK_HASLOC = 2 /* has an entry in the location table */ };
 
 /* ---- dynamic state and non-local exits ---- */
 typedef enum { FR_CATCH, FR_BLOCK, FR_TAGBODY, FR_UNWIND, FR_HANDLER, FR_TOPLEVEL } FrameKind;
@@ -107,5 +107,9 @@ const char *lisp_func_name_cstr(V fn);
 void backtrace_push(V name);
 extern V backtrace_list;
 int lisp_run_toplevel_form(V form, V *result);
+void eval_forget_location(void *node);
+void eval_snapshot_location(void);
+void eval_begin_toplevel(void);
+int lisp_error_location(const char **file, int *line, int *col);
 
 #endif

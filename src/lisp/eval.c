@@ -4,6 +4,7 @@
  * its own exec function, run against a frame of the value stack. */
 #include "core.h"
 #include "lisp/numbers.h"
+#include "lisp/reader.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -39,6 +40,96 @@ static Node *new_node(ExecFn fn, int nslots)
     for (int i = 0; i < nslots; i++) n->a[i] = NIL;
     return n;
 }
+/* ---- where call nodes came from: node address -> file, line, column (for messages) ---- */
+static Node *cur_call;   /* the call or primitive node most recently started in this activation */
+typedef struct { uintptr_t key; int file, line, col; } LocEntry;
+#define LOC_EMPTY 0
+#define LOC_GONE 1
+static LocEntry *loctab;
+static size_t loccap, locused;
+static char **loc_files;
+static int nloc_files;
+
+static size_t loc_hash(uintptr_t k) { return (size_t)((k >> 3) * 0x9E3779B97F4A7C15ull); }
+
+static void loc_insert(uintptr_t key, int file, int line, int col)
+{
+    if ((locused + 1) * 2 > loccap) {
+        LocEntry *old = loctab;
+        size_t oldcap = loccap;
+        size_t cap = loccap ? loccap * 2 : 4096;
+        LocEntry *t = calloc(cap, sizeof *t);
+        if (!t) return;   /* a location is only for messages */
+        loctab = t;
+        loccap = cap;
+        locused = 0;
+        for (size_t i = 0; i < oldcap; i++)
+            if (old[i].key > LOC_GONE) loc_insert(old[i].key, old[i].file, old[i].line, old[i].col);
+        free(old);
+    }
+    size_t i = loc_hash(key) & (loccap - 1);
+    while (loctab[i].key > LOC_GONE) i = (i + 1) & (loccap - 1);
+    if (loctab[i].key == LOC_EMPTY) locused++;
+    loctab[i] = (LocEntry){ key, file, line, col };
+}
+
+static LocEntry *loc_find(uintptr_t key)
+{
+    if (!loccap) return NULL;
+    for (size_t i = loc_hash(key) & (loccap - 1);; i = (i + 1) & (loccap - 1)) {
+        if (loctab[i].key == key) return &loctab[i];
+        if (loctab[i].key == LOC_EMPTY) return NULL;
+    }
+}
+
+/* called by the collector for a node with a recorded location */
+void eval_forget_location(void *node)
+{
+    LocEntry *e = loc_find((uintptr_t)node);
+    if (e) e->key = LOC_GONE;
+}
+
+static void note_location(Node *n, V form)
+{
+    const char *file;
+    int line, col;
+    if (!IS_CONS(form) || !reader_location(form, &file, &line, &col)) return;
+    int id = -1;
+    for (int i = 0; i < nloc_files; i++) if (!strcmp(loc_files[i], file)) { id = i; break; }
+    if (id < 0) {
+        char **nf = realloc(loc_files, (size_t)(nloc_files + 1) * sizeof *nf);
+        if (!nf) return;
+        loc_files = nf;
+        char *copy = malloc(strlen(file) + 1);
+        if (!copy) return;
+        strcpy(copy, file);
+        id = nloc_files++;
+        loc_files[id] = copy;
+    }
+    loc_insert((uintptr_t)n, id, line, col);
+    n->h.flags |= IK_HASLOC;
+}
+
+/* a new top-level form: no call of an earlier one may be blamed for its errors */
+void eval_begin_toplevel(void) { cur_call = NULL; }
+
+/* the location of the innermost located call at the last error, kept until the next */
+static int err_file = -1, err_line, err_col;
+void eval_snapshot_location(void)
+{
+    LocEntry *e = cur_call ? loc_find((uintptr_t)cur_call) : NULL;
+    err_file = e ? e->file : -1;
+    if (e) { err_line = e->line; err_col = e->col; }
+}
+int lisp_error_location(const char **file, int *line, int *col)
+{
+    if (err_file < 0) return 0;
+    *file = loc_files[err_file];
+    *line = err_line;
+    *col = err_col;
+    return 1;
+}
+
 /* small integers of a node live in its a[] as fixnums; this is the accessor */
 #define NI(n, i) FIXNUM_VAL((n)->a[i])
 
@@ -484,8 +575,11 @@ static V x_callg(Node *n, V *fp)
     V *args = vs_sp;
     for (int i = 0; i < argc; i++) { V v = EVAL(n->a[1 + i], fp); *vs_sp++ = v; }
     V fn = SYM(n->a[0])->function;
+    Node *saved = cur_call;
+    cur_call = n;
     if (fn == UNBOUND || (SYM(n->a[0])->h.flags & SYM_MACRO)) undefined_function(n->a[0]);
     V r = call_on_stack(fn, argc, args);
+    cur_call = saved;
     vs_sp = base;
     return r;
 }
@@ -498,11 +592,13 @@ static V x_callf(Node *n, V *fp)
     *vs_sp++ = fn;
     V *args = vs_sp;
     for (int i = 0; i < argc; i++) { V v = EVAL(n->a[1 + i], fp); *vs_sp++ = v; }
+    Node *saved = cur_call;
+    cur_call = n;
     V r = call_on_stack(*base, argc, args);
+    cur_call = saved;
     vs_sp = base;
     return r;
 }
-
 
 /* ---- open-coded calls of a few primitives: a[0] symbol, a[1..] arguments, a[last] the
  * builtin the symbol named at compile time; a redefinition falls back to a real call ---- */
@@ -528,6 +624,7 @@ static V fallback_call(Node *n, int argc, V *vals)
         V b = EVAL(n->a[2], fp); \
         vs_sp--; \
         mv_count = 1; \
+        cur_call = n; \
         if (SYM(n->a[0])->function != n->a[3]) { V v[2] = { a, b }; return fallback_call(n, 2, v); } \
         return (expr); \
     }
@@ -536,6 +633,7 @@ static V fallback_call(Node *n, int argc, V *vals)
     { \
         V a = EVAL(n->a[1], fp); \
         mv_count = 1; \
+        cur_call = n; \
         if (SYM(n->a[0])->function != n->a[2]) return fallback_call(n, 1, &a); \
         return (expr); \
     }
@@ -1872,6 +1970,7 @@ static V compile(V form, Env *env, int mv)
             int argc = (int)lisp_list_length(CDR(form));
             Node *n = new_node(x_callf, 1 + argc);
             n->a[0] = var_access(env, lf, 0);
+            note_location(n, form);
             return compile_args(n, 1, CDR(form), env);
         }
         if (SYM(op)->h.flags & SYM_MACRO) {
@@ -1881,9 +1980,13 @@ static V compile(V form, Env *env, int mv)
         }
         int argc = (int)lisp_list_length(CDR(form));
         V oc = argc <= 2 ? open_code(op, argc) : 0;
-        if (oc) return compile_args(NODE(oc), 1, CDR(form), env);
+        if (oc) {
+            note_location(NODE(oc), form);
+            return compile_args(NODE(oc), 1, CDR(form), env);
+        }
         Node *n = new_node(x_callg, 1 + argc);
         n->a[0] = op;
+        note_location(n, form);
         return compile_args(n, 1, CDR(form), env);
     }
     if (IS_CONS(op) && CAR(op) == S_LAMBDA) {

@@ -215,6 +215,9 @@ static void finalize(ObjHeader *h)
         if (o->type && o->type->free_data && o->data) o->type->free_data(o->data);
         break;
     }
+    case OT_INTERNAL:
+        if (h->flags & IK_HASLOC) eval_forget_location(h);
+        break;
     case OT_STREAM: {
         Stream *s = (Stream *)h;
         if (s->owns_fp && s->fp) fclose(s->fp);

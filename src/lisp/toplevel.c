@@ -45,7 +45,10 @@ void lisp_report_error(V condition)
             goto trace;
         }
     }
-    if (cur_loc.line > 0) fprintf(stderr, "%s:%d:%d: error: %s\n", cur_loc.file, cur_loc.line, cur_loc.col, msg);
+    const char *ef;
+    int el, ec;
+    if (lisp_error_location(&ef, &el, &ec)) fprintf(stderr, "%s:%d:%d: error: %s\n", ef, el, ec, msg);
+    else if (cur_loc.line > 0) fprintf(stderr, "%s:%d:%d: error: %s\n", cur_loc.file, cur_loc.line, cur_loc.col, msg);
     else fprintf(stderr, "%s: error: %s\n", cur_loc.file[0] ? cur_loc.file : "dessin", msg);
 trace:
     if (lisp_backtrace()[0]) fprintf(stderr, "  backtrace: %s\n", lisp_backtrace());
@@ -63,6 +66,7 @@ int lisp_run_toplevel_form(V form, V *result)
         GC_UNPROTECT(1);
         return 1;
     }
+    eval_begin_toplevel();
     V r = lisp_eval(form);
     frame_pop(&f);
     GC_UNPROTECT(1);
@@ -103,6 +107,7 @@ int lisp_load_stream(FILE *fp, const char *name)
         if (k != READ_FORM) break;
         note_form_location(form, &src, line, col);
         GC_PROTECT(form);
+        eval_begin_toplevel();
         lisp_eval(form);
         GC_UNPROTECT(1);
     }
@@ -121,10 +126,31 @@ int lisp_load_file(const char *path)
 }
 
 /* A script: each form at the top level; the first error ends it. Returns the exit status. */
+/* "#!/usr/bin/env dessin" as the first line of an executable script is skipped */
+static void skip_shebang(FILE *fp, ReadSource *src)
+{
+    int c1 = getc(fp);
+    if (c1 == '#') {
+        int c2 = getc(fp);
+        if (c2 == '!') {
+            int c;
+            while ((c = getc(fp)) != EOF && c != '\n') {}
+            src->line = 2;
+            return;
+        }
+        if (c2 != EOF) ungetc(c2, fp);
+        /* two characters of push-back are not portable: keep the '#' for the reader */
+        src->peeked = '#';
+        return;
+    }
+    if (c1 != EOF) ungetc(c1, fp);
+}
+
 int lisp_run_script(FILE *fp, const char *name)
 {
     ReadSource src;
     reader_source_file(&src, name, fp);
+    skip_shebang(fp, &src);
     special_bind(S_LOAD_PATHNAME, lisp_make_cstring(name));
     for (;;) {
         V form = NIL;
@@ -136,6 +162,7 @@ int lisp_run_script(FILE *fp, const char *name)
             lisp_report_error(last_condition);
             return 1;
         }
+        eval_begin_toplevel();
         int k = reader_read(&src, READ_TRACK, &form);
         frame_pop(&f);
         if (k != READ_FORM) break;

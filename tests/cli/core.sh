@@ -124,3 +124,9 @@ wait
 check "SIGINT interrupts the evaluation, the REPL continues" "SPIN
 42" "$(cat "$t/int.out")"
 case $(cat "$t/int.err") in *interrupted*) echo "PASS SIGINT reports interrupted" ;; *) echo "FAIL SIGINT report [$(cat "$t/int.err")]" ;; esac
+
+# an executable script's #! line is skipped; line numbers still count it
+printf '#!/usr/bin/env dessin\n(princ (+ 1 2))\n(car 5)\n' > "$t/shebang.lisp"
+out=$("$D" "$t/shebang.lisp" 2> "$t/shebang.err")
+check "#! line skipped" 3 "$out"
+case $(head -n 1 "$t/shebang.err") in *shebang.lisp:3:1:*) echo "PASS #! script error on line 3" ;; *) echo "FAIL #! line numbers [$(cat "$t/shebang.err")]" ;; esac
