@@ -464,11 +464,23 @@ DEFUN("/", divide, 1, -1, "(number &rest more-numbers)",
     return acc;
 }
 
+V num_one_plus(V a)
+{
+    check_number("1+", a);
+    return num_add_fast(a, MAKE_FIXNUM(1));
+}
+
+V num_one_minus(V a)
+{
+    check_number("1-", a);
+    return num_sub_fast(a, MAKE_FIXNUM(1));
+}
+
 DEFUN("1+", one_plus, 1, 1, "(number)", "Return NUMBER plus one.")
-{ return num_add_fast(argv[0], MAKE_FIXNUM(1)); }
+{ return num_inc_fast(argv[0]); }
 
 DEFUN("1-", one_minus, 1, 1, "(number)", "Return NUMBER minus one.")
-{ return num_sub_fast(argv[0], MAKE_FIXNUM(1)); }
+{ return num_dec_fast(argv[0]); }
 
 DEFUN("ABS", abs, 1, 1, "(number)", "Return the absolute value of NUMBER.")
 {

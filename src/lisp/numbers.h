@@ -50,6 +50,22 @@ static inline V num_mul_fast(V a, V b)
     return num_mul(a, b);
 }
 
+/* 1+ and 1-: the fast paths of + and -, with errors that name the function called. */
+V num_one_plus(V a);
+V num_one_minus(V a);
+
+static inline V num_inc_fast(V a)
+{
+    if (IS_FIXNUM(a) && a != MAKE_FIXNUM(FIXNUM_MAX)) return a + 2;
+    return num_one_plus(a);
+}
+
+static inline V num_dec_fast(V a)
+{
+    if (IS_FIXNUM(a) && a != MAKE_FIXNUM(FIXNUM_MIN)) return a - 2;
+    return num_one_minus(a);
+}
+
 /* Tagged fixnums order like their values. */
 static inline int num_lt_fast(V a, V b)
 {
