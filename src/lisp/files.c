@@ -230,7 +230,12 @@ DEFUN_MV("READ-LINE", read_line, 0, 4, "(&optional stream eof-error-p eof-value 
     StrBuf b;
     sb_init(&b);
     int c, any = 0;
-    while ((c = stream_getc(s)) != EOF && c != '\n') { sb_putc(&b, (char)c); any = 1; }
+    size_t polls = 0;
+    while ((c = stream_getc(s)) != EOF && c != '\n') {
+        sb_putc(&b, (char)c);
+        any = 1;
+        if ((++polls & 0xffff) == 0 && lisp_interrupted) { sb_free(&b); lisp_check_interrupt(); }
+    }
     if (c == EOF && !any) {
         sb_free(&b);
         V r = eof_result("READ-LINE", st, argc, argv, 1);

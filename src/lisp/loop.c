@@ -1,7 +1,7 @@
 /* loop.c — the LOOP macro, expanded in C into block, let* and tagbody with the shape SBCL's loop
  * has: a prologue of first-iteration tests, the body, then the stepping of each FOR clause
  * in order, so variables hold the values SBCL gives them (also in FINALLY). */
-#include "lisp.h"
+#include "core.h"
 
 #include <string.h>
 
@@ -591,7 +591,9 @@ DEFUN("%LOOP-APPEND-TAIL", loop_append_tail, 2, 2, "(tail list)",
 {
     (void)argc;
     V tail = argv[0];
+    size_t polls = 0;
     for (V l = argv[1]; IS_CONS(l); l = CDR(l)) {
+        if ((++polls & 0xffff) == 0 && lisp_interrupted) lisp_check_interrupt();
         V c = lisp_cons(CAR(l), NIL);
         CDR(tail) = c;
         tail = c;
@@ -609,7 +611,11 @@ DEFUN("%LOOP-NCONC-TAIL", loop_nconc_tail, 2, 2, "(tail list)",
     if (!IS_CONS(argv[1])) lisp_type_error("LOOP", "NCONC", argv[1], "LIST");
     CDR(tail) = argv[1];
     V l = argv[1];
-    while (IS_CONS(CDR(l))) l = CDR(l);
+    size_t polls = 0;
+    while (IS_CONS(CDR(l))) {
+        l = CDR(l);
+        if ((++polls & 0xffff) == 0 && lisp_interrupted) lisp_check_interrupt();
+    }
     return l;
 }
 

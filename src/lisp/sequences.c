@@ -1,7 +1,7 @@
 /* sequences.c — the CL sequence and list library over lists, vectors and strings: searching,
  * removing, counting, reducing, sorting (SBCL's algorithms, so equal elements land where SBCL
  * puts them), subsequences, mapping predicates, property lists and list sets. */
-#include "lisp.h"
+#include "core.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -61,6 +61,14 @@ static V make_like(V s, size_t n)
     }
     return lisp_make_vector(n, NIL);
 }
+
+/* Loops that walk a list the user gave may never end (a circular list): they poll for
+ * Ctrl-C as the evaluator does. */
+static void poll_interrupt(size_t *n)
+{
+    if ((++*n & 0xffff) == 0 && lisp_interrupted) lisp_check_interrupt();
+}
+#define POLL(n) poll_interrupt(&(n))
 
 static void check_list(const char *fn, const char *arg, V l)
 {
@@ -244,9 +252,12 @@ static V member_impl(const char *fn, int argc, V *argv, int kind)
         m.is_pred = 1;
     }
     V l = argv[1];
+    size_t polls = 0;
     check_list(fn, "LIST", l);
-    for (; !NILP(l); LIST_NEXT(fn, "LIST", l))
+    for (; !NILP(l); LIST_NEXT(fn, "LIST", l)) {
         if (match(&m, CAR(l))) return l;
+        POLL(polls);
+    }
     return NIL;
 }
 
@@ -276,8 +287,10 @@ static V assoc_impl(const char *fn, int argc, V *argv, int kind, int use_cdr)
         m.is_pred = 1;
     }
     V l = argv[1];
+    size_t polls = 0;
     check_list(fn, "ALIST", l);
     for (; !NILP(l); LIST_NEXT(fn, "ALIST", l)) {
+        POLL(polls);
         V pair = CAR(l);
         if (NILP(pair)) continue;
         if (!IS_CONS(pair)) lisp_type_error(fn, "ALIST", pair, "LIST");
@@ -1174,7 +1187,9 @@ DEFUN("GETF", getf, 2, 3, "(plist indicator &optional default)",
       "The value after INDICATOR in the property list PLIST, or DEFAULT (NIL).")
 {
     V l = argv[0];
+    size_t polls = 0;
     for (; IS_CONS(l); l = CDR(CDR(l))) {
+        POLL(polls);
         if (!IS_CONS(CDR(l))) plist_error("GETF", argv[0]);
         if (CAR(l) == argv[1]) return CAR(CDR(l));
     }
@@ -1187,7 +1202,9 @@ DEFUN("%PUTF", putf, 3, 3, "(plist indicator value)",
 {
     (void)argc;
     V l = argv[0];
+    size_t polls = 0;
     for (; IS_CONS(l); l = CDR(CDR(l))) {
+        POLL(polls);
         if (!IS_CONS(CDR(l))) plist_error("GETF", argv[0]);
         if (CAR(l) == argv[1]) { CAR(CDR(l)) = argv[2]; return argv[0]; }
     }
@@ -1205,7 +1222,9 @@ DEFUN("%REMF", remf, 2, 2, "(plist indicator)",
     (void)argc;
     V l = argv[0], prev = NIL, result = argv[0];
     int found = 0;
+    size_t polls = 0;
     for (; IS_CONS(l); prev = CDR(l), l = CDR(CDR(l))) {
+        POLL(polls);
         if (!IS_CONS(CDR(l))) plist_error("REMF", argv[0]);
         if (CAR(l) == argv[1]) {
             if (NILP(prev)) result = CDR(CDR(l)); else CDR(prev) = CDR(CDR(l));
@@ -1241,7 +1260,8 @@ DEFUN_MV("GET-PROPERTIES", get_properties, 2, 2, "(plist indicator-list)",
 {
     (void)argc;
     V l = argv[0];
-    for (; IS_CONS(l) && IS_CONS(CDR(l)); l = CDR(CDR(l)))
+    size_t polls = 0;
+    for (; IS_CONS(l) && IS_CONS(CDR(l)); l = CDR(CDR(l)), POLL(polls))
         for (V i = argv[1]; IS_CONS(i); i = CDR(i))
             if (CAR(i) == CAR(l)) {
                 V vals[3] = { CAR(l), CAR(CDR(l)), l };
@@ -1256,8 +1276,11 @@ DEFUN_MV("GET-PROPERTIES", get_properties, 2, 2, "(plist indicator-list)",
 /* is (key x) in list under t (with t's key applied to list elements)? */
 static int in_set(Test *t, V kx, V list)
 {
-    for (V l = list; IS_CONS(l); l = CDR(l))
+    size_t polls = 0;
+    for (V l = list; IS_CONS(l); l = CDR(l)) {
         if (test_elt(t, kx, CAR(l))) return 1;
+        POLL(polls);
+    }
     return 0;
 }
 
@@ -1453,7 +1476,8 @@ DEFUN("TAILP", tailp, 2, 2, "(object list)", "True if OBJECT is a tail of LIST (
 {
     (void)argc;
     V l = argv[1];
-    for (; IS_CONS(l); l = CDR(l)) if (lisp_eql(l, argv[0])) return T;
+    size_t polls = 0;
+    for (; IS_CONS(l); l = CDR(l), POLL(polls)) if (lisp_eql(l, argv[0])) return T;
     return BOOL(lisp_eql(l, argv[0]));
 }
 
@@ -1463,7 +1487,8 @@ DEFUN("LDIFF", ldiff, 2, 2, "(list object)",
     (void)argc;
     V head = NIL, tail = NIL, l = argv[0];
     GC_PROTECT(head);
-    for (; IS_CONS(l) && !lisp_eql(l, argv[1]); l = CDR(l)) {
+    size_t polls = 0;
+    for (; IS_CONS(l) && !lisp_eql(l, argv[1]); l = CDR(l), POLL(polls)) {
         V c = lisp_cons(CAR(l), NIL);
         if (NILP(head)) head = c; else CDR(tail) = c;
         tail = c;
@@ -1479,7 +1504,8 @@ DEFUN("REVAPPEND", revappend, 2, 2, "(list tail)", "(append (reverse LIST) TAIL)
     check_list("REVAPPEND", "LIST", argv[0]);
     V acc = argv[1];
     GC_PROTECT(acc);
-    for (V l = argv[0]; IS_CONS(l); l = CDR(l)) acc = lisp_cons(CAR(l), acc);
+    size_t polls = 0;
+    for (V l = argv[0]; IS_CONS(l); l = CDR(l), POLL(polls)) acc = lisp_cons(CAR(l), acc);
     GC_UNPROTECT(1);
     return acc;
 }
@@ -1489,6 +1515,7 @@ DEFUN("NRECONC", nreconc, 2, 2, "(list tail)", "(nconc (nreverse LIST) TAIL).")
     (void)argc;
     check_list("NRECONC", "LIST", argv[0]);
     V acc = argv[1], l = argv[0];
+    /* (reversing in place ends even on a circular list: the walk meets the reversed part) */
     while (IS_CONS(l)) { V n = CDR(l); CDR(l) = acc; acc = l; l = n; }
     return acc;
 }
@@ -1499,7 +1526,8 @@ DEFUN("COPY-ALIST", copy_alist, 1, 1, "(alist)", "A copy of ALIST with fresh pai
     check_list("COPY-ALIST", "ALIST", argv[0]);
     V head = NIL, tail = NIL, p = NIL;
     GC_PROTECT2(head, p);
-    for (V l = argv[0]; IS_CONS(l); l = CDR(l)) {
+    size_t polls = 0;
+    for (V l = argv[0]; IS_CONS(l); l = CDR(l), POLL(polls)) {
         p = IS_CONS(CAR(l)) ? lisp_cons(CAR(CAR(l)), CDR(CAR(l))) : CAR(l);
         V c = lisp_cons(p, NIL);
         if (NILP(head)) head = c; else CDR(tail) = c;
