@@ -927,24 +927,61 @@ DEFUN("STABLE-SORT", stable_sort, 2, -1, "(sequence predicate &key key)",
       "Sort SEQUENCE destructively by PREDICATE, keeping equal elements in their order.")
 { return sort_impl("STABLE-SORT", argc, argv, 1); }
 
+/* a fresh list of the elements of a sequence */
+static V seq_to_list(const char *fn, V s)
+{
+    size_t n = seq_length(fn, s);
+    V head = NIL, tail = NIL, l = s;
+    GC_PROTECT(head);
+    for (size_t i = 0; i < n; i++) {
+        V x;
+        if (IS_CONS(s)) { x = CAR(l); l = CDR(l); } else x = vref(s, i);
+        V c = lisp_cons(x, NIL);
+        if (NILP(head)) head = c; else CDR(tail) = c;
+        tail = c;
+    }
+    GC_UNPROTECT(1);
+    return head;
+}
+
 DEFUN("MERGE", merge, 4, -1, "(result-type sequence1 sequence2 predicate &key key)",
-      "Merge two sorted sequences destructively into one of RESULT-TYPE (list or vector).")
+      "Merge two sorted sequences into one of RESULT-TYPE (LIST, VECTOR or STRING); lists "
+      "merged into a list are reused.")
 {
     static const char *const kk[] = { "KEY", NULL };
     V k[1];
     lisp_parse_keys("MERGE", argc, argv, 4, kk, k);
     Order o;
     order_init(&o, argv[3], k[0]);
-    V a = argv[1], b = argv[2];
-    V rt = argv[0];
+    V rt = IS_CONS(argv[0]) ? CAR(argv[0]) : argv[0];
     const char *rtn = IS_SYMBOL(rt) ? STR(SYM(rt)->name)->data : "";
-    check_list("MERGE", "SEQUENCE1", a);
-    check_list("MERGE", "SEQUENCE2", b);
-    if (strcmp(rtn, "LIST") != 0)
-        lisp_error("TYPE-ERROR", "MERGE: result type %s is not supported (use LIST)", rtn);
-    if (NILP(a)) return b;
-    if (NILP(b)) return a;
-    return merge_lists(&o, a, b, NULL);
+    int to_list = !strcmp(rtn, "LIST"), to_string = !strcmp(rtn, "STRING") ||
+        !strcmp(rtn, "SIMPLE-STRING");
+    int to_vector = !strcmp(rtn, "VECTOR") || !strcmp(rtn, "SIMPLE-VECTOR");
+    if (!to_list && !to_string && !to_vector)
+        lisp_type_error("MERGE", "RESULT-TYPE", argv[0], "(MEMBER LIST VECTOR STRING)");
+    V a = argv[1], b = argv[2], merged = NIL, result = NIL;
+    seq_kind("MERGE", a);
+    seq_kind("MERGE", b);
+    GC_PROTECT4(a, b, merged, result);
+    if (!(to_list && (NILP(a) || IS_CONS(a)) && (NILP(b) || IS_CONS(b)))) {
+        a = seq_to_list("MERGE", a);
+        b = seq_to_list("MERGE", b);
+    } else {
+        if (lisp_list_length(a) < 0) lisp_type_error("MERGE", "SEQUENCE1", a, "PROPER LIST");
+        if (lisp_list_length(b) < 0) lisp_type_error("MERGE", "SEQUENCE2", b, "PROPER LIST");
+    }
+    merged = NILP(a) ? b : NILP(b) ? a : merge_lists(&o, a, b, NULL);
+    if (to_list) {
+        result = merged;
+    } else {
+        size_t n = (size_t)lisp_list_length(merged);
+        result = to_string ? make_like(lisp_make_string("", 0), n) : lisp_make_vector(n, NIL);
+        size_t i = 0;
+        for (V l = merged; IS_CONS(l); l = CDR(l)) vset("MERGE", result, i++, CAR(l));
+    }
+    GC_UNPROTECT(4);
+    return result;
 }
 
 /* ---- subseq, copy-seq, fill, replace ------------------------------------------------ */

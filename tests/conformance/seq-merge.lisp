@@ -1,3 +1,7 @@
 (print (merge 'list (list 1 3 5) (list 2 4 6) #'<))
 (print (merge 'list (list 1 2) nil #'<))
 (print (merge 'list (list '(1 . a)) (list '(1 . b)) #'< :key #'car))
+(print (merge 'vector (vector 1 4 9) (list 2 3 10) #'<))
+(print (merge 'string "adz" "bce" #'char<))
+(print (merge 'list #(1 3) '(2) #'<))
+(print (handler-case (merge 'hash-table '(1) '(2) #'<) (type-error () 'type-error) (error () 'error)))
