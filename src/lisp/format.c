@@ -244,6 +244,7 @@ static void parse_control(Control *c, const char *ctl, size_t len)
 typedef struct {
     V *v;          /* the arguments of this level */
     int n, pos;
+    V tail;        /* a dotted list's last cdr, met after v[n-1]; NIL normally */
 } Args;
 
 typedef struct {
@@ -273,9 +274,15 @@ static _Noreturn void arg_error(const Out *o, const Tok *t, V v, const char *wha
     ctl_error(o->c, t->pos, msg);
 }
 
+/* Running into a tail that is not NIL is a type-error, as CL's pop would make it. */
+static void check_tail(const Args *a)
+{
+    if (!NILP(a->tail)) lisp_type_error("FORMAT", "of ~{", a->tail, "LIST");
+}
+
 static V next_arg(const Out *o, const Tok *t, Args *a)
 {
-    if (a->pos >= a->n) ctl_error(o->c, t->pos, "no more arguments");
+    if (a->pos >= a->n) { check_tail(a); ctl_error(o->c, t->pos, "no more arguments"); }
     return a->v[a->pos++];
 }
 
@@ -521,23 +528,54 @@ static void case_convert(StrBuf *b, size_t from, int colon, int at)
     }
 }
 
+/* The ~( regions being written, so that an error inside one still converts what it wrote
+ * (CL converts as the characters go out). Entries carry the root depth of their call, like
+ * the scratch memory, so those of abandoned calls are dropped. */
+#define CASE_NEST 64
+static struct { StrBuf *buf; size_t start, level; int colon, at; } case_stack[CASE_NEST];
+static int case_top, case_lost;
+
+static void case_push(StrBuf *buf, size_t start, int colon, int at)
+{
+    if (case_top == CASE_NEST) { case_lost++; return; }
+    case_stack[case_top].buf = buf;
+    case_stack[case_top].start = start;
+    case_stack[case_top].level = gc_root_top;
+    case_stack[case_top].colon = colon;
+    case_stack[case_top].at = at;
+    case_top++;
+}
+
+static void case_pop(void) { if (case_lost) case_lost--; else case_top--; }
+
+/* Drops the regions of abandoned calls; with buf, first converts those written into it. */
+static void case_unwind(StrBuf *buf)
+{
+    while (case_top > 0 && case_stack[case_top - 1].level >= gc_root_top) {
+        case_top--;
+        if (buf && case_stack[case_top].buf == buf)
+            case_convert(buf, case_stack[case_top].start, case_stack[case_top].colon,
+                         case_stack[case_top].at);
+    }
+    case_lost = 0;
+}
+
 static int interpret(const Out *o, int from, int to, Args *a, Args *outer);
 V lisp_output_stream(const char *fn, V d);   /* io.c: checks that a stream is for output */
 
 /* Turns a list argument into an argument vector (the list stays reachable from the caller's
- * arguments, so its elements need no extra rooting). */
+ * arguments, so its elements need no extra rooting). Whatever ends it other than NIL (the
+ * whole argument, when it is not a list) is kept as the tail, an error only when reached. */
 static void list_args(const Out *o, const Tok *t, V list, Args *res)
 {
+    (void)o; (void)t;
     intptr_t n = 0;
     V l = list;
     for (; IS_CONS(l); l = CDR(l)) n++;
-    if (!NILP(l)) {
-        (void)o; (void)t;
-        lisp_type_error("FORMAT", "~{ argument", list, "LIST");
-    }
     res->v = n ? scratch_add(malloc((size_t)n * sizeof(V)), 0) : NULL;
     res->n = (int)n;
     res->pos = 0;
+    res->tail = l;
     l = list;
     for (intptr_t i = 0; i < n; i++, l = CDR(l)) res->v[i] = CAR(l);
 }
@@ -570,11 +608,11 @@ static int dir_iterate(const Out *o, int ti, Args *a)
     int force_once = ct->colon;
     for (intptr_t count = 0;; count++) {
         if (maxn >= 0 && count >= maxn) break;
-        if (it->pos >= it->n && !(count == 0 && force_once)) break;
+        if (it->pos >= it->n && NILP(it->tail) && !(count == 0 && force_once)) break;
         if (t->colon) {
             Args one;
-            V sublist = next_arg(o, t, it);
-            list_args(o, t, sublist, &one);
+            /* CL finds a sublist that is not a list only when the body takes from it */
+            list_args(o, t, next_arg(o, t, it), &one);
             int r = interpret(&so, from, to, &one, it);
             if (one.v) scratch_done(one.v);
             if (r == UP_AND_OUT_ALL) break;
@@ -583,7 +621,7 @@ static int dir_iterate(const Out *o, int ti, Args *a)
             int r = interpret(&so, from, to, it, NULL);
             if (r != GO_ON) break;
             /* CL would loop forever here; dessin never hangs */
-            if (it->pos == before && maxn < 0 && it->pos < it->n)
+            if (it->pos == before && maxn < 0 && (it->pos < it->n || !NILP(it->tail)))
                 ctl_error(o->c, t->pos, "the body of ~{ uses no arguments, so it would never end");
         }
     }
@@ -637,8 +675,8 @@ static int dir_conditional(const Out *o, int ti, Args *a, Args *outer)
 static int escape_now(const Out *o, const Tok *t, Args *a, Args *outer)
 {
     if (t->np == 0 || (t->np >= 1 && !param_given(t, 0))) {
-        if (t->colon) return outer ? outer->pos >= outer->n : a->pos >= a->n;
-        return a->pos >= a->n;
+        const Args *w = t->colon && outer ? outer : a;
+        return w->pos >= w->n && NILP(w->tail);
     }
     intptr_t p1 = param_int(o, t, a, 0, 0);
     if (!param_given(t, 1)) return p1 == 0;
@@ -744,7 +782,9 @@ static int interpret(const Out *o, int from, int to, Args *a, Args *outer)
         case '{': dir_iterate(o, i, a); i = t->close; break;
         case '(': {
             size_t start = o->out->len;
+            case_push(o->out, start, t->colon, t->at);
             int r = interpret(o, i + 1, t->close, a, outer);
+            case_pop();
             case_convert(o->out, start, t->colon, t->at);
             if (r != GO_ON) return r;
             i = t->close;
@@ -763,16 +803,80 @@ static int interpret(const Out *o, int from, int to, Args *a, Args *outer)
     return GO_ON;
 }
 
+/* SBCL's compiler counts the arguments a (literal) control string needs before any output,
+ * as far as the directives let it: a call with fewer writes nothing and fails. The same
+ * count here, with its rules: ~{ ~? ~* take a fixed number and go on; ~:[ takes one, plus
+ * its clauses' count when both need the same, else it ends the count (*exact becomes 0) as
+ * ~^, ~[, ~@[, ~@{, ~@?, ~n* and # parameters do; ~:* or ~@* among these arguments means
+ * no count. */
+static int count_arguments(const Control *c, int from, int to, int *exact)
+{
+    int need = 0;
+    *exact = 1;
+    for (int i = from; i < to; i++) {
+        const Tok *t = &c->toks[i];
+        if (!t->ch) continue;
+        int stop = 0;
+        for (int j = 0; j < t->np; j++) {
+            if (t->p[j].kind == PK_ARG) need++;
+            if (t->p[j].kind == PK_COUNT) stop = 1;
+        }
+        if (stop) { *exact = 0; break; }
+        char ch = t->ch;
+        if (strchr("ASDBOXFEGC", ch) || (ch == 'P' && !t->colon)) need++;
+        else if (ch == '*') {
+            if (t->colon || t->at) return -1;
+            if (param_given(t, 0)) { *exact = 0; break; }
+            need++;
+        } else if (ch == '?') {
+            need += t->at ? 1 : 2;
+            if (t->at) { *exact = 0; break; }
+        } else if (ch == '{') {
+            if (t->at) { *exact = 0; break; }
+            need++;
+            i = t->close;
+        } else if (ch == '[' && t->colon) {
+            int sep = t->next, ea, eb;
+            int na = count_arguments(c, i + 1, sep, &ea);
+            int nb = c->toks[sep].ch == ';' ? count_arguments(c, sep + 1, c->toks[sep].close, &eb) : -1;
+            need++;
+            if (na < 0 || nb < 0) return -1;
+            if (na != nb) { *exact = 0; break; }
+            need += na;
+            if (!ea || !eb) { *exact = 0; break; }
+            i = c->toks[sep].ch == ';' ? c->toks[sep].close : sep;
+        } else if (ch == '[') {
+            if (t->at) need++;
+            *exact = 0;
+            break;
+        } else if (ch == '^') { *exact = 0; break; }
+    }
+    return need;
+}
+
+static void check_argument_count(const Control *c, int argc)
+{
+    for (int i = 0; i < c->n; i++) {      /* a jump among these arguments: no count */
+        const Tok *t = &c->toks[i];
+        if (t->ch == '{' && !t->at) i = t->close;     /* its body has arguments of its own */
+        else if (t->ch == '*' && (t->colon || t->at)) return;
+    }
+    int exact;
+    int need = count_arguments(c, 0, c->n, &exact);
+    if (need >= 0 && argc < need) ctl_error(c, c->ctl_len, "no more arguments");
+}
+
 /* Formats into out; base_col is the destination's current column (for ~& and ~T). */
 static void format_into(StrBuf *out, int base_col, const char *ctl, size_t len, int argc, V *argv)
 {
     scratch_sweep();
     Control c;
     parse_control(&c, ctl, len);
+    check_argument_count(&c, argc);
     V guard = NIL;        /* rooted so that nested calls sit strictly above our scratch */
     GC_PROTECT(guard);
     Out o = { out, base_col, &c };
-    Args a = { argv, argc, 0 };
+    Args a = { argv, argc, 0, NIL };
     interpret(&o, 0, c.n, &a, NULL);
     GC_UNPROTECT(1);
     if (c.toks) scratch_done(c.toks);
@@ -801,14 +905,32 @@ DEFUN("FORMAT", format, 2, -1, "(destination control-string &rest args)",
         stream = lisp_output_stream("FORMAT", dest);
     }
     scratch_sweep();
+    case_unwind(NULL);
     StrBuf *buf = scratch_strbuf();
     V guard = NIL;
     GC_PROTECT(guard);
-    int col = NILP(stream) ? 0 : STREAM(stream)->column;
-    format_into(buf, col, STR(ctl)->data, STR(ctl)->len, argc - 2, argv + 2);
     V result = NIL;
-    if (NILP(stream)) result = lisp_make_string(buf->data ? buf->data : "", buf->len);
-    else if (buf->len) lisp_stream_write(stream, buf->data, buf->len);
+    if (NILP(stream)) {
+        format_into(buf, 0, STR(ctl)->data, STR(ctl)->len, argc - 2, argv + 2);
+        result = lisp_make_string(buf->data ? buf->data : "", buf->len);
+    } else {
+        /* CL writes as it goes: what came before an error stays written */
+        ExitFrame f;
+        frame_push(&f, FR_UNWIND, NIL);
+        if (setjmp(f.jb)) {
+            frame_restore(&f);
+            ExitFrame *target = f.target;
+            V carried = f.result;
+            GC_PROTECT(carried);
+            case_unwind(buf);
+            if (buf->len) lisp_stream_write(stream, buf->data, buf->len);
+            scratch_done(buf);
+            unwind_to(target, carried);
+        }
+        format_into(buf, STREAM(stream)->column, STR(ctl)->data, STR(ctl)->len, argc - 2, argv + 2);
+        frame_pop(&f);
+        if (buf->len) lisp_stream_write(stream, buf->data, buf->len);
+    }
     GC_UNPROTECT(1);
     scratch_done(buf);
     return result;
