@@ -390,6 +390,59 @@ static int radix_digits(intptr_t n, int radix, char *digits)
     return nd;
 }
 
+static void put_radix(StrBuf *out, intptr_t n, int radix)
+{
+    char digits[80];
+    int nd = radix_digits(n, radix, digits);
+    if (n < 0) sb_putc(out, '-');
+    while (nd > 0) sb_putc(out, digits[--nd]);
+}
+
+/* PRINC text of v with its integers and ratios in radix (CL binds *print-base* for ~B ~O
+ * ~X), following the printer's layout of lists and vectors. */
+static void print_in_radix(StrBuf *out, V v, int radix, int depth)
+{
+    if (IS_FIXNUM(v)) { put_radix(out, FIXNUM_VAL(v), radix); return; }
+    if (IS_RATIO(v)) {
+        put_radix(out, ((Ratio *)v)->num, radix);
+        sb_putc(out, '/');
+        put_radix(out, ((Ratio *)v)->den, radix);
+        return;
+    }
+    if (radix == 10 || (!IS_CONS(v) && !IS_VECTOR(v))) { lisp_print_to(out, v, 0); return; }
+    if (depth > 10000) { sb_puts(out, "..."); return; }
+    CHECK_CSTACK();
+    if (IS_VECTOR(v)) {
+        sb_puts(out, "#(");
+        for (size_t i = 0; i < VEC(v)->len; i++) {
+            if (i) sb_putc(out, ' ');
+            print_in_radix(out, VEC(v)->items[i], radix, depth + 1);
+        }
+        sb_putc(out, ')');
+        return;
+    }
+    V head = CAR(v), rest = CDR(v);
+    if ((head == S_QUOTE || head == S_FUNCTION) && IS_CONS(rest) && NILP(CDR(rest))) {
+        sb_puts(out, head == S_QUOTE ? "'" : "#'");
+        print_in_radix(out, CAR(rest), radix, depth + 1);
+        return;
+    }
+    sb_putc(out, '(');
+    for (;;) {
+        print_in_radix(out, CAR(v), radix, depth + 1);
+        v = CDR(v);
+        if (NILP(v)) break;
+        if (!IS_CONS(v)) {
+            sb_puts(out, " . ");
+            print_in_radix(out, v, radix, depth + 1);
+            break;
+        }
+        sb_putc(out, ' ');
+        lisp_check_interrupt();
+    }
+    sb_putc(out, ')');
+}
+
 static void dir_integer(const Out *o, const Tok *t, Args *a, int radix)
 {
     intptr_t mincol = param_int(o, t, a, 0, 0);
@@ -397,18 +450,8 @@ static void dir_integer(const Out *o, const Tok *t, Args *a, int radix)
     int commachar = param_char(o, t, a, 2, ',');
     intptr_t interval = param_int(o, t, a, 3, 3);
     V v = next_arg(o, t, a);
-    if (IS_RATIO(v)) {         /* CL prints a ratio in the radix, without padding */
-        char num[80], den[80];
-        intptr_t nm = ((Ratio *)v)->num;
-        int nn = radix_digits(nm, radix, num), dn = radix_digits(((Ratio *)v)->den, radix, den);
-        if (nm < 0) sb_putc(o->out, '-');
-        while (nn > 0) sb_putc(o->out, num[--nn]);
-        sb_putc(o->out, '/');
-        while (dn > 0) sb_putc(o->out, den[--dn]);
-        return;
-    }
-    if (!IS_FIXNUM(v)) {       /* and any other non-integer as ~A would, without padding */
-        lisp_print_to(o->out, v, 0);
+    if (!IS_FIXNUM(v)) {       /* CL prints a non-integer as ~A would in the radix, unpadded */
+        print_in_radix(o->out, v, radix, 0);
         return;
     }
     intptr_t n = FIXNUM_VAL(v);
