@@ -12,7 +12,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-V lisp_make_stream(int kind, FILE *fp, V name, int owns_fp);
 
 /* ---- output files written atomically ------------------------------------------------ */
 
@@ -434,26 +433,22 @@ static V expand_with_input_from_string(V form)
     return hcons(sy("LET"), hcons(binds, append2(decls, forms)));
 }
 
+/* the expansions run no Lisp code, so `hold` needs no saving; an error leaves it to be
+ * reset by the next expansion */
 static V run_expander(V (*fn)(V), V form)
 {
-    V saved = hold;
-    GC_PROTECT(saved);
     hold = NIL;
     GC_PROTECT(hold);
     V r = fn(form);
-    GC_UNPROTECT(2);
-    hold = saved;
+    GC_UNPROTECT(1);
+    hold = NIL;
     return r;
 }
 
-DEFUN("WITH-OPEN-FILE", with_open_file, 1, 1, "((stream filename &rest options) &body body)",
-      "Run BODY with STREAM open on FILENAME (OPEN's options), closing it afterwards; an "
-      "output file keeps its old contents if BODY exits abnormally.")
+static V expand_open_file_macro(int argc, V *argv)
 { (void)argc; return run_expander(expand_with_open_file, argv[0]); }
 
-DEFUN("WITH-INPUT-FROM-STRING", with_input_from_string, 1, 1,
-      "((var string &key start end) &body body)",
-      "Run BODY with VAR bound to a stream reading STRING.")
+static V expand_input_string_macro(int argc, V *argv)
 { (void)argc; return run_expander(expand_with_input_from_string, argv[0]); }
 
 void init_files(void)
@@ -463,7 +458,11 @@ void init_files(void)
     REGISTER(peek_char); REGISTER(unread_char); REGISTER(read);
     REGISTER(make_string_input_stream); REGISTER(probe_file); REGISTER(delete_file);
     REGISTER(file_length);
-    REGISTER(with_open_file); REGISTER(with_input_from_string);
-    SYM(lisp_intern("WITH-OPEN-FILE"))->h.flags |= SYM_MACRO;
-    SYM(lisp_intern("WITH-INPUT-FROM-STRING"))->h.flags |= SYM_MACRO;
+    lisp_define_macro("WITH-OPEN-FILE", expand_open_file_macro,
+                      "((stream filename &rest options) &body body)",
+                      "Run BODY with STREAM open on FILENAME (OPEN's options), closing it "
+                      "afterwards; an output file keeps its old contents if BODY exits abnormally.");
+    lisp_define_macro("WITH-INPUT-FROM-STRING", expand_input_string_macro,
+                      "((var string &key start end) &body body)",
+                      "Run BODY with VAR bound to a stream reading STRING.");
 }

@@ -561,25 +561,21 @@ static V expand(V form)
     return L3(S("BLOCK"), st.name, L3(S("LET*"), binds, tb));
 }
 
-DEFUN("LOOP", loop_macro, 1, 1, "(&rest clauses)",
-      "Iterate: the simple loop of compound forms, or the extended loop of FOR, WITH, REPEAT, "
-      "WHILE, UNTIL, collecting, summing, conditional, INITIALLY, FINALLY and RETURN clauses.")
+/* An expansion never runs Lisp code that could expand another LOOP, so `keep` and `cur`
+ * need no saving; after an error they are simply reset by the next expansion. */
+static V expand_loop_macro(int argc, V *argv)
 {
     (void)argc;
-    V saved = keep;
-    Loop *saved_cur = cur;
-    GC_PROTECT(saved);
     keep = NIL;
     GC_PROTECT(keep);
     V r = expand(argv[0]);
-    GC_UNPROTECT(2);
-    keep = saved;
-    cur = saved_cur;
+    GC_UNPROTECT(1);
+    keep = NIL;
+    cur = NULL;
     return r;
 }
 
-DEFUN("LOOP-FINISH", loop_finish, 1, 1, "()",
-      "Inside a LOOP, end the iteration now: run the FINALLY clauses and return the result.")
+static V expand_loop_finish(int argc, V *argv)
 {
     (void)argc; (void)argv;
     return lisp_list(2, S("GO"), S("%LOOP-END"));
@@ -622,10 +618,13 @@ DEFUN("%LOOP-NCONC-TAIL", loop_nconc_tail, 2, 2, "(tail list)",
 void init_loop(void)
 {
     keep = NIL;
-    REGISTER(loop_macro);
-    REGISTER(loop_finish);
+    lisp_define_macro("LOOP", expand_loop_macro, "(&rest clauses)",
+                      "Iterate: the simple loop of compound forms, or the extended loop of FOR, "
+                      "WITH, REPEAT, WHILE, UNTIL, collecting, summing, conditional, INITIALLY, "
+                      "FINALLY and RETURN clauses.");
+    lisp_define_macro("LOOP-FINISH", expand_loop_finish, "()",
+                      "Inside a LOOP, end the iteration now: run the FINALLY clauses and return "
+                      "the result.");
     REGISTER(loop_append_tail);
     REGISTER(loop_nconc_tail);
-    SYM(lisp_intern("LOOP"))->h.flags |= SYM_MACRO;
-    SYM(lisp_intern("LOOP-FINISH"))->h.flags |= SYM_MACRO;
 }

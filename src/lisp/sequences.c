@@ -1272,8 +1272,7 @@ DEFUN("%REMF", remf, 2, 2, "(plist indicator)",
     return lisp_cons(result, BOOL(found));
 }
 
-DEFUN("REMF", remf_macro, 1, 1, "(place indicator)",
-      "Remove INDICATOR and its value from the property list in PLACE; true if it was there.")
+static V expand_remf(int argc, V *argv)
 {
     (void)argc;
     V form = argv[0];
@@ -1740,8 +1739,10 @@ void init_sequences(void)
     REGISTER(subseq); REGISTER(set_subseq); REGISTER(copy_seq); REGISTER(fill); REGISTER(replace);
     REGISTER(search); REGISTER(mismatch);
     REGISTER(every); REGISTER(some); REGISTER(notany); REGISTER(notevery);
-    REGISTER(getf); REGISTER(putf); REGISTER(remf); REGISTER(remf_macro);
-    SYM(lisp_intern("REMF"))->h.flags |= SYM_MACRO;
+    REGISTER(getf); REGISTER(putf); REGISTER(remf);
+    lisp_define_macro("REMF", expand_remf, "(place indicator)",
+                      "Remove INDICATOR and its value from the property list in PLACE; true if "
+                      "it was there.");
     REGISTER(get_properties);
     REGISTER(union); REGISTER(nunion); REGISTER(intersection); REGISTER(nintersection);
     REGISTER(set_difference); REGISTER(nset_difference); REGISTER(set_exclusive_or);
