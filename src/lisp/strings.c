@@ -510,15 +510,6 @@ DEFUN("MAP", map, 3, -1, "(result-type function sequence &rest sequences)",
     return type == RT_NIL ? NIL : b.out;
 }
 
-/* A double from a real's value, which is always finite here (lisp_make_double lives with the
- * numbers, which this file must not wait for). */
-static V double_of(double d)
-{
-    Double *o = (Double *)lisp_alloc_object(OT_DOUBLE, sizeof(Double));
-    o->d = d;
-    return (V)o;
-}
-
 static int type_named(V type, const char *name)
 {
     return IS_SYMBOL(type) && !strcmp(STR(SYM(type)->name)->data, name);
@@ -536,7 +527,7 @@ DEFUN("COERCE", coerce, 2, 2, "(object result-type)",
         type_named(type, "LONG-FLOAT") || type_named(type, "REAL") || type_named(type, "NUMBER")) {
         if (!lisp_is_real(x)) lisp_type_error("COERCE", "OBJECT", x, "REAL");
         if (type_named(type, "REAL") || type_named(type, "NUMBER") || IS_DOUBLE(x)) return x;
-        return double_of(lisp_to_double(x));
+        return lisp_make_double(lisp_to_double(x));
     }
     if (type_named(type, "INTEGER") || type_named(type, "FIXNUM") || type_named(type, "RATIONAL")) {
         if (IS_FIXNUM(x) || (IS_RATIO(x) && type_named(type, "RATIONAL"))) return x;
