@@ -10,14 +10,25 @@
 /* A point argument: a list (x y z) or a vector #(x y z) of finite reals. */
 void bind_point(const char *fn, const char *arg, V v, double out[3]);
 V    bind_make_point(const double p[3]);
-/* A list of points: returns a malloc'd array of 3*n doubles, n in *n. */
+/* A double, and a point (x y z), written as the printer writes them, without allocating
+ * (for print functions and files written as Lisp forms). */
+void bind_put_double(StrBuf *out, double d);
+void bind_put_point(StrBuf *out, const double p[3]);
+/* A list of points (rooted by the caller): returns a malloc'd array of 3*n doubles, n in *n. */
 double *bind_points(const char *fn, const char *arg, V list, int *n);
-/* A name: a string or a symbol (symbols give their name in lower case). Returns a malloc'd copy. */
+/* A name: a string or a symbol other than NIL (symbols give their name in lower case).
+ * bind_name returns a malloc'd copy; bind_name_text checks the same and returns the text as
+ * it is, borrowed from V, for a look-up without regard to case that must not allocate. */
 char *bind_name(const char *fn, const char *arg, V v);
+const char *bind_name_text(const char *fn, const char *arg, V v);
+/* A file name argument PATH: a non-empty string (its contents, owned by V). */
+const char *bind_path(const char *fn, V v);
 /* A finite real. */
 double bind_real(const char *fn, const char *arg, V v);
 /* A non-negative fixnum no greater than max. */
 int bind_count(const char *fn, const char *arg, V v, int max);
+/* The index 0..2 of the keyword :x, :y or :z; -1 for anything else. */
+int bind_axis_keyword(V v);
 /* An axis: :x :y :z or a direction (x y z); the unit direction in dir. Returns the axis index
  * 0..2 for :x :y :z, or -1 for a general direction. */
 int bind_axis(const char *fn, const char *arg, V v, double dir[3]);

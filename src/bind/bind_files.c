@@ -2,30 +2,12 @@
  * write-stl, read-off, read-obj, and save-model / load-model, which keep a solid with its
  * parts, rings, joints and pose as a Lisp form. Every writer is atomic. */
 #include "bind/bind_types.h"
-#include "base/numfmt.h"
 #include "geom/atomic.h"
 #include "geom/meshio.h"
 #include "geom/pose.h"
 
 #include <stdlib.h>
 #include <string.h>
-
-static const char *path_arg(const char *fn, V v)
-{
-    const char *p = lisp_check_string(fn, "PATH", v);
-    if (!*p) lisp_error("FILE-ERROR", "%s: PATH is empty", fn);
-    return p;
-}
-
-/* Part names of a solid as a C array (borrowed pointers) in a scratch object: root it. */
-static V part_names(const char *fn, const SolidObj *s, const char *const **names)
-{
-    V box = bind_scratch(sizeof(char *) * (size_t)(s->m.nparts ? s->m.nparts : 1), fn);
-    const char **a = bind_scratch_ptr(box);
-    for (int i = 0; i < s->m.nparts; i++) a[i] = s->m.parts[i].name;
-    *names = a;
-    return box;
-}
 
 DEFUN("WRITE-OBJ", write_obj, 2, -1, "(solid path &key normals)",
       "Write SOLID's posed polyhedron to PATH as Wavefront OBJ: v lines, vn smooth normals\n"
@@ -36,9 +18,9 @@ DEFUN("WRITE-OBJ", write_obj, 2, -1, "(solid path &key normals)",
     V kv[1];
     lisp_parse_keys("WRITE-OBJ", argc, argv, 2, keys, kv);
     const SolidObj *s = bind_solid_arg("WRITE-OBJ", "SOLID", argv[0]);
-    const char *path = path_arg("WRITE-OBJ", argv[1]);
+    const char *path = bind_path("WRITE-OBJ", argv[1]);
     const char *const *names;
-    V box = part_names("WRITE-OBJ", s, &names);
+    V box = bind_part_names("WRITE-OBJ", s, &names);
     GC_PROTECT(box);
     BIND_CHECK("WRITE-OBJ", mesh_write_obj(&s->m.mesh, path, bind_flag(kv[0], 0),
                                            s->m.nparts ? names : NULL, s->m.nparts));
@@ -50,7 +32,7 @@ DEFUN("WRITE-OFF", write_off, 2, 2, "(solid path)",
       "Write SOLID's posed polyhedron to PATH as OFF, atomically. Returns PATH.")
 {
     const SolidObj *s = bind_solid_arg("WRITE-OFF", "SOLID", argv[0]);
-    BIND_CHECK("WRITE-OFF", mesh_write_off(&s->m.mesh, path_arg("WRITE-OFF", argv[1])));
+    BIND_CHECK("WRITE-OFF", mesh_write_off(&s->m.mesh, bind_path("WRITE-OFF", argv[1])));
     return argv[1];
 }
 
@@ -62,7 +44,7 @@ DEFUN("WRITE-PLY", write_ply, 2, -1, "(solid path &key binary)",
     V kv[1];
     lisp_parse_keys("WRITE-PLY", argc, argv, 2, keys, kv);
     const SolidObj *s = bind_solid_arg("WRITE-PLY", "SOLID", argv[0]);
-    BIND_CHECK("WRITE-PLY", mesh_write_ply(&s->m.mesh, path_arg("WRITE-PLY", argv[1]), bind_flag(kv[0], 0)));
+    BIND_CHECK("WRITE-PLY", mesh_write_ply(&s->m.mesh, bind_path("WRITE-PLY", argv[1]), bind_flag(kv[0], 0)));
     return argv[1];
 }
 
@@ -71,7 +53,7 @@ DEFUN("WRITE-STL", write_stl, 2, 2, "(solid path)",
       "atomically. Returns PATH.")
 {
     const SolidObj *s = bind_solid_arg("WRITE-STL", "SOLID", argv[0]);
-    BIND_CHECK("WRITE-STL", mesh_write_stl(&s->m.mesh, path_arg("WRITE-STL", argv[1])));
+    BIND_CHECK("WRITE-STL", mesh_write_stl(&s->m.mesh, bind_path("WRITE-STL", argv[1])));
     return argv[1];
 }
 
@@ -95,7 +77,7 @@ DEFUN("READ-OFF", read_off, 1, 1, "(path)",
       "Read an OFF file into a solid of one part (named after the file). A malformed file\n"
       "is a file-error naming its line.")
 {
-    const char *path = path_arg("READ-OFF", argv[0]);
+    const char *path = bind_path("READ-OFF", argv[0]);
     Mesh mesh;
     BIND_CHECK("READ-OFF", mesh_read_off(path, &mesh));
     return solid_from_mesh("READ-OFF", &mesh, path);
@@ -105,7 +87,7 @@ DEFUN("READ-OBJ", read_obj, 1, 1, "(path)",
       "Read a Wavefront OBJ file (v and f lines; other statements skipped) into a solid of\n"
       "one part (named after the file). A malformed file is a file-error naming its line.")
 {
-    const char *path = path_arg("READ-OBJ", argv[0]);
+    const char *path = bind_path("READ-OBJ", argv[0]);
     Mesh mesh;
     BIND_CHECK("READ-OBJ", mesh_read_obj(path, &mesh));
     return solid_from_mesh("READ-OBJ", &mesh, path);

@@ -3,7 +3,6 @@
  * written in the shortest text that reads back to the same double; muscle functions are
  * saved by name. */
 #include "bind/bind_types.h"
-#include "base/numfmt.h"
 #include "geom/atomic.h"
 #include "geom/topology.h"
 
@@ -12,20 +11,6 @@
 #include <string.h>
 
 static const char *const role_names[] = { "PLATE", "CONTROL", "CONNECTION", "JOINT" };
-
-static void put_double(StrBuf *b, double d)
-{
-    char buf[NUMFMT_BUFSIZE];
-    numfmt_lisp(d, buf);
-    sb_puts(b, buf);
-}
-
-static void put_point(StrBuf *b, const double *p)
-{
-    sb_putc(b, '(');
-    for (int i = 0; i < 3; i++) { if (i) sb_putc(b, ' '); put_double(b, p[i]); }
-    sb_putc(b, ')');
-}
 
 static void put_string(StrBuf *b, const char *s)
 {
@@ -51,7 +36,7 @@ DEFUN("SAVE-MODEL", save_model, 2, 2, "(solid path)",
       "naming functions. The file is written atomically. Returns PATH.")
 {
     const SolidObj *s = bind_solid_arg("SAVE-MODEL", "SOLID", argv[0]);
-    const char *path = lisp_check_string("SAVE-MODEL", "PATH", argv[1]);
+    const char *path = bind_path("SAVE-MODEL", argv[1]);
     const Model *m = &s->m;
     for (int j = 0; j < m->njoints; j++) {
         V mu = VEC(s->muscles)->items[j];
@@ -63,9 +48,9 @@ DEFUN("SAVE-MODEL", save_model, 2, 2, "(solid path)",
     sb_puts(&b, "(:dessin-model 1\n :name ");
     put_string(&b, s->name);
     sb_puts(&b, "\n :rest (");
-    for (int v = 0; v < m->mesh.nv; v++) { if (v) sb_putc(&b, ' '); put_point(&b, m->rest + 3 * v); }
+    for (int v = 0; v < m->mesh.nv; v++) { if (v) sb_putc(&b, ' '); bind_put_point(&b, m->rest + 3 * v); }
     sb_puts(&b, ")\n :posed (");
-    for (int v = 0; v < m->mesh.nv; v++) { if (v) sb_putc(&b, ' '); put_point(&b, m->mesh.xyz + 3 * v); }
+    for (int v = 0; v < m->mesh.nv; v++) { if (v) sb_putc(&b, ' '); bind_put_point(&b, m->mesh.xyz + 3 * v); }
     sb_puts(&b, ")\n :faces (");
     for (int f = 0; f < m->mesh.nf; f++) {
         sb_puts(&b, f ? " (" : "(");
@@ -99,19 +84,19 @@ DEFUN("SAVE-MODEL", save_model, 2, 2, "(solid path)",
         sb_puts(&b, j ? "\n  (" : "(");
         put_string(&b, J->name);
         sb_printf(&b, " %d %d %d %d %d ", J->ring, J->parent_part, J->child_part, J->parent_ring, J->child_ring);
-        put_point(&b, J->pivot);
+        bind_put_point(&b, J->pivot);
         sb_putc(&b, ' ');
-        put_double(&b, J->coefficient);
+        bind_put_double(&b, J->coefficient);
         sb_printf(&b, " %d (", J->axes);
         for (int a = 0; a < 3; a++) {
             sb_puts(&b, a ? " (" : "(");
-            put_double(&b, J->limits[a][0]);
+            bind_put_double(&b, J->limits[a][0]);
             sb_putc(&b, ' ');
-            put_double(&b, J->limits[a][1]);
+            bind_put_double(&b, J->limits[a][1]);
             sb_putc(&b, ')');
         }
         sb_puts(&b, ") ");
-        put_point(&b, J->angle);
+        bind_put_point(&b, J->angle);
         sb_printf(&b, " %d %d ", J->volume_level, s->level_given ? s->level_given[j] : 0);
         V mu = VEC(s->muscles)->items[j];
         if (NILP(mu)) sb_puts(&b, "nil");
@@ -188,8 +173,9 @@ static char *get_string(V v, const char *what)
 }
 
 /* Fills m (zeroed, inside a model scratch object, so that a signal part-way frees what was
- * built) from the form; given (one byte per joint) likewise in a scratch object. */
-static void build_model(V form, Model *m, V given_box, unsigned char **given_out, V *muscles_out)
+ * built) from the form. *given_box (rooted by the caller) gets a scratch object of one byte
+ * per joint, 1 where the joint's volume level was given; *muscles_out (rooted) the muscles. */
+static void build_model(V form, Model *m, V *given_box, V *muscles_out)
 {
     V rest = plist_get(form, "REST"), posed = plist_get(form, "POSED"), faces = plist_get(form, "FACES");
     V vparts = plist_get(form, "VERTEX-PARTS"), parts = plist_get(form, "PARTS");
@@ -212,17 +198,17 @@ static void build_model(V form, Model *m, V given_box, unsigned char **given_out
     m->rings = calloc((size_t)(nr ? nr : 1), sizeof(Ring));
     m->named = calloc((size_t)(nn ? nn : 1), sizeof(NamedFace));
     m->joints = calloc((size_t)(nj ? nj : 1), sizeof(Joint));
-    *given_out = calloc((size_t)(nj ? nj : 1), 1);
-    ((Opaque *)given_box)->data = *given_out;
     if (!m->mesh.xyz || !m->rest || !m->mesh.vpart || !m->mesh.fstart || !m->mesh.fv ||
-        !m->parts || !m->rings || !m->named || !m->joints || !*given_out)
+        !m->parts || !m->rings || !m->named || !m->joints)
         lisp_error("STORAGE-CONDITION", "LOAD-MODEL: out of memory");
+    *given_box = bind_scratch((size_t)nj, "LOAD-MODEL");
+    unsigned char *given = bind_scratch_ptr(*given_box);
     int i = 0;
     for (V p = rest; IS_CONS(p); p = CDR(p), i++) get_point(CAR(p), "REST", m->rest + 3 * i);
     i = 0;
     for (V p = posed; IS_CONS(p); p = CDR(p), i++) get_point(CAR(p), "POSED", m->mesh.xyz + 3 * i);
     i = 0;
-    for (V p = vparts; IS_CONS(p); p = CDR(p), i++) m->mesh.vpart[i] = get_int(CAR(p), "VERTEX-PARTS", -nj - 1, np - 1);
+    for (V p = vparts; IS_CONS(p); p = CDR(p), i++) m->mesh.vpart[i] = get_int(CAR(p), "VERTEX-PARTS", -nj, np - 1);   /* -1 - j: joint j's ring */
     size_t c = 0;
     i = 0;
     for (V f = faces; IS_CONS(f); f = CDR(f), i++) {
@@ -266,9 +252,7 @@ static void build_model(V form, Model *m, V given_box, unsigned char **given_out
         m->named[i].face = get_int(CAR(CDR(e)), "NAMED", 0, nf - 1);
     }
     m->njoints = nj;
-    V muscles = lisp_make_vector((size_t)nj, NIL);
-    *muscles_out = muscles;
-    GC_PROTECT(muscles);
+    V muscles = *muscles_out = lisp_make_vector((size_t)nj, NIL);
     i = 0;
     for (V p = joints; IS_CONS(p); p = CDR(p), i++) {
         V e = CAR(p);
@@ -296,12 +280,11 @@ static void build_model(V form, Model *m, V given_box, unsigned char **given_out
         }
         get_point(f[10], "joint angles", J->angle);
         J->volume_level = get_int(f[11], "joint volume level", 0, POSE_MAX_VOLUME_LEVEL);
-        (*given_out)[i] = (unsigned char)get_int(f[12], "joint volume level", 0, 1);
+        given[i] = (unsigned char)get_int(f[12], "joint volume level", 0, 1);
         J->muscle = -1;
         if (!NILP(f[13]) && !IS_SYMBOL(f[13])) bad("joint muscle");
         VEC(muscles)->items[i] = f[13];
     }
-    GC_UNPROTECT(1);
     /* the mesh must be a closed oriented manifold, as every solid is */
     MeshCheck chk;
     if (mesh_check(&m->mesh, &chk) || !mesh_check_ok(&chk)) bad("the polyhedron is not closed and oriented");
@@ -311,7 +294,7 @@ DEFUN("LOAD-MODEL", load_model, 1, 1, "(path)",
       "Read a solid written by SAVE-MODEL: the same vertices, faces, parts, rings, joints,\n"
       "pose and muscle function names.")
 {
-    const char *path = lisp_check_string("LOAD-MODEL", "PATH", argv[0]);
+    const char *path = bind_path("LOAD-MODEL", argv[0]);
     FILE *f = fopen(path, "rb");
     if (!f) lisp_error("FILE-ERROR", "LOAD-MODEL: cannot open %s", path);
     StrBuf b;
@@ -338,18 +321,15 @@ DEFUN("LOAD-MODEL", load_model, 1, 1, "(path)",
     V box = bind_model_scratch("LOAD-MODEL");
     GC_PROTECT(box);
     Model *m = bind_scratch_ptr(box);
-    V given_box = bind_scratch(1, "LOAD-MODEL");
-    GC_PROTECT(given_box);
-    free(bind_scratch_take(given_box));
-    unsigned char *given = NULL;
-    V muscles = NIL;
-    GC_PROTECT(muscles);
-    build_model(form, m, given_box, &given, &muscles);
+    V given_box = NIL, muscles = NIL;
+    GC_PROTECT2(given_box, muscles);
+    build_model(form, m, &given_box, &muscles);
+    const unsigned char *given = bind_scratch_ptr(given_box);
     Model done = *m;
     memset(m, 0, sizeof *m);
     V r = bind_wrap_solid(&done, STR(name)->data, muscles);
     SolidObj *s = OPAQUE_DATA(r);
-    if (s->level_given && given) memcpy(s->level_given, given, (size_t)done.njoints);
+    if (s->level_given) memcpy(s->level_given, given, (size_t)done.njoints);
     GC_UNPROTECT(5);
     return r;
 }

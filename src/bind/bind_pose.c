@@ -11,9 +11,9 @@ static const char *const axis_names[3] = { "X", "Y", "Z" };
 
 static int axis_arg(const char *fn, V v)
 {
-    for (int i = 0; i < 3; i++)
-        if (v == lisp_keyword(axis_names[i])) return i;
-    lisp_type_error(fn, "AXIS", v, "(MEMBER :X :Y :Z)");
+    int axis = bind_axis_keyword(v);
+    if (axis < 0) lisp_type_error(fn, "AXIS", v, "(MEMBER :X :Y :Z)");
+    return axis;
 }
 
 /* Reads one muscle function's answer, a property list, into e; fn and joint name it. */
@@ -106,9 +106,10 @@ static int method_arg(const char *fn, V v)
 static void repose(const char *fn, SolidObj *s, const double *angles, int lbs)
 {
     int nj = s->m.njoints;
-    /* muscle functions may signal: call them all before anything of the solid changes */
-    MuscleEffect *eff = lbs ? NULL : muscle_effects(fn, s, angles);
+    /* a bad *volume-level* signals before the muscle effects are allocated; the muscle
+     * functions may signal too: call them all before the pose of the solid changes */
     if (!lbs) apply_volume_level_default(fn, s);
+    MuscleEffect *eff = lbs ? NULL : muscle_effects(fn, s, angles);
     double *old = malloc(sizeof(double) * 3 * (size_t)(nj ? nj : 1));
     if (!old) { free(eff); lisp_error("STORAGE-CONDITION", "%s: out of memory", fn); }
     for (int j = 0; j < nj; j++) memcpy(old + 3 * j, s->m.joints[j].angle, sizeof(double) * 3);
@@ -277,8 +278,8 @@ DEFUN("MOVE-VERTEX", move_vertex, 5, 5, "(solid index dx dy dz)",
     V box = current_angles("MOVE-VERTEX", s);
     GC_PROTECT(box);
     double *angles = bind_scratch_ptr(box);
-    MuscleEffect *eff = s->lbs_posed ? NULL : muscle_effects("MOVE-VERTEX", s, angles);
     if (!s->lbs_posed) apply_volume_level_default("MOVE-VERTEX", s);
+    MuscleEffect *eff = s->lbs_posed ? NULL : muscle_effects("MOVE-VERTEX", s, angles);
     int rc = pose_move_vertex(&s->m, (int)FIXNUM_VAL(argv[1]), d, eff);
     free(eff);
     if (rc == 0 && s->lbs_posed) {

@@ -1,6 +1,6 @@
 /* bind_render — pictures from Lisp (SPEC 5.6): render (PNG or PPM), write-svg, and pick,
  * which uses the very same camera as render. One parser turns the keywords into the
- * kernel's RenderOptions for all three. */
+ * kernel's RenderOptions for all three; each takes only the keywords that mean something to it. */
 #include "bind/bind_types.h"
 #include "geom/raster.h"
 #include "geom/svg.h"
@@ -13,6 +13,30 @@ enum { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE, K_FOV, K_S
 static const char *const render_keys[] = { "WIDTH", "HEIGHT", "VIEW", "AZIMUTH", "ELEVATION",
     "DISTANCE", "FOV", "SHADING", "COLOR", "BACKGROUND", "WIREFRAME", "OVERLAY", "SAMPLES",
     "HIDDEN", NULL };
+
+/* The keywords each builtin takes, as K_ indices: PICK takes those that place the camera
+ * (OVERLAY too, since the framing includes it), WRITE-SVG those that shape a line drawing. */
+static const int render_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
+    K_FOV, K_SHADING, K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES };
+static const int pick_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
+    K_FOV, K_OVERLAY };
+static const int svg_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
+    K_FOV, K_BACKGROUND, K_HIDDEN };
+#define TAKES(a) a, (int)(sizeof a / sizeof a[0])
+
+/* Parses the keywords from argv[start] against the NTAKES keywords TAKES (any other is the
+ * usual unknown-keyword program-error) into kv, indexed by K_; the rest are UNBOUND. */
+static void parse_keys(const char *fn, int argc, V *argv, int start, const int *takes, int ntakes,
+                       V kv[K_NKEYS])
+{
+    const char *names[K_NKEYS + 1];
+    V got[K_NKEYS];
+    for (int i = 0; i < ntakes; i++) names[i] = render_keys[takes[i]];
+    names[ntakes] = NULL;
+    lisp_parse_keys(fn, argc, argv, start, names, got);
+    for (int k = 0; k < K_NKEYS; k++) kv[k] = UNBOUND;
+    for (int i = 0; i < ntakes; i++) kv[takes[i]] = got[i];
+}
 
 static void color_arg(const char *fn, const char *arg, V v, double rgb[3])
 {
@@ -107,10 +131,9 @@ DEFUN("RENDER", render, 2, -1,
       "Default 800 x 800. The same input gives the same bytes. Returns PATH.")
 {
     V kv[K_NKEYS];
-    lisp_parse_keys("RENDER", argc, argv, 2, render_keys, kv);
-    if (kv[K_HIDDEN] != UNBOUND) lisp_error("PROGRAM-ERROR", "RENDER: unknown keyword :HIDDEN");
+    parse_keys("RENDER", argc, argv, 2, TAKES(render_takes), kv);
     const SolidObj *s = bind_solid_arg("RENDER", "SOLID", argv[0]);
-    const char *path = lisp_check_string("RENDER", "PATH", argv[1]);
+    const char *path = bind_path("RENDER", argv[1]);
     RenderOptions o;
     V box = parse_options("RENDER", s, kv, &o);
     GC_PROTECT(box);
@@ -119,13 +142,15 @@ DEFUN("RENDER", render, 2, -1,
     return argv[1];
 }
 
-DEFUN("PICK", pick, 3, -1, "(solid x y &key view width height azimuth elevation distance fov)",
+DEFUN("PICK", pick, 3, -1,
+      "(solid x y &key view width height azimuth elevation distance fov overlay)",
       "Return the index of SOLID's control vertex drawn nearest to pixel (X, Y) -- x right,\n"
       "y down from the top-left corner -- in the picture RENDER would draw with the same view\n"
-      "options, among the vertices not hidden by the surface; NIL when none is visible.")
+      "options (and OVERLAY, which RENDER frames with SOLID), among the vertices not hidden by\n"
+      "the surface; NIL when none is visible.")
 {
     V kv[K_NKEYS];
-    lisp_parse_keys("PICK", argc, argv, 3, render_keys, kv);
+    parse_keys("PICK", argc, argv, 3, TAKES(pick_takes), kv);
     const SolidObj *s = bind_solid_arg("PICK", "SOLID", argv[0]);
     double x = bind_real("PICK", "X", argv[1]), y = bind_real("PICK", "Y", argv[2]);
     RenderOptions o;
@@ -138,15 +163,16 @@ DEFUN("PICK", pick, 3, -1, "(solid x y &key view width height azimuth elevation 
 }
 
 DEFUN("WRITE-SVG", write_svg, 2, -1,
-      "(solid path &key view azimuth elevation distance fov width height hidden)",
+      "(solid path &key view azimuth elevation distance fov width height background hidden)",
       "Write SOLID's edges to PATH as an SVG line drawing seen with RENDER's camera and view\n"
-      "options: visible edges solid, hidden ones dashed when HIDDEN is true (else left out).\n"
+      "options, on BACKGROUND (r g b) in 0..1: visible edges solid, hidden ones dashed when\n"
+      "HIDDEN is true (else left out).\n"
       "The file is written atomically. Returns PATH.")
 {
     V kv[K_NKEYS];
-    lisp_parse_keys("WRITE-SVG", argc, argv, 2, render_keys, kv);
+    parse_keys("WRITE-SVG", argc, argv, 2, TAKES(svg_takes), kv);
     const SolidObj *s = bind_solid_arg("WRITE-SVG", "SOLID", argv[0]);
-    const char *path = lisp_check_string("WRITE-SVG", "PATH", argv[1]);
+    const char *path = bind_path("WRITE-SVG", argv[1]);
     RenderOptions o;
     V box = parse_options("WRITE-SVG", s, kv, &o);
     GC_PROTECT(box);

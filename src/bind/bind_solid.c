@@ -15,6 +15,15 @@ static V no_muscles(int n)
     return lisp_make_vector((size_t)n, NIL);
 }
 
+/* A NAME argument as a malloc'd copy; DFLT when it is absent or NIL. */
+static char *name_arg(const char *fn, V v, const char *dflt)
+{
+    if (v != UNBOUND && !NILP(v)) return bind_name(fn, "NAME", v);
+    char *copy = strdup(dflt);
+    if (!copy) lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
+    return copy;
+}
+
 DEFUN("SKIN", skin, 1, -1, "(plates &key name (caps t) (align t))",
       "Return the cylinder-like solid skinned through PLATES (a list of at least two plates)\n"
       "in order: quads between plates of equal size, a band of quads and triangles matched by\n"
@@ -30,25 +39,13 @@ DEFUN("SKIN", skin, 1, -1, "(plates &key name (caps t) (align t))",
     intptr_t np = lisp_list_length(argv[0]);
     if (np < 0) lisp_type_error("SKIN", "PLATES", argv[0], "LIST of plates");
     if (np < 2) lisp_error("GEOMETRY-ERROR", "SKIN: PLATES has %ld plates; skinning needs at least 2", (long)np);
+    for (V p = argv[0]; IS_CONS(p); p = CDR(p))
+        if (!IS_OPAQUE_OF(CAR(p), &plate_type)) lisp_type_error("SKIN", "PLATES", CAR(p), "PLATE");
+    char *name = name_arg("SKIN", kv[0], "solid");
     const Plate **plates = malloc(sizeof *plates * (size_t)np);
-    if (!plates) lisp_error("STORAGE-CONDITION", "SKIN: out of memory");
+    if (!plates) { free(name); lisp_error("STORAGE-CONDITION", "SKIN: out of memory"); }
     int i = 0;
-    for (V p = argv[0]; IS_CONS(p); p = CDR(p)) {
-        if (!IS_OPAQUE_OF(CAR(p), &plate_type)) {
-            free(plates);
-            lisp_type_error("SKIN", "PLATES", CAR(p), "PLATE");
-        }
-        plates[i++] = OPAQUE_DATA(CAR(p));
-    }
-    char *name = kv[0] == UNBOUND ? strdup("solid") : NULL;
-    if (!name) {
-        /* bind_name may signal; free the plate table first by copying the name out */
-        if (!IS_STRING(kv[0]) && !(IS_SYMBOL(kv[0]) && !NILP(kv[0]))) {
-            free(plates);
-            lisp_type_error("SKIN", "NAME", kv[0], "STRING or SYMBOL");
-        }
-        name = bind_name("SKIN", "NAME", kv[0]);
-    }
+    for (V p = argv[0]; IS_CONS(p); p = CDR(p)) plates[i++] = OPAQUE_DATA(CAR(p));
     Model m;
     int rc = skin((const Plate *const *)plates, (int)np, name, bind_flag(kv[1], 1), bind_flag(kv[2], 1), &m);
     free(plates);
@@ -63,24 +60,9 @@ DEFUN("SKIN", skin, 1, -1, "(plates &key name (caps t) (align t))",
 }
 
 
-/* Copy a name argument (string or symbol) without leaking when it is wrong. */
-static char *name_arg(const char *fn, V v, const char *dflt)
-{
-    if (v == UNBOUND || NILP(v)) return strdup(dflt);
-    return bind_name(fn, "NAME", v);
-}
-
-static int axis_of_keyword(V v)
-{
-    if (v == lisp_keyword("X")) return 0;
-    if (v == lisp_keyword("Y")) return 1;
-    if (v == lisp_keyword("Z")) return 2;
-    return -1;
-}
-
 DEFUN("NULL-SOLID", null_solid, 1, -1,
       "(plate &key name pivot (coefficient 0.5) muscle axes limits volume-level)",
-      "Return the joint solid on PLATE: a zero-thickness polyhedron of two faces (:start and\n"
+      "Return the joint solid on PLATE: a zero-thickness polyhedron of two faces (:start\n"
       "and :end) on one ring, carrying a joint named NAME. PIVOT is the rotation origin\n"
       "(default the plate's centroid); the ring turns by COEFFICIENT times the joint angle;\n"
       "MUSCLE is a function of (axis degrees) returning a property list (:parent-shift m1\n"
@@ -107,7 +89,7 @@ DEFUN("NULL-SOLID", null_solid, 1, -1,
         if (lisp_list_length(axes) < 0) lisp_type_error("NULL-SOLID", "AXES", kv[4], "LIST of :X :Y :Z");
         spec.axes = 0;
         for (V a = axes; IS_CONS(a); a = CDR(a)) {
-            int k = axis_of_keyword(CAR(a));
+            int k = bind_axis_keyword(CAR(a));
             if (k < 0) lisp_type_error("NULL-SOLID", "AXES", CAR(a), "axis :X, :Y or :Z");
             spec.axes |= 1 << k;
         }
@@ -117,7 +99,7 @@ DEFUN("NULL-SOLID", null_solid, 1, -1,
         for (V l = kv[5]; IS_CONS(l); l = CDR(l)) {
             V e = CAR(l);
             if (lisp_list_length(e) != 3) lisp_type_error("NULL-SOLID", "LIMITS", e, "(axis min max)");
-            int k = axis_of_keyword(CAR(e));
+            int k = bind_axis_keyword(CAR(e));
             if (k < 0) lisp_type_error("NULL-SOLID", "LIMITS", CAR(e), "axis :X, :Y or :Z");
             double lo = bind_real("NULL-SOLID", "LIMITS", CAR(CDR(e)));
             double hi = bind_real("NULL-SOLID", "LIMITS", CAR(CDR(CDR(e))));
@@ -166,9 +148,13 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
         n++;
     }
     if (n < 2) lisp_error("PROGRAM-ERROR", "GLUE: needs at least two solids");
+    char *atname = at == UNBOUND || NILP(at) ? NULL : bind_name("GLUE", "AT", at);
     const Model **models = malloc(sizeof *models * (size_t)n);
     const SolidObj **objs = malloc(sizeof *objs * (size_t)n);
-    if (!models || !objs) { free(models); free(objs); lisp_error("STORAGE-CONDITION", "GLUE: out of memory"); }
+    if (!models || !objs) {
+        free(models); free(objs); free(atname);
+        lisp_error("STORAGE-CONDITION", "GLUE: out of memory");
+    }
     int k = 0, njoints = 0;
     for (int i = 0; i < argc; i++) {
         if (argv[i] == lisp_keyword("AT")) { i++; continue; }
@@ -176,11 +162,6 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
         models[k] = &objs[k]->m;
         njoints += models[k]->njoints;
         k++;
-    }
-    char *atname = NULL;
-    if (at != UNBOUND && !NILP(at)) {
-        if (!IS_STRING(at) && !IS_SYMBOL(at)) { free(models); free(objs); lisp_type_error("GLUE", "AT", at, "STRING or SYMBOL"); }
-        atname = bind_name("GLUE", "AT", at);
     }
     Model m;
     int rc = glue(models, n, atname, &m);
@@ -222,15 +203,11 @@ DEFUN("CONNECTION", connection, 2, -1, "(solid faces &key name)",
         if (!IS_FIXNUM(CAR(l)) || FIXNUM_VAL(CAR(l)) < 0 || FIXNUM_VAL(CAR(l)) >= s->m.mesh.nf)
             lisp_type_error("CONNECTION", "FACES", CAR(l), "face index of the solid");
     }
+    char *name = name_arg("CONNECTION", kv[0], "connection");
     int *faces = malloc(sizeof(int) * (size_t)nf);
-    if (!faces) lisp_error("STORAGE-CONDITION", "CONNECTION: out of memory");
+    if (!faces) { free(name); lisp_error("STORAGE-CONDITION", "CONNECTION: out of memory"); }
     int i = 0;
     for (V l = argv[1]; IS_CONS(l); l = CDR(l)) faces[i++] = (int)FIXNUM_VAL(CAR(l));
-    if (kv[0] != UNBOUND && !NILP(kv[0]) && !IS_STRING(kv[0]) && !IS_SYMBOL(kv[0])) {
-        free(faces);
-        lisp_type_error("CONNECTION", "NAME", kv[0], "STRING or SYMBOL");
-    }
-    char *name = name_arg("CONNECTION", kv[0], "connection");
     Model m;
     int rc = connection(&s->m, faces, (int)nf, name, &m);
     free(faces);
@@ -265,6 +242,11 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
     }
     V mf = bind_special("*MAX-FACES*");
     long long max_faces = IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0 ? (long long)FIXNUM_VAL(mf) : 20000000LL;
+    /* made before the mesh, which nothing would free if this signalled */
+    const char *const *names;
+    V box = NIL;
+    GC_PROTECT(box);
+    box = bind_part_names("SUBDIVIDE", s, &names);
     Mesh out;
     BIND_CHECK("SUBDIVIDE", mesh_subdivide(&s->m.mesh, levels, scheme, max_faces, &out));
     /* joint-ring vertices (part -1 - j) are given to the joint's child part, or its parent */
@@ -278,11 +260,8 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
                 }
                 out.vpart[v] = part < 0 ? 0 : part;
             }
-    const char **names = malloc(sizeof(char *) * (size_t)(s->m.nparts ? s->m.nparts : 1));
-    if (!names) { mesh_free(&out); lisp_error("STORAGE-CONDITION", "SUBDIVIDE: out of memory"); }
-    for (int i = 0; i < s->m.nparts; i++) names[i] = s->m.parts[i].name;
     V r = bind_wrap_mesh("SUBDIVIDE", &out, s->name, names, s->m.nparts);
-    free(names);
+    GC_UNPROTECT(1);
     return r;
 }
 
@@ -292,20 +271,14 @@ DEFUN("RENAME-FACE", rename_face, 3, 3, "(solid old new)",
       "e.g. a pelvis skinned from side to side gets its top face renamed to \"start\".")
 {
     const SolidObj *s = bind_solid_arg("RENAME-FACE", "SOLID", argv[0]);
-    if (!IS_STRING(argv[1]) && !(IS_SYMBOL(argv[1]) && !NILP(argv[1])))
-        lisp_type_error("RENAME-FACE", "OLD", argv[1], "STRING or SYMBOL");
-    if (!IS_STRING(argv[2]) && !(IS_SYMBOL(argv[2]) && !NILP(argv[2])))
-        lisp_type_error("RENAME-FACE", "NEW", argv[2], "STRING or SYMBOL");
-    char *old = bind_name("RENAME-FACE", "OLD", argv[1]);
+    const char *old = bind_name_text("RENAME-FACE", "OLD", argv[1]);
+    const char *new_text = bind_name_text("RENAME-FACE", "NEW", argv[2]);
+    int from = model_find_face(&s->m, old), clash = model_find_face(&s->m, new_text);
+    if (from < 0)
+        lisp_error("GEOMETRY-ERROR", "RENAME-FACE: %s has no face named %s", s->name, old);
+    if (clash >= 0 && clash != from)
+        lisp_error("GEOMETRY-ERROR", "RENAME-FACE: %s already has a face named %s", s->name, new_text);
     char *nw = bind_name("RENAME-FACE", "NEW", argv[2]);
-    int from = model_find_face(&s->m, old), clash = model_find_face(&s->m, nw);
-    if (from < 0 || (clash >= 0 && clash != from)) {
-        free(old); free(nw);
-        lisp_error("GEOMETRY-ERROR", from < 0 ? "RENAME-FACE: %s has no face named %s"
-                                              : "RENAME-FACE: %s already has a face named %s",
-                   s->name, STR(lisp_print_to_string(from < 0 ? argv[1] : argv[2], 0))->data);
-    }
-    free(old);
     Model m;
     int rc = model_copy(&s->m, &m);
     if (rc) { free(nw); bind_geom_error("RENAME-FACE", rc); }

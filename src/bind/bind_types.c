@@ -10,8 +10,7 @@ static void plate_print(V obj, StrBuf *out)
 {
     const Plate *p = OPAQUE_DATA(obj);
     sb_printf(out, "#<plate %d%s center ", p->n, p->control ? " control" : "");
-    V c = bind_make_point(p->center);
-    lisp_print_to(out, c, 1);
+    bind_put_point(out, p->center);   /* text only: printing makes no Lisp object */
     sb_putc(out, '>');
 }
 
@@ -153,6 +152,15 @@ void *bind_scratch_take(V scratch)
     void *p = OPAQUE_DATA(scratch);
     ((Opaque *)scratch)->data = NULL;
     return p;
+}
+
+V bind_part_names(const char *fn, const SolidObj *s, const char *const **names)
+{
+    V box = bind_scratch(sizeof(char *) * (size_t)s->m.nparts, fn);
+    const char **a = bind_scratch_ptr(box);
+    for (int i = 0; i < s->m.nparts; i++) a[i] = s->m.parts[i].name;
+    *names = a;
+    return box;
 }
 
 static void model_scratch_free(void *data)

@@ -42,6 +42,9 @@ int bind_joint_arg(const char *fn, const SolidObj *s, V v);
 V bind_scratch(size_t bytes, const char *fn);
 void *bind_scratch_ptr(V scratch);
 void *bind_scratch_take(V scratch);
+/* The part names of S as a C array (pointers borrowed from S) in *names, held by the scratch
+ * object returned: root it, and S, while the array is used. */
+V bind_part_names(const char *fn, const SolidObj *s, const char *const **names);
 /* A scratch object holding a zeroed Model, freed with model_free. */
 V bind_model_scratch(const char *fn);
 /* The value of a special variable the binding defines (*max-faces*, *volume-level*). */

@@ -1,6 +1,7 @@
 /* bind_util — argument conversion for the geometry builtins and the one place where kernel
  * error codes become Lisp conditions. */
-#include "bind/bind.h"
+#include "bind/bind_types.h"
+#include "base/numfmt.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -36,6 +37,22 @@ void bind_point(const char *fn, const char *arg, V v, double out[3])
     if (!NILP(p)) lisp_type_error(fn, arg, v, "POINT (x y z)");
 }
 
+void bind_put_double(StrBuf *out, double d)
+{
+    char buf[NUMFMT_BUFSIZE];
+    sb_write(out, buf, numfmt_lisp(d, buf));
+}
+
+void bind_put_point(StrBuf *out, const double p[3])
+{
+    sb_putc(out, '(');
+    for (int i = 0; i < 3; i++) {
+        if (i) sb_putc(out, ' ');
+        bind_put_double(out, p[i]);
+    }
+    sb_putc(out, ')');
+}
+
 V bind_make_point(const double p[3])
 {
     V x = lisp_make_double(p[0]), y = NIL, z = NIL;
@@ -51,39 +68,37 @@ double *bind_points(const char *fn, const char *arg, V list, int *n)
 {
     intptr_t len = lisp_list_length(list);
     if (len < 0) lisp_type_error(fn, arg, list, "LIST of points");
-    double *xyz = malloc(sizeof(double) * 3 * (len ? (size_t)len : 1));
-    if (!xyz) lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
+    /* the array is owned by a Lisp object until every point has been read, so that a bad
+     * point signals without leaking it */
+    V box = bind_scratch(sizeof(double) * 3 * (size_t)len, fn);
+    GC_PROTECT(box);
+    double *xyz = bind_scratch_ptr(box);
     int i = 0;
-    for (V p = list; IS_CONS(p); p = CDR(p), i++) {
-        /* bind_point may signal: free first by converting into a local, then copying */
-        double q[3];
-        int ok = 1;
-        V pt = CAR(p);
-        if (IS_VECTOR(pt) ? VEC(pt)->len != 3 : lisp_list_length(pt) != 3) ok = 0;
-        if (!ok) { free(xyz); lisp_type_error(fn, arg, pt, "POINT (x y z)"); }
-        for (int k = 0; k < 3; k++) {
-            V c = IS_VECTOR(pt) ? VEC(pt)->items[k] : CAR(pt);
-            if (!IS_VECTOR(pt)) pt = CDR(pt);
-            if (!lisp_is_real(c)) { free(xyz); lisp_type_error(fn, arg, c, "REAL"); }
-            q[k] = lisp_to_double(c);
-            if (!isfinite(q[k])) { free(xyz); lisp_error("GEOMETRY-ERROR", "%s: %s has a coordinate that is not finite", fn, arg); }
-        }
-        memcpy(xyz + 3 * i, q, sizeof q);
-    }
+    for (V p = list; IS_CONS(p); p = CDR(p), i++) bind_point(fn, arg, CAR(p), xyz + 3 * i);
+    GC_UNPROTECT(1);
     *n = (int)len;
-    return xyz;
+    return bind_scratch_take(box);
+}
+
+const char *bind_path(const char *fn, V v)
+{
+    const char *p = lisp_check_string(fn, "PATH", v);
+    if (!*p) lisp_error("FILE-ERROR", "%s: PATH is empty", fn);
+    return p;
+}
+
+const char *bind_name_text(const char *fn, const char *arg, V v)
+{
+    if (IS_STRING(v)) return STR(v)->data;
+    if (IS_SYMBOL(v) && !NILP(v)) return STR(SYM(v)->name)->data;
+    lisp_type_error(fn, arg, v, "STRING or SYMBOL");
 }
 
 char *bind_name(const char *fn, const char *arg, V v)
 {
-    const char *s;
-    int from_symbol = 0;
-    if (IS_STRING(v)) s = STR(v)->data;
-    else if (IS_SYMBOL(v) && !NILP(v)) { s = STR(SYM(v)->name)->data; from_symbol = 1; }
-    else lisp_type_error(fn, arg, v, "STRING or SYMBOL");
-    char *copy = strdup(s);
+    char *copy = strdup(bind_name_text(fn, arg, v));
     if (!copy) lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
-    if (from_symbol)
+    if (IS_SYMBOL(v))
         for (char *c = copy; *c; c++) *c = (char)tolower((unsigned char)*c);
     return copy;
 }
@@ -97,17 +112,22 @@ int bind_count(const char *fn, const char *arg, V v, int max)
     return (int)n;
 }
 
+int bind_axis_keyword(V v)
+{
+    static const char *const names[3] = { "X", "Y", "Z" };
+    for (int i = 0; i < 3; i++)
+        if (v == lisp_keyword(names[i])) return i;
+    return -1;
+}
+
 int bind_axis(const char *fn, const char *arg, V v, double dir[3])
 {
-    static const char *names[3] = { "X", "Y", "Z" };
     if (IS_SYMBOL(v)) {
-        for (int i = 0; i < 3; i++)
-            if (v == lisp_keyword(names[i])) {
-                dir[0] = dir[1] = dir[2] = 0;
-                dir[i] = 1;
-                return i;
-            }
-        lisp_type_error(fn, arg, v, "axis :X, :Y, :Z or a direction (x y z)");
+        int i = bind_axis_keyword(v);
+        if (i < 0) lisp_type_error(fn, arg, v, "axis :X, :Y, :Z or a direction (x y z)");
+        dir[0] = dir[1] = dir[2] = 0;
+        dir[i] = 1;
+        return i;
     }
     bind_point(fn, arg, v, dir);
     double len = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
