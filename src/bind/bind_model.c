@@ -292,7 +292,7 @@ static void build_model(V form, Model *m, V *given_box, V *muscles_out)
 
 DEFUN("LOAD-MODEL", load_model, 1, 1, "(path)",
       "Read a solid written by SAVE-MODEL: the same vertices, faces, parts, rings, joints,\n"
-      "pose and muscle function names.")
+      "pose and muscle function names. A file that is not such a form is a file-error.")
 {
     const char *path = bind_path("LOAD-MODEL", argv[0]);
     FILE *f = fopen(path, "rb");
@@ -308,9 +308,12 @@ DEFUN("LOAD-MODEL", load_model, 1, 1, "(path)",
     V text = lisp_make_string(b.data ? b.data : "", b.len);
     sb_free(&b);
     GC_PROTECT(text);
-    V form = lisp_funcall1(lisp_intern("READ-FROM-STRING"), text);
-    GC_PROTECT(form);
+    V form = NIL, cond = NIL;
+    GC_PROTECT2(form, cond);
     load_path = path;
+    /* a reader error says "string:LINE:COL": say which file and which builtin instead */
+    if (lisp_funcall_catching(lisp_intern("READ-FROM-STRING"), 1, &text, &form, &cond))
+        bad(STR(lisp_condition_message(cond))->data);
     if (!IS_CONS(form) || CAR(form) != lisp_keyword("DESSIN-MODEL") || !IS_CONS(CDR(form)) ||
         CAR(CDR(form)) != MAKE_FIXNUM(1))
         bad("no (:dessin-model 1 ...) form");
@@ -330,7 +333,7 @@ DEFUN("LOAD-MODEL", load_model, 1, 1, "(path)",
     V r = bind_wrap_solid(&done, STR(name)->data, muscles);
     SolidObj *s = OPAQUE_DATA(r);
     if (s->level_given) memcpy(s->level_given, given, (size_t)done.njoints);
-    GC_UNPROTECT(5);
+    GC_UNPROTECT(6);
     return r;
 }
 

@@ -241,7 +241,10 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
         else lisp_type_error("SUBDIVIDE", "SCHEME", kv[0], "(MEMBER :DOO-SABIN :CATMULL-CLARK)");
     }
     V mf = bind_special("*MAX-FACES*");
-    long long max_faces = IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0 ? (long long)FIXNUM_VAL(mf) : 20000000LL;
+    long long max_faces = 20000000LL;
+    if (IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0) max_faces = (long long)FIXNUM_VAL(mf);
+    else if (mf != UNBOUND && !NILP(mf))   /* as *volume-level* is checked when posing */
+        lisp_error("TYPE-ERROR", "SUBDIVIDE: *MAX-FACES* must be a positive integer");
     /* made before the mesh, which nothing would free if this signalled */
     const char *const *names;
     V box = NIL;

@@ -112,3 +112,21 @@
   (signals file-error
            (load-model (edited-model-file
                         (lambda (form) (setf (first (getf (cddr form) :vertex-parts)) 2))))))
+
+(deftest load-model-of-unreadable-text-names-the-file ()
+  (let ((path (tmp "cut.lisp")))
+    (with-open-file (f path :direction :output :if-exists :supersede)
+      (format f "(:dessin-model 1 :name \"x\" :rest ((0 0 0)"))
+    (signals file-error (load-model path))
+    (let ((msg (message-of (lambda () (load-model path)))))
+      (is (search "LOAD-MODEL" msg))
+      (is (search path msg)))))
+
+(deftest max-faces-must-be-a-positive-integer ()
+  (let ((*max-faces* -1))
+    (signals type-error (subdivide (tube))))
+  (let ((*max-faces* 10))
+    (signals storage-condition (subdivide (tube))))
+  (let ((*max-faces* nil))
+    ;; a hexagonal prism: F + E + V = 8 + 18 + 12
+    (is-equal 38 (solid-face-count (subdivide (tube))))))
