@@ -5,6 +5,7 @@
 
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* ---- sequence access ---------------------------------------------------------------- */
 
@@ -1474,6 +1475,16 @@ DEFUN("PAIRLIS", pairlis, 2, 3, "(keys data &optional alist)",
 
 /* ---- list helpers ------------------------------------------------------------------ */
 
+/* A list of n fresh conses that could not fit in the machine's memory is refused at once,
+ * as an array of that size is, instead of consing until the system gives out. */
+static void check_list_size(const char *fn, size_t n)
+{
+    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    double mem = pages > 0 && page > 0 ? (double)pages * (double)page : 1e12;
+    if ((double)n * sizeof(Cons) > mem)
+        lisp_error("STORAGE-CONDITION", "%s: out of memory making a list of %zu elements", fn, n);
+}
+
 DEFUN("MAKE-LIST", make_list, 1, -1, "(size &key initial-element)",
       "A fresh list of SIZE elements, each INITIAL-ELEMENT (NIL).")
 {
@@ -1482,6 +1493,7 @@ DEFUN("MAKE-LIST", make_list, 1, -1, "(size &key initial-element)",
     lisp_parse_keys("MAKE-LIST", argc, argv, 1, kk, k);
     if (!IS_FIXNUM(argv[0]) || FIXNUM_VAL(argv[0]) < 0)
         lisp_type_error("MAKE-LIST", "SIZE", argv[0], "(INTEGER 0)");
+    check_list_size("MAKE-LIST", (size_t)FIXNUM_VAL(argv[0]));
     V init = k[0] == UNBOUND ? NIL : k[0], l = NIL;
     GC_PROTECT(l);
     for (intptr_t i = 0; i < FIXNUM_VAL(argv[0]); i++) l = lisp_cons(init, l);
@@ -1705,6 +1717,7 @@ DEFUN("MAKE-SEQUENCE", make_sequence, 2, -1, "(type size &key initial-element)",
     const char *tn = IS_SYMBOL(type) ? STR(SYM(type)->name)->data : "";
     V init = k[0];
     if (!strcmp(tn, "LIST")) {
+        check_list_size("MAKE-SEQUENCE", n);
         V l = NIL;
         GC_PROTECT(l);
         for (size_t i = 0; i < n; i++) l = lisp_cons(init == UNBOUND ? NIL : init, l);
