@@ -386,6 +386,25 @@ long long subdivide_face_count(const Mesh *in, const Topology *t, int levels, in
     return count_levels(in, t, levels, scheme, cap, LLONG_MAX / 32, &f) ? -1 : f;
 }
 
+/* A vertex of valence 2 (the ring of a null solid alone, a pillow read from a file) gives a
+ * two-sided V-face. It bounds nothing: without it its two neighbours share the edge it
+ * stood on, so the mesh stays a closed oriented manifold with the same Euler
+ * characteristic (one edge and one face fewer), and every face has 3 corners or more. */
+static int drop_two_sided_faces(Mesh *m)
+{
+    int nf = 0, used = 0, before = m->nf;
+    for (int f = 0; f < m->nf; f++) {
+        int s = m->fstart[f], d = m->fstart[f + 1] - s;
+        if (d < 3) continue;
+        memmove(m->fv + used, m->fv + s, sizeof(int) * (size_t)d);
+        m->fstart[nf++] = used;
+        used += d;
+    }
+    m->fstart[nf] = used;
+    m->nf = nf;
+    return nf != before;
+}
+
 int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, Mesh *out)
 {
     static const char *who = "mesh_subdivide";
@@ -443,7 +462,11 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
         if (rc) return rc;
         cur = next;
         owned = 1;
-        if (!last && scheme == SUBDIV_CATMULL_CLARK) {
+        /* dropped at every level, so that two steps give what one step twice gives; the
+         * tables carried over no longer fit then and are built anew */
+        int dropped = scheme == SUBDIV_DOO_SABIN && drop_two_sided_faces(&cur);
+        if (!last && (scheme == SUBDIV_CATMULL_CLARK || dropped)) {
+            topology_free(&tn);
             rc = topology_build_for(&cur, &tn, who);
             if (rc) { mesh_free(&cur); return rc; }
         }

@@ -495,6 +495,35 @@ static void threads_agree(void)
     mesh_free(&tor);
 }
 
+/* Two hexagons back to back (a joint solid alone): every vertex has valence 2, whose
+ * Doo-Sabin V-faces would have two sides. They are left out, at every level. */
+static void two_sided_faces(void)
+{
+    Builder b = {0};
+    for (int i = 0; i < 6; i++) sb_vertex(&b, cos(SHAPE_PI * i / 3), sin(SHAPE_PI * i / 3), 0);
+    const int up[6] = {0, 1, 2, 3, 4, 5}, down[6] = {5, 4, 3, 2, 1, 0};
+    sb_face(&b, 6, up);
+    sb_face(&b, 6, down);
+    Mesh m = sb_done(&b), one, two, again;
+    CHECK_INT("pillow: one level", GEOM_OK, mesh_subdivide(&m, 1, SUBDIV_DOO_SABIN, 1000000, &one));
+    CHECK_INT("pillow: 2 F-faces and 6 E-faces, no two-sided V-faces", 8, one.nf);
+    int small = 0;
+    for (int f = 0; f < one.nf; f++) small += MESH_DEGREE(&one, f) < 3;
+    CHECK_INT("pillow: every face has 3 corners or more", 0, small);
+    Topology t;
+    CHECK_INT("pillow: the result is a closed manifold", GEOM_OK, topology_build_for(&one, &t, "test"));
+    CHECK_INT("pillow: Euler characteristic 2", 2, one.nv - t.ne + one.nf);
+    topology_free(&t);
+    CHECK_INT("pillow: two levels at once", GEOM_OK, mesh_subdivide(&m, 2, SUBDIV_DOO_SABIN, 1000000, &two));
+    CHECK_INT("pillow: one level twice", GEOM_OK, mesh_subdivide(&one, 1, SUBDIV_DOO_SABIN, 1000000, &again));
+    CHECK("pillow: two levels at once are one level twice",
+          two.nf == again.nf && two.nv == again.nv && two.fstart[two.nf] == again.fstart[again.nf]);
+    mesh_free(&m);
+    mesh_free(&one);
+    mesh_free(&two);
+    mesh_free(&again);
+}
+
 int main(void)
 {
     weights();
@@ -520,6 +549,7 @@ int main(void)
     guard_and_refusals();
     peak_memory();
     threads_agree();
+    two_sided_faces();
     volume_limit("cube", shape_cube(0));
     volume_limit("trunk", shape_trunk(22, 7));
     return check_status();
