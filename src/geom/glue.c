@@ -2,6 +2,7 @@
  * the trunk side's loop, the band of quads, parts, rings and joints carried over and wired),
  * and connection: merging a disk of faces into one named connection face. */
 #include "geom/glue.h"
+#include "geom/measure.h"
 #include "geom/topology.h"
 #include "geom/vec3.h"
 
@@ -545,16 +546,7 @@ nomem:
 /* The Newell normal (not normalised) of face f at rest. */
 static void face_normal_rest(const Model *m, int f, double nrm[3])
 {
-    const double *x = rest_of(m);
-    const int *fv = MESH_FACE(&m->mesh, f);
-    int n = MESH_DEGREE(&m->mesh, f);
-    nrm[0] = nrm[1] = nrm[2] = 0;
-    for (int i = 0; i < n; i++) {
-        const double *p = x + 3 * fv[i], *q = x + 3 * fv[(i + 1) % n];
-        nrm[0] += (p[1] - q[1]) * (p[2] + q[2]);
-        nrm[1] += (p[2] - q[2]) * (p[0] + q[0]);
-        nrm[2] += (p[0] - q[0]) * (p[1] + q[1]);
-    }
+    polygon_newell(rest_of(m), MESH_FACE(&m->mesh, f), MESH_DEGREE(&m->mesh, f), 1, nrm);
 }
 
 /* A null solid's two faces are one plate seen from both sides, so either may be the one

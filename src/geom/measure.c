@@ -20,6 +20,20 @@ void face_centroid(const Mesh *m, int f, double c[3])
     v3_scale(c, c, 1.0 / d);
 }
 
+void polygon_newell(const double *xyz, const int *corner, int n, double scale, double nrm[3])
+{
+    nrm[0] = nrm[1] = nrm[2] = 0;
+    for (int i = 0; i < n; i++) {
+        const double *p = xyz + 3 * (corner ? corner[i] : i);
+        const double *q = xyz + 3 * (corner ? corner[(i + 1) % n] : (i + 1) % n);
+        double a[3] = {p[0] * scale, p[1] * scale, p[2] * scale};
+        double b[3] = {q[0] * scale, q[1] * scale, q[2] * scale};
+        nrm[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        nrm[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        nrm[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+}
+
 double mesh_volume(const Mesh *m)
 {
     double vol = 0;

@@ -9,6 +9,13 @@
 /* Face f's centroid: the mean of its vertices. */
 void face_centroid(const Mesh *m, int f, double c[3]);
 
+/* The Newell normal of the polygon of n corners xyz + 3 * corner[i] (xyz + 3 * i when corner
+ * is NULL), every coordinate first multiplied by scale: twice the vector area, not
+ * normalised. The one face normal of the kernel -- plates, glued faces, the rasterizer's
+ * shading. A scale bringing coordinates near 1 keeps the products from overflowing or
+ * underflowing; 1 leaves them exact. */
+void polygon_newell(const double *xyz, const int *corner, int n, double scale, double nrm[3]);
+
 /* Signed volume, face by face from each face's centroid c:
  *   sum over faces, over edges (v_i, v_i+1) of det(c, v_i, v_i+1) / 6.
  * Positive for a closed mesh whose faces run counter-clockwise seen from outside; exact for

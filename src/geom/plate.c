@@ -2,6 +2,7 @@
  * the Newell normal, resampling to another point count, and the rigid transforms (rotation
  * matrices, plate and solid translate/scale/rotate). */
 #include "geom/plate.h"
+#include "geom/measure.h"
 #include "geom/vec3.h"
 
 #include <math.h>
@@ -16,17 +17,6 @@
 /* Lengths this close (relatively) are equal when resampling, so that the edges of a regular
  * polygon tie exactly and the tie rule, not rounding, picks the edge. */
 #define LENGTH_TIE 1e-9
-
-void points_newell(const double *xyz, int n, double nrm[3])
-{
-    nrm[0] = nrm[1] = nrm[2] = 0;
-    for (int i = 0; i < n; i++) {
-        const double *a = P(xyz, i), *b = P(xyz, (i + 1) % n);
-        nrm[0] += (a[1] - b[1]) * (a[2] + b[2]);
-        nrm[1] += (a[2] - b[2]) * (a[0] + b[0]);
-        nrm[2] += (a[0] - b[0]) * (a[1] + b[1]);
-    }
-}
 
 double points_perimeter(const double *xyz, int n)
 {
@@ -115,7 +105,7 @@ static int check_points(const char *fn, const double *xyz, int n)
     }
     if (off <= PLATE_EPS * alen) return geom_fail(GEOM_EINVAL, "%s: all %d points are collinear", fn, n);
     double nrm[3];
-    points_newell(xyz, n, nrm);
+    polygon_newell(xyz, NULL, n, 1, nrm);
     if (v3_len(nrm) <= PLATE_EPS * diag * diag)
         return geom_fail(GEOM_EINVAL, "%s: the points enclose no area (their Newell normal is zero)", fn);
     return GEOM_OK;
@@ -227,7 +217,7 @@ void plate_normal(const Plate *p, double nrm[3])
      * direction from a copy brought near unit size */
     int k = safe_exponent(max_abs_coord(p->xyz, p->n));
     double *q = k ? scaled_copy(p->xyz, p->n, k) : NULL;
-    points_newell(q ? q : p->xyz, p->n, nrm);
+    polygon_newell(q ? q : p->xyz, NULL, p->n, 1, nrm);
     free(q);
     v3_normalize(nrm);
 }

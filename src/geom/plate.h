@@ -43,8 +43,6 @@ void plate_basis(const double normal[3], double u[3], double v[3]);
 void plate_free(Plate *p);
 int  plate_copy(const Plate *src, Plate *dst);
 
-/* The Newell normal of a ring of points: twice the vector area, not normalised. */
-void points_newell(const double *xyz, int n, double normal[3]);
 /* The plate's unit Newell normal. */
 void plate_normal(const Plate *p, double normal[3]);
 /* The plate's size: its number of points (plates of equal size skin by quads). */

@@ -4,6 +4,7 @@
  * lines, then a box filter down to pixels. The image is made in bands of rows, so memory
  * stays bounded at any size, and each band goes straight to the file. */
 #include "geom/raster.h"
+#include "geom/measure.h"
 #include "geom/png.h"
 #include "geom/vec3.h"
 
@@ -136,14 +137,9 @@ static void compute_normals(Scene *s)
     for (int f = 0; f < m->nf; f++) {
         const int *fv = MESH_FACE(m, f);
         int n = MESH_DEGREE(m, f);
-        double nx = 0, ny = 0, nz = 0;
-        for (int i = 0, j = n - 1; i < n; j = i++) {
-            const double *pb = m->xyz + 3 * fv[i], *pa = m->xyz + 3 * fv[j];
-            double a[3] = {pa[0] * sc, pa[1] * sc, pa[2] * sc}, b[3] = {pb[0] * sc, pb[1] * sc, pb[2] * sc};
-            nx += (a[1] - b[1]) * (a[2] + b[2]);
-            ny += (a[2] - b[2]) * (a[0] + b[0]);
-            nz += (a[0] - b[0]) * (a[1] + b[1]);
-        }
+        double nrm[3];
+        polygon_newell(m->xyz, fv, n, sc, nrm);
+        double nx = nrm[0], ny = nrm[1], nz = nrm[2];
         double l = sqrt(nx * nx + ny * ny + nz * nz);
         float *fn = s->FN + 3 * f;
         if (l > 0) { fn[0] = (float)(nx / l); fn[1] = (float)(ny / l); fn[2] = (float)(nz / l); }
@@ -279,13 +275,9 @@ static int tri_push(TriList *l, int a, int b, int c)
  * holes and spill over its neighbours. Faces too degenerate to clip fall back to the fan. */
 static int ear_clip(const Mesh *m, const int *fv, int n, double sc, TriList *out)
 {
-    double nx = 0, ny = 0, nz = 0;
-    for (int i = 0, j = n - 1; i < n; j = i++) {
-        const double *a = m->xyz + 3 * fv[j], *b = m->xyz + 3 * fv[i];
-        nx += (a[1] - b[1]) * (a[2] + b[2]) * sc * sc;
-        ny += (a[2] - b[2]) * (a[0] + b[0]) * sc * sc;
-        nz += (a[0] - b[0]) * (a[1] + b[1]) * sc * sc;
-    }
+    double nrm[3];
+    polygon_newell(m->xyz, fv, n, sc, nrm);
+    double nx = nrm[0], ny = nrm[1], nz = nrm[2];
     int d = fabs(nx) >= fabs(ny) && fabs(nx) >= fabs(nz) ? 0 : fabs(ny) >= fabs(nz) ? 1 : 2;
     int ua = (d + 1) % 3, va = (d + 2) % 3;
     double sg = (d == 0 ? nx : d == 1 ? ny : nz) >= 0 ? 1 : -1;

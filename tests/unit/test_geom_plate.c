@@ -1,6 +1,7 @@
 /* Plates: construction, the in-plane basis, Newell normals, centroids, resampling, rejection
  * of degenerate rings, and the rigid transforms. */
 #include "check.h"
+#include "geom/measure.h"
 #include "geom/plate.h"
 #include "shapes.h"
 #include <stdlib.h>
@@ -25,7 +26,7 @@ int main(void)
     plate_normal(&h, n);
     CHECK_NEAR("hexagon normal z", 1, n[2], 1e-15);
     CHECK_NEAR("hexagon normal x", 0, n[0], 1e-15);
-    points_newell(h.xyz, 6, n);
+    polygon_newell(h.xyz, NULL, 6, 1, n);
     CHECK_NEAR("hexagon Newell = twice area", 3 * SQ3, n[2], 1e-14);
     CHECK_NEAR("hexagon perimeter", 6, points_perimeter(h.xyz, 6), 1e-14);
     CHECK_INT("hexagon not control", 0, h.control);

@@ -85,7 +85,6 @@ int main(void)
     CHECK_INT("end face", 7, m.named[1].face);
     /* the start cap faces -z: its loop runs clockwise seen from +z */
     double nrm[3];
-    points_newell(m.mesh.xyz, 0, nrm);
     {
         Plate cap;
         double pts[18];
