@@ -65,14 +65,7 @@ DEFUN("PLATE-POINTS", plate_points, 1, 1, "(plate)",
       "Return the list of PLATE's points (x y z), in order.")
 {
     const Plate *p = bind_plate_arg("PLATE-POINTS", "PLATE", argv[0]);
-    V list = NIL, pt = NIL;
-    GC_PROTECT2(list, pt);
-    for (int i = p->n - 1; i >= 0; i--) {
-        pt = bind_make_point(p->xyz + 3 * i);
-        list = lisp_cons(pt, list);
-    }
-    GC_UNPROTECT(2);
-    return list;
+    return bind_point_list(p->xyz, p->n);
 }
 
 DEFUN("PLATE-CENTER", plate_center, 1, 1, "(plate)", "Return PLATE's centroid (x y z).")

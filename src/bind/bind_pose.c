@@ -154,6 +154,22 @@ static void check_angle(const char *fn, SolidObj *s, int j, int axis, double deg
     angles[3 * j + axis] = deg;
 }
 
+/* Sets one joint angle from (solid joint axis degrees) in argv and reposes: the work of
+ * ROTATE-JOINT and of (setf joint-angle). */
+static void set_joint_angle(const char *fn, V *argv, int lbs)
+{
+    SolidObj *s = bind_solid_arg(fn, "SOLID", argv[0]);
+    int j = bind_joint_arg(fn, s, argv[1]);
+    int axis = axis_arg(fn, argv[2]);
+    double deg = bind_real(fn, "DEGREES", argv[3]);
+    V box = current_angles(fn, s);
+    GC_PROTECT(box);
+    double *angles = bind_scratch_ptr(box);
+    check_angle(fn, s, j, axis, deg, angles);
+    repose(fn, s, angles, lbs);
+    GC_UNPROTECT(1);
+}
+
 DEFUN("ROTATE-JOINT", rotate_joint, 4, -1, "(solid joint axis degrees &key (method :plates))",
       "Set JOINT's angle about AXIS (:x :y :z of the joint frame, which moves with the parent\n"
       "part) to DEGREES from the rest pose, and repose SOLID from its rest positions, joints\n"
@@ -165,17 +181,7 @@ DEFUN("ROTATE-JOINT", rotate_joint, 4, -1, "(solid joint axis degrees &key (meth
     static const char *const keys[] = { "METHOD", NULL };
     V kv[1];
     lisp_parse_keys("ROTATE-JOINT", argc, argv, 4, keys, kv);
-    SolidObj *s = bind_solid_arg("ROTATE-JOINT", "SOLID", argv[0]);
-    int j = bind_joint_arg("ROTATE-JOINT", s, argv[1]);
-    int axis = axis_arg("ROTATE-JOINT", argv[2]);
-    double deg = bind_real("ROTATE-JOINT", "DEGREES", argv[3]);
-    int lbs = method_arg("ROTATE-JOINT", kv[0]);
-    V box = current_angles("ROTATE-JOINT", s);
-    GC_PROTECT(box);
-    double *angles = bind_scratch_ptr(box);
-    check_angle("ROTATE-JOINT", s, j, axis, deg, angles);
-    repose("ROTATE-JOINT", s, angles, lbs);
-    GC_UNPROTECT(1);
+    set_joint_angle("ROTATE-JOINT", argv, method_arg("ROTATE-JOINT", kv[0]));
     return argv[0];
 }
 
@@ -217,20 +223,11 @@ DEFUN("JOINT-ANGLE", joint_angle, 3, 3, "(solid joint axis)",
     return lisp_make_double(a);
 }
 
-DEFUN("%SET-JOINT-ANGLE", set_joint_angle, 4, 4, "(solid joint axis degrees)",
+DEFUN("%SET-JOINT-ANGLE", setf_joint_angle, 4, 4, "(solid joint axis degrees)",
       "The setf expander of JOINT-ANGLE: (setf (joint-angle S J AXIS) DEG) is\n"
       "(rotate-joint S J AXIS DEG) by the plate method, and returns DEG.")
 {
-    SolidObj *s = bind_solid_arg("(SETF JOINT-ANGLE)", "SOLID", argv[0]);
-    int j = bind_joint_arg("(SETF JOINT-ANGLE)", s, argv[1]);
-    int axis = axis_arg("(SETF JOINT-ANGLE)", argv[2]);
-    double deg = bind_real("(SETF JOINT-ANGLE)", "DEGREES", argv[3]);
-    V box = current_angles("(SETF JOINT-ANGLE)", s);
-    GC_PROTECT(box);
-    double *angles = bind_scratch_ptr(box);
-    check_angle("(SETF JOINT-ANGLE)", s, j, axis, deg, angles);
-    repose("(SETF JOINT-ANGLE)", s, angles, 0);
-    GC_UNPROTECT(1);
+    set_joint_angle("(SETF JOINT-ANGLE)", argv, 0);
     return argv[3];
 }
 
@@ -327,7 +324,7 @@ void init_bind_pose(void)
     REGISTER(rotate_joint);
     REGISTER(pose);
     REGISTER(joint_angle);
-    REGISTER(set_joint_angle);
+    REGISTER(setf_joint_angle);
     REGISTER(reset_pose);
     REGISTER(joint_region_volume_);
     REGISTER(move_vertex);

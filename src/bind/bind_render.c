@@ -117,6 +117,18 @@ static V parse_options(const char *fn, const SolidObj *s, V *kv, RenderOptions *
     return box;
 }
 
+/* What the three builtins share: the solid argv[0] in *s and, from the keywords from
+ * argv[start] (only those in TAKES), the options in o. Returns the scratch object holding
+ * the part colours, or NIL: the caller roots it while o is used. */
+static V picture_args(const char *fn, int argc, V *argv, int start, const int *takes, int ntakes,
+                      const SolidObj **s, RenderOptions *o)
+{
+    V kv[K_NKEYS];
+    parse_keys(fn, argc, argv, start, takes, ntakes, kv);
+    *s = bind_solid_arg(fn, "SOLID", argv[0]);
+    return parse_options(fn, *s, kv, o);
+}
+
 DEFUN("RENDER", render, 2, -1,
       "(solid path &key width height view azimuth elevation distance fov shading color\n"
       " background wireframe overlay samples)",
@@ -130,12 +142,10 @@ DEFUN("RENDER", render, 2, -1,
       "solid's edges over the surface (hidden ones dimmed); WIREFRAME draws SOLID's own.\n"
       "Default 800 x 800. The same input gives the same bytes. Returns PATH.")
 {
-    V kv[K_NKEYS];
-    parse_keys("RENDER", argc, argv, 2, TAKES(render_takes), kv);
-    const SolidObj *s = bind_solid_arg("RENDER", "SOLID", argv[0]);
     const char *path = bind_path("RENDER", argv[1]);
+    const SolidObj *s;
     RenderOptions o;
-    V box = parse_options("RENDER", s, kv, &o);
+    V box = picture_args("RENDER", argc, argv, 2, TAKES(render_takes), &s, &o);
     GC_PROTECT(box);
     BIND_CHECK("RENDER", render_file(&s->m.mesh, &o, path));
     GC_UNPROTECT(1);
@@ -149,12 +159,10 @@ DEFUN("PICK", pick, 3, -1,
       "options (and OVERLAY, which RENDER frames with SOLID), among the vertices not hidden by\n"
       "the surface; NIL when none is visible.")
 {
-    V kv[K_NKEYS];
-    parse_keys("PICK", argc, argv, 3, TAKES(pick_takes), kv);
-    const SolidObj *s = bind_solid_arg("PICK", "SOLID", argv[0]);
     double x = bind_real("PICK", "X", argv[1]), y = bind_real("PICK", "Y", argv[2]);
+    const SolidObj *s;
     RenderOptions o;
-    V box = parse_options("PICK", s, kv, &o);
+    V box = picture_args("PICK", argc, argv, 3, TAKES(pick_takes), &s, &o);
     GC_PROTECT(box);
     int v;
     BIND_CHECK("PICK", render_pick(&s->m.mesh, &o, x, y, &v));
@@ -169,12 +177,10 @@ DEFUN("WRITE-SVG", write_svg, 2, -1,
       "HIDDEN is true (else left out).\n"
       "The file is written atomically. Returns PATH.")
 {
-    V kv[K_NKEYS];
-    parse_keys("WRITE-SVG", argc, argv, 2, TAKES(svg_takes), kv);
-    const SolidObj *s = bind_solid_arg("WRITE-SVG", "SOLID", argv[0]);
     const char *path = bind_path("WRITE-SVG", argv[1]);
+    const SolidObj *s;
     RenderOptions o;
-    V box = parse_options("WRITE-SVG", s, kv, &o);
+    V box = picture_args("WRITE-SVG", argc, argv, 2, TAKES(svg_takes), &s, &o);
     GC_PROTECT(box);
     BIND_CHECK("WRITE-SVG", svg_write(&s->m.mesh, &o, path));
     GC_UNPROTECT(1);

@@ -362,14 +362,7 @@ DEFUN("SOLID-VERTICES", solid_vertices, 1, 1, "(solid)",
       "Return SOLID's posed vertices as a list of points (x y z), in vertex-index order.")
 {
     const Mesh *m = &solid_of("SOLID-VERTICES", argv[0])->m.mesh;
-    V list = NIL, pt = NIL;
-    GC_PROTECT2(list, pt);
-    for (int i = m->nv - 1; i >= 0; i--) {
-        pt = bind_make_point(m->xyz + 3 * i);
-        list = lisp_cons(pt, list);
-    }
-    GC_UNPROTECT(2);
-    return list;
+    return bind_point_list(m->xyz, m->nv);
 }
 
 DEFUN("SOLID-FACES", solid_faces, 1, 1, "(solid)",

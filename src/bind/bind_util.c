@@ -64,6 +64,18 @@ V bind_make_point(const double p[3])
     return r;
 }
 
+V bind_point_list(const double *xyz, int n)
+{
+    V list = NIL, pt = NIL;
+    GC_PROTECT2(list, pt);
+    for (int i = n - 1; i >= 0; i--) {
+        pt = bind_make_point(xyz + 3 * i);
+        list = lisp_cons(pt, list);
+    }
+    GC_UNPROTECT(2);
+    return list;
+}
+
 double *bind_points(const char *fn, const char *arg, V list, int *n)
 {
     intptr_t len = lisp_list_length(list);
