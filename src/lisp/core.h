@@ -65,6 +65,7 @@ extern volatile int lisp_interrupted;
 void lisp_check_interrupt(void);
 
 /* GC internals */
+size_t lisp_memory_limit(void);   /* bytes of physical memory: larger requests are refused */
 extern int gc_inhibit;
 void gc_mark_frames(void);
 void eval_mark_roots(void);

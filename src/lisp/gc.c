@@ -4,6 +4,7 @@
 #include "core.h"
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #define CLASS_STEP 8
 #define MAX_SMALL 256
@@ -119,11 +120,25 @@ V lisp_cons(V car, V cdr)
     return (V)c;
 }
 
+/* The machine's memory: a request beyond it is refused at once as a storage-condition,
+ * before malloc (which may grant it lazily and let the system kill the process later). */
+size_t lisp_memory_limit(void)
+{
+    static size_t limit;
+    if (!limit) {
+        long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+        limit = pages > 0 && page > 0 && (size_t)pages <= SIZE_MAX / (size_t)page
+                    ? (size_t)pages * (size_t)page : (size_t)1 << 40;
+    }
+    return limit;
+}
+
 /* Raw memory only counts toward the next collection, which happens at the next object
  * allocation: callers fill the data of objects they are still building and need not root
  * them across this call. */
 void *lisp_alloc_raw(size_t bytes)
 {
+    if (bytes > lisp_memory_limit()) out_of_memory();
     bytes_since_gc += bytes;
     void *p = malloc(bytes ? bytes : 1);
     if (!p) out_of_memory();

@@ -5,7 +5,6 @@
 
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 /* ---- sequence access ---------------------------------------------------------------- */
 
@@ -53,7 +52,7 @@ static void vset(const char *fn, V s, size_t i, V x)
 static V make_like(V s, size_t n)
 {
     if (IS_STRING(s)) {
-        char *blank = malloc(n + 1);
+        char *blank = n < lisp_memory_limit() ? malloc(n + 1) : NULL;
         if (!blank) lisp_error("STORAGE-CONDITION", "out of memory");
         memset(blank, ' ', n);
         V r = lisp_make_string(blank, n);
@@ -1479,9 +1478,7 @@ DEFUN("PAIRLIS", pairlis, 2, 3, "(keys data &optional alist)",
  * as an array of that size is, instead of consing until the system gives out. */
 static void check_list_size(const char *fn, size_t n)
 {
-    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-    double mem = pages > 0 && page > 0 ? (double)pages * (double)page : 1e12;
-    if ((double)n * sizeof(Cons) > mem)
+    if (n > lisp_memory_limit() / sizeof(Cons))
         lisp_error("STORAGE-CONDITION", "%s: out of memory making a list of %zu elements", fn, n);
 }
 

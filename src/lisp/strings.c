@@ -178,7 +178,7 @@ DEFUN("STRING-RIGHT-TRIM", string_right_trim, 2, 2, "(character-bag string)",
 /* A new string of n copies of byte c. */
 static V filled_string(size_t n, int c)
 {
-    char *tmp = malloc(n + 1);
+    char *tmp = n < lisp_memory_limit() ? malloc(n + 1) : NULL;
     if (!tmp) lisp_error("STORAGE-CONDITION", "out of memory making a string of %zu characters", n);
     memset(tmp, c, n);
     V r = lisp_make_string(tmp, n);

@@ -67,6 +67,9 @@ V lisp_make_cstring(const char *s) { return lisp_make_string(s, strlen(s)); }
 
 V lisp_make_vector(size_t len, V fill)
 {
+    /* len * sizeof(V) must not wrap around to a small allocation */
+    if (len > lisp_memory_limit() / sizeof(V))
+        lisp_error("STORAGE-CONDITION", "out of memory making a vector of %zu elements", len);
     GC_PROTECT(fill);
     V *items = lisp_alloc_raw((len ? len : 1) * sizeof(V));
     for (size_t i = 0; i < len; i++) items[i] = fill;
