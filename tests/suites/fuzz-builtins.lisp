@@ -425,6 +425,12 @@ program-error); a solid or plate that comes back must be whole."
   (is-equal 0 (rem most-negative-fixnum -1))
   (signals storage-condition (make-list most-positive-fixnum))
   (signals storage-condition (make-sequence 'list most-positive-fixnum))
+  ;; 2^61 + 1 elements of 8 bytes wrap around to an allocation of 8 bytes
+  (signals storage-condition (make-array 2305843009213693953))
+  (signals storage-condition (make-sequence 'vector 2305843009213693953))
+  (signals storage-condition (make-array most-positive-fixnum))
+  (signals storage-condition (make-string most-positive-fixnum))
+  (is-equal 100000 (length (make-array 100000)))
   (is-equal 3 (length (make-list 3))))
 
 (deftest the-process-survives ()
