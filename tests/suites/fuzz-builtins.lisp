@@ -433,6 +433,77 @@ program-error); a solid or plate that comes back must be whole."
   (is-equal 100000 (length (make-array 100000)))
   (is-equal 3 (length (make-list 3))))
 
+;;; ---- saved models mutated token by token ----
+
+(defun tokens-of (text)
+  "The start and end of every token of TEXT (runs of characters other than blanks and parens)."
+  (let ((spans nil) (start nil))
+    (dotimes (i (length text))
+      (let ((c (char text i)))
+        (if (member c '(#\Space #\Newline #\( #\)))
+            (when start (push (cons start i) spans) (setq start nil))
+            (unless start (setq start i)))))
+    (when start (push (cons start (length text)) spans))
+    (coerce (reverse spans) 'vector)))
+
+(defparameter *odd-tokens*
+  '("-1" "0" "1" "5" "99999" "4611686018427387903" "-4611686018427387904" "1d300" "-0.0" "1/3"
+    "nil" "t" ":bogus" ":x" "\"x\"" "\"\"" "()" "(1 2)" "#(1)" ":name" ":joints" ":rings"))
+
+(defun mutate-model-text (text spans)
+  (let ((out text))
+    ;; mutate from the end so that earlier spans stay valid
+    (dolist (k (sort (loop repeat (if (= 0 (rnd 3)) 3 1) collect (rnd (length spans))) #'>))
+      (let* ((span (aref spans k)) (s (car span)) (e (cdr span)))
+        (setq out (concatenate 'string (subseq out 0 s)
+                               (case (rnd 4)
+                                 (0 "")
+                                 (1 (concatenate 'string (subseq out s e) " " (subseq out s e)))
+                                 (t (pick-one *odd-tokens*)))
+                               (subseq out e)))))
+    out))
+
+(deftest mutated-model-files ()
+  (let* ((good (tmp "mut-good.model")) (bad (tmp "mut.model"))
+         (limb (make-limb :limits '((:x -90 90)) :coefficient 0.5)))
+    (push good *files*) (push bad *files*)
+    (rotate-joint limb "elbow" :x 30)
+    (save-model limb good)
+    (let* ((text (with-open-file (s good)
+                   (let ((lines nil))
+                     (loop for line = (read-line s nil) while line do (push line lines))
+                     (format nil "~{~a~%~}" (reverse lines)))))
+           (spans (tokens-of text))
+           (loaded 0) (refused 0) (other 0) (broken 0) (later 0))
+      (is (> (length spans) 300))
+      (dotimes (k 300)
+        (with-open-file (s bad :direction :output :if-exists :supersede)
+          (write-string (mutate-model-text text spans) s))
+        (let ((m (handler-case (load-model bad)
+                   (file-error () (incf refused) nil)
+                   (error (c) (incf other)
+                     (when (< other 4) (format t "load-model: not a file-error: ~a~%" c))
+                     nil))))
+          (when m
+            (incf loaded)
+            (unless (solid-whole-p m) (incf broken))
+            ;; what loaded must pose, subdivide, measure and draw, or say why not
+            (dolist (thunk (list (lambda () (dolist (j (solid-joints m)) (rotate-joint m j :x 45)))
+                                 (lambda () (reset-pose m))
+                                 (lambda () (subdivide m 1))
+                                 (lambda () (solid-volume m))
+                                 (lambda () (joint-region-volume m "elbow"))
+                                 (lambda () (write-svg m (tmp "mut.svg")))
+                                 (lambda () (render m (tmp "mut.png") :width 8 :height 8))))
+              (handler-case (funcall thunk) (error () (incf later))))
+            (unless (solid-whole-p m) (incf broken)))))
+      (push (tmp "mut.svg") *files*) (push (tmp "mut.png") *files*)
+      (format t "mutated models: ~d loaded, ~d refused, ~d later errors~%" loaded refused later)
+      (is (> refused 100))
+      (is (> loaded 20))
+      (is-equal 0 other)
+      (is-equal 0 broken))))
+
 (deftest the-process-survives ()
   ;; everything above ran in this process; a fresh limb still measures as it did at the start
   (is-equal *rest-volume* (solid-volume (make-limb)))
