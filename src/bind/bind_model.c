@@ -6,6 +6,7 @@
 #include "geom/atomic.h"
 #include "geom/topology.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -187,19 +188,13 @@ static void build_model(V form, Model *m, V *given_box, V *muscles_out)
     int nn = (int)get_len(named, "NAMED"), nj = (int)get_len(joints, "JOINTS");
     size_t corners = 0;
     for (V f = faces; IS_CONS(f); f = CDR(f)) corners += (size_t)get_len(CAR(f), "FACES");
-    m->mesh.nv = nv;
-    m->mesh.nf = nf;
-    m->mesh.xyz = malloc(sizeof(double) * 3 * (size_t)(nv ? nv : 1));
-    m->rest = malloc(sizeof(double) * 3 * (size_t)(nv ? nv : 1));
-    m->mesh.vpart = malloc(sizeof(int) * (size_t)(nv ? nv : 1));
-    m->mesh.fstart = malloc(sizeof(int) * (size_t)(nf + 1));
-    m->mesh.fv = malloc(sizeof(int) * (corners ? corners : 1));
+    if (corners > INT_MAX) bad("FACES");
+    int rc = model_alloc(m, nv, nf, (int)corners);
     m->parts = calloc((size_t)(np ? np : 1), sizeof(Part));
     m->rings = calloc((size_t)(nr ? nr : 1), sizeof(Ring));
     m->named = calloc((size_t)(nn ? nn : 1), sizeof(NamedFace));
     m->joints = calloc((size_t)(nj ? nj : 1), sizeof(Joint));
-    if (!m->mesh.xyz || !m->rest || !m->mesh.vpart || !m->mesh.fstart || !m->mesh.fv ||
-        !m->parts || !m->rings || !m->named || !m->joints)
+    if (rc || !m->parts || !m->rings || !m->named || !m->joints)
         lisp_error("STORAGE-CONDITION", "LOAD-MODEL: out of memory");
     *given_box = bind_scratch((size_t)nj, "LOAD-MODEL");
     unsigned char *given = bind_scratch_ptr(*given_box);

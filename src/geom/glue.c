@@ -46,18 +46,11 @@ int null_solid(const Plate *p, const JointSpec *spec, Model *out)
     if (spec->volume_level < 0) return geom_fail(GEOM_EINVAL, "null-solid: VOLUME-LEVEL must be >= 0");
     int n = p->n;
     Model m = {0};
-    m.mesh.nv = n;
-    m.mesh.nf = 2;
-    m.mesh.xyz = malloc(sizeof(double) * 3 * (size_t)n);
-    m.rest = malloc(sizeof(double) * 3 * (size_t)n);
-    m.mesh.vpart = malloc(sizeof(int) * (size_t)n);
-    m.mesh.fstart = malloc(sizeof(int) * 3);
-    m.mesh.fv = malloc(sizeof(int) * 2 * (size_t)n);
+    if (model_alloc(&m, n, 2, 2 * n)) goto nomem;
     m.rings = calloc(1, sizeof(Ring));
     m.named = calloc(2, sizeof(NamedFace));
     m.joints = calloc(1, sizeof(Joint));
-    if (!m.mesh.xyz || !m.rest || !m.mesh.vpart || !m.mesh.fstart || !m.mesh.fv || !m.rings || !m.named || !m.joints)
-        goto nomem;
+    if (!m.rings || !m.named || !m.joints) goto nomem;
     m.nrings = 1;
     m.nnamed = 2;
     m.njoints = 1;
@@ -392,14 +385,7 @@ static int glue_pair(const Model *a0, int fa0, const Model *b, int fb, Model *ou
     /* mesh */
     int nf = ma->nf - 1 + mb->nf - 1 + n;
     int nfv = ma->fstart[ma->nf] - n + mb->fstart[mb->nf] - n + 4 * n;
-    r.mesh.nv = nv;
-    r.mesh.nf = nf;
-    r.mesh.xyz = malloc(sizeof(double) * 3 * (size_t)nv);
-    r.rest = malloc(sizeof(double) * 3 * (size_t)nv);
-    r.mesh.vpart = malloc(sizeof(int) * (size_t)nv);
-    r.mesh.fstart = malloc(sizeof(int) * (size_t)(nf + 1));
-    r.mesh.fv = malloc(sizeof(int) * (size_t)nfv);
-    if (!r.mesh.xyz || !r.rest || !r.mesh.vpart || !r.mesh.fstart || !r.mesh.fv) goto nomem;
+    if (model_alloc(&r, nv, nf, nfv)) goto nomem;
     memcpy(r.mesh.xyz, ma->xyz, sizeof(double) * 3 * (size_t)nva);
     memcpy(r.mesh.xyz + 3 * nva, mb->xyz, sizeof(double) * 3 * (size_t)nvb);
     memcpy(r.rest, ra, sizeof(double) * 3 * (size_t)nva);
@@ -721,14 +707,7 @@ int connection(const Model *m, const int *faces, int nsel, const char *name, Mod
     int nv2 = 0;
     for (int v = 0; v < me->nv; v++) newv[v] = used[v] && !onb[v] ? -1 : nv2++;
     int nf2 = me->nf - nsel + 1, nfv = me->fstart[me->nf] - ne + nb;
-    r.mesh.nv = nv2;
-    r.mesh.nf = nf2;
-    r.mesh.xyz = malloc(sizeof(double) * 3 * (size_t)nv2);
-    r.rest = malloc(sizeof(double) * 3 * (size_t)nv2);
-    r.mesh.vpart = malloc(sizeof(int) * (size_t)nv2);
-    r.mesh.fstart = malloc(sizeof(int) * (size_t)(nf2 + 1));
-    r.mesh.fv = malloc(sizeof(int) * (size_t)nfv);
-    if (!r.mesh.xyz || !r.rest || !r.mesh.vpart || !r.mesh.fstart || !r.mesh.fv) goto nomem;
+    if (model_alloc(&r, nv2, nf2, nfv)) goto nomem;
     for (int v = 0; v < me->nv; v++) {
         if (newv[v] < 0) continue;
         v3_copy(r.mesh.xyz + 3 * newv[v], me->xyz + 3 * v);

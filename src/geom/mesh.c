@@ -75,6 +75,22 @@ int mesh_copy(const Mesh *src, Mesh *dst)
     return GEOM_OK;
 }
 
+int model_alloc(Model *m, int nv, int nf, int ncorners)
+{
+    /* at least one element each, so that an empty array is not taken for a failure */
+    size_t v = nv > 0 ? (size_t)nv : 1, c = ncorners > 0 ? (size_t)ncorners : 1;
+    m->mesh.nv = nv;
+    m->mesh.nf = nf;
+    m->mesh.xyz = malloc(sizeof(double) * 3 * v);
+    m->rest = malloc(sizeof(double) * 3 * v);
+    m->mesh.vpart = malloc(sizeof(int) * v);
+    m->mesh.fstart = malloc(sizeof(int) * ((size_t)nf + 1));
+    m->mesh.fv = malloc(sizeof(int) * c);
+    if (!m->mesh.xyz || !m->rest || !m->mesh.vpart || !m->mesh.fstart || !m->mesh.fv)
+        return GEOM_ENOMEM;
+    return GEOM_OK;
+}
+
 void model_free(Model *m)
 {
     if (!m) return;

@@ -93,5 +93,9 @@ typedef struct Model {
 
 void model_free(Model *m);
 int  model_copy(const Model *src, Model *dst);
+/* Allocates the arrays of a new model's polyhedron, contents undefined: xyz, rest and vpart
+ * for nv vertices, fstart and fv for nf faces of ncorners corners in all; sets nv and nf.
+ * GEOM_ENOMEM (no message: the caller names itself) leaves what it got for model_free. */
+int  model_alloc(Model *m, int nv, int nf, int ncorners);
 
 #endif
