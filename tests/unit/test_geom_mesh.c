@@ -1,6 +1,8 @@
 /* Tests of the mesh life cycle: deep copies of meshes and models are independent of their
- * source, and the error path keeps the message it was given. */
+ * source, a new model's arrays are allocated whole, the error path keeps the message it was
+ * given, and the one face normal (polygon_newell) of a known face. */
 #include "check.h"
+#include "geom/measure.h"
 #include "geom/mesh.h"
 
 #include <stdlib.h>
@@ -8,8 +10,43 @@
 
 static char *str(const char *s) { char *p = malloc(strlen(s) + 1); strcpy(p, s); return p; }
 
+static void test_model_alloc(void)
+{
+    Model m = {0};
+    CHECK_INT("model_alloc 4 vertices, 2 faces, 6 corners", GEOM_OK, model_alloc(&m, 4, 2, 6));
+    CHECK("model_alloc sets the counts", m.mesh.nv == 4 && m.mesh.nf == 2);
+    CHECK("model_alloc makes every polyhedron array",
+          m.mesh.xyz && m.rest && m.mesh.vpart && m.mesh.fstart && m.mesh.fv);
+    /* the last element of each array, so that a memory checker sees a short allocation */
+    m.mesh.xyz[11] = m.rest[11] = 1;
+    m.mesh.fstart[2] = m.mesh.fv[5] = 6;
+    m.mesh.vpart[3] = 0;
+    model_free(&m);
+    CHECK("model_free after model_alloc zeroes", m.mesh.nv == 0 && !m.rest && !m.mesh.xyz);
+    CHECK_INT("model_alloc of an empty polyhedron", GEOM_OK, model_alloc(&m, 0, 0, 0));
+    CHECK("an empty polyhedron still has its arrays", m.mesh.xyz && m.rest && m.mesh.fstart && m.mesh.fv);
+    model_free(&m);
+}
+
+/* the unit square in z = 0 seen from +z through corners 3, 1, 0, 2 of a table out of order */
+static void test_polygon_newell(void)
+{
+    double xyz[12] = {1, 1, 0, 0, 1, 0, 1, 0, 0, 0, 0, 0};
+    const int corner[4] = {3, 2, 0, 1};
+    double n[3];
+    polygon_newell(xyz, corner, 4, 1, n);
+    CHECK("square Newell normal = twice its area along +z", n[0] == 0 && n[1] == 0 && n[2] == 2);
+    polygon_newell(xyz, corner, 4, 0.5, n);
+    CHECK("coordinates scaled by 1/2 first: a quarter of it", n[0] == 0 && n[1] == 0 && n[2] == 0.5);
+    double tri[9] = {0, 0, 0, 0, 0, 3, 0, 4, 0};
+    polygon_newell(tri, NULL, 3, 1, n);
+    CHECK("triangle in x = 0 in table order: normal -x, twice its area 6", n[0] == -12 && n[1] == 0 && n[2] == 0);
+}
+
 int main(void)
 {
+    test_model_alloc();
+    test_polygon_newell();
     double xyz[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
     int fstart[5] = {0, 3, 6, 9, 12};
     int fv[12] = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
