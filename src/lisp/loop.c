@@ -149,6 +149,21 @@ static V once(V form)
     return g;
 }
 
+/* BY must be a positive number, as in SBCL: a step of 0 (or below) would loop forever, and
+ * with COLLECT cons until memory gives out. A positive constant needs no check. */
+static V positive_step(V by)
+{
+    if ((IS_FIXNUM(by) && FIXNUM_VAL(by) > 0) || (IS_DOUBLE(by) && DBL(by) > 0) ||
+        (IS_RATIO(by) && ((Ratio *)by)->num > 0))
+        return by;
+    V s = gensym();
+    V bad = kcons(S("ERROR"), kcons(L2(S("QUOTE"), S("TYPE-ERROR")),
+                  kcons(lisp_keyword("DATUM"), kcons(s, L2(lisp_keyword("EXPECTED-TYPE"),
+                        L2(S("QUOTE"), L2(S("REAL"), L1(MAKE_FIXNUM(0)))))))));
+    V ok = L3(S("AND"), L2(S("REALP"), s), L2(S("PLUSP"), s));
+    return L3(S("LET"), L1(L2(s, by)), L4(S("IF"), ok, s, bad));
+}
+
 static void for_arith(V var)
 {
     V from = MAKE_FIXNUM(0), limit = UNBOUND, by = MAKE_FIXNUM(1);
@@ -168,7 +183,7 @@ static void for_arith(V var)
             limit = next_form("TO");
         } else if (is_kw(k, "BY")) {
             next();
-            by = next_form("BY");
+            by = positive_step(next_form("BY"));
         } else {
             break;
         }
