@@ -9,12 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* A vector of n NILs: the muscle table of a solid whose joints have no muscle function. */
-static V no_muscles(int n)
-{
-    return lisp_make_vector((size_t)n, NIL);
-}
-
 /* A NAME argument as a malloc'd copy; DFLT when it is absent or NIL. */
 static char *name_arg(const char *fn, V v, const char *dflt)
 {
@@ -52,13 +46,21 @@ DEFUN("SKIN", skin, 1, -1, "(plates &key name (caps t) (align t))",
     if (rc) { free(name); bind_geom_error("SKIN", rc); }
     V muscles = NIL, r;
     GC_PROTECT(muscles);
-    muscles = no_muscles(0);
+    muscles = lisp_make_vector(0, NIL);   /* a skinned solid has no joints */
     r = bind_wrap_solid(&m, name, muscles);
     GC_UNPROTECT(1);
     free(name);
     return r;
 }
 
+
+/* The bit of one axis of NULL-SOLID's :axes. */
+static int allowed_axis(V v)
+{
+    int k = bind_axis_keyword(v);
+    if (k < 0) lisp_type_error("NULL-SOLID", "AXES", v, "axis :X, :Y or :Z");
+    return 1 << k;
+}
 
 DEFUN("NULL-SOLID", null_solid, 1, -1,
       "(plate &key name pivot (coefficient 0.5) muscle axes limits volume-level)",
@@ -85,13 +87,11 @@ DEFUN("NULL-SOLID", null_solid, 1, -1,
         lisp_type_error("NULL-SOLID", "MUSCLE", kv[3], "FUNCTION or SYMBOL");
     if (kv[4] != UNBOUND && !NILP(kv[4])) {
         V axes = kv[4];
-        if (IS_SYMBOL(axes)) axes = lisp_cons(axes, NIL);
-        if (lisp_list_length(axes) < 0) lisp_type_error("NULL-SOLID", "AXES", kv[4], "LIST of :X :Y :Z");
-        spec.axes = 0;
-        for (V a = axes; IS_CONS(a); a = CDR(a)) {
-            int k = bind_axis_keyword(CAR(a));
-            if (k < 0) lisp_type_error("NULL-SOLID", "AXES", CAR(a), "axis :X, :Y or :Z");
-            spec.axes |= 1 << k;
+        if (IS_SYMBOL(axes)) spec.axes = allowed_axis(axes);   /* one axis given alone */
+        else {
+            if (lisp_list_length(axes) < 0) lisp_type_error("NULL-SOLID", "AXES", axes, "LIST of :X :Y :Z");
+            spec.axes = 0;
+            for (V a = axes; IS_CONS(a); a = CDR(a)) spec.axes |= allowed_axis(CAR(a));
         }
     }
     if (kv[5] != UNBOUND && !NILP(kv[5])) {
@@ -293,8 +293,6 @@ DEFUN("RENAME-FACE", rename_face, 3, 3, "(solid old new)",
 
 /* ----- queries ------------------------------------------------------------------------------ */
 
-static const SolidObj *solid_of(const char *fn, V v) { return bind_solid_arg(fn, "SOLID", v); }
-
 static V name_list(int n, char *const *names, size_t stride)
 {
     V list = NIL, s = NIL;
@@ -311,7 +309,7 @@ DEFUN("SOLID-PARTS", solid_parts, 1, 1, "(solid)",
       "Return the names of SOLID's parts, trunk first, as strings (a symbol given as a name\n"
       "gives its name in lower case).")
 {
-    const SolidObj *s = solid_of("SOLID-PARTS", argv[0]);
+    const SolidObj *s = bind_solid_arg("SOLID-PARTS", "SOLID", argv[0]);
     if (s->m.nparts == 0) return NIL;
     return name_list(s->m.nparts, &s->m.parts[0].name, sizeof(Part));
 }
@@ -319,7 +317,7 @@ DEFUN("SOLID-PARTS", solid_parts, 1, 1, "(solid)",
 DEFUN("SOLID-JOINTS", solid_joints, 1, 1, "(solid)",
       "Return the names of SOLID's joints, in the order they were glued, as strings.")
 {
-    const SolidObj *s = solid_of("SOLID-JOINTS", argv[0]);
+    const SolidObj *s = bind_solid_arg("SOLID-JOINTS", "SOLID", argv[0]);
     if (s->m.njoints == 0) return NIL;
     return name_list(s->m.njoints, &s->m.joints[0].name, sizeof(Joint));
 }
@@ -327,32 +325,32 @@ DEFUN("SOLID-JOINTS", solid_joints, 1, 1, "(solid)",
 DEFUN("SOLID-FACE-NAMES", solid_face_names, 1, 1, "(solid)",
       "Return the names of SOLID's connection faces still free (e.g. \"start\" \"end\").")
 {
-    const SolidObj *s = solid_of("SOLID-FACE-NAMES", argv[0]);
+    const SolidObj *s = bind_solid_arg("SOLID-FACE-NAMES", "SOLID", argv[0]);
     if (s->m.nnamed == 0) return NIL;
     return name_list(s->m.nnamed, &s->m.named[0].name, sizeof(NamedFace));
 }
 
 DEFUN("SOLID-VERTEX-COUNT", solid_vertex_count, 1, 1, "(solid)", "Return the number of SOLID's vertices.")
 {
-    return MAKE_FIXNUM(solid_of("SOLID-VERTEX-COUNT", argv[0])->m.mesh.nv);
+    return MAKE_FIXNUM(bind_solid_arg("SOLID-VERTEX-COUNT", "SOLID", argv[0])->m.mesh.nv);
 }
 
 DEFUN("SOLID-FACE-COUNT", solid_face_count, 1, 1, "(solid)", "Return the number of SOLID's faces.")
 {
-    return MAKE_FIXNUM(solid_of("SOLID-FACE-COUNT", argv[0])->m.mesh.nf);
+    return MAKE_FIXNUM(bind_solid_arg("SOLID-FACE-COUNT", "SOLID", argv[0])->m.mesh.nf);
 }
 
 DEFUN("SOLID-EULER", solid_euler, 1, 1, "(solid)",
       "Return SOLID's Euler characteristic V - E + F (2 for a closed solid without holes).")
 {
     int e;
-    BIND_CHECK("SOLID-EULER", mesh_euler(&solid_of("SOLID-EULER", argv[0])->m.mesh, &e));
+    BIND_CHECK("SOLID-EULER", mesh_euler(&bind_solid_arg("SOLID-EULER", "SOLID", argv[0])->m.mesh, &e));
     return MAKE_FIXNUM(e);
 }
 
 DEFUN("SOLID-EDGE-COUNT", solid_edge_count, 1, 1, "(solid)", "Return the number of SOLID's edges.")
 {
-    const Mesh *m = &solid_of("SOLID-EDGE-COUNT", argv[0])->m.mesh;
+    const Mesh *m = &bind_solid_arg("SOLID-EDGE-COUNT", "SOLID", argv[0])->m.mesh;
     int e;
     BIND_CHECK("SOLID-EDGE-COUNT", mesh_euler(m, &e));
     return MAKE_FIXNUM(m->nv + m->nf - e);
@@ -361,14 +359,14 @@ DEFUN("SOLID-EDGE-COUNT", solid_edge_count, 1, 1, "(solid)", "Return the number 
 DEFUN("SOLID-VERTICES", solid_vertices, 1, 1, "(solid)",
       "Return SOLID's posed vertices as a list of points (x y z), in vertex-index order.")
 {
-    const Mesh *m = &solid_of("SOLID-VERTICES", argv[0])->m.mesh;
+    const Mesh *m = &bind_solid_arg("SOLID-VERTICES", "SOLID", argv[0])->m.mesh;
     return bind_point_list(m->xyz, m->nv);
 }
 
 DEFUN("SOLID-FACES", solid_faces, 1, 1, "(solid)",
       "Return SOLID's faces as lists of vertex indices, each counter-clockwise seen from outside.")
 {
-    const Mesh *m = &solid_of("SOLID-FACES", argv[0])->m.mesh;
+    const Mesh *m = &bind_solid_arg("SOLID-FACES", "SOLID", argv[0])->m.mesh;
     V list = NIL, face = NIL;
     GC_PROTECT2(list, face);
     for (int f = m->nf - 1; f >= 0; f--) {
@@ -385,14 +383,14 @@ DEFUN("SOLID-VOLUME", solid_volume, 1, 1, "(solid)",
       "Return the signed volume of SOLID's posed polyhedron, face by face from each face's\n"
       "centroid c: the sum of det(c, v_i, v_i+1) / 6 (exact for planar faces).")
 {
-    return lisp_make_double(mesh_volume(&solid_of("SOLID-VOLUME", argv[0])->m.mesh));
+    return lisp_make_double(mesh_volume(&bind_solid_arg("SOLID-VOLUME", "SOLID", argv[0])->m.mesh));
 }
 
 DEFUN("SOLID-AREA", solid_area, 1, 1, "(solid)",
       "Return the surface area of SOLID's posed polyhedron: the sum over faces and edges of\n"
       "|(v_i - c) x (v_i+1 - c)| / 2, c the face centroid.")
 {
-    return lisp_make_double(mesh_area(&solid_of("SOLID-AREA", argv[0])->m.mesh));
+    return lisp_make_double(mesh_area(&bind_solid_arg("SOLID-AREA", "SOLID", argv[0])->m.mesh));
 }
 
 DEFUN("SOLID-CENTROID", solid_centroid, 1, 1, "(solid)",
@@ -400,7 +398,7 @@ DEFUN("SOLID-CENTROID", solid_centroid, 1, 1, "(solid)",
       "of no volume, such as a null solid).")
 {
     double c[3];
-    mesh_centroid(&solid_of("SOLID-CENTROID", argv[0])->m.mesh, c);
+    mesh_centroid(&bind_solid_arg("SOLID-CENTROID", "SOLID", argv[0])->m.mesh, c);
     return bind_make_point(c);
 }
 
@@ -408,7 +406,7 @@ DEFUN("SOLID-BOUNDS", solid_bounds, 1, 1, "(solid)",
       "Return the corners ((xmin ymin zmin) (xmax ymax zmax)) of SOLID's bounding box.")
 {
     double lo[3], hi[3];
-    mesh_bounds(&solid_of("SOLID-BOUNDS", argv[0])->m.mesh, lo, hi);
+    mesh_bounds(&bind_solid_arg("SOLID-BOUNDS", "SOLID", argv[0])->m.mesh, lo, hi);
     V a = NIL, b = NIL;
     GC_PROTECT2(a, b);
     a = bind_make_point(lo);
@@ -421,7 +419,7 @@ DEFUN("SOLID-BOUNDS", solid_bounds, 1, 1, "(solid)",
 DEFUN("FACES-NEAR", faces_near, 3, 3, "(solid point radius)",
       "Return the indices of SOLID's faces that come within RADIUS of POINT, ascending.")
 {
-    const Mesh *m = &solid_of("FACES-NEAR", argv[0])->m.mesh;
+    const Mesh *m = &bind_solid_arg("FACES-NEAR", "SOLID", argv[0])->m.mesh;
     double p[3];
     bind_point("FACES-NEAR", "POINT", argv[1], p);
     double r = bind_real("FACES-NEAR", "RADIUS", argv[2]);
@@ -439,7 +437,7 @@ DEFUN("FACES-NEAR", faces_near, 3, 3, "(solid point radius)",
 DEFUN("NEAREST-VERTEX", nearest_vertex, 2, 2, "(solid point)",
       "Return the index of SOLID's vertex nearest POINT (the lowest index on a tie).")
 {
-    const Mesh *m = &solid_of("NEAREST-VERTEX", argv[0])->m.mesh;
+    const Mesh *m = &bind_solid_arg("NEAREST-VERTEX", "SOLID", argv[0])->m.mesh;
     double p[3];
     bind_point("NEAREST-VERTEX", "POINT", argv[1], p);
     int v = mesh_nearest_vertex(m, p);

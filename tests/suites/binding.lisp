@@ -77,6 +77,14 @@
 
 (deftest axes-are-read-one-way ()
   (signals type-error (null-solid (hexz 0) :axes '(:w)))
+  (signals type-error (null-solid (hexz 0) :axes :w))
+  ;; one axis may be given alone, without a list
+  (let ((arm (glue (skin (list (hexz 0) (hexz 4 :control t) (hexz 8)) :name "upper")
+                   (null-solid (hexz 10) :name "elbow" :axes :y)
+                   (skin (list (hexz 12) (hexz 16 :control t) (hexz 20)) :name "fore"))))
+    (signals geometry-error (rotate-joint arm "elbow" :x 10))
+    (rotate-joint arm "elbow" :y 10)
+    (is-equal 10 (joint-angle arm "elbow" :y)))
   (signals type-error (null-solid (hexz 0) :limits '((:w 0 10))))
   (signals type-error (rotate (hexz 0) :w 10))
   (signals type-error (joint-angle (make-arm) "elbow" :w))
