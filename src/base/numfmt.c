@@ -1,6 +1,7 @@
 /* numfmt — shortest round-trip digits by searching the precision at which the correctly
  * rounded decimal (printf's %.*e) reads back to x; round-tripping is monotone in the
- * precision, so a binary search over 1..17 digits finds the shortest. Exact ties round up
+ * precision, so a search over 1..17 digits (16 and 15 tried first, as most computed
+ * values need that many) finds the shortest. Exact ties round up
  * and subnormals keep 53 bits of precision, as SBCL's free-format printer does. */
 #include "base/numfmt.h"
 
@@ -94,6 +95,10 @@ int numfmt_digits(double x, char digits[20], int *exp10)
     if (x < 0) x = -x;
     int (*ok)(double, const char *) =
         x < DBL_MIN && LDBL_MANT_DIG >= 64 ? within_full_precision : reads_back;
+    /* computed coordinates mostly need 16 or 17 digits: try those first */
+    if (!accepts(x, 16, buf, ok)) lo = 17;
+    else if (!accepts(x, 15, buf, ok)) lo = hi = 16;
+    else hi = 15;
     while (lo < hi) {
         int mid = (lo + hi) / 2;
         if (accepts(x, mid, buf, ok)) hi = mid;
