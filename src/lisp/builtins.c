@@ -89,13 +89,27 @@ extern int lisp_special_form_p(V sym);
 DEFUN("SPECIAL-OPERATOR-P", special_operator_p, 1, 1, "(symbol)", "True if SYMBOL names a special operator.")
 { return BOOL(lisp_special_form_p(argv[0])); }
 
+/* More values than the limit would be dropped silently: refused instead, as the subset's
+ * rule for what it cannot do. */
+static void check_value_count(const char *fn, intptr_t n)
+{
+    if (n > MV_LIMIT)
+        lisp_error("PROGRAM-ERROR", "%s: %ld values are more than MULTIPLE-VALUES-LIMIT (%d)",
+                   fn, (long)n, MV_LIMIT);
+}
+
 DEFUN_MV("VALUES", values, 0, -1, "(&rest objects)", "Return OBJECTS as multiple values.")
-{ return lisp_values(argc, argv); }
+{
+    check_value_count("VALUES", argc);
+    return lisp_values(argc, argv);
+}
 DEFUN_MV("VALUES-LIST", values_list, 1, 1, "(list)", "Return the elements of LIST as multiple values.")
 {
     V vals[MV_LIMIT];
     int n = 0;
-    if (lisp_list_length(argv[0]) < 0) lisp_type_error("VALUES-LIST", "LIST", argv[0], "LIST");
+    intptr_t len = lisp_list_length(argv[0]);
+    if (len < 0) lisp_type_error("VALUES-LIST", "LIST", argv[0], "LIST");
+    check_value_count("VALUES-LIST", len);
     for (V l = argv[0]; IS_CONS(l) && n < MV_LIMIT; l = CDR(l)) vals[n++] = CAR(l);
     return lisp_values(n, vals);
 }
