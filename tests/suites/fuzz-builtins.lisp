@@ -431,7 +431,12 @@ program-error); a solid or plate that comes back must be whole."
   (signals storage-condition (make-array most-positive-fixnum))
   (signals storage-condition (make-string most-positive-fixnum))
   (is-equal 100000 (length (make-array 100000)))
-  (is-equal 3 (length (make-list 3))))
+  (is-equal 3 (length (make-list 3)))
+  ;; more values than the limit are refused, not dropped
+  (is-equal multiple-values-limit
+            (length (multiple-value-list (values-list (make-list multiple-values-limit)))))
+  (signals program-error (values-list (make-list (+ 1 multiple-values-limit))))
+  (signals program-error (apply #'values (make-list 100000))))
 
 ;;; ---- saved models mutated token by token ----
 
