@@ -2,12 +2,13 @@
  * touches a file, and the fitted camera (perspective or orthographic) that render, write-svg
  * and pick all share, so a pixel means the same point in each. */
 #include "geom/camera.h"
+#include "geom/vec3.h"
 
 #include <ctype.h>
 #include <math.h>
 #include <string.h>
 
-#define DEG (3.14159265358979323846 / 180.0)
+#define DEG (GEOM_PI / 180.0)
 #define MARGIN 0.05
 
 void render_options_default(RenderOptions *o)
@@ -110,14 +111,13 @@ int render_check(const Mesh *m, const RenderOptions *o, const char *who)
     return 0;
 }
 
-static double dot(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 void camera_to_view(const Camera *c, const double p[3], double v[3])
 {
-    double d[3] = {p[0] - c->eye[0], p[1] - c->eye[1], p[2] - c->eye[2]};
-    v[0] = dot(d, c->right);
-    v[1] = dot(d, c->up);
-    v[2] = -dot(d, c->back);
+    double d[3];
+    v3_sub(d, p, c->eye);
+    v[0] = v3_dot(d, c->right);
+    v[1] = v3_dot(d, c->up);
+    v[2] = -v3_dot(d, c->back);
 }
 
 int camera_project(const Camera *c, const double p[3], double *px, double *py, double *depth)
@@ -157,9 +157,7 @@ void camera_fit(Camera *c, const Mesh *m, const RenderOptions *o)
      * straight down still has a well-defined up (toward the figure's back). */
     c->back[0] = -sa * ce; c->back[1] = ca * ce; c->back[2] = se;
     c->up[0] = sa * se;    c->up[1] = -ca * se;  c->up[2] = ce;
-    c->right[0] = c->up[1] * c->back[2] - c->up[2] * c->back[1];
-    c->right[1] = c->up[2] * c->back[0] - c->up[0] * c->back[2];
-    c->right[2] = c->up[0] * c->back[1] - c->up[1] * c->back[0];
+    v3_cross(c->right, c->up, c->back);
 
     double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     int any = 0;
@@ -182,8 +180,9 @@ void camera_fit(Camera *c, const Mesh *m, const RenderOptions *o)
         /* centre the extents across the view; the eye sits outside everything along back */
         double amin = HUGE_VAL, amax = -HUGE_VAL, bmin = HUGE_VAL, bmax = -HUGE_VAL;
         EACH_VERTEX(m, o, p, {
-            double d[3] = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
-            double a = dot(d, c->right), b = dot(d, c->up);
+            double d[3];
+            v3_sub(d, p, centre);
+            double a = v3_dot(d, c->right), b = v3_dot(d, c->up);
             if (a < amin) amin = a; if (a > amax) amax = a;
             if (b < bmin) bmin = b; if (b > bmax) bmax = b;
         });
@@ -210,8 +209,9 @@ void camera_fit(Camera *c, const Mesh *m, const RenderOptions *o)
          * depth = d - c must be at least |a|/tan on both axes */
         double need = 0;
         EACH_VERTEX(m, o, p, {
-            double q[3] = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
-            double a = fabs(dot(q, c->right)), b = fabs(dot(q, c->up)), cb = dot(q, c->back);
+            double q[3];
+            v3_sub(q, p, centre);
+            double a = fabs(v3_dot(q, c->right)), b = fabs(v3_dot(q, c->up)), cb = v3_dot(q, c->back);
             double n1 = cb + a / (tx * inner), n2 = cb + b / (ty * inner);
             if (n1 > need) need = n1;
             if (n2 > need) need = n2;
