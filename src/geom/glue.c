@@ -546,7 +546,7 @@ static int orient_null_solid(const Model *a, int fa, const Model *b, int fb, Mod
     double na[3], nb[3];
     face_normal_rest(a, fa, na);
     face_normal_rest(b, fb, nb);
-    if (na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2] <= 0) return 0;
+    if (v3_dot(na, nb) <= 0) return 0;
     if ((*rc = model_copy(b, swapped))) return 0;
     char *t = swapped->named[0].name;
     swapped->named[0].name = swapped->named[1].name;

@@ -139,8 +139,7 @@ static void compute_normals(Scene *s)
         int n = MESH_DEGREE(m, f);
         double nrm[3];
         polygon_newell(m->xyz, fv, n, sc, nrm);
-        double nx = nrm[0], ny = nrm[1], nz = nrm[2];
-        double l = sqrt(nx * nx + ny * ny + nz * nz);
+        double nx = nrm[0], ny = nrm[1], nz = nrm[2], l = v3_len(nrm);
         float *fn = s->FN + 3 * f;
         if (l > 0) { fn[0] = (float)(nx / l); fn[1] = (float)(ny / l); fn[2] = (float)(nz / l); }
         else { fn[0] = (float)s->cam.back[0]; fn[1] = (float)s->cam.back[1]; fn[2] = (float)s->cam.back[2]; }
@@ -152,7 +151,7 @@ static void compute_normals(Scene *s)
     }
     for (int v = 0; v < m->nv; v++) {
         double *p = acc ? acc + 3 * v : NULL;
-        double l = p ? sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) : 0;
+        double l = p ? v3_len(p) : 0;
         float *n = s->N + 3 * v;
         if (l > 0) { n[0] = (float)(p[0] / l); n[1] = (float)(p[1] / l); n[2] = (float)(p[2] / l); }
         else { n[0] = (float)s->cam.back[0]; n[1] = (float)s->cam.back[1]; n[2] = (float)s->cam.back[2]; }
