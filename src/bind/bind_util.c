@@ -92,17 +92,27 @@ double *bind_points(const char *fn, const char *arg, V list, int *n)
     return bind_scratch_take(box);
 }
 
+/* The kernel takes names and paths as C strings: a NUL inside would cut them short, so that
+ * "a<NUL>b.obj" wrote the file "a" and the part "a<NUL>b" became "a". */
+static const char *no_nul(const char *fn, const char *arg, V str)
+{
+    if (strlen(STR(str)->data) != STR(str)->len)
+        lisp_error("TYPE-ERROR", "%s: argument %s: the string holds a NUL character", fn, arg);
+    return STR(str)->data;
+}
+
 const char *bind_path(const char *fn, V v)
 {
     const char *p = lisp_check_string(fn, "PATH", v);
+    no_nul(fn, "PATH", v);
     if (!*p) lisp_error("FILE-ERROR", "%s: PATH is empty", fn);
     return p;
 }
 
 const char *bind_name_text(const char *fn, const char *arg, V v)
 {
-    if (IS_STRING(v)) return STR(v)->data;
-    if (IS_SYMBOL(v) && !NILP(v)) return STR(SYM(v)->name)->data;
+    if (IS_STRING(v)) return no_nul(fn, arg, v);
+    if (IS_SYMBOL(v) && !NILP(v)) return no_nul(fn, arg, SYM(v)->name);
     lisp_type_error(fn, arg, v, "STRING or SYMBOL");
 }
 
