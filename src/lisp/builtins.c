@@ -642,6 +642,8 @@ DEFUN("LOAD", load, 1, -1, "(filespec &key verbose print if-does-not-exist)",
 {
     const char *path = lisp_designator_name(argv[0]);
     if (!IS_STRING(argv[0])) lisp_type_error("LOAD", "FILESPEC", argv[0], "STRING");
+    if (strlen(STR(argv[0])->data) != STR(argv[0])->len)
+        lisp_error("FILE-ERROR", "LOAD: the pathname holds a NUL character");
     lisp_load_file(path);
     return T;
 }

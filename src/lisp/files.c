@@ -41,6 +41,9 @@ _Noreturn static void file_error(const char *fn, const char *path, const char *w
 static const char *path_arg(const char *fn, V p)
 {
     if (!IS_STRING(p)) lisp_type_error(fn, "PATHNAME", p, "STRING");
+    /* the C library would stop at a NUL and open another file than the one named */
+    if (strlen(STR(p)->data) != STR(p)->len)
+        lisp_error("FILE-ERROR", "%s: the pathname holds a NUL character", fn);
     return STR(p)->data;
 }
 
