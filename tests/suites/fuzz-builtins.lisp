@@ -509,6 +509,18 @@ program-error); a solid or plate that comes back must be whole."
       (is-equal 0 other)
       (is-equal 0 broken))))
 
+(deftest nul-characters-in-names-and-paths ()
+  ;; the C side stops at a NUL: "dir/a<NUL>b.obj" must not write "dir/a"
+  (let* ((cut (tmp "nul")) (path (format nil "~a~cb.obj" cut (code-char 0))))
+    (push cut *files*)
+    (signals-naming type-error "PATH" (write-obj (make-limb) path))
+    (signals-naming type-error "PATH" (render (make-limb) path :width 4 :height 4))
+    (signals-naming type-error "PATH" (read-off path))
+    (signals-naming file-error "NUL" (with-open-file (s path :direction :output) (write-string "x" s)))
+    (signals-naming file-error "NUL" (probe-file path))
+    (is (not (probe-file cut)))
+    (signals-naming type-error "NAME" (skin (list (hexz 0) (hexz 1)) :name (format nil "a~cb" (code-char 0))))))
+
 (deftest the-process-survives ()
   ;; everything above ran in this process; a fresh limb still measures as it did at the start
   (is-equal *rest-volume* (solid-volume (make-limb)))
