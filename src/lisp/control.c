@@ -5,6 +5,20 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Under AddressSanitizer a jump out of a deep recursion skips more stack than it is willing
+ * to clean by itself (64 MB), and the stale poison then gives false reports: clean the
+ * skipped stack before jumping. */
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/asan_interface.h>
+static void unpoison_to(void *target)
+{
+    char here = 0;
+    if ((char *)target > &here) __asan_unpoison_memory_region(&here, (size_t)((char *)target - &here));
+}
+#else
+static void unpoison_to(void *target) { (void)target; }
+#endif
+
 ExitFrame *exit_top;
 V last_condition;
 int call_depth;
@@ -88,10 +102,12 @@ _Noreturn void unwind_to(ExitFrame *target, V value)
         if (f->kind == FR_UNWIND) {
             f->target = target;
             f->result = value;
+            unpoison_to(f);
             longjmp(f->jb, 1);
         }
     }
     target->result = value;
+    unpoison_to(target);
     longjmp(target->jb, 1);
 }
 
