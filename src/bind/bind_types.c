@@ -127,8 +127,7 @@ int bind_joint_arg(const char *fn, const SolidObj *s, V v)
             lisp_error("GEOMETRY-ERROR", "%s: %s has no joint %ld", fn, s->name, (long)j);
         return (int)j;
     }
-    const char *name = lisp_designator_name(v);
-    if (!name || NILP(v)) lisp_type_error(fn, "JOINT", v, "joint name (STRING or SYMBOL)");
+    const char *name = bind_name_text(fn, "JOINT", v);
     for (int j = 0; j < s->m.njoints; j++)
         if (strcasecmp(s->m.joints[j].name, name) == 0) return j;
     lisp_error("GEOMETRY-ERROR", "%s: %s has no joint named %s", fn, s->name, name);

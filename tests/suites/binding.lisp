@@ -138,3 +138,13 @@
   (let ((*max-faces* nil))
     ;; a hexagonal prism: F + E + V = 8 + 18 + 12
     (is-equal 38 (solid-face-count (subdivide (tube))))))
+
+(deftest a-joint-is-named-like-any-other-name ()
+  (let ((arm (make-arm)))
+    (is-equal 0 (joint-angle arm 'elbow :y))
+    (is-equal 0 (joint-angle arm "ELBOW" :y))
+    (is-equal 0 (joint-angle arm 0 :y))
+    (signals type-error (joint-angle arm nil :y))
+    (signals type-error (joint-angle arm 1.5 :y))
+    (is (search "JOINT" (message-of (lambda () (joint-angle arm 1.5 :y)))))
+    (signals geometry-error (joint-angle arm 1 :y))))
