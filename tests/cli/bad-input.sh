@@ -133,6 +133,8 @@ check "REPL: five error lines" 5 "$(grep -c 'error: ' err.txt)"
 # (AddressSanitizer cannot follow the jump out of a stack this deep and reports false errors
 # after it, so the sanitizer build leaves this case out, as it fails limits.sh's.)
 case $D in *-san) echo "note: self-posing muscle case not run under the sanitizer"; exit 0 ;; esac
+# under the stress build every allocation is a full collection: 250,000 frames take hours
+case $D in *-stress) echo "note: self-posing muscle case not run under the stress build"; exit 0 ;; esac
 cat > muscle.lisp <<'EOF'
 (defun hexz (z &key control) (regular-plate 6 1.0 :center (list 0 0 z) :control control))
 (defvar *limb* nil)

@@ -26,6 +26,18 @@ static unsigned rng_below(unsigned n) { return n ? rng() % n : 0; }
 /* A guard against hangs: an evaluation still running after its budget is interrupted, as
  * Ctrl-C would, and counted as a hang. */
 static volatile sig_atomic_t alarm_fired;
+#ifdef STRESS_GC
+/* a collection at every allocation makes each evaluation far slower: fewer texts, more time */
+#define FUZZ_TEXTS 600
+#define EVAL_BUDGET 120
+#define DEEP "2000"        /* nesting of the forms built at run time */
+#define SCALED(n) ((n) * FUZZ_TEXTS / 20000 * 3 / 4)   /* a smaller sample varies more */
+#else
+#define DEEP "100000"
+#define SCALED(n) (n)
+#define FUZZ_TEXTS 20000
+#define EVAL_BUDGET 5
+#endif
 static void on_alarm(int sig) { (void)sig; alarm_fired = 1; lisp_interrupted = 1; }
 static void arm(int seconds)
 {
@@ -118,7 +130,7 @@ static void run_text(const char *text, size_t len, int eval, Tally *t)
     for (;;) {
         V form = NIL;
         ExitFrame f;
-        arm(5);
+        arm(EVAL_BUDGET);
         frame_push(&f, FR_TOPLEVEL, NIL);
         if (setjmp(f.jb)) {
             frame_restore(&f);
@@ -167,7 +179,7 @@ static void test_random_bytes(void)
     rng_seed(1);
     Tally t = { 0 };
     char buf[128];
-    for (int iter = 0; iter < 20000; iter++) {
+    for (int iter = 0; iter < FUZZ_TEXTS; iter++) {
         size_t len = rng_below(sizeof buf);
         for (size_t i = 0; i < len; i++)
             buf[i] = rng_below(3) == 0 ? (char)rng_below(256) : alphabet[rng_below(sizeof alphabet - 1)];
@@ -175,9 +187,9 @@ static void test_random_bytes(void)
     }
     printf("random bytes: %d forms, %d values, %d errors, %d reader errors\n",
            t.forms, t.values, t.errors, t.read_errors);
-    CHECK("random bytes: many forms read", t.forms > 5000);
-    CHECK("random bytes: both values and evaluation errors", t.values > 1000 && t.errors > 1000);
-    CHECK("random bytes: reader errors too", t.read_errors > 1000);
+    CHECK("random bytes: many forms read", t.forms > SCALED(5000));
+    CHECK("random bytes: both values and evaluation errors", t.values > SCALED(1000) && t.errors > SCALED(1000));
+    CHECK("random bytes: reader errors too", t.read_errors > SCALED(1000));
     CHECK_INT("random bytes: every error is a known condition with a message", 0, t.bad_conditions);
     CHECK_INT("random bytes: no hang", 0, t.hangs);
     CHECK_INT("random bytes: stacks restored after every text", 0, t.state_leaks);
@@ -256,14 +268,14 @@ static void test_mutations(void)
     rng_seed(2);
     memset(&t, 0, sizeof t);
     char buf[512];
-    for (int iter = 0; iter < 20000; iter++) {
+    for (int iter = 0; iter < FUZZ_TEXTS; iter++) {
         size_t len = mutate(buf, sizeof buf, (int)rng_below(NCORPUS));
         run_text(buf, len, 1, &t);
     }
     printf("mutations: %d forms, %d values, %d errors, %d reader errors\n",
            t.forms, t.values, t.errors, t.read_errors);
-    CHECK("mutations: most still read", t.forms > 14000);
-    CHECK("mutations: values and errors", t.values > 5000 && t.errors > 2000 && t.read_errors > 2000);
+    CHECK("mutations: most still read", t.forms > SCALED(14000));
+    CHECK("mutations: values and errors", t.values > SCALED(5000) && t.errors > SCALED(2000) && t.read_errors > SCALED(2000));
     CHECK_INT("mutations: every error is a known condition with a message", 0, t.bad_conditions);
     CHECK_INT("mutations: no hang", 0, t.hangs);
     CHECK_INT("mutations: stacks restored", 0, t.state_leaks);
@@ -322,11 +334,11 @@ static void test_specific(void)
     free(s);
 
     /* forms nested deeper than the reader allows, built at run time and evaluated */
-    EXPECT("evaluating a form 100000 deep",
-           "(let ((f 0)) (dotimes (i 100000) (setq f (list '1+ f))) (assert (= (eval f) 100000))) (car 'x)",
+    EXPECT("evaluating a form " DEEP " deep",
+           "(let ((f 0)) (dotimes (i " DEEP ") (setq f (list '1+ f))) (assert (= (eval f) " DEEP "))) (car 'x)",
            "TYPE-ERROR", "CAR");
-    EXPECT("printing a list 100000 deep",
-           "(let ((f nil)) (dotimes (i 100000) (setq f (list f))) (length (prin1-to-string f))) (car 'x)",
+    EXPECT("printing a list " DEEP " deep",
+           "(let ((f nil)) (dotimes (i " DEEP ") (setq f (list f))) (length (prin1-to-string f))) (car 'x)",
            "TYPE-ERROR", "CAR");
 }
 
