@@ -236,21 +236,28 @@ static V list_to_vector(V l, size_t start, size_t end)
 
 /* ---- member, assoc, rassoc ---------------------------------------------------------- */
 
-static V member_impl(const char *fn, int argc, V *argv, int kind)
+/* ITEM LIST &key key test test-not (kind 0), or PREDICATE LIST &key key (kind 1: -if,
+ * kind 2: -if-not), as member and assoc take them. */
+static void match_args(const char *fn, int argc, V *argv, int kind, Match *m)
 {
-    Match m;
     V k[3];
     if (kind == 0) {
         lisp_parse_keys(fn, argc, argv, 2, KEYS_TKN, k);
-        make_test(fn, k[0], k[1], k[2], &m.t);
-        m.is_pred = 0;
-        m.item = argv[0];
+        make_test(fn, k[0], k[1], k[2], &m->t);
+        m->is_pred = 0;
+        m->item = argv[0];
     } else {
         static const char *const kk[] = { "KEY", NULL };
         lisp_parse_keys(fn, argc, argv, 2, kk, k);
-        make_pred(argv[0], k[0], kind == 2, &m.t);
-        m.is_pred = 1;
+        make_pred(argv[0], k[0], kind == 2, &m->t);
+        m->is_pred = 1;
     }
+}
+
+static V member_impl(const char *fn, int argc, V *argv, int kind)
+{
+    Match m;
+    match_args(fn, argc, argv, kind, &m);
     V l = argv[1];
     size_t polls = 0;
     check_list(fn, "LIST", l);
@@ -274,18 +281,7 @@ DEFUN("MEMBER-IF-NOT", member_if_not, 2, -1, "(predicate list &key key)",
 static V assoc_impl(const char *fn, int argc, V *argv, int kind, int use_cdr)
 {
     Match m;
-    V k[3];
-    if (kind == 0) {
-        lisp_parse_keys(fn, argc, argv, 2, KEYS_TKN, k);
-        make_test(fn, k[0], k[1], k[2], &m.t);
-        m.is_pred = 0;
-        m.item = argv[0];
-    } else {
-        static const char *const kk[] = { "KEY", NULL };
-        lisp_parse_keys(fn, argc, argv, 2, kk, k);
-        make_pred(argv[0], k[0], kind == 2, &m.t);
-        m.is_pred = 1;
-    }
+    match_args(fn, argc, argv, kind, &m);
     V l = argv[1];
     size_t polls = 0;
     check_list(fn, "ALIST", l);
