@@ -9,7 +9,9 @@
  * to clean by itself (64 MB), and the stale poison then gives false reports: clean the
  * skipped stack before jumping. */
 #if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/asan_interface.h>
+/* the one entry point of the sanitizer's runtime we need, declared here rather than taken
+ * from its header, so the sources include nothing beyond libc */
+void __asan_unpoison_memory_region(void const volatile *addr, size_t size);
 static void unpoison_to(void *target)
 {
     char here = 0;
