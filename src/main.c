@@ -47,18 +47,7 @@ LISP_UNUSED static void sigint_handler(int sig) { (void)sig; lisp_interrupted = 
 
 LISP_UNUSED static void print_results(V r)
 {
-    int n = mv_count;
-    V out = lisp_stdout();
-    for (int i = 0; i < n; i++) {
-        V v = i == 0 ? r : mv_values[i];
-        if (STREAM(out)->column) lisp_stream_write(out, "\n", 1);
-        StrBuf b;
-        sb_init(&b);
-        lisp_print_to(&b, v, 1);
-        sb_putc(&b, '\n');
-        lisp_stream_write(out, b.data, b.len);
-        sb_free(&b);
-    }
+    lisp_print_values(r);
     fflush(stdout);
 }
 

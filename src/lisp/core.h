@@ -108,6 +108,7 @@ const char *lisp_func_name_cstr(V fn);
 void backtrace_push(V name);
 extern V backtrace_list;
 int lisp_run_toplevel_form(V form, V *result);
+void lisp_print_values(V r);   /* prin1 each value of the last form on its own line */
 void eval_forget_location(void *node);
 void eval_snapshot_location(void);
 void eval_begin_toplevel(void);

@@ -55,6 +55,24 @@ trace:
     fflush(stderr);
 }
 
+/* The values of the form just evaluated (R and mv_values), each printed with prin1 on a line
+ * of its own, as the REPL and -e show results. */
+void lisp_print_values(V r)
+{
+    int n = mv_count;
+    V out = lisp_stdout();
+    for (int i = 0; i < n; i++) {
+        V v = i == 0 ? r : mv_values[i];
+        if (STREAM(out)->column) lisp_stream_write(out, "\n", 1);
+        StrBuf b;
+        sb_init(&b);
+        lisp_print_to(&b, v, 1);
+        sb_putc(&b, '\n');
+        lisp_stream_write(out, b.data, b.len);
+        sb_free(&b);
+    }
+}
+
 /* Evaluate FORM with a top-level catch. Returns 0, or 1 after an error (last_condition). */
 int lisp_run_toplevel_form(V form, V *result)
 {
@@ -201,20 +219,7 @@ int lisp_run_string(const char *text, const char *name, int print_values, V *las
             return 1;
         }
         if (last) *last = r;
-        if (print_values) {
-            int n = mv_count;
-            V out = lisp_stdout();
-            for (int i = 0; i < n; i++) {
-                V v = i == 0 ? r : mv_values[i];
-                if (STREAM(out)->column) lisp_stream_write(out, "\n", 1);
-                StrBuf b;
-                sb_init(&b);
-                lisp_print_to(&b, v, 1);
-                sb_putc(&b, '\n');
-                lisp_stream_write(out, b.data, b.len);
-                sb_free(&b);
-            }
-        }
+        if (print_values) lisp_print_values(r);
     }
     return 0;
 }
