@@ -1090,22 +1090,31 @@ static V seq_as_vector(const char *fn, V s, size_t *len)
     return s;
 }
 
+/* The arguments SEARCH and MISMATCH share: two sequences (as vectors, in *A and *B, which
+ * the caller has rooted) and &key from-end test test-not key start1 end1 start2 end2. */
+static void two_sequence_args(const char *fn, int argc, V *argv, V *k, Test *t, V *a, V *b,
+                              size_t *a0, size_t *a1, size_t *b0, size_t *b1)
+{
+    static const char *const kk[] = { "FROM-END", "TEST", "TEST-NOT", "KEY", "START1", "END1",
+                                      "START2", "END2", NULL };
+    size_t la, lb;
+    lisp_parse_keys(fn, argc, argv, 2, kk, k);
+    make_test(fn, k[1], k[2], k[3], t);
+    *a = seq_as_vector(fn, argv[0], &la);
+    *b = seq_as_vector(fn, argv[1], &lb);
+    bounds(fn, k[4], k[5], la, a0, a1);
+    bounds(fn, k[6], k[7], lb, b0, b1);
+}
+
 DEFUN("SEARCH", search, 2, -1,
       "(sequence1 sequence2 &key from-end test test-not key start1 end1 start2 end2)",
       "Return the index in SEQUENCE2 where a subsequence matching SEQUENCE1 starts, or NIL.")
 {
-    static const char *const kk[] = { "FROM-END", "TEST", "TEST-NOT", "KEY", "START1", "END1",
-                                      "START2", "END2", NULL };
     V k[8], a = NIL, b = NIL;
-    lisp_parse_keys("SEARCH", argc, argv, 2, kk, k);
     Test t;
-    make_test("SEARCH", k[1], k[2], k[3], &t);
     GC_PROTECT2(a, b);
-    size_t la, lb, a0, a1, b0, b1;
-    a = seq_as_vector("SEARCH", argv[0], &la);
-    b = seq_as_vector("SEARCH", argv[1], &lb);
-    bounds("SEARCH", k[4], k[5], la, &a0, &a1);
-    bounds("SEARCH", k[6], k[7], lb, &b0, &b1);
+    size_t a0, a1, b0, b1;
+    two_sequence_args("SEARCH", argc, argv, k, &t, &a, &b, &a0, &a1, &b0, &b1);
     size_t n = a1 - a0;
     intptr_t found = -1;
     for (size_t s = b0; s + n <= b1; s++) {
@@ -1128,18 +1137,11 @@ DEFUN("MISMATCH", mismatch, 2, -1,
       "(sequence1 sequence2 &key from-end test test-not key start1 end1 start2 end2)",
       "Return the index in SEQUENCE1 of the first place the sequences differ, or NIL.")
 {
-    static const char *const kk[] = { "FROM-END", "TEST", "TEST-NOT", "KEY", "START1", "END1",
-                                      "START2", "END2", NULL };
     V k[8], a = NIL, b = NIL;
-    lisp_parse_keys("MISMATCH", argc, argv, 2, kk, k);
     Test t;
-    make_test("MISMATCH", k[1], k[2], k[3], &t);
     GC_PROTECT2(a, b);
-    size_t la, lb, a0, a1, b0, b1;
-    a = seq_as_vector("MISMATCH", argv[0], &la);
-    b = seq_as_vector("MISMATCH", argv[1], &lb);
-    bounds("MISMATCH", k[4], k[5], la, &a0, &a1);
-    bounds("MISMATCH", k[6], k[7], lb, &b0, &b1);
+    size_t a0, a1, b0, b1;
+    two_sequence_args("MISMATCH", argc, argv, k, &t, &a, &b, &a0, &a1, &b0, &b1);
     V result = NIL;
     int from_end = truthy(k[0]);
     size_t na = a1 - a0, nb = b1 - b0, n = na < nb ? na : nb, i;
