@@ -2,6 +2,7 @@
  * of the shared types: freeing and deep-copying meshes and models. Every copy either
  * succeeds completely or leaves the destination zeroed, so callers never see half a copy. */
 #include "geom/mesh.h"
+#include "geom/recycle.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -28,10 +29,10 @@ const char *geom_error_message(void)
 void mesh_free(Mesh *m)
 {
     if (!m) return;
-    free(m->xyz);
-    free(m->fstart);
-    free(m->fv);
-    free(m->vpart);
+    recycle_free(m->xyz);
+    recycle_free(m->fstart);
+    recycle_free(m->fv);
+    recycle_free(m->vpart);
     memset(m, 0, sizeof *m);
 }
 

@@ -2,14 +2,23 @@
  * a single pass over the faces that scatters each corner's new point and its place in the
  * F-, E- and V-faces; the tables of the next level follow from the construction, so edges are
  * searched for only once, at level 0. The stencil (doosabin_weights) is kept apart from the
- * topology so it can be read against the paper's formula (1). */
+ * topology so it can be read against the paper's formula (1).
+ *
+ * A large step is bound by memory, not arithmetic: what it costs is mapping fresh pages
+ * (prefault below, and the kept blocks of recycle.h, which skip it) and the writes that land
+ * out of order (prefetched ahead in ds_faces_refined). */
+#define _DEFAULT_SOURCE 1   /* madvise: prefaulting the output (see prefault) */
 #include "geom/subdiv.h"
+#include "geom/recycle.h"
 
 #include <limits.h>
 #include <pthread.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #define PI 3.14159265358979323846
 
@@ -124,16 +133,22 @@ static long long topo_bytes(const Topology *t)
 
 /* ----- Doo–Sabin ----------------------------------------------------------------------- */
 
-static int alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int parts, const char *who)
+/* The arrays of a step's output, from the kept blocks where possible (recycle.h);
+ * reused[0..3] (if not NULL) says which of xyz, fstart, fv, vpart were kept ones. */
+static int alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int parts, const char *who,
+                      int reused[4])
 {
+    int r[4] = {0, 0, 0, 0};
     memset(m, 0, sizeof *m);
+    if (reused) memset(reused, 0, 4 * sizeof *reused);
     if (nv > INT_MAX || nf >= INT_MAX || nc > INT_MAX)
         return geom_fail(GEOM_ETOOBIG, "%s: %lld faces / %lld corners exceed the index range",
                          who, nf, nc);
-    m->xyz = malloc((size_t)(3 * nv + 1) * sizeof(double));
-    m->fstart = malloc((size_t)(nf + 1) * sizeof(int));
-    m->fv = malloc((size_t)(nc + 1) * sizeof(int));
-    m->vpart = parts ? malloc((size_t)(nv + 1) * sizeof(int)) : NULL;
+    m->xyz = recycle_alloc((size_t)(3 * nv + 1) * sizeof(double), &r[0]);
+    m->fstart = recycle_alloc((size_t)(nf + 1) * sizeof(int), &r[1]);
+    m->fv = recycle_alloc((size_t)(nc + 1) * sizeof(int), &r[2]);
+    m->vpart = parts ? recycle_alloc((size_t)(nv + 1) * sizeof(int), &r[3]) : NULL;
+    if (reused) memcpy(reused, r, sizeof r);
     if (!m->xyz || !m->fstart || !m->fv || (parts && !m->vpart)) {
         mesh_free(m);
         return geom_fail(GEOM_ENOMEM, "%s: out of memory for %lld faces", who, nf);
@@ -143,8 +158,37 @@ static int alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int par
     return GEOM_OK;
 }
 
+/* ----- prefaulting ----------------------------------------------------------------------
+ * A large step writes every page of its output once, and on a virtual machine taking the
+ * page faults one at a time costs more than the step's arithmetic (about 1.4 us per 4 KiB
+ * page here, some 16 ns per output face). Asking the kernel to map a whole range at once
+ * (MADV_POPULATE_WRITE) costs about a fifth of that per page, and the threads of a step
+ * map their shares side by side before computing. Contents are not changed. Where the
+ * kernel lacks it, a write per page does the same. Small outputs, and blocks kept from an
+ * earlier mesh (recycle.h), whose pages are mapped already, are left alone. */
+#define PREFAULT_MIN_BYTES (1 << 20)
+enum { DS_NREGION = 5 };
+typedef struct Region { void *p; size_t bytes; long page; } Region;
+
+static void prefault_share(const Region *r, int k, int nj)
+{
+    const uintptr_t page = (uintptr_t)r->page, mask = page - 1;
+    if (!r->p || r->bytes < PREFAULT_MIN_BYTES) return;
+    uintptr_t a = (uintptr_t)r->p, b = a + r->bytes;
+    uintptr_t lo = (a + (uintptr_t)((r->bytes / (size_t)nj) * (size_t)k) + mask) & ~mask;
+    uintptr_t hi = k == nj - 1 ? b & ~mask : (a + (r->bytes / (size_t)nj) * (size_t)(k + 1) + mask) & ~mask;
+    if (hi <= lo) return;
+#ifdef MADV_POPULATE_WRITE
+    if (madvise((void *)lo, hi - lo, MADV_POPULATE_WRITE) == 0) return;
+#endif
+    /* the output is not written yet: a zero per page is harmless */
+    for (uintptr_t q = lo; q < hi; q += page) *(volatile char *)q = 0;
+}
+
 /* One share of a step: faces [f0, f1) and slices of the face-start and fan-start tables.
- * Every output slot is written by exactly one input corner, so shares never collide. */
+ * Every output slot is written by exactly one input corner, so shares never collide.
+ * In round 0 share k of nj prefaults its slice of every output region; in round 1 it
+ * computes. */
 typedef struct DsJob {
     const Mesh *in;
     const Topology *t;
@@ -152,6 +196,8 @@ typedef struct DsJob {
     int *cedge2;
     const Stencil *st;
     int f0, f1, e0, e1, v0, v1;
+    int k, nj, round;
+    const Region *regions;
 } DsJob;
 
 enum { KIND_TABLE, KIND_F, KIND_E, KIND_V };
@@ -221,15 +267,151 @@ static void ds_faces(const DsJob *j)
     }
 }
 
+/* The same for tables made by a previous step (t->refined): the faces come in three runs,
+ * F-, E- and V-faces (topology.h), and each run has its own loop with the corner's edge
+ * and fan place written out, so that the loops hold no test per corner. */
+static inline void ds_points(const double *w, const double *xyz, const int *face, int n, double *op)
+{
+    if (n == 4) face_points_quad(w + TABLE_OFF(4), xyz, face, op);
+    else if (n <= DS_TABLE_MAX) face_points_table(w + TABLE_OFF(n), n, xyz, face, op);
+    else face_points_large(n, xyz, face, op);
+}
+
+#define DS_AHEAD 6   /* faces ahead whose scattered targets are prefetched */
+
+static void ds_faces_refined(const DsJob *j)
+{
+    const Mesh *in = j->in;
+    const Topology *t = j->t;
+    const int nf = in->nf, nc = t->nc, ne = t->ne;
+    const int *fs = in->fstart, *fv = in->fv, *cedge = t->cedge;
+    const int *vpart = in->vpart;
+    const double *xyz = in->xyz, *w = j->st->w;
+    double *oxyz = j->out->xyz;
+    int *ofs = j->out->fstart, *ofv = j->out->fv, *ovp = j->out->vpart;
+    int *cedge2 = j->cedge2;
+    const int ebase = nc, vbase = nc + 4 * ne;
+    const int rnf = t->rf_nf, rne = t->rf_ne;
+    int *ev = ofv + ebase, *vv = ofv + vbase;
+
+    if (j->f1 > j->f0) memcpy(ofs + j->f0, fs + j->f0, (size_t)(j->f1 - j->f0) * sizeof(int));
+    for (int e = j->e0; e < j->e1; e++) ofs[nf + e] = ebase + 4 * e;
+    for (int v = j->v0; v < j->v1; v++) ofs[nf + ne + v] = vbase + 4 * v;
+
+    /* F-faces: corner c's edge from the table, its fan place 4 fv[c] */
+    const int fe = j->f1 < rnf ? j->f1 : rnf;
+    for (int f = j->f0; f < fe; f++) {
+        const int base = fs[f], n = fs[f + 1] - base;
+        const int *face = fv + base;
+        if (f + DS_AHEAD < fe)
+            for (int c = fs[f + DS_AHEAD]; c < fs[f + DS_AHEAD + 1]; c++)
+                __builtin_prefetch(ev + 4 * (cedge[c] >> 1), 1);
+        ds_points(w, xyz, face, n, oxyz + 3 * (size_t)base);
+        for (int i = 0; i < n; i++) {
+            const int c = base + i, next = i + 1 < n ? c + 1 : base;
+            const int ce = cedge[c], q = 4 * (ce >> 1) + 2 * (ce & 1);
+            ofv[c] = c;
+            ev[q] = next;
+            ev[q + 1] = c;
+            vv[4 * face[i]] = c;
+        }
+        if (ovp) for (int i = 0; i < n; i++) ovp[base + i] = vpart[face[i]];
+        if (cedge2) {
+            int pce = cedge[base + n - 1];
+            for (int i = 0; i < n; i++) {
+                const int c = base + i, ce = cedge[c];
+                cedge2[c] = 2 * (4 * (ce >> 1) + 2 * (ce & 1)) + 1;
+                cedge2[nc + 4 * face[i]] = 2 * (4 * (pce >> 1) + 2 * (1 - (pce & 1)) + 1) + 1;
+                pce = ce;
+            }
+        }
+    }
+    /* E-faces: quads whose corner i is side 0 of edge 4 (f - rnf) + i; fan places 1 and 3 */
+    const int e0 = j->f0 > rnf ? j->f0 : rnf, ee = j->f1 < rnf + rne ? j->f1 : rnf + rne;
+    for (int f = e0; f < ee; f++) {
+        const int base = fs[f], ed = 4 * (f - rnf);
+        const int *face = fv + base;
+        if (f + DS_AHEAD < ee)
+            for (int i = 0; i < 4; i++) {
+                const int v = face[4 * DS_AHEAD + i];
+                __builtin_prefetch(xyz + 3 * (size_t)v, 0);
+                __builtin_prefetch(vv + 4 * v, 1);
+            }
+        face_points_quad(w + TABLE_OFF(4), xyz, face, oxyz + 3 * (size_t)base);
+        int *q = ev + 4 * ed;
+        for (int i = 0; i < 4; i++) {
+            const int c = base + i;
+            ofv[c] = c;
+            q[4 * i] = i < 3 ? c + 1 : base;
+            q[4 * i + 1] = c;
+        }
+        vv[4 * face[0] + 1] = base;
+        vv[4 * face[1] + 3] = base + 1;
+        vv[4 * face[2] + 1] = base + 2;
+        vv[4 * face[3] + 3] = base + 3;
+        if (ovp) for (int i = 0; i < 4; i++) ovp[base + i] = vpart[face[i]];
+        if (cedge2) {
+            for (int i = 0; i < 4; i++) {
+                const int c = base + i, pe = ed + (i + 3) % 4;
+                cedge2[c] = 2 * (4 * (ed + i)) + 1;
+                cedge2[nc + 4 * face[i] + (i & 1 ? 3 : 1)] = 2 * (4 * pe + 2 + 1) + 1;
+            }
+        }
+    }
+    /* V-faces: the edge from the table (V-corners shifted down by 4 rne), fan place 2 */
+    const int *ced = cedge - 4 * rne;
+    const int v0 = j->f0 > rnf + rne ? j->f0 : rnf + rne;
+    for (int f = v0; f < j->f1; f++) {
+        const int base = fs[f], n = fs[f + 1] - base;
+        const int *face = fv + base;
+        if (f + DS_AHEAD < j->f1)
+            for (int c = fs[f + DS_AHEAD]; c < fs[f + DS_AHEAD + 1]; c++) {
+                __builtin_prefetch(xyz + 3 * (size_t)fv[c], 0);
+                __builtin_prefetch(ev + 4 * (ced[c] >> 1), 1);
+                __builtin_prefetch(vv + 4 * fv[c], 1);
+            }
+        ds_points(w, xyz, face, n, oxyz + 3 * (size_t)base);
+        for (int i = 0; i < n; i++) {
+            const int c = base + i, next = i + 1 < n ? c + 1 : base;
+            const int ce = ced[c], q = 4 * (ce >> 1) + 2 * (ce & 1);
+            ofv[c] = c;
+            ev[q] = next;
+            ev[q + 1] = c;
+            vv[4 * face[i] + 2] = c;
+        }
+        if (ovp) for (int i = 0; i < n; i++) ovp[base + i] = vpart[face[i]];
+        if (cedge2) {
+            int pce = ced[base + n - 1];
+            for (int i = 0; i < n; i++) {
+                const int c = base + i, ce = ced[c];
+                cedge2[c] = 2 * (4 * (ce >> 1) + 2 * (ce & 1)) + 1;
+                cedge2[nc + 4 * face[i] + 2] = 2 * (4 * (pce >> 1) + 2 * (1 - (pce & 1)) + 1) + 1;
+                pce = ce;
+            }
+        }
+    }
+}
+
+static void ds_share(const DsJob *j)
+{
+    if (j->round == 0)
+        for (int r = 0; r < DS_NREGION; r++) prefault_share(&j->regions[r], j->k, j->nj);
+    else if (j->t->refined)
+        ds_faces_refined(j);
+    else
+        ds_faces(j);
+}
+
 static void *ds_thread(void *job)
 {
-    ds_faces(job);
+    ds_share(job);
     return NULL;
 }
 
-/* Threads a large step may use (1 = none). Two take 20-30 % off a large step on an idle
- * 2-core machine (faulting in fresh pages, most of the cost, runs partly in parallel) and
- * cost little when the other core is busy; small steps are not worth a thread. */
+/* Threads a large step may use (1 = none). On an idle 2-core machine two take a third or
+ * more off a large step (both mapping fresh pages and the scattered writes of the E- and
+ * V-faces, which wait on memory, run side by side) and cost little when the other core is
+ * busy; small steps are not worth a thread. */
 static int step_threads = 2;
 #define THREAD_MIN_CORNERS (1 << 17)
 
@@ -242,12 +424,13 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
 {
     const int nv = in->nv, nf = in->nf, nc = t->nc, ne = t->ne;
     const long long onc = 2LL * nc + 4LL * ne;
-    int rc = alloc_mesh(out, nc, (long long)nf + ne + nv, onc, in->vpart != NULL, "doosabin_step");
+    int reused[5] = {0};
+    int rc = alloc_mesh(out, nc, (long long)nf + ne + nv, onc, in->vpart != NULL, "doosabin_step", reused);
     if (rc) return rc;
     int *cedge2 = NULL;
     if (tout) {
         memset(tout, 0, sizeof *tout);
-        cedge2 = malloc(2 * ((size_t)nc + 1) * sizeof(int));
+        cedge2 = recycle_alloc(2 * ((size_t)nc + 1) * sizeof(int), &reused[4]);
         if (!cedge2) {
             mesh_free(out);
             return geom_fail(GEOM_ENOMEM, "doosabin_step: out of memory");
@@ -255,6 +438,16 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
     }
     Stencil st;
     stencil_init(&st);
+    const long page = sysconf(_SC_PAGESIZE) > 0 ? sysconf(_SC_PAGESIZE) : 4096;
+    Region regions[DS_NREGION] = {
+        { out->xyz, 3 * (size_t)nc * sizeof(double), page },
+        { out->fstart, ((size_t)out->nf + 1) * sizeof(int), page },
+        { out->fv, (size_t)onc * sizeof(int), page },
+        { out->vpart, out->vpart ? (size_t)nc * sizeof(int) : 0, page },
+        { cedge2, cedge2 ? 2 * (size_t)nc * sizeof(int) : 0, page },
+    };
+    for (int r = 0; r < DS_NREGION; r++)
+        if (reused[r]) regions[r].bytes = 0;
 
     int nj = nc >= THREAD_MIN_CORNERS ? step_threads : 1;
     DsJob job[DS_MAX_THREADS];
@@ -269,16 +462,22 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
         if (k == nj - 1) lo = nf;
         job[k] = (DsJob){ in, t, out, cedge2, &st, f, lo,
                           (int)((long long)ne * k / nj), (int)((long long)ne * (k + 1) / nj),
-                          (int)((long long)(nv + 1) * k / nj), (int)((long long)(nv + 1) * (k + 1) / nj) };
+                          (int)((long long)(nv + 1) * k / nj), (int)((long long)(nv + 1) * (k + 1) / nj),
+                          k, nj, 0, regions };
         f = lo;
     }
-    pthread_t th[DS_MAX_THREADS];
-    int started[DS_MAX_THREADS] = {0};
-    for (int k = 1; k < nj; k++) started[k] = pthread_create(&th[k], NULL, ds_thread, &job[k]) == 0;
-    ds_faces(&job[0]);
-    for (int k = 1; k < nj; k++) {
-        if (started[k]) pthread_join(th[k], NULL);
-        else ds_faces(&job[k]);
+    /* two rounds, each joined before the next: first every share maps its slice of the
+     * output, then every share computes */
+    for (int round = 0; round < 2; round++) {
+        for (int k = 0; k < nj; k++) job[k].round = round;
+        pthread_t th[DS_MAX_THREADS];
+        int started[DS_MAX_THREADS] = {0};
+        for (int k = 1; k < nj; k++) started[k] = pthread_create(&th[k], NULL, ds_thread, &job[k]) == 0;
+        ds_share(&job[0]);
+        for (int k = 1; k < nj; k++) {
+            if (started[k]) pthread_join(th[k], NULL);
+            else ds_share(&job[k]);
+        }
     }
     if (tout) {
         tout->nv = nc;
@@ -305,7 +504,7 @@ int catmull_clark_step(const Mesh *in, const Topology *t, Mesh *out)
 {
     const int nv = in->nv, nf = in->nf, nc = t->nc, ne = t->ne;
     const long long onv = (long long)nv + ne + nf;
-    int rc = alloc_mesh(out, onv, nc, 4LL * nc, in->vpart != NULL, "catmull_clark_step");
+    int rc = alloc_mesh(out, onv, nc, 4LL * nc, in->vpart != NULL, "catmull_clark_step", NULL);
     if (rc) return rc;
     const int *fs = in->fstart, *fv = in->fv, *cedge = t->cedge;
     const double *xyz = in->xyz;
@@ -390,6 +589,13 @@ long long subdivide_face_count(const Mesh *in, const Topology *t, int levels, in
  * two-sided V-face. It bounds nothing: without it its two neighbours share the edge it
  * stood on, so the mesh stays a closed oriented manifold with the same Euler
  * characteristic (one edge and one face fewer), and every face has 3 corners or more. */
+static int has_valence_two(const Topology *t)
+{
+    for (int v = 0; v < t->nv; v++)
+        if (TOPO_VALENCE(t, v) == 2) return 1;
+    return 0;
+}
+
 static int drop_two_sided_faces(Mesh *m)
 {
     int nf = 0, used = 0, before = m->nf;
@@ -449,6 +655,9 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
         const int last = l == levels - 1;
         Mesh next;
         Topology tn = {0};
+        /* two-sided V-faces come only from vertices of valence 2, which a step never makes
+         * (its vertices have valence 4), so only a table set built from a mesh can have them */
+        const int may_drop = scheme == SUBDIV_DOO_SABIN && !t.refined && has_valence_two(&t);
         if (scheme == SUBDIV_DOO_SABIN)
             rc = doosabin_refine(&cur, &t, &next, last ? NULL : &tn);
         else
@@ -464,7 +673,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
         owned = 1;
         /* dropped at every level, so that two steps give what one step twice gives; the
          * tables carried over no longer fit then and are built anew */
-        int dropped = scheme == SUBDIV_DOO_SABIN && drop_two_sided_faces(&cur);
+        int dropped = may_drop && drop_two_sided_faces(&cur);
         if (!last && (scheme == SUBDIV_CATMULL_CLARK || dropped)) {
             topology_free(&tn);
             rc = topology_build_for(&cur, &tn, who);

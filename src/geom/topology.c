@@ -3,6 +3,7 @@
  * adjacency tables of topology.h. Edges are found by bucketing corners by their lower
  * endpoint and sorting each bucket, so no input, however odd, costs more than n log n. */
 #include "geom/topology.h"
+#include "geom/recycle.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -12,7 +13,7 @@
 void topology_free(Topology *t)
 {
     if (!t) return;
-    free(t->cedge);
+    recycle_free(t->cedge);
     free(t->fanpos);
     free(t->vstart);
     free(t->vfan);

@@ -6,6 +6,8 @@
 #include "shapes.h"
 
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -31,35 +33,34 @@ static long maxrss_kb(void)
     return ru.ru_maxrss;
 }
 
-/* RSS growth of one mesh_subdivide in a child that starts with only the input resident;
- * *cold_ms gets that call's time: every page it writes is new to the process */
-static long rss_growth_kb(const Mesh *m, int levels, int scheme, double *cold_ms)
+/* One call in a fresh process: this program run again as `bench_geom_subdiv --cold I`,
+ * which makes case I's input and prints the growth of its maximum resident set (KiB) and
+ * the call's milliseconds; every page the call writes is new to that process. */
+static const char *self_path;
+
+static long cold_run(int i, double *cold_ms)
 {
     int fd[2];
+    *cold_ms = -1;
     if (pipe(fd)) return -1;
     pid_t pid = fork();
     if (pid < 0) return -1;
     if (pid == 0) {
         close(fd[0]);
-        long before = maxrss_kb();
-        Mesh out;
-        double r[2] = {-1, -1}, t0 = now_ms();
-        if (mesh_subdivide(m, levels, scheme, 1LL << 40, &out) == GEOM_OK) {
-            r[1] = now_ms() - t0;
-            r[0] = (double)(maxrss_kb() - before);
-            mesh_free(&out);
-        }
-        if (write(fd[1], r, sizeof r) != sizeof r) _exit(1);
-        _exit(0);
+        dup2(fd[1], 1);
+        char arg[16];
+        snprintf(arg, sizeof arg, "%d", i);
+        execl(self_path, self_path, "--cold", arg, (char *)NULL);
+        _exit(127);
     }
     close(fd[1]);
-    double r[2] = {-1, -1};
-    if (read(fd[0], r, sizeof r) != sizeof r) r[0] = -1;
-    long grow = (long)r[0];
-    *cold_ms = r[1];
+    char buf[128] = {0};
+    ssize_t got = read(fd[0], buf, sizeof buf - 1);
     close(fd[0]);
     waitpid(pid, NULL, 0);
-    return grow;
+    long kb = -1;
+    if (got <= 0 || sscanf(buf, "%ld %lf", &kb, cold_ms) != 2) return -1;
+    return kb;
 }
 
 typedef struct Case { const char *name; const Mesh *m; int levels, scheme; long rss_kb; double cold_ms; } Case;
@@ -109,8 +110,9 @@ static double time_case(const Case *c, int *faces, long long *peak, double *cpu)
     return t[reps / 2];
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    self_path = argv[0];
     Mesh trunk = shape_trunk(22, 7);     /* 21 x 7 quads and two heptagons: 149 faces */
     Mesh torus = shape_torus(125, 160, 30, 10);   /* 20,000 quads */
     Case cases[] = {
@@ -123,16 +125,40 @@ int main(void)
         {"torus 20000 cc", &torus, 3, SUBDIV_CATMULL_CLARK, 0, 0},
     };
     const int n = (int)(sizeof cases / sizeof cases[0]);
-    /* resident-set growth first, while this process is still small */
-    for (int i = 0; i < n; i++)
-        cases[i].rss_kb = rss_growth_kb(cases[i].m, cases[i].levels, cases[i].scheme, &cases[i].cold_ms);
+    subdivide_set_threads(2);
+    if (argc == 3 && strcmp(argv[1], "--cold") == 0) {
+        int i = atoi(argv[2]);
+        if (i < 0 || i >= n) return 2;
+        long before = maxrss_kb();
+        Mesh out;
+        double t0 = now_ms();
+        if (mesh_subdivide(cases[i].m, cases[i].levels, cases[i].scheme, 1LL << 40, &out)) return 1;
+        double ms = now_ms() - t0;
+        printf("%ld %.6f\n", maxrss_kb() - before, ms);
+        return 0;
+    }
+    for (int i = 0; i < n; i++) {
+        /* the median of three fresh processes */
+        long kb[3];
+        double ms[3];
+        for (int r = 0; r < 3; r++) kb[r] = cold_run(i, &ms[r]);
+        qsort(ms, 3, sizeof ms[0], cmp_double);
+        for (int a = 0; a < 3; a++)
+            for (int b = a + 1; b < 3; b++)
+                if (kb[b] < kb[a]) { long x = kb[a]; kb[a] = kb[b]; kb[b] = x; }
+        cases[i].rss_kb = kb[1];
+        cases[i].cold_ms = ms[1];
+    }
 
     printf("mesh_subdivide (validation, tables and every step), Doo-Sabin unless marked cc;\n"
-           "median of up to 11 runs, with 1 thread and with 2 threads per step; cpu: user + system\n"
-           "time of the 1-thread runs (what the machine's other load does not inflate)\n"
+           "median of up to 11 repeated calls, with 1 thread and with 2 threads per step; each\n"
+           "call frees its result before the next, whose arrays are then the kept blocks of\n"
+           "recycle.h (memory already mapped, as when a program subdivides again and again);\n"
+           "cpu: user + system time of the 1-thread runs (what the machine's other load does not inflate)\n"
            "kernel B/f: bytes of the arrays held at the peak (input excluded), counted by the kernel\n"
-           "RSS B/f: growth of the maximum resident set of a fresh child process doing the same call;\n"
-           "cold ns/f: that call's time, every page it writes new to the process (1 thread)\n\n");
+           "RSS B/f: growth of the maximum resident set of a fresh process making the same call;\n"
+           "cold ns/f: that call's time, every page it writes new to the process (2 threads);\n"
+           "RSS and cold: the median of three such processes\n\n");
     printf("%-14s %5s %9s %9s %9s %9s %9s %9s %9s %10s %8s\n", "mesh", "level", "faces", "ms 1thr",
            "ns/f 1thr", "cpu ns/f", "ms 2thr", "ns/f 2thr", "cold ns/f", "kernel B/f", "RSS B/f");
     for (int i = 0; i < n; i++) {

@@ -543,6 +543,9 @@ int main(void)
     doosabin_levels("cube", shape_cube(0), 5);
     doosabin_levels("split cube", shape_cube(1), 3);
     doosabin_levels("torus", shape_torus(8, 6, 3, 1), 2);
+    /* a 20-gon F-face and a valence-20 V-face at a level stepped with a step's tables */
+    doosabin_levels("prism 20", shape_prism(20), 2);
+    doosabin_levels("bipyramid 20", shape_bipyramid(20), 2);
     large_faces();
     planar_patch();
     catmull_clark();

@@ -1,0 +1,103 @@
+/* recycle.c — the kept blocks: a short list in release order (oldest first), searched for
+ * the best fit. A mutex guards it, since a kernel may be used from more than one thread. */
+#include "geom/recycle.h"
+
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#define BLOCK_SIZE(p) malloc_usable_size(p)
+#endif
+
+#define RECYCLE_MIN ((size_t)1 << 20)
+#define RECYCLE_SLOTS 32
+
+typedef struct Kept { void *p; size_t size; } Kept;
+
+static Kept kept[RECYCLE_SLOTS];
+static int nkept;
+static size_t kept_bytes, limit = (size_t)1 << 30;
+static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+
+/* removes entry i, keeping the order; the caller holds the lock */
+static void *take(int i)
+{
+    void *p = kept[i].p;
+    kept_bytes -= kept[i].size;
+    memmove(kept + i, kept + i + 1, sizeof kept[0] * (size_t)(nkept - i - 1));
+    nkept--;
+    return p;
+}
+
+void *recycle_alloc(size_t bytes, int *reused)
+{
+    if (reused) *reused = 0;
+    if (bytes >= RECYCLE_MIN) {
+        pthread_mutex_lock(&lock);
+        int best = -1;
+        for (int i = 0; i < nkept; i++)
+            if (kept[i].size >= bytes && kept[i].size / 2 <= bytes &&
+                (best < 0 || kept[i].size < kept[best].size))
+                best = i;
+        void *p = best >= 0 ? take(best) : NULL;
+        pthread_mutex_unlock(&lock);
+        if (p) {
+            if (reused) *reused = 1;
+            return p;
+        }
+    }
+    return malloc(bytes ? bytes : 1);
+}
+
+void recycle_free(void *p)
+{
+    if (!p) return;
+#ifdef BLOCK_SIZE
+    size_t size = BLOCK_SIZE(p);
+    if (size >= RECYCLE_MIN) {
+        void *out[RECYCLE_SLOTS + 1];
+        int nout = 0;
+        pthread_mutex_lock(&lock);
+        if (size <= limit) {
+            while (nkept > 0 && (nkept == RECYCLE_SLOTS || kept_bytes + size > limit))
+                out[nout++] = take(0);
+            kept[nkept++] = (Kept){ p, size };
+            kept_bytes += size;
+            p = NULL;
+        }
+        pthread_mutex_unlock(&lock);
+        for (int i = 0; i < nout; i++) free(out[i]);
+    }
+#endif
+    free(p);
+}
+
+size_t recycle_kept(void)
+{
+    pthread_mutex_lock(&lock);
+    size_t n = kept_bytes;
+    pthread_mutex_unlock(&lock);
+    return n;
+}
+
+void recycle_set_limit(size_t bytes)
+{
+    void *out[RECYCLE_SLOTS];
+    int nout = 0;
+    pthread_mutex_lock(&lock);
+    limit = bytes;
+    while (nkept > 0 && kept_bytes > limit) out[nout++] = take(0);
+    pthread_mutex_unlock(&lock);
+    for (int i = 0; i < nout; i++) free(out[i]);
+}
+
+void recycle_trim(void)
+{
+    void *out[RECYCLE_SLOTS];
+    int nout = 0;
+    pthread_mutex_lock(&lock);
+    while (nkept > 0) out[nout++] = take(0);
+    pthread_mutex_unlock(&lock);
+    for (int i = 0; i < nout; i++) free(out[i]);
+}
