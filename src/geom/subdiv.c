@@ -200,8 +200,16 @@ typedef struct DsJob {
     const Region *regions;
 } DsJob;
 
-enum { KIND_TABLE, KIND_F, KIND_E, KIND_V };
+/* The new points of one face of degree n, into op (3n doubles). */
+static inline void ds_points(const double *w, const double *xyz, const int *face, int n, double *op)
+{
+    if (n == 4) face_points_quad(w + TABLE_OFF(4), xyz, face, op);
+    else if (n <= DS_TABLE_MAX) face_points_table(w + TABLE_OFF(n), n, xyz, face, op);
+    else face_points_large(n, xyz, face, op);
+}
 
+/* A step with tables built from a mesh (topology_build): every corner's edge and fan place
+ * come from the tables. */
 static void ds_faces(const DsJob *j)
 {
     const Mesh *in = j->in;
@@ -214,42 +222,26 @@ static void ds_faces(const DsJob *j)
     int *ofs = j->out->fstart, *ofv = j->out->fv, *ovp = j->out->vpart;
     int *cedge2 = j->cedge2;
     const int ebase = nc, vbase = nc + 4 * ne;
-    const int rnf = t->rf_nf, rne = t->rf_ne, vshift = 4 * t->rf_ne;
 
     /* face starts: F-faces keep the input's, then the quads, then the fans */
     if (j->f1 > j->f0) memcpy(ofs + j->f0, fs + j->f0, (size_t)(j->f1 - j->f0) * sizeof(int));
     for (int e = j->e0; e < j->e1; e++) ofs[nf + e] = ebase + 4 * e;
-    if (t->vstart)
-        for (int v = j->v0; v < j->v1; v++) ofs[nf + ne + v] = vbase + t->vstart[v];
-    else
-        for (int v = j->v0; v < j->v1; v++) ofs[nf + ne + v] = vbase + 4 * v;
+    for (int v = j->v0; v < j->v1; v++) ofs[nf + ne + v] = vbase + t->vstart[v];
 
     for (int f = j->f0; f < j->f1; f++) {
         const int base = fs[f], n = fs[f + 1] - base;
         const int *face = fv + base;
-        double *op = oxyz + 3 * (size_t)base;
-        if (n == 4) face_points_quad(w + TABLE_OFF(4), xyz, face, op);
-        else if (n <= DS_TABLE_MAX) face_points_table(w + TABLE_OFF(n), n, xyz, face, op);
-        else face_points_large(n, xyz, face, op);
-
-        /* where this face's corners find their edges and fan places (topology.h) */
-        const int kind = !t->refined ? KIND_TABLE : f < rnf ? KIND_F : f < rnf + rne ? KIND_E : KIND_V;
-        const int *ced = kind == KIND_V ? cedge - vshift : cedge;
-        const int eface = 4 * (f - rnf);
-#define CEDGE(c, i) (kind == KIND_E ? 2 * (eface + (i)) : ced[c])
-#define FANPOS(c, i) (kind == KIND_TABLE ? fanpos[c] : \
-                      4 * fv[c] + (kind == KIND_F ? 0 : kind == KIND_V ? 2 : ((i) & 1) ? 3 : 1))
-        int pce = CEDGE(base + n - 1, n - 1);
+        ds_points(w, xyz, face, n, oxyz + 3 * (size_t)base);
+        int pce = cedge[base + n - 1];
         for (int i = 0; i < n; i++) {
             const int c = base + i, next = i + 1 < n ? c + 1 : base;
-            const int ce = CEDGE(c, i), e = ce >> 1, s = ce & 1;
+            const int ce = cedge[c], e = ce >> 1, s = ce & 1;
             const int eq = ebase + 4 * e + 2 * s;     /* this side's half of the E-face */
-            const int fp = FANPOS(c, i);
-            const int vq = vbase + fp;                /* this corner's place in its V-face */
+            const int fp = fanpos[c];
             ofv[c] = c;
             ofv[eq] = next;
             ofv[eq + 1] = c;
-            ofv[vq] = c;
+            ofv[vbase + fp] = c;                      /* this corner's place in its V-face */
             if (ovp) ovp[c] = vpart[face[i]];
             if (cedge2) {
                 /* The output's edges are numbered by their E-face corner (side 0); the F-
@@ -262,22 +254,16 @@ static void ds_faces(const DsJob *j)
             }
             pce = ce;
         }
-#undef CEDGE
-#undef FANPOS
     }
 }
 
 /* The same for tables made by a previous step (t->refined): the faces come in three runs,
  * F-, E- and V-faces (topology.h), and each run has its own loop with the corner's edge
- * and fan place written out, so that the loops hold no test per corner. */
-static inline void ds_points(const double *w, const double *xyz, const int *face, int n, double *op)
-{
-    if (n == 4) face_points_quad(w + TABLE_OFF(4), xyz, face, op);
-    else if (n <= DS_TABLE_MAX) face_points_table(w + TABLE_OFF(n), n, xyz, face, op);
-    else face_points_large(n, xyz, face, op);
-}
-
-#define DS_AHEAD 6   /* faces ahead whose scattered targets are prefetched */
+ * and fan place written out (the same formulas as above with the refined layout), so the
+ * loops hold no test per corner. The writes that land out of order -- the E-face halves of
+ * the F- and V-corners, the V-face places of the E- and V-corners -- and the V-faces'
+ * scattered points are prefetched DS_AHEAD faces ahead. */
+#define DS_AHEAD 6
 
 static void ds_faces_refined(const DsJob *j)
 {
