@@ -10,18 +10,33 @@
 
 (defun out (name) (format nil "~a/~a" (or (first *args*) ".") name))
 
+(defparameter *angles* '(0 10 20 30 40 50 60 70 80 90 100 110 120 130 140))
+
+(defun box-union (a b)
+  "The bounding box of the boxes A and B, each ((xmin ymin zmin) (xmax ymax zmax))."
+  (list (mapcar #'min (first a) (first b)) (mapcar #'max (second a) (second b))))
+
+(defun sweep-box (arm)
+  "The box holding ARM's control polyhedron at every angle of the flex, so that every frame
+is drawn by one camera (the smooth surface lies inside its control polyhedron's box)."
+  (let ((box (solid-bounds arm)))
+    (dolist (angle *angles* box)
+      (rotate-joint arm "right-elbow" :y (- angle))
+      (setf box (box-union box (solid-bounds arm))))))
+
 (let* ((arm (make-arm))
        (region0 (joint-region-volume arm "right-elbow"))
-       (surface0 (solid-volume (subdivide arm 2))))
+       (surface0 (solid-volume (subdivide arm 2)))
+       (box (sweep-box arm)))
   (skin-weights arm)
   (format t "elbow region at rest ~,2f cm^3, arm surface ~,2f cm^3~%" region0 surface0)
   (format t "angle  region: plates       lbs  |  surface: plates       lbs~%")
-  (dolist (angle '(0 10 20 30 40 50 60 70 80 90 100 110 120 130 140))
+  (dolist (angle *angles*)
     (rotate-joint arm "right-elbow" :y (- angle))
     (let* ((region (joint-region-volume arm "right-elbow"))
            (surface (subdivide arm 2))
            (path (out (format nil "elbow-~3,'0d.png" angle))))
-      (render surface path :view :front :width 400 :height 400)
+      (render surface path :view :front :width 400 :height 400 :frame box)
       (let ((volume (solid-volume surface)))
         (rotate-joint arm "right-elbow" :y (- angle) :method :lbs)
         (format t "~5d  ~14,2f ~9,2f  |  ~15,2f ~9,2f   wrote ~a~%"

@@ -9,19 +9,19 @@
 #include <string.h>
 
 enum { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE, K_FOV, K_SHADING,
-       K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES, K_HIDDEN, K_NKEYS };
+       K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES, K_HIDDEN, K_FRAME, K_NKEYS };
 static const char *const render_keys[] = { "WIDTH", "HEIGHT", "VIEW", "AZIMUTH", "ELEVATION",
     "DISTANCE", "FOV", "SHADING", "COLOR", "BACKGROUND", "WIREFRAME", "OVERLAY", "SAMPLES",
-    "HIDDEN", NULL };
+    "HIDDEN", "FRAME", NULL };
 
 /* The keywords each builtin takes, as K_ indices: PICK takes those that place the camera
  * (OVERLAY too, since the framing includes it), WRITE-SVG those that shape a line drawing. */
 static const int render_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
-    K_FOV, K_SHADING, K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES };
+    K_FOV, K_SHADING, K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES, K_FRAME };
 static const int pick_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
-    K_FOV, K_OVERLAY };
+    K_FOV, K_OVERLAY, K_FRAME };
 static const int svg_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
-    K_FOV, K_BACKGROUND, K_HIDDEN };
+    K_FOV, K_BACKGROUND, K_HIDDEN, K_FRAME };
 #define TAKES(a) a, (int)(sizeof a / sizeof a[0])
 
 /* Parses the keywords from argv[start] against the NTAKES keywords TAKES (any other is the
@@ -84,6 +84,19 @@ static V parse_options(const char *fn, const SolidObj *s, V *kv, RenderOptions *
     }
     o->wireframe = bind_flag(kv[K_WIREFRAME], 0);
     o->hidden = bind_flag(kv[K_HIDDEN], 0);
+    if (kv[K_FRAME] != UNBOUND && !NILP(kv[K_FRAME])) {
+        /* ((xmin ymin zmin) (xmax ymax zmax)), as SOLID-BOUNDS gives */
+        V f = kv[K_FRAME];
+        if (!IS_CONS(f) || !IS_CONS(CDR(f)) || !NILP(CDR(CDR(f))))
+            lisp_type_error(fn, "FRAME", f, "a box ((xmin ymin zmin) (xmax ymax zmax))");
+        bind_point(fn, "FRAME", CAR(f), o->frame);
+        bind_point(fn, "FRAME", CAR(CDR(f)), o->frame + 3);
+        for (int k = 0; k < 3; k++)
+            if (o->frame[k] > o->frame[k + 3])
+                lisp_error("TYPE-ERROR", "%s: FRAME's first corner must be the low one, (%g %g %g) is not below (%g %g %g)",
+                           fn, o->frame[0], o->frame[1], o->frame[2], o->frame[3], o->frame[4], o->frame[5]);
+        o->has_frame = 1;
+    }
     if (kv[K_OVERLAY] != UNBOUND && !NILP(kv[K_OVERLAY]))
         o->overlay = &bind_solid_arg(fn, "OVERLAY", kv[K_OVERLAY])->m.mesh;
     V c = kv[K_COLOR];
@@ -131,7 +144,7 @@ static V picture_args(const char *fn, int argc, V *argv, int start, const int *t
 
 DEFUN("RENDER", render, 2, -1,
       "(solid path &key width height view azimuth elevation distance fov shading color\n"
-      " background wireframe overlay samples)",
+      " background wireframe overlay samples frame)",
       "Draw SOLID to PATH, a PNG (a binary PPM when PATH ends in .ppm), with the program's own\n"
       "rasterizer: z-buffer, smooth shading by interpolated vertex normals (SHADING :flat for\n"
       "one normal per face), a key and a fill light with a soft specular term, SAMPLES x\n"
@@ -140,6 +153,8 @@ DEFUN("RENDER", render, 2, -1,
       "FOV (0 = orthographic) set the camera. COLOR is (r g b) in 0..1, a list of colours one\n"
       "per part, :parts for a palette, or a function of the part name. OVERLAY draws another\n"
       "solid's edges over the surface (hidden ones dimmed); WIREFRAME draws SOLID's own.\n"
+      "FRAME, a box ((xmin ymin zmin) (xmax ymax zmax)) as SOLID-BOUNDS gives, is framed\n"
+      "instead of the solid, so that pictures of a moving solid share one camera.\n"
       "Default 800 x 800. The same input gives the same bytes. Returns PATH.")
 {
     const char *path = bind_path("RENDER", argv[1]);
@@ -153,10 +168,10 @@ DEFUN("RENDER", render, 2, -1,
 }
 
 DEFUN("PICK", pick, 3, -1,
-      "(solid x y &key view width height azimuth elevation distance fov overlay)",
+      "(solid x y &key view width height azimuth elevation distance fov overlay frame)",
       "Return the index of SOLID's control vertex drawn nearest to pixel (X, Y) -- x right,\n"
       "y down from the top-left corner -- in the picture RENDER would draw with the same view\n"
-      "options (and OVERLAY, which RENDER frames with SOLID), among the vertices not hidden by\n"
+      "options (and OVERLAY, which RENDER frames with SOLID, and FRAME), among the vertices not hidden by\n"
       "the surface; NIL when none is visible.")
 {
     double x = bind_real("PICK", "X", argv[1]), y = bind_real("PICK", "Y", argv[2]);
@@ -171,7 +186,8 @@ DEFUN("PICK", pick, 3, -1,
 }
 
 DEFUN("WRITE-SVG", write_svg, 2, -1,
-      "(solid path &key view azimuth elevation distance fov width height background hidden)",
+      "(solid path &key view azimuth elevation distance fov width height background hidden\n"
+      " frame)",
       "Write SOLID's edges to PATH as an SVG line drawing seen with RENDER's camera and view\n"
       "options, on BACKGROUND (r g b) in 0..1: visible edges solid, hidden ones dashed when\n"
       "HIDDEN is true (else left out).\n"

@@ -97,6 +97,10 @@ int render_check(const Mesh *m, const RenderOptions *o, const char *who)
         return geom_fail(GEOM_EINVAL, "%s: fov %g is not in 0..170", who, o->fov);
     if (!(o->line_width >= 0 && o->line_width <= 64))
         return geom_fail(GEOM_EINVAL, "%s: line width %g is not in 0..64", who, o->line_width);
+    if (o->has_frame)
+        for (int k = 0; k < 3; k++)
+            if (!isfinite(o->frame[k]) || !isfinite(o->frame[k + 3]) || o->frame[k] > o->frame[k + 3])
+                return geom_fail(GEOM_EINVAL, "%s: the frame box needs finite corners, low <= high", who);
     if (o->npart_colors < 0 || (o->npart_colors > 0 && !o->part_colors))
         return geom_fail(GEOM_EINVAL, "%s: bad part colour table", who);
     int e;
@@ -138,6 +142,14 @@ int camera_project(const Camera *c, const double p[3], double *px, double *py, d
 
 /* Runs the statements after P over the vertices of the mesh and of the overlay. */
 #define EACH_VERTEX(m, o, P, ...) do { \
+    if ((o)->has_frame) { \
+        for (int ci_ = 0; ci_ < 8; ci_++) { \
+            const double P##_[3] = { (o)->frame[ci_ & 1 ? 3 : 0], (o)->frame[ci_ & 2 ? 4 : 1], \
+                                     (o)->frame[ci_ & 4 ? 5 : 2] }; \
+            const double *P = P##_; __VA_ARGS__ \
+        } \
+        break; \
+    } \
     const Mesh *ms_[2] = {(m), (o)->overlay}; \
     for (int mi_ = 0; mi_ < 2; mi_++) { \
         if (!ms_[mi_]) continue; \

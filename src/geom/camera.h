@@ -31,6 +31,10 @@ typedef struct RenderOptions {
     double overlay_color[3];    /* overlay lines */
     double line_width;          /* in pixels; 0 = about 1/600 of the picture, at least 1 */
     int hidden;                 /* write-svg: 1 draws hidden edges dashed (default 0) */
+    /* has_frame: fit the box frame[0..2] (low corner) .. frame[3..5] (high corner) instead of
+     * the meshes, so that pictures of a moving solid share one camera (animation frames) */
+    int has_frame;
+    double frame[6];
 } RenderOptions;
 
 void render_options_default(RenderOptions *o);
@@ -58,7 +62,8 @@ typedef struct Camera {
     double scale;               /* size of what is framed: bias lengths are fractions of it */
 } Camera;
 
-/* Frames the vertices of M and of O->overlay (when given) from the options' direction,
+/* Frames the vertices of M and of O->overlay (when given) -- or the corners of o->frame,
+ * when it is set -- from the options' direction,
  * with a margin of 5 % of the picture on every side. Framing uses the vertices' extents
  * along the view, so a subdivided surface drawn with its control polyhedron over it frames
  * exactly as the control polyhedron alone (the surface lies in its convex hull). */

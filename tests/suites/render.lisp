@@ -63,3 +63,25 @@
                                  when v collect v))))
     ;; from three-quarters above, seven of the cube's eight corners are visible
     (is-equal 7 (length (remove-duplicates all)))))
+
+(deftest frame-places-the-camera ()
+  ;; a frame equal to the solid's own box changes nothing; a frame twice as wide moves the
+  ;; picture of every vertex, and the vertex found at a pixel follows it
+  (let* ((c (cube))
+         (box (solid-bounds c))
+         (alone (loop for x from 0 below 100 by 10
+                      collect (pick c x 50 :width 100 :height 100 :fov 0 :view :three-quarter)))
+         (same (loop for x from 0 below 100 by 10
+                     collect (pick c x 50 :width 100 :height 100 :fov 0 :view :three-quarter
+                                          :frame box))))
+    (is-equal '((0.0 0.0 0.0) (1.0 1.0 1.0)) box)
+    (is-equal alone same))
+  (let ((path (tmp "framed.png")))
+    (is-equal path (render (cube) path :width 40 :height 40 :frame '((0 0 0) (4 4 4))))
+    (is (probe-file path)))
+  (let ((path (tmp "badframe.png")))
+    (signals type-error (render (cube) path :frame 5))
+    (signals type-error (render (cube) path :frame '((0 0 0))))
+    (signals type-error (render (cube) path :frame '((1 1 1) (0 0 0))))
+    (signals type-error (render (cube) path :frame '((0 0 0) (1 1 "x"))))
+    (is (not (probe-file path)))))

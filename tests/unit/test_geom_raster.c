@@ -625,6 +625,51 @@ static void test_bands_and_sizes(void)
     CHECK("a cube at 2^-900, 1 and 2^900 gives the same picture, orthographic and perspective", same);
 }
 
+/* :frame -- a box framed instead of the mesh, so pictures of a moving solid share a camera */
+static void test_frame(void)
+{
+    Mesh cube = shape_centred_cube(1), moved = shape_centred_cube(0.5);
+    RenderOptions o;
+    render_options_default(&o);
+    o.width = o.height = 100;
+    o.fov = 0;
+    Camera a, b;
+    camera_fit(&a, &cube, &o);
+    o.has_frame = 1;
+    const double box[6] = {-1, -1, -1, 1, 1, 1};
+    memcpy(o.frame, box, sizeof box);
+    camera_fit(&b, &cube, &o);
+    CHECK("a frame equal to the cube's box gives the cube's own camera", memcmp(&a, &b, sizeof a) == 0);
+
+    /* a box 4 wide and 2 high, front view, orthographic: 90 % of 100 pixels over 4 units */
+    const double wide[6] = {-1, -1, -1, 3, 1, 1};
+    memcpy(o.frame, wide, sizeof wide);
+    camera_fit(&a, &cube, &o);
+    camera_fit(&b, &moved, &o);
+    CHECK("two meshes framed by one box share the camera", memcmp(&a, &b, sizeof a) == 0);
+    CHECK_NEAR("the wide box: 22.5 pixels a unit", 22.5, a.focal, 1e-12);
+    double p[3] = {-1, 0, 0}, x, y;
+    camera_project(&a, p, &x, &y, NULL);
+    CHECK_NEAR("x = -1 (the box's left end, the figure's left) at pixel 95", 95, x, 1e-9);
+    CHECK_NEAR("z = 0 at the middle row", 50, y, 1e-9);
+    p[0] = 3;
+    camera_project(&a, p, &x, &y, NULL);
+    CHECK_NEAR("x = 3 at pixel 5", 5, x, 1e-9);
+
+    /* perspective: the same box, the same camera for both meshes */
+    o.fov = 30;
+    camera_fit(&a, &cube, &o);
+    camera_fit(&b, &moved, &o);
+    CHECK("perspective: one box, one camera", memcmp(&a, &b, sizeof a) == 0);
+
+    o.frame[0] = 5;
+    CHECK_INT("a box whose low corner is above its high one is refused", GEOM_EINVAL, render_check(&cube, &o, "render"));
+    o.frame[0] = NAN;
+    CHECK_INT("a box with a NaN corner is refused", GEOM_EINVAL, render_check(&cube, &o, "render"));
+    mesh_free(&cube);
+    mesh_free(&moved);
+}
+
 int main(void)
 {
     snprintf(dir, sizeof dir, "%s/dessin-raster-%ld", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp", (long)getpid());
@@ -638,6 +683,7 @@ int main(void)
     test_pick();
     test_bands_and_sizes();
     test_sphere();
+    test_frame();
     rmdir(dir);
     return check_status();
 }
