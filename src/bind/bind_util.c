@@ -167,6 +167,10 @@ int bind_flag(V v, int dflt)
 void bind_geom_error(const char *fn, int code)
 {
     const char *msg = geom_error_message();
+    /* the kernel names its own C function first ("skin: ..."); the Lisp name replaces it */
+    size_t k = 0;
+    while ((msg[k] >= 'a' && msg[k] <= 'z') || (msg[k] >= '0' && msg[k] <= '9') || msg[k] == '_') k++;
+    if (k > 0 && msg[k] == ':' && msg[k + 1] == ' ') msg += k + 2;
     switch (code) {
     case GEOM_ENOMEM:
     case GEOM_ETOOBIG: lisp_error("STORAGE-CONDITION", "%s: %s", fn, msg);

@@ -78,6 +78,21 @@ static int best_start(const Plate *prev, const int *prev_ord, const Plate *cur, 
     return best;
 }
 
+/* Whether b's points are a's (in any order and start), so that the band between them
+ * would be flat faces of no area. */
+static int same_points(const Plate *a, const Plate *b)
+{
+    if (a->n != b->n) return 0;
+    for (int i = 0; i < b->n; i++) {
+        int found = 0;
+        for (int j = 0; j < a->n && !found; j++)
+            found = a->xyz[3 * j] == b->xyz[3 * i] && a->xyz[3 * j + 1] == b->xyz[3 * i + 1] &&
+                    a->xyz[3 * j + 2] == b->xyz[3 * i + 2];
+        if (!found) return 0;
+    }
+    return 1;
+}
+
 static char *copy_name(const char *s)
 {
     size_t n = strlen(s) + 1;
@@ -101,6 +116,9 @@ int skin(const Plate *const *plates, int np, const char *name, int caps, int ali
         if (!v3_finite(plates[i]->center)) return geom_fail(GEOM_EINVAL, "skin: plate %d has a non-finite centroid", i);
         nv += plates[i]->n;
         if (plates[i]->n > maxn) maxn = plates[i]->n;
+        if (i > 0 && same_points(plates[i - 1], plates[i]))
+            return geom_fail(GEOM_EINVAL, "skin: plates %d and %d are the same points; a band between "
+                             "them would enclose nothing", i - 1, i);
     }
     int rc = GEOM_OK;
     int **ord = calloc((size_t)np, sizeof(int *));
