@@ -171,3 +171,13 @@
       (is-near (* 6 1.5 (sqrt 3)) (solid-volume backward) 1d-12)
       (is-equal 2 (solid-euler backward))
       (is-equal '("start" "end") (solid-face-names backward)))))
+
+(deftest skin-refuses-a-plate-twice ()
+  ;; two consecutive plates of the same points would make a band of flat faces
+  (signals geometry-error (skin (list (square 0) (square 0))))
+  (signals geometry-error (skin (list (square 0) (square 1) (square 1))))
+  (is-equal "SKIN: plates 1 and 2 are the same points; a band between them would enclose nothing"
+            (handler-case (skin (list (square 0) (square 1) (square 1)))
+              (geometry-error (e) (format nil "~a" e))))
+  ;; plates apart are fine
+  (is-equal 2 (solid-euler (skin (list (square 0) (square 1) (square 2))))))
