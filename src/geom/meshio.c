@@ -2,6 +2,7 @@
  * that print coordinates with the one shortest round-trip formatter, and line-counting OFF
  * and OBJ readers that reject malformed input with the line it is on. */
 #include "geom/meshio.h"
+#include "geom/measure.h"
 #include "base/numfmt.h"
 #include "geom/atomic.h"
 
@@ -149,7 +150,8 @@ int mesh_write_off(const Mesh *m, const char *path)
     return out_close(o);
 }
 
-/* Smooth normals: each vertex gets the sum of its faces' area vectors, normalised. */
+/* Smooth normals: each vertex gets the sum of its faces' area vectors (polygon_newell),
+ * normalised. */
 static double *vertex_normals(const Mesh *m)
 {
     double *n = calloc(3 * (size_t)m->nv + 1, sizeof *n);
@@ -157,17 +159,8 @@ static double *vertex_normals(const Mesh *m)
     for (int f = 0; f < m->nf; f++) {
         const int *fv = MESH_FACE(m, f);
         int d = MESH_DEGREE(m, f);
-        double c[3] = {0, 0, 0}, a[3] = {0, 0, 0};
-        for (int i = 0; i < d; i++)
-            for (int k = 0; k < 3; k++) c[k] += m->xyz[3 * (size_t)fv[i] + k] / d;
-        for (int i = 0; i < d; i++) {
-            const double *p = m->xyz + 3 * (size_t)fv[i], *q = m->xyz + 3 * (size_t)fv[(i + 1) % d];
-            double u[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
-            double w[3] = {q[0] - c[0], q[1] - c[1], q[2] - c[2]};
-            a[0] += (u[1] * w[2] - u[2] * w[1]) / 2;
-            a[1] += (u[2] * w[0] - u[0] * w[2]) / 2;
-            a[2] += (u[0] * w[1] - u[1] * w[0]) / 2;
-        }
+        double a[3];
+        polygon_newell(m->xyz, fv, d, 1.0, a);
         for (int i = 0; i < d; i++)
             for (int k = 0; k < 3; k++) n[3 * (size_t)fv[i] + k] += a[k];
     }

@@ -10,6 +10,7 @@
 #define _DEFAULT_SOURCE 1   /* madvise: prefaulting the output (see prefault) */
 #include "geom/subdiv.h"
 #include "geom/recycle.h"
+#include "geom/vec3.h"
 
 #include <limits.h>
 #include <pthread.h>
@@ -20,7 +21,6 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
-#define PI 3.14159265358979323846
 
 /* ----- the stencil --------------------------------------------------------------------- */
 
@@ -33,7 +33,7 @@ static double snapped_cos(long long k, long long n)
     if (2 * k == n) return -1.0;
     if (6 * k == n || 6 * k == 5 * n) return 0.5;
     if (3 * k == n || 3 * k == 2 * n) return -0.5;
-    return cos(2.0 * PI * (double)k / (double)n);
+    return cos(2.0 * GEOM_PI * (double)k / (double)n);
 }
 
 void doosabin_weights(int n, double *w)
