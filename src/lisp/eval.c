@@ -2047,3 +2047,7 @@ void eval_init(void)
     REGISTER(handler_cond);
     (void)is_self_eval_unused;
 }
+
+/* The lambda list a closure was defined with (a macro's as written in defmacro), for the
+ * pretty printer's layout of macro calls. */
+V lisp_closure_lambda_list(V clo) { return LN(CLO(clo)->lambda)->arglist; }

@@ -3,6 +3,7 @@
  * the C entry the rest of the interpreter uses for messages built from a control string. */
 #include "lisp/core.h"
 #include "lisp/fmtfloat.h"
+#include "lisp/pprint.h"
 
 #include <ctype.h>
 #include <stdlib.h>
@@ -367,12 +368,12 @@ static void dir_print(const Out *o, const Tok *t, Args *a, int escape)
     V v = next_arg(o, t, a);
     if (mincol == 0 && minpad == 0) {
         if (t->colon && NILP(v)) sb_puts(o->out, "()");
-        else lisp_print_to(o->out, v, escape);
+        else pp_print_at(o->out, v, escape, IS_CONS(v) || IS_VECTOR(v) ? out_column(o) : 0);
         return;
     }
     StrBuf *tmp = scratch_strbuf();
     if (t->colon && NILP(v)) sb_puts(tmp, "()");
-    else lisp_print_to(tmp, v, escape);
+    else pp_print_at(tmp, v, escape, 0);   /* CL pads the text princ-to-string makes */
     write_field(o->out, tmp->data, tmp->len, mincol, colinc, minpad, padchar, t->at);
     scratch_done(tmp);
 }

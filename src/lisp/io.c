@@ -3,6 +3,7 @@
  * write-string/write-line/terpri/fresh-line. A minimal FORMAT (~a ~s ~d ~% ~& ~~) stands
  * in until format.c, whose init runs later and replaces it. */
 #include "core.h"
+#include "lisp/pprint.h"
 #include <string.h>
 
 V S_STDOUT_VAR, S_STDERR_VAR, S_STANDARD_INPUT;
@@ -58,11 +59,11 @@ V lisp_output_stream(const char *fn, V d)
     return d;
 }
 
-static void write_obj(V stream, V obj, int escape)
+static void write_obj(V stream, V obj, int escape, int pretty)
 {
     StrBuf b;
     sb_init(&b);
-    lisp_print_to(&b, obj, escape);
+    pp_print_mode(&b, obj, escape, STREAM(stream)->column, pretty);
     lisp_stream_write(stream, b.data ? b.data : "", b.len);
     sb_free(&b);
 }
@@ -70,13 +71,13 @@ static void write_obj(V stream, V obj, int escape)
 DEFUN("PRIN1", prin1, 1, 2, "(object &optional stream)",
       "Print OBJECT readably (strings quoted, characters as #\\c) to STREAM; return OBJECT.")
 {
-    write_obj(lisp_output_stream("PRIN1", argc > 1 ? argv[1] : NIL), argv[0], 1);
+    write_obj(lisp_output_stream("PRIN1", argc > 1 ? argv[1] : NIL), argv[0], 1, pp_enabled());
     return argv[0];
 }
 DEFUN("PRINC", princ, 1, 2, "(object &optional stream)",
       "Print OBJECT for people (strings and characters bare) to STREAM; return OBJECT.")
 {
-    write_obj(lisp_output_stream("PRINC", argc > 1 ? argv[1] : NIL), argv[0], 0);
+    write_obj(lisp_output_stream("PRINC", argc > 1 ? argv[1] : NIL), argv[0], 0, pp_enabled());
     return argv[0];
 }
 DEFUN("PRINT", print, 1, 2, "(object &optional stream)",
@@ -84,7 +85,7 @@ DEFUN("PRINT", print, 1, 2, "(object &optional stream)",
 {
     V s = lisp_output_stream("PRINT", argc > 1 ? argv[1] : NIL);
     lisp_stream_write(s, "\n", 1);
-    write_obj(s, argv[0], 1);
+    write_obj(s, argv[0], 1, pp_enabled());
     lisp_stream_write(s, " ", 1);
     return argv[0];
 }
@@ -95,7 +96,8 @@ DEFUN("WRITE", write, 1, -1, "(object &key stream escape)",
     V kv[4];
     lisp_parse_keys("WRITE", argc, argv, 1, keys, kv);
     V s = lisp_output_stream("WRITE", kv[0] == UNBOUND ? NIL : kv[0]);
-    write_obj(s, argv[0], kv[1] == UNBOUND || !NILP(kv[1]));
+    write_obj(s, argv[0], kv[1] == UNBOUND || !NILP(kv[1]),
+              kv[3] == UNBOUND ? pp_enabled() : !NILP(kv[3]));
     return argv[0];
 }
 
@@ -190,10 +192,21 @@ DEFUN("GET-OUTPUT-STREAM-STRING", get_output_stream_string, 1, 1, "(stream)",
 }
 DEFUN("STREAMP", streamp, 1, 1, "(object)", "True if OBJECT is a stream.") { return BOOL(IS_STREAM(argv[0])); }
 
+/* a string stream starts at column 0 */
+static V print_string_at0(V v, int escape)
+{
+    StrBuf b;
+    sb_init(&b);
+    pp_print_at(&b, v, escape, 0);
+    V s = lisp_make_string(b.data ? b.data : "", b.len);
+    sb_free(&b);
+    return s;
+}
+
 DEFUN("PRIN1-TO-STRING", prin1_to_string, 1, 1, "(object)", "Return the text PRIN1 would print for OBJECT.")
-{ return lisp_print_to_string(argv[0], 1); }
+{ return print_string_at0(argv[0], 1); }
 DEFUN("PRINC-TO-STRING", princ_to_string, 1, 1, "(object)", "Return the text PRINC would print for OBJECT.")
-{ return lisp_print_to_string(argv[0], 0); }
+{ return print_string_at0(argv[0], 0); }
 
 /* ---- the stand-in FORMAT ---- */
 void lisp_format_minimal(StrBuf *out, int column, const char *ctl, V args)

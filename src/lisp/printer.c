@@ -8,6 +8,7 @@
 
 #include "lisp/core.h"
 #include "lisp/numbers.h"
+#include "lisp/pprint.h"
 #include "lisp/reader.h"
 
 /* Whether prin1 must write a symbol name between bars: it holds a character the reader
@@ -281,4 +282,5 @@ V lisp_print_to_string(V v, int escape)
 
 void init_printer(void)
 {
+    init_pprint();
 }

@@ -1,6 +1,7 @@
 /* strings.c — characters, strings and the vector side of sequences: comparison with CL's
  * mismatch-index results, case conversion and trimming, char predicates, make-array/vector/
  * aref/elt, concatenate, coerce and map with their result types, and write-to-string. */
+#include "lisp/pprint.h"
 #include "lisp/core.h"
 
 #include <ctype.h>
@@ -363,12 +364,18 @@ DEF_CHARP("GRAPHIC-CHAR-P", graphic_char_p, c >= 32 && c < 127, "True when CHARA
 static const char *const wts_keys[] = { "ESCAPE", "PRETTY", NULL };
 DEFUN("WRITE-TO-STRING", write_to_string, 1, -1, "(object &key (escape t) pretty)",
       "The text WRITE would write for OBJECT, as a string: like PRIN1-TO-STRING, or "
-      "PRINC-TO-STRING when :escape is NIL. :pretty is accepted and has no effect, since "
-      "dessin never breaks a printed form across lines.")
+      "PRINC-TO-STRING when :escape is NIL; :pretty (default *print-pretty*) chooses whether "
+      "long forms are broken across lines.")
 {
     V k[2];
     lisp_parse_keys("WRITE-TO-STRING", argc, argv, 1, wts_keys, k);
-    return lisp_print_to_string(argv[0], k[0] == UNBOUND || !NILP(k[0]));
+    StrBuf b;
+    sb_init(&b);
+    pp_print_mode(&b, argv[0], k[0] == UNBOUND || !NILP(k[0]), 0,
+                  k[1] == UNBOUND ? pp_enabled() : !NILP(k[1]));
+    V s = lisp_make_string(b.data ? b.data : "", b.len);
+    sb_free(&b);
+    return s;
 }
 
 /* ---- sequences: a uniform view of lists, vectors and strings ------------------------------ */

@@ -2,6 +2,7 @@
  * form at a time (so output comes before a later reader error), remember where each form
  * started, catch any error at the top and report it as FILE:LINE:COL: error: MESSAGE. */
 #include "core.h"
+#include "lisp/pprint.h"
 #if __has_include("lisp/reader.h")
 #include "lisp/reader.h"
 #define HAVE_READER 1
@@ -66,7 +67,7 @@ void lisp_print_values(V r)
         if (STREAM(out)->column) lisp_stream_write(out, "\n", 1);
         StrBuf b;
         sb_init(&b);
-        lisp_print_to(&b, v, 1);
+        pp_print_at(&b, v, 1, 0);
         sb_putc(&b, '\n');
         lisp_stream_write(out, b.data, b.len);
         sb_free(&b);

@@ -1,0 +1,1045 @@
+/* pprint.c — the pretty printer used while *print-pretty* is true: an object becomes a flat
+ * text with logical blocks, conditional newlines and indentations marked in it (following
+ * SBCL's standard pprint-dispatch layouts), then one pass lays it out for a right margin and
+ * a starting column with the decisions of SBCL's (XP) algorithm. Atoms print as printer.c. */
+#include "lisp/pprint.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "lisp/core.h"
+#include "lisp/printer.h"
+
+V lisp_closure_lambda_list(V clo);
+int lisp_special_form_p(V sym);
+
+/* ---- the marked text ---- */
+
+enum { OP_START, OP_END, OP_NL, OP_INDENT };
+enum { NL_LINEAR, NL_FILL, NL_MISER, NL_MANDATORY, NL_LITERAL };
+enum { IND_BLOCK, IND_CURRENT };
+
+typedef struct {
+    size_t pos;        /* byte offset in the text where the operation sits */
+    size_t cpos;       /* the same in characters */
+    long fit;          /* START, NL: character offset where its section ends, -1 if a forced
+                        * newline comes first (then it can never fit) */
+    size_t match;      /* START: index of its END */
+    int kind, sub, depth, amount;
+} Op;
+
+typedef struct {
+    StrBuf text;
+    Op *ops;
+    size_t n, cap;
+    int depth;         /* blocks open while building */
+    int escape;
+    int nosugar;       /* inside DECLARE: (FUNCTION F) is not written #'F */
+    int level;         /* nesting of objects, against runaway depth */
+} PP;
+
+static V S_PRINT_PRETTY, S_RIGHT_MARGIN, S_MISER_WIDTH;
+
+int pp_enabled(void)
+{
+    V v = SYM(S_PRINT_PRETTY)->value;
+    return v != UNBOUND && !NILP(v);
+}
+
+static void add_op(PP *p, int kind, int sub, int amount)
+{
+    if (p->n == p->cap) {
+        p->cap = p->cap ? p->cap * 2 : 64;
+        p->ops = realloc(p->ops, p->cap * sizeof *p->ops);
+        if (!p->ops) lisp_error("STORAGE-CONDITION", "out of memory");
+    }
+    Op *o = &p->ops[p->n++];
+    o->pos = p->text.len;
+    o->kind = kind;
+    o->sub = sub;
+    o->depth = p->depth;
+    o->amount = amount;
+    o->fit = -1;
+    o->match = 0;
+}
+
+static void text(PP *p, const char *s) { sb_puts(&p->text, s); }
+static void nl(PP *p, int kind) { add_op(p, OP_NL, kind, 0); }
+static void indent(PP *p, int kind, int n) { add_op(p, OP_INDENT, kind, n); }
+
+static void begin(PP *p, const char *prefix)
+{
+    text(p, prefix);
+    add_op(p, OP_START, 0, 0);
+    p->depth++;
+}
+
+static void end(PP *p, const char *suffix)
+{
+    p->depth--;
+    add_op(p, OP_END, 0, 0);
+    text(p, suffix);
+}
+
+/* An atom as printer.c writes it; a newline inside it (a string's) is a literal newline. */
+static void atom(PP *p, V v)
+{
+    size_t start = p->text.len;
+    lisp_print_to(&p->text, v, p->escape);
+    char *nlc = memchr(p->text.data + start, '\n', p->text.len - start);
+    if (!nlc) return;
+    size_t len = p->text.len - start;
+    char *copy = malloc(len);
+    if (!copy) lisp_error("STORAGE-CONDITION", "out of memory");
+    memcpy(copy, p->text.data + start, len);
+    p->text.len = start;
+    size_t a = 0;
+    for (size_t i = 0; i < len; i++) {
+        if (copy[i] != '\n') continue;
+        sb_write(&p->text, copy + a, i - a);
+        nl(p, NL_LITERAL);
+        a = i + 1;
+    }
+    sb_write(&p->text, copy + a, len - a);
+    free(copy);
+}
+
+/* ---- layouts ---- */
+
+static void object(PP *p, V v);
+
+/* The next element of the list being printed in a block (CL's pprint-pop): 0 at the end, where
+ * a dotted tail has been written as ". X". */
+static int next(PP *p, V *l, V *out)
+{
+    if (NILP(*l)) return 0;
+    if (!IS_CONS(*l)) {
+        text(p, ". ");
+        object(p, *l);
+        *l = NIL;
+        return 0;
+    }
+    *out = CAR(*l);
+    *l = CDR(*l);
+    return 1;
+}
+
+/* In a layout: POP(x) takes the next element or ends the block, OUT prints the next one,
+ * DONE_IF_END ends the block when the list is exhausted (format's ~^). */
+#define POP(x) do { if (!next(p, &l, &(x))) goto done; } while (0)
+#define OUT() do { V e_; POP(e_); object(p, e_); } while (0)
+#define DONE_IF_END() do { if (NILP(l)) goto done; } while (0)
+
+/* A block over list l: a non-list is printed as it is (CL's pprint-logical-block). */
+#define LIST_BLOCK(v) if (!IS_CONS(v) && !NILP(v)) { object(p, v); return; } \
+    V l = (v); begin(p, "(")
+
+typedef void (*Layout)(PP *p, V list);
+
+/* elements separated by one kind of conditional newline (pprint-fill, pprint-linear) */
+static void sep_list(PP *p, V list, int kind)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    for (;;) {
+        OUT();
+        DONE_IF_END();
+        text(p, " ");
+        nl(p, kind);
+    }
+done:
+    end(p, ")");
+}
+
+static void lay_fill(PP *p, V list) { sep_list(p, list, NL_FILL); }
+static void lay_linear(PP *p, V list) { sep_list(p, list, NL_LINEAR); }
+
+/* a function call: arguments filled after the operator, aligned with the first */
+static void call_with(PP *p, V list, int kind)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_FILL);
+    indent(p, IND_CURRENT, 0);
+    for (;;) {
+        OUT();
+        DONE_IF_END();
+        text(p, " ");
+        nl(p, kind);
+    }
+done:
+    end(p, ")");
+}
+
+static void lay_call(PP *p, V list) { call_with(p, list, NL_FILL); }
+static void lay_spread(PP *p, V list) { call_with(p, list, NL_MANDATORY); }
+
+/* the rest of the forms of a body, each after a linear newline */
+#define BODY_LINEAR() for (;;) { DONE_IF_END(); text(p, " "); nl(p, NL_LINEAR); OUT(); }
+
+/* (block name . body), (when test . body), (defvar name value doc), ... */
+static void lay_block(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    indent(p, IND_BLOCK, 3);
+    text(p, " ");
+    nl(p, NL_FILL);
+    OUT();
+    indent(p, IND_BLOCK, 1);
+    BODY_LINEAR();
+done:
+    end(p, ")");
+}
+
+static void lambda_list(PP *p, V ll);
+
+static void lay_lambda(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    indent(p, IND_BLOCK, 3);
+    text(p, " ");
+    nl(p, NL_FILL);
+    V x;
+    POP(x);
+    lambda_list(p, x);
+    indent(p, IND_BLOCK, 1);
+    BODY_LINEAR();
+done:
+    end(p, ")");
+}
+
+static void lay_defun(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_MISER);
+    indent(p, IND_CURRENT, 0);
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_FILL);
+    V x;
+    POP(x);
+    lambda_list(p, x);
+    indent(p, IND_BLOCK, 1);
+    BODY_LINEAR();
+done:
+    end(p, ")");
+}
+
+/* a list whose elements are separated by linear newlines, as LET's bindings are */
+static void linear_items(PP *p, V v)
+{
+    LIST_BLOCK(v);
+    DONE_IF_END();
+    OUT();
+    BODY_LINEAR();
+done:
+    end(p, ")");
+}
+
+/* a body after a mandatory newline: ~1I~^~:@_~@{~W~^ ~_~} */
+#define BODY_MANDATORY() \
+    indent(p, IND_BLOCK, 1); \
+    DONE_IF_END(); \
+    nl(p, NL_MANDATORY); \
+    for (;;) { OUT(); DONE_IF_END(); text(p, " "); nl(p, NL_LINEAR); }
+
+static void lay_let(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_MISER);
+    V binds;
+    POP(binds);
+    if (IS_CONS(binds) || NILP(binds)) {
+        V l2 = binds;
+        begin(p, "(");
+        for (;;) {
+            V b;
+            if (NILP(l2)) break;
+            if (!IS_CONS(l2)) { text(p, ". "); object(p, l2); break; }
+            b = CAR(l2);
+            l2 = CDR(l2);
+            linear_items(p, b);
+            if (NILP(l2)) break;
+            text(p, " ");
+            nl(p, NL_LINEAR);
+        }
+        end(p, ")");
+    } else object(p, binds);
+    BODY_MANDATORY();
+done:
+    end(p, ")");
+}
+
+/* one definition of FLET or LABELS: (name lambda-list . body) */
+static void flet_def(PP *p, V v)
+{
+    LIST_BLOCK(v);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    indent(p, IND_BLOCK, 3);
+    text(p, " ");
+    nl(p, NL_FILL);
+    V x;
+    POP(x);
+    lambda_list(p, x);
+    indent(p, IND_BLOCK, 1);
+    nl(p, NL_MANDATORY);
+    for (;;) { DONE_IF_END(); OUT(); DONE_IF_END(); text(p, " "); nl(p, NL_LINEAR); }
+done:
+    end(p, ")");
+}
+
+/* FLET without a body (or a name like (FLET F :IN G)): the elements without breaks */
+static void flet_plain(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    for (;;) { DONE_IF_END(); text(p, " "); OUT(); }
+done:
+    end(p, ")");
+}
+
+static void lay_flet(PP *p, V list)
+{
+    V r = CDR(list);
+    if (!IS_CONS(r) || !IS_CONS(CDR(r)) || CAR(CDR(r)) == lisp_keyword("IN")) {
+        flet_plain(p, list);
+        return;
+    }
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_MISER);
+    V defs;
+    POP(defs);
+    if (IS_CONS(defs) || NILP(defs)) {
+        V l2 = defs;
+        begin(p, "(");
+        for (;;) {
+            if (NILP(l2)) break;
+            if (!IS_CONS(l2)) { text(p, ". "); object(p, l2); break; }
+            V d = CAR(l2);
+            l2 = CDR(l2);
+            flet_def(p, d);
+            if (NILP(l2)) break;
+            text(p, " ");
+            nl(p, NL_LINEAR);
+        }
+        end(p, ")");
+    } else object(p, defs);
+    BODY_MANDATORY();
+done:
+    end(p, ")");
+}
+
+static void lay_if(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    indent(p, IND_CURRENT, 0);
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_MANDATORY);
+    for (;;) { OUT(); DONE_IF_END(); text(p, " "); nl(p, NL_MANDATORY); }
+done:
+    end(p, ")");
+}
+
+static void lay_quote(PP *p, V list)
+{
+    V rest = CDR(list);
+    if (IS_CONS(rest) && NILP(CDR(rest)) && (CAR(list) != S_FUNCTION || !p->nosugar)) {
+        text(p, CAR(list) == S_FUNCTION ? "#'" : "'");
+        object(p, CAR(rest));
+        return;
+    }
+    lay_fill(p, list);
+}
+
+static void lay_declare(PP *p, V list)
+{
+    int saved = p->nosugar;
+    p->nosugar = 1;
+    lay_spread(p, list);
+    p->nosugar = saved;
+}
+
+/* (setq a 1 b 2): each pair on a line of its own, the value indented when it must move */
+static void lay_setq(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    if (!IS_CONS(l)) text(p, ". ");
+    nl(p, NL_MISER);
+    if (!IS_CONS(l)) { object(p, l); goto done; }
+    begin(p, "");
+    for (;;) {
+        V x;
+        indent(p, IND_BLOCK, 2);
+        if (!next(p, &l, &x)) break;
+        object(p, x);
+        if (NILP(l)) break;
+        text(p, " ");
+        nl(p, NL_FILL);
+        indent(p, IND_BLOCK, 0);
+        if (!next(p, &l, &x)) break;
+        object(p, x);
+        if (NILP(l)) break;
+        text(p, " ");
+        nl(p, NL_MANDATORY);
+    }
+    end(p, "");
+done:
+    end(p, ")");
+}
+
+/* tags at the block's indentation, forms one further, each after a linear newline */
+#define TAGBODY_GUTS() for (;;) { \
+        DONE_IF_END(); \
+        text(p, " "); \
+        V f_; POP(f_); \
+        indent(p, IND_BLOCK, IS_CONS(f_) ? 1 : 0); \
+        nl(p, NL_LINEAR); \
+        object(p, f_); \
+    }
+
+static void lay_tagbody(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    TAGBODY_GUTS();
+done:
+    end(p, ")");
+}
+
+/* a clause of CASE or TYPECASE: the keys (filled, for CASE) then the forms */
+static void case_clause(PP *p, V v, int keys_fill)
+{
+    LIST_BLOCK(v);
+    DONE_IF_END();
+    V k;
+    POP(k);
+    if (keys_fill) lay_fill(p, k);
+    else object(p, k);
+    BODY_LINEAR();
+done:
+    end(p, ")");
+}
+
+static void case_with(PP *p, V list, int keys_fill)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    indent(p, IND_BLOCK, 3);
+    nl(p, NL_FILL);
+    OUT();
+    indent(p, IND_BLOCK, 1);
+    for (;;) {
+        DONE_IF_END();
+        text(p, " ");
+        nl(p, NL_LINEAR);
+        V c;
+        POP(c);
+        case_clause(p, c, keys_fill);
+    }
+done:
+    end(p, ")");
+}
+
+static void lay_case(PP *p, V list) { case_with(p, list, 1); }
+static void lay_typecase(PP *p, V list) { case_with(p, list, 0); }
+
+static void lay_dbind(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    indent(p, IND_BLOCK, 3);
+    text(p, " ");
+    nl(p, NL_LINEAR);
+    V x;
+    POP(x);
+    lambda_list(p, x);
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_LINEAR);
+    OUT();
+    DONE_IF_END();
+    indent(p, IND_BLOCK, 1);
+    BODY_LINEAR();
+done:
+    end(p, ")");
+}
+
+/* one variable of DO: (var init step) */
+static void do_var(PP *p, V v)
+{
+    LIST_BLOCK(v);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_MISER);
+    indent(p, IND_CURRENT, 0);
+    OUT();
+    BODY_LINEAR();
+done:
+    end(p, ")");
+}
+
+static void lay_do(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    indent(p, IND_CURRENT, 0);
+    V vars;
+    POP(vars);
+    if (IS_CONS(vars) || NILP(vars)) {
+        V l2 = vars;
+        begin(p, "(");
+        for (;;) {
+            if (NILP(l2)) break;
+            if (!IS_CONS(l2)) { text(p, ". "); object(p, l2); break; }
+            V d = CAR(l2);
+            l2 = CDR(l2);
+            do_var(p, d);
+            if (NILP(l2)) break;
+            nl(p, NL_MANDATORY);
+        }
+        end(p, ")");
+    } else object(p, vars);
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_LINEAR);
+    V test;
+    POP(test);
+    lay_linear(p, test);
+    TAGBODY_GUTS();
+done:
+    end(p, ")");
+}
+
+/* DOLIST's and DOTIMES's (var form result) */
+static void dolist_spec(PP *p, V v)
+{
+    LIST_BLOCK(v);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_FILL);
+    indent(p, IND_CURRENT, 0);
+    OUT();
+    BODY_LINEAR();
+done:
+    end(p, ")");
+}
+
+static void lay_dolist(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    indent(p, IND_BLOCK, 3);
+    text(p, " ");
+    nl(p, NL_FILL);
+    V spec;
+    POP(spec);
+    dolist_spec(p, spec);
+    TAGBODY_GUTS();
+done:
+    end(p, ")");
+}
+
+static const char *const loop_clauses[] = {
+    "AND", "WITH", "FOR", "INITIALLY", "FINALLY", "DO", "DOING", "COLLECT", "COLLECTING",
+    "APPEND", "APPENDING", "NCONC", "NCONCING", "COUNT", "COUNTING", "SUM", "SUMMING",
+    "MAXIMIZE", "MAXIMIZING", "MINIMIZE", "MINIMIZING", "IF", "WHEN", "UNLESS", "END",
+    "WHILE", "UNTIL", "REPEAT", "ALWAYS", "NEVER", "THEREIS", NULL
+};
+
+static int loop_clause_p(V x)
+{
+    if (!IS_SYMBOL(x)) return 0;
+    const char *nm = STR(SYM(x)->name)->data;
+    for (int i = 0; loop_clauses[i]; i++)
+        if (!strcmp(nm, loop_clauses[i])) return 1;
+    return 0;
+}
+
+static void lay_loop(PP *p, V list)
+{
+    V clauses = CDR(list);
+    if (!IS_CONS(clauses) || IS_CONS(CAR(clauses))) { lay_spread(p, list); return; }
+    LIST_BLOCK(list);
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    indent(p, IND_CURRENT, 0);
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    for (;;) {
+        V x;
+        POP(x);
+        if (loop_clause_p(x)) nl(p, NL_MANDATORY);
+        object(p, x);
+        DONE_IF_END();
+        text(p, " ");
+    }
+done:
+    end(p, ")");
+}
+
+static void lay_prog2(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    indent(p, IND_BLOCK, 3);
+    text(p, " ");
+    nl(p, NL_FILL);
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_LINEAR);
+    OUT();
+    DONE_IF_END();
+    indent(p, IND_BLOCK, 1);
+    BODY_LINEAR();
+done:
+    end(p, ")");
+}
+
+static void lay_progv(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    indent(p, IND_BLOCK, 3);
+    text(p, " ");
+    nl(p, NL_LINEAR);
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_LINEAR);
+    OUT();
+    DONE_IF_END();
+    indent(p, IND_BLOCK, 1);
+    BODY_LINEAR();
+done:
+    end(p, ")");
+}
+
+static void lay_prog(PP *p, V list)
+{
+    LIST_BLOCK(list);
+    DONE_IF_END();
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    nl(p, NL_MISER);
+    V vars;
+    POP(vars);
+    lay_fill(p, vars);
+    TAGBODY_GUTS();
+done:
+    end(p, ")");
+}
+
+/* a call of a macro with &body after n other parameters: those on lines of their own
+ * indented 3 after the first, the body on lines of its own indented 1 */
+static void call_form(PP *p, V list, int n)
+{
+    LIST_BLOCK(list);
+    OUT();
+    DONE_IF_END();
+    text(p, " ");
+    for (int i = 0; i < n; i++) {
+        if (i > 0) {
+            indent(p, IND_BLOCK, 3);
+            nl(p, NL_MANDATORY);
+        }
+        OUT();
+        DONE_IF_END();
+    }
+    indent(p, IND_BLOCK, 1);
+    nl(p, NL_MANDATORY);
+    for (;;) {
+        OUT();
+        DONE_IF_END();
+        nl(p, NL_MANDATORY);
+    }
+done:
+    end(p, ")");
+}
+
+static void lay_define_condition(PP *p, V list) { call_form(p, list, 3); }
+
+/* elements of a lambda list inside its block: the lists are printed with linear newlines,
+ * after &optional and &key their inner lists as well */
+static void ll_required(PP *p, V arg) { linear_items(p, arg); }
+
+static void ll_optional(PP *p, V arg, int key)
+{
+    LIST_BLOCK(arg);
+    DONE_IF_END();
+    if (key) {
+        V k;
+        POP(k);
+        if (IS_CONS(k) || NILP(k)) {
+            V l2 = k;
+            begin(p, "(");
+            V x;
+            if (!NILP(l2)) {
+                if (next(p, &l2, &x)) {
+                    object(p, x);
+                    while (!NILP(l2)) {
+                        text(p, " ");
+                        nl(p, NL_FILL);
+                        if (!next(p, &l2, &x)) break;
+                        object(p, x);
+                    }
+                }
+            }
+            end(p, ")");
+        } else object(p, k);
+    } else OUT();
+    BODY_LINEAR();
+done:
+    end(p, ")");
+}
+
+static void lambda_list(PP *p, V ll)
+{
+    LIST_BLOCK(ll);
+    int state = 0, first = 1;   /* 0 required, 1 optional, 2 key */
+    for (;;) {
+        DONE_IF_END();
+        if (!first) text(p, " ");
+        V arg;
+        POP(arg);
+        if (arg == S_AND_OPTIONAL || arg == S_AND_AUX) { state = 1; nl(p, NL_LINEAR); }
+        else if (arg == S_AND_REST || arg == S_AND_BODY) { state = 0; nl(p, NL_LINEAR); }
+        else if (arg == S_AND_KEY) { state = 2; nl(p, NL_LINEAR); }
+        else nl(p, NL_FILL);
+        if (state == 0) ll_required(p, arg);
+        else ll_optional(p, arg, state == 2);
+        first = 0;
+    }
+done:
+    end(p, ")");
+}
+
+static void vector(PP *p, V v)
+{
+    Vector *vec = VEC(v);
+    begin(p, "#(");
+    for (size_t i = 0; i < vec->len; i++) {
+        if (i) { text(p, " "); nl(p, NL_FILL); }
+        object(p, vec->items[i]);
+    }
+    end(p, ")");
+}
+
+/* ---- the dispatch table: SBCL's layouts of the standard operators ---- */
+
+static const struct { const char *names; Layout fn; } table_spec[] = {
+    { "LAMBDA", lay_lambda },
+    { "DECLARE DECLAIM", lay_declare },
+    { "BLOCK CATCH RETURN-FROM THROW EVAL-WHEN MULTIPLE-VALUE-CALL MULTIPLE-VALUE-PROG1 "
+      "UNWIND-PROTECT", lay_block },
+    { "FLET LABELS MACROLET", lay_flet },
+    { "FUNCTION QUOTE", lay_quote },
+    { "IF", lay_if },
+    { "LET LET* SYMBOL-MACROLET", lay_let },
+    { "LOCALLY PROGN", lay_linear },
+    { "PROGV", lay_progv },
+    { "SETQ PSETQ SETF PSETF", lay_setq },
+    { "TAGBODY", lay_tagbody },
+    { "CASE CCASE ECASE", lay_case },
+    { "CTYPECASE ETYPECASE TYPECASE", lay_typecase },
+    { "DEFCONSTANT DEFPARAMETER DEFSTRUCT DEFVAR", lay_block },
+    { "DEFINE-MODIFY-MACRO DEFINE-SETF-EXPANDER DEFMACRO DEFSETF DEFTYPE DEFUN", lay_defun },
+    { "DESTRUCTURING-BIND", lay_dbind },
+    { "DO DO*", lay_do },
+    { "DO-ALL-SYMBOLS DO-EXTERNAL-SYMBOLS DO-SYMBOLS DOLIST DOTIMES", lay_dolist },
+    { "LOOP", lay_loop },
+    { "MULTIPLE-VALUE-BIND PROG2", lay_prog2 },
+    { "MULTIPLE-VALUE-SETQ PROG1 PPRINT-LOGICAL-BLOCK PRINT-UNREADABLE-OBJECT", lay_block },
+    { "PROG PROG*", lay_prog },
+    { "STEP TIME WITH-STANDARD-IO-SYNTAX", lay_linear },
+    { "UNLESS WHEN", lay_block },
+    { "WITH-COMPILATION-UNIT WITH-SIMPLE-RESTART WITH-HASH-TABLE-ITERATOR "
+      "WITH-PACKAGE-ITERATOR WITH-INPUT-FROM-STRING WITH-OUTPUT-TO-STRING WITH-OPEN-FILE "
+      "WITH-OPEN-STREAM", lay_block },
+    /* standard macros SBCL defines without &body, which the library may define with it */
+    { "AND OR COND ASSERT CHECK-TYPE INCF DECF PUSH POP PUSHNEW RETURN IGNORE-ERRORS "
+      "HANDLER-CASE NTH-VALUE MULTIPLE-VALUE-LIST", lay_call },
+    { "DEFINE-CONDITION", lay_define_condition },
+};
+
+#define TABLE_SIZE 256   /* a power of two above the number of names */
+static struct { V sym; Layout fn; } table[TABLE_SIZE];
+
+static unsigned slot_of(V sym) { return (unsigned)(((uintptr_t)sym >> 4) * 2654435761u) & (TABLE_SIZE - 1); }
+
+static Layout table_get(V sym)
+{
+    for (unsigned i = slot_of(sym);; i = (i + 1) & (TABLE_SIZE - 1)) {
+        if (table[i].sym == sym) return table[i].fn;
+        if (!table[i].sym) return NULL;
+    }
+}
+
+static void table_put(V sym, Layout fn)
+{
+    unsigned i = slot_of(sym);
+    while (table[i].sym && table[i].sym != sym) i = (i + 1) & (TABLE_SIZE - 1);
+    table[i].sym = sym;
+    table[i].fn = fn;
+}
+
+/* For a macro defined with defmacro: the number of parameters before &body (a dotted lambda
+ * list counts as &body), or -1 when there is none: SBCL lays out such calls by it. */
+static int macro_body_position(V fn)
+{
+    if (!IS_PTR(fn) || OBJ(fn)->type != OT_CLOSURE || !(OBJ(fn)->flags & CLO_MACRO)) return -1;
+    V ll = lisp_closure_lambda_list(fn);
+    int n = 0;
+    for (; IS_CONS(ll); ll = CDR(ll)) {
+        V a = CAR(ll);
+        if (a == S_AND_BODY) return n;
+        if (a == S_AND_ENVIRONMENT) { if (IS_CONS(CDR(ll))) ll = CDR(ll); continue; }
+        if (a != S_AND_OPTIONAL) n++;
+    }
+    return NILP(ll) ? -1 : n;
+}
+
+static void list_object(PP *p, V v)
+{
+    V head = CAR(v);
+    if (IS_SYMBOL(head)) {
+        Layout fn = table_get(head);
+        if (fn) { fn(p, v); return; }
+        V f = SYM(head)->function;
+        int n = macro_body_position(f);
+        if (n >= 0) { call_form(p, v, n); return; }
+        if (f != UNBOUND || lisp_special_form_p(head)) { lay_call(p, v); return; }
+    }
+    lay_fill(p, v);
+}
+
+static void object(PP *p, V v)
+{
+    if (!IS_PTR(v) || v == 0 || (!IS_CONS(v) && !IS_VECTOR(v))) { atom(p, v); return; }
+    if (p->level > PRINT_DEPTH_LIMIT) { text(p, "..."); return; }
+    CHECK_CSTACK();
+    p->level++;
+    if (IS_CONS(v)) list_object(p, v);
+    else vector(p, v);
+    p->level--;
+}
+
+/* ---- layout ---- */
+
+static size_t chars_in(const char *s, size_t n)
+{
+    size_t c = 0;
+    for (size_t i = 0; i < n; i++) c += ((unsigned char)s[i] & 0xC0) != 0x80;
+    return c;
+}
+
+/* Where each section ends (SBCL: the next newline at the same depth or outside), and which
+ * can never fit because a mandatory or literal newline comes first. */
+static void find_sections(PP *p)
+{
+    size_t n = p->n;
+    size_t pos = 0, cpos = 0;
+    size_t *stack = malloc((n + 1) * sizeof *stack);
+    if (!stack) lisp_error("STORAGE-CONDITION", "out of memory");
+    size_t sp = 0;
+    for (size_t i = 0; i < n; i++) {   /* character offsets, and each START's END */
+        Op *o = &p->ops[i];
+        cpos += chars_in(p->text.data + pos, o->pos - pos);
+        pos = o->pos;
+        o->cpos = cpos;
+        if (o->kind == OP_START) stack[sp++] = i;
+        else if (o->kind == OP_END && sp) p->ops[stack[--sp]].match = i;
+    }
+    long total = (long)(cpos + chars_in(p->text.data + pos, p->text.len - pos));
+    /* backwards: the newlines after i that no earlier one hides, depths rising to the top */
+    sp = 0;
+    size_t force = (size_t)-1;
+    for (size_t i = n; i-- > 0;) {
+        Op *o = &p->ops[i];
+        if (o->kind != OP_START && o->kind != OP_NL) continue;
+        size_t lo = 0, hi = sp;   /* the topmost entry with depth <= o->depth */
+        while (lo < hi) {
+            size_t mid = (lo + hi) / 2;
+            if (p->ops[stack[mid]].depth <= o->depth) lo = mid + 1; else hi = mid;
+        }
+        size_t e = lo ? stack[lo - 1] : (size_t)-1;
+        int forced = force != (size_t)-1 && (e == (size_t)-1 || force < e);
+        o->fit = forced ? -1 : e == (size_t)-1 ? total : (long)p->ops[e].cpos;
+        if (o->kind == OP_NL) {
+            while (sp && p->ops[stack[sp - 1]].depth >= o->depth) sp--;
+            stack[sp++] = i;
+            if (o->sub == NL_MANDATORY || o->sub == NL_LITERAL) force = i;
+        }
+    }
+    free(stack);
+}
+
+typedef struct { int start, indent, line; } Block;
+
+static void layout(PP *p, StrBuf *out, int col, int width, int miser)
+{
+    find_sections(p);
+    Block *bl = malloc(((size_t)p->depth + 2 + (size_t)p->n) * sizeof *bl);
+    if (!bl) lisp_error("STORAGE-CONDITION", "out of memory");
+    int bt = 0, line = 0;
+    bl[0] = (Block){ 0, 0, 0 };
+    size_t tpos = 0, line_start = out->len;
+    for (size_t i = 0; i < p->n; i++) {
+        Op *o = &p->ops[i];
+        sb_write(out, p->text.data + tpos, o->pos - tpos);
+        col += (int)chars_in(p->text.data + tpos, o->pos - tpos);
+        tpos = o->pos;
+        int misering = miser >= 0 && width - bl[bt].start <= miser;
+        switch (o->kind) {
+        case OP_START:
+            if (o->fit >= 0 && col + (o->fit - (long)o->cpos) <= width) { i = o->match; break; }
+            bt++;
+            bl[bt] = (Block){ col, col, line };
+            break;
+        case OP_END:
+            if (bt) bt--;
+            break;
+        case OP_INDENT:
+            if (!misering) {
+                int c = (o->sub == IND_BLOCK ? bl[bt].start : col) + o->amount;
+                bl[bt].indent = c < 0 ? 0 : c;
+            }
+            break;
+        case OP_NL: {
+            int brk;
+            switch (o->sub) {
+            case NL_MISER: brk = misering; break;
+            case NL_FILL:
+                brk = misering || line > bl[bt].line || o->fit < 0 ||
+                      col + (o->fit - (long)o->cpos) > width;
+                break;
+            default: brk = 1;
+            }
+            if (!brk) break;
+            if (o->sub != NL_LITERAL)
+                while (out->len > line_start && out->data[out->len - 1] == ' ') out->len--;
+            sb_putc(out, '\n');
+            line++;
+            col = o->sub == NL_LITERAL ? 0 : bl[bt].indent;
+            for (int k = 0; k < col; k++) sb_putc(out, ' ');
+            line_start = out->len - (size_t)col;
+            if (o->sub != NL_LITERAL) bl[bt].line = line;
+            break;
+        }
+        }
+    }
+    sb_write(out, p->text.data + tpos, p->text.len - tpos);
+    free(bl);
+}
+
+static int int_setting(V sym, int def)
+{
+    V v = SYM(sym)->value;
+    if (IS_FIXNUM(v) && FIXNUM_VAL(v) >= 0 && FIXNUM_VAL(v) < 1000000) return (int)FIXNUM_VAL(v);
+    return def;
+}
+
+void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
+{
+    if (!pretty || !IS_PTR(v) || v == 0 || (!IS_CONS(v) && !IS_VECTOR(v))) {
+        lisp_print_to(out, v, escape);
+        return;
+    }
+    PP p = { .escape = escape };
+    sb_init(&p.text);
+    object(&p, v);
+    V mw = SYM(S_MISER_WIDTH)->value;
+    layout(&p, out, column, int_setting(S_RIGHT_MARGIN, 80), NILP(mw) ? -1 : int_setting(S_MISER_WIDTH, 40));
+    sb_free(&p.text);
+    free(p.ops);
+}
+
+void pp_print_at(StrBuf *out, V v, int escape, int column)
+{
+    pp_print_mode(out, v, escape, column, pp_enabled());
+}
+
+static V defvar(const char *name, V value)
+{
+    V s = lisp_intern(name);
+    SYM(s)->h.flags |= SYM_SPECIAL;
+    if (SYM(s)->value == UNBOUND) SYM(s)->value = value;
+    return s;
+}
+
+void init_pprint(void)
+{
+    S_PRINT_PRETTY = defvar("*PRINT-PRETTY*", T);
+    S_RIGHT_MARGIN = defvar("*PRINT-RIGHT-MARGIN*", NIL);
+    S_MISER_WIDTH = defvar("*PRINT-MISER-WIDTH*", NIL);   /* SBCL's default: no miser mode */
+    for (size_t i = 0; i < sizeof table_spec / sizeof table_spec[0]; i++) {
+        const char *s = table_spec[i].names;
+        while (*s) {
+            const char *e = strchr(s, ' ');
+            size_t len = e ? (size_t)(e - s) : strlen(s);
+            char name[64];
+            memcpy(name, s, len);
+            name[len] = 0;
+            table_put(lisp_intern(name), table_spec[i].fn);
+            s += len;
+            while (*s == ' ') s++;
+        }
+    }
+}

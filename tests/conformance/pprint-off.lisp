@@ -1,0 +1,11 @@
+;; with *print-pretty* nil nothing is broken
+(let ((*print-pretty* nil))
+  (print (loop for i below 40 collect i))
+  (print '(defun foo (x y) (let ((a 1) (b 2)) (if (> x y) (+ a b x y 1000000 2000000 3000000) (list a b x y 1000000 2000000)))))
+  (print '(if a b c))
+  (print (make-array 40 :initial-element 7))
+  (print (prin1-to-string (loop for i below 40 collect i))))
+(print *print-pretty*)
+(print (write-to-string (loop for i below 40 collect i) :pretty nil))
+(print (write-to-string (loop for i below 40 collect i) :pretty t))
+(write (loop for i below 40 collect i) :pretty nil)

@@ -1,0 +1,11 @@
+;; the layout depends on the column the output starts at
+(defvar *l* (loop for i below 30 collect i))
+(terpri)
+(princ "start at seventeen")
+(prin1 *l*)
+(terpri)
+(princ "0123456789012345678901234567890123456789012345678901234567890123456789")
+(prin1 '(a b c d e f g h i j k l m n o p))
+(terpri)
+(format t "value: ~s~%" *l*)
+(format t "~a and ~a~%" *l* *l*)

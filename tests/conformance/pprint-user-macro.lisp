@@ -1,0 +1,10 @@
+;; a call of a macro defined with &body puts its body on lines of its own
+(defmacro with-foo ((var) &body body) `(let ((,var 1)) ,@body))
+(defmacro my-when (test &body body) `(if ,test (progn ,@body)))
+(defmacro my-rest (test &rest body) `(if ,test (progn ,@body)))
+(defmacro two-args (a b &body body) `(list ,a ,b ,@body))
+(print '(with-foo (x) (print x)))
+(print '(my-when t 1 2))
+(print '(my-rest t 1 2))
+(print '(two-args 1 2 3 4))
+(print '(two-args 1))
