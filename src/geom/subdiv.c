@@ -265,34 +265,28 @@ static void ds_faces(const DsJob *j)
  * scattered points are prefetched DS_AHEAD faces ahead. */
 #define DS_AHEAD 6
 
-static void ds_faces_refined(const DsJob *j)
+typedef struct RefCtx {
+    const int *fs, *fv, *cedge, *ced, *vpart;
+    const double *xyz, *w;
+    double *oxyz;
+    int *ofv, *ev, *vv, *ovp, *cedge2;
+    int nc;
+} RefCtx;
+
+/* F-faces [lo, hi) of the run ending at end: corner c's edge from the table, its fan place
+ * 4 fv[c] */
+static inline void ref_f_faces(const RefCtx *x, int lo, int hi, int end)
 {
-    const Mesh *in = j->in;
-    const Topology *t = j->t;
-    const int nf = in->nf, nc = t->nc, ne = t->ne;
-    const int *fs = in->fstart, *fv = in->fv, *cedge = t->cedge;
-    const int *vpart = in->vpart;
-    const double *xyz = in->xyz, *w = j->st->w;
-    double *oxyz = j->out->xyz;
-    int *ofs = j->out->fstart, *ofv = j->out->fv, *ovp = j->out->vpart;
-    int *cedge2 = j->cedge2;
-    const int ebase = nc, vbase = nc + 4 * ne;
-    const int rnf = t->rf_nf, rne = t->rf_ne;
-    int *ev = ofv + ebase, *vv = ofv + vbase;
-
-    if (j->f1 > j->f0) memcpy(ofs + j->f0, fs + j->f0, (size_t)(j->f1 - j->f0) * sizeof(int));
-    for (int e = j->e0; e < j->e1; e++) ofs[nf + e] = ebase + 4 * e;
-    for (int v = j->v0; v < j->v1; v++) ofs[nf + ne + v] = vbase + 4 * v;
-
-    /* F-faces: corner c's edge from the table, its fan place 4 fv[c] */
-    const int fe = j->f1 < rnf ? j->f1 : rnf;
-    for (int f = j->f0; f < fe; f++) {
+    const int *fs = x->fs, *fv = x->fv, *cedge = x->cedge, *vpart = x->vpart;
+    int *ofv = x->ofv, *ev = x->ev, *vv = x->vv, *ovp = x->ovp, *cedge2 = x->cedge2;
+    const int nc = x->nc;
+    for (int f = lo; f < hi; f++) {
         const int base = fs[f], n = fs[f + 1] - base;
         const int *face = fv + base;
-        if (f + DS_AHEAD < fe)
+        if (f + DS_AHEAD < end)
             for (int c = fs[f + DS_AHEAD]; c < fs[f + DS_AHEAD + 1]; c++)
                 __builtin_prefetch(ev + 4 * (cedge[c] >> 1), 1);
-        ds_points(w, xyz, face, n, oxyz + 3 * (size_t)base);
+        ds_points(x->w, x->xyz, face, n, x->oxyz + 3 * (size_t)base);
         for (int i = 0; i < n; i++) {
             const int c = base + i, next = i + 1 < n ? c + 1 : base;
             const int ce = cedge[c], q = 4 * (ce >> 1) + 2 * (ce & 1);
@@ -312,18 +306,26 @@ static void ds_faces_refined(const DsJob *j)
             }
         }
     }
-    /* E-faces: quads whose corner i is side 0 of edge 4 (f - rnf) + i; fan places 1 and 3 */
-    const int e0 = j->f0 > rnf ? j->f0 : rnf, ee = j->f1 < rnf + rne ? j->f1 : rnf + rne;
-    for (int f = e0; f < ee; f++) {
+}
+
+/* E-faces [lo, hi) (the run starts at face rnf): quads whose corner i is side 0 of edge
+ * 4 (f - rnf) + i; fan places 1 and 3 */
+static inline void ref_e_faces(const RefCtx *x, int lo, int hi, int end, int rnf)
+{
+    const int *fs = x->fs, *fv = x->fv, *vpart = x->vpart;
+    const double *xyz = x->xyz;
+    int *ofv = x->ofv, *ev = x->ev, *vv = x->vv, *ovp = x->ovp, *cedge2 = x->cedge2;
+    const int nc = x->nc;
+    for (int f = lo; f < hi; f++) {
         const int base = fs[f], ed = 4 * (f - rnf);
         const int *face = fv + base;
-        if (f + DS_AHEAD < ee)
+        if (f + DS_AHEAD < end)
             for (int i = 0; i < 4; i++) {
                 const int v = face[4 * DS_AHEAD + i];
                 __builtin_prefetch(xyz + 3 * (size_t)v, 0);
                 __builtin_prefetch(vv + 4 * v, 1);
             }
-        face_points_quad(w + TABLE_OFF(4), xyz, face, oxyz + 3 * (size_t)base);
+        face_points_quad(x->w + TABLE_OFF(4), xyz, face, x->oxyz + 3 * (size_t)base);
         int *q = ev + 4 * ed;
         for (int i = 0; i < 4; i++) {
             const int c = base + i;
@@ -344,19 +346,25 @@ static void ds_faces_refined(const DsJob *j)
             }
         }
     }
-    /* V-faces: the edge from the table (V-corners shifted down by 4 rne), fan place 2 */
-    const int *ced = cedge - 4 * rne;
-    const int v0 = j->f0 > rnf + rne ? j->f0 : rnf + rne;
-    for (int f = v0; f < j->f1; f++) {
+}
+
+/* V-faces [lo, hi): the edge from the table (V-corners shifted down by 4 rne), fan place 2 */
+static inline void ref_v_faces(const RefCtx *x, int lo, int hi, int end)
+{
+    const int *fs = x->fs, *fv = x->fv, *ced = x->ced, *vpart = x->vpart;
+    const double *xyz = x->xyz;
+    int *ofv = x->ofv, *ev = x->ev, *vv = x->vv, *ovp = x->ovp, *cedge2 = x->cedge2;
+    const int nc = x->nc;
+    for (int f = lo; f < hi; f++) {
         const int base = fs[f], n = fs[f + 1] - base;
         const int *face = fv + base;
-        if (f + DS_AHEAD < j->f1)
+        if (f + DS_AHEAD < end)
             for (int c = fs[f + DS_AHEAD]; c < fs[f + DS_AHEAD + 1]; c++) {
                 __builtin_prefetch(xyz + 3 * (size_t)fv[c], 0);
                 __builtin_prefetch(ev + 4 * (ced[c] >> 1), 1);
                 __builtin_prefetch(vv + 4 * fv[c], 1);
             }
-        ds_points(w, xyz, face, n, oxyz + 3 * (size_t)base);
+        ds_points(x->w, xyz, face, n, x->oxyz + 3 * (size_t)base);
         for (int i = 0; i < n; i++) {
             const int c = base + i, next = i + 1 < n ? c + 1 : base;
             const int ce = ced[c], q = 4 * (ce >> 1) + 2 * (ce & 1);
@@ -375,6 +383,39 @@ static void ds_faces_refined(const DsJob *j)
                 pce = ce;
             }
         }
+    }
+}
+
+/* The three runs go side by side, a chunk of each in turn: the F-face, E-face and V-face
+ * that sit at the same fraction of their runs come from neighbouring parts of the mesh
+ * before (each run is a copy of the level before, in its order), so they write to the same
+ * neighbourhoods of the E- and V-face arrays, which then stay in the cache between the
+ * runs' visits instead of being read from memory three times. Share k of nj takes chunks
+ * [K k / nj, K (k+1) / nj). */
+#define DS_CHUNK_FACES 512
+
+static void ds_faces_refined(const DsJob *j)
+{
+    const Mesh *in = j->in;
+    const Topology *t = j->t;
+    const int nf = in->nf, nc = t->nc, ne = t->ne;
+    const int rnf = t->rf_nf, rne = t->rf_ne, rnv = nf - rnf - rne;
+    int *ofs = j->out->fstart, *ofv = j->out->fv;
+    const int ebase = nc, vbase = nc + 4 * ne;
+    const RefCtx x = { in->fstart, in->fv, t->cedge, t->cedge - 4 * rne, in->vpart, in->xyz,
+                       j->st->w, j->out->xyz, ofv, ofv + ebase, ofv + vbase, j->out->vpart,
+                       j->cedge2, nc };
+
+    if (j->f1 > j->f0) memcpy(ofs + j->f0, in->fstart + j->f0, (size_t)(j->f1 - j->f0) * sizeof(int));
+    for (int e = j->e0; e < j->e1; e++) ofs[nf + e] = ebase + 4 * e;
+    for (int v = j->v0; v < j->v1; v++) ofs[nf + ne + v] = vbase + 4 * v;
+
+    const long long K = rnf / DS_CHUNK_FACES + 1;
+    const long long k0 = K * j->k / j->nj, k1 = K * (j->k + 1) / j->nj;
+    for (long long k = k0; k < k1; k++) {
+        ref_f_faces(&x, (int)(rnf * k / K), (int)(rnf * (k + 1) / K), rnf);
+        ref_e_faces(&x, rnf + (int)(rne * k / K), rnf + (int)(rne * (k + 1) / K), rnf + rne, rnf);
+        ref_v_faces(&x, rnf + rne + (int)(rnv * k / K), rnf + rne + (int)(rnv * (k + 1) / K), nf);
     }
 }
 
