@@ -34,7 +34,8 @@ typedef struct Mesh {
 #define MESH_DEGREE(m, f) ((m)->fstart[(f) + 1] - (m)->fstart[(f)])
 #define MESH_FACE(m, f)   ((m)->fv + (m)->fstart[(f)])
 
-void mesh_free(Mesh *m);                       /* frees the arrays, zeroes the struct */
+void mesh_free(Mesh *m);                       /* frees the arrays (large ones are kept for
+                                                  reuse, recycle.h), zeroes the struct */
 int  mesh_copy(const Mesh *src, Mesh *dst);    /* deep copy */
 
 /* ----- solid (the modeller's object) -----------------------------------------------------

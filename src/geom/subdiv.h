@@ -19,7 +19,8 @@ enum { SUBDIV_DOO_SABIN, SUBDIV_CATMULL_CLARK };
 /* levels >= 0 steps of `scheme` applied to in (a closed oriented manifold: anything else is
  * GEOM_EINVAL naming the defects and their counts). The face count of every level is
  * computed first; if one exceeds max_faces the call returns GEOM_ETOOBIG before allocating.
- * out receives a new mesh (vpart too when in has one). Doo–Sabin makes a two-sided V-face
+ * out receives a new mesh (vpart too when in has one), its arrays ordinary malloc blocks,
+ * the large ones taken from the blocks earlier meshes left (recycle.h). Doo–Sabin makes a two-sided V-face
  * for a vertex of valence 2; mesh_subdivide leaves those out (the neighbours then share the
  * edge), so its result has fewer faces than the layout above when in has such vertices. */
 int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, Mesh *out);
