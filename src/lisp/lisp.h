@@ -153,7 +153,8 @@ V lisp_make_string(const char *s, size_t len);
 V lisp_make_cstring(const char *s);
 V lisp_make_vector(size_t len, V fill);
 V lisp_make_hashtable(int test, size_t cap);
-V lisp_make_opaque(const OpaqueType *type, void *data);
+V lisp_make_opaque(const OpaqueType *type, void *data);   /* owns data: freed by type->free_data
+                                                          if the object cannot be made */
 V lisp_intern(const char *name);       /* in CL-USER; name is used as given (pass upper case) */
 V lisp_keyword(const char *name);      /* :NAME */
 V lisp_list(int n, ...);               /* (list a b c) */

@@ -94,14 +94,6 @@ V lisp_make_hashtable(int test, size_t cap)
     return (V)t;
 }
 
-V lisp_make_opaque(const OpaqueType *type, void *data)
-{
-    Opaque *o = (Opaque *)lisp_alloc_object(OT_OPAQUE, sizeof(Opaque));
-    o->type = type;
-    o->data = data;
-    return (V)o;
-}
-
 V lisp_list(int n, ...)
 {
     V items[64];
