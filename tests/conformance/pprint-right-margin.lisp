@@ -1,0 +1,11 @@
+;; *print-right-margin* sets the line length
+(defvar *l* (loop for i below 30 collect i))
+(let ((*print-right-margin* 40)) (print *l*))
+(let ((*print-right-margin* 20)) (print *l*))
+(let ((*print-right-margin* 21)) (print '(1000000000 2000000000)))
+(let ((*print-right-margin* 22)) (print '(1000000000 2000000000)))
+(let ((*print-right-margin* 23)) (print '(1000000000 2000000000)))
+(let ((*print-right-margin* 120)) (print (loop for i below 50 collect i)))
+(let ((*print-right-margin* 30))
+  (print '(defun foo (x y) (let ((a 1) (b 2)) (if (> x y) (+ a b x y 1000000 2000000 3000000) (list a b x y 1000000 2000000))))))
+(print *print-right-margin*)

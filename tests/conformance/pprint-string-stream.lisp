@@ -1,0 +1,11 @@
+;; string streams keep their column: a form printed after text breaks under its start
+(defvar *l* (loop for i below 30 collect i))
+(print (with-output-to-string (s) (format s "some text first ~s" *l*)))
+(print (with-output-to-string (s) (princ "twenty characters.. " s) (prin1 *l* s)))
+(print (with-output-to-string (s) (format s "line~%~s" *l*)))
+(let ((s (make-string-output-stream)))
+  (write-string "abc" s)
+  (prin1 *l* s)
+  (print (get-output-stream-string s))
+  (prin1 *l* s)
+  (print (get-output-stream-string s)))
