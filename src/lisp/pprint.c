@@ -38,7 +38,7 @@ typedef struct {
     int level;         /* nesting of objects, against runaway depth */
 } PP;
 
-static V S_PRINT_PRETTY, S_RIGHT_MARGIN, S_MISER_WIDTH;
+static V S_PRINT_PRETTY, S_RIGHT_MARGIN, S_MISER_WIDTH, K_IN;
 
 int pp_enabled(void)
 {
@@ -322,7 +322,7 @@ done:
 static void lay_flet(PP *p, V list)
 {
     V r = CDR(list);
-    if (!IS_CONS(r) || !IS_CONS(CDR(r)) || CAR(CDR(r)) == lisp_keyword("IN")) {
+    if (!IS_CONS(r) || !IS_CONS(CDR(r)) || CAR(CDR(r)) == K_IN) {
         flet_plain(p, list);
         return;
     }
@@ -374,7 +374,7 @@ done:
 static void lay_quote(PP *p, V list)
 {
     V rest = CDR(list);
-    if (IS_CONS(rest) && NILP(CDR(rest)) && (CAR(list) != S_FUNCTION || !p->nosugar)) {
+    if (IS_CONS(rest) && NILP(CDR(rest)) && !p->nosugar) {
         text(p, CAR(list) == S_FUNCTION ? "#'" : "'");
         object(p, CAR(rest));
         return;
@@ -1028,6 +1028,7 @@ void init_pprint(void)
 {
     S_PRINT_PRETTY = defvar("*PRINT-PRETTY*", T);
     S_RIGHT_MARGIN = defvar("*PRINT-RIGHT-MARGIN*", NIL);
+    K_IN = lisp_keyword("IN");
     S_MISER_WIDTH = defvar("*PRINT-MISER-WIDTH*", NIL);   /* SBCL's default: no miser mode */
     for (size_t i = 0; i < sizeof table_spec / sizeof table_spec[0]; i++) {
         const char *s = table_spec[i].names;

@@ -1,0 +1,13 @@
+;; format's ~a and ~s lay out from the column they start at; padded ones from column 0
+(handler-case (error "bad ~s" (loop for i below 40 collect i)) (error (c) (format t "~a" c)))
+(terpri)
+(print (format nil "~(~s~)" (loop for i below 30 collect 'ab)))
+(print (format nil "~{~s~^ ~}" (list (loop for i below 30 collect 'ab) (loop for i below 30 collect 'cd))))
+(print (format nil "~:a" nil))
+(print (format nil "~10s|" '(a b)))
+(print (format nil "~40s|" (loop for i below 30 collect i)))
+(format t "~%~a~%" (make-array 3 :initial-contents '((1 2) (3 4) (5 6))))
+(format t "~a~%" (list "x" #\y (list "z")))
+(format t "~s~%" (list "x" #\y (list "z")))
+(format t "twelve chars~a~%" (loop for i below 30 collect i))
+(format t "two lines~%then ~s~%" (loop for i below 30 collect i))
