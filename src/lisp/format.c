@@ -368,7 +368,7 @@ static void dir_print(const Out *o, const Tok *t, Args *a, int escape)
     V v = next_arg(o, t, a);
     if (mincol == 0 && minpad == 0) {
         if (t->colon && NILP(v)) sb_puts(o->out, "()");
-        else pp_print_at(o->out, v, escape, IS_CONS(v) || IS_VECTOR(v) ? out_column(o) : 0);
+        else pp_print_at(o->out, v, escape, pp_needs_column(v) ? out_column(o) : 0);
         return;
     }
     StrBuf *tmp = scratch_strbuf();
@@ -929,6 +929,11 @@ static void format_into(StrBuf *out, int base_col, const char *ctl, size_t len, 
 void lisp_format_to(StrBuf *out, const char *control, int argc, V *argv)
 {
     format_into(out, 0, control, strlen(control), argc, argv);
+}
+
+void lisp_format_at(StrBuf *out, int column, const char *control, size_t len, int argc, V *argv)
+{
+    format_into(out, column, control, len, argc, argv);
 }
 
 DEFUN("FORMAT", format, 2, -1, "(destination control-string &rest args)",

@@ -12,6 +12,7 @@
 
 V lisp_closure_lambda_list(V clo);
 int lisp_special_form_p(V sym);
+void lisp_format_at(StrBuf *out, int column, const char *control, size_t len, int argc, V *argv);
 
 /* ---- the marked text ---- */
 
@@ -38,7 +39,7 @@ typedef struct {
     int level;         /* nesting of objects, against runaway depth */
 } PP;
 
-static V S_PRINT_PRETTY, S_RIGHT_MARGIN, S_MISER_WIDTH, K_IN;
+static V S_PRINT_PRETTY, S_RIGHT_MARGIN, S_MISER_WIDTH, K_IN, K_FORMAT_CONTROL, K_FORMAT_ARGUMENTS;
 
 int pp_enabled(void)
 {
@@ -996,8 +997,35 @@ static int int_setting(V sym, int def)
     return def;
 }
 
+/* princ of a condition made with a format control writes its report again, as CL does, so
+ * that a list in it is laid out for the column and the printer settings of now */
+static int report_condition(StrBuf *out, V v, int column)
+{
+    V ctl = UNBOUND, args = NIL;
+    for (V l = COND(v)->initargs; IS_CONS(l) && IS_CONS(CDR(l)); l = CDR(CDR(l))) {
+        if (CAR(l) == K_FORMAT_CONTROL && ctl == UNBOUND) ctl = CAR(CDR(l));
+        else if (CAR(l) == K_FORMAT_ARGUMENTS) args = CAR(CDR(l));
+    }
+    if (!IS_STRING(ctl)) return 0;
+    int n = 0;
+    for (V l = args; IS_CONS(l); l = CDR(l)) n++;
+    V *argv = malloc((size_t)(n ? n : 1) * sizeof *argv);   /* reachable from v, held by the caller */
+    if (!argv) lisp_error("STORAGE-CONDITION", "out of memory");
+    n = 0;
+    for (V l = args; IS_CONS(l); l = CDR(l)) argv[n++] = CAR(l);
+    StrBuf b;
+    sb_init(&b);
+    lisp_format_at(&b, column, STR(ctl)->data, STR(ctl)->len, n, argv);
+    free(argv);
+    sb_write(out, b.data ? b.data : "", b.len);
+    sb_free(&b);
+    return 1;
+}
+
 void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
 {
+    if (!escape && IS_PTR(v) && v != 0 && OBJ(v)->type == OT_CONDITION && report_condition(out, v, column))
+        return;
     if (!pretty || !IS_PTR(v) || v == 0 || (!IS_CONS(v) && !IS_VECTOR(v))) {
         lisp_print_to(out, v, escape);
         return;
@@ -1009,6 +1037,11 @@ void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
     layout(&p, out, column, int_setting(S_RIGHT_MARGIN, 80), NILP(mw) ? -1 : int_setting(S_MISER_WIDTH, 40));
     sb_free(&p.text);
     free(p.ops);
+}
+
+int pp_needs_column(V v)
+{
+    return IS_PTR(v) && v != 0 && (IS_CONS(v) || IS_VECTOR(v) || OBJ(v)->type == OT_CONDITION);
 }
 
 void pp_print_at(StrBuf *out, V v, int escape, int column)
@@ -1029,6 +1062,8 @@ void init_pprint(void)
     S_PRINT_PRETTY = defvar("*PRINT-PRETTY*", T);
     S_RIGHT_MARGIN = defvar("*PRINT-RIGHT-MARGIN*", NIL);
     K_IN = lisp_keyword("IN");
+    K_FORMAT_CONTROL = lisp_keyword("FORMAT-CONTROL");
+    K_FORMAT_ARGUMENTS = lisp_keyword("FORMAT-ARGUMENTS");
     S_MISER_WIDTH = defvar("*PRINT-MISER-WIDTH*", NIL);   /* SBCL's default: no miser mode */
     for (size_t i = 0; i < sizeof table_spec / sizeof table_spec[0]; i++) {
         const char *s = table_spec[i].names;

@@ -13,6 +13,9 @@ int pp_enabled(void);
  * printed when *print-pretty* is true and v can break, flat as lisp_print_to otherwise. */
 void pp_print_at(StrBuf *out, V v, int escape, int column);
 
+/* Whether the text of v depends on the column it starts at (so a caller must know it). */
+int pp_needs_column(V v);
+
 /* As pp_print_at, with the pretty printing chosen by pretty (as WRITE's :pretty). */
 void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty);
 

@@ -1,0 +1,11 @@
+;; a condition's report is written when it is printed: its lists are laid out for that column
+(defvar *c* (handler-case (error "bad ~s" (loop for i below 40 collect i)) (error (c) c)))
+(format t "~a~%" *c*)
+(format t "Error here: ~a~%" *c*)
+(let ((*print-pretty* nil)) (format t "Error here: ~a~%" *c*))
+(print (princ-to-string *c*))
+(defvar *d* (make-condition 'simple-error :format-control "~a and ~s" :format-arguments (list "text" (loop for i below 30 collect 'abc))))
+(terpri)
+(princ "column five: ")
+(princ *d*)
+(terpri)
