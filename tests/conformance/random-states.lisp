@@ -1,0 +1,18 @@
+;;; random states: copies draw the same numbers, a state advances only when drawn from,
+;;; *random-state* can be bound, random-state-p
+(let* ((a (make-random-state))
+       (b (make-random-state a)))
+  (print (list (random 100 a) (random 100 a) (random 100 a)))
+  (print (list (random 100 b) (random 100 b) (random 100 b)))
+  (print (list (random 100) (random 100) (random 100))))
+(let ((saved (make-random-state nil)))
+  (print (loop repeat 5 collect (random 1000)))
+  (let ((*random-state* saved))
+    (print (loop repeat 5 collect (random 1000))))
+  (print (loop repeat 5 collect (random 1000 saved))))
+(print (random-state-p *random-state*))
+(print (random-state-p (make-random-state t)))
+(print (random-state-p 5))
+(print (typep (make-random-state) 'random-state))
+(print (type-of *random-state*))
+(print (let ((s (make-random-state t))) (< -1 (random 10 s) 10)))
