@@ -37,6 +37,9 @@ typedef struct {
     int escape;
     int nosugar;       /* inside DECLARE: (FUNCTION F) is not written #'F */
     int level;         /* nesting of objects, against runaway depth */
+    int forced;        /* mandatory or literal newlines made */
+    int dry;           /* a first pass that only checks the form fits flat: no operations */
+    size_t limit;      /* in that pass, the text that fits */
 } PP;
 
 static V S_PRINT_PRETTY, S_RIGHT_MARGIN, S_MISER_WIDTH, K_IN, K_FORMAT_CONTROL, K_FORMAT_ARGUMENTS;
@@ -47,8 +50,12 @@ int pp_enabled(void)
     return v != UNBOUND && !NILP(v);
 }
 
+/* In the first pass: the form is known not to print flat (too long, or a forced newline). */
+static int gave_up(const PP *p) { return p->dry && (p->forced || p->text.len > p->limit); }
+
 static void add_op(PP *p, int kind, int sub, int amount)
 {
+    if (p->dry) return;
     if (p->n == p->cap) {
         p->cap = p->cap ? p->cap * 2 : 64;
         p->ops = realloc(p->ops, p->cap * sizeof *p->ops);
@@ -64,18 +71,31 @@ static void add_op(PP *p, int kind, int sub, int amount)
     o->match = 0;
 }
 
-static void text(PP *p, const char *s) { sb_puts(&p->text, s); }
-static void nl(PP *p, int kind) { add_op(p, OP_NL, kind, 0); }
+/* inline, so that the length of a literal is known when compiling */
+static inline void text(PP *p, const char *s)
+{
+    size_t n = strlen(s);
+    StrBuf *t = &p->text;
+    if (n == 1 && t->len + 2 <= t->cap) {   /* the common one character, without a call */
+        t->data[t->len++] = s[0];
+        t->data[t->len] = 0;
+    } else sb_write(t, s, n);
+}
+static void nl(PP *p, int kind)
+{
+    add_op(p, OP_NL, kind, 0);
+    if (kind == NL_MANDATORY || kind == NL_LITERAL) p->forced = 1;
+}
 static void indent(PP *p, int kind, int n) { add_op(p, OP_INDENT, kind, n); }
 
-static void begin(PP *p, const char *prefix)
+static inline void begin(PP *p, const char *prefix)
 {
     text(p, prefix);
     add_op(p, OP_START, 0, 0);
     p->depth++;
 }
 
-static void end(PP *p, const char *suffix)
+static inline void end(PP *p, const char *suffix)
 {
     p->depth--;
     add_op(p, OP_END, 0, 0);
@@ -87,8 +107,11 @@ static void atom(PP *p, V v)
 {
     size_t start = p->text.len;
     lisp_print_to(&p->text, v, p->escape);
-    char *nlc = memchr(p->text.data + start, '\n', p->text.len - start);
-    if (!nlc) return;
+    if (IS_FIXNUM(v) || (IS_PTR(v) && (OBJ(v)->type == OT_DOUBLE || OBJ(v)->type == OT_RATIO)))
+        return;
+    size_t k = start;
+    while (k < p->text.len && p->text.data[k] != '\n') k++;
+    if (k == p->text.len) return;
     size_t len = p->text.len - start;
     char *copy = malloc(len);
     if (!copy) lisp_error("STORAGE-CONDITION", "out of memory");
@@ -113,7 +136,7 @@ static void object(PP *p, V v);
  * a dotted tail has been written as ". X". */
 static int next(PP *p, V *l, V *out)
 {
-    if (NILP(*l)) return 0;
+    if (NILP(*l) || gave_up(p)) return 0;
     if (!IS_CONS(*l)) {
         text(p, ". ");
         object(p, *l);
@@ -776,7 +799,7 @@ static void vector(PP *p, V v)
 {
     Vector *vec = VEC(v);
     begin(p, "#(");
-    for (size_t i = 0; i < vec->len; i++) {
+    for (size_t i = 0; i < vec->len && !gave_up(p); i++) {
         if (i) { text(p, " "); nl(p, NL_FILL); }
         object(p, vec->items[i]);
     }
@@ -875,6 +898,7 @@ static void object(PP *p, V v)
 {
     if (!IS_PTR(v) || v == 0 || (!IS_CONS(v) && !IS_VECTOR(v))) { atom(p, v); return; }
     if (p->level > PRINT_DEPTH_LIMIT) { text(p, "..."); return; }
+    if (gave_up(p)) return;
     CHECK_CSTACK();
     p->level++;
     if (IS_CONS(v)) list_object(p, v);
@@ -990,6 +1014,11 @@ static void layout(PP *p, StrBuf *out, int col, int width, int miser)
     free(bl);
 }
 
+/* Buffers kept from one call to the next, so that printing a short form allocates nothing; a
+ * call that finds them taken (printing inside printing) or that grew them large uses its own. */
+#define SPARE_MAX 4096
+static struct { StrBuf text; Op *ops; size_t cap; } spare;
+
 static int int_setting(V sym, int def)
 {
     V v = SYM(sym)->value;
@@ -1031,12 +1060,34 @@ void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
         return;
     }
     PP p = { .escape = escape };
-    sb_init(&p.text);
+    if (spare.ops) {   /* the buffers of the last call, when no other call holds them */
+        p.text = spare.text;
+        p.ops = spare.ops;
+        p.cap = spare.cap;
+        p.text.len = 0;
+        spare.ops = NULL;
+    } else sb_init(&p.text);
+    int width = int_setting(S_RIGHT_MARGIN, 80);
+    p.dry = column <= width;
+    p.limit = p.dry ? (size_t)(width - column) : 0;
     object(&p, v);
-    V mw = SYM(S_MISER_WIDTH)->value;
-    layout(&p, out, column, int_setting(S_RIGHT_MARGIN, 80), NILP(mw) ? -1 : int_setting(S_MISER_WIDTH, 40));
-    sb_free(&p.text);
-    free(p.ops);
+    if (p.dry && !gave_up(&p))   /* it all fits on the line */
+        sb_write(out, p.text.data ? p.text.data : "", p.text.len);
+    else {
+        p.text.len = 0;
+        p.dry = p.forced = p.depth = p.level = 0;
+        object(&p, v);
+        V mw = SYM(S_MISER_WIDTH)->value;
+        layout(&p, out, column, width, NILP(mw) ? -1 : int_setting(S_MISER_WIDTH, 40));
+    }
+    if (!spare.ops && p.ops && p.cap <= SPARE_MAX && p.text.cap <= SPARE_MAX * 8) {
+        spare.text = p.text;
+        spare.ops = p.ops;
+        spare.cap = p.cap;
+    } else {
+        sb_free(&p.text);
+        free(p.ops);
+    }
 }
 
 int pp_needs_column(V v)
