@@ -1068,14 +1068,19 @@ void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
         spare.ops = NULL;
     } else sb_init(&p.text);
     int width = int_setting(S_RIGHT_MARGIN, 80);
-    p.dry = column <= width;
-    p.limit = p.dry ? (size_t)(width - column) : 0;
-    object(&p, v);
-    if (p.dry && !gave_up(&p))   /* it all fits on the line */
-        sb_write(out, p.text.data ? p.text.data : "", p.text.len);
+    int flat = 0;
+    if (column <= width) {   /* first, whether it all fits on the line */
+        p.dry = 1;
+        p.limit = (size_t)(width - column);
+        object(&p, v);
+        flat = !gave_up(&p);
+        if (!flat) {
+            p.text.len = 0;
+            p.dry = p.forced = p.depth = p.level = 0;
+        }
+    }
+    if (flat) sb_write(out, p.text.data ? p.text.data : "", p.text.len);
     else {
-        p.text.len = 0;
-        p.dry = p.forced = p.depth = p.level = 0;
         object(&p, v);
         V mw = SYM(S_MISER_WIDTH)->value;
         layout(&p, out, column, width, NILP(mw) ? -1 : int_setting(S_MISER_WIDTH, 40));
