@@ -788,6 +788,9 @@ DEFUN("EXPT", expt, 2, 2, "(base power)",
         if (FIXNUM_VAL(p) == 0) return lisp_make_double(1.0);
     }
     double x = num_to_double(b), y = num_to_double(p);
+    /* a zero base to a float zero power is undefined in CL; SBCL signals a domain error */
+    if (y == 0.0 && x == 0.0)
+        lisp_error("ARITHMETIC-ERROR", "EXPT: 0 to the power 0.0 is undefined (give an integer power for 1)");
     if (y == 0.0) return lisp_make_double(1.0);
     if (x == 0.0) {
         if (y < 0) div_by_zero("EXPT");
