@@ -303,13 +303,12 @@ static intptr_t param_int(const Out *o, const Tok *t, Args *a, int i, intptr_t d
     const Param *p = &t->p[i];
     switch (p->kind) {
     case PK_INT: return param_checked(o, t, p->n);
-    case PK_CHAR: return p->n;
+    case PK_CHAR: ctl_error(o->c, t->pos, "a character where the directive needs an integer parameter");
     case PK_COUNT: return a->n - a->pos;
     case PK_ARG: {
         V v = next_arg(o, t, a);
         if (NILP(v)) return def;
         if (IS_FIXNUM(v)) return param_checked(o, t, FIXNUM_VAL(v));
-        if (IS_CHAR(v)) return CHAR_VAL(v);
         lisp_type_error("FORMAT", "V parameter", v, "INTEGER");
     }
     default: return def;
@@ -327,7 +326,6 @@ static intptr_t param_opt(const Out *o, const Tok *t, Args *a, int i)
         V v = next_arg(o, t, a);
         if (NILP(v)) return FMT_NONE;
         if (IS_FIXNUM(v)) return param_checked(o, t, FIXNUM_VAL(v));
-        if (IS_CHAR(v)) return CHAR_VAL(v);
         lisp_type_error("FORMAT", "V parameter", v, "INTEGER");
     }
     return param_int(o, t, a, i, 0);
@@ -343,7 +341,9 @@ static int param_char(const Out *o, const Tok *t, Args *a, int i, int def)
         if (IS_CHAR(v)) return CHAR_VAL(v);
         lisp_type_error("FORMAT", "V parameter", v, "CHARACTER");
     }
-    if (p->kind == PK_CHAR || p->kind == PK_INT) return (int)p->n;
+    if (p->kind == PK_CHAR) return (int)p->n;
+    if (p->kind == PK_INT || p->kind == PK_COUNT)
+        ctl_error(o->c, t->pos, "an integer where the directive needs a character parameter");
     return def;
 }
 
@@ -716,17 +716,32 @@ static int dir_conditional(const Out *o, int ti, Args *a, Args *outer)
 }
 
 /* Does ~^ (with its parameters) say to stop here? */
+/* ~^ compares its parameters with EQL, so they may be characters too: a character is
+ * kept apart from every integer by a bit above the parameter limit. */
+static intptr_t escape_param(const Out *o, const Tok *t, Args *a, int i)
+{
+    const intptr_t char_bit = (intptr_t)1 << 40;
+    if (t->p[i].kind == PK_CHAR) return char_bit | t->p[i].n;
+    if (t->p[i].kind == PK_ARG) {
+        V v = next_arg(o, t, a);
+        if (IS_CHAR(v)) return char_bit | CHAR_VAL(v);
+        if (IS_FIXNUM(v)) return param_checked(o, t, FIXNUM_VAL(v));
+        lisp_type_error("FORMAT", "V parameter", v, "INTEGER or CHARACTER");
+    }
+    return param_int(o, t, a, i, 0);
+}
+
 static int escape_now(const Out *o, const Tok *t, Args *a, Args *outer)
 {
     if (t->np == 0 || (t->np >= 1 && !param_given(t, 0))) {
         const Args *w = t->colon && outer ? outer : a;
         return w->pos >= w->n && NILP(w->tail);
     }
-    intptr_t p1 = param_int(o, t, a, 0, 0);
+    intptr_t p1 = escape_param(o, t, a, 0);
     if (!param_given(t, 1)) return p1 == 0;
-    intptr_t p2 = param_int(o, t, a, 1, 0);
+    intptr_t p2 = escape_param(o, t, a, 1);
     if (!param_given(t, 2)) return p1 == p2;
-    intptr_t p3 = param_int(o, t, a, 2, 0);
+    intptr_t p3 = escape_param(o, t, a, 2);
     return p1 <= p2 && p2 <= p3;
 }
 
