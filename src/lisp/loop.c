@@ -89,7 +89,15 @@ static V next_form(const char *after)
     return next();
 }
 
-static void bind(V var, V init) { cur->bindings = kcons(L2(var, init), cur->bindings); }
+/* A variable the user named may be bound once: SBCL's LOOP refuses "for x ... for x",
+ * "with a ... with a" and a destructuring pattern naming x twice. */
+static void bind(V var, V init)
+{
+    if (IS_SYMBOL(var) && !NILP(var) && !(SYM(var)->h.flags & SYM_UNINTERNED))
+        for (V b = cur->bindings; IS_CONS(b); b = CDR(b))
+            if (CAR(CAR(b)) == var) loop_error("duplicated variable", var);
+    cur->bindings = kcons(L2(var, init), cur->bindings);
+}
 static void push_pre(V f) { cur->pre = kcons(f, cur->pre); }
 static void push_step(V f) { cur->step = kcons(f, cur->step); }
 static void push_body(V f) { cur->body = kcons(f, cur->body); }
