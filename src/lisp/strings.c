@@ -61,7 +61,7 @@ static V string_compare(const char *fn, int argc, V *argv, int op, int fold)
     int c = 0;
     for (; i < e1 && j < e2; i++, j++) {
         int x = (unsigned char)a.s[i], y = (unsigned char)b.s[j];
-        if (fold) { x = toupper(x); y = toupper(y); }
+        if (fold) { x = tolower(x); y = tolower(y); }   /* as char-lessp: to lower case */
         if (x != y) { c = x < y ? -1 : 1; break; }
     }
     if (c == 0) {
@@ -275,7 +275,9 @@ DEFUN("CODE-CHAR", code_char, 1, 1, "(code)", "The character whose code is CODE.
     return MAKE_CHAR(FIXNUM_VAL(argv[0]));
 }
 
-static int fold(int c) { return c < 128 ? toupper(c) : c; }
+/* Case-insensitive comparisons fold to lower case, as SBCL's do: "_" sorts before "a"
+ * and "A" alike. */
+static int fold(int c) { return c < 128 ? tolower(c) : c; }
 
 static V char_compare(const char *fn, int argc, V *argv, int op, int ci)
 {
@@ -313,6 +315,8 @@ DEF_CHARCMP("CHAR-EQUAL", char_equal, CMP_EQ, 1, "Like CHAR=, ignoring case.")
 DEF_CHARCMP("CHAR-NOT-EQUAL", char_not_equal, CMP_NE, 1, "Like CHAR/=, ignoring case.")
 DEF_CHARCMP("CHAR-LESSP", char_lessp, CMP_LT, 1, "Like CHAR<, ignoring case.")
 DEF_CHARCMP("CHAR-GREATERP", char_greaterp, CMP_GT, 1, "Like CHAR>, ignoring case.")
+DEF_CHARCMP("CHAR-NOT-GREATERP", char_not_greaterp, CMP_LE, 1, "Like CHAR<=, ignoring case.")
+DEF_CHARCMP("CHAR-NOT-LESSP", char_not_lessp, CMP_GE, 1, "Like CHAR>=, ignoring case.")
 
 DEFUN("CHAR-UPCASE", char_upcase, 1, 1, "(character)", "The upper-case form of CHARACTER.")
 { int c = check_char("CHAR-UPCASE", argv[0]); return MAKE_CHAR(c < 128 ? toupper(c) : c); }
@@ -703,7 +707,7 @@ void init_strings(void)
     REGISTER(char_code); REGISTER(char_int); REGISTER(code_char);
     REGISTER(char_eq); REGISTER(char_ne); REGISTER(char_lt); REGISTER(char_gt); REGISTER(char_le);
     REGISTER(char_ge); REGISTER(char_equal); REGISTER(char_not_equal); REGISTER(char_lessp);
-    REGISTER(char_greaterp);
+    REGISTER(char_greaterp); REGISTER(char_not_greaterp); REGISTER(char_not_lessp);
     REGISTER(char_upcase); REGISTER(char_downcase); REGISTER(digit_char_p); REGISTER(digit_char);
     REGISTER(alpha_char_p); REGISTER(alphanumericp); REGISTER(upper_case_p);
     REGISTER(lower_case_p); REGISTER(both_case_p); REGISTER(graphic_char_p);
