@@ -1017,7 +1017,7 @@ static void layout(PP *p, StrBuf *out, int col, int width, int miser)
 /* Buffers kept from one call to the next, so that printing a short form allocates nothing; a
  * call that finds them taken (printing inside printing) or that grew them large uses its own. */
 #define SPARE_MAX 4096
-static struct { StrBuf text; Op *ops; size_t cap; } spare;
+static struct { int held; StrBuf text; Op *ops; size_t cap; } spare;
 
 static int int_setting(V sym, int def)
 {
@@ -1060,12 +1060,12 @@ void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
         return;
     }
     PP p = { .escape = escape };
-    if (spare.ops) {   /* the buffers of the last call, when no other call holds them */
+    if (spare.held) {   /* the buffers of the last call, when no other call holds them */
         p.text = spare.text;
+        p.text.len = 0;
         p.ops = spare.ops;
         p.cap = spare.cap;
-        p.text.len = 0;
-        spare.ops = NULL;
+        spare.held = 0;
     } else sb_init(&p.text);
     int width = int_setting(S_RIGHT_MARGIN, 80);
     int flat = 0;
@@ -1085,7 +1085,8 @@ void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
         V mw = SYM(S_MISER_WIDTH)->value;
         layout(&p, out, column, width, NILP(mw) ? -1 : int_setting(S_MISER_WIDTH, 40));
     }
-    if (!spare.ops && p.ops && p.cap <= SPARE_MAX && p.text.cap <= SPARE_MAX * 8) {
+    if (!spare.held && p.cap <= SPARE_MAX && p.text.cap <= SPARE_MAX * 8) {
+        spare.held = 1;
         spare.text = p.text;
         spare.ops = p.ops;
         spare.cap = p.cap;
