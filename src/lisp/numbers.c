@@ -292,7 +292,7 @@ static V fix_from_double(double q)
 }
 
 /* Quotient and remainder of x by y; results rooted by the caller through out[]. */
-static void divide(const char *fn, RoundMode mode, V x, V y, V out[2])
+static void divide_q(const char *fn, RoundMode mode, V x, V y, V out[2], int want_q)
 {
     if (!IS_NUMBER(x)) lisp_type_error(fn, "NUMBER", x, "REAL");
     if (!IS_NUMBER(y)) lisp_type_error(fn, "DIVISOR", y, "REAL");
@@ -317,26 +317,28 @@ static void divide(const char *fn, RoundMode mode, V x, V y, V out[2])
         return;
     }
     if (IS_DOUBLE(x) || IS_DOUBLE(y)) {
+        /* as SBCL: q = (truncate (/ a b)), r = a - q b, then moved by one for floor, ceiling
+         * and round. All in doubles, so that a remainder is found even where the quotient
+         * is too large for a fixnum (mod and rem never make it). */
         double a = num_to_double(x), b = num_to_double(y);
-        double t = trunc(a / b);
-        q = fix_from_double(t);
+        double q = trunc(a / b) + 0.0;   /* an integer has no sign of zero */
         /* the quotient is an integer, so (* q divisor) has no sign of zero: (rem -0.0 5) is -0.0 */
-        double rem = a - (double)FIXNUM_VAL(q) * b;
+        double rem = a - q * b;
         if (rem != 0.0) {
             int up = 0, down = 0;
             if (mode == RM_FLOOR) down = b < 0 ? a > 0 : a < 0;
             else if (mode == RM_CEIL) up = b < 0 ? a < 0 : a > 0;
             else if (mode == RM_ROUND) {
                 double thresh = fabs(b) / 2;
-                int odd = (FIXNUM_VAL(q) & 1) != 0;
+                int odd = fmod(q, 2.0) != 0;
                 if (rem > thresh || (rem == thresh && odd)) { if (b < 0) down = 1; else up = 1; }
                 else if (rem < -thresh || (rem == -thresh && odd)) { if (b < 0) up = 1; else down = 1; }
             }
-            if (up) { q = lisp_make_integer(FIXNUM_VAL(q) + 1); rem -= b; }
-            if (down) { q = lisp_make_integer(FIXNUM_VAL(q) - 1); rem += b; }
+            if (up) { q += 1; rem -= b; }
+            if (down) { q -= 1; rem += b; }
         }
-        out[0] = q;
         out[1] = lisp_make_double(rem);
+        out[0] = want_q ? fix_from_double(q) : NIL;
         return;
     }
     /* rationals: x/y = (an*bd)/(ad*bn) */
@@ -358,6 +360,11 @@ static void divide(const char *fn, RoundMode mode, V x, V y, V out[2])
     out[0] = q;
     /* remainder x - q*y = (an*bd - q*bn*ad) / (ad*bd), bounded by |y| */
     out[1] = make_ratio128((i128)an * bd - tq * bn * ad, (i128)ad * bd);
+}
+
+static void divide(const char *fn, RoundMode mode, V x, V y, V out[2])
+{
+    divide_q(fn, mode, x, y, out, 1);
 }
 
 static V divide_builtin(const char *fn, RoundMode mode, int argc, V *argv)
@@ -394,7 +401,7 @@ DEFUN("MOD", mod, 2, 2, "(number divisor)",
     if (IS_FIXNUM(argv[0]) && argv[1] == MAKE_FIXNUM(-1)) return MAKE_FIXNUM(0);
     V out[2] = { NIL, NIL };
     GC_PROTECT2(out[0], out[1]);
-    divide("MOD", RM_FLOOR, argv[0], argv[1], out);
+    divide_q("MOD", RM_FLOOR, argv[0], argv[1], out, 0);
     GC_UNPROTECT(2);
     return out[1];
 }
@@ -407,7 +414,7 @@ DEFUN("REM", rem, 2, 2, "(number divisor)",
     if (IS_FIXNUM(argv[0]) && argv[1] == MAKE_FIXNUM(-1)) return MAKE_FIXNUM(0);
     V out[2] = { NIL, NIL };
     GC_PROTECT2(out[0], out[1]);
-    divide("REM", RM_TRUNC, argv[0], argv[1], out);
+    divide_q("REM", RM_TRUNC, argv[0], argv[1], out, 0);
     GC_UNPROTECT(2);
     return out[1];
 }
