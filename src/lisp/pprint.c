@@ -35,7 +35,7 @@ typedef struct {
     size_t n, cap;
     int depth;         /* blocks open while building */
     int escape;
-    int nosugar;       /* inside DECLARE: (FUNCTION F) is not written #'F */
+    int nosugar;       /* inside DECLARE: (QUOTE X) and (FUNCTION F) keep their long form */
     int level;         /* nesting of objects, against runaway depth */
     int forced;        /* mandatory or literal newlines made */
     int dry;           /* a first pass that only checks the form fits flat: no operations */
@@ -846,7 +846,10 @@ static const struct { const char *names; Layout fn; } table_spec[] = {
 #define TABLE_SIZE 256   /* a power of two above the number of names */
 static struct { V sym; Layout fn; } table[TABLE_SIZE];
 
-static unsigned slot_of(V sym) { return (unsigned)(((uintptr_t)sym >> 4) * 2654435761u) & (TABLE_SIZE - 1); }
+static unsigned slot_of(V sym)
+{
+    return (unsigned)(((uintptr_t)sym >> 4) * 2654435761u) & (TABLE_SIZE - 1);
+}
 
 static Layout table_get(V sym)
 {
@@ -1038,7 +1041,8 @@ static int report_condition(StrBuf *out, V v, int column)
     if (!IS_STRING(ctl)) return 0;
     int n = 0;
     for (V l = args; IS_CONS(l); l = CDR(l)) n++;
-    V *argv = malloc((size_t)(n ? n : 1) * sizeof *argv);   /* reachable from v, held by the caller */
+    /* the arguments stay reachable from v, which the caller holds */
+    V *argv = malloc((size_t)(n ? n : 1) * sizeof *argv);
     if (!argv) lisp_error("STORAGE-CONDITION", "out of memory");
     n = 0;
     for (V l = args; IS_CONS(l); l = CDR(l)) argv[n++] = CAR(l);
@@ -1053,7 +1057,8 @@ static int report_condition(StrBuf *out, V v, int column)
 
 void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
 {
-    if (!escape && IS_PTR(v) && v != 0 && OBJ(v)->type == OT_CONDITION && report_condition(out, v, column))
+    if (!escape && IS_PTR(v) && v != 0 && OBJ(v)->type == OT_CONDITION &&
+        report_condition(out, v, column))
         return;
     if (!pretty || !IS_PTR(v) || v == 0 || (!IS_CONS(v) && !IS_VECTOR(v))) {
         lisp_print_to(out, v, escape);
