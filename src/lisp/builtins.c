@@ -354,6 +354,7 @@ int lisp_typep(V v, V type)
 V lisp_type_of(V v)
 {
     if (IS_FIXNUM(v)) {
+        if (FIXNUM_VAL(v) == 0 || FIXNUM_VAL(v) == 1) return lisp_intern("BIT");   /* as SBCL */
         if (FIXNUM_VAL(v) >= 0)
             return lisp_list(3, lisp_intern("INTEGER"), MAKE_FIXNUM(0), MAKE_FIXNUM(FIXNUM_MAX));
         return lisp_intern("FIXNUM");
