@@ -248,20 +248,25 @@ typedef struct {
     V tail;        /* a dotted list's last cdr, met after v[n-1]; NIL normally */
 } Args;
 
+typedef struct { size_t len; int col; } Seen;   /* out's column once it held len bytes */
+
 typedef struct {
     StrBuf *out;
     int base_col;         /* the destination's column when this buffer started */
     const Control *c;
+    Seen *seen;           /* so that asking for the column again reads only the new text */
 } Out;
 
 enum { GO_ON = 0, UP_AND_OUT = 1, UP_AND_OUT_ALL = 2 };
 
 static int out_column(const Out *o)
 {
-    size_t i = o->out->len;
-    while (i > 0 && o->out->data[i - 1] != '\n') i--;
-    if (i == 0) return o->base_col + (int)o->out->len;
-    return (int)(o->out->len - i);
+    size_t len = o->out->len, from = o->seen->len <= len ? o->seen->len : 0;
+    int col = from ? o->seen->col : o->base_col;
+    for (size_t i = from; i < len; i++) col = o->out->data[i] == '\n' ? 0 : col + 1;
+    o->seen->len = len;
+    o->seen->col = col;
+    return col;
 }
 
 static void put_n(StrBuf *b, char ch, intptr_t n) { for (intptr_t i = 0; i < n; i++) sb_putc(b, ch); }
@@ -934,7 +939,8 @@ static void format_into(StrBuf *out, int base_col, const char *ctl, size_t len, 
     check_argument_count(&c, argc);
     V guard = NIL;        /* rooted so that nested calls sit strictly above our scratch */
     GC_PROTECT(guard);
-    Out o = { out, base_col, &c };
+    Seen seen = { 0, base_col };
+    Out o = { out, base_col, &c, &seen };
     Args a = { argv, argc, 0, NIL };
     interpret(&o, 0, c.n, &a, NULL);
     GC_UNPROTECT(1);
