@@ -55,7 +55,7 @@ void lisp_set_cstack(char *top, size_t size)
 }
 
 /* ---- eval and macros ---- */
-DEFUN("EVAL", eval, 1, 1, "(form)", "Evaluate FORM in the global environment and return its values.")
+DEFUN_MV("EVAL", eval, 1, 1, "(form)", "Evaluate FORM in the global environment and return its values.")
 {
     V r = lisp_eval(argv[0]);
     return r;

@@ -280,12 +280,12 @@ DEFUN("MAPL", mapl, 2, -1, "(function list &rest more-lists)",
       "Apply FUNCTION to successive tails of the lists for effect; return the first list.")
 { return map_lists("MAPL", argc, argv, 1, MAP_NONE); }
 
-DEFUN("FUNCALL", funcall, 1, -1, "(function &rest arguments)", "Call FUNCTION with ARGUMENTS.")
+DEFUN_MV("FUNCALL", funcall, 1, -1, "(function &rest arguments)", "Call FUNCTION with ARGUMENTS.")
 {
     /* argv sits on the value stack with argv[-1] free, so argv[1..] can be passed in place */
     return lisp_funcall(argv[0], argc - 1, argv + 1);
 }
-DEFUN("APPLY", apply, 1, -1, "(function &rest arguments)",
+DEFUN_MV("APPLY", apply, 1, -1, "(function &rest arguments)",
       "Call FUNCTION with ARGUMENTS, the last of which is a list of further arguments.")
 {
     V last = argv[argc - 1];
