@@ -89,6 +89,15 @@ DEFUN("PRINT", print, 1, 2, "(object &optional stream)",
     lisp_stream_write(s, " ", 1);
     return argv[0];
 }
+DEFUN_MV("PPRINT", pprint, 1, 2, "(object &optional stream)",
+      "Write a newline, then OBJECT as PRIN1 does with *print-pretty* true, to STREAM; "
+      "return no values.")
+{
+    V s = lisp_output_stream("PPRINT", argc > 1 ? argv[1] : NIL);
+    lisp_stream_write(s, "\n", 1);
+    write_obj(s, argv[0], 1, 1);
+    return lisp_values(0, NULL);
+}
 DEFUN("WRITE", write, 1, -1, "(object &key stream escape)",
       "Print OBJECT to STREAM, readably unless ESCAPE is NIL; return OBJECT.")
 {
@@ -274,7 +283,7 @@ void io_init_streams(void)
     V tout = lisp_intern("*TERMINAL-IO*");
     SYM(tout)->h.flags |= SYM_SPECIAL;
     SYM(tout)->value = SYM(S_STDOUT_VAR)->value;
-    REGISTER(prin1); REGISTER(princ); REGISTER(print); REGISTER(write);
+    REGISTER(prin1); REGISTER(princ); REGISTER(print); REGISTER(pprint); REGISTER(write);
     REGISTER(write_string); REGISTER(write_line); REGISTER(write_char); REGISTER(terpri);
     REGISTER(fresh_line); REGISTER(finish_output); REGISTER(force_output);
     REGISTER(make_string_output_stream); REGISTER(get_output_stream_string); REGISTER(streamp);
