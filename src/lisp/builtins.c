@@ -125,7 +125,7 @@ DEFUN("SYMBOL-NAME", symbol_name, 1, 1, "(symbol)", "Return the name of SYMBOL, 
 DEFUN("SYMBOL-VALUE", symbol_value, 1, 1, "(symbol)", "Return the global (dynamic) value of SYMBOL.")
 {
     V v = SYM(check_symbol("SYMBOL-VALUE", argv[0]))->value;
-    if (v == UNBOUND) lisp_error("UNBOUND-VARIABLE", "the variable %s is unbound", STR(SYM(argv[0])->name)->data);
+    if (v == UNBOUND) lisp_error_with("UNBOUND-VARIABLE", "NAME", argv[0], "the variable %s is unbound", STR(SYM(argv[0])->name)->data);
     return v;
 }
 static V set_symbol_value(const char *fn, V sym, V v)
@@ -164,7 +164,7 @@ DEFUN("SYMBOL-FUNCTION", symbol_function, 1, 1, "(symbol)", "Return the global f
 {
     check_symbol("SYMBOL-FUNCTION", argv[0]);
     V f = SYM(argv[0])->function;
-    if (f == UNBOUND) lisp_error("UNDEFINED-FUNCTION", "undefined function %s", STR(SYM(argv[0])->name)->data);
+    if (f == UNBOUND) lisp_error_with("UNDEFINED-FUNCTION", "NAME", argv[0], "undefined function %s", STR(SYM(argv[0])->name)->data);
     return f;
 }
 DEFUN("FDEFINITION", fdefinition, 1, 1, "(symbol)", "Return the global function named SYMBOL.")
@@ -414,6 +414,8 @@ static V plist_get(V plist, V key)
 }
 
 /* a condition of type TYPE from initargs ARGS (a list) */
+V condition_report(V type);
+
 static V make_condition_from(const char *fn, V type, V args)
 {
     if (!is_condition_type(type)) {
@@ -443,6 +445,17 @@ static V make_condition_from(const char *fn, V type, V args)
         GC_UNPROTECT(1);
     }
     COND(c)->message = msg;
+    /* a :report of define-condition writes the message, once the slots are there */
+    V rep = condition_report(type);
+    if (IS_STRING(rep)) COND(c)->message = rep;
+    else if (rep != UNBOUND && !NILP(rep)) {
+        V out = lisp_funcall(lisp_intern("MAKE-STRING-OUTPUT-STREAM"), 0, NULL);
+        GC_PROTECT(out);
+        V av[2] = { c, out };
+        lisp_funcall(rep, 2, av);
+        COND(c)->message = lisp_funcall(lisp_intern("GET-OUTPUT-STREAM-STRING"), 1, &out);
+        GC_UNPROTECT(1);
+    }
     GC_UNPROTECT(2);
     return c;
 }
@@ -531,6 +544,23 @@ DEFUN("TYPE-ERROR-DATUM", type_error_datum, 1, 1, "(condition)", "Return the off
 { return initarg("TYPE-ERROR-DATUM", argv[0], K_DATUM); }
 DEFUN("TYPE-ERROR-EXPECTED-TYPE", type_error_expected_type, 1, 1, "(condition)", "Return the type a type-error expected.")
 { return initarg("TYPE-ERROR-EXPECTED-TYPE", argv[0], K_EXPECTED); }
+DEFUN("%CONDITION-SLOT", condition_slot, 3, 3, "(condition initarg default-function)",
+      "The value CONDITION was made with for INITARG, else what DEFAULT-FUNCTION returns\n"
+      "(the readers define-condition makes).")
+{
+    V v = plist_get(COND(check_condition("%CONDITION-SLOT", argv[0]))->initargs, argv[1]);
+    if (v != UNBOUND) return v;
+    return NILP(argv[2]) ? NIL : lisp_funcall(argv[2], 0, NULL);
+}
+DEFUN("CELL-ERROR-NAME", cell_error_name, 1, 1, "(condition)",
+      "Return the name of the unbound variable or undefined function of a cell-error.")
+{ return initarg("CELL-ERROR-NAME", argv[0], lisp_keyword("NAME")); }
+DEFUN("ARITHMETIC-ERROR-OPERATION", arithmetic_error_operation, 1, 1, "(condition)",
+      "Return the function whose arithmetic failed (NIL when not known).")
+{ return initarg("ARITHMETIC-ERROR-OPERATION", argv[0], lisp_keyword("OPERATION")); }
+DEFUN("ARITHMETIC-ERROR-OPERANDS", arithmetic_error_operands, 1, 1, "(condition)",
+      "Return the arguments of the failed arithmetic, as given to MAKE-CONDITION (else NIL).")
+{ return initarg("ARITHMETIC-ERROR-OPERANDS", argv[0], lisp_keyword("OPERANDS")); }
 DEFUN("CONDITION-MESSAGE", condition_message, 1, 1, "(condition)",
       "Return the message of CONDITION, the text (format nil \"~a\" condition) gives.")
 { return lisp_condition_message(check_condition("CONDITION-MESSAGE", argv[0])); }
@@ -861,6 +891,8 @@ void lisp_init(int argc, char **argv)
     REGISTER(error); REGISTER(signal); REGISTER(warn); REGISTER(make_condition);
     REGISTER(simple_condition_format_control); REGISTER(simple_condition_format_arguments);
     REGISTER(type_error_datum); REGISTER(type_error_expected_type); REGISTER(condition_message);
+    REGISTER(condition_slot); REGISTER(cell_error_name); REGISTER(arithmetic_error_operation);
+    REGISTER(arithmetic_error_operands);
     REGISTER(documentation); REGISTER(set_documentation); REGISTER(help);
     REGISTER(load); REGISTER(require);
     REGISTER(get_internal_real_time); REGISTER(get_internal_run_time); REGISTER(time_report);

@@ -132,6 +132,19 @@ static V condition_parent(V type)
 
 int is_condition_type(V sym) { return IS_SYMBOL(sym) && condition_parent(sym) != UNBOUND; }
 
+/* The :report of define-condition for TYPE or its nearest ancestor that has one (a string
+ * or a function of the condition and a stream), or UNBOUND. */
+V condition_report(V type)
+{
+    V key = lisp_intern("%CONDITION-REPORT");
+    for (int depth = 0; IS_SYMBOL(type) && depth < 100; depth++) {
+        for (V p = SYM(type)->plist; IS_CONS(p) && IS_CONS(CDR(p)); p = CDR(CDR(p)))
+            if (CAR(p) == key) return CAR(CDR(p));
+        type = condition_parent(type);
+    }
+    return UNBOUND;
+}
+
 int condition_typep(V ctype, V want)
 {
     if (want == T) return 1;
@@ -288,6 +301,25 @@ _Noreturn void lisp_type_error(const char *fn, const char *arg, V got, const cha
     V ia = lisp_list(4, lisp_keyword("DATUM"), got, lisp_keyword("EXPECTED-TYPE"), lisp_intern(expected));
     COND(c)->initargs = ia;
     GC_UNPROTECT(4);
+    lisp_signal_condition(c);
+}
+
+/* An error whose condition carries one initarg: KEY (a keyword name) is VALUE -- the :name
+ * of a cell-error, the :operation of an arithmetic-error. */
+_Noreturn void lisp_error_with(const char *ctype, const char *key, V value, const char *fmt, ...)
+{
+    GC_PROTECT(value);
+    va_list ap;
+    va_start(ap, fmt);
+    char tmp[1024];
+    vsnprintf(tmp, sizeof tmp, fmt, ap);
+    va_end(ap);
+    V msg = lisp_make_cstring(tmp);
+    GC_PROTECT(msg);
+    V c = lisp_make_condition(ctype, msg);
+    GC_PROTECT(c);
+    COND(c)->initargs = lisp_list(2, lisp_keyword(key), value);
+    GC_UNPROTECT(3);
     lisp_signal_condition(c);
 }
 

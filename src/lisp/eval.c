@@ -153,7 +153,7 @@ static V apply_closure(V clo, int argc, V *args);
 _Noreturn static void undefined_function(V name)
 {
     V s = lisp_print_to_string(name, 1);
-    lisp_error("UNDEFINED-FUNCTION", "undefined function %s", STR(s)->data);
+    lisp_error_with("UNDEFINED-FUNCTION", "NAME", name, "undefined function %s", STR(s)->data);
 }
 
 _Noreturn static void builtin_count_error(Builtin *b, int argc)
@@ -446,7 +446,7 @@ static inline V EVAL(V node, V *fp)
 
 _Noreturn static void unbound_variable(V sym)
 {
-    lisp_error("UNBOUND-VARIABLE", "the variable %s is unbound", STR(SYM(sym)->name)->data);
+    lisp_error_with("UNBOUND-VARIABLE", "NAME", sym, "the variable %s is unbound", STR(SYM(sym)->name)->data);
 }
 static V x_gref(Node *n, V *fp)
 {

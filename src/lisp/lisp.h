@@ -211,6 +211,8 @@ extern V mv_values[MV_LIMIT];
  * ------------------------------------------------------------------------------------- */
 _Noreturn void lisp_error(const char *ctype, const char *fmt, ...);   /* ctype: "FILE-ERROR" etc. */
 _Noreturn void lisp_type_error(const char *fn, const char *arg, V got, const char *expected);
+/* lisp_error whose condition also has the initarg :KEY VALUE (e.g. "NAME" for a cell-error). */
+_Noreturn void lisp_error_with(const char *ctype, const char *key, V value, const char *fmt, ...);
 /* e.g. lisp_type_error("SOLID-VOLUME", "SOLID", argv[0], "SOLID") gives
  * "SOLID-VOLUME: argument SOLID: the value 5 is not of type SOLID" */
 _Noreturn void lisp_signal_condition(V condition);

@@ -22,7 +22,7 @@ _Noreturn static void overflow(void)
 
 _Noreturn static void div_by_zero(const char *fn)
 {
-    lisp_error("DIVISION-BY-ZERO", "%s: division by zero", fn);
+    lisp_error_with("DIVISION-BY-ZERO", "OPERATION", lisp_intern(fn), "%s: division by zero", fn);
 }
 
 V lisp_make_integer(intptr_t n)
