@@ -151,7 +151,12 @@ DEFUN("MAKUNBOUND", makunbound, 1, 1, "(symbol)", "Remove SYMBOL's global value;
 DEFUN("FBOUNDP", fboundp, 1, 1, "(symbol)", "True if SYMBOL names a function, macro or special operator.")
 {
     check_symbol("FBOUNDP", argv[0]);
-    return BOOL(SYM(argv[0])->function != UNBOUND || lisp_special_form_p(argv[0]));
+    /* as SBCL: the function itself for a function (a true value that prints as one) */
+    V f = SYM(argv[0])->function;
+    if (f != UNBOUND && IS_FUNCTION(f) && !(SYM(argv[0])->h.flags & SYM_MACRO) &&
+        !(OBJ(f)->type == OT_CLOSURE && (OBJ(f)->flags & CLO_MACRO)))
+        return f;
+    return BOOL(f != UNBOUND || lisp_special_form_p(argv[0]));
 }
 DEFUN("FMAKUNBOUND", fmakunbound, 1, 1, "(symbol)", "Remove SYMBOL's function definition; return SYMBOL.")
 {
