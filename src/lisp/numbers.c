@@ -735,6 +735,92 @@ DEFUN("COS", cos, 1, 1, "(radians)", "Return the cosine of RADIANS.")
 DEFUN("TAN", tan, 1, 1, "(radians)", "Return the tangent of RADIANS.")
 { return lisp_make_double(tan(real_arg("TAN", argv[0]))); }
 
+DEFUN("SINH", sinh, 1, 1, "(number)", "Return the hyperbolic sine of NUMBER.")
+{ return lisp_make_double(sinh(real_arg("SINH", argv[0]))); }
+
+DEFUN("COSH", cosh, 1, 1, "(number)", "Return the hyperbolic cosine of NUMBER.")
+{ return lisp_make_double(cosh(real_arg("COSH", argv[0]))); }
+
+DEFUN("TANH", tanh, 1, 1, "(number)", "Return the hyperbolic tangent of NUMBER.")
+{ return lisp_make_double(tanh(real_arg("TANH", argv[0]))); }
+
+DEFUN("ASINH", asinh, 1, 1, "(number)", "Return the inverse hyperbolic sine of NUMBER.")
+{ return lisp_make_double(asinh(real_arg("ASINH", argv[0]))); }
+
+DEFUN("ACOSH", acosh, 1, 1, "(number)", "Return the inverse hyperbolic cosine of NUMBER, at least 1.")
+{
+    double x = real_arg("ACOSH", argv[0]);
+    if (x < 1.0) complex_result("ACOSH", argv[0]);
+    return lisp_make_double(acosh(x));
+}
+
+DEFUN("ATANH", atanh, 1, 1, "(number)", "Return the inverse hyperbolic tangent of NUMBER, in (-1, 1).")
+{
+    double x = real_arg("ATANH", argv[0]);
+    if (x < -1.0 || x > 1.0) complex_result("ATANH", argv[0]);
+    if (x == 1.0 || x == -1.0) div_by_zero("ATANH");
+    return lisp_make_double(atanh(x));
+}
+
+/* ---- integers as bits (two's complement, as CL sees them) ---- */
+
+static intptr_t int_arg(const char *fn, const char *arg, V v)
+{
+    if (!IS_FIXNUM(v)) lisp_type_error(fn, arg, v, "INTEGER");
+    return FIXNUM_VAL(v);
+}
+
+static V bit_op(const char *fn, int argc, V *argv, int op, intptr_t identity)
+{
+    intptr_t r = identity;
+    for (int i = 0; i < argc; i++) {
+        intptr_t x = int_arg(fn, "INTEGER", argv[i]);
+        r = op == 0 ? (r & x) : op == 1 ? (r | x) : (r ^ x);
+    }
+    return MAKE_FIXNUM(r);   /* fixnums in, a fixnum out */
+}
+
+DEFUN("LOGAND", logand, 0, -1, "(&rest integers)", "Return the bitwise and of INTEGERS (-1 for none).")
+{ return bit_op("LOGAND", argc, argv, 0, -1); }
+DEFUN("LOGIOR", logior, 0, -1, "(&rest integers)", "Return the bitwise inclusive or of INTEGERS (0 for none).")
+{ return bit_op("LOGIOR", argc, argv, 1, 0); }
+DEFUN("LOGXOR", logxor, 0, -1, "(&rest integers)", "Return the bitwise exclusive or of INTEGERS (0 for none).")
+{ return bit_op("LOGXOR", argc, argv, 2, 0); }
+DEFUN("LOGNOT", lognot, 1, 1, "(integer)", "Return the bitwise complement of INTEGER.")
+{ return MAKE_FIXNUM(~int_arg("LOGNOT", "INTEGER", argv[0])); }
+
+DEFUN("ASH", ash, 2, 2, "(integer count)",
+      "Return INTEGER shifted left by COUNT bits (right when COUNT is negative, rounding down).")
+{
+    intptr_t x = int_arg("ASH", "INTEGER", argv[0]), n = int_arg("ASH", "COUNT", argv[1]);
+    if (n <= 0) return MAKE_FIXNUM(n <= -64 ? (x < 0 ? -1 : 0) : x >> -n);
+    if (x == 0) return MAKE_FIXNUM(0);
+    if (n >= 63) lisp_error("ARITHMETIC-ERROR", "ASH: integer overflow");
+    return make_int128((i128)x * ((i128)1 << n));
+}
+
+DEFUN("INTEGER-LENGTH", integer_length, 1, 1, "(integer)",
+      "Return the number of bits INTEGER needs in two's complement, without the sign bit.")
+{
+    intptr_t x = int_arg("INTEGER-LENGTH", "INTEGER", argv[0]);
+    uint64_t u = (uint64_t)(x < 0 ? ~x : x);
+    return MAKE_FIXNUM(u ? 64 - __builtin_clzll(u) : 0);
+}
+
+DEFUN("LOGCOUNT", logcount, 1, 1, "(integer)",
+      "Return the number of one bits of a non-negative INTEGER (zero bits of a negative one).")
+{
+    intptr_t x = int_arg("LOGCOUNT", "INTEGER", argv[0]);
+    return MAKE_FIXNUM(__builtin_popcountll((uint64_t)(x < 0 ? ~x : x)));
+}
+
+DEFUN("LOGBITP", logbitp, 2, 2, "(index integer)", "True if bit INDEX of INTEGER is one.")
+{
+    intptr_t i = int_arg("LOGBITP", "INDEX", argv[0]), x = int_arg("LOGBITP", "INTEGER", argv[1]);
+    if (i < 0) lisp_type_error("LOGBITP", "INDEX", argv[0], "(INTEGER 0)");
+    return BOOL(i >= 63 ? x < 0 : ((x >> i) & 1));
+}
+
 DEFUN("ASIN", asin, 1, 1, "(number)", "Return the arc sine of NUMBER, in [-pi/2, pi/2]; NUMBER in [-1, 1].")
 {
     double x = real_arg("ASIN", argv[0]);
@@ -899,6 +985,9 @@ void init_numbers(void)
     REGISTER(signum); REGISTER(float);
     REGISTER(sqrt); REGISTER(exp); REGISTER(log); REGISTER(sin); REGISTER(cos); REGISTER(tan);
     REGISTER(asin); REGISTER(acos); REGISTER(atan); REGISTER(expt);
+    REGISTER(sinh); REGISTER(cosh); REGISTER(tanh); REGISTER(asinh); REGISTER(acosh); REGISTER(atanh);
+    REGISTER(logand); REGISTER(logior); REGISTER(logxor); REGISTER(lognot); REGISTER(ash);
+    REGISTER(integer_length); REGISTER(logcount); REGISTER(logbitp);
     REGISTER(parse_integer);
 
     V pi = lisp_intern("PI");
