@@ -1,7 +1,7 @@
 /* pprint.c — the pretty printer used while *print-pretty* is true: an object becomes a flat
  * text with logical blocks, conditional newlines and indentations marked in it (following
- * SBCL's standard pprint-dispatch layouts), then one pass lays it out for a right margin and
- * a starting column with the decisions of SBCL's (XP) algorithm. Atoms print as printer.c. */
+ * SBCL's standard pprint-dispatch layouts), then one pass feeds it through a model of SBCL's
+ * pretty stream (its XP queue and its buffer) for a right margin and a starting column. */
 #include "lisp/pprint.h"
 
 #include <stdlib.h>
@@ -22,10 +22,8 @@ enum { IND_BLOCK, IND_CURRENT };
 
 typedef struct {
     size_t pos;        /* byte offset in the text where the operation sits */
-    size_t cpos;       /* the same in characters */
-    long fit;          /* START, NL: character offset where its section ends, -1 if a forced
-                        * newline comes first (then it can never fit) */
     size_t match;      /* START: index of its END */
+    size_t end;        /* START, NL: index of the newline ending its section, or the count */
     int kind, sub, depth, amount;
 } Op;
 
@@ -39,6 +37,8 @@ typedef struct {
     int level;         /* nesting of objects, against runaway depth */
     int forced;        /* mandatory or literal newlines made */
     int dry;           /* a first pass that only checks the form fits flat: no operations */
+    size_t *wends;     /* where each write of text ends, WRITE_CHAR set for a single char */
+    size_t nw, wcap;
     size_t limit;      /* in that pass, the text that fits */
 } PP;
 
@@ -67,8 +67,19 @@ static void add_op(PP *p, int kind, int sub, int amount)
     o->sub = sub;
     o->depth = p->depth;
     o->amount = amount;
-    o->fit = -1;
     o->match = 0;
+}
+
+#define WRITE_CHAR ((size_t)1 << (sizeof(size_t) * 8 - 1))
+
+static void mark_write(PP *p)
+{
+    if (p->nw == p->wcap) {
+        p->wcap = p->wcap ? p->wcap * 2 : 64;
+        p->wends = realloc(p->wends, p->wcap * sizeof *p->wends);
+        if (!p->wends) lisp_error("STORAGE-CONDITION", "out of memory");
+    }
+    p->wends[p->nw++] = p->text.len;
 }
 
 /* inline, so that the length of a literal is known when compiling */
@@ -80,6 +91,10 @@ static inline void text(PP *p, const char *s)
         t->data[t->len++] = s[0];
         t->data[t->len] = 0;
     } else sb_write(t, s, n);
+    if (!p->dry && n) {
+        mark_write(p);
+        if (n == 1 && s[0] == ' ') p->wends[p->nw - 1] |= WRITE_CHAR;
+    }
 }
 static void nl(PP *p, int kind)
 {
@@ -107,11 +122,14 @@ static void atom(PP *p, V v)
 {
     size_t start = p->text.len;
     lisp_print_to(&p->text, v, p->escape);
-    if (IS_FIXNUM(v) || (IS_PTR(v) && (OBJ(v)->type == OT_DOUBLE || OBJ(v)->type == OT_RATIO)))
-        return;
     size_t k = start;
-    while (k < p->text.len && p->text.data[k] != '\n') k++;
-    if (k == p->text.len) return;
+    if (!IS_FIXNUM(v) && !(IS_PTR(v) && (OBJ(v)->type == OT_DOUBLE || OBJ(v)->type == OT_RATIO)))
+        while (k < p->text.len && p->text.data[k] != '\n') k++;
+    else k = p->text.len;
+    if (k == p->text.len) {
+        if (k > start && !p->dry) mark_write(p);
+        return;
+    }
     size_t len = p->text.len - start;
     char *copy = malloc(len);
     if (!copy) lisp_error("STORAGE-CONDITION", "out of memory");
@@ -121,10 +139,12 @@ static void atom(PP *p, V v)
     for (size_t i = 0; i < len; i++) {
         if (copy[i] != '\n') continue;
         sb_write(&p->text, copy + a, i - a);
+        if (i > a && !p->dry) mark_write(p);
         nl(p, NL_LITERAL);
         a = i + 1;
     }
     sb_write(&p->text, copy + a, len - a);
+    if (len > a && !p->dry) mark_write(p);
     free(copy);
 }
 
@@ -800,7 +820,11 @@ static void vector(PP *p, V v)
     Vector *vec = VEC(v);
     begin(p, "#(");
     for (size_t i = 0; i < vec->len && !gave_up(p); i++) {
-        if (i) { text(p, " "); nl(p, NL_FILL); }
+        if (i) {
+            text(p, " ");
+            if (!p->dry) p->wends[p->nw - 1] &= ~WRITE_CHAR;   /* SBCL writes it with FORMAT */
+            nl(p, NL_FILL);
+        }
         object(p, vec->items[i]);
     }
     end(p, ")");
@@ -911,34 +935,21 @@ static void object(PP *p, V v)
 
 /* ---- layout ---- */
 
-static size_t chars_in(const char *s, size_t n)
-{
-    size_t c = 0;
-    for (size_t i = 0; i < n; i++) c += ((unsigned char)s[i] & 0xC0) != 0x80;
-    return c;
-}
-
-/* Where each section ends (SBCL: the next newline at the same depth or outside), and which
- * can never fit because a mandatory or literal newline comes first. */
+/* Each START's END, and where each section ends: at the next newline at the same depth or
+ * outside (SBCL's section-end). */
 static void find_sections(PP *p)
 {
     size_t n = p->n;
-    size_t pos = 0, cpos = 0;
     size_t *stack = malloc((n + 1) * sizeof *stack);
     if (!stack) lisp_error("STORAGE-CONDITION", "out of memory");
     size_t sp = 0;
-    for (size_t i = 0; i < n; i++) {   /* character offsets, and each START's END */
+    for (size_t i = 0; i < n; i++) {
         Op *o = &p->ops[i];
-        cpos += chars_in(p->text.data + pos, o->pos - pos);
-        pos = o->pos;
-        o->cpos = cpos;
         if (o->kind == OP_START) stack[sp++] = i;
         else if (o->kind == OP_END && sp) p->ops[stack[--sp]].match = i;
     }
-    long total = (long)(cpos + chars_in(p->text.data + pos, p->text.len - pos));
     /* backwards: the newlines after i that no earlier one hides, depths rising to the top */
     sp = 0;
-    size_t force = (size_t)-1;
     for (size_t i = n; i-- > 0;) {
         Op *o = &p->ops[i];
         if (o->kind != OP_START && o->kind != OP_NL) continue;
@@ -947,80 +958,209 @@ static void find_sections(PP *p)
             size_t mid = (lo + hi) / 2;
             if (p->ops[stack[mid]].depth <= o->depth) lo = mid + 1; else hi = mid;
         }
-        size_t e = lo ? stack[lo - 1] : (size_t)-1;
-        int forced = force != (size_t)-1 && (e == (size_t)-1 || force < e);
-        o->fit = forced ? -1 : e == (size_t)-1 ? total : (long)p->ops[e].cpos;
+        o->end = lo ? stack[lo - 1] : n;
         if (o->kind == OP_NL) {
             while (sp && p->ops[stack[sp - 1]].depth >= o->depth) sp--;
             stack[sp++] = i;
-            if (o->sub == NL_MANDATORY || o->sub == NL_LITERAL) force = i;
         }
     }
     free(stack);
 }
 
-typedef struct { int start, indent, line; } Block;
+typedef struct { int start, indent, line; } Block;   /* a logical block being laid out */
+
+/* ---- layout, as SBCL's pretty stream does it while the text arrives ----
+ * A conditional newline or a block waits in a queue until it can be decided: a block fits if
+ * the text up to the end of its section fits on the line; a fill newline breaks if its section
+ * does not fit or the section before it took more than one line; linear ones break inside a
+ * block that did not fit; a mandatory or literal newline decides everything still waiting as
+ * "does not fit". Only the decisions are needed for the text, except at one place: SBCL's
+ * buffer (128 characters to start with) is written out as it stands when it fills on a line
+ * already past the margin, and a blank written out that way stays at the end of its line when
+ * the line then breaks just after it. Which blanks go in one by one (WRITE-CHAR) and which as
+ * strings decides when that happens, so the text records each write. */
+
+typedef struct {
+    PP *p;
+    StrBuf *out;
+    char *buf;
+    size_t cap, fill;
+    long offset;           /* character position = buffer index + offset */
+    long start_col;        /* the column of buf[0] */
+    int line, width, miser;
+    Block *bl;
+    int bt;
+    size_t qh, enq;        /* the queue: operations qh .. enq-1 */
+} Pretty;
+
+static long st_column(const Pretty *s, long posn) { return s->start_col + (posn - s->offset); }
+
+static int st_misering(const Pretty *s)
+{
+    return s->miser >= 0 && s->width - s->bl[s->bt].start <= s->miser;
+}
+
+/* SBCL's fits-on-line-p: 1 fits, 0 does not, -1 not known yet */
+static int st_fits(const Pretty *s, const Op *o, int force)
+{
+    if (o->end < s->enq) return st_column(s, (long)s->p->ops[o->end].pos) <= s->width;
+    if (force) return 0;
+    if (s->start_col + (long)s->fill > s->width) return 0;
+    return -1;
+}
+
+static void st_grow(Pretty *s, size_t want)
+{
+    if (want <= s->cap) return;
+    char *b = realloc(s->buf, want);
+    if (!b) lisp_error("STORAGE-CONDITION", "out of memory");
+    s->buf = b;
+    s->cap = want;
+}
+
+static void st_output_line(Pretty *s, const Op *o)
+{
+    int literal = o->sub == NL_LITERAL;
+    size_t consume = (size_t)((long)o->pos - s->offset), print = consume;
+    if (!literal) while (print > 0 && s->buf[print - 1] == ' ') print--;
+    sb_write(s->out, s->buf, print);
+    sb_putc(s->out, '\n');
+    s->line++;
+    s->start_col = 0;
+    size_t prefix = literal ? 0 : (size_t)s->bl[s->bt].indent;
+    long shift = (long)consume - (long)prefix;
+    size_t nfill = (size_t)((long)s->fill - shift);
+    if (nfill > s->cap) {
+        size_t c2 = s->cap * 2, c3 = s->cap + (nfill - s->cap) * 5 / 4;
+        st_grow(s, c2 > c3 ? c2 : c3);
+    }
+    memmove(s->buf + prefix, s->buf + consume, s->fill - consume);
+    memset(s->buf, ' ', prefix);
+    s->fill = nfill;
+    s->offset += shift;
+    if (!literal) s->bl[s->bt].line = s->line;
+}
+
+static int st_maybe_output(Pretty *s, int force)
+{
+    int any = 0;
+    Op *ops = s->p->ops;
+    while (s->qh < s->enq) {
+        Op *o = &ops[s->qh];
+        switch (o->kind) {
+        case OP_NL: {
+            int brk = 1;
+            if (o->sub == NL_MISER) brk = st_misering(s);
+            else if (o->sub == NL_FILL && !st_misering(s) && s->line <= s->bl[s->bt].line) {
+                int f = st_fits(s, o, force);
+                if (f < 0) return any;
+                brk = !f;
+            }
+            if (brk) { any = 1; st_output_line(s, o); }
+            break;
+        }
+        case OP_INDENT:
+            if (!st_misering(s)) {
+                long c = (o->sub == IND_BLOCK ? s->bl[s->bt].start : st_column(s, (long)o->pos)) +
+                         o->amount;
+                s->bl[s->bt].indent = c < 0 ? 0 : (int)c;
+            }
+            break;
+        case OP_START: {
+            int f = st_fits(s, o, force);
+            if (f < 0) return any;
+            if (f) { s->qh = o->match + 1; continue; }   /* the whole block as it is */
+            long col = st_column(s, (long)o->pos);
+            s->bt++;
+            s->bl[s->bt] = (Block){ (int)col, (int)col, s->line };
+            break;
+        }
+        case OP_END:
+            if (s->bt) s->bt--;
+            break;
+        }
+        s->qh++;
+    }
+    return any;
+}
+
+static size_t st_ensure_space(Pretty *s, size_t want)
+{
+    for (;;) {
+        if (s->cap > s->fill) return s->cap - s->fill;
+        if ((long)s->fill > s->width) {
+            if (!st_maybe_output(s, 0)) {   /* write out the partial line */
+                size_t count = s->qh < s->enq ? (size_t)((long)s->p->ops[s->qh].pos - s->offset)
+                                              : s->fill;
+                sb_write(s->out, s->buf, count);
+                s->start_col += (long)count;
+                memmove(s->buf, s->buf + count, s->fill - count);
+                s->fill -= count;
+                s->offset += (long)count;
+            }
+            continue;
+        }
+        size_t c2 = s->cap * 2, c3 = s->cap + want * 5 / 4;
+        st_grow(s, c2 > c3 ? c2 : c3);
+    }
+}
+
+/* A string write makes room again once it has filled the buffer; a character write only
+ * before it goes in. */
+static void st_write(Pretty *s, const char *t, size_t n, int by_char)
+{
+    if (by_char) {
+        st_ensure_space(s, 1);
+        s->buf[s->fill++] = *t;
+        return;
+    }
+    for (;;) {
+        size_t avail = st_ensure_space(s, n), count = avail < n ? avail : n;
+        memcpy(s->buf + s->fill, t, count);
+        s->fill += count;
+        t += count;
+        n -= count;
+        if (!count) break;
+    }
+}
 
 static void layout(PP *p, StrBuf *out, int col, int width, int miser)
 {
     find_sections(p);
-    Block *bl = malloc(((size_t)p->depth + 2 + (size_t)p->n) * sizeof *bl);
-    if (!bl) lisp_error("STORAGE-CONDITION", "out of memory");
-    int bt = 0, line = 0;
-    bl[0] = (Block){ 0, 0, 0 };
-    size_t tpos = 0, line_start = out->len;
-    for (size_t i = 0; i < p->n; i++) {
+    Pretty s = { .p = p, .out = out, .start_col = col, .width = width, .miser = miser };
+    st_grow(&s, 128);
+    s.bl = malloc(((size_t)p->n + 2) * sizeof *s.bl);
+    if (!s.bl) lisp_error("STORAGE-CONDITION", "out of memory");
+    s.bl[0] = (Block){ 0, 0, 0 };
+    size_t tpos = 0, w = 0;
+    for (size_t i = 0; i <= p->n; i++) {
+        size_t upto = i < p->n ? p->ops[i].pos : p->text.len;
+        while (tpos < upto) {   /* the writes before this operation, one by one */
+            while (w < p->nw && (p->wends[w] & ~WRITE_CHAR) <= tpos) w++;
+            size_t e = upto;
+            int by_char = 0;
+            if (w < p->nw && (p->wends[w] & ~WRITE_CHAR) <= upto) {
+                e = p->wends[w] & ~WRITE_CHAR;
+                by_char = (p->wends[w] & WRITE_CHAR) != 0 && e == tpos + 1;
+            }
+            st_write(&s, p->text.data + tpos, e - tpos, by_char);
+            tpos = e;
+        }
+        if (i == p->n) break;
+        s.enq = i + 1;
         Op *o = &p->ops[i];
-        sb_write(out, p->text.data + tpos, o->pos - tpos);
-        col += (int)chars_in(p->text.data + tpos, o->pos - tpos);
-        tpos = o->pos;
-        int misering = miser >= 0 && width - bl[bt].start <= miser;
-        switch (o->kind) {
-        case OP_START:
-            if (o->fit >= 0 && col + (o->fit - (long)o->cpos) <= width) { i = o->match; break; }
-            bt++;
-            bl[bt] = (Block){ col, col, line };
-            break;
-        case OP_END:
-            if (bt) bt--;
-            break;
-        case OP_INDENT:
-            if (!misering) {
-                int c = (o->sub == IND_BLOCK ? bl[bt].start : col) + o->amount;
-                bl[bt].indent = c < 0 ? 0 : c;
-            }
-            break;
-        case OP_NL: {
-            int brk;
-            switch (o->sub) {
-            case NL_MISER: brk = misering; break;
-            case NL_FILL:
-                brk = misering || line > bl[bt].line || o->fit < 0 ||
-                      col + (o->fit - (long)o->cpos) > width;
-                break;
-            default: brk = 1;
-            }
-            if (!brk) break;
-            if (o->sub != NL_LITERAL)
-                while (out->len > line_start && out->data[out->len - 1] == ' ') out->len--;
-            sb_putc(out, '\n');
-            line++;
-            col = o->sub == NL_LITERAL ? 0 : bl[bt].indent;
-            for (int k = 0; k < col; k++) sb_putc(out, ' ');
-            line_start = out->len - (size_t)col;
-            if (o->sub != NL_LITERAL) bl[bt].line = line;
-            break;
-        }
-        }
+        if (o->kind == OP_NL) st_maybe_output(&s, o->sub == NL_LITERAL || o->sub == NL_MANDATORY);
     }
-    sb_write(out, p->text.data + tpos, p->text.len - tpos);
-    free(bl);
+    st_maybe_output(&s, 0);
+    sb_write(out, s.buf, s.fill);
+    free(s.buf);
+    free(s.bl);
 }
 
 /* Buffers kept from one call to the next, so that printing a short form allocates nothing; a
  * call that finds them taken (printing inside printing) or that grew them large uses its own. */
 #define SPARE_MAX 4096
-static struct { int held; StrBuf text; Op *ops; size_t cap; } spare;
+static struct { int held; StrBuf text; Op *ops; size_t cap, *wends, wcap; } spare;
 
 static int int_setting(V sym, int def)
 {
@@ -1070,6 +1210,8 @@ void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
         p.text.len = 0;
         p.ops = spare.ops;
         p.cap = spare.cap;
+        p.wends = spare.wends;
+        p.wcap = spare.wcap;
         spare.held = 0;
     } else sb_init(&p.text);
     int width = int_setting(S_RIGHT_MARGIN, 80);
@@ -1081,6 +1223,7 @@ void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
         flat = !gave_up(&p);
         if (!flat) {
             p.text.len = 0;
+            p.nw = 0;
             p.dry = p.forced = p.depth = p.level = 0;
         }
     }
@@ -1090,14 +1233,17 @@ void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
         V mw = SYM(S_MISER_WIDTH)->value;
         layout(&p, out, column, width, NILP(mw) ? -1 : int_setting(S_MISER_WIDTH, 40));
     }
-    if (!spare.held && p.cap <= SPARE_MAX && p.text.cap <= SPARE_MAX * 8) {
+    if (!spare.held && p.cap <= SPARE_MAX && p.wcap <= SPARE_MAX && p.text.cap <= SPARE_MAX * 8) {
         spare.held = 1;
         spare.text = p.text;
         spare.ops = p.ops;
         spare.cap = p.cap;
+        spare.wends = p.wends;
+        spare.wcap = p.wcap;
     } else {
         sb_free(&p.text);
         free(p.ops);
+        free(p.wends);
     }
 }
 
