@@ -583,6 +583,26 @@ DEFUN("COERCE", coerce, 2, 2, "(object result-type)",
 
 /* ---- arrays ------------------------------------------------------------------------------ */
 
+/* The arrays of the subset are one-dimensional: vectors and strings. */
+static intptr_t array_length(const char *fn, V a)
+{
+    if (IS_VECTOR(a)) return (intptr_t)VEC(a)->len;
+    if (IS_STRING(a)) return (intptr_t)STR(a)->len;
+    lisp_type_error(fn, "ARRAY", a, "ARRAY");
+}
+DEFUN("ARRAY-DIMENSIONS", array_dimensions, 1, 1, "(array)", "Return the list of ARRAY's dimensions.")
+{ return lisp_cons(MAKE_FIXNUM(array_length("ARRAY-DIMENSIONS", argv[0])), NIL); }
+DEFUN("ARRAY-DIMENSION", array_dimension, 2, 2, "(array axis)", "Return ARRAY's dimension AXIS (0).")
+{
+    intptr_t n = array_length("ARRAY-DIMENSION", argv[0]);
+    if (argv[1] != MAKE_FIXNUM(0)) lisp_type_error("ARRAY-DIMENSION", "AXIS", argv[1], "(INTEGER 0 0)");
+    return MAKE_FIXNUM(n);
+}
+DEFUN("ARRAY-RANK", array_rank, 1, 1, "(array)", "Return the number of ARRAY's dimensions (1).")
+{ array_length("ARRAY-RANK", argv[0]); return MAKE_FIXNUM(1); }
+DEFUN("ARRAY-TOTAL-SIZE", array_total_size, 1, 1, "(array)", "Return the number of ARRAY's elements.")
+{ return MAKE_FIXNUM(array_length("ARRAY-TOTAL-SIZE", argv[0])); }
+
 static const char *const ma_keys[] = { "INITIAL-ELEMENT", "INITIAL-CONTENTS", "ELEMENT-TYPE",
                                        "ADJUSTABLE", "FILL-POINTER", NULL };
 
@@ -714,5 +734,6 @@ void init_strings(void)
     REGISTER(write_to_string);
     REGISTER(concatenate); REGISTER(map); REGISTER(coerce);
     REGISTER(make_array); REGISTER(vector); REGISTER(aref); REGISTER(svref); REGISTER(set_aref);
+    REGISTER(array_dimensions); REGISTER(array_dimension); REGISTER(array_rank); REGISTER(array_total_size);
     REGISTER(elt); REGISTER(set_elt);
 }
