@@ -98,8 +98,9 @@ DEFUN_MV("PPRINT", pprint, 1, 2, "(object &optional stream)",
     write_obj(s, argv[0], 1, 1);
     return lisp_values(0, NULL);
 }
-DEFUN("WRITE", write, 1, -1, "(object &key stream escape)",
-      "Print OBJECT to STREAM, readably unless ESCAPE is NIL; return OBJECT.")
+DEFUN("WRITE", write, 1, -1, "(object &key stream escape pretty)",
+      "Print OBJECT to STREAM, readably unless ESCAPE is NIL, broken across lines as the pretty "
+      "printer does unless PRETTY (default *print-pretty*) is NIL; return OBJECT.")
 {
     static const char *const keys[] = { "STREAM", "ESCAPE", "READABLY", "PRETTY", NULL };
     V kv[4];
