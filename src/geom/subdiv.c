@@ -273,35 +273,42 @@ typedef struct RefCtx {
     int nc;
 } RefCtx;
 
-/* F-faces [lo, hi) of the run ending at end: corner c's edge from the table, its fan place
- * 4 fv[c] */
-static inline void ref_f_faces(const RefCtx *x, int lo, int hi, int end)
+/* F-faces or V-faces [lo, hi) of a run ending at end. A corner's edge is in the table ced
+ * (the F-corners' from cedge, the V-corners' shifted down by 4 rne); its place in the fan
+ * of its vertex is 4 fv[c] + slot: slot 0 for an F-corner, 2 for a V-corner. */
+static inline void ref_fv_faces(const RefCtx *x, int lo, int hi, int end, const int *ced, int slot)
 {
-    const int *fs = x->fs, *fv = x->fv, *cedge = x->cedge, *vpart = x->vpart;
+    const int *fs = x->fs, *fv = x->fv, *vpart = x->vpart;
+    const double *xyz = x->xyz;
     int *ofv = x->ofv, *ev = x->ev, *vv = x->vv, *ovp = x->ovp, *cedge2 = x->cedge2;
     const int nc = x->nc;
     for (int f = lo; f < hi; f++) {
         const int base = fs[f], n = fs[f + 1] - base;
         const int *face = fv + base;
         if (f + DS_AHEAD < end)
-            for (int c = fs[f + DS_AHEAD]; c < fs[f + DS_AHEAD + 1]; c++)
-                __builtin_prefetch(ev + 4 * (cedge[c] >> 1), 1);
-        ds_points(x->w, x->xyz, face, n, x->oxyz + 3 * (size_t)base);
+            for (int c = fs[f + DS_AHEAD]; c < fs[f + DS_AHEAD + 1]; c++) {
+                __builtin_prefetch(ev + 4 * (ced[c] >> 1), 1);
+                if (slot) {   /* an F-face's points and fan places are in order already */
+                    __builtin_prefetch(xyz + 3 * (size_t)fv[c], 0);
+                    __builtin_prefetch(vv + 4 * fv[c], 1);
+                }
+            }
+        ds_points(x->w, xyz, face, n, x->oxyz + 3 * (size_t)base);
         for (int i = 0; i < n; i++) {
             const int c = base + i, next = i + 1 < n ? c + 1 : base;
-            const int ce = cedge[c], q = 4 * (ce >> 1) + 2 * (ce & 1);
+            const int ce = ced[c], q = 4 * (ce >> 1) + 2 * (ce & 1);
             ofv[c] = c;
             ev[q] = next;
             ev[q + 1] = c;
-            vv[4 * face[i]] = c;
+            vv[4 * face[i] + slot] = c;
         }
         if (ovp) for (int i = 0; i < n; i++) ovp[base + i] = vpart[face[i]];
         if (cedge2) {
-            int pce = cedge[base + n - 1];
+            int pce = ced[base + n - 1];
             for (int i = 0; i < n; i++) {
-                const int c = base + i, ce = cedge[c];
+                const int c = base + i, ce = ced[c];
                 cedge2[c] = 2 * (4 * (ce >> 1) + 2 * (ce & 1)) + 1;
-                cedge2[nc + 4 * face[i]] = 2 * (4 * (pce >> 1) + 2 * (1 - (pce & 1)) + 1) + 1;
+                cedge2[nc + 4 * face[i] + slot] = 2 * (4 * (pce >> 1) + 2 * (1 - (pce & 1)) + 1) + 1;
                 pce = ce;
             }
         }
@@ -348,44 +355,6 @@ static inline void ref_e_faces(const RefCtx *x, int lo, int hi, int end, int rnf
     }
 }
 
-/* V-faces [lo, hi): the edge from the table (V-corners shifted down by 4 rne), fan place 2 */
-static inline void ref_v_faces(const RefCtx *x, int lo, int hi, int end)
-{
-    const int *fs = x->fs, *fv = x->fv, *ced = x->ced, *vpart = x->vpart;
-    const double *xyz = x->xyz;
-    int *ofv = x->ofv, *ev = x->ev, *vv = x->vv, *ovp = x->ovp, *cedge2 = x->cedge2;
-    const int nc = x->nc;
-    for (int f = lo; f < hi; f++) {
-        const int base = fs[f], n = fs[f + 1] - base;
-        const int *face = fv + base;
-        if (f + DS_AHEAD < end)
-            for (int c = fs[f + DS_AHEAD]; c < fs[f + DS_AHEAD + 1]; c++) {
-                __builtin_prefetch(xyz + 3 * (size_t)fv[c], 0);
-                __builtin_prefetch(ev + 4 * (ced[c] >> 1), 1);
-                __builtin_prefetch(vv + 4 * fv[c], 1);
-            }
-        ds_points(x->w, xyz, face, n, x->oxyz + 3 * (size_t)base);
-        for (int i = 0; i < n; i++) {
-            const int c = base + i, next = i + 1 < n ? c + 1 : base;
-            const int ce = ced[c], q = 4 * (ce >> 1) + 2 * (ce & 1);
-            ofv[c] = c;
-            ev[q] = next;
-            ev[q + 1] = c;
-            vv[4 * face[i] + 2] = c;
-        }
-        if (ovp) for (int i = 0; i < n; i++) ovp[base + i] = vpart[face[i]];
-        if (cedge2) {
-            int pce = ced[base + n - 1];
-            for (int i = 0; i < n; i++) {
-                const int c = base + i, ce = ced[c];
-                cedge2[c] = 2 * (4 * (ce >> 1) + 2 * (ce & 1)) + 1;
-                cedge2[nc + 4 * face[i] + 2] = 2 * (4 * (pce >> 1) + 2 * (1 - (pce & 1)) + 1) + 1;
-                pce = ce;
-            }
-        }
-    }
-}
-
 /* The three runs go side by side, a chunk of each in turn: the F-face, E-face and V-face
  * that sit at the same fraction of their runs come from neighbouring parts of the mesh
  * before (each run is a copy of the level before, in its order), so they write to the same
@@ -413,9 +382,10 @@ static void ds_faces_refined(const DsJob *j)
     const long long K = rnf / DS_CHUNK_FACES + 1;
     const long long k0 = K * j->k / j->nj, k1 = K * (j->k + 1) / j->nj;
     for (long long k = k0; k < k1; k++) {
-        ref_f_faces(&x, (int)(rnf * k / K), (int)(rnf * (k + 1) / K), rnf);
+        ref_fv_faces(&x, (int)(rnf * k / K), (int)(rnf * (k + 1) / K), rnf, x.cedge, 0);
         ref_e_faces(&x, rnf + (int)(rne * k / K), rnf + (int)(rne * (k + 1) / K), rnf + rne, rnf);
-        ref_v_faces(&x, rnf + rne + (int)(rnv * k / K), rnf + rne + (int)(rnv * (k + 1) / K), nf);
+        ref_fv_faces(&x, rnf + rne + (int)(rnv * k / K), rnf + rne + (int)(rnv * (k + 1) / K), nf,
+                     x.ced, 2);
     }
 }
 
