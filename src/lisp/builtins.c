@@ -225,13 +225,27 @@ DEFUN("MAKE-SYMBOL", make_symbol, 1, 1, "(name)", "Return a new uninterned symbo
     return s;
 }
 extern V lisp_intern_n(const char *name, size_t n);
+extern size_t lisp_symbol_count(int keywords);
+extern void symbols_each(void (*fn)(V sym, void *ctx), void *ctx);
 extern V lisp_keyword_n(const char *name, size_t n);
-DEFUN("INTERN", intern, 1, 2, "(name &optional package)", "Return the symbol named NAME, creating it if needed.")
+static void mark_standard(V sym, void *ctx) { (void)ctx; SYM(sym)->h.flags |= SYM_STANDARD; }
+
+DEFUN_MV("INTERN", intern, 1, 2, "(name &optional package)",
+         "Return the symbol named NAME, creating it if needed, and its status as in CL: NIL when\n"
+         "it is new, :INHERITED for one of the language's own, :INTERNAL for one of the program's\n"
+         "(:EXTERNAL for an existing keyword).")
 {
     lisp_check_string("INTERN", "NAME", argv[0]);
-    if (argc > 1 && lisp_designator_name(argv[1]) && !strcmp(lisp_designator_name(argv[1]), "KEYWORD"))
-        return lisp_keyword_n(STR(argv[0])->data, STR(argv[0])->len);
-    return lisp_intern_n(STR(argv[0])->data, STR(argv[0])->len);
+    const char *name = STR(argv[0])->data;
+    size_t len = STR(argv[0])->len;
+    int keyword = argc > 1 && lisp_designator_name(argv[1]) && !strcmp(lisp_designator_name(argv[1]), "KEYWORD");
+    size_t before = lisp_symbol_count(keyword);
+    V sym = keyword ? lisp_keyword_n(name, len) : lisp_intern_n(name, len);
+    V status = lisp_symbol_count(keyword) != before ? NIL
+             : keyword ? lisp_keyword("EXTERNAL")
+             : SYM(sym)->h.flags & SYM_STANDARD ? lisp_keyword("INHERITED") : lisp_keyword("INTERNAL");
+    V vals[2] = { sym, status };
+    return lisp_values(2, vals);
 }
 DEFUN("CONSTANTP", constantp, 1, 2, "(form &optional env)", "True if FORM always evaluates to the same value.")
 {
@@ -909,5 +923,6 @@ void lisp_init(int argc, char **argv)
     /* the prelude's macros (when, dolist, setf ...) exist before the library files' code */
     boot_load_prelude();
     LIBRARY_INITS(CALL_IF_PRESENT)
+    symbols_each(mark_standard, NULL);
     gc_inhibit--;
 }

@@ -51,7 +51,8 @@ typedef struct { ObjHeader h; size_t len, cap; char *data; } String;   /* bytes;
 typedef struct { ObjHeader h; size_t len; V *items; } Vector;
 
 enum { SYM_SPECIAL = 1, SYM_CONSTANT = 2, SYM_KEYWORD = 4, SYM_MACRO = 8,
-       SYM_UNINTERNED = 16 /* made by gensym/make-symbol: prints as #:NAME */ };
+       SYM_UNINTERNED = 16 /* made by gensym/make-symbol: prints as #:NAME */,
+       SYM_STANDARD = 32   /* there before the user's code: INTERN calls it :INHERITED */ };
 typedef struct Symbol {
     ObjHeader h;       /* flags: SYM_* */
     V name;            /* a String */

@@ -1,0 +1,10 @@
+;;; intern returns the symbol and its status: NIL when new, :INTERNAL, :INHERITED, :EXTERNAL for keywords
+(print (multiple-value-list (intern "A-NEW-ONE")))
+(print (multiple-value-list (intern "A-NEW-ONE")))
+(print (multiple-value-list (intern "CAR")))
+(print (multiple-value-list (intern "FOO" "KEYWORD")))
+(print (multiple-value-list (intern "FOO" "KEYWORD")))
+(print (multiple-value-list (intern "Mixed")))
+(defvar *mine* 1)
+(print (multiple-value-list (intern "*MINE*")))
+(print (eq (intern "LIST") 'list))
