@@ -258,9 +258,10 @@ static void ds_faces(const DsJob *j)
 }
 
 /* The same for tables made by a previous step (t->refined): the faces come in three runs,
- * F-, E- and V-faces (topology.h), and each run has its own loop with the corner's edge
- * and fan place written out (the same formulas as above with the refined layout), so the
- * loops hold no test per corner. The writes that land out of order -- the E-face halves of
+ * F-, E- and V-faces (topology.h). The E-faces have a loop of their own; the F- and V-faces
+ * share one, given the table of their corners' edges and their slot in the fans. The
+ * corner's edge and fan place are written out (the same formulas as above with the refined
+ * layout), so the loops hold no test per corner. The writes that land out of order -- the E-face halves of
  * the F- and V-corners, the V-face places of the E- and V-corners -- and the V-faces'
  * scattered points are prefetched DS_AHEAD faces ahead. */
 #define DS_AHEAD 6
