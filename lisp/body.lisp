@@ -106,9 +106,9 @@ a point (x y z) in figure centimetres."
 ;; sections gives the abdomen face, a 10-gon.  The outer sections are the shoulder caps,
 ;; sized to the top of the upper arm (the arms are out).
 (defparameter *chest-sections*
-  '((0.0  ((10.5 112.0) (13.8 126.0) (7.0 145.0) (0.0 147.5) (-7.0 149.5) (-12.8 131.0) (-10.5 112.0)))
-    (7.0  ((8.5 112.0) (14.0 126.5) (5.0 146.0) (0.0 148.5) (-5.0 149.0) (-12.6 131.0) (-10.0 112.0)))
-    (14.0 ((4.0 112.5) (12.6 127.0) (5.5 142.5) (0.0 146.5) (-6.0 145.5) (-11.6 131.0) (-4.5 112.5)))
+  '((0.0  ((10.5 112.0) (13.8 126.0) (6.5 143.5) (0.0 147.0) (-7.0 149.5) (-12.8 131.0) (-10.5 112.0)))
+    (7.0  ((8.5 112.0) (14.0 126.5) (4.5 144.6) (0.0 146.6) (-5.2 148.2) (-12.6 131.0) (-10.0 112.0)))
+    (14.0 ((4.0 112.5) (12.6 127.0) (5.5 142.3) (0.0 145.2) (-6.0 144.8) (-11.6 131.0) (-4.5 112.5)))
     (18.5 ((4.0 133.5) (6.0 139.5) (3.5 145.0) (-1.0 147.0) (-5.5 145.5) (-8.0 139.5) (-5.0 133.5))))
   "The right half of the chest's seven sagittal sections (the left half is its mirror).")
 
@@ -321,24 +321,38 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 (defun make-neck ()
   "The neck: three octagons, tilted like the chest's neck face below and the jaw above;
 the middle one is the control plate of the neck joint."
-  (skin (list (body-ring 8 '(0 -0.8 151.0) 6.1 6.3 :normal '(0 -0.2 1))
-              (body-ring 8 '(0 -0.6 152.4) 5.9 6.1 :control t)
-              (body-ring 8 '(0 -0.4 153.5) 5.8 6.1 :normal '(0 0.2 1)))
+  (skin (list (body-ring 8 '(0 -0.5 148.3) 6.5 6.9 :normal '(0 0.3 1))
+              (body-ring 8 '(0 -0.2 150.5) 6.2 6.5 :normal '(0 0.3 1) :control t)
+              (body-ring 8 '(0 0.1 152.5) 6.0 6.3 :normal '(0 0.35 1)))
         :name "neck"))
 
-;; Head plates from the jaw to the crown: (n y z width depth [tilt]), horizontal but for the
-;; jaw, whose plane runs down from the nape to the chin (normal (0 tilt 1)).
-(defparameter *head* '((10 1.6 155.8 5.9 8.0 0.3) (10 1.6 158.5 6.8 9.2) (10 1.0 163.0 7.3 9.9)
-                       (10 0.8 168.0 7.6 10.0) (10 0.6 172.5 6.4 8.4) (8 0.4 175.8 3.4 4.4)))
+;; Head plates from the neck to the crown, each the right half of a ring as control points
+;; (x y z), from the front (x = 0) round the right side to the back (x = 0); the left half is
+;; its mirror.  Ten-gons have a vertex straight ahead (for the nose) and at 54, 18, -18 and
+;; -54 degrees from the front; the crown's octagon at 45, 0 and -45.  The first ring is where
+;; the neck joins, from the throat up to the nape; the second is the jaw line, from the chin
+;; back and up to the angle of the jaw under the ear, so the strip between them is the
+;; underside of the chin and jaw.
+(defparameter *head*
+  '(((0 6.2 152.3) (3.5 5.3 153.0) (5.8 2.6 154.6) (6.1 -1.4 157.0) (3.7 -4.6 158.6) (0 -5.8 159.1))
+    ((0 10.0 152.6) (3.2 9.0 153.0) (5.7 5.2 154.8) (6.2 -0.7 157.4) (4.0 -5.6 159.0) (0 -6.9 159.5))
+    ((0 11.1 157.8) (3.9 9.8 158.0) (6.4 4.8 158.4) (7.0 -1.6 159.2) (4.3 -6.6 160.2) (0 -8.3 160.6))
+    ((0 11.4 163.0) (4.9 10.2 163.0) (7.3 4.2 163.0) (7.3 -2.2 163.0) (4.5 -7.4 163.0) (0 -9.4 163.0))
+    ((0 11.3 168.0) (5.0 10.0 168.0) (7.6 4.0 168.0) (7.6 -2.4 168.0) (4.7 -7.7 168.0) (0 -9.7 168.0))
+    ((0 9.4 172.5) (4.0 7.7 172.5) (6.4 3.3 172.5) (6.4 -2.1 172.5) (4.0 -6.5 172.5) (0 -8.2 172.5))
+    ((0 5.2 175.8) (2.6 3.8 175.8) (3.7 0.4 175.8) (2.6 -3.0 175.8) (0 -4.4 175.8))))
+
+(defun body-head-ring (half)
+  "The plate through the right half-ring HALF and its mirror image."
+  (let ((right (body-slice half 1 (- (length half) 1))))
+    (plate (mapcar (lambda (p) (apply #'body-point p))
+                   (append (list (first half)) right (last half)
+                           (reverse (mapcar (lambda (p) (list (- (first p)) (second p) (third p)))
+                                            right)))))))
 
 (defun make-head ()
-  "The head: the rings of *HEAD*, each with a vertex straight ahead (for the nose)."
-  (skin (mapcar (lambda (s)
-                  (body-ring (first s) (list 0 (second s) (third s)) (fourth s) (fifth s)
-                             :start-angle (if (= (first s) 10) 18 0)
-                             :normal (list 0 (or (nth 5 s) 0) 1)))
-                *head*)
-        :name "head"))
+  "The head, skinned through the rings of *HEAD*."
+  (skin (mapcar #'body-head-ring *head*) :name "head"))
 
 ;; The paper fixes odd faces by picking a vertex on the display and moving it: so are the
 ;; nose and the brow made, on the head's rings.  Each touch is (near (dx dy dz)): the
@@ -368,8 +382,8 @@ way the chain runs)."
   "The neck's null solid, between the neck and the head, tilted like the jaw.  Its pivot
 is under the jaw, where nodding from -45 to 45 degrees neither stretches nor squeezes the
 joint region much, so the neck's control plate stays near its rest size."
-  (make-joint 'neck nil (body-ring 8 '(0 -0.2 155.0) 5.8 6.2 :normal '(0 0.35 1))
-              '(0 0.5 155.5)))
+  (make-joint 'neck nil (body-ring 8 '(0 0.3 154.4) 5.95 6.2 :normal '(0 0.4 1))
+              '(0 0.5 155.0)))
 
 (defun make-trunk ()
   "The trunk alone: chest, abdomen, waist joint and pelvis glued, the neck, shoulder and

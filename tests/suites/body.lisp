@@ -32,8 +32,8 @@
             (apply #'+ (mapcar #'length (solid-faces *body*)))))
 
 (deftest body-counts ()
-  (is-equal 710 (solid-face-count *body*))
-  (is-equal 718 (solid-vertex-count *body*))
+  (is-equal 720 (solid-face-count *body*))
+  (is-equal 728 (solid-vertex-count *body*))
   (is-equal 136 (solid-face-count (make-trunk))))
 
 (deftest body-volume-is-a-persons ()
