@@ -109,7 +109,7 @@ a point (x y z) in figure centimetres."
   '((0.0  ((10.5 112.0) (13.8 126.0) (6.5 143.5) (0.0 147.0) (-7.0 149.5) (-12.8 131.0) (-10.5 112.0)))
     (7.0  ((8.5 112.0) (14.0 126.5) (4.5 144.6) (0.0 146.6) (-5.2 148.2) (-12.6 131.0) (-10.0 112.0)))
     (14.0 ((4.0 112.5) (12.6 127.0) (5.5 142.3) (0.0 145.2) (-6.0 144.8) (-11.6 131.0) (-4.5 112.5)))
-    (18.5 ((4.0 133.5) (6.0 139.5) (3.5 145.0) (-1.0 147.0) (-5.5 145.5) (-8.0 139.5) (-5.0 133.5))))
+    (18.5 ((4.0 133.5) (6.0 139.5) (2.8 145.6) (-1.0 146.2) (-5.0 145.6) (-8.0 139.5) (-5.0 133.5))))
   "The right half of the chest's seven sagittal sections (the left half is its mirror).")
 
 (defparameter *chest-control-x* 16.5
@@ -210,7 +210,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
 
 ;; Upper arm, forearm and hand plates of the right arm as (x y z depth height control):
 ;; each a hexagon facing x, DEPTH its semi-axis along y, HEIGHT along z.
-(defparameter *upper-arm* '((21.0 -1.0 140.5 5.6 5.9 nil) (26.0 -1.0 140.5 5.3 5.3 t)
+(defparameter *upper-arm* '((21.0 -1.0 140.5 5.7 5.6 nil) (26.0 -1.0 140.5 5.3 5.3 t)
                             (33.0 -1.0 140.5 5.0 4.8 nil) (39.0 -1.0 140.5 4.4 4.2 t)
                             (42.0 -1.2 140.5 4.1 3.9 nil)))
 (defparameter *forearm* '((46.0 -1.2 140.5 4.2 4.0 nil) (50.0 -1.0 140.5 4.6 4.0 t)
@@ -220,7 +220,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
                        (83.5 0.5 140.0 4.2 1.5 nil) (89.0 0.3 139.9 2.9 1.0 nil)))
 (defparameter *arm-joints*
   ;; (kind x depth height pivot)
-  '((shoulder 19.5 5.8 6.0 (18.0 -1.0 140.5))
+  '((shoulder 19.5 5.9 5.7 (18.0 -1.0 140.5))
     (elbow 44.0 4.1 3.9 (44.0 -2.0 140.5))
     (wrist 71.4 2.8 2.0 (71.4 -0.5 140.5))))
 

@@ -42,11 +42,14 @@ and the shank's plate slides up onto the knee ring (the crease at the back of th
 (defun shoulder-muscle (axis degrees)
   "Raising or lowering the arm about y draws the chest's shoulder cap in and shrinks it
 (so no corner of the chest stands above a lowered arm), and draws the deltoid plate in
-toward the shoulder and rounds it; swinging the arm forward or back (z) does less."
+toward the shoulder and rounds it -- enough that the volume the lowered arm squeezes out
+of the armpit comes back there rather than in the chest's control plate, which would
+otherwise swell into a knob on top of the shoulder; swinging the arm forward or back (z)
+does less."
   (let ((f (flex-fraction degrees 90)))
     (case axis
-      (:y (list :parent-shift (* -0.5 f) :parent-scale (- 1 (* 0.06 f))
-                :child-shift (* 0.8 f) :child-scale (+ 1 (* 0.05 f))))
+      (:y (list :parent-shift (* -0.5 f) :parent-scale (- 1 (* 0.04 f))
+                :child-shift (* 0.8 f) :child-scale (+ 1 (* 0.15 f))))
       (:z (list :child-shift (* 0.5 f)))
       (t nil))))
 
