@@ -15,7 +15,8 @@
     (list-length 1) (ldiff 2) (revappend 2) (copy-alist 1)
     (make-hash-table 0) (gethash 2) (remhash 2) (maphash 2) (clrhash 1)
     (hash-table-count 1) (hash-table-test 1) (open 1) (close 1) (probe-file 1)
-    (make-string-input-stream 1)))
+    (make-string-input-stream 1) (array-dimensions 1) (array-dimension 2) (array-rank 1)
+    (array-total-size 1) (intern 1) (char-not-lessp 1) (char-not-greaterp 1)))
 
 (defparameter *odd-values*
   (list nil 5 -1 1.5 #\a "abc" #(1 2) '(1 2 . 3) 'sym :key '((a . 1) b) #'car #'< 1/2))

@@ -9,7 +9,10 @@
     (zerop 1) (plusp 1) (minusp 1) (evenp 1) (oddp 1) (gcd 0) (lcm 0) (isqrt 1)
     (numerator 1) (denominator 1) (signum 1) (float 1) (sqrt 1) (exp 1) (log 1) (sin 1)
     (cos 1) (tan 1) (asin 1) (acos 1) (atan 1) (expt 2) (parse-integer 1)
-    (read-from-string 1) (numberp 1) (integerp 1) (rationalp 1) (floatp 1) (realp 1)))
+    (read-from-string 1) (numberp 1) (integerp 1) (rationalp 1) (floatp 1) (realp 1)
+    (sinh 1) (cosh 1) (tanh 1) (asinh 1) (acosh 1) (atanh 1) (logand 0) (logior 0) (logxor 0)
+    (lognot 1) (ash 2) (integer-length 1) (logcount 1) (logbitp 2) (random 1)
+    (make-random-state 0) (random-state-p 1)))
 
 (defparameter *odd-values*
   (list nil 0 5 -1 0.0 -0.0 1.5 -2.5 1/2 -7/3 4611686018427387903 -4611686018427387904
@@ -40,7 +43,7 @@
 (deftest a-string-where-a-number-goes-is-a-type-error-naming-the-function ()
   (dolist (entry *number-functions*)
     (let ((name (first entry)))
-      (unless (member name '(numberp integerp rationalp floatp realp parse-integer
+      (unless (member name '(numberp integerp rationalp floatp realp random-state-p parse-integer
                              read-from-string))
         (let ((msg (handler-case (progn (apply name (make-list (max 1 (second entry))
                                                                :initial-element "x"))
