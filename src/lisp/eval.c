@@ -150,6 +150,27 @@ enum { PR_KIND, PR_SLOT, PR_INIT, PR_SVAR, PR_KEYSYM, PR_BOXED, PR_SVBOXED, PR_S
  * ==================================================================================== */
 static V apply_closure(V clo, int argc, V *args);
 
+/* Common Lisp's operators that lie outside dessin's subset. Their arguments are often not
+ * forms (slot lists, bindings), so evaluating them first, as an unknown function's arguments
+ * are, would report some unbound variable instead; they are named as they are compiled. */
+static void outside_subset_check(V op)
+{
+    static const char *const names[] = {
+        "DEFSTRUCT", "DEFCLASS", "DEFGENERIC", "DEFMETHOD", "DEFINE-METHOD-COMBINATION",
+        "MAKE-INSTANCE", "WITH-SLOTS", "WITH-ACCESSORS", "MACROLET", "SYMBOL-MACROLET",
+        "DEFINE-SYMBOL-MACRO", "PROGV", "HANDLER-BIND", "RESTART-CASE", "RESTART-BIND",
+        "WITH-SIMPLE-RESTART", "DEFPACKAGE", "IN-PACKAGE", "DEFTYPE", "DEFINE-SETF-EXPANDER",
+        "DEFSETF", "DEFINE-MODIFY-MACRO", "DEFINE-COMPILER-MACRO", "WITH-COMPILATION-UNIT",
+        "PRINT-UNREADABLE-OBJECT", "PPRINT-LOGICAL-BLOCK", "FORMATTER", "LOAD-TIME-VALUE",
+        "WITH-PACKAGE-ITERATOR", "DO-SYMBOLS", "DO-EXTERNAL-SYMBOLS", "DO-ALL-SYMBOLS",
+        "WITH-HASH-TABLE-ITERATOR", "WITH-STANDARD-IO-SYNTAX", "STEP", "TRACE", "UNTRACE", NULL };
+    const String *nm = STR(SYM(op)->name);
+    for (int i = 0; names[i]; i++)
+        if (!strcmp(nm->data, names[i]))
+            lisp_error_with("UNDEFINED-FUNCTION", "NAME", op,
+                            "%s is outside the subset of Common Lisp that dessin implements", nm->data);
+}
+
 _Noreturn static void undefined_function(V name)
 {
     V s = lisp_print_to_string(name, 1);
@@ -1978,6 +1999,7 @@ static V compile(V form, Env *env, int mv)
             V expansion = lisp_macroexpand_1(form, &ex);
             return compile(expansion, env, mv);
         }
+        if (SYM(op)->function == UNBOUND) outside_subset_check(op);
         int argc = (int)lisp_list_length(CDR(form));
         V oc = argc <= 2 ? open_code(op, argc) : 0;
         if (oc) {

@@ -65,3 +65,17 @@
     (message-of (lambda () (car i))))
   (is-equal 6 (+ 1 2 3))
   (is-equal '(1 2) (list 1 2)))
+
+(deftest operators-outside-the-subset-are-named ()
+  ;; their arguments are not evaluated first: the error names the operator, not a variable
+  (dolist (form '((defstruct point x y) (defclass a () ()) (macrolet ((m () 1)) (m))
+                  (handler-bind ((error #'print)) 1) (in-package :cl-user)
+                  (progv '(a) '(1) a) (symbol-macrolet ((a 1)) a)))
+    (let ((c (handler-case (eval form) (undefined-function (c) c))))
+      (is (typep c 'undefined-function))
+      (is-equal (first form) (cell-error-name c))
+      (is-equal (format nil "~a is outside the subset of Common Lisp that dessin implements"
+                        (first form))
+                (format nil "~a" c))))
+  ;; an unknown function's arguments are evaluated first, as in SBCL
+  (signals unbound-variable (surely-not-defined-either surely-not-bound-either)))
