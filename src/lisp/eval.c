@@ -156,7 +156,7 @@ static V apply_closure(V clo, int argc, V *args);
 static void outside_subset_check(V op)
 {
     static const char *const names[] = {
-        "DEFSTRUCT", "DEFCLASS", "DEFGENERIC", "DEFMETHOD", "DEFINE-METHOD-COMBINATION",
+        "DEFCLASS", "DEFGENERIC", "DEFMETHOD", "DEFINE-METHOD-COMBINATION",
         "MAKE-INSTANCE", "WITH-SLOTS", "WITH-ACCESSORS", "MACROLET", "SYMBOL-MACROLET",
         "DEFINE-SYMBOL-MACRO", "PROGV", "HANDLER-BIND", "RESTART-CASE", "RESTART-BIND",
         "WITH-SIMPLE-RESTART", "DEFPACKAGE", "IN-PACKAGE", "DEFTYPE", "DEFINE-SETF-EXPANDER",

@@ -154,6 +154,9 @@ V lisp_make_string(const char *s, size_t len);
 V lisp_make_cstring(const char *s);
 V lisp_make_vector(size_t len, V fill);
 V lisp_make_hashtable(int test, size_t cap);
+/* A structure made by defstruct: its type's symbol, the list of its slot names and its
+ * slots; 0 when OBJ is no structure. */
+int lisp_struct_view(V obj, V *type_name, V *slot_names, const V **slots, int *n);
 V lisp_make_opaque(const OpaqueType *type, void *data);   /* owns data: freed by type->free_data
                                                           if the object cannot be made */
 V lisp_intern(const char *name);       /* in CL-USER; name is used as given (pass upper case) */

@@ -921,8 +921,40 @@ static void list_object(PP *p, V v)
     lay_fill(p, v);
 }
 
+/* a structure, as SBCL's default structure printer lays it out: a slot a line when the
+ * whole does not fit, the value beside its key unless in miser mode */
+static void structure(PP *p, V name, V names, const V *slots, int n)
+{
+    begin(p, "#S(");
+    object(p, name);
+    for (int i = 0; i < n && !gave_up(p); i++, names = IS_CONS(names) ? CDR(names) : NIL) {
+        text(p, " ");
+        nl(p, NL_LINEAR);
+        if (IS_CONS(names)) {   /* the key keeps its colon under princ too */
+            text(p, ":");
+            text(p, STR(SYM(CAR(names))->name)->data);
+        }
+        text(p, " ");
+        nl(p, NL_MISER);
+        object(p, slots[i]);
+    }
+    end(p, ")");
+}
+
 static void object(PP *p, V v)
 {
+    V sname, snames;
+    const V *sslots;
+    int ns;
+    if (IS_PTR(v) && v != 0 && lisp_struct_view(v, &sname, &snames, &sslots, &ns)) {
+        if (p->level > PRINT_DEPTH_LIMIT) { text(p, "..."); return; }
+        if (gave_up(p)) return;
+        CHECK_CSTACK();
+        p->level++;
+        structure(p, sname, snames, sslots, ns);
+        p->level--;
+        return;
+    }
     if (!IS_PTR(v) || v == 0 || (!IS_CONS(v) && !IS_VECTOR(v))) { atom(p, v); return; }
     if (p->level > PRINT_DEPTH_LIMIT) { text(p, "..."); return; }
     if (gave_up(p)) return;
@@ -1200,7 +1232,11 @@ void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
     if (!escape && IS_PTR(v) && v != 0 && OBJ(v)->type == OT_CONDITION &&
         report_condition(out, v, column))
         return;
-    if (!pretty || !IS_PTR(v) || v == 0 || (!IS_CONS(v) && !IS_VECTOR(v))) {
+    V sn_, sl_;
+    const V *ss_;
+    int n_;
+    if (!pretty || !IS_PTR(v) || v == 0 ||
+        (!IS_CONS(v) && !IS_VECTOR(v) && !lisp_struct_view(v, &sn_, &sl_, &ss_, &n_))) {
         lisp_print_to(out, v, escape);
         return;
     }
@@ -1249,7 +1285,11 @@ void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
 
 int pp_needs_column(V v)
 {
-    return IS_PTR(v) && v != 0 && (IS_CONS(v) || IS_VECTOR(v) || OBJ(v)->type == OT_CONDITION);
+    V sn, sl;
+    const V *ss;
+    int n;
+    return IS_PTR(v) && v != 0 && (IS_CONS(v) || IS_VECTOR(v) || OBJ(v)->type == OT_CONDITION ||
+                                   lisp_struct_view(v, &sn, &sl, &ss, &n));
 }
 
 void pp_print_at(StrBuf *out, V v, int escape, int column)

@@ -257,7 +257,21 @@ static void print_obj(StrBuf *out, V v, int escape, int depth)
     case OT_CONDITION: print_condition(out, v, escape); break;
     case OT_OPAQUE: {
         Opaque *o = (Opaque *)v;
-        if (o->type && o->type->print) o->type->print(v, out);
+        V sname, names;
+        const V *slots;
+        int ns;
+        if (lisp_struct_view(v, &sname, &names, &slots, &ns)) {
+            /* #S(NAME :SLOT value ...), the values under this print's escaping */
+            sb_puts(out, "#S(");
+            print_obj(out, sname, 1, depth + 1);
+            for (int i = 0; i < ns; i++, names = IS_CONS(names) ? CDR(names) : NIL) {
+                sb_putc(out, ' ');
+                if (IS_CONS(names)) print_obj(out, lisp_keyword(STR(SYM(CAR(names))->name)->data), 1, depth + 1);
+                sb_putc(out, ' ');
+                print_obj(out, slots[i], escape, depth + 1);
+            }
+            sb_putc(out, ')');
+        } else if (o->type && o->type->print) o->type->print(v, out);
         else sb_printf(out, "#<%s>", o->type && o->type->name ? o->type->name : "OBJECT");
         break;
     }

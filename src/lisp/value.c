@@ -355,6 +355,16 @@ int lisp_equalp(V a, V b)
             if (!lisp_equalp(VEC(a)->items[i], VEC(b)->items[i])) return 0;
         return 1;
     }
+    V ta, tb, na, nb;
+    const V *sa, *sb;
+    int ka, kb;
+    if (lisp_struct_view(a, &ta, &na, &sa, &ka) && lisp_struct_view(b, &tb, &nb, &sb, &kb)) {
+        if (ta != tb || ka != kb) return 0;
+        CHECK_CSTACK();
+        for (int i = 0; i < ka; i++)
+            if (!lisp_equalp(sa[i], sb[i])) return 0;
+        return 1;
+    }
     if (IS_HASHTABLE(a) && IS_HASHTABLE(b)) {
         HashTable *x = (HashTable *)a, *y = (HashTable *)b;
         if (x->count != y->count || x->test != y->test) return 0;

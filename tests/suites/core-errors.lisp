@@ -68,7 +68,7 @@
 
 (deftest operators-outside-the-subset-are-named ()
   ;; their arguments are not evaluated first: the error names the operator, not a variable
-  (dolist (form '((defstruct point x y) (defclass a () ()) (macrolet ((m () 1)) (m))
+  (dolist (form '((defclass a () ()) (macrolet ((m () 1)) (m))
                   (handler-bind ((error #'print)) 1) (in-package :cl-user)
                   (progv '(a) '(1) a) (symbol-macrolet ((a 1)) a)))
     (let ((c (handler-case (eval form) (undefined-function (c) c))))
