@@ -1,0 +1,6 @@
+;;; subtypep over the type names of the subset, condition types and structure types
+(dolist (p '((integer number) (fixnum integer) (bit fixnum) (ratio rational) (integer rational) (float real) (double-float float) (single-float float) (number integer) (string vector) (string sequence) (vector sequence) (list sequence) (cons list) (null list) (null symbol) (keyword symbol) (symbol keyword) (character t) (nil integer) (t t) (integer t) (t integer) (string array) (simple-string string) (hash-table t) (function t) (error condition) (type-error error) (division-by-zero arithmetic-error) (error type-error) (warning error) (simple-error error) (storage-condition error) (string list) (integer float) (cons sequence) (real number) (atom t) (list atom) (null atom) (boolean symbol) (symbol boolean)))
+  (print (list p (multiple-value-list (subtypep (first p) (second p))))))
+(defstruct pt x)
+(define-condition my-err (error) ())
+(print (list (multiple-value-list (subtypep 'pt 'atom)) (multiple-value-list (subtypep 'pt 't)) (multiple-value-list (subtypep 'pt 'list)) (multiple-value-list (subtypep 'my-err 'error)) (multiple-value-list (subtypep 'my-err 'condition)) (multiple-value-list (subtypep 'my-err 'warning)) (multiple-value-list (subtypep 'condition 'condition)) (multiple-value-list (subtypep 'error 'atom))))
