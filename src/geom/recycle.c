@@ -5,8 +5,10 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+/* glibc's C library tells a block's usable size; its declaration is written here rather
+ * than taken from <malloc.h>, so the sources include standard and POSIX headers only. */
 #if defined(__GLIBC__)
-#include <malloc.h>
+size_t malloc_usable_size(void *ptr);
 #define BLOCK_SIZE(p) malloc_usable_size(p)
 #endif
 
