@@ -301,7 +301,9 @@ done:
     nl(p, NL_MANDATORY); \
     for (;;) { OUT(); DONE_IF_END(); text(p, " "); nl(p, NL_LINEAR); }
 
-static void lay_let(PP *p, V list)
+/* (OP head (item ...) . body), as SBCL lays out LET and FLET: the items one a line when
+ * they do not fit, each printed by ITEM, then the body on lines of its own */
+static void items_and_body(PP *p, V list, void (*item)(PP *p, V v))
 {
     LIST_BLOCK(list);
     DONE_IF_END();
@@ -309,28 +311,29 @@ static void lay_let(PP *p, V list)
     DONE_IF_END();
     text(p, " ");
     nl(p, NL_MISER);
-    V binds;
-    POP(binds);
-    if (IS_CONS(binds) || NILP(binds)) {
-        V l2 = binds;
+    V items;
+    POP(items);
+    if (IS_CONS(items) || NILP(items)) {
+        V l2 = items;
         begin(p, "(");
         for (;;) {
-            V b;
             if (NILP(l2)) break;
             if (!IS_CONS(l2)) { text(p, ". "); object(p, l2); break; }
-            b = CAR(l2);
+            V it = CAR(l2);
             l2 = CDR(l2);
-            linear_items(p, b);
+            item(p, it);
             if (NILP(l2)) break;
             text(p, " ");
             nl(p, NL_LINEAR);
         }
         end(p, ")");
-    } else object(p, binds);
+    } else object(p, items);
     BODY_MANDATORY();
 done:
     end(p, ")");
 }
+
+static void lay_let(PP *p, V list) { items_and_body(p, list, linear_items); }
 
 /* one definition of FLET or LABELS: (name lambda-list . body) */
 static void flet_def(PP *p, V v)
@@ -370,32 +373,7 @@ static void lay_flet(PP *p, V list)
         flet_plain(p, list);
         return;
     }
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_MISER);
-    V defs;
-    POP(defs);
-    if (IS_CONS(defs) || NILP(defs)) {
-        V l2 = defs;
-        begin(p, "(");
-        for (;;) {
-            if (NILP(l2)) break;
-            if (!IS_CONS(l2)) { text(p, ". "); object(p, l2); break; }
-            V d = CAR(l2);
-            l2 = CDR(l2);
-            flet_def(p, d);
-            if (NILP(l2)) break;
-            text(p, " ");
-            nl(p, NL_LINEAR);
-        }
-        end(p, ")");
-    } else object(p, defs);
-    BODY_MANDATORY();
-done:
-    end(p, ")");
+    items_and_body(p, list, flet_def);
 }
 
 static void lay_if(PP *p, V list)
