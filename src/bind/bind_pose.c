@@ -319,6 +319,18 @@ DEFUN("SKIN-WEIGHTS", skin_weights, 1, -1, "(solid &key falloff)",
     return vec;
 }
 
+DEFUN("JOINT-PIVOT", joint_pivot, 2, 2, "(solid joint)",
+      "Return the pivot (x y z) of SOLID's JOINT (a name, without regard to case) as posed\n"
+      "now: its rest pivot carried by the parent part's motion (the joint's own angles turn\n"
+      "the child about it and do not move it).")
+{
+    SolidObj *s = bind_solid_arg("JOINT-PIVOT", "SOLID", argv[0]);
+    int j = bind_joint_arg("JOINT-PIVOT", s, argv[1]);
+    double p[3];
+    BIND_CHECK("JOINT-PIVOT", pose_joint_frame(&s->m, j, NULL, p));
+    return bind_make_point(p);
+}
+
 void init_bind_pose(void)
 {
     REGISTER(rotate_joint);
@@ -329,6 +341,7 @@ void init_bind_pose(void)
     REGISTER(joint_region_volume_);
     REGISTER(move_vertex);
     REGISTER(skin_weights);
+    REGISTER(joint_pivot);
     bind_define_special("*VOLUME-LEVEL*", MAKE_FIXNUM(0),
                         "The subdivision level whose joint-region volume posing holds, for joints\n"
                         "made without :volume-level. 0, the default, is the paper's rule.");

@@ -4,10 +4,12 @@
 #include "geom/measure.h"
 #include "geom/skin.h"
 #include "geom/glue.h"
+#include "geom/selfcross.h"
 #include "geom/subdiv.h"
 
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 /* A NAME argument as a malloc'd copy; DFLT when it is absent or NIL. */
 static char *name_arg(const char *fn, V v, const char *dflt)
@@ -444,6 +446,146 @@ DEFUN("NEAREST-VERTEX", nearest_vertex, 2, 2, "(solid point)",
     return v < 0 ? NIL : MAKE_FIXNUM(v);
 }
 
+
+/* ----- the subdivided surface: self-crossings and sections ------------------------------------ */
+
+/* *max-faces*, checked as SUBDIVIDE checks it. */
+static long long max_faces_arg(const char *fn)
+{
+    V mf = bind_special("*MAX-FACES*");
+    if (IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0) return (long long)FIXNUM_VAL(mf);
+    if (mf != UNBOUND && !NILP(mf)) lisp_error("TYPE-ERROR", "%s: *MAX-FACES* must be a positive integer", fn);
+    return 20000000LL;
+}
+
+/* S's level-LEVEL surface in a scratch object (root it); *mesh points into it. */
+static V surface_arg(const char *fn, const SolidObj *s, V level_arg, int dflt, const Mesh **mesh)
+{
+    int level = level_arg == UNBOUND || NILP(level_arg) ? dflt : bind_count(fn, "LEVEL", level_arg, 16);
+    long long max_faces = max_faces_arg(fn);
+    V box = bind_model_scratch(fn);
+    Model *m = bind_scratch_ptr(box);
+    GC_PROTECT(box);
+    BIND_CHECK(fn, model_surface(&s->m, level, max_faces, &m->mesh));
+    GC_UNPROTECT(1);
+    *mesh = &m->mesh;
+    return box;
+}
+
+DEFUN("SELF-CROSSINGS", self_crossings, 1, -1, "(solid &key (level 0) list)",
+      "Return the number of pairs of triangles of SOLID's surface, subdivided LEVEL times\n"
+      "(Doo-Sabin, posed), that share no vertex and pass through each other. Each face of\n"
+      "degree n is fanned about its centroid into n triangles. Two triangles cross when each\n"
+      "has vertices strictly on both sides of the other's plane and they meet along a segment,\n"
+      "not a point; touching (coplanar triangles, a vertex or an edge lying on the other\n"
+      "triangle, edges meeting in a point) does not count. The test is exact. With LIST true,\n"
+      "return instead the list of the distinct (face-a face-b) pairs of faces of that surface\n"
+      "(face-a < face-b, ascending) whose triangles cross, at most the first 1000.")
+{
+    static const char *const keys[] = { "LEVEL", "LIST", NULL };
+    V kv[2];
+    lisp_parse_keys("SELF-CROSSINGS", argc, argv, 1, keys, kv);
+    const SolidObj *s = bind_solid_arg("SELF-CROSSINGS", "SOLID", argv[0]);
+    int want_list = bind_flag(kv[1], 0);
+    enum { MAX_LISTED = 1000 };
+    V box = NIL, pairs_box = NIL, list = NIL, item = NIL;
+    GC_PROTECT4(box, pairs_box, list, item);
+    const Mesh *mesh;
+    box = surface_arg("SELF-CROSSINGS", s, kv[0], 0, &mesh);
+    int *pairs = NULL, np = 0;
+    if (want_list) {
+        pairs_box = bind_scratch(sizeof(int) * 2 * MAX_LISTED, "SELF-CROSSINGS");
+        pairs = bind_scratch_ptr(pairs_box);
+    }
+    long long count;
+    BIND_CHECK("SELF-CROSSINGS", mesh_self_crossings(mesh, &count, pairs, MAX_LISTED, &np));
+    V r;
+    if (!want_list) r = lisp_make_integer(count);
+    else {
+        for (int i = np - 1; i >= 0; i--) {
+            item = lisp_list(2, MAKE_FIXNUM(pairs[2 * i]), MAKE_FIXNUM(pairs[2 * i + 1]));
+            list = lisp_cons(item, list);
+        }
+        r = list;
+    }
+    GC_UNPROTECT(4);
+    return r;
+}
+
+/* The PART argument of the section functions: NIL (every part), a name or a list of names,
+ * as a per-part mask in a scratch object (root it); *mask NULL for every part. */
+static V part_mask_arg(const char *fn, const SolidObj *s, V v, const unsigned char **mask)
+{
+    *mask = NULL;
+    if (v == UNBOUND || NILP(v)) return NIL;
+    V box = bind_scratch((size_t)(s->m.nparts ? s->m.nparts : 1), fn);
+    unsigned char *use = bind_scratch_ptr(box);
+    int single = !IS_CONS(v);
+    if (!single && lisp_list_length(v) < 0) lisp_type_error(fn, "PART", v, "part name or LIST of part names");
+    for (V l = v; single || IS_CONS(l); l = CDR(l)) {
+        const char *name = bind_name_text(fn, "PART", single ? v : CAR(l));
+        int found = -1;
+        for (int p = 0; p < s->m.nparts && found < 0; p++)
+            if (strcasecmp(s->m.parts[p].name, name) == 0) found = p;
+        if (found < 0) lisp_error("GEOMETRY-ERROR", "%s: %s has no part named %s", fn, s->name, name);
+        use[found] = 1;
+        if (single) break;
+    }
+    *mask = use;
+    return box;
+}
+
+/* The section of argv[0]'s surface at argv[1] by the keys LEVEL PART AXIS. */
+static void section_args(const char *fn, int argc, V *argv, Section *sec)
+{
+    static const char *const keys[] = { "LEVEL", "PART", "AXIS", NULL };
+    V kv[3];
+    lisp_parse_keys(fn, argc, argv, 2, keys, kv);
+    const SolidObj *s = bind_solid_arg(fn, "SOLID", argv[0]);
+    double at = bind_real(fn, "AT", argv[1]);
+    int axis = 2;
+    if (kv[2] != UNBOUND && (axis = bind_axis_keyword(kv[2])) < 0) lisp_type_error(fn, "AXIS", kv[2], "(MEMBER :X :Y :Z)");
+    const unsigned char *mask;
+    V mbox = NIL, box = NIL;
+    GC_PROTECT2(mbox, box);
+    mbox = part_mask_arg(fn, s, kv[1], &mask);
+    const Mesh *mesh;
+    box = surface_arg(fn, s, kv[0], 2, &mesh);
+    BIND_CHECK(fn, mesh_section(mesh, axis, at, mask, s->m.nparts, sec));
+    GC_UNPROTECT(2);
+}
+
+DEFUN("SECTION-GIRTH", section_girth, 2, -1, "(solid at &key (level 2) part (axis :z))",
+      "Return the girth of SOLID's level-LEVEL surface (Doo-Sabin, posed) in the plane\n"
+      "AXIS = AT, as a tape measures it: the perimeter of the convex hull of the points where\n"
+      "the surface meets the plane (faces fanned about their centroids). PART, a part name or a\n"
+      "list of them, keeps only the faces whose vertices all belong to those parts, so that one\n"
+      "thigh is measured apart from the other. 0 when the plane misses the surface. LEVEL 0\n"
+      "measures SOLID's own polyhedron (pass a subdivided solid and level 0 to measure many\n"
+      "planes without subdividing each time).")
+{
+    Section sec;
+    section_args("SECTION-GIRTH", argc, argv, &sec);
+    return lisp_make_double(sec.girth);
+}
+
+DEFUN("SECTION-EXTENT", section_extent, 2, -1, "(solid at &key (level 2) part (axis :z))",
+      "Return (breadth depth), the extents of the section SECTION-GIRTH measures along the\n"
+      "plane's two other axes in order: for AXIS :z (the default) the x extent (left-right)\n"
+      "and the y extent (back-front); for :y, x and z; for :x, y and z. (0 0) when the plane\n"
+      "misses the surface.")
+{
+    Section sec;
+    section_args("SECTION-EXTENT", argc, argv, &sec);
+    V a = NIL, b = NIL;
+    GC_PROTECT2(a, b);
+    a = lisp_make_double(sec.hi[0] - sec.lo[0]);
+    b = lisp_make_double(sec.hi[1] - sec.lo[1]);
+    V r = lisp_list(2, a, b);
+    GC_UNPROTECT(2);
+    return r;
+}
+
 void init_bind_solid(void)
 {
     REGISTER(skin);
@@ -469,4 +611,7 @@ void init_bind_solid(void)
     REGISTER(solid_bounds);
     REGISTER(faces_near);
     REGISTER(nearest_vertex);
+    REGISTER(self_crossings);
+    REGISTER(section_girth);
+    REGISTER(section_extent);
 }

@@ -1,7 +1,8 @@
 /* measure.c — volume, area, centroid, bounds and Euler characteristic of meshes; faces near
- * a point and the nearest vertex; and the closed region between two rings of a solid, whose
- * volume posing holds. */
+ * a point and the nearest vertex; the closed region between two rings of a solid, whose
+ * volume posing holds; a solid's subdivided surface and its sections as a tape measures. */
 #include "geom/measure.h"
+#include "geom/subdiv.h"
 #include "geom/topology.h"
 #include "geom/vec3.h"
 
@@ -437,5 +438,123 @@ int model_region_volume(const Model *m, int ring_a, int ring_b, double *volume)
     if (rc) return rc;
     *volume = mesh_volume(&region);
     mesh_free(&region);
+    return GEOM_OK;
+}
+
+/* ----- the surface and its sections ----------------------------------------------------------- */
+
+int model_surface(const Model *m, int level, long long max_faces, Mesh *out)
+{
+    int rc = mesh_subdivide(&m->mesh, level, SUBDIV_DOO_SABIN, max_faces, out);
+    if (rc) return rc;
+    if (out->vpart)
+        for (int v = 0; v < out->nv; v++)
+            if (out->vpart[v] < 0) {
+                int j = -1 - out->vpart[v], part = -1;
+                if (j < m->njoints) {
+                    part = m->joints[j].child_part;
+                    if (part < 0) part = m->joints[j].parent_part;
+                }
+                out->vpart[v] = part < 0 ? 0 : part;
+            }
+    return GEOM_OK;
+}
+
+typedef struct Point2 { double u, v; } Point2;
+
+static int point2_cmp(const void *x, const void *y)
+{
+    const Point2 *a = x, *b = y;
+    if (a->u != b->u) return a->u < b->u ? -1 : 1;
+    return (a->v > b->v) - (a->v < b->v);
+}
+
+static double cross2(Point2 o, Point2 a, Point2 b)
+{
+    return (a.u - o.u) * (b.v - o.v) - (a.v - o.v) * (b.u - o.u);
+}
+
+/* Andrew's monotone chain over the sorted points p (n >= 1, repeats allowed); the hull's
+ * corners go to h (room for n + 1), counter-clockwise, collinear points left out. */
+static int convex_hull(const Point2 *p, int n, Point2 *h)
+{
+    int k = 0;
+    for (int i = 0; i < n; i++) {
+        while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0) k--;
+        h[k++] = p[i];
+    }
+    for (int i = n - 2, low = k + 1; i >= 0; i--) {
+        while (k >= low && cross2(h[k - 2], h[k - 1], p[i]) <= 0) k--;
+        h[k++] = p[i];
+    }
+    if (k > 1) k--;              /* the last point is the first again */
+    if (k == 2 && h[0].u == h[1].u && h[0].v == h[1].v) k = 1;
+    return k;
+}
+
+int mesh_section(const Mesh *m, int axis, double at, const unsigned char *use_part, int nparts,
+                 Section *out)
+{
+    static const int plane[3][2] = {{1, 2}, {0, 2}, {0, 1}};
+    memset(out, 0, sizeof *out);
+    if (axis < 0 || axis > 2 || !isfinite(at)) return geom_fail(GEOM_EINVAL, "section: bad plane");
+    int iu = plane[axis][0], iv = plane[axis][1], cap = 0, n = 0;
+    Point2 *pts = NULL;
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int d = MESH_DEGREE(m, f), skip = 0;
+        if (use_part)
+            for (int i = 0; i < d && !skip; i++) {
+                int p = m->vpart ? m->vpart[fv[i]] : 0;
+                skip = p < 0 || p >= nparts || !use_part[p];
+            }
+        if (skip) continue;
+        double c[3];
+        face_centroid(m, f, c);
+        /* the fan's edges: the loop's, then the spokes from the centroid */
+        for (int e = 0; e < 2 * d; e++) {
+            const double *a = e < d ? XYZ(m, fv[e]) : c;
+            const double *b = e < d ? XYZ(m, fv[(e + 1) % d]) : XYZ(m, fv[e - d]);
+            double da = a[axis] - at, db = b[axis] - at;
+            Point2 q[2];
+            int nq = 0;
+            if (da == 0 && e >= d) q[nq++] = (Point2){a[iu], a[iv]};   /* the centroid, once per spoke */
+            if (db == 0) q[nq++] = (Point2){b[iu], b[iv]};
+            if ((da < 0 && db > 0) || (da > 0 && db < 0)) {
+                double t = da / (da - db);
+                q[nq++] = (Point2){a[iu] + t * (b[iu] - a[iu]), a[iv] + t * (b[iv] - a[iv])};
+            }
+            for (int i = 0; i < nq; i++) {
+                if (n == cap) {
+                    cap = cap ? 2 * cap : 256;
+                    Point2 *grown = realloc(pts, sizeof(Point2) * (size_t)cap);
+                    if (!grown) { free(pts); return geom_fail(GEOM_ENOMEM, "section: out of memory"); }
+                    pts = grown;
+                }
+                pts[n++] = q[i];
+            }
+        }
+    }
+    out->npoints = n;
+    if (n == 0) return GEOM_OK;
+    Point2 *hull = malloc(sizeof(Point2) * (size_t)(n + 1));
+    if (!hull) { free(pts); return geom_fail(GEOM_ENOMEM, "section: out of memory"); }
+    qsort(pts, (size_t)n, sizeof *pts, point2_cmp);
+    out->lo[0] = out->hi[0] = pts[0].u;
+    out->lo[1] = out->hi[1] = pts[0].v;
+    for (int i = 0; i < n; i++) {
+        if (pts[i].u < out->lo[0]) out->lo[0] = pts[i].u;
+        if (pts[i].u > out->hi[0]) out->hi[0] = pts[i].u;
+        if (pts[i].v < out->lo[1]) out->lo[1] = pts[i].v;
+        if (pts[i].v > out->hi[1]) out->hi[1] = pts[i].v;
+    }
+    int k = convex_hull(pts, n, hull);
+    double girth = 0;
+    for (int i = 0; k > 1 && i < k; i++)
+        girth += hypot(hull[(i + 1) % k].u - hull[i].u, hull[(i + 1) % k].v - hull[i].v);
+    out->nhull = k;
+    out->girth = girth;
+    free(hull);
+    free(pts);
     return GEOM_OK;
 }

@@ -68,4 +68,30 @@ int model_region(const Model *m, int ring_a, int ring_b, Mesh *region, int **vma
 /* mesh_volume of model_region (posed positions). */
 int model_region_volume(const Model *m, int ring_a, int ring_b, double *volume);
 
+/* ----- the surface and its sections --------------------------------------------------------
+ * The level-K surface of a solid: m's posed polyhedron after `level` Doo-Sabin steps
+ * (level 0: a copy), vpart kept, the vertices of joint rings (part -1 - j) given to the
+ * joint's child part (its parent part when it has none, else part 0), as SUBDIVIDE does. A
+ * result over max_faces faces is GEOM_ETOOBIG before anything is allocated. */
+int model_surface(const Model *m, int level, long long max_faces, Mesh *out);
+
+/* The section of a surface by the plane x[axis] = at (axis 0, 1, 2 for x, y, z), as a tape
+ * measures it: the convex hull, in that plane, of the points where the surface meets it.
+ * Faces are fanned about their centroids as self-crossings fans them (selfcross.h), and the
+ * points are the crossings of the triangles' edges (interpolated where an edge's ends lie
+ * strictly on both sides) and their vertices lying in the plane. When use_part is not NULL
+ * only faces whose vertices all have use_part[vpart[v]] != 0 (part ids 0 .. nparts-1)
+ * count, so one thigh is measured apart from the other. The plane's coordinates u, v are the
+ * two other axes in order: (y, z) for x, (x, z) for y, (x, y) for z. */
+typedef struct Section {
+    int npoints;            /* points found (0: the plane misses those faces) */
+    int nhull;              /* corners of their convex hull */
+    double girth;           /* the hull's perimeter (0 when npoints is 0; twice the length
+                               of a hull that is a segment) */
+    double lo[2], hi[2];    /* the points' extents along u and v (0 when npoints is 0) */
+} Section;
+
+int mesh_section(const Mesh *m, int axis, double at, const unsigned char *use_part, int nparts,
+                 Section *out);
+
 #endif
