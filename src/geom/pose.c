@@ -392,12 +392,21 @@ typedef struct Region {
     int nctrl; int *ctrl;      /* the control rings serving the joint */
     Mesh mesh;                 /* the closed region, caps included (model_region) */
     int *vmap;                 /* region vertex -> model vertex */
+    /* level > 0: the zone of the joint in the region's level-K surface (see zone_build) */
+    int zoned;
+    int nzf, *zf;              /* the zone's faces */
+    int nzb, *zb;              /* 3 per boundary edge: its level-K vertices a -> b and the
+                                  zone across, sorted by that zone */
+    double rest_volume;        /* the zone's closed volume at rest */
+    const double *gc;          /* the rigid groups' cap centres (group_centres) */
 } Region;
 
 static void region_free(Region *R)
 {
     free(R->ctrl);
     free(R->vmap);
+    free(R->zf);
+    free(R->zb);
     mesh_free(&R->mesh);
     memset(R, 0, sizeof *R);
 }
@@ -474,10 +483,382 @@ static int region_cut(const Model *m, const Layout *L, int j, Region *R)
     return rc;
 }
 
+
+/* ----- zones: the volume rule on the level-K surface ------------------------------------
+ * Holding each capped region's level-K volume does not hold the whole surface's once two
+ * regions share faces (the elbow's region reaches the shoulder's control plate), and a
+ * region cannot be cut at rings where a branched part (the chest) has none. So at level
+ * K > 0 the held quantity is a zone's: the level-K surface is split into disjoint zones, each
+ * closed by caps fanned from the mean of the boundary it shares with each neighbour zone
+ * (the same point from both sides, so the caps cancel), and the closed volumes of all zones
+ * sum to the whole surface's volume in any pose.
+ *
+ * Labels. Every control vertex gets a zone: joint j's zone holds j's ring, on each side the
+ * rings from the connection ring to R_A / R_B (a side connection ring alone), and every
+ * vertex sharing a face with j's ring, its connection rings or its control plates; joints
+ * claim in index order, a vertex keeping its first claim. Every other vertex is in the rigid
+ * zone of its part's joint (-2 - joint, -1 for the trunk). A level-K face is in the lowest
+ * joint zone among its vertices' ancestors (subdivision hands each new vertex its corner's
+ * label), else in the rigid zone of its vertices. Doo-Sabin's level-K faces in the lineage
+ * of a control vertex, edge or face depend only on the faces around those control vertices,
+ * and no rigid-zone vertex shares a face with a vertex that moves otherwise than its part,
+ * so every rigid zone moves rigidly: its closed volume never changes. Holding each joint
+ * zone's closed volume therefore holds the whole level-K surface's volume (for joints with
+ * control plates; a joint without keeps none, as at level 0).
+ *
+ * The zone is measured on a region: the control faces with a vertex in the zone plus every
+ * face sharing a vertex with those (the faces the zone's level-K faces depend on), its
+ * boundary loops closed by flat caps (grown by another layer of faces while a boundary
+ * touches itself), subdivided K times. */
+
+typedef struct Dedge { int a, b, f; } Dedge;
+
+static int dedge_cmp(const void *x, const void *y)
+{
+    const Dedge *p = x, *q = y;
+    if (p->a != q->a) return p->a < q->a ? -1 : 1;
+    return (p->b > q->b) - (p->b < q->b);
+}
+
+/* The directed edges of m sorted (a, b); NULL on allocation failure. */
+static Dedge *dedges_build(const Mesh *m)
+{
+    int n = m->fstart[m->nf];
+    Dedge *e = malloc(sizeof(Dedge) * ((size_t)n + 1));
+    if (!e) return NULL;
+    for (int f = 0, k = 0; f < m->nf; f++) {
+        const int *v = MESH_FACE(m, f);
+        int d = MESH_DEGREE(m, f);
+        for (int i = 0; i < d; i++) e[k++] = (Dedge){v[i], v[(i + 1) % d], f};
+    }
+    qsort(e, (size_t)n, sizeof *e, dedge_cmp);
+    return e;
+}
+
+/* The face of edge a -> b, or -1. */
+static int dedge_face(const Dedge *e, int n, int a, int b)
+{
+    int lo = 0, hi = n;
+    while (lo < hi) {
+        int mid = lo + (hi - lo) / 2;
+        if (e[mid].a < a || (e[mid].a == a && e[mid].b < b)) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo < n && e[lo].a == a && e[lo].b == b ? e[lo].f : -1;
+}
+
+/* Marks with j every unclaimed vertex of ring r (label >= 0 is a claim). */
+static void claim_ring(const Ring *g, int j, int *label)
+{
+    for (int i = 0; i < g->n; i++)
+        if (label[g->v[i]] < 0) label[g->v[i]] = j;
+}
+
+/* The zone labels of every control vertex (see above); *out malloc'd. */
+static int zone_labels(const Model *m, const Layout *L, int **out)
+{
+    const Mesh *me = &m->mesh;
+    int nv = me->nv;
+    int *label = malloc(sizeof(int) * ((size_t)nv + 1));
+    char *moving = malloc((size_t)nv + 1);
+    if (!label || !moving) { free(label); free(moving); return GEOM_ENOMEM; }
+    for (int v = 0; v < nv; v++) {
+        int q = me->vpart ? me->vpart[v] : 0;
+        label[v] = q >= 0 ? -2 - (m->nparts ? m->parts[q].joint : -1) : -1;   /* joint rings: below */
+    }
+    for (int j = 0; j < m->njoints; j++) {
+        const Joint *J = &m->joints[j];
+        memset(moving, 0, (size_t)nv);
+        const Ring *g = &m->rings[J->ring];
+        for (int i = 0; i < g->n; i++) moving[g->v[i]] = 1;
+        claim_ring(g, j, label);
+        int conn[2] = {J->parent_part >= 0 ? J->parent_ring : -1, J->child_part >= 0 ? J->child_ring : -1};
+        for (int k = 0; k < 2; k++) {
+            if (conn[k] < 0) continue;
+            const Ring *c = &m->rings[conn[k]];
+            for (int i = 0; i < c->n; i++) moving[c->v[i]] = 1;
+            claim_ring(c, j, label);
+            if (!is_end_ring(m, L, conn[k])) continue;
+            int ctrl[64], nctrl = 0, end, cut, p = c->owner;
+            int *many = m->nrings > 64 ? malloc(sizeof(int) * (size_t)m->nrings) : ctrl;
+            if (!many) { free(label); free(moving); return GEOM_ENOMEM; }
+            side_end(m, L, j, conn[k], &end, &cut, many, &nctrl);
+            for (int q = 0; q < nctrl; q++) {
+                const Ring *cr = &m->rings[many[q]];
+                for (int i = 0; i < cr->n; i++) moving[cr->v[i]] = 1;
+            }
+            if (many != ctrl) free(many);
+            int a = L->pos[conn[k]], b = L->pos[end], step = a <= b ? 1 : -1;
+            for (int q = a;; q += step) {
+                claim_ring(&m->rings[L->plist[L->pstart[p] + q]], j, label);
+                if (q == b) break;
+            }
+        }
+        /* the faces touching a moving vertex: their vertices join the zone */
+        for (int f = 0; f < me->nf; f++) {
+            const int *v = MESH_FACE(me, f);
+            int d = MESH_DEGREE(me, f), touch = 0;
+            for (int i = 0; i < d && !touch; i++) touch = moving[v[i]];
+            if (touch)
+                for (int i = 0; i < d; i++)
+                    if (label[v[i]] < 0) label[v[i]] = j;
+        }
+    }
+    /* a joint ring vertex unclaimed (impossible: its joint claims it) would be -1: trunk */
+    free(moving);
+    *out = label;
+    return GEOM_OK;
+}
+
+/* The zone of a level-K face from its vertices' labels. */
+static int face_zone(const Mesh *s, int f)
+{
+    const int *v = MESH_FACE(s, f);
+    int d = MESH_DEGREE(s, f), z = s->vpart[v[0]];
+    for (int i = 0; i < d; i++) {
+        int l = s->vpart[v[i]];
+        if (l >= 0 && (z < 0 || l < z)) z = l;
+    }
+    return z;
+}
+
+/* The closed volume of the zone in the level-K surface s (R's zone tables). */
+static double region_measure(const Region *R, const Mesh *s)
+{
+    if (!R->zoned) return mesh_volume(s);
+    double vol = 0;
+    for (int k = 0; k < R->nzf; k++) {
+        int f = R->zf[k];
+        const int *fv = MESH_FACE(s, f);
+        int d = MESH_DEGREE(s, f);
+        double c[3];
+        face_centroid(s, f, c);
+        for (int i = 0; i < d; i++) vol += v3_det(c, s->xyz + 3 * fv[i], s->xyz + 3 * fv[(i + 1) % d]);
+    }
+    /* the caps, per neighbour zone: a rigid zone's from its group's centre (it moves with
+     * the group, so the rigid zone closed by it keeps its volume), a joint zone's from the
+     * mean of both ends of the shared edges (the same point seen from either side) */
+    for (int k0 = 0; k0 < R->nzb;) {
+        int z = R->zb[3 * k0 + 2], k1 = k0;
+        double c[3] = {0, 0, 0};
+        while (k1 < R->nzb && R->zb[3 * k1 + 2] == z) k1++;
+        if (z < 0) v3_copy(c, R->gc + 3 * (-2 - z + 1));
+        else {
+            for (int k = k0; k < k1; k++) {
+                v3_add(c, c, s->xyz + 3 * R->zb[3 * k]);
+                v3_add(c, c, s->xyz + 3 * R->zb[3 * k + 1]);
+            }
+            v3_scale(c, c, 0.5 / (k1 - k0));
+        }
+        for (int k = k0; k < k1; k++) vol += v3_det(c, s->xyz + 3 * R->zb[3 * k + 1], s->xyz + 3 * R->zb[3 * k]);
+        k0 = k1;
+    }
+    return vol / 6;
+}
+
+/* The cap centre of every rigid group (index group + 1, group -1 the trunk): the mean of
+ * the rest positions of its parts' vertices, carried by the group's motion when F is given
+ * (NULL: at rest). 3 * (njoints + 1) doubles, malloc'd. */
+static double *group_centres(const Model *m, const Frames *F)
+{
+    int ng = m->njoints + 1;
+    double *c = calloc(3 * (size_t)ng, sizeof(double));
+    int *n = calloc((size_t)ng, sizeof(int));
+    if (!c || !n) { free(c); free(n); return NULL; }
+    for (int v = 0; v < m->mesh.nv; v++) {
+        int q = m->mesh.vpart ? m->mesh.vpart[v] : 0;
+        if (q < 0) continue;
+        int g = (m->nparts ? m->parts[q].joint : -1) + 1;
+        v3_add(c + 3 * g, c + 3 * g, m->rest + 3 * v);
+        n[g]++;
+    }
+    for (int g = 0; g < ng; g++) {
+        if (n[g]) v3_scale(c + 3 * g, c + 3 * g, 1.0 / n[g]);
+        if (F && g > 0) xform_point(&F->child[g - 1], c + 3 * g, c + 3 * g);
+    }
+    free(n);
+    return c;
+}
+
+static int zb_cmp(const void *x, const void *y)
+{
+    const int *a = x, *b = y;
+    if (a[2] != b[2]) return a[2] < b[2] ? -1 : 1;
+    if (a[0] != b[0]) return a[0] < b[0] ? -1 : 1;
+    return (a[1] > b[1]) - (a[1] < b[1]);
+}
+
+/* The capped region of faces `inreg` as R->mesh (labels in vpart) and R->vmap. Returns 1 if
+ * a boundary touches itself (the caller grows the region), 0 done, < 0 out of memory. */
+static int region_from_faces(const Model *m, const Dedge *e, const char *inreg, const int *label, Region *R)
+{
+    const Mesh *me = &m->mesh;
+    int nv = me->nv, ne = me->fstart[me->nf];
+    int *next = malloc(sizeof(int) * ((size_t)nv + 1)), *newv = malloc(sizeof(int) * ((size_t)nv + 1));
+    char *seen = calloc((size_t)nv + 1, 1);
+    int rc = -1;
+    if (!next || !newv || !seen) goto done;
+    for (int v = 0; v < nv; v++) next[v] = -1, newv[v] = -1;
+    int nf = 0, ncorner = 0, nb = 0;
+    for (int f = 0; f < me->nf; f++) {
+        if (!inreg[f]) continue;
+        const int *v = MESH_FACE(me, f);
+        int d = MESH_DEGREE(me, f);
+        nf++, ncorner += d;
+        for (int i = 0; i < d; i++) {
+            int a = v[i], b = v[(i + 1) % d], g = dedge_face(e, ne, b, a);
+            newv[a] = 0;
+            if (g >= 0 && inreg[g]) continue;
+            if (next[a] >= 0) { rc = 1; goto done; }     /* two boundary edges leave a */
+            next[a] = b, nb++;
+        }
+    }
+    int nloops = 0;
+    for (int v = 0; v < nv; v++) {
+        if (next[v] < 0 || seen[v]) continue;
+        int len = 0;
+        for (int w = v; !seen[w]; w = next[w]) {
+            seen[w] = 1, len++;
+            if (next[w] < 0) { rc = 1; goto done; }
+        }
+        if (len < 3) { rc = 1; goto done; }
+        nloops++;
+    }
+    ncorner += nb;
+    nf += nloops;
+    int nverts = 0;
+    for (int v = 0; v < nv; v++)
+        if (newv[v] == 0) newv[v] = nverts++;
+    Mesh *r = &R->mesh;
+    r->xyz = malloc(sizeof(double) * 3 * ((size_t)nverts + 1));
+    r->vpart = malloc(sizeof(int) * ((size_t)nverts + 1));
+    r->fstart = malloc(sizeof(int) * ((size_t)nf + 1));
+    r->fv = malloc(sizeof(int) * ((size_t)ncorner + 1));
+    R->vmap = malloc(sizeof(int) * ((size_t)nverts + 1));
+    if (!r->xyz || !r->vpart || !r->fstart || !r->fv || !R->vmap) goto done;
+    r->nv = nverts, r->nf = nf;
+    for (int v = 0; v < nv; v++)
+        if (newv[v] >= 0) {
+            int k = newv[v];
+            R->vmap[k] = v;
+            r->vpart[k] = label[v];
+            v3_copy(r->xyz + 3 * k, me->xyz + 3 * v);
+        }
+    int at = 0, f2 = 0;
+    for (int f = 0; f < me->nf; f++) {
+        if (!inreg[f]) continue;
+        r->fstart[f2++] = at;
+        for (int i = 0; i < MESH_DEGREE(me, f); i++) r->fv[at++] = newv[MESH_FACE(me, f)[i]];
+    }
+    /* each loop's cap runs against the boundary: a -> next[a] becomes next[a] -> a */
+    memset(seen, 0, (size_t)nv + 1);
+    for (int v = 0; v < nv; v++) {
+        if (next[v] < 0 || seen[v]) continue;
+        int len = 0;
+        for (int w = v; !seen[w]; w = next[w]) seen[w] = 1, len++;
+        r->fstart[f2++] = at;
+        /* the loop v, next v, ... reversed */
+        int *loop = r->fv + at, k = 0;
+        for (int w = v; k < len; w = next[w]) loop[len - 1 - k++] = newv[w];
+        at += len;
+    }
+    r->fstart[f2] = at;
+    rc = 0;
+done:
+    free(next); free(newv); free(seen);
+    return rc;
+}
+
+static int zone_build(const Model *m, const Layout *L, int j, const double *gc_rest, Region *R)
+{
+    static const char *fn = "zone";
+    const Mesh *me = &m->mesh;
+    int *label = NULL, rc = GEOM_OK;
+    Dedge *e = NULL, *se = NULL;
+    char *inreg = NULL, *near = NULL;
+    Mesh s = {0};
+    if (zone_labels(m, L, &label)) goto nomem;
+    e = dedges_build(me);
+    inreg = calloc((size_t)me->nf + 1, 1);
+    near = calloc((size_t)me->nv + 1, 1);
+    if (!e || !inreg || !near) goto nomem;
+    for (int v = 0; v < me->nv; v++) near[v] = label[v] == j;
+    /* grow: the faces touching marked vertices, then their vertices marked; at least twice
+     * (the zone's faces, then the faces around them) */
+    for (int round = 0;; round++) {
+        int all = 1;
+        for (int f = 0; f < me->nf; f++) {
+            const int *v = MESH_FACE(me, f);
+            int d = MESH_DEGREE(me, f);
+            for (int i = 0; i < d && !inreg[f]; i++) inreg[f] = near[v[i]];
+            all &= inreg[f];
+        }
+        for (int f = 0; f < me->nf; f++)
+            if (inreg[f])
+                for (int i = 0; i < MESH_DEGREE(me, f); i++) near[MESH_FACE(me, f)[i]] = 1;
+        if (round == 0) continue;
+        if (all) {   /* the whole solid: no caps */
+            mesh_free(&R->mesh);
+            free(R->vmap);
+            R->vmap = NULL;
+            if (mesh_copy(me, &R->mesh)) goto nomem;
+            if (!(R->vmap = malloc(sizeof(int) * ((size_t)me->nv + 1)))) goto nomem;
+            for (int v = 0; v < me->nv; v++) R->vmap[v] = v, R->mesh.vpart[v] = label[v];
+            break;
+        }
+        int got = region_from_faces(m, e, inreg, label, R);
+        if (got < 0) goto nomem;
+        if (got == 0) {
+            /* a cap that Doo-Sabin cannot refine (a boundary through a vertex twice) grows too */
+            MeshCheck chk;
+            if (mesh_check(&R->mesh, &chk) == GEOM_OK && mesh_check_ok(&chk)) break;
+        }
+        mesh_free(&R->mesh);
+        free(R->vmap);
+        R->vmap = NULL;
+    }
+    /* the zone's faces and boundary in the level-K surface, from the labels */
+    for (int k = 0; k < R->mesh.nv; k++) v3_copy(R->mesh.xyz + 3 * k, m->rest + 3 * R->vmap[k]);
+    if ((rc = mesh_subdivide(&R->mesh, R->level, SUBDIV_DOO_SABIN, POSE_MAX_FACES, &s))) goto done;
+    int nc = s.fstart[s.nf];
+    se = dedges_build(&s);
+    R->zf = malloc(sizeof(int) * ((size_t)s.nf + 1));
+    R->zb = malloc(sizeof(int) * 3 * ((size_t)nc + 1));
+    int *zone = malloc(sizeof(int) * ((size_t)s.nf + 1));
+    if (!se || !R->zf || !R->zb || !zone) { free(zone); goto nomem; }
+    for (int f = 0; f < s.nf; f++) zone[f] = face_zone(&s, f);
+    R->nzf = R->nzb = 0;
+    for (int f = 0; f < s.nf; f++) {
+        if (zone[f] != j) continue;
+        R->zf[R->nzf++] = f;
+        const int *v = MESH_FACE(&s, f);
+        int d = MESH_DEGREE(&s, f);
+        for (int i = 0; i < d; i++) {
+            int a = v[i], b = v[(i + 1) % d], g = dedge_face(se, nc, b, a);
+            if (g < 0) { free(zone); rc = geom_fail(GEOM_EINVAL, "%s: the region's surface is open", fn); goto done; }
+            if (zone[g] == j) continue;
+            int *z = R->zb + 3 * R->nzb++;
+            z[0] = a, z[1] = b, z[2] = zone[g];
+        }
+    }
+    free(zone);
+    qsort(R->zb, (size_t)R->nzb, 3 * sizeof(int), zb_cmp);
+    R->zoned = 1;
+    R->gc = gc_rest;
+    R->rest_volume = region_measure(R, &s);
+    goto done;
+nomem:
+    rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+done:
+    mesh_free(&s);
+    free(label); free(e); free(se); free(inreg); free(near);
+    return rc;
+}
+
 /* need_mesh 0 stops before cutting the region when no control plate serves the joint
  * (posing then has nothing to solve). */
 static int region_build(const char *fn, const Model *m, const Layout *L, int j, int level,
-                        int need_mesh, Region *R)
+                        int need_mesh, const double *gc_rest, Region *R)
 {
     memset(R, 0, sizeof *R);
     const Joint *J = &m->joints[j];
@@ -495,7 +876,7 @@ static int region_build(const char *fn, const Model *m, const Layout *L, int j, 
     side_end(m, L, j, J->child_ring, &R->ring_b, &R->cut_b, R->ctrl, &R->nctrl);
     if (level == 0) { R->cut_a = R->ring_a; R->cut_b = R->ring_b; }
     if (!need_mesh && R->nctrl == 0) return GEOM_OK;
-    int rc = region_cut(m, L, j, R);
+    int rc = level > 0 ? zone_build(m, L, j, gc_rest, R) : region_cut(m, L, j, R);
     if (rc) {
         char why[256];
         snprintf(why, sizeof why, "%s", geom_error_message());
@@ -523,7 +904,7 @@ static int region_volume(Region *R, const double *xyz, double *vol)
     Mesh out = {0};
     int rc = region_surface(R, xyz, &out);
     if (rc) return rc;
-    *vol = mesh_volume(&out);
+    *vol = region_measure(R, &out);
     mesh_free(&out);
     return GEOM_OK;
 }
@@ -559,7 +940,7 @@ static void set_controls(ScaleProblem *P, double s)
 static double scale_residual(ScaleProblem *P, double s)
 {
     for (int i = 0; i < 3 * P->surf.nv; i++) P->surf.xyz[i] = P->s1[i] + (s - 1) * P->ds[i];
-    return mesh_volume(&P->surf) - P->target;
+    return region_measure(P->R, &P->surf) - P->target;
 }
 
 /* Brent's method on a bracket [a, b] with f(a), f(b) of opposite signs. */
@@ -681,8 +1062,9 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     double *local = malloc(3 * ((size_t)nv + 1) * sizeof(double));
     Region *regions = calloc((size_t)m->njoints + 1, sizeof(Region));
     double *target = calloc((size_t)m->njoints + 1, sizeof(double));
+    double *gc_rest = group_centres(m, NULL), *gc_pose = group_centres(m, &F);
     int *owner = NULL;
-    if (!local || !regions || !target) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (!local || !regions || !target || !gc_rest || !gc_pose) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
     memcpy(local, m->rest, 3 * (size_t)nv * sizeof(double));
     if ((rc = apply_muscles(fn, m, &L, effects, local))) goto done;
     for (int v = 0; v < nv; v++) xform_point(vertex_xform(m, &F, v), local + 3 * v, out + 3 * v);
@@ -700,9 +1082,11 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     for (int k = 0; k < m->njoints; k++) {
         int j = F.order[k];
         int level = m->joints[j].volume_level;
-        if ((rc = region_build(fn, m, &L, j, level, 0, &regions[j]))) goto done;
+        if ((rc = region_build(fn, m, &L, j, level, 0, gc_rest, &regions[j]))) goto done;
+        regions[j].gc = gc_pose;
         if (regions[j].nctrl == 0) continue;
-        if ((rc = region_volume(&regions[j], m->rest, &target[j]))) goto done;
+        if (regions[j].zoned) target[j] = regions[j].rest_volume;
+        else if ((rc = region_volume(&regions[j], m->rest, &target[j]))) goto done;
         for (int i = 0; i < regions[j].mesh.nv; i++) {
             int o = owner[regions[j].vmap[i]];
             if (o >= 0 && o != j) coupled = 1;
@@ -727,7 +1111,7 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     if ((rc = check_finite(fn, out, nv))) goto done;
 done:
     for (int j = 0; regions && j < m->njoints; j++) region_free(&regions[j]);
-    free(regions); free(target); free(owner); free(local);
+    free(regions); free(target); free(owner); free(local); free(gc_rest); free(gc_pose);
     frames_free(&F);
     layout_free(&L);
     return rc;
@@ -834,10 +1218,18 @@ int joint_region_volume(const Model *m, int joint, int level, const double *xyz,
     Layout L;
     Region R;
     if ((rc = layout_build(fn, m, &L))) return rc;
-    if (!(rc = region_build(fn, m, &L, joint, level, 1, &R))) {
+    Frames F;
+    int at_rest = xyz == m->rest;
+    if ((rc = frames_compute(fn, m, &F))) { layout_free(&L); return rc; }
+    double *gc_rest = group_centres(m, NULL), *gc = group_centres(m, at_rest ? NULL : &F);
+    if (!gc_rest || !gc) rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    else if (!(rc = region_build(fn, m, &L, joint, level, 1, gc_rest, &R))) {
+        R.gc = gc;
         rc = region_volume(&R, xyz ? xyz : m->mesh.xyz, volume);
         region_free(&R);
     }
+    free(gc_rest); free(gc);
+    frames_free(&F);
     layout_free(&L);
     return rc;
 }
@@ -852,7 +1244,7 @@ int joint_region_rings(const Model *m, int joint, int *ring_a, int *ring_b, int 
     Layout L;
     Region R;
     if ((rc = layout_build(fn, m, &L))) return rc;
-    if (!(rc = region_build(fn, m, &L, joint, 0, 0, &R))) {
+    if (!(rc = region_build(fn, m, &L, joint, 0, 0, NULL, &R))) {
         if (ring_a) *ring_a = R.ring_a;
         if (ring_b) *ring_b = R.ring_b;
         if (ncontrol) *ncontrol = R.nctrl;

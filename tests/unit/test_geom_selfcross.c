@@ -151,6 +151,7 @@ static void test_meshes(void)
     CHECK_INT("torus level 2: runs", GEOM_OK, mesh_self_crossings(&fine, &n, NULL, 0, NULL));
     CHECK_INT("a torus subdivided twice does not cross itself", 0, n);
     mesh_free(&fine);
+    mesh_free(&torus);
 
     /* A bar 1.8 long, of square section 0.4 x 0.4, pushed through the face x = 2 of the cube [0,2]^3,
      * inside the face's lowest fan triangle (z < y, z < 2 - y). Each of the bar's four long
