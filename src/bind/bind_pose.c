@@ -242,10 +242,12 @@ DEFUN("RESET-POSE", reset_pose, 1, 1, "(solid)",
 }
 
 DEFUN("JOINT-REGION-VOLUME", joint_region_volume_, 2, -1, "(solid joint &key level rest)",
-      "Return the volume of JOINT's region: the closed polyhedron of the rings from just\n"
-      "beyond the parent part's control plate to just beyond the child part's, capped flat,\n"
-      "as posed now (REST true: at rest), after LEVEL subdivision steps (default the joint's\n"
-      "volume level).")
+      "Return the volume posing holds for JOINT, as posed now (REST true: at rest), at\n"
+      "subdivision level LEVEL (default the joint's volume level). At level 0, that of its\n"
+      "region: the closed polyhedron of the rings from just beyond the parent part's control\n"
+      "plate to just beyond the child part's, capped flat. At level K > 0, that of its zone of\n"
+      "the level-K surface, closed by caps that cancel between neighbouring zones, so that the\n"
+      "zones' volumes sum to the whole level-K surface's.")
 {
     static const char *const keys[] = { "LEVEL", "REST", NULL };
     V kv[2];

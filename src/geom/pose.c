@@ -547,6 +547,10 @@ static int dedge_face(const Dedge *e, int n, int a, int b)
     return lo < n && e[lo].a == a && e[lo].b == b ? e[lo].f : -1;
 }
 
+/* What every zone of one pose shares: the labels, the control mesh's directed edges, the
+ * rigid groups' cap centres at rest. */
+typedef struct ZoneShared { int *label; Dedge *e; double *gc_rest; } ZoneShared;
+
 /* Marks with j every unclaimed vertex of ring r (label >= 0 is a claim). */
 static void claim_ring(const Ring *g, int j, int *label)
 {
@@ -769,19 +773,36 @@ done:
     return rc;
 }
 
-static int zone_build(const Model *m, const Layout *L, int j, const double *gc_rest, Region *R)
+static void zone_shared_free(ZoneShared *Z)
+{
+    free(Z->label); free(Z->e); free(Z->gc_rest);
+    memset(Z, 0, sizeof *Z);
+}
+
+static int zone_shared_build(const Model *m, const Layout *L, ZoneShared *Z)
+{
+    memset(Z, 0, sizeof *Z);
+    if (zone_labels(m, L, &Z->label) || !(Z->e = dedges_build(&m->mesh)) || !(Z->gc_rest = group_centres(m, NULL))) {
+        zone_shared_free(Z);
+        return geom_fail(GEOM_ENOMEM, "zone: out of memory");
+    }
+    return GEOM_OK;
+}
+
+static int zone_build(const Model *m, const Layout *L, int j, const ZoneShared *Z, Region *R)
 {
     static const char *fn = "zone";
     const Mesh *me = &m->mesh;
-    int *label = NULL, rc = GEOM_OK;
-    Dedge *e = NULL, *se = NULL;
+    const int *label = Z->label;
+    const Dedge *e = Z->e;
+    const double *gc_rest = Z->gc_rest;
+    int rc = GEOM_OK;
     char *inreg = NULL, *near = NULL;
     Mesh s = {0};
-    if (zone_labels(m, L, &label)) goto nomem;
-    e = dedges_build(me);
+    (void)L;
     inreg = calloc((size_t)me->nf + 1, 1);
     near = calloc((size_t)me->nv + 1, 1);
-    if (!e || !inreg || !near) goto nomem;
+    if (!inreg || !near) goto nomem;
     for (int v = 0; v < me->nv; v++) near[v] = label[v] == j;
     /* grow: the faces touching marked vertices, then their vertices marked; at least twice
      * (the zone's faces, then the faces around them) */
@@ -821,11 +842,16 @@ static int zone_build(const Model *m, const Layout *L, int j, const double *gc_r
     for (int k = 0; k < R->mesh.nv; k++) v3_copy(R->mesh.xyz + 3 * k, m->rest + 3 * R->vmap[k]);
     if ((rc = mesh_subdivide(&R->mesh, R->level, SUBDIV_DOO_SABIN, POSE_MAX_FACES, &s))) goto done;
     int nc = s.fstart[s.nf];
-    se = dedges_build(&s);
+    /* the faces at each vertex (CSR), to find the face across an edge b -> a among b's */
+    int *vfs = calloc((size_t)s.nv + 2, sizeof(int)), *vfl = malloc(sizeof(int) * ((size_t)nc + 1));
     R->zf = malloc(sizeof(int) * ((size_t)s.nf + 1));
     R->zb = malloc(sizeof(int) * 3 * ((size_t)nc + 1));
     int *zone = malloc(sizeof(int) * ((size_t)s.nf + 1));
-    if (!se || !R->zf || !R->zb || !zone) { free(zone); goto nomem; }
+    if (!vfs || !vfl || !R->zf || !R->zb || !zone) { free(zone); free(vfs); free(vfl); goto nomem; }
+    for (int c = 0; c < nc; c++) vfs[s.fv[c] + 2]++;
+    for (int v = 0; v < s.nv; v++) vfs[v + 2] += vfs[v + 1];
+    for (int f = 0; f < s.nf; f++)
+        for (int c = s.fstart[f]; c < s.fstart[f + 1]; c++) vfl[vfs[s.fv[c] + 1]++] = f;
     for (int f = 0; f < s.nf; f++) zone[f] = face_zone(&s, f);
     R->nzf = R->nzb = 0;
     for (int f = 0; f < s.nf; f++) {
@@ -834,14 +860,22 @@ static int zone_build(const Model *m, const Layout *L, int j, const double *gc_r
         const int *v = MESH_FACE(&s, f);
         int d = MESH_DEGREE(&s, f);
         for (int i = 0; i < d; i++) {
-            int a = v[i], b = v[(i + 1) % d], g = dedge_face(se, nc, b, a);
-            if (g < 0) { free(zone); rc = geom_fail(GEOM_EINVAL, "%s: the region's surface is open", fn); goto done; }
+            int a = v[i], b = v[(i + 1) % d], g = -1;
+            for (int q = vfs[b]; q < vfs[b + 1] && g < 0; q++) {
+                int h = vfl[q], hd = MESH_DEGREE(&s, h);
+                const int *hv = MESH_FACE(&s, h);
+                for (int t = 0; t < hd; t++)
+                    if (hv[t] == b && hv[(t + 1) % hd] == a) { g = h; break; }
+            }
+            if (g < 0) { free(zone); free(vfs); free(vfl); rc = geom_fail(GEOM_EINVAL, "%s: the region's surface is open", fn); goto done; }
             if (zone[g] == j) continue;
             int *z = R->zb + 3 * R->nzb++;
             z[0] = a, z[1] = b, z[2] = zone[g];
         }
     }
     free(zone);
+    free(vfs);
+    free(vfl);
     qsort(R->zb, (size_t)R->nzb, 3 * sizeof(int), zb_cmp);
     R->zoned = 1;
     R->gc = gc_rest;
@@ -851,14 +885,14 @@ nomem:
     rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
 done:
     mesh_free(&s);
-    free(label); free(e); free(se); free(inreg); free(near);
+    free(inreg); free(near);
     return rc;
 }
 
 /* need_mesh 0 stops before cutting the region when no control plate serves the joint
  * (posing then has nothing to solve). */
 static int region_build(const char *fn, const Model *m, const Layout *L, int j, int level,
-                        int need_mesh, const double *gc_rest, Region *R)
+                        int need_mesh, const ZoneShared *Z, Region *R)
 {
     memset(R, 0, sizeof *R);
     const Joint *J = &m->joints[j];
@@ -876,7 +910,7 @@ static int region_build(const char *fn, const Model *m, const Layout *L, int j, 
     side_end(m, L, j, J->child_ring, &R->ring_b, &R->cut_b, R->ctrl, &R->nctrl);
     if (level == 0) { R->cut_a = R->ring_a; R->cut_b = R->ring_b; }
     if (!need_mesh && R->nctrl == 0) return GEOM_OK;
-    int rc = level > 0 ? zone_build(m, L, j, gc_rest, R) : region_cut(m, L, j, R);
+    int rc = level > 0 ? zone_build(m, L, j, Z, R) : region_cut(m, L, j, R);
     if (rc) {
         char why[256];
         snprintf(why, sizeof why, "%s", geom_error_message());
@@ -1062,9 +1096,12 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     double *local = malloc(3 * ((size_t)nv + 1) * sizeof(double));
     Region *regions = calloc((size_t)m->njoints + 1, sizeof(Region));
     double *target = calloc((size_t)m->njoints + 1, sizeof(double));
-    double *gc_rest = group_centres(m, NULL), *gc_pose = group_centres(m, &F);
-    int *owner = NULL;
-    if (!local || !regions || !target || !gc_rest || !gc_pose) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    double *gc_pose = group_centres(m, &F);
+    int *owner = NULL, zoned = 0;
+    ZoneShared Z = {0};
+    if (!local || !regions || !target || !gc_pose) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    for (int j = 0; j < m->njoints; j++) zoned |= m->joints[j].volume_level > 0;
+    if (zoned && (rc = zone_shared_build(m, &L, &Z))) goto done;
     memcpy(local, m->rest, 3 * (size_t)nv * sizeof(double));
     if ((rc = apply_muscles(fn, m, &L, effects, local))) goto done;
     for (int v = 0; v < nv; v++) xform_point(vertex_xform(m, &F, v), local + 3 * v, out + 3 * v);
@@ -1082,7 +1119,7 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     for (int k = 0; k < m->njoints; k++) {
         int j = F.order[k];
         int level = m->joints[j].volume_level;
-        if ((rc = region_build(fn, m, &L, j, level, 0, gc_rest, &regions[j]))) goto done;
+        if ((rc = region_build(fn, m, &L, j, level, 0, &Z, &regions[j]))) goto done;
         regions[j].gc = gc_pose;
         if (regions[j].nctrl == 0) continue;
         if (regions[j].zoned) target[j] = regions[j].rest_volume;
@@ -1111,7 +1148,8 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     if ((rc = check_finite(fn, out, nv))) goto done;
 done:
     for (int j = 0; regions && j < m->njoints; j++) region_free(&regions[j]);
-    free(regions); free(target); free(owner); free(local); free(gc_rest); free(gc_pose);
+    free(regions); free(target); free(owner); free(local); free(gc_pose);
+    zone_shared_free(&Z);
     frames_free(&F);
     layout_free(&L);
     return rc;
@@ -1221,14 +1259,17 @@ int joint_region_volume(const Model *m, int joint, int level, const double *xyz,
     Frames F;
     int at_rest = xyz == m->rest;
     if ((rc = frames_compute(fn, m, &F))) { layout_free(&L); return rc; }
-    double *gc_rest = group_centres(m, NULL), *gc = group_centres(m, at_rest ? NULL : &F);
-    if (!gc_rest || !gc) rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
-    else if (!(rc = region_build(fn, m, &L, joint, level, 1, gc_rest, &R))) {
+    double *gc = group_centres(m, at_rest ? NULL : &F);
+    ZoneShared Z = {0};
+    if (!gc) rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    else if (level > 0 && (rc = zone_shared_build(m, &L, &Z))) {}
+    else if (!(rc = region_build(fn, m, &L, joint, level, 1, &Z, &R))) {
         R.gc = gc;
         rc = region_volume(&R, xyz ? xyz : m->mesh.xyz, volume);
         region_free(&R);
     }
-    free(gc_rest); free(gc);
+    zone_shared_free(&Z);
+    free(gc);
     frames_free(&F);
     layout_free(&L);
     return rc;

@@ -22,10 +22,12 @@
  *     shoulder) moves along the line from its centroid to the centroid of J's ring instead;
  *  4. volume: see joint_region_volume. The control plates serving J are scaled about their
  *     centroids by one common factor in [POSE_SCALE_MIN, POSE_SCALE_MAX] chosen so that J's
- *     region keeps its rest volume (relative error below 1e-9; the solve aims at 1e-13).
- *     A joint with no control plate on either side keeps no volume.
- * Everything outside the regions moves rigidly, so while regions do not overlap the whole
- * solid's volume does not change with the pose. (A side connection ring is its region's end:
+ *     region (volume level 0) or zone (level K > 0) keeps its rest volume (relative error
+ *     below 1e-9; the solve aims at 1e-13). A joint with no control plate on either side keeps
+ *     no volume.
+ * Everything outside the regions moves rigidly, so at level 0, while regions do not overlap,
+ * the whole solid's volume does not change with the pose; at level K > 0 the whole level-K
+ * surface's volume does not, overlapping or not. (A side connection ring is its region's end:
  * a parent shift or scale there deforms the part outside the region, whose volume is then
  * not kept; the region's is.) A joint glued on one side only (parent or child part -1) turns
  * its ring and anything below it, has no muscle effect on the missing side and no region. */
@@ -87,14 +89,28 @@ int pose_joint_frame(const Model *m, int joint, double r[9], double pivot[3]);
  * connection ring itself and no control plate of A serves J.
  *
  * The region of J is the closed polyhedron of the mesh faces between the rings R_A .. A's
- * connection ring, J's ring, B's connection ring .. R_B, capped flat at its two end rings.
- * At level K > 0 the region reaches one ring further on each side (when the part has one) and
- * is subdivided K times by Doo-Sabin: Doo-Sabin's surface near a ring depends on the faces on
- * both sides of it, and with one band of rigid faces inside the region the change of the
- * region's level-K volume is exactly the change of the whole solid's level-K surface.
+ * connection ring, J's ring, B's connection ring .. R_B, capped flat at its two end rings:
+ * what volume level 0 (the paper's rule) holds.
  *
- * The region's volume for the positions xyz (NULL: the posed m->mesh.xyz; m->rest gives the
- * rest volume) at subdivision level `level` (< 0: the joint's own volume_level). */
+ * At level K > 0 the held quantity is J's zone of the whole level-K surface instead. Every
+ * control vertex is labelled: J's zone takes J's ring, on each side the rings from the
+ * connection ring to R_A / R_B (a side connection ring alone), and every vertex sharing a face
+ * with J's ring, its connection rings or its control plates (joints claim in index order, the
+ * first claim stays); every other vertex is in the rigid zone of its part's joint. A level-K
+ * face belongs to the lowest joint zone among its vertices' ancestors (each new vertex takes
+ * its corner's label), else to the rigid zone of its vertices. A zone's volume is that of its
+ * faces closed by caps fanned, per neighbouring zone, from one point: for a rigid neighbour the
+ * mean of its group's rest vertices carried by the group's motion, for a joint neighbour the
+ * mean of the ends of the shared edges. The caps cancel between neighbours, so the zones'
+ * volumes sum to the whole level-K surface's in any pose; a rigid zone (its faces depend only
+ * on vertices that move with its part) keeps its volume. So holding every joint zone's volume
+ * holds the whole level-K surface's, whether or not the regions share faces, for every joint
+ * with a control plate (a joint without keeps none). The zone is measured on the faces with a
+ * vertex in it and the faces around those, capped where they end, refined K times.
+ *
+ * The held volume for the positions xyz (NULL: the posed m->mesh.xyz; m->rest gives the rest
+ * volume) at subdivision level `level` (< 0: the joint's own volume_level): the region's at
+ * level 0, the zone's at level > 0. */
 int joint_region_volume(const Model *m, int joint, int level, const double *xyz, double *volume);
 
 /* The region's end rings R_A and R_B (ring indices) and the number of control plates serving

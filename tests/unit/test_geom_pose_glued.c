@@ -369,6 +369,30 @@ static void test_two_arms(void)
     double x2[3] = {sp[0] + cz * x1[0] - sz * x1[1], sp[1] + sz * x1[0] + cz * x1[1], sp[2] + x1[2]};
     CHECK("left elbow pivot follows the left shoulder only",
           fabs(pl[0] - x2[0]) < 1e-12 && fabs(pl[1] - x2[1]) < 1e-12 && fabs(pl[2] - x2[2]) < 1e-12);
+    /* At volume level K the whole level-K surface keeps its volume, though the shoulder's and
+     * the elbow's zones meet in the upper arm and the shoulders sit on side faces of the
+     * chest; even with a muscle that scales the chest's side face (which level 0 cannot
+     * hold: it deforms the chest outside the region). */
+    e[ls].parent_scale = 1.05;
+    e[rs].parent_shift = 0.2;
+    Mesh rest = body.mesh;
+    rest.xyz = body.rest;
+    for (int K = 1; K <= 3; K++) {
+        for (int j = 0; j < 4; j++) body.joints[j].volume_level = K;
+        double s0 = level_volume(&rest, K);
+        snprintf(name, sizeof name, "two arms at volume level %d: posed", K);
+        CHECK_INT(name, GEOM_OK, pose_apply(&body, e));
+        double s = level_volume(&body.mesh, K);
+        snprintf(name, sizeof name, "two arms, whole level-%d surface: rest %.12g posed %.12g", K, s0, s);
+        CHECK(name, reld(s, s0) < 1e-9);
+        for (int j = 0; j < 4; j++) {
+            double z0, z;
+            joint_region_volume(&body, j, K, body.rest, &z0);
+            joint_region_volume(&body, j, K, NULL, &z);
+            snprintf(name, sizeof name, "two arms, level %d: the %s zone keeps %.12g", K, body.joints[j].name, z0);
+            CHECK(name, reld(z, z0) < 1e-9);
+        }
+    }
     model_free(&chest); model_free(&c1); model_free(&c2); model_free(&b1); model_free(&body);
 }
 
