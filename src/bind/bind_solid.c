@@ -512,6 +512,55 @@ DEFUN("SELF-CROSSINGS", self_crossings, 1, -1, "(solid &key (level 0) list)",
     return r;
 }
 
+typedef struct PartPairCount { int a, b; long long n; } PartPairCount;
+
+static int part_pair_cmp(const void *x, const void *y)
+{
+    const PartPairCount *p = x, *q = y;
+    if (p->n != q->n) return p->n > q->n ? -1 : 1;
+    if (p->a != q->a) return p->a < q->a ? -1 : 1;
+    return (p->b > q->b) - (p->b < q->b);
+}
+
+DEFUN("CROSSING-PARTS", crossing_parts, 1, -1, "(solid &key (level 0))",
+      "Return where SOLID's level-LEVEL surface crosses itself, by parts: a list of\n"
+      "(part-a part-b count), COUNT the crossing triangle pairs (as SELF-CROSSINGS counts them)\n"
+      "between a face of PART-A and a face of PART-B (PART-A first in SOLID-PARTS order; the\n"
+      "same part twice for a part crossing itself), most crossings first. A face's part is the\n"
+      "part of most of its vertices. NIL when the surface does not cross itself.")
+{
+    static const char *const keys[] = { "LEVEL", NULL };
+    V kv[1];
+    lisp_parse_keys("CROSSING-PARTS", argc, argv, 1, keys, kv);
+    const SolidObj *s = bind_solid_arg("CROSSING-PARTS", "SOLID", argv[0]);
+    int np = s->m.nparts > 0 ? s->m.nparts : 1;
+    V box = NIL, counts_box = NIL, list = NIL, item = NIL, name_a = NIL, name_b = NIL;
+    GC_PROTECT4(box, counts_box, list, item);
+    GC_PROTECT2(name_a, name_b);
+    counts_box = bind_scratch(sizeof(long long) * (size_t)np * (size_t)np
+                              + sizeof(PartPairCount) * (size_t)np * (size_t)np, "CROSSING-PARTS");
+    long long *counts = bind_scratch_ptr(counts_box);
+    PartPairCount *rows = (PartPairCount *)(counts + (size_t)np * (size_t)np);
+    const Mesh *mesh;
+    box = surface_arg("CROSSING-PARTS", s, kv[0], 0, &mesh);
+    long long total;
+    BIND_CHECK("CROSSING-PARTS", mesh_self_crossing_parts(mesh, np, counts, &total));
+    int nrows = 0;
+    for (int a = 0; a < np; a++)
+        for (int b = a; b < np; b++)
+            if (counts[(size_t)a * np + b]) rows[nrows++] = (PartPairCount){a, b, counts[(size_t)a * np + b]};
+    qsort(rows, (size_t)nrows, sizeof *rows, part_pair_cmp);
+    for (int i = nrows - 1; i >= 0; i--) {
+        name_a = lisp_make_cstring(s->m.nparts ? s->m.parts[rows[i].a].name : s->name);
+        name_b = lisp_make_cstring(s->m.nparts ? s->m.parts[rows[i].b].name : s->name);
+        item = lisp_make_integer((intptr_t)rows[i].n);
+        item = lisp_list(3, name_a, name_b, item);
+        list = lisp_cons(item, list);
+    }
+    GC_UNPROTECT(6);
+    return list;
+}
+
 /* The PART argument of the section functions: NIL (every part), a name or a list of names,
  * as a per-part mask in a scratch object (root it); *mask NULL for every part. */
 static V part_mask_arg(const char *fn, const SolidObj *s, V v, const unsigned char **mask)
@@ -612,6 +661,7 @@ void init_bind_solid(void)
     REGISTER(faces_near);
     REGISTER(nearest_vertex);
     REGISTER(self_crossings);
+    REGISTER(crossing_parts);
     REGISTER(section_girth);
     REGISTER(section_extent);
 }

@@ -229,7 +229,22 @@ static int cell_of(double x, double lo, double h, int n)
     return c;
 }
 
-int mesh_self_crossings(const Mesh *m, long long *count, int *pairs, int max_pairs, int *npairs)
+/* The part of face f: the part most of its vertices belong to (ties: the lower id). */
+static int face_part(const Mesh *m, int f, int nparts)
+{
+    const int *fv = MESH_FACE(m, f);
+    int d = MESH_DEGREE(m, f), best = 0, bestn = 0;
+    for (int i = 0; i < d; i++) {
+        int p = m->vpart[fv[i]], n = 0;
+        if (p < 0 || p >= nparts) continue;
+        for (int k = 0; k < d; k++) n += m->vpart[fv[k]] == p;
+        if (n > bestn || (n == bestn && p < best)) best = p, bestn = n;
+    }
+    return best;
+}
+
+static int crossings(const Mesh *m, long long *count, int *pairs, int max_pairs, int *npairs,
+                     long long *part_counts, int nparts)
 {
     static const char *fn = "self-crossings";
     *count = 0;
@@ -244,7 +259,13 @@ int mesh_self_crossings(const Mesh *m, long long *count, int *pairs, int max_pai
     long long *cellstart = NULL;
     int *cellitem = NULL, *buf = NULL;
     int rc = GEOM_OK, nbuf = 0, kept = 0, bufcap = max_pairs > 1024 ? 4 * max_pairs : 4096;
+    int *fpart = NULL;
     if (!cen || !tri) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (part_counts) {
+        memset(part_counts, 0, sizeof(long long) * (size_t)nparts * (size_t)nparts);
+        if (!(fpart = malloc(sizeof(int) * ((size_t)m->nf + 1)))) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+        for (int f = 0; f < m->nf; f++) fpart[f] = m->vpart ? face_part(m, f, nparts) : 0;
+    }
     if (pairs && max_pairs > 0 && !(buf = malloc(sizeof(int) * 2 * (size_t)bufcap))) {
         rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
         goto done;
@@ -347,6 +368,10 @@ int mesh_self_crossings(const Mesh *m, long long *count, int *pairs, int max_pai
                         }
                         if (!triangles_cross(ps[0], ps[1], ps[2], pt[0], pt[1], pt[2])) continue;
                         found++;
+                        if (fpart) {
+                            int pa = fpart[s->face], pb = fpart[t->face];
+                            part_counts[(size_t)(pa < pb ? pa : pb) * nparts + (pa < pb ? pb : pa)]++;
+                        }
                         if (!buf) continue;
                         if (nbuf == bufcap) nbuf = kept = compact_pairs(buf, nbuf, max_pairs);
                         int fa = s->face < t->face ? s->face : t->face, fb = s->face ^ t->face ^ fa;
@@ -367,5 +392,17 @@ done:
     free(cellstart);
     free(cellitem);
     free(buf);
+    free(fpart);
     return rc;
+}
+
+int mesh_self_crossings(const Mesh *m, long long *count, int *pairs, int max_pairs, int *npairs)
+{
+    return crossings(m, count, pairs, max_pairs, npairs, NULL, 0);
+}
+
+int mesh_self_crossing_parts(const Mesh *m, int nparts, long long *counts, long long *count)
+{
+    if (nparts < 1) return geom_fail(GEOM_EINVAL, "self-crossings: no parts");
+    return crossings(m, count, NULL, 0, NULL, counts, nparts);
 }

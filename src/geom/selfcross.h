@@ -40,4 +40,10 @@ int triangles_cross(const double *p0, const double *p1, const double *p2,
  * them (the first ones in that order), as 2 * *npairs ints; *npairs their number. */
 int mesh_self_crossings(const Mesh *m, long long *count, int *pairs, int max_pairs, int *npairs);
 
+/* The same crossings counted by the parts of their two faces: counts[a * nparts + b]
+ * (a <= b; the others 0) for nparts * nparts entries. A face's part is the part of most of
+ * its vertices (ties: the lower id; vertex parts outside 0 .. nparts-1 are not counted, a
+ * mesh without parts is all part 0). *count receives the total. */
+int mesh_self_crossing_parts(const Mesh *m, int nparts, long long *counts, long long *count);
+
 #endif

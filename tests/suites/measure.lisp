@@ -47,8 +47,19 @@
                 while b
                 always (or (< (first a) (first b))
                            (and (= (first a) (first b)) (< (second a) (second b)))))))
+    ;; by parts: the forearm through the upper arm (and the bands at the elbow)
+    (let ((parts (crossing-parts arm :level 1)))
+      (is (consp parts))
+      (is-equal (self-crossings arm :level 1) (reduce #'+ (mapcar #'third parts)))
+      (is (every (lambda (r) (and (member (first r) '("upper" "fore") :test #'string=)
+                                  (member (second r) '("upper" "fore") :test #'string=)))
+                 parts))
+      (is (assoc "upper" parts :test #'string=))
+      ;; most crossings first
+      (is (apply #'>= (mapcar #'third parts))))
     (reset-pose arm)
-    (is-equal 0 (self-crossings arm :level 1))))
+    (is-equal 0 (self-crossings arm :level 1))
+    (is-equal nil (crossing-parts arm :level 1))))
 
 (deftest a-tube-turning-back-through-itself ()
   ;; up from z 0 to 10, then back down wider to z 5: the end face cuts the narrow tube
@@ -131,6 +142,8 @@
     (signals type-error (self-crossings bar :level -1))
     (signals type-error (self-crossings bar :level 'two))
     (signals program-error (self-crossings bar :depth 2))
+    (signals type-error (crossing-parts "bar"))
+    (signals type-error (crossing-parts bar :level -2))
     (signals type-error (section-girth bar "z"))
     (signals type-error (section-girth bar 1 :axis :w))
     (signals geometry-error (section-girth arm 1 :part "hand"))

@@ -174,6 +174,19 @@ static void test_meshes(void)
     CHECK_INT("the list stops at max_pairs", GEOM_OK, mesh_self_crossings(&bar, &n, pairs, 2, &np));
     CHECK("keeping the first two", np == 2 && n == 12 && pairs[1] == 8 && pairs[3] == 9);
     CHECK_INT("brute force agrees on the bar", 12, brute_crossings(&bar));
+    bar.vpart = malloc(sizeof(int) * 16);
+    for (int v = 0; v < 16; v++) bar.vpart[v] = v < 8 ? 0 : 1;
+    long long byparts[4] = {-1, -1, -1, -1};
+    CHECK_INT("by parts: runs", GEOM_OK, mesh_self_crossing_parts(&bar, 2, byparts, &n));
+    CHECK("by parts: all 12 between the cube (part 0) and the bar (part 1)",
+          n == 12 && byparts[1] == 12 && byparts[0] == 0 && byparts[3] == 0 && byparts[2] == 0);
+    bar.vpart[1] = 1, bar.vpart[3] = 1, bar.vpart[5] = 1;   /* 3 of the face x = 2 (1, 3, 7, 5) */
+    mesh_self_crossing_parts(&bar, 2, byparts, &n);
+    CHECK("a face takes the part of most of its vertices: the cube's x = 2 face is now part 1",
+          byparts[3] == 12 && byparts[1] == 0);
+    CHECK_INT("no parts is refused", GEOM_EINVAL, mesh_self_crossing_parts(&bar, 0, byparts, &n));
+    free(bar.vpart);
+    bar.vpart = NULL;
     /* pulled back inside the cube: no crossing */
     for (int v = 8; v < 16; v++) bar.xyz[3 * v] -= 1.3;
     CHECK_INT("bar inside: runs", GEOM_OK, mesh_self_crossings(&bar, &n, NULL, 0, NULL));
