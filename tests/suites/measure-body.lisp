@@ -1,7 +1,9 @@
 ;;; measure-body.lisp -- the body's proportions measured on its subdivided surface, as a
 ;;; tape measures them, against the reference measures of an average man (US Army survey
-;;; means, and joint-centre lengths scaled to his stature). A function file: load it and call
-;;; (print-proportion-table (make-body)); `dessin --test` runs the checks at the end.
+;;; means, and joint-centre lengths scaled to his stature), and the ten everyday poses with
+;;; their self-crossings and volume changes. A function file: load it and call
+;;; (print-proportion-table (make-body)) or (print-pose-table); `dessin --test` runs the
+;;; checks at the end.
 ;;;
 ;;; Every measure is taken at rest (the T-pose MAKE-BODY builds) on the level-2 surface:
 ;;; girths are section-girth (the perimeter of the convex hull of the section), breadths and
@@ -116,6 +118,66 @@ of measures within it."
                 (second r) (third r) (* 100 (fourth r)) (if ok "" " *"))))
     (format stream "~d of ~d within ~,1f %~%" within (length rows) (* 100 tolerance))
     within))
+
+(defparameter *everyday-poses*
+  '(("rest" ())
+    ("arms at the sides" (("right-shoulder" :y 85) ("left-shoulder" :y -85)))
+    ("sitting" (("right-hip" :x 90) ("left-hip" :x 90) ("right-knee" :x -90) ("left-knee" :x -90)
+                ("right-shoulder" :y 80) ("left-shoulder" :y -80)
+                ("right-elbow" :z 50) ("left-elbow" :z -50)))
+    ("walking" (("right-hip" :x 25) ("right-knee" :x -15) ("left-hip" :x -12) ("left-knee" :x -35)
+                ("right-shoulder" :y 80) ("left-shoulder" :y -80)
+                ("right-elbow" :z 20) ("left-elbow" :z -20)))
+    ("reaching up" (("right-shoulder" :y -80) ("left-shoulder" :y 80)))
+    ("arms forward" (("right-shoulder" :z 90) ("left-shoulder" :z -90)))
+    ("squat" (("right-hip" :x 110) ("left-hip" :x 110) ("right-knee" :x -120) ("left-knee" :x -120)
+              ("right-ankle" :x 20) ("left-ankle" :x 20)))
+    ("nod" (("neck" :x -40)))
+    ("look up" (("neck" :x 40)))
+    ("elbows flexed" (("right-shoulder" :y 85) ("left-shoulder" :y -85)
+                      ("right-elbow" :z 120) ("left-elbow" :z -120))))
+  "The ten everyday poses of the figure, as (name settings) for POSE.")
+
+(defun pose-table (&key (body (make-body)) (poses *everyday-poses*) (crossing-level 2) (volume-level 3))
+  "For each pose of POSES, (name crossings parts volume-change): the self-crossings of BODY's
+level-CROSSING-LEVEL surface posed so with *VOLUME-LEVEL* VOLUME-LEVEL, the three part pairs
+crossing most (CROSSING-PARTS), and the relative change of the level-VOLUME-LEVEL surface's
+volume from rest. A pose POSE refuses gives its error message in place of the numbers."
+  (let* ((*volume-level* volume-level)
+         (v0 (progn (reset-pose body) (solid-volume (subdivide body volume-level)))))
+    (mapcar (lambda (p)
+              (reset-pose body)
+              (handler-case
+                  (progn
+                    (pose body (second p))
+                    (let ((parts (crossing-parts body :level crossing-level)))
+                      (list (first p)
+                            (reduce #'+ (mapcar #'third parts))
+                            (subseq parts 0 (min 3 (length parts)))
+                            (/ (- (solid-volume (subdivide body volume-level)) v0) v0))))
+                (error (e) (list (first p) (format nil "~a" e)))))
+            poses)))
+
+(defun print-pose-table (&key (body (make-body)) (poses *everyday-poses*) (stream t) rows)
+  "Print POSE-TABLE's rows (or ROWS): the pose, its crossing pairs at level 2, the level-3
+volume change at *volume-level* 3, and where it crosses most. Returns the rows."
+  (let ((rows (or rows (pose-table :body body :poses poses))))
+    (format stream "~&~18a ~9@a ~12@a  ~a~%" "pose" "crossings" "volume" "crossing most")
+    (dolist (r rows)
+      (if (stringp (second r))
+          (format stream "~18a ~a~%" (first r) (second r))
+          (format stream "~18a ~9d ~12,2e  ~{~{~a/~a ~d~}~^, ~}~%"
+                  (first r) (second r) (fourth r) (third r))))
+    rows))
+
+(deftest the-pose-table-poses-the-body ()
+  (let ((rows (print-pose-table)))
+    (is-equal 10 (length rows))
+    ;; every pose succeeds and keeps the whole level-3 volume (the volume rule at level 3)
+    (is (every (lambda (r) (integerp (second r))) rows))
+    (is (every (lambda (r) (and (realp (fourth r)) (< (abs (fourth r)) 1d-9))) rows))
+    ;; the rest pose's crossings are those SELF-CROSSINGS counts
+    (is-equal (self-crossings (make-body) :level 2) (second (first rows)))))
 
 (deftest the-proportion-table-measures-the-body ()
   (let* ((b (make-body)) (rows (proportion-table b)))
