@@ -1,5 +1,5 @@
 /* bind_pose — posing from Lisp (SPEC 5.3): rotate-joint, pose, joint-angle, reset-pose,
- * joint-region-volume, move-vertex, skin-weights and the :lbs method. The muscle functions
+ * joint-region-volume, move-vertex, skin-weights and the :lbs and :dqs methods. The muscle functions
  * are Lisp: they are all called first, so an error in one leaves the solid as it was. */
 #include "bind/bind_types.h"
 
@@ -98,11 +98,24 @@ static int method_arg(const char *fn, V v)
 {
     if (v == UNBOUND || v == lisp_keyword("PLATES")) return 0;
     if (v == lisp_keyword("LBS")) return 1;
-    lisp_type_error(fn, "METHOD", v, "(MEMBER :PLATES :LBS)");
+    if (v == lisp_keyword("DQS")) return 2;
+    lisp_type_error(fn, "METHOD", v, "(MEMBER :PLATES :LBS :DQS)");
 }
 
-/* Poses s for the angles `angles` (3 per joint) by the method; on failure the solid keeps
- * its angles and pose. */
+/* Skins s by its weights (computed once) for method 1 (LBS) or 2 (DQS). */
+static int skin_pose(SolidObj *s, int method)
+{
+    int rc = 0;
+    if (s->lbs.nv != s->m.mesh.nv) {
+        lbs_weights_free(&s->lbs);
+        rc = lbs_weights(&s->m, 0, &s->lbs);
+    }
+    if (rc == 0) rc = method == 2 ? pose_apply_dqs(&s->m, &s->lbs) : pose_apply_lbs(&s->m, &s->lbs);
+    return rc;
+}
+
+/* Poses s for the angles `angles` (3 per joint) by the method (0 plates, 1 LBS, 2 DQS; lbs
+ * is that number); on failure the solid keeps its angles and pose. */
 static void repose(const char *fn, SolidObj *s, const double *angles, int lbs)
 {
     int nj = s->m.njoints;
@@ -116,11 +129,7 @@ static void repose(const char *fn, SolidObj *s, const double *angles, int lbs)
     int rc = 0;
     if (lbs) {
         for (int j = 0; j < nj; j++) memcpy(s->m.joints[j].angle, angles + 3 * j, sizeof(double) * 3);
-        if (s->lbs.nv != s->m.mesh.nv) {
-            lbs_weights_free(&s->lbs);
-            rc = lbs_weights(&s->m, 0, &s->lbs);
-        }
-        if (rc == 0) rc = pose_apply_lbs(&s->m, &s->lbs);
+        rc = skin_pose(s, lbs);
     } else {
         for (int j = 0; j < nj; j++) memcpy(s->m.joints[j].angle, angles + 3 * j, sizeof(double) * 3);
         rc = pose_apply(&s->m, eff);
@@ -176,7 +185,9 @@ DEFUN("ROTATE-JOINT", rotate_joint, 4, -1, "(solid joint axis degrees &key (meth
       "from the trunk outward: the child parts turn about the pivot, the joint ring by the\n"
       "coefficient times the angle, the muscle function shifts and scales the connection\n"
       "plates, and the control plates scale to keep each joint region's rest volume.\n"
-      "METHOD :lbs poses by linear blend skinning instead, for comparison. Returns SOLID.")
+      "METHOD :lbs poses by linear blend skinning instead, for comparison, and :dqs by\n"
+      "dual-quaternion skinning (the same weights, the two rigid motions blended as unit dual\n"
+      "quaternions: no collapse at a twist, no volume holding). Returns SOLID.")
 {
     static const char *const keys[] = { "METHOD", NULL };
     V kv[1];
@@ -187,7 +198,7 @@ DEFUN("ROTATE-JOINT", rotate_joint, 4, -1, "(solid joint axis degrees &key (meth
 
 DEFUN("POSE", pose, 2, -1, "(solid settings &key (method :plates))",
       "Set several joint angles at once -- SETTINGS is a list of (joint axis degrees) -- and\n"
-      "repose SOLID once. Returns SOLID.")
+      "repose SOLID once, by METHOD as for ROTATE-JOINT. Returns SOLID.")
 {
     static const char *const keys[] = { "METHOD", NULL };
     V kv[1];
@@ -283,8 +294,7 @@ DEFUN("MOVE-VERTEX", move_vertex, 5, 5, "(solid index dx dy dz)",
     free(eff);
     if (rc == 0 && s->lbs_posed) {
         lbs_weights_free(&s->lbs);
-        rc = lbs_weights(&s->m, 0, &s->lbs);
-        if (rc == 0) rc = pose_apply_lbs(&s->m, &s->lbs);
+        rc = skin_pose(s, s->lbs_posed);
     }
     GC_UNPROTECT(1);
     if (rc) bind_geom_error("MOVE-VERTEX", rc);
@@ -292,7 +302,7 @@ DEFUN("MOVE-VERTEX", move_vertex, 5, 5, "(solid index dx dy dz)",
 }
 
 DEFUN("SKIN-WEIGHTS", skin_weights, 1, -1, "(solid &key falloff)",
-      "Compute SOLID's linear-blend-skinning weights, used by (rotate-joint ... :method :lbs):\n"
+      "Compute SOLID's skinning weights, used by (rotate-joint ... :method :lbs) and :dqs:\n"
       "each vertex follows its part's nearest joint with weight w = smoothstep(t/FALLOFF + 1/2)\n"
       "for the child's transform, t its distance from the joint ring along the child part's\n"
       "axis. FALLOFF (default: per joint, the distance between its two connection rings) is\n"

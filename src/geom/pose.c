@@ -3,6 +3,7 @@
  * control plates' common scale that keeps each joint region's volume, and linear blend
  * skinning on the same solid for comparison. Always recomputed from the rest positions. */
 #include "geom/pose.h"
+#include "geom/dqs.h"
 #include "geom/measure.h"
 #include "geom/plate.h"
 #include "geom/subdiv.h"
@@ -1396,4 +1397,60 @@ int pose_apply_lbs(Model *m, const LbsWeights *w)
     frames_free(&F);
     lbs_weights_free(&own);
     return GEOM_OK;
+}
+
+/* ----- dual-quaternion skinning --------------------------------------------------------- */
+
+int pose_apply_dqs(Model *m, const LbsWeights *w)
+{
+    static const char fn[] = "pose_apply_dqs";
+    if (!m) return geom_fail(GEOM_EINVAL, "%s: no solid", fn);
+    int rc = check_model(fn, m);
+    if (rc) return rc;
+    LbsWeights own = {0};
+    if (!w) {
+        if ((rc = lbs_weights(m, 0, &own))) return rc;
+        w = &own;
+    }
+    if (w->nv != m->mesh.nv) {
+        lbs_weights_free(&own);
+        return geom_fail(GEOM_EINVAL, "%s: the weights are for %d vertices, the solid has %d", fn, w->nv, m->mesh.nv);
+    }
+    Frames F;
+    if ((rc = frames_compute(fn, m, &F))) { lbs_weights_free(&own); return rc; }
+    /* per joint: the parent side's and the child side's dual quaternions */
+    int nj = m->njoints;
+    DualQuat *dq = malloc(2 * ((size_t)nj + 1) * sizeof *dq);
+    if (!dq) {
+        frames_free(&F);
+        lbs_weights_free(&own);
+        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    }
+    for (int j = 0; j < nj; j++) {
+        int pp = m->joints[j].parent_part;
+        const Xform *pa = pp >= 0 ? &F.part[pp] : &xform_identity;
+        dq_from_rigid(pa->r, pa->t, &dq[2 * j]);
+        dq_from_rigid(F.child[j].r, F.child[j].t, &dq[2 * j + 1]);
+    }
+    double *out = malloc(3 * ((size_t)m->mesh.nv + 1) * sizeof(double));
+    if (!out) rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    for (int v = 0; v < m->mesh.nv && !rc; v++) {
+        int j = w->joint[v];
+        const double *p = m->rest + 3 * v;
+        double *o = out + 3 * v;
+        if (j < 0 || j >= nj) { xform_point(vertex_xform(m, &F, v), p, o); continue; }
+        double t = w->w[v], ws[2] = {1 - t, t};
+        DualQuat b;
+        if (!isfinite(t) || dq_blend(2, &dq[2 * j], ws, &b))
+            rc = geom_fail(GEOM_EINVAL, "%s: vertex %d's weight %g for joint %s gives no rotation",
+                           fn, v, t, joint_label(m, j));
+        else
+            dq_apply(&b, p, o);
+    }
+    if (!rc) memcpy(m->mesh.xyz, out, 3 * (size_t)m->mesh.nv * sizeof(double));
+    free(out);
+    free(dq);
+    frames_free(&F);
+    lbs_weights_free(&own);
+    return rc;
 }

@@ -139,4 +139,13 @@ void lbs_weights_free(LbsWeights *w);
  * ring coefficient, no muscles, no volume keeping. w NULL: lbs_weights(m, 0). */
 int pose_apply_lbs(Model *m, const LbsWeights *w);
 
+/* ----- dual-quaternion skinning ------------------------------------------------------------
+ * The same weights as LBS (each vertex's joint J and w), but the two rigid motions are
+ * blended as unit dual quaternions (dqs.h): q = normalise((1 - w) q_A + w s q_B), s = -1 when
+ * q_B's real part points away from q_A's, and x' = q(x). So every vertex moves rigidly (a
+ * joint ring's radius about a twisting axis is kept) and a half-way vertex turns by half the
+ * joint's angle about the pivot. No coefficient, no muscles, no volume holding. A joint turned
+ * past 180 degrees blends the shorter way round. w NULL: lbs_weights(m, 0). */
+int pose_apply_dqs(Model *m, const LbsWeights *w);
+
 #endif

@@ -34,6 +34,8 @@ for f in "$dir"/*.lisp; do
     printf '%-14s %6.3f s  (median of %d)\n' "$name" "$median" "$RUNS"
 done
 
+echo "== volume-table"; "$DESSIN" "$dir/volume-table.lsp" || status=1  # posing methods' volume
+
 for b in "$BENCHDIR"/bench_*; do
     [ -x "$b" ] || continue
     echo "== ${b##*/}"
