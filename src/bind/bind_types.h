@@ -16,7 +16,7 @@ typedef struct SolidObj {
     unsigned char *level_given;  /* per joint: 1 if :volume-level was given, else
                                     the joint follows *volume-level* when posed */
     LbsWeights lbs;              /* skin-weights, once computed (lbs.nv == 0 before) */
-    int lbs_posed;               /* 1 while the current pose was made by :method :lbs */
+    int lbs_posed;               /* the current pose's skinning: 1 :method :lbs, 2 :dqs, 0 plates */
 } SolidObj;
 
 extern const OpaqueType plate_type, solid_type;
