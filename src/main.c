@@ -2,6 +2,9 @@
  * --version, and the REPL. The interpreter runs on a thread with a large stack so that deep
  * recursion reaches the evaluator's own depth limit, never the C stack's end. */
 #include "lisp/core.h"
+#include "lisp/help.h"
+#include "base/lineedit.h"
+#include "base/waitio.h"
 #if __has_include("lisp/reader.h")
 #include "lisp/reader.h"
 #define HAVE_READER 1
@@ -17,7 +20,7 @@
 #ifndef DESSIN_LISPDIR
 #define DESSIN_LISPDIR "lisp"
 #endif
-#define DESSIN_VERSION "0.1"
+#define DESSIN_VERSION help_version()
 #define EVAL_STACK_BYTES ((size_t)1 << 30)
 
 void lisp_set_library_dir(const char *dir);
@@ -51,61 +54,148 @@ LISP_UNUSED static void print_results(V r)
     fflush(stdout);
 }
 
-LISP_UNUSED static void remember_result(V r)
+/* As SBCL's REPL: - the form being evaluated; + ++ +++ the last three forms; * ** *** the
+ * last three primary values; / // /// the last three lists of values. An evaluation that
+ * ends in an error changes none of them. */
+static V sym_minus, sym_plus[3], sym_slash[3];
+static void repl_vars_init(void)
 {
-    SYM(S_STAR3)->value = SYM(S_STAR2)->value;
-    SYM(S_STAR2)->value = SYM(S_STAR1)->value;
-    SYM(S_STAR1)->value = r;
+    static const char *plus[3] = { "+", "++", "+++" }, *slash[3] = { "/", "//", "///" };
+    sym_minus = lisp_intern("-");
+    for (int i = 0; i < 3; i++) {
+        sym_plus[i] = lisp_intern(plus[i]);
+        sym_slash[i] = lisp_intern(slash[i]);
+    }
+    V all[7] = { sym_minus, sym_plus[0], sym_plus[1], sym_plus[2], sym_slash[0], sym_slash[1], sym_slash[2] };
+    for (int i = 0; i < 7; i++) {
+        SYM(all[i])->h.flags |= SYM_SPECIAL;
+        if (SYM(all[i])->value == UNBOUND) SYM(all[i])->value = NIL;
+    }
+}
+static void shift3(V *syms, V v)
+{
+    SYM(syms[2])->value = SYM(syms[1])->value;
+    SYM(syms[1])->value = SYM(syms[0])->value;
+    SYM(syms[0])->value = v;
+}
+LISP_UNUSED static void remember_result(V form, V r)
+{
+    V vals = NIL;
+    GC_PROTECT(form);
+    GC_PROTECT(r);
+    GC_PROTECT(vals);
+    for (int i = mv_count; i-- > 0;) vals = lisp_cons(i == 0 ? r : mv_values[i], vals);
+    V stars[3] = { S_STAR1, S_STAR2, S_STAR3 };
+    shift3(stars, r);
+    shift3(sym_plus, form);
+    shift3(sym_slash, vals);
+    GC_UNPROTECT(3);
 }
 
-static int repl(void)
+/* Completion for the line editor: the interpreter's names and the library's */
+static void complete_names(const char *prefix, size_t n, LineeditAdd add, void *ctx)
+{
+    help_complete(prefix, n, add, ctx);
+}
+
+/* One line of input into BUF (with its newline when it had one). 1: a line; 0: end of
+ * input; -1: Ctrl-C at the prompt. Every wait for input goes through waitio_readable, so
+ * the viewer's requests are served while the REPL waits. */
+static int repl_read_line(int *edit, int tty, const char *prompt, StrBuf *buf)
+{
+    if (*edit) {
+        char *line;
+        int st = lineedit_read(prompt, &line);
+        if (st == LE_LINE) {
+            lineedit_history_add(line);
+            sb_puts(buf, line);
+            sb_putc(buf, '\n');
+            free(line);
+            return 1;
+        }
+        if (st == LE_INTERRUPT) return -1;
+        if (st == LE_EOF) return 0;
+        *edit = 0;   /* the terminal failed: plain reading from here */
+    }
+    if (tty) {
+        fputs(prompt, stdout);
+        fflush(stdout);
+    }
+    fflush(stdout);
+    for (;;) {
+        if (waitio_readable(0, -1) < 0) {
+            if (errno == EINTR && interrupt_pending()) { interrupt_clear(); return -1; }
+            if (errno == EINTR) continue;
+            /* not pollable: read blocking */
+        }
+        char line[4096];
+        errno = 0;
+        if (!fgets(line, sizeof line, stdin)) {
+            if (errno == EINTR) { clearerr(stdin); if (interrupt_pending()) { interrupt_clear(); return -1; } continue; }
+            return 0;
+        }
+        sb_puts(buf, line);
+        size_t n = strlen(line);
+        if (n && line[n - 1] == '\n') return 1;
+        if (feof(stdin)) return 1;
+        /* a line longer than the buffer: its rest follows at once */
+    }
+}
+
+static int repl(int noinform)
 {
 #ifndef HAVE_READER
+    (void)noinform;
     fputs("dessin: this build has no reader\n", stderr);
     return 1;
 #else
     int tty = isatty(0);
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = sigint_handler;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);   /* no SA_RESTART: a Ctrl-C at the prompt ends the read */
-    if (tty) {
+    int edit = lineedit_usable();
+    if (tty && !noinform) {
         printf("dessin %s — a Common Lisp subset. (help 'name) documents a function; Ctrl-D leaves.\n", DESSIN_VERSION);
+    }
+    if (edit) {
+        const char *home = getenv("HOME");
+        if (home && home[0]) {
+            StrBuf path;
+            sb_init(&path);
+            sb_printf(&path, "%s/.dessin_history", home);
+            lineedit_history_load(path.data);
+            sb_free(&path);
+        }
+        lineedit_set_completion(complete_names);
+    } else {
+        /* no reading ahead: what the REPL has not read stays for the program's (read-line) */
+        setvbuf(stdin, NULL, _IONBF, 0);
     }
     StrBuf buf;
     sb_init(&buf);
     int line_no = 0;   /* lines read so far, for locations */
     int form_line = 1;
     for (;;) {
-        if (tty) {
-            fputs(buf.len ? "...> " : "dessin> ", stdout);
-            fflush(stdout);
-        }
-        char line[4096];
-        errno = 0;
         lisp_interrupted = 0;
-        if (!fgets(line, sizeof line, stdin)) {
-            if (errno == EINTR) {
-                clearerr(stdin);
-                buf.len = 0;
-                if (tty) fputs("\n", stdout);
-                continue;
-            }
+        size_t before = buf.len;
+        int got = repl_read_line(&edit, tty, buf.len ? "...> " : "dessin> ", &buf);
+        if (got < 0) {
+            /* Ctrl-C at the prompt drops what was typed of the form */
+            buf.len = 0;
+            if (buf.data) buf.data[0] = 0;
+            if (tty && !edit) fputs("\n", stdout);
+            continue;
+        }
+        if (got == 0) {
             if (buf.len && !tty) {
                 /* an unfinished form at the end of piped input */
                 sb_puts(&buf, "");
             } else {
-                if (tty) fputs("\n", stdout);
+                if (tty && !edit) fputs("\n", stdout);
                 break;
             }
         } else {
             line_no++;
-            if (!buf.len) form_line = line_no;
-            sb_puts(&buf, line);
-            if (!strchr(line, '\n') && !feof(stdin)) continue;
+            if (!before) form_line = line_no;
         }
-        int at_eof = feof(stdin);
+        volatile int at_eof = got == 0;
         /* read and evaluate every complete form in the buffer */
         ReadSource src;
         reader_source_text(&src, "stdin", buf.data, buf.len, 0);
@@ -136,12 +226,17 @@ static int repl(void)
                 if (IS_CONS(form) && reader_location(form, &ff, &ll, &cc)) lisp_set_location(ff, ll, cc);
             }
             V r = NIL;
+            GC_PROTECT(form);
+            SYM(sym_minus)->value = form;
             if (lisp_run_toplevel_form(form, &r) == 0) {
-                remember_result(r);
+                GC_PROTECT(r);
+                remember_result(form, r);   /* conses only: the values stay for printing */
                 print_results(r);
+                GC_UNPROTECT(1);
             } else {
                 lisp_report_error(last_condition);
             }
+            GC_UNPROTECT(1);
         }
         if (consumed >= buf.len) buf.len = 0;
         else {
@@ -178,8 +273,9 @@ static int cmp_sym(const void *a, const void *b)
 {
     return strcmp(STR(SYM(*(const V *)a)->name)->data, STR(SYM(*(const V *)b)->name)->data);
 }
-static int print_doc(void)
+static int print_doc(int argc, char **argv, int from)
 {
+    if (from < argc) return help_doc_names(argc - from, argv + from);   /* --doc NAME... */
     /* the library's functions too: require every file of the library folder */
     DIR *dir = opendir(lisp_library_dir());
     if (dir) {
@@ -238,53 +334,149 @@ static V args_after(int argc, char **argv, int from)
     return l;
 }
 
+/* ---- the command line ----
+ * Options are read left to right into Opts; --eval, --load, -e and -i are kept as actions,
+ * run in the order given once every option is read, as SBCL runs them. An option that
+ * takes a value names it in takes_value below; a new option is one more branch in
+ * parse_options and, when it runs something, one more Act kind. */
+enum { ACT_EVAL, ACT_PRINT, ACT_LOAD, ACT_INCLUDE };   /* --eval, -e, --load, -i */
+typedef struct { int kind; const char *arg; } Act;
+typedef struct {
+    Act *acts; int nacts;
+    int noinform, noninteractive, quit, repl;
+    int printing;              /* some -e: print values, no REPL unless -i */
+    const char *script;        /* --script FILE or FILE: run it and leave */
+    int args_from;             /* argv index of the first of *args* (0: none) */
+    int test_from, doc_from;   /* --test FILE..., --doc NAME...: the first of their words */
+} Opts;
+
+static int usage_error(const char *fmt, const char *arg)
+{
+    fputs("dessin: ", stderr);
+    fprintf(stderr, fmt, arg);
+    fputc('\n', stderr);
+    fputs(usage, stderr);
+    return 2;
+}
+
+static int takes_value(const char *a)
+{
+    return !strcmp(a, "--eval") || !strcmp(a, "--load") || !strcmp(a, "-e") || !strcmp(a, "-i");
+}
+
+/* 0, 2 after a usage error, or -1 when --help or --version has been answered */
+static int parse_options(int argc, char **argv, Opts *o)
+{
+    memset(o, 0, sizeof *o);
+    o->acts = calloc((size_t)argc, sizeof(Act));
+    if (!o->acts) return 2;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (takes_value(a)) {
+            if (i + 1 >= argc) return usage_error("%s needs an argument", a);
+            int kind = !strcmp(a, "--eval") ? ACT_EVAL : !strcmp(a, "-e") ? ACT_PRINT
+                     : !strcmp(a, "--load") ? ACT_LOAD : ACT_INCLUDE;
+            o->acts[o->nacts++] = (Act){ kind, argv[++i] };
+            if (kind == ACT_PRINT) o->printing = 1;
+            if (kind == ACT_INCLUDE) {   /* -i FILE [ARG...]: the rest are *args* */
+                o->repl = 1;
+                if (i + 1 < argc) o->args_from = i + 1;
+                return 0;
+            }
+        } else if (!strcmp(a, "--noinform")) o->noinform = 1;
+        else if (!strcmp(a, "--non-interactive")) o->noninteractive = 1;
+        else if (!strcmp(a, "--quit")) o->quit = 1;
+        else if (!strcmp(a, "--help") || !strcmp(a, "-h")) { fputs(usage, stdout); return -1; }
+        else if (!strcmp(a, "--version")) { printf("dessin %s\n", DESSIN_VERSION); return -1; }
+        else if (!strcmp(a, "--test")) {
+            if (i + 1 >= argc) return usage_error("%s needs at least one FILE", a);
+            o->test_from = i + 1;
+            return 0;
+        } else if (!strcmp(a, "--doc")) {
+            o->doc_from = i + 1;
+            return 0;
+        } else if (!strcmp(a, "--script")) {
+            /* as SBCL: the file (standard input without one), then the user's words */
+            o->script = i + 1 < argc ? argv[i + 1] : "-";
+            if (i + 2 < argc) o->args_from = i + 2;
+            return 0;
+        } else if (!strcmp(a, "--end-toplevel-options")) {
+            if (i + 1 < argc) o->args_from = i + 1;
+            return 0;
+        } else if (a[0] == '-' && a[1]) {
+            return usage_error("unknown option %s", a);
+        } else {
+            o->script = a;            /* FILE [ARG...] */
+            if (i + 1 < argc) o->args_from = i + 1;
+            return 0;
+        }
+    }
+    return 0;
+}
+
+static int run_script_file(const char *path)
+{
+    FILE *fp = strcmp(path, "-") ? fopen(path, "r") : stdin;
+    if (!fp) { fprintf(stderr, "dessin: cannot open %s\n", path); return 2; }
+    int st = lisp_run_script(fp, path);
+    if (fp != stdin) fclose(fp);
+    fflush(stdout);
+    return st;
+}
+
+/* Runs one --eval, -e, --load or -i; 0, or 1 after an error (reported). */
+static int run_action(const Act *a)
+{
+    if (a->kind == ACT_EVAL) return lisp_run_string(a->arg, "--eval", 0, NULL);
+    if (a->kind == ACT_PRINT) return lisp_run_string(a->arg, "-e", 1, NULL);
+    FILE *fp = fopen(a->arg, "r");
+    if (!fp) {
+        fprintf(stderr, "dessin: cannot open %s\n", a->arg);
+        return 1;
+    }
+    int st = lisp_run_script(fp, a->arg);
+    fclose(fp);
+    return st;
+}
+
+static void install_sigint(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = sigint_handler;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);   /* no SA_RESTART: a Ctrl-C at the prompt ends the wait */
+}
+
 static int real_main(int argc, char **argv)
 {
     lisp_set_library_dir(DESSIN_LISPDIR);
     lisp_init(argc, argv);
-    if (argc < 2) return repl();
-    const char *a = argv[1];
-    if (!strcmp(a, "--help") || !strcmp(a, "-h")) { fputs(usage, stdout); return 0; }
-    if (!strcmp(a, "--version")) { printf("dessin %s\n", DESSIN_VERSION); return 0; }
-    if (!strcmp(a, "--doc")) return print_doc();
-    if (!strcmp(a, "--test")) {
-        if (argc < 3) { fputs("dessin: --test needs at least one FILE\n", stderr); fputs(usage, stderr); return 2; }
-        return run_tests(argc, argv, 2);
+    /* Ctrl-C stops C work and evaluation alike with the error "interrupted": the REPL goes
+     * back to its prompt, a script ends; a file being written is never left half-made */
+    install_sigint();
+    repl_vars_init();
+    Opts o;
+    int rc = parse_options(argc, argv, &o);
+    if (rc) { free(o.acts); return rc < 0 ? 0 : rc; }
+    if (o.test_from) { free(o.acts); return run_tests(argc, argv, o.test_from); }
+    if (o.doc_from) { free(o.acts); return print_doc(argc, argv, o.doc_from); }
+    if (o.args_from) SYM(S_ARGS)->value = args_after(argc, argv, o.args_from);
+    for (int i = 0; i < o.nacts; i++) {
+        if (!run_action(&o.acts[i])) continue;
+        /* an unhandled error: -e, --non-interactive and a script leave with 1; otherwise
+         * the REPL starts, where SBCL's debugger would, skipping the options after it */
+        if (o.acts[i].kind == ACT_INCLUDE) break;   /* -i: the REPL follows anyway */
+        if (o.printing || o.noninteractive || o.quit || o.script) { free(o.acts); return 1; }
+        break;
     }
-    if (!strcmp(a, "-e")) {
-        for (int i = 1; i < argc; i += 2) {
-            if (strcmp(argv[i], "-e") || i + 1 >= argc) {
-                fprintf(stderr, "dessin: expected -e EXPR, got %s\n", argv[i]);
-                fputs(usage, stderr);
-                return 2;
-            }
-        }
-        for (int i = 1; i < argc; i += 2)
-            if (lisp_run_string(argv[i + 1], "-e", 1, NULL)) return 1;
-        fflush(stdout);
-        return 0;
-    }
-    if (!strcmp(a, "-i")) {
-        if (argc < 3) { fputs("dessin: -i needs a FILE\n", stderr); fputs(usage, stderr); return 2; }
-        FILE *fp = fopen(argv[2], "r");
-        if (!fp) { fprintf(stderr, "dessin: cannot open %s\n", argv[2]); return 2; }
-        SYM(S_ARGS)->value = args_after(argc, argv, 3);
-        lisp_run_script(fp, argv[2]);
-        fclose(fp);
-        return repl();
-    }
-    if (a[0] == '-' && a[1]) {
-        fprintf(stderr, "dessin: unknown option %s\n", a);
-        fputs(usage, stderr);
-        return 2;
-    }
-    FILE *fp = strcmp(a, "-") ? fopen(a, "r") : stdin;
-    if (!fp) { fprintf(stderr, "dessin: cannot open %s\n", a); return 2; }
-    SYM(S_ARGS)->value = args_after(argc, argv, 2);
-    int st = lisp_run_script(fp, a);
-    if (fp != stdin) fclose(fp);
+    int printing = o.printing, include = o.repl, leave = o.noninteractive || o.quit;
+    const char *script = o.script;
+    free(o.acts);
     fflush(stdout);
-    return st;
+    if (script) return run_script_file(script);
+    if (leave || (printing && !include)) return 0;
+    return repl(o.noinform);
 }
 
 static int thread_status;

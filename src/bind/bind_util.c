@@ -2,6 +2,7 @@
  * error codes become Lisp conditions. */
 #include "bind/bind_types.h"
 #include "base/numfmt.h"
+#include "base/interrupt.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -171,6 +172,11 @@ void bind_geom_error(const char *fn, int code)
     size_t k = 0;
     while ((msg[k] >= 'a' && msg[k] <= 'z') || (msg[k] >= '0' && msg[k] <= '9') || msg[k] == '_') k++;
     if (k > 0 && msg[k] == ':' && msg[k + 1] == ' ') msg += k + 2;
+    /* a Ctrl-C that stopped the kernel (or came while it failed otherwise) is the error */
+    if (code == GEOM_EINTR || interrupt_pending()) {
+        interrupt_clear();
+        lisp_error("ERROR", "interrupted");
+    }
     switch (code) {
     case GEOM_ENOMEM:
     case GEOM_ETOOBIG: lisp_error("STORAGE-CONDITION", "%s: %s", fn, msg);

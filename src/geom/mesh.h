@@ -15,7 +15,8 @@ enum {
     GEOM_ENOMEM,     /* allocation failed                                            -> storage-condition */
     GEOM_ETOOBIG,    /* result would exceed the face limit                           -> storage-condition */
     GEOM_EIO,        /* a file could not be opened, written or renamed               -> file-error */
-    GEOM_EFORMAT     /* a malformed mesh file (the message names the line)           -> file-error */
+    GEOM_EFORMAT,    /* a malformed mesh file (the message names the line)           -> file-error */
+    GEOM_EINTR       /* stopped by Ctrl-C (base/interrupt.h), nothing half-made kept   -> "interrupted" */
 };
 int geom_fail(int code, const char *fmt, ...);   /* sets the message, returns code */
 const char *geom_error_message(void);

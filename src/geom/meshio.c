@@ -5,6 +5,7 @@
 #include "geom/measure.h"
 #include "base/numfmt.h"
 #include "geom/atomic.h"
+#include "base/interrupt.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -44,6 +45,7 @@ static Out *out_open(const char *who, const char *path, int *rc)
 
 static void out_flush(Out *o)
 {
+    if (!o->err && interrupt_pending()) o->err = 2;   /* Ctrl-C: out_close drops the temporary */
     if (o->n && !o->err && atomic_write(&o->af, o->buf, o->n, o->who)) o->err = 1;
     o->n = 0;
 }
@@ -88,7 +90,10 @@ static int out_close(Out *o)
 {
     out_flush(o);
     int rc;
-    if (o->err) {
+    if (o->err == 2) {
+        atomic_abort(&o->af);
+        rc = geom_fail(GEOM_EINTR, "%s: interrupted", o->who);
+    } else if (o->err) {
         char why[400];
         snprintf(why, sizeof why, "%s", geom_error_message());
         atomic_abort(&o->af);
@@ -139,8 +144,8 @@ int mesh_write_off(const Mesh *m, const char *path)
     out_str(o, "OFF\n");
     out_int(o, m->nv); out_char(o, ' ');
     out_int(o, m->nf); out_str(o, " 0\n");
-    for (int v = 0; v < m->nv; v++) out_point(o, "", m->xyz + 3 * (size_t)v);
-    for (int f = 0; f < m->nf; f++) {
+    for (int v = 0; v < m->nv && !o->err; v++) out_point(o, "", m->xyz + 3 * (size_t)v);
+    for (int f = 0; f < m->nf && !o->err; f++) {
         const int *fv = MESH_FACE(m, f);
         int n = MESH_DEGREE(m, f);
         out_int(o, n);
@@ -199,10 +204,10 @@ int mesh_write_obj(const Mesh *m, const char *path, int normals,
     if (normals && !(nrm = vertex_normals(m))) return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
     Out *o = out_open(who, path, &rc);
     if (!o) { free(nrm); return rc; }
-    for (int v = 0; v < m->nv; v++) out_point(o, "v ", m->xyz + 3 * (size_t)v);
-    for (int v = 0; nrm && v < m->nv; v++) out_point(o, "vn ", nrm + 3 * (size_t)v);
+    for (int v = 0; v < m->nv && !o->err; v++) out_point(o, "v ", m->xyz + 3 * (size_t)v);
+    for (int v = 0; nrm && v < m->nv && !o->err; v++) out_point(o, "vn ", nrm + 3 * (size_t)v);
     int group = INT_MIN;
-    for (int f = 0; f < m->nf; f++) {
+    for (int f = 0; f < m->nf && !o->err; f++) {
         if (part_names) {
             int g = face_part(m, f);
             if (g != group) {
@@ -241,12 +246,12 @@ int mesh_write_ply(const Mesh *m, const char *path, int binary)
     out_int(o, m->nf);
     out_str(o, wide ? "\nproperty list int int vertex_indices\nend_header\n"
                     : "\nproperty list uchar int vertex_indices\nend_header\n");
-    for (int v = 0; v < m->nv; v++) {
+    for (int v = 0; v < m->nv && !o->err; v++) {
         const double *p = m->xyz + 3 * (size_t)v;
         if (binary) { out_f64(o, p[0]); out_f64(o, p[1]); out_f64(o, p[2]); }
         else out_point(o, "", p);
     }
-    for (int f = 0; f < m->nf; f++) {
+    for (int f = 0; f < m->nf && !o->err; f++) {
         const int *fv = MESH_FACE(m, f);
         int n = MESH_DEGREE(m, f);
         if (binary) {
@@ -276,7 +281,7 @@ int mesh_write_stl(const Mesh *m, const char *path)
     memcpy(header, "binary STL written by dessin", 28);   /* must not start with "solid" */
     out_bytes(o, header, sizeof header);
     out_le(o, (uint64_t)tris, 4);
-    for (int f = 0; f < m->nf; f++) {
+    for (int f = 0; f < m->nf && !o->err; f++) {
         const int *fv = MESH_FACE(m, f);
         const double *a = m->xyz + 3 * (size_t)fv[0];
         for (int i = 1; i + 1 < MESH_DEGREE(m, f); i++) {
@@ -315,6 +320,15 @@ static int parse_fail(Parse *ps, const char *what, ...)
     va_end(ap);
     mesh_free(&ps->m);
     return geom_fail(GEOM_EFORMAT, "%s: %s: line %d: %s", ps->who, ps->name, ps->line ? ps->line : 1, msg);
+}
+
+/* A Ctrl-C, polled every 16384 lines: the mesh read so far is dropped. */
+static int parse_stopped(Parse *ps, int *rc)
+{
+    if ((ps->line & 0x3fff) != 0 || !interrupt_pending()) return 0;
+    mesh_free(&ps->m);
+    *rc = geom_fail(GEOM_EINTR, "%s: interrupted", ps->who);
+    return 1;
 }
 
 /* Advances to the next line; 0 at the end of the text. */
@@ -486,6 +500,7 @@ int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
     if (next_token(&ps, tok)) return parse_fail(&ps, "unexpected text after the counts");
     const long long nv = counts[0], nf = counts[1];
     for (long long v = 0; v < nv; v++) {
+        if (parse_stopped(&ps, &rc)) return rc;
         do {
             if (!next_line(&ps))
                 return parse_fail(&ps, "the file ends after %lld of %lld vertices", v, nv);
@@ -500,6 +515,7 @@ int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
         if ((rc = add_vertex(&ps, p))) return rc;
     }
     for (long long f = 0; f < nf; f++) {
+        if (parse_stopped(&ps, &rc)) return rc;
         do {
             if (!next_line(&ps))
                 return parse_fail(&ps, "the file ends after %lld of %lld faces", f, nf);
@@ -536,6 +552,7 @@ int mesh_parse_obj(const char *text, size_t len, const char *name, Mesh *out)
     memset(out, 0, sizeof *out);
     parse_init(&ps, "mesh_read_obj", name, text, len);
     while (next_line(&ps)) {
+        if (parse_stopped(&ps, &rc)) return rc;
         t = next_token(&ps, tok);
         if (t == 0) continue;
         if (t < 0) continue;                  /* an unknown long keyword: skipped */
@@ -583,6 +600,7 @@ static char *slurp(const char *who, const char *path, size_t *len, int *rc)
     size_t cap = 1 << 16, n = 0;
     char *buf = malloc(cap);
     while (buf) {
+        if (interrupt_pending()) { free(buf); fclose(f); *rc = geom_fail(GEOM_EINTR, "%s: interrupted", who); return NULL; }
         if (n + 1 >= cap) {
             char *b = realloc(buf, cap * 2);
             if (!b) { free(buf); buf = NULL; break; }

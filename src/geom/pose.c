@@ -7,6 +7,7 @@
 #include "geom/plate.h"
 #include "geom/subdiv.h"
 #include "geom/vec3.h"
+#include "base/interrupt.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -698,6 +699,7 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
         if (m->rings[r].role == RING_CONTROL && L.serves[r] >= 0)
             for (int i = 0; i < m->rings[r].n; i++) owner[m->rings[r].v[i]] = L.serves[r];
     for (int k = 0; k < m->njoints; k++) {
+        if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "%s: interrupted", fn); goto done; }
         int j = F.order[k];
         int level = m->joints[j].volume_level;
         if ((rc = region_build(fn, m, &L, j, level, 0, &regions[j]))) goto done;
@@ -711,6 +713,7 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     for (int sweep = 0; sweep < (coupled ? 50 : 1); sweep++) {
         int moved = 0;
         for (int k = 0; k < m->njoints; k++) {
+            if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "%s: interrupted", fn); goto done; }
             int j = F.order[k];
             if (regions[j].nctrl == 0) continue;
             if (sweep > 0) {

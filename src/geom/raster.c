@@ -7,6 +7,7 @@
 #include "geom/measure.h"
 #include "geom/png.h"
 #include "geom/vec3.h"
+#include "base/interrupt.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -851,6 +852,7 @@ static int render_run(const Mesh *m, const RenderOptions *o, RowSink sink, void 
         if (wire_cv) draw_edges(&s, m, wire_cv, hw, 3, 1);
         if (over_cv) draw_edges(&s, o->overlay, over_cv, hw, 4, 2);
         for (int y = s.by0 / S; y < s.by1 / S && !e; y++) {
+            if (interrupt_pending()) { e = geom_fail(GEOM_EINTR, "%s: interrupted", who); break; }
             for (int x = 0; x < W; x++) {
                 float acc[3] = {0, 0, 0};
                 for (int sy = 0; sy < S; sy++) {

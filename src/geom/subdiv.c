@@ -11,6 +11,7 @@
 #include "geom/subdiv.h"
 #include "geom/recycle.h"
 #include "geom/vec3.h"
+#include "base/interrupt.h"
 
 #include <limits.h>
 #include <pthread.h>
@@ -383,6 +384,7 @@ static void ds_faces_refined(const DsJob *j)
     const long long K = rnf / DS_CHUNK_FACES + 1;
     const long long k0 = K * j->k / j->nj, k1 = K * (j->k + 1) / j->nj;
     for (long long k = k0; k < k1; k++) {
+        if (interrupt_pending()) return;   /* Ctrl-C: doosabin_refine drops the output */
         ref_fv_faces(&x, (int)(rnf * k / K), (int)(rnf * (k + 1) / K), rnf, x.cedge, 0);
         ref_e_faces(&x, rnf + (int)(rne * k / K), rnf + (int)(rne * (k + 1) / K), rnf + rne, rnf);
         ref_fv_faces(&x, rnf + rne + (int)(rnv * k / K), rnf + rne + (int)(rnv * (k + 1) / K), nf,
@@ -476,6 +478,11 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
             if (started[k]) pthread_join(th[k], NULL);
             else ds_share(&job[k]);
         }
+    }
+    if (interrupt_pending()) {   /* a share stopped early on Ctrl-C: nothing half-made is kept */
+        mesh_free(out);
+        recycle_free(cedge2);
+        return geom_fail(GEOM_EINTR, "doosabin_step: interrupted");
     }
     if (tout) {
         tout->nv = nc;
@@ -650,6 +657,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
     int owned = 0;
     long long held = topo_bytes(&t);
     for (int l = 0; l < levels; l++) {
+        if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "%s: interrupted", who); break; }
         const int last = l == levels - 1;
         Mesh next;
         Topology tn = {0};
@@ -682,6 +690,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
         if (held > peak_bytes) peak_bytes = held;
     }
     topology_free(&t);
+    if (rc) { if (owned) mesh_free(&cur); return rc; }
     *out = cur;
     return GEOM_OK;
 }

@@ -656,35 +656,6 @@ void lisp_describe_function(V out, V sym)
     sb_free(&b);
 }
 
-DEFUN("HELP", help, 1, 1, "(name)", "Print the argument list and docstring of the function or macro NAME.")
-{
-    V out = lisp_stdout();
-    V x = argv[0];
-    check_symbol("HELP", x);
-    if (SYM(x)->function != UNBOUND) lisp_describe_function(out, x);
-    else if (lisp_special_form_p(x)) {
-        StrBuf b;
-        sb_init(&b);
-        sb_printf(&b, "%s is a special operator.\n", STR(SYM(x)->name)->data);
-        lisp_stream_write(out, b.data, b.len);
-        sb_free(&b);
-    } else {
-        StrBuf b;
-        sb_init(&b);
-        sb_printf(&b, "%s has no function definition.\n", STR(SYM(x)->name)->data);
-        lisp_stream_write(out, b.data, b.len);
-        sb_free(&b);
-    }
-    if (SYM(x)->value != UNBOUND && IS_STRING(SYM(x)->doc_var)) {
-        StrBuf b;
-        sb_init(&b);
-        sb_printf(&b, "%s is a variable:\n  %s\n", STR(SYM(x)->name)->data, STR(SYM(x)->doc_var)->data);
-        lisp_stream_write(out, b.data, b.len);
-        sb_free(&b);
-    }
-    return T;
-}
-
 /* ---- load and require ---- */
 extern int lisp_load_stream(FILE *fp, const char *name);
 DEFUN("LOAD", load, 1, -1, "(filespec &key verbose print if-does-not-exist)",
@@ -912,7 +883,7 @@ void lisp_init(int argc, char **argv)
     REGISTER(type_error_datum); REGISTER(type_error_expected_type); REGISTER(condition_message);
     REGISTER(condition_slot); REGISTER(cell_error_name); REGISTER(arithmetic_error_operation);
     REGISTER(arithmetic_error_operands);
-    REGISTER(documentation); REGISTER(set_documentation); REGISTER(help);
+    REGISTER(documentation); REGISTER(set_documentation);
     REGISTER(load); REGISTER(require);
     REGISTER(get_internal_real_time); REGISTER(get_internal_run_time); REGISTER(time_report);
     REGISTER(quit); REGISTER(exit); REGISTER(gc); REGISTER(room);

@@ -25,7 +25,6 @@ ExitFrame *exit_top;
 V last_condition;
 int call_depth;
 char *cstack_limit;
-volatile int lisp_interrupted;
 
 /* ---- special bindings (shallow: the symbol's value cell holds the current value) ---- */
 typedef struct { V sym, old; } SpecialBinding;

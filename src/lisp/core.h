@@ -61,7 +61,9 @@ extern char *cstack_limit;
 _Noreturn void lisp_stack_overflow(void);
 #define CHECK_CSTACK() do { char probe_; if (&probe_ < cstack_limit) lisp_stack_overflow(); } while (0)
 
-extern volatile int lisp_interrupted;
+/* the one Ctrl-C flag of the program (base/interrupt.h), which the kernel polls too */
+#include "base/interrupt.h"
+#define lisp_interrupted interrupt_flag
 void lisp_check_interrupt(void);
 
 /* GC internals */

@@ -261,4 +261,9 @@ DEFUN("%FORM-LOCATION", form_location, 1, 1, "(form)",
     return NIL;
 }
 
-void init_toplevel(void) { REGISTER(form_location); }
+void init_help(void);
+void init_toplevel(void)
+{
+    REGISTER(form_location);
+    init_help();
+}
