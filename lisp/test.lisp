@@ -18,9 +18,17 @@
   "Define the test NAME: BODY runs its checks when the tests run."
   `(%register-test ',name (lambda ,lambda-list ,@body)))
 
+(defvar *fail-line-width* 100
+  "A failed check's first line, FAIL file:line: test: form, is printed on one line when it is
+at most this long; a longer form is laid out by the pretty printer under it.")
+
 (defun %fail (location form fmt &rest args)
   (setq *checks-failed* (+ *checks-failed* 1))
-  (format t "FAIL ~a: ~a: ~s" (or location "?") *current-test* form)
+  (let* ((head (format nil "FAIL ~a: ~a: " (or location "?") *current-test*))
+         (flat (write-to-string form :pretty nil)))
+    (if (<= (+ (length head) (length flat)) *fail-line-width*)
+        (format t "~a~a" head flat)
+        (format t "~a~s" head form)))
   (format t "~%     ")
   (apply #'format t fmt args)
   (terpri)

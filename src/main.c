@@ -434,7 +434,9 @@ static int run_action(const Act *a)
         fprintf(stderr, "dessin: cannot open %s\n", a->arg);
         return 1;
     }
+    size_t depth = special_top;   /* *load-pathname* is the file's only while it loads */
     int st = lisp_run_script(fp, a->arg);
+    special_unbind_to(depth);
     fclose(fp);
     return st;
 }

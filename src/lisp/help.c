@@ -449,10 +449,14 @@ DEFUN_MV("DESCRIBE", describe, 1, 2, "(object &optional stream)",
     sb_init(&b);
     V pr = lisp_print_to_string(x, 1);
     sb_puts(&b, STR(pr)->data);
-    V ty = lisp_type_of(x);
-    V tys = lisp_print_to_string(IS_CONS(ty) ? CAR(ty) : ty, 0);
     sb_puts(&b, "\n  [");
-    for (const char *p = STR(tys)->data; *p; p++) sb_putc(&b, (char)tolower((unsigned char)*p));
+    if (IS_FIXNUM(x)) sb_puts(&b, "fixnum");          /* SBCL's names for these two */
+    else if (IS_STRING(x)) sb_puts(&b, "simple-string");
+    else {
+        V ty = lisp_type_of(x);
+        V tys = lisp_print_to_string(IS_CONS(ty) ? CAR(ty) : ty, 0);
+        for (const char *p = STR(tys)->data; *p; p++) sb_putc(&b, (char)tolower((unsigned char)*p));
+    }
     sb_puts(&b, "]\n");
     if (IS_STRING(x)) sb_printf(&b, "\nElement-type: CHARACTER\nLength: %zu\n", STR(x)->len);
     if (IS_SYMBOL(x)) {
@@ -484,7 +488,10 @@ DEFUN_MV("DESCRIBE", describe, 1, 2, "(object &optional stream)",
                           nm, e->kind, e->file);
                 put_upper(&b, e->arglist);
                 sb_putc(&b, '\n');
-                if (e->doc) sb_printf(&b, "  Documentation:\n    %s\n", e->doc);
+                if (e->doc) {
+                    V d = lisp_make_cstring(e->doc);
+                    doc_block(&b, d);
+                }
             }
         }
     }
@@ -549,6 +556,8 @@ DEFUN_MV("APROPOS", apropos, 1, 3, "(string &optional package external-only)",
     sb_init(&b);
     for (size_t i = 0; i < a.count; i++) {
         V s = a.items[i];
+        /* a name only read so far, which the library defines, is listed with its file below */
+        if (!is_documented(s) && index_find(STR(SYM(s)->name)->data)) continue;
         sb_puts(&b, STR(SYM(s)->name)->data);
         if (SYM(s)->function != UNBOUND) sb_puts(&b, " (fbound)");
         if (SYM(s)->value != UNBOUND) sb_puts(&b, " (bound)");
