@@ -4,6 +4,7 @@
 #include "geom/svg.h"
 #include "geom/atomic.h"
 #include "geom/raster.h"
+#include "base/interrupt.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -86,6 +87,7 @@ static int write_group(AtomicFile *af, const SegList *l, const char *head)
     int e = atomic_write(af, head, strlen(head), WHO);
     char line[200], a[32], b[32], c[32], d[32];
     for (size_t i = 0; i < l->n && !e; i++) {
+        if ((i & 0xfff) == 0 && interrupt_pending()) { e = geom_fail(GEOM_EINTR, WHO ": interrupted"); break; }
         put_num(a, l->s[i].x0); put_num(b, l->s[i].y0);
         put_num(c, l->s[i].x1); put_num(d, l->s[i].y1);
         int n = snprintf(line, sizeof line, "<line x1=\"%s\" y1=\"%s\" x2=\"%s\" y2=\"%s\"/>\n", a, b, c, d);
@@ -129,6 +131,7 @@ int svg_write(const Mesh *m, const RenderOptions *o, const char *path)
     qsort(edges, ne, sizeof *edges, edge_cmp);
     int W = o->width, H = o->height, DW = dcam.width, DH = dcam.height;
     for (size_t k = 0; k < ne && !e; k++) {
+        if ((k & 0xfff) == 0 && interrupt_pending()) { e = GEOM_EINTR; break; }   /* Ctrl-C */
         if (k && edges[k] == edges[k - 1]) continue;
         double va[3], vb[3];
         camera_to_view(&cam, m->xyz + 3 * (edges[k] >> 32), va);
@@ -186,7 +189,7 @@ int svg_write(const Mesh *m, const RenderOptions *o, const char *path)
     free(depth);
     if (e) {
         free(vis.s); free(hid.s);
-        return geom_fail(e, WHO ": out of memory");
+        return geom_fail(e, e == GEOM_EINTR ? WHO ": interrupted" : WHO ": out of memory");
     }
 
     AtomicFile af;

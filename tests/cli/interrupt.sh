@@ -1,5 +1,5 @@
 #!/bin/sh
-# Ctrl-C (SIGINT) reaches the C work: a script stopped in render, subdivide, write-obj or
+# Ctrl-C (SIGINT) reaches the C work: a script stopped in render, write-svg, subdivide, write-obj or
 # read-off ends with "interrupted" (exit 1) and leaves no file and no temporary; in the REPL a
 # pose stopped anywhere leaves the solid as one consistent pose. Usage: sh tests/cli/interrupt.sh DESSIN
 D=${1:-./dessin}
@@ -46,6 +46,11 @@ F="$ROOT/examples/frame.off"
 run_stopped render "(defvar m (read-off \"$F\"))
 (print :go) (finish-output)
 (render m \"$t/out/a.png\" :width 8000 :height 8000 :samples 4)
+(print :done)"
+
+run_stopped write-svg "(defvar m (subdivide (read-off \"$F\") 9))
+(print :go) (finish-output)
+(write-svg m \"$t/out/a.svg\")
 (print :done)"
 
 run_stopped subdivide "(defvar m (read-off \"$F\"))
