@@ -1,6 +1,8 @@
-/* main.c — the dessin command: scripts with *args*, -e, -i, --test, --doc, --help,
- * --version, and the REPL. The interpreter runs on a thread with a large stack so that deep
- * recursion reaches the evaluator's own depth limit, never the C stack's end. */
+/* main.c — the dessin command: scripts with *args*, SBCL's options (--script, --eval,
+ * --load, --non-interactive, --noinform, --quit), -e, -i, --test, --doc, --help, --version,
+ * and the REPL (with the line editor of base/lineedit.h at a terminal). The interpreter runs
+ * on a thread with a large stack so that deep recursion reaches the evaluator's own depth
+ * limit, never the C stack's end. */
 #include "lisp/core.h"
 #include "lisp/help.h"
 #include "base/lineedit.h"
@@ -39,10 +41,19 @@ static size_t g_stack_size;
 static const char usage[] =
     "usage: dessin                      start the REPL\n"
     "       dessin FILE [ARG...]        run a script; ARGs are in *args*\n"
+    "       dessin --script FILE [ARG...]  the same (no FILE: standard input)\n"
+    "       dessin [OPTION...]          as SBCL, in any order:\n"
+    "         --eval EXPR                 evaluate EXPR\n"
+    "         --load FILE                 load FILE\n"
+    "         --non-interactive           leave after the options; an error exits 1\n"
+    "         --quit                      leave after the options\n"
+    "         --noinform                  no banner\n"
+    "         --end-toplevel-options ARG...  the ARGs are *args*\n"
+    "       then the REPL\n"
     "       dessin -e EXPR [-e EXPR]    evaluate expressions, printing each value\n"
-    "       dessin -i FILE              load FILE, then start the REPL\n"
+    "       dessin -i FILE [ARG...]     load FILE, then start the REPL\n"
     "       dessin --test FILE...       run test suites; exit 0 only if all pass\n"
-    "       dessin --doc                print the reference of every function\n"
+    "       dessin --doc [NAME...]      print the reference of every function, or of NAMEs\n"
     "       dessin --help | --version\n";
 
 /* ---- REPL ---- */
@@ -174,6 +185,12 @@ static int repl(int noinform)
     int form_line = 1;
     for (;;) {
         lisp_interrupted = 0;
+        if (tty) {
+            /* the prompt on a line of its own after output that did not end one */
+            V out = lisp_stdout();
+            if (lisp_stream_column(out) > 0) lisp_stream_write(out, "\n", 1);
+            fflush(stdout);
+        }
         size_t before = buf.len;
         int got = repl_read_line(&edit, tty, buf.len ? "...> " : "dessin> ", &buf);
         if (got < 0) {

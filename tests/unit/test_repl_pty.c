@@ -23,6 +23,9 @@
 
 static const char *dessin;
 static char home[256];
+/* the instrumented builds (make sanitize, make stress) run many times slower: their waits
+ * and the Ctrl-C bound are stretched by this */
+static double slow = 1;
 
 typedef struct {
     int fd;
@@ -77,7 +80,7 @@ static int pty_start(Pty *p, const char *term, const char *arg)
  * returns 1 when it did (the mark then moves past it). */
 static int expect(Pty *p, const char *want, double secs)
 {
-    double end = now() + secs;
+    double end = now() + secs * slow;
     for (;;) {
         if (p->out) {
             p->out[p->n] = 0;
@@ -151,6 +154,7 @@ static int dir_entries(const char *dir)
 int main(void)
 {
     dessin = getenv("DESSIN") ? getenv("DESSIN") : "./dessin";
+    if (strstr(dessin, "-san") || strstr(dessin, "-stress")) slow = 10;
     char abs[1024];
     if (dessin[0] != '/' && getcwd(abs, sizeof abs)) {
         size_t k = strlen(abs);
@@ -164,7 +168,8 @@ int main(void)
 
     Pty p;
     if (pty_start(&p, "xterm", NULL)) { printf("FAIL pty: cannot start a pseudo-terminal\n"); return 1; }
-    CHECK("pty: the banner and the prompt", expect(&p, "dessin> ", 10));
+    CHECK("pty: the banner", expect(&p, "a Common Lisp subset", 10));
+    CHECK("pty: the prompt", expect(&p, "dessin> ", 10));
 
     /* editing in the middle: Left twice, insert */
     send(&p, "(list 1 3)");
@@ -299,7 +304,7 @@ int main(void)
              root, png);
     expect(&p, "dessin> ", 2);
     send(&p, cmd);
-    usleep(1000000);
+    usleep(slow > 1 ? 2000000 : 1000000);   /* the render is under way */
     before = p.mark;
     double t0 = now();
     send(&p, "\x03");
@@ -308,8 +313,9 @@ int main(void)
     double dt = now() - t0;
     CHECK("pty: Ctrl-C during render reports interrupted", stopped);
     CHECK("pty: the render did not finish", !seen_since(&p, before, ":FINISHED"));
-    printf("%s pty: back at the prompt %.3f s after Ctrl-C (at most 0.5 s)\n", back && dt <= 0.5 ? "PASS" : "FAIL", dt);
-    if (!(back && dt <= 0.5)) check_failures++;
+    double bound = 0.5 * slow;
+    printf("%s pty: back at the prompt %.3f s after Ctrl-C (at most %.1f s)\n", back && dt <= bound ? "PASS" : "FAIL", dt, bound);
+    if (!(back && dt <= bound)) check_failures++;
     CHECK("pty: no picture and no temporary left", !file_exists(png) && dir_entries(outdir) == 0);
     send(&p, "(+ 20 1)\r");
     CHECK("pty: the REPL goes on after the interrupted render", expect(&p, "\r\n21\r\n", 5));
@@ -344,6 +350,14 @@ int main(void)
         CHECK("pty: TERM=dumb draws no escape sequences", !seen_since(&p, before, "\x1b["));
         send(&p, "\x04");
         CHECK_INT("pty: TERM=dumb Ctrl-D leaves", 0, pty_end(&p));
+    }
+
+    /* --noinform: no banner */
+    if (pty_start(&p, "xterm", "--noinform") == 0) {
+        CHECK("pty: --noinform prompt", expect(&p, "dessin> ", 10));
+        CHECK("pty: --noinform prints no banner", !seen_since(&p, 0, "Common Lisp subset"));
+        send(&p, "\x04");
+        pty_end(&p);
     }
 
     unlink(hist);
