@@ -576,6 +576,23 @@ static int search(Line *l, int *accept)
     return result;
 }
 
+/* ---- output from elsewhere ---- */
+static Line *active;   /* the line being edited, while lineedit_read runs */
+
+void lineedit_print_above(const char *text)
+{
+    if (!active || !raw_on) {
+        fputs(text, stdout);
+        fflush(stdout);
+        return;
+    }
+    write_all("\r\x1b[0K", 5);
+    write_all(text, strlen(text));     /* the terminal still turns \n into \r\n */
+    size_t n = strlen(text);
+    if (n && text[n - 1] != '\n') write_all("\n", 1);
+    refresh(active);
+}
+
 /* ---- the loop ---- */
 int lineedit_read(const char *prompt, char **out)
 {
@@ -585,6 +602,7 @@ int lineedit_read(const char *prompt, char **out)
     Line l = { prompt, {0}, 0, hist_n, NULL };
     set_text(&l, "");
     refresh(&l);
+    active = &l;
     int status = LE_LINE, listed = 0, pending = 0;
     for (;;) {
         int k = pending ? pending : read_key();
@@ -668,6 +686,7 @@ int lineedit_read(const char *prompt, char **out)
         }
     }
 done:
+    active = NULL;
     raw_off();
     free(l.fresh);
     if (status == LE_LINE) *out = l.b.p ? l.b.p : strdup("");

@@ -41,4 +41,9 @@ void lineedit_history_load(const char *path);
 /* Adds LINE (not blank, not the same as the newest). */
 void lineedit_history_add(const char *line);
 
+/* Writes TEXT above the line being edited, which is drawn again under it; when no line is
+ * being edited, TEXT is just written to standard output. For output made while the REPL
+ * waits (work run by the waitio source, such as the viewer's "picked: ..." line). */
+void lineedit_print_above(const char *text);
+
 #endif

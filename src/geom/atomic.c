@@ -3,6 +3,7 @@
  * complete, remove it on failure. */
 #include "geom/atomic.h"
 #include "geom/mesh.h"
+#include "base/interrupt.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -48,6 +49,10 @@ int atomic_open(AtomicFile *af, const char *path, const char *who)
 int atomic_write(AtomicFile *af, const void *p, size_t n, const char *who)
 {
     if (af->failed) return GEOM_EIO;
+    if (interrupt_pending()) {   /* Ctrl-C: every writer then drops its temporary */
+        af->failed = 1;
+        return geom_fail(GEOM_EINTR, "%s: interrupted", who);
+    }
     if (n && fwrite(p, 1, n, af->f) != n) {
         af->failed = 1;
         return geom_fail(GEOM_EIO, "%s: cannot write %s: %s", who, af->path, strerror(errno));

@@ -1,0 +1,84 @@
+/* The line editor alone (base/lineedit.h, no interpreter) on a pseudo-terminal: a line
+ * typed with edits comes back as its text; the waitio source runs while the editor waits,
+ * and what it prints with lineedit_print_above appears above the line, which is drawn
+ * again; Ctrl-C and Ctrl-D give their statuses; an unknown escape sequence inserts nothing. */
+#define _XOPEN_SOURCE 700
+#define _DEFAULT_SOURCE 1
+#include "check.h"
+#include "pty.h"
+#include "base/lineedit.h"
+#include "base/waitio.h"
+#include <strings.h>
+
+static int source_r, source_w;
+
+static void on_source(void *ctx)
+{
+    (void)ctx;
+    char c;
+    if (read(source_r, &c, 1) == 1) {
+        char msg[64];
+        snprintf(msg, sizeof msg, "picked: %c\n", c);
+        lineedit_print_above(msg);
+    }
+}
+
+static void complete(const char *prefix, size_t n, LineeditAdd add, void *ctx)
+{
+    static const char *names[] = { "SOLID-VOLUME", "SOLID-AREA", "SUBDIVIDE", NULL };
+    for (int i = 0; names[i]; i++)
+        if (strncasecmp(names[i], prefix, n) == 0) add(ctx, names[i]);
+}
+
+static void editor(void *ctx)
+{
+    (void)ctx;
+    waitio_set_source(source_r, on_source, NULL);
+    lineedit_set_completion(complete);
+    lineedit_history_load(NULL);
+    for (int i = 0; i < 5; i++) {
+        char *line = NULL;
+        int st = lineedit_read("p> ", &line);
+        printf("GOT%d[%s]\n", st, st == LE_LINE ? line : "");
+        fflush(stdout);
+        if (st == LE_LINE) lineedit_history_add(line);
+        free(line);
+        if (st == LE_EOF) break;
+    }
+    _exit(0);
+}
+
+int main(void)
+{
+    if (getenv("DESSIN") && (strstr(getenv("DESSIN"), "-san") || strstr(getenv("DESSIN"), "-stress"))) slow = 10;
+    int fds[2];
+    if (pipe(fds)) return 1;
+    source_r = fds[0];
+    source_w = fds[1];
+    Pty p;
+    if (pty_fork(&p, "xterm", editor, NULL)) { printf("FAIL lineedit: no pseudo-terminal\n"); return 1; }
+    CHECK("lineedit: the prompt", expect(&p, "p> ", 5));
+    send(&p, "ab");
+    CHECK("lineedit: typed text shown", expect(&p, "p> ab", 5));
+    if (write(source_w, "x", 1) != 1) return 1;
+    CHECK("lineedit: the waitio source ran while the editor waited, printing above the line",
+          expect(&p, "picked: x\r\n", 5));
+    CHECK("lineedit: the line drawn again under it", expect(&p, "p> ab", 5));
+    send(&p, "\x1b[24~\x1b[1;5Ac\r");   /* F12 and Ctrl-Up: nothing */
+    CHECK("lineedit: the line comes back whole, no escape inserted", expect(&p, "GOT0[abc]", 5));
+    send(&p, "sol\t");
+    CHECK("lineedit: Tab adds the common part", expect(&p, "p> solid-", 5));
+    send(&p, "v\t\r");
+    CHECK("lineedit: Tab completes the one name", expect(&p, "GOT0[solid-volume]", 5));
+    send(&p, "half\x03");
+    CHECK("lineedit: Ctrl-C gives LE_INTERRUPT", expect(&p, "GOT2[]", 5));
+    send(&p, "\x10\r");
+    CHECK("lineedit: Ctrl-P recalls the history", expect(&p, "GOT0[solid-volume]", 5));
+    send(&p, "\x04");
+    CHECK("lineedit: Ctrl-D on an empty line gives LE_EOF", expect(&p, "GOT1[]", 5));
+    int status = 0;
+    waitpid(p.pid, &status, 0);
+    close(p.fd);
+    free(p.out);
+    return check_status();
+}
