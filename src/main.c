@@ -57,7 +57,22 @@ static const char usage[] =
     "       dessin --help | --version\n";
 
 /* ---- REPL ---- */
-LISP_UNUSED static void sigint_handler(int sig) { (void)sig; lisp_interrupted = 1; }
+/* Ctrl-C raises the flag that evaluation and the kernel poll. A second Ctrl-C while the
+ * first is still unnoticed (something that does not poll is stuck) ends the program as an
+ * unhandled SIGINT would. */
+static void sigint_handler(int sig)
+{
+    if (interrupt_pending()) {
+        struct sigaction dfl;
+        memset(&dfl, 0, sizeof dfl);
+        dfl.sa_handler = SIG_DFL;
+        sigemptyset(&dfl.sa_mask);
+        sigaction(sig, &dfl, NULL);
+        raise(sig);
+        return;
+    }
+    interrupt_raise();
+}
 
 LISP_UNUSED static void print_results(V r)
 {
