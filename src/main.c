@@ -29,6 +29,7 @@ void lisp_set_library_dir(const char *dir);
 void lisp_set_cstack(char *top, size_t size);
 int lisp_run_script(FILE *fp, const char *name);
 int lisp_run_string(const char *text, const char *name, int print_values, V *last);
+int lisp_run_eval_option(const char *text);
 void lisp_report_error(V condition);
 void lisp_set_location(const char *file, int line, int col);
 void lisp_describe_function(V out, V sym);
@@ -459,7 +460,7 @@ static int run_script_file(const char *path)
 /* Runs one --eval, -e, --load or -i; 0, or 1 after an error (reported). */
 static int run_action(const Act *a)
 {
-    if (a->kind == ACT_EVAL) return lisp_run_string(a->arg, "--eval", 0, NULL);
+    if (a->kind == ACT_EVAL) return lisp_run_eval_option(a->arg);
     if (a->kind == ACT_PRINT) return lisp_run_string(a->arg, "-e", 1, NULL);
     FILE *fp = fopen(a->arg, "r");
     if (!fp) {

@@ -225,7 +225,43 @@ int lisp_run_string(const char *text, const char *name, int print_values, V *las
     return 0;
 }
 
+/* An --eval option, as SBCL takes it: exactly one form, evaluated. Returns 0, or 1 after an
+ * error (reported): none, more than one, a reader error or the form's own. */
+int lisp_run_eval_option(const char *text)
+{
+    ReadSource src;
+    reader_source_text(&src, "--eval", text, strlen(text), 0);
+    V form = NIL, more = NIL;
+    GC_PROTECT(form);
+    GC_PROTECT(more);
+    ExitFrame f;
+    frame_push(&f, FR_TOPLEVEL, NIL);
+    if (setjmp(f.jb)) {
+        frame_restore(&f);
+        GC_UNPROTECT(2);
+        lisp_set_location("--eval", 0, 0);
+        lisp_report_error(last_condition);
+        return 1;
+    }
+    int k = reader_read(&src, READ_TRACK, &form);
+    if (k != READ_FORM) lisp_error("END-OF-FILE", "no expression in --eval option: \"%s\"", text);
+    if (reader_read(&src, 0, &more) == READ_FORM)
+        lisp_error("ERROR", "multiple expressions in --eval option: \"%s\"", text);
+    frame_pop(&f);
+    note_form_location(form, &src, 1, 1);
+    int rc = lisp_run_toplevel_form(form, NULL);
+    GC_UNPROTECT(2);
+    if (rc) lisp_report_error(last_condition);
+    return rc;
+}
+
 #else
+int lisp_run_eval_option(const char *text)
+{
+    (void)text;
+    fputs("--eval: error: this build has no reader\n", stderr);
+    return 1;
+}
 int lisp_load_stream(FILE *fp, const char *name)
 {
     fclose(fp);

@@ -42,6 +42,12 @@ check "--non-interactive: an unhandled error stops the options" "1" "$out"
 check "--non-interactive: an unhandled error exits 1" 1 $rc
 case $(cat "$t/err") in *"--eval:1:1: error: "*CAR*) echo "PASS --eval error located in --eval" ;;
     *) echo "FAIL --eval error message [$(cat "$t/err")]" ;; esac
+# --eval takes exactly one expression, as SBCL does
+"$D" --non-interactive --eval '(princ 1) (princ 2)' > "$t/out" 2> "$t/err"; rc=$?
+check "--eval with two expressions: an error, nothing run" "1 " "$rc $(cat "$t/out")"
+check "--eval with two expressions: the message" '--eval: error: multiple expressions in --eval option: "(princ 1) (princ 2)"' "$(cat "$t/err")"
+"$D" --non-interactive --eval ' ' > /dev/null 2> "$t/err"; rc=$?
+check "--eval with no expression: an error" 1 $rc
 out=$("$D" --non-interactive --load "$t/e.lisp" 2> /dev/null < /dev/null); rc=$?
 check "--load error under --non-interactive exits 1" "1 before" "$rc $out"
 out=$("$D" --load "$t/no-such.lisp" --non-interactive 2> "$t/err" < /dev/null); rc=$?
