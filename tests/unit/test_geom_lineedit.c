@@ -36,7 +36,7 @@ static void editor(void *ctx)
     waitio_set_source(source_r, on_source, NULL);
     lineedit_set_completion(complete);
     lineedit_history_load(NULL);
-    for (int i = 0; i < 5; i++) {
+    for (int i = 0; i < 20; i++) {
         char *line = NULL;
         int st = lineedit_read("p> ", &line);
         printf("GOT%d[%s]\n", st, st == LE_LINE ? line : "");
@@ -74,6 +74,30 @@ int main(void)
     CHECK("lineedit: Ctrl-C gives LE_INTERRUPT", expect(&p, "GOT2[]", 5));
     send(&p, "\x10\r");
     CHECK("lineedit: Ctrl-P recalls the history", expect(&p, "GOT0[solid-volume]", 5));
+    /* random keys (no Enter, Ctrl-C or Ctrl-D), then leave any search, kill the line and
+     * type a known one: the editor survives and returns just that */
+    unsigned seed = 12345;
+    int ok = 1;
+    for (int round = 0; round < 4 && ok; round++) {
+        char junk[801];
+        int n = 0;
+        while (n < 800) {
+            seed = seed * 1103515245u + 12345u;
+            int c = (int)((seed >> 16) & 0xff);
+            if (c == '\r' || c == '\n' || c == 3 || c == 4 || c == 0) continue;
+            junk[n++] = (char)c;
+        }
+        junk[n] = 0;
+        send(&p, junk);
+        send(&p, "\x07\x07\x05\x15");
+        char want[32];
+        snprintf(want, sizeof want, "GOT0[end%d]", round);
+        char keys[32];
+        snprintf(keys, sizeof keys, "end%d\r", round);
+        send(&p, keys);
+        ok = expect(&p, want, 5);
+    }
+    CHECK("lineedit: random keys, then a clean line", ok);
     send(&p, "\x04");
     CHECK("lineedit: Ctrl-D on an empty line gives LE_EOF", expect(&p, "GOT1[]", 5));
     int status = 0;
