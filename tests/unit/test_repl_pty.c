@@ -89,6 +89,19 @@ int main(void)
     send(&p, "\x1b[H(\x1b[F)\r");
     CHECK("pty: Home and End", expect(&p, "\r\n6\r\n", 5));
 
+    send(&p, "- 9 2");
+    send(&p, "\x1b[1~(\x1b[4~)\r");
+    CHECK("pty: Home and End as ESC [1~ and ESC [4~", expect(&p, "\r\n7\r\n", 5));
+    send(&p, "- 9 3");
+    send(&p, "\x1bOH(\x1bOF)\r");
+    CHECK("pty: Home and End as ESC O H and ESC O F", expect(&p, "\r\n6\r\n", 5));
+
+    /* Ctrl-L clears the screen and draws the line again */
+    send(&p, "(+ 1 1)\x0c");
+    CHECK("pty: Ctrl-L clears the screen", expect(&p, "\x1b[H\x1b[2J", 5) && expect(&p, "dessin> (+ 1 1)", 5));
+    send(&p, "\r");
+    CHECK("pty: the line survives Ctrl-L", expect(&p, "\r\n2\r\n", 5));
+
     /* Alt-B back over a word, Ctrl-K kills to the end */
     send(&p, "(* 6 7) junk");
     send(&p, "\x1b" "b\x0b\r");
