@@ -74,6 +74,19 @@ int main(void)
     CHECK("lineedit: Ctrl-C gives LE_INTERRUPT", expect(&p, "GOT2[]", 5));
     send(&p, "\x10\r");
     CHECK("lineedit: Ctrl-P recalls the history", expect(&p, "GOT0[solid-volume]", 5));
+    /* a line longer than the terminal's 100 columns scrolls sideways and comes back whole */
+    char longl[260], want[300];
+    memset(longl, 'a', 250);
+    longl[250] = 0;
+    send(&p, longl);
+    send(&p, "\x01" "b" "\x05" "c\r");
+    snprintf(want, sizeof want, "GOT0[b%sc]", longl);
+    CHECK("lineedit: a line longer than the terminal", expect(&p, want, 5));
+
+    /* UTF-8: a character of two bytes moves and deletes as one */
+    send(&p, "x\xc3\xa9y\x02\x7f\x7f\r");   /* "xéy", back over y, delete é and x */
+    CHECK("lineedit: UTF-8 characters move and delete whole", expect(&p, "GOT0[y]", 5));
+
     /* random keys (no Enter, Ctrl-C or Ctrl-D), then leave any search, kill the line and
      * type a known one: the editor survives and returns just that */
     unsigned seed = 12345;
