@@ -533,6 +533,7 @@ static void raster_faces(Scene *s)
     int64_t band_lo = (int64_t)s->by0 * SUB - SUB, band_hi = (int64_t)s->by1 * SUB + SUB;
     int b = s->by0 / s->band;
     for (int f = 0; f < m->nf; f++) {
+        if (!s->depth_only && interrupt_pending()) return;   /* Ctrl-C: render_run stops at its next row */
         if (s->fb0 && (b < s->fb0[f] || b > s->fb1[f])) continue;
         int n = MESH_DEGREE(m, f);
         for (int k = 0; k + 2 < n; k++) {
@@ -802,14 +803,22 @@ static int scene_init(Scene *s, const Mesh *m, const RenderOptions *o, const Cam
 static void clear_band(Scene *s)
 {
     size_t n = (size_t)(s->by1 - s->by0) * (size_t)s->SW;
-    for (size_t i = 0; i < n; i++) s->zb[i] = -HUGE_VALF;
-    if (!s->depth_only) {
-        memset(s->fid, 0xFF, n * sizeof *s->fid);
-        memset(s->line, 0, n);
-        /* never read where fid < 0, but cleared so that no byte depends on memory's past */
-        memset(s->tri, 0, n * sizeof *s->tri);
-        memset(s->b1, 0, n * sizeof *s->b1);
-        memset(s->b2, 0, n * sizeof *s->b2);
+    /* in pieces, polling Ctrl-C between them: the first band maps the buffers' fresh pages,
+     * which takes long on a busy machine (render_run then stops at its next row; the
+     * depth-only passes of pick and SVG always clear whole) */
+    const size_t step = (size_t)1 << 18;
+    for (size_t a = 0; a < n; a += step) {
+        if (!s->depth_only && interrupt_pending()) return;
+        size_t k = n - a < step ? n - a : step;
+        for (size_t i = a; i < a + k; i++) s->zb[i] = -HUGE_VALF;
+        if (!s->depth_only) {
+            memset(s->fid + a, 0xFF, k * sizeof *s->fid);
+            memset(s->line + a, 0, k);
+            /* never read where fid < 0, but cleared so that no byte depends on memory's past */
+            memset(s->tri + a, 0, k * sizeof *s->tri);
+            memset(s->b1 + a, 0, k * sizeof *s->b1);
+            memset(s->b2 + a, 0, k * sizeof *s->b2);
+        }
     }
 }
 
