@@ -230,6 +230,7 @@ static void ds_faces(const DsJob *j)
     for (int v = j->v0; v < j->v1; v++) ofs[nf + ne + v] = vbase + t->vstart[v];
 
     for (int f = j->f0; f < j->f1; f++) {
+        if ((f & 0x3fff) == 0 && interrupt_pending()) return;   /* Ctrl-C: the output is dropped */
         const int base = fs[f], n = fs[f + 1] - base;
         const int *face = fv + base;
         ds_points(w, xyz, face, n, oxyz + 3 * (size_t)base);
@@ -469,6 +470,7 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
     /* two rounds, each joined before the next: first every share maps its slice of the
      * output, then every share computes */
     for (int round = 0; round < 2; round++) {
+        if (interrupt_pending()) break;   /* Ctrl-C: dropped below */
         for (int k = 0; k < nj; k++) job[k].round = round;
         pthread_t th[DS_MAX_THREADS];
         int started[DS_MAX_THREADS] = {0};
