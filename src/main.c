@@ -199,6 +199,13 @@ static int repl(int noinform)
     sb_init(&buf);
     int line_no = 0;   /* lines read so far, for locations */
     int form_line = 1;
+    /* the rows on the screen above the prompt that belong to the open form, prompts
+     * included, for the line editor's paren flash; none once a result was printed
+     * between them */
+    StrBuf above, row;
+    sb_init(&above);
+    sb_init(&row);
+    int above_ok = 1;
     for (;;) {
         lisp_interrupted = 0;
         if (tty) {
@@ -208,11 +215,15 @@ static int repl(int noinform)
             fflush(stdout);
         }
         size_t before = buf.len;
-        int got = repl_read_line(&edit, tty, buf.len ? "...> " : "dessin> ", &buf);
+        const char *prompt = buf.len ? "...> " : "dessin> ";
+        if (edit) lineedit_set_above(above_ok && above.len ? above.data : NULL);
+        int got = repl_read_line(&edit, tty, prompt, &buf);
         if (got < 0) {
             /* Ctrl-C at the prompt drops what was typed of the form */
             buf.len = 0;
             if (buf.data) buf.data[0] = 0;
+            above.len = 0;
+            above_ok = 1;
             if (tty && !edit) fputs("\n", stdout);
             continue;
         }
@@ -227,6 +238,9 @@ static int repl(int noinform)
         } else {
             line_no++;
             if (!before) form_line = line_no;
+            row.len = 0;
+            sb_puts(&row, prompt);
+            sb_write(&row, buf.data + before, buf.len - before);
         }
         volatile int at_eof = got == 0;
         /* read and evaluate every complete form in the buffer */
@@ -271,6 +285,9 @@ static int repl(int noinform)
             }
             GC_UNPROTECT(1);
         }
+        if (consumed >= buf.len) { buf.len = 0; above.len = 0; above_ok = 1; }
+        else if (consumed > 0) { above.len = 0; above_ok = 0; }
+        else if (above_ok && row.len) sb_write(&above, row.data, row.len);
         if (consumed >= buf.len) buf.len = 0;
         else {
             memmove(buf.data, buf.data + consumed, buf.len - consumed);
@@ -282,6 +299,8 @@ static int repl(int noinform)
         if (at_eof) break;
     }
     sb_free(&buf);
+    sb_free(&above);
+    sb_free(&row);
     fflush(stdout);
     return 0;
 #endif

@@ -370,11 +370,20 @@ static size_t word_right(const Line *l, size_t i)
     return i;
 }
 
-/* The "(" that the ")" at byte at closes, on this line, skipping strings, character names
- * and comments; -1 when it is not on this line. */
-static long matching_open(const Line *l, size_t at)
+/* The rows shown above the line, prompts included, that a ")" may match into (see
+ * lineedit_set_above). */
+static Buf above;
+
+void lineedit_set_above(const char *rows)
 {
-    const char *s = l->b.p;
+    above.n = 0;
+    if (rows) buf_str(&above, rows);
+}
+
+/* The "(" that the ")" at byte AT of S closes, skipping strings, character names and
+ * comments; -1 when it is not in S. */
+static long matching_open(const char *s, size_t at)
+{
     size_t *stack = malloc((at + 1) * sizeof *stack);
     if (!stack) return -1;
     size_t depth = 0;
@@ -385,7 +394,7 @@ static long matching_open(const Line *l, size_t at)
             for (i++; i < at && s[i] != '"'; i++) if (s[i] == '\\') i++;
             continue;
         }
-        if (c == ';') break;
+        if (c == ';') { while (i < at && s[i] != '\n') i++; continue; }
         if (c == '#' && i + 1 < at && s[i + 1] == '\\') { i += 2; continue; }
         if (c == '\\') { i++; continue; }
         if (c == '(') stack[depth++] = i;
@@ -398,13 +407,43 @@ static long matching_open(const Line *l, size_t at)
     return found;
 }
 
+/* Shows the "(" of the ")" just typed for a moment: on this line by drawing the cursor
+ * there; on a row above (an earlier line of the form) by moving the cursor up to it, when
+ * every row from there down fits the terminal, so that rows and columns are as shown. */
 static void flash(Line *l)
 {
-    long m = matching_open(l, l->pos - 1);
-    if (m < 0) return;
-    draw(l, l->prompt, (size_t)m);
-    waitio_readable(0, FLASH_MS);     /* a key typed meanwhile ends the flash */
-    refresh(l);
+    size_t na = above.n;
+    Buf all = {0};
+    if (na) buf_add(&all, above.p, na);
+    buf_add(&all, l->b.p, l->b.n);
+    if (!all.p) return;
+    long m = matching_open(all.p, na + l->pos - 1);
+    if (m >= 0 && (size_t)m >= na) {
+        draw(l, l->prompt, (size_t)m - na);
+        waitio_readable(0, FLASH_MS);     /* a key typed meanwhile ends the flash */
+        refresh(l);
+    } else if (m >= 0) {
+        size_t cols = (size_t)columns(), rs = (size_t)m, up = 0;
+        while (rs > 0 && all.p[rs - 1] != '\n') rs--;
+        int fits = 1;
+        for (size_t i = rs, w = 0; i < na; i++) {
+            if (all.p[i] == '\n') { up += i > (size_t)m; w = 0; continue; }
+            if (!cont(all.p[i]) && ++w >= cols) fits = 0;
+        }
+        if (width(l->prompt, strlen(l->prompt)) + width(l->b.p, l->b.n) >= cols) fits = 0;
+        if (fits) {
+            char mv[64];
+            size_t col = width(all.p + rs, (size_t)m - rs);
+            int k = col ? snprintf(mv, sizeof mv, "\x1b[%zuA\r\x1b[%zuC", up, col)
+                        : snprintf(mv, sizeof mv, "\x1b[%zuA\r", up);
+            write_all(mv, (size_t)k);
+            waitio_readable(0, FLASH_MS);
+            k = snprintf(mv, sizeof mv, "\x1b[%zuB", up);
+            write_all(mv, (size_t)k);
+            refresh(l);
+        }
+    }
+    free(all.p);
 }
 
 static void history_show(Line *l, int to)

@@ -10,7 +10,8 @@
  * through the history (Ctrl-R again: the next older match; Enter takes it and submits;
  * Ctrl-G cancels; any other key takes it and acts); Tab: completes the symbol before the
  * cursor (the longest common part; when that adds nothing, the list of names); Ctrl-C:
- * drops the line. A ")" typed shows its "(" for a moment. Every escape sequence is read
+ * drops the line. A ")" typed shows its "(" for a moment, on this line or on a row above
+ * (lineedit_set_above). Every escape sequence is read
  * whole: the ones not bound (F-keys, mouse, paste brackets) are dropped, never inserted.
  * Every wait for a key goes through waitio_readable, so the waitio source is served while
  * the editor waits. Plain C, no Lisp. */
@@ -40,6 +41,11 @@ void lineedit_set_completion(LineeditComplete fn);
 void lineedit_history_load(const char *path);
 /* Adds LINE (not blank, not the same as the newest). */
 void lineedit_history_add(const char *line);
+
+/* The rows shown just above the next line, prompts included, each ending in a newline --
+ * the earlier lines of a form still open -- so that a ")" typed can show a "(" there.
+ * NULL or "": none. */
+void lineedit_set_above(const char *rows);
 
 /* Writes TEXT above the line being edited, which is drawn again under it; when no line is
  * being edited, TEXT is just written to standard output. For output made while the REPL

@@ -156,6 +156,26 @@ int main(void)
     send(&p, "2)\r");
     CHECK("pty: the form ends on the second line", expect(&p, "\r\n3\r\n", 5));
 
+    /* a ")" whose "(" is on an earlier line of the form: the cursor goes up to it */
+    send(&p, "(vector 1\r");
+    expect(&p, "...> ", 5);
+    send(&p, "2 (+ 3\r");
+    expect(&p, "...> ", 5);
+    send(&p, "4)");
+    CHECK("pty: ) flashes its ( one row up", expect(&p, "\x1b[1A\r\x1b[7C", 5));
+    send(&p, ")");
+    CHECK("pty: ) flashes its ( two rows up", expect(&p, "\x1b[2A\r\x1b[8C", 5));
+    send(&p, "\r");
+    CHECK("pty: the three-line form evaluates", expect(&p, "#(1 2 7)", 5));
+
+    /* ... but not when a result was printed between the rows */
+    send(&p, "(+ 1 1) (cons 5\r");
+    CHECK("pty: a form ends, another stays open", expect(&p, "\r\n2\r\n", 5) && expect(&p, "...> ", 5));
+    before = p.n;
+    send(&p, "6)\r");
+    CHECK("pty: the open form ends", expect(&p, "(5 . 6)", 5));
+    CHECK("pty: no flash into rows with output between", !seen_since(&p, before, "\x1b[1A"));
+
     /* Ctrl-C at the prompt drops the open form */
     send(&p, "(foo\r");
     expect(&p, "...> ", 5);
