@@ -484,7 +484,7 @@ static int run_action(const Act *a)
     FILE *fp = fopen(a->arg, "r");
     if (!fp) {
         fprintf(stderr, "dessin: cannot open %s\n", a->arg);
-        return 1;
+        return a->kind == ACT_INCLUDE ? 2 : 1;   /* -i FILE: a usage error, as before */
     }
     size_t depth = special_top;   /* *load-pathname* is the file's only while it loads */
     int st = lisp_run_script(fp, a->arg);
@@ -517,7 +517,9 @@ static int real_main(int argc, char **argv)
     if (o.doc_from) { free(o.acts); return print_doc(argc, argv, o.doc_from); }
     if (o.args_from) SYM(S_ARGS)->value = args_after(argc, argv, o.args_from);
     for (int i = 0; i < o.nacts; i++) {
-        if (!run_action(&o.acts[i])) continue;
+        int st = run_action(&o.acts[i]);
+        if (!st) continue;
+        if (st == 2) { free(o.acts); return 2; }
         /* an unhandled error: -e, --non-interactive and a script leave with 1; otherwise
          * the REPL starts, where SBCL's debugger would, skipping the options after it */
         if (o.acts[i].kind == ACT_INCLUDE) break;   /* -i: the REPL follows anyway */

@@ -77,6 +77,7 @@ check "FILE ARG" "one
 check "-i FILE then the REPL" "one
 NIL
 5" "$(echo '(+ 2 3)' | "$D" -i "$t/s.lisp")"
+echo '(+ 1 2)' | "$D" -i "$t/no-such.lisp" > /dev/null 2>&1; check "-i of a missing file: usage error 2" 2 $?
 "$D" --eval > /dev/null 2>&1; check "--eval without EXPR: usage error 2" 2 $?
 "$D" --load > /dev/null 2>&1; check "--load without FILE: usage error 2" 2 $?
 
