@@ -113,9 +113,6 @@ int main(void)
     CHECK("lineedit: random keys, then a clean line", ok);
     send(&p, "\x04");
     CHECK("lineedit: Ctrl-D on an empty line gives LE_EOF", expect(&p, "GOT1[]", 5));
-    int status = 0;
-    waitpid(p.pid, &status, 0);
-    close(p.fd);
-    free(p.out);
+    CHECK_INT("lineedit: the editor's process ends", 0, pty_end(&p));   /* killed after 5 s */
     return check_status();
 }
