@@ -175,7 +175,7 @@ void bind_geom_error(const char *fn, int code)
     /* a Ctrl-C that stopped the kernel (or came while it failed otherwise) is the error */
     if (code == GEOM_EINTR || interrupt_pending()) {
         interrupt_clear();
-        lisp_error("ERROR", "interrupted");
+        lisp_error("INTERACTIVE-INTERRUPT", "interrupted");
     }
     switch (code) {
     case GEOM_ENOMEM:

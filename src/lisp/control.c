@@ -171,6 +171,9 @@ void conditions_init(void)
         {"STREAM-ERROR", "ERROR"}, {"END-OF-FILE", "STREAM-ERROR"}, {"PARSE-ERROR", "ERROR"},
         {"READER-ERROR", "ERROR"}, {"GEOMETRY-ERROR", "ERROR"},
         {"STORAGE-CONDITION", "SERIOUS-CONDITION"},
+        /* Ctrl-C, as SBCL's: serious, but not an ERROR, so handlers of errors (ignore-errors,
+         * a test's checks) let it through to the top level */
+        {"INTERACTIVE-INTERRUPT", "SERIOUS-CONDITION"},
     };
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
         deftype_condition(table[i][0], table[i][1]);
@@ -332,6 +335,6 @@ void lisp_check_interrupt(void)
 {
     if (lisp_interrupted) {
         lisp_interrupted = 0;
-        lisp_error("ERROR", "interrupted");
+        lisp_error("INTERACTIVE-INTERRUPT", "interrupted");
     }
 }

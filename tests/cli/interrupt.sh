@@ -69,6 +69,31 @@ run_stopped read-off "(print :go) (finish-output)
 (dotimes (i 100) (read-off \"$t/big.off\"))
 (print :done)"
 
+# Ctrl-C is a serious condition but not an error (as SBCL's interactive-interrupt): a
+# handler of errors lets it through, and a --test run ends at it
+printf '%s\n' '(print :go) (finish-output)' \
+    '(ignore-errors (handler-case (loop) (error () (print :caught))))' '(print :after)' > "$t/ie.lisp"
+"$D" "$t/ie.lisp" > "$t/ie.out" 2> "$t/ie.err" &
+pid=$!
+wait_for "$t/ie.out" ":GO" && sleep 0.3 && kill -INT $pid
+wait $pid; rc=$?
+case "$rc $(tr -d '\n' < "$t/ie.out")" in
+    "1 :GO ") echo "PASS ignore-errors and handler-case of error let Ctrl-C through" ;;
+    *) echo "FAIL Ctrl-C caught by an error handler: status $rc, [$(cat "$t/ie.out")]" ;;
+esac
+check_type=$("$D" -e "(list (subtypep 'interactive-interrupt 'serious-condition) (subtypep 'interactive-interrupt 'error))")
+[ "$check_type" = "(T NIL)" ] && echo "PASS interactive-interrupt is serious, not an error" || echo "FAIL interactive-interrupt type: $check_type"
+printf '%s\n' '(deftest spin () (print :go) (finish-output) (is (loop)))' '(deftest later () (is t))' > "$t/spin-test.lisp"
+"$D" --test "$t/spin-test.lisp" > "$t/st.out" 2> "$t/st.err" &
+pid=$!
+wait_for "$t/st.out" ":GO" && sleep 0.3 && kill -INT $pid
+wait $pid; rc=$?
+if [ $rc -eq 1 ] && ! grep -q "PASS LATER" "$t/st.out" && grep -q "interrupted" "$t/st.err"; then
+    echo "PASS Ctrl-C ends a --test run"
+else
+    echo "FAIL Ctrl-C in --test: status $rc [$(cat "$t/st.out")] [$(cat "$t/st.err")]"
+fi
+
 # the REPL: a pose stopped anywhere (muscles, the volume solve) leaves one consistent pose,
 # and the REPL goes on with the next form
 mkfifo "$t/in"
