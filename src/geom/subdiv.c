@@ -11,6 +11,7 @@
 #include "geom/subdiv.h"
 #include "geom/recycle.h"
 #include "geom/vec3.h"
+#include "base/interrupt.h"
 
 #include <limits.h>
 #include <pthread.h>
@@ -229,6 +230,7 @@ static void ds_faces(const DsJob *j)
     for (int v = j->v0; v < j->v1; v++) ofs[nf + ne + v] = vbase + t->vstart[v];
 
     for (int f = j->f0; f < j->f1; f++) {
+        if ((f & 0x3fff) == 0 && interrupt_pending()) return;   /* Ctrl-C: the output is dropped */
         const int base = fs[f], n = fs[f + 1] - base;
         const int *face = fv + base;
         ds_points(w, xyz, face, n, oxyz + 3 * (size_t)base);
@@ -383,6 +385,7 @@ static void ds_faces_refined(const DsJob *j)
     const long long K = rnf / DS_CHUNK_FACES + 1;
     const long long k0 = K * j->k / j->nj, k1 = K * (j->k + 1) / j->nj;
     for (long long k = k0; k < k1; k++) {
+        if (interrupt_pending()) return;   /* Ctrl-C: doosabin_refine drops the output */
         ref_fv_faces(&x, (int)(rnf * k / K), (int)(rnf * (k + 1) / K), rnf, x.cedge, 0);
         ref_e_faces(&x, rnf + (int)(rne * k / K), rnf + (int)(rne * (k + 1) / K), rnf + rne, rnf);
         ref_fv_faces(&x, rnf + rne + (int)(rnv * k / K), rnf + rne + (int)(rnv * (k + 1) / K), nf,
@@ -467,6 +470,7 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
     /* two rounds, each joined before the next: first every share maps its slice of the
      * output, then every share computes */
     for (int round = 0; round < 2; round++) {
+        if (interrupt_pending()) break;   /* Ctrl-C: dropped below */
         for (int k = 0; k < nj; k++) job[k].round = round;
         pthread_t th[DS_MAX_THREADS];
         int started[DS_MAX_THREADS] = {0};
@@ -476,6 +480,11 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
             if (started[k]) pthread_join(th[k], NULL);
             else ds_share(&job[k]);
         }
+    }
+    if (interrupt_pending()) {   /* a share stopped early on Ctrl-C: nothing half-made is kept */
+        mesh_free(out);
+        recycle_free(cedge2);
+        return geom_fail(GEOM_EINTR, "doosabin_step: interrupted");
     }
     if (tout) {
         tout->nv = nc;
@@ -650,6 +659,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
     int owned = 0;
     long long held = topo_bytes(&t);
     for (int l = 0; l < levels; l++) {
+        if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "%s: interrupted", who); break; }
         const int last = l == levels - 1;
         Mesh next;
         Topology tn = {0};
@@ -682,6 +692,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
         if (held > peak_bytes) peak_bytes = held;
     }
     topology_free(&t);
+    if (rc) { if (owned) mesh_free(&cur); return rc; }
     *out = cur;
     return GEOM_OK;
 }
