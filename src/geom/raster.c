@@ -9,6 +9,7 @@
 #include "geom/vec3.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,6 +17,8 @@
 #define SUB 256                     /* fixed point: 8 bits below a sample */
 #define GUARD 2097152.0             /* samples outside the picture drawn without clipping */
 #define BAND_SAMPLES (1L << 22)     /* samples held at once by default (21 bytes each) */
+#define TILE_SAMPLES (1L << 17)     /* a picture's band at most: its buffers stay in cache */
+#define ROUND_PIXELS (1L << 22)     /* pixels of finished rows held before they go out */
 #define BACK_BIT (1 << 30)
 
 typedef int (*RowSink)(void *ctx, const unsigned char *rgb);
@@ -44,9 +47,11 @@ typedef struct Scene {
     int *ear, *etri;                /* per face -1 (fan), or its first triangle in etri (3
                                        vertices each); NULL when every face is a fan */
     float *N, *FN, *C;              /* vertex normals, face normals, vertex colours (linear) */
+    double *acc;                    /* room for the sums of the vertex normals */
     /* the band */
     int band, nbands;               /* sample rows per band; bands in the picture */
-    uint16_t *fb0, *fb1;            /* per face: the first and last band it may touch */
+    size_t *bstart;                 /* band b's faces: blist[bstart[b] .. bstart[b + 1]) */
+    int *blist;
     int by0, by1;
     float *zb, *b1, *b2;
     int32_t *fid, *tri;
@@ -131,7 +136,8 @@ static void project_vertices(Scene *s)
 static void compute_normals(Scene *s)
 {
     const Mesh *m = s->m;
-    double *acc = calloc((size_t)m->nv * 3 + 1, sizeof *acc);
+    double *acc = s->acc;
+    memset(acc, 0, sizeof *acc * 3 * (size_t)m->nv);
     /* in units of the framed size, so that products neither overflow nor underflow */
     const double sc = 1 / s->cam.scale;
     for (int f = 0; f < m->nf; f++) {
@@ -156,7 +162,6 @@ static void compute_normals(Scene *s)
         if (l > 0) { n[0] = (float)(p[0] / l); n[1] = (float)(p[1] / l); n[2] = (float)(p[2] / l); }
         else { n[0] = (float)s->cam.back[0]; n[1] = (float)s->cam.back[1]; n[2] = (float)s->cam.back[2]; }
     }
-    free(acc);
 }
 
 static void part_color(const RenderOptions *o, int p, double c[3])
@@ -526,13 +531,13 @@ static void clip_tri(Scene *s, const int *vi, int32_t face, int32_t k)
     }
 }
 
-static void raster_faces(Scene *s)
+/* Draws band B's faces, the band being rows by0 .. by1 of the scene. */
+static void raster_faces(Scene *s, int b)
 {
     const Mesh *m = s->m;
     int64_t band_lo = (int64_t)s->by0 * SUB - SUB, band_hi = (int64_t)s->by1 * SUB + SUB;
-    int b = s->by0 / s->band;
-    for (int f = 0; f < m->nf; f++) {
-        if (s->fb0 && (b < s->fb0[f] || b > s->fb1[f])) continue;
+    for (size_t l = s->bstart[b]; l < s->bstart[b + 1]; l++) {
+        int f = s->blist[l];
         int n = MESH_DEGREE(m, f);
         for (int k = 0; k + 2 < n; k++) {
             int vi[3];
@@ -698,21 +703,121 @@ static inline void shade(const Scene *s, size_t idx, float out[3])
 
 /* ----- the pass over bands -------------------------------------------------------------- */
 
-static void scene_free(Scene *s)
+/* Memory kept between pictures. A picture writes tens of megabytes of per-sample buffers;
+ * allocated afresh each time, every page of them costs a fault on first touch, and clearing
+ * them costs a pass of its own. So the buffers stay allocated from one picture to the next,
+ * and a band's samples are reset as the band is read out (only those that were drawn on
+ * need writing), which leaves every kept band buffer clear for the next band or picture. */
+typedef struct Buf { void *p; size_t cap; } Buf;
+
+static void *buf_get(Buf *b, size_t bytes)
 {
-    free(s->X); free(s->Y); free(s->K); free(s->Q); free(s->simple);
-    free(s->N); free(s->FN); free(s->C); free(s->fb0); free(s->fb1); free(s->ear); free(s->etri);
-    free(s->zb); free(s->b1); free(s->b2); free(s->fid); free(s->tri); free(s->line);
+    if (bytes == 0) bytes = 1;
+    if (b->cap < bytes) {
+        free(b->p);
+        b->p = malloc(bytes);
+        b->cap = b->p ? bytes : 0;
+    }
+    return b->p;
 }
 
-/* Which bands each face may touch, so that a band's pass skips the others in a glance. */
-static int bin_faces(Scene *s)
+typedef struct BandBuf {
+    Buf zb, b1, b2, fid, tri, line;
+    size_t clean;                   /* samples from the start known clear */
+} BandBuf;
+
+typedef struct Cache {
+    Buf X, Y, K, Q, simple, N, FN, C, acc, bstart, blist, rgb, fill;
+    BandBuf band[RENDER_MAX_THREADS];
+} Cache;
+
+static Cache kept_cache;
+static pthread_mutex_t kept_lock = PTHREAD_MUTEX_INITIALIZER;
+static int render_threads = 2;
+
+int render_set_threads(int n)
+{
+    int old = render_threads;
+    render_threads = n < 1 ? 1 : n > RENDER_MAX_THREADS ? RENDER_MAX_THREADS : n;
+    return old;
+}
+
+static void band_buf_free(BandBuf *b)
+{
+    free(b->zb.p); free(b->b1.p); free(b->b2.p); free(b->fid.p); free(b->tri.p); free(b->line.p);
+    memset(b, 0, sizeof *b);
+}
+
+static void cache_free(Cache *c)
+{
+    Buf *all[] = {&c->X, &c->Y, &c->K, &c->Q, &c->simple, &c->N, &c->FN, &c->C, &c->acc,
+                  &c->bstart, &c->blist, &c->rgb, &c->fill};
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) free(all[i]->p);
+    for (int t = 0; t < RENDER_MAX_THREADS; t++) band_buf_free(&c->band[t]);
+    memset(c, 0, sizeof *c);
+}
+
+void render_release(void)
+{
+    pthread_mutex_lock(&kept_lock);
+    cache_free(&kept_cache);
+    pthread_mutex_unlock(&kept_lock);
+}
+
+/* The cache to use: the kept one when no other picture is being made, else a private one
+ * that render_done frees. */
+static Cache *cache_take(Cache *private_cache)
+{
+    if (pthread_mutex_trylock(&kept_lock) == 0) return &kept_cache;
+    memset(private_cache, 0, sizeof *private_cache);
+    return private_cache;
+}
+
+static void cache_give(Cache *c)
+{
+    if (c == &kept_cache) pthread_mutex_unlock(&kept_lock);
+    else cache_free(c);
+}
+
+/* Points the scene's band buffers at B, big enough for N samples and clear. */
+static int band_attach(Scene *s, BandBuf *b, size_t n)
+{
+    if (b->zb.cap < n * sizeof(float)) b->clean = 0;
+    s->zb = buf_get(&b->zb, n * sizeof *s->zb);
+    s->b1 = buf_get(&b->b1, n * sizeof *s->b1);
+    s->b2 = buf_get(&b->b2, n * sizeof *s->b2);
+    s->fid = buf_get(&b->fid, n * sizeof *s->fid);
+    s->tri = buf_get(&b->tri, n * sizeof *s->tri);
+    s->line = buf_get(&b->line, n);
+    if (!s->zb || !s->b1 || !s->b2 || !s->fid || !s->tri || !s->line) {
+        band_buf_free(b);
+        return GEOM_ENOMEM;
+    }
+    if (b->clean < n) {
+        for (size_t i = b->clean; i < n; i++) s->zb[i] = -HUGE_VALF;
+        memset(s->fid + b->clean, 0xFF, (n - b->clean) * sizeof *s->fid);
+        memset(s->line + b->clean, 0, n - b->clean);
+        /* never read where fid < 0, but set so that no byte depends on memory's past */
+        memset(s->tri + b->clean, 0, (n - b->clean) * sizeof *s->tri);
+        memset(s->b1 + b->clean, 0, (n - b->clean) * sizeof *s->b1);
+        memset(s->b2 + b->clean, 0, (n - b->clean) * sizeof *s->b2);
+        b->clean = n;
+    }
+    return 0;
+}
+
+/* Which bands each face may touch, as one list of faces per band (in face order, so a band
+ * draws its faces in the order a single pass would): band b's faces are
+ * blist[bstart[b] .. bstart[b + 1]). Made once per picture. */
+static int bin_faces(Scene *s, Cache *c)
 {
     const Mesh *m = s->m;
-    s->fb0 = malloc(sizeof *s->fb0 * (size_t)m->nf);
-    s->fb1 = malloc(sizeof *s->fb1 * (size_t)m->nf);
-    if (!s->fb0 || !s->fb1) return GEOM_ENOMEM;
-    int last = s->nbands - 1;
+    int nb = s->nbands, last = nb - 1;
+    int *fill = buf_get(&c->fill, sizeof(int) * 2 * ((size_t)m->nf + 1));
+    s->bstart = buf_get(&c->bstart, sizeof(size_t) * ((size_t)nb + 1));
+    if (!fill || !s->bstart) return GEOM_ENOMEM;
+    size_t *count = s->bstart;
+    memset(count, 0, sizeof(size_t) * ((size_t)nb + 1));
     for (int f = 0; f < m->nf; f++) {
         const int *fv = MESH_FACE(m, f);
         int n = MESH_DEGREE(m, f), simple = 1;
@@ -723,19 +828,50 @@ static int bin_faces(Scene *s)
             if (s->Y[v] < lo) lo = s->Y[v];
             if (s->Y[v] > hi) hi = s->Y[v];
         }
-        if (!simple) { s->fb0[f] = 0; s->fb1[f] = (uint16_t)last; continue; }
-        int64_t r0 = floor_div(lo, SUB) - 1, r1 = floor_div(hi, SUB) + 1;
-        int64_t b0 = r0 < 0 ? 0 : r0 / s->band, b1 = r1 < 0 ? -1 : r1 / s->band;
-        if (b1 > last) b1 = last;
-        if (b1 < b0) { s->fb0[f] = 1; s->fb1[f] = 0; continue; }   /* in no band */
-        s->fb0[f] = (uint16_t)b0;
-        s->fb1[f] = (uint16_t)b1;
+        int b0 = 0, b1 = last;
+        if (simple) {
+            int64_t r0 = floor_div(lo, SUB) - 1, r1 = floor_div(hi, SUB) + 1;
+            int64_t q0 = r0 < 0 ? 0 : r0 / s->band, q1 = r1 < 0 ? -1 : r1 / s->band;
+            if (q1 > last) q1 = last;
+            if (q1 < q0) { b0 = 1; b1 = 0; }                   /* in no band */
+            else { b0 = (int)q0; b1 = (int)q1; }
+        }
+        fill[2 * f] = b0;
+        fill[2 * f + 1] = b1;
+        for (int b = b0; b <= b1; b++) count[b + 1]++;
     }
+    for (int b = 0; b < nb; b++) count[b + 1] += count[b];
+    s->blist = buf_get(&c->blist, sizeof(int) * (count[nb] + 1));
+    if (!s->blist) return GEOM_ENOMEM;
+    /* count[b] now is where band b's list starts; fill it and restore the starts after */
+    for (int f = 0; f < m->nf; f++)
+        for (int b = fill[2 * f]; b <= fill[2 * f + 1]; b++) s->blist[count[b]++] = f;
+    for (int b = nb; b > 0; b--) count[b] = count[b - 1];
+    count[0] = 0;
     return 0;
 }
 
-static int scene_init(Scene *s, const Mesh *m, const RenderOptions *o, const Camera *cam,
-                      int samples, int depth_only, const char *who)
+/* The band height, in sample rows: at most LIMIT samples, and for pictures (not depth maps)
+ * small enough that a band's buffers stay in the processor's cache; a multiple of S. */
+static int band_rows(long limit, int SW, int SH, int S)
+{
+    long rows = limit / SW;
+    int band = rows > SH ? SH : (int)rows;
+    band -= band % S;
+    if (band < S) band = S;
+    if (band > SH) band = SH;
+    return band;
+}
+
+/* the arrays the scene owns itself (the rest are the cache's) */
+static void scene_free(Scene *s)
+{
+    free(s->ear); free(s->etri);
+    s->ear = NULL; s->etri = NULL;
+}
+
+static int scene_init(Scene *s, Cache *c, const Mesh *m, const RenderOptions *o,
+                      const Camera *cam, int samples, int depth_only, const char *who)
 {
     memset(s, 0, sizeof *s);
     s->m = m;
@@ -750,40 +886,31 @@ static int scene_init(Scene *s, const Mesh *m, const RenderOptions *o, const Cam
     s->depth_only = depth_only;
     s->bias = render_depth_bias(cam);
     size_t nv = (size_t)m->nv + 1, nf = (size_t)m->nf + 1;
-    s->X = malloc(nv * sizeof *s->X);
-    s->Y = malloc(nv * sizeof *s->Y);
-    s->K = malloc(nv * sizeof *s->K);
-    s->Q = malloc(nv * sizeof *s->Q);
-    s->simple = malloc(nv);
-    long band_rows = band_limit / s->SW;
-    int band = band_rows > s->SH ? s->SH : (int)band_rows;
-    band -= band % samples;
-    if (band < samples) band = samples;
-    if (band > s->SH) band = s->SH;
-    size_t bs = (size_t)band * (size_t)s->SW;
-    s->zb = malloc(bs * sizeof *s->zb);
-    int ok = s->X && s->Y && s->K && s->Q && s->simple && s->zb;
+    s->X = buf_get(&c->X, nv * sizeof *s->X);
+    s->Y = buf_get(&c->Y, nv * sizeof *s->Y);
+    s->K = buf_get(&c->K, nv * sizeof *s->K);
+    s->Q = buf_get(&c->Q, nv * sizeof *s->Q);
+    s->simple = buf_get(&c->simple, nv);
+    long limit = band_limit;
+    if (!depth_only && limit > TILE_SAMPLES) limit = TILE_SAMPLES;
+    int band = band_rows(limit, s->SW, s->SH, samples);
+    int ok = s->X && s->Y && s->K && s->Q && s->simple;
     if (!depth_only) {
-        s->N = malloc(nv * 3 * sizeof *s->N);
-        s->FN = malloc(nf * 3 * sizeof *s->FN);
-        s->C = malloc(nv * 3 * sizeof *s->C);
-        s->b1 = malloc(bs * sizeof *s->b1);
-        s->b2 = malloc(bs * sizeof *s->b2);
-        s->fid = malloc(bs * sizeof *s->fid);
-        s->tri = malloc(bs * sizeof *s->tri);
-        s->line = malloc(bs);
-        ok = ok && s->N && s->FN && s->C && s->b1 && s->b2 && s->fid && s->tri && s->line;
+        s->N = buf_get(&c->N, nv * 3 * sizeof *s->N);
+        s->FN = buf_get(&c->FN, nf * 3 * sizeof *s->FN);
+        s->C = buf_get(&c->C, nv * 3 * sizeof *s->C);
+        s->acc = buf_get(&c->acc, nv * 3 * sizeof *s->acc);
+        ok = ok && s->N && s->FN && s->C && s->acc;
     }
     if (!ok) {
         scene_free(s);
         return geom_fail(GEOM_ENOMEM, "%s: out of memory for a %dx%d picture", who, cam->width,
                          cam->height);
     }
-    s->by1 = band;      /* remembered as the band height until the first band starts */
     s->band = band;
     s->nbands = (s->SH + band - 1) / band;
     project_vertices(s);
-    if (triangulate_faces(s) || (s->nbands > 1 && m->nf > 0 && bin_faces(s))) {
+    if (triangulate_faces(s) || bin_faces(s, c)) {
         scene_free(s);
         return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
     }
@@ -798,20 +925,6 @@ static int scene_init(Scene *s, const Mesh *m, const RenderOptions *o, const Cam
     return 0;
 }
 
-static void clear_band(Scene *s)
-{
-    size_t n = (size_t)(s->by1 - s->by0) * (size_t)s->SW;
-    for (size_t i = 0; i < n; i++) s->zb[i] = -HUGE_VALF;
-    if (!s->depth_only) {
-        memset(s->fid, 0xFF, n * sizeof *s->fid);
-        memset(s->line, 0, n);
-        /* never read where fid < 0, but cleared so that no byte depends on memory's past */
-        memset(s->tri, 0, n * sizeof *s->tri);
-        memset(s->b1, 0, n * sizeof *s->b1);
-        memset(s->b2, 0, n * sizeof *s->b2);
-    }
-}
-
 static double *view_coords(const Camera *c, const Mesh *m)
 {
     double *cv = malloc(((size_t)m->nv * 3 + 1) * sizeof *cv);
@@ -820,65 +933,193 @@ static double *view_coords(const Camera *c, const Mesh *m)
     return cv;
 }
 
+/* linear light (16 bits) to sRGB bytes, the same table for every picture */
+static unsigned char srgb_lut[65536];
+static pthread_once_t srgb_once = PTHREAD_ONCE_INIT;
+
+static void make_srgb_lut(void)
+{
+    for (int i = 0; i < 65536; i++) {
+        double v = linear_to_srgb(i / 65535.0);
+        srgb_lut[i] = (unsigned char)floor(v * 255 + 0.5);
+    }
+}
+
+/* One band of a picture drawn by one thread into S (the thread's copy of the scene, with its
+ * own band buffers): faces, lines, then each pixel shaded, filtered and written as sRGB to
+ * RGB (the band's first pixel row), its samples reset on the way for the next band. */
+typedef struct Pass {
+    const Scene *scene;
+    const double *wire_cv, *over_cv;
+    double hw;
+    unsigned char *rgb;             /* staging rows of the round */
+    int round0, round1;             /* the round's bands */
+    int next;                       /* the next band of the round nobody has taken */
+    unsigned char *ready;           /* per band of the round: drawn */
+    pthread_mutex_t lock;
+    pthread_cond_t cond;
+} Pass;
+
+static void draw_band(Scene *s, const Pass *p, int b, unsigned char *rgb)
+{
+    const Mesh *m = s->m;
+    const RenderOptions *o = s->o;
+    int S = s->S, W = o->width;
+    s->by0 = b * s->band;
+    s->by1 = s->by0 + s->band < s->SH ? s->by0 + s->band : s->SH;
+    raster_faces(s, b);
+    if (p->wire_cv) draw_edges(s, m, p->wire_cv, p->hw, 3, 1);
+    if (p->over_cv) draw_edges(s, o->overlay, p->over_cv, p->hw, 4, 2);
+    const float inv = 1.0f / (float)(S * S);
+    for (int y = s->by0 / S; y < s->by1 / S; y++) {
+        unsigned char *row = rgb + (size_t)(y - s->by0 / S) * (size_t)W * 3;
+        for (int x = 0; x < W; x++) {
+            float acc[3] = {0, 0, 0};
+            for (int sy = 0; sy < S; sy++) {
+                size_t base = (size_t)(y * S + sy - s->by0) * (size_t)s->SW + (size_t)x * S;
+                for (int sx = 0; sx < S; sx++) {
+                    size_t idx = base + (size_t)sx;
+                    float c[3];
+                    if (s->fid[idx] < 0) memcpy(c, s->bg, sizeof c);
+                    else {
+                        shade(s, idx, c);
+                        s->fid[idx] = -1;
+                        s->zb[idx] = -HUGE_VALF;
+                    }
+                    unsigned char lc = s->line[idx];
+                    if (lc) {
+                        float a = s->linea[lc];
+                        for (int k = 0; k < 3; k++) c[k] += a * (s->linec[lc][k] - c[k]);
+                        s->line[idx] = 0;
+                    }
+                    acc[0] += c[0]; acc[1] += c[1]; acc[2] += c[2];
+                }
+            }
+            for (int k = 0; k < 3; k++) {
+                float v = acc[k] * inv;
+                int q = !(v > 0) ? 0 : v >= 1 ? 65535 : (int)(v * 65535.0f + 0.5f);
+                row[3 * x + k] = srgb_lut[q];
+            }
+        }
+    }
+}
+
+typedef struct Worker { Pass *pass; Scene s; } Worker;
+
+/* Takes bands of the round until none is left; returns after the last one it drew. */
+static void work_round(Worker *w)
+{
+    Pass *p = w->pass;
+    size_t row_bytes = (size_t)w->s.o->width * 3 * (size_t)(w->s.band / w->s.S);
+    for (;;) {
+        pthread_mutex_lock(&p->lock);
+        int b = p->next < p->round1 ? p->next++ : -1;
+        pthread_mutex_unlock(&p->lock);
+        if (b < 0) return;
+        draw_band(&w->s, p, b, p->rgb + (size_t)(b - p->round0) * row_bytes);
+        pthread_mutex_lock(&p->lock);
+        p->ready[b - p->round0] = 1;
+        pthread_cond_broadcast(&p->cond);
+        pthread_mutex_unlock(&p->lock);
+    }
+}
+
+static void *worker_main(void *arg)
+{
+    work_round(arg);
+    return NULL;
+}
+
 static int render_run(const Mesh *m, const RenderOptions *o, RowSink sink, void *ctx,
                       const char *who)
 {
+    pthread_once(&srgb_once, make_srgb_lut);
     Camera cam;
     camera_fit(&cam, m, o);
+    Cache own, *c = cache_take(&own);
     Scene s;
-    int e = scene_init(&s, m, o, &cam, o->samples, 0, who);
-    if (e) return e;
-    int band = s.by1, S = s.S, W = o->width;
-    double *wire_cv = o->wireframe ? view_coords(&cam, m) : NULL;
-    double *over_cv = o->overlay ? view_coords(&cam, o->overlay) : NULL;
-    unsigned char *row = malloc((size_t)W * 3);
-    unsigned char *lut = malloc(65536);
-    if ((o->wireframe && !wire_cv) || (o->overlay && !over_cv) || !row || !lut) {
-        free(wire_cv); free(over_cv); free(row); free(lut); scene_free(&s);
+    int e = scene_init(&s, c, m, o, &cam, o->samples, 0, who);
+    if (e) { cache_give(c); return e; }
+    int S = s.S, W = o->width, nthreads = render_threads;
+    if (nthreads > s.nbands) nthreads = s.nbands;
+    /* a round: as many bands as fill about ROUND_PIXELS of staging rows */
+    int band_px = s.band / S;
+    long per_round = ROUND_PIXELS / ((long)W * band_px);
+    if (per_round < nthreads) per_round = nthreads;
+    if (per_round > s.nbands) per_round = s.nbands;
+    Pass p;
+    memset(&p, 0, sizeof p);
+    p.scene = &s;
+    p.wire_cv = o->wireframe ? view_coords(&cam, m) : NULL;
+    p.over_cv = o->overlay ? view_coords(&cam, o->overlay) : NULL;
+    double lw = o->line_width > 0 ? o->line_width : fmax(1.0, fmin(o->width, o->height) / 600.0);
+    p.hw = 0.5 * lw * S;
+    size_t row_bytes = (size_t)W * 3;
+    p.rgb = buf_get(&c->rgb, row_bytes * (size_t)band_px * (size_t)per_round);
+    p.ready = malloc((size_t)per_round);
+    Worker w[RENDER_MAX_THREADS];
+    int ok = (!o->wireframe || p.wire_cv) && (!o->overlay || p.over_cv) && p.rgb && p.ready;
+    size_t band_samples = (size_t)s.band * (size_t)s.SW;
+    for (int t = 0; t < nthreads && ok; t++) {
+        w[t].pass = &p;
+        w[t].s = s;
+        if (band_attach(&w[t].s, &c->band[t], band_samples)) ok = 0;
+    }
+    if (!ok) {
+        free((void *)p.wire_cv); free((void *)p.over_cv); free(p.ready);
+        scene_free(&s);
+        cache_give(c);
         return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
     }
-    for (int i = 0; i < 65536; i++) {
-        double v = linear_to_srgb(i / 65535.0);
-        lut[i] = (unsigned char)floor(v * 255 + 0.5);
-    }
-    double lw = o->line_width > 0 ? o->line_width : fmax(1.0, fmin(o->width, o->height) / 600.0);
-    double hw = 0.5 * lw * S;
-    const float inv = 1.0f / (float)(S * S);
-    for (s.by0 = 0; s.by0 < s.SH && !e; s.by0 += band) {
-        s.by1 = s.by0 + band < s.SH ? s.by0 + band : s.SH;
-        clear_band(&s);
-        raster_faces(&s);
-        if (wire_cv) draw_edges(&s, m, wire_cv, hw, 3, 1);
-        if (over_cv) draw_edges(&s, o->overlay, over_cv, hw, 4, 2);
-        for (int y = s.by0 / S; y < s.by1 / S && !e; y++) {
-            for (int x = 0; x < W; x++) {
-                float acc[3] = {0, 0, 0};
-                for (int sy = 0; sy < S; sy++) {
-                    size_t base = (size_t)(y * S + sy - s.by0) * (size_t)s.SW + (size_t)x * S;
-                    for (int sx = 0; sx < S; sx++) {
-                        size_t idx = base + (size_t)sx;
-                        float c[3];
-                        if (s.fid[idx] < 0) memcpy(c, s.bg, sizeof c);
-                        else shade(&s, idx, c);
-                        unsigned char lc = s.line[idx];
-                        if (lc) {
-                            float a = s.linea[lc];
-                            for (int k = 0; k < 3; k++) c[k] += a * (s.linec[lc][k] - c[k]);
-                        }
-                        acc[0] += c[0]; acc[1] += c[1]; acc[2] += c[2];
-                    }
-                }
-                for (int k = 0; k < 3; k++) {
-                    float v = acc[k] * inv;
-                    int q = !(v > 0) ? 0 : v >= 1 ? 65535 : (int)(v * 65535.0f + 0.5f);
-                    row[3 * x + k] = lut[q];
-                }
+    pthread_mutex_init(&p.lock, NULL);
+    pthread_cond_init(&p.cond, NULL);
+    for (p.round0 = 0; p.round0 < s.nbands; p.round0 = p.round1) {
+        p.round1 = p.round0 + (int)per_round < s.nbands ? p.round0 + (int)per_round : s.nbands;
+        p.next = p.round0;
+        memset(p.ready, 0, (size_t)per_round);
+        pthread_t th[RENDER_MAX_THREADS];
+        int started[RENDER_MAX_THREADS] = {0};
+        for (int t = 1; t < nthreads; t++)
+            started[t] = pthread_create(&th[t], NULL, worker_main, &w[t]) == 0;
+        /* this thread draws bands too, and hands the rows to the sink in order as their
+         * bands are done, so the file is written while the other threads still draw */
+        int out = p.round0;
+        while (out < p.round1) {
+            pthread_mutex_lock(&p.lock);
+            int have = p.ready[out - p.round0], left = p.next < p.round1;
+            if (!have && !left) {
+                while (!p.ready[out - p.round0]) pthread_cond_wait(&p.cond, &p.lock);
+                have = 1;
             }
-            e = sink(ctx, row);
+            pthread_mutex_unlock(&p.lock);
+            if (!have) {
+                int b;
+                pthread_mutex_lock(&p.lock);
+                b = p.next < p.round1 ? p.next++ : -1;
+                pthread_mutex_unlock(&p.lock);
+                if (b >= 0) {
+                    draw_band(&w[0].s, &p, b, p.rgb + (size_t)(b - p.round0) * row_bytes * band_px);
+                    pthread_mutex_lock(&p.lock);
+                    p.ready[b - p.round0] = 1;
+                    pthread_mutex_unlock(&p.lock);
+                }
+                continue;
+            }
+            int y0 = out * band_px, y1 = (out + 1) * band_px;
+            if (y1 > o->height) y1 = o->height;
+            const unsigned char *rows = p.rgb + (size_t)(out - p.round0) * row_bytes * band_px;
+            for (int y = y0; y < y1 && !e; y++) e = sink(ctx, rows + (size_t)(y - y0) * row_bytes);
+            out++;
         }
+        for (int t = 1; t < nthreads; t++)
+            if (started[t]) pthread_join(th[t], NULL);
+        if (e) break;
     }
-    free(wire_cv); free(over_cv); free(row); free(lut);
+    pthread_mutex_destroy(&p.lock);
+    pthread_cond_destroy(&p.cond);
+    free((void *)p.wire_cv); free((void *)p.over_cv); free(p.ready);
     scene_free(&s);
+    cache_give(c);
     return e;
 }
 
@@ -926,17 +1167,24 @@ static int depth_bands(const Mesh *m, const Camera *c, DepthRows rows, void *ctx
 {
     RenderOptions o;
     render_options_default(&o);
+    Cache own, *cache = cache_take(&own);
     Scene s;
-    int e = scene_init(&s, m, &o, c, 1, 1, who);
-    if (e) return e;
-    int band = s.by1;
-    float *d = malloc((size_t)band * (size_t)s.SW * sizeof *d);
-    if (!d) { scene_free(&s); return geom_fail(GEOM_ENOMEM, "%s: out of memory", who); }
-    for (s.by0 = 0; s.by0 < s.SH && !e; s.by0 += band) {
+    int e = scene_init(&s, cache, m, &o, c, 1, 1, who);
+    if (e) { cache_give(cache); return e; }
+    int band = s.band;
+    size_t bs = (size_t)band * (size_t)s.SW;
+    float *d = malloc(bs * sizeof *d);
+    s.zb = malloc(bs * sizeof *s.zb);
+    if (!d || !s.zb) {
+        free(d); free(s.zb); scene_free(&s); cache_give(cache);
+        return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+    }
+    for (int b = 0; b < s.nbands && !e; b++) {
+        s.by0 = b * band;
         s.by1 = s.by0 + band < s.SH ? s.by0 + band : s.SH;
-        clear_band(&s);
-        raster_faces(&s);
         size_t cnt = (size_t)(s.by1 - s.by0) * (size_t)s.SW;
+        for (size_t i = 0; i < cnt; i++) s.zb[i] = -HUGE_VALF;
+        raster_faces(&s, b);
         for (size_t i = 0; i < cnt; i++) {
             float k = s.zb[i];
             d[i] = k == -HUGE_VALF ? HUGE_VALF : (float)key_depth(&s, k);
@@ -944,7 +1192,9 @@ static int depth_bands(const Mesh *m, const Camera *c, DepthRows rows, void *ctx
         e = rows(ctx, s.by0, s.by1, d);
     }
     free(d);
+    free(s.zb);
     scene_free(&s);
+    cache_give(cache);
     return e;
 }
 

@@ -44,4 +44,13 @@ double render_depth_bias(const Camera *c);
  * picture does not depend on it. Returns the previous limit; 0 restores the default. */
 long render_set_band_limit(long samples);
 
+/* Pictures are drawn by up to this many threads sharing the bands (default 2, at most
+ * RENDER_MAX_THREADS); the picture does not depend on it. Returns the previous number. */
+#define RENDER_MAX_THREADS 8
+int render_set_threads(int n);
+
+/* The buffers kept from one picture to the next (per-sample bands, per-vertex arrays, about
+ * 3 MB per thread plus some 60 bytes per vertex of the largest mesh drawn) freed now. */
+void render_release(void);
+
 #endif

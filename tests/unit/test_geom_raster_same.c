@@ -1,7 +1,7 @@
 /* Pictures keep their pixels while the rasterizer is made faster: scenes of the kernel's own
  * shapes drawn by render_pixels, each compared with the FNV-1a hash of its pixels recorded
  * before the speed work (kept buffers, shared bands, faces binned once), under bands of
- * every height. With DESSIN_PRINT_HASHES set the hashes are printed instead of checked. */
+ * every height and any number of threads. With DESSIN_PRINT_HASHES set the hashes are printed instead of checked. */
 #include "check.h"
 #include "shapes.h"
 #include "geom/camera.h"
@@ -58,17 +58,35 @@ int main(void)
     mesh[7] = &trunk; o[7].width = 50; o[7].height = 200; o[7].background[0] = 0.1;
     o[7].background[1] = 0.2; o[7].background[2] = 0.3; o[7].wireframe = 1;
     static const long limits[] = {0, 1, 7 * 160, 100000};
+    static const int threads[] = {1, 8, 3, 2};
     for (int i = 0; i < 8; i++) {
         for (int l = 0; l < 4; l++) {
             render_set_band_limit(limits[l]);
+            render_set_threads(threads[l]);
             uint64_t h = picture_hash(mesh[i], &o[i]);
             if (print) { if (l == 0) printf("0x%016llxull, /* %s */\n", (unsigned long long)h, name[i]); continue; }
             char what[160];
-            snprintf(what, sizeof what, "%s: pixels as recorded, band limit %ld", name[i], limits[l]);
+            snprintf(what, sizeof what, "%s: pixels as recorded, band limit %ld, %d threads", name[i],
+                     limits[l], threads[l]);
             CHECK(what, h == want[i]);
         }
     }
+    /* every thread count from 1 to 8 on bands of a few rows (so that every thread has some),
+     * and pictures made again on kept buffers after a larger and a smaller one */
+    render_set_band_limit(2000);
+    for (int t = 1; t <= 8; t++) {
+        render_set_threads(t);
+        int same = 1;
+        for (int i = 0; i < 8; i++) same &= picture_hash(mesh[i], &o[i]) == want[i];
+        char what[80];
+        snprintf(what, sizeof what, "every scene as recorded with %d threads", t);
+        if (!print) CHECK(what, same);
+    }
+    render_set_threads(2);
     render_set_band_limit(0);
+    render_release();
+    if (!print) CHECK("pictures as recorded after the kept buffers are released",
+                      picture_hash(mesh[0], &o[0]) == want[0] && picture_hash(mesh[7], &o[7]) == want[7]);
     mesh_free(&torus); mesh_free(&trunk); mesh_free(&cube); mesh_free(&anti);
     return check_status();
 }
