@@ -1,6 +1,6 @@
 /* bind_render — pictures from Lisp (SPEC 5.6): render (PNG or PPM), write-svg, and pick,
  * which uses the very same camera as render. One parser turns the keywords into the
- * kernel's RenderOptions for all three; each takes only the keywords that mean something to it. */
+ * kernel's RenderOptions for all of them (write-apng too); each takes only the keywords that mean something to it. */
 #include "bind/bind_types.h"
 #include "geom/raster.h"
 #include "geom/svg.h"
@@ -9,15 +9,17 @@
 #include <string.h>
 
 enum { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE, K_FOV, K_SHADING,
-       K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES, K_HIDDEN, K_FRAME, K_NKEYS };
+       K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES, K_HIDDEN, K_FRAME, K_DELAY, K_NKEYS };
 static const char *const render_keys[] = { "WIDTH", "HEIGHT", "VIEW", "AZIMUTH", "ELEVATION",
     "DISTANCE", "FOV", "SHADING", "COLOR", "BACKGROUND", "WIREFRAME", "OVERLAY", "SAMPLES",
-    "HIDDEN", "FRAME", NULL };
+    "HIDDEN", "FRAME", "DELAY", NULL };
 
 /* The keywords each builtin takes, as K_ indices: PICK takes those that place the camera
  * (OVERLAY too, since the framing includes it), WRITE-SVG those that shape a line drawing. */
 static const int render_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
     K_FOV, K_SHADING, K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES, K_FRAME };
+static const int apng_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
+    K_FOV, K_SHADING, K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES, K_FRAME, K_DELAY };
 static const int pick_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
     K_FOV, K_OVERLAY, K_FRAME };
 static const int svg_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
@@ -167,6 +169,44 @@ DEFUN("RENDER", render, 2, -1,
     return argv[1];
 }
 
+DEFUN("WRITE-APNG", write_apng, 2, -1,
+      "(solids path &key (delay 0.04) width height view azimuth elevation distance fov shading\n"
+      " color background wireframe overlay samples frame)",
+      "Draw each solid of the list SOLIDS as one frame of an animated PNG (APNG, played in a\n"
+      "loop by browsers; viewers without animation show the first frame) at PATH, each frame\n"
+      "shown DELAY seconds (0 to 65.535). The other keywords are RENDER's, and one camera\n"
+      "sees every frame: FRAME's box when given, else the box holding all the solids. Each\n"
+      "frame has the pixels RENDER draws with that FRAME. Part colours (a list or a function\n"
+      "of the part name) are taken from the first solid's parts. The file is written\n"
+      "atomically; the same input gives the same bytes. Returns PATH.")
+{
+    const char *fn = "WRITE-APNG";
+    V list = argv[0];
+    intptr_t n = IS_CONS(list) ? lisp_list_length(list) : -1;
+    if (n < 1) lisp_type_error(fn, "SOLIDS", list, "non-empty LIST of solids");
+    for (V l = list; IS_CONS(l); l = CDR(l)) bind_solid_arg(fn, "SOLIDS", CAR(l));
+    const char *path = bind_path(fn, argv[1]);
+    V kv[K_NKEYS];
+    parse_keys(fn, argc, argv, 2, TAKES(apng_takes), kv);
+    double delay = 0.04;
+    if (kv[K_DELAY] != UNBOUND) {
+        delay = bind_real(fn, "DELAY", kv[K_DELAY]);
+        if (!(delay >= 0 && delay <= 65.535))
+            lisp_error("TYPE-ERROR", "%s: DELAY must be from 0 to 65.535 seconds, not %g", fn, delay);
+    }
+    RenderOptions o;
+    V box = parse_options(fn, bind_solid_arg(fn, "SOLIDS", CAR(list)), kv, &o);
+    GC_PROTECT(box);
+    V arr = bind_scratch(sizeof(const Mesh *) * (size_t)n, fn);
+    GC_PROTECT(arr);
+    const Mesh **meshes = bind_scratch_ptr(arr);
+    int i = 0;
+    for (V l = list; IS_CONS(l); l = CDR(l)) meshes[i++] = &bind_solid_arg(fn, "SOLIDS", CAR(l))->m.mesh;
+    BIND_CHECK(fn, render_apng(meshes, (int)n, &o, delay, path));
+    GC_UNPROTECT(2);
+    return argv[1];
+}
+
 DEFUN("PICK", pick, 3, -1,
       "(solid x y &key view width height azimuth elevation distance fov overlay frame)",
       "Return the index of SOLID's control vertex drawn nearest to pixel (X, Y) -- x right,\n"
@@ -207,5 +247,6 @@ void init_bind_render(void)
 {
     REGISTER(write_svg);
     REGISTER(render);
+    REGISTER(write_apng);
     REGISTER(pick);
 }

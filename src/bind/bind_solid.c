@@ -6,6 +6,8 @@
 #include "geom/glue.h"
 #include "geom/subdiv.h"
 
+#include <math.h>
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -250,6 +252,10 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
     V box = NIL;
     GC_PROTECT(box);
     box = bind_part_names("SUBDIVIDE", s, &names);
+    /* about 52 bytes per output face (rest positions included); each step multiplies the
+     * faces by about 4 */
+    double guess = 52.0 * s->m.mesh.nf * pow(4.0, levels);
+    bind_make_room(guess > 1e15 ? (size_t)1e15 : (size_t)guess);
     Mesh out;
     BIND_CHECK("SUBDIVIDE", mesh_subdivide(&s->m.mesh, levels, scheme, max_faces, &out));
     /* joint-ring vertices (part -1 - j) are given to the joint's child part, or its parent */

@@ -1,6 +1,7 @@
 /* bind_types — the Lisp object types PLATE and SOLID: each wraps the kernel struct it owns,
  * prints itself, and frees the kernel memory when the collector frees the object. */
 #include "bind/bind_types.h"
+#include "geom/recycle.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -34,9 +35,36 @@ static void solid_mark(void *data)
     lisp_mark(s->muscles);
 }
 
+/* The bytes of the solids alive, counted by their meshes: a solid's C data is invisible to
+ * the collector's own accounting, so a program making large solids in a loop (posing,
+ * animation) would pile up hundreds of megabytes of garbage before a collection came. */
+static size_t solids_bytes, solids_bytes_after_gc;
+
+static size_t model_bytes(const Model *m)
+{
+    size_t nv = m->mesh.nv > 0 ? (size_t)m->mesh.nv : 0, nf = m->mesh.nf > 0 ? (size_t)m->mesh.nf : 0;
+    size_t nfv = nf && m->mesh.fstart ? (size_t)m->mesh.fstart[nf] : 0;
+    return nv * (3 * sizeof(double) * (m->rest ? 2 : 1) + sizeof(int)) + (nf + 1 + nfv) * sizeof(int);
+}
+
+void bind_make_room(size_t bytes)
+{
+    /* only for results large enough that fresh memory costs more than a collection (about
+     * 0.2 ms with the body library loaded), and only when solids were made since the last */
+    if (bytes < ((size_t)8 << 20) || solids_bytes <= solids_bytes_after_gc) return;
+    lisp_gc();
+    solids_bytes_after_gc = solids_bytes;
+}
+
 static void solid_free_data(void *data)
 {
     SolidObj *s = data;
+    size_t b = model_bytes(&s->m);
+    solids_bytes = solids_bytes > b ? solids_bytes - b : 0;
+    if (solids_bytes_after_gc > solids_bytes) solids_bytes_after_gc = solids_bytes;
+    /* large arrays go back to the kernel's kept blocks for the next large result */
+    recycle_free(s->m.rest);
+    s->m.rest = NULL;
     model_free(&s->m);
     free(s->name);
     free(s->level_given);
@@ -89,6 +117,7 @@ V bind_wrap_solid(Model *m, const char *name, V muscles)
         }
     }
     s->muscles = muscles;
+    solids_bytes += model_bytes(&s->m);
     GC_PROTECT(muscles);
     V obj = lisp_make_opaque(&solid_type, s);
     GC_UNPROTECT(1);
@@ -184,7 +213,7 @@ V bind_wrap_mesh(const char *fn, Mesh *mesh, const char *name, const char *const
     m.mesh = *mesh;
     memset(mesh, 0, sizeof *mesh);
     size_t bytes = sizeof(double) * 3 * (size_t)m.mesh.nv;
-    m.rest = malloc(bytes ? bytes : 1);
+    m.rest = recycle_alloc(bytes ? bytes : 1, NULL);
     if (!m.mesh.vpart) m.mesh.vpart = calloc((size_t)(m.mesh.nv ? m.mesh.nv : 1), sizeof(int));
     m.parts = calloc((size_t)(nparts ? nparts : 1), sizeof(Part));
     int ok = m.rest && m.mesh.vpart && m.parts;

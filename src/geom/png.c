@@ -51,10 +51,6 @@ enum {
     CHUNK = 131072,             /* new bytes matched per pass */
     BUFCAP = WSIZE + CHUNK,
     HASH_BITS = 15,
-    MAX_CHAIN = 16,
-    GOOD_LEN = 16,              /* with a match this long in hand, look only a quarter as far */
-    NICE_LEN = 96,              /* a match this long is taken without looking further */
-    LAZY_LEN = 16,              /* only shorter matches are worth trying one byte later */
     BLOCK_SYMS = 16384,
     MIN_MATCH = 3, MAX_MATCH = 258
 };
@@ -69,6 +65,28 @@ static const unsigned char dist_extra[30] = {0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4,
     7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
 static const unsigned char cl_order[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13,
     2, 14, 1, 15};
+
+/* How hard the matcher looks, per level: how many earlier places it tries (a quarter as
+ * many with a match of GOOD bytes in hand), the match length it takes without looking
+ * further, the lengths worth trying again one byte on (0: no lazy look), and up to what
+ * length every position inside a match joins the hash chains (longer matches join only at
+ * their start). Level 0 writes stored blocks. */
+typedef struct Effort { int chain, good, nice, lazy, insert; } Effort;
+static const Effort efforts[PNG_MAX_LEVEL + 1] = {
+    {0, 0, 0, 0, 0},
+    {2, 8, 32, 0, 8},
+    {4, 8, 64, 8, 32},
+    {8, 16, 96, 16, MAX_MATCH},
+    {16, 16, 96, 16, MAX_MATCH},       /* the encoder's only level before levels were added */
+};
+static int png_level = PNG_DEFAULT_LEVEL;
+
+int png_set_level(int level)
+{
+    int old = png_level;
+    if (level >= 0) png_level = level > PNG_MAX_LEVEL ? PNG_MAX_LEVEL : level;
+    return old;
+}
 
 static unsigned char len_code[MAX_MATCH + 1];   /* match length -> code - 257 */
 static int tables_ready;
@@ -99,6 +117,7 @@ struct Deflate {
     int error;
     uint32_t adler;
     int started, finished;
+    Effort effort;
     /* window and matcher */
     unsigned char *buf;        /* BUFCAP bytes: history then new data */
     int len, start;            /* bytes held; where the unmatched bytes begin */
@@ -257,6 +276,23 @@ static void put_symbols(Deflate *d, int s0, int s1, const unsigned char *ll_len,
     put_bits(d, llc[256], ll_len[256]);
 }
 
+/* Raw bytes buf[r0..r1) as stored blocks of at most 65,535 bytes. */
+static void write_stored(Deflate *d, int r0, int r1, int final)
+{
+    int nraw = r1 - r0, pieces = nraw ? (nraw + 65534) / 65535 : 1, at = r0;
+    for (int p = 0; p < pieces; p++) {
+        int n = r1 - at > 65535 ? 65535 : r1 - at;
+        put_bits(d, (uint32_t)(final && p == pieces - 1), 1);
+        put_bits(d, 0, 2);
+        align_byte(d);
+        put_bits(d, (uint32_t)n, 16);
+        put_bits(d, (uint32_t)(~n & 0xFFFF), 16);
+        for (int k = 0; k < n; k++) out_byte(d, d->buf[at + k]);
+        at += n;
+    }
+    flush_out(d, 0);
+}
+
 /* One block: symbols s0..s1 standing for raw bytes buf[r0..r1). */
 static void write_block(Deflate *d, int s0, int s1, int r0, int r1, int final)
 {
@@ -328,17 +364,8 @@ static void write_block(Deflate *d, int s0, int s1, int r0, int r1, int final)
     uint64_t sto = (uint64_t)pieces * (3 + 7 + 32) + 8 * (uint64_t)nraw;
 
     if (sto < fix && sto < dyn) {
-        int at = r0;
-        for (int p = 0; p < pieces; p++) {
-            int n = r1 - at > 65535 ? 65535 : r1 - at;
-            put_bits(d, (uint32_t)(final && p == pieces - 1), 1);
-            put_bits(d, 0, 2);
-            align_byte(d);
-            put_bits(d, (uint32_t)n, 16);
-            put_bits(d, (uint32_t)(~n & 0xFFFF), 16);
-            for (int k = 0; k < n; k++) out_byte(d, d->buf[at + k]);
-            at += n;
-        }
+        write_stored(d, r0, r1, final);
+        return;
     } else if (fix <= dyn) {
         put_bits(d, (uint32_t)final, 1);
         put_bits(d, 1, 2);
@@ -386,7 +413,8 @@ static int longest_match(Deflate *d, int p, int have, int *dist)
     const unsigned char *b = d->buf;
     int maxlen = d->len - p < MAX_MATCH ? d->len - p : MAX_MATCH;
     int best = have > MIN_MATCH - 1 ? have : MIN_MATCH - 1;
-    int chain = have >= GOOD_LEN ? MAX_CHAIN / 4 : MAX_CHAIN;
+    const int max_chain = d->effort.chain, good = d->effort.good, nice = d->effort.nice;
+    int chain = have >= good ? max_chain / 4 : max_chain;
     int found = 0;
     for (int c = d->head[hash3(b + p)]; c >= 0 && p - c <= WSIZE && chain--; c = d->prev[c]) {
         if (best >= maxlen) break;
@@ -404,8 +432,8 @@ static int longest_match(Deflate *d, int p, int have, int *dist)
             best = l;
             *dist = p - c;
             found = 1;
-            if (l >= maxlen || l >= NICE_LEN) break;
-            if (l >= GOOD_LEN && chain > MAX_CHAIN / 4) chain = MAX_CHAIN / 4;
+            if (l >= maxlen || l >= nice) break;
+            if (l >= good && chain > max_chain / 4) chain = max_chain / 4;
         }
     }
     return found && best >= MIN_MATCH ? best : 0;
@@ -423,24 +451,37 @@ static void add_sym(Deflate *d, int len, int dist)
 static void compress_pass(Deflate *d, int final)
 {
     for (int i = 0; i < 1 << HASH_BITS; i++) d->head[i] = -1;
-    for (int p = 0; p < d->start; p++) insert(d, p);
+    if (d->effort.chain)
+        for (int p = 0; p < d->start; p++) insert(d, p);
     d->nsym = 0;
     int p = d->start, block_raw = d->start;
     int cached_at = -1, cached_len = 0, cached_dist = 0;
     int wrote_final = 0;
+    const int lazy = d->effort.lazy, insert_all = d->effort.insert, stored = d->effort.chain == 0;
     while (p < d->len) {
         int dist = 0, l;
-        if (cached_at == p) { l = cached_len; dist = cached_dist; }
+        if (stored) l = 0;
+        else if (cached_at == p) { l = cached_len; dist = cached_dist; }
         else l = longest_match(d, p, 0, &dist);
+        if (stored) {               /* stored blocks: the bytes as they are, no symbols */
+            int n = d->len - p < BLOCK_SYMS * 4 ? d->len - p : BLOCK_SYMS * 4;
+            int last = final && p + n >= d->len;
+            write_stored(d, p, p + n, last);
+            wrote_final |= last;
+            p += n;
+            block_raw = p;
+            continue;
+        }
         insert(d, p);
-        if (l && l < LAZY_LEN && p + 1 < d->len) {
+        if (l && l < lazy && p + 1 < d->len) {
             int d2 = 0, l2 = longest_match(d, p + 1, l, &d2);
             cached_at = p + 1; cached_len = l2; cached_dist = d2;
             if (l2 > l) l = 0;
         }
         if (l) {
             add_sym(d, l, dist);
-            for (int k = 1; k < l; k++) insert(d, p + k);
+            if (l <= insert_all)
+                for (int k = 1; k < l; k++) insert(d, p + k);
             p += l;
         } else {
             add_sym(d, d->buf[p], 0);
@@ -476,6 +517,7 @@ Deflate *deflate_new(DeflateEmit emit, void *ctx)
     d->emit = emit;
     d->ctx = ctx;
     d->adler = 1;
+    d->effort = efforts[png_level];
     d->buf = calloc(BUFCAP, 1);
     d->head = malloc(sizeof(int) << HASH_BITS);
     d->prev = malloc(sizeof(int) * BUFCAP);
@@ -571,6 +613,10 @@ struct ImageFile {
     Deflate *z;
     unsigned char *prior, *cand;   /* previous row; 5 candidate filtered rows */
     int error;
+    /* an animation (APNG): frames of HEIGHT rows each, one zlib stream per frame, the first
+     * in IDAT chunks and the others in fdAT chunks; seq numbers fcTL and fdAT chunks */
+    int frames, frame, delay_num, delay_den;
+    uint32_t seq;
 };
 
 static void put32(unsigned char *p, uint32_t v)
@@ -596,7 +642,38 @@ static int write_chunk(ImageFile *im, const char *type, const unsigned char *dat
 
 static int idat_emit(void *ctx, const unsigned char *p, size_t n)
 {
-    return write_chunk(ctx, "IDAT", p, n);
+    ImageFile *im = ctx;
+    if (im->frame == 0) return write_chunk(im, "IDAT", p, n);
+    /* fdAT: the sequence number, then the data; written in one chunk */
+    unsigned char h[12];
+    put32(h, (uint32_t)n + 4);
+    memcpy(h + 4, "fdAT", 4);
+    put32(h + 8, im->seq++);
+    uint32_t crc = crc32_update(0, h + 4, 8);
+    crc = crc32_update(crc, p, n);
+    unsigned char t[4];
+    put32(t, crc);
+    int e = atomic_write(&im->af, h, 12, im->who);
+    if (!e) e = atomic_write(&im->af, p, n, im->who);
+    if (!e) e = atomic_write(&im->af, t, 4, im->who);
+    return e;
+}
+
+/* the frame control chunk before each frame: the whole picture, shown DELAY, then left
+ * as it is (dispose none) and the next frame drawn over it in full (blend source) */
+static int write_fctl(ImageFile *im)
+{
+    unsigned char c[26];
+    put32(c, im->seq++);
+    put32(c + 4, (uint32_t)im->width);
+    put32(c + 8, (uint32_t)im->height);
+    put32(c + 12, 0);
+    put32(c + 16, 0);
+    c[20] = (unsigned char)(im->delay_num >> 8); c[21] = (unsigned char)im->delay_num;
+    c[22] = (unsigned char)(im->delay_den >> 8); c[23] = (unsigned char)im->delay_den;
+    c[24] = 0;      /* APNG_DISPOSE_OP_NONE */
+    c[25] = 0;      /* APNG_BLEND_OP_SOURCE */
+    return write_chunk(im, "fcTL", c, 26);
 }
 
 int image_is_ppm(const char *path)
@@ -618,7 +695,8 @@ void image_abort(ImageFile *im)
     free(im);
 }
 
-int image_begin(ImageFile **out, const char *path, int width, int height, const char *who)
+static int begin(ImageFile **out, const char *path, int width, int height, int frames,
+                 int delay_num, int delay_den, const char *who)
 {
     *out = NULL;
     if (width < 1 || height < 1 || width > 65535 || height > 65535)
@@ -626,7 +704,10 @@ int image_begin(ImageFile **out, const char *path, int width, int height, const 
     ImageFile *im = calloc(1, sizeof *im);
     if (!im) return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
     im->who = who;
-    im->ppm = image_is_ppm(path);
+    im->ppm = frames ? 0 : image_is_ppm(path);
+    im->frames = frames;
+    im->delay_num = delay_num;
+    im->delay_den = delay_den;
     im->width = width;
     im->height = height;
     if (!im->ppm) {
@@ -658,10 +739,31 @@ int image_begin(ImageFile **out, const char *path, int width, int height, const 
         ihdr[10] = ihdr[11] = ihdr[12] = 0;   /* deflate, adaptive filters, no interlace */
         e = atomic_write(&im->af, sig, 8, who);
         if (!e) e = write_chunk(im, "IHDR", ihdr, 13);
+        if (!e && frames) {
+            unsigned char actl[8];
+            put32(actl, (uint32_t)frames);
+            put32(actl + 4, 0);     /* played over and over */
+            e = write_chunk(im, "acTL", actl, 8);
+        }
     }
     if (e) { image_abort(im); return e; }
     *out = im;
     return 0;
+}
+
+int image_begin(ImageFile **out, const char *path, int width, int height, const char *who)
+{
+    return begin(out, path, width, height, 0, 0, 0, who);
+}
+
+int image_begin_apng(ImageFile **out, const char *path, int width, int height, int frames,
+                     int delay_num, int delay_den, const char *who)
+{
+    if (frames < 1)
+        return geom_fail(GEOM_EINVAL, "%s: an animation needs a frame at least", who);
+    if (delay_num < 0 || delay_num > 65535 || delay_den < 0 || delay_den > 65535)
+        return geom_fail(GEOM_EINVAL, "%s: frame delay %d/%d out of range", who, delay_num, delay_den);
+    return begin(out, path, width, height, frames, delay_num, delay_den, who);
 }
 
 static int paeth(int a, int b, int c)
@@ -711,17 +813,36 @@ static const unsigned char *filter_row(ImageFile *im, const unsigned char *row)
 int image_row(ImageFile *im, const unsigned char *rgb)
 {
     if (im->error) return im->error;
-    if (im->rows >= im->height)
+    int frames = im->frames ? im->frames : 1;
+    if (im->rows >= im->height * frames)
         return im->error = geom_fail(GEOM_EINVAL, "%s: more rows than the height", im->who);
     size_t n = (size_t)im->width * 3;
-    int e;
+    int e = 0;
     if (im->ppm) {
         e = atomic_write(&im->af, rgb, n, im->who);
     } else {
-        const unsigned char *f = filter_row(im, rgb);
-        e = deflate_feed(im->z, f, n + 1);
-        if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);
-        memcpy(im->prior + 1, rgb, n);
+        int in_frame = im->rows % im->height;
+        if (im->frames && in_frame == 0) {      /* a frame begins: its control, a new stream */
+            im->frame = im->rows / im->height;
+            e = write_fctl(im);
+            if (!e && im->frame > 0) {
+                memset(im->prior, 0, n + 1);
+                im->z = deflate_new(idat_emit, im);
+                if (!im->z) e = geom_fail(GEOM_ENOMEM, "%s: out of memory", im->who);
+            }
+        }
+        if (!e) {
+            const unsigned char *f = filter_row(im, rgb);
+            e = deflate_feed(im->z, f, n + 1);
+            if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);
+            memcpy(im->prior + 1, rgb, n);
+        }
+        if (!e && im->frames && in_frame == im->height - 1 && im->frame < im->frames - 1) {
+            e = deflate_finish(im->z);          /* the last frame's ends in image_end */
+            if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);
+            deflate_free(im->z);
+            im->z = NULL;
+        }
     }
     im->rows++;
     return im->error = e;
@@ -730,8 +851,9 @@ int image_row(ImageFile *im, const unsigned char *rgb)
 int image_end(ImageFile *im)
 {
     int e = im->error;
-    if (!e && im->rows != im->height)
-        e = geom_fail(GEOM_EINVAL, "%s: %d rows written of %d", im->who, im->rows, im->height);
+    int total = im->height * (im->frames ? im->frames : 1);
+    if (!e && im->rows != total)
+        e = geom_fail(GEOM_EINVAL, "%s: %d rows written of %d", im->who, im->rows, total);
     if (!e && !im->ppm) {
         e = deflate_finish(im->z);
         if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);

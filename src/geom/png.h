@@ -13,6 +13,13 @@ uint32_t adler32_update(uint32_t adler, const void *p, size_t n); /* start from 
 /* A zlib stream (RFC 1950/1951) of IN in freshly allocated *OUT. 0 or GEOM_ENOMEM. */
 int zlib_compress(const unsigned char *in, size_t n, unsigned char **out, size_t *outn);
 
+/* How hard deflate (and so PNG) compresses from the next stream on: 0 stored (no
+ * compression) .. PNG_MAX_LEVEL (the smallest files); each level always gives the same bytes
+ * for the same input. Returns the previous level; a negative LEVEL only asks. */
+#define PNG_MAX_LEVEL 4
+#define PNG_DEFAULT_LEVEL 4
+int png_set_level(int level);
+
 /* Streaming deflate: bytes go in by deflate_feed, the zlib stream comes out through EMIT
  * (which returns 0, or an error code that stops the stream and is returned). */
 typedef struct Deflate Deflate;
@@ -32,6 +39,13 @@ int  image_row(ImageFile *im, const unsigned char *rgb);
 int  image_end(ImageFile *im);
 void image_abort(ImageFile *im);
 int  image_is_ppm(const char *path);
+
+/* An animated PNG (APNG, played in a loop) of FRAMES pictures of WIDTH x HEIGHT, each shown
+ * DELAY_NUM/DELAY_DEN seconds: image_row takes FRAMES * HEIGHT rows, the frames one after
+ * the other, and image_end commits. Each frame is a whole picture (its own zlib stream;
+ * the first is also the still image for viewers without animation). */
+int  image_begin_apng(ImageFile **out, const char *path, int width, int height, int frames,
+                      int delay_num, int delay_den, const char *who);
 
 /* A whole picture at once (WIDTH*HEIGHT*3 bytes, rows top to bottom). */
 int  image_write(const char *path, int width, int height, const unsigned char *rgb,

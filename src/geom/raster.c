@@ -1138,6 +1138,46 @@ int render_file(const Mesh *m, const RenderOptions *o, const char *path)
     return image_end(im);
 }
 
+int render_apng(const Mesh *const *meshes, int n, const RenderOptions *o, double delay,
+                const char *path)
+{
+    const char *who = "write-apng";
+    if (n < 1) return geom_fail(GEOM_EINVAL, "%s: no solids to draw", who);
+    if (!(delay >= 0 && delay <= 65.535))
+        return geom_fail(GEOM_EINVAL, "%s: the delay must be from 0 to 65.535 seconds, not %g", who, delay);
+    for (int i = 0; i < n; i++) {
+        int e = render_check(meshes[i], o, who);
+        if (e) return e;
+    }
+    /* one camera for every frame: the box given, else the box of every frame's vertices */
+    RenderOptions one = *o;
+    if (!one.has_frame) {
+        double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+        for (int i = 0; i <= n; i++) {
+            const Mesh *m = i < n ? meshes[i] : o->overlay;
+            if (!m) continue;
+            for (int v = 0; v < m->nv; v++)
+                for (int k = 0; k < 3; k++) {
+                    double x = m->xyz[3 * v + k];
+                    if (x < lo[k]) lo[k] = x;
+                    if (x > hi[k]) hi[k] = x;
+                }
+        }
+        if (lo[0] <= hi[0]) {
+            one.has_frame = 1;
+            memcpy(one.frame, lo, sizeof lo);
+            memcpy(one.frame + 3, hi, sizeof hi);
+        }
+    }
+    ImageFile *im;
+    int ms = (int)floor(delay * 1000 + 0.5);
+    int e = image_begin_apng(&im, path, o->width, o->height, n, ms, 1000, who);
+    if (e) return e;
+    for (int i = 0; i < n && !e; i++) e = render_run(meshes[i], &one, file_sink, im, who);
+    if (e) { image_abort(im); return e; }
+    return image_end(im);
+}
+
 typedef struct { unsigned char *p; size_t stride, row; } MemSink;
 
 static int mem_sink(void *ctx, const unsigned char *rgb)

@@ -20,6 +20,14 @@
  * atomically. The same mesh and options always give the same bytes. */
 int render_file(const Mesh *m, const RenderOptions *o, const char *path);
 
+/* `write-apng`: the pictures of the N meshes as the frames of one animated PNG (APNG, played
+ * in a loop), each shown DELAY seconds (0 to 65.535, kept to the millisecond), all seen by
+ * one camera: O's frame box if it has one, else the box holding every mesh (and the
+ * overlay). Each frame's pixels are those render_file draws with that frame box. Checks
+ * everything first; writes atomically; the same input gives the same bytes. */
+int render_apng(const Mesh *const *meshes, int n, const RenderOptions *o, double delay,
+                const char *path);
+
 /* The same picture in memory: *RGB gets width*height*3 bytes (rows top to bottom) that the
  * caller frees. WHO names the calling function in messages. */
 int render_pixels(const Mesh *m, const RenderOptions *o, unsigned char **rgb, const char *who);
