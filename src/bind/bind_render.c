@@ -2,6 +2,7 @@
  * which uses the very same camera as render. One parser turns the keywords into the
  * kernel's RenderOptions for all of them (write-apng too); each takes only the keywords that mean something to it. */
 #include "bind/bind_types.h"
+#include "geom/png.h"
 #include "geom/raster.h"
 #include "geom/svg.h"
 
@@ -132,6 +133,15 @@ static V parse_options(const char *fn, const SolidObj *s, V *kv, RenderOptions *
     return box;
 }
 
+/* The PNG compression level *PNG-LEVEL* asks for (checked), to set around a write. */
+static int png_level_arg(const char *fn)
+{
+    V v = bind_special("*PNG-LEVEL*");
+    if (!IS_FIXNUM(v) || FIXNUM_VAL(v) < 0 || FIXNUM_VAL(v) > PNG_MAX_LEVEL)
+        lisp_error("TYPE-ERROR", "%s: *PNG-LEVEL* must be an integer from 0 to %d", fn, PNG_MAX_LEVEL);
+    return (int)FIXNUM_VAL(v);
+}
+
 /* What the three builtins share: the solid argv[0] in *s and, from the keywords from
  * argv[start] (only those in TAKES), the options in o. Returns the scratch object holding
  * the part colours, or NIL: the caller roots it while o is used. */
@@ -157,14 +167,17 @@ DEFUN("RENDER", render, 2, -1,
       "solid's edges over the surface (hidden ones dimmed); WIREFRAME draws SOLID's own.\n"
       "FRAME, a box ((xmin ymin zmin) (xmax ymax zmax)) as SOLID-BOUNDS gives, is framed\n"
       "instead of the solid, so that pictures of a moving solid share one camera.\n"
-      "Default 800 x 800. The same input gives the same bytes. Returns PATH.")
+      "Default 800 x 800. The same input gives the same bytes (at one *png-level*). Returns PATH.")
 {
     const char *path = bind_path("RENDER", argv[1]);
     const SolidObj *s;
     RenderOptions o;
     V box = picture_args("RENDER", argc, argv, 2, TAKES(render_takes), &s, &o);
     GC_PROTECT(box);
-    BIND_CHECK("RENDER", render_file(&s->m.mesh, &o, path));
+    int level = png_set_level(png_level_arg("RENDER"));
+    int e = render_file(&s->m.mesh, &o, path);
+    png_set_level(level);
+    BIND_CHECK("RENDER", e);
     GC_UNPROTECT(1);
     return argv[1];
 }
@@ -202,7 +215,10 @@ DEFUN("WRITE-APNG", write_apng, 2, -1,
     const Mesh **meshes = bind_scratch_ptr(arr);
     int i = 0;
     for (V l = list; IS_CONS(l); l = CDR(l)) meshes[i++] = &bind_solid_arg(fn, "SOLIDS", CAR(l))->m.mesh;
-    BIND_CHECK(fn, render_apng(meshes, (int)n, &o, delay, path));
+    int level = png_set_level(png_level_arg(fn));
+    int e = render_apng(meshes, (int)n, &o, delay, path);
+    png_set_level(level);
+    BIND_CHECK(fn, e);
     GC_UNPROTECT(2);
     return argv[1];
 }
@@ -248,5 +264,8 @@ void init_bind_render(void)
     REGISTER(write_svg);
     REGISTER(render);
     REGISTER(write_apng);
+    bind_define_special("*PNG-LEVEL*", MAKE_FIXNUM(png_set_level(-1)),
+                        "How hard RENDER and WRITE-APNG compress PNG files: 0 (stored, the largest\n"
+                        "files) to 4 (the smallest, slowest). Every level gives the same pixels.");
     REGISTER(pick);
 }

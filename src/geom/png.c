@@ -7,27 +7,39 @@
 #include "geom/mesh.h"
 
 #include <ctype.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
 /* ----- checksums ------------------------------------------------------------------------ */
 
-static uint32_t crc_table[256];
-static int crc_ready;
+static uint32_t crc_table[4][256];
+static pthread_once_t crc_once = PTHREAD_ONCE_INIT;
+
+/* table k gives the CRC of a byte followed by k zero bytes, so four bytes go in one step */
+static void make_crc_tables(void)
+{
+    for (uint32_t i = 0; i < 256; i++) {
+        uint32_t c = i;
+        for (int k = 0; k < 8; k++) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+        crc_table[0][i] = c;
+    }
+    for (uint32_t i = 0; i < 256; i++)
+        for (int k = 1; k < 4; k++)
+            crc_table[k][i] = crc_table[0][crc_table[k - 1][i] & 0xFF] ^ (crc_table[k - 1][i] >> 8);
+}
 
 uint32_t crc32_update(uint32_t crc, const void *p, size_t n)
 {
-    if (!crc_ready) {
-        for (uint32_t i = 0; i < 256; i++) {
-            uint32_t c = i;
-            for (int k = 0; k < 8; k++) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-            crc_table[i] = c;
-        }
-        crc_ready = 1;
-    }
+    pthread_once(&crc_once, make_crc_tables);
     const unsigned char *b = p;
     crc = ~crc;
-    while (n--) crc = crc_table[(crc ^ *b++) & 0xFF] ^ (crc >> 8);
+    for (; n >= 4; n -= 4, b += 4) {
+        crc ^= (uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24;
+        crc = crc_table[3][crc & 0xFF] ^ crc_table[2][(crc >> 8) & 0xFF] ^
+              crc_table[1][(crc >> 16) & 0xFF] ^ crc_table[0][crc >> 24];
+    }
+    while (n--) crc = crc_table[0][(crc ^ *b++) & 0xFF] ^ (crc >> 8);
     return ~crc;
 }
 
@@ -70,14 +82,16 @@ static const unsigned char cl_order[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11,
  * many with a match of GOOD bytes in hand), the match length it takes without looking
  * further, the lengths worth trying again one byte on (0: no lazy look), and up to what
  * length every position inside a match joins the hash chains (longer matches join only at
- * their start). Level 0 writes stored blocks. */
-typedef struct Effort { int chain, good, nice, lazy, insert; } Effort;
+ * their start), and the one filter of every row (-1: each row's own, the one of least
+ * residues, which costs a pass of its own). Level 0 writes stored blocks. */
+typedef struct Effort { int chain, good, nice, lazy, insert, filter; } Effort;
 static const Effort efforts[PNG_MAX_LEVEL + 1] = {
-    {0, 0, 0, 0, 0},
-    {2, 8, 32, 0, 8},
-    {4, 8, 64, 8, 32},
-    {8, 16, 96, 16, MAX_MATCH},
-    {16, 16, 96, 16, MAX_MATCH},       /* the encoder's only level before levels were added */
+    {0, 0, 0, 0, 0, 0},                    /* stored, rows unfiltered */
+    {2, 8, 32, 0, 8, 1},                   /* every row filtered by Sub (left neighbour) */
+    {8, 16, 96, 16, MAX_MATCH, 1},
+    {16, 16, 96, 16, MAX_MATCH, 1},
+    {16, 16, 96, 16, MAX_MATCH, -1},       /* each row's filter chosen: the encoder's only
+                                              level before levels were added */
 };
 static int png_level = PNG_DEFAULT_LEVEL;
 
@@ -287,7 +301,15 @@ static void write_stored(Deflate *d, int r0, int r1, int final)
         align_byte(d);
         put_bits(d, (uint32_t)n, 16);
         put_bits(d, (uint32_t)(~n & 0xFFFF), 16);
-        for (int k = 0; k < n; k++) out_byte(d, d->buf[at + k]);
+        if (d->nout + (size_t)n > d->capout) {
+            size_t cap = d->capout ? d->capout : 65536 + 1024;
+            while (cap < d->nout + (size_t)n) cap *= 2;
+            unsigned char *q = realloc(d->out, cap);
+            if (!q) { if (!d->error) d->error = GEOM_ENOMEM; d->nout = 0; return; }
+            d->out = q; d->capout = cap;
+        }
+        memcpy(d->out + d->nout, d->buf + at, (size_t)n);
+        d->nout += (size_t)n;
         at += n;
     }
     flush_out(d, 0);
@@ -617,6 +639,7 @@ struct ImageFile {
      * in IDAT chunks and the others in fdAT chunks; seq numbers fcTL and fdAT chunks */
     int frames, frame, delay_num, delay_den;
     uint32_t seq;
+    int filter;                    /* the filter of every row, or -1 for the least residues */
 };
 
 static void put32(unsigned char *p, uint32_t v)
@@ -706,6 +729,7 @@ static int begin(ImageFile **out, const char *path, int width, int height, int f
     im->who = who;
     im->ppm = frames ? 0 : image_is_ppm(path);
     im->frames = frames;
+    im->filter = efforts[png_level].filter;
     im->delay_num = delay_num;
     im->delay_den = delay_den;
     im->width = width;
@@ -766,48 +790,69 @@ int image_begin_apng(ImageFile **out, const char *path, int width, int height, i
     return begin(out, path, width, height, frames, delay_num, delay_den, who);
 }
 
-static int paeth(int a, int b, int c)
+static inline int paeth(int a, int b, int c)
 {
-    int p = a + b - c, pa = abs(p - a), pb = abs(p - b), pc = abs(p - c);
-    return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+    int pa = abs(b - c), pb = abs(a - c), pc = abs(a + b - 2 * c);   /* |p - a|, |p - b|, |p - c| */
+    int ab = pb < pa ? b : a, m = pb < pa ? pb : pa;
+    return pc < m ? c : ab;
 }
 
+static inline unsigned absres(unsigned char o) { return o < 128 ? o : 256u - o; }
+
 /* Filters the row five ways and keeps the one with the least sum of |byte as signed|, the
- * usual heuristic: small residues compress best. */
+ * usual heuristic: small residues compress best. One pass sums the five, a second writes the
+ * one kept (the first of the least, in filter order). */
 static const unsigned char *filter_row(ImageFile *im, const unsigned char *row)
 {
-    size_t n = (size_t)im->width * 3, rb = n + 1;
+    size_t n = (size_t)im->width * 3;
     const unsigned char *up = im->prior + 1;
-    unsigned long best_sum = (unsigned long)-1;
-    int best = 0;
-    for (int t = 0; t < 5; t++) {
-        unsigned char *o = im->cand + rb * (size_t)t;
-        o[0] = (unsigned char)t;
-        o++;
-        size_t i = 0;
-        switch (t) {
-        case 0: memcpy(o, row, n); break;
-        case 1:
-            for (; i < 3 && i < n; i++) o[i] = row[i];
-            for (; i < n; i++) o[i] = (unsigned char)(row[i] - row[i - 3]);
-            break;
-        case 2:
-            for (; i < n; i++) o[i] = (unsigned char)(row[i] - up[i]);
-            break;
-        case 3:
-            for (; i < 3 && i < n; i++) o[i] = (unsigned char)(row[i] - (up[i] >> 1));
-            for (; i < n; i++) o[i] = (unsigned char)(row[i] - ((row[i - 3] + up[i]) >> 1));
-            break;
-        default:
-            for (; i < 3 && i < n; i++) o[i] = (unsigned char)(row[i] - up[i]);   /* paeth(0, b, 0) = b */
-            for (; i < n; i++) o[i] = (unsigned char)(row[i] - paeth(row[i - 3], up[i], up[i - 3]));
-            break;
-        }
-        unsigned long sum = 0;
-        for (i = 0; i < n; i++) sum += o[i] < 128 ? o[i] : 256 - o[i];
-        if (sum < best_sum) { best_sum = sum; best = t; }
+    unsigned long sum[5] = {0, 0, 0, 0, 0};
+    size_t i = 0;
+    int best = im->filter;
+    if (best >= 0) goto write;
+    for (; i < 3 && i < n; i++) {           /* no left neighbour: a = c = 0 */
+        unsigned char x = row[i], b = up[i];
+        sum[0] += absres(x);
+        sum[1] += absres(x);
+        sum[2] += absres((unsigned char)(x - b));
+        sum[3] += absres((unsigned char)(x - (b >> 1)));
+        sum[4] += absres((unsigned char)(x - b));
     }
-    return im->cand + rb * (size_t)best;
+    for (; i < n; i++) {
+        unsigned char x = row[i];
+        int a = row[i - 3], b = up[i], c = up[i - 3];
+        sum[0] += absres(x);
+        sum[1] += absres((unsigned char)(x - a));
+        sum[2] += absres((unsigned char)(x - b));
+        sum[3] += absres((unsigned char)(x - ((a + b) >> 1)));
+        sum[4] += absres((unsigned char)(x - paeth(a, b, c)));
+    }
+    best = 0;
+    for (int t = 1; t < 5; t++) if (sum[t] < sum[best]) best = t;
+write:;
+    unsigned char *o = im->cand;
+    o[0] = (unsigned char)best;
+    o++;
+    i = 0;
+    switch (best) {
+    case 0: memcpy(o, row, n); break;
+    case 1:
+        for (; i < 3 && i < n; i++) o[i] = row[i];
+        for (; i < n; i++) o[i] = (unsigned char)(row[i] - row[i - 3]);
+        break;
+    case 2:
+        for (; i < n; i++) o[i] = (unsigned char)(row[i] - up[i]);
+        break;
+    case 3:
+        for (; i < 3 && i < n; i++) o[i] = (unsigned char)(row[i] - (up[i] >> 1));
+        for (; i < n; i++) o[i] = (unsigned char)(row[i] - ((row[i - 3] + up[i]) >> 1));
+        break;
+    default:
+        for (; i < 3 && i < n; i++) o[i] = (unsigned char)(row[i] - up[i]);   /* paeth(0, b, 0) = b */
+        for (; i < n; i++) o[i] = (unsigned char)(row[i] - paeth(row[i - 3], up[i], up[i - 3]));
+        break;
+    }
+    return im->cand;
 }
 
 int image_row(ImageFile *im, const unsigned char *rgb)

@@ -17,7 +17,7 @@ int zlib_compress(const unsigned char *in, size_t n, unsigned char **out, size_t
  * compression) .. PNG_MAX_LEVEL (the smallest files); each level always gives the same bytes
  * for the same input. Returns the previous level; a negative LEVEL only asks. */
 #define PNG_MAX_LEVEL 4
-#define PNG_DEFAULT_LEVEL 4
+#define PNG_DEFAULT_LEVEL 1
 int png_set_level(int level);
 
 /* Streaming deflate: bytes go in by deflate_feed, the zlib stream comes out through EMIT

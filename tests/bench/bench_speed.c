@@ -212,10 +212,21 @@ int main(int argc, char **argv)
              " (render (subdivide *body* 3) \"%s\" :width 1024 :height 1024))", png);
     double first = 0, frame = time_lisp(cmd, 9, &first);
     double pose0 = time_lisp("(let ((*volume-level* 0)) (pose *body* *pose*))", 9, NULL);
-    double pose3 = time_lisp("(let ((*volume-level* 3)) (pose *body* *pose*))", 9, NULL);
+    /* posing at *volume-level* 3 belongs to the posing code; measured here, and its error
+     * reported when the body cannot be posed so */
+    V failed = run("(handler-case (let ((*volume-level* 3)) (pose *body* *pose*) nil)"
+                   " (error (c) (princ-to-string c)))");
     printf("\na whole frame: pose the body (*volume-level* 0), 3 levels, a 1024x1024 PNG:\n"
-           "  %.1f ms (first %.1f ms); the pose alone %.2f ms, at *volume-level* 3 %.2f ms\n",
-           frame, first, pose0, pose3);
+           "  %.1f ms (first %.1f ms); the pose alone %.2f ms\n", frame, first, pose0);
+    if (NILP(failed)) {
+        double pose3 = time_lisp("(let ((*volume-level* 3)) (pose *body* *pose*))", 9, NULL);
+        printf("  the pose alone at *volume-level* 3: %.2f ms\n", pose3);
+    } else {
+        run("(format t \"  the pose at *volume-level* 3 fails: ~a~%\" (handler-case (let ((*volume-level* 3))"
+            " (pose *body* *pose*) nil) (error (c) (princ-to-string c))))");
+        fflush(stdout);
+    }
+    run("(let ((*volume-level* 0)) (pose *body* *pose*))");
     unlink(png);
 
     /* ---- an animation ---- */

@@ -1,13 +1,17 @@
 #!/bin/sh
 # Interpreter yardsticks: each tests/bench/NAME.lisp must print NAME.out; reports the median
-# wall time of 3 runs. Then every C benchmark binary in BENCH_DIR runs and prints its own.
+# wall time of 3 runs. Then every C benchmark binary in BENCH_DIR runs and prints its own;
+# bench_speed gets CGAL's Doo-Sabin as its reference when libcgal-dev is installed (the
+# comparison program is built here, outside the project's build). Last, a picture from an
+# OBJ file by a whole dessin process against f3d (under xvfb-run) when f3d is installed.
 # Usage: sh tests/bench/run.sh DESSIN BENCH_DIR
 DESSIN=${1:-./dessin}
 BENCHDIR=${2:-build/bench}
 RUNS=${RUNS:-3}
 dir=$(dirname "$0")
 tmp=${TMPDIR:-/tmp}/dessin-bench.$$
-trap 'rm -f "$tmp"' EXIT INT TERM
+mkdir -p "$tmp"
+trap 'rm -rf "$tmp"' EXIT INT TERM
 status=0
 
 now() { date +%s.%N; }
@@ -19,14 +23,14 @@ for f in "$dir"/*.lisp; do
     i=0
     while [ $i -lt "$RUNS" ]; do
         t0=$(now)
-        "$DESSIN" "$f" > "$tmp" 2>&1
+        "$DESSIN" "$f" > "$tmp/out" 2>&1
         t1=$(now)
-        if ! cmp -s "$tmp" "$dir/$name.out"; then ok=0; break; fi
+        if ! cmp -s "$tmp/out" "$dir/$name.out"; then ok=0; break; fi
         times="$times $(awk "BEGIN { print $t1 - $t0 }")"
         i=$((i + 1))
     done
     if [ $ok -eq 0 ]; then
-        echo "$name: FAIL output differs from $name.out:"; head -n 3 "$tmp"
+        echo "$name: FAIL output differs from $name.out:"; head -n 3 "$tmp/out"
         status=1
         continue
     fi
@@ -34,9 +38,61 @@ for f in "$dir"/*.lisp; do
     printf '%-14s %6.3f s  (median of %d)\n' "$name" "$median" "$RUNS"
 done
 
+# CGAL's Doo-Sabin, the subdivision's reference, when its headers are there
+cgal=""
+if [ -d /usr/include/CGAL ] && command -v g++ > /dev/null 2>&1; then
+    if g++ -O2 -DNDEBUG -o "$tmp/cgal_doosabin" "$dir/cgal_doosabin.cpp" -lgmp -lmpfr > "$tmp/cgal.log" 2>&1; then
+        cgal=$tmp/cgal_doosabin
+    else
+        echo "(CGAL: libcgal-dev is installed but the comparison program did not build:)"; head -n 5 "$tmp/cgal.log"
+    fi
+else
+    echo "(CGAL: not installed -- apt-get install -y libcgal-dev g++ -- so no CGAL column)"
+fi
+
 for b in "$BENCHDIR"/bench_*; do
     [ -x "$b" ] || continue
     echo "== ${b##*/}"
-    "$b" || status=1
+    case ${b##*/} in
+        bench_speed) "$b" $cgal || status=1 ;;
+        *) "$b" || status=1 ;;
+    esac
 done
+
+# A whole process, OBJ in and PNG out (1024x1024): dessin against f3d
+echo "== OBJ to PNG, 1024x1024, a whole process each (median of 3)"
+"$DESSIN" -e '(require "body")' -e "(write-obj (subdivide (make-body) 3) \"$tmp/body.obj\")" > /dev/null 2>&1
+if [ ! -f "$tmp/body.obj" ]; then
+    echo "FAIL could not write the body's OBJ file"; status=1
+else
+    median3() { sort -n | sed -n 2p; }
+    i=0; times=""
+    while [ $i -lt 3 ]; do
+        t0=$(now)
+        "$DESSIN" -e "(render (read-obj \"$tmp/body.obj\") \"$tmp/dessin.png\" :width 1024 :height 1024 :view :front)" > /dev/null 2>&1
+        t1=$(now)
+        times="$times $(awk "BEGIN { print $t1 - $t0 }")"
+        i=$((i + 1))
+    done
+    d=$(printf '%s\n' $times | median3)
+    printf '  dessin  %6.3f s  (the level-3 body, %s bytes of OBJ)\n' "$d" "$(wc -c < "$tmp/body.obj")"
+    if command -v f3d > /dev/null 2>&1 && command -v xvfb-run > /dev/null 2>&1; then
+        i=0; times=""
+        while [ $i -lt 3 ]; do
+            t0=$(now)
+            xvfb-run -a f3d "$tmp/body.obj" --up=+Z --output "$tmp/f3d.png" --resolution 1024,1024 > /dev/null 2>&1
+            t1=$(now)
+            times="$times $(awk "BEGIN { print $t1 - $t0 }")"
+            i=$((i + 1))
+        done
+        f=$(printf '%s\n' $times | median3)
+        if [ -f "$tmp/f3d.png" ]; then
+            printf '  f3d     %6.3f s  (under xvfb-run; dessin %.1fx faster)\n' "$f" "$(awk "BEGIN { print $f / $d }")"
+        else
+            echo "  f3d: installed but wrote no picture"
+        fi
+    else
+        echo "  f3d: not installed -- apt-get install -y f3d xvfb -- so no f3d figure"
+    fi
+fi
 exit $status

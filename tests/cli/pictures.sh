@@ -3,7 +3,8 @@
 # render's options (views, flat and smooth, wireframe and overlay, part colours, a colour
 # function, orthographic, a camera close enough to clip at the near plane, 1 to 4 samples,
 # a frame), written as PPM (the pixels themselves) and compared with the checksums of the
-# same pictures recorded before the rasterizer was made faster; the SVG and pick too.
+# same pictures recorded before the rasterizer was made faster; the SVG and pick too, and
+# a PNG's bytes at the compression level that was the only one.
 # Usage: sh tests/cli/pictures.sh DESSIN
 D=${1:-./dessin}
 case $D in /*) ;; *) D=$(pwd)/$D ;; esac
@@ -43,6 +44,7 @@ cat > "$t/pics.lisp" <<'LISP'
             :wireframe t :fov 60)
     (render a2 (out "a2-frame.ppm") :width 300 :height 300 :frame (let ((b (solid-bounds arm))) (list (mapcar (lambda (x) (- x 5)) (first b)) (mapcar (lambda (x) (+ x 30)) (second b))))
             :overlay arm)
+    (let ((*png-level* 4)) (render a2 (out "a2.png") :width 200 :height 150))
     (write-svg body (out "b0.svg") :width 300 :height 300 :hidden t :view :three-quarter)
     (format t "pick ~a ~a ~a~%" (pick body 150 100 :width 300 :height 300)
             (pick b2 200 300 :view :right :width 400 :height 600)
@@ -61,3 +63,5 @@ check "level-2 body, 4x4 samples, from below" "4153276613 9229" "$(sum b2-s4.ppm
 check "control body, colour list, wireframe, fov 60" "537747484 172815" "$(sum b0-list.ppm)"
 check "level-2 arm, framed, overlay" "27160536 270015" "$(sum a2-frame.ppm)"
 check "control body as SVG, hidden lines" "2879515528 82736" "$(sum b0.svg)"
+# the PNG file's bytes at level 4 (the encoder's only level before levels were added)
+check "level-2 arm as PNG at *png-level* 4: the same bytes as before" "861382212 7374" "$(sum a2.png)"

@@ -101,7 +101,7 @@ static void test_deflate(void)
 
 static void test_png_exact(void)
 {
-    /* One red pixel. The filter heuristic keeps filter 0 (all five tie), the four bytes
+    /* One red pixel at level 4, where each row's filter is chosen. The heuristic keeps filter 0 (all five tie), the four bytes
      * 00 FF 00 00 have no repeats, so one fixed block carries them: BFINAL 1, BTYPE 01, the
      * 8-bit code of 0, the 9-bit code of 255, 0, 0 and the 7-bit end code. CRCs and
      * Adler-32 are the standard ones over the bytes shown. */
@@ -115,7 +115,9 @@ static void test_png_exact(void)
     char path[300];
     snprintf(path, sizeof path, "%s/red.png", dir);
     const unsigned char red[3] = {255, 0, 0};
+    int level = png_set_level(4);
     CHECK_INT("png 1x1 writes", 0, image_write(path, 1, 1, red, "test"));
+    png_set_level(level);
     size_t n = 0;
     unsigned char *f = slurp(path, &n);
     CHECK_INT("png 1x1 is 69 bytes", 69, n);
