@@ -47,7 +47,7 @@ typedef struct Scene {
     int *ear, *etri;                /* per face -1 (fan), or its first triangle in etri (3
                                        vertices each); NULL when every face is a fan */
     float *N, *FN, *C;              /* vertex normals, face normals, vertex colours (linear) */
-    double *acc;                    /* room for the sums of the vertex normals */
+    double *acc, *fnd;              /* room for the sums of the vertex normals; face normals */
     /* the band */
     int band, nbands;               /* sample rows per band; bands in the picture */
     size_t *bstart;                 /* band b's faces: blist[bstart[b] .. bstart[b + 1]) */
@@ -111,10 +111,10 @@ static int inside_guard(const Scene *s, double sx, double sy)
     return sx >= -GUARD && sx <= s->SW + GUARD && sy >= -GUARD && sy <= s->SH + GUARD;
 }
 
-static void project_vertices(Scene *s)
+static void project_range(Scene *s, int lo, int hi)
 {
     const Mesh *m = s->m;
-    for (int v = 0; v < m->nv; v++) {
+    for (int v = lo; v < hi; v++) {
         double cv[3], sx, sy;
         camera_to_view(&s->cam, m->xyz + 3 * v, cv);
         s->simple[v] = 0;
@@ -129,39 +129,91 @@ static void project_vertices(Scene *s)
     }
 }
 
+/* Runs FN over [0, N) in render_threads pieces at once when N is large; each element's
+ * result does not depend on the pieces. */
+typedef void (*RangeFn)(Scene *s, int lo, int hi);
+typedef struct RangeJob { Scene *s; RangeFn fn; int lo, hi; } RangeJob;
+
+static void *range_main(void *arg)
+{
+    RangeJob *j = arg;
+    j->fn(j->s, j->lo, j->hi);
+    return NULL;
+}
+
+static int render_threads = 2;
+
+static void parallel_range(Scene *s, RangeFn fn, int n)
+{
+    int k = n >= 65536 ? render_threads : 1;
+    RangeJob job[RENDER_MAX_THREADS];
+    pthread_t th[RENDER_MAX_THREADS];
+    int started[RENDER_MAX_THREADS] = {0};
+    for (int t = 0; t < k; t++)
+        job[t] = (RangeJob){s, fn, (int)((long long)n * t / k), (int)((long long)n * (t + 1) / k)};
+    for (int t = 1; t < k; t++) started[t] = pthread_create(&th[t], NULL, range_main, &job[t]) == 0;
+    fn(s, job[0].lo, job[0].hi);
+    for (int t = 1; t < k; t++) {
+        if (started[t]) pthread_join(th[t], NULL);
+        else fn(s, job[t].lo, job[t].hi);
+    }
+}
+
+static void project_vertices(Scene *s)
+{
+    parallel_range(s, project_range, s->m->nv);
+}
+
 /* Vertex normals: the sum of the area-weighted (Newell) normals of every face around the
  * vertex, whatever part the faces belong to. A glued seam is one smooth surface, and its
  * vertices are shared by faces of both parts, so averaging across the seam is what keeps it
- * smooth; parts differ in colour only. */
+ * smooth; parts differ in colour only. The face normals are computed in pieces at once; the
+ * sums are made in face order, one thread, so they are the same whatever the pieces. */
+static void face_normal_range(Scene *s, int lo, int hi)
+{
+    const Mesh *m = s->m;
+    /* in units of the framed size, so that products neither overflow nor underflow */
+    const double sc = 1 / s->cam.scale;
+    for (int f = lo; f < hi; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int n = MESH_DEGREE(m, f);
+        double *nrm = s->fnd + 3 * f;
+        polygon_newell(m->xyz, fv, n, sc, nrm);
+        double l = v3_len(nrm);
+        float *fn = s->FN + 3 * f;
+        if (l > 0) { fn[0] = (float)(nrm[0] / l); fn[1] = (float)(nrm[1] / l); fn[2] = (float)(nrm[2] / l); }
+        else { fn[0] = (float)s->cam.back[0]; fn[1] = (float)s->cam.back[1]; fn[2] = (float)s->cam.back[2]; }
+    }
+}
+
+static void vertex_normal_range(Scene *s, int lo, int hi)
+{
+    for (int v = lo; v < hi; v++) {
+        const double *p = s->acc + 3 * v;
+        double l = v3_len(p);
+        float *n = s->N + 3 * v;
+        if (l > 0) { n[0] = (float)(p[0] / l); n[1] = (float)(p[1] / l); n[2] = (float)(p[2] / l); }
+        else { n[0] = (float)s->cam.back[0]; n[1] = (float)s->cam.back[1]; n[2] = (float)s->cam.back[2]; }
+    }
+}
+
 static void compute_normals(Scene *s)
 {
     const Mesh *m = s->m;
     double *acc = s->acc;
     memset(acc, 0, sizeof *acc * 3 * (size_t)m->nv);
-    /* in units of the framed size, so that products neither overflow nor underflow */
-    const double sc = 1 / s->cam.scale;
+    parallel_range(s, face_normal_range, m->nf);
     for (int f = 0; f < m->nf; f++) {
         const int *fv = MESH_FACE(m, f);
         int n = MESH_DEGREE(m, f);
-        double nrm[3];
-        polygon_newell(m->xyz, fv, n, sc, nrm);
-        double nx = nrm[0], ny = nrm[1], nz = nrm[2], l = v3_len(nrm);
-        float *fn = s->FN + 3 * f;
-        if (l > 0) { fn[0] = (float)(nx / l); fn[1] = (float)(ny / l); fn[2] = (float)(nz / l); }
-        else { fn[0] = (float)s->cam.back[0]; fn[1] = (float)s->cam.back[1]; fn[2] = (float)s->cam.back[2]; }
-        if (acc)
-            for (int i = 0; i < n; i++) {
-                double *p = acc + 3 * fv[i];
-                p[0] += nx; p[1] += ny; p[2] += nz;
-            }
+        const double *nrm = s->fnd + 3 * f;
+        double nx = nrm[0], ny = nrm[1], nz = nrm[2];
+        for (int i = 0; i < n; i++) {
+            double *p = acc + 3 * fv[i];
+            p[0] += nx; p[1] += ny; p[2] += nz;
+        }
     }
-    for (int v = 0; v < m->nv; v++) {
-        double *p = acc ? acc + 3 * v : NULL;
-        double l = p ? v3_len(p) : 0;
-        float *n = s->N + 3 * v;
-        if (l > 0) { n[0] = (float)(p[0] / l); n[1] = (float)(p[1] / l); n[2] = (float)(p[2] / l); }
-        else { n[0] = (float)s->cam.back[0]; n[1] = (float)s->cam.back[1]; n[2] = (float)s->cam.back[2]; }
-    }
+    parallel_range(s, vertex_normal_range, m->nv);
 }
 
 static void part_color(const RenderOptions *o, int p, double c[3])
@@ -727,14 +779,12 @@ typedef struct BandBuf {
 } BandBuf;
 
 typedef struct Cache {
-    Buf X, Y, K, Q, simple, N, FN, C, acc, bstart, blist, rgb, fill;
+    Buf X, Y, K, Q, simple, N, FN, C, acc, fnd, bstart, blist, rgb, fill;
     BandBuf band[RENDER_MAX_THREADS];
 } Cache;
 
 static Cache kept_cache;
 static pthread_mutex_t kept_lock = PTHREAD_MUTEX_INITIALIZER;
-static int render_threads = 2;
-
 int render_set_threads(int n)
 {
     int old = render_threads;
@@ -750,7 +800,7 @@ static void band_buf_free(BandBuf *b)
 
 static void cache_free(Cache *c)
 {
-    Buf *all[] = {&c->X, &c->Y, &c->K, &c->Q, &c->simple, &c->N, &c->FN, &c->C, &c->acc,
+    Buf *all[] = {&c->X, &c->Y, &c->K, &c->Q, &c->simple, &c->N, &c->FN, &c->C, &c->acc, &c->fnd,
                   &c->bstart, &c->blist, &c->rgb, &c->fill};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) free(all[i]->p);
     for (int t = 0; t < RENDER_MAX_THREADS; t++) band_buf_free(&c->band[t]);
@@ -900,7 +950,8 @@ static int scene_init(Scene *s, Cache *c, const Mesh *m, const RenderOptions *o,
         s->FN = buf_get(&c->FN, nf * 3 * sizeof *s->FN);
         s->C = buf_get(&c->C, nv * 3 * sizeof *s->C);
         s->acc = buf_get(&c->acc, nv * 3 * sizeof *s->acc);
-        ok = ok && s->N && s->FN && s->C && s->acc;
+        s->fnd = buf_get(&c->fnd, nf * 3 * sizeof *s->fnd);
+        ok = ok && s->N && s->FN && s->C && s->acc && s->fnd;
     }
     if (!ok) {
         scene_free(s);

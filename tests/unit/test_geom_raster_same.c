@@ -82,6 +82,20 @@ int main(void)
         snprintf(what, sizeof what, "every scene as recorded with %d threads", t);
         if (!print) CHECK(what, same);
     }
+    /* a mesh large enough that its vertices and face normals are shared between threads too */
+    {
+        Mesh big = shape_torus(300, 250, 30, 10);
+        RenderOptions bo;
+        render_options_default(&bo);
+        bo.width = 200; bo.height = 150; bo.elevation = 35;
+        render_set_band_limit(0);
+        render_set_threads(1);
+        uint64_t one = picture_hash(&big, &bo);
+        int same = one != 0;
+        for (int t = 2; t <= 4; t++) { render_set_threads(t); same &= picture_hash(&big, &bo) == one; }
+        if (!print) CHECK("75,000 faces: the same pixels with 1, 2, 3 and 4 threads", same);
+        mesh_free(&big);
+    }
     render_set_threads(2);
     render_set_band_limit(0);
     render_release();
