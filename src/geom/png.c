@@ -83,14 +83,16 @@ static const unsigned char cl_order[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11,
  * further, the lengths worth trying again one byte on (0: no lazy look), and up to what
  * length every position inside a match joins the hash chains (longer matches join only at
  * their start), and the one filter of every row (-1: each row's own, the one of least
- * residues, which costs a pass of its own). Level 0 writes stored blocks. */
-typedef struct Effort { int chain, good, nice, lazy, insert, filter; } Effort;
+ * residues, which costs a pass of its own), and the length of a run of one byte taken at
+ * once, without a search (0: runs are searched like anything else; a picture's background
+ * is such runs). Level 0 writes stored blocks. */
+typedef struct Effort { int chain, good, nice, lazy, insert, filter, runs; } Effort;
 static const Effort efforts[PNG_MAX_LEVEL + 1] = {
-    {0, 0, 0, 0, 0, 0},                    /* stored, rows unfiltered */
-    {2, 8, 32, 0, 8, 1},                   /* every row filtered by Sub (left neighbour) */
-    {8, 16, 96, 16, MAX_MATCH, 1},
-    {16, 16, 96, 16, MAX_MATCH, 1},
-    {16, 16, 96, 16, MAX_MATCH, -1},       /* each row's filter chosen: the encoder's only
+    {0, 0, 0, 0, 0, 0, 0},                 /* stored, rows unfiltered */
+    {2, 8, 32, 0, 8, 1, 16},               /* every row filtered by Sub (left neighbour) */
+    {8, 16, 96, 16, MAX_MATCH, 1, 0},
+    {16, 16, 96, 16, MAX_MATCH, 1, 0},
+    {16, 16, 96, 16, MAX_MATCH, -1, 0},    /* each row's filter chosen: the encoder's only
                                               level before levels were added */
 };
 static int png_level = PNG_DEFAULT_LEVEL;
@@ -100,6 +102,24 @@ int png_set_level(int level)
     int old = png_level;
     if (level >= 0) png_level = level > PNG_MAX_LEVEL ? PNG_MAX_LEVEL : level;
     return old;
+}
+
+/* distance -> code: by table, from d - 1 below 256 and from (d - 1) >> 7 above */
+static unsigned char dcode_lo[256], dcode_hi[256];
+
+static int dist_code_slow(int d)
+{
+    int v = d - 1;
+    if (v < 4) return v;
+    int nb = 31;
+    while (!(v >> nb)) nb--;
+    return 2 * nb + ((v >> (nb - 1)) & 1);
+}
+
+static inline int dist_code(int d)
+{
+    int v = d - 1;
+    return v < 256 ? dcode_lo[v] : dcode_hi[v >> 7];
 }
 
 static unsigned char len_code[MAX_MATCH + 1];   /* match length -> code - 257 */
@@ -113,16 +133,11 @@ static void init_tables(void)
         for (int l = len_base[c]; l <= top; l++) len_code[l] = (unsigned char)c;
     }
     len_code[258] = 28;    /* 258 has its own code, not 227 + 31 */
+    for (int v = 0; v < 256; v++) {
+        dcode_lo[v] = (unsigned char)dist_code_slow(v + 1);
+        dcode_hi[v] = (unsigned char)dist_code_slow((v << 7) + 1);   /* codes >= 16 span 128s */
+    }
     tables_ready = 1;
-}
-
-static int dist_code(int d)
-{
-    int v = d - 1;
-    if (v < 4) return v;
-    int nb = 31;
-    while (!(v >> nb)) nb--;
-    return 2 * nb + ((v >> (nb - 1)) & 1);
 }
 
 struct Deflate {
@@ -165,6 +180,34 @@ static void put_bits(Deflate *d, uint32_t v, int n)
         out_byte(d, (unsigned char)d->bits);
         d->bits >>= 8;
         d->nbits -= 8;
+    }
+}
+
+/* Room for BYTES more output bytes, so that put_bits_fast needs no checks; 0 or an error. */
+static int reserve(Deflate *d, size_t bytes)
+{
+    if (d->error) return d->error;
+    if (d->nout + bytes <= d->capout) return 0;
+    size_t cap = d->capout ? d->capout : 65536 + 1024;
+    while (cap < d->nout + bytes) cap *= 2;
+    unsigned char *p = realloc(d->out, cap);
+    if (!p) { d->error = GEOM_ENOMEM; d->nout = 0; return d->error; }
+    d->out = p; d->capout = cap;
+    return 0;
+}
+
+/* put_bits within reserved room: up to 32 bits at a time, whole bytes out once 32 are held */
+static inline void put_bits_fast(Deflate *d, uint32_t v, int n)
+{
+    d->bits |= (uint64_t)v << d->nbits;
+    d->nbits += n;
+    if (d->nbits >= 32) {
+        unsigned char *o = d->out + d->nout;
+        o[0] = (unsigned char)d->bits; o[1] = (unsigned char)(d->bits >> 8);
+        o[2] = (unsigned char)(d->bits >> 16); o[3] = (unsigned char)(d->bits >> 24);
+        d->nout += 4;
+        d->bits >>= 32;
+        d->nbits -= 32;
     }
 }
 
@@ -277,17 +320,24 @@ static void put_symbols(Deflate *d, int s0, int s1, const unsigned char *ll_len,
     uint16_t llc[288], dc[30];
     canonical_codes(ll_len, 288, llc);
     canonical_codes(d_len, 30, dc);
+    /* at most 48 bits a symbol; the bits go out in the same order as put_bits would */
+    if (reserve(d, (size_t)(s1 - s0) * 6 + 16)) return;
     for (int i = s0; i < s1; i++) {
         int dist = d->sym_dist[i], l = d->sym_len[i];
-        if (!dist) { put_bits(d, llc[l], ll_len[l]); continue; }
+        if (!dist) { put_bits_fast(d, llc[l], ll_len[l]); continue; }
         int lc = len_code[l];
-        put_bits(d, llc[257 + lc], ll_len[257 + lc]);
-        if (len_extra[lc]) put_bits(d, (uint32_t)(l - len_base[lc]), len_extra[lc]);
+        put_bits_fast(d, llc[257 + lc], ll_len[257 + lc]);
+        if (len_extra[lc]) put_bits_fast(d, (uint32_t)(l - len_base[lc]), len_extra[lc]);
         int dcode = dist_code(dist);
-        put_bits(d, dc[dcode], d_len[dcode]);
-        if (dist_extra[dcode]) put_bits(d, (uint32_t)(dist - dist_base[dcode]), dist_extra[dcode]);
+        put_bits_fast(d, dc[dcode], d_len[dcode]);
+        if (dist_extra[dcode]) put_bits_fast(d, (uint32_t)(dist - dist_base[dcode]), dist_extra[dcode]);
     }
-    put_bits(d, llc[256], ll_len[256]);
+    put_bits_fast(d, llc[256], ll_len[256]);
+    while (d->nbits >= 8) {        /* whole bytes out: the others write less than a byte held */
+        d->out[d->nout++] = (unsigned char)d->bits;
+        d->bits >>= 8;
+        d->nbits -= 8;
+    }
 }
 
 /* Raw bytes buf[r0..r1) as stored blocks of at most 65,535 bytes. */
@@ -461,6 +511,22 @@ static int longest_match(Deflate *d, int p, int have, int *dist)
     return found && best >= MIN_MATCH ? best : 0;
 }
 
+/* How many bytes from p repeat the byte before it (a match at distance 1), up to MAX_MATCH. */
+static int run_length(const Deflate *d, int p)
+{
+    const unsigned char *b = d->buf;
+    int maxlen = d->len - p < MAX_MATCH ? d->len - p : MAX_MATCH, l = 0;
+    uint64_t rep = 0x0101010101010101ull * b[p - 1];
+    while (l + 8 <= maxlen) {
+        uint64_t x;
+        memcpy(&x, b + p + l, 8);
+        if (x != rep) break;
+        l += 8;
+    }
+    while (l < maxlen && b[p + l] == b[p - 1]) l++;
+    return l;
+}
+
 static void add_sym(Deflate *d, int len, int dist)
 {
     d->sym_len[d->nsym] = (unsigned short)len;
@@ -480,10 +546,12 @@ static void compress_pass(Deflate *d, int final)
     int cached_at = -1, cached_len = 0, cached_dist = 0;
     int wrote_final = 0;
     const int lazy = d->effort.lazy, insert_all = d->effort.insert, stored = d->effort.chain == 0;
+    const int runs = d->effort.runs;
     while (p < d->len) {
         int dist = 0, l;
         if (stored) l = 0;
         else if (cached_at == p) { l = cached_len; dist = cached_dist; }
+        else if (runs && p > 0 && (l = run_length(d, p)) >= runs) dist = 1;
         else l = longest_match(d, p, 0, &dist);
         if (stored) {               /* stored blocks: the bytes as they are, no symbols */
             int n = d->len - p < BLOCK_SYMS * 4 ? d->len - p : BLOCK_SYMS * 4;

@@ -13,7 +13,7 @@ size_t malloc_usable_size(void *ptr);
 #endif
 
 #define RECYCLE_MIN ((size_t)1 << 20)
-#define RECYCLE_SLOTS 32
+#define RECYCLE_SLOTS 64
 
 typedef struct Kept { void *p; size_t size; } Kept;
 

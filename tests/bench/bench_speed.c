@@ -16,6 +16,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
@@ -49,30 +50,45 @@ static V run(const char *text)
     return r;
 }
 
+static long faults(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return ru.ru_minflt;
+}
+
+static long last_faults;    /* page faults per call of the last timing, median */
+
 /* the median milliseconds of N evaluations of TEXT; *first gets the first one's */
 static double time_lisp(const char *text, int n, double *first)
 {
-    double t[64];
+    double t[64], f[64];
     for (int i = 0; i < n; i++) {
+        long f0 = faults();
         double t0 = now_ms();
         run(text);
         t[i] = now_ms() - t0;
+        f[i] = (double)(faults() - f0);
         if (i == 0 && first) *first = t[0];
     }
+    last_faults = (long)median(f, n);
     return median(t, n);
 }
 
 static double time_kernel_subdivide(const Mesh *m, int levels, int n, int *faces)
 {
-    double t[64];
+    double t[64], f[64];
     for (int i = 0; i < n; i++) {
         Mesh out;
+        long f0 = faults();
         double t0 = now_ms();
         if (mesh_subdivide(m, levels, SUBDIV_DOO_SABIN, 1LL << 40, &out)) { fprintf(stderr, "%s\n", geom_error_message()); exit(1); }
         t[i] = now_ms() - t0;
+        f[i] = (double)(faults() - f0);
         *faces = out.nf;
         mesh_free(&out);
     }
+    last_faults = (long)median(f, n);
     return median(t, n);
 }
 
@@ -117,9 +133,10 @@ int main(int argc, char **argv)
     snprintf(cmd, sizeof cmd, "(defparameter *torus* (read-off \"%s\"))", torus_off);
     run(cmd);
     run("(defparameter *body2* (subdivide *body* 2))");
-    printf("subdivision, 3 Doo-Sabin steps (median of 9 calls in one process; first = the first call):\n");
-    printf("%-22s %8s %9s %12s %12s %12s %7s %10s\n", "mesh", "faces", "out", "kernel ms",
-           "Lisp ms", "Lisp first", "ratio", "CGAL ms");
+    printf("subdivision, 3 Doo-Sabin steps (median of 9 calls in one process; first = the first call;\n"
+           "faults: page faults per call, median -- fresh memory, what kept blocks avoid):\n");
+    printf("%-16s %6s %8s %10s %7s %9s %7s %10s %7s %8s\n", "mesh", "faces", "out", "kernel ms",
+           "faults", "Lisp ms", "faults", "Lisp first", "ratio", "CGAL ms");
     struct { const char *name, *expr, *lisp; } subs[] = {
         {"torus", "*torus*", "(progn (subdivide *torus* 3) nil)"},
         {"body at level 2", "*body2*", "(progn (subdivide *body2* 3) nil)"},
@@ -127,11 +144,18 @@ int main(int argc, char **argv)
     for (int i = 0; i < 2; i++) {
         const Mesh *m = solid_mesh(subs[i].expr);
         double first = 0;
-        double lisp = time_lisp(subs[i].lisp, 9, &first);
+        time_lisp(subs[i].lisp, 1, &first);
+        /* the two alternate, call by call, so that the machine's other load falls on both */
         int faces = 0;
-        double kern = time_kernel_subdivide(m, 3, 9, &faces);
-        double lisp2 = time_lisp(subs[i].lisp, 9, NULL);
-        if (lisp2 < lisp) lisp = lisp2;
+        double tk[9], tl[9], fk[9], fl[9];
+        for (int r = 0; r < 9; r++) {
+            tk[r] = time_kernel_subdivide(m, 3, 1, &faces);
+            fk[r] = (double)last_faults;
+            tl[r] = time_lisp(subs[i].lisp, 1, NULL);
+            fl[r] = (double)last_faults;
+        }
+        double kern = median(tk, 9), lisp = median(tl, 9);
+        long kf = (long)median(fk, 9), lf = (long)median(fl, 9);
         double cg = -1;
         if (cgal) {
             char off[512];
@@ -141,8 +165,8 @@ int main(int argc, char **argv)
         }
         char cgs[32];
         if (cg >= 0) snprintf(cgs, sizeof cgs, "%.0f", cg); else snprintf(cgs, sizeof cgs, "%s", "absent");
-        printf("%-22s %8d %9d %12.1f %12.1f %12.1f %6.2fx %10s\n", subs[i].name, m->nf, faces,
-               kern, lisp, first, lisp / kern, cgs);
+        printf("%-16s %6d %8d %10.1f %7ld %9.1f %7ld %10.1f %6.2fx %8s\n", subs[i].name, m->nf, faces,
+               kern, kf, lisp, lf, first, lisp / kern, cgs);
     }
     if (!cgal) printf("(CGAL: no comparison program; tests/bench/run.sh builds one when libcgal-dev is installed)\n");
     unlink(torus_off);

@@ -6,7 +6,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/subdivision_method_3.h>
-#include <CGAL/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/IO/OFF.h>
 
 #include <algorithm>
 #include <chrono>
@@ -20,7 +20,7 @@ int main(int argc, char **argv)
 {
     if (argc != 3) { std::fprintf(stderr, "usage: cgal_doosabin FILE.off LEVELS\n"); return 2; }
     SurfaceMesh in;
-    if (!CGAL::IO::read_polygon_mesh(argv[1], in)) { std::fprintf(stderr, "cannot read %s\n", argv[1]); return 1; }
+    if (!CGAL::IO::read_OFF(argv[1], in)) { std::fprintf(stderr, "cannot read %s\n", argv[1]); return 1; }
     int levels = std::atoi(argv[2]);
     double t[3];
     std::size_t faces = 0;
