@@ -1022,9 +1022,30 @@ static void draw_band(Scene *s, const Pass *p, int b, unsigned char *rgb)
     if (p->wire_cv) draw_edges(s, m, p->wire_cv, p->hw, 3, 1);
     if (p->over_cv) draw_edges(s, o->overlay, p->over_cv, p->hw, 4, 2);
     const float inv = 1.0f / (float)(S * S);
+    /* a pixel all of background: its bytes made once, by the very sums below */
+    unsigned char bgpx[3];
+    {
+        float acc[3] = {0, 0, 0};
+        for (int k = 0; k < S * S; k++) { acc[0] += s->bg[0]; acc[1] += s->bg[1]; acc[2] += s->bg[2]; }
+        for (int k = 0; k < 3; k++) {
+            float v = acc[k] * inv;
+            int q = !(v > 0) ? 0 : v >= 1 ? 65535 : (int)(v * 65535.0f + 0.5f);
+            bgpx[k] = srgb_lut[q];
+        }
+    }
     for (int y = s->by0 / S; y < s->by1 / S; y++) {
         unsigned char *row = rgb + (size_t)(y - s->by0 / S) * (size_t)W * 3;
         for (int x = 0; x < W; x++) {
+            int empty = 1;
+            for (int sy = 0; sy < S && empty; sy++) {
+                size_t base = (size_t)(y * S + sy - s->by0) * (size_t)s->SW + (size_t)x * S;
+                for (int sx = 0; sx < S; sx++)
+                    if (s->fid[base + sx] >= 0 || s->line[base + sx]) { empty = 0; break; }
+            }
+            if (empty) {
+                row[3 * x] = bgpx[0]; row[3 * x + 1] = bgpx[1]; row[3 * x + 2] = bgpx[2];
+                continue;
+            }
             float acc[3] = {0, 0, 0};
             for (int sy = 0; sy < S; sy++) {
                 size_t base = (size_t)(y * S + sy - s->by0) * (size_t)s->SW + (size_t)x * S;

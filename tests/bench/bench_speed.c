@@ -31,6 +31,13 @@ static double now_ms(void)
     return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
 }
 
+static double cpu_now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
 static int cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -177,15 +184,16 @@ int main(int argc, char **argv)
     RenderOptions o;
     render_options_default(&o);
     o.width = o.height = 1024;
-    double t[16];
+    double t[16], cpu[16];
     for (int k = 0; k < 9; k++) {
         unsigned char *rgb;
-        double t0 = now_ms();
+        double t0 = now_ms(), c0 = cpu_now_ms();
         if (render_pixels(b3, &o, &rgb, "render")) return 1;
         t[k] = now_ms() - t0;
+        cpu[k] = cpu_now_ms() - c0;
         free(rgb);
     }
-    double mem1 = median(t, 9);
+    double mem1 = median(t, 9), memcpu = median(cpu, 9);
     char png[512], ppm[512];
     snprintf(png, sizeof png, "%s/dessin-bench-%ld.png", tmpdir, (long)getpid());
     snprintf(ppm, sizeof ppm, "%s/dessin-bench-%ld.ppm", tmpdir, (long)getpid());
@@ -204,8 +212,8 @@ int main(int argc, char **argv)
     }
     render_set_threads(threads);
     printf("\npicture of the level-3 body (%d faces), 1024x1024, 2x2 samples (median of 9):\n"
-           "  in memory %.1f ms (1 thread %.1f ms); Lisp RENDER to PNG %.1f ms, to PPM %.1f ms\n",
-           b3->nf, mem1, median(one, 9), topng, toppm);
+           "  in memory %.1f ms (cpu %.1f ms; 1 thread %.1f ms); Lisp RENDER to PNG %.1f ms, to PPM %.1f ms\n",
+           b3->nf, mem1, memcpu, median(one, 9), topng, toppm);
 
     /* PNG levels on that picture */
     unsigned char *rgb;
