@@ -65,20 +65,23 @@ static long faults(void)
 }
 
 static long last_faults;    /* page faults per call of the last timing, median */
+static double last_cpu;     /* CPU milliseconds (every thread) per call of the last timing, median */
 
 /* the median milliseconds of N evaluations of TEXT; *first gets the first one's */
 static double time_lisp(const char *text, int n, double *first)
 {
-    double t[64], f[64];
+    double t[64], f[64], c[64];
     for (int i = 0; i < n; i++) {
         long f0 = faults();
-        double t0 = now_ms();
+        double t0 = now_ms(), c0 = cpu_now_ms();
         run(text);
         t[i] = now_ms() - t0;
+        c[i] = cpu_now_ms() - c0;
         f[i] = (double)(faults() - f0);
         if (i == 0 && first) *first = t[0];
     }
     last_faults = (long)median(f, n);
+    last_cpu = median(c, n);
     return median(t, n);
 }
 
@@ -198,7 +201,7 @@ int main(int argc, char **argv)
     snprintf(png, sizeof png, "%s/dessin-bench-%ld.png", tmpdir, (long)getpid());
     snprintf(ppm, sizeof ppm, "%s/dessin-bench-%ld.ppm", tmpdir, (long)getpid());
     snprintf(cmd, sizeof cmd, "(render *body3* \"%s\" :width 1024 :height 1024)", png);
-    double topng = time_lisp(cmd, 9, NULL);
+    double topng = time_lisp(cmd, 9, NULL), topng_cpu = last_cpu;
     snprintf(cmd, sizeof cmd, "(render *body3* \"%s\" :width 1024 :height 1024)", ppm);
     double toppm = time_lisp(cmd, 9, NULL);
     int threads = render_set_threads(1);
@@ -212,26 +215,27 @@ int main(int argc, char **argv)
     }
     render_set_threads(threads);
     printf("\npicture of the level-3 body (%d faces), 1024x1024, 2x2 samples (median of 9):\n"
-           "  in memory %.1f ms (cpu %.1f ms; 1 thread %.1f ms); Lisp RENDER to PNG %.1f ms, to PPM %.1f ms\n",
-           b3->nf, mem1, memcpu, median(one, 9), topng, toppm);
+           "  in memory %.1f ms (cpu %.1f ms; 1 thread %.1f ms); Lisp RENDER to PNG %.1f ms (cpu %.1f ms),\n"
+           "  to PPM %.1f ms\n", b3->nf, mem1, memcpu, median(one, 9), topng, topng_cpu, toppm);
 
     /* PNG levels on that picture */
     unsigned char *rgb;
     if (render_pixels(b3, &o, &rgb, "render")) return 1;
-    printf("PNG of that picture at each compression level (default %d):\n  level   bytes      ms\n",
+    printf("PNG of that picture at each compression level (default %d):\n  level   bytes      ms  cpu ms\n",
            png_set_level(-1));
     for (int level = 0; level <= PNG_MAX_LEVEL; level++) {
         int old = png_set_level(level);
-        double lt[5];
+        double lt[5], lc[5];
         for (int k = 0; k < 5; k++) {
-            double t0 = now_ms();
+            double t0 = now_ms(), c0 = cpu_now_ms();
             if (image_write(png, 1024, 1024, rgb, "bench")) return 1;
             lt[k] = now_ms() - t0;
+            lc[k] = cpu_now_ms() - c0;
         }
         FILE *f = fopen(png, "rb");
         long size = -1;
         if (f) { fseek(f, 0, SEEK_END); size = ftell(f); fclose(f); }
-        printf("  %5d %8ld %7.1f\n", level, size, median(lt, 5));
+        printf("  %5d %8ld %7.1f %7.1f\n", level, size, median(lt, 5), median(lc, 5));
         png_set_level(old);
     }
     free(rgb);
@@ -242,14 +246,15 @@ int main(int argc, char **argv)
     snprintf(cmd, sizeof cmd,
              "(let ((*volume-level* 0)) (pose *body* *pose*)"
              " (render (subdivide *body* 3) \"%s\" :width 1024 :height 1024))", png);
-    double first = 0, frame = time_lisp(cmd, 9, &first);
+    double first = 0, frame = time_lisp(cmd, 9, &first), frame_cpu = last_cpu;
     double pose0 = time_lisp("(let ((*volume-level* 0)) (pose *body* *pose*))", 9, NULL);
     /* posing at *volume-level* 3 belongs to the posing code; measured here, and its error
      * reported when the body cannot be posed so */
     V failed = run("(handler-case (let ((*volume-level* 3)) (pose *body* *pose*) nil)"
                    " (error (c) (princ-to-string c)))");
     printf("\na whole frame: pose the body (*volume-level* 0), 3 levels, a 1024x1024 PNG:\n"
-           "  %.1f ms (first %.1f ms); the pose alone %.2f ms\n", frame, first, pose0);
+           "  %.1f ms (cpu %.1f ms; first %.1f ms); the pose alone %.2f ms\n", frame, frame_cpu,
+           first, pose0);
     if (NILP(failed)) {
         double pose3 = time_lisp("(let ((*volume-level* 3)) (pose *body* *pose*))", 9, NULL);
         printf("  the pose alone at *volume-level* 3: %.2f ms\n", pose3);
@@ -269,14 +274,14 @@ int main(int argc, char **argv)
              "  (rotate-joint *body* \"right-elbow\" :z (* 1.2 i))"
              "  (push (subdivide *body* 2) frames))"
              " (write-apng (nreverse frames) \"%s\" :width 512 :height 512 :frame box :delay 40))", png);
-    double t0 = now_ms();
+    double t0 = now_ms(), c0 = cpu_now_ms();
     run(cmd);
-    double anim = now_ms() - t0;
+    double anim = now_ms() - t0, anim_cpu = cpu_now_ms() - c0;
     FILE *f = fopen(png, "rb");
     long size = -1;
     if (f) { fseek(f, 0, SEEK_END); size = ftell(f); fclose(f); }
     printf("\n100 frames of the posed body (elbow bending; 2 levels each) at 512x512 into one APNG:\n"
-           "  %.0f ms, %ld bytes\n", anim, size);
+           "  %.0f ms (cpu %.0f ms), %ld bytes\n", anim, anim_cpu, size);
     unlink(png);
     mesh_free(&torus);
     return 0;
