@@ -213,7 +213,9 @@ V bind_wrap_mesh(const char *fn, Mesh *mesh, const char *name, const char *const
     m.mesh = *mesh;
     memset(mesh, 0, sizeof *mesh);
     size_t bytes = sizeof(double) * 3 * (size_t)m.mesh.nv;
-    m.rest = recycle_alloc(bytes ? bytes : 1, NULL);
+    int mapped = 0;
+    m.rest = recycle_alloc(bytes ? bytes : 1, &mapped);
+    if (!mapped) recycle_prefault(m.rest, bytes);
     if (!m.mesh.vpart) m.mesh.vpart = calloc((size_t)(m.mesh.nv ? m.mesh.nv : 1), sizeof(int));
     m.parts = calloc((size_t)(nparts ? nparts : 1), sizeof(Part));
     int ok = m.rest && m.mesh.vpart && m.parts;

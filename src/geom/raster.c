@@ -6,6 +6,7 @@
 #include "geom/raster.h"
 #include "geom/measure.h"
 #include "geom/png.h"
+#include "geom/recycle.h"
 #include "geom/vec3.h"
 
 #include <math.h>
@@ -44,6 +45,7 @@ typedef struct Scene {
     float *K, *Q;                   /* depth key (larger = nearer, affine on the screen) and
                                        perspective weight (scale/depth; 1 for orthographic) */
     unsigned char *simple;          /* in front of the near plane and inside the guard band */
+    unsigned char *unfan;           /* per face: may need more than a fan of triangles */
     int *ear, *etri;                /* per face -1 (fan), or its first triangle in etri (3
                                        vertices each); NULL when every face is a fan */
     float *N, *FN, *C;              /* vertex normals, face normals, vertex colours (linear) */
@@ -51,6 +53,7 @@ typedef struct Scene {
     /* the band */
     int band, nbands;               /* sample rows per band; bands in the picture */
     size_t *bstart;                 /* band b's faces: blist[bstart[b] .. bstart[b + 1]) */
+    int *bins;                      /* per face its first and last band (while binning) */
     int *blist;
     int by0, by1;
     float *zb, *b1, *b2;
@@ -386,26 +389,46 @@ static int ear_clip(const Mesh *m, const int *fv, int n, double sc, TriList *out
 
 /* Decides each face's triangles: a fan unless the face is concave. A quad needs only the
  * right diagonal: the one whose two triangles face the same way. */
+/* a quad whose fan triangles face opposite ways: its other diagonal is the right one */
+static int quad_folds(const Mesh *m, const int *fv, double sc)
+{
+    const double *a = m->xyz + 3 * fv[0], *b = m->xyz + 3 * fv[1];
+    const double *c = m->xyz + 3 * fv[2], *d = m->xyz + 3 * fv[3];
+    double ab[3], ac[3], ad[3], n1[3], n2[3];
+    for (int k = 0; k < 3; k++) {
+        ab[k] = (b[k] - a[k]) * sc;
+        ac[k] = (c[k] - a[k]) * sc;
+        ad[k] = (d[k] - a[k]) * sc;
+    }
+    v3_cross(n1, ab, ac);
+    v3_cross(n2, ac, ad);
+    return v3_dot(n1, n2) < 0;
+}
+
+/* which faces may need more than a fan: folded quads and faces over 4 corners (looked at
+ * in pieces at once; the triangles are then made in face order by one thread) */
+static void fan_check_range(Scene *s, int lo, int hi)
+{
+    const Mesh *m = s->m;
+    const double sc = 1 / s->cam.scale;
+    for (int f = lo; f < hi; f++) {
+        int n = MESH_DEGREE(m, f);
+        s->unfan[f] = n > 4 || (n == 4 && quad_folds(m, MESH_FACE(m, f), sc));
+    }
+}
+
 static int triangulate_faces(Scene *s)
 {
     const Mesh *m = s->m;
     const double sc = 1 / s->cam.scale;
     TriList l = {0, 0, NULL};
+    parallel_range(s, fan_check_range, m->nf);
     for (int f = 0; f < m->nf; f++) {
+        if (!s->unfan[f]) continue;
         const int *fv = MESH_FACE(m, f);
         int n = MESH_DEGREE(m, f), start = l.n / 3, e = 0, fan = 1;
         if (n == 4) {
-            const double *a = m->xyz + 3 * fv[0], *b = m->xyz + 3 * fv[1];
-            const double *c = m->xyz + 3 * fv[2], *d = m->xyz + 3 * fv[3];
-            double ab[3], ac[3], ad[3], n1[3], n2[3];
-            for (int k = 0; k < 3; k++) {
-                ab[k] = (b[k] - a[k]) * sc;
-                ac[k] = (c[k] - a[k]) * sc;
-                ad[k] = (d[k] - a[k]) * sc;
-            }
-            v3_cross(n1, ab, ac);
-            v3_cross(n2, ac, ad);
-            if (v3_dot(n1, n2) < 0) {
+            if (quad_folds(m, fv, sc)) {
                 fan = 0;
                 e = tri_push(&l, fv[1], fv[2], fv[3]);
                 if (!e) e = tri_push(&l, fv[1], fv[3], fv[0]);
@@ -769,6 +792,7 @@ static void *buf_get(Buf *b, size_t bytes)
         free(b->p);
         b->p = malloc(bytes);
         b->cap = b->p ? bytes : 0;
+        recycle_prefault(b->p, b->cap);
     }
     return b->p;
 }
@@ -779,7 +803,7 @@ typedef struct BandBuf {
 } BandBuf;
 
 typedef struct Cache {
-    Buf X, Y, K, Q, simple, N, FN, C, acc, fnd, bstart, blist, rgb, fill;
+    Buf X, Y, K, Q, simple, unfan, N, FN, C, acc, fnd, bstart, blist, rgb, fill;
     BandBuf band[RENDER_MAX_THREADS];
 } Cache;
 
@@ -800,7 +824,7 @@ static void band_buf_free(BandBuf *b)
 
 static void cache_free(Cache *c)
 {
-    Buf *all[] = {&c->X, &c->Y, &c->K, &c->Q, &c->simple, &c->N, &c->FN, &c->C, &c->acc, &c->fnd,
+    Buf *all[] = {&c->X, &c->Y, &c->K, &c->Q, &c->simple, &c->unfan, &c->N, &c->FN, &c->C, &c->acc, &c->fnd,
                   &c->bstart, &c->blist, &c->rgb, &c->fill};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) free(all[i]->p);
     for (int t = 0; t < RENDER_MAX_THREADS; t++) band_buf_free(&c->band[t]);
@@ -856,19 +880,12 @@ static int band_attach(Scene *s, BandBuf *b, size_t n)
     return 0;
 }
 
-/* Which bands each face may touch, as one list of faces per band (in face order, so a band
- * draws its faces in the order a single pass would): band b's faces are
- * blist[bstart[b] .. bstart[b + 1]). Made once per picture. */
-static int bin_faces(Scene *s, Cache *c)
+/* the first and last band each face may touch, in bins[2f], bins[2f + 1] (1, 0: none) */
+static void band_range(Scene *s, int lo_f, int hi_f)
 {
     const Mesh *m = s->m;
-    int nb = s->nbands, last = nb - 1;
-    int *fill = buf_get(&c->fill, sizeof(int) * 2 * ((size_t)m->nf + 1));
-    s->bstart = buf_get(&c->bstart, sizeof(size_t) * ((size_t)nb + 1));
-    if (!fill || !s->bstart) return GEOM_ENOMEM;
-    size_t *count = s->bstart;
-    memset(count, 0, sizeof(size_t) * ((size_t)nb + 1));
-    for (int f = 0; f < m->nf; f++) {
+    int last = s->nbands - 1;
+    for (int f = lo_f; f < hi_f; f++) {
         const int *fv = MESH_FACE(m, f);
         int n = MESH_DEGREE(m, f), simple = 1;
         int32_t lo = INT32_MAX, hi = INT32_MIN;
@@ -886,10 +903,27 @@ static int bin_faces(Scene *s, Cache *c)
             if (q1 < q0) { b0 = 1; b1 = 0; }                   /* in no band */
             else { b0 = (int)q0; b1 = (int)q1; }
         }
-        fill[2 * f] = b0;
-        fill[2 * f + 1] = b1;
-        for (int b = b0; b <= b1; b++) count[b + 1]++;
+        s->bins[2 * f] = b0;
+        s->bins[2 * f + 1] = b1;
     }
+}
+
+/* Which bands each face may touch, as one list of faces per band (in face order, so a band
+ * draws its faces in the order a single pass would): band b's faces are
+ * blist[bstart[b] .. bstart[b + 1]). Made once per picture. */
+static int bin_faces(Scene *s, Cache *c)
+{
+    const Mesh *m = s->m;
+    int nb = s->nbands;
+    int *fill = buf_get(&c->fill, sizeof(int) * 2 * ((size_t)m->nf + 1));
+    s->bstart = buf_get(&c->bstart, sizeof(size_t) * ((size_t)nb + 1));
+    if (!fill || !s->bstart) return GEOM_ENOMEM;
+    s->bins = fill;
+    parallel_range(s, band_range, m->nf);
+    size_t *count = s->bstart;
+    memset(count, 0, sizeof(size_t) * ((size_t)nb + 1));
+    for (int f = 0; f < m->nf; f++)
+        for (int b = fill[2 * f]; b <= fill[2 * f + 1]; b++) count[b + 1]++;
     for (int b = 0; b < nb; b++) count[b + 1] += count[b];
     s->blist = buf_get(&c->blist, sizeof(int) * (count[nb] + 1));
     if (!s->blist) return GEOM_ENOMEM;
@@ -941,10 +975,11 @@ static int scene_init(Scene *s, Cache *c, const Mesh *m, const RenderOptions *o,
     s->K = buf_get(&c->K, nv * sizeof *s->K);
     s->Q = buf_get(&c->Q, nv * sizeof *s->Q);
     s->simple = buf_get(&c->simple, nv);
+    s->unfan = buf_get(&c->unfan, nf);
     long limit = band_limit;
     if (!depth_only && limit > TILE_SAMPLES) limit = TILE_SAMPLES;
     int band = band_rows(limit, s->SW, s->SH, samples);
-    int ok = s->X && s->Y && s->K && s->Q && s->simple;
+    int ok = s->X && s->Y && s->K && s->Q && s->simple && s->unfan;
     if (!depth_only) {
         s->N = buf_get(&c->N, nv * 3 * sizeof *s->N);
         s->FN = buf_get(&c->FN, nf * 3 * sizeof *s->FN);

@@ -1,8 +1,12 @@
 /* recycle.c — the kept blocks: a short list in release order (oldest first), searched for
  * the best fit. A mutex guards it, since a kernel may be used from more than one thread. */
+#define _DEFAULT_SOURCE 1   /* madvise: mapping a fresh block at once (recycle_prefault) */
 #include "geom/recycle.h"
 
 #include <pthread.h>
+#include <stdint.h>
+#include <sys/mman.h>
+#include <unistd.h>
 #include <stdlib.h>
 #include <string.h>
 /* glibc's C library tells a block's usable size; its declaration is written here rather
@@ -102,4 +106,21 @@ void recycle_trim(void)
     while (nkept > 0) out[nout++] = take(0);
     pthread_mutex_unlock(&lock);
     for (int i = 0; i < nout; i++) free(out[i]);
+}
+
+void recycle_prefault(void *p, size_t bytes)
+{
+    if (!p || bytes < RECYCLE_MIN) return;
+    long ps = sysconf(_SC_PAGESIZE);
+    uintptr_t page = ps > 0 ? (uintptr_t)ps : 4096, mask = page - 1;
+    uintptr_t lo = ((uintptr_t)p + mask) & ~mask, hi = ((uintptr_t)p + bytes) & ~mask;
+    if (hi <= lo) return;
+#ifdef MADV_POPULATE_WRITE
+    if (madvise((void *)lo, hi - lo, MADV_POPULATE_WRITE) == 0) return;
+#endif
+    /* contents are not promised: but keep them, reading each page before writing it back */
+    for (uintptr_t q = lo; q < hi; q += page) {
+        volatile char *c = (volatile char *)q;
+        *c = *c;
+    }
 }

@@ -121,8 +121,29 @@ static void subdivision_reuses(void)
     CHECK_INT("a trim gives everything back", 0, recycle_kept());
 }
 
+/* recycle_prefault maps a block's pages and leaves its contents as they were */
+static void prefaulting(void)
+{
+    size_t n = (size_t)3 << 20;
+    unsigned char *p = malloc(n);
+    CHECK("a 3 MB block", p != NULL);
+    if (!p) return;
+    for (size_t i = 0; i < n; i += 4093) p[i] = (unsigned char)(i * 7);
+    p[n - 1] = 0xA5;
+    recycle_prefault(p, n);
+    int same = p[n - 1] == 0xA5;
+    for (size_t i = 0; i < n; i += 4093) same &= p[i] == (unsigned char)(i * 7);
+    CHECK("recycle_prefault keeps the block's contents", same);
+    recycle_prefault(NULL, n);
+    unsigned char small[64] = {1, 2, 3};
+    recycle_prefault(small, sizeof small);
+    CHECK("recycle_prefault leaves NULL and small blocks alone", small[0] == 1 && small[2] == 3);
+    free(p);
+}
+
 int main(void)
 {
+    prefaulting();
 #if defined(__GLIBC__)
     keeping();
 #endif
