@@ -33,6 +33,11 @@ long render_set_band_limit(long samples)
     return old;
 }
 
+/* A vertex as drawn: fixed-point sample position, depth key (larger = nearer, affine on the
+ * screen) and perspective weight (scale/depth; 1 for orthographic), side by side so that a
+ * triangle's corners take one cache line each. */
+typedef struct VertexPos { int32_t X, Y; float K, Q; } VertexPos;
+
 typedef struct Scene {
     const Mesh *m;
     const RenderOptions *o;
@@ -41,9 +46,7 @@ typedef struct Scene {
     double sf, scx, scy;            /* focal and centre on the sample grid */
     int depth_only;
     /* per vertex */
-    int32_t *X, *Y;                 /* fixed-point sample positions */
-    float *K, *Q;                   /* depth key (larger = nearer, affine on the screen) and
-                                       perspective weight (scale/depth; 1 for orthographic) */
+    VertexPos *pv;                  /* where each vertex is drawn */
     unsigned char *simple;          /* in front of the near plane and inside the guard band */
     unsigned char *unfan;           /* per face: may need more than a fan of triangles */
     int *ear, *etri;                /* per face -1 (fan), or its first triangle in etri (3
@@ -121,13 +124,14 @@ static void project_range(Scene *s, int lo, int hi)
         double cv[3], sx, sy;
         camera_to_view(&s->cam, m->xyz + 3 * v, cv);
         s->simple[v] = 0;
-        s->X[v] = s->Y[v] = 0;
-        s->K[v] = s->Q[v] = 0;
+        VertexPos *pv = s->pv + v;
+        pv->X = pv->Y = 0;
+        pv->K = pv->Q = 0;
         if (!s->cam.ortho && cv[2] < s->cam.near) continue;
-        project_view(s, cv, &sx, &sy, &s->K[v], &s->Q[v]);
+        project_view(s, cv, &sx, &sy, &pv->K, &pv->Q);
         if (!inside_guard(s, sx, sy)) continue;
-        s->X[v] = fixed(sx);
-        s->Y[v] = fixed(sy);
+        pv->X = fixed(sx);
+        pv->Y = fixed(sy);
         s->simple[v] = 1;
     }
 }
@@ -621,13 +625,14 @@ static void raster_faces(Scene *s, int b)
                 clip_tri(s, vi, f, k);
                 continue;
             }
-            int32_t X[3] = {s->X[vi[0]], s->X[vi[1]], s->X[vi[2]]};
-            int32_t Y[3] = {s->Y[vi[0]], s->Y[vi[1]], s->Y[vi[2]]};
+            const VertexPos *p0 = s->pv + vi[0], *p1 = s->pv + vi[1], *p2 = s->pv + vi[2];
+            int32_t X[3] = {p0->X, p1->X, p2->X};
+            int32_t Y[3] = {p0->Y, p1->Y, p2->Y};
             if ((Y[0] < band_lo && Y[1] < band_lo && Y[2] < band_lo) ||
                 (Y[0] > band_hi && Y[1] > band_hi && Y[2] > band_hi))
                 continue;
-            float K[3] = {s->K[vi[0]], s->K[vi[1]], s->K[vi[2]]};
-            float Q[3] = {s->Q[vi[0]], s->Q[vi[1]], s->Q[vi[2]]};
+            float K[3] = {p0->K, p1->K, p2->K};
+            float Q[3] = {p0->Q, p1->Q, p2->Q};
             raster_tri(s, X, Y, K, Q, f, k, NULL);
         }
     }
@@ -803,7 +808,7 @@ typedef struct BandBuf {
 } BandBuf;
 
 typedef struct Cache {
-    Buf X, Y, K, Q, simple, unfan, N, FN, C, acc, fnd, bstart, blist, rgb, fill;
+    Buf pv, simple, unfan, N, FN, C, acc, fnd, bstart, blist, rgb, fill;
     BandBuf band[RENDER_MAX_THREADS];
 } Cache;
 
@@ -824,7 +829,7 @@ static void band_buf_free(BandBuf *b)
 
 static void cache_free(Cache *c)
 {
-    Buf *all[] = {&c->X, &c->Y, &c->K, &c->Q, &c->simple, &c->unfan, &c->N, &c->FN, &c->C, &c->acc, &c->fnd,
+    Buf *all[] = {&c->pv, &c->simple, &c->unfan, &c->N, &c->FN, &c->C, &c->acc, &c->fnd,
                   &c->bstart, &c->blist, &c->rgb, &c->fill};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) free(all[i]->p);
     for (int t = 0; t < RENDER_MAX_THREADS; t++) band_buf_free(&c->band[t]);
@@ -892,8 +897,9 @@ static void band_range(Scene *s, int lo_f, int hi_f)
         for (int i = 0; i < n; i++) {
             int v = fv[i];
             if (!s->simple[v]) { simple = 0; break; }
-            if (s->Y[v] < lo) lo = s->Y[v];
-            if (s->Y[v] > hi) hi = s->Y[v];
+            int32_t y = s->pv[v].Y;
+            if (y < lo) lo = y;
+            if (y > hi) hi = y;
         }
         int b0 = 0, b1 = last;
         if (simple) {
@@ -970,16 +976,13 @@ static int scene_init(Scene *s, Cache *c, const Mesh *m, const RenderOptions *o,
     s->depth_only = depth_only;
     s->bias = render_depth_bias(cam);
     size_t nv = (size_t)m->nv + 1, nf = (size_t)m->nf + 1;
-    s->X = buf_get(&c->X, nv * sizeof *s->X);
-    s->Y = buf_get(&c->Y, nv * sizeof *s->Y);
-    s->K = buf_get(&c->K, nv * sizeof *s->K);
-    s->Q = buf_get(&c->Q, nv * sizeof *s->Q);
+    s->pv = buf_get(&c->pv, nv * sizeof *s->pv);
     s->simple = buf_get(&c->simple, nv);
     s->unfan = buf_get(&c->unfan, nf);
     long limit = band_limit;
     if (!depth_only && limit > TILE_SAMPLES) limit = TILE_SAMPLES;
     int band = band_rows(limit, s->SW, s->SH, samples);
-    int ok = s->X && s->Y && s->K && s->Q && s->simple && s->unfan;
+    int ok = s->pv && s->simple && s->unfan;
     if (!depth_only) {
         s->N = buf_get(&c->N, nv * 3 * sizeof *s->N);
         s->FN = buf_get(&c->FN, nf * 3 * sizeof *s->FN);
