@@ -7,27 +7,39 @@
 #include "geom/mesh.h"
 
 #include <ctype.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
 /* ----- checksums ------------------------------------------------------------------------ */
 
-static uint32_t crc_table[256];
-static int crc_ready;
+static uint32_t crc_table[4][256];
+static pthread_once_t crc_once = PTHREAD_ONCE_INIT;
+
+/* table k gives the CRC of a byte followed by k zero bytes, so four bytes go in one step */
+static void make_crc_tables(void)
+{
+    for (uint32_t i = 0; i < 256; i++) {
+        uint32_t c = i;
+        for (int k = 0; k < 8; k++) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+        crc_table[0][i] = c;
+    }
+    for (uint32_t i = 0; i < 256; i++)
+        for (int k = 1; k < 4; k++)
+            crc_table[k][i] = crc_table[0][crc_table[k - 1][i] & 0xFF] ^ (crc_table[k - 1][i] >> 8);
+}
 
 uint32_t crc32_update(uint32_t crc, const void *p, size_t n)
 {
-    if (!crc_ready) {
-        for (uint32_t i = 0; i < 256; i++) {
-            uint32_t c = i;
-            for (int k = 0; k < 8; k++) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-            crc_table[i] = c;
-        }
-        crc_ready = 1;
-    }
+    pthread_once(&crc_once, make_crc_tables);
     const unsigned char *b = p;
     crc = ~crc;
-    while (n--) crc = crc_table[(crc ^ *b++) & 0xFF] ^ (crc >> 8);
+    for (; n >= 4; n -= 4, b += 4) {
+        crc ^= (uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24;
+        crc = crc_table[3][crc & 0xFF] ^ crc_table[2][(crc >> 8) & 0xFF] ^
+              crc_table[1][(crc >> 16) & 0xFF] ^ crc_table[0][crc >> 24];
+    }
+    while (n--) crc = crc_table[0][(crc ^ *b++) & 0xFF] ^ (crc >> 8);
     return ~crc;
 }
 
@@ -51,10 +63,6 @@ enum {
     CHUNK = 131072,             /* new bytes matched per pass */
     BUFCAP = WSIZE + CHUNK,
     HASH_BITS = 15,
-    MAX_CHAIN = 16,
-    GOOD_LEN = 16,              /* with a match this long in hand, look only a quarter as far */
-    NICE_LEN = 96,              /* a match this long is taken without looking further */
-    LAZY_LEN = 16,              /* only shorter matches are worth trying one byte later */
     BLOCK_SYMS = 16384,
     MIN_MATCH = 3, MAX_MATCH = 258
 };
@@ -70,6 +78,50 @@ static const unsigned char dist_extra[30] = {0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4,
 static const unsigned char cl_order[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13,
     2, 14, 1, 15};
 
+/* How hard the matcher looks, per level: how many earlier places it tries (a quarter as
+ * many with a match of GOOD bytes in hand), the match length it takes without looking
+ * further, the lengths worth trying again one byte on (0: no lazy look), and up to what
+ * length every position inside a match joins the hash chains (longer matches join only at
+ * their start), and the one filter of every row (-1: each row's own, the one of least
+ * residues, which costs a pass of its own), and the length of a run of one byte taken at
+ * once, without a search (0: runs are searched like anything else; a picture's background
+ * is such runs). Level 0 writes stored blocks. */
+typedef struct Effort { int chain, good, nice, lazy, insert, filter, runs; } Effort;
+static const Effort efforts[PNG_MAX_LEVEL + 1] = {
+    {0, 0, 0, 0, 0, 0, 0},                 /* stored, rows unfiltered */
+    {2, 8, 32, 0, 8, 1, 16},               /* every row filtered by Sub (left neighbour) */
+    {8, 16, 96, 16, MAX_MATCH, 1, 0},
+    {16, 16, 96, 16, MAX_MATCH, 1, 0},
+    {16, 16, 96, 16, MAX_MATCH, -1, 0},    /* each row's filter chosen: the encoder's only
+                                              level before levels were added */
+};
+static int png_level = PNG_DEFAULT_LEVEL;
+
+int png_set_level(int level)
+{
+    int old = png_level;
+    if (level >= 0) png_level = level > PNG_MAX_LEVEL ? PNG_MAX_LEVEL : level;
+    return old;
+}
+
+/* distance -> code: by table, from d - 1 below 256 and from (d - 1) >> 7 above */
+static unsigned char dcode_lo[256], dcode_hi[256];
+
+static int dist_code_slow(int d)
+{
+    int v = d - 1;
+    if (v < 4) return v;
+    int nb = 31;
+    while (!(v >> nb)) nb--;
+    return 2 * nb + ((v >> (nb - 1)) & 1);
+}
+
+static inline int dist_code(int d)
+{
+    int v = d - 1;
+    return v < 256 ? dcode_lo[v] : dcode_hi[v >> 7];
+}
+
 static unsigned char len_code[MAX_MATCH + 1];   /* match length -> code - 257 */
 static int tables_ready;
 
@@ -81,16 +133,11 @@ static void init_tables(void)
         for (int l = len_base[c]; l <= top; l++) len_code[l] = (unsigned char)c;
     }
     len_code[258] = 28;    /* 258 has its own code, not 227 + 31 */
+    for (int v = 0; v < 256; v++) {
+        dcode_lo[v] = (unsigned char)dist_code_slow(v + 1);
+        dcode_hi[v] = (unsigned char)dist_code_slow((v << 7) + 1);   /* codes >= 16 span 128s */
+    }
     tables_ready = 1;
-}
-
-static int dist_code(int d)
-{
-    int v = d - 1;
-    if (v < 4) return v;
-    int nb = 31;
-    while (!(v >> nb)) nb--;
-    return 2 * nb + ((v >> (nb - 1)) & 1);
 }
 
 struct Deflate {
@@ -99,6 +146,7 @@ struct Deflate {
     int error;
     uint32_t adler;
     int started, finished;
+    Effort effort;
     /* window and matcher */
     unsigned char *buf;        /* BUFCAP bytes: history then new data */
     int len, start;            /* bytes held; where the unmatched bytes begin */
@@ -132,6 +180,34 @@ static void put_bits(Deflate *d, uint32_t v, int n)
         out_byte(d, (unsigned char)d->bits);
         d->bits >>= 8;
         d->nbits -= 8;
+    }
+}
+
+/* Room for BYTES more output bytes, so that put_bits_fast needs no checks; 0 or an error. */
+static int reserve(Deflate *d, size_t bytes)
+{
+    if (d->error) return d->error;
+    if (d->nout + bytes <= d->capout) return 0;
+    size_t cap = d->capout ? d->capout : 65536 + 1024;
+    while (cap < d->nout + bytes) cap *= 2;
+    unsigned char *p = realloc(d->out, cap);
+    if (!p) { d->error = GEOM_ENOMEM; d->nout = 0; return d->error; }
+    d->out = p; d->capout = cap;
+    return 0;
+}
+
+/* put_bits within reserved room: up to 32 bits at a time, whole bytes out once 32 are held */
+static inline void put_bits_fast(Deflate *d, uint32_t v, int n)
+{
+    d->bits |= (uint64_t)v << d->nbits;
+    d->nbits += n;
+    if (d->nbits >= 32) {
+        unsigned char *o = d->out + d->nout;
+        o[0] = (unsigned char)d->bits; o[1] = (unsigned char)(d->bits >> 8);
+        o[2] = (unsigned char)(d->bits >> 16); o[3] = (unsigned char)(d->bits >> 24);
+        d->nout += 4;
+        d->bits >>= 32;
+        d->nbits -= 32;
     }
 }
 
@@ -244,17 +320,49 @@ static void put_symbols(Deflate *d, int s0, int s1, const unsigned char *ll_len,
     uint16_t llc[288], dc[30];
     canonical_codes(ll_len, 288, llc);
     canonical_codes(d_len, 30, dc);
+    /* at most 48 bits a symbol; the bits go out in the same order as put_bits would */
+    if (reserve(d, (size_t)(s1 - s0) * 6 + 16)) return;
     for (int i = s0; i < s1; i++) {
         int dist = d->sym_dist[i], l = d->sym_len[i];
-        if (!dist) { put_bits(d, llc[l], ll_len[l]); continue; }
+        if (!dist) { put_bits_fast(d, llc[l], ll_len[l]); continue; }
         int lc = len_code[l];
-        put_bits(d, llc[257 + lc], ll_len[257 + lc]);
-        if (len_extra[lc]) put_bits(d, (uint32_t)(l - len_base[lc]), len_extra[lc]);
+        put_bits_fast(d, llc[257 + lc], ll_len[257 + lc]);
+        if (len_extra[lc]) put_bits_fast(d, (uint32_t)(l - len_base[lc]), len_extra[lc]);
         int dcode = dist_code(dist);
-        put_bits(d, dc[dcode], d_len[dcode]);
-        if (dist_extra[dcode]) put_bits(d, (uint32_t)(dist - dist_base[dcode]), dist_extra[dcode]);
+        put_bits_fast(d, dc[dcode], d_len[dcode]);
+        if (dist_extra[dcode]) put_bits_fast(d, (uint32_t)(dist - dist_base[dcode]), dist_extra[dcode]);
     }
-    put_bits(d, llc[256], ll_len[256]);
+    put_bits_fast(d, llc[256], ll_len[256]);
+    while (d->nbits >= 8) {        /* whole bytes out: the others write less than a byte held */
+        d->out[d->nout++] = (unsigned char)d->bits;
+        d->bits >>= 8;
+        d->nbits -= 8;
+    }
+}
+
+/* Raw bytes buf[r0..r1) as stored blocks of at most 65,535 bytes. */
+static void write_stored(Deflate *d, int r0, int r1, int final)
+{
+    int nraw = r1 - r0, pieces = nraw ? (nraw + 65534) / 65535 : 1, at = r0;
+    for (int p = 0; p < pieces; p++) {
+        int n = r1 - at > 65535 ? 65535 : r1 - at;
+        put_bits(d, (uint32_t)(final && p == pieces - 1), 1);
+        put_bits(d, 0, 2);
+        align_byte(d);
+        put_bits(d, (uint32_t)n, 16);
+        put_bits(d, (uint32_t)(~n & 0xFFFF), 16);
+        if (d->nout + (size_t)n > d->capout) {
+            size_t cap = d->capout ? d->capout : 65536 + 1024;
+            while (cap < d->nout + (size_t)n) cap *= 2;
+            unsigned char *q = realloc(d->out, cap);
+            if (!q) { if (!d->error) d->error = GEOM_ENOMEM; d->nout = 0; return; }
+            d->out = q; d->capout = cap;
+        }
+        memcpy(d->out + d->nout, d->buf + at, (size_t)n);
+        d->nout += (size_t)n;
+        at += n;
+    }
+    flush_out(d, 0);
 }
 
 /* One block: symbols s0..s1 standing for raw bytes buf[r0..r1). */
@@ -328,17 +436,8 @@ static void write_block(Deflate *d, int s0, int s1, int r0, int r1, int final)
     uint64_t sto = (uint64_t)pieces * (3 + 7 + 32) + 8 * (uint64_t)nraw;
 
     if (sto < fix && sto < dyn) {
-        int at = r0;
-        for (int p = 0; p < pieces; p++) {
-            int n = r1 - at > 65535 ? 65535 : r1 - at;
-            put_bits(d, (uint32_t)(final && p == pieces - 1), 1);
-            put_bits(d, 0, 2);
-            align_byte(d);
-            put_bits(d, (uint32_t)n, 16);
-            put_bits(d, (uint32_t)(~n & 0xFFFF), 16);
-            for (int k = 0; k < n; k++) out_byte(d, d->buf[at + k]);
-            at += n;
-        }
+        write_stored(d, r0, r1, final);
+        return;
     } else if (fix <= dyn) {
         put_bits(d, (uint32_t)final, 1);
         put_bits(d, 1, 2);
@@ -386,7 +485,8 @@ static int longest_match(Deflate *d, int p, int have, int *dist)
     const unsigned char *b = d->buf;
     int maxlen = d->len - p < MAX_MATCH ? d->len - p : MAX_MATCH;
     int best = have > MIN_MATCH - 1 ? have : MIN_MATCH - 1;
-    int chain = have >= GOOD_LEN ? MAX_CHAIN / 4 : MAX_CHAIN;
+    const int max_chain = d->effort.chain, good = d->effort.good, nice = d->effort.nice;
+    int chain = have >= good ? max_chain / 4 : max_chain;
     int found = 0;
     for (int c = d->head[hash3(b + p)]; c >= 0 && p - c <= WSIZE && chain--; c = d->prev[c]) {
         if (best >= maxlen) break;
@@ -404,11 +504,27 @@ static int longest_match(Deflate *d, int p, int have, int *dist)
             best = l;
             *dist = p - c;
             found = 1;
-            if (l >= maxlen || l >= NICE_LEN) break;
-            if (l >= GOOD_LEN && chain > MAX_CHAIN / 4) chain = MAX_CHAIN / 4;
+            if (l >= maxlen || l >= nice) break;
+            if (l >= good && chain > max_chain / 4) chain = max_chain / 4;
         }
     }
     return found && best >= MIN_MATCH ? best : 0;
+}
+
+/* How many bytes from p repeat the byte before it (a match at distance 1), up to MAX_MATCH. */
+static int run_length(const Deflate *d, int p)
+{
+    const unsigned char *b = d->buf;
+    int maxlen = d->len - p < MAX_MATCH ? d->len - p : MAX_MATCH, l = 0;
+    uint64_t rep = 0x0101010101010101ull * b[p - 1];
+    while (l + 8 <= maxlen) {
+        uint64_t x;
+        memcpy(&x, b + p + l, 8);
+        if (x != rep) break;
+        l += 8;
+    }
+    while (l < maxlen && b[p + l] == b[p - 1]) l++;
+    return l;
 }
 
 static void add_sym(Deflate *d, int len, int dist)
@@ -423,24 +539,39 @@ static void add_sym(Deflate *d, int len, int dist)
 static void compress_pass(Deflate *d, int final)
 {
     for (int i = 0; i < 1 << HASH_BITS; i++) d->head[i] = -1;
-    for (int p = 0; p < d->start; p++) insert(d, p);
+    if (d->effort.chain)
+        for (int p = 0; p < d->start; p++) insert(d, p);
     d->nsym = 0;
     int p = d->start, block_raw = d->start;
     int cached_at = -1, cached_len = 0, cached_dist = 0;
     int wrote_final = 0;
+    const int lazy = d->effort.lazy, insert_all = d->effort.insert, stored = d->effort.chain == 0;
+    const int runs = d->effort.runs;
     while (p < d->len) {
         int dist = 0, l;
-        if (cached_at == p) { l = cached_len; dist = cached_dist; }
+        if (stored) l = 0;
+        else if (cached_at == p) { l = cached_len; dist = cached_dist; }
+        else if (runs && p > 0 && (l = run_length(d, p)) >= runs) dist = 1;
         else l = longest_match(d, p, 0, &dist);
+        if (stored) {               /* stored blocks: the bytes as they are, no symbols */
+            int n = d->len - p < BLOCK_SYMS * 4 ? d->len - p : BLOCK_SYMS * 4;
+            int last = final && p + n >= d->len;
+            write_stored(d, p, p + n, last);
+            wrote_final |= last;
+            p += n;
+            block_raw = p;
+            continue;
+        }
         insert(d, p);
-        if (l && l < LAZY_LEN && p + 1 < d->len) {
+        if (l && l < lazy && p + 1 < d->len) {
             int d2 = 0, l2 = longest_match(d, p + 1, l, &d2);
             cached_at = p + 1; cached_len = l2; cached_dist = d2;
             if (l2 > l) l = 0;
         }
         if (l) {
             add_sym(d, l, dist);
-            for (int k = 1; k < l; k++) insert(d, p + k);
+            if (l <= insert_all)
+                for (int k = 1; k < l; k++) insert(d, p + k);
             p += l;
         } else {
             add_sym(d, d->buf[p], 0);
@@ -476,6 +607,7 @@ Deflate *deflate_new(DeflateEmit emit, void *ctx)
     d->emit = emit;
     d->ctx = ctx;
     d->adler = 1;
+    d->effort = efforts[png_level];
     d->buf = calloc(BUFCAP, 1);
     d->head = malloc(sizeof(int) << HASH_BITS);
     d->prev = malloc(sizeof(int) * BUFCAP);
@@ -571,6 +703,11 @@ struct ImageFile {
     Deflate *z;
     unsigned char *prior, *cand;   /* previous row; 5 candidate filtered rows */
     int error;
+    /* an animation (APNG): frames of HEIGHT rows each, one zlib stream per frame, the first
+     * in IDAT chunks and the others in fdAT chunks; seq numbers fcTL and fdAT chunks */
+    int frames, frame, delay_num, delay_den;
+    uint32_t seq;
+    int filter;                    /* the filter of every row, or -1 for the least residues */
 };
 
 static void put32(unsigned char *p, uint32_t v)
@@ -596,7 +733,38 @@ static int write_chunk(ImageFile *im, const char *type, const unsigned char *dat
 
 static int idat_emit(void *ctx, const unsigned char *p, size_t n)
 {
-    return write_chunk(ctx, "IDAT", p, n);
+    ImageFile *im = ctx;
+    if (im->frame == 0) return write_chunk(im, "IDAT", p, n);
+    /* fdAT: the sequence number, then the data; written in one chunk */
+    unsigned char h[12];
+    put32(h, (uint32_t)n + 4);
+    memcpy(h + 4, "fdAT", 4);
+    put32(h + 8, im->seq++);
+    uint32_t crc = crc32_update(0, h + 4, 8);
+    crc = crc32_update(crc, p, n);
+    unsigned char t[4];
+    put32(t, crc);
+    int e = atomic_write(&im->af, h, 12, im->who);
+    if (!e) e = atomic_write(&im->af, p, n, im->who);
+    if (!e) e = atomic_write(&im->af, t, 4, im->who);
+    return e;
+}
+
+/* the frame control chunk before each frame: the whole picture, shown DELAY, then left
+ * as it is (dispose none) and the next frame drawn over it in full (blend source) */
+static int write_fctl(ImageFile *im)
+{
+    unsigned char c[26];
+    put32(c, im->seq++);
+    put32(c + 4, (uint32_t)im->width);
+    put32(c + 8, (uint32_t)im->height);
+    put32(c + 12, 0);
+    put32(c + 16, 0);
+    c[20] = (unsigned char)(im->delay_num >> 8); c[21] = (unsigned char)im->delay_num;
+    c[22] = (unsigned char)(im->delay_den >> 8); c[23] = (unsigned char)im->delay_den;
+    c[24] = 0;      /* APNG_DISPOSE_OP_NONE */
+    c[25] = 0;      /* APNG_BLEND_OP_SOURCE */
+    return write_chunk(im, "fcTL", c, 26);
 }
 
 int image_is_ppm(const char *path)
@@ -618,7 +786,8 @@ void image_abort(ImageFile *im)
     free(im);
 }
 
-int image_begin(ImageFile **out, const char *path, int width, int height, const char *who)
+static int begin(ImageFile **out, const char *path, int width, int height, int frames,
+                 int delay_num, int delay_den, const char *who)
 {
     *out = NULL;
     if (width < 1 || height < 1 || width > 65535 || height > 65535)
@@ -626,7 +795,11 @@ int image_begin(ImageFile **out, const char *path, int width, int height, const 
     ImageFile *im = calloc(1, sizeof *im);
     if (!im) return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
     im->who = who;
-    im->ppm = image_is_ppm(path);
+    im->ppm = frames ? 0 : image_is_ppm(path);
+    im->frames = frames;
+    im->filter = efforts[png_level].filter;
+    im->delay_num = delay_num;
+    im->delay_den = delay_den;
     im->width = width;
     im->height = height;
     if (!im->ppm) {
@@ -658,70 +831,131 @@ int image_begin(ImageFile **out, const char *path, int width, int height, const 
         ihdr[10] = ihdr[11] = ihdr[12] = 0;   /* deflate, adaptive filters, no interlace */
         e = atomic_write(&im->af, sig, 8, who);
         if (!e) e = write_chunk(im, "IHDR", ihdr, 13);
+        if (!e && frames) {
+            unsigned char actl[8];
+            put32(actl, (uint32_t)frames);
+            put32(actl + 4, 0);     /* played over and over */
+            e = write_chunk(im, "acTL", actl, 8);
+        }
     }
     if (e) { image_abort(im); return e; }
     *out = im;
     return 0;
 }
 
-static int paeth(int a, int b, int c)
+int image_begin(ImageFile **out, const char *path, int width, int height, const char *who)
 {
-    int p = a + b - c, pa = abs(p - a), pb = abs(p - b), pc = abs(p - c);
-    return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+    return begin(out, path, width, height, 0, 0, 0, who);
 }
 
+int image_begin_apng(ImageFile **out, const char *path, int width, int height, int frames,
+                     int delay_num, int delay_den, const char *who)
+{
+    if (frames < 1)
+        return geom_fail(GEOM_EINVAL, "%s: an animation needs a frame at least", who);
+    if (delay_num < 0 || delay_num > 65535 || delay_den < 0 || delay_den > 65535)
+        return geom_fail(GEOM_EINVAL, "%s: frame delay %d/%d out of range", who, delay_num, delay_den);
+    return begin(out, path, width, height, frames, delay_num, delay_den, who);
+}
+
+static inline int paeth(int a, int b, int c)
+{
+    int pa = abs(b - c), pb = abs(a - c), pc = abs(a + b - 2 * c);   /* |p - a|, |p - b|, |p - c| */
+    int ab = pb < pa ? b : a, m = pb < pa ? pb : pa;
+    return pc < m ? c : ab;
+}
+
+static inline unsigned absres(unsigned char o) { return o < 128 ? o : 256u - o; }
+
 /* Filters the row five ways and keeps the one with the least sum of |byte as signed|, the
- * usual heuristic: small residues compress best. */
+ * usual heuristic: small residues compress best. One pass sums the five, a second writes the
+ * one kept (the first of the least, in filter order). */
 static const unsigned char *filter_row(ImageFile *im, const unsigned char *row)
 {
-    size_t n = (size_t)im->width * 3, rb = n + 1;
+    size_t n = (size_t)im->width * 3;
     const unsigned char *up = im->prior + 1;
-    unsigned long best_sum = (unsigned long)-1;
-    int best = 0;
-    for (int t = 0; t < 5; t++) {
-        unsigned char *o = im->cand + rb * (size_t)t;
-        o[0] = (unsigned char)t;
-        o++;
-        size_t i = 0;
-        switch (t) {
-        case 0: memcpy(o, row, n); break;
-        case 1:
-            for (; i < 3 && i < n; i++) o[i] = row[i];
-            for (; i < n; i++) o[i] = (unsigned char)(row[i] - row[i - 3]);
-            break;
-        case 2:
-            for (; i < n; i++) o[i] = (unsigned char)(row[i] - up[i]);
-            break;
-        case 3:
-            for (; i < 3 && i < n; i++) o[i] = (unsigned char)(row[i] - (up[i] >> 1));
-            for (; i < n; i++) o[i] = (unsigned char)(row[i] - ((row[i - 3] + up[i]) >> 1));
-            break;
-        default:
-            for (; i < 3 && i < n; i++) o[i] = (unsigned char)(row[i] - up[i]);   /* paeth(0, b, 0) = b */
-            for (; i < n; i++) o[i] = (unsigned char)(row[i] - paeth(row[i - 3], up[i], up[i - 3]));
-            break;
-        }
-        unsigned long sum = 0;
-        for (i = 0; i < n; i++) sum += o[i] < 128 ? o[i] : 256 - o[i];
-        if (sum < best_sum) { best_sum = sum; best = t; }
+    unsigned long sum[5] = {0, 0, 0, 0, 0};
+    size_t i = 0;
+    int best = im->filter;
+    if (best >= 0) goto write;
+    for (; i < 3 && i < n; i++) {           /* no left neighbour: a = c = 0 */
+        unsigned char x = row[i], b = up[i];
+        sum[0] += absres(x);
+        sum[1] += absres(x);
+        sum[2] += absres((unsigned char)(x - b));
+        sum[3] += absres((unsigned char)(x - (b >> 1)));
+        sum[4] += absres((unsigned char)(x - b));
     }
-    return im->cand + rb * (size_t)best;
+    for (; i < n; i++) {
+        unsigned char x = row[i];
+        int a = row[i - 3], b = up[i], c = up[i - 3];
+        sum[0] += absres(x);
+        sum[1] += absres((unsigned char)(x - a));
+        sum[2] += absres((unsigned char)(x - b));
+        sum[3] += absres((unsigned char)(x - ((a + b) >> 1)));
+        sum[4] += absres((unsigned char)(x - paeth(a, b, c)));
+    }
+    best = 0;
+    for (int t = 1; t < 5; t++) if (sum[t] < sum[best]) best = t;
+write:;
+    unsigned char *o = im->cand;
+    o[0] = (unsigned char)best;
+    o++;
+    i = 0;
+    switch (best) {
+    case 0: memcpy(o, row, n); break;
+    case 1:
+        for (; i < 3 && i < n; i++) o[i] = row[i];
+        for (; i < n; i++) o[i] = (unsigned char)(row[i] - row[i - 3]);
+        break;
+    case 2:
+        for (; i < n; i++) o[i] = (unsigned char)(row[i] - up[i]);
+        break;
+    case 3:
+        for (; i < 3 && i < n; i++) o[i] = (unsigned char)(row[i] - (up[i] >> 1));
+        for (; i < n; i++) o[i] = (unsigned char)(row[i] - ((row[i - 3] + up[i]) >> 1));
+        break;
+    default:
+        for (; i < 3 && i < n; i++) o[i] = (unsigned char)(row[i] - up[i]);   /* paeth(0, b, 0) = b */
+        for (; i < n; i++) o[i] = (unsigned char)(row[i] - paeth(row[i - 3], up[i], up[i - 3]));
+        break;
+    }
+    return im->cand;
 }
 
 int image_row(ImageFile *im, const unsigned char *rgb)
 {
     if (im->error) return im->error;
-    if (im->rows >= im->height)
+    int frames = im->frames ? im->frames : 1;
+    if (im->rows >= im->height * frames)
         return im->error = geom_fail(GEOM_EINVAL, "%s: more rows than the height", im->who);
     size_t n = (size_t)im->width * 3;
-    int e;
+    int e = 0;
     if (im->ppm) {
         e = atomic_write(&im->af, rgb, n, im->who);
     } else {
-        const unsigned char *f = filter_row(im, rgb);
-        e = deflate_feed(im->z, f, n + 1);
-        if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);
-        memcpy(im->prior + 1, rgb, n);
+        int in_frame = im->rows % im->height;
+        if (im->frames && in_frame == 0) {      /* a frame begins: its control, a new stream */
+            im->frame = im->rows / im->height;
+            e = write_fctl(im);
+            if (!e && im->frame > 0) {
+                memset(im->prior, 0, n + 1);
+                im->z = deflate_new(idat_emit, im);
+                if (!im->z) e = geom_fail(GEOM_ENOMEM, "%s: out of memory", im->who);
+            }
+        }
+        if (!e) {
+            const unsigned char *f = filter_row(im, rgb);
+            e = deflate_feed(im->z, f, n + 1);
+            if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);
+            memcpy(im->prior + 1, rgb, n);
+        }
+        if (!e && im->frames && in_frame == im->height - 1 && im->frame < im->frames - 1) {
+            e = deflate_finish(im->z);          /* the last frame's ends in image_end */
+            if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);
+            deflate_free(im->z);
+            im->z = NULL;
+        }
     }
     im->rows++;
     return im->error = e;
@@ -730,8 +964,9 @@ int image_row(ImageFile *im, const unsigned char *rgb)
 int image_end(ImageFile *im)
 {
     int e = im->error;
-    if (!e && im->rows != im->height)
-        e = geom_fail(GEOM_EINVAL, "%s: %d rows written of %d", im->who, im->rows, im->height);
+    int total = im->height * (im->frames ? im->frames : 1);
+    if (!e && im->rows != total)
+        e = geom_fail(GEOM_EINVAL, "%s: %d rows written of %d", im->who, im->rows, total);
     if (!e && !im->ppm) {
         e = deflate_finish(im->z);
         if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);

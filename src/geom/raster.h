@@ -20,6 +20,14 @@
  * atomically. The same mesh and options always give the same bytes. */
 int render_file(const Mesh *m, const RenderOptions *o, const char *path);
 
+/* `write-apng`: the pictures of the N meshes as the frames of one animated PNG (APNG, played
+ * in a loop), each shown DELAY seconds (0 to 65.535, kept to the millisecond), all seen by
+ * one camera: O's frame box if it has one, else the box holding every mesh (and the
+ * overlay). Each frame's pixels are those render_file draws with that frame box. Checks
+ * everything first; writes atomically; the same input gives the same bytes. */
+int render_apng(const Mesh *const *meshes, int n, const RenderOptions *o, double delay,
+                const char *path);
+
 /* The same picture in memory: *RGB gets width*height*3 bytes (rows top to bottom) that the
  * caller frees. WHO names the calling function in messages. */
 int render_pixels(const Mesh *m, const RenderOptions *o, unsigned char **rgb, const char *who);
@@ -43,5 +51,14 @@ double render_depth_bias(const Camera *c);
  * bytes each; default 4,194,304); less memory means more passes over the faces. The
  * picture does not depend on it. Returns the previous limit; 0 restores the default. */
 long render_set_band_limit(long samples);
+
+/* Pictures are drawn by up to this many threads sharing the bands (default 2, at most
+ * RENDER_MAX_THREADS); the picture does not depend on it. Returns the previous number. */
+#define RENDER_MAX_THREADS 8
+int render_set_threads(int n);
+
+/* The buffers kept from one picture to the next (per-sample bands, per-vertex arrays, about
+ * 3 MB per thread plus some 60 bytes per vertex of the largest mesh drawn) freed now. */
+void render_release(void);
 
 #endif
