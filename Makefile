@@ -1,6 +1,8 @@
 # dessin — build, test, install, benchmark.
 # Sources are picked up by folder: src/base (shared helpers), src/geom (the geometry kernel,
-# no Lisp), src/lisp (the interpreter), src/bind (Lisp builtins over the kernel), src/main.c.
+# no Lisp), src/lisp (the interpreter), src/bind (Lisp builtins over the kernel), src/view (the
+# live viewer's server; its page, src/view/page, is embedded by the generator
+# src/view/tool/embed.c), src/main.c.
 
 CC      ?= cc
 OPT     ?= -O2
@@ -14,8 +16,10 @@ BASE_SRC := $(wildcard src/base/*.c)
 GEOM_SRC := $(wildcard src/geom/*.c)
 LISP_SRC := $(wildcard src/lisp/*.c)
 BIND_SRC := $(wildcard src/bind/*.c)
-LIB_SRC  := $(BASE_SRC) $(GEOM_SRC) $(LISP_SRC) $(BIND_SRC)
-LIB_OBJ  := $(LIB_SRC:src/%.c=$(BUILD)/%.o)
+VIEW_SRC := $(wildcard src/view/*.c)
+VIEW_PAGE := $(sort $(wildcard src/view/page/*))
+LIB_SRC  := $(BASE_SRC) $(GEOM_SRC) $(LISP_SRC) $(BIND_SRC) $(VIEW_SRC)
+LIB_OBJ  := $(LIB_SRC:src/%.c=$(BUILD)/%.o) $(BUILD)/view/assets.o
 KERNEL_OBJ := $(filter $(BUILD)/base/% $(BUILD)/geom/%,$(LIB_OBJ))
 
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
@@ -40,6 +44,17 @@ $(BUILD)/main.o: src/main.c
 $(BUILD)/%.o: src/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -MMD -MP -c -o $@ $<
+
+# The page's files become a C table at build time.
+$(BUILD)/view/embed: src/view/tool/embed.c
+	@mkdir -p $(dir $@)
+	$(CC) -O1 -o $@ $<
+
+$(BUILD)/view/assets.c: $(BUILD)/view/embed $(VIEW_PAGE)
+	$(BUILD)/view/embed $(VIEW_PAGE) > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/view/assets.o: $(BUILD)/view/assets.c src/view/assets.h
+	$(CC) $(CFLAGS) -c -o $@ $<
 
 # Unit tests named test_geom_* link the kernel alone (proof it needs no interpreter);
 # the others link the whole program but main.

@@ -7,6 +7,7 @@ void init_bind_pose(void);
 void init_bind_files(void);
 void init_bind_model(void);
 void init_bind_render(void);
+void init_bind_view(void);
 
 void init_geometry_builtins(void)
 {
@@ -16,4 +17,5 @@ void init_geometry_builtins(void)
     init_bind_files();
     init_bind_model();
     init_bind_render();
+    init_bind_view();
 }
