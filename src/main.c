@@ -2,6 +2,7 @@
  * --version, and the REPL. The interpreter runs on a thread with a large stack so that deep
  * recursion reaches the evaluator's own depth limit, never the C stack's end. */
 #include "lisp/core.h"
+#include "view/view.h"
 #if __has_include("lisp/reader.h")
 #include "lisp/reader.h"
 #define HAVE_READER 1
@@ -240,6 +241,8 @@ static V args_after(int argc, char **argv, int from)
 
 static int real_main(int argc, char **argv)
 {
+    int view_rc = view_cli_options(&argc, &argv);   /* --port N, the viewer's port */
+    if (view_rc) return view_rc;
     lisp_set_library_dir(DESSIN_LISPDIR);
     lisp_init(argc, argv);
     if (argc < 2) return repl();
@@ -247,6 +250,7 @@ static int real_main(int argc, char **argv)
     if (!strcmp(a, "--help") || !strcmp(a, "-h")) { fputs(usage, stdout); return 0; }
     if (!strcmp(a, "--version")) { printf("dessin %s\n", DESSIN_VERSION); return 0; }
     if (!strcmp(a, "--doc")) return print_doc();
+    if (!strcmp(a, "--watch")) return view_watch_main(argc, argv, 2);
     if (!strcmp(a, "--test")) {
         if (argc < 3) { fputs("dessin: --test needs at least one FILE\n", stderr); fputs(usage, stderr); return 2; }
         return run_tests(argc, argv, 2);

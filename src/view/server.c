@@ -62,7 +62,8 @@ void view_blob_unref(ViewBlob *b)
     }
 }
 
-enum { C_READ, C_WRITE, C_SSE };
+enum { C_READ, C_WRITE, C_SSE, C_DRAIN };
+#define DRAIN_MS 2000           /* after a response, what the client still sends is read and dropped */
 
 typedef struct Conn {
     int fd, state;
@@ -311,7 +312,7 @@ static int conn_read(Conn *c)
     return 0;
 }
 
-/* Sends what is pending; -1 when done or broken (close), 0 to continue. */
+/* Sends what is pending: 1 when all is sent, -1 when broken (close), 0 to continue. */
 static int conn_write(Conn *c)
 {
     for (;;) {
@@ -321,7 +322,7 @@ static int conn_write(Conn *c)
         if (c->outpos < c->outlen) { p = c->out + c->outpos; n = c->outlen - c->outpos; which = 0; }
         else if (c->blob && c->blobpos < c->bloblen) { p = c->blob->data + c->blobpos; n = c->bloblen - c->blobpos; which = 1; }
         else if (c->body && c->bodypos < c->bodylen) { p = c->body + c->bodypos; n = c->bodylen - c->bodypos; which = 2; }
-        else return c->state == C_SSE ? 0 : -1;
+        else return c->state == C_SSE ? 0 : 1;
         if (n > (1u << 20)) n = 1u << 20;
         ssize_t k = send(c->fd, p, n, MSG_NOSIGNAL);
         if (k < 0) {
@@ -383,7 +384,7 @@ static void *server_main(void *arg)
         for (int i = 0; i < nconns; i++) {
             Conn *c = conns[i];
             pf[n].fd = c->fd;
-            pf[n].events = c->state == C_READ ? POLLIN
+            pf[n].events = c->state == C_READ || c->state == C_DRAIN ? POLLIN
                          : c->state == C_SSE ? (short)(POLLIN | (c->outpos < c->outlen ? POLLOUT : 0)) : POLLOUT;
             n++;
             long long due = c->state == C_SSE ? c->next_ping : c->deadline;
@@ -404,14 +405,22 @@ static void *server_main(void *arg)
             Conn *c = conns[i];
             short re = k > 0 ? pf[2 + i].revents : 0;
             int drop = 0;
+            int w = 0;
             if (c->state == C_READ) {
                 if (re & (POLLIN | POLLHUP | POLLERR)) drop = conn_read(c) < 0;
                 else if (now >= c->deadline) { respond_text(c, 408, "request timeout"); }
-                if (!drop && c->state == C_WRITE) drop = conn_write(c) < 0;
+                if (!drop && c->state == C_WRITE) { w = conn_write(c); drop = w < 0; }
             } else if (c->state == C_WRITE) {
-                if (re & (POLLERR | POLLHUP | POLLNVAL)) drop = 1;
-                else if (re & POLLOUT) drop = conn_write(c) < 0;
+                if (re & (POLLERR | POLLNVAL)) drop = 1;
+                else if (re & (POLLOUT | POLLHUP)) { w = conn_write(c); drop = w < 0; }
                 else if (now >= c->deadline) drop = 1;
+            } else if (c->state == C_DRAIN) {
+                if (re & (POLLIN | POLLHUP | POLLERR)) {
+                    char buf[4096];
+                    ssize_t r = recv(c->fd, buf, sizeof buf, 0);
+                    if (r == 0 || (r < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) drop = 1;
+                }
+                if (now >= c->deadline) drop = 1;
             } else {
                 if (re & (POLLERR | POLLHUP | POLLNVAL)) drop = 1;
                 else if (re & POLLIN) {
@@ -422,6 +431,13 @@ static void *server_main(void *arg)
                 if (!drop && now >= c->next_ping) { out_puts(c, ": ping\n\n"); c->next_ping = now + PING_MS; }
                 if (!drop && c->outlen - c->outpos > SSE_BACKLOG) drop = 1;
                 if (!drop && c->outpos < c->outlen) drop = conn_write(c) < 0;
+            }
+            if (!drop && w == 1 && c->state == C_WRITE) {
+                /* all sent: close our side, and read what the client still sends until it
+                 * closes too, so that closing never resets a response it has not read */
+                shutdown(c->fd, SHUT_WR);
+                c->state = C_DRAIN;
+                c->deadline = now + DRAIN_MS;
             }
             if (drop) conn_close(i);
         }
