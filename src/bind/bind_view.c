@@ -339,9 +339,14 @@ static ViewBlob *full_package(void)
         pkg_buf(&p, "pos", sh->pos, sizeof(float) * 3 * (size_t)sh->nv); sb_putc(&p.json, ',');
         pkg_buf(&p, "tri", sh->tri, sizeof(uint32_t) * 3 * (size_t)sh->ntri); sb_putc(&p.json, ',');
         pkg_buf(&p, "fdeg", sh->fdeg, sizeof(uint16_t) * (size_t)sh->nf); sb_putc(&p.json, ',');
-        pkg_buf(&p, "part", sh->part, sizeof(uint16_t) * (size_t)sh->nv); sb_putc(&p.json, ',');
-        pkg_buf(&p, "cpos", sh->cpos, sizeof(float) * 3 * (size_t)sh->cnv); sb_putc(&p.json, ',');
-        pkg_buf(&p, "cedge", sh->cedge, sizeof(uint32_t) * 2 * (size_t)sh->cne);
+        /* one part: no part table; level 0: the control polyhedron is the surface itself */
+        if (s->m.nparts > 1) pkg_buf(&p, "part", sh->part, sizeof(uint16_t) * (size_t)sh->nv);
+        else sb_puts(&p.json, "\"part\":-1");
+        sb_putc(&p.json, ',');
+        if (sh->level > 0) {
+            pkg_buf(&p, "cpos", sh->cpos, sizeof(float) * 3 * (size_t)sh->cnv); sb_putc(&p.json, ',');
+            pkg_buf(&p, "cedge", sh->cedge, sizeof(uint32_t) * 2 * (size_t)sh->cne);
+        } else sb_puts(&p.json, "\"cpos\":-1,\"cedge\":-1");
         sb_puts(&p.json, "}}");
     }
     sb_puts(&p.json, "]}");
@@ -365,7 +370,8 @@ static ViewBlob *pose_package(void)
         json_joints(&p.json, shown_solid(i), 0);
         sb_puts(&p.json, ",\"off\":{");
         pkg_buf(&p, "pos", sh->pos, sizeof(float) * 3 * (size_t)sh->nv); sb_putc(&p.json, ',');
-        pkg_buf(&p, "cpos", sh->cpos, sizeof(float) * 3 * (size_t)sh->cnv);
+        if (sh->level > 0) pkg_buf(&p, "cpos", sh->cpos, sizeof(float) * 3 * (size_t)sh->cnv);
+        else sb_puts(&p.json, "\"cpos\":-1");
         sb_puts(&p.json, "}}");
     }
     sb_puts(&p.json, "]}");

@@ -29,6 +29,37 @@ try:
     cx, cy = b.js('''(() => { const s = window.__dessin.camera; return [s.W, s.H]; })()''')
     rep.check('page camera has the canvas size', cx == W and cy == H, '%s %s' % ((cx, cy), (W, H)))
 
+    # the page's Front view is render's: the same silhouette and about the same colours
+    b.js('document.getElementById("t-overlay").click()')   # render draws no overlay here
+    b.wait_js('window.__dessin.frames > 0 && document.getElementById("t-overlay").checked === false', 5)
+    time.sleep(0.5)
+    mask = b.js('window.__dessin.mask()')
+    ppm = os.path.join(os.environ.get('TMPDIR', '/tmp'), 'dessin-view-%d.ppm' % os.getpid())
+    d.eval('(render (subdivide *a* 1) "%s" :width %d :height %d :view :front)' % (ppm, W, H))
+    with open(ppm, 'rb') as f: data = f.read()
+    os.unlink(ppm)
+    hdr = re.match(rb'P6\s+(\d+)\s+(\d+)\s+255\s', data)
+    pix = data[hdr.end():]
+    both = either = rcount = 0
+    msum = [0, 0, 0]
+    for y in range(H):
+        row = mask['rows'][y]
+        for x in range(W):
+            i = 3 * (y * W + x)
+            r_on = pix[i] < 250 or pix[i + 1] < 250 or pix[i + 2] < 250
+            p_on = row[x] == '1'
+            if r_on and p_on: both += 1
+            if r_on or p_on: either += 1
+            if r_on:
+                rcount += 1
+                for k in range(3): msum[k] += pix[i + k]
+    rn = sum(r.count('1') for r in mask['rows'])
+    iou = both / max(either, 1)
+    rep.check('the Front view draws the silhouette render draws (overlap > 95 %)', iou > 0.95, 'overlap %.3f' % iou)
+    rmean = [v / max(rcount, 1) for v in msum]
+    rep.check('the page shades with render\'s lights and colours (mean within 10 levels)',
+              all(abs(a - c) < 10 for a, c in zip(rmean, mask['mean'])), '%s %s' % (rmean, mask['mean']))
+
     # a second show changes what the page draws
     d.eval('(defparameter *b* (make-arm))')
     d.eval('(rotate-joint *b* "right-elbow" :y -60)')
@@ -70,6 +101,44 @@ try:
             rep.check('*picked* holds (solid index point)', mm and mm.group(1) == str(got) and mm.group(2) == mm.group(3), p)
             ev = b.wait_js('window.__dessin.lastPick && window.__dessin.lastPick.vertex', 5)
             rep.check('the page hears of the pick', ev == got, str(ev))
+
+    # after an orbit and a zoom, a click still picks what PICK gives with the page's camera
+    if found:
+        r = b.js('(() => { const r = document.getElementById("view").getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; })()')
+        x0, y0 = r[0] + r[2] * 0.5, r[1] + r[3] * 0.5
+        b.call('Input.dispatchMouseEvent', type='mousePressed', x=x0, y=y0, button='left', buttons=1, clickCount=1)
+        for k in range(1, 11):
+            b.call('Input.dispatchMouseEvent', type='mouseMoved', x=x0 + 4 * k, y=y0 + 2 * k, button='left', buttons=1)
+        b.call('Input.dispatchMouseEvent', type='mouseReleased', x=x0 + 40, y=y0 + 20, button='left', buttons=0, clickCount=1)
+        b.call('Input.dispatchMouseEvent', type='mouseWheel', x=x0, y=y0, deltaX=0, deltaY=-200)
+        time.sleep(0.5)
+        view = b.js('window.__dessin.view()')
+        rep.check('dragging orbits the camera', not view['fitted'] and abs(view['az']) > 1 and abs(view['el']) > 1, str(view))
+        hit = b.js('''(() => {
+            const D = window.__dessin, W = D.camera.W, H = D.camera.H;
+            for (let y = Math.floor(H * 0.35); y < H * 0.65; y += 5)
+              for (let x = Math.floor(W * 0.35); x < W * 0.65; x += 5)
+                if (D.pixel(x, y)[0] < 240) {
+                  const r = document.getElementById("view").getBoundingClientRect();
+                  return { x, y, cx: r.left + (x + 0.5) * r.width / W, cy: r.top + (y + 0.5) * r.height / H };
+                }
+            return null; })()''')
+        if hit:
+            start = len(d.out)
+            d.send('(view-wait 6)')
+            time.sleep(0.3)
+            b.click(hit['cx'], hit['cy'])
+            m = d.wait_for(r'picked: vertex (\d+) of', 15, start=start)
+            d.wait_for(r'NIL\n', 15, start=start)
+            t = view['target']
+            form = ('(let* ((bb (solid-bounds *b*)) (lo (first bb)) (hi (second bb)) (tg (list %r %r %r))'
+                    ' (h (mapcar (lambda (a b) (/ (- b a) 2)) lo hi)))'
+                    ' (print (pick *b* %d %d :width %d :height %d :azimuth %r :elevation %r :distance %r :fov %r'
+                    ' :frame (list (mapcar #\'- tg h) (mapcar #\'+ tg h)))))') % (
+                        t[0], t[1], t[2], hit['x'], hit['y'], W, H, view['az'], view['el'], view['d'], view['fov'])
+            want = d.eval(form)
+            rep.check('an orbited page picks what PICK gives for its camera', m and want and want.split()[0] == m.group(1).decode(),
+                      '%s %s' % (m and m.group(1), want))
 
     # a slider poses the joint in dessin
     st = b.js('window.__dessin.state()')

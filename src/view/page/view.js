@@ -242,21 +242,23 @@
     return c;
   }
   function wireEdges(s) {
-    // each face's own edges (not the fan's diagonals), once per pair
-    const out = [];
-    let t = 0;
-    for (let f = 0; f < s.fdeg.length; f++) {
-      const nt = s.fdeg[f] - 2;
-      const loop = [s.tri[3 * t]];
-      for (let k = 0; k < nt; k++) loop.push(s.tri[3 * (t + k) + 1]);
-      if (nt > 0) loop.push(s.tri[3 * (t + nt - 1) + 2]);
-      for (let k = 0; k < loop.length; k++) {
-        const a = loop[k], b = loop[(k + 1) % loop.length];
-        if (a < b) out.push(a, b);
-      }
-      t += nt;
-    }
-    return new Uint32Array(out);
+    // each face's own edges (not the fan's diagonals), once per pair: counted, then written
+    const T = s.tri, D = s.fdeg;
+    const faceLoop = (t, nt, fn) => {
+      const first = T[3 * t];
+      let prev = first;
+      for (let k = 0; k < nt; k++) { const v = T[3 * (t + k) + 1]; fn(prev, v); prev = v; }
+      const last = nt > 0 ? T[3 * (t + nt - 1) + 2] : first;
+      fn(prev, last);
+      fn(last, first);
+    };
+    let n = 0, t = 0;
+    for (let f = 0; f < D.length; f++) { const nt = D[f] - 2; faceLoop(t, nt, (a, b) => { if (a < b) n++; }); t += nt; }
+    const out = new Uint32Array(2 * n);
+    let o = 0;
+    t = 0;
+    for (let f = 0; f < D.length; f++) { const nt = D[f] - 2; faceLoop(t, nt, (a, b) => { if (a < b) { out[o++] = a; out[o++] = b; } }); t += nt; }
+    return out;
   }
   function buffer(target, data, usage) {
     const b = gl.createBuffer();
@@ -292,6 +294,7 @@
     gl.bindVertexArray(null);
   }
   function loadFull(pkg) {
+    const tl = performance.now();
     const { meta, base, buf } = pkg;
     for (const s of state.solids) freeSolid(s);
     state.solids = meta.solids.map((m) => {
@@ -299,9 +302,9 @@
       s.pos = new Float32Array(buf, base + m.off.pos, 3 * m.nv);
       s.tri = new Uint32Array(buf, base + m.off.tri, 3 * m.ntri);
       s.fdeg = new Uint16Array(buf, base + m.off.fdeg, m.nf);
-      s.part = new Uint16Array(buf, base + m.off.part, m.nv);
-      s.cpos = new Float32Array(buf, base + m.off.cpos, 3 * m.cnv);
-      s.cedge = new Uint32Array(buf, base + m.off.cedge, 2 * m.cne);
+      s.part = m.off.part >= 0 ? new Uint16Array(buf, base + m.off.part, m.nv) : new Uint16Array(m.nv);
+      s.cpos = m.off.cpos >= 0 ? new Float32Array(buf, base + m.off.cpos, 3 * m.cnv) : s.pos;
+      s.cedge = m.off.cedge >= 0 ? new Uint32Array(buf, base + m.off.cedge, 2 * m.cne) : null;   // level 0: the wireframe's, when drawn
       s.triFace = new Uint32Array(m.ntri);
       let t = 0;
       for (let f = 0; f < m.nf; f++) for (let k = 0; k < s.fdeg[f] - 2; k++) s.triFace[t++] = f;
@@ -312,7 +315,7 @@
       s.wire = null;
       s.gWire = gl.createBuffer();
       s.gCpos = buffer(gl.ARRAY_BUFFER, s.cpos, gl.DYNAMIC_DRAW);
-      s.gCedge = buffer(gl.ELEMENT_ARRAY_BUFFER, s.cedge);
+      s.gCedge = s.cedge ? buffer(gl.ELEMENT_ARRAY_BUFFER, s.cedge) : gl.createBuffer();
       makeVaos(s);
       return s;
     });
@@ -329,6 +332,7 @@
     buildJoints();
     stats.version = meta.v;
     stats.loadedAt = Date.now();
+    stats.loadMs = performance.now() - tl;
     updateStatus();
     redraw();
   }
@@ -338,7 +342,7 @@
     meta.solids.forEach((m, i) => {
       const s = state.solids[i];
       s.pos = new Float32Array(buf, base + m.off.pos, 3 * s.nv);
-      s.cpos = new Float32Array(buf, base + m.off.cpos, 3 * s.cnv);
+      s.cpos = m.off.cpos >= 0 ? new Float32Array(buf, base + m.off.cpos, 3 * s.cnv) : s.pos;
       s.volume = m.volume;
       s.joints.forEach((j, k) => { j.pivot = m.joints[k].pivot; j.angles = m.joints[k].angles; });
       gl.bindBuffer(gl.ARRAY_BUFFER, s.gPos);
@@ -369,9 +373,12 @@
   // ----- fetching what the events announce; one fetch at a time, the latest wins
   let fetching = false, wantFull = 0, wantPose = 0;
   async function fetchBin(path) {
+    const t0 = performance.now();
     const r = await fetch(url(path), { cache: 'no-store' });
     if (!r.ok) throw new Error(path + ': ' + r.status);
-    return parsePackage(await r.arrayBuffer());
+    const buf = await r.arrayBuffer();
+    stats.lastFetch = { path, bytes: buf.byteLength, ms: performance.now() - t0 };
+    return parsePackage(buf);
   }
   async function pump() {
     if (fetching) return;
@@ -519,6 +526,7 @@
     gl.disable(gl.BLEND);
   }
   function draw() {
+    const t0 = performance.now();
     state.dirty = false;
     gl.viewport(0, 0, canvas.width, canvas.height);
     gl.clearColor(1, 1, 1, 1);
@@ -546,21 +554,30 @@
       for (const s of state.solids)
         if (!s.wire) {
           s.wire = wireEdges(s);
-          gl.bindVertexArray(null);
-          gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, s.gWire);
-          gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, s.wire, gl.STATIC_DRAW);
           gl.bindVertexArray(s.vaoWire);
           gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, s.gWire);
+          gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, s.wire, gl.STATIC_DRAW);
         }
       drawLines('vaoWire', (s) => s.wire.length, LINE, cam);
     }
-    if (state.overlay) drawLines('vaoCtl', (s) => s.cedge.length, OVERLAY, cam);
+    if (state.overlay) {
+      for (const s of state.solids)
+        if (!s.cedge) {
+          s.cedge = s.wire || wireEdges(s);
+          gl.bindVertexArray(s.vaoCtl);
+          gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, s.gCedge);
+          gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, s.cedge, gl.STATIC_DRAW);
+        }
+      drawLines('vaoCtl', (s) => s.cedge.length, OVERLAY, cam);
+    }
     gl.bindVertexArray(null);
     placeLabels(cam);
+    if (stats.sync) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));   // wait for the GPU: timing only
     stats.frames++;
     stats.drawnVersion = state.version;
     stats.drawnPose = state.poseVersion;
     stats.drawnAt = Date.now();
+    stats.drawMs = performance.now() - t0;
     if (state.poseArrived) {
       state.poseArrived = false;
       if (stats.poseSentAt) stats.poseLatency.push(performance.now() - stats.poseSentAt);
@@ -758,12 +775,33 @@
     }
     return { W, H, covered: n, hash: sum };
   };
+  // the picture as rows top to bottom: '1' where the surface is drawn, and the mean colour there
+  stats.mask = function () {
+    const W = canvas.width, H = canvas.height;
+    const px = new Uint8Array(W * H * 4);
+    gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    const rows = [];
+    const sum = [0, 0, 0];
+    let n = 0;
+    for (let y = H - 1; y >= 0; y--) {
+      let row = '';
+      for (let x = 0; x < W; x++) {
+        const i = 4 * (y * W + x);
+        const on = px[i] < 250 || px[i + 1] < 250 || px[i + 2] < 250;
+        row += on ? '1' : '0';
+        if (on) { sum[0] += px[i]; sum[1] += px[i + 1]; sum[2] += px[i + 2]; n++; }
+      }
+      rows.push(row);
+    }
+    return { W, H, rows, mean: sum.map((v) => v / Math.max(n, 1)) };
+  };
   stats.pixel = function (x, y) {
     const px = new Uint8Array(4);
     gl.readPixels(x, canvas.height - 1 - y, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
     return [px[0], px[1], px[2]];
   };
   stats.hover = (x, y) => rayHit([x, y]);
+  stats.view = () => ({ az: state.az, el: state.el, d: state.d, fov: state.fov, target: state.target, fitted: state.fitted });
   stats.state = () => ({ version: state.version, poseVersion: state.poseVersion, fitted: state.fitted, solids: state.solids.map((s) => ({ name: s.name, nv: s.nv, nf: s.nf, joints: s.joints.map((j) => ({ name: j.name, angles: j.angles, axes: j.axes })) })), banner: state.banner });
 
   // ----- start: the shaders, then the event stream
