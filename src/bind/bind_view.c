@@ -499,7 +499,7 @@ static void do_pick(const char *body)
     GC_UNPROTECT(2);
     StrBuf b;
     sb_init(&b);
-    sb_printf(&b, "picked: vertex %d of %s at ", vertex, s->name ? s->name : "solid");
+    sb_printf(&b, "picked: vertex %d of %s at ", vertex, G.items[si].label);
     bind_put_point(&b, pt);
     sb_putc(&b, '\n');
     say(b.data);
@@ -627,8 +627,9 @@ DEFUN("SHOW", show, 1, -1, "(solid &rest more &key name level overlay wireframe)
       "or --port N (the next free one when taken). Every later SHOW replaces what every open\n"
       "page draws. LEVEL K draws each solid subdivided K times by Doo-Sabin, with the solid\n"
       "itself as the control-polyhedron overlay (OVERLAY, default true with LEVEL, toggles it;\n"
-      "WIREFRAME draws the surface's edges). NAME titles the page. A click on the page picks\n"
-      "the nearest control vertex (printing `picked: vertex I of NAME at (x y z)` and setting\n"
+      "WIREFRAME draws the surface's edges). NAME titles the page and names a single solid\n"
+      "(else each solid's own name is used). A click on the page picks the nearest control\n"
+      "vertex (printing `picked: vertex I of NAME at (x y z)` and setting\n"
       "*PICKED* to (solid index point)); the page's joint sliders pose the solid itself, so\n"
       "JOINT-ANGLE reads the pose made there. Requests from the page run while the REPL waits\n"
       "for input, or during VIEW-WAIT. Returns SOLID.")
@@ -651,7 +652,9 @@ DEFUN("SHOW", show, 1, -1, "(solid &rest more &key name level overlay wireframe)
     for (int i = 0; i < npos; i++) {
         const SolidObj *s = bind_solid_arg("SHOW", "SOLID", argv[i]);
         int rc = build_shown("SHOW", s, level, &fresh[i]);
-        if (!rc && !(fresh[i].label = strdup(s->name ? s->name : "solid"))) rc = geom_fail(GEOM_ENOMEM, "SHOW: out of memory");
+        /* NAME names a single solid; several keep their own names */
+        const char *label = title && npos == 1 ? title : s->name ? s->name : "solid";
+        if (!rc && !(fresh[i].label = strdup(label))) rc = geom_fail(GEOM_ENOMEM, "SHOW: out of memory");
         if (rc) {
             for (int k = 0; k <= i; k++) shown_free(&fresh[k]);
             free(title);

@@ -39,4 +39,11 @@ for b in "$BENCHDIR"/bench_*; do
     echo "== ${b##*/}"
     "$b" || status=1
 done
+# the live viewer in headless Chromium (skipped, and said so, without python3 or chromium)
+if command -v python3 >/dev/null 2>&1; then
+    echo "== view (headless Chromium)"
+    python3 "$dir/view_bench.py" "$DESSIN" || status=1
+else
+    echo "view: SKIP (python3 is not installed)"
+fi
 exit $status
