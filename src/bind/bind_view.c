@@ -643,9 +643,11 @@ DEFUN("SHOW", show, 1, -1, "(solid &rest more &key name level overlay wireframe)
     for (int i = 0; i < npos; i++) bind_solid_arg("SHOW", i ? "MORE" : "SOLID", argv[i]);
     int level = 0;
     if (kv[1] != UNBOUND && !NILP(kv[1])) level = bind_count("SHOW", "LEVEL", kv[1], 8);
+    if (kv[0] != UNBOUND && !NILP(kv[0])) bind_name_text("SHOW", "NAME", kv[0]);   /* checked first */
+    int overlay = bind_flag(kv[2], level > 0), wireframe = bind_flag(kv[3], 0);
+    ensure_server("SHOW");
     char *title = NULL;
     if (kv[0] != UNBOUND && !NILP(kv[0])) title = bind_name("SHOW", "NAME", kv[0]);
-    int overlay = bind_flag(kv[2], level > 0), wireframe = bind_flag(kv[3], 0);
     /* everything is built before anything shown changes */
     Shown fresh[MAX_SHOWN];
     memset(fresh, 0, sizeof fresh);
@@ -663,9 +665,6 @@ DEFUN("SHOW", show, 1, -1, "(solid &rest more &key name level overlay wireframe)
     }
     V vec = lisp_make_vector((size_t)npos, NIL);
     for (int i = 0; i < npos; i++) VEC(vec)->items[i] = argv[i];
-    GC_PROTECT(vec);
-    ensure_server("SHOW");
-    GC_UNPROTECT(1);
     for (int i = 0; i < G.n; i++) shown_free(&G.items[i]);
     memcpy(G.items, fresh, sizeof(Shown) * (size_t)npos);
     G.n = npos;

@@ -528,11 +528,19 @@ int view_server_start(int port, char *err, size_t errlen)
     pthread_attr_init(&at);
     pthread_attr_setdetachstate(&at, PTHREAD_CREATE_DETACHED);
     pthread_attr_setstacksize(&at, 1u << 20);
+    pthread_mutex_lock(&S.lock);
+    S.running = 1;
+    pthread_mutex_unlock(&S.lock);
     int rc = pthread_create(&th, &at, server_main, NULL);
     pthread_attr_destroy(&at);
     pthread_sigmask(SIG_SETMASK, &old, NULL);
-    if (rc) { snprintf(err, errlen, "cannot start the server thread"); return -1; }
-    S.running = 1;
+    if (rc) {
+        pthread_mutex_lock(&S.lock);
+        S.running = 0;
+        pthread_mutex_unlock(&S.lock);
+        snprintf(err, errlen, "cannot start the server thread");
+        return -1;
+    }
     return 0;
 }
 
@@ -574,10 +582,14 @@ void view_server_event(int slot, const char *data)
     e->next = NULL;
     pthread_mutex_lock(&S.lock);
     if (keep) { free(S.slots[slot]); S.slots[slot] = keep; }
-    if (!S.events_tail) S.events_tail = &S.events;
-    *S.events_tail = e;
-    S.events_tail = &e->next;
+    int queue = S.running;   /* before the server runs only the slots matter */
+    if (queue) {
+        if (!S.events_tail) S.events_tail = &S.events;
+        *S.events_tail = e;
+        S.events_tail = &e->next;
+    }
     pthread_mutex_unlock(&S.lock);
+    if (!queue) { free(e->text); free(e); return; }
     wake();
 }
 

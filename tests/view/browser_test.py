@@ -29,6 +29,23 @@ try:
     cx, cy = b.js('''(() => { const s = window.__dessin.camera; return [s.W, s.H]; })()''')
     rep.check('page camera has the canvas size', cx == W and cy == H, '%s %s' % ((cx, cy), (W, H)))
 
+    # hovering names the part and face under the pointer; each joint's name stands at its pivot
+    r = b.js('(() => { const r = document.getElementById("view").getBoundingClientRect(); return [r.left, r.top]; })()')
+    spot = b.js('''(() => { const D = window.__dessin, W = D.camera.W, H = D.camera.H;
+        for (let x = Math.floor(W * 0.5); x < W; x += 3) if (D.hover(x, Math.floor(H / 2))) return [x, Math.floor(H / 2)];
+        return null; })()''')
+    if spot:
+        b.call('Input.dispatchMouseEvent', type='mouseMoved', x=r[0] + spot[0] + 0.5, y=r[1] + spot[1] + 0.5)
+        ok = b.wait_js('!document.getElementById("hover").hidden', 5)
+        text = b.js('document.getElementById("hover").textContent')
+        parts = d.eval('(format t "~{~a~^ ~}" (solid-parts *a*))').split()
+        rep.check('hovering names the part and face', ok and re.search(r': (%s), face \d+$' % '|'.join(map(re.escape, parts)), text or ''),
+                  '%s %s' % (text, parts))
+    else:
+        rep.check('hovering names the part and face', False, 'no surface on the middle row')
+    labels = b.js('[...document.querySelectorAll(".jl")].filter((e) => !e.hidden && e.id !== "pickmark").map((e) => e.textContent)')
+    rep.check('each joint is named at its pivot', sorted(labels) == sorted(['right-shoulder', 'right-elbow', 'right-wrist']), str(labels))
+
     # the page's Front view is render's: the same silhouette and about the same colours
     b.js('document.getElementById("t-overlay").click()')   # render draws no overlay here
     b.wait_js('window.__dessin.frames > 0 && document.getElementById("t-overlay").checked === false', 5)

@@ -43,6 +43,7 @@ try:
     d.eval('(defparameter *a* (make-arm))')
     d.send('(show *a* :level 4)')
     url = d.viewer_url()
+    d.wait_for(r'#<solid', 60)   # show has published the model
     port = int(re.search(r':(\d+)/', url).group(1))
     token = url.split('token=')[1]
     rep.check('the server takes $DESSIN_PORT', port == d.port, '%d %d' % (port, d.port))

@@ -60,7 +60,11 @@ try:
     rep.check('--watch runs the file', m is not None, (d.out + d.err).decode()[-300:])
     url = d.viewer_url(10)
     token = url.split('token=')[1] if url else ''
-    st, body = get(port, '/data', token)
+    end = time.time() + 30
+    while True:   # the URL is printed when show starts; the model is published when it ends
+        st, body = get(port, '/data', token)
+        if st == 200 or time.time() > end: break
+        time.sleep(0.1)
     v1, meta1 = package_version(body) if st == 200 else (None, None)
     rep.check('the first run shows its model', st == 200 and meta1['title'] == 'one', str(st))
     if Browser.find():
