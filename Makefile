@@ -48,7 +48,7 @@ $(BUILD)/%.o: src/%.c
 # The page's files become a C table at build time.
 $(BUILD)/view/embed: src/view/tool/embed.c
 	@mkdir -p $(dir $@)
-	$(CC) -O1 -o $@ $<
+	$(CC) -O1 -std=c11 -Wall -Wextra -o $@ $<
 
 $(BUILD)/view/assets.c: $(BUILD)/view/embed $(VIEW_PAGE)
 	$(BUILD)/view/embed $(VIEW_PAGE) > $@.tmp && mv $@.tmp $@

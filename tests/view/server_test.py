@@ -129,7 +129,7 @@ try:
 
     # a second dessin takes the next port
     d2 = Dessin(exe, port=port)
-    d2.send('(show (make-plate-stub))' if False else '(show (skin (list (regular-plate 4 1) (translate (regular-plate 4 1) 0 0 1))))')
+    d2.send('(show (skin (list (regular-plate 4 1) (translate (regular-plate 4 1) 0 0 1))))')
     u2 = d2.viewer_url(30)
     rep.check('a taken port: the next free one', u2 and ':%d/' % (port + 1) in u2 or (u2 and int(re.search(r':(\d+)/', u2).group(1)) > port), str(u2))
     d2.close()

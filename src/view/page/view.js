@@ -84,7 +84,7 @@
   }
   function eachPoint(fn) {
     for (const s of state.solids) {
-      for (const arr of [s.pos, s.cpos]) for (let i = 0; i < arr.length; i += 3) fn(arr[i], arr[i + 1], arr[i + 2]);
+      for (const arr of s.cpos === s.pos ? [s.pos] : [s.pos, s.cpos]) for (let i = 0; i < arr.length; i += 3) fn(arr[i], arr[i + 1], arr[i + 2]);
     }
   }
   function bounds() {
@@ -376,7 +376,24 @@
     const t0 = performance.now();
     const r = await fetch(url(path), { cache: 'no-store' });
     if (!r.ok) throw new Error(path + ': ' + r.status);
-    const buf = await r.arrayBuffer();
+    // read the stream straight into one buffer of the announced length (faster than
+    // arrayBuffer() for tens of megabytes)
+    const len = +r.headers.get('Content-Length');
+    let buf;
+    if (len > 0 && r.body && r.body.getReader) {
+      const out = new Uint8Array(len);
+      const rd = r.body.getReader();
+      let n = 0;
+      for (;;) {
+        const { done, value } = await rd.read();
+        if (done) break;
+        if (n + value.length > len) throw new Error(path + ': more bytes than announced');
+        out.set(value, n);
+        n += value.length;
+      }
+      if (n !== len) throw new Error(path + ': the transfer was cut short');
+      buf = out.buffer;
+    } else buf = await r.arrayBuffer();
     stats.lastFetch = { path, bytes: buf.byteLength, ms: performance.now() - t0 };
     return parsePackage(buf);
   }
