@@ -157,6 +157,29 @@ try:
             rep.check('an orbited page picks what PICK gives for its camera', m and want and want.split()[0] == m.group(1).decode(),
                       '%s %s' % (m and m.group(1), want))
 
+    # touch: one finger orbits, two fingers pinch to zoom and pan
+    b.js('document.getElementById("b-front").click()')
+    b.call('Emulation.setTouchEmulationEnabled', enabled=True, maxTouchPoints=2)
+    r = b.js('(() => { const r = document.getElementById("view").getBoundingClientRect(); return [r.left + r.width / 2, r.top + r.height / 2]; })()')
+    b.call('Input.dispatchTouchEvent', type='touchStart', touchPoints=[{'x': r[0], 'y': r[1], 'id': 1}])
+    for k in range(1, 9):
+        b.call('Input.dispatchTouchEvent', type='touchMove', touchPoints=[{'x': r[0] + 5 * k, 'y': r[1], 'id': 1}])
+    b.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+    time.sleep(0.3)
+    v1 = b.js('window.__dessin.view()')
+    rep.check('a one-finger drag orbits', not v1['fitted'] and v1['az'] < -5 and abs(v1['el']) < 1e-9, str(v1))
+    b.call('Input.dispatchTouchEvent', type='touchStart', touchPoints=[{'x': r[0] - 20, 'y': r[1], 'id': 1}, {'x': r[0] + 20, 'y': r[1], 'id': 2}])
+    for k in range(1, 9):
+        b.call('Input.dispatchTouchEvent', type='touchMove', touchPoints=[{'x': r[0] - 20 - 6 * k, 'y': r[1] + 3 * k, 'id': 1},
+                                                                        {'x': r[0] + 20 + 6 * k, 'y': r[1] + 3 * k, 'id': 2}])
+    b.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+    time.sleep(0.3)
+    v2 = b.js('window.__dessin.view()')
+    rep.check('a pinch zooms in and the fingers pan', v2['d'] < 0.8 * v1['d'] and v2['target'] != v1['target'] and abs(v2['az'] - v1['az']) < 1e-9,
+              '%s %s' % (v1, v2))
+    b.call('Emulation.setTouchEmulationEnabled', enabled=False)
+    b.js('document.getElementById("b-front").click()')
+
     # a slider poses the joint in dessin
     st = b.js('window.__dessin.state()')
     joints = st['solids'][0]['joints']

@@ -134,6 +134,16 @@ try:
     rep.check('a taken port: the next free one', u2 and ':%d/' % (port + 1) in u2 or (u2 and int(re.search(r':(\d+)/', u2).group(1)) > port), str(u2))
     d2.close()
 
+    # Ctrl-C ends view-wait with "interrupted", and the REPL goes on
+    start = len(d.err)
+    d.send('(view-wait)')
+    time.sleep(0.5)
+    d.p.send_signal(2)
+    m = d.wait_for(r'error: interrupted', 10, stream='err', start=start)
+    out = d.eval('(print (* 7 6))')
+    rep.check('Ctrl-C ends view-wait and the REPL goes on', m is not None and out is not None and '42' in out.split(),
+              d.err[start:].decode()[-200:])
+
     # bad arguments to show and view-wait are Lisp errors naming the function
     out = d.eval('(handler-case (show 5) (error (c) (princ c)))')
     rep.check('show of a non-solid: an error naming SHOW', out and 'SHOW' in out and 'SOLID' in out, out)
