@@ -7,6 +7,7 @@
 #include "lisp/help.h"
 #include "base/lineedit.h"
 #include "base/waitio.h"
+#include "view/view.h"
 #if __has_include("lisp/reader.h")
 #include "lisp/reader.h"
 #define HAVE_READER 1
@@ -55,6 +56,8 @@ static const char usage[] =
     "       dessin -i FILE [ARG...]     load FILE, then start the REPL\n"
     "       dessin --test FILE...       run test suites; exit 0 only if all pass\n"
     "       dessin --doc [NAME...]      print the reference of every function, or of NAMEs\n"
+    "       dessin --watch FILE [ARG...]  run FILE, and again whenever it or a file it loaded changes\n"
+    "       dessin --port N ...         first of all: the live viewer's port (default 7345)\n"
     "       dessin --help | --version\n";
 
 /* ---- REPL ---- */
@@ -400,6 +403,7 @@ typedef struct {
     const char *script;        /* --script FILE or FILE: run it and leave */
     int args_from;             /* argv index of the first of *args* (0: none) */
     int test_from, doc_from;   /* --test FILE..., --doc NAME...: the first of their words */
+    int watch_from;            /* --watch FILE [ARG...]: the index of FILE */
 } Opts;
 
 static int usage_error(const char *fmt, const char *arg)
@@ -443,6 +447,9 @@ static int parse_options(int argc, char **argv, Opts *o)
         else if (!strcmp(a, "--test")) {
             if (i + 1 >= argc) return usage_error("%s needs at least one FILE", a);
             o->test_from = i + 1;
+            return 0;
+        } else if (!strcmp(a, "--watch")) {
+            o->watch_from = i + 1;
             return 0;
         } else if (!strcmp(a, "--doc")) {
             o->doc_from = i + 1;
@@ -504,6 +511,8 @@ static void install_sigint(void)
 
 static int real_main(int argc, char **argv)
 {
+    int view_rc = view_cli_options(&argc, &argv);   /* --port N, the viewer's port */
+    if (view_rc) return view_rc;
     lisp_set_library_dir(DESSIN_LISPDIR);
     lisp_init(argc, argv);
     /* Ctrl-C stops C work and evaluation alike with the error "interrupted": the REPL goes
@@ -515,6 +524,7 @@ static int real_main(int argc, char **argv)
     if (rc) { free(o.acts); return rc < 0 ? 0 : rc; }
     if (o.test_from) { free(o.acts); return run_tests(argc, argv, o.test_from); }
     if (o.doc_from) { free(o.acts); return print_doc(argc, argv, o.doc_from); }
+    if (o.watch_from) { free(o.acts); return view_watch_main(argc, argv, o.watch_from); }
     if (o.args_from) SYM(S_ARGS)->value = args_after(argc, argv, o.args_from);
     for (int i = 0; i < o.nacts; i++) {
         int st = run_action(&o.acts[i]);

@@ -97,4 +97,12 @@ else
         echo "  f3d: not installed -- apt-get install -y f3d xvfb -- so no f3d figure"
     fi
 fi
+
+# the live viewer in headless Chromium (skipped, and said so, without python3 or chromium)
+if command -v python3 >/dev/null 2>&1; then
+    echo "== view (headless Chromium)"
+    python3 "$dir/view_bench.py" "$DESSIN" || status=1
+else
+    echo "view: SKIP (python3 is not installed)"
+fi
 exit $status
