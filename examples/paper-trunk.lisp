@@ -9,7 +9,8 @@
 ;;; +-6, +-12, +-19, seven points each, from the bottom of the front round the top to the
 ;;; bottom of the back).  Its top faces between x = -6 and 6 are merged into the neck
 ;;; connection face (an octagon); gluing the hexagonal neck onto it deletes two vertices
-;;; of the chest polyhedron so that the counts match.  Its end caps are the shoulder faces
+;;; of the chest polyhedron (the middle ones at the front and back, on its shortest edges)
+;;; so that the counts match.  Its end caps are the shoulder faces
 ;;; (heptagons); gluing a hexagonal joint solid (a null solid) onto each deletes one vertex,
 ;;; so the shoulder connection faces are hexagons like the arms' plates.  Its bottom faces
 ;;; between x = -12 and 12 are merged into the abdomen connection face, a 10-gon.  The
@@ -75,7 +76,7 @@ connection face NAME."
 ;;; shoulders, where the arms join.
 (defparameter *chest*
   '((0.0  ((10.0 110.0) (13.3 127.0) (7.0 142.5) (0.0 146.5) (-7.0 148.5) (-12.5 131.0) (-10.0 110.0)))
-    (6.0  ((9.5 110.0) (13.8 126.5) (5.0 143.2) (0.0 146.0) (-5.0 147.2) (-12.8 131.0) (-9.5 110.0)))
+    (6.0  ((9.5 110.0) (13.8 126.5) (6.5 143.0) (0.0 146.3) (-6.5 147.8) (-12.8 131.0) (-9.5 110.0)))
     (12.0 ((6.0 110.5) (11.5 127.0) (5.0 142.0) (0.0 145.0) (-5.5 144.5) (-11.0 131.0) (-6.0 110.5)))
     (19.0 ((3.5 129.5) (5.5 137.0) (3.0 143.5) (-1.0 145.0) (-5.0 143.5) (-7.5 137.0) (-5.0 129.5)))))
 
@@ -129,8 +130,7 @@ octagon) and abdomen (its bottom faces between x = -12 and 12, a 10-gon)."
   "The neck, skinned through the hexagons of *NECK*; its end face is Q10."
   (skin (mapcar (lambda (r)
                   (regular-plate 6 (second r) :radius-y (third r) :center (first r)
-                                 :normal '(0 0.35 1) :control (fourth r)
-                                 :start-angle 90))
+                                 :normal '(0 0.35 1) :control (fourth r)))
                 *neck*)
         :name "neck"))
 

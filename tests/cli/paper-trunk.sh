@@ -25,8 +25,8 @@ connection faces: (right-shoulder left-shoulder head left-side right-side
                    left-leg right-leg)
 parts: (chest neck abdomen waist); joints: (right-shoulder left-shoulder)
 after one subdivision: 596 faces, 594 vertices
-chest at z = 127 after one subdivision: 36.3 cm wide, 23.9 cm deep
-volume: control 39.02 L, surface 37.46 L
+chest at z = 127 after one subdivision: 36.3 cm wide, 24.5 cm deep
+volume: control 39.33 L, surface 37.80 L
 wrote $t/out/paper-trunk-front.png (800 x 800)
 wrote $t/out/paper-trunk-three-quarter.png (800 x 800)
 wrote $t/out/paper-trunk.png (360 x 360)
