@@ -143,7 +143,9 @@ enum { LF_SIMPLE = 1, LF_ALLOW_OTHER = 2, LF_HAS_KEYS = 4 };
 
 enum { P_REQ, P_OPT, P_REST, P_KEY, P_AUX, P_WHOLE };
 /* parameter record: kind slot init svar key boxed svarboxed sub special-symbol */
-enum { PR_KIND, PR_SLOT, PR_INIT, PR_SVAR, PR_KEYSYM, PR_BOXED, PR_SVBOXED, PR_SUB, PR_SPECIAL, PR_N };
+/* PR_LFLAGS: the lambda-list flags of a sub-pattern (PR_SUB), e.g. LF_ALLOW_OTHER */
+enum { PR_KIND, PR_SLOT, PR_INIT, PR_SVAR, PR_KEYSYM, PR_BOXED, PR_SVBOXED, PR_SUB, PR_SPECIAL,
+       PR_LFLAGS, PR_N };
 
 /* ======================================================================================
  * Calling
@@ -273,32 +275,28 @@ _Noreturn static void arg_count_error(V clo, int argc)
                nm ? nm : "(LAMBDA)", argc, STR(s)->data);
 }
 
-static void bind_params(V clo, V recs, V *fp, V *args, int argc, int flags);
+static void bind_params(V clo, V recs, V *fp, V *args, int argc, int flags, V whole, V tail);
 
-static V list_to_stack(V list, int *n, const char *who)
+/* push the elements of LIST on the value stack; the tail after them (NIL for a proper list,
+ * else the atom ending a dotted list, or LIST itself when it is an atom) */
+static V list_to_stack(V list, int *n)
 {
     int c = 0;
     for (; IS_CONS(list); list = CDR(list)) { VS_NEED(1); *vs_sp++ = CAR(list); c++; }
     *n = c;
-    return list;   /* the tail: NIL for a proper list */
-    (void)who;
+    return list;
 }
 
 static void bind_one(V *fp, Node *r, V value)
 {
     int slot = (int)NI(r, PR_SLOT);
     if (!NILP(r->a[PR_SUB])) {
-        /* destructuring: the value is itself matched against a nested lambda list */
+        /* destructuring: the value is itself matched against a nested lambda list; a dotted
+         * tail is what a dotted pattern or &rest receives */
         V *base = vs_sp;
         int n;
-        V tail = list_to_stack(value, &n, "DESTRUCTURING-BIND");
-        if (!NILP(tail)) {
-            /* a dotted tail counts as the rest: only valid with a &rest in the pattern */
-            VS_NEED(1);
-        }
-        GC_PROTECT(tail);
-        bind_params(NIL, r->a[PR_SUB], fp, base, n, 0);
-        GC_UNPROTECT(1);
+        V tail = list_to_stack(value, &n);
+        bind_params(NIL, r->a[PR_SUB], fp, base, n, (int)NI(r, PR_LFLAGS), value, tail);
         vs_sp = base;
         return;
     }
@@ -320,13 +318,16 @@ _Noreturn static void destructure_error(V clo, int argc, const char *why)
 }
 
 /* General lambda-list binding; args are copied above the frame first since the frame's
- * slots overlap them. */
-static void bind_params(V clo, V recs, V *fp, V *args, int argc, int lflags)
+ * slots overlap them. WHOLE is the list destructured (for &whole) and TAIL the atom ending
+ * it when it is dotted (for a dotted pattern or &rest); both NIL for a function call. */
+static void bind_params(V clo, V recs, V *fp, V *args, int argc, int lflags, V whole, V tail)
 {
     V *tmp = vs_sp;
-    VS_NEED(argc + 1);
+    VS_NEED(argc + 3);
     for (int i = 0; i < argc; i++) tmp[i] = args[i];
-    vs_sp = tmp + argc;
+    tmp[argc] = tail;        /* kept on the value stack, so the collector sees them */
+    tmp[argc + 1] = whole;
+    vs_sp = tmp + argc + 2;
     int pos = 0;
     int have_rest = 0, have_keys = 0, allow_other = (lflags & LF_ALLOW_OTHER) != 0;
     for (V l = recs; IS_CONS(l); l = CDR(l)) {
@@ -334,15 +335,13 @@ static void bind_params(V clo, V recs, V *fp, V *args, int argc, int lflags)
         int kind = (int)NI(r, PR_KIND);
         if (kind == P_REST || kind == P_KEY) have_rest |= kind == P_REST, have_keys |= kind == P_KEY;
     }
-    if (have_keys) {
-        for (V l = recs; IS_CONS(l); l = CDR(l))
-            if (NI(NODE(CAR(l)), PR_KIND) == P_KEY && NILP(NODE(CAR(l))->a[PR_INIT]) && 0) break;
-    }
+    if (!NILP(tail) && !have_rest) destructure_error(clo, argc, "not a proper list");
     int keys_checked = 0;
     for (V l = recs; IS_CONS(l); l = CDR(l)) {
         Node *r = NODE(CAR(l));
         switch ((int)NI(r, PR_KIND)) {
         case P_WHOLE:
+            bind_one(fp, r, tmp[argc + 1]);
             break;
         case P_REQ:
             if (pos >= argc) destructure_error(clo, argc, "too few elements");
@@ -357,7 +356,7 @@ static void bind_params(V clo, V recs, V *fp, V *args, int argc, int lflags)
             }
             break;
         case P_REST: {
-            V lst = NIL;
+            V lst = tmp[argc];   /* the dotted tail, or NIL */
             GC_PROTECT(lst);
             for (int i = argc; i-- > pos;) lst = lisp_cons(tmp[i], lst);
             bind_one(fp, r, lst);
@@ -435,7 +434,7 @@ static V apply_closure(V clo, int argc, V *args)
         /* slots not holding arguments must be valid values before anything allocates */
         for (int i = argc; i < top; i++) fp[i] = NIL;
         call_stack[call_depth++] = clo;
-        bind_params(clo, L->params, fp, args, argc, L->h.flags);
+        bind_params(clo, L->params, fp, args, argc, L->h.flags, NIL, NIL);
         call_depth--;
         for (int i = 0; i < nslots; i++) (void)0;
         vs_sp = fp + nslots;
@@ -1278,6 +1277,7 @@ static Node *new_rec(int kind)
     r->a[PR_KIND] = MAKE_FIXNUM(kind);
     r->a[PR_SLOT] = MAKE_FIXNUM(0);
     r->a[PR_SVAR] = MAKE_FIXNUM(-1);
+    r->a[PR_LFLAGS] = MAKE_FIXNUM(0);
     return r;
 }
 
@@ -1301,6 +1301,7 @@ static void param_target(Node *r, V pat, Env *env, PendingList *p, VarInfo **out
         int fl = 0, nr = 0;
         r->a[PR_SLOT] = MAKE_FIXNUM(alloc_slot(env->fn));
         r->a[PR_SUB] = parse_lambda_list(pat, env, p, &fl, &nr, 1);
+        r->a[PR_LFLAGS] = MAKE_FIXNUM(fl);
         *out = NULL;
         return;
     }
@@ -1321,6 +1322,17 @@ static V parse_lambda_list(V ll, Env *env, PendingList *p, int *lflags, int *nre
         if (x == S_AND_KEY) { state = S_KEY; simple = 0; *lflags |= LF_HAS_KEYS; continue; }
         if (x == S_AND_AUX) { state = S_AUX; simple = 0; continue; }
         if (x == S_AND_ALLOW) { *lflags |= LF_ALLOW_OTHER; continue; }
+        if (x == S_AND_WHOLE && destructuring && l == ll && IS_CONS(CDR(l))) {
+            /* a destructuring pattern's &whole: the whole list it matches */
+            l = CDR(l);
+            Node *r = new_rec(P_WHOLE);
+            VarInfo *v = NULL;
+            param_target(r, CAR(l), env, p, &v, destructuring);
+            simple = 0;
+            pending_add(p, r, v, NULL);
+            recs = lisp_cons((V)r, recs);
+            continue;
+        }
         if (x == S_AND_WHOLE || x == S_AND_ENVIRONMENT) { l = CDR(l); continue; }
         Node *r;
         VarInfo *v = NULL, *sv = NULL;
@@ -1780,10 +1792,9 @@ static V x_destructure(Node *n, V *fp)
     VS_NEED(2);
     *vs_sp++ = v;
     int nargs;
-    V tail = list_to_stack(v, &nargs, "DESTRUCTURING-BIND");
+    V tail = list_to_stack(v, &nargs);
     Node *top = NODE(n->a[1]);
-    if (!NILP(tail)) lisp_error("PROGRAM-ERROR", "DESTRUCTURING-BIND: not a proper list");
-    bind_params(NIL, top->a[PR_SUB], fp, base + 1, nargs, (int)NI(n, 3));
+    bind_params(NIL, top->a[PR_SUB], fp, base + 1, nargs, (int)NI(n, 3), v, tail);
     vs_sp = base;
     V r = EXEC(n->a[2], fp);
     if (special_top != depth) special_unbind_to(depth);
