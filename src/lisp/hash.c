@@ -82,7 +82,8 @@ static uint32_t hash_equal(V v, int depth)
     return hash_eql(v);
 }
 
-/* equalp: numbers by value, characters and strings without case, vectors by elements */
+/* equalp: numbers by value, characters and strings without case, vectors by elements,
+ * structures by type and slots */
 static uint32_t hash_equalp(V v, int depth)
 {
     if (lisp_is_real(v)) return hash_double(lisp_to_double(v));
@@ -113,6 +114,16 @@ static uint32_t hash_equalp(V v, int depth)
         return mix64(h);
     }
     if (IS_HASHTABLE(v)) return mix64(((HashTable *)v)->count + 101);
+    /* a structure: its type and its slots, as equalp compares them */
+    V type, names;
+    const V *slots;
+    int nslots;
+    if (lisp_struct_view(v, &type, &names, &slots, &nslots)) {
+        uint32_t h = hash_eq(type) + (uint32_t)nslots;
+        for (int i = 0; i < nslots && i < 16; i++)
+            h = h * 31 + (depth < 4 ? hash_equalp(slots[i], depth + 1) : 7);
+        return mix64(h);
+    }
     return hash_eq(v);
 }
 
