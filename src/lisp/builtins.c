@@ -571,6 +571,16 @@ DEFUN("%CONDITION-SLOT", condition_slot, 3, 3, "(condition initarg default-funct
     if (v != UNBOUND) return v;
     return NILP(argv[2]) ? NIL : lisp_funcall(argv[2], 0, NULL);
 }
+DEFUN("%CONDITION-SET-SLOT", condition_set_slot, 3, 3, "(condition initarg value)",
+      "Make VALUE the value of CONDITION's slot of INITARG and return it (the accessors and\n"
+      "writers define-condition makes).")
+{
+    Condition *c = COND(check_condition("%CONDITION-SET-SLOT", argv[0]));
+    for (V p = c->initargs; IS_CONS(p) && IS_CONS(CDR(p)); p = CDR(CDR(p)))
+        if (CAR(p) == argv[1]) { CAR(CDR(p)) = argv[2]; return argv[2]; }
+    c->initargs = lisp_cons(argv[1], lisp_cons(argv[2], c->initargs));
+    return argv[2];
+}
 DEFUN("CELL-ERROR-NAME", cell_error_name, 1, 1, "(condition)",
       "Return the name of the unbound variable or undefined function of a cell-error.")
 { return initarg("CELL-ERROR-NAME", argv[0], lisp_keyword("NAME")); }
@@ -910,7 +920,7 @@ void lisp_init(int argc, char **argv)
     REGISTER(error); REGISTER(signal); REGISTER(warn); REGISTER(make_condition);
     REGISTER(simple_condition_format_control); REGISTER(simple_condition_format_arguments);
     REGISTER(type_error_datum); REGISTER(type_error_expected_type); REGISTER(condition_message);
-    REGISTER(condition_slot); REGISTER(cell_error_name); REGISTER(arithmetic_error_operation);
+    REGISTER(condition_slot); REGISTER(condition_set_slot); REGISTER(cell_error_name); REGISTER(arithmetic_error_operation);
     REGISTER(arithmetic_error_operands);
     REGISTER(documentation); REGISTER(set_documentation); REGISTER(help);
     REGISTER(load); REGISTER(require);

@@ -113,13 +113,15 @@ _Noreturn void unwind_to(ExitFrame *target, V value)
     longjmp(target->jb, 1);
 }
 
-/* ---- the condition hierarchy: each type's parent is on its plist ---- */
+/* ---- the condition hierarchy: each type's parent (a symbol) or parents (a list, in
+ * precedence order, as SIMPLE-ERROR's (SIMPLE-CONDITION ERROR)) are on its plist ---- */
 static V S_PARENT;
 
-static void deftype_condition(const char *name, const char *parent)
+static void deftype_condition(const char *name, const char *parent, const char *parent2)
 {
     V s = lisp_intern(name);
     V p = parent ? lisp_intern(parent) : NIL;
+    if (parent2) p = lisp_list(2, p, lisp_intern(parent2));
     SYM(s)->plist = lisp_cons(S_PARENT, lisp_cons(p, SYM(s)->plist));
 }
 
@@ -132,49 +134,60 @@ static V condition_parent(V type)
 
 int is_condition_type(V sym) { return IS_SYMBOL(sym) && condition_parent(sym) != UNBOUND; }
 
-/* The :report of define-condition for TYPE or its nearest ancestor that has one (a string
- * or a function of the condition and a stream), or UNBOUND. */
-V condition_report(V type)
+/* the report of TYPE or of its first ancestor, depth first through the parents in order,
+ * that has one; UNBOUND if none */
+static V report_of(V type, V key, int depth)
 {
-    V key = lisp_intern("%CONDITION-REPORT");
-    for (int depth = 0; IS_SYMBOL(type) && depth < 100; depth++) {
-        for (V p = SYM(type)->plist; IS_CONS(p) && IS_CONS(CDR(p)); p = CDR(CDR(p)))
-            if (CAR(p) == key) return CAR(CDR(p));
-        type = condition_parent(type);
+    if (!IS_SYMBOL(type) || NILP(type) || depth > 100) return UNBOUND;
+    for (V p = SYM(type)->plist; IS_CONS(p) && IS_CONS(CDR(p)); p = CDR(CDR(p)))
+        if (CAR(p) == key) return CAR(CDR(p));
+    V par = condition_parent(type);
+    if (!IS_CONS(par)) return par == UNBOUND ? UNBOUND : report_of(par, key, depth + 1);
+    for (; IS_CONS(par); par = CDR(par)) {
+        V r = report_of(CAR(par), key, depth + 1);
+        if (r != UNBOUND) return r;
     }
     return UNBOUND;
 }
 
-int condition_typep(V ctype, V want)
+/* The :report of define-condition for TYPE or its nearest ancestor that has one (a string
+ * or a function of the condition and a stream), or UNBOUND. */
+V condition_report(V type) { return report_of(type, lisp_intern("%CONDITION-REPORT"), 0); }
+
+static int subtype_of(V t, V want, int depth)
 {
-    if (want == T) return 1;
-    for (V t = ctype; IS_SYMBOL(t) && !NILP(t); ) {
-        if (t == want) return 1;
-        V p = condition_parent(t);
-        if (p == UNBOUND) return 0;
-        t = p;
-    }
+    if (!IS_SYMBOL(t) || NILP(t) || depth > 100) return 0;
+    if (t == want) return 1;
+    V p = condition_parent(t);
+    if (p == UNBOUND) return 0;
+    if (!IS_CONS(p)) return subtype_of(p, want, depth + 1);
+    for (; IS_CONS(p); p = CDR(p))
+        if (subtype_of(CAR(p), want, depth + 1)) return 1;
     return 0;
 }
+
+int condition_typep(V ctype, V want) { return want == T || subtype_of(ctype, want, 0); }
 
 void conditions_init(void)
 {
     S_PARENT = lisp_intern("%CONDITION-PARENT");
-    static const char *const table[][2] = {
-        {"CONDITION", NULL}, {"SERIOUS-CONDITION", "CONDITION"}, {"ERROR", "SERIOUS-CONDITION"},
-        {"WARNING", "CONDITION"}, {"SIMPLE-CONDITION", "CONDITION"},
-        {"SIMPLE-WARNING", "WARNING"}, {"STYLE-WARNING", "WARNING"},
-        {"SIMPLE-ERROR", "ERROR"}, {"TYPE-ERROR", "ERROR"}, {"PROGRAM-ERROR", "ERROR"},
-        {"CONTROL-ERROR", "ERROR"}, {"ARITHMETIC-ERROR", "ERROR"},
-        {"DIVISION-BY-ZERO", "ARITHMETIC-ERROR"}, {"FLOATING-POINT-OVERFLOW", "ARITHMETIC-ERROR"},
-        {"CELL-ERROR", "ERROR"}, {"UNBOUND-VARIABLE", "CELL-ERROR"},
-        {"UNDEFINED-FUNCTION", "CELL-ERROR"}, {"FILE-ERROR", "ERROR"},
-        {"STREAM-ERROR", "ERROR"}, {"END-OF-FILE", "STREAM-ERROR"}, {"PARSE-ERROR", "ERROR"},
-        {"READER-ERROR", "ERROR"}, {"GEOMETRY-ERROR", "ERROR"},
-        {"STORAGE-CONDITION", "SERIOUS-CONDITION"},
+    static const char *const table[][3] = {
+        {"CONDITION", NULL, NULL}, {"SERIOUS-CONDITION", "CONDITION", NULL},
+        {"ERROR", "SERIOUS-CONDITION", NULL}, {"WARNING", "CONDITION", NULL},
+        {"SIMPLE-CONDITION", "CONDITION", NULL},
+        {"SIMPLE-WARNING", "SIMPLE-CONDITION", "WARNING"}, {"STYLE-WARNING", "WARNING", NULL},
+        {"SIMPLE-ERROR", "SIMPLE-CONDITION", "ERROR"}, {"TYPE-ERROR", "ERROR", NULL},
+        {"PROGRAM-ERROR", "ERROR", NULL}, {"CONTROL-ERROR", "ERROR", NULL},
+        {"ARITHMETIC-ERROR", "ERROR", NULL}, {"DIVISION-BY-ZERO", "ARITHMETIC-ERROR", NULL},
+        {"FLOATING-POINT-OVERFLOW", "ARITHMETIC-ERROR", NULL}, {"CELL-ERROR", "ERROR", NULL},
+        {"UNBOUND-VARIABLE", "CELL-ERROR", NULL}, {"UNDEFINED-FUNCTION", "CELL-ERROR", NULL},
+        {"FILE-ERROR", "ERROR", NULL}, {"STREAM-ERROR", "ERROR", NULL},
+        {"END-OF-FILE", "STREAM-ERROR", NULL}, {"PARSE-ERROR", "ERROR", NULL},
+        {"READER-ERROR", "ERROR", NULL}, {"GEOMETRY-ERROR", "ERROR", NULL},
+        {"STORAGE-CONDITION", "SERIOUS-CONDITION", NULL},
     };
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
-        deftype_condition(table[i][0], table[i][1]);
+        deftype_condition(table[i][0], table[i][1], table[i][2]);
 }
 
 V lisp_make_condition(const char *ctype, V message)
