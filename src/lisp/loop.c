@@ -172,17 +172,50 @@ static V positive_step(V by)
     return L3(S("LET"), L1(L2(s, by)), L4(S("IF"), ok, s, bad));
 }
 
+/* A group of FOR clauses joined by AND steps in parallel, as SBCL's LOOP does: each clause
+ * gives, for the first iteration and for the later ones, end tests made before the steps,
+ * steps (variable, form) done in parallel, end tests made after them and pseudo-steps done
+ * in order. The group runs all its clauses' tests, then all their steps at once, ... so a
+ * step sees the values the other variables had before it (for x in L and y = 0 then x). */
+typedef struct { V tests1, steps, tests2, pseudo; } Phase;   /* each reversed */
+static Phase *gfirst, *glater;
+
+static void ph_test1(Phase *ph, V test) { ph->tests1 = kcons(test, ph->tests1); }
+static void ph_step(Phase *ph, V var, V form) { ph->steps = kcons(L2(var, form), ph->steps); }
+static void ph_test2(Phase *ph, V test) { ph->tests2 = kcons(test, ph->tests2); }
+static void ph_pseudo(Phase *ph, V form) { ph->pseudo = kcons(form, ph->pseudo); }
+
+/* the forms of one phase, in order, pushed by push (push_pre or push_step) */
+static void ph_emit(Phase *ph, void (*push)(V))
+{
+    for (V l = append_rev(ph->tests1, NIL); IS_CONS(l); l = CDR(l)) push(when_end(CAR(l)));
+    V steps = append_rev(ph->steps, NIL);
+    if (IS_CONS(steps) && !IS_CONS(CDR(steps))) {
+        push(set_pattern(CAR(CAR(steps)), CAR(CDR(CAR(steps)))));
+    } else if (IS_CONS(steps)) {
+        /* (let ((g1 form1) ...) (setq var1 g1) ...) */
+        V binds = NIL, sets = NIL;
+        for (V l = steps; IS_CONS(l); l = CDR(l)) {
+            V g = gensym();
+            binds = kcons(L2(g, CAR(CDR(CAR(l)))), binds);
+            sets = kcons(set_pattern(CAR(CAR(l)), g), sets);
+        }
+        push(kcons(S("LET"), kcons(append_rev(binds, NIL), append_rev(sets, NIL))));
+    }
+    for (V l = append_rev(ph->tests2, NIL); IS_CONS(l); l = CDR(l)) push(when_end(CAR(l)));
+    for (V l = append_rev(ph->pseudo, NIL); IS_CONS(l); l = CDR(l)) push(CAR(l));
+}
+
 static void for_arith(V var)
 {
     V from = MAKE_FIXNUM(0), limit = UNBOUND, by = MAKE_FIXNUM(1);
-    int down = 0, inclusive = 1, have_from = 0;
+    int down = 0, inclusive = 1;
     while (IS_CONS(cur->clauses)) {
         V k = CAR(cur->clauses);
         if (is_kw(k, "FROM") || is_kw(k, "UPFROM") || is_kw(k, "DOWNFROM")) {
             if (is_kw(k, "DOWNFROM")) down = 1;
             next();
             from = next_form("FROM");
-            have_from = 1;
         } else if (is_kw(k, "TO") || is_kw(k, "UPTO") || is_kw(k, "BELOW") || is_kw(k, "DOWNTO")
                    || is_kw(k, "ABOVE")) {
             if (is_kw(k, "DOWNTO") || is_kw(k, "ABOVE")) down = 1;
@@ -196,36 +229,44 @@ static void for_arith(V var)
             break;
         }
     }
-    (void)have_from;
     bind(var, from);
     V lim = limit == UNBOUND ? UNBOUND : once(limit);
     V step = once(by);
-    V test = NIL;
+    ph_step(glater, var, L3(S(down ? "-" : "+"), var, step));
     if (lim != UNBOUND) {
         const char *op = down ? (inclusive ? "<" : "<=") : (inclusive ? ">" : ">=");
-        test = when_end(L3(S(op), var, lim));
-        push_pre(test);
+        V test = L3(S(op), var, lim);
+        ph_test2(gfirst, test);
+        ph_test2(glater, test);
     }
-    push_step(setq(var, L3(S(down ? "-" : "+"), var, step)));
-    if (lim != UNBOUND) push_step(test);
 }
 
-/* in/on: iterate over a list held in a hidden variable */
+/* in: the hidden list runs one ahead of the variable; on: a symbol is itself the list */
 static void for_list(V pat, int on)
 {
-    V lst = gensym();
-    bind(lst, next_form(on ? "ON" : "IN"));
-    bind_pattern(pat);
+    V init = next_form(on ? "ON" : "IN");
     V by = NIL;
+    int simple_on = on && IS_SYMBOL(pat) && !NILP(pat);
+    V lst = simple_on ? pat : gensym();
+    bind(lst, init);
+    if (!simple_on) bind_pattern(pat);
     if (peek_kw("BY")) { next(); by = once(next_form("BY")); }
+    V adv = NILP(by) ? L2(S("CDR"), lst) : L3(S("FUNCALL"), by, lst);
+    if (simple_on) {
+        V test = L2(S("ATOM"), pat);
+        ph_test2(gfirst, test);
+        ph_step(glater, pat, adv);
+        ph_test2(glater, test);
+        return;
+    }
     V endp = on ? L2(S("ATOM"), lst) : L2(S("ENDP"), lst);
     V val = on ? lst : L2(S("CAR"), lst);
-    V adv = setq(lst, NILP(by) ? L2(S("CDR"), lst) : L3(S("FUNCALL"), by, lst));
-    push_pre(when_end(endp));
-    push_pre(set_pattern(pat, val));
-    push_step(adv);
-    push_step(when_end(endp));
-    push_step(set_pattern(pat, val));
+    for (int i = 0; i < 2; i++) {
+        Phase *ph = i ? glater : gfirst;
+        ph_test1(ph, endp);
+        ph_step(ph, pat, val);
+        ph_pseudo(ph, setq(lst, adv));
+    }
 }
 
 static void for_across(V pat)
@@ -234,13 +275,14 @@ static void for_across(V pat)
     bind(vec, next_form("ACROSS"));
     bind(idx, MAKE_FIXNUM(0));
     bind_pattern(pat);
-    V test = when_end(L3(S(">="), idx, L2(S("LENGTH"), vec)));
-    V set = set_pattern(pat, L3(S("AREF"), vec, idx));
-    push_pre(test);
-    push_pre(set);
-    push_step(setq(idx, L2(S("1+"), idx)));
-    push_step(test);
-    push_step(set);
+    /* as IN: the index runs one ahead of the variable */
+    V test = L3(S(">="), idx, L2(S("LENGTH"), vec));
+    for (int i = 0; i < 2; i++) {
+        Phase *ph = i ? glater : gfirst;
+        ph_test1(ph, test);
+        ph_step(ph, pat, L3(S("AREF"), vec, idx));
+        ph_pseudo(ph, setq(idx, L2(S("1+"), idx)));
+    }
 }
 
 /* for x being the hash-keys of table [using (hash-value v)], and the hash-values form */
@@ -267,23 +309,25 @@ static void for_being(V var)
     bind(lst, L2(S("%HASH-TABLE-PAIRS"), table));
     bind_pattern(var);
     if (!NILP(other)) bind_pattern(other);
-    V endp = when_end(L2(S("ENDP"), lst));
+    /* the next pair is taken after the parallel steps, as SBCL's iterator does */
+    V endp = L2(S("ENDP"), lst);
     V pair = L2(S("CAR"), lst);
     V setv = set_pattern(var, L2(S(keys ? "CAR" : "CDR"), pair));
     V seto = NILP(other) ? NIL : set_pattern(other, L2(S(keys ? "CDR" : "CAR"), pair));
-    push_pre(endp);
-    push_pre(setv);
-    if (!NILP(seto)) push_pre(seto);
-    push_step(setq(lst, L2(S("CDR"), lst)));
-    push_step(endp);
-    push_step(setv);
-    if (!NILP(seto)) push_step(seto);
+    for (int i = 0; i < 2; i++) {
+        Phase *ph = i ? glater : gfirst;
+        ph_test2(ph, endp);
+        ph_pseudo(ph, setv);
+        if (!NILP(seto)) ph_pseudo(ph, seto);
+        ph_pseudo(ph, setq(lst, L2(S("CDR"), lst)));
+    }
 }
 
 static void for_clause(void)
 {
-    /* a group joined by AND steps in parallel: only for `= ... then ...` clauses */
-    V par_vars = NIL, par_vals = NIL;
+    Phase first = { NIL, NIL, NIL, NIL }, later = { NIL, NIL, NIL, NIL };
+    gfirst = &first;
+    glater = &later;
     for (;;) {
         V var = next();
         skip_type();
@@ -297,19 +341,12 @@ static void for_clause(void)
             next();
             V init = next_form("=");
             bind_pattern(var);
+            ph_step(gfirst, var, init);
             if (peek_kw("THEN")) {
                 next();
-                V then = next_form("THEN");
-                push_pre(set_pattern(var, init));
-                if (peek_kw("AND") || !NILP(par_vars)) {
-                    par_vars = kcons(var, par_vars);
-                    par_vals = kcons(then, par_vals);
-                } else {
-                    push_step(set_pattern(var, then));
-                }
+                ph_step(glater, var, next_form("THEN"));
             } else {
-                push_pre(set_pattern(var, init));
-                push_step(set_pattern(var, init));
+                ph_step(glater, var, init);
             }
         } else if (is_kw(k, "FROM") || is_kw(k, "UPFROM") || is_kw(k, "DOWNFROM") ||
                    is_kw(k, "TO") || is_kw(k, "UPTO") || is_kw(k, "BELOW") ||
@@ -322,16 +359,9 @@ static void for_clause(void)
         if (peek_kw("AND")) { next(); continue; }
         break;
     }
-    if (!NILP(par_vars)) {
-        /* (let ((g1 then1) ...) (setq v1 g1) ...) */
-        V binds = NIL, sets = NIL;
-        for (V v = par_vars, e = par_vals; IS_CONS(v); v = CDR(v), e = CDR(e)) {
-            V g = gensym();
-            binds = kcons(L2(g, CAR(e)), binds);
-            sets = kcons(set_pattern(CAR(v), g), sets);
-        }
-        push_step(kcons(S("LET"), kcons(binds, sets)));
-    }
+    ph_emit(&first, push_pre);
+    ph_emit(&later, push_step);
+    gfirst = glater = NULL;
 }
 
 /* ---- accumulation ------------------------------------------------------------------- */
