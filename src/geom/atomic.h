@@ -1,6 +1,8 @@
-/* atomic.h — atomic file writes for every kernel writer (pictures, meshes, models): the data
- * goes to a temporary file in the target's folder, renamed over the target only when
- * complete, so a failed write leaves the old file untouched and no temporary behind. */
+/* atomic.h — atomic file writes for every writer (pictures, meshes, models, WITH-OPEN-FILE):
+ * the data goes to a temporary file in the target's folder, flushed to the disk and renamed
+ * over the target only when complete, so a failed write leaves the old file untouched and no
+ * temporary behind (not even after SIGINT or SIGTERM). A symbolic link is written through to
+ * its target; the new file keeps the old one's permissions and, where allowed, its owner. */
 #ifndef DESSIN_ATOMIC_H
 #define DESSIN_ATOMIC_H
 
@@ -8,17 +10,19 @@
 
 typedef struct AtomicFile {
     FILE *f;            /* write here */
-    char *path;         /* the target */
+    char *path;         /* the target, its symbolic links followed */
     char *tmp;          /* the temporary beside it */
-    int failed;         /* set by atomic_write on a short write */
+    int failed;         /* the errno of a failed atomic_write, else 0 */
 } AtomicFile;
 
-/* Creates the temporary. WHO names the calling function in the error message. 0 or GEOM_EIO. */
+/* Creates the temporary. WHO names the calling function in the error message. 0 or GEOM_EIO
+ * (also for a name ending in "/" or naming a directory). */
 int  atomic_open(AtomicFile *af, const char *path, const char *who);
 /* fwrite that remembers failure; returns 0 or GEOM_EIO (message set). */
 int  atomic_write(AtomicFile *af, const void *p, size_t n, const char *who);
-/* Flushes, closes and renames over the target; on any failure removes the temporary and
- * returns GEOM_EIO. Either way af is released. */
+/* Flushes (fsync), closes and renames over the target, then flushes its folder; on any
+ * failure removes the temporary and returns GEOM_EIO with the system's reason ("No space
+ * left on device"). Either way af is released. */
 int  atomic_commit(AtomicFile *af, const char *who);
 /* Closes and removes the temporary; the target is untouched. */
 void atomic_abort(AtomicFile *af);

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <time.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 /* Library files' init functions. Weak, so the program builds and runs while a file is
  * still missing; each present file's init is called exactly once, in this order. */
@@ -704,6 +705,9 @@ DEFUN("LOAD", load, 1, -1, "(filespec &key verbose print if-does-not-exist)",
     if (!IS_STRING(argv[0])) lisp_type_error("LOAD", "FILESPEC", argv[0], "STRING");
     if (strlen(STR(argv[0])->data) != STR(argv[0])->len)
         lisp_error("FILE-ERROR", "LOAD: the pathname holds a NUL character");
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+        lisp_error("FILE-ERROR", "LOAD: cannot load %s: Is a directory", path);
     lisp_load_file(path);
     return T;
 }
@@ -730,6 +734,12 @@ DEFUN("REQUIRE", require, 1, 2, "(module &optional pathname)",
         lisp_error("FILE-ERROR", "REQUIRE: cannot find the module %s (looked for %s)", nm, STR(msg)->data);
     }
     fclose(f);
+    struct stat st;
+    if (stat(b.data, &st) == 0 && S_ISDIR(st.st_mode)) {
+        V msg = lisp_make_cstring(b.data);
+        sb_free(&b);
+        lisp_error("FILE-ERROR", "REQUIRE: cannot load %s: Is a directory", STR(msg)->data);
+    }
     V name = lisp_make_cstring(low);
     SYM(S_MODULES)->value = lisp_cons(name, SYM(S_MODULES)->value);
     V path = lisp_make_cstring(b.data);

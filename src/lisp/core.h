@@ -91,6 +91,7 @@ typedef struct {
 } Stream;
 #define STREAM(v) ((Stream *)(v))
 #define IS_STREAM(v) (IS_PTR(v) && OBJ(v)->type == OT_STREAM)
+void files_stream_freed(Stream *s);   /* an unclosed WITH-OPEN-FILE stream: drop its temporary */
 
 /* ---- conditions ---- */
 typedef struct { ObjHeader h; V type; V message; V initargs; } Condition;

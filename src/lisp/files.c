@@ -5,6 +5,8 @@
 #define _XOPEN_SOURCE 700   /* realpath */
 #include "core.h"
 #include "reader.h"
+#include "geom/atomic.h"
+#include "geom/mesh.h"
 
 #include <errno.h>
 #include <stdlib.h>
@@ -15,23 +17,21 @@
 
 /* ---- output files written atomically ------------------------------------------------ */
 
-typedef struct { Stream *stream; FILE *fp; char *tmp, *final; } Pending;
+/* WITH-OPEN-FILE's output streams, written through the kernel's atomic replace (a symbolic
+ * link written through, the old file's mode and owner kept, data on the disk before the
+ * rename, the temporary removed on failure, SIGINT and SIGTERM) */
+typedef struct { Stream *stream; AtomicFile af; } Pending;
 static Pending *pending;
 static size_t npending, cap_pending;
 
 static Pending *find_pending(Stream *s)
 {
     for (size_t i = 0; i < npending; i++)
-        if (pending[i].stream == s && pending[i].fp == s->fp) return &pending[i];
+        if (pending[i].stream == s && pending[i].af.f == s->fp) return &pending[i];
     return NULL;
 }
 
-static void drop_pending(Pending *p)
-{
-    free(p->tmp);
-    free(p->final);
-    *p = pending[--npending];
-}
+static void drop_pending(Pending *p) { *p = pending[--npending]; }
 
 _Noreturn static void file_error(const char *fn, const char *path, const char *what)
 {
@@ -53,23 +53,18 @@ static int file_exists(const char *path)
     return stat(path, &st) == 0;
 }
 
-/* a temporary in the same folder, so that rename() replaces the file in one step */
-static FILE *open_temporary(const char *path, char **tmp_out)
+/* output onto a name ending in / or naming a directory: say so, not "No such file" */
+static void refuse_directory(const char *fn, const char *path)
 {
     size_t n = strlen(path);
-    char *tmp = malloc(n + 16);
-    if (!tmp) lisp_error("STORAGE-CONDITION", "out of memory");
-    memcpy(tmp, path, n);
-    memcpy(tmp + n, ".tmp-XXXXXX", 12);
-    int fd = mkstemp(tmp);
-    if (fd < 0) { free(tmp); return NULL; }
-    mode_t mask = umask(0);
-    umask(mask);
-    fchmod(fd, 0666 & ~mask);
-    FILE *fp = fdopen(fd, "w");
-    if (!fp) { close(fd); unlink(tmp); free(tmp); return NULL; }
-    *tmp_out = tmp;
-    return fp;
+    struct stat st;
+    if (n && path[n - 1] == '/')
+        lisp_error("FILE-ERROR", "%s: cannot write %s: the name ends in / (a folder's name, not "
+                   "a file's)", fn, path);
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+        errno = EISDIR;
+        file_error(fn, path, "cannot write");
+    }
 }
 
 static int kw_is(V v, const char *name)
@@ -108,6 +103,7 @@ static V open_file(int argc, V *argv, int atomic)
     if (!kw_is(dir, "OUTPUT"))
         lisp_error("PROGRAM-ERROR", "OPEN: :DIRECTION %s is not supported (use :INPUT or :OUTPUT)",
                    kw_name(dir));
+    refuse_directory("OPEN", path);
     V ie = k[1] == UNBOUND ? lisp_keyword("ERROR") : k[1];
     V dne = k[2] == UNBOUND ? lisp_keyword("CREATE") : k[2];
     if (!exists) {
@@ -132,21 +128,31 @@ static V open_file(int argc, V *argv, int atomic)
         if (!fp) file_error("OPEN", path, "cannot write");
         return lisp_make_stream(ST_FILE_OUT, fp, argv[0], 1);
     }
-    char *tmp = NULL;
-    FILE *fp = open_temporary(path, &tmp);
-    if (!fp) file_error("OPEN", path, "cannot write");
     if (npending == cap_pending) {
         size_t nc = cap_pending ? cap_pending * 2 : 8;
         Pending *np = realloc(pending, nc * sizeof *np);
-        if (!np) { fclose(fp); unlink(tmp); free(tmp); lisp_error("STORAGE-CONDITION", "out of memory"); }
+        if (!np) lisp_error("STORAGE-CONDITION", "out of memory");
         pending = np;
         cap_pending = nc;
     }
-    V s = lisp_make_stream(ST_FILE_OUT, fp, argv[0], 1);
-    char *final = strdup(path);
-    if (!final) { fclose(fp); unlink(tmp); free(tmp); lisp_error("STORAGE-CONDITION", "out of memory"); }
-    pending[npending++] = (Pending){ STREAM(s), fp, tmp, final };
+    AtomicFile af;
+    if (atomic_open(&af, path, "OPEN")) lisp_error("FILE-ERROR", "%s", geom_error_message());
+    /* CLOSE hands the FILE back to atomic_commit or atomic_abort; a stream collected
+     * unclosed is aborted (files_stream_freed) */
+    V s = lisp_make_stream(ST_FILE_OUT, af.f, argv[0], 1);
+    pending[npending++] = (Pending){ STREAM(s), af };
     return s;
+}
+
+/* the collector frees an output stream never closed: its temporary goes, the file stays */
+void files_stream_freed(Stream *s)
+{
+    Pending *p = find_pending(s);
+    if (!p) return;
+    AtomicFile af = p->af;
+    drop_pending(p);
+    s->fp = NULL;
+    atomic_abort(&af);
 }
 
 DEFUN("OPEN", open, 1, -1,
@@ -184,18 +190,26 @@ DEFUN("CLOSE", close, 1, -1, "(stream &key abort)",
     if (!s->fp || (s->h.flags != ST_FILE_OUT && s->h.flags != ST_FILE_IN)) return T;
     if (s->fp == stdout || s->fp == stderr || s->fp == stdin) return T;
     Pending *p = find_pending(s);
-    int bad = fclose(s->fp) != 0;
+    int output = s->h.flags == ST_FILE_OUT;
+    if (p) {
+        AtomicFile af = p->af;
+        drop_pending(p);
+        s->fp = NULL;
+        s->owns_fp = 0;
+        if (abort) atomic_abort(&af);
+        else if (atomic_commit(&af, "CLOSE")) lisp_error("FILE-ERROR", "%s", geom_error_message());
+        return T;
+    }
+    /* a plain output file: the data still buffered goes now, and a failure to write it (a
+     * full disk) is an error naming the system's reason */
+    int err = 0;
+    if (output && (fflush(s->fp) != 0 || ferror(s->fp))) err = errno ? errno : EIO;
+    if (fclose(s->fp) != 0 && !err && output) err = errno;
     s->fp = NULL;
     s->owns_fp = 0;
-    if (p) {
-        int err = 0;
-        if (abort || bad) unlink(p->tmp);
-        else if (rename(p->tmp, p->final) != 0) { err = errno; unlink(p->tmp); }
-        char path[4096];
-        snprintf(path, sizeof path, "%s", p->final);
-        drop_pending(p);
-        if (bad && !abort) { errno = EIO; file_error("CLOSE", path, "cannot write"); }
-        if (err) { errno = err; file_error("CLOSE", path, "cannot replace"); }
+    if (err && !abort) {
+        errno = err;
+        file_error("CLOSE", IS_STRING(s->name) ? STR(s->name)->data : "the file", "cannot write");
     }
     return T;
 }

@@ -258,6 +258,7 @@ static void finalize(ObjHeader *h)
         break;
     case OT_STREAM: {
         Stream *s = (Stream *)h;
+        if (s->h.flags == ST_FILE_OUT && s->fp) files_stream_freed(s);
         if (s->owns_fp && s->fp) fclose(s->fp);
         sb_free(&s->buf);
         break;

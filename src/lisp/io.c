@@ -4,6 +4,7 @@
  * in until format.c, whose init runs later and replaces it. */
 #include "core.h"
 #include "lisp/pprint.h"
+#include <errno.h>
 #include <string.h>
 
 V S_STDOUT_VAR, S_STDERR_VAR, S_STANDARD_INPUT;
@@ -35,7 +36,14 @@ void lisp_stream_write(V stream, const char *s, size_t n)
     switch (st->h.flags) {
     case ST_FILE_OUT:
         if (!st->fp) lisp_error("STREAM-ERROR", "write to a closed stream");
-        fwrite(s, 1, n, st->fp);
+        errno = 0;
+        if (fwrite(s, 1, n, st->fp) != n && st->fp != stdout && st->fp != stderr) {
+            /* a file that cannot take the data (a full disk): an error with the reason */
+            int e = errno ? errno : EIO;
+            clearerr(st->fp);
+            lisp_error("FILE-ERROR", "cannot write %s: %s",
+                       IS_STRING(st->name) ? STR(st->name)->data : "the file", strerror(e));
+        }
         break;
     case ST_STRING_OUT:
         sb_write(&st->buf, s, n);
