@@ -80,6 +80,7 @@ void frame_push(ExitFrame *f, FrameKind kind, V tag)
     f->specials = special_top;
     f->depth = call_depth;
     f->inhibit = gc_inhibit;
+    eval_compile_state(&f->clevel, &f->croots, &f->crecord);
     f->result = NIL;
     f->index = 0;
     f->target = NULL;
@@ -96,6 +97,7 @@ void frame_restore(ExitFrame *f)
     special_unbind_to(f->specials);
     call_depth = f->depth;
     gc_inhibit = f->inhibit;
+    eval_compile_unwind(f->clevel, f->croots, f->crecord);
 }
 
 _Noreturn void unwind_to(ExitFrame *target, V value)

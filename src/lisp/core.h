@@ -41,6 +41,9 @@ typedef struct ExitFrame {
     int index;             /* tagbody: tag index; handler: clause index */
     struct ExitFrame *target;   /* unwind-protect: where the interrupted jump was going */
     V trace;               /* saved backtrace list */
+    int clevel;            /* saved compile nesting, compile roots and recording (eval.c) */
+    size_t croots;
+    int crecord;
 } ExitFrame;
 extern ExitFrame *exit_top;
 void frame_push(ExitFrame *f, FrameKind kind, V tag);
@@ -67,6 +70,10 @@ void lisp_check_interrupt(void);
 /* GC internals */
 size_t lisp_memory_limit(void);   /* bytes of physical memory: larger requests are refused */
 extern int gc_inhibit;
+extern int gc_record;              /* while compiling: each new object is a root until done */
+void eval_record_alloc(V obj);
+void eval_compile_state(int *level, size_t *nroots, int *record);
+void eval_compile_unwind(int level, size_t nroots, int record);
 void gc_mark_frames(void);
 void eval_mark_roots(void);
 

@@ -18,11 +18,14 @@ static V handler_condition;   /* the condition a handler-case clause is running 
 static V block_counter_v;     /* unique identities for block and tagbody entries */
 static intptr_t unique_counter;
 
+static V *compile_roots;
+static size_t compile_nroots;
 void eval_mark_roots(void)
 {
     for (int i = 0; i < call_depth && i < MAX_DEPTH; i++) lisp_mark(call_stack[i]);
     lisp_mark(handler_condition);
     lisp_mark(block_counter_v);
+    for (size_t i = 0; i < compile_nroots; i++) lisp_mark(compile_roots[i]);
 }
 
 _Noreturn static void vstack_overflow(void) { lisp_stack_overflow(); }
@@ -1001,6 +1004,91 @@ static V x_defvar(Node *n, V *fp)
 /* ======================================================================================
  * The pre-pass
  * ==================================================================================== */
+/* ---- what the compiler holds while it runs ----
+ * Memory: the pre-pass's own blocks (variables, reference lists, ...) are tracked by the
+ * nesting level of the compile that made them, so that an error thrown out of a compile
+ * frees them (eval_compile_unwind, called as an exit frame is restored).
+ * Values: everything allocated while the compiler itself runs (nodes, lists, macro
+ * expansions) is recorded in compile_roots and so survives a collection; a macro's
+ * expander runs unrecorded, so the garbage it makes is collected as the garbage of any
+ * function is. */
+typedef struct CBlock { struct CBlock *prev, *next; long level, pad; } CBlock;
+static CBlock *cblocks;
+static int compile_level;
+static size_t compile_caproots;
+
+static void cb_link(CBlock *b)
+{
+    b->prev = NULL;
+    b->next = cblocks;
+    if (cblocks) cblocks->prev = b;
+    cblocks = b;
+}
+static void cb_unlink(CBlock *b)
+{
+    if (b->prev) b->prev->next = b->next; else cblocks = b->next;
+    if (b->next) b->next->prev = b->prev;
+}
+static void *cm_realloc(void *p, size_t n)
+{
+    CBlock *b = p ? (CBlock *)p - 1 : NULL;
+    if (b) cb_unlink(b);
+    CBlock *nb = realloc(b, sizeof *nb + n);
+    if (!nb) {
+        if (b) cb_link(b);
+        lisp_error("STORAGE-CONDITION", "out of memory");
+    }
+    if (!b) nb->level = compile_level;
+    cb_link(nb);
+    return nb + 1;
+}
+static void *cm_calloc(size_t count, size_t size)
+{
+    void *p = cm_realloc(NULL, count * size);
+    memset(p, 0, count * size);
+    return p;
+}
+static void cm_free(void *p)
+{
+    if (!p) return;
+    CBlock *b = (CBlock *)p - 1;
+    cb_unlink(b);
+    free(b);
+}
+
+void eval_record_alloc(V obj)
+{
+    if (compile_nroots == compile_caproots) {
+        size_t cap = compile_caproots ? compile_caproots * 2 : 4096;
+        V *nr = realloc(compile_roots, cap * sizeof *nr);
+        if (!nr) { fputs("dessin: out of memory\n", stderr); exit(70); }
+        compile_roots = nr;
+        compile_caproots = cap;
+    }
+    compile_roots[compile_nroots++] = obj;
+}
+
+void eval_compile_state(int *level, size_t *nroots, int *record)
+{
+    *level = compile_level;
+    *nroots = compile_nroots;
+    *record = gc_record;
+}
+
+/* an exit frame is restored: the compiles begun since it was pushed were abandoned */
+void eval_compile_unwind(int level, size_t nroots, int record)
+{
+    if (compile_level > level) {
+        for (CBlock *b = cblocks, *next; b; b = next) {
+            next = b->next;
+            if (b->level > level) { cb_unlink(b); free(b); }
+        }
+        compile_level = level;
+    }
+    if (compile_nroots > nroots) compile_nroots = nroots;
+    gc_record = record;
+}
+
 enum { VK_VAR, VK_FUNC, VK_BLOCK, VK_TAG };
 typedef struct FnScope FnScope;
 typedef struct VarInfo {
@@ -1037,7 +1125,7 @@ static int alloc_slot(FnScope *fn)
 
 static VarInfo *new_var(Env *env, V sym, int kind)
 {
-    VarInfo *v = calloc(1, sizeof *v);
+    VarInfo *v = cm_calloc(1, sizeof *v);
     if (!v) lisp_error("STORAGE-CONDITION", "out of memory");
     v->sym = sym;
     v->kind = kind;
@@ -1052,7 +1140,7 @@ static void add_ref(VarInfo *v, Node *n)
 {
     if (v->nrefs == v->caprefs) {
         v->caprefs = v->caprefs ? v->caprefs * 2 : 4;
-        v->refs = realloc(v->refs, (size_t)v->caprefs * sizeof *v->refs);
+        v->refs = cm_realloc(v->refs, (size_t)v->caprefs * sizeof *v->refs);
         if (!v->refs) lisp_error("STORAGE-CONDITION", "out of memory");
     }
     v->refs[v->nrefs++] = n;
@@ -1069,8 +1157,8 @@ static void close_vars(VarInfo *from, VarInfo *to)
                 if (r->exec == x_lref) r->exec = x_bref;
                 else if (r->exec == x_lset) r->exec = x_bset;
             }
-        free(from->refs);
-        free(from);
+        cm_free(from->refs);
+        cm_free(from);
         from = next;
     }
 }
@@ -1090,8 +1178,8 @@ static int free_index(FnScope *f, VarInfo *v)
     else src = ((intptr_t)free_index(f->parent, v) << 1) | 1;
     if (f->nfree == f->capfree) {
         f->capfree = f->capfree ? f->capfree * 2 : 8;
-        f->free = realloc(f->free, (size_t)f->capfree * sizeof *f->free);
-        f->freesrc = realloc(f->freesrc, (size_t)f->capfree * sizeof *f->freesrc);
+        f->free = cm_realloc(f->free, (size_t)f->capfree * sizeof *f->free);
+        f->freesrc = cm_realloc(f->freesrc, (size_t)f->capfree * sizeof *f->freesrc);
         if (!f->free || !f->freesrc) lisp_error("STORAGE-CONDITION", "out of memory");
     }
     f->free[f->nfree] = v;
@@ -1219,7 +1307,7 @@ static V compile_let(V form, Env *env, int mv, int star)
     int save_slots = env->fn->nslots;
     Node *n = new_node(star ? x_letstar : x_let, (int)(1 + 3 * nb));
     Env inner = *env;
-    VarInfo **vars = calloc((size_t)nb + 1, sizeof *vars);
+    VarInfo **vars = cm_calloc((size_t)nb + 1, sizeof *vars);
     int has_special = 0;
     int i = 0;
     for (V l = bindings; IS_CONS(l); l = CDR(l), i++) {
@@ -1228,9 +1316,9 @@ static V compile_let(V form, Env *env, int mv, int star)
         else if (IS_CONS(b) && IS_SYMBOL(CAR(b))) {
             sym = CAR(b);
             if (IS_CONS(CDR(b))) init = CAR(CDR(b));
-        } else { free(vars); syntax_error(star ? "LET*" : "LET", "malformed binding", b); }
+        } else { cm_free(vars); syntax_error(star ? "LET*" : "LET", "malformed binding", b); }
         if (NILP(sym) || sym == T || (SYM(sym)->h.flags & SYM_CONSTANT)) {
-            free(vars);
+            cm_free(vars);
             syntax_error(star ? "LET*" : "LET", "cannot bind a constant", sym);
         }
         n->a[1 + 3 * i] = compile(init, star ? &inner : env, 0);
@@ -1249,7 +1337,7 @@ static V compile_let(V form, Env *env, int mv, int star)
     n->a[0] = compile_body(CDR(CDR(form)), &inner, mv);
     for (i = 0; i < nb; i++)
         if (vars[i] && vars[i]->captured) n->a[3 + 3 * i] = MAKE_FIXNUM(1);
-    free(vars);
+    cm_free(vars);
     if (has_special) n->h.flags |= 2;
     close_vars(inner.chain, env->chain);
     env->fn->nslots = save_slots;
@@ -1265,7 +1353,7 @@ static void pending_add(PendingList *p, Node *rec, VarInfo *var, VarInfo *svar)
 {
     if (p->n == p->cap) {
         p->cap = p->cap ? p->cap * 2 : 8;
-        p->items = realloc(p->items, (size_t)p->cap * sizeof *p->items);
+        p->items = cm_realloc(p->items, (size_t)p->cap * sizeof *p->items);
         if (!p->items) lisp_error("STORAGE-CONDITION", "out of memory");
     }
     p->items[p->n++] = (PendingRec){ rec, var, svar };
@@ -1439,15 +1527,15 @@ static V compile_lambda(V name, V lambda_list, V body, Env *env, V block_name, i
         if (pr->svar && pr->svar->captured) pr->rec->a[PR_SVBOXED] = T;
     }
     L->boxed = boxed;
-    free(p.items);
+    cm_free(p.items);
     if (fs.nfree) {
         V src = lisp_make_vector((size_t)fs.nfree, NIL);
         for (int i = 0; i < fs.nfree; i++) VEC(src)->items[i] = MAKE_FIXNUM(fs.freesrc[i]);
         L->freesrc = src;
     }
     close_vars(inner.chain, env->chain);
-    free(fs.free);
-    free(fs.freesrc);
+    cm_free(fs.free);
+    cm_free(fs.freesrc);
     Node *n = new_node(x_closure, 1);
     n->a[0] = (V)L;
     return (V)n;
@@ -1484,19 +1572,19 @@ static V compile_flet(V form, Env *env, int mv, int labels)
     if (nd < 0) syntax_error(op, "malformed definitions", form);
     int save_slots = env->fn->nslots;
     Env inner = *env;
-    VarInfo **vars = calloc((size_t)nd + 1, sizeof *vars);
+    VarInfo **vars = cm_calloc((size_t)nd + 1, sizeof *vars);
     Node *n = new_node(labels ? x_letstar : x_let, (int)(1 + 3 * nd));
     int i = 0;
     if (labels)
         for (V l = defs; IS_CONS(l); l = CDR(l), i++) {
             V d = CAR(l);
-            if (!IS_CONS(d) || !IS_SYMBOL(CAR(d)) || !IS_CONS(CDR(d))) { free(vars); syntax_error(op, "malformed definition", d); }
+            if (!IS_CONS(d) || !IS_SYMBOL(CAR(d)) || !IS_CONS(CDR(d))) { cm_free(vars); syntax_error(op, "malformed definition", d); }
             vars[i] = new_var(&inner, CAR(d), VK_FUNC);
         }
     i = 0;
     for (V l = defs; IS_CONS(l); l = CDR(l), i++) {
         V d = CAR(l);
-        if (!IS_CONS(d) || !IS_SYMBOL(CAR(d)) || !IS_CONS(CDR(d))) { free(vars); syntax_error(op, "malformed definition", d); }
+        if (!IS_CONS(d) || !IS_SYMBOL(CAR(d)) || !IS_CONS(CDR(d))) { cm_free(vars); syntax_error(op, "malformed definition", d); }
         n->a[1 + 3 * i] = compile_lambda(CAR(d), CAR(CDR(d)), CDR(CDR(d)), labels ? &inner : env, CAR(d), 0);
     }
     if (!labels) {
@@ -1529,7 +1617,7 @@ static V compile_flet(V form, Env *env, int mv, int labels)
             }
             sets->a[nd] = n->a[0];
             pre->a[0] = (V)sets;
-            free(vars);
+            cm_free(vars);
             close_vars(inner.chain, env->chain);
             env->fn->nslots = save_slots;
             return (V)pre;
@@ -1537,7 +1625,7 @@ static V compile_flet(V form, Env *env, int mv, int labels)
     } else {
         for (i = 0; i < nd; i++) if (vars[i]->captured) n->a[3 + 3 * i] = MAKE_FIXNUM(1);
     }
-    free(vars);
+    cm_free(vars);
     close_vars(inner.chain, env->chain);
     env->fn->nslots = save_slots;
     return (V)n;
@@ -1690,11 +1778,11 @@ static V compile_mvbind(V form, Env *env, int mv)
     Node *n = new_node(x_mvbind, (int)(2 + 2 * nv));
     n->a[0] = compile(CAR(CDR(CDR(form))), env, 1);
     Env inner = *env;
-    VarInfo **vi = calloc((size_t)nv + 1, sizeof *vi);
+    VarInfo **vi = cm_calloc((size_t)nv + 1, sizeof *vi);
     int i = 0;
     for (V l = vars; IS_CONS(l); l = CDR(l), i++) {
         V s = CAR(l);
-        if (!IS_SYMBOL(s) || NILP(s)) { free(vi); syntax_error("MULTIPLE-VALUE-BIND", "bad variable", s); }
+        if (!IS_SYMBOL(s) || NILP(s)) { cm_free(vi); syntax_error("MULTIPLE-VALUE-BIND", "bad variable", s); }
         if (SYM(s)->h.flags & SYM_SPECIAL) { n->a[2 + 2 * i] = s; n->a[3 + 2 * i] = MAKE_FIXNUM(2); }
         else {
             vi[i] = new_var(&inner, s, VK_VAR);
@@ -1704,7 +1792,7 @@ static V compile_mvbind(V form, Env *env, int mv)
     }
     n->a[1] = compile_body(CDR(CDR(CDR(form))), &inner, mv);
     for (i = 0; i < nv; i++) if (vi[i] && vi[i]->captured) n->a[3 + 2 * i] = MAKE_FIXNUM(1);
-    free(vi);
+    cm_free(vi);
     close_vars(inner.chain, env->chain);
     env->fn->nslots = save_slots;
     return (V)n;
@@ -1769,7 +1857,7 @@ static V compile_destructuring_bind(V form, Env *env, int mv)
         if (pr->var && pr->var->captured) pr->rec->a[PR_BOXED] = T;
         if (pr->svar && pr->svar->captured) pr->rec->a[PR_SVBOXED] = T;
     }
-    free(p.items);
+    cm_free(p.items);
     close_vars(inner.chain, env->chain);
     env->fn->nslots = save_slots;
     /* one record for the whole value: a required parameter with a sub-pattern */
@@ -1835,7 +1923,12 @@ V lisp_macroexpand_1(V form, int *expanded)
     V *args = vs_sp;
     *vs_sp++ = form;
     *vs_sp++ = NIL;
+    /* the expander is Lisp code: its garbage is collected; only its result is recorded */
+    int record = gc_record;
+    gc_record = 0;
     V r = apply_closure(fn, 2, args);
+    gc_record = record;
+    if (record) eval_record_alloc(r);
     vs_sp = base;
     return r;
 }
@@ -2034,16 +2127,22 @@ static V compile(V form, Env *env, int mv)
 /* ======================================================================================
  * Entry points
  * ==================================================================================== */
-/* Compiling never collects: the pre-pass holds many fresh values in C locals. */
+/* The pre-pass holds many fresh values in C locals: all it allocates is recorded (so a
+ * collection keeps it) until the code is complete; the caller roots the result. */
 static V compile_toplevel(V form, int *nslots)
 {
     FnScope fs = { 0 };
     Env env = { &fs, NULL };
-    gc_inhibit++;
+    size_t mark = compile_nroots;
+    int record = gc_record;
+    compile_level++;
+    gc_record = 1;
     V node = compile(form, &env, 1);
-    gc_inhibit--;
-    free(fs.free);
-    free(fs.freesrc);
+    gc_record = record;
+    compile_nroots = mark;
+    cm_free(fs.free);
+    cm_free(fs.freesrc);
+    compile_level--;
     *nslots = fs.maxslots;
     return node;
 }

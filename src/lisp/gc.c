@@ -21,6 +21,7 @@ static size_t nbigs, capbigs;
 
 static size_t bytes_since_gc, gc_threshold = 8u << 20, live_bytes;
 int gc_inhibit;
+int gc_record;   /* record each new object as a compile-time root (eval.c) */
 
 V **gc_root_stack;
 size_t gc_root_top, gc_root_cap;
@@ -117,6 +118,7 @@ ObjHeader *lisp_alloc_object(ObjType type, size_t size)
         bigs[nbigs++] = h;
     }
     h->type = (uint8_t)type;
+    if (gc_record) eval_record_alloc((V)h);
     return h;
 }
 
@@ -140,6 +142,7 @@ V lisp_cons(V car, V cdr)
     c->h = (ObjHeader){ .type = OT_CONS };
     c->car = car;
     c->cdr = cdr;
+    if (gc_record) eval_record_alloc((V)c);
     return (V)c;
 }
 
