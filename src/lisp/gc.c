@@ -82,11 +82,21 @@ static void refill(int cls)
     }
 }
 
+#ifdef STRESS_GC
+/* a collection at every allocation, but while compiling (whose allocations are all rooted
+ * and many) at every 64th, so a suite that compiles much still ends in time */
+static inline int stress_due(void)
+{
+    static unsigned tick;
+    return !gc_record || (++tick & 63) == 0;
+}
+#endif
+
 static inline void maybe_collect(size_t size)
 {
 #ifdef STRESS_GC
     (void)size;
-    if (!gc_inhibit) lisp_gc();
+    if (!gc_inhibit && stress_due()) lisp_gc();
 #else
     bytes_since_gc += size;
     if (bytes_since_gc > gc_threshold && !gc_inhibit) lisp_gc();
@@ -125,7 +135,7 @@ ObjHeader *lisp_alloc_object(ObjType type, size_t size)
 V lisp_cons(V car, V cdr)
 {
 #ifdef STRESS_GC
-    if (!gc_inhibit) {
+    if (!gc_inhibit && stress_due()) {
 #else
     bytes_since_gc += sizeof(Cons);
     if (bytes_since_gc > gc_threshold && !gc_inhibit) {
