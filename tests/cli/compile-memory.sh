@@ -60,7 +60,10 @@ cat > "$t/fail.lisp" <<'EOF'
 (princ (- (%room) *before*))
 EOF
 sed -i -e "s/WARM/$warm/" -e "s/FAILS/$fails/" "$t/fail.lisp"
-below "kB grown by $fails failed compiles" 8000 "$("$D" "$t/fail.lisp" 2>&1 | tail -n 1)"
+case $D in
+    *-san*) echo "SKIP memory growth over failed compiles (AddressSanitizer keeps freed blocks in quarantine)" ;;
+    *) below "kB grown by $fails failed compiles" 8000 "$("$D" "$t/fail.lisp" 2>&1 | tail -n 1)" ;;
+esac
 printf '(print (handler-case (eval (quote (let ((x 1)) (if)))) (error (e) (princ-to-string e))))\n' > "$t/msg.lisp"
 check "the failed compile names the problem" '"IF: too few arguments in (IF)"' "$("$D" "$t/msg.lisp" 2>&1 | sed -e '/^$/d' -e 's/ *$//')"
 
