@@ -7,6 +7,7 @@
 #include <string.h>
 #include <time.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 /* Library files' init functions. Weak, so the program builds and runs while a file is
  * still missing; each present file's init is called exactly once, in this order. */
@@ -571,6 +572,16 @@ DEFUN("%CONDITION-SLOT", condition_slot, 3, 3, "(condition initarg default-funct
     if (v != UNBOUND) return v;
     return NILP(argv[2]) ? NIL : lisp_funcall(argv[2], 0, NULL);
 }
+DEFUN("%CONDITION-SET-SLOT", condition_set_slot, 3, 3, "(condition initarg value)",
+      "Make VALUE the value of CONDITION's slot of INITARG and return it (the accessors and\n"
+      "writers define-condition makes).")
+{
+    Condition *c = COND(check_condition("%CONDITION-SET-SLOT", argv[0]));
+    for (V p = c->initargs; IS_CONS(p) && IS_CONS(CDR(p)); p = CDR(CDR(p)))
+        if (CAR(p) == argv[1]) { CAR(CDR(p)) = argv[2]; return argv[2]; }
+    c->initargs = lisp_cons(argv[1], lisp_cons(argv[2], c->initargs));
+    return argv[2];
+}
 DEFUN("CELL-ERROR-NAME", cell_error_name, 1, 1, "(condition)",
       "Return the name of the unbound variable or undefined function of a cell-error.")
 { return initarg("CELL-ERROR-NAME", argv[0], lisp_keyword("NAME")); }
@@ -665,6 +676,9 @@ DEFUN("LOAD", load, 1, -1, "(filespec &key verbose print if-does-not-exist)",
     if (!IS_STRING(argv[0])) lisp_type_error("LOAD", "FILESPEC", argv[0], "STRING");
     if (strlen(STR(argv[0])->data) != STR(argv[0])->len)
         lisp_error("FILE-ERROR", "LOAD: the pathname holds a NUL character");
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+        lisp_error("FILE-ERROR", "LOAD: cannot load %s: Is a directory", path);
     lisp_load_file(path);
     return T;
 }
@@ -691,6 +705,12 @@ DEFUN("REQUIRE", require, 1, 2, "(module &optional pathname)",
         lisp_error("FILE-ERROR", "REQUIRE: cannot find the module %s (looked for %s)", nm, STR(msg)->data);
     }
     fclose(f);
+    struct stat st;
+    if (stat(b.data, &st) == 0 && S_ISDIR(st.st_mode)) {
+        V msg = lisp_make_cstring(b.data);
+        sb_free(&b);
+        lisp_error("FILE-ERROR", "REQUIRE: cannot load %s: Is a directory", STR(msg)->data);
+    }
     V name = lisp_make_cstring(low);
     SYM(S_MODULES)->value = lisp_cons(name, SYM(S_MODULES)->value);
     V path = lisp_make_cstring(b.data);
@@ -881,7 +901,7 @@ void lisp_init(int argc, char **argv)
     REGISTER(error); REGISTER(signal); REGISTER(warn); REGISTER(make_condition);
     REGISTER(simple_condition_format_control); REGISTER(simple_condition_format_arguments);
     REGISTER(type_error_datum); REGISTER(type_error_expected_type); REGISTER(condition_message);
-    REGISTER(condition_slot); REGISTER(cell_error_name); REGISTER(arithmetic_error_operation);
+    REGISTER(condition_slot); REGISTER(condition_set_slot); REGISTER(cell_error_name); REGISTER(arithmetic_error_operation);
     REGISTER(arithmetic_error_operands);
     REGISTER(documentation); REGISTER(set_documentation);
     REGISTER(load); REGISTER(require);

@@ -18,11 +18,14 @@ static V handler_condition;   /* the condition a handler-case clause is running 
 static V block_counter_v;     /* unique identities for block and tagbody entries */
 static intptr_t unique_counter;
 
+static V *compile_roots;
+static size_t compile_nroots;
 void eval_mark_roots(void)
 {
     for (int i = 0; i < call_depth && i < MAX_DEPTH; i++) lisp_mark(call_stack[i]);
     lisp_mark(handler_condition);
     lisp_mark(block_counter_v);
+    for (size_t i = 0; i < compile_nroots; i++) lisp_mark(compile_roots[i]);
 }
 
 _Noreturn static void vstack_overflow(void) { lisp_stack_overflow(); }
@@ -143,7 +146,9 @@ enum { LF_SIMPLE = 1, LF_ALLOW_OTHER = 2, LF_HAS_KEYS = 4 };
 
 enum { P_REQ, P_OPT, P_REST, P_KEY, P_AUX, P_WHOLE };
 /* parameter record: kind slot init svar key boxed svarboxed sub special-symbol */
-enum { PR_KIND, PR_SLOT, PR_INIT, PR_SVAR, PR_KEYSYM, PR_BOXED, PR_SVBOXED, PR_SUB, PR_SPECIAL, PR_N };
+/* PR_LFLAGS: the lambda-list flags of a sub-pattern (PR_SUB), e.g. LF_ALLOW_OTHER */
+enum { PR_KIND, PR_SLOT, PR_INIT, PR_SVAR, PR_KEYSYM, PR_BOXED, PR_SVBOXED, PR_SUB, PR_SPECIAL,
+       PR_LFLAGS, PR_N };
 
 /* ======================================================================================
  * Calling
@@ -273,32 +278,28 @@ _Noreturn static void arg_count_error(V clo, int argc)
                nm ? nm : "(LAMBDA)", argc, STR(s)->data);
 }
 
-static void bind_params(V clo, V recs, V *fp, V *args, int argc, int flags);
+static void bind_params(V clo, V recs, V *fp, V *args, int argc, int flags, V whole, V tail);
 
-static V list_to_stack(V list, int *n, const char *who)
+/* push the elements of LIST on the value stack; the tail after them (NIL for a proper list,
+ * else the atom ending a dotted list, or LIST itself when it is an atom) */
+static V list_to_stack(V list, int *n)
 {
     int c = 0;
     for (; IS_CONS(list); list = CDR(list)) { VS_NEED(1); *vs_sp++ = CAR(list); c++; }
     *n = c;
-    return list;   /* the tail: NIL for a proper list */
-    (void)who;
+    return list;
 }
 
 static void bind_one(V *fp, Node *r, V value)
 {
     int slot = (int)NI(r, PR_SLOT);
     if (!NILP(r->a[PR_SUB])) {
-        /* destructuring: the value is itself matched against a nested lambda list */
+        /* destructuring: the value is itself matched against a nested lambda list; a dotted
+         * tail is what a dotted pattern or &rest receives */
         V *base = vs_sp;
         int n;
-        V tail = list_to_stack(value, &n, "DESTRUCTURING-BIND");
-        if (!NILP(tail)) {
-            /* a dotted tail counts as the rest: only valid with a &rest in the pattern */
-            VS_NEED(1);
-        }
-        GC_PROTECT(tail);
-        bind_params(NIL, r->a[PR_SUB], fp, base, n, 0);
-        GC_UNPROTECT(1);
+        V tail = list_to_stack(value, &n);
+        bind_params(NIL, r->a[PR_SUB], fp, base, n, (int)NI(r, PR_LFLAGS), value, tail);
         vs_sp = base;
         return;
     }
@@ -320,13 +321,16 @@ _Noreturn static void destructure_error(V clo, int argc, const char *why)
 }
 
 /* General lambda-list binding; args are copied above the frame first since the frame's
- * slots overlap them. */
-static void bind_params(V clo, V recs, V *fp, V *args, int argc, int lflags)
+ * slots overlap them. WHOLE is the list destructured (for &whole) and TAIL the atom ending
+ * it when it is dotted (for a dotted pattern or &rest); both NIL for a function call. */
+static void bind_params(V clo, V recs, V *fp, V *args, int argc, int lflags, V whole, V tail)
 {
     V *tmp = vs_sp;
-    VS_NEED(argc + 1);
+    VS_NEED(argc + 3);
     for (int i = 0; i < argc; i++) tmp[i] = args[i];
-    vs_sp = tmp + argc;
+    tmp[argc] = tail;        /* kept on the value stack, so the collector sees them */
+    tmp[argc + 1] = whole;
+    vs_sp = tmp + argc + 2;
     int pos = 0;
     int have_rest = 0, have_keys = 0, allow_other = (lflags & LF_ALLOW_OTHER) != 0;
     for (V l = recs; IS_CONS(l); l = CDR(l)) {
@@ -334,15 +338,13 @@ static void bind_params(V clo, V recs, V *fp, V *args, int argc, int lflags)
         int kind = (int)NI(r, PR_KIND);
         if (kind == P_REST || kind == P_KEY) have_rest |= kind == P_REST, have_keys |= kind == P_KEY;
     }
-    if (have_keys) {
-        for (V l = recs; IS_CONS(l); l = CDR(l))
-            if (NI(NODE(CAR(l)), PR_KIND) == P_KEY && NILP(NODE(CAR(l))->a[PR_INIT]) && 0) break;
-    }
+    if (!NILP(tail) && !have_rest) destructure_error(clo, argc, "not a proper list");
     int keys_checked = 0;
     for (V l = recs; IS_CONS(l); l = CDR(l)) {
         Node *r = NODE(CAR(l));
         switch ((int)NI(r, PR_KIND)) {
         case P_WHOLE:
+            bind_one(fp, r, tmp[argc + 1]);
             break;
         case P_REQ:
             if (pos >= argc) destructure_error(clo, argc, "too few elements");
@@ -357,7 +359,7 @@ static void bind_params(V clo, V recs, V *fp, V *args, int argc, int lflags)
             }
             break;
         case P_REST: {
-            V lst = NIL;
+            V lst = tmp[argc];   /* the dotted tail, or NIL */
             GC_PROTECT(lst);
             for (int i = argc; i-- > pos;) lst = lisp_cons(tmp[i], lst);
             bind_one(fp, r, lst);
@@ -435,7 +437,7 @@ static V apply_closure(V clo, int argc, V *args)
         /* slots not holding arguments must be valid values before anything allocates */
         for (int i = argc; i < top; i++) fp[i] = NIL;
         call_stack[call_depth++] = clo;
-        bind_params(clo, L->params, fp, args, argc, L->h.flags);
+        bind_params(clo, L->params, fp, args, argc, L->h.flags, NIL, NIL);
         call_depth--;
         for (int i = 0; i < nslots; i++) (void)0;
         vs_sp = fp + nslots;
@@ -1002,6 +1004,91 @@ static V x_defvar(Node *n, V *fp)
 /* ======================================================================================
  * The pre-pass
  * ==================================================================================== */
+/* ---- what the compiler holds while it runs ----
+ * Memory: the pre-pass's own blocks (variables, reference lists, ...) are tracked by the
+ * nesting level of the compile that made them, so that an error thrown out of a compile
+ * frees them (eval_compile_unwind, called as an exit frame is restored).
+ * Values: everything allocated while the compiler itself runs (nodes, lists, macro
+ * expansions) is recorded in compile_roots and so survives a collection; a macro's
+ * expander runs unrecorded, so the garbage it makes is collected as the garbage of any
+ * function is. */
+typedef struct CBlock { struct CBlock *prev, *next; long level, pad; } CBlock;
+static CBlock *cblocks;
+static int compile_level;
+static size_t compile_caproots;
+
+static void cb_link(CBlock *b)
+{
+    b->prev = NULL;
+    b->next = cblocks;
+    if (cblocks) cblocks->prev = b;
+    cblocks = b;
+}
+static void cb_unlink(CBlock *b)
+{
+    if (b->prev) b->prev->next = b->next; else cblocks = b->next;
+    if (b->next) b->next->prev = b->prev;
+}
+static void *cm_realloc(void *p, size_t n)
+{
+    CBlock *b = p ? (CBlock *)p - 1 : NULL;
+    if (b) cb_unlink(b);
+    CBlock *nb = realloc(b, sizeof *nb + n);
+    if (!nb) {
+        if (b) cb_link(b);
+        lisp_error("STORAGE-CONDITION", "out of memory");
+    }
+    if (!b) nb->level = compile_level;
+    cb_link(nb);
+    return nb + 1;
+}
+static void *cm_calloc(size_t count, size_t size)
+{
+    void *p = cm_realloc(NULL, count * size);
+    memset(p, 0, count * size);
+    return p;
+}
+static void cm_free(void *p)
+{
+    if (!p) return;
+    CBlock *b = (CBlock *)p - 1;
+    cb_unlink(b);
+    free(b);
+}
+
+void eval_record_alloc(V obj)
+{
+    if (compile_nroots == compile_caproots) {
+        size_t cap = compile_caproots ? compile_caproots * 2 : 4096;
+        V *nr = realloc(compile_roots, cap * sizeof *nr);
+        if (!nr) { fputs("dessin: out of memory\n", stderr); exit(70); }
+        compile_roots = nr;
+        compile_caproots = cap;
+    }
+    compile_roots[compile_nroots++] = obj;
+}
+
+void eval_compile_state(int *level, size_t *nroots, int *record)
+{
+    *level = compile_level;
+    *nroots = compile_nroots;
+    *record = gc_record;
+}
+
+/* an exit frame is restored: the compiles begun since it was pushed were abandoned */
+void eval_compile_unwind(int level, size_t nroots, int record)
+{
+    if (compile_level > level) {
+        for (CBlock *b = cblocks, *next; b; b = next) {
+            next = b->next;
+            if (b->level > level) { cb_unlink(b); free(b); }
+        }
+        compile_level = level;
+    }
+    if (compile_nroots > nroots) compile_nroots = nroots;
+    gc_record = record;
+}
+
 enum { VK_VAR, VK_FUNC, VK_BLOCK, VK_TAG };
 typedef struct FnScope FnScope;
 typedef struct VarInfo {
@@ -1038,7 +1125,7 @@ static int alloc_slot(FnScope *fn)
 
 static VarInfo *new_var(Env *env, V sym, int kind)
 {
-    VarInfo *v = calloc(1, sizeof *v);
+    VarInfo *v = cm_calloc(1, sizeof *v);
     if (!v) lisp_error("STORAGE-CONDITION", "out of memory");
     v->sym = sym;
     v->kind = kind;
@@ -1053,7 +1140,7 @@ static void add_ref(VarInfo *v, Node *n)
 {
     if (v->nrefs == v->caprefs) {
         v->caprefs = v->caprefs ? v->caprefs * 2 : 4;
-        v->refs = realloc(v->refs, (size_t)v->caprefs * sizeof *v->refs);
+        v->refs = cm_realloc(v->refs, (size_t)v->caprefs * sizeof *v->refs);
         if (!v->refs) lisp_error("STORAGE-CONDITION", "out of memory");
     }
     v->refs[v->nrefs++] = n;
@@ -1070,8 +1157,8 @@ static void close_vars(VarInfo *from, VarInfo *to)
                 if (r->exec == x_lref) r->exec = x_bref;
                 else if (r->exec == x_lset) r->exec = x_bset;
             }
-        free(from->refs);
-        free(from);
+        cm_free(from->refs);
+        cm_free(from);
         from = next;
     }
 }
@@ -1091,8 +1178,8 @@ static int free_index(FnScope *f, VarInfo *v)
     else src = ((intptr_t)free_index(f->parent, v) << 1) | 1;
     if (f->nfree == f->capfree) {
         f->capfree = f->capfree ? f->capfree * 2 : 8;
-        f->free = realloc(f->free, (size_t)f->capfree * sizeof *f->free);
-        f->freesrc = realloc(f->freesrc, (size_t)f->capfree * sizeof *f->freesrc);
+        f->free = cm_realloc(f->free, (size_t)f->capfree * sizeof *f->free);
+        f->freesrc = cm_realloc(f->freesrc, (size_t)f->capfree * sizeof *f->freesrc);
         if (!f->free || !f->freesrc) lisp_error("STORAGE-CONDITION", "out of memory");
     }
     f->free[f->nfree] = v;
@@ -1220,7 +1307,7 @@ static V compile_let(V form, Env *env, int mv, int star)
     int save_slots = env->fn->nslots;
     Node *n = new_node(star ? x_letstar : x_let, (int)(1 + 3 * nb));
     Env inner = *env;
-    VarInfo **vars = calloc((size_t)nb + 1, sizeof *vars);
+    VarInfo **vars = cm_calloc((size_t)nb + 1, sizeof *vars);
     int has_special = 0;
     int i = 0;
     for (V l = bindings; IS_CONS(l); l = CDR(l), i++) {
@@ -1229,9 +1316,9 @@ static V compile_let(V form, Env *env, int mv, int star)
         else if (IS_CONS(b) && IS_SYMBOL(CAR(b))) {
             sym = CAR(b);
             if (IS_CONS(CDR(b))) init = CAR(CDR(b));
-        } else { free(vars); syntax_error(star ? "LET*" : "LET", "malformed binding", b); }
+        } else { cm_free(vars); syntax_error(star ? "LET*" : "LET", "malformed binding", b); }
         if (NILP(sym) || sym == T || (SYM(sym)->h.flags & SYM_CONSTANT)) {
-            free(vars);
+            cm_free(vars);
             syntax_error(star ? "LET*" : "LET", "cannot bind a constant", sym);
         }
         n->a[1 + 3 * i] = compile(init, star ? &inner : env, 0);
@@ -1250,7 +1337,7 @@ static V compile_let(V form, Env *env, int mv, int star)
     n->a[0] = compile_body(CDR(CDR(form)), &inner, mv);
     for (i = 0; i < nb; i++)
         if (vars[i] && vars[i]->captured) n->a[3 + 3 * i] = MAKE_FIXNUM(1);
-    free(vars);
+    cm_free(vars);
     if (has_special) n->h.flags |= 2;
     close_vars(inner.chain, env->chain);
     env->fn->nslots = save_slots;
@@ -1266,7 +1353,7 @@ static void pending_add(PendingList *p, Node *rec, VarInfo *var, VarInfo *svar)
 {
     if (p->n == p->cap) {
         p->cap = p->cap ? p->cap * 2 : 8;
-        p->items = realloc(p->items, (size_t)p->cap * sizeof *p->items);
+        p->items = cm_realloc(p->items, (size_t)p->cap * sizeof *p->items);
         if (!p->items) lisp_error("STORAGE-CONDITION", "out of memory");
     }
     p->items[p->n++] = (PendingRec){ rec, var, svar };
@@ -1278,6 +1365,7 @@ static Node *new_rec(int kind)
     r->a[PR_KIND] = MAKE_FIXNUM(kind);
     r->a[PR_SLOT] = MAKE_FIXNUM(0);
     r->a[PR_SVAR] = MAKE_FIXNUM(-1);
+    r->a[PR_LFLAGS] = MAKE_FIXNUM(0);
     return r;
 }
 
@@ -1301,6 +1389,7 @@ static void param_target(Node *r, V pat, Env *env, PendingList *p, VarInfo **out
         int fl = 0, nr = 0;
         r->a[PR_SLOT] = MAKE_FIXNUM(alloc_slot(env->fn));
         r->a[PR_SUB] = parse_lambda_list(pat, env, p, &fl, &nr, 1);
+        r->a[PR_LFLAGS] = MAKE_FIXNUM(fl);
         *out = NULL;
         return;
     }
@@ -1321,6 +1410,17 @@ static V parse_lambda_list(V ll, Env *env, PendingList *p, int *lflags, int *nre
         if (x == S_AND_KEY) { state = S_KEY; simple = 0; *lflags |= LF_HAS_KEYS; continue; }
         if (x == S_AND_AUX) { state = S_AUX; simple = 0; continue; }
         if (x == S_AND_ALLOW) { *lflags |= LF_ALLOW_OTHER; continue; }
+        if (x == S_AND_WHOLE && destructuring && l == ll && IS_CONS(CDR(l))) {
+            /* a destructuring pattern's &whole: the whole list it matches */
+            l = CDR(l);
+            Node *r = new_rec(P_WHOLE);
+            VarInfo *v = NULL;
+            param_target(r, CAR(l), env, p, &v, destructuring);
+            simple = 0;
+            pending_add(p, r, v, NULL);
+            recs = lisp_cons((V)r, recs);
+            continue;
+        }
         if (x == S_AND_WHOLE || x == S_AND_ENVIRONMENT) { l = CDR(l); continue; }
         Node *r;
         VarInfo *v = NULL, *sv = NULL;
@@ -1427,15 +1527,15 @@ static V compile_lambda(V name, V lambda_list, V body, Env *env, V block_name, i
         if (pr->svar && pr->svar->captured) pr->rec->a[PR_SVBOXED] = T;
     }
     L->boxed = boxed;
-    free(p.items);
+    cm_free(p.items);
     if (fs.nfree) {
         V src = lisp_make_vector((size_t)fs.nfree, NIL);
         for (int i = 0; i < fs.nfree; i++) VEC(src)->items[i] = MAKE_FIXNUM(fs.freesrc[i]);
         L->freesrc = src;
     }
     close_vars(inner.chain, env->chain);
-    free(fs.free);
-    free(fs.freesrc);
+    cm_free(fs.free);
+    cm_free(fs.freesrc);
     Node *n = new_node(x_closure, 1);
     n->a[0] = (V)L;
     return (V)n;
@@ -1472,19 +1572,19 @@ static V compile_flet(V form, Env *env, int mv, int labels)
     if (nd < 0) syntax_error(op, "malformed definitions", form);
     int save_slots = env->fn->nslots;
     Env inner = *env;
-    VarInfo **vars = calloc((size_t)nd + 1, sizeof *vars);
+    VarInfo **vars = cm_calloc((size_t)nd + 1, sizeof *vars);
     Node *n = new_node(labels ? x_letstar : x_let, (int)(1 + 3 * nd));
     int i = 0;
     if (labels)
         for (V l = defs; IS_CONS(l); l = CDR(l), i++) {
             V d = CAR(l);
-            if (!IS_CONS(d) || !IS_SYMBOL(CAR(d)) || !IS_CONS(CDR(d))) { free(vars); syntax_error(op, "malformed definition", d); }
+            if (!IS_CONS(d) || !IS_SYMBOL(CAR(d)) || !IS_CONS(CDR(d))) { cm_free(vars); syntax_error(op, "malformed definition", d); }
             vars[i] = new_var(&inner, CAR(d), VK_FUNC);
         }
     i = 0;
     for (V l = defs; IS_CONS(l); l = CDR(l), i++) {
         V d = CAR(l);
-        if (!IS_CONS(d) || !IS_SYMBOL(CAR(d)) || !IS_CONS(CDR(d))) { free(vars); syntax_error(op, "malformed definition", d); }
+        if (!IS_CONS(d) || !IS_SYMBOL(CAR(d)) || !IS_CONS(CDR(d))) { cm_free(vars); syntax_error(op, "malformed definition", d); }
         n->a[1 + 3 * i] = compile_lambda(CAR(d), CAR(CDR(d)), CDR(CDR(d)), labels ? &inner : env, CAR(d), 0);
     }
     if (!labels) {
@@ -1517,7 +1617,7 @@ static V compile_flet(V form, Env *env, int mv, int labels)
             }
             sets->a[nd] = n->a[0];
             pre->a[0] = (V)sets;
-            free(vars);
+            cm_free(vars);
             close_vars(inner.chain, env->chain);
             env->fn->nslots = save_slots;
             return (V)pre;
@@ -1525,7 +1625,7 @@ static V compile_flet(V form, Env *env, int mv, int labels)
     } else {
         for (i = 0; i < nd; i++) if (vars[i]->captured) n->a[3 + 3 * i] = MAKE_FIXNUM(1);
     }
-    free(vars);
+    cm_free(vars);
     close_vars(inner.chain, env->chain);
     env->fn->nslots = save_slots;
     return (V)n;
@@ -1678,11 +1778,11 @@ static V compile_mvbind(V form, Env *env, int mv)
     Node *n = new_node(x_mvbind, (int)(2 + 2 * nv));
     n->a[0] = compile(CAR(CDR(CDR(form))), env, 1);
     Env inner = *env;
-    VarInfo **vi = calloc((size_t)nv + 1, sizeof *vi);
+    VarInfo **vi = cm_calloc((size_t)nv + 1, sizeof *vi);
     int i = 0;
     for (V l = vars; IS_CONS(l); l = CDR(l), i++) {
         V s = CAR(l);
-        if (!IS_SYMBOL(s) || NILP(s)) { free(vi); syntax_error("MULTIPLE-VALUE-BIND", "bad variable", s); }
+        if (!IS_SYMBOL(s) || NILP(s)) { cm_free(vi); syntax_error("MULTIPLE-VALUE-BIND", "bad variable", s); }
         if (SYM(s)->h.flags & SYM_SPECIAL) { n->a[2 + 2 * i] = s; n->a[3 + 2 * i] = MAKE_FIXNUM(2); }
         else {
             vi[i] = new_var(&inner, s, VK_VAR);
@@ -1692,7 +1792,7 @@ static V compile_mvbind(V form, Env *env, int mv)
     }
     n->a[1] = compile_body(CDR(CDR(CDR(form))), &inner, mv);
     for (i = 0; i < nv; i++) if (vi[i] && vi[i]->captured) n->a[3 + 2 * i] = MAKE_FIXNUM(1);
-    free(vi);
+    cm_free(vi);
     close_vars(inner.chain, env->chain);
     env->fn->nslots = save_slots;
     return (V)n;
@@ -1757,7 +1857,7 @@ static V compile_destructuring_bind(V form, Env *env, int mv)
         if (pr->var && pr->var->captured) pr->rec->a[PR_BOXED] = T;
         if (pr->svar && pr->svar->captured) pr->rec->a[PR_SVBOXED] = T;
     }
-    free(p.items);
+    cm_free(p.items);
     close_vars(inner.chain, env->chain);
     env->fn->nslots = save_slots;
     /* one record for the whole value: a required parameter with a sub-pattern */
@@ -1780,10 +1880,9 @@ static V x_destructure(Node *n, V *fp)
     VS_NEED(2);
     *vs_sp++ = v;
     int nargs;
-    V tail = list_to_stack(v, &nargs, "DESTRUCTURING-BIND");
+    V tail = list_to_stack(v, &nargs);
     Node *top = NODE(n->a[1]);
-    if (!NILP(tail)) lisp_error("PROGRAM-ERROR", "DESTRUCTURING-BIND: not a proper list");
-    bind_params(NIL, top->a[PR_SUB], fp, base + 1, nargs, (int)NI(n, 3));
+    bind_params(NIL, top->a[PR_SUB], fp, base + 1, nargs, (int)NI(n, 3), v, tail);
     vs_sp = base;
     V r = EXEC(n->a[2], fp);
     if (special_top != depth) special_unbind_to(depth);
@@ -1824,7 +1923,12 @@ V lisp_macroexpand_1(V form, int *expanded)
     V *args = vs_sp;
     *vs_sp++ = form;
     *vs_sp++ = NIL;
+    /* the expander is Lisp code: its garbage is collected; only its result is recorded */
+    int record = gc_record;
+    gc_record = 0;
     V r = apply_closure(fn, 2, args);
+    gc_record = record;
+    if (record) eval_record_alloc(r);
     vs_sp = base;
     return r;
 }
@@ -2023,16 +2127,22 @@ static V compile(V form, Env *env, int mv)
 /* ======================================================================================
  * Entry points
  * ==================================================================================== */
-/* Compiling never collects: the pre-pass holds many fresh values in C locals. */
+/* The pre-pass holds many fresh values in C locals: all it allocates is recorded (so a
+ * collection keeps it) until the code is complete; the caller roots the result. */
 static V compile_toplevel(V form, int *nslots)
 {
     FnScope fs = { 0 };
     Env env = { &fs, NULL };
-    gc_inhibit++;
+    size_t mark = compile_nroots;
+    int record = gc_record;
+    compile_level++;
+    gc_record = 1;
     V node = compile(form, &env, 1);
-    gc_inhibit--;
-    free(fs.free);
-    free(fs.freesrc);
+    gc_record = record;
+    compile_nroots = mark;
+    cm_free(fs.free);
+    cm_free(fs.freesrc);
+    compile_level--;
     *nslots = fs.maxslots;
     return node;
 }
