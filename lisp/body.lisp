@@ -22,14 +22,47 @@
 rounds a regular N-gon to a curve through its edge midpoints, cos(pi/N) of its radius."
   (/ r (cos (/ pi n))))
 
-(defun body-ring (n center rx ry &key (normal '(0 0 1)) control (start-angle 0))
-  "An N-gon ellipse plate whose subdivided ring has semi-axes RX and RY (along the plane's
+(defun body-unit (v)
+  (let ((len (sqrt (reduce #'+ (mapcar (lambda (a) (* a a)) v)))))
+    (mapcar (lambda (a) (/ a len)) v)))
+
+(defun body-cross (a b)
+  (list (- (* (second a) (third b)) (* (third a) (second b)))
+        (- (* (third a) (first b)) (* (first a) (third b)))
+        (- (* (first a) (second b)) (* (second a) (first b)))))
+
+(defun body-super (c power)
+  "The superellipse's coordinate for the circle's C: sign(C) |C|^(2/POWER)."
+  (if (= c 0) 0d0 (* (signum c) (expt (abs c) (/ 2d0 power)))))
+
+(defun body-ring (n center rx ry &key (normal '(0 0 1)) control (start-angle 0) (power 2))
+  "An N-gon plate whose subdivided ring has semi-axes RX and RY (along the plane's
 u and v axes: x and y for a horizontal plate, y and z for one facing x) about CENTER,
-a point (x y z) in figure centimetres."
-  (regular-plate n (* *body-scale* (body-fatten rx n))
-                 :radius-y (* *body-scale* (body-fatten ry n))
-                 :center (apply #'body-point center) :normal normal
-                 :control control :start-angle start-angle))
+a point (x y z) in figure centimetres.  POWER 2 gives an ellipse; a larger POWER a
+superellipse |u/RX|^POWER + |v/RY|^POWER = 1, boxier, as a waist or hip section is.
+The points run as REGULAR-PLATE's do: the first at START-ANGLE from u, counter-clockwise
+seen from the side NORMAL points to."
+  (if (= power 2)
+      (regular-plate n (* *body-scale* (body-fatten rx n))
+                     :radius-y (* *body-scale* (body-fatten ry n))
+                     :center (apply #'body-point center) :normal normal
+                     :control control :start-angle start-angle)
+      (let* ((w (body-unit normal))
+             (u (body-unit (if (> (abs (first w)) 0.9)
+                               (list 0 1 0)
+                               (let ((d (first w))) (list (- 1 (* d d)) (- (* d (second w))) (- (* d (third w))))))))
+             (v (body-cross w u))
+             (a (body-fatten rx n))
+             (b (body-fatten ry n))
+             (pts nil))
+        (dotimes (k n)
+          (let* ((th (* pi (/ (+ start-angle (/ (* 360d0 k) n)) 180)))
+                 (cu (* a (body-super (cos th) power)))
+                 (cv (* b (body-super (sin th) power))))
+            (push (apply #'body-point (mapcar (lambda (c0 e1 e2) (+ c0 (* cu e1) (* cv e2)))
+                                              center u v))
+                  pts)))
+        (plate (nreverse pts) :center (apply #'body-point center) :control control))))
 
 (defun body-section (x yz &key control)
   "A sagittal section: the plate in the plane x = X through the points YZ, a list of (y z)."
@@ -106,13 +139,13 @@ a point (x y z) in figure centimetres."
 ;; sections gives the abdomen face, a 10-gon.  The outer sections are the shoulder caps,
 ;; sized to the top of the upper arm (the arms are out).
 (defparameter *chest-sections*
-  '((0.0  ((10.5 112.0) (13.8 126.0) (7.5 143.3) (0.0 147.0) (-7.5 149.3) (-12.8 131.0) (-10.5 112.0)))
-    (7.0  ((8.5 112.0) (14.0 126.5) (5.2 144.6) (0.0 146.6) (-5.6 148.2) (-12.6 131.0) (-10.0 112.0)))
-    (14.0 ((4.0 112.5) (12.6 127.0) (5.5 142.5) (0.0 145.8) (-6.0 145.3) (-11.6 131.0) (-4.5 112.5)))
+  '((0.0  ((11.0 112.0) (14.5 126.0) (7.5 143.3) (0.0 147.0) (-6.9 149.3) (-13.5 131.0) (-11.0 112.0)))
+    (7.0  ((9.5 112.0) (14.6 126.5) (5.2 144.6) (0.0 146.6) (-5.2 148.2) (-13.3 131.0) (-10.8 112.0)))
+    (15.0 ((5.5 112.5) (13.2 127.0) (5.5 142.5) (0.0 145.8) (-6.0 145.3) (-12.4 131.0) (-6.0 112.5)))
     (18.5 ((4.0 133.5) (6.0 139.5) (2.8 145.4) (-1.0 146.0) (-5.0 145.4) (-8.0 139.5) (-5.0 133.5))))
   "The right half of the chest's seven sagittal sections (the left half is its mirror).")
 
-(defparameter *chest-control-x* 16.5
+(defparameter *chest-control-x* 17.0
   "Where the chest's two control plates stand, between its last section and the shoulder cap.")
 
 (defun chest-control-section ()
@@ -155,9 +188,9 @@ octagon) and abdomen (a 10-gon)."
 ;; front, bottom-front, bottom-back, buttock, top-back.  Its top strip is the waist face
 ;; (a 12-gon), its bottom strip two leg faces with the crotch between them.
 (defparameter *pelvis-sections*
-  '((2.5  ((9.2 94.5) (9.3 88.5) (6.5 80.5) (-10.0 80.5) (-13.6 87.5) (-11.4 94.5)))
-    (9.5  ((8.6 94.5) (9.2 88.0) (8.0 81.0) (-11.5 81.0) (-14.8 88.0) (-10.8 94.5)))
-    (16.5 ((4.0 92.0) (5.0 87.5) (4.0 83.5) (-7.0 83.5) (-9.5 87.5) (-6.0 92.0))))
+  '((1.5  ((10.4 95.0) (10.3 88.5) (7.5 85.0) (-10.5 85.0) (-15.0 88.0) (-12.8 95.0)))
+    (9.0  ((10.0 95.0) (10.5 88.0) (10.3 83.5) (-13.3 83.5) (-16.0 88.0) (-12.3 95.0)))
+    (17.4 ((5.6 93.0) (6.0 87.5) (6.0 83.0) (-9.5 83.0) (-10.5 87.5) (-7.6 93.0))))
   "The right half of the pelvis's six sagittal sections.")
 
 (defun pelvis-plates ()
@@ -181,9 +214,9 @@ the faces left-leg and right-leg."
 (defun make-abdomen ()
   "The abdomen: three 12-gons below the chest; the middle one (the paper's Q6) is the
 deformation-control plate that keeps the waist's volume."
-  (skin (list (body-ring 12 '(0 0.0 107.0) 14.3 10.4)
-              (body-ring 12 '(0 -0.5 103.2) 14.6 10.5 :control t)
-              (body-ring 12 '(0 -1.0 99.6) 15.0 10.2))
+  (skin (list (body-ring 12 '(0 -0.3 107.0) 16.2 11.7 :power 2.7)
+              (body-ring 12 '(0 -0.8 103.2) 16.7 11.9 :power 2.7 :control t)
+              (body-ring 12 '(0 -1.2 99.6) 16.9 11.7 :power 2.7))
         :name "abdomen"))
 
 ;;; ---------------------------------------------------------------------------------------
@@ -210,18 +243,18 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
 
 ;; Upper arm, forearm and hand plates of the right arm as (x y z depth height control):
 ;; each a hexagon facing x, DEPTH its semi-axis along y, HEIGHT along z.
-(defparameter *upper-arm* '((21.0 -1.0 140.5 5.7 5.6 nil) (26.0 -1.0 140.5 5.3 5.3 t)
-                            (33.0 -1.0 140.5 5.0 4.8 nil) (39.0 -1.0 140.5 4.4 4.2 t)
-                            (42.0 -1.2 140.5 4.1 3.9 nil)))
-(defparameter *forearm* '((46.0 -1.2 140.5 4.2 4.0 nil) (50.0 -1.0 140.5 4.6 4.0 t)
-                          (60.0 -0.8 140.5 3.6 3.0 nil) (66.0 -0.6 140.5 3.0 2.3 t)
+(defparameter *upper-arm* '((21.0 -1.0 140.5 5.9 5.8 nil) (26.0 -1.0 140.5 5.6 5.5 t)
+                            (33.0 -1.0 140.5 5.3 5.0 nil) (39.0 -1.0 140.5 4.6 4.4 t)
+                            (42.2 -1.2 140.5 4.1 3.9 nil)))
+(defparameter *forearm* '((46.4 -1.2 140.5 4.2 4.0 nil) (50.0 -1.0 140.5 4.8 4.3 t)
+                          (60.0 -0.8 140.5 3.8 3.2 nil) (66.0 -0.6 140.5 3.0 2.3 t)
                           (69.5 -0.5 140.5 2.8 2.0 nil)))
-(defparameter *hand* '((73.5 -0.2 140.3 3.4 2.0 nil) (78.0 0.3 140.2 4.4 1.9 nil)
-                       (83.5 0.5 140.0 4.2 1.5 nil) (89.0 0.3 139.9 2.9 1.0 nil)))
+(defparameter *hand* '((73.6 -0.2 140.3 3.4 2.0 nil) (78.5 0.3 140.2 4.4 1.9 nil)
+                       (84.6 0.5 140.0 4.2 1.5 nil) (90.7 0.3 139.9 2.9 1.0 nil)))
 (defparameter *arm-joints*
   ;; (kind x depth height pivot)
-  '((shoulder 19.5 5.9 5.7 (18.0 -1.0 140.5))
-    (elbow 44.0 4.1 3.9 (44.0 -2.0 140.5))
+  '((shoulder 19.5 5.9 5.7 (16.0 -1.0 140.5))
+    (elbow 44.3 4.1 3.9 (44.3 -2.0 140.5))
     (wrist 71.4 2.8 2.0 (71.4 -0.5 140.5))))
 
 (defun body-arm-ring (spec sign)
@@ -267,24 +300,24 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 
 ;; Thigh and shank plates of the right leg as (x y z width depth control): horizontal
 ;; octagons, WIDTH the semi-axis along x, DEPTH along y.
-(defparameter *thigh* '((9.2 -1.8 77.0 7.3 8.9 nil) (8.8 -1.6 72.0 7.4 8.6 t)
-                        (8.2 -1.2 64.0 7.6 8.0 nil) (7.0 -1.0 56.0 6.4 6.6 t)
-                        (6.5 -1.0 52.0 5.9 6.1 nil)))
-(defparameter *shank* '((6.2 -1.2 45.5 5.6 5.7 nil) (5.8 -2.2 37.0 5.6 6.1 t)
-                        (5.1 -3.4 25.0 4.4 4.7 nil) (4.3 -4.6 14.0 3.5 3.6 t)
-                        (4.1 -5.0 10.5 3.4 3.7 nil)))
+(defparameter *thigh* '((9.3 -1.8 80.0 8.8 10.8 nil) (9.0 -1.6 75.0 8.6 10.2 t)
+                        (8.3 -1.2 66.0 7.9 8.7 nil) (7.2 -1.0 56.0 6.4 6.6 t)
+                        (6.8 -1.0 52.0 5.9 6.1 nil)))
+(defparameter *shank* '((6.6 -1.2 45.3 5.6 5.7 nil) (6.6 -2.2 36.5 6.2 6.7 t)
+                        (6.1 -3.4 25.0 4.6 4.9 nil) (5.4 -4.6 14.0 3.5 3.6 t)
+                        (5.2 -5.0 10.5 3.4 3.7 nil)))
 (defparameter *leg-joints*
   ;; (kind (x y z) width depth pivot): the ring's centre and semi-axes, the pivot
-  '((hip (9.4 -2.0 79.3) 7.1 9.3 (8.5 2.5 82.0))
-    (knee (6.3 -1.0 48.8) 5.8 5.9 (6.2 -1.0 48.8))
-    (ankle (4.0 -5.0 7.8) 3.5 3.9 (4.0 -5.0 6.2))))
+  '((hip (9.4 -2.0 82.2) 8.6 10.8 (8.0 0.0 90.3))
+    (knee (6.7 -1.0 48.6) 5.8 5.9 (6.5 -1.0 48.6))
+    (ankle (5.2 -5.0 7.8) 3.5 3.9 (5.0 -5.0 5.0))))
 
 ;; The foot: plates turning from horizontal (under the ankle) to vertical planes facing
 ;; forward, as (x y z tilt width length): TILT 0 is horizontal, 90 faces +y; WIDTH is the
 ;; semi-axis along x, LENGTH along the plate's other axis.  The first reaches back into
 ;; the heel.
-(defparameter *foot* '((4.0 -5.6 3.6 22 3.6 6.6) (4.3 2.0 2.6 55 4.5 3.2)
-                       (4.6 7.5 2.0 90 5.0 2.0) (4.8 12.5 1.2 90 3.6 1.1)))
+(defparameter *foot* '((5.2 -6.6 3.6 22 3.6 7.6) (5.6 2.5 2.6 55 4.8 3.3)
+                       (6.0 9.0 2.0 90 5.0 2.0) (6.3 15.2 1.2 90 3.6 1.1)))
 
 (defun body-tilted-ring (spec sign)
   (let* ((a (* pi (/ (fourth spec) 180)))
@@ -321,9 +354,9 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 (defun make-neck ()
   "The neck: three octagons, tilted like the chest's neck face below and the jaw above;
 the middle one is the control plate of the neck joint."
-  (skin (list (body-ring 8 '(0 -0.3 148.3) 6.5 6.6 :normal '(0 0.3 1))
-              (body-ring 8 '(0 -0.2 150.5) 6.2 6.5 :normal '(0 0.3 1) :control t)
-              (body-ring 8 '(0 0.1 152.5) 6.0 6.3 :normal '(0 0.35 1)))
+  (skin (list (body-ring 8 '(0 -0.3 148.3) 5.6 5.5 :normal '(0 0.3 1))
+              (body-ring 8 '(0 -0.2 150.5) 5.3 5.2 :normal '(0 0.3 1) :control t)
+              (body-ring 8 '(0 0.1 152.5) 5.8 6.1 :normal '(0 0.35 1)))
         :name "neck"))
 
 ;; Head plates from the neck to the crown, each the right half of a ring as control points
@@ -334,13 +367,13 @@ the middle one is the control plate of the neck joint."
 ;; back and up to the angle of the jaw under the ear, so the strip between them is the
 ;; underside of the chin and jaw.
 (defparameter *head*
-  '(((0 6.2 152.3) (3.5 5.3 153.0) (5.8 2.6 154.6) (6.2 -1.5 156.6) (4.3 -5.1 157.6) (0 -6.5 157.9))
-    ((0 10.0 152.6) (2.9 8.8 153.0) (5.4 5.0 155.0) (6.3 -0.9 157.3) (4.5 -5.9 158.6) (0 -7.3 158.9))
-    ((0 11.1 157.8) (4.0 10.2 158.0) (6.2 4.8 158.4) (6.8 -1.7 159.2) (4.4 -6.8 160.2) (0 -8.4 160.6))
-    ((0 11.4 163.0) (5.2 10.7 163.0) (7.3 5.2 163.0) (7.3 -2.2 163.0) (4.5 -7.4 163.0) (0 -9.4 163.0))
-    ((0 11.3 168.0) (5.3 10.5 168.0) (7.6 4.9 168.0) (7.6 -2.4 168.0) (4.7 -7.7 168.0) (0 -9.7 168.0))
-    ((0 9.4 172.5) (4.3 7.9 172.5) (6.8 3.3 172.5) (6.8 -2.1 172.5) (4.3 -6.7 172.5) (0 -8.2 172.5))
-    ((0 5.4 175.8) (3.0 3.9 175.8) (4.2 0.4 175.8) (3.0 -3.1 175.8) (0 -4.6 175.8))))
+  '(((0 6.2 152.3) (3.5 5.3 153.0) (5.8 2.6 154.6) (6.2 -1.5 156.6) (4.1 -4.8 157.6) (0 -6.0 157.9))
+    ((0 10.0 152.6) (2.9 8.8 153.0) (5.4 5.0 155.0) (6.3 -0.9 157.3) (4.4 -5.6 158.6) (0 -6.9 158.9))
+    ((0 11.1 157.8) (4.0 10.2 158.0) (6.4 4.8 158.4) (7.0 -1.7 159.2) (4.5 -6.8 160.2) (0 -8.4 160.6))
+    ((0 11.0 163.0) (5.3 10.3 163.0) (7.6 5.2 163.0) (7.6 -2.2 163.0) (4.7 -7.3 163.0) (0 -9.2 163.0))
+    ((0 10.6 168.0) (5.4 10.0 168.0) (7.9 4.9 168.0) (7.9 -2.4 168.0) (4.9 -7.5 168.0) (0 -9.5 168.0))
+    ((0 9.0 172.5) (4.4 7.6 172.5) (7.0 3.3 172.5) (7.0 -2.1 172.5) (4.4 -6.6 172.5) (0 -8.1 172.5))
+    ((0 5.4 175.8) (3.0 3.9 175.8) (4.3 0.4 175.8) (3.0 -3.1 175.8) (0 -4.6 175.8))))
 
 (defun body-head-ring (half)
   "The plate through the right half-ring HALF and its mirror image."
@@ -358,9 +391,9 @@ the middle one is the control plate of the neck joint."
 ;; nose and the brow made, on the head's rings.  Each touch is (near (dx dy dz)): the
 ;; control vertex nearest NEAR (figure centimetres) moves by (dx dy dz).
 (defparameter *touches*
-  '(((0 11.3 163.0) (0 2.2 -0.9))       ; the nose, at the eye ring's front vertex
+  '(((0 11.0 163.0) (0 2.2 -0.9))       ; the nose, at the eye ring's front vertex
     ((0 11.3 158.5) (0 0.5 0))          ; the upper lip under it
-    ((0 11.3 168.0) (0 0.3 0))))        ; the brow
+    ((0 10.6 168.0) (0 0.3 0))))        ; the brow
 
 (defun body-touch-up (body)
   "BODY with the vertices of *TOUCHES* moved (scaled by *BODY-SCALE*)."
@@ -375,7 +408,7 @@ the middle one is the control plate of the neck joint."
 (defun make-waist-joint ()
   "The waist's null solid, between the abdomen and the pelvis (its plate faces down, the
 way the chain runs)."
-  (make-joint 'waist nil (body-ring 12 '(0 -1.2 97.0) 15.2 10.0 :normal '(0 0 -1))
+  (make-joint 'waist nil (body-ring 12 '(0 -1.4 97.0) 17.0 11.6 :normal '(0 0 -1) :power 2.7)
               '(0 -4.0 97.5)))
 
 (defun make-neck-joint ()
@@ -415,3 +448,13 @@ the head from the neck joint, and pelvis and legs from the waist."
     (setq body (glue body (make-abdomen) (make-waist-joint) (make-pelvis) :at "abdomen"))
     (setq body (apply #'glue body (append (make-leg-chain :right) (list :at "right-leg"))))
     (body-touch-up (apply #'glue body (append (make-leg-chain :left) (list :at "left-leg"))))))
+
+(defun body-rest-pivots ()
+  "The rest pivots of the right-side joints of MAKE-BODY (scaled by *BODY-SCALE*), as an
+alist (joint-name . (x y z)), from *ARM-JOINTS* and *LEG-JOINTS*."
+  (append (mapcar (lambda (j) (cons (format nil "right-~(~a~)" (first j))
+                                    (apply #'body-point (fifth j))))
+                  *arm-joints*)
+          (mapcar (lambda (j) (cons (format nil "right-~(~a~)" (first j))
+                                    (apply #'body-point (fifth j))))
+                  *leg-joints*)))

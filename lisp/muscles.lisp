@@ -90,15 +90,33 @@ shift there would deform the pelvis, so it is left alone.)"
 ;;; angle; the paper's elbow has 0.5).  LIMITS are (axis min max) in degrees from the rest
 ;;; pose -- the figure stands with its arms out (a T-pose), so lowering the right arm to the
 ;;; side is +80 to +90 about y, and the right elbow flexes forward about z (+) or, as in the
-;;; paper's figure, upward about y (-).  Ranges follow the usual clinical tables.
+;;; paper's figure, upward about y (-).
+;;;
+;;; The ranges are the clinical ones (the American Academy of Orthopaedic Surgeons' table
+;;; and Norkin & White's goniometry norms, the Merck Manual's table for hip, knee and ankle):
+;;;   neck      flexion 45, extension 45, lateral flexion 45 each side, rotation 60 each side;
+;;;             the head nods forward with -x.
+;;;   waist     the trunk bends forward 80 and back 30 (the lumbar spine with the pelvis
+;;;             tilting), sideways 35, turns 40.  The pelvis hangs below the waist, so the
+;;;             trunk bending forward over it is +x (the pelvis's front turns up).
+;;;   shoulder  from the T-pose: down to the side +90 (and 5 beyond, across the body), up to
+;;;             the full 180 of abduction at -90; forward (horizontal flexion) to 120, back 60;
+;;;             about its own axis, medial and lateral rotation 90 (Norkin & White 70 / 90).
+;;;   elbow     flexion 150, extension 0 (a little hyperextension, 10); forearm pronation and
+;;;             supination 80.
+;;;   wrist     flexion 80, extension 70, radial deviation 20, ulnar 30.
+;;;   hip       flexion 125 (+x), hyperextension 15; abduction 45, adduction 30; medial and
+;;;             lateral rotation 45.
+;;;   knee      flexion 135 (-x), no hyperextension.
+;;;   ankle     plantarflexion 50 (-x), dorsiflexion 20; inversion 35, eversion 25.
 (defparameter *joint-table*
   '((neck     0.5 (:x :y :z) ((:x -45 45) (:y -45 45) (:z -60 60))    neck-muscle)
-    (waist    0.5 (:x :y :z) ((:x -80 30) (:y -35 35) (:z -40 40))    waist-muscle)
+    (waist    0.5 (:x :y :z) ((:x -30 80) (:y -35 35) (:z -40 40))    waist-muscle)
     (shoulder 0.5 (:x :y :z) ((:x -90 90) (:y -90 95) (:z -60 120))   shoulder-muscle)
     (elbow    0.5 (:x :y :z) ((:x -80 80) (:y -150 10) (:z -10 150))  elbow-muscle)
     (wrist    0.5 (:x :y :z) ((:x -80 80) (:y -70 80) (:z -30 20))    wrist-muscle)
-    (hip      0.5 (:x :y :z) ((:x -15 120) (:y -45 30) (:z -45 45))   hip-muscle)
-    (knee     0.5 (:x)       ((:x -140 0))                            knee-muscle)
+    (hip      0.5 (:x :y :z) ((:x -15 125) (:y -45 30) (:z -45 45))   hip-muscle)
+    (knee     0.5 (:x)       ((:x -135 0))                            knee-muscle)
     (ankle    0.5 (:x :y)    ((:x -50 20) (:y -25 35))                ankle-muscle))
   "(joint coefficient axes limits muscle) for every kind of joint of the body, right side.")
 

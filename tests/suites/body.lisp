@@ -92,18 +92,26 @@
 
 (deftest body-limbs-follow-their-joints ()
   (let* ((body (make-body))
-         (tip (nearest-vertex body '(89 0 140))))
+         (pivot (cdr (assoc "right-shoulder" (body-rest-pivots) :test #'string=)))
+         (tip (nearest-vertex body '(95 0 140)))
+         (left-tip (nearest-vertex body '(-95 0 140)))
+         (rest (nth tip (solid-vertices body)))
+         (left-rest (nth left-tip (solid-vertices body))))
+    ;; the fingertips are the mirror images of each other, half the span out
+    (is-near 90.7 (first rest) 0.5)
+    (is-near (- (first rest)) (first left-rest) 1d-9)
     ;; lowering the right arm 90 degrees about y (+y turns +x toward -z) swings the
-    ;; fingertips down about the shoulder's pivot (18, -1, 140.5): 71 cm below it
+    ;; fingertip down about the shoulder's pivot (16, -1, 140.5): 74.7 cm below it
     (rotate-joint body "right-shoulder" :y 90)
     (let ((p (nth tip (solid-vertices body))))
-      (is-near 18.4 (first p) 1d-9)
-      (is-near 69.5 (third p) 1d-9))
+      (is-near (+ (first pivot) (- (third rest) (third pivot))) (first p) 1d-9)
+      (is-near (second rest) (second p) 1d-9)
+      (is-near (- (third pivot) (- (first rest) (first pivot))) (third p) 1d-9))
     ;; the left arm is the mirror image: -90 brings it down on the other side
     (rotate-joint body "left-shoulder" :y -90)
-    (let ((p (nth (nearest-vertex body '(-18.4 -1.3743157806499138 69.5)) (solid-vertices body))))
-      (is-near -18.4 (first p) 1d-9)
-      (is-near 69.5 (third p) 1d-9))
+    (let ((p (nth left-tip (solid-vertices body))))
+      (is-near (- (+ (first pivot) (- (third rest) (third pivot)))) (first p) 1d-9)
+      (is-near (- (third pivot) (- (first rest) (first pivot))) (third p) 1d-9))
     ;; the limits of the joint table hold: a knee does not bend forward
     (signals error (rotate-joint body "right-knee" :x 30))))
 

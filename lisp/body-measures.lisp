@@ -1,0 +1,188 @@
+;;; body-measures.lisp -- measuring the figure of body.lisp as an anthropometrist would, on
+;;; any solid (normally the subdivided surface): horizontal sections and their convex hulls
+;;; (a tape measure spans the hollows of a section, so a girth is the perimeter of the hull),
+;;; breadths and depths, heights, and the joint-centre distances from the joints' pivots.
+;;;
+;;; A mesh is read once into a MEASURE-MESH: (vertices faces zranges), vertices a vector of
+;;; #(x y z), faces a vector of vectors of vertex indices, zranges a vector of (zmin . zmax).
+
+(require "body")
+
+(defun measure-mesh (solid)
+  "SOLID's posed vertices and faces as vectors, with each face's z range, for sectioning."
+  (let* ((v (map 'vector (lambda (p) (coerce p 'vector)) (solid-vertices solid)))
+         (f (map 'vector (lambda (face) (coerce face 'vector)) (solid-faces solid)))
+         (r (map 'vector (lambda (face)
+                           (let ((lo 1d300) (hi -1d300))
+                             (dotimes (k (length face) (cons lo hi))
+                               (let ((z (aref (aref v (aref face k)) 2)))
+                                 (when (< z lo) (setq lo z))
+                                 (when (> z hi) (setq hi z))))))
+                 f)))
+    (list v f r)))
+
+(defun section-points (mesh z &optional keep)
+  "The points (x y) where the horizontal plane at height Z crosses the edges of MESH's
+faces, those for which KEEP (a function of x and y, or nil for all) holds."
+  (let ((v (first mesh)) (f (second mesh)) (r (third mesh)) (result nil))
+    (dotimes (i (length f) result)
+      (let ((range (aref r i)))
+        (when (and (<= (car range) z) (< z (cdr range)))
+          (let* ((face (aref f i)) (n (length face)))
+            (dotimes (k n)
+              (let* ((a (aref v (aref face k)))
+                     (b (aref v (aref face (mod (+ k 1) n))))
+                     (za (aref a 2)) (zb (aref b 2)))
+                (when (or (and (<= za z) (< z zb)) (and (<= zb z) (< z za)))
+                  (let* ((u (/ (- z za) (- zb za)))
+                         (x (+ (aref a 0) (* u (- (aref b 0) (aref a 0)))))
+                         (y (+ (aref a 1) (* u (- (aref b 1) (aref a 1))))))
+                    (when (or (null keep) (funcall keep x y))
+                      (push (list x y) result))))))))))))
+
+(defun hull-cross (o a b)
+  (- (* (- (first a) (first o)) (- (second b) (second o)))
+     (* (- (second a) (second o)) (- (first b) (first o)))))
+
+(defun convex-hull (points)
+  "The convex hull of the 2-D POINTS, counter-clockwise (Andrew's monotone chain)."
+  (let ((sorted (sort (copy-list points)
+                      (lambda (p q) (or (< (first p) (first q))
+                                        (and (= (first p) (first q)) (< (second p) (second q)))))))
+        (lower nil) (upper nil))
+    (dolist (p sorted)
+      (loop while (and (rest lower) (<= (hull-cross (second lower) (first lower) p) 0))
+            do (pop lower))
+      (push p lower))
+    (dolist (p (reverse sorted))
+      (loop while (and (rest upper) (<= (hull-cross (second upper) (first upper) p) 0))
+            do (pop upper))
+      (push p upper))
+    (append (reverse (rest lower)) (reverse (rest upper)))))
+
+(defun hull-perimeter (hull)
+  "The perimeter of the closed polygon HULL, a list of points (x y)."
+  (let ((sum 0d0))
+    (loop for (p . more) on hull
+          for q = (if more (first more) (first hull))
+          do (setq sum (+ sum (sqrt (+ (expt (- (first q) (first p)) 2)
+                                       (expt (- (second q) (second p)) 2))))))
+    sum))
+
+(defun section-measure (mesh z &optional keep)
+  "(girth breadth depth) of the horizontal section of MESH at Z restricted by KEEP: the
+convex hull's perimeter and the section's extents along x and y; nil when the plane misses."
+  (let ((pts (section-points mesh z keep)))
+    (when (rest (rest pts))
+      (list (hull-perimeter (convex-hull pts))
+            (- (reduce #'max pts :key #'first) (reduce #'min pts :key #'first))
+            (- (reduce #'max pts :key #'second) (reduce #'min pts :key #'second))))))
+
+(defun section-max (mesh z0 z1 index &optional keep (step 0.5))
+  "The largest element INDEX (0 girth, 1 breadth, 2 depth) of the sections of MESH from Z0
+to Z1 every STEP centimetres."
+  (let ((best 0d0))
+    (loop for z from z0 to z1 by step
+          do (let ((m (section-measure mesh z keep)))
+               (when (and m (> (nth index m) best)) (setq best (nth index m)))))
+    best))
+
+(defun sagittal-low-point (mesh zmin)
+  "The lowest height above ZMIN where the midsagittal plane x = 0 meets MESH (the crotch)."
+  (let ((v (first mesh)) (f (second mesh)) (low 1d300))
+    (dotimes (i (length f) low)
+      (let* ((face (aref f i)) (n (length face)))
+        (dotimes (k n)
+          (let* ((a (aref v (aref face k)))
+                 (b (aref v (aref face (mod (+ k 1) n))))
+                 (xa (aref a 0)) (xb (aref b 0)))
+            (when (or (and (<= xa 0) (< 0 xb)) (and (<= xb 0) (< 0 xa)))
+              (let ((z (+ (aref a 2) (* (/ (- xa) (- xb xa)) (- (aref b 2) (aref a 2))))))
+                (when (and (> z zmin) (< z low)) (setq low z))))))))))
+
+(defun mesh-extent (mesh axis keep)
+  "The extent along AXIS (0, 1, 2) of MESH's vertices for which KEEP (of x y z) holds."
+  (let ((lo 1d300) (hi -1d300))
+    (dotimes (i (length (first mesh)) (- hi lo))
+      (let ((p (aref (first mesh) i)))
+        (when (funcall keep (aref p 0) (aref p 1) (aref p 2))
+          (setq lo (min lo (aref p axis)) hi (max hi (aref p axis))))))))
+
+(defun pivot-distance (a b)
+  (sqrt (reduce #'+ (mapcar (lambda (p q) (expt (- p q) 2)) a b))))
+
+(defparameter *body-reference*
+  '(("stature" 175.6) ("arm span" 181.4) ("chest girth" 105.9) ("chest depth" 25.4)
+    ("waist girth" 94.1) ("waist breadth" 32.6) ("hip breadth" 34.6) ("buttock depth" 24.6)
+    ("crotch height" 84.6) ("thigh girth" 62.5) ("calf girth" 39.2) ("foot length" 27.1)
+    ("neck girth" 39.8) ("head breadth" 15.4) ("head length" 20.0)
+    ("thigh HJC-KJC" 42.6) ("shank KJC-AJC" 44.4) ("upper arm SJC-EJC" 28.4)
+    ("forearm EJC-WJC" 27.1) ("volume L" 80.0))
+  "The ANSUR II male means (cm; joint centres after de Leva 1996 scaled to 175.6 cm; the
+volume of an 85.5 kg man) that MAKE-BODY is built to, as (name value).")
+
+(defun body-measures (surface pivots &key (scale 1.0))
+  "Measure SURFACE (a figure of MAKE-BODY at rest, normally subdivided twice) as in
+*BODY-REFERENCE*, returning (name value) in the same order.  PIVOTS is an alist
+(joint-name . (x y z)) with at least right-hip, right-knee, right-ankle, right-shoulder,
+right-elbow and right-wrist.  SCALE is the figure's height over 175.6: landmark heights
+are scaled by it.  Sections: chest at the nipple (129.1), waist at the navel (105.7),
+hip and buttock the widest and deepest sections from 84 to 100, thigh girth of the right
+leg 1.5 cm below the crotch (the gluteal furrow), calf the largest girth of the right
+shank from 20 to 45, neck the section perpendicular to the neck halfway up it, head
+breadth and length the largest extents of sections through the brain case (from the
+brow up, so the nose does not count)."
+  (let* ((m (measure-mesh surface))
+         (k scale)
+         (bounds (solid-bounds surface))
+         (crotch (sagittal-low-point m (* k 60)))
+         (right (lambda (x y) (declare (ignore y)) (> x 0)))
+         (chest (section-measure m (* k 129.1)))
+         (waist (section-measure m (* k 105.7)))
+         (p (lambda (name) (cdr (assoc name pivots :test #'string-equal)))))
+    (list (list "stature" (- (third (second bounds)) (third (first bounds))))
+          (list "arm span" (- (first (second bounds)) (first (first bounds))))
+          (list "chest girth" (first chest))
+          (list "chest depth" (third chest))
+          (list "waist girth" (first waist))
+          (list "waist breadth" (second waist))
+          (list "hip breadth" (section-max m (* k 86) (* k 100) 1))
+          (list "buttock depth" (section-max m (* k 86) (* k 100) 2))
+          (list "crotch height" crotch)
+          (list "thigh girth" (first (section-measure m (- crotch (* k 1.5)) right)))
+          (list "calf girth" (section-max m (* k 20) (* k 45) 0 right))
+          (list "foot length" (mesh-extent m 1 (lambda (x y z) (declare (ignore y))
+                                                 (and (> x 0) (< z (* k 9))))))
+          (list "neck girth" (neck-girth surface k))
+          (list "head breadth" (section-max m (* k 160) (* k 172) 1 nil 0.25))
+          (list "head length" (section-max m (* k 166) (* k 172) 2 nil 0.25))
+          (list "thigh HJC-KJC" (pivot-distance (funcall p "right-hip") (funcall p "right-knee")))
+          (list "shank KJC-AJC" (pivot-distance (funcall p "right-knee") (funcall p "right-ankle")))
+          (list "upper arm SJC-EJC" (pivot-distance (funcall p "right-shoulder")
+                                                    (funcall p "right-elbow")))
+          (list "forearm EJC-WJC" (pivot-distance (funcall p "right-elbow")
+                                                  (funcall p "right-wrist")))
+          (list "volume L" (/ (solid-volume surface) 1000)))))
+
+(defparameter *neck-measure* '((0 -0.2 150.0) 16.7)
+  "Where the neck girth is taken: a point on the neck's axis below the larynx and the
+neck's forward tilt in degrees; the section is perpendicular to the tilted axis.")
+
+(defun neck-girth (surface &optional (scale 1.0))
+  "The convex-hull girth of SURFACE's neck, perpendicular to its axis (*NECK-MEASURE*)."
+  (let* ((c (mapcar (lambda (u) (* scale u)) (first *neck-measure*)))
+         (tilted (rotate surface :x (- (second *neck-measure*)) :center c))
+         (m (measure-mesh tilted)))
+    (first (section-measure m (third c)
+                            (lambda (x y) (< (+ (* x x) (expt (- y (second c)) 2))
+                                             (* 81 scale scale)))))))
+
+(defun body-measure-table (&optional (body (make-body)) (stream t))
+  "Print the measures of BODY's twice-subdivided surface against *BODY-REFERENCE*, one
+line each with the relative difference, and return the list (name measured reference)."
+  (let* ((rows (body-measures (subdivide body 2) (body-rest-pivots)))
+         (table (mapcar (lambda (r ref) (list (first r) (second r) (second ref)))
+                        rows *body-reference*)))
+    (dolist (row table table)
+      (format stream "~&~20a ~8,2f ~8,2f ~7,1f %~%" (first row) (second row) (third row)
+              (* 100 (/ (- (second row) (third row)) (third row)))))))
