@@ -184,39 +184,48 @@ octagon) and abdomen (a 10-gon)."
     (setq chest (body-merge-faces chest middle3 '(2 3 4) "neck"))
     (body-merge-faces chest middle5 '(0 6) "abdomen")))
 
-;; The pelvis: six sagittal hexagons from the left hip to the right, each running top-front,
-;; front, bottom-front, bottom-back, buttock, top-back.  Its top strip is the waist face
-;; (a 12-gon), its bottom strip two leg faces with the crotch between them.
+;; The pelvis: seven sagittal hexagons from the left hip to the right, each running
+;; top-front, front, bottom-front, bottom-back, buttock, top-back.  Its top strip is the waist
+;; face (a 14-gon with a vertex on the midline at the front and the back, like the chest's
+;; abdomen face, so that abdomen, waist and pelvis pair their vertices without a twist), its
+;; bottom strip two leg faces with the crotch between them.
 (defparameter *pelvis-sections*
-  '((1.5  ((10.4 95.0) (10.3 88.5) (7.5 85.0) (-10.5 85.0) (-15.0 88.0) (-12.8 95.0)))
-    (9.0  ((10.0 95.0) (10.5 88.0) (10.3 83.5) (-13.3 83.5) (-16.0 88.0) (-12.3 95.0)))
-    (17.4 ((5.6 93.0) (6.0 87.5) (6.0 83.0) (-9.5 83.0) (-10.5 87.5) (-7.6 93.0))))
-  "The right half of the pelvis's six sagittal sections.")
+  '((0.0  ((10.5 95.0) (10.4 88.5) (7.5 85.0) (-10.5 85.0) (-14.8 88.0) (-12.9 95.0)))
+    (5.0  ((10.3 95.0) (10.4 88.3) (9.0 84.5) (-12.0 84.5) (-15.1 88.0) (-12.7 95.0)))
+    (11.0 ((9.6 94.8) (10.4 88.0) (10.8 83.5) (-13.6 83.5) (-15.4 88.0) (-12.1 94.8)))
+    (17.4 ((5.6 93.0) (6.0 87.5) (6.8 83.0) (-10.3 83.0) (-10.5 87.5) (-7.6 93.0))))
+  "The midline and right-half sections of the pelvis (the left half is their mirror).")
 
 (defun pelvis-plates ()
   (let ((right (mapcar (lambda (s) (body-section (first s) (second s))) *pelvis-sections*))
         (left (mapcar (lambda (s) (body-section (- (first s)) (second s)))
-                      (reverse *pelvis-sections*))))
+                      (reverse (rest *pelvis-sections*)))))
     (append left right)))
 
 (defun make-pelvis ()
   "The pelvis, skinned from its left side to its right; its caps are renamed away, its top
 strip is the face \"start\" (so it can be glued below the waist) and its bottom strip gives
-the faces left-leg and right-leg."
+the faces left-leg and right-leg (three sections each) with the crotch between them."
   (let* ((plates (pelvis-plates))
          (pelvis (skin plates :name "pelvis")))
     (setq pelvis (rename-face pelvis "start" "left-side"))
     (setq pelvis (rename-face pelvis "end" "right-side"))
     (setq pelvis (body-merge-faces pelvis plates '(0 5) "start"))
     (setq pelvis (body-merge-faces pelvis (body-slice plates 0 3) '(2 3) "left-leg"))
-    (body-merge-faces pelvis (body-slice plates 3 6) '(2 3) "right-leg")))
+    (body-merge-faces pelvis (body-slice plates 4 7) '(2 3) "right-leg")))
+
+(defparameter *waist-start* (- 90 (* 3 (/ 360 14)))
+  "The start angle of the abdomen's and the waist's 14-gons: a vertex straight ahead and
+straight behind, none at the sides, as on the pelvis's top face and the chest's abdomen
+face (resampled to 14 by glue); so every ring is its own mirror image.")
 
 (defun make-abdomen ()
   "The abdomen: three 12-gons below the chest; the middle one (the paper's Q6) is the
 deformation-control plate that keeps the waist's volume."
-  (skin (list (body-ring 12 '(0 -0.3 107.0) 16.2 11.7 :power 2.7)
-              (body-ring 12 '(0 -0.8 103.2) 16.7 11.9 :power 2.7 :control t)
-              (body-ring 12 '(0 -1.2 99.6) 16.9 11.7 :power 2.7))
+  (skin (list (body-ring 14 '(0 -0.3 107.0) 16.2 11.7 :power 2.7 :start-angle *waist-start*)
+              (body-ring 14 '(0 -0.8 103.2) 16.7 11.9 :power 2.7 :control t
+                         :start-angle *waist-start*)
+              (body-ring 14 '(0 -1.2 99.6) 16.9 11.7 :power 2.7 :start-angle *waist-start*))
         :name "abdomen"))
 
 ;;; ---------------------------------------------------------------------------------------
@@ -243,19 +252,19 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
 
 ;; Upper arm, forearm and hand plates of the right arm as (x y z depth height control):
 ;; each a hexagon facing x, DEPTH its semi-axis along y, HEIGHT along z.
-(defparameter *upper-arm* '((21.0 -1.0 140.5 5.9 5.8 nil) (26.0 -1.0 140.5 5.6 5.5 t)
-                            (33.0 -1.0 140.5 5.3 5.0 nil) (39.0 -1.0 140.5 4.6 4.4 t)
-                            (42.2 -1.2 140.5 4.1 3.9 nil)))
-(defparameter *forearm* '((46.4 -1.2 140.5 4.2 4.0 nil) (50.0 -1.0 140.5 4.8 4.3 t)
-                          (60.0 -0.8 140.5 3.8 3.2 nil) (66.0 -0.6 140.5 3.0 2.3 t)
-                          (69.5 -0.5 140.5 2.8 2.0 nil)))
-(defparameter *hand* '((73.6 -0.2 140.3 3.4 2.0 nil) (78.5 0.3 140.2 4.4 1.9 nil)
-                       (84.6 0.5 140.0 4.2 1.5 nil) (90.7 0.3 139.9 2.9 1.0 nil)))
+(defparameter *upper-arm* '((21.0 -1.0 140.5 5.9 5.8 nil) (26.5 -1.0 140.5 5.6 5.5 t)
+                            (34.0 -1.0 140.5 5.3 5.0 nil) (40.0 -1.0 140.5 4.6 4.4 t)
+                            (43.5 -1.2 140.5 4.1 3.9 nil)))
+(defparameter *forearm* '((47.7 -1.2 140.5 4.2 4.0 nil) (51.3 -1.0 140.5 4.8 4.3 t)
+                          (61.3 -0.8 140.5 3.8 3.2 nil) (67.3 -0.6 140.5 3.0 2.3 t)
+                          (70.8 -0.5 140.5 2.8 2.0 nil)))
+(defparameter *hand* '((74.9 -0.2 140.3 3.4 2.0 nil) (79.8 0.3 140.2 4.4 1.9 nil)
+                       (85.9 0.5 140.0 4.2 1.5 nil) (92.0 0.3 139.9 2.9 1.0 nil)))
 (defparameter *arm-joints*
   ;; (kind x depth height pivot)
-  '((shoulder 19.5 5.9 5.7 (16.0 -1.0 140.5))
-    (elbow 44.3 4.1 3.9 (44.3 -2.0 140.5))
-    (wrist 71.4 2.8 2.0 (71.4 -0.5 140.5))))
+  '((shoulder 19.5 5.9 5.7 (17.5 1.0 135.0))
+    (elbow 45.6 4.1 3.9 (45.6 1.0 140.5))
+    (wrist 72.7 2.8 2.0 (72.7 -0.5 140.5))))
 
 (defun body-arm-ring (spec sign)
   (let ((x (* sign (first spec))))
@@ -362,7 +371,8 @@ the middle one is the control plate of the neck joint."
 ;; Head plates from the neck to the crown, each the right half of a ring as control points
 ;; (x y z), from the front (x = 0) round the right side to the back (x = 0); the left half is
 ;; its mirror.  Ten-gons have a vertex straight ahead (for the nose) and at 54, 18, -18 and
-;; -54 degrees from the front; the crown's octagon at 45, 0 and -45.  The first ring is where
+;; -54 degrees from the front; the crown is a smaller 10-gon (so the skin between it and the
+;; temples pairs vertex to vertex and stays its own mirror image).  The first ring is where
 ;; the neck joins, from the throat up to the nape; the second is the jaw line, from the chin
 ;; back and up to the angle of the jaw under the ear, so the strip between them is the
 ;; underside of the chin and jaw.
@@ -373,7 +383,7 @@ the middle one is the control plate of the neck joint."
     ((0 11.0 163.0) (5.3 10.3 163.0) (7.6 5.2 163.0) (7.6 -2.2 163.0) (4.7 -7.3 163.0) (0 -9.2 163.0))
     ((0 10.6 168.0) (5.4 10.0 168.0) (7.9 4.9 168.0) (7.9 -2.4 168.0) (4.9 -7.5 168.0) (0 -9.5 168.0))
     ((0 9.0 172.5) (4.4 7.6 172.5) (7.0 3.3 172.5) (7.0 -2.1 172.5) (4.4 -6.6 172.5) (0 -8.1 172.5))
-    ((0 5.4 175.8) (3.0 3.9 175.8) (4.3 0.4 175.8) (3.0 -3.1 175.8) (0 -4.6 175.8))))
+    ((0 5.4 175.8) (2.6 4.7 175.8) (4.1 2.3 175.8) (4.1 -1.4 175.8) (2.6 -3.8 175.8) (0 -4.6 175.8))))
 
 (defun body-head-ring (half)
   "The plate through the right half-ring HALF and its mirror image."
@@ -408,7 +418,8 @@ the middle one is the control plate of the neck joint."
 (defun make-waist-joint ()
   "The waist's null solid, between the abdomen and the pelvis (its plate faces down, the
 way the chain runs)."
-  (make-joint 'waist nil (body-ring 12 '(0 -1.4 97.0) 17.0 11.6 :normal '(0 0 -1) :power 2.7)
+  (make-joint 'waist nil (body-ring 14 '(0 -1.4 97.0) 17.0 11.6 :normal '(0 0 -1) :power 2.7
+                         :start-angle *waist-start*)
               '(0 -4.0 97.5)))
 
 (defun make-neck-joint ()

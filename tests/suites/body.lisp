@@ -32,9 +32,9 @@
             (apply #'+ (mapcar #'length (solid-faces *body*)))))
 
 (deftest body-counts ()
-  (is-equal 720 (solid-face-count *body*))
-  (is-equal 728 (solid-vertex-count *body*))
-  (is-equal 136 (solid-face-count (make-trunk))))
+  (is-equal 729 (solid-face-count *body*))
+  (is-equal 746 (solid-vertex-count *body*))
+  (is-equal 151 (solid-face-count (make-trunk))))
 
 (deftest body-volume-is-a-persons ()
   ;; a 176 cm man is about 70-85 L; the control polyhedron is larger than its surface
@@ -45,19 +45,48 @@
   (let ((bounds (solid-bounds *body*)))
     (is-near 175.6 (- (third (second bounds)) (third (first bounds))) 1.0)
     (is (< (abs (third (first bounds))) 0.5))
-    ;; arms out: the span is fingertip to fingertip, symmetric
-    (is-near 178.0 (- (first (second bounds)) (first (first bounds))) 4.0)
+    ;; arms out: the span is fingertip to fingertip (ANSUR 181.4, within 3 %), symmetric
+    (is-near 181.4 (- (first (second bounds)) (first (first bounds))) 5.4)
     (is-near 0.0 (+ (first (second bounds)) (first (first bounds))) 1d-9)))
 
+(defun mirror-misses (solid)
+  "How many of SOLID's vertices have no vertex at their mirror image in the plane x = 0
+(within 1e-9 cm): each vertex is filed by its coordinates rounded to 1e-6, and the
+mirror image is looked for in its cell and the cells around it."
+  (let ((cells (make-hash-table :test 'equal)) (misses 0))
+    (flet ((key (p) (mapcar (lambda (c) (round c 1d-6)) p)))
+      (dolist (p (solid-vertices solid))
+        (push p (gethash (key p) cells)))
+      (dolist (p (solid-vertices solid) misses)
+        (let* ((q (list (- (first p)) (second p) (third p)))
+               (k (key q))
+               (found nil))
+          (dolist (dx '(0 -1 1))
+            (dolist (dy '(0 -1 1))
+              (dolist (dz '(0 -1 1))
+                (dolist (r (gethash (list (+ (first k) dx) (+ (second k) dy) (+ (third k) dz))
+                                    cells))
+                  (when (< (reduce #'max (mapcar (lambda (a b) (abs (- a b))) r q)) 1d-9)
+                    (setq found t))))))
+          (unless found (setq misses (+ misses 1))))))))
+
 (deftest body-left-is-the-mirror-of-the-right ()
-  (let ((pts (solid-vertices *body*)))
-    (dolist (p pts)
-      (unless (body-any-p (lambda (q) (and (< (abs (+ (first p) (first q))) 1d-9)
-                                     (< (abs (- (second p) (second q))) 1d-9)
-                                     (< (abs (- (third p) (third q))) 1d-9)))
-                    pts)
-        (is-equal "a mirrored partner" p)))
-    (is t)))
+  ;; every vertex of the control polyhedron and of the level-2 surface has its mirror
+  ;; image: the glue bands pair left and right alike (no twist at the waist), and the
+  ;; skins between rings of different sizes are their own mirror images
+  (is-equal 0 (mirror-misses *body*))
+  (is-equal 0 (mirror-misses (subdivide *body* 2)))
+  ;; the check can fail: one vertex moved off the mirror is missed twice (it and its partner)
+  (let ((b (make-body)))
+    (move-vertex b (nearest-vertex b '(11 -15.8 88)) 0 0.01 0)
+    (is-equal 2 (mirror-misses b)))
+  ;; a pose given mirrored on the two sides keeps the mirror, through subdivision
+  (let ((b (make-body)))
+    (pose b '(("right-shoulder" :y 85) ("left-shoulder" :y -85) ("right-elbow" :z 40)
+              ("left-elbow" :z -40) ("right-hip" :x 60) ("left-hip" :x 60) ("right-knee" :x -70)
+              ("left-knee" :x -70) ("waist" :x 40) ("neck" :x -20)))
+    (is-equal 0 (mirror-misses b))
+    (is-equal 0 (mirror-misses (subdivide b 2)))))
 
 (deftest body-height-option-scales ()
   (let* ((small (make-body :height 162.8))
@@ -98,7 +127,7 @@
          (rest (nth tip (solid-vertices body)))
          (left-rest (nth left-tip (solid-vertices body))))
     ;; the fingertips are the mirror images of each other, half the span out
-    (is-near 90.7 (first rest) 0.5)
+    (is-near 92.0 (first rest) 0.5)
     (is-near (- (first rest)) (first left-rest) 1d-9)
     ;; lowering the right arm 90 degrees about y (+y turns +x toward -z) swings the
     ;; fingertip down about the shoulder's pivot (16, -1, 140.5): 74.7 cm below it
@@ -154,6 +183,6 @@
   (let ((pelvis (make-pelvis)))
     (is-equal '("left-side" "right-side" "start" "left-leg" "right-leg")
               (solid-face-names pelvis))
-    ;; six hexagonal sections: 5 strips of 6 quads, 2 caps, the 12-gon top from 5 quads,
-    ;; two hexagonal leg faces from 2 quads each, one crotch quad between them
-    (is-equal '((4 . 21) (6 . 4) (12 . 1)) (degree-counts pelvis))))
+    ;; seven hexagonal sections: 6 strips of 6 quads, 2 caps, the 14-gon top from 6 quads,
+    ;; two hexagonal leg faces from 2 quads each, two crotch quads between them
+    (is-equal '((4 . 26) (6 . 4) (14 . 1)) (degree-counts pelvis))))
