@@ -192,7 +192,7 @@ octagon) and abdomen (a 10-gon)."
 (defparameter *pelvis-sections*
   '((0.0  ((10.5 95.0) (10.4 88.5) (7.5 85.0) (-10.5 85.0) (-14.8 88.0) (-12.9 95.0)))
     (5.0  ((10.3 95.0) (10.4 88.3) (9.0 84.5) (-12.0 84.5) (-15.1 88.0) (-12.7 95.0)))
-    (11.0 ((9.6 94.8) (10.4 88.0) (10.8 83.5) (-13.6 83.5) (-15.4 88.0) (-12.1 94.8)))
+    (11.0 ((9.6 94.8) (10.4 88.0) (10.8 83.5) (-12.8 83.5) (-15.4 88.0) (-12.1 94.8)))
     (17.4 ((5.6 93.0) (6.0 87.5) (6.8 83.0) (-10.3 83.0) (-10.5 87.5) (-7.6 93.0))))
   "The midline and right-half sections of the pelvis (the left half is their mirror).")
 
@@ -252,7 +252,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
 
 ;; Upper arm, forearm and hand plates of the right arm as (x y z depth height control):
 ;; each a hexagon facing x, DEPTH its semi-axis along y, HEIGHT along z.
-(defparameter *upper-arm* '((21.0 -1.0 140.5 5.9 5.8 nil) (26.5 -1.0 140.5 5.6 5.5 t)
+(defparameter *upper-arm* '((22.0 -1.0 140.5 5.9 5.8 nil) (26.5 -1.0 140.5 5.6 5.5 t)
                             (34.0 -1.0 140.5 5.3 5.0 nil) (40.0 -1.0 140.5 4.6 4.4 t)
                             (43.5 -1.2 140.5 4.1 3.9 nil)))
 (defparameter *forearm* '((47.7 -1.2 140.5 4.2 4.0 nil) (51.3 -1.0 140.5 4.8 4.3 t)
@@ -261,9 +261,14 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
 (defparameter *hand* '((74.9 -0.2 140.3 3.4 2.0 nil) (79.8 0.3 140.2 4.4 1.9 nil)
                        (85.9 0.5 140.0 4.2 1.5 nil) (92.0 0.3 139.9 2.9 1.0 nil)))
 (defparameter *arm-joints*
-  ;; (kind x depth height pivot)
-  '((shoulder 19.5 5.9 5.7 (17.5 1.0 135.0))
-    (elbow 45.6 4.1 3.9 (45.6 1.0 140.5))
+  ;; (kind x depth height pivot): the joint ring at X with its semi-axes, and the pivot.
+  ;; The joint centres are 28.4 (shoulder-elbow) and 27.1 (elbow-wrist) apart, as de Leva's
+  ;; scaled to the ANSUR stature.  The shoulder's pivot lies 5.5 cm below the arm's axis and
+  ;; 2 cm in front of it, so that lowering the arm swings it out and a little forward, as the
+  ;; shoulder girdle carries the humerus out when the arm comes down, and the arm hangs
+  ;; clear of the chest; the elbow's lies on the front of the arm, the inside of the bend.
+  '((shoulder 19.5 5.9 5.7 (17.5 4.0 135.0))
+    (elbow 45.6 4.1 3.9 (45.6 2.5 140.5))
     (wrist 72.7 2.8 2.0 (72.7 -0.5 140.5))))
 
 (defun body-arm-ring (spec sign)
@@ -316,9 +321,13 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
                         (6.1 -3.4 25.0 4.6 4.9 nil) (5.4 -4.6 14.0 3.5 3.6 t)
                         (5.2 -5.0 10.5 3.4 3.7 nil)))
 (defparameter *leg-joints*
-  ;; (kind (x y z) width depth pivot): the ring's centre and semi-axes, the pivot
-  '((hip (9.4 -2.0 82.2) 8.6 10.8 (8.0 0.0 90.3))
-    (knee (6.7 -1.0 48.6) 5.8 5.9 (6.5 -1.0 48.6))
+  ;; (kind (x y z) width depth pivot): the ring's centre and semi-axes, the pivot.  The hip
+  ;; centre is at the height of the femoral head (trochanter less 0.7 cm) and 4 cm forward,
+  ;; toward the groin, the inside of a flexed hip; the knee's is on the back of the knee, the
+  ;; inside of its bend; the ankle's 1.2 cm below the malleoli.  Hip-knee 42.2 and
+  ;; knee-ankle 43.6 cm, the de Leva lengths within 2 %.
+  '((hip (9.4 -2.0 82.2) 8.6 10.8 (8.0 4.0 89.5))
+    (knee (6.7 -1.0 48.6) 5.8 5.9 (6.5 -6.2 48.6))
     (ankle (5.2 -5.0 7.8) 3.5 3.9 (5.0 -5.0 5.0))))
 
 ;; The foot: plates turning from horizontal (under the ankle) to vertical planes facing
@@ -424,10 +433,11 @@ way the chain runs)."
 
 (defun make-neck-joint ()
   "The neck's null solid, between the neck and the head, tilted like the jaw.  Its pivot
-is under the jaw, where nodding from -45 to 45 degrees neither stretches nor squeezes the
-joint region much, so the neck's control plate stays near its rest size."
+is on the neck's axis halfway up the neck, below the joint ring, so the head turns as if
+the neck bent along its length: a nod of 40 degrees brings the chin down over the throat
+and looking up 40 tips it back over the nape, neither passing into the neck."
   (make-joint 'neck nil (body-ring 8 '(0 0.3 154.4) 5.95 6.2 :normal '(0 0.4 1))
-              '(0 0.5 155.0)))
+              '(0 0 150.0)))
 
 (defun make-trunk ()
   "The trunk alone: chest, abdomen, waist joint and pelvis glued, the neck, shoulder and

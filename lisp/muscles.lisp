@@ -40,24 +40,32 @@ and the shank's plate slides up onto the knee ring (the crease at the back of th
       nil))
 
 (defun shoulder-muscle (axis degrees)
-  "Raising or lowering the arm about y draws the chest's shoulder cap in and shrinks it
-(so no corner of the chest stands above a lowered arm), and draws the deltoid plate in
-toward the shoulder and rounds it -- enough that the volume the lowered arm squeezes out
-of the armpit comes back there rather than in the chest's control plate, which would
-otherwise swell into a knob on top of the shoulder; swinging the arm forward or back (z)
-does less."
+  "The shoulder turns its arm about a pivot a little below the arm's axis and in front of
+it (see *ARM-JOINTS*), so a lowered arm hangs clear of the chest, and its joint ring does
+not turn (coefficient 0): the whole bend is taken by the band between the ring and the
+arm's first plate.  Lowering the arm about y draws the chest's shoulder cap in and shrinks
+it, so no corner of the chest stands above the arm, and slides the arm's first plate 3.5 cm
+away from the joint along the arm, so the underside of the band stretches into a soft
+armpit instead of folding into the chest.  Swinging the arm forward or back (z) slides and
+slims that plate likewise, so the arm's inner side does not fold into the pectoral."
   (let ((f (flex-fraction degrees 90)))
     (case axis
-      (:y (list :parent-shift (* -0.5 f) :parent-scale (- 1 (* 0.04 f))
-                :child-shift (* 0.8 f) :child-scale (+ 1 (* 0.15 f))))
-      (:z (list :child-shift (* 0.5 f)))
+      (:y (list :parent-shift (* -1.5 f) :parent-scale (- 1 (* 0.1 f))
+                :child-shift (* -3.5 f)))
+      (:z (list :child-shift (* -3.0 f) :child-scale (- 1 (* 0.1 f))))
       (t nil))))
 
 (defun hip-muscle (axis degrees)
-  "Lifting the thigh forward (x) pulls its top plate in toward the groin."
-  (if (eq axis :x)
-      (list :child-shift (* 0.8 (flex-fraction degrees 90)))
-      nil))
+  "Lifting the thigh forward (x > 0) draws its top plate in toward the groin and slims it
+by up to a fifth at 90 degrees, so the front of the thigh folds under the belly without
+passing into it; drawing the thigh back (x < 0, at most 15 degrees) slides that plate
+down, away from the buttock, by up to 3 cm and slims it a little, so the gluteal fold
+does not cut into the thigh."
+  (let ((f (flex-fraction degrees 90))
+        (e (flex-fraction degrees 15)))
+    (cond ((not (eq axis :x)) nil)
+          ((>= degrees 0) (list :child-shift (* 0.8 f) :child-scale (- 1 (* 0.2 f))))
+          (t (list :child-shift (* -3 e) :child-scale (- 1 (* 0.15 e)))))))
 
 (defun wrist-muscle (axis degrees)
   "A bent wrist draws the hand's first plate in toward the wrist ring."
@@ -112,7 +120,7 @@ shift there would deform the pelvis, so it is left alone.)"
 (defparameter *joint-table*
   '((neck     0.5 (:x :y :z) ((:x -45 45) (:y -45 45) (:z -60 60))    neck-muscle)
     (waist    0.5 (:x :y :z) ((:x -30 80) (:y -35 35) (:z -40 40))    waist-muscle)
-    (shoulder 0.5 (:x :y :z) ((:x -90 90) (:y -90 95) (:z -60 120))   shoulder-muscle)
+    (shoulder 0   (:x :y :z) ((:x -90 90) (:y -90 95) (:z -60 120))   shoulder-muscle)
     (elbow    0.5 (:x :y :z) ((:x -80 80) (:y -150 10) (:z -10 150))  elbow-muscle)
     (wrist    0.5 (:x :y :z) ((:x -80 80) (:y -70 80) (:z -30 20))    wrist-muscle)
     (hip      0.5 (:x :y :z) ((:x -15 125) (:y -45 30) (:z -45 45))   hip-muscle)
