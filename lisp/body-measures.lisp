@@ -180,7 +180,9 @@ neck's forward tilt in degrees; the section is perpendicular to the tilted axis.
 (defun body-measure-table (&optional (body (make-body)) (stream t))
   "Print the measures of BODY's twice-subdivided surface against *BODY-REFERENCE*, one
 line each with the relative difference, and return the list (name measured reference)."
-  (let* ((rows (body-measures (subdivide body 2) (body-rest-pivots)))
+  (let* ((rows (body-measures (subdivide body 2)
+                              (mapcar (lambda (j) (cons j (joint-pivot body j)))
+                                      (solid-joints body))))
          (table (mapcar (lambda (r ref) (list (first r) (second r) (second ref)))
                         rows *body-reference*)))
     (dolist (row table table)

@@ -469,13 +469,3 @@ the head from the neck joint, and pelvis and legs from the waist."
     (setq body (glue body (make-abdomen) (make-waist-joint) (make-pelvis) :at "abdomen"))
     (setq body (apply #'glue body (append (make-leg-chain :right) (list :at "right-leg"))))
     (body-touch-up (apply #'glue body (append (make-leg-chain :left) (list :at "left-leg"))))))
-
-(defun body-rest-pivots ()
-  "The rest pivots of the right-side joints of MAKE-BODY (scaled by *BODY-SCALE*), as an
-alist (joint-name . (x y z)), from *ARM-JOINTS* and *LEG-JOINTS*."
-  (append (mapcar (lambda (j) (cons (format nil "right-~(~a~)" (first j))
-                                    (apply #'body-point (fifth j))))
-                  *arm-joints*)
-          (mapcar (lambda (j) (cons (format nil "right-~(~a~)" (first j))
-                                    (apply #'body-point (fifth j))))
-                  *leg-joints*)))

@@ -45,3 +45,18 @@
          (large (measure-mesh (subdivide (make-body) 2))))
     (is-near (* k (first (section-measure large 105.7)))
              (first (section-measure small (* k 105.7))) 1d-6)))
+
+(deftest body-measures-agree-with-the-kernel ()
+  ;; the Lisp sections here and the kernel's SECTION-GIRTH / SECTION-EXTENT are two
+  ;; implementations of one tape measure (the kernel fans each face about its centroid
+  ;; before cutting, so the two differ by hundredths of a millimetre)
+  (let* ((b (make-body))
+         (m (measure-mesh (subdivide b 2))))
+    (dolist (z '(129.1 105.7 88.8))
+      (let ((mine (section-measure m z)))
+        (is-near (section-girth b z) (first mine) 1d-2)
+        (is-near (first (section-extent b z)) (second mine) 1d-2)
+        (is-near (second (section-extent b z)) (third mine) 1d-2)))
+    (is-near (section-girth b 36.5 :part "right-shank")
+             (first (section-measure m 36.5 (lambda (x y) (declare (ignore y)) (> x 0))))
+             1d-2)))

@@ -121,7 +121,7 @@ mirror image is looked for in its cell and the cells around it."
 
 (deftest body-limbs-follow-their-joints ()
   (let* ((body (make-body))
-         (pivot (cdr (assoc "right-shoulder" (body-rest-pivots) :test #'string=)))
+         (pivot (joint-pivot body "right-shoulder"))
          (tip (nearest-vertex body '(95 0 140)))
          (left-tip (nearest-vertex body '(-95 0 140)))
          (rest (nth tip (solid-vertices body)))
