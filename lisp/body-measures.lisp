@@ -171,7 +171,7 @@ neck's forward tilt in degrees; the section is perpendicular to the tilted axis.
 (defun neck-girth (surface &optional (scale 1.0))
   "The convex-hull girth of SURFACE's neck, perpendicular to its axis (*NECK-MEASURE*)."
   (let* ((c (mapcar (lambda (u) (* scale u)) (first *neck-measure*)))
-         (tilted (rotate surface :x (- (second *neck-measure*)) :center c))
+         (tilted (rotate surface :x (second *neck-measure*) :center c))
          (m (measure-mesh tilted)))
     (first (section-measure m (third c)
                             (lambda (x y) (< (+ (* x x) (expt (- y (second c)) 2))

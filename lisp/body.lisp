@@ -141,8 +141,8 @@ seen from the side NORMAL points to."
 (defparameter *chest-sections*
   '((0.0  ((11.0 112.0) (14.5 126.0) (7.5 143.3) (0.0 147.0) (-6.9 149.3) (-13.5 131.0) (-11.0 112.0)))
     (7.0  ((9.5 112.0) (14.6 126.5) (5.2 144.6) (0.0 146.6) (-5.2 148.2) (-13.3 131.0) (-10.8 112.0)))
-    (15.0 ((5.5 112.5) (13.2 127.0) (5.5 142.5) (0.0 145.8) (-6.0 145.3) (-12.4 131.0) (-6.0 112.5)))
-    (18.5 ((4.0 133.5) (6.0 139.5) (2.8 145.4) (-1.0 146.0) (-5.0 145.4) (-8.0 139.5) (-5.0 133.5))))
+    (15.0 ((5.5 112.5) (13.2 127.0) (5.5 142.3) (0.0 145.5) (-6.0 145.0) (-12.4 131.0) (-6.0 112.5)))
+    (18.5 ((4.0 133.5) (6.0 139.5) (2.8 144.4) (-1.0 145.0) (-5.0 144.4) (-8.0 139.5) (-5.0 133.5))))
   "The right half of the chest's seven sagittal sections (the left half is its mirror).")
 
 (defparameter *chest-control-x* 17.0
@@ -372,8 +372,8 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 (defun make-neck ()
   "The neck: three octagons, tilted like the chest's neck face below and the jaw above;
 the middle one is the control plate of the neck joint."
-  (skin (list (body-ring 8 '(0 -0.3 148.3) 5.6 5.5 :normal '(0 0.3 1))
-              (body-ring 8 '(0 -0.2 150.5) 5.3 5.2 :normal '(0 0.3 1) :control t)
+  (skin (list (body-ring 8 '(0 -0.3 148.3) 6.3 6.4 :normal '(0 0.3 1))
+              (body-ring 8 '(0 -0.2 150.5) 6.2 6.3 :normal '(0 0.3 1) :control t)
               (body-ring 8 '(0 0.1 152.5) 5.8 6.1 :normal '(0 0.35 1)))
         :name "neck"))
 
@@ -386,7 +386,7 @@ the middle one is the control plate of the neck joint."
 ;; back and up to the angle of the jaw under the ear, so the strip between them is the
 ;; underside of the chin and jaw.
 (defparameter *head*
-  '(((0 6.2 152.3) (3.5 5.3 153.0) (5.8 2.6 154.6) (6.2 -1.5 156.6) (4.1 -4.8 157.6) (0 -6.0 157.9))
+  '(((0 6.4 151.5) (3.6 5.4 152.2) (5.8 2.6 154.2) (6.2 -1.5 156.6) (4.1 -4.8 157.6) (0 -6.0 157.9))
     ((0 10.0 152.6) (2.9 8.8 153.0) (5.4 5.0 155.0) (6.3 -0.9 157.3) (4.4 -5.6 158.6) (0 -6.9 158.9))
     ((0 11.1 157.8) (4.0 10.2 158.0) (6.4 4.8 158.4) (7.0 -1.7 159.2) (4.5 -6.8 160.2) (0 -8.4 160.6))
     ((0 11.0 163.0) (5.3 10.3 163.0) (7.6 5.2 163.0) (7.6 -2.2 163.0) (4.7 -7.3 163.0) (0 -9.2 163.0))

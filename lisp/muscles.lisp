@@ -50,7 +50,7 @@ armpit instead of folding into the chest.  Swinging the arm forward or back (z) 
 slims that plate likewise, so the arm's inner side does not fold into the pectoral."
   (let ((f (flex-fraction degrees 90)))
     (case axis
-      (:y (list :parent-shift (* -1.5 f) :parent-scale (- 1 (* 0.1 f))
+      (:y (list :parent-shift (* -1.5 f) :parent-scale (- 1 (* 0.3 f))
                 :child-shift (* -3.5 f)))
       (:z (list :child-shift (* -3.0 f) :child-scale (- 1 (* 0.1 f))))
       (t nil))))
