@@ -242,7 +242,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
               :coefficient (joint-coefficient kind)
               :axes (joint-axes kind)
               :limits (joint-limits kind (or side :right))
-              :muscle (joint-muscle kind)))
+              :muscle (joint-muscle kind (or side :right))))
 
 (defun body-side-name (side part)
   (format nil "~(~a~)-~a" side part))

@@ -39,19 +39,29 @@ and the shank's plate slides up onto the knee ring (the crease at the back of th
               :child-scale (+ 1 (* 0.04 f))))
       nil))
 
+(defun left-shoulder-muscle (axis degrees)
+  "The left shoulder's muscle: SHOULDER-MUSCLE given the angle the right side would have
+(a mirror keeps rotations about x and reverses those about y and z)."
+  (shoulder-muscle axis (if (eq axis :x) degrees (- degrees))))
+
 (defun shoulder-muscle (axis degrees)
   "The shoulder turns its arm about a pivot a little below the arm's axis and in front of
 it (see *ARM-JOINTS*), so a lowered arm hangs clear of the chest, and its joint ring does
 not turn (coefficient 0): the whole bend is taken by the band between the ring and the
-arm's first plate.  Lowering the arm about y draws the chest's shoulder cap in and shrinks
-it, so no corner of the chest stands above the arm, and slides the arm's first plate 3.5 cm
-away from the joint along the arm, so the underside of the band stretches into a soft
-armpit instead of folding into the chest.  Swinging the arm forward or back (z) slides and
+arm's first plate.  Lowering the arm about y shrinks the chest's shoulder cap by a quarter
+and moves it 1 cm out over the arm, so the top of the shoulder rounds over the deltoid
+instead of standing as a corner above it, and slides the arm's first plate 3.5 cm away
+from the joint along the arm, so the underside of the band stretches into a soft armpit
+instead of folding into the chest; raising it (y < 0 on the right) only slides that plate
+1 cm out.  The angles are the right side's: the left shoulder's muscle is
+LEFT-SHOULDER-MUSCLE, which mirrors them.  Swinging the arm forward or back (z) slides and
 slims that plate likewise, so the arm's inner side does not fold into the pectoral."
   (let ((f (flex-fraction degrees 90)))
     (case axis
-      (:y (list :parent-shift (* -1.5 f) :parent-scale (- 1 (* 0.3 f))
-                :child-shift (* -3.5 f)))
+      (:y (if (>= degrees 0)
+              (list :parent-shift (* 1.0 f) :parent-scale (- 1 (* 0.25 f))
+                    :child-shift (* -3.5 f))
+              (list :child-shift (* -1.0 f))))
       (:z (list :child-shift (* -3.0 f) :child-scale (- 1 (* 0.1 f))))
       (t nil))))
 
@@ -93,8 +103,8 @@ shift there would deform the pelvis, so it is left alone.)"
       nil
       (list :parent-shift (* 0.4 (flex-fraction degrees 45)))))
 
-;;; The joint table: (joint coefficient axes limits muscle), for the right side and the
-;;; midline.  COEFFICIENT is the joint rotation coefficient (the ring turns by this times the
+;;; The joint table: (joint coefficient axes limits muscle [left-muscle]), for the right
+;;; side and the midline.  COEFFICIENT is the joint rotation coefficient (the ring turns by this times the
 ;;; angle; the paper's elbow has 0.5).  LIMITS are (axis min max) in degrees from the rest
 ;;; pose -- the figure stands with its arms out (a T-pose), so lowering the right arm to the
 ;;; side is +80 to +90 about y, and the right elbow flexes forward about z (+) or, as in the
@@ -120,7 +130,8 @@ shift there would deform the pelvis, so it is left alone.)"
 (defparameter *joint-table*
   '((neck     0.5 (:x :y :z) ((:x -45 45) (:y -45 45) (:z -60 60))    neck-muscle)
     (waist    0.5 (:x :y :z) ((:x -30 80) (:y -35 35) (:z -40 40))    waist-muscle)
-    (shoulder 0   (:x :y :z) ((:x -90 90) (:y -90 95) (:z -60 120))   shoulder-muscle)
+    (shoulder 0   (:x :y :z) ((:x -90 90) (:y -90 95) (:z -60 120))   shoulder-muscle
+              left-shoulder-muscle)
     (elbow    0.5 (:x :y :z) ((:x -80 80) (:y -150 10) (:z -10 150))  elbow-muscle)
     (wrist    0.5 (:x :y :z) ((:x -80 80) (:y -70 80) (:z -30 20))    wrist-muscle)
     (hip      0.5 (:x :y :z) ((:x -15 125) (:y -45 30) (:z -45 45))   hip-muscle)
@@ -136,7 +147,11 @@ shift there would deform the pelvis, so it is left alone.)"
 
 (defun joint-coefficient (kind) (second (joint-entry kind)))
 (defun joint-axes (kind) (third (joint-entry kind)))
-(defun joint-muscle (kind) (fifth (joint-entry kind)))
+(defun joint-muscle (kind &optional (side :right))
+  "KIND's muscle function for SIDE: the table's sixth element for the left side when the
+entry has one (a muscle that tells raising from lowering needs the angle mirrored)."
+  (let ((e (joint-entry kind)))
+    (if (and (eq side :left) (nth 5 e)) (nth 5 e) (fifth e))))
 
 (defun joint-limits (kind &optional (side :right))
   "KIND's limits for SIDE: the left side's y and z ranges are the right's mirrored."

@@ -29,7 +29,7 @@
   ;; needs a shoulder girdle that rises with the arm.  Walking: the back of the left thigh,
   ;; drawn back 12 degrees, passes into the gluteal fold.  Their counts are bounds, so that
   ;; they can only get better.
-  '(("reaching up" 800) ("walking" 20))
+  '(("reaching up" 700) ("walking" 10))
   "Poses whose level-2 surface still crosses itself, with the most crossing pairs allowed.")
 
 (defun posed-body (name &optional (level 0))

@@ -159,7 +159,13 @@ mirror image is looked for in its cell and the cells around it."
   (is-equal (joint-limits 'shoulder :right)
             (mapcar (lambda (l) (if (eq (first l) :x) l (list (first l) (- (third l)) (- (second l)))))
                     (joint-limits 'shoulder :left)))
-  (signals error (joint-entry 'tail)))
+  (signals error (joint-entry 'tail))
+  ;; the shoulder tells lowering from raising, so the left side's muscle mirrors the angle
+  (is-equal (shoulder-muscle :y 85) (left-shoulder-muscle :y -85))
+  (is-equal (shoulder-muscle :z 90) (left-shoulder-muscle :z -90))
+  (is (not (equal (shoulder-muscle :y 85) (shoulder-muscle :y -85))))
+  (is-equal 'left-shoulder-muscle (joint-muscle 'shoulder :left))
+  (is-equal 'elbow-muscle (joint-muscle 'elbow :left)))
 
 (defun degree-counts (solid)
   "An alist (degree . how many faces) of SOLID's faces, by ascending degree."
