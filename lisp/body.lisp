@@ -314,7 +314,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
 
 ;; Thigh and shank plates of the right leg as (x y z width depth control): horizontal
 ;; octagons, WIDTH the semi-axis along x, DEPTH along y.
-(defparameter *thigh* '((9.3 -1.8 80.0 8.8 10.8 nil) (9.0 -1.6 75.0 8.6 10.2 t)
+(defparameter *thigh* '((9.0 -1.8 78.0 8.3 11.0 nil) (8.9 -1.6 72.5 8.4 9.8 t)
                         (8.3 -1.2 66.0 7.9 8.7 nil) (7.2 -1.0 56.0 6.4 6.6 t)
                         (6.8 -1.0 52.0 5.9 6.1 nil)))
 (defparameter *shank* '((6.6 -1.2 45.3 5.6 5.7 nil) (6.6 -2.2 36.5 6.2 6.7 t)
@@ -326,7 +326,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
   ;; toward the groin, the inside of a flexed hip; the knee's is on the back of the knee, the
   ;; inside of its bend; the ankle's 1.2 cm below the malleoli.  Hip-knee 42.2 and
   ;; knee-ankle 43.6 cm, the de Leva lengths within 2 %.
-  '((hip (9.4 -2.0 82.2) 8.6 10.8 (8.0 4.0 89.5))
+  '((hip (9.1 -2.0 81.0) 8.2 11.2 (8.0 4.0 89.5))
     (knee (6.7 -1.0 48.6) 5.8 5.9 (6.5 -6.2 48.6))
     (ankle (5.2 -5.0 7.8) 3.5 3.9 (5.0 -5.0 5.0))))
 

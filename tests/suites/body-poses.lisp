@@ -1,6 +1,6 @@
 ;;; The ten everyday poses of the figure: each succeeds, keeps the volume, and leaves the
 ;;; level-2 surface free of crossing triangles (SELF-CROSSINGS counts the pairs of triangles
-;;; sharing no vertex that pass through each other), except the two noted below.
+;;; sharing no vertex that pass through each other), except the one noted below.
 
 (require "body")
 
@@ -26,10 +26,9 @@
 (defparameter *not-yet-clear*
   ;; reaching up: with one pivot per shoulder the raised arm turns into the trapezius (the
   ;; pivot that lets a lowered arm hang clear of the chest moves a raised one inward); it
-  ;; needs a shoulder girdle that rises with the arm.  Walking: the back of the left thigh,
-  ;; drawn back 12 degrees, passes into the gluteal fold.  Their counts are bounds, so that
-  ;; they can only get better.
-  '(("reaching up" 700) ("walking" 10))
+  ;; needs a shoulder girdle that rises with the arm.  The count is a bound, so that it can
+  ;; only get better.
+  '(("reaching up" 700))
   "Poses whose level-2 surface still crosses itself, with the most crossing pairs allowed.")
 
 (defun posed-body (name &optional (level 0))
