@@ -252,7 +252,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
 
 ;; Upper arm, forearm and hand plates of the right arm as (x y z depth height control):
 ;; each a hexagon facing x, DEPTH its semi-axis along y, HEIGHT along z.
-(defparameter *upper-arm* '((22.0 -1.0 140.5 5.9 5.8 nil) (26.5 -1.0 140.5 5.6 5.5 t)
+(defparameter *upper-arm* '((22.0 -1.0 140.5 5.9 5.8 nil) (29.0 -1.0 140.5 5.5 5.3 t)
                             (34.0 -1.0 140.5 5.3 5.0 nil) (40.0 -1.0 140.5 4.6 4.4 t)
                             (43.5 -1.2 140.5 4.1 3.9 nil)))
 (defparameter *forearm* '((47.7 -1.2 140.5 4.2 4.0 nil) (51.3 -1.0 140.5 4.8 4.3 t)
@@ -469,3 +469,25 @@ the head from the neck joint, and pelvis and legs from the waist."
     (setq body (glue body (make-abdomen) (make-waist-joint) (make-pelvis) :at "abdomen"))
     (setq body (apply #'glue body (append (make-leg-chain :right) (list :at "right-leg"))))
     (body-touch-up (apply #'glue body (append (make-leg-chain :left) (list :at "left-leg"))))))
+
+;;; ---------------------------------------------------------------------------------------
+
+(defparameter *everyday-poses*
+  '(("rest" ())
+    ("arms at the sides" (("right-shoulder" :y 85) ("left-shoulder" :y -85)))
+    ("sitting" (("right-hip" :x 90) ("left-hip" :x 90) ("right-knee" :x -90) ("left-knee" :x -90)
+                ("right-shoulder" :y 80) ("left-shoulder" :y -80)
+                ("right-elbow" :z 50) ("left-elbow" :z -50)))
+    ("walking" (("right-hip" :x 25) ("right-knee" :x -15) ("left-hip" :x -12) ("left-knee" :x -35)
+                ("right-shoulder" :y 80) ("left-shoulder" :y -80)
+                ("right-elbow" :z 20) ("left-elbow" :z -20)))
+    ("reaching up" (("right-shoulder" :y -80) ("left-shoulder" :y 80)))
+    ("arms forward" (("right-shoulder" :z 90) ("left-shoulder" :z -90)))
+    ("squat" (("right-hip" :x 110) ("left-hip" :x 110) ("right-knee" :x -120) ("left-knee" :x -120)
+              ("right-ankle" :x 20) ("left-ankle" :x 20)))
+    ("nod" (("neck" :x -40)))
+    ("look up" (("neck" :x 40)))
+    ("elbows flexed" (("right-shoulder" :y 85) ("left-shoulder" :y -85)
+                      ("right-elbow" :z 120) ("left-elbow" :z -120))))
+  "The ten everyday poses, as (name pose-list) with MAKE-BODY's joint names and angles
+(positive on the right, mirrored on the left): each is a list POSE takes.")

@@ -68,14 +68,12 @@ slims that plate likewise, so the arm's inner side does not fold into the pector
 (defun hip-muscle (axis degrees)
   "Lifting the thigh forward (x > 0) draws its top plate in toward the groin and slims it
 by up to a fifth at 90 degrees, so the front of the thigh folds under the belly without
-passing into it; drawing the thigh back (x < 0, at most 15 degrees) slides that plate
-down, away from the buttock, by up to 5 cm and slims it a little, so the gluteal fold
-cuts less into the thigh."
-  (let ((f (flex-fraction degrees 90))
-        (e (flex-fraction degrees 15)))
-    (cond ((not (eq axis :x)) nil)
-          ((>= degrees 0) (list :child-shift (* 0.8 f) :child-scale (- 1 (* 0.2 f))))
-          (t (list :child-shift (* -5 e) :child-scale (- 1 (* 0.15 e)))))))
+passing into it.  Drawing it back (at most 15 degrees) and the other axes leave the plates
+alone."
+  (if (and (eq axis :x) (> degrees 0))
+      (let ((f (flex-fraction degrees 90)))
+        (list :child-shift (* 0.8 f) :child-scale (- 1 (* 0.2 f))))
+      nil))
 
 (defun wrist-muscle (axis degrees)
   "A bent wrist draws the hand's first plate in toward the wrist ring."
