@@ -264,7 +264,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
   ;; (kind x depth height pivot): the joint ring at X with its semi-axes, and the pivot.
   ;; The joint centres are 28.4 (shoulder-elbow) and 27.1 (elbow-wrist) apart, as de Leva's
   ;; scaled to the ANSUR stature.  The shoulder's pivot lies 5.5 cm below the arm's axis and
-  ;; 2 cm in front of it, so that lowering the arm swings it out and a little forward, as the
+  ;; 5 cm in front of it, so that lowering the arm swings it out and a little forward, as the
   ;; shoulder girdle carries the humerus out when the arm comes down, and the arm hangs
   ;; clear of the chest; the elbow's lies on the front of the arm, the inside of the bend.
   '((shoulder 19.5 5.9 5.7 (17.5 4.0 135.0))
