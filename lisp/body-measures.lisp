@@ -1,7 +1,10 @@
 ;;; body-measures.lisp -- measuring the figure of body.lisp as an anthropometrist would, on
-;;; any solid (normally the subdivided surface): horizontal sections and their convex hulls
-;;; (a tape measure spans the hollows of a section, so a girth is the perimeter of the hull),
-;;; breadths and depths, heights, and the joint-centre distances from the joints' pivots.
+;;; its surface subdivided twice: horizontal sections and their convex hulls (a tape measure
+;;; spans the hollows of a section, so a girth is the perimeter of the hull), breadths and
+;;; depths, heights, and the joint-centre distances from the joints' pivots.  BODY-MEASURES
+;;; uses the kernel's SECTION-GIRTH and SECTION-EXTENT; the Lisp sections below (MEASURE-MESH,
+;;; SECTION-MEASURE, CONVEX-HULL) are the same tape measure written out, to check the kernel
+;;; and to measure any solid by hand.
 ;;;
 ;;; A mesh is read once into a MEASURE-MESH: (vertices faces zranges), vertices a vector of
 ;;; #(x y z), faces a vector of vectors of vertex indices, zranges a vector of (zmin . zmax).
@@ -121,70 +124,82 @@ to Z1 every STEP centimetres."
   "The ANSUR II male means (cm; joint centres after de Leva 1996 scaled to 175.6 cm; the
 volume of an 85.5 kg man) that MAKE-BODY is built to, as (name value).")
 
-(defun body-measures (surface pivots &key (scale 1.0))
-  "Measure SURFACE (a figure of MAKE-BODY at rest, normally subdivided twice) as in
-*BODY-REFERENCE*, returning (name value) in the same order.  PIVOTS is an alist
-(joint-name . (x y z)) with at least right-hip, right-knee, right-ankle, right-shoulder,
-right-elbow and right-wrist.  SCALE is the figure's height over 175.6: landmark heights
-are scaled by it.  Sections: chest at the nipple (129.1), waist at the navel (105.7),
-hip and buttock the widest and deepest sections from 84 to 100, thigh girth of the right
-leg 1.5 cm below the crotch (the gluteal furrow), calf the largest girth of the right
-shank from 20 to 45, neck the section perpendicular to the neck halfway up it, head
-breadth and length the largest extents of sections through the brain case (from the
-brow up, so the nose does not count)."
-  (let* ((m (measure-mesh surface))
-         (k scale)
-         (bounds (solid-bounds surface))
-         (crotch (sagittal-low-point m (* k 60)))
-         (right (lambda (x y) (declare (ignore y)) (> x 0)))
-         (chest (section-measure m (* k 129.1)))
-         (waist (section-measure m (* k 105.7)))
-         (p (lambda (name) (cdr (assoc name pivots :test #'string-equal)))))
-    (list (list "stature" (- (third (second bounds)) (third (first bounds))))
+(defun scan-max (f z0 z1 &optional (step 0.5))
+  "The largest value of F (a function of a height) from Z0 to Z1 every STEP."
+  (let ((best 0d0))
+    (loop for z from z0 to z1 by step
+          do (setq best (max best (funcall f z))))
+    best))
+
+(defparameter *trunk-parts* '("chest" "neck" "head" "abdomen" "pelvis")
+  "The parts on the midline, whose midsagittal section runs from the crown to the crotch.")
+
+(defun body-measures (body &key (scale 1.0))
+  "Measure BODY (a figure of MAKE-BODY at rest) as in *BODY-REFERENCE*, returning
+(name value) in the same order.  The surface is BODY subdivided twice; sections are the
+kernel's SECTION-GIRTH and SECTION-EXTENT (the convex hull of a plane section, as a tape
+spans hollows), joint centres its JOINT-PIVOT.  SCALE is the figure's height over 175.6:
+landmark heights are scaled by it.  Chest at the nipple (129.1), waist at the navel
+(105.7); hip breadth and buttock depth the widest and deepest sections from 86 to 100;
+the crotch where the midsagittal section of the trunk ends below; the thigh the largest
+girth of the right thigh within 6 cm below the crotch (the gluteal furrow), the calf the
+right shank's largest from 20 to 45; foot length along the right foot's midline plane;
+the neck perpendicular to the neck halfway up it (*NECK-MEASURE*); head breadth and
+length the largest extents of the head's sections through the brain case (from the brow
+up, so the nose does not count)."
+  (let* ((k scale)
+         (s (subdivide body 2))
+         (bounds (solid-bounds s))
+         (top (third (second bounds)))
+         (crotch (- top (second (section-extent s 0 :level 0 :axis :x :part *trunk-parts*))))
+         (chest-z (* k 129.1))
+         (waist-z (* k 105.7))
+         (extent (lambda (z) (section-extent s z :level 0)))
+         (head (lambda (z) (section-extent s z :level 0 :part "head")))
+         (p (lambda (name) (joint-pivot body name))))
+    (list (list "stature" (- top (third (first bounds))))
           (list "arm span" (- (first (second bounds)) (first (first bounds))))
-          (list "chest girth" (first chest))
-          (list "chest depth" (third chest))
-          (list "waist girth" (first waist))
-          (list "waist breadth" (second waist))
-          (list "hip breadth" (section-max m (* k 86) (* k 100) 1))
-          (list "buttock depth" (section-max m (* k 86) (* k 100) 2))
+          (list "chest girth" (section-girth s chest-z :level 0))
+          (list "chest depth" (second (funcall extent chest-z)))
+          (list "waist girth" (section-girth s waist-z :level 0))
+          (list "waist breadth" (first (funcall extent waist-z)))
+          (list "hip breadth" (scan-max (lambda (z) (first (funcall extent z))) (* k 86) (* k 100)))
+          (list "buttock depth" (scan-max (lambda (z) (second (funcall extent z)))
+                                          (* k 86) (* k 100)))
           (list "crotch height" crotch)
-          (list "thigh girth" (first (section-measure m (- crotch (* k 1.5)) right)))
-          (list "calf girth" (section-max m (* k 20) (* k 45) 0 right))
-          (list "foot length" (mesh-extent m 1 (lambda (x y z) (declare (ignore y))
-                                                 (and (> x 0) (< z (* k 9))))))
-          (list "neck girth" (neck-girth surface k))
-          (list "head breadth" (section-max m (* k 160) (* k 172) 1 nil 0.25))
-          (list "head length" (section-max m (* k 166) (* k 172) 2 nil 0.25))
+          (list "thigh girth" (scan-max (lambda (z) (section-girth s z :level 0 :part "right-thigh"))
+                                        (- crotch (* k 6)) (- crotch (* k 1))))
+          (list "calf girth" (scan-max (lambda (z) (section-girth s z :level 0 :part "right-shank"))
+                                       (* k 20) (* k 45)))
+          (list "foot length" (first (section-extent s (* k 5.6) :level 0 :axis :x
+                                                     :part "right-foot")))
+          (list "neck girth" (neck-girth s k))
+          (list "head breadth" (scan-max (lambda (z) (first (funcall head z))) (* k 160) (* k 172) 0.25))
+          (list "head length" (scan-max (lambda (z) (second (funcall head z))) (* k 166) (* k 172) 0.25))
           (list "thigh HJC-KJC" (pivot-distance (funcall p "right-hip") (funcall p "right-knee")))
           (list "shank KJC-AJC" (pivot-distance (funcall p "right-knee") (funcall p "right-ankle")))
           (list "upper arm SJC-EJC" (pivot-distance (funcall p "right-shoulder")
                                                     (funcall p "right-elbow")))
           (list "forearm EJC-WJC" (pivot-distance (funcall p "right-elbow")
                                                   (funcall p "right-wrist")))
-          (list "volume L" (/ (solid-volume surface) 1000)))))
+          (list "volume L" (/ (solid-volume s) 1000)))))
 
 (defparameter *neck-measure* '((0 -0.2 150.0) 16.7)
   "Where the neck girth is taken: a point on the neck's axis below the larynx and the
 neck's forward tilt in degrees; the section is perpendicular to the tilted axis.")
 
 (defun neck-girth (surface &optional (scale 1.0))
-  "The convex-hull girth of SURFACE's neck, perpendicular to its axis (*NECK-MEASURE*)."
+  "The girth of SURFACE's neck part (a subdivided figure) perpendicular to its axis, as
+*NECK-MEASURE* places it."
   (let* ((c (mapcar (lambda (u) (* scale u)) (first *neck-measure*)))
-         (tilted (rotate surface :x (second *neck-measure*) :center c))
-         (m (measure-mesh tilted)))
-    (first (section-measure m (third c)
-                            (lambda (x y) (< (+ (* x x) (expt (- y (second c)) 2))
-                                             (* 81 scale scale)))))))
+         (tilted (rotate surface :x (second *neck-measure*) :center c)))
+    (section-girth tilted (third c) :level 0 :part "neck")))
 
 (defun body-measure-table (&optional (body (make-body)) (stream t))
-  "Print the measures of BODY's twice-subdivided surface against *BODY-REFERENCE*, one
-line each with the relative difference, and return the list (name measured reference)."
-  (let* ((rows (body-measures (subdivide body 2)
-                              (mapcar (lambda (j) (cons j (joint-pivot body j)))
-                                      (solid-joints body))))
-         (table (mapcar (lambda (r ref) (list (first r) (second r) (second ref)))
-                        rows *body-reference*)))
+  "Print the measures of BODY (at rest) against *BODY-REFERENCE*, one line each with the
+relative difference, and return the list (name measured reference)."
+  (let ((table (mapcar (lambda (r ref) (list (first r) (second r) (second ref)))
+                       (body-measures body) *body-reference*)))
     (dolist (row table table)
       (format stream "~&~20a ~8,2f ~8,2f ~7,1f %~%" (first row) (second row) (third row)
               (* 100 (/ (- (second row) (third row)) (third row)))))))

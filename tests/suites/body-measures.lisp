@@ -40,23 +40,28 @@
 
 (deftest body-scales-with-height ()
   ;; a shorter figure is the same figure scaled: its girths scale with it
-  (let* ((k (/ 162.8 175.6))
-         (small (measure-mesh (subdivide (make-body :height 162.8) 2)))
-         (large (measure-mesh (subdivide (make-body) 2))))
-    (is-near (* k (first (section-measure large 105.7)))
-             (first (section-measure small (* k 105.7))) 1d-6)))
+  (let ((k (/ 162.8 175.6)))
+    (is-near (* k (section-girth (make-body) 105.7))
+             (section-girth (make-body :height 162.8) (* k 105.7)) 1d-6)))
 
 (deftest body-measures-agree-with-the-kernel ()
   ;; the Lisp sections here and the kernel's SECTION-GIRTH / SECTION-EXTENT are two
-  ;; implementations of one tape measure (the kernel fans each face about its centroid
-  ;; before cutting, so the two differ by hundredths of a millimetre)
-  (let* ((b (make-body))
-         (m (measure-mesh (subdivide b 2))))
-    (dolist (z '(129.1 105.7 88.8))
-      (let ((mine (section-measure m z)))
-        (is-near (section-girth b z) (first mine) 1d-2)
-        (is-near (first (section-extent b z)) (second mine) 1d-2)
-        (is-near (second (section-extent b z)) (third mine) 1d-2)))
-    (is-near (section-girth b 36.5 :part "right-shank")
-             (first (section-measure m 36.5 (lambda (x y) (declare (ignore y)) (> x 0))))
-             1d-2)))
+  ;; implementations of one tape measure; on solids of planar faces (where the kernel's
+  ;; fanning of each face about its centroid changes nothing) they agree exactly
+  (dolist (solid (list (skin (list (regular-plate 6 5) (regular-plate 6 5 :center '(0 0 10)))
+                             :caps t)
+                       (skin (list (regular-plate 12 4 :radius-y 7 :start-angle 15)
+                                   (regular-plate 12 4 :radius-y 7 :start-angle 15
+                                                  :center '(1 2 8)))
+                             :caps t)))
+    (let ((m (measure-mesh solid)))
+      (dolist (z '(2.5 5 7.5))
+        (let ((mine (section-measure m z)))
+          (is-near (section-girth solid z :level 0) (first mine) 1d-9)
+          (is-near (first (section-extent solid z :level 0)) (second mine) 1d-9)
+          (is-near (second (section-extent solid z :level 0)) (third mine) 1d-9)))))
+  ;; a hexagon of radius 5 is 30 round at any height
+  (is-near 30 (section-girth (skin (list (regular-plate 6 5) (regular-plate 6 5 :center '(0 0 10)))
+                                   :caps t)
+                             4 :level 0)
+           1d-9))
