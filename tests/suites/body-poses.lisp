@@ -12,16 +12,35 @@
   '(("reaching up" 700))
   "Poses whose level-2 surface still crosses itself, with the most crossing pairs allowed.")
 
+(defvar *rest* (make-body) "The figure at rest, built once.")
+(defvar *rest-volume* (solid-volume *rest*))
+(defvar *rest-volume-3* (solid-volume (subdivide *rest* 3)))
+
 (defun posed-body (name &optional (level 0))
   (let ((*volume-level* level)
         (b (make-body)))
     (pose b (second (assoc name *everyday-poses* :test #'string=)))
     b))
 
+(defvar *pose-results*
+  (mapcar (lambda (p)
+            (let* ((name (first p))
+                   (b0 (posed-body name 0))
+                   (b3 (posed-body name 3)))
+              (list name
+                    (self-crossings b0 :level 2)
+                    (/ (- (solid-volume b0) *rest-volume*) *rest-volume*)
+                    (/ (- (solid-volume (subdivide b3 3)) *rest-volume-3*) *rest-volume-3*)
+                    b0)))
+          *everyday-poses*)
+  "(name crossing-pairs control-volume-change level-3-volume-change) of every everyday
+pose: the crossings of the level-2 surface, the control polyhedron's relative volume change
+at volume level 0, the level-3 surface's at volume level 3; and the posed figure.")
+
 (deftest everyday-poses-do-not-cross ()
-  (dolist (p *everyday-poses*)
-    (let* ((name (first p))
-           (n (self-crossings (posed-body name) :level 2))
+  (dolist (r *pose-results*)
+    (let* ((name (first r))
+           (n (second r))
            (bound (second (assoc name *not-yet-clear* :test #'string=))))
       (format t "~&~20a ~5d crossing pairs~%" name n)
       (if bound
@@ -31,15 +50,8 @@
 (deftest everyday-poses-keep-the-volume ()
   ;; the paper's rule holds the control polyhedron's volume; with *volume-level* 3 the
   ;; level-3 surface's, wherever the joint regions do not overlap
-  (dolist (p *everyday-poses*)
-    (let* ((name (first p))
-           (rest (make-body))
-           (v0 (solid-volume rest))
-           (v3 (solid-volume (subdivide rest 3)))
-           (b0 (posed-body name 0))
-           (b3 (posed-body name 3))
-           (d0 (/ (- (solid-volume b0) v0) v0))
-           (d3 (/ (- (solid-volume (subdivide b3 3)) v3) v3)))
+  (dolist (r *pose-results*)
+    (let ((name (first r)) (d0 (third r)) (d3 (fourth r)))
       (format t "~&~20a control ~10,2e  level 3 at volume level 3 ~10,2e~%" name d0 d3)
       (is-equal (list name t) (list name (< (abs d0) 1d-9)))
       (is-equal (list name t) (list name (< (abs d3) 1d-9))))))
@@ -47,14 +59,16 @@
 (deftest everyday-poses-are-mirrored ()
   ;; every everyday pose is given alike on both sides, so the posed figure is its own
   ;; mirror image: the right and left fingertips and heels mirror each other
-  (dolist (p *everyday-poses*)
-    (let* ((b (posed-body (first p)))
+  (let ((right-tip (nearest-vertex *rest* '(95 0 140)))
+        (left-tip (nearest-vertex *rest* '(-95 0 140))))
+   (dolist (r *pose-results*)
+    (let* ((b (fifth r))
            (pts (solid-vertices b))
-           (right (nth (nearest-vertex (make-body) '(95 0 140)) pts))
-           (left (nth (nearest-vertex (make-body) '(-95 0 140)) pts)))
+           (right (nth right-tip pts))
+           (left (nth left-tip pts)))
       (is-near (- (first right)) (first left) 1d-9)
       (is-near (second right) (second left) 1d-9)
-      (is-near (third right) (third left) 1d-9))))
+      (is-near (third right) (third left) 1d-9)))))
 
 (deftest crossings-are-found ()
   ;; the count can fail: an arm pushed into the chest crosses it
