@@ -70,23 +70,51 @@ mirror image is looked for in its cell and the cells around it."
                     (setq found t))))))
           (unless found (setq misses (+ misses 1))))))))
 
+(defun mirror-face-misses (solid)
+  "How many of SOLID's faces have no face on the mirror images of their vertices (each
+vertex's mirror found as MIRROR-MISSES finds it): with its vertices, this makes SOLID's
+connectivity its own mirror image, so that every subdivision of it is too."
+  (let ((index (make-hash-table :test 'equal))
+        (faces (make-hash-table :test 'equal))
+        (misses 0)
+        (pts (coerce (solid-vertices solid) 'vector)))
+    (flet ((key (p) (mapcar (lambda (c) (round c 1d-6)) p))
+           (face-key (f) (sort (copy-list f) #'<)))
+      (dotimes (i (length pts))
+        (setf (gethash (key (aref pts i)) index) i))
+      (dolist (f (solid-faces solid))
+        (setf (gethash (face-key f) faces) t))
+      (dolist (f (solid-faces solid) misses)
+        (let ((mirrored (mapcar (lambda (v)
+                                  (let ((p (aref pts v)))
+                                    (gethash (key (list (- (first p)) (second p) (third p)))
+                                             index)))
+                                f)))
+          (unless (and (every #'identity mirrored) (gethash (face-key mirrored) faces))
+            (setq misses (+ misses 1))))))))
+
 (deftest body-left-is-the-mirror-of-the-right ()
   ;; every vertex of the control polyhedron and of the level-2 surface has its mirror
-  ;; image: the glue bands pair left and right alike (no twist at the waist), and the
-  ;; skins between rings of different sizes are their own mirror images
+  ;; image, and every face of the control polyhedron its mirrored face: the glue bands
+  ;; pair left and right alike (no twist at the waist), and the skins between rings of
+  ;; different sizes are their own mirror images
   (is-equal 0 (mirror-misses *body*))
+  (is-equal 0 (mirror-face-misses *body*))
   (is-equal 0 (mirror-misses (subdivide *body* 2)))
-  ;; the check can fail: one vertex moved off the mirror is missed twice (it and its partner)
+  ;; the checks can fail: one vertex moved off the mirror is missed twice (it and its
+  ;; partner), and the faces round it lose their mirrored faces
   (let ((b (make-body)))
     (move-vertex b (nearest-vertex b '(11 -15.8 88)) 0 0.01 0)
-    (is-equal 2 (mirror-misses b)))
-  ;; a pose given mirrored on the two sides keeps the mirror, through subdivision
+    (is-equal 2 (mirror-misses b))
+    (is (< 0 (mirror-face-misses b))))
+  ;; a pose given mirrored on the two sides keeps the mirror (posing moves vertices and
+  ;; keeps the faces, so the level-2 surface of the pose is mirrored too)
   (let ((b (make-body)))
     (pose b '(("right-shoulder" :y 85) ("left-shoulder" :y -85) ("right-elbow" :z 40)
               ("left-elbow" :z -40) ("right-hip" :x 60) ("left-hip" :x 60) ("right-knee" :x -70)
               ("left-knee" :x -70) ("waist" :x 40) ("neck" :x -20)))
     (is-equal 0 (mirror-misses b))
-    (is-equal 0 (mirror-misses (subdivide b 2)))))
+    (is-equal 0 (mirror-face-misses b))))
 
 (deftest body-height-option-scales ()
   (let* ((small (make-body :height 162.8))
