@@ -39,24 +39,40 @@ and the shank's plate slides up onto the knee ring (the crease at the back of th
               :child-scale (+ 1 (* 0.04 f))))
       nil))
 
+(defun left-shoulder-muscle (axis degrees)
+  "The left shoulder's muscle: SHOULDER-MUSCLE given the angle the right side would have
+(a mirror keeps rotations about x and reverses those about y and z)."
+  (shoulder-muscle axis (if (eq axis :x) degrees (- degrees))))
+
 (defun shoulder-muscle (axis degrees)
-  "Raising or lowering the arm about y draws the chest's shoulder cap in and shrinks it
-(so no corner of the chest stands above a lowered arm), and draws the deltoid plate in
-toward the shoulder and rounds it -- enough that the volume the lowered arm squeezes out
-of the armpit comes back there rather than in the chest's control plate, which would
-otherwise swell into a knob on top of the shoulder; swinging the arm forward or back (z)
-does less."
+  "The shoulder turns its arm about a pivot a little below the arm's axis and in front of
+it (see *ARM-JOINTS*), so a lowered arm hangs clear of the chest, and its joint ring does
+not turn (coefficient 0): the whole bend is taken by the band between the ring and the
+arm's first plate.  Lowering the arm about y shrinks the chest's shoulder cap by a quarter
+and moves it 1 cm out over the arm, so the top of the shoulder rounds over the deltoid
+instead of standing as a corner above it, and slides the arm's first plate 3.5 cm away
+from the joint along the arm, so the underside of the band stretches into a soft armpit
+instead of folding into the chest; raising it (y < 0 on the right) only slides that plate
+1 cm out.  The angles are the right side's: the left shoulder's muscle is
+LEFT-SHOULDER-MUSCLE, which mirrors them.  Swinging the arm forward or back (z) slides and
+slims that plate likewise, so the arm's inner side does not fold into the pectoral."
   (let ((f (flex-fraction degrees 90)))
     (case axis
-      (:y (list :parent-shift (* -0.5 f) :parent-scale (- 1 (* 0.04 f))
-                :child-shift (* 0.8 f) :child-scale (+ 1 (* 0.15 f))))
-      (:z (list :child-shift (* 0.5 f)))
+      (:y (if (>= degrees 0)
+              (list :parent-shift (* 1.0 f) :parent-scale (- 1 (* 0.25 f))
+                    :child-shift (* -3.5 f))
+              (list :child-shift (* -1.0 f))))
+      (:z (list :child-shift (* -3.0 f) :child-scale (- 1 (* 0.1 f))))
       (t nil))))
 
 (defun hip-muscle (axis degrees)
-  "Lifting the thigh forward (x) pulls its top plate in toward the groin."
-  (if (eq axis :x)
-      (list :child-shift (* 0.8 (flex-fraction degrees 90)))
+  "Lifting the thigh forward (x > 0) draws its top plate in toward the groin and slims it
+by up to a fifth at 90 degrees, so the front of the thigh folds under the belly without
+passing into it.  Drawing it back (at most 15 degrees) and the other axes leave the plates
+alone."
+  (if (and (eq axis :x) (> degrees 0))
+      (let ((f (flex-fraction degrees 90)))
+        (list :child-shift (* 0.8 f) :child-scale (- 1 (* 0.2 f))))
       nil))
 
 (defun wrist-muscle (axis degrees)
@@ -85,20 +101,39 @@ shift there would deform the pelvis, so it is left alone.)"
       nil
       (list :parent-shift (* 0.4 (flex-fraction degrees 45)))))
 
-;;; The joint table: (joint coefficient axes limits muscle), for the right side and the
-;;; midline.  COEFFICIENT is the joint rotation coefficient (the ring turns by this times the
+;;; The joint table: (joint coefficient axes limits muscle [left-muscle]), for the right
+;;; side and the midline.  COEFFICIENT is the joint rotation coefficient (the ring turns by this times the
 ;;; angle; the paper's elbow has 0.5).  LIMITS are (axis min max) in degrees from the rest
 ;;; pose -- the figure stands with its arms out (a T-pose), so lowering the right arm to the
 ;;; side is +80 to +90 about y, and the right elbow flexes forward about z (+) or, as in the
-;;; paper's figure, upward about y (-).  Ranges follow the usual clinical tables.
+;;; paper's figure, upward about y (-).
+;;;
+;;; The ranges are the clinical ones (the American Academy of Orthopaedic Surgeons' table
+;;; and Norkin & White's goniometry norms, the Merck Manual's table for hip, knee and ankle):
+;;;   neck      flexion 45, extension 45, lateral flexion 45 each side, rotation 60 each side;
+;;;             the head nods forward with -x.
+;;;   waist     the trunk bends forward 80 and back 30 (the lumbar spine with the pelvis
+;;;             tilting), sideways 35, turns 40.  The pelvis hangs below the waist, so the
+;;;             trunk bending forward over it is +x (the pelvis's front turns up).
+;;;   shoulder  from the T-pose: down to the side +90 (and 5 beyond, across the body), up to
+;;;             the full 180 of abduction at -90; forward (horizontal flexion) to 120, back 60;
+;;;             about its own axis, medial and lateral rotation 90 (Norkin & White 70 / 90).
+;;;   elbow     flexion 150, extension 0 (a little hyperextension, 10); forearm pronation and
+;;;             supination 80.
+;;;   wrist     flexion 80, extension 70, radial deviation 20, ulnar 30.
+;;;   hip       flexion 125 (+x), hyperextension 15; abduction 45, adduction 30; medial and
+;;;             lateral rotation 45.
+;;;   knee      flexion 135 (-x), no hyperextension.
+;;;   ankle     plantarflexion 50 (-x), dorsiflexion 20; inversion 35, eversion 25.
 (defparameter *joint-table*
   '((neck     0.5 (:x :y :z) ((:x -45 45) (:y -45 45) (:z -60 60))    neck-muscle)
-    (waist    0.5 (:x :y :z) ((:x -80 30) (:y -35 35) (:z -40 40))    waist-muscle)
-    (shoulder 0.5 (:x :y :z) ((:x -90 90) (:y -90 95) (:z -60 120))   shoulder-muscle)
+    (waist    0.5 (:x :y :z) ((:x -30 80) (:y -35 35) (:z -40 40))    waist-muscle)
+    (shoulder 0   (:x :y :z) ((:x -90 90) (:y -90 95) (:z -60 120))   shoulder-muscle
+              left-shoulder-muscle)
     (elbow    0.5 (:x :y :z) ((:x -80 80) (:y -150 10) (:z -10 150))  elbow-muscle)
     (wrist    0.5 (:x :y :z) ((:x -80 80) (:y -70 80) (:z -30 20))    wrist-muscle)
-    (hip      0.5 (:x :y :z) ((:x -15 120) (:y -45 30) (:z -45 45))   hip-muscle)
-    (knee     0.5 (:x)       ((:x -140 0))                            knee-muscle)
+    (hip      0.5 (:x :y :z) ((:x -15 125) (:y -45 30) (:z -45 45))   hip-muscle)
+    (knee     0.5 (:x)       ((:x -135 0))                            knee-muscle)
     (ankle    0.5 (:x :y)    ((:x -50 20) (:y -25 35))                ankle-muscle))
   "(joint coefficient axes limits muscle) for every kind of joint of the body, right side.")
 
@@ -110,7 +145,11 @@ shift there would deform the pelvis, so it is left alone.)"
 
 (defun joint-coefficient (kind) (second (joint-entry kind)))
 (defun joint-axes (kind) (third (joint-entry kind)))
-(defun joint-muscle (kind) (fifth (joint-entry kind)))
+(defun joint-muscle (kind &optional (side :right))
+  "KIND's muscle function for SIDE: the table's sixth element for the left side when the
+entry has one (a muscle that tells raising from lowering needs the angle mirrored)."
+  (let ((e (joint-entry kind)))
+    (if (and (eq side :left) (nth 5 e)) (nth 5 e) (fifth e))))
 
 (defun joint-limits (kind &optional (side :right))
   "KIND's limits for SIDE: the left side's y and z ranges are the right's mirrored."

@@ -32,9 +32,9 @@
             (apply #'+ (mapcar #'length (solid-faces *body*)))))
 
 (deftest body-counts ()
-  (is-equal 720 (solid-face-count *body*))
-  (is-equal 728 (solid-vertex-count *body*))
-  (is-equal 136 (solid-face-count (make-trunk))))
+  (is-equal 729 (solid-face-count *body*))
+  (is-equal 746 (solid-vertex-count *body*))
+  (is-equal 151 (solid-face-count (make-trunk))))
 
 (deftest body-volume-is-a-persons ()
   ;; a 176 cm man is about 70-85 L; the control polyhedron is larger than its surface
@@ -45,19 +45,79 @@
   (let ((bounds (solid-bounds *body*)))
     (is-near 175.6 (- (third (second bounds)) (third (first bounds))) 1.0)
     (is (< (abs (third (first bounds))) 0.5))
-    ;; arms out: the span is fingertip to fingertip, symmetric
-    (is-near 178.0 (- (first (second bounds)) (first (first bounds))) 4.0)
+    ;; arms out: the span is fingertip to fingertip (ANSUR 181.4, within 3 %), symmetric
+    (is-near 181.4 (- (first (second bounds)) (first (first bounds))) 5.4)
     (is-near 0.0 (+ (first (second bounds)) (first (first bounds))) 1d-9)))
 
+(defun mirror-misses (solid)
+  "How many of SOLID's vertices have no vertex at their mirror image in the plane x = 0
+(within 1e-9 cm): each vertex is filed by its coordinates rounded to 1e-6, and the
+mirror image is looked for in its cell and the cells around it."
+  (let ((cells (make-hash-table :test 'equal)) (misses 0))
+    (flet ((key (p) (mapcar (lambda (c) (round c 1d-6)) p)))
+      (dolist (p (solid-vertices solid))
+        (push p (gethash (key p) cells)))
+      (dolist (p (solid-vertices solid) misses)
+        (let* ((q (list (- (first p)) (second p) (third p)))
+               (k (key q))
+               (found nil))
+          (dolist (dx '(0 -1 1))
+            (dolist (dy '(0 -1 1))
+              (dolist (dz '(0 -1 1))
+                (dolist (r (gethash (list (+ (first k) dx) (+ (second k) dy) (+ (third k) dz))
+                                    cells))
+                  (when (< (reduce #'max (mapcar (lambda (a b) (abs (- a b))) r q)) 1d-9)
+                    (setq found t))))))
+          (unless found (setq misses (+ misses 1))))))))
+
+(defun mirror-face-misses (solid)
+  "How many of SOLID's faces have no face on the mirror images of their vertices (each
+vertex's mirror found as MIRROR-MISSES finds it): with its vertices, this makes SOLID's
+connectivity its own mirror image, so that every subdivision of it is too."
+  (let ((index (make-hash-table :test 'equal))
+        (faces (make-hash-table :test 'equal))
+        (misses 0)
+        (pts (coerce (solid-vertices solid) 'vector)))
+    (flet ((key (p) (mapcar (lambda (c) (round c 1d-6)) p))
+           (face-key (f) (sort (copy-list f) #'<)))
+      (dotimes (i (length pts))
+        (setf (gethash (key (aref pts i)) index) i))
+      (dolist (f (solid-faces solid))
+        (setf (gethash (face-key f) faces) t))
+      (dolist (f (solid-faces solid) misses)
+        (let ((mirrored (mapcar (lambda (v)
+                                  (let ((p (aref pts v)))
+                                    (gethash (key (list (- (first p)) (second p) (third p)))
+                                             index)))
+                                f)))
+          (unless (and (every #'identity mirrored) (gethash (face-key mirrored) faces))
+            (setq misses (+ misses 1))))))))
+
 (deftest body-left-is-the-mirror-of-the-right ()
-  (let ((pts (solid-vertices *body*)))
-    (dolist (p pts)
-      (unless (body-any-p (lambda (q) (and (< (abs (+ (first p) (first q))) 1d-9)
-                                     (< (abs (- (second p) (second q))) 1d-9)
-                                     (< (abs (- (third p) (third q))) 1d-9)))
-                    pts)
-        (is-equal "a mirrored partner" p)))
-    (is t)))
+  ;; every vertex of the control polyhedron has its mirror image, and every face its
+  ;; mirrored face: the glue bands pair left and right alike (no twist at the waist), and
+  ;; the skins between rings of different sizes are their own mirror images.  Doo-Sabin
+  ;; computes each new point from its face alone, the same way on a face and on its mirror,
+  ;; so every subdivided surface is its own mirror image too; that is checked vertex by
+  ;; vertex on the level-1 surface of the trunk (the whole figure's would take minutes with
+  ;; a collection at every allocation)
+  (is-equal 0 (mirror-misses *body*))
+  (is-equal 0 (mirror-face-misses *body*))
+  (is-equal 0 (mirror-misses (subdivide (make-trunk) 1)))
+  ;; the checks can fail: one vertex moved off the mirror is missed twice (it and its
+  ;; partner), and the faces round it lose their mirrored faces
+  (let ((b (make-body)))
+    (move-vertex b (nearest-vertex b '(11 -15.8 88)) 0 0.01 0)
+    (is-equal 2 (mirror-misses b))
+    (is (< 0 (mirror-face-misses b))))
+  ;; a pose given mirrored on the two sides keeps the mirror (posing moves vertices and
+  ;; keeps the faces, so the level-2 surface of the pose is mirrored too)
+  (let ((b (make-body)))
+    (pose b '(("right-shoulder" :y 85) ("left-shoulder" :y -85) ("right-elbow" :z 40)
+              ("left-elbow" :z -40) ("right-hip" :x 60) ("left-hip" :x 60) ("right-knee" :x -70)
+              ("left-knee" :x -70) ("waist" :x 40) ("neck" :x -20)))
+    (is-equal 0 (mirror-misses b))
+    (is-equal 0 (mirror-face-misses b))))
 
 (deftest body-height-option-scales ()
   (let* ((small (make-body :height 162.8))
@@ -92,18 +152,26 @@
 
 (deftest body-limbs-follow-their-joints ()
   (let* ((body (make-body))
-         (tip (nearest-vertex body '(89 0 140))))
+         (pivot (joint-pivot body "right-shoulder"))
+         (tip (nearest-vertex body '(95 0 140)))
+         (left-tip (nearest-vertex body '(-95 0 140)))
+         (rest (nth tip (solid-vertices body)))
+         (left-rest (nth left-tip (solid-vertices body))))
+    ;; the fingertips are the mirror images of each other, half the span out
+    (is-near 92.0 (first rest) 0.5)
+    (is-near (- (first rest)) (first left-rest) 1d-9)
     ;; lowering the right arm 90 degrees about y (+y turns +x toward -z) swings the
-    ;; fingertips down about the shoulder's pivot (18, -1, 140.5): 71 cm below it
+    ;; fingertip down about the shoulder's pivot (16, -1, 140.5): 74.7 cm below it
     (rotate-joint body "right-shoulder" :y 90)
     (let ((p (nth tip (solid-vertices body))))
-      (is-near 18.4 (first p) 1d-9)
-      (is-near 69.5 (third p) 1d-9))
+      (is-near (+ (first pivot) (- (third rest) (third pivot))) (first p) 1d-9)
+      (is-near (second rest) (second p) 1d-9)
+      (is-near (- (third pivot) (- (first rest) (first pivot))) (third p) 1d-9))
     ;; the left arm is the mirror image: -90 brings it down on the other side
     (rotate-joint body "left-shoulder" :y -90)
-    (let ((p (nth (nearest-vertex body '(-18.4 -1.3743157806499138 69.5)) (solid-vertices body))))
-      (is-near -18.4 (first p) 1d-9)
-      (is-near 69.5 (third p) 1d-9))
+    (let ((p (nth left-tip (solid-vertices body))))
+      (is-near (- (+ (first pivot) (- (third rest) (third pivot)))) (first p) 1d-9)
+      (is-near (- (third pivot) (- (first rest) (first pivot))) (third p) 1d-9))
     ;; the limits of the joint table hold: a knee does not bend forward
     (signals error (rotate-joint body "right-knee" :x 30))))
 
@@ -122,7 +190,13 @@
   (is-equal (joint-limits 'shoulder :right)
             (mapcar (lambda (l) (if (eq (first l) :x) l (list (first l) (- (third l)) (- (second l)))))
                     (joint-limits 'shoulder :left)))
-  (signals error (joint-entry 'tail)))
+  (signals error (joint-entry 'tail))
+  ;; the shoulder tells lowering from raising, so the left side's muscle mirrors the angle
+  (is-equal (shoulder-muscle :y 85) (left-shoulder-muscle :y -85))
+  (is-equal (shoulder-muscle :z 90) (left-shoulder-muscle :z -90))
+  (is (not (equal (shoulder-muscle :y 85) (shoulder-muscle :y -85))))
+  (is-equal 'left-shoulder-muscle (joint-muscle 'shoulder :left))
+  (is-equal 'elbow-muscle (joint-muscle 'elbow :left)))
 
 (defun degree-counts (solid)
   "An alist (degree . how many faces) of SOLID's faces, by ascending degree."
@@ -146,6 +220,6 @@
   (let ((pelvis (make-pelvis)))
     (is-equal '("left-side" "right-side" "start" "left-leg" "right-leg")
               (solid-face-names pelvis))
-    ;; six hexagonal sections: 5 strips of 6 quads, 2 caps, the 12-gon top from 5 quads,
-    ;; two hexagonal leg faces from 2 quads each, one crotch quad between them
-    (is-equal '((4 . 21) (6 . 4) (12 . 1)) (degree-counts pelvis))))
+    ;; seven hexagonal sections: 6 strips of 6 quads, 2 caps, the 14-gon top from 6 quads,
+    ;; two hexagonal leg faces from 2 quads each, two crotch quads between them
+    (is-equal '((4 . 26) (6 . 4) (14 . 1)) (degree-counts pelvis))))

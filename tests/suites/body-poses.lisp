@@ -1,0 +1,77 @@
+;;; The ten everyday poses of the figure: each succeeds, keeps the volume, and leaves the
+;;; level-2 surface free of crossing triangles (SELF-CROSSINGS counts the pairs of triangles
+;;; sharing no vertex that pass through each other), except the one noted below.
+
+(require "body")
+
+(defparameter *not-yet-clear*
+  ;; reaching up: with one pivot per shoulder the raised arm turns into the trapezius (the
+  ;; pivot that lets a lowered arm hang clear of the chest moves a raised one inward); it
+  ;; needs a shoulder girdle that rises with the arm.  The count is a bound, so that it can
+  ;; only get better.
+  '(("reaching up" 700))
+  "Poses whose level-2 surface still crosses itself, with the most crossing pairs allowed.")
+
+(defvar *rest* (make-body) "The figure at rest, built once.")
+(defvar *rest-volume* (solid-volume *rest*))
+(defvar *rest-volume-3* (solid-volume (subdivide *rest* 3)))
+
+(defun posed-body (name &optional (level 0))
+  (let ((*volume-level* level)
+        (b (make-body)))
+    (pose b (second (assoc name *everyday-poses* :test #'string=)))
+    b))
+
+(defvar *pose-results*
+  (mapcar (lambda (p)
+            (let* ((name (first p))
+                   (b0 (posed-body name 0))
+                   (b3 (posed-body name 3)))
+              (list name
+                    (self-crossings b0 :level 2)
+                    (/ (- (solid-volume b0) *rest-volume*) *rest-volume*)
+                    (/ (- (solid-volume (subdivide b3 3)) *rest-volume-3*) *rest-volume-3*)
+                    b0)))
+          *everyday-poses*)
+  "(name crossing-pairs control-volume-change level-3-volume-change) of every everyday
+pose: the crossings of the level-2 surface, the control polyhedron's relative volume change
+at volume level 0, the level-3 surface's at volume level 3; and the posed figure.")
+
+(deftest everyday-poses-do-not-cross ()
+  (dolist (r *pose-results*)
+    (let* ((name (first r))
+           (n (second r))
+           (bound (second (assoc name *not-yet-clear* :test #'string=))))
+      (format t "~&~20a ~5d crossing pairs~%" name n)
+      (if bound
+          (is-equal (list name t) (list name (<= n bound)))
+          (is-equal (list name 0) (list name n))))))
+
+(deftest everyday-poses-keep-the-volume ()
+  ;; the paper's rule holds the control polyhedron's volume; with *volume-level* 3 the
+  ;; level-3 surface's, wherever the joint regions do not overlap
+  (dolist (r *pose-results*)
+    (let ((name (first r)) (d0 (third r)) (d3 (fourth r)))
+      (format t "~&~20a control ~10,2e  level 3 at volume level 3 ~10,2e~%" name d0 d3)
+      (is-equal (list name t) (list name (< (abs d0) 1d-9)))
+      (is-equal (list name t) (list name (< (abs d3) 1d-9))))))
+
+(deftest everyday-poses-are-mirrored ()
+  ;; every everyday pose is given alike on both sides, so the posed figure is its own
+  ;; mirror image: the right and left fingertips and heels mirror each other
+  (let ((right-tip (nearest-vertex *rest* '(95 0 140)))
+        (left-tip (nearest-vertex *rest* '(-95 0 140))))
+   (dolist (r *pose-results*)
+    (let* ((b (fifth r))
+           (pts (solid-vertices b))
+           (right (nth right-tip pts))
+           (left (nth left-tip pts)))
+      (is-near (- (first right)) (first left) 1d-9)
+      (is-near (second right) (second left) 1d-9)
+      (is-near (third right) (third left) 1d-9)))))
+
+(deftest crossings-are-found ()
+  ;; the count can fail: an arm pushed into the chest crosses it
+  (let ((b (make-body)))
+    (pose b '(("right-shoulder" :z 90) ("right-elbow" :z 150)))
+    (is (< 0 (self-crossings b :level 2)))))
