@@ -26,7 +26,7 @@ BENCH_BIN := $(BENCH_SRC:tests/bench/%.c=$(BUILD)/bench/%)
 # The library folder the binary looks in first; `make install` bakes in the installed one.
 LISPDIR ?= $(CURDIR)/lisp
 
-.PHONY: all test sanitize stress install bench clean
+.PHONY: all test sanitize stress install bench clean fuzz
 
 all: dessin
 
@@ -80,6 +80,24 @@ dessin-stress-test: $(LIB_OBJ) $(BUILD)/main.o $(UNIT_BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o dessin-stress $(LIB_OBJ) $(BUILD)/main.o $(LDLIBS)
 	@sh tests/run.sh ./dessin-stress $(BUILD)/tests
 
+# libFuzzer targets (Debian's clang): build/fuzz/fuzz-eval (reader and evaluator),
+# fuzz-files (the OFF and OBJ parsers), fuzz-geom (sequences of geometry calls). The slot for
+# the viewer's HTTP request parser: a tests/fuzz/fuzz_http.c is built like the others.
+# Run one, e.g.: build-fuzz/fuzz-eval -max_total_time=300 CORPUS_DIR tests/conformance
+FUZZ_SRC := $(wildcard tests/fuzz/fuzz_*.c)
+FUZZ_CC  ?= clang
+fuzz:
+	@command -v $(FUZZ_CC) >/dev/null 2>&1 || { echo "make fuzz: $(FUZZ_CC) is missing (apt-get install -y clang libclang-rt-14-dev)"; exit 1; }
+	$(MAKE) BUILD=build-fuzz CC=$(FUZZ_CC) \
+	  CFLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -DFUZZ_BUILD" \
+	  $(FUZZ_SRC:tests/fuzz/fuzz_%.c=build-fuzz/fuzz-%)
+
+build-fuzz/fuzz-files: tests/fuzz/fuzz_files.c $(KERNEL_OBJ)
+	$(CC) $(CFLAGS) -fsanitize=fuzzer -Itests/fuzz -o $@ $^ $(LDLIBS)
+
+build-fuzz/fuzz-%: tests/fuzz/fuzz_%.c tests/fuzz/harness.h $(LIB_OBJ)
+	$(CC) $(CFLAGS) -fsanitize=fuzzer -Itests/fuzz -o $@ $< $(LIB_OBJ) $(LDLIBS)
+
 bench: dessin $(BENCH_BIN)
 	@sh tests/bench/run.sh ./dessin $(BUILD)/bench
 
@@ -93,6 +111,6 @@ dessin-install: $(LIB_OBJ) $(BUILD)/main.o
 	cp lisp/*.lisp $(DESTDIR)$(PREFIX)/share/dessin/lisp/
 
 clean:
-	rm -rf build build-san build-stress build-install dessin dessin-san dessin-stress
+	rm -rf build build-san build-stress build-install build-fuzz dessin dessin-san dessin-stress
 
 -include $(LIB_OBJ:.o=.d) $(BUILD)/main.d
