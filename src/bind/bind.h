@@ -36,7 +36,9 @@ int bind_axis_keyword(V v);
 int bind_axis(const char *fn, const char *arg, V v, double dir[3]);
 /* A generalised boolean from an optional keyword value (UNBOUND gives dflt). */
 int bind_flag(V v, int dflt);
-/* Turn a kernel error code into the Lisp condition SPEC names. */
+/* A kernel message without the name of the function it came from (see bind_util.c). */
+const char *bind_kernel_text(const char *msg);
+/* Turn a kernel error code into the Lisp condition of its kind, named "FN: message". */
 _Noreturn void bind_geom_error(const char *fn, int code);
 #define BIND_CHECK(fn, call) do { int rc_ = (call); if (rc_) bind_geom_error(fn, rc_); } while (0)
 

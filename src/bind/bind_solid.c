@@ -278,7 +278,7 @@ DEFUN("RENAME-FACE", rename_face, 3, 3, "(solid old new)",
     const char *new_text = bind_name_text("RENAME-FACE", "NEW", argv[2]);
     int from = model_find_face(&s->m, old), clash = model_find_face(&s->m, new_text);
     if (from < 0)
-        lisp_error("GEOMETRY-ERROR", "RENAME-FACE: %s has no face named %s", s->name, old);
+        bind_unknown_name("RENAME-FACE", s, "face", old);
     if (clash >= 0 && clash != from)
         lisp_error("GEOMETRY-ERROR", "RENAME-FACE: %s already has a face named %s", s->name, new_text);
     char *nw = bind_name("RENAME-FACE", "NEW", argv[2]);

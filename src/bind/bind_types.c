@@ -130,7 +130,28 @@ int bind_joint_arg(const char *fn, const SolidObj *s, V v)
     const char *name = bind_name_text(fn, "JOINT", v);
     for (int j = 0; j < s->m.njoints; j++)
         if (strcasecmp(s->m.joints[j].name, name) == 0) return j;
-    lisp_error("GEOMETRY-ERROR", "%s: %s has no joint named %s", fn, s->name, name);
+    bind_unknown_name(fn, s, "joint", name);
+}
+
+void bind_unknown_name(const char *fn, const SolidObj *s, const char *kind, const char *name)
+{
+    const Model *m = &s->m;
+    int n = !strcmp(kind, "joint") ? m->njoints : !strcmp(kind, "part") ? m->nparts : m->nnamed;
+    StrBuf b;
+    sb_init(&b);
+    for (int i = 0; i < n; i++) {
+        const char *nm = !strcmp(kind, "joint") ? m->joints[i].name
+                       : !strcmp(kind, "part") ? m->parts[i].name : m->named[i].name;
+        sb_puts(&b, i ? ", " : "");
+        sb_puts(&b, nm);
+    }
+    /* the list is copied into the message before the buffer goes */
+    char list[2048];
+    snprintf(list, sizeof list, "%s", b.len ? b.data : "");
+    sb_free(&b);
+    if (n == 0)
+        lisp_error("GEOMETRY-ERROR", "%s: %s has no %s named %s (it has no %ss)", fn, s->name, kind, name, kind);
+    lisp_error("GEOMETRY-ERROR", "%s: %s has no %s named %s (%ss: %s)", fn, s->name, kind, name, kind, list);
 }
 
 static void scratch_print(V obj, StrBuf *out) { (void)obj; sb_puts(out, "#<scratch>"); }

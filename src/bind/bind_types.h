@@ -36,6 +36,9 @@ V bind_wrap_solid_like(Model *m, const SolidObj *like);
 /* The index of the joint named by v (a string or symbol, without regard to case, or an
  * index), or a geometry-error naming fn. */
 int bind_joint_arg(const char *fn, const SolidObj *s, V v);
+/* The geometry-error for a joint, part or face (KIND "joint", "part" or "face") that S does
+ * not have, listing the ones it has: "upper has no joint named elbo (joints: elbow, wrist)". */
+_Noreturn void bind_unknown_name(const char *fn, const SolidObj *s, const char *kind, const char *name);
 /* A malloc'd buffer owned by a Lisp object, so that a Lisp error between its allocation
  * and its release does not leak it: the collector frees it with the object. Keep the
  * object rooted while using the buffer; bind_scratch_take detaches the buffer. */

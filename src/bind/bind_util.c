@@ -164,13 +164,29 @@ int bind_flag(V v, int dflt)
     return !NILP(v);
 }
 
+/* The seam between the kernel's messages and Lisp's: a kernel message may begin with the
+ * name of the function that made it -- its own C name ("skin: ", "view_angles: ") or the
+ * name a caller handed it ("RENDER: ", "write-svg: ") -- and the binding puts the Lisp name
+ * in front once, so that leading name goes. A name is a run of letters, digits, '_' and '-'
+ * of one case before ": "; a file name ("a.off: line 7") or a mixed-case word stays. */
+const char *bind_kernel_text(const char *msg)
+{
+    if (!msg) return "";
+    size_t k = 0;
+    int lower = 0, upper = 0;
+    for (;; k++) {
+        char c = msg[k];
+        if (c >= 'a' && c <= 'z') lower = 1;
+        else if (c >= 'A' && c <= 'Z') upper = 1;
+        else if (!((c >= '0' && c <= '9') || c == '_' || c == '-')) break;
+    }
+    if (k > 0 && !(lower && upper) && msg[k] == ':' && msg[k + 1] == ' ') msg += k + 2;
+    return msg;
+}
+
 void bind_geom_error(const char *fn, int code)
 {
-    const char *msg = geom_error_message();
-    /* the kernel names its own C function first ("skin: ..."); the Lisp name replaces it */
-    size_t k = 0;
-    while ((msg[k] >= 'a' && msg[k] <= 'z') || (msg[k] >= '0' && msg[k] <= '9') || msg[k] == '_') k++;
-    if (k > 0 && msg[k] == ':' && msg[k + 1] == ' ') msg += k + 2;
+    const char *msg = bind_kernel_text(geom_error_message());
     switch (code) {
     case GEOM_ENOMEM:
     case GEOM_ETOOBIG: lisp_error("STORAGE-CONDITION", "%s: %s", fn, msg);

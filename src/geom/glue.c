@@ -6,6 +6,8 @@
 #include "geom/topology.h"
 #include "geom/vec3.h"
 
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -312,6 +314,89 @@ static int resample_face(const Model *a, int fa, int n, Model *out, int *fa_out)
     return rc;
 }
 
+/* ----- which way a part runs ----------------------------------------------------------- */
+
+static int is_null_solid(const Model *m)
+{
+    return m->nparts == 0 && m->njoints == 1 && m->mesh.nf == 2;
+}
+
+/* Face f at rest: its centroid, unit outward normal and mean radius. */
+static void face_frame(const Model *m, int f, double c[3], double n[3], double *radius)
+{
+    const double *xyz = rest_of(m);
+    const int *v = MESH_FACE(&m->mesh, f);
+    int d = MESH_DEGREE(&m->mesh, f);
+    c[0] = c[1] = c[2] = 0;
+    for (int i = 0; i < d; i++) v3_add(c, c, xyz + 3 * v[i]);
+    v3_scale(c, c, 1.0 / d);
+    polygon_newell(xyz, v, d, 1, n);
+    double len = v3_len(n);
+    if (len > 0) v3_scale(n, n, 1 / len);
+    double r = 0;
+    for (int i = 0; i < d; i++) r += v3_dist(c, xyz + 3 * v[i]);
+    *radius = r / d;
+}
+
+/* Whether gluing face fa of a to face fb of b makes a sound band: the faces look at each
+ * other (outward normals opposed) and neither lies behind the other, up to a tenth of
+ * their size. Otherwise the band runs back through one of the solids and the result is an
+ * inside-out, self-crossing bottle. */
+static int faces_meet(const Model *a, int fa, const Model *b, int fb)
+{
+    double ca[3], na[3], cb[3], nb[3], ra, rb, d[3];
+    face_frame(a, fa, ca, na, &ra);
+    face_frame(b, fb, cb, nb, &rb);
+    v3_sub(d, cb, ca);
+    double tol = 0.1 * (ra + rb);
+    return v3_dot(na, nb) < 0 && v3_dot(d, na) >= -tol && v3_dot(d, nb) <= tol;
+}
+
+/* A single skinned part whose "start" and "end" faces can be exchanged. */
+static int turnable(const Model *m)
+{
+    return m->nparts == 1 && m->njoints == 0 && model_find_face(m, "start") >= 0
+        && model_find_face(m, "end") >= 0;
+}
+
+/* Turns a single part end for end: its "start" and "end" exchange names and its rings'
+ * order along the part is reversed. */
+static int turn_part(Model *m)
+{
+    int s = -1, e = -1, maxseq = -1;
+    for (int i = 0; i < m->nnamed; i++) {
+        if (strcasecmp(m->named[i].name, "start") == 0) s = i;
+        else if (strcasecmp(m->named[i].name, "end") == 0) e = i;
+    }
+    if (s < 0 || e < 0) return geom_fail(GEOM_EINVAL, "glue: a part to turn needs a start and an end");
+    int t = m->named[s].face;
+    m->named[s].face = m->named[e].face;
+    m->named[e].face = t;
+    for (int r = 0; r < m->nrings; r++)
+        if (m->rings[r].seq > maxseq) maxseq = m->rings[r].seq;
+    for (int r = 0; r < m->nrings; r++)
+        if (m->rings[r].seq >= 0) m->rings[r].seq = maxseq - m->rings[r].seq;
+    return GEOM_OK;
+}
+
+/* For gluing face fa of a (the result so far; its start may be used instead of fa when
+ * may_turn_a) to b's start fb: which of the two to turn end for end so that the faces meet,
+ * preferring to turn nothing, then b, then a, then both. No way is GEOM_EINVAL. */
+static int choose_turn(const Model *a, int fa, int may_turn_a, const Model *b, int fb,
+                       int *turn_a, int *turn_b, int step)
+{
+    *turn_a = *turn_b = 0;
+    if (faces_meet(a, fa, b, fb)) return GEOM_OK;
+    int a_ok = may_turn_a && turnable(a), b_ok = turnable(b);
+    int sa = a_ok ? model_find_face(a, "start") : -1, eb = b_ok ? model_find_face(b, "end") : -1;
+    if (b_ok && faces_meet(a, fa, b, eb)) { *turn_b = 1; return GEOM_OK; }
+    if (a_ok && faces_meet(a, sa, b, fb)) { *turn_a = 1; return GEOM_OK; }
+    if (a_ok && b_ok && faces_meet(a, sa, b, eb)) { *turn_a = *turn_b = 1; return GEOM_OK; }
+    return geom_fail(GEOM_EINVAL, "glue: solid %d's start face does not face the face it is glued to "
+                     "(a part skinned the other way, or placed behind it): the band would turn the "
+                     "solid inside out", step + 1);
+}
+
 /* ----- glue ------------------------------------------------------------------------------ */
 
 /* The ring whose vertices are exactly the loop's, or -1. */
@@ -342,6 +427,30 @@ static int loop_part(const Model *m, const int *loop, int n)
         if (c > best_count || (c == best_count && p < best)) best = p, best_count = c;
     }
     return best;
+}
+
+/* A name for A's face f, called `name` in A and in B too, that neither A's other faces,
+ * B's faces (but the glued fa, fb) nor the first n names of r have: "PART-NAME" after the
+ * part owning most of the face's vertices, then "PART-NAME-2" ... */
+static char *unique_face_name(const Model *r, int n, const Model *a, int fa, const Model *b, int fb,
+                              int f, const char *name)
+{
+    int part = loop_part(a, MESH_FACE(&a->mesh, f), MESH_DEGREE(&a->mesh, f));
+    const char *pn = part >= 0 && part < a->nparts ? a->parts[part].name : "face";
+    size_t len = strlen(pn) + strlen(name) + 24;
+    char *out = malloc(len);
+    if (!out) return NULL;
+    for (int k = 1;; k++) {
+        if (k == 1) snprintf(out, len, "%s-%s", pn, name);
+        else snprintf(out, len, "%s-%s-%d", pn, name, k);
+        int clash = 0;
+        for (int i = 0; i < a->nnamed && !clash; i++)
+            clash = a->named[i].face != fa && strcasecmp(a->named[i].name, out) == 0;
+        for (int i = 0; i < b->nnamed && !clash; i++)
+            clash = b->named[i].face != fb && strcasecmp(b->named[i].name, out) == 0;
+        for (int i = 0; i < n && !clash; i++) clash = strcasecmp(r->named[i].name, out) == 0;
+        if (!clash) return out;
+    }
 }
 
 static int glue_pair(const Model *a0, int fa0, const Model *b, int fb, Model *out)
@@ -490,18 +599,21 @@ static int glue_pair(const Model *a0, int fa0, const Model *b, int fb, Model *ou
         for (int i = npa; i < r.nparts; i++)
             if (r.parts[i].joint < 0) r.parts[i].joint = ji;
     }
-    /* named faces: B's names win over A's equal ones */
+    /* named faces: B's keep their names; one of A's that B also uses (an "end" left by an
+     * earlier chain) is renamed PART-NAME after the part owning it, so that every free face
+     * keeps a name of its own */
     int nn = 0;
     if (!(r.named = calloc((size_t)(a.nnamed + b->nnamed + 1), sizeof(NamedFace)))) goto nomem_count;
     for (int i = 0; i < a.nnamed; i++) {
         int f = a.named[i].face;
         if (f == fa) continue;
+        r.named[nn].face = f < fa ? f : f - 1;
         int taken = 0;
         for (int k = 0; k < b->nnamed; k++)
             if (b->named[k].face != fb && strcasecmp(b->named[k].name, a.named[i].name) == 0) taken = 1;
-        if (taken) continue;
-        r.named[nn].face = f < fa ? f : f - 1;
-        if (!(r.named[nn].name = copy_name(a.named[i].name))) goto nomem_named;
+        r.named[nn].name = taken ? unique_face_name(&r, nn, &a, fa, b, fb, f, a.named[i].name)
+                                 : copy_name(a.named[i].name);
+        if (!r.named[nn].name) goto nomem_named;
         nn++;
     }
     for (int i = 0; i < b->nnamed; i++) {
@@ -579,6 +691,21 @@ int glue(const Model *const *solids, int ns, const char *at, Model *out)
         Model next, flipped;
         int flip = orient_null_solid(&cur, fa, solids[i], fb, &flipped, &rc);
         if (rc) { model_free(&cur); return rc; }
+        if (!flip && !is_null_solid(&cur) && !is_null_solid(solids[i])) {
+            /* a part skinned the other way: turn it, or refuse */
+            int turn_a = 0, turn_b = 0;
+            rc = choose_turn(&cur, fa, i == 1 && !at, solids[i], fb, &turn_a, &turn_b, i);
+            if (rc) { model_free(&cur); return rc; }
+            if (turn_a) {
+                if ((rc = turn_part(&cur))) { model_free(&cur); return rc; }
+                fa = model_find_face(&cur, "end");
+            }
+            if (turn_b) {
+                if ((rc = model_copy(solids[i], &flipped))) { model_free(&cur); return rc; }
+                if ((rc = turn_part(&flipped))) { model_free(&flipped); model_free(&cur); return rc; }
+                flip = 1;
+            }
+        }
         if (flip) {
             fb = model_find_face(&flipped, "start");
             rc = glue_pair(&cur, fa, &flipped, fb, &next);

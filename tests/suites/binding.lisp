@@ -37,7 +37,7 @@
   (is (search "NEW" (message-of (lambda () (rename-face (tube) "end" 5))))))
 
 (deftest rename-face-names-what-is-missing-or-taken ()
-  (is-equal "RENAME-FACE: tube has no face named side"
+  (is-equal "RENAME-FACE: tube has no face named side (faces: start, end)"
             (message-of (lambda () (rename-face (tube) "side" "top"))))
   (is-equal "RENAME-FACE: tube already has a face named START"
             (message-of (lambda () (rename-face (tube) :end :start))))

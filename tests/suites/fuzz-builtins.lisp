@@ -53,7 +53,8 @@
       (ecase kind
         (:plate (pick-one (list (hexz (rnd 3)) (regular-plate (+ 3 (rnd 5)) 2.0)
                                 (plate '((0 0 0) (1 0 0) (0 1 0))))))
-        (:solid (pick-one (list (make-limb) (make-limb) (skin (list (hexz 0) (hexz 1)))
+        ;; (a short tube above the limb, so that glue has solids in their places to join)
+        (:solid (pick-one (list (make-limb) (skin (list (hexz 7) (hexz 8))) (skin (list (hexz 0) (hexz 1)))
                                 (null-solid (hexz 0)) (subdivide (skin (list (hexz 0) (hexz 2)))))))
         (:limb (pick-one (list (make-limb) (make-limb) (make-limb) (skin (list (hexz 0) (hexz 1))))))
         (:joint (pick-one '("elbow" "elbow" "ELBOW" elbow "upper" "nope")))

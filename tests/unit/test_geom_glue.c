@@ -303,11 +303,22 @@ int main(void)
     const Model *bad[2] = {&a, &c};
     CHECK_INT("glue at an unknown face", GEOM_EINVAL, glue(bad, 2, "nowhere", &g));
     CHECK("unknown face message", strstr(geom_error_message(), "nowhere") != NULL);
-    CHECK_INT("glue at start", GEOM_OK, glue(bad, 2, "start", &g));
+    /* at a's start (z = 0, facing down) a part skinned downward from z = -1 */
+    Model below = prism(6, -1, -3, "below");
+    const Model *ab[2] = {&a, &below};
+    CHECK_INT("glue at start", GEOM_OK, glue(ab, 2, "start", &g));
     CHECK("glue at start closed oriented", solid_ok(&g.mesh));
-    CHECK_INT("glue at start: named faces", 1, g.nnamed);
+    CHECK_NEAR("glue at start: volume of the two prisms and the band", 5 * mesh_volume(&a.mesh) / 2,
+               mesh_volume(&g.mesh), 1e-12);
+    CHECK_INT("glue at start: named faces (B's end, a's end)", 2, g.nnamed);
     CHECK_INT("glue at start: B's end kept", 1, model_find_face(&g, "end") >= 0);
+    CHECK_INT("glue at start: a's end renamed after its part", 1, model_find_face(&g, "upper-end") >= 0);
     model_free(&g);
+    model_free(&below);
+    /* c lies above a (z 3..5): a's start cannot meet it, whichever way c is turned */
+    CHECK_INT("glue at a face the other solid lies behind", GEOM_EINVAL, glue(bad, 2, "start", &g));
+    CHECK("that message says the band would turn the solid inside out",
+          strstr(geom_error_message(), "inside out") != NULL);
     const Model *nn[2] = {&n, &n};
     CHECK_INT("joint to joint rejected", GEOM_EINVAL, glue(nn, 2, NULL, &g));
     CHECK_INT("one solid rejected", GEOM_EINVAL, glue(bad, 1, NULL, &g));
@@ -368,7 +379,8 @@ int main(void)
         CHECK_INT("body F = 15 + 10 - 2 + 8", 31, body.mesh.nf);
         CHECK_INT("shoulder name consumed", -1, model_find_face(&body, "shoulder"));
         CHECK_INT("body end = arm's end (arm face 9, after 14 box faces, less the start)", 22, model_find_face(&body, "end"));
-        CHECK_INT("body names: box's start, arm's end", 2, body.nnamed);
+        CHECK_INT("body names: box's start and end, arm's end", 3, body.nnamed);
+        CHECK("the box's end keeps a name of its own", model_find_face(&body, "chest-end") >= 0);
         CHECK_INT("body start = box's", 12, model_find_face(&body, "start"));
         CHECK_NEAR("body volume = sliced", sliced_volume(&body.mesh), mesh_volume(&body.mesh), 1e-12);
         model_free(&body);
