@@ -53,6 +53,13 @@ static void fz_restore(void)
 static void fz_on_prof(int sig) { (void)sig; lisp_interrupted = 1; }
 static void fz_arm(int ms)
 {
+    /* (installed at every arming: the fuzzing engine sets its own handlers after start-up) */
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = fz_on_prof;
+    sa.sa_flags = SA_RESTART;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGPROF, &sa, NULL);
     struct itimerval it = { { 0, 0 }, { ms / 1000, (ms % 1000) * 1000 } };
     lisp_interrupted = 0;
     setitimer(ITIMER_PROF, &it, NULL);
@@ -73,7 +80,6 @@ static void fz_init(void)
     if (!mkdtemp(dir) || chdir(dir) != 0) { perror("fuzz: scratch folder"); abort(); }
     if (!freopen("/dev/null", "r", stdin) || !freopen("/dev/null", "w", stdout)) abort();
     lisp_init(1, argv);
-    signal(SIGPROF, fz_on_prof);
     size_t n = 0;
     symbols_each(fz_count, &n);
     fz_saved = lisp_make_vector(4 * n + 64, NIL);
