@@ -36,6 +36,8 @@ int bind_axis_keyword(V v);
 int bind_axis(const char *fn, const char *arg, V v, double dir[3]);
 /* A generalised boolean from an optional keyword value (UNBOUND gives dflt). */
 int bind_flag(V v, int dflt);
+/* A keyword value that must be T or NIL (UNBOUND gives dflt); anything else is a type-error. */
+int bind_boolean(const char *fn, const char *arg, V v, int dflt);
 /* A kernel message without the name of the function it came from (see bind_util.c). */
 const char *bind_kernel_text(const char *msg);
 /* Turn a kernel error code into the Lisp condition of its kind, named "FN: message". */

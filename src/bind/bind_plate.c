@@ -17,6 +17,7 @@ DEFUN("PLATE", plate, 1, -1, "(points &key center control)",
     lisp_parse_keys("PLATE", argc, argv, 1, keys, kv);
     double c[3], *cp = NULL;
     if (kv[0] != UNBOUND && !NILP(kv[0])) { bind_point("PLATE", "CENTER", kv[0], c); cp = c; }
+    int control = bind_boolean("PLATE", "CONTROL", kv[1], 0);
     int n;
     double *xyz = bind_points("PLATE", "POINTS", argv[0], &n);
     if (n < 3) {
@@ -25,7 +26,7 @@ DEFUN("PLATE", plate, 1, -1, "(points &key center control)",
     }
     Plate p;
     int rc = plate_check_points("PLATE", xyz, n);
-    if (rc == 0) rc = plate_make(xyz, n, cp, bind_flag(kv[1], 0), &p);
+    if (rc == 0) rc = plate_make(xyz, n, cp, control, &p);
     free(xyz);
     if (rc) bind_geom_error("PLATE", rc);
     return bind_wrap_plate(&p);
@@ -56,7 +57,7 @@ DEFUN("REGULAR-PLATE", regular_plate, 2, -1,
     }
     if (kv[3] != UNBOUND) start = bind_real("REGULAR-PLATE", "START-ANGLE", kv[3]);
     Plate p;
-    int rc = plate_regular(n, r, ry, c, nrm, start, bind_flag(kv[4], 0), &p);
+    int rc = plate_regular(n, r, ry, c, nrm, start, bind_boolean("REGULAR-PLATE", "CONTROL", kv[4], 0), &p);
     if (rc) bind_geom_error("REGULAR-PLATE", rc);
     return bind_wrap_plate(&p);
 }

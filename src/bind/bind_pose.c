@@ -145,6 +145,14 @@ static V current_angles(const char *fn, const SolidObj *s)
     return box;
 }
 
+void bind_repose(const char *fn, SolidObj *s, int lbs)
+{
+    V box = current_angles(fn, s);
+    GC_PROTECT(box);
+    repose(fn, s, bind_scratch_ptr(box), lbs);
+    GC_UNPROTECT(1);
+}
+
 /* Checks an angle against the joint's axes and limits (pose_set_angle's rule) on a scratch
  * copy of the angles. */
 static void check_angle(const char *fn, SolidObj *s, int j, int axis, double deg, double *angles)

@@ -3,10 +3,12 @@
  * kernel's RenderOptions for all three; each takes only the keywords that mean something to it. */
 #include "bind/bind_types.h"
 #include "geom/raster.h"
+#include "geom/png.h"
 #include "geom/svg.h"
 
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 enum { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE, K_FOV, K_SHADING,
        K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES, K_HIDDEN, K_FRAME, K_NKEYS };
@@ -145,7 +147,8 @@ static V picture_args(const char *fn, int argc, V *argv, int start, const int *t
 DEFUN("RENDER", render, 2, -1,
       "(solid path &key width height view azimuth elevation distance fov shading color\n"
       " background wireframe overlay samples frame)",
-      "Draw SOLID to PATH, a PNG (a binary PPM when PATH ends in .ppm), with the program's own\n"
+      "Draw SOLID to PATH, a PNG (a binary PPM when PATH ends in .ppm; any other name is a\n"
+      "file-error), with the program's own\n"
       "rasterizer: z-buffer, smooth shading by interpolated vertex normals (SHADING :flat for\n"
       "one normal per face), a key and a fill light with a soft specular term, SAMPLES x\n"
       "SAMPLES supersampling (default 2), the bounding box framed. VIEW is :front :back :left\n"
@@ -158,6 +161,9 @@ DEFUN("RENDER", render, 2, -1,
       "Default 800 x 800. The same input gives the same bytes. Returns PATH.")
 {
     const char *path = bind_path("RENDER", argv[1]);
+    size_t len = strlen(path);
+    if (!image_is_ppm(path) && !(len >= 4 && strcasecmp(path + len - 4, ".png") == 0))
+        lisp_error("FILE-ERROR", "RENDER: cannot write %s: RENDER writes PNG (.png) and binary PPM (.ppm) pictures only", path);
     const SolidObj *s;
     RenderOptions o;
     V box = picture_args("RENDER", argc, argv, 2, TAKES(render_takes), &s, &o);

@@ -6,6 +6,8 @@
 #include "geom/glue.h"
 #include "geom/subdiv.h"
 
+#include <stdio.h>
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -145,6 +147,12 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
         if (IS_SYMBOL(argv[i]) && (SYM(argv[i])->h.flags & SYM_KEYWORD))
             lisp_error("PROGRAM-ERROR", "GLUE: unknown keyword %s", STR(SYM(argv[i])->name)->data);
         bind_solid_arg("GLUE", n == 0 ? "A" : n == 1 ? "B" : "MORE", argv[i]);
+        for (int k = 0, m = 0; k < i; k++) {
+            if (argv[k] == lisp_keyword("AT")) { k++; continue; }
+            if (argv[k] == argv[i])
+                lisp_error("GEOMETRY-ERROR", "GLUE: solid %d is solid %d again: a solid cannot be glued to itself", n + 1, m + 1);
+            m++;
+        }
         n++;
     }
     if (n < 2) lisp_error("PROGRAM-ERROR", "GLUE: needs at least two solids");
@@ -162,6 +170,22 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
         models[k] = &objs[k]->m;
         njoints += models[k]->njoints;
         k++;
+    }
+    /* faces the glue needs and the solids lack: name the ones they have */
+    int posed = 0, lbs = 0;
+    for (int i = 0; i < n; i++) {
+        const char *want = i == 0 ? (atname ? atname : "end") : "start";
+        if (model_find_face(models[i], want) < 0) {
+            char what[256];
+            snprintf(what, sizeof what, "%s", want);
+            free(models); free(atname);
+            const SolidObj *o = objs[i];
+            free(objs);
+            bind_unknown_name("GLUE", o, "face", what);
+        }
+        for (int q = 0; q < models[i]->njoints; q++)
+            for (int a = 0; a < 3; a++) posed |= models[i]->joints[q].angle[a] != 0;
+        lbs |= objs[i]->lbs_posed;
     }
     Model m;
     int rc = glue(models, n, atname, &m);
@@ -182,9 +206,34 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
     SolidObj *s = OPAQUE_DATA(r);
     if (given && s->level_given) memcpy(s->level_given, given, (size_t)njoints);
     free(given);
+    /* joints this glue completed (a part now on each side) that no control plate serves */
+    V warn_box = bind_scratch((size_t)(njoints ? njoints : 1), "GLUE");   /* freed with it */
+    GC_PROTECT(warn_box);
+    char *warn = bind_scratch_ptr(warn_box);
+    j = 0;
+    for (int i = 0; i < n; i++)
+        for (int q = 0; q < models[i]->njoints; q++, j++) {
+            const Joint *before = &models[i]->joints[q], *after = &s->m.joints[j];
+            int ncontrol = 0;
+            warn[j] = (before->parent_part < 0 || before->child_part < 0)
+                && after->parent_part >= 0 && after->child_part >= 0
+                && joint_region_rings(&s->m, j, NULL, NULL, &ncontrol) == 0 && ncontrol == 0;
+        }
     free(models);
     free(objs);
-    GC_UNPROTECT(2);
+    /* posed solids were put together at their rest positions: pose the whole for its angles,
+     * so that the new parts follow the joints they now hang below */
+    if (posed) bind_repose("GLUE", s, lbs);
+    for (j = 0; j < njoints; j++) {
+        if (!warn[j]) continue;
+        V args[2] = { NIL, NIL };
+        GC_PROTECT2(args[0], args[1]);
+        args[0] = lisp_make_cstring("joint ~a keeps no volume: no control plate serves it");
+        args[1] = lisp_make_cstring(s->m.joints[j].name);
+        lisp_funcall(lisp_intern("WARN"), 2, args);
+        GC_UNPROTECT(2);
+    }
+    GC_UNPROTECT(3);
     return r;
 }
 
@@ -444,8 +493,96 @@ DEFUN("NEAREST-VERTEX", nearest_vertex, 2, 2, "(solid point)",
     return v < 0 ? NIL : MAKE_FIXNUM(v);
 }
 
+/* A ring of a solid as JOINT-INFO gives it: (PART SEQ (x y z)), the rest centroid. */
+static V ring_entry(const Model *m, int r)
+{
+    const Ring *g = &m->rings[r];
+    double c[3] = {0, 0, 0};
+    const double *xyz = m->rest ? m->rest : m->mesh.xyz;
+    for (int i = 0; i < g->n; i++)
+        for (int k = 0; k < 3; k++) c[k] += xyz[3 * g->v[i] + k] / g->n;
+    V name = NIL, pt = NIL;
+    GC_PROTECT2(name, pt);
+    if (g->role == RING_JOINT) name = lisp_make_cstring(m->joints[g->owner].name);
+    else if (g->owner >= 0 && g->owner < m->nparts) name = lisp_make_cstring(m->parts[g->owner].name);
+    pt = bind_make_point(c);
+    V e = lisp_list(3, name, MAKE_FIXNUM(g->seq), pt);
+    GC_UNPROTECT(2);
+    return e;
+}
+
+DEFUN("JOINT-INFO", joint_info, 2, 2, "(solid joint)",
+      "Return what SOLID knows of JOINT (a name or an index) as a property list:\n"
+      ":name, :pivot (x y z) at rest, :coefficient, :axes (the allowed axes), :limits (a list of\n"
+      "(axis min max) for the limited axes), :angles (x y z) now, :parent and :child (the parts\n"
+      "on either side, NIL until glued), :region-rings (the two rings that bound the region\n"
+      "whose volume posing keeps) and :control-plates (the control plates that keep it; NIL:\n"
+      "the joint keeps no volume). A ring is (PART SEQ (x y z)): its part (the joint for a\n"
+      "joint ring), its place along the part (-1 for a side face) and its centroid at rest.")
+{
+    SolidObj *s = bind_solid_arg("JOINT-INFO", "SOLID", argv[0]);
+    int j = bind_joint_arg("JOINT-INFO", s, argv[1]);
+    const Model *m = &s->m;
+    const Joint *J = &m->joints[j];
+    static const char *const axis_kw[3] = { "X", "Y", "Z" };
+    V out = NIL, tmp = NIL, item = NIL;
+    GC_PROTECT3(out, tmp, item);
+#define PUT(key, value) do { item = (value); out = lisp_cons(lisp_keyword(key), out); out = lisp_cons(item, out); } while (0)
+    /* (consed value on key, so that the list turned at the end reads key, value, ...) */
+    PUT("NAME", lisp_make_cstring(J->name));
+    PUT("PIVOT", bind_make_point(J->pivot));
+    PUT("COEFFICIENT", lisp_make_double(J->coefficient));
+    tmp = NIL;
+    for (int a = 2; a >= 0; a--)
+        if (J->axes & (1 << a)) tmp = lisp_cons(lisp_keyword(axis_kw[a]), tmp);
+    PUT("AXES", tmp);
+    tmp = NIL;
+    for (int a = 2; a >= 0; a--) {
+        if (J->limits[a][0] == J->limits[a][1]) continue;
+        V lo = NIL, hi = NIL;
+        GC_PROTECT2(lo, hi);
+        lo = lisp_make_double(J->limits[a][0]);
+        hi = lisp_make_double(J->limits[a][1]);
+        lo = lisp_list(3, lisp_keyword(axis_kw[a]), lo, hi);
+        tmp = lisp_cons(lo, tmp);
+        GC_UNPROTECT(2);
+    }
+    PUT("LIMITS", tmp);
+    PUT("ANGLES", bind_make_point(J->angle));
+    PUT("PARENT", J->parent_part >= 0 ? lisp_make_cstring(m->parts[J->parent_part].name) : NIL);
+    PUT("CHILD", J->child_part >= 0 ? lisp_make_cstring(m->parts[J->child_part].name) : NIL);
+    int ra = -1, rb = -1, nctrl = 0;
+    tmp = NIL;
+    if (J->parent_part >= 0 && J->child_part >= 0 && joint_region_rings(m, j, &ra, &rb, NULL) == 0) {
+        tmp = ring_entry(m, rb);
+        tmp = lisp_cons(tmp, NIL);
+        item = ring_entry(m, ra);
+        tmp = lisp_cons(item, tmp);
+    }
+    PUT("REGION-RINGS", tmp);
+    tmp = NIL;
+    if (J->parent_part >= 0 && J->child_part >= 0) {
+        V box = bind_scratch(sizeof(int) * (size_t)(m->nrings + 1), "JOINT-INFO");
+        GC_PROTECT(box);
+        int *rings = bind_scratch_ptr(box);
+        if (joint_control_rings(m, j, rings, m->nrings, &nctrl) == 0)
+            for (int i = (nctrl < m->nrings ? nctrl : m->nrings) - 1; i >= 0; i--) {
+                item = ring_entry(m, rings[i]);
+                tmp = lisp_cons(item, tmp);
+            }
+        GC_UNPROTECT(1);
+    }
+    PUT("CONTROL-PLATES", tmp);
+#undef PUT
+    V rev = NIL;   /* the list was built backwards: turn it in place */
+    while (IS_CONS(out)) { V next = CDR(out); CDR(out) = rev; rev = out; out = next; }
+    GC_UNPROTECT(3);
+    return rev;
+}
+
 void init_bind_solid(void)
 {
+    REGISTER(joint_info);
     REGISTER(skin);
     REGISTER(null_solid);
     REGISTER(glue);

@@ -39,6 +39,9 @@ int bind_joint_arg(const char *fn, const SolidObj *s, V v);
 /* The geometry-error for a joint, part or face (KIND "joint", "part" or "face") that S does
  * not have, listing the ones it has: "upper has no joint named elbo (joints: elbow, wrist)". */
 _Noreturn void bind_unknown_name(const char *fn, const SolidObj *s, const char *kind, const char *name);
+/* Poses S again for its joints' current angles (after GLUE put posed solids together at
+ * their rest positions), by linear blend skinning when lbs, else by the plates. */
+void bind_repose(const char *fn, SolidObj *s, int lbs);
 /* A malloc'd buffer owned by a Lisp object, so that a Lisp error between its allocation
  * and its release does not leak it: the collector frees it with the object. Keep the
  * object rooted while using the buffer; bind_scratch_take detaches the buffer. */

@@ -164,6 +164,14 @@ int bind_flag(V v, int dflt)
     return !NILP(v);
 }
 
+int bind_boolean(const char *fn, const char *arg, V v, int dflt)
+{
+    if (v == UNBOUND) return dflt;
+    if (NILP(v)) return 0;
+    if (v == T) return 1;
+    lisp_type_error(fn, arg, v, "T or NIL");
+}
+
 /* The seam between the kernel's messages and Lisp's: a kernel message may begin with the
  * name of the function that made it -- its own C name ("skin: ", "view_angles: ") or the
  * name a caller handed it ("RENDER: ", "write-svg: ") -- and the binding puts the Lisp name

@@ -862,6 +862,26 @@ int joint_region_rings(const Model *m, int joint, int *ring_a, int *ring_b, int 
     return rc;
 }
 
+int joint_control_rings(const Model *m, int joint, int *rings, int max, int *n)
+{
+    static const char fn[] = "joint_control_rings";
+    *n = 0;
+    if (!m || joint < 0 || joint >= m->njoints)
+        return geom_fail(GEOM_EINVAL, "%s: no joint %d", fn, joint);
+    int rc = check_model(fn, m);
+    if (rc) return rc;
+    Layout L;
+    Region R;
+    if ((rc = layout_build(fn, m, &L))) return rc;
+    if (!(rc = region_build(fn, m, &L, joint, 0, 0, &R))) {
+        for (int i = 0; i < R.nctrl && i < max; i++) rings[i] = R.ctrl[i];
+        *n = R.nctrl;
+        region_free(&R);
+    }
+    layout_free(&L);
+    return rc;
+}
+
 /* ----- linear blend skinning ----------------------------------------------------------- */
 
 void lbs_weights_free(LbsWeights *w)

@@ -100,6 +100,9 @@ int joint_region_volume(const Model *m, int joint, int level, const double *xyz,
 /* The region's end rings R_A and R_B (ring indices) and the number of control plates serving
  * the joint. Outputs may be NULL. */
 int joint_region_rings(const Model *m, int joint, int *ring_a, int *ring_b, int *ncontrol);
+/* The control rings serving the joint (at most max of them into rings; their number in
+ * *n), for joint-info. */
+int joint_control_rings(const Model *m, int joint, int *rings, int max, int *n);
 
 /* ----- linear blend skinning ---------------------------------------------------------------
  * Each vertex follows one joint J (the nearest, by J's ring centroid at rest, among the joints
