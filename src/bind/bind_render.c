@@ -163,7 +163,7 @@ DEFUN("RENDER", render, 2, -1,
     const char *path = bind_path("RENDER", argv[1]);
     size_t len = strlen(path);
     if (!image_is_ppm(path) && !(len >= 4 && strcasecmp(path + len - 4, ".png") == 0))
-        lisp_error("FILE-ERROR", "RENDER: cannot write %s: RENDER writes PNG (.png) and binary PPM (.ppm) pictures only", path);
+        lisp_error("FILE-ERROR", "RENDER: cannot write %s: the pictures it writes are PNG (.png) and binary PPM (.ppm)", path);
     const SolidObj *s;
     RenderOptions o;
     V box = picture_args("RENDER", argc, argv, 2, TAKES(render_takes), &s, &o);
