@@ -11,8 +11,11 @@
 
 DEFUN("WRITE-OBJ", write_obj, 2, -1, "(solid path &key normals)",
       "Write SOLID's posed polyhedron to PATH as Wavefront OBJ: v lines, vn smooth normals\n"
-      "when NORMALS is true, a g line per run of faces of one part, f lines (1-based). The\n"
-      "file is written atomically; coordinates read back to the same doubles. Returns PATH.")
+      "when NORMALS is true (and s 1, so importers shade smooth), then one g line per part\n"
+      "followed by its faces as f lines (1-based). A face belongs to the part owning most\n"
+      "of its vertices, so part borders follow the joint rings; READ-OBJ gives the parts\n"
+      "back. The file is written atomically; coordinates read back to the same doubles.\n"
+      "Returns PATH.")
 {
     static const char *const keys[] = { "NORMALS", NULL };
     V kv[1];
@@ -57,18 +60,24 @@ DEFUN("WRITE-STL", write_stl, 2, 2, "(solid path)",
     return argv[1];
 }
 
-/* A solid of one part, named after the file, around a mesh read from it. */
-static V solid_from_mesh(const char *fn, Mesh *mesh, const char *path)
+/* The file's name without its folder and extension, into name[256]. */
+static void base_name(const char *path, char name[256])
 {
     const char *base = strrchr(path, '/');
     base = base ? base + 1 : path;
     size_t len = strlen(base);
     const char *dot = strrchr(base, '.');
     if (dot && dot != base) len = (size_t)(dot - base);
-    char name[256];
-    if (len >= sizeof name) len = sizeof name - 1;
+    if (len >= 256) len = 255;
     memcpy(name, base, len);
     name[len] = 0;
+}
+
+/* A solid of one part, named after the file, around a mesh read from it. */
+static V solid_from_mesh(const char *fn, Mesh *mesh, const char *path)
+{
+    char name[256];
+    base_name(path, name);
     const char *names[1] = { name };
     return bind_wrap_mesh(fn, mesh, name, names, 1);
 }
@@ -84,13 +93,42 @@ DEFUN("READ-OFF", read_off, 1, 1, "(path)",
 }
 
 DEFUN("READ-OBJ", read_obj, 1, 1, "(path)",
-      "Read a Wavefront OBJ file (v and f lines; other statements skipped) into a solid of\n"
-      "one part (named after the file). A malformed file is a file-error naming its line.")
+      "Read a Wavefront OBJ file (v, f and g lines; other statements skipped) into a solid.\n"
+      "Each group (g NAME) is a part, named NAME, in the order the groups first hold a face;\n"
+      "a vertex is in the part of most of the faces around it; faces before any g line are in\n"
+      "a part named after the file, which is the one part of a file without groups. So a\n"
+      "solid written by WRITE-OBJ reads back with its parts. A malformed file is a\n"
+      "file-error naming its line.")
 {
     const char *path = bind_path("READ-OBJ", argv[0]);
+    char name[256];
+    base_name(path, name);
     Mesh mesh;
-    BIND_CHECK("READ-OBJ", mesh_read_obj(path, &mesh));
-    return solid_from_mesh("READ-OBJ", &mesh, path);
+    char **kn = NULL;
+    int np = 0;
+    BIND_CHECK("READ-OBJ", mesh_read_obj_parts(path, name, &mesh, &kn, &np));
+    if (np == 0) return solid_from_mesh("READ-OBJ", &mesh, path);
+    /* the names move into one buffer a Lisp object owns, so an error frees them */
+    size_t bytes = sizeof(char *) * (size_t)np;
+    for (int i = 0; i < np; i++) bytes += strlen(kn[i]) + 1;
+    char *buf = malloc(bytes);
+    if (!buf) { mesh_free_part_names(kn, np); mesh_free(&mesh); lisp_error("STORAGE-CONDITION", "READ-OBJ: out of memory"); }
+    const char **names = (const char **)(void *)buf;
+    char *at = buf + sizeof(char *) * (size_t)np;
+    for (int i = 0; i < np; i++) {
+        size_t n = strlen(kn[i]) + 1;
+        memcpy(at, kn[i], n);
+        names[i] = at;
+        at += n;
+    }
+    mesh_free_part_names(kn, np);
+    V box = bind_scratch(0, "READ-OBJ");
+    free(bind_scratch_take(box));
+    ((Opaque *)box)->data = buf;
+    GC_PROTECT(box);
+    V r = bind_wrap_mesh("READ-OBJ", &mesh, name, names, np);
+    GC_UNPROTECT(1);
+    return r;
 }
 
 void init_bind_files(void)

@@ -171,13 +171,20 @@ static double *vertex_normals(const Mesh *m)
     return n;
 }
 
+/* The part owning most of face f's vertices (ties to the lower part index), so that part
+ * borders follow the joint rings; -1 when none of them has a part (all on joint rings). */
 static int face_part(const Mesh *m, int f)
 {
     if (!m->vpart) return 0;
     const int *fv = MESH_FACE(m, f);
-    for (int i = 0; i < MESH_DEGREE(m, f); i++)
-        if (m->vpart[fv[i]] >= 0) return m->vpart[fv[i]];
-    return -1;
+    int n = MESH_DEGREE(m, f), best = -1, best_count = 0;
+    for (int i = 0; i < n; i++) {
+        int p = m->vpart[fv[i]], c = 0;
+        if (p < 0) continue;
+        for (int k = 0; k < n; k++) c += m->vpart[fv[k]] == p;
+        if (c > best_count || (c == best_count && p < best)) best = p, best_count = c;
+    }
+    return best;
 }
 
 int mesh_write_obj(const Mesh *m, const char *path, int normals,
@@ -195,33 +202,56 @@ int mesh_write_obj(const Mesh *m, const char *path, int normals,
     for (int v = 0; part_names && m->vpart && v < m->nv; v++)
         if (m->vpart[v] >= nparts)
             return geom_fail(GEOM_EINVAL, "%s: vertex %d is in part %d of %d", who, v, m->vpart[v], nparts);
+    /* faces in groups: the faces of part 0, of part 1 ..., then those of no part, each
+     * group in the faces' order */
+    int ng = part_names ? nparts + 1 : 1;
+    int *order = malloc(sizeof(int) * ((size_t)m->nf + 1)), *gstart = calloc((size_t)ng + 1, sizeof(int));
+    int *fgroup = malloc(sizeof(int) * ((size_t)m->nf + 1));
+    if (!order || !gstart || !fgroup) {
+        free(order); free(gstart); free(fgroup);
+        return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+    }
+    for (int f = 0; f < m->nf; f++) {
+        int g = part_names ? face_part(m, f) : 0;
+        fgroup[f] = g >= 0 && g < nparts ? g : ng - 1;
+        if (!part_names) fgroup[f] = 0;
+        gstart[fgroup[f] + 1]++;
+    }
+    for (int g = 0; g < ng; g++) gstart[g + 1] += gstart[g];
+    for (int f = 0; f < m->nf; f++) order[gstart[fgroup[f]]++] = f;
+    for (int g = ng; g > 0; g--) gstart[g] = gstart[g - 1];
+    gstart[0] = 0;
+    free(fgroup);
     double *nrm = NULL;
-    if (normals && !(nrm = vertex_normals(m))) return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+    if (normals && !(nrm = vertex_normals(m))) { free(order); free(gstart); return geom_fail(GEOM_ENOMEM, "%s: out of memory", who); }
     Out *o = out_open(who, path, &rc);
-    if (!o) { free(nrm); return rc; }
+    if (!o) { free(nrm); free(order); free(gstart); return rc; }
     for (int v = 0; v < m->nv; v++) out_point(o, "v ", m->xyz + 3 * (size_t)v);
     for (int v = 0; nrm && v < m->nv; v++) out_point(o, "vn ", nrm + 3 * (size_t)v);
-    int group = INT_MIN;
-    for (int f = 0; f < m->nf; f++) {
+    for (int g = 0; g < ng; g++) {
+        if (gstart[g] == gstart[g + 1]) continue;
         if (part_names) {
-            int g = face_part(m, f);
-            if (g != group) {
-                out_str(o, "g ");
-                out_str(o, g >= 0 && g < nparts ? part_names[g] : "joint");
-                out_char(o, '\n');
-                group = g;
+            out_str(o, "g ");
+            out_str(o, g < nparts ? part_names[g] : "joint");
+            out_char(o, '\n');
+        }
+        /* the normals are smooth ones: say so, as importers otherwise draw flat faces */
+        if (nrm) out_str(o, "s 1\n");
+        for (int k = gstart[g]; k < gstart[g + 1]; k++) {
+            int f = order[k];
+            const int *fv = MESH_FACE(m, f);
+            out_char(o, 'f');
+            for (int i = 0; i < MESH_DEGREE(m, f); i++) {
+                out_char(o, ' ');
+                out_int(o, fv[i] + 1LL);
+                if (nrm) { out_str(o, "//"); out_int(o, fv[i] + 1LL); }
             }
+            out_char(o, '\n');
         }
-        const int *fv = MESH_FACE(m, f);
-        out_char(o, 'f');
-        for (int i = 0; i < MESH_DEGREE(m, f); i++) {
-            out_char(o, ' ');
-            out_int(o, fv[i] + 1LL);
-            if (nrm) { out_str(o, "//"); out_int(o, fv[i] + 1LL); }
-        }
-        out_char(o, '\n');
     }
     free(nrm);
+    free(order);
+    free(gstart);
     return out_close(o);
 }
 
@@ -527,15 +557,69 @@ int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
     return finish(&ps, out);
 }
 
-int mesh_parse_obj(const char *text, size_t len, const char *name, Mesh *out)
+static int cmp_ll(const void *a, const void *b)
+{
+    long long x = *(const long long *)a, y = *(const long long *)b;
+    return (x > y) - (x < y);
+}
+
+/* The groups of an OBJ file as parsing finds them. */
+typedef struct Groups {
+    char **names;
+    int n, cap;
+    int cur;              /* the group faces go to now; -1: the unnamed one; -2: the one
+                             named by the last g line, made when a face goes to it */
+    const char *pend_s, *pend_e;
+    int unnamed;          /* its index once a face went to it, else -1 */
+    int seen;             /* a g line was read */
+    int *fgroup;          /* per face */
+    size_t fcap;
+} Groups;
+
+static void groups_free(Groups *g)
+{
+    for (int i = 0; i < g->n; i++) free(g->names[i]);
+    free(g->names);
+    free(g->fgroup);
+    memset(g, 0, sizeof *g);
+}
+
+static int group_add(Groups *g, const char *name, size_t len)
+{
+    for (int i = 0; i < g->n; i++)
+        if (g->names[i] && strlen(g->names[i]) == len && memcmp(g->names[i], name, len) == 0) return i;
+    if (g->n == g->cap) {
+        int cap = g->cap ? 2 * g->cap : 8;
+        char **nn = realloc(g->names, sizeof(char *) * (size_t)cap);
+        if (!nn) return -1;
+        g->names = nn;
+        g->cap = cap;
+    }
+    char *c = malloc(len + 1);
+    if (!c) return -1;
+    memcpy(c, name, len);
+    c[len] = 0;
+    g->names[g->n] = c;
+    return g->n++;
+}
+
+static int parse_obj(const char *text, size_t len, const char *name, const char *dflt,
+                     Mesh *out, char ***part_names, int *nparts)
 {
     Parse ps;
     char tok[TOKEN_MAX];
     int rc, t;
+    Groups gr;
+    memset(&gr, 0, sizeof gr);
+    gr.cur = gr.unnamed = -1;
+    if (part_names) *part_names = NULL, *nparts = 0;
     if (!out) return geom_fail(GEOM_EINVAL, "mesh_read_obj: no output mesh");
     memset(out, 0, sizeof *out);
     parse_init(&ps, "mesh_read_obj", name, text, len);
+#define OBJ_FAIL(...) do { groups_free(&gr); return parse_fail(&ps, __VA_ARGS__); } while (0)
+#define OBJ_RC(call) do { if ((rc = (call))) { groups_free(&gr); return rc; } } while (0)
     while (next_line(&ps)) {
+        const char *line = ps.ls;
         t = next_token(&ps, tok);
         if (t == 0) continue;
         if (t < 0) continue;                  /* an unknown long keyword: skipped */
@@ -543,35 +627,122 @@ int mesh_parse_obj(const char *text, size_t len, const char *name, Mesh *out)
             double p[3];
             for (int k = 0; k < 3; k++) {
                 t = next_token(&ps, tok);
-                if (t == 0) return parse_fail(&ps, "v needs 3 coordinates, found %d", k);
+                if (t == 0) OBJ_FAIL("v needs 3 coordinates, found %d", k);
                 if (t < 0 || !parse_double(tok, &p[k]))
-                    return parse_fail(&ps, "v: \"%.20s\" is not a finite number", tok);
+                    OBJ_FAIL("v: \"%.20s\" is not a finite number", tok);
             }
-            if ((rc = add_vertex(&ps, p))) return rc;
+            OBJ_RC(add_vertex(&ps, p));
         } else if (strcmp(tok, "f") == 0) {
-            if ((rc = begin_face(&ps))) return rc;
+            OBJ_RC(begin_face(&ps));
             int n = 0;
             while ((t = next_token(&ps, tok)) != 0) {
                 long long v;
                 const char *slash = t > 0 ? strchr(tok, '/') : NULL;
                 if (t < 0 || !parse_int(tok, slash ? slash : tok + strlen(tok), &v))
-                    return parse_fail(&ps, "f: \"%.20s\" is not a vertex reference", tok);
-                for (const char *s = slash; s && *s; s++)
-                    if (!(*s == '/' || *s == '-' || (*s >= '0' && *s <= '9')))
-                        return parse_fail(&ps, "f: \"%.20s\" is not a vertex reference", tok);
-                if (v == 0) return parse_fail(&ps, "f: vertex index 0 (indices start at 1)");
+                    OBJ_FAIL("f: \"%.20s\" is not a vertex reference", tok);
+                for (const char *c = slash; c && *c; c++)
+                    if (!(*c == '/' || *c == '-' || (*c >= '0' && *c <= '9')))
+                        OBJ_FAIL("f: \"%.20s\" is not a vertex reference", tok);
+                if (v == 0) OBJ_FAIL("f: vertex index 0 (indices start at 1)");
                 long long idx = v > 0 ? v - 1 : ps.m.nv + v;
                 if (idx < 0 || idx >= ps.m.nv)
-                    return parse_fail(&ps, "f: vertex %lld does not exist (%d defined so far)", v, ps.m.nv);
-                if ((rc = add_corner(&ps, (int)idx))) return rc;
+                    OBJ_FAIL("f: vertex %lld does not exist (%d defined so far)", v, ps.m.nv);
+                OBJ_RC(add_corner(&ps, (int)idx));
                 n++;
             }
-            if (n < 3) return parse_fail(&ps, "f has %d vertices (3 or more needed)", n);
+            if (n < 3) OBJ_FAIL("f has %d vertices (3 or more needed)", n);
+            if (part_names) {
+                if (gr.cur == -2 && (gr.cur = group_add(&gr, gr.pend_s, (size_t)(gr.pend_e - gr.pend_s))) < 0)
+                    OBJ_FAIL("out of memory");
+                if (gr.cur < 0) {
+                    if (gr.unnamed < 0 && (gr.unnamed = group_add(&gr, dflt, strlen(dflt))) < 0)
+                        OBJ_FAIL("out of memory");
+                    gr.cur = gr.unnamed;
+                }
+                if ((size_t)ps.m.nf >= gr.fcap) {
+                    size_t cap = gr.fcap ? 2 * gr.fcap : 1024;
+                    int *ng = realloc(gr.fgroup, sizeof(int) * cap);
+                    if (!ng) OBJ_FAIL("out of memory");
+                    gr.fgroup = ng;
+                    gr.fcap = cap;
+                }
+                gr.fgroup[ps.m.nf] = gr.cur;
+            }
             ps.m.nf++;
+        } else if (strcmp(tok, "g") == 0 && part_names) {
+            /* the group's name is the rest of the line, spaces inside kept; "g" alone is
+             * the unnamed group */
+            const char *s0 = ps.ls, *e0 = ps.le;
+            (void)line;
+            while (s0 < e0 && (*s0 == ' ' || *s0 == '\t')) s0++;
+            while (e0 > s0 && (e0[-1] == ' ' || e0[-1] == '\t' || e0[-1] == '\r')) e0--;
+            if (memchr(s0, 0, (size_t)(e0 - s0))) OBJ_FAIL("g: the group name holds a NUL byte");
+            gr.seen = 1;
+            if (e0 == s0) gr.cur = -1;
+            else gr.cur = -2, gr.pend_s = s0, gr.pend_e = e0;
         }
-        /* vt, vn, vp, g, o, s, usemtl, mtllib, l and the rest carry nothing a Mesh holds */
+        /* vt, vn, vp, o, s, usemtl, mtllib, l and the rest carry nothing a Mesh holds */
     }
-    return finish(&ps, out);
+    if ((rc = finish(&ps, out))) { groups_free(&gr); return rc; }
+    if (!part_names || !gr.seen) { groups_free(&gr); return GEOM_OK; }
+    /* each vertex goes to the group of most of the faces around it (ties to the earlier
+     * group); one no face uses, to the first group */
+    Mesh *m = out;
+    int nc = m->fstart[m->nf];
+    long long *key = malloc(sizeof(long long) * ((size_t)nc + 1));
+    m->vpart = malloc(sizeof(int) * ((size_t)m->nv + 1));
+    if (!key || !m->vpart) {
+        free(key);
+        mesh_free(m);
+        groups_free(&gr);
+        return geom_fail(GEOM_ENOMEM, "mesh_read_obj: out of memory");
+    }
+    for (int f = 0; f < m->nf; f++)
+        for (int i = m->fstart[f]; i < m->fstart[f + 1]; i++)
+            key[i] = (long long)m->fv[i] * (gr.n + 1) + gr.fgroup[f];
+    qsort(key, (size_t)nc, sizeof *key, cmp_ll);
+    for (int v = 0; v < m->nv; v++) m->vpart[v] = -1;
+    int *best = calloc((size_t)m->nv + 1, sizeof(int));
+    if (!best) {
+        free(key);
+        mesh_free(m);
+        groups_free(&gr);
+        return geom_fail(GEOM_ENOMEM, "mesh_read_obj: out of memory");
+    }
+    for (int i = 0; i < nc;) {
+        int j = i;
+        while (j < nc && key[j] == key[i]) j++;
+        int v = (int)(key[i] / (gr.n + 1)), g = (int)(key[i] % (gr.n + 1));
+        if (j - i > best[v]) best[v] = j - i, m->vpart[v] = g;   /* groups ascend: ties keep the earlier */
+        i = j;
+    }
+    for (int v = 0; v < m->nv; v++) if (m->vpart[v] < 0) m->vpart[v] = 0;
+    free(best);
+    free(key);
+    *part_names = gr.names;
+    *nparts = gr.n;
+    free(gr.fgroup);
+    return GEOM_OK;
+#undef OBJ_FAIL
+#undef OBJ_RC
+}
+
+int mesh_parse_obj(const char *text, size_t len, const char *name, Mesh *out)
+{
+    return parse_obj(text, len, name, NULL, out, NULL, NULL);
+}
+
+int mesh_parse_obj_parts(const char *text, size_t len, const char *name, const char *dflt,
+                         Mesh *out, char ***part_names, int *nparts)
+{
+    if (!part_names || !nparts || !dflt) return geom_fail(GEOM_EINVAL, "mesh_read_obj: no part outputs");
+    return parse_obj(text, len, name, dflt, out, part_names, nparts);
+}
+
+void mesh_free_part_names(char **names, int n)
+{
+    for (int i = 0; names && i < n; i++) free(names[i]);
+    free(names);
 }
 
 /* The whole file in memory, NUL-ended. */
@@ -613,6 +784,18 @@ int mesh_read_off(const char *path, Mesh *out)
     char *text = slurp("mesh_read_off", path, &len, &rc);
     if (!text) return rc;
     rc = mesh_parse_off(text, len, path, out);
+    free(text);
+    return rc;
+}
+
+int mesh_read_obj_parts(const char *path, const char *dflt, Mesh *out, char ***part_names, int *nparts)
+{
+    size_t len;
+    int rc;
+    if (out) memset(out, 0, sizeof *out);
+    char *text = slurp("mesh_read_obj", path, &len, &rc);
+    if (!text) return rc;
+    rc = mesh_parse_obj_parts(text, len, path, dflt, out, part_names, nparts);
     free(text);
     return rc;
 }

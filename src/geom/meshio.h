@@ -15,10 +15,13 @@
 int mesh_write_off(const Mesh *m, const char *path);
 
 /* `v` lines, `vn` lines when normals (smooth: per vertex the normalised sum of its faces'
- * area vectors; faces then read `f a//a b//b ...`), and when part_names is given a `g NAME`
- * line before each run of faces of one part. A face belongs to the part of its first vertex
- * with vpart >= 0 (vertices of joint rings have none); a face with none is in group
- * "joint". Faces keep their order, indices are 1-based. */
+ * area vectors; faces then read `f a//a b//b ...`, after an `s 1` line so that importers
+ * shade them smooth), and when part_names is given one `g NAME` line per part before the
+ * faces of that part. A face belongs to the part owning most of its vertices (ties to the
+ * lower part index; vertices of joint rings have vpart < 0 and count for none), so part
+ * borders follow the joint rings; a face with no part vertex is in a last group "joint".
+ * The faces are written part by part, in their order within each part; indices are
+ * 1-based. */
 int mesh_write_obj(const Mesh *m, const char *path, int normals,
                    const char *const *part_names, int nparts);
 
@@ -35,9 +38,22 @@ int mesh_write_stl(const Mesh *m, const char *path);
  * `#` comments, extra values after a vertex or face (colours) ignored. OBJ: `v` (extra
  * values ignored), `f` with a, a/b, a/b/c, a//c forms (texture and normal indices
  * ignored), negative indices counting back from the last vertex, `#` comments; other
- * statements (vt, vn, g, o, s, usemtl, mtllib, l ...) are skipped. vpart is NULL. */
+ * statements (vt, vn, o, s, usemtl, mtllib, l ...) are skipped, and so is `g` by
+ * mesh_read_obj. vpart is NULL. */
 int mesh_read_off(const char *path, Mesh *out);
 int mesh_read_obj(const char *path, Mesh *out);
+
+/* The OBJ reader that turns groups into parts: each `g NAME` line (NAME the rest of the
+ * line) starts or resumes the group NAME; faces before the first `g`, or after a bare
+ * `g`, are in a group named dflt. *part_names gets the groups' names in the order they
+ * first hold a face (free with mesh_free_part_names), *nparts their
+ * number, and out->vpart each vertex's group: the group of most of the faces around it
+ * (ties to the earlier group). A file without `g` lines gives no parts (*nparts 0,
+ * vpart NULL), as mesh_read_obj. */
+int mesh_read_obj_parts(const char *path, const char *dflt, Mesh *out, char ***part_names, int *nparts);
+int mesh_parse_obj_parts(const char *text, size_t len, const char *name, const char *dflt,
+                         Mesh *out, char ***part_names, int *nparts);
+void mesh_free_part_names(char **names, int n);
 
 /* The same parsers over text in memory; `name` stands for the file in messages. */
 int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out);

@@ -62,6 +62,15 @@ static int same_mesh(const Mesh *a, const Mesh *b)
            memcmp(a->fv, b->fv, (size_t)a->fstart[a->nf] * sizeof(int)) == 0;
 }
 
+static int count_lines_starting(const char *text, const char *prefix)
+{
+    int n = 0;
+    size_t k = strlen(prefix);
+    for (const char *p = text; p && *p; p = strchr(p, '\n') ? strchr(p, '\n') + 1 : NULL)
+        n += strncmp(p, prefix, k) == 0;
+    return n;
+}
+
 static const char cube_off[] =
     "OFF\n8 6 0\n"
     "0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
@@ -69,7 +78,7 @@ static const char cube_off[] =
 
 static const char cube_obj[] =
     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\n"
-    "g lower\nf 1 3 4 2\ng upper\nf 5 6 8 7\ng lower\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+    "g lower\nf 1 3 4 2\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\ng upper\nf 5 6 8 7\n";
 
 static void exact_bytes(void)
 {
@@ -84,12 +93,29 @@ static void exact_bytes(void)
     CHECK_INT("cube obj: written", GEOM_OK, mesh_write_obj(&cube, path_in("cube.obj"), 0, names, 2));
     CHECK_STR("cube obj: exact bytes with groups", cube_obj, read_all(path_in("cube.obj"), &len));
 
+    CHECK_INT("cube obj: one g line per part", 2, count_lines_starting(read_all(path_in("cube.obj"), &len), "g "));
+
+    /* a face is in the part of most of its vertices, not of its first: vertex 0 in upper */
+    cube.vpart[0] = 1;
+    CHECK_INT("cube obj majority: written", GEOM_OK, mesh_write_obj(&cube, path_in("cubem.obj"), 0, names, 2));
+    CHECK("cube obj majority: the bottom (3 of 4 lower) in lower, two sides in upper",
+          strstr(read_all(path_in("cubem.obj"), &len),
+                 "g lower\nf 1 3 4 2\nf 3 7 8 4\nf 2 4 8 6\ng upper\nf 5 6 8 7\nf 1 2 6 5\nf 1 5 7 3\n") != NULL);
+    cube.vpart[0] = 0;
+
+    /* smooth normals: "s 1" before the faces of each group */
+    CHECK_INT("cube obj normals: written", GEOM_OK, mesh_write_obj(&cube, path_in("cuben.obj"), 1, names, 2));
+    CHECK("cube obj normals: s 1 after each g",
+          strstr(read_all(path_in("cuben.obj"), &len), "g lower\ns 1\nf 1//1 ") != NULL
+          && strstr(read_all(path_in("cuben.obj"), &len), "g upper\ns 1\nf 5//5 ") != NULL);
+    CHECK_INT("cube obj without normals: no s line", 0, count_lines_starting(read_all(path_in("cube.obj"), &len), "s "));
+
     /* joint-ring vertices (vpart < 0) belong to no part: a face of them only is "joint" */
     for (int v = 4; v < 8; v++) cube.vpart[v] = -1;
     CHECK_INT("cube obj joint group: written", GEOM_OK, mesh_write_obj(&cube, path_in("cubej.obj"), 0, names, 2));
-    CHECK("cube obj joint group: faces of ring vertices only in g joint",
+    CHECK("cube obj joint group: faces of ring vertices only in g joint, last",
           strstr(read_all(path_in("cubej.obj"), &len),
-                 "g lower\nf 1 3 4 2\ng joint\nf 5 6 8 7\ng lower\nf 1 2 6 5\n") != NULL);
+                 "g lower\nf 1 3 4 2\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\ng joint\nf 5 6 8 7\n") != NULL);
     cube.vpart[4] = 2;
     CHECK_INT("cube obj: part id beyond the names refused", GEOM_EINVAL,
               mesh_write_obj(&cube, path_in("cubex.obj"), 0, names, 2));
@@ -327,6 +353,72 @@ static void atomic_writes(void)
     rmdir(path_in("adir"));
 }
 
+/* OBJ groups read back as parts. */
+static void obj_groups(void)
+{
+    static const char text[] =
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 1 1 1\nv 2 2 2\n"
+        "f 1 2 3\n"                        /* before any g: the unnamed group */
+        "g never used\ng  arm  \n"        /* a name without faces is no part; spaces trimmed */
+        "f 1 2 4\nf 2 3 4\n"
+        "g leg\nf 2 3 5\nf 3 4 5\nf 4 2 5\n"
+        "g arm\nf 1 3 4\n"                /* a group resumed */
+        "g\nf 1 4 5\n";                   /* a bare g: back to the unnamed group */
+    Mesh m;
+    char **names = NULL;
+    int n = -1;
+    CHECK_INT("obj groups: parsed", GEOM_OK, mesh_parse_obj_parts(text, sizeof text - 1, "g.obj", "file", &m, &names, &n));
+    CHECK_INT("obj groups: three parts", 3, n);
+    if (n == 3) {
+        CHECK_STR("obj groups: the unnamed group first, named by the caller", "file", names[0]);
+        CHECK_STR("obj groups: then arm (name trimmed)", "arm", names[1]);
+        CHECK_STR("obj groups: then leg", "leg", names[2]);
+    }
+    CHECK_INT("obj groups: all faces", 8, m.nf);
+    CHECK("obj groups: vertex parts", m.vpart != NULL);
+    if (m.vpart) {
+        /* vertex 1: faces 1 (file), 2 arm, 7 arm, 8 file -> tie file/arm: the earlier, file;
+         * vertex 2: f1 file, f2 arm, f3 arm, f4 leg, f6 leg -> arm and leg 2 each: arm;
+         * vertex 5: f4 f5 f6 leg, f8 file -> leg; vertex 6: no face -> part 0 */
+        CHECK_INT("obj groups: vertex 1 tie to the earlier group", 0, m.vpart[0]);
+        CHECK_INT("obj groups: vertex 2 in arm", 1, m.vpart[1]);
+        CHECK_INT("obj groups: vertex 4 in arm (f2 f3 f7 arm, f5 f6 leg, f8 file)", 1, m.vpart[3]);
+        CHECK_INT("obj groups: vertex 5 in leg", 2, m.vpart[4]);
+        CHECK_INT("obj groups: an unused vertex in the first part", 0, m.vpart[5]);
+    }
+    mesh_free(&m);
+    mesh_free_part_names(names, n);
+
+    /* no g line: no parts, as before */
+    static const char plain[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    CHECK_INT("obj without groups: parsed", GEOM_OK, mesh_parse_obj_parts(plain, sizeof plain - 1, "p.obj", "p", &m, &names, &n));
+    CHECK("obj without groups: no parts, no vertex parts", n == 0 && names == NULL && m.vpart == NULL);
+    mesh_free(&m);
+    /* a bad file frees what it read and gives no names */
+    static const char bad[] = "v 0 0 0\ng a\nf 1 2 3\n";
+    CHECK_INT("obj groups: a bad face is a format error", GEOM_EFORMAT, mesh_parse_obj_parts(bad, sizeof bad - 1, "b.obj", "b", &m, &names, &n));
+    CHECK("obj groups: no names after an error", names == NULL && n == 0);
+
+    /* a written solid reads back with its parts and its faces' parts */
+    Mesh cube = shape_cube(0);
+    int part[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    const char *pn[2] = {"lower", "upper"};
+    cube.vpart = malloc(sizeof part);
+    memcpy(cube.vpart, part, sizeof part);
+    CHECK_INT("cube with parts: written", GEOM_OK, mesh_write_obj(&cube, path_in("cubep.obj"), 1, pn, 2));
+    CHECK_INT("cube with parts: read", GEOM_OK, mesh_read_obj_parts(path_in("cubep.obj"), "cubep", &m, &names, &n));
+    CHECK_INT("cube with parts: two parts", 2, n);
+    if (n == 2) CHECK("cube with parts: their names", !strcmp(names[0], "lower") && !strcmp(names[1], "upper"));
+    /* the four sides went to lower (a tie of vertices, the lower part): a top vertex has
+     * one upper face and two lower ones around it, so every vertex reads back in lower */
+    int lower = m.vpart != NULL && m.nv == 8;
+    for (int v = 0; lower && v < 8; v++) lower = m.vpart[v] == 0;
+    CHECK("cube with parts: each vertex in the group of most of its faces", lower);
+    mesh_free(&m);
+    mesh_free_part_names(names, n);
+    mesh_free(&cube);
+}
+
 int main(void)
 {
     snprintf(dir, sizeof dir, "%s/dessin-meshio-XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
@@ -335,6 +427,7 @@ int main(void)
     round_trips();
     readers();
     atomic_writes();
+    obj_groups();
     /* clean the scratch folder */
     DIR *d = opendir(dir);
     struct dirent *e;
