@@ -15,7 +15,12 @@ void __asan_unpoison_memory_region(void const volatile *addr, size_t size);
 static void unpoison_to(void *target)
 {
     char here = 0;
-    if ((char *)target > &here) __asan_unpoison_memory_region(&here, (size_t)((char *)target - &here));
+    char *lo = &here;
+    /* out of a caught stack overflow, the frames that ran below this one (signalling it)
+     * were skipped too: clean from below the stack's limit, which they cannot pass by 1 MB */
+    if (cstack_limit && (char *)target - &here > (32 << 20) && cstack_limit - (1 << 20) < lo)
+        lo = cstack_limit - (1 << 20);
+    if ((char *)target > lo) __asan_unpoison_memory_region(lo, (size_t)((char *)target - lo));
 }
 #else
 static void unpoison_to(void *target) { (void)target; }

@@ -28,20 +28,25 @@ static const char *face(unsigned b) { static const char *f[] = { ":start", ":end
 static const char *joint(unsigned b) { static const char *j[] = { "\"j0\"", "\"j1\"", "\"j2\"", "\"nope\"" }; return j[b & 3]; }
 static double num(unsigned b) { return ((int)(b & 0xff) - 64) / 8.0; }
 
+/* The slots, made afresh for every input (posing and move-vertex change a solid in place,
+ * so one input must not see another's); *max-faces* kept small, as a solid near the default
+ * 20 million faces takes the kernel longer than the budget to measure (its loops do not
+ * look at the interrupt flag). */
+static const char slots[] =
+    "(setq p0 (regular-plate 6 1.0 :center '(0 0 0)))"
+    "(setq p1 (regular-plate 6 1.0 :center '(0 0 1) :control t))"
+    "(setq p2 (regular-plate 8 1.2 :center '(0 0 2)))"
+    "(setq p3 (regular-plate 4 0.8 :center '(0 0 3)))"
+    "(setq s0 (skin (list p0 p1 p2) :name \"a\"))"
+    "(setq s1 (skin (list p2 p3) :name \"b\"))"
+    "(setq s2 (null-solid p3 :name \"j0\"))"
+    "(setq s3 s0)";
+
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     (void)argc; (void)argv;
-    fz_init();
-    static const char setup[] =
-        "(defvar p0 (regular-plate 6 1.0 :center '(0 0 0)))"
-        "(defvar p1 (regular-plate 6 1.0 :center '(0 0 1) :control t))"
-        "(defvar p2 (regular-plate 8 1.2 :center '(0 0 2)))"
-        "(defvar p3 (regular-plate 4 0.8 :center '(0 0 3)))"
-        "(defvar s0 (skin (list p0 p1 p2) :name \"a\"))"
-        "(defvar s1 (skin (list p2 p3) :name \"b\"))"
-        "(defvar s2 (null-solid p3 :name \"j0\"))"
-        "(defvar s3 s0)";
-    fz_run_text(setup, sizeof setup - 1);
+    fz_init_with("(defvar p0) (defvar p1) (defvar p2) (defvar p3) (defvar s0) (defvar s1) (defvar s2) (defvar s3)"
+                 "(setq *max-faces* 200000)");
     return 0;
 }
 
@@ -49,7 +54,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n)
 {
     static Text t;
     t.len = 0;
-    put(&t, "%s", "");
+    put(&t, "%s", slots);
     size_t i = 0;
 #define B() (i < n ? d[i++] : 0u)
     for (int ops = 0; i < n && ops < 24; ops++) {

@@ -71,7 +71,11 @@ static void fz_disarm(void)
     lisp_interrupted = 0;
 }
 
-static void fz_init(void)
+static void fz_run_text(const char *text, size_t len);
+
+/* Start-up; setup (or NULL), Lisp text run before the definitions are saved, so that what it
+ * defines is put back after each input too. */
+static void fz_init_with(const char *setup)
 {
     static char *argv[] = { "dessin-fuzz", NULL };
     char dir[256];
@@ -80,12 +84,28 @@ static void fz_init(void)
     if (!mkdtemp(dir) || chdir(dir) != 0) { perror("fuzz: scratch folder"); abort(); }
     if (!freopen("/dev/null", "r", stdin) || !freopen("/dev/null", "w", stdout)) abort();
     lisp_init(1, argv);
+    if (setup) {
+        ReadSource src;
+        reader_source_text(&src, "setup", setup, strlen(setup), 0);
+        for (;;) {
+            V form = NIL;
+            ExitFrame f;
+            frame_push(&f, FR_TOPLEVEL, NIL);
+            if (setjmp(f.jb)) { frame_restore(&f); fprintf(stderr, "fuzz: the setup failed\n"); abort(); }
+            int k = reader_read(&src, 0, &form);
+            frame_pop(&f);
+            if (k != READ_FORM) break;
+            if (lisp_run_toplevel_form(form, NULL)) { fprintf(stderr, "fuzz: the setup failed\n"); abort(); }
+        }
+    }
     size_t n = 0;
     symbols_each(fz_count, &n);
     fz_saved = lisp_make_vector(4 * n + 64, NIL);
     GC_PROTECT(fz_saved);
     symbols_each(fz_save, &fz_nsaved);
 }
+
+static inline void fz_init(void) { fz_init_with(NULL); }
 
 static void fz_check_condition(V c)
 {

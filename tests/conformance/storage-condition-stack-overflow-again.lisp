@@ -1,0 +1,7 @@
+(defun deep (n) (+ 1 (deep (+ n 1))))
+(defun deep-list (n) (cons n (deep-list (+ n 1))))
+(print (handler-case (deep 0) (storage-condition () 'overflow)))
+(print (handler-case (deep-list 0) (storage-condition () 'overflow-again)))
+(print (handler-case (deep 0) (storage-condition () 'and-again)))
+(print (handler-case (error "after ~a" (list 1 2)) (simple-error (c) (princ-to-string c))))
+(print 'still-alive)
