@@ -73,6 +73,17 @@ static void fz_disarm(void)
 
 static void fz_run_text(const char *text, size_t len);
 
+/* The scratch folder goes when the process ends (fork mode starts many). */
+static char fz_dir[256];
+static void fz_remove_dir(void)
+{
+    char cmd[300];
+    if (!fz_dir[0] || strchr(fz_dir, '\'')) return;
+    if (chdir("/") != 0) return;
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", fz_dir);
+    if (system(cmd) != 0) fprintf(stderr, "fuzz: %s left behind\n", fz_dir);
+}
+
 /* Start-up; setup (or NULL), Lisp text run before the definitions are saved, so that what it
  * defines is put back after each input too. */
 static void fz_init_with(const char *setup)
@@ -82,6 +93,8 @@ static void fz_init_with(const char *setup)
     const char *tmp = getenv("TMPDIR");
     snprintf(dir, sizeof dir, "%s/dessin-fuzz-XXXXXX", tmp && *tmp ? tmp : "/tmp");
     if (!mkdtemp(dir) || chdir(dir) != 0) { perror("fuzz: scratch folder"); abort(); }
+    snprintf(fz_dir, sizeof fz_dir, "%s", dir);
+    atexit(fz_remove_dir);
     if (!freopen("/dev/null", "r", stdin) || !freopen("/dev/null", "w", stdout)) abort();
     lisp_init(1, argv);
     if (setup) {
