@@ -414,7 +414,8 @@ static void notice(const char *text)
 }
 
 /* The pick: "X Y WIDTH HEIGHT FITTED AZIMUTH ELEVATION DISTANCE FOV TX TY TZ". With FITTED
- * the camera is RENDER's own for that size and view (distance 0, fitted to the solids);
+ * the camera is RENDER's own for that size and view (distance 0, fitted to the solids: 1
+ * with their control polyhedra, as RENDER's :overlay frames them, 2 their surfaces alone);
  * otherwise the page's orbit camera: the eye DISTANCE from the target T. */
 static void do_pick(const char *body)
 {
@@ -477,9 +478,21 @@ static void do_pick(const char *body)
         }
         if (!(o.distance > 0)) { free(m.xyz); free(m.fstart); free(m.fv); notice("pick: a camera out of range"); return; }
     }
+    /* FITTED 2: the page frames the shown surfaces alone (their control polyhedra hidden) */
+    Mesh fit;
+    memset(&fit, 0, sizeof fit);
+    if (a[4] == 2) {
+        for (int i = 0; i < G.n; i++) fit.nv += G.items[i].nv;
+        fit.xyz = malloc(sizeof(double) * 3 * (size_t)(fit.nv ? fit.nv : 1));
+        if (!fit.xyz) { free(m.xyz); free(m.fstart); free(m.fv); notice("pick: out of memory"); return; }
+        size_t at = 0;
+        for (int i = 0; i < G.n; i++)
+            for (size_t k = 0; k < 3 * (size_t)G.items[i].nv; k++) fit.xyz[at++] = G.items[i].pos[k];
+        o.fit = &fit;
+    }
     int vertex = -1;
     int rc = render_pick(&m, &o, floor(a[0]), floor(a[1]), &vertex);
-    free(m.xyz); free(m.fstart); free(m.fv);
+    free(m.xyz); free(m.fstart); free(m.fv); free(fit.xyz);
     if (rc) { notice(geom_error_message()); return; }
     if (vertex < 0) {
         view_server_event(VIEW_SLOT_NONE, "{\"kind\":\"picked\",\"solid\":-1}");

@@ -150,7 +150,7 @@ int camera_project(const Camera *c, const double p[3], double *px, double *py, d
         } \
         break; \
     } \
-    const Mesh *ms_[2] = {(m), (o)->overlay}; \
+    const Mesh *ms_[2] = {(o)->fit ? (o)->fit : (m), (o)->fit ? NULL : (o)->overlay}; \
     for (int mi_ = 0; mi_ < 2; mi_++) { \
         if (!ms_[mi_]) continue; \
         for (int vi_ = 0; vi_ < ms_[mi_]->nv; vi_++) { const double *P = ms_[mi_]->xyz + 3 * vi_; __VA_ARGS__ } \

@@ -27,6 +27,9 @@ typedef struct RenderOptions {
     int samples;                /* supersampling per axis, 1..4; default 2 */
     int wireframe;              /* draw the mesh's own edges */
     const Mesh *overlay;        /* another mesh drawn as lines over the surface, or NULL */
+    const Mesh *fit;            /* when not NULL, the camera frames this mesh's vertices
+                                 * instead of the drawn ones (a pick on a control polyhedron
+                                 * under a picture framed on its surface alone) */
     double line_color[3];       /* wireframe lines */
     double overlay_color[3];    /* overlay lines */
     double line_width;          /* in pixels; 0 = about 1/600 of the picture, at least 1 */
@@ -62,8 +65,8 @@ typedef struct Camera {
     double scale;               /* size of what is framed: bias lengths are fractions of it */
 } Camera;
 
-/* Frames the vertices of M and of O->overlay (when given) -- or the corners of o->frame,
- * when it is set -- from the options' direction,
+/* Frames the vertices of M and of O->overlay (when given) -- or those of o->fit, or the
+ * corners of o->frame, when one is set -- from the options' direction,
  * with a margin of 5 % of the picture on every side. Framing uses the vertices' extents
  * along the view, so a subdivided surface drawn with its control polyhedron over it frames
  * exactly as the control polyhedron alone (the surface lies in its convex hull). */

@@ -80,9 +80,10 @@ radius (cos ~a = ~,4f)~%" deg pulled least (/ deg 2) (cos (/ th 2)))
   (let* ((b (make-body)) (rest (solid-vertices b)) (c (joint-pivot b "right-knee")))
     (rotate-joint b "right-knee" :x -90 :method :dqs)
     (is (< (worst (lambda (p q) (abs (- (dist p c) (dist q c)))) (solid-vertices b) rest) 1d-9))
-    ;; DQS holds no volume: the level-3 surface loses some
+    ;; DQS holds no volume: the level-3 surface changes by more than 10 cm^3 (with the
+    ;; knee's pivot behind the knee, a bent knee's surface grows)
     (let ((b0 (make-body)))
-      (is (> (- (solid-volume (subdivide b0 3)) (solid-volume (subdivide b 3))) 10)))))
+      (is (> (abs (- (solid-volume (subdivide b0 3)) (solid-volume (subdivide b 3)))) 10)))))
 
 (deftest dqs-poses-do-not-accumulate ()
   (let ((a (make-arm)) (b (make-arm)))

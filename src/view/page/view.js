@@ -82,6 +82,7 @@
     const back = [-sa * ce, ca * ce, se], up = [sa * se, -ca * se, ce];
     return { back, up, right: cross(up, back) };
   }
+  function hasControl() { return state.solids.some((s) => s.cpos !== s.pos); }
   function eachPoint(fn) {
     for (const s of state.solids) {
       for (const arr of s.cpos === s.pos ? [s.pos] : [s.pos, s.cpos]) for (let i = 0; i < arr.length; i += 3) fn(arr[i], arr[i + 1], arr[i + 2]);
@@ -101,15 +102,33 @@
   }
   // camera_fit for a perspective camera with distance 0: the nearest eye that sees every
   // vertex inside the inner frame, then centred and zoomed to fill it.
+  // as render frames what it draws: the control polyhedra too only while they are shown
+  function eachDrawn(fn) {
+    for (const s of state.solids) {
+      for (const arr of s.cpos === s.pos || !state.overlay ? [s.pos] : [s.pos, s.cpos]) for (let i = 0; i < arr.length; i += 3) fn(arr[i], arr[i + 1], arr[i + 2]);
+    }
+  }
+  function drawnBounds() {
+    const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+    let any = false;
+    eachDrawn((x, y, z) => {
+      any = true;
+      if (x < lo[0]) lo[0] = x; if (x > hi[0]) hi[0] = x;
+      if (y < lo[1]) lo[1] = y; if (y > hi[1]) hi[1] = y;
+      if (z < lo[2]) lo[2] = z; if (z > hi[2]) hi[2] = z;
+    });
+    if (!any) return { lo: [-1, -1, -1], hi: [1, 1, 1], any };
+    return { lo, hi, any };
+  }
   function fitCamera(W, H, az, el, fov) {
     const b = basis(az, el);
-    const { lo, hi, any } = state.box;
+    const { lo, hi, any } = drawnBounds();
     const centre = [0.5 * lo[0] + 0.5 * hi[0], 0.5 * lo[1] + 0.5 * hi[1], 0.5 * lo[2] + 0.5 * hi[2]];
     let radius = 0.5 * Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
     if (!(radius > 0)) radius = 1;
     const inner = 1 - 2 * MARGIN, ty = Math.tan(fov * DEG / 2), tx = ty * W / H;
     let need = 0;
-    eachPoint((x, y, z) => {
+    eachDrawn((x, y, z) => {
       const q = [x - centre[0], y - centre[1], z - centre[2]];
       const a = Math.abs(dot(q, b.right)), c = Math.abs(dot(q, b.up)), cb = dot(q, b.back);
       const n1 = cb + a / (tx * inner), n2 = cb + c / (ty * inner);
@@ -123,7 +142,7 @@
     if (!any) return cam;
     let umin = Infinity, umax = -Infinity, vmin = Infinity, vmax = -Infinity;
     const e = cam.eye;
-    eachPoint((x, y, z) => {
+    eachDrawn((x, y, z) => {
       const p = [x - e[0], y - e[1], z - e[2]];
       const depth = -dot(p, b.back);
       if (depth > 0) {
@@ -154,7 +173,7 @@
   function camera() {
     const W = canvas.width, H = canvas.height;
     if (!state.box) state.box = bounds();
-    const key = [W, H, state.az, state.el, state.fitted, state.d, state.target.join(), state.fov, state.box.lo.join(), state.box.hi.join()].join(';');
+    const key = [W, H, state.az, state.el, state.fitted, state.overlay, state.d, state.target.join(), state.fov, state.box.lo.join(), state.box.hi.join()].join(';');
     if (state.cam && state.cam.key === key) return state.cam;
     const cam = state.fitted ? fitCamera(W, H, state.az, state.el, 30) : orbitCamera(W, H);
     cam.key = key;
@@ -727,7 +746,7 @@
     if (!state.solids.length) return;
     const x = Math.floor(p[0]), y = Math.floor(p[1]);
     const t = state.target;
-    const body = [x, y, canvas.width, canvas.height, state.fitted ? 1 : 0, state.az, state.el,
+    const body = [x, y, canvas.width, canvas.height, state.fitted ? (state.overlay || !hasControl() ? 1 : 2) : 0, state.az, state.el,
                   state.fitted ? 0 : state.d, state.fitted ? 30 : state.fov, t[0], t[1], t[2]].join(' ');
     stats.pickSent = { x, y, W: canvas.width, H: canvas.height, fitted: state.fitted };
     fetch(url('/pick'), { method: 'POST', body, headers: { 'Content-Type': 'text/plain' } })
