@@ -1,4 +1,4 @@
-/* bind_files — mesh and model files from Lisp (SPEC 5.5): write-obj, write-off, write-ply,
+/* bind_files — mesh and model files from Lisp (README "Files"): write-obj, write-off, write-ply,
  * write-stl, read-off, read-obj, and save-model / load-model, which keep a solid with its
  * parts, rings, joints and pose as a Lisp form. Every writer is atomic. */
 #include "bind/bind_types.h"

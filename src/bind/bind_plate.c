@@ -1,4 +1,4 @@
-/* bind_plate — the plate builtins of SPEC 5.1 (plate, regular-plate, the plate-* readers,
+/* bind_plate — the plate builtins (README "Modelling") (plate, regular-plate, the plate-* readers,
  * resample-plate) and the rigid transforms translate/scale/rotate shared with solids. */
 #include "bind/bind_types.h"
 #include "geom/measure.h"

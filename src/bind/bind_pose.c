@@ -1,4 +1,4 @@
-/* bind_pose — posing from Lisp (SPEC 5.3): rotate-joint, pose, joint-angle, reset-pose,
+/* bind_pose — posing from Lisp (README "Posing"): rotate-joint, pose, joint-angle, reset-pose,
  * joint-region-volume, move-vertex, skin-weights and the :lbs and :dqs methods. The muscle functions
  * are Lisp: they are all called first, so an error in one leaves the solid as it was. */
 #include "bind/bind_types.h"

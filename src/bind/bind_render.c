@@ -1,4 +1,4 @@
-/* bind_render — pictures from Lisp (SPEC 5.6): render (PNG or PPM), write-svg, and pick,
+/* bind_render — pictures from Lisp (README "Pictures"): render (PNG or PPM), write-svg, and pick,
  * which uses the very same camera as render. One parser turns the keywords into the
  * kernel's RenderOptions for all of them (write-apng too); each takes only the keywords that mean something to it. */
 #include "bind/bind_types.h"

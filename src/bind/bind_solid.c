@@ -1,4 +1,4 @@
-/* bind_solid — the solid builtins of SPEC 5.2 and 5.4: skin, null-solid, glue, connection,
+/* bind_solid — the solid builtins (README "Modelling", "Subdivision"): skin, null-solid, glue, connection,
  * subdivide, and the solid-* queries. Construction returns new solids; inputs are untouched. */
 #include "bind/bind_types.h"
 #include "geom/measure.h"

@@ -1,6 +1,6 @@
 /* measure.h — measures of meshes and solids: signed volume, area, centroid, bounds, Euler
  * characteristic, proximity queries, and the joint region between two rings that posing
- * holds at its rest volume (SPEC 5.3). */
+ * holds at its rest volume (README "Posing"). */
 #ifndef DESSIN_MEASURE_H
 #define DESSIN_MEASURE_H
 

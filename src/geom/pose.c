@@ -1,4 +1,4 @@
-/* pose.c — posing a solid (SPEC 5.3): joint frames from the trunk outward, the child subtree
+/* pose.c — posing a solid (README "Posing"): joint frames from the trunk outward, the child subtree
  * and the joint ring turned about the pivot, the muscle effect on the connection plates, the
  * control plates' common scale that keeps each joint region's volume, and linear blend
  * skinning on the same solid for comparison. Always recomputed from the rest positions. */

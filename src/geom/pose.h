@@ -1,4 +1,4 @@
-/* pose.h — posing a solid (SPEC 5.3): joint rotations from the trunk outward, the joint ring
+/* pose.h — posing a solid (README "Posing"): joint rotations from the trunk outward, the joint ring
  * turned by its coefficient, the muscle effect on the connection plates, control plates that
  * keep each joint region's volume, and linear blend skinning on the same solid for comparison.
  *

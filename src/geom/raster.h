@@ -7,7 +7,7 @@
 
 #include "geom/camera.h"
 
-/* From Lisp (SPEC 5.6): (render S PATH &key width height view azimuth elevation distance
+/* From Lisp (README "Pictures"): (render S PATH &key width height view azimuth elevation distance
  * fov shading color background wireframe overlay samples) fills a RenderOptions from
  * render_options_default: view through view_named (then azimuth / elevation override its
  * pair), shading :flat sets flat, color either one colour (color) or per part

@@ -161,9 +161,9 @@ static int alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int par
 
 /* ----- prefaulting ----------------------------------------------------------------------
  * A large step writes every page of its output once, and on a virtual machine taking the
- * page faults one at a time costs more than the step's arithmetic (about 1.4 us per 4 KiB
- * page here, some 16 ns per output face). Asking the kernel to map a whole range at once
- * (MADV_POPULATE_WRITE) costs about a fifth of that per page, and the threads of a step
+ * page faults one at a time can cost more than the step's arithmetic (make bench's cold
+ * figures show it). Asking the kernel to map a whole range at once (MADV_POPULATE_WRITE)
+ * costs a fraction of that per page, and the threads of a step
  * map their shares side by side before computing. Contents are not changed. Where the
  * kernel lacks it, a write per page does the same. Small outputs, and blocks kept from an
  * earlier mesh (recycle.h), whose pages are mapped already, are left alone. */

@@ -1,5 +1,5 @@
 /* subdiv.h — subdivision of closed oriented manifold meshes: Doo–Sabin (the paper's scheme,
- * SPEC 5.4) and Catmull–Clark (for comparison).
+ * README "Subdivision") and Catmull–Clark (for comparison).
  *
  * Doo–Sabin output layout (one step of a mesh with V vertices, E edges, F faces, C corners):
  *   vertex c of the output is the new point of input corner c (so V' = C = 2E);
@@ -29,7 +29,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
 long long subdivide_face_count(const Mesh *in, const Topology *t, int levels, int scheme,
                                long long cap);
 
-/* The Doo–Sabin stencil of SPEC 5.4: w[k] = W_ij for (i - j) mod n = k, k = 0 .. n-1;
+/* The Doo–Sabin stencil (README "Subdivision"): w[k] = W_ij for (i - j) mod n = k, k = 0 .. n-1;
  * w[0] = (n+5)/4n, w[k] = (3 + 2 cos(2 pi k / n)) / 4n. Exact zeros and halves of the cosine
  * (at quarter and sixth turns) are snapped so that dyadic meshes give exact points. */
 void doosabin_weights(int n, double *w);

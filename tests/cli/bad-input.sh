@@ -1,5 +1,5 @@
 #!/bin/sh
-# Bad input at the command line (SPEC §2, §8): random bytes as a script end with status 1 and
+# Bad input at the command line (README "Command line", bad input): random bytes as a script end with status 1 and
 # a FILE:LINE:COL: error line (never a crash or a hang), -e with garbage likewise, a write
 # that fails leaves the file that was there, and an error in a script or at the REPL loses
 # nothing written or defined before it. Usage: sh tests/cli/bad-input.sh DESSIN

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The command line of SPEC §2 and the REPL of §4: exit statuses, the error line, -e, -i,
+# The command line and the REPL (README "Command line", "REPL"): exit statuses, the error line, -e, -i,
 # --test, *args*, piped REPL input. Usage: sh tests/cli/core.sh DESSIN
 D=${1:-./dessin}
 case $D in /*) ;; *) D=$(pwd)/$D ;; esac

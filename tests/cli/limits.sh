@@ -1,5 +1,5 @@
 #!/bin/sh
-# The limits of SPEC §3: 100,000-deep non-tail recursion works; deeper signals a catchable
+# The limits of the language (README "The language"): 100,000-deep non-tail recursion works; deeper signals a catchable
 # storage-condition; heavy consing runs in bounded memory (peak RSS, VmHWM, barely grows).
 # Usage: sh tests/cli/limits.sh DESSIN
 D=${1:-./dessin}

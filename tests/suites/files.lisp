@@ -1,4 +1,4 @@
-;;; Mesh and model files from Lisp (SPEC 5.5).
+;;; Mesh and model files from Lisp (README "Files").
 
 (defun hexz (z &key control)
   (regular-plate 6 1.0 :center (list 0 0 z) :control control))

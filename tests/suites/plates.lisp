@@ -1,4 +1,4 @@
-;;; Plates (SPEC 5.1): construction, readers, transforms, resampling, bad input.
+;;; Plates (README "Modelling"): construction, readers, transforms, resampling, bad input.
 
 (defun near-point (a b &optional (tol 1d-12))
   (every (lambda (x y) (<= (abs (- x y)) tol)) a b))

@@ -1,4 +1,4 @@
-;;; Posing (SPEC 5.3): joint rotation, coefficient, muscle functions, volume by control
+;;; Posing (README "Posing"): joint rotation, coefficient, muscle functions, volume by control
 ;;; plates, LBS for comparison, bad input.
 
 (defun hexz (z &key control (r 1.0))

@@ -1,4 +1,4 @@
-;;; Pictures from Lisp (SPEC 5.6): render, write-svg, pick, and their bad arguments.
+;;; Pictures from Lisp (README "Pictures"): render, write-svg, pick, and their bad arguments.
 ;;; Pixel-level checks of the rasterizer are in the C unit tests; these check the binding.
 
 (defun tmp (name) (format nil "/tmp/dessin-render-~a-~a" (get-internal-real-time) name))

@@ -1,4 +1,4 @@
-;;; Solids (SPEC 5.2, 5.4): skinning, null solids, glue, connection, queries, subdivision.
+;;; Solids (README "Modelling", "Subdivision"): skinning, null solids, glue, connection, queries, subdivision.
 
 (defun hex (z &rest keys)
   (apply #'regular-plate 6 1.0 :center (list 0 0 z) keys))

@@ -182,7 +182,7 @@ static inline Mesh shape_trunk(int rings, int n)
     return sb_done(&b);
 }
 
-/* signed volume as SPEC 5.2 defines it: per face, fan from the face centroid */
+/* signed volume as the kernel defines it (measure.h): per face, fan from the face centroid */
 static inline double shape_volume(const Mesh *m)
 {
     double vol = 0;

@@ -1,4 +1,4 @@
-/* Tests of posing (SPEC 5.3) on hand-built hexagonal arms: rotations about the pivot with
+/* Tests of posing (README "Posing") on hand-built hexagonal arms: rotations about the pivot with
  * hand-computed coordinates, the joint ring's coefficient, frames that move with the parent,
  * reproducible poses, muscle shifts, volume kept by the control plates, and LBS beside it. */
 #include "check.h"
