@@ -9,24 +9,7 @@
 
 (defun surface-volume (s level) (solid-volume (subdivide s level)))
 
-(defparameter *everyday-poses*
-  '(("rest" ())
-    ("arms at the sides" (("right-shoulder" :y 85) ("left-shoulder" :y -85)))
-    ("sitting" (("right-hip" :x 90) ("left-hip" :x 90) ("right-knee" :x -90) ("left-knee" :x -90)
-                ("right-shoulder" :y 80) ("left-shoulder" :y -80)
-                ("right-elbow" :z 50) ("left-elbow" :z -50)))
-    ("walking" (("right-hip" :x 25) ("right-knee" :x -15) ("left-hip" :x -12) ("left-knee" :x -35)
-                ("right-shoulder" :y 80) ("left-shoulder" :y -80)
-                ("right-elbow" :z 20) ("left-elbow" :z -20)))
-    ("reaching up" (("right-shoulder" :y -80) ("left-shoulder" :y 80)))
-    ("arms forward" (("right-shoulder" :z 90) ("left-shoulder" :z -90)))
-    ("squat" (("right-hip" :x 110) ("left-hip" :x 110) ("right-knee" :x -120) ("left-knee" :x -120)
-              ("right-ankle" :x 20) ("left-ankle" :x 20)))
-    ("nod" (("neck" :x -40)))
-    ("look up" (("neck" :x 40)))
-    ("elbows flexed" (("right-shoulder" :y 85) ("left-shoulder" :y -85)
-                      ("right-elbow" :z 120) ("left-elbow" :z -120))))
-  "The ten everyday poses of the figure, as POSE settings.")
+;; the ten everyday poses: *EVERYDAY-POSES* of the body library
 
 (deftest the-arm-keeps-its-whole-level-k-volume ()
   (dolist (level '(1 2 3))

@@ -88,10 +88,11 @@
       for (const arr of s.cpos === s.pos ? [s.pos] : [s.pos, s.cpos]) for (let i = 0; i < arr.length; i += 3) fn(arr[i], arr[i + 1], arr[i + 2]);
     }
   }
-  function bounds() {
+  // the box of the points EACH gives (every shown point, or those drawn)
+  function bounds(each = eachPoint) {
     const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
     let any = false;
-    eachPoint((x, y, z) => {
+    each((x, y, z) => {
       any = true;
       if (x < lo[0]) lo[0] = x; if (x > hi[0]) hi[0] = x;
       if (y < lo[1]) lo[1] = y; if (y > hi[1]) hi[1] = y;
@@ -108,21 +109,9 @@
       for (const arr of s.cpos === s.pos || !state.overlay ? [s.pos] : [s.pos, s.cpos]) for (let i = 0; i < arr.length; i += 3) fn(arr[i], arr[i + 1], arr[i + 2]);
     }
   }
-  function drawnBounds() {
-    const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-    let any = false;
-    eachDrawn((x, y, z) => {
-      any = true;
-      if (x < lo[0]) lo[0] = x; if (x > hi[0]) hi[0] = x;
-      if (y < lo[1]) lo[1] = y; if (y > hi[1]) hi[1] = y;
-      if (z < lo[2]) lo[2] = z; if (z > hi[2]) hi[2] = z;
-    });
-    if (!any) return { lo: [-1, -1, -1], hi: [1, 1, 1], any };
-    return { lo, hi, any };
-  }
   function fitCamera(W, H, az, el, fov) {
     const b = basis(az, el);
-    const { lo, hi, any } = drawnBounds();
+    const { lo, hi, any } = bounds(eachDrawn);
     const centre = [0.5 * lo[0] + 0.5 * hi[0], 0.5 * lo[1] + 0.5 * hi[1], 0.5 * lo[2] + 0.5 * hi[2]];
     let radius = 0.5 * Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
     if (!(radius > 0)) radius = 1;
