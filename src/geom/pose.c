@@ -401,10 +401,20 @@ typedef struct Region {
                                   zone across, sorted by that zone */
     double rest_volume;        /* the zone's closed volume at rest */
     const double *gc;          /* the rigid groups' cap centres (group_centres) */
+    /* level > 0, kept stencils (region_fast_build): lv[0] is `mesh`, lv[k] its level-k
+     * refinement made once at rest, so a pose rewrites only the positions, level by level,
+     * by the Doo-Sabin face stencil; lv[level] is the surface measured. fast 0: every
+     * surface is a new mesh_subdivide. */
+    int fast;
+    Mesh *lv;                  /* level + 1 meshes; lv[0] shares `mesh`'s arrays */
+    double *s1, *ds;           /* 3 * lv[level].nv each: the solve's scratch */
+    double w[153];             /* Doo-Sabin weights of degrees 3..16, n(n-1)/2 + k */
 } Region;
 
 static void region_free(Region *R)
 {
+    for (int k = 1; R->lv && k <= R->level; k++) mesh_free(&R->lv[k]);
+    free(R->lv); free(R->s1); free(R->ds);
     free(R->ctrl);
     free(R->vmap);
     free(R->zf);
@@ -775,6 +785,94 @@ done:
     return rc;
 }
 
+/* The level-(k+1) positions of `in` (corner c's new point, subdiv.h) by the Doo-Sabin
+ * face stencil, written as the kernel writes it (quads spelled out, the others by table). */
+static void ds_positions(const Region *R, const Mesh *in, double *out)
+{
+    const double *xyz = in->xyz;
+    for (int f = 0; f < in->nf; f++) {
+        const int *fv = MESH_FACE(in, f);
+        int n = MESH_DEGREE(in, f);
+        double big[256];
+        const double *w = R->w + n * (n - 1) / 2;
+        if (n > 16) { doosabin_weights(n, big); w = big; }
+        double *o = out + 3 * (size_t)in->fstart[f];
+        if (n == 4) {
+            const double *p0 = xyz + 3 * (size_t)fv[0], *p1 = xyz + 3 * (size_t)fv[1];
+            const double *p2 = xyz + 3 * (size_t)fv[2], *p3 = xyz + 3 * (size_t)fv[3];
+            const double a = w[0], b = w[1], c = w[2];
+            for (int k = 0; k < 3; k++) {
+                double x0 = p0[k], x1 = p1[k], x2 = p2[k], x3 = p3[k];
+                o[0 + k] = a * x0 + b * (x1 + x3) + c * x2;
+                o[3 + k] = a * x1 + b * (x2 + x0) + c * x3;
+                o[6 + k] = a * x2 + b * (x3 + x1) + c * x0;
+                o[9 + k] = a * x3 + b * (x0 + x2) + c * x1;
+            }
+            continue;
+        }
+        for (int i = 0; i < n; i++) {
+            double x = 0, y = 0, z = 0;
+            for (int j = 0; j < n; j++) {
+                int k = i - j < 0 ? i - j + n : i - j;
+                const double *p = xyz + 3 * (size_t)fv[j];
+                x += w[k] * p[0];
+                y += w[k] * p[1];
+                z += w[k] * p[2];
+            }
+            o[3 * i] = x;
+            o[3 * i + 1] = y;
+            o[3 * i + 2] = z;
+        }
+    }
+}
+
+/* R->lv[level].xyz from R->mesh.xyz through the kept levels. */
+static void region_refine(Region *R)
+{
+    for (int k = 0; k < R->level; k++) ds_positions(R, &R->lv[k], R->lv[k + 1].xyz);
+}
+
+/* Keeps the levels of R->mesh (at rest positions) for region_refine: each level the kernel's
+ * own Doo-Sabin step of the one before, and the stencil's points checked against the
+ * kernel's to rounding. Anything else (a face of more than 256 sides, no memory) leaves
+ * R->fast 0 and posing subdivides afresh. */
+static void region_fast_build(Region *R)
+{
+    int K = R->level, ok = 1;
+    if (K < 1 || !(R->lv = calloc((size_t)K + 1, sizeof(Mesh)))) return;
+    for (int n = 3; n <= 16; n++) doosabin_weights(n, R->w + n * (n - 1) / 2);
+    R->lv[0] = R->mesh;
+    for (int k = 0; k < K && ok; k++) {
+        for (int f = 0; ok && f < R->lv[k].nf; f++)
+            ok = MESH_DEGREE(&R->lv[k], f) >= 3 && MESH_DEGREE(&R->lv[k], f) <= 256;
+        ok = ok && !mesh_subdivide(&R->lv[k], 1, SUBDIV_DOO_SABIN, POSE_MAX_FACES, &R->lv[k + 1]);
+        ok = ok && R->lv[k + 1].nv == R->lv[k].fstart[R->lv[k].nf];
+    }
+    const Mesh *t = &R->lv[K];
+    if (ok) {
+        ok = (R->s1 = malloc(sizeof(double) * 3 * ((size_t)t->nv + 1))) != NULL;
+        ok = ok && (R->ds = malloc(sizeof(double) * 3 * ((size_t)t->nv + 1))) != NULL;
+    }
+    if (ok) {
+        memcpy(R->s1, t->xyz, sizeof(double) * 3 * (size_t)t->nv);
+        region_refine(R);
+        double big = 0, err = 0;
+        for (int i = 0; i < 3 * t->nv; i++) {
+            big = fmax(big, fabs(R->s1[i]));
+            err = fmax(err, fabs(t->xyz[i] - R->s1[i]));
+        }
+        ok = err <= 1e-12 * (1 + big);
+        memcpy(t->xyz, R->s1, sizeof(double) * 3 * (size_t)t->nv);
+    }
+    if (!ok) {
+        for (int k = 1; k <= K; k++) mesh_free(&R->lv[k]);
+        free(R->lv); free(R->s1); free(R->ds);
+        R->lv = NULL; R->s1 = R->ds = NULL;
+        return;
+    }
+    R->fast = 1;
+}
+
 static void zone_shared_free(ZoneShared *Z)
 {
     free(Z->label); free(Z->e); free(Z->gc_rest);
@@ -842,7 +940,11 @@ static int zone_build(const Model *m, const Layout *L, int j, const ZoneShared *
     }
     /* the zone's faces and boundary in the level-K surface, from the labels */
     for (int k = 0; k < R->mesh.nv; k++) v3_copy(R->mesh.xyz + 3 * k, m->rest + 3 * R->vmap[k]);
-    if ((rc = mesh_subdivide(&R->mesh, R->level, SUBDIV_DOO_SABIN, POSE_MAX_FACES, &s))) goto done;
+    region_fast_build(R);
+    if (R->fast) {
+        /* the kept top level is the surface (the zone tables index it) */
+        if ((rc = mesh_copy(&R->lv[R->level], &s))) goto done;
+    } else if ((rc = mesh_subdivide(&R->mesh, R->level, SUBDIV_DOO_SABIN, POSE_MAX_FACES, &s))) goto done;
     int nc = s.fstart[s.nf];
     /* the faces at each vertex (CSR), to find the face across an edge b -> a among b's */
     int *vfs = calloc((size_t)s.nv + 2, sizeof(int)), *vfl = malloc(sizeof(int) * ((size_t)nc + 1));
@@ -930,11 +1032,23 @@ static int region_surface(Region *R, const double *xyz, Mesh *out)
     return R->level == 0 ? mesh_copy(&R->mesh, out) : mesh_subdivide(&R->mesh, R->level, SUBDIV_DOO_SABIN, POSE_MAX_FACES, out);
 }
 
+/* R->fast: the kept level-K surface's positions for model positions xyz. */
+static void region_positions(Region *R, const double *xyz)
+{
+    for (int k = 0; k < R->mesh.nv; k++) v3_copy(R->mesh.xyz + 3 * k, xyz + 3 * R->vmap[k]);
+    region_refine(R);
+}
+
 static int region_volume(Region *R, const double *xyz, double *vol)
 {
     if (R->level == 0) {
         for (int k = 0; k < R->mesh.nv; k++) v3_copy(R->mesh.xyz + 3 * k, xyz + 3 * R->vmap[k]);
         *vol = mesh_volume(&R->mesh);
+        return GEOM_OK;
+    }
+    if (R->fast) {
+        region_positions(R, xyz);
+        *vol = region_measure(R, &R->lv[R->level]);
         return GEOM_OK;
     }
     Mesh out = {0};
@@ -959,6 +1073,7 @@ typedef struct ScaleProblem {
     Mesh surf;            /* the region's surface, positions rewritten per trial */
     double *s1, *ds;      /* its positions at factor 1 and their change per unit factor */
     double target;
+    double cubic[4];      /* zoned: the zone's volume at factor 1 + t, q0 + q1 t + q2 t^2 + q3 t^3 */
 } ScaleProblem;
 
 static void set_controls(ScaleProblem *P, double s)
@@ -973,8 +1088,81 @@ static void set_controls(ScaleProblem *P, double s)
     }
 }
 
+/* One term det(c, a, b) with each point affine in t (x0 + t x1): its cubic in t added to
+ * q[0..3]. */
+static void det_cubic(const double c0[3], const double c1[3], const double a0[3], const double a1[3],
+                      const double b0[3], const double b1[3], double q[4])
+{
+    q[0] += v3_det(c0, a0, b0);
+    q[1] += v3_det(c1, a0, b0) + v3_det(c0, a1, b0) + v3_det(c0, a0, b1);
+    q[2] += v3_det(c1, a1, b0) + v3_det(c1, a0, b1) + v3_det(c0, a1, b1);
+    q[3] += v3_det(c1, a1, b1);
+}
+
+/* The zone's closed volume (region_measure) on the surface s1 + t ds as a cubic in t: every
+ * point of the sum (vertices, face centroids, joint caps' centres) is affine in t and a rigid
+ * cap's centre is fixed, so each determinant is a cubic and so is the sum. q[0] is the volume
+ * at t = 0 summed in region_measure's order. */
+static void zone_cubic(const Region *R, const Mesh *s, const double *s1, const double *ds, double q[4])
+{
+    static const double zero[3] = {0, 0, 0};
+    q[0] = q[1] = q[2] = q[3] = 0;
+    for (int k = 0; k < R->nzf; k++) {
+        int f = R->zf[k];
+        const int *fv = MESH_FACE(s, f);
+        int d = MESH_DEGREE(s, f);
+        double c0[3] = {0, 0, 0}, c1[3] = {0, 0, 0};
+        int moves = 0;
+        for (int i = 0; i < d; i++) {
+            const double *e = ds + 3 * fv[i];
+            v3_add(c0, c0, s1 + 3 * fv[i]);
+            v3_add(c1, c1, e);
+            moves |= e[0] != 0 || e[1] != 0 || e[2] != 0;
+        }
+        v3_scale(c0, c0, 1.0 / d);
+        v3_scale(c1, c1, 1.0 / d);
+        if (!moves) {   /* a face the plates do not reach: its constant term only */
+            for (int i = 0; i < d; i++) q[0] += v3_det(c0, s1 + 3 * fv[i], s1 + 3 * fv[(i + 1) % d]);
+            continue;
+        }
+        for (int i = 0; i < d; i++) {
+            int a = fv[i], b = fv[(i + 1) % d];
+            det_cubic(c0, c1, s1 + 3 * a, ds + 3 * a, s1 + 3 * b, ds + 3 * b, q);
+        }
+    }
+    for (int k0 = 0; k0 < R->nzb;) {
+        int z = R->zb[3 * k0 + 2], k1 = k0;
+        double c0[3] = {0, 0, 0}, c1[3] = {0, 0, 0};
+        const double *cc1 = zero;
+        while (k1 < R->nzb && R->zb[3 * k1 + 2] == z) k1++;
+        if (z < 0) v3_copy(c0, R->gc + 3 * (-2 - z + 1));
+        else {
+            for (int k = k0; k < k1; k++)
+                for (int e = 0; e < 2; e++) {
+                    v3_add(c0, c0, s1 + 3 * R->zb[3 * k + e]);
+                    v3_add(c1, c1, ds + 3 * R->zb[3 * k + e]);
+                }
+            v3_scale(c0, c0, 0.5 / (k1 - k0));
+            v3_scale(c1, c1, 0.5 / (k1 - k0));
+            cc1 = c1;
+        }
+        for (int k = k0; k < k1; k++) {
+            int a = R->zb[3 * k + 1], b = R->zb[3 * k];
+            det_cubic(c0, cc1, s1 + 3 * a, ds + 3 * a, s1 + 3 * b, ds + 3 * b, q);
+        }
+        k0 = k1;
+    }
+    for (int i = 0; i < 4; i++) q[i] /= 6;
+}
+
 static double scale_residual(ScaleProblem *P, double s)
 {
+    if (P->R->zoned) {
+        /* the exact cubic of the zone's volume in the factor: one pass over the zone, then
+         * each trial is four multiply-adds */
+        double t = s - 1, *q = P->cubic;
+        return ((q[3] * t + q[2]) * t + q[1]) * t + q[0] - P->target;
+    }
     for (int i = 0; i < 3 * P->surf.nv; i++) P->surf.xyz[i] = P->s1[i] + (s - 1) * P->ds[i];
     return region_measure(P->R, &P->surf) - P->target;
 }
@@ -1016,7 +1204,7 @@ static int solve_scale(const char *fn, const Model *m, int j, Region *R,
     int nb = 0, rc = GEOM_OK;
     for (int k = 0; k < R->nctrl; k++) nb += m->rings[R->ctrl[k]].n;
     ScaleProblem P = {m, R, xyz, malloc(3 * ((size_t)nb + 1) * sizeof(double)),
-                      malloc(3 * ((size_t)R->nctrl + 1) * sizeof(double)), {0}, NULL, NULL, target};
+                      malloc(3 * ((size_t)R->nctrl + 1) * sizeof(double)), {0}, NULL, NULL, target, {0, 0, 0, 0}};
     Mesh two = {0};
     if (!P.base || !P.center) goto nomem;
     int b = 0;
@@ -1025,16 +1213,33 @@ static int solve_scale(const char *fn, const Model *m, int j, Region *R,
         ring_centroid(g, xyz, P.center + 3 * k);
         for (int i = 0; i < g->n; i++, b++) v3_copy(P.base + 3 * b, xyz + 3 * g->v[i]);
     }
-    set_controls(&P, 2);
-    if ((rc = region_surface(R, xyz, &two))) goto done;
-    set_controls(&P, 1);
-    if ((rc = region_surface(R, xyz, &P.surf))) goto done;
-    P.s1 = malloc(3 * ((size_t)P.surf.nv + 1) * sizeof(double));
-    P.ds = malloc(3 * ((size_t)P.surf.nv + 1) * sizeof(double));
-    if (!P.s1 || !P.ds) goto nomem;
-    for (int i = 0; i < 3 * P.surf.nv; i++) {
-        P.s1[i] = P.surf.xyz[i];
-        P.ds[i] = two.xyz[i] - P.surf.xyz[i];
+    if (R->zoned && R->fast) {
+        /* the kept levels: positions only, into the region's own buffers */
+        const Mesh *t = &R->lv[R->level];
+        int n3 = 3 * t->nv;
+        set_controls(&P, 2);
+        region_positions(R, xyz);
+        memcpy(R->ds, t->xyz, sizeof(double) * (size_t)n3);
+        set_controls(&P, 1);
+        region_positions(R, xyz);
+        for (int i = 0; i < n3; i++) {
+            R->s1[i] = t->xyz[i];
+            R->ds[i] -= t->xyz[i];
+        }
+        zone_cubic(R, t, R->s1, R->ds, P.cubic);
+    } else {
+        set_controls(&P, 2);
+        if ((rc = region_surface(R, xyz, &two))) goto done;
+        set_controls(&P, 1);
+        if ((rc = region_surface(R, xyz, &P.surf))) goto done;
+        P.s1 = malloc(3 * ((size_t)P.surf.nv + 1) * sizeof(double));
+        P.ds = malloc(3 * ((size_t)P.surf.nv + 1) * sizeof(double));
+        if (!P.s1 || !P.ds) goto nomem;
+        for (int i = 0; i < 3 * P.surf.nv; i++) {
+            P.s1[i] = P.surf.xyz[i];
+            P.ds[i] = two.xyz[i] - P.surf.xyz[i];
+        }
+        if (R->zoned) zone_cubic(R, &P.surf, P.s1, P.ds, P.cubic);
     }
 
     double ftol = 1e-14 * fabs(target), s = 1, f1 = scale_residual(&P, 1);
@@ -1086,6 +1291,153 @@ static int check_finite(const char *fn, const double *xyz, int nv)
     return GEOM_OK;
 }
 
+/* ----- what posing keeps between calls ------------------------------------------------
+ * The regions, the zones' tables and rest volumes, the labels and the targets depend only on
+ * the rest model (its polyhedron, rest positions, part ids, rings, joint tree and volume
+ * levels), not on the angles or the muscles. They are built once and kept, per thread, for
+ * the last model posed; the next call compares the rest model in full (a byte key of all of
+ * it, not a hash) and rebuilds on any difference, so a changed, copied or freed model never
+ * sees another's regions. */
+
+typedef struct PoseRegions {
+    int njoints;
+    Region *regions;      /* njoints, as region_build leaves them (gc set per pose) */
+    double *target;       /* njoints: the rest volume each joint holds */
+    int coupled;          /* some region holds another joint's control plate */
+    int *astart, *alist;  /* CSR per joint i: the joints whose regions hold i's control plates */
+    ZoneShared Z;
+} PoseRegions;
+
+static _Thread_local struct { unsigned char *key; size_t nkey; PoseRegions *pr; } pose_kept;
+
+static void pose_regions_free(PoseRegions *pr)
+{
+    if (!pr) return;
+    for (int j = 0; pr->regions && j < pr->njoints; j++) region_free(&pr->regions[j]);
+    free(pr->regions); free(pr->target); free(pr->astart); free(pr->alist);
+    zone_shared_free(&pr->Z);
+    free(pr);
+}
+
+typedef struct KeyBuf { unsigned char *b; size_t n; } KeyBuf;
+
+static void key_put(KeyBuf *k, const void *p, size_t n)
+{
+    if (k->b && n) memcpy(k->b + k->n, p, n);
+    k->n += n;
+}
+
+static void key_int(KeyBuf *k, int v) { key_put(k, &v, sizeof v); }
+
+/* Everything the kept regions are built from; k->b NULL only counts the bytes. */
+static void key_fill(const Model *m, KeyBuf *k)
+{
+    const Mesh *me = &m->mesh;
+    k->n = 0;
+    key_int(k, me->nv); key_int(k, me->nf); key_int(k, me->vpart != NULL);
+    key_put(k, me->fstart, sizeof(int) * ((size_t)me->nf + 1));
+    key_put(k, me->fv, sizeof(int) * (size_t)me->fstart[me->nf]);
+    if (me->vpart) key_put(k, me->vpart, sizeof(int) * (size_t)me->nv);
+    key_put(k, m->rest, sizeof(double) * 3 * (size_t)me->nv);
+    key_int(k, m->nparts);
+    for (int p = 0; p < m->nparts; p++) key_int(k, m->parts[p].joint);
+    key_int(k, m->nrings);
+    for (int r = 0; r < m->nrings; r++) {
+        const Ring *g = &m->rings[r];
+        int h[4] = {g->role, g->owner, g->seq, g->n};
+        key_put(k, h, sizeof h);
+        key_put(k, g->v, sizeof(int) * (size_t)g->n);
+    }
+    key_int(k, m->njoints);
+    for (int j = 0; j < m->njoints; j++) {
+        const Joint *J = &m->joints[j];
+        int h[6] = {J->ring, J->parent_part, J->child_part, J->parent_ring, J->child_ring, J->volume_level};
+        key_put(k, h, sizeof h);
+    }
+}
+
+static int pose_regions_build(const char *fn, const Model *m, const Layout *L, const Frames *F,
+                              PoseRegions **out)
+{
+    int nv = m->mesh.nv, rc = GEOM_OK, zoned = 0;
+    PoseRegions *pr = calloc(1, sizeof *pr);
+    int *owner = malloc(((size_t)nv + 1) * sizeof(int));
+    if (!pr || !owner) { free(pr); free(owner); return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); }
+    pr->njoints = m->njoints;
+    pr->regions = calloc((size_t)m->njoints + 1, sizeof(Region));
+    pr->target = calloc((size_t)m->njoints + 1, sizeof(double));
+    if (!pr->regions || !pr->target) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    for (int j = 0; j < m->njoints; j++) zoned |= m->joints[j].volume_level > 0;
+    if (zoned && (rc = zone_shared_build(m, L, &pr->Z))) goto done;
+    for (int v = 0; v < nv; v++) owner[v] = -1;
+    for (int r = 0; r < m->nrings; r++)
+        if (m->rings[r].role == RING_CONTROL && L->serves[r] >= 0)
+            for (int i = 0; i < m->rings[r].n; i++) owner[m->rings[r].v[i]] = L->serves[r];
+    for (int k = 0; k < m->njoints; k++) {
+        if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "%s: interrupted", fn); goto done; }
+        int j = F->order[k];
+        int level = m->joints[j].volume_level;
+        Region *R = &pr->regions[j];
+        if ((rc = region_build(fn, m, L, j, level, 0, &pr->Z, R))) goto done;
+        if (R->nctrl == 0) continue;
+        if (R->zoned) pr->target[j] = R->rest_volume;
+        else if ((rc = region_volume(R, m->rest, &pr->target[j]))) goto done;
+        for (int i = 0; i < R->mesh.nv; i++) {
+            int o = owner[R->vmap[i]];
+            if (o >= 0 && o != j) pr->coupled = 1;
+        }
+    }
+    /* who must look again after joint i's plates move: the joints whose regions hold them */
+    int nj = m->njoints;
+    char *hit = calloc((size_t)nj * nj + 1, 1);
+    pr->astart = calloc((size_t)nj + 1, sizeof(int));
+    pr->alist = malloc(sizeof(int) * ((size_t)nj * nj + 1));
+    if (!hit || !pr->astart || !pr->alist) { free(hit); rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    for (int j = 0; j < nj; j++) {
+        const Region *R = &pr->regions[j];
+        if (R->nctrl == 0) continue;
+        for (int i = 0; i < R->mesh.nv; i++) {
+            int o = owner[R->vmap[i]];
+            if (o >= 0 && o != j) hit[(size_t)o * nj + j] = 1;
+        }
+    }
+    for (int i = 0, n = 0; i < nj; i++) {
+        for (int j = 0; j < nj; j++)
+            if (hit[(size_t)i * nj + j]) pr->alist[n++] = j;
+        pr->astart[i + 1] = n;
+    }
+    free(hit);
+done:
+    free(owner);
+    if (rc) { pose_regions_free(pr); return rc; }
+    *out = pr;
+    return GEOM_OK;
+}
+
+/* The kept regions of m, built when m's rest model is not the one kept. */
+static int pose_regions_get(const char *fn, const Model *m, const Layout *L, const Frames *F,
+                            PoseRegions **out)
+{
+    KeyBuf k = {NULL, 0};
+    key_fill(m, &k);
+    size_t n = k.n;
+    if (!(k.b = malloc(n + 1))) return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    key_fill(m, &k);
+    if (pose_kept.pr && pose_kept.nkey == n && !memcmp(pose_kept.key, k.b, n)) {
+        free(k.b);
+        *out = pose_kept.pr;
+        return GEOM_OK;
+    }
+    PoseRegions *pr = NULL;
+    int rc = pose_regions_build(fn, m, L, F, &pr);
+    if (rc) { free(k.b); return rc; }
+    pose_regions_free(pose_kept.pr);
+    free(pose_kept.key);
+    pose_kept.pr = pr, pose_kept.key = k.b, pose_kept.nkey = n;
+    *out = pr;
+    return GEOM_OK;
+}
+
 static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effects, double *out)
 {
     int rc = check_model(fn, m);
@@ -1096,14 +1448,9 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     if ((rc = layout_build(fn, m, &L))) return rc;
     if ((rc = frames_compute(fn, m, &F))) { layout_free(&L); return rc; }
     double *local = malloc(3 * ((size_t)nv + 1) * sizeof(double));
-    Region *regions = calloc((size_t)m->njoints + 1, sizeof(Region));
-    double *target = calloc((size_t)m->njoints + 1, sizeof(double));
     double *gc_pose = group_centres(m, &F);
-    int *owner = NULL, zoned = 0;
-    ZoneShared Z = {0};
-    if (!local || !regions || !target || !gc_pose) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
-    for (int j = 0; j < m->njoints; j++) zoned |= m->joints[j].volume_level > 0;
-    if (zoned && (rc = zone_shared_build(m, &L, &Z))) goto done;
+    char *dirty = NULL;
+    if (!local || !gc_pose) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
     memcpy(local, m->rest, 3 * (size_t)nv * sizeof(double));
     if ((rc = apply_muscles(fn, m, &L, effects, local))) goto done;
     for (int v = 0; v < nv; v++) xform_point(vertex_xform(m, &F, v), local + 3 * v, out + 3 * v);
@@ -1111,49 +1458,38 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
 
     /* Volume: each joint with control plates, trunk outward. Regions that contain another
      * joint's control plates couple the solves; then sweep until all hold together. */
-    int coupled = 0;
-    owner = malloc(((size_t)nv + 1) * sizeof(int));
-    if (!owner) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
-    for (int v = 0; v < nv; v++) owner[v] = -1;
-    for (int r = 0; r < m->nrings; r++)
-        if (m->rings[r].role == RING_CONTROL && L.serves[r] >= 0)
-            for (int i = 0; i < m->rings[r].n; i++) owner[m->rings[r].v[i]] = L.serves[r];
-    for (int k = 0; k < m->njoints; k++) {
-        if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "%s: interrupted", fn); goto done; }
-        int j = F.order[k];
-        int level = m->joints[j].volume_level;
-        if ((rc = region_build(fn, m, &L, j, level, 0, &Z, &regions[j]))) goto done;
-        regions[j].gc = gc_pose;
-        if (regions[j].nctrl == 0) continue;
-        if (regions[j].zoned) target[j] = regions[j].rest_volume;
-        else if ((rc = region_volume(&regions[j], m->rest, &target[j]))) goto done;
-        for (int i = 0; i < regions[j].mesh.nv; i++) {
-            int o = owner[regions[j].vmap[i]];
-            if (o >= 0 && o != j) coupled = 1;
-        }
-    }
-    for (int sweep = 0; sweep < (coupled ? 50 : 1); sweep++) {
+    PoseRegions *pr = NULL;
+    if ((rc = pose_regions_get(fn, m, &L, &F, &pr))) goto done;
+    Region *regions = pr->regions;
+    const double *target = pr->target;
+    for (int j = 0; j < m->njoints; j++) regions[j].gc = gc_pose;
+    /* A sweep after the first looks again only at the joints whose regions hold plates that
+     * moved since their own solve: nothing else in their regions has changed. */
+    if (!(dirty = calloc((size_t)m->njoints + 1, 1))) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    for (int sweep = 0; sweep < (pr->coupled ? 50 : 1); sweep++) {
         int moved = 0;
         for (int k = 0; k < m->njoints; k++) {
             if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "%s: interrupted", fn); goto done; }
             int j = F.order[k];
             if (regions[j].nctrl == 0) continue;
             if (sweep > 0) {
+                if (!dirty[j]) continue;
                 double vol;
                 if ((rc = region_volume(&regions[j], out, &vol))) goto done;
+                dirty[j] = 0;
                 if (fabs(vol - target[j]) <= 1e-13 * fabs(target[j])) continue;
             }
             double s;
             if ((rc = solve_scale(fn, m, j, &regions[j], target[j], out, &s))) goto done;
+            dirty[j] = 0;
+            for (int q = pr->astart[j]; q < pr->astart[j + 1]; q++) dirty[pr->alist[q]] = 1;
             moved = 1;
         }
         if (!moved) break;
     }
     if ((rc = check_finite(fn, out, nv))) goto done;
 done:
-    for (int j = 0; regions && j < m->njoints; j++) region_free(&regions[j]);
-    free(regions); free(target); free(owner); free(local); free(gc_pose);
-    zone_shared_free(&Z);
+    free(local); free(gc_pose); free(dirty);
     frames_free(&F);
     layout_free(&L);
     return rc;
