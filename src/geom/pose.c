@@ -1088,21 +1088,32 @@ static void set_controls(ScaleProblem *P, double s)
     }
 }
 
-/* One term det(c, a, b) with each point affine in t (x0 + t x1): its cubic in t added to
- * q[0..3]. */
-static void det_cubic(const double c0[3], const double c1[3], const double a0[3], const double a1[3],
-                      const double b0[3], const double b1[3], double q[4])
+/* Adds to n0, n1, n2 the cross product a x b as a quadratic in t, a = a0 + t a1 and
+ * b = b0 + t b1. */
+static inline void cross_quadratic(const double a0[3], const double a1[3], const double b0[3], const double b1[3],
+                            double n0[3], double n1[3], double n2[3])
 {
-    q[0] += v3_det(c0, a0, b0);
-    q[1] += v3_det(c1, a0, b0) + v3_det(c0, a1, b0) + v3_det(c0, a0, b1);
-    q[2] += v3_det(c1, a1, b0) + v3_det(c1, a0, b1) + v3_det(c0, a1, b1);
-    q[3] += v3_det(c1, a1, b1);
+    double x[3];
+    v3_cross(x, a0, b0); v3_add(n0, n0, x);
+    v3_cross(x, a0, b1); v3_add(n1, n1, x);
+    v3_cross(x, a1, b0); v3_add(n1, n1, x);
+    v3_cross(x, a1, b1); v3_add(n2, n2, x);
+}
+
+/* c . n as a cubic in t added to q, c = c0 + t c1, n = n0 + t n1 + t^2 n2. */
+static inline void dot_cubic(const double c0[3], const double c1[3], const double n0[3], const double n1[3],
+                      const double n2[3], double q[4])
+{
+    q[0] += v3_dot(c0, n0);
+    q[1] += v3_dot(c1, n0) + v3_dot(c0, n1);
+    q[2] += v3_dot(c1, n1) + v3_dot(c0, n2);
+    q[3] += v3_dot(c1, n2);
 }
 
 /* The zone's closed volume (region_measure) on the surface s1 + t ds as a cubic in t: every
  * point of the sum (vertices, face centroids, joint caps' centres) is affine in t and a rigid
- * cap's centre is fixed, so each determinant is a cubic and so is the sum. q[0] is the volume
- * at t = 0 summed in region_measure's order. */
+ * cap's centre is fixed, so each term det(c, a, b) = c . (a x b) is a cubic and so is the
+ * sum. A fan about one centre c sums its cross products first: c . sum(a x b). */
 static void zone_cubic(const Region *R, const Mesh *s, const double *s1, const double *ds, double q[4])
 {
     static const double zero[3] = {0, 0, 0};
@@ -1112,6 +1123,7 @@ static void zone_cubic(const Region *R, const Mesh *s, const double *s1, const d
         const int *fv = MESH_FACE(s, f);
         int d = MESH_DEGREE(s, f);
         double c0[3] = {0, 0, 0}, c1[3] = {0, 0, 0};
+        double n0[3] = {0, 0, 0}, n1[3] = {0, 0, 0}, n2[3] = {0, 0, 0};
         int moves = 0;
         for (int i = 0; i < d; i++) {
             const double *e = ds + 3 * fv[i];
@@ -1122,17 +1134,24 @@ static void zone_cubic(const Region *R, const Mesh *s, const double *s1, const d
         v3_scale(c0, c0, 1.0 / d);
         v3_scale(c1, c1, 1.0 / d);
         if (!moves) {   /* a face the plates do not reach: its constant term only */
-            for (int i = 0; i < d; i++) q[0] += v3_det(c0, s1 + 3 * fv[i], s1 + 3 * fv[(i + 1) % d]);
+            double x[3];
+            for (int i = 0; i < d; i++) {
+                v3_cross(x, s1 + 3 * fv[i], s1 + 3 * fv[(i + 1) % d]);
+                v3_add(n0, n0, x);
+            }
+            q[0] += v3_dot(c0, n0);
             continue;
         }
         for (int i = 0; i < d; i++) {
             int a = fv[i], b = fv[(i + 1) % d];
-            det_cubic(c0, c1, s1 + 3 * a, ds + 3 * a, s1 + 3 * b, ds + 3 * b, q);
+            cross_quadratic(s1 + 3 * a, ds + 3 * a, s1 + 3 * b, ds + 3 * b, n0, n1, n2);
         }
+        dot_cubic(c0, c1, n0, n1, n2, q);
     }
     for (int k0 = 0; k0 < R->nzb;) {
         int z = R->zb[3 * k0 + 2], k1 = k0;
         double c0[3] = {0, 0, 0}, c1[3] = {0, 0, 0};
+        double n0[3] = {0, 0, 0}, n1[3] = {0, 0, 0}, n2[3] = {0, 0, 0};
         const double *cc1 = zero;
         while (k1 < R->nzb && R->zb[3 * k1 + 2] == z) k1++;
         if (z < 0) v3_copy(c0, R->gc + 3 * (-2 - z + 1));
@@ -1148,8 +1167,9 @@ static void zone_cubic(const Region *R, const Mesh *s, const double *s1, const d
         }
         for (int k = k0; k < k1; k++) {
             int a = R->zb[3 * k + 1], b = R->zb[3 * k];
-            det_cubic(c0, cc1, s1 + 3 * a, ds + 3 * a, s1 + 3 * b, ds + 3 * b, q);
+            cross_quadratic(s1 + 3 * a, ds + 3 * a, s1 + 3 * b, ds + 3 * b, n0, n1, n2);
         }
+        dot_cubic(c0, cc1, n0, n1, n2, q);
         k0 = k1;
     }
     for (int i = 0; i < 4; i++) q[i] /= 6;
@@ -1261,10 +1281,15 @@ static int solve_scale(const char *fn, const Model *m, int j, Region *R,
             prev = t; fprev = ft;
         }
     }
-    /* the answer is checked on the region itself, not on the interpolation */
+    /* the answer is checked on the region's surface (by linearity of the refinement, the
+     * kept levels' surface at s is s1 + (s - 1) ds), not on the cubic */
     set_controls(&P, found ? s : 1);
     double vol = 0;
-    if (found && (rc = region_volume(R, xyz, &vol))) goto done;
+    if (found && R->zoned && R->fast) {
+        Mesh *t = &R->lv[R->level];
+        for (int i = 0; i < 3 * t->nv; i++) t->xyz[i] = R->s1[i] + (s - 1) * R->ds[i];
+        vol = region_measure(R, t);
+    } else if (found && (rc = region_volume(R, xyz, &vol))) goto done;
     if (!found || !(fabs(vol - target) <= 1e-10 * fabs(target))) {
         rc = geom_fail(GEOM_EINVAL, "%s: joint %s: no control-plate scale in [%g, %g] keeps the joint region's volume",
                        fn, joint_label(m, j), POSE_SCALE_MIN, POSE_SCALE_MAX);
