@@ -1330,8 +1330,11 @@ typedef struct PoseRegions {
     double *target;       /* njoints: the rest volume each joint holds */
     int coupled;          /* some region holds another joint's control plate */
     int *astart, *alist;  /* CSR per joint i: the joints whose regions hold i's control plates */
+    int transient;        /* too large to keep: freed after the pose */
     ZoneShared Z;
 } PoseRegions;
+
+#define POSE_KEEP_BYTES (256LL << 20)
 
 static _Thread_local struct { unsigned char *key; size_t nkey; PoseRegions *pr; } pose_kept;
 
@@ -1458,7 +1461,21 @@ static int pose_regions_get(const char *fn, const Model *m, const Layout *L, con
     if (rc) { free(k.b); return rc; }
     pose_regions_free(pose_kept.pr);
     free(pose_kept.key);
-    pose_kept.pr = pr, pose_kept.key = k.b, pose_kept.nkey = n;
+    pose_kept.pr = NULL, pose_kept.key = NULL, pose_kept.nkey = 0;
+    /* regions refined so far that keeping them would hold more than POSE_KEEP_BYTES serve
+     * this pose only (the caller frees them) */
+    long long bytes = 0;
+    for (int j = 0; j < pr->njoints; j++)
+        for (int lv = 1; pr->regions[j].lv && lv <= pr->regions[j].level; lv++) {
+            const Mesh *t = &pr->regions[j].lv[lv];
+            bytes += (long long)t->nv * (3 * (long long)sizeof(double) + (long long)sizeof(int))
+                     + ((long long)t->nf + 1 + t->fstart[t->nf]) * (long long)sizeof(int);
+        }
+    if (bytes > POSE_KEEP_BYTES) {
+        free(k.b);
+        pr->transient = 1;
+    } else
+        pose_kept.pr = pr, pose_kept.key = k.b, pose_kept.nkey = n;
     *out = pr;
     return GEOM_OK;
 }
@@ -1475,6 +1492,7 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     double *local = malloc(3 * ((size_t)nv + 1) * sizeof(double));
     double *gc_pose = group_centres(m, &F);
     char *dirty = NULL;
+    PoseRegions *pr = NULL;
     if (!local || !gc_pose) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
     memcpy(local, m->rest, 3 * (size_t)nv * sizeof(double));
     if ((rc = apply_muscles(fn, m, &L, effects, local))) goto done;
@@ -1483,7 +1501,6 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
 
     /* Volume: each joint with control plates, trunk outward. Regions that contain another
      * joint's control plates couple the solves; then sweep until all hold together. */
-    PoseRegions *pr = NULL;
     if ((rc = pose_regions_get(fn, m, &L, &F, &pr))) goto done;
     Region *regions = pr->regions;
     const double *target = pr->target;
@@ -1514,6 +1531,7 @@ static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effe
     }
     if ((rc = check_finite(fn, out, nv))) goto done;
 done:
+    if (pr && pr->transient) pose_regions_free(pr);
     free(local); free(gc_pose); free(dirty);
     frames_free(&F);
     layout_free(&L);
