@@ -55,7 +55,8 @@ run_stopped write-svg "(defvar m (subdivide (read-off \"$F\") 9))
 
 run_stopped subdivide "(defvar m (read-off \"$F\"))
 (print :go) (finish-output)
-(defvar big (subdivide m 9))
+(defvar big nil)
+(dotimes (i 40) (setq big (subdivide m 9)))   ; 4 M faces a call, seconds in all: the 0.3 s Ctrl-C lands in one
 (print :done)"
 
 run_stopped write-obj "(defvar m (subdivide (read-off \"$F\") 9))
