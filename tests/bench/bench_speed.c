@@ -178,7 +178,7 @@ int main(int argc, char **argv)
         printf("%-16s %6d %8d %10.1f %7ld %9.1f %7ld %10.1f %6.2fx %8s\n", subs[i].name, m->nf, faces,
                kern, kf, lisp, lf, first, lisp / kern, cgs);
     }
-    if (!cgal) printf("(CGAL: no comparison program; tests/bench/run.sh builds one when libcgal-dev is installed)\n");
+    if (!cgal) printf("(CGAL: no reference program; tests/bench/run.sh passes $DESSIN_CGAL_BENCH when it is set)\n");
     unlink(torus_off);
 
     /* ---- pictures ---- */

@@ -1,8 +1,8 @@
 #!/bin/sh
 # Interpreter yardsticks: each tests/bench/NAME.lisp must print NAME.out; reports the median
 # wall time of 3 runs. Then every C benchmark binary in BENCH_DIR runs and prints its own;
-# bench_speed gets CGAL's Doo-Sabin as its reference when libcgal-dev is installed (the
-# comparison program is built here, outside the project's build). Last, a picture from an
+# bench_speed gets CGAL's Doo-Sabin as its reference when $DESSIN_CGAL_BENCH names a program
+# built outside the project (the project itself depends on libc and libm only). Last, a picture from an
 # OBJ file by a whole dessin process against f3d (under xvfb-run) when f3d is installed.
 # Usage: sh tests/bench/run.sh DESSIN BENCH_DIR
 DESSIN=${1:-./dessin}
@@ -38,16 +38,14 @@ for f in "$dir"/*.lisp; do
     printf '%-14s %6.3f s  (median of %d)\n' "$name" "$median" "$RUNS"
 done
 
-# CGAL's Doo-Sabin, the subdivision's reference, when its headers are there
+# CGAL's Doo-Sabin, the subdivision's reference: a program of the user's own, outside the
+# project, given as $DESSIN_CGAL_BENCH (it reads an OFF file, runs LEVELS steps of
+# CGAL::Subdivision_method_3::DooSabin_subdivision on a Surface_mesh, prints milliseconds)
 cgal=""
-if [ -d /usr/include/CGAL ] && command -v g++ > /dev/null 2>&1; then
-    if g++ -O2 -DNDEBUG -o "$tmp/cgal_doosabin" "$dir/cgal_doosabin.cpp" -lgmp -lmpfr > "$tmp/cgal.log" 2>&1; then
-        cgal=$tmp/cgal_doosabin
-    else
-        echo "(CGAL: libcgal-dev is installed but the comparison program did not build:)"; head -n 5 "$tmp/cgal.log"
-    fi
+if [ -n "${DESSIN_CGAL_BENCH:-}" ] && [ -x "$DESSIN_CGAL_BENCH" ]; then
+    cgal=$DESSIN_CGAL_BENCH
 else
-    echo "(CGAL: not installed -- apt-get install -y libcgal-dev g++ -- so no CGAL column)"
+    echo "(CGAL: no reference program -- set DESSIN_CGAL_BENCH to one -- so no CGAL column)"
 fi
 
 echo "== volume-table"; "$DESSIN" "$dir/volume-table.lsp" || status=1  # posing methods' volume
