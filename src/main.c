@@ -8,6 +8,7 @@
 #include "base/lineedit.h"
 #include "base/waitio.h"
 #include "view/view.h"
+#include "geom/atomic.h"
 #if __has_include("lisp/reader.h")
 #include "lisp/reader.h"
 #define HAVE_READER 1
@@ -63,10 +64,11 @@ static const char usage[] =
 /* ---- REPL ---- */
 /* Ctrl-C raises the flag that evaluation and the kernel poll. A second Ctrl-C while the
  * first is still unnoticed (something that does not poll is stuck) ends the program as an
- * unhandled SIGINT would. */
+ * unhandled SIGINT would, removing the temporaries of the files being written. */
 static void sigint_handler(int sig)
 {
     if (interrupt_pending()) {
+        atomic_remove_temporaries();   /* no half-written file stays behind */
         struct sigaction dfl;
         memset(&dfl, 0, sizeof dfl);
         dfl.sa_handler = SIG_DFL;

@@ -35,6 +35,8 @@ static void remove_live(void)
     }
 }
 
+void atomic_remove_temporaries(void) { remove_live(); }
+
 static void on_fatal_signal(int sig)
 {
     remove_live();                    /* unlink is async-signal-safe */

@@ -26,5 +26,8 @@ int  atomic_write(AtomicFile *af, const void *p, size_t n, const char *who);
 int  atomic_commit(AtomicFile *af, const char *who);
 /* Closes and removes the temporary; the target is untouched. */
 void atomic_abort(AtomicFile *af);
+/* Removes every temporary being written now (async-signal-safe: for a signal handler that
+ * is about to end the process, such as a second Ctrl-C). */
+void atomic_remove_temporaries(void);
 
 #endif
