@@ -96,8 +96,8 @@ dessin-stress-test: $(LIB_OBJ) $(BUILD)/main.o $(UNIT_BIN)
 	@sh tests/run.sh ./dessin-stress $(BUILD)/tests
 
 # libFuzzer targets (Debian's clang): build/fuzz/fuzz-eval (reader and evaluator),
-# fuzz-files (the OFF and OBJ parsers), fuzz-geom (sequences of geometry calls). The slot for
-# the viewer's HTTP request parser: a tests/fuzz/fuzz_http.c is built like the others.
+# fuzz-files (the OFF and OBJ parsers), fuzz-geom (sequences of geometry calls), fuzz-http
+# (the viewer's HTTP request parser).
 # Run one, e.g.: build-fuzz/fuzz-eval -max_total_time=300 CORPUS_DIR tests/conformance
 FUZZ_SRC := $(wildcard tests/fuzz/fuzz_*.c)
 FUZZ_CC  ?= clang
@@ -109,6 +109,9 @@ fuzz:
 
 build-fuzz/fuzz-files: tests/fuzz/fuzz_files.c $(KERNEL_OBJ)
 	$(CC) $(CFLAGS) -fsanitize=fuzzer -Itests/fuzz -o $@ $^ $(LDLIBS)
+
+build-fuzz/fuzz-http: tests/fuzz/fuzz_http.c $(BUILD)/view/http.o
+	$(CC) $(CFLAGS) -fsanitize=fuzzer -o $@ $^ $(LDLIBS)
 
 build-fuzz/fuzz-%: tests/fuzz/fuzz_%.c tests/fuzz/harness.h $(LIB_OBJ)
 	$(CC) $(CFLAGS) -fsanitize=fuzzer -Itests/fuzz -o $@ $< $(LIB_OBJ) $(LDLIBS)
