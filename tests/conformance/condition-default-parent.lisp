@@ -1,0 +1,7 @@
+(define-condition my-note () ((x :initarg :x :reader note-x)))
+(print (subtypep 'my-note 'condition))
+(print (subtypep 'my-note 'error))
+(print (handler-case (signal 'my-note :x 3) (condition (c) (note-x c))))
+(print (signal 'my-note :x 4))
+(print (handler-case (error 'my-note :x 5) (error () :error) (my-note (c) (list :note (note-x c)))))
+(print (typep (make-condition 'my-note :x 1) 'error))
