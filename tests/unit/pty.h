@@ -105,7 +105,9 @@ static inline int seen_since(Pty *p, size_t from, const char *text)
     return strstr(p->out + from, text) != NULL;
 }
 
-static inline void send(Pty *p, const char *keys)
+/* Writes keys at once, whatever mode the terminal is in (a Ctrl-C meant for a running
+ * evaluation, or a TERM=dumb session that never leaves the cooked mode). */
+static inline void send_now(Pty *p, const char *keys)
 {
     size_t n = strlen(keys);
     while (n) {
@@ -115,6 +117,18 @@ static inline void send(Pty *p, const char *keys)
         n -= (size_t)k;
     }
     usleep(30000);   /* let the editor draw before the next keys */
+}
+
+/* Writes keys once the line editor has the terminal raw again (waiting up to 5 s): keys that
+ * arrive while it is still cooked -- between the end of one line and the next prompt -- meet
+ * the line discipline, which would take DEL as its own erase and Enter as its own end of line.
+ * On Linux the master reports the slave's modes. */
+static inline void send(Pty *p, const char *keys)
+{
+    double end = now() + 5 * slow;
+    struct termios t;
+    while (tcgetattr(p->fd, &t) == 0 && (t.c_lflag & ICANON) && now() < end) usleep(2000);
+    send_now(p, keys);
 }
 
 static inline int pty_end(Pty *p)

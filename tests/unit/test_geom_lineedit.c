@@ -48,6 +48,14 @@ static void editor(void *ctx)
     _exit(0);
 }
 
+/* A line the editor returned, and then its next prompt: only once the prompt is drawn is the
+ * terminal raw again. Keys sent before that meet the cooked terminal, whose line discipline
+ * would take DEL as its own erase and Enter as the end of its own line. */
+static int got(Pty *p, const char *want)
+{
+    return expect(p, want, 5) && expect(p, "p> ", 5);
+}
+
 int main(void)
 {
     if (getenv("DESSIN") && (strstr(getenv("DESSIN"), "-san") || strstr(getenv("DESSIN"), "-stress"))) slow = 10;
@@ -65,15 +73,15 @@ int main(void)
           expect(&p, "picked: x\r\n", 5));
     CHECK("lineedit: the line drawn again under it", expect(&p, "p> ab", 5));
     send(&p, "\x1b[24~\x1b[1;5Ac\r");   /* F12 and Ctrl-Up: nothing */
-    CHECK("lineedit: the line comes back whole, no escape inserted", expect(&p, "GOT0[abc]", 5));
+    CHECK("lineedit: the line comes back whole, no escape inserted", got(&p, "GOT0[abc]"));
     send(&p, "sol\t");
     CHECK("lineedit: Tab adds the common part", expect(&p, "p> solid-", 5));
     send(&p, "v\t\r");
-    CHECK("lineedit: Tab completes the one name", expect(&p, "GOT0[solid-volume]", 5));
+    CHECK("lineedit: Tab completes the one name", got(&p, "GOT0[solid-volume]"));
     send(&p, "half\x03");
-    CHECK("lineedit: Ctrl-C gives LE_INTERRUPT", expect(&p, "GOT2[]", 5));
+    CHECK("lineedit: Ctrl-C gives LE_INTERRUPT", got(&p, "GOT2[]"));
     send(&p, "\x10\r");
-    CHECK("lineedit: Ctrl-P recalls the history", expect(&p, "GOT0[solid-volume]", 5));
+    CHECK("lineedit: Ctrl-P recalls the history", got(&p, "GOT0[solid-volume]"));
     /* a line longer than the terminal's 100 columns scrolls sideways and comes back whole */
     char longl[260], want[300];
     memset(longl, 'a', 250);
@@ -81,11 +89,11 @@ int main(void)
     send(&p, longl);
     send(&p, "\x01" "b" "\x05" "c\r");
     snprintf(want, sizeof want, "GOT0[b%sc]", longl);
-    CHECK("lineedit: a line longer than the terminal", expect(&p, want, 5));
+    CHECK("lineedit: a line longer than the terminal", got(&p, want));
 
     /* UTF-8: a character of two bytes moves and deletes as one */
     send(&p, "x\xc3\xa9y\x02\x7f\x7f\r");   /* "xéy", back over y, delete é and x */
-    CHECK("lineedit: UTF-8 characters move and delete whole", expect(&p, "GOT0[y]", 5));
+    CHECK("lineedit: UTF-8 characters move and delete whole", got(&p, "GOT0[y]"));
 
     /* random keys (no Enter, Ctrl-C or Ctrl-D), then leave any search, kill the line and
      * type a known one: the editor survives and returns just that */
@@ -108,7 +116,7 @@ int main(void)
         char keys[32];
         snprintf(keys, sizeof keys, "end%d\r", round);
         send(&p, keys);
-        ok = expect(&p, want, 5);
+        ok = got(&p, want);
     }
     CHECK("lineedit: random keys, then a clean line", ok);
     send(&p, "\x04");

@@ -241,7 +241,7 @@ int main(void)
     usleep(slow > 1 ? 2000000 : 1000000);   /* the render is under way */
     before = p.mark;
     double t0 = now();
-    send(&p, "\x03");
+    send_now(&p, "\x03");
     int stopped = expect(&p, "interrupted", 10);
     int back = stopped && expect(&p, "dessin> ", 5);
     double dt = now() - t0;
@@ -277,12 +277,12 @@ int main(void)
     if (pty_start(&p, "dumb", NULL) == 0) {
         CHECK("pty: TERM=dumb prompt", expect(&p, "dessin> ", 10));
         before = p.n;
-        send(&p, "(+ 1\r");
+        send_now(&p, "(+ 1\r");
         CHECK("pty: TERM=dumb ...> for an open form", expect(&p, "...> ", 5));
-        send(&p, "41)\r");
+        send_now(&p, "41)\r");
         CHECK("pty: TERM=dumb reads plain lines", expect(&p, "\r\n42\r\n", 5));
         CHECK("pty: TERM=dumb draws no escape sequences", !seen_since(&p, before, "\x1b["));
-        send(&p, "\x04");
+        send_now(&p, "\x04");
         CHECK_INT("pty: TERM=dumb Ctrl-D leaves", 0, pty_end(&p));
     }
 
