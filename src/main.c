@@ -130,6 +130,53 @@ static void complete_names(const char *prefix, size_t n, LineeditAdd add, void *
     help_complete(prefix, n, add, ctx);
 }
 
+/* History: the lines of one form (or of the forms that end together) become one entry,
+ * joined by spaces, so that Up brings the whole form back on one line. Lines that cannot be
+ * joined without changing what they read as -- a string or |name| running on to the next
+ * line, a ; comment -- stay entries of their own, as typed. */
+static StrBuf hist_entry;   /* the lines typed since the last complete form, each + '\n' */
+
+/* 1 when the lines of TEXT read the same joined into one line: no ; comment, and no string,
+ * |...| name or #|...|# comment open at the end of a line. */
+static int history_joinable(const char *text)
+{
+    int in = 0;   /* the closing delimiter awaited: '"' or '|', 0 outside */
+    for (const char *c = text; *c; c++) {
+        if (*c == '\n') { if (in) return 0; continue; }
+        if (in) {
+            if (*c == '\\' && c[1] && c[1] != '\n') c++;
+            else if (*c == in) in = 0;
+            continue;
+        }
+        if (*c == '#' && c[1] == '\\' && c[2] && c[2] != '\n') { c += 2; continue; }
+        if (*c == ';' || (*c == '#' && c[1] == '|')) return 0;
+        if (*c == '"' || *c == '|') in = *c;
+    }
+    return 1;
+}
+
+static void history_flush(void)
+{
+    if (!hist_entry.len) return;
+    StrBuf one;
+    sb_init(&one);
+    int join = history_joinable(hist_entry.data);
+    for (char *line = hist_entry.data, *nl; *line; line = nl + 1) {
+        nl = strchr(line, '\n');
+        *nl = 0;
+        if (!join) { lineedit_history_add(line); continue; }
+        while (one.len && (*line == ' ' || *line == '\t')) line++;
+        size_t n = strlen(line);
+        while (n && (line[n - 1] == ' ' || line[n - 1] == '\t')) n--;
+        if (!n) continue;
+        if (one.len) sb_putc(&one, ' ');
+        sb_write(&one, line, n);
+    }
+    if (join && one.len) lineedit_history_add(one.data);
+    sb_free(&one);
+    hist_entry.len = 0;
+}
+
 /* One line of input into BUF (with its newline when it had one). 1: a line; 0: end of
  * input; -1: Ctrl-C at the prompt. Every wait for input goes through waitio_readable, so
  * the viewer's requests are served while the REPL waits. */
@@ -139,7 +186,8 @@ static int repl_read_line(int *edit, int tty, const char *prompt, StrBuf *buf)
         char *line;
         int st = lineedit_read(prompt, &line);
         if (st == LE_LINE) {
-            lineedit_history_add(line);
+            sb_puts(&hist_entry, line);
+            sb_putc(&hist_entry, '\n');
             sb_puts(buf, line);
             sb_putc(buf, '\n');
             free(line);
@@ -224,7 +272,8 @@ static int repl(int noinform)
         if (edit) lineedit_set_above(above_ok && above.len ? above.data : NULL);
         int got = repl_read_line(&edit, tty, prompt, &buf);
         if (got < 0) {
-            /* Ctrl-C at the prompt drops what was typed of the form */
+            /* Ctrl-C at the prompt drops what was typed of the form (the history keeps it) */
+            history_flush();
             buf.len = 0;
             if (buf.data) buf.data[0] = 0;
             above.len = 0;
@@ -238,6 +287,7 @@ static int repl(int noinform)
                 sb_puts(&buf, "");
             } else {
                 if (tty && !edit) fputs("\n", stdout);
+                history_flush();   /* an open form left with Ctrl-D stays in the history */
                 break;
             }
         } else {
@@ -290,7 +340,7 @@ static int repl(int noinform)
             }
             GC_UNPROTECT(1);
         }
-        if (consumed >= buf.len) { buf.len = 0; above.len = 0; above_ok = 1; }
+        if (consumed >= buf.len) { buf.len = 0; above.len = 0; above_ok = 1; history_flush(); }
         else if (consumed > 0) { above.len = 0; above_ok = 0; }
         else if (above_ok && row.len) sb_write(&above, row.data, row.len);
         if (consumed >= buf.len) buf.len = 0;

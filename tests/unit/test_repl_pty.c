@@ -155,6 +155,18 @@ int main(void)
     CHECK("pty: ...> while a form is open", expect(&p, "...> ", 5));
     send(&p, "2)\r");
     CHECK("pty: the form ends on the second line", expect(&p, "\r\n3\r\n", 5));
+    send(&p, "\x1b[A");
+    CHECK("pty: Up brings the two-line form back as one line", expect(&p, "dessin> (+ 1 2)", 5));
+    send(&p, "\r");
+    CHECK("pty: the recalled form evaluates", expect(&p, "\r\n3\r\n", 5));
+    /* a string running on to the next line: the lines stay as typed */
+    send(&p, "(length \"a\r");
+    expect(&p, "...> ", 5);
+    send(&p, "b\")\r");
+    CHECK("pty: a string over two lines", expect(&p, "\r\n3\r\n", 5));
+    send(&p, "\x1b[A\x1b[A");
+    CHECK("pty: its lines are history entries of their own", expect(&p, "dessin> (length \"a", 5));
+    send(&p, "\x15\r");
 
     /* a ")" whose "(" is on an earlier line of the form: the cursor goes up to it */
     send(&p, "(vector 1\r");
