@@ -1,6 +1,6 @@
 /* boot.c — the macros of the language that are easiest to say in Lisp (when, cond, case,
  * dolist, dotimes, do, setf, incf, push, ...), read and compiled once at start-up. The
- * special forms they expand into are the evaluator's (eval.c). */
+ * special forms they expand into are the evaluator's (compile.c). */
 #include "core.h"
 #if __has_include("lisp/reader.h")
 #include "lisp/reader.h"

@@ -3,6 +3,7 @@
  * symbols, multiple values, types (typep, type-of), conditions, documentation and help,
  * load and require, time and quit. */
 #include "core.h"
+#include "lisp/eval.h"
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -21,7 +22,6 @@ LIBRARY_INITS(DECLARE_WEAK)
 
 void symbols_init(void);
 void conditions_init(void);
-void eval_init(void);
 void init_lists(void);
 void init_toplevel(void);
 void boot_load_prelude(void);
@@ -65,7 +65,7 @@ DEFUN_MV("MACROEXPAND-1", macroexpand_1, 1, 2, "(form &optional env)",
          "Expand FORM once if it is a macro call; return the expansion and whether it expanded.")
 {
     int ex;
-    V r = lisp_macroexpand_1(argv[0], &ex);
+    V r = eval_macroexpand_1(argv[0], &ex);
     V vals[2] = { r, BOOL(ex) };
     return lisp_values(2, vals);
 }
@@ -75,7 +75,7 @@ DEFUN_MV("MACROEXPAND", macroexpand, 1, 2, "(form &optional env)",
     V form = argv[0];
     int any = 0, ex;
     GC_PROTECT(form);
-    do { form = lisp_macroexpand_1(form, &ex); any |= ex; } while (ex);
+    do { form = eval_macroexpand_1(form, &ex); any |= ex; } while (ex);
     GC_UNPROTECT(1);
     V vals[2] = { form, BOOL(any) };
     return lisp_values(2, vals);
@@ -86,9 +86,8 @@ DEFUN("MACRO-FUNCTION", macro_function, 1, 2, "(symbol &optional env)",
     if (!IS_SYMBOL(argv[0])) lisp_type_error("MACRO-FUNCTION", "SYMBOL", argv[0], "SYMBOL");
     return (SYM(argv[0])->h.flags & SYM_MACRO) ? SYM(argv[0])->function : NIL;
 }
-extern int lisp_special_form_p(V sym);
 DEFUN("SPECIAL-OPERATOR-P", special_operator_p, 1, 1, "(symbol)", "True if SYMBOL names a special operator.")
-{ return BOOL(lisp_special_form_p(argv[0])); }
+{ return BOOL(eval_special_form_p(argv[0])); }
 
 /* More values than the limit would be dropped silently: refused instead, as the subset's
  * rule for what it cannot do. */
@@ -157,7 +156,7 @@ DEFUN("FBOUNDP", fboundp, 1, 1, "(symbol)", "True if SYMBOL names a function, ma
     if (f != UNBOUND && IS_FUNCTION(f) && !(SYM(argv[0])->h.flags & SYM_MACRO) &&
         !(OBJ(f)->type == OT_CLOSURE && (OBJ(f)->flags & CLO_MACRO)))
         return f;
-    return BOOL(f != UNBOUND || lisp_special_form_p(argv[0]));
+    return BOOL(f != UNBOUND || eval_special_form_p(argv[0]));
 }
 DEFUN("FMAKUNBOUND", fmakunbound, 1, 1, "(symbol)", "Remove SYMBOL's function definition; return SYMBOL.")
 {
@@ -596,14 +595,12 @@ DEFUN("CONDITION-MESSAGE", condition_message, 1, 1, "(condition)",
 { return lisp_condition_message(check_condition("CONDITION-MESSAGE", argv[0])); }
 
 /* ---- documentation ---- */
-typedef struct { ObjHeader h; ExecFn exec; V body, name, doc, arglist; } LambdaHead;
-
 V lisp_function_doc(V fn)
 {
     if (IS_PTR(fn) && OBJ(fn)->type == OT_BUILTIN && ((Builtin *)fn)->doc)
         return lisp_make_cstring(((Builtin *)fn)->doc);
     if (IS_PTR(fn) && OBJ(fn)->type == OT_CLOSURE) {
-        V d = ((LambdaHead *)CLO(fn)->lambda)->doc;
+        V d = eval_closure_doc(fn);
         return IS_STRING(d) ? d : NIL;
     }
     return NIL;
@@ -613,7 +610,7 @@ V lisp_function_arglist(V fn)
     if (IS_PTR(fn) && OBJ(fn)->type == OT_BUILTIN)
         return lisp_make_cstring(((Builtin *)fn)->arglist ? ((Builtin *)fn)->arglist : "()");
     if (IS_PTR(fn) && OBJ(fn)->type == OT_CLOSURE) {
-        V ll = ((LambdaHead *)CLO(fn)->lambda)->arglist;
+        V ll = eval_closure_lambda_list(fn);
         if (NILP(ll)) return lisp_make_cstring("()");
         V s = lisp_print_to_string(ll, 0);
         /* lower case, as the builtins' argument lists are written */

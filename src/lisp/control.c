@@ -2,6 +2,7 @@
  * (catch, block, tagbody, unwind-protect, handler-case, top level) that every longjmp goes
  * through, special-variable binding, the condition type hierarchy, error and signal. */
 #include "core.h"
+#include "lisp/eval.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -28,6 +29,7 @@ static void unpoison_to(void *target) { (void)target; }
 
 ExitFrame *exit_top;
 V last_condition;
+V handler_condition;
 int call_depth;
 char *cstack_limit;
 
@@ -71,6 +73,7 @@ void gc_mark_frames(void)
         lisp_mark(f->result);
     }
     lisp_mark(last_condition);
+    lisp_mark(handler_condition);
 }
 
 /* ---- exit frames ---- */
@@ -174,6 +177,13 @@ static int subtype_of(V t, V want, int depth)
 
 int condition_typep(V ctype, V want) { return want == T || subtype_of(ctype, want, 0); }
 
+/* a handler-case clause binds its variable to this (the compiler writes the call) */
+DEFUN("%HANDLER-CONDITION", handler_cond, 0, 0, "()", "The condition being handled.")
+{
+    (void)argc; (void)argv;
+    return handler_condition;
+}
+
 void conditions_init(void)
 {
     S_PARENT = lisp_intern("%CONDITION-PARENT");
@@ -197,6 +207,8 @@ void conditions_init(void)
     };
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
         deftype_condition(table[i][0], table[i][1], table[i][2]);
+    handler_condition = NIL;
+    REGISTER(handler_cond);
 }
 
 V lisp_make_condition(const char *ctype, V message)
@@ -227,7 +239,6 @@ V lisp_condition_message(V c)
 }
 
 /* ---- backtrace: names of the closures active when an error was signalled ---- */
-extern V *call_stack;
 static char backtrace_text[512];
 const char *lisp_backtrace(void) { return backtrace_text; }
 
@@ -237,7 +248,7 @@ static void snapshot_backtrace(void)
     sb_init(&b);
     int shown = 0;
     for (int i = call_depth - 1; i >= 0 && shown < 8; i--) {
-        const char *nm = lisp_func_name_cstr(call_stack[i]);
+        const char *nm = eval_function_name_cstr(eval_call_stack[i]);
         if (!nm) continue;
         if (shown) sb_puts(&b, " <- ");
         sb_puts(&b, nm);

@@ -1,29 +1,17 @@
-/* core.h — what the interpreter's own files share beyond lisp.h: the value stack, the
- * dynamic state saved by every non-local exit point, compiled code nodes, closures, and the
- * well-known symbols. Library files (lists, streams, ...) may use it too. */
+/* core.h — what the interpreter's own files share beyond lisp.h: the dynamic state saved by
+ * every non-local exit point, closures, and the well-known symbols. The evaluator's own
+ * interface is eval.h, the layout of compiled code node.h. Library files (lists, streams,
+ * ...) may use it too. */
 #ifndef DESSIN_CORE_H
 #define DESSIN_CORE_H
 
 #include "lisp.h"
 #include <setjmp.h>
 
-/* ---- the value stack: frames of compiled functions; scanned by the collector ---- */
-extern V *vs_base, *vs_sp, *vs_limit;
-
-/* ---- compiled code: a node is a heap object whose h.aux first slots are traced ---- */
-typedef struct Node Node;
-typedef V (*ExecFn)(Node *n, V *fp);
-struct Node { ObjHeader h; ExecFn exec; V a[]; };
-#define EXEC(node, fp) (((Node *)(node))->exec((Node *)(node), (fp)))
-#define NODE(v) ((Node *)(v))
-
-/* A closure: a compiled lambda (a Node of kind lambda) plus its captured boxes. */
+/* A closure: a compiled lambda (a LambdaNode, node.h) plus its captured boxes. */
 typedef struct { ObjHeader h; V lambda; V env; V name; } Closure;
 #define CLO(v) ((Closure *)(v))
 enum { CLO_MACRO = 1 };
-
-/* Internal heap objects (OT_INTERNAL) have their kind in h.flags. */
-enum { IK_NODE = 1, IK_HASLOC = 2 /* has an entry in the location table */ };
 
 /* ---- dynamic state and non-local exits ---- */
 typedef enum { FR_CATCH, FR_BLOCK, FR_TAGBODY, FR_UNWIND, FR_HANDLER, FR_TOPLEVEL } FrameKind;
@@ -41,7 +29,7 @@ typedef struct ExitFrame {
     int index;             /* tagbody: tag index; handler: clause index */
     struct ExitFrame *target;   /* unwind-protect: where the interrupted jump was going */
     V trace;               /* saved backtrace list */
-    int clevel;            /* saved compile nesting, compile roots and recording (eval.c) */
+    int clevel;            /* saved compile nesting, compile roots and recording (eval.h) */
     size_t croots;
     int crecord;
 } ExitFrame;
@@ -52,6 +40,7 @@ void frame_pop(ExitFrame *f);
 void frame_restore(ExitFrame *f);
 _Noreturn void unwind_to(ExitFrame *target, V value);
 extern V last_condition;   /* the condition that reached an FR_TOPLEVEL or handler frame */
+extern V handler_condition;   /* the condition a handler-case clause is running for */
 
 /* special bindings */
 void special_bind(V sym, V value);
@@ -73,11 +62,7 @@ void lisp_check_interrupt(void);
 size_t lisp_memory_limit(void);   /* bytes of physical memory: larger requests are refused */
 extern int gc_inhibit;
 extern int gc_record;              /* while compiling: each new object is a root until done */
-void eval_record_alloc(V obj);
-void eval_compile_state(int *level, size_t *nroots, int *record);
-void eval_compile_unwind(int level, size_t nroots, int record);
 void gc_mark_frames(void);
-void eval_mark_roots(void);
 
 /* ---- symbols the core uses ---- */
 extern V S_QUOTE, S_FUNCTION, S_LAMBDA, S_AND_OPTIONAL, S_AND_REST, S_AND_KEY, S_AND_AUX,
@@ -111,17 +96,10 @@ int condition_typep(V ctype_sym, V want_sym);   /* subtype test on the condition
 V list_reverse_in_place(V l);
 int lisp_typep(V v, V type);
 V lisp_type_of(V v);
-V lisp_macroexpand_1(V form, int *expanded);
-V lisp_apply_list(V fn, V args);
 void io_init_streams(void);
-const char *lisp_func_name_cstr(V fn);
 void backtrace_push(V name);
 extern V backtrace_list;
 int lisp_run_toplevel_form(V form, V *result);
 void lisp_print_values(V r);   /* prin1 each value of the last form on its own line */
-void eval_forget_location(void *node);
-void eval_snapshot_location(void);
-void eval_begin_toplevel(void);
-int lisp_error_location(const char **file, int *line, int *col);
 
 #endif

@@ -2,6 +2,7 @@
  * live in size-class chunks with free lists; large ones are malloc'd one by one. Roots are
  * the value stack, the C root stack of lisp.h, interned symbols and the evaluator's state. */
 #include "core.h"
+#include "lisp/node.h"
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -21,7 +22,7 @@ static size_t nbigs, capbigs;
 
 static size_t bytes_since_gc, gc_threshold = 8u << 20, live_bytes;
 int gc_inhibit;
-int gc_record;   /* record each new object as a compile-time root (eval.c) */
+int gc_record;   /* record each new object as a compile-time root (compile.c) */
 
 V **gc_root_stack;
 size_t gc_root_top, gc_root_cap;
@@ -266,9 +267,6 @@ static void finalize(ObjHeader *h)
         if (o->type && o->type->free_data && o->data) o->type->free_data(o->data);
         break;
     }
-    case OT_INTERNAL:
-        if (h->flags & IK_HASLOC) eval_forget_location(h);
-        break;
     case OT_STREAM: {
         Stream *s = (Stream *)h;
         if (s->h.flags == ST_FILE_OUT && s->fp) files_stream_freed(s);

@@ -7,6 +7,7 @@
  * defvar, defparameter and defconstant forms, keeping each name, argument list and
  * docstring. The scan follows the files as they are now, so it never falls out of date. */
 #include "core.h"
+#include "lisp/eval.h"
 #include "lisp/help.h"
 #include <ctype.h>
 #include <dirent.h>
@@ -19,7 +20,6 @@
 
 V lisp_function_doc(V fn);
 V lisp_function_arglist(V fn);
-int lisp_special_form_p(V sym);
 void lisp_describe_function(V out, V sym);
 void symbols_each(void (*fn)(V sym, void *ctx), void *ctx);
 
@@ -276,7 +276,7 @@ static V find_symbol(const char *name)
 
 static int is_documented(V sym)
 {
-    return SYM(sym)->function != UNBOUND || SYM(sym)->value != UNBOUND || lisp_special_form_p(sym);
+    return SYM(sym)->function != UNBOUND || SYM(sym)->value != UNBOUND || eval_special_form_p(sym);
 }
 
 void help_complete(const char *prefix, size_t n, void (*add)(void *ctx, const char *name), void *ctx);
@@ -341,7 +341,7 @@ static int help_name(V out, V sym, const char *name)
     if (!NILP(sym) && SYM(sym)->function != UNBOUND) {
         lisp_describe_function(out, sym);
         told = 1;
-    } else if (!NILP(sym) && lisp_special_form_p(sym)) {
+    } else if (!NILP(sym) && eval_special_form_p(sym)) {
         sb_printf(&b, "%s is a special operator.\n", name);
         told = 1;
     } else {
@@ -479,7 +479,7 @@ DEFUN_MV("DESCRIBE", describe, 1, 2, "(object &optional stream)",
             put_upper(&b, STR(al)->data);
             sb_putc(&b, '\n');
             doc_block(&b, lisp_function_doc(fn));
-        } else if (lisp_special_form_p(x)) {
+        } else if (eval_special_form_p(x)) {
             sb_printf(&b, "\n%s names a special operator.\n", nm);
         } else {
             const Entry *e = index_find(nm);

@@ -2,6 +2,7 @@
  * nth, mapcar ...), the type predicates and eq/eql/equal/equalp, and funcall/apply.
  * Searching and sorting of sequences live in sequences.c. */
 #include "core.h"
+#include "lisp/eval.h"
 #include <string.h>
 
 static V check_list(const char *fn, V v)

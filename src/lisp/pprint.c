@@ -8,10 +8,9 @@
 #include <string.h>
 
 #include "lisp/core.h"
+#include "lisp/eval.h"
 #include "lisp/printer.h"
 
-V lisp_closure_lambda_list(V clo);
-int lisp_special_form_p(V sym);
 void lisp_format_at(StrBuf *out, int column, const char *control, size_t len, int argc, V *argv);
 
 /* ---- the marked text ---- */
@@ -874,7 +873,7 @@ static void table_put(V sym, Layout fn)
 static int macro_body_position(V fn)
 {
     if (!IS_PTR(fn) || OBJ(fn)->type != OT_CLOSURE || !(OBJ(fn)->flags & CLO_MACRO)) return -1;
-    V ll = lisp_closure_lambda_list(fn);
+    V ll = eval_closure_lambda_list(fn);
     int n = 0;
     for (; IS_CONS(ll); ll = CDR(ll)) {
         V a = CAR(ll);
@@ -894,7 +893,7 @@ static void list_object(PP *p, V v)
         V f = SYM(head)->function;
         int n = macro_body_position(f);
         if (n >= 0) { call_form(p, v, n); return; }
-        if (f != UNBOUND || lisp_special_form_p(head)) { lay_call(p, v); return; }
+        if (f != UNBOUND || eval_special_form_p(head)) { lay_call(p, v); return; }
     }
     lay_fill(p, v);
 }

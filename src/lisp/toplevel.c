@@ -2,6 +2,7 @@
  * form at a time (so output comes before a later reader error), remember where each form
  * started, catch any error at the top and report it as FILE:LINE:COL: error: MESSAGE. */
 #include "core.h"
+#include "lisp/eval.h"
 #include "lisp/pprint.h"
 #if __has_include("lisp/reader.h")
 #include "lisp/reader.h"
@@ -48,7 +49,7 @@ void lisp_report_error(V condition)
     }
     const char *ef;
     int el, ec;
-    if (lisp_error_location(&ef, &el, &ec)) fprintf(stderr, "%s:%d:%d: error: %s\n", ef, el, ec, msg);
+    if (eval_error_location(&ef, &el, &ec)) fprintf(stderr, "%s:%d:%d: error: %s\n", ef, el, ec, msg);
     else if (cur_loc.line > 0) fprintf(stderr, "%s:%d:%d: error: %s\n", cur_loc.file, cur_loc.line, cur_loc.col, msg);
     else fprintf(stderr, "%s: error: %s\n", cur_loc.file[0] ? cur_loc.file : "dessin", msg);
 trace:

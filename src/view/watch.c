@@ -6,6 +6,7 @@
  * ends the watch. Also `--port N`, the viewer's first port. */
 #include "view/view.h"
 #include "lisp/core.h"
+#include "lisp/eval.h"
 #include "base/interrupt.h"
 #include "base/waitio.h"
 
@@ -138,7 +139,7 @@ static void banner_for(const char *file)
     int el, ec;
     StrBuf b;
     sb_init(&b);
-    if (lisp_error_location(&ef, &el, &ec)) sb_printf(&b, "%s:%d:%d: error: %s", ef, el, ec, STR(m)->data);
+    if (eval_error_location(&ef, &el, &ec)) sb_printf(&b, "%s:%d:%d: error: %s", ef, el, ec, STR(m)->data);
     else sb_printf(&b, "%s: error: %s", file, STR(m)->data);
     sb_puts(&b, "\n(the page keeps the last good model)");
     view_set_banner(b.data);

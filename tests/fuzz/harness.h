@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "lisp/core.h"
+#include "lisp/eval.h"
 #include "lisp/reader.h"
 
 #ifndef FUZZ_FORM_BUDGET_MS

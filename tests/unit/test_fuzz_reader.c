@@ -9,6 +9,7 @@
 
 #include "check.h"
 #include "lisp/core.h"
+#include "lisp/eval.h"
 #include "lisp/reader.h"
 
 /* A small deterministic generator, so the runs do not depend on the C library's rand(). */
