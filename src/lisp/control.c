@@ -82,6 +82,7 @@ void frame_push(ExitFrame *f, FrameKind kind, V tag)
     f->sp = vs_sp;
     f->roots = gc_root_top;
     f->specials = special_top;
+    f->cleanups = lisp_cleanup_top;
     f->depth = call_depth;
     f->inhibit = gc_inhibit;
     eval_compile_state(&f->clevel, &f->croots, &f->crecord);
@@ -99,6 +100,7 @@ void frame_restore(ExitFrame *f)
     vs_sp = f->sp;
     gc_root_top = f->roots;
     special_unbind_to(f->specials);
+    lisp_cleanup_unwind(f->cleanups);
     call_depth = f->depth;
     gc_inhibit = f->inhibit;
     eval_compile_unwind(f->clevel, f->croots, f->crecord);

@@ -35,6 +35,7 @@ typedef struct ExitFrame {
     V *sp;                 /* saved value-stack top */
     size_t roots;          /* saved gc_root_top */
     size_t specials;       /* saved special-binding depth */
+    size_t cleanups;       /* saved cleanup-stack depth (lisp.h): a jump here runs those above */
     int depth;             /* saved call depth */
     int inhibit;           /* saved gc inhibit count */
     V result;              /* value carried by the jump */

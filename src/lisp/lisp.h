@@ -64,7 +64,7 @@ typedef struct Symbol {
 
 /* A builtin function. fn receives its arguments in argv[0..argc-1], which the caller keeps
  * rooted for the duration of the call. min/max count positional arguments; max = -1 means
- * &rest (or &key, parsed by the builtin with lisp_parse_keys). */
+ * &rest (or &key, parsed by the builtin with lisp_keys). */
 typedef V (*BuiltinFn)(int argc, V *argv);
 enum { BF_MULTIPLE_VALUES = 1 };   /* the builtin sets the values itself with lisp_values() */
 typedef struct {
@@ -170,36 +170,94 @@ void *lisp_alloc_raw(size_t bytes);    /* malloc that counts toward the GC trigg
 void lisp_gc(void);
 
 /* ---------------------------------------------------------------------------------------
- * Builtin definition. In a .c file:
- *     DEFUN("SOLID-VOLUME", solid_volume, 1, 1, "(solid)",
- *           "Return the signed volume of SOLID's posed polyhedron.")
- *     { ... argv[0] ... }
- * and in that file's registration function (called once at start-up from lisp_init via the
- * list in builtins.c — add your init function there):
- *     void init_geometry_builtins(void) { REGISTER(solid_volume); ... }
+ * Builtin definition. Adding a builtin takes one file and one line:
+ *  1. In a .c file, the definition; the arglist string is what (describe 'f) shows, and its
+ *     &key part is also where the keyword names come from:
+ *         DEFUN("SKIN", skin, 1, -1, "(plates &key name (caps t) (align t))", "Docstring.")
+ *         {
+ *             V kv[3];                          // one slot per &key, in arglist order
+ *             lisp_keys(self, argc, argv, 1, kv);   // UNBOUND where absent
+ *             if (...) lisp_error("GEOMETRY-ERROR", "%s: ...", self->name);
+ *             ... argv[0] ...
+ *         }
+ *     The body sees its own spec as `self` (self->name is "SKIN": never type it again).
+ *  2. REGISTER(skin) in that file's init function, which the list of inits in builtins.c
+ *     calls once at start-up (a new file adds its init function there).
+ * min/max count positional arguments (max -1: &rest or &key). At registration the arglist
+ * is checked against min/max and its keywords derived; a malformed arglist, or lisp_keys
+ * in a builtin whose arglist has no &key (or an out[] of another size), stops the program
+ * with a message naming the builtin. C memory a builtin holds across calls that may signal
+ * goes on the cleanup stack below (lisp_cleanup_alloc): it is freed when the builtin
+ * returns or when an error passes it.
  * ------------------------------------------------------------------------------------- */
 #if defined(__GNUC__)
 #define LISP_UNUSED __attribute__((unused))
 #else
 #define LISP_UNUSED
 #endif
+struct BuiltinSpec {
+    const char *name; BuiltinFn fn; int min, max; const char *arglist, *doc; int flags;
+    int nkeys;                   /* set at registration: the &key names, or -1 without &key */
+    const char *const *keys;     /* upper case, without the colon, in arglist order */
+};
+/* The function cell gets fn, which calls the body with the spec and then frees what the
+ * body left on the cleanup stack. */
+#define DEFUN_FLAGS_(lname, cname, min, max, arglist, doc, flags) \
+    static V body_##cname(const struct BuiltinSpec *self, int argc, V *argv); \
+    static V bi_##cname(int argc, V *argv); \
+    static struct BuiltinSpec spec_##cname = { lname, bi_##cname, min, max, arglist, doc, flags, -1, 0 }; \
+    static V bi_##cname(int argc, V *argv) \
+    { \
+        size_t cleanups_ = lisp_cleanup_top; \
+        V r_ = body_##cname(&spec_##cname, argc, argv); \
+        if (lisp_cleanup_top != cleanups_) lisp_cleanup_unwind(cleanups_); \
+        return r_; \
+    } \
+    static inline V body_##cname(LISP_UNUSED const struct BuiltinSpec *self, \
+                                      LISP_UNUSED int argc, LISP_UNUSED V *argv)
 #define DEFUN(lname, cname, min, max, arglist, doc) \
-    static V bi_##cname(int argc, V *argv); \
-    static const struct BuiltinSpec spec_##cname = { lname, bi_##cname, min, max, arglist, doc, 0 }; \
-    static V bi_##cname(LISP_UNUSED int argc, LISP_UNUSED V *argv)
+    DEFUN_FLAGS_(lname, cname, min, max, arglist, doc, 0)
 #define DEFUN_MV(lname, cname, min, max, arglist, doc) \
-    static V bi_##cname(int argc, V *argv); \
-    static const struct BuiltinSpec spec_##cname = { lname, bi_##cname, min, max, arglist, doc, BF_MULTIPLE_VALUES }; \
-    static V bi_##cname(LISP_UNUSED int argc, LISP_UNUSED V *argv)
+    DEFUN_FLAGS_(lname, cname, min, max, arglist, doc, BF_MULTIPLE_VALUES)
 #define REGISTER(cname) lisp_register(&spec_##cname)
-struct BuiltinSpec { const char *name; BuiltinFn fn; int min, max; const char *arglist, *doc; int flags; };
-void lisp_register(const struct BuiltinSpec *spec);   /* sets the symbol's function cell */
+/* Sets the symbol's function cell; checks the arglist and derives the keywords first. */
+void lisp_register(struct BuiltinSpec *spec);
+/* The &key names of ARGLIST (name, (name default), ((:keyword var) default)), upper case,
+ * into a NULL-terminated array malloc'd in one block in *keys (NULL and *nkeys -1 without
+ * &key), with the positional counts in *min and *max (-1 with &rest or &key; "[x]" counts as
+ * optional). 0, or -1 with *why saying what is malformed. */
+int lisp_arglist_parse(const char *arglist, int *min, int *max, int *nkeys,
+                       const char ***keys, const char **why);
 
-/* Parse keyword arguments argv[start..argc-1] against names (upper case, without colon,
- * NULL-terminated). out[i] gets the value, or UNBOUND when absent. An odd count or an
- * unknown keyword is a program-error naming fn. */
+/* Parse keyword arguments argv[start..argc-1] by the names derived from self's arglist.
+ * out (an array of exactly self->nkeys values) gets the values in arglist order, UNBOUND
+ * when absent. An odd count or an unknown keyword is a program-error naming the builtin. */
+#define lisp_keys(self, argc, argv, start, out) \
+    lisp_keys_n((self), (argc), (argv), (start), (out), sizeof(out) / sizeof((out)[0]))
+void lisp_keys_n(const struct BuiltinSpec *self, int argc, V *argv, int start, V *out,
+                 size_t nout);
+/* The same against an explicit NULL-terminated list of names, for callers that are not
+ * builtins (the sequence functions' shared parsers). */
 void lisp_parse_keys(const char *fn, int argc, V *argv, int start,
                      const char *const *names, V *out);
+
+/* ---------------------------------------------------------------------------------------
+ * C memory across non-local exits: one stack of cleanups. Each exit frame saves its depth
+ * and a jump to the frame runs the cleanups pushed since (newest first); a builtin's
+ * cleanups run when it returns. So C memory that a signal may strand is registered here
+ * instead of freed by hand on each error path:
+ *     char *buf = lisp_cleanup_alloc(n, self->name);   // zeroed; freed on return or error
+ *     void *p = lisp_cleanup_push(free_fn, p);          // any release function
+ *     lisp_cleanup_done(p);    // release now          lisp_cleanup_keep(p);  // caller owns it
+ * ------------------------------------------------------------------------------------- */
+typedef void (*CleanupFn)(void *data);
+extern size_t lisp_cleanup_top;
+void *lisp_cleanup_push(CleanupFn fn, void *data);   /* data; on failure runs fn and signals */
+void *lisp_cleanup_alloc(size_t bytes, const char *fn);   /* calloc'd, freed by cleanup */
+void lisp_cleanup_done(void *data);    /* runs data's cleanup now */
+void *lisp_cleanup_keep(void *data);   /* forgets data's cleanup; returns data */
+void lisp_cleanup_unwind(size_t depth);   /* runs the cleanups above depth */
+extern unsigned long lisp_cleanups_run;   /* count of cleanups run (for tests) */
 
 /* Multiple values: return lisp_values(n, vals) from a DEFUN_MV builtin. */
 V lisp_values(int n, const V *vals);

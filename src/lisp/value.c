@@ -1,5 +1,5 @@
 /* value.c — the object constructors of lisp.h: symbols and their interning, strings,
- * vectors, builtins, multiple values, keyword parsing, checked argument access, equality
+ * vectors, builtins, multiple values, checked argument access, equality
  * (eq/eql/equal/equalp) and the byte buffer StrBuf. */
 #include "core.h"
 #include "lisp/numbers.h"
@@ -221,17 +221,6 @@ V lisp_make_builtin(const char *name, BuiltinFn fn, int min, int max,
     return (V)b;
 }
 
-void lisp_register(const struct BuiltinSpec *spec)
-{
-    V sym = lisp_intern(spec->name);
-    GC_PROTECT(sym);
-    V fn = lisp_make_builtin(spec->name, spec->fn, spec->min, spec->max, spec->arglist,
-                             spec->doc, spec->flags);
-    SYM(sym)->function = fn;
-    SYM(sym)->h.flags &= (uint16_t)~SYM_MACRO;
-    GC_UNPROTECT(1);
-}
-
 V lisp_values(int n, const V *vals)
 {
     if (n > MV_LIMIT) n = MV_LIMIT;
@@ -245,32 +234,6 @@ const char *lisp_designator_name(V v)
     if (IS_STRING(v)) return STR(v)->data;
     if (IS_SYMBOL(v)) return STR(SYM(v)->name)->data;
     return NULL;
-}
-
-void lisp_parse_keys(const char *fn, int argc, V *argv, int start,
-                     const char *const *names, V *out)
-{
-    int n = 0;
-    while (names[n]) out[n] = UNBOUND, n++;
-    if ((argc - start) % 2 != 0)
-        lisp_error("PROGRAM-ERROR", "%s: odd number of keyword arguments", fn);
-    for (int i = start; i < argc; i += 2) {
-        V k = argv[i];
-        int found = 0;
-        if (IS_SYMBOL(k) && (SYM(k)->h.flags & SYM_KEYWORD)) {
-            const char *kn = STR(SYM(k)->name)->data;
-            for (int j = 0; j < n; j++)
-                if (strcmp(kn, names[j]) == 0) {
-                    if (out[j] == UNBOUND) out[j] = argv[i + 1];
-                    found = 1;
-                    break;
-                }
-        }
-        if (!found) {
-            V s = lisp_print_to_string(k, 1);
-            lisp_error("PROGRAM-ERROR", "%s: unknown keyword argument %s", fn, STR(s)->data);
-        }
-    }
 }
 
 /* ---- checked access ---- */
