@@ -17,15 +17,14 @@ DEFUN("WRITE-OBJ", write_obj, 2, -1, "(solid path &key normals)",
       "back. The file is written atomically; coordinates read back to the same doubles.\n"
       "Returns PATH.")
 {
-    static const char *const keys[] = { "NORMALS", NULL };
     V kv[1];
-    lisp_parse_keys("WRITE-OBJ", argc, argv, 2, keys, kv);
-    const SolidObj *s = bind_solid_arg("WRITE-OBJ", "SOLID", argv[0]);
-    const char *path = bind_path("WRITE-OBJ", argv[1]);
+    lisp_keys(self, argc, argv, 2, kv);
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
+    const char *path = bind_path(self->name, argv[1]);
     const char *const *names;
-    V box = bind_part_names("WRITE-OBJ", s, &names);
+    V box = bind_part_names(self->name, s, &names);
     GC_PROTECT(box);
-    BIND_CHECK("WRITE-OBJ", mesh_write_obj(&s->m.mesh, path, bind_flag(kv[0], 0),
+    BIND_CHECK(self->name, mesh_write_obj(&s->m.mesh, path, bind_flag(kv[0], 0),
                                            s->m.nparts ? names : NULL, s->m.nparts));
     GC_UNPROTECT(1);
     return argv[1];
@@ -34,8 +33,8 @@ DEFUN("WRITE-OBJ", write_obj, 2, -1, "(solid path &key normals)",
 DEFUN("WRITE-OFF", write_off, 2, 2, "(solid path)",
       "Write SOLID's posed polyhedron to PATH as OFF, atomically. Returns PATH.")
 {
-    const SolidObj *s = bind_solid_arg("WRITE-OFF", "SOLID", argv[0]);
-    BIND_CHECK("WRITE-OFF", mesh_write_off(&s->m.mesh, bind_path("WRITE-OFF", argv[1])));
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
+    BIND_CHECK(self->name, mesh_write_off(&s->m.mesh, bind_path(self->name, argv[1])));
     return argv[1];
 }
 
@@ -43,11 +42,10 @@ DEFUN("WRITE-PLY", write_ply, 2, -1, "(solid path &key binary)",
       "Write SOLID's posed polyhedron to PATH as PLY (binary little-endian when BINARY is\n"
       "true, else ASCII), atomically. Returns PATH.")
 {
-    static const char *const keys[] = { "BINARY", NULL };
     V kv[1];
-    lisp_parse_keys("WRITE-PLY", argc, argv, 2, keys, kv);
-    const SolidObj *s = bind_solid_arg("WRITE-PLY", "SOLID", argv[0]);
-    BIND_CHECK("WRITE-PLY", mesh_write_ply(&s->m.mesh, bind_path("WRITE-PLY", argv[1]), bind_flag(kv[0], 0)));
+    lisp_keys(self, argc, argv, 2, kv);
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
+    BIND_CHECK(self->name, mesh_write_ply(&s->m.mesh, bind_path(self->name, argv[1]), bind_flag(kv[0], 0)));
     return argv[1];
 }
 
@@ -55,8 +53,8 @@ DEFUN("WRITE-STL", write_stl, 2, 2, "(solid path)",
       "Write SOLID's posed polyhedron to PATH as binary STL, faces fanned into triangles,\n"
       "atomically. Returns PATH.")
 {
-    const SolidObj *s = bind_solid_arg("WRITE-STL", "SOLID", argv[0]);
-    BIND_CHECK("WRITE-STL", mesh_write_stl(&s->m.mesh, bind_path("WRITE-STL", argv[1])));
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
+    BIND_CHECK(self->name, mesh_write_stl(&s->m.mesh, bind_path(self->name, argv[1])));
     return argv[1];
 }
 
@@ -86,10 +84,10 @@ DEFUN("READ-OFF", read_off, 1, 1, "(path)",
       "Read an OFF file into a solid of one part (named after the file). A malformed file\n"
       "is a file-error naming its line.")
 {
-    const char *path = bind_path("READ-OFF", argv[0]);
+    const char *path = bind_path(self->name, argv[0]);
     Mesh mesh;
-    BIND_CHECK("READ-OFF", mesh_read_off(path, &mesh));
-    return solid_from_mesh("READ-OFF", &mesh, path);
+    BIND_CHECK(self->name, mesh_read_off(path, &mesh));
+    return solid_from_mesh(self->name, &mesh, path);
 }
 
 DEFUN("READ-OBJ", read_obj, 1, 1, "(path)",
@@ -100,19 +98,19 @@ DEFUN("READ-OBJ", read_obj, 1, 1, "(path)",
       "solid written by WRITE-OBJ reads back with its parts. A malformed file is a\n"
       "file-error naming its line.")
 {
-    const char *path = bind_path("READ-OBJ", argv[0]);
+    const char *path = bind_path(self->name, argv[0]);
     char name[256];
     base_name(path, name);
     Mesh mesh;
     char **kn = NULL;
     int np = 0;
-    BIND_CHECK("READ-OBJ", mesh_read_obj_parts(path, name, &mesh, &kn, &np));
-    if (np == 0) return solid_from_mesh("READ-OBJ", &mesh, path);
+    BIND_CHECK(self->name, mesh_read_obj_parts(path, name, &mesh, &kn, &np));
+    if (np == 0) return solid_from_mesh(self->name, &mesh, path);
     /* the names move into one buffer a Lisp object owns, so an error frees them */
     size_t bytes = sizeof(char *) * (size_t)np;
     for (int i = 0; i < np; i++) bytes += strlen(kn[i]) + 1;
     char *buf = malloc(bytes);
-    if (!buf) { mesh_free_part_names(kn, np); mesh_free(&mesh); lisp_error("STORAGE-CONDITION", "READ-OBJ: out of memory"); }
+    if (!buf) { mesh_free_part_names(kn, np); mesh_free(&mesh); lisp_error("STORAGE-CONDITION", "%s: out of memory", self->name); }
     const char **names = (const char **)(void *)buf;
     char *at = buf + sizeof(char *) * (size_t)np;
     for (int i = 0; i < np; i++) {
@@ -122,11 +120,11 @@ DEFUN("READ-OBJ", read_obj, 1, 1, "(path)",
         at += n;
     }
     mesh_free_part_names(kn, np);
-    V box = bind_scratch(0, "READ-OBJ");
+    V box = bind_scratch(0, self->name);
     free(bind_scratch_take(box));
     ((Opaque *)box)->data = buf;
     GC_PROTECT(box);
-    V r = bind_wrap_mesh("READ-OBJ", &mesh, name, names, np);
+    V r = bind_wrap_mesh(self->name, &mesh, name, names, np);
     GC_UNPROTECT(1);
     return r;
 }

@@ -36,13 +36,13 @@ DEFUN("SAVE-MODEL", save_model, 2, 2, "(solid path)",
       "the same double). Muscle functions are saved by name, so they must be given as symbols\n"
       "naming functions. The file is written atomically. Returns PATH.")
 {
-    const SolidObj *s = bind_solid_arg("SAVE-MODEL", "SOLID", argv[0]);
-    const char *path = bind_path("SAVE-MODEL", argv[1]);
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
+    const char *path = bind_path(self->name, argv[1]);
     const Model *m = &s->m;
     for (int j = 0; j < m->njoints; j++) {
         V mu = VEC(s->muscles)->items[j];
         if (!NILP(mu) && !muscle_name(mu))
-            lisp_error("GEOMETRY-ERROR", "SAVE-MODEL: the muscle function of joint %s is not a symbol, so it cannot be saved by name", m->joints[j].name);
+            lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s is not a symbol, so it cannot be saved by name", self->name, m->joints[j].name);
     }
     StrBuf b;
     sb_init(&b);
@@ -106,14 +106,14 @@ DEFUN("SAVE-MODEL", save_model, 2, 2, "(solid path)",
     }
     sb_puts(&b, "))\n");
     AtomicFile af;
-    int rc = atomic_open(&af, path, "SAVE-MODEL");
+    int rc = atomic_open(&af, path, self->name);
     if (rc == 0) {
-        rc = atomic_write(&af, b.data, b.len, "SAVE-MODEL");
+        rc = atomic_write(&af, b.data, b.len, self->name);
         if (rc) atomic_abort(&af);
-        else rc = atomic_commit(&af, "SAVE-MODEL");
+        else rc = atomic_commit(&af, self->name);
     }
     sb_free(&b);
-    if (rc) bind_geom_error("SAVE-MODEL", rc);
+    if (rc) bind_geom_error(self->name, rc);
     return argv[1];
 }
 
@@ -289,9 +289,9 @@ DEFUN("LOAD-MODEL", load_model, 1, 1, "(path)",
       "Read a solid written by SAVE-MODEL: the same vertices, faces, parts, rings, joints,\n"
       "pose and muscle function names. A file that is not such a form is a file-error.")
 {
-    const char *path = bind_path("LOAD-MODEL", argv[0]);
+    const char *path = bind_path(self->name, argv[0]);
     FILE *f = fopen(path, "rb");
-    if (!f) lisp_error("FILE-ERROR", "LOAD-MODEL: cannot open %s", path);
+    if (!f) lisp_error("FILE-ERROR", "%s: cannot open %s", self->name, path);
     StrBuf b;
     sb_init(&b);
     char chunk[65536];
@@ -299,7 +299,7 @@ DEFUN("LOAD-MODEL", load_model, 1, 1, "(path)",
     while ((n = fread(chunk, 1, sizeof chunk, f)) > 0) sb_write(&b, chunk, n);
     int err = ferror(f);
     fclose(f);
-    if (err) { sb_free(&b); lisp_error("FILE-ERROR", "LOAD-MODEL: cannot read %s", path); }
+    if (err) { sb_free(&b); lisp_error("FILE-ERROR", "%s: cannot read %s", self->name, path); }
     V text = lisp_make_string(b.data ? b.data : "", b.len);
     sb_free(&b);
     GC_PROTECT(text);
@@ -316,7 +316,7 @@ DEFUN("LOAD-MODEL", load_model, 1, 1, "(path)",
     if (!IS_STRING(name)) bad("NAME");
     /* the model under construction lives in a scratch object so a signal frees nothing twice
      * and leaks nothing: its free function is model_free */
-    V box = bind_model_scratch("LOAD-MODEL");
+    V box = bind_model_scratch(self->name);
     GC_PROTECT(box);
     Model *m = bind_scratch_ptr(box);
     V given_box = NIL, muscles = NIL;

@@ -197,10 +197,9 @@ DEFUN("ROTATE-JOINT", rotate_joint, 4, -1, "(solid joint axis degrees &key (meth
       "dual-quaternion skinning (the same weights, the two rigid motions blended as unit dual\n"
       "quaternions: no collapse at a twist, no volume holding). Returns SOLID.")
 {
-    static const char *const keys[] = { "METHOD", NULL };
     V kv[1];
-    lisp_parse_keys("ROTATE-JOINT", argc, argv, 4, keys, kv);
-    set_joint_angle("ROTATE-JOINT", argv, method_arg("ROTATE-JOINT", kv[0]));
+    lisp_keys(self, argc, argv, 4, kv);
+    set_joint_angle(self->name, argv, method_arg(self->name, kv[0]));
     return argv[0];
 }
 
@@ -208,25 +207,24 @@ DEFUN("POSE", pose, 2, -1, "(solid settings &key (method :plates))",
       "Set several joint angles at once -- SETTINGS is a list of (joint axis degrees) -- and\n"
       "repose SOLID once, by METHOD as for ROTATE-JOINT. Returns SOLID.")
 {
-    static const char *const keys[] = { "METHOD", NULL };
     V kv[1];
-    lisp_parse_keys("POSE", argc, argv, 2, keys, kv);
-    SolidObj *s = bind_solid_arg("POSE", "SOLID", argv[0]);
-    int lbs = method_arg("POSE", kv[0]);
-    if (lisp_list_length(argv[1]) < 0) lisp_type_error("POSE", "SETTINGS", argv[1], "LIST of (joint axis degrees)");
+    lisp_keys(self, argc, argv, 2, kv);
+    SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
+    int lbs = method_arg(self->name, kv[0]);
+    if (lisp_list_length(argv[1]) < 0) lisp_type_error(self->name, "SETTINGS", argv[1], "LIST of (joint axis degrees)");
     for (V l = argv[1]; IS_CONS(l); l = CDR(l))
-        if (lisp_list_length(CAR(l)) != 3) lisp_type_error("POSE", "SETTINGS", CAR(l), "(joint axis degrees)");
-    V box = current_angles("POSE", s);
+        if (lisp_list_length(CAR(l)) != 3) lisp_type_error(self->name, "SETTINGS", CAR(l), "(joint axis degrees)");
+    V box = current_angles(self->name, s);
     GC_PROTECT(box);
     double *angles = bind_scratch_ptr(box);
     for (V l = argv[1]; IS_CONS(l); l = CDR(l)) {
         V e = CAR(l);
-        int j = bind_joint_arg("POSE", s, CAR(e));
-        int axis = axis_arg("POSE", CAR(CDR(e)));
-        double deg = bind_real("POSE", "DEGREES", CAR(CDR(CDR(e))));
-        check_angle("POSE", s, j, axis, deg, angles);
+        int j = bind_joint_arg(self->name, s, CAR(e));
+        int axis = axis_arg(self->name, CAR(CDR(e)));
+        double deg = bind_real(self->name, "DEGREES", CAR(CDR(CDR(e))));
+        check_angle(self->name, s, j, axis, deg, angles);
     }
-    repose("POSE", s, angles, lbs);
+    repose(self->name, s, angles, lbs);
     GC_UNPROTECT(1);
     return argv[0];
 }
@@ -234,9 +232,9 @@ DEFUN("POSE", pose, 2, -1, "(solid settings &key (method :plates))",
 DEFUN("JOINT-ANGLE", joint_angle, 3, 3, "(solid joint axis)",
       "Return JOINT's current angle about AXIS in degrees, from the rest pose.")
 {
-    SolidObj *s = bind_solid_arg("JOINT-ANGLE", "SOLID", argv[0]);
-    int j = bind_joint_arg("JOINT-ANGLE", s, argv[1]);
-    int axis = axis_arg("JOINT-ANGLE", argv[2]);
+    SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
+    int j = bind_joint_arg(self->name, s, argv[1]);
+    int axis = axis_arg(self->name, argv[2]);
     double a = s->m.joints[j].angle[axis];
     if (a == floor(a) && fabs(a) < 1e15) return MAKE_FIXNUM((intptr_t)a);
     return lisp_make_double(a);
@@ -254,7 +252,7 @@ DEFUN("RESET-POSE", reset_pose, 1, 1, "(solid)",
       "Set every joint angle of SOLID to 0 and its posed positions to the rest positions.\n"
       "Returns SOLID.")
 {
-    SolidObj *s = bind_solid_arg("RESET-POSE", "SOLID", argv[0]);
+    SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     pose_reset(&s->m);
     s->lbs_posed = 0;
     return argv[0];
@@ -268,16 +266,15 @@ DEFUN("JOINT-REGION-VOLUME", joint_region_volume_, 2, -1, "(solid joint &key lev
       "the level-K surface, closed by caps that cancel between neighbouring zones, so that the\n"
       "zones' volumes sum to the whole level-K surface's.")
 {
-    static const char *const keys[] = { "LEVEL", "REST", NULL };
     V kv[2];
-    lisp_parse_keys("JOINT-REGION-VOLUME", argc, argv, 2, keys, kv);
-    SolidObj *s = bind_solid_arg("JOINT-REGION-VOLUME", "SOLID", argv[0]);
-    int j = bind_joint_arg("JOINT-REGION-VOLUME", s, argv[1]);
+    lisp_keys(self, argc, argv, 2, kv);
+    SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
+    int j = bind_joint_arg(self->name, s, argv[1]);
     int level = -1;
-    if (kv[0] != UNBOUND && !NILP(kv[0])) level = bind_count("JOINT-REGION-VOLUME", "LEVEL", kv[0], POSE_MAX_VOLUME_LEVEL);
-    else apply_volume_level_default("JOINT-REGION-VOLUME", s);
+    if (kv[0] != UNBOUND && !NILP(kv[0])) level = bind_count(self->name, "LEVEL", kv[0], POSE_MAX_VOLUME_LEVEL);
+    else apply_volume_level_default(self->name, s);
     double vol;
-    BIND_CHECK("JOINT-REGION-VOLUME",
+    BIND_CHECK(self->name,
                joint_region_volume(&s->m, j, level, bind_flag(kv[1], 0) ? s->m.rest : NULL, &vol));
     return lisp_make_double(vol);
 }
@@ -286,18 +283,18 @@ DEFUN("MOVE-VERTEX", move_vertex, 5, 5, "(solid index dx dy dz)",
       "Move the rest position of SOLID's vertex INDEX by (DX DY DZ) and repose: the paper\n"
       "fixes odd faces by picking a vertex and moving it. Returns SOLID.")
 {
-    SolidObj *s = bind_solid_arg("MOVE-VERTEX", "SOLID", argv[0]);
+    SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     if (!IS_FIXNUM(argv[1]) || FIXNUM_VAL(argv[1]) < 0 || FIXNUM_VAL(argv[1]) >= s->m.mesh.nv)
-        lisp_type_error("MOVE-VERTEX", "INDEX", argv[1], "vertex index of the solid");
+        lisp_type_error(self->name, "INDEX", argv[1], "vertex index of the solid");
     double d[3];
-    d[0] = bind_real("MOVE-VERTEX", "DX", argv[2]);
-    d[1] = bind_real("MOVE-VERTEX", "DY", argv[3]);
-    d[2] = bind_real("MOVE-VERTEX", "DZ", argv[4]);
-    V box = current_angles("MOVE-VERTEX", s);
+    d[0] = bind_real(self->name, "DX", argv[2]);
+    d[1] = bind_real(self->name, "DY", argv[3]);
+    d[2] = bind_real(self->name, "DZ", argv[4]);
+    V box = current_angles(self->name, s);
     GC_PROTECT(box);
     double *angles = bind_scratch_ptr(box);
-    if (!s->lbs_posed) apply_volume_level_default("MOVE-VERTEX", s);
-    MuscleEffect *eff = s->lbs_posed ? NULL : muscle_effects("MOVE-VERTEX", s, angles);
+    if (!s->lbs_posed) apply_volume_level_default(self->name, s);
+    MuscleEffect *eff = s->lbs_posed ? NULL : muscle_effects(self->name, s, angles);
     int rc = pose_move_vertex(&s->m, (int)FIXNUM_VAL(argv[1]), d, eff);
     free(eff);
     if (rc == 0 && s->lbs_posed) {
@@ -305,7 +302,7 @@ DEFUN("MOVE-VERTEX", move_vertex, 5, 5, "(solid index dx dy dz)",
         rc = skin_pose(s, s->lbs_posed);
     }
     GC_UNPROTECT(1);
-    if (rc) bind_geom_error("MOVE-VERTEX", rc);
+    if (rc) bind_geom_error(self->name, rc);
     return argv[0];
 }
 
@@ -316,17 +313,16 @@ DEFUN("SKIN-WEIGHTS", skin_weights, 1, -1, "(solid &key falloff)",
       "axis. FALLOFF (default: per joint, the distance between its two connection rings) is\n"
       "the width of the blend band. Returns a vector of the weights, one per vertex.")
 {
-    static const char *const keys[] = { "FALLOFF", NULL };
     V kv[1];
-    lisp_parse_keys("SKIN-WEIGHTS", argc, argv, 1, keys, kv);
-    SolidObj *s = bind_solid_arg("SKIN-WEIGHTS", "SOLID", argv[0]);
+    lisp_keys(self, argc, argv, 1, kv);
+    SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     double falloff = 0;
     if (kv[0] != UNBOUND && !NILP(kv[0])) {
-        falloff = bind_real("SKIN-WEIGHTS", "FALLOFF", kv[0]);
-        if (!(falloff > 0)) lisp_error("GEOMETRY-ERROR", "SKIN-WEIGHTS: FALLOFF must be positive");
+        falloff = bind_real(self->name, "FALLOFF", kv[0]);
+        if (!(falloff > 0)) lisp_error("GEOMETRY-ERROR", "%s: FALLOFF must be positive", self->name);
     }
     LbsWeights w;
-    BIND_CHECK("SKIN-WEIGHTS", lbs_weights(&s->m, falloff, &w));
+    BIND_CHECK(self->name, lbs_weights(&s->m, falloff, &w));
     lbs_weights_free(&s->lbs);
     s->lbs = w;
     V vec = lisp_make_vector((size_t)w.nv, NIL);
@@ -344,10 +340,10 @@ DEFUN("JOINT-PIVOT", joint_pivot, 2, 2, "(solid joint)",
       "now: its rest pivot carried by the parent part's motion (the joint's own angles turn\n"
       "the child about it and do not move it).")
 {
-    SolidObj *s = bind_solid_arg("JOINT-PIVOT", "SOLID", argv[0]);
-    int j = bind_joint_arg("JOINT-PIVOT", s, argv[1]);
+    SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
+    int j = bind_joint_arg(self->name, s, argv[1]);
     double p[3];
-    BIND_CHECK("JOINT-PIVOT", pose_joint_frame(&s->m, j, NULL, p));
+    BIND_CHECK(self->name, pose_joint_frame(&s->m, j, NULL, p));
     return bind_make_point(p);
 }
 

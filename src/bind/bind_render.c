@@ -17,30 +17,24 @@ static const char *const render_keys[] = { "WIDTH", "HEIGHT", "VIEW", "AZIMUTH",
     "DISTANCE", "FOV", "SHADING", "COLOR", "BACKGROUND", "WIREFRAME", "OVERLAY", "SAMPLES",
     "HIDDEN", "FRAME", "DELAY", NULL };
 
-/* The keywords each builtin takes, as K_ indices: PICK takes those that place the camera
- * (OVERLAY too, since the framing includes it), WRITE-SVG those that shape a line drawing. */
-static const int render_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
-    K_FOV, K_SHADING, K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES, K_FRAME };
-static const int apng_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
-    K_FOV, K_SHADING, K_COLOR, K_BACKGROUND, K_WIREFRAME, K_OVERLAY, K_SAMPLES, K_FRAME, K_DELAY };
-static const int pick_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
-    K_FOV, K_OVERLAY, K_FRAME };
-static const int svg_takes[] = { K_WIDTH, K_HEIGHT, K_VIEW, K_AZIMUTH, K_ELEVATION, K_DISTANCE,
-    K_FOV, K_BACKGROUND, K_HIDDEN, K_FRAME };
-#define TAKES(a) a, (int)(sizeof a / sizeof a[0])
-
-/* Parses the keywords from argv[start] against the NTAKES keywords TAKES (any other is the
- * usual unknown-keyword program-error) into kv, indexed by K_; the rest are UNBOUND. */
-static void parse_keys(const char *fn, int argc, V *argv, int start, const int *takes, int ntakes,
+/* Parses the keywords from argv[start] by self's arglist (each builtin's arglist names the
+ * options that mean something to it: PICK those that place the camera, OVERLAY too since
+ * the framing includes it, WRITE-SVG those that shape a line drawing; any other keyword is
+ * the usual unknown-keyword program-error) into kv, indexed by K_; the rest are UNBOUND. */
+static void parse_keys(const struct BuiltinSpec *self, int argc, V *argv, int start,
                        V kv[K_NKEYS])
 {
-    const char *names[K_NKEYS + 1];
     V got[K_NKEYS];
-    for (int i = 0; i < ntakes; i++) names[i] = render_keys[takes[i]];
-    names[ntakes] = NULL;
-    lisp_parse_keys(fn, argc, argv, start, names, got);
+    int at[K_NKEYS];
+    for (int i = 0; i < self->nkeys; i++) {   /* distinct names, so at most K_NKEYS */
+        int k = 0;
+        while (render_keys[k] && strcmp(render_keys[k], self->keys[i]) != 0) k++;
+        if (!render_keys[k]) lisp_builtin_defect(self->name, "has a keyword that is no picture option", self->keys[i]);
+        at[i] = k;
+    }
+    lisp_keys_n(self, argc, argv, start, got, (size_t)self->nkeys);
     for (int k = 0; k < K_NKEYS; k++) kv[k] = UNBOUND;
-    for (int i = 0; i < ntakes; i++) kv[takes[i]] = got[i];
+    for (int i = 0; i < self->nkeys; i++) kv[at[i]] = got[i];
 }
 
 static void color_arg(const char *fn, const char *arg, V v, double rgb[3])
@@ -145,13 +139,14 @@ static int png_level_arg(const char *fn)
 }
 
 /* What the three builtins share: the solid argv[0] in *s and, from the keywords from
- * argv[start] (only those in TAKES), the options in o. Returns the scratch object holding
+ * argv[start] (those of self's arglist), the options in o. Returns the scratch object holding
  * the part colours, or NIL: the caller roots it while o is used. */
-static V picture_args(const char *fn, int argc, V *argv, int start, const int *takes, int ntakes,
+static V picture_args(const struct BuiltinSpec *self, int argc, V *argv, int start,
                       const SolidObj **s, RenderOptions *o)
 {
+    const char *fn = self->name;
     V kv[K_NKEYS];
-    parse_keys(fn, argc, argv, start, takes, ntakes, kv);
+    parse_keys(self, argc, argv, start, kv);
     *s = bind_solid_arg(fn, "SOLID", argv[0]);
     return parse_options(fn, *s, kv, o);
 }
@@ -172,18 +167,18 @@ DEFUN("RENDER", render, 2, -1,
       "instead of the solid, so that pictures of a moving solid share one camera.\n"
       "Default 800 x 800. The same input gives the same bytes (at one *png-level*). Returns PATH.")
 {
-    const char *path = bind_path("RENDER", argv[1]);
+    const char *path = bind_path(self->name, argv[1]);
     size_t len = strlen(path);
     if (!image_is_ppm(path) && !(len >= 4 && strcasecmp(path + len - 4, ".png") == 0))
-        lisp_error("FILE-ERROR", "RENDER: cannot write %s: the pictures it writes are PNG (.png) and binary PPM (.ppm)", path);
+        lisp_error("FILE-ERROR", "%s: cannot write %s: the pictures it writes are PNG (.png) and binary PPM (.ppm)", self->name, path);
     const SolidObj *s;
     RenderOptions o;
-    V box = picture_args("RENDER", argc, argv, 2, TAKES(render_takes), &s, &o);
+    V box = picture_args(self, argc, argv, 2, &s, &o);
     GC_PROTECT(box);
-    int level = png_set_level(png_level_arg("RENDER"));
+    int level = png_set_level(png_level_arg(self->name));
     int e = render_file(&s->m.mesh, &o, path);
     png_set_level(level);
-    BIND_CHECK("RENDER", e);
+    BIND_CHECK(self->name, e);
     GC_UNPROTECT(1);
     return argv[1];
 }
@@ -199,14 +194,14 @@ DEFUN("WRITE-APNG", write_apng, 2, -1,
       "of the part name) are taken from the first solid's parts. The file is written\n"
       "atomically; the same input gives the same bytes. Returns PATH.")
 {
-    const char *fn = "WRITE-APNG";
+    const char *fn = self->name;
     V list = argv[0];
     intptr_t n = IS_CONS(list) ? lisp_list_length(list) : -1;
     if (n < 1) lisp_type_error(fn, "SOLIDS", list, "non-empty LIST of solids");
     for (V l = list; IS_CONS(l); l = CDR(l)) bind_solid_arg(fn, "SOLIDS", CAR(l));
     const char *path = bind_path(fn, argv[1]);
     V kv[K_NKEYS];
-    parse_keys(fn, argc, argv, 2, TAKES(apng_takes), kv);
+    parse_keys(self, argc, argv, 2, kv);
     double delay = 0.04;
     if (kv[K_DELAY] != UNBOUND) {
         delay = bind_real(fn, "DELAY", kv[K_DELAY]);
@@ -236,13 +231,13 @@ DEFUN("PICK", pick, 3, -1,
       "options (and OVERLAY, which RENDER frames with SOLID, and FRAME), among the vertices not hidden by\n"
       "the surface; NIL when none is visible.")
 {
-    double x = bind_real("PICK", "X", argv[1]), y = bind_real("PICK", "Y", argv[2]);
+    double x = bind_real(self->name, "X", argv[1]), y = bind_real(self->name, "Y", argv[2]);
     const SolidObj *s;
     RenderOptions o;
-    V box = picture_args("PICK", argc, argv, 3, TAKES(pick_takes), &s, &o);
+    V box = picture_args(self, argc, argv, 3, &s, &o);
     GC_PROTECT(box);
     int v;
-    BIND_CHECK("PICK", render_pick(&s->m.mesh, &o, x, y, &v));
+    BIND_CHECK(self->name, render_pick(&s->m.mesh, &o, x, y, &v));
     GC_UNPROTECT(1);
     return v < 0 ? NIL : MAKE_FIXNUM(v);
 }
@@ -255,12 +250,12 @@ DEFUN("WRITE-SVG", write_svg, 2, -1,
       "HIDDEN is true (else left out).\n"
       "The file is written atomically. Returns PATH.")
 {
-    const char *path = bind_path("WRITE-SVG", argv[1]);
+    const char *path = bind_path(self->name, argv[1]);
     const SolidObj *s;
     RenderOptions o;
-    V box = picture_args("WRITE-SVG", argc, argv, 2, TAKES(svg_takes), &s, &o);
+    V box = picture_args(self, argc, argv, 2, &s, &o);
     GC_PROTECT(box);
-    BIND_CHECK("WRITE-SVG", svg_write(&s->m.mesh, &o, path));
+    BIND_CHECK(self->name, svg_write(&s->m.mesh, &o, path));
     GC_UNPROTECT(1);
     return argv[1];
 }

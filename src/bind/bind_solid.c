@@ -33,23 +33,22 @@ DEFUN("SKIN", skin, 1, -1, "(plates &key name (caps t) (align t))",
       "connection faces). The solid has one part, NAME (default \"solid\"); every plate leaves a\n"
       "ring in it, control plates as control rings.")
 {
-    static const char *const keys[] = { "NAME", "CAPS", "ALIGN", NULL };
     V kv[3];
-    lisp_parse_keys("SKIN", argc, argv, 1, keys, kv);
+    lisp_keys(self, argc, argv, 1, kv);
     intptr_t np = lisp_list_length(argv[0]);
-    if (np < 0) lisp_type_error("SKIN", "PLATES", argv[0], "LIST of plates");
-    if (np < 2) lisp_error("GEOMETRY-ERROR", "SKIN: PLATES has %ld plates; skinning needs at least 2", (long)np);
+    if (np < 0) lisp_type_error(self->name, "PLATES", argv[0], "LIST of plates");
+    if (np < 2) lisp_error("GEOMETRY-ERROR", "%s: PLATES has %ld plates; skinning needs at least 2", self->name, (long)np);
     for (V p = argv[0]; IS_CONS(p); p = CDR(p))
-        if (!IS_OPAQUE_OF(CAR(p), &plate_type)) lisp_type_error("SKIN", "PLATES", CAR(p), "PLATE");
-    char *name = name_arg("SKIN", kv[0], "solid");
+        if (!IS_OPAQUE_OF(CAR(p), &plate_type)) lisp_type_error(self->name, "PLATES", CAR(p), "PLATE");
+    char *name = name_arg(self->name, kv[0], "solid");
     const Plate **plates = malloc(sizeof *plates * (size_t)np);
-    if (!plates) { free(name); lisp_error("STORAGE-CONDITION", "SKIN: out of memory"); }
+    if (!plates) { free(name); lisp_error("STORAGE-CONDITION", "%s: out of memory", self->name); }
     int i = 0;
     for (V p = argv[0]; IS_CONS(p); p = CDR(p)) plates[i++] = OPAQUE_DATA(CAR(p));
     Model m;
     int rc = skin((const Plate *const *)plates, (int)np, name, bind_flag(kv[1], 1), bind_flag(kv[2], 1), &m);
     free(plates);
-    if (rc) { free(name); bind_geom_error("SKIN", rc); }
+    if (rc) { free(name); bind_geom_error(self->name, rc); }
     V muscles = NIL, r;
     GC_PROTECT(muscles);
     muscles = lisp_make_vector(0, NIL);   /* a skinned solid has no joints */
@@ -61,10 +60,10 @@ DEFUN("SKIN", skin, 1, -1, "(plates &key name (caps t) (align t))",
 
 
 /* The bit of one axis of NULL-SOLID's :axes. */
-static int allowed_axis(V v)
+static int allowed_axis(const char *fn, V v)
 {
     int k = bind_axis_keyword(v);
-    if (k < 0) lisp_type_error("NULL-SOLID", "AXES", v, "axis :X, :Y or :Z");
+    if (k < 0) lisp_type_error(fn, "AXES", v, "axis :X, :Y or :Z");
     return 1 << k;
 }
 
@@ -80,48 +79,46 @@ DEFUN("NULL-SOLID", null_solid, 1, -1,
       "*volume-level*, read when the solid is posed). A joint keeps its region's volume only\n"
       "if a control plate lies on at least one side of it.")
 {
-    static const char *const keys[] = { "NAME", "PIVOT", "COEFFICIENT", "MUSCLE", "AXES",
-                                        "LIMITS", "VOLUME-LEVEL", NULL };
     V kv[7];
-    lisp_parse_keys("NULL-SOLID", argc, argv, 1, keys, kv);
-    const Plate *p = bind_plate_arg("NULL-SOLID", "PLATE", argv[0]);
+    lisp_keys(self, argc, argv, 1, kv);
+    const Plate *p = bind_plate_arg(self->name, "PLATE", argv[0]);
     JointSpec spec;
     null_solid_defaults(&spec);
-    if (kv[1] != UNBOUND && !NILP(kv[1])) { bind_point("NULL-SOLID", "PIVOT", kv[1], spec.pivot); spec.has_pivot = 1; }
-    if (kv[2] != UNBOUND) spec.coefficient = bind_real("NULL-SOLID", "COEFFICIENT", kv[2]);
+    if (kv[1] != UNBOUND && !NILP(kv[1])) { bind_point(self->name, "PIVOT", kv[1], spec.pivot); spec.has_pivot = 1; }
+    if (kv[2] != UNBOUND) spec.coefficient = bind_real(self->name, "COEFFICIENT", kv[2]);
     if (kv[3] != UNBOUND && !NILP(kv[3]) && !IS_FUNCTION(kv[3]) && !IS_SYMBOL(kv[3]))
-        lisp_type_error("NULL-SOLID", "MUSCLE", kv[3], "FUNCTION or SYMBOL");
+        lisp_type_error(self->name, "MUSCLE", kv[3], "FUNCTION or SYMBOL");
     if (kv[4] != UNBOUND && !NILP(kv[4])) {
         V axes = kv[4];
-        if (IS_SYMBOL(axes)) spec.axes = allowed_axis(axes);   /* one axis given alone */
+        if (IS_SYMBOL(axes)) spec.axes = allowed_axis(self->name, axes);   /* one axis given alone */
         else {
-            if (lisp_list_length(axes) < 0) lisp_type_error("NULL-SOLID", "AXES", axes, "LIST of :X :Y :Z");
+            if (lisp_list_length(axes) < 0) lisp_type_error(self->name, "AXES", axes, "LIST of :X :Y :Z");
             spec.axes = 0;
-            for (V a = axes; IS_CONS(a); a = CDR(a)) spec.axes |= allowed_axis(CAR(a));
+            for (V a = axes; IS_CONS(a); a = CDR(a)) spec.axes |= allowed_axis(self->name, CAR(a));
         }
     }
     if (kv[5] != UNBOUND && !NILP(kv[5])) {
-        if (lisp_list_length(kv[5]) < 0) lisp_type_error("NULL-SOLID", "LIMITS", kv[5], "LIST of (axis min max)");
+        if (lisp_list_length(kv[5]) < 0) lisp_type_error(self->name, "LIMITS", kv[5], "LIST of (axis min max)");
         for (V l = kv[5]; IS_CONS(l); l = CDR(l)) {
             V e = CAR(l);
-            if (lisp_list_length(e) != 3) lisp_type_error("NULL-SOLID", "LIMITS", e, "(axis min max)");
+            if (lisp_list_length(e) != 3) lisp_type_error(self->name, "LIMITS", e, "(axis min max)");
             int k = bind_axis_keyword(CAR(e));
-            if (k < 0) lisp_type_error("NULL-SOLID", "LIMITS", CAR(e), "axis :X, :Y or :Z");
-            double lo = bind_real("NULL-SOLID", "LIMITS", CAR(CDR(e)));
-            double hi = bind_real("NULL-SOLID", "LIMITS", CAR(CDR(CDR(e))));
-            if (lo > hi) lisp_error("GEOMETRY-ERROR", "NULL-SOLID: LIMITS for an axis has min %g above max %g", lo, hi);
+            if (k < 0) lisp_type_error(self->name, "LIMITS", CAR(e), "axis :X, :Y or :Z");
+            double lo = bind_real(self->name, "LIMITS", CAR(CDR(e)));
+            double hi = bind_real(self->name, "LIMITS", CAR(CDR(CDR(e))));
+            if (lo > hi) lisp_error("GEOMETRY-ERROR", "%s: LIMITS for an axis has min %g above max %g", self->name, lo, hi);
             spec.limits[k][0] = lo;
             spec.limits[k][1] = hi;
         }
     }
     int level_given = kv[6] != UNBOUND && !NILP(kv[6]);
-    if (level_given) spec.volume_level = bind_count("NULL-SOLID", "VOLUME-LEVEL", kv[6], POSE_MAX_VOLUME_LEVEL);
-    char *name = name_arg("NULL-SOLID", kv[0], "joint");
+    if (level_given) spec.volume_level = bind_count(self->name, "VOLUME-LEVEL", kv[6], POSE_MAX_VOLUME_LEVEL);
+    char *name = name_arg(self->name, kv[0], "joint");
     spec.name = name;
     spec.muscle = 0;
     Model m;
     int rc = null_solid(p, &spec, &m);
-    if (rc) { free(name); bind_geom_error("NULL-SOLID", rc); }
+    if (rc) { free(name); bind_geom_error(self->name, rc); }
     V muscles = NIL, r;
     GC_PROTECT(muscles);
     muscles = lisp_make_vector(1, kv[3] == UNBOUND ? NIL : kv[3]);
@@ -144,28 +141,28 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
     V at = UNBOUND;
     for (int i = 0; i < argc; i++) {
         if (argv[i] == lisp_keyword("AT")) {
-            if (i + 1 >= argc) lisp_error("PROGRAM-ERROR", "GLUE: :AT needs a value");
+            if (i + 1 >= argc) lisp_error("PROGRAM-ERROR", "%s: :AT needs a value", self->name);
             at = argv[++i];
             continue;
         }
         if (IS_SYMBOL(argv[i]) && (SYM(argv[i])->h.flags & SYM_KEYWORD))
-            lisp_error("PROGRAM-ERROR", "GLUE: unknown keyword %s", STR(SYM(argv[i])->name)->data);
-        bind_solid_arg("GLUE", n == 0 ? "A" : n == 1 ? "B" : "MORE", argv[i]);
+            lisp_error("PROGRAM-ERROR", "%s: unknown keyword %s", self->name, STR(SYM(argv[i])->name)->data);
+        bind_solid_arg(self->name, n == 0 ? "A" : n == 1 ? "B" : "MORE", argv[i]);
         for (int k = 0, m = 0; k < i; k++) {
             if (argv[k] == lisp_keyword("AT")) { k++; continue; }
             if (argv[k] == argv[i])
-                lisp_error("GEOMETRY-ERROR", "GLUE: solid %d is solid %d again: a solid cannot be glued to itself", n + 1, m + 1);
+                lisp_error("GEOMETRY-ERROR", "%s: solid %d is solid %d again: a solid cannot be glued to itself", self->name, n + 1, m + 1);
             m++;
         }
         n++;
     }
-    if (n < 2) lisp_error("PROGRAM-ERROR", "GLUE: needs at least two solids");
-    char *atname = at == UNBOUND || NILP(at) ? NULL : bind_name("GLUE", "AT", at);
+    if (n < 2) lisp_error("PROGRAM-ERROR", "%s: needs at least two solids", self->name);
+    char *atname = at == UNBOUND || NILP(at) ? NULL : bind_name(self->name, "AT", at);
     const Model **models = malloc(sizeof *models * (size_t)n);
     const SolidObj **objs = malloc(sizeof *objs * (size_t)n);
     if (!models || !objs) {
         free(models); free(objs); free(atname);
-        lisp_error("STORAGE-CONDITION", "GLUE: out of memory");
+        lisp_error("STORAGE-CONDITION", "%s: out of memory", self->name);
     }
     int k = 0, njoints = 0;
     for (int i = 0; i < argc; i++) {
@@ -185,7 +182,7 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
             free(models); free(atname);
             const SolidObj *o = objs[i];
             free(objs);
-            bind_unknown_name("GLUE", o, "face", what);
+            bind_unknown_name(self->name, o, "face", what);
         }
         for (int q = 0; q < models[i]->njoints; q++)
             for (int a = 0; a < 3; a++) posed |= models[i]->joints[q].angle[a] != 0;
@@ -194,7 +191,7 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
     Model m;
     int rc = glue(models, n, atname, &m);
     free(atname);
-    if (rc) { free(models); free(objs); bind_geom_error("GLUE", rc); }
+    if (rc) { free(models); free(objs); bind_geom_error(self->name, rc); }
     /* the joints were concatenated in argument order: so are their muscles and levels */
     unsigned char *given = calloc((size_t)(njoints ? njoints : 1), 1);
     V muscles = NIL, r = NIL;
@@ -211,7 +208,7 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
     if (given && s->level_given) memcpy(s->level_given, given, (size_t)njoints);
     free(given);
     /* joints this glue completed (a part now on each side) that no control plate serves */
-    V warn_box = bind_scratch((size_t)(njoints ? njoints : 1), "GLUE");   /* freed with it */
+    V warn_box = bind_scratch((size_t)(njoints ? njoints : 1), self->name);   /* freed with it */
     GC_PROTECT(warn_box);
     char *warn = bind_scratch_ptr(warn_box);
     j = 0;
@@ -227,7 +224,7 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
     free(objs);
     /* posed solids were put together at their rest positions: pose the whole for its angles,
      * so that the new parts follow the joints they now hang below */
-    if (posed) bind_repose("GLUE", s, lbs);
+    if (posed) bind_repose(self->name, s, lbs);
     for (j = 0; j < njoints; j++) {
         if (!warn[j]) continue;
         V args[2] = { NIL, NIL };
@@ -246,26 +243,25 @@ DEFUN("CONNECTION", connection, 2, -1, "(solid faces &key name)",
       "a disk) are one face named NAME (default \"connection\"), to be glued like :end. This is\n"
       "how a chest gets its shoulder and neck connection faces.")
 {
-    static const char *const keys[] = { "NAME", NULL };
     V kv[1];
-    lisp_parse_keys("CONNECTION", argc, argv, 2, keys, kv);
-    const SolidObj *s = bind_solid_arg("CONNECTION", "SOLID", argv[0]);
+    lisp_keys(self, argc, argv, 2, kv);
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     intptr_t nf = lisp_list_length(argv[1]);
-    if (nf < 1) lisp_type_error("CONNECTION", "FACES", argv[1], "non-empty LIST of face indices");
+    if (nf < 1) lisp_type_error(self->name, "FACES", argv[1], "non-empty LIST of face indices");
     for (V l = argv[1]; IS_CONS(l); l = CDR(l)) {
         if (!IS_FIXNUM(CAR(l)) || FIXNUM_VAL(CAR(l)) < 0 || FIXNUM_VAL(CAR(l)) >= s->m.mesh.nf)
-            lisp_type_error("CONNECTION", "FACES", CAR(l), "face index of the solid");
+            lisp_type_error(self->name, "FACES", CAR(l), "face index of the solid");
     }
-    char *name = name_arg("CONNECTION", kv[0], "connection");
+    char *name = name_arg(self->name, kv[0], "connection");
     int *faces = malloc(sizeof(int) * (size_t)nf);
-    if (!faces) { free(name); lisp_error("STORAGE-CONDITION", "CONNECTION: out of memory"); }
+    if (!faces) { free(name); lisp_error("STORAGE-CONDITION", "%s: out of memory", self->name); }
     int i = 0;
     for (V l = argv[1]; IS_CONS(l); l = CDR(l)) faces[i++] = (int)FIXNUM_VAL(CAR(l));
     Model m;
     int rc = connection(&s->m, faces, (int)nf, name, &m);
     free(faces);
     free(name);
-    if (rc) bind_geom_error("CONNECTION", rc);
+    if (rc) bind_geom_error(self->name, rc);
     return bind_wrap_solid_like(&m, s);
 }
 
@@ -278,37 +274,36 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
       "non-manifold edges are a geometry-error; a result over *max-faces* faces is refused\n"
       "with a storage-condition before any memory is taken.")
 {
-    const SolidObj *s = bind_solid_arg("SUBDIVIDE", "SOLID", argv[0]);
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     int levels = 1, first_key = 1;
     if (argc >= 2 && !(IS_SYMBOL(argv[1]) && (SYM(argv[1])->h.flags & SYM_KEYWORD))) {
-        levels = bind_count("SUBDIVIDE", "LEVELS", argv[1], 64);
+        levels = bind_count(self->name, "LEVELS", argv[1], 64);
         first_key = 2;
     }
-    static const char *const keys[] = { "SCHEME", NULL };
     V kv[1];
-    lisp_parse_keys("SUBDIVIDE", argc, argv, first_key, keys, kv);
+    lisp_keys(self, argc, argv, first_key, kv);
     int scheme = SUBDIV_DOO_SABIN;
     if (kv[0] != UNBOUND) {
         if (kv[0] == lisp_keyword("DOO-SABIN")) scheme = SUBDIV_DOO_SABIN;
         else if (kv[0] == lisp_keyword("CATMULL-CLARK")) scheme = SUBDIV_CATMULL_CLARK;
-        else lisp_type_error("SUBDIVIDE", "SCHEME", kv[0], "(MEMBER :DOO-SABIN :CATMULL-CLARK)");
+        else lisp_type_error(self->name, "SCHEME", kv[0], "(MEMBER :DOO-SABIN :CATMULL-CLARK)");
     }
     V mf = bind_special("*MAX-FACES*");
     long long max_faces = 20000000LL;
     if (IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0) max_faces = (long long)FIXNUM_VAL(mf);
     else if (mf != UNBOUND && !NILP(mf))   /* as *volume-level* is checked when posing */
-        lisp_error("TYPE-ERROR", "SUBDIVIDE: *MAX-FACES* must be a positive integer");
+        lisp_error("TYPE-ERROR", "%s: *MAX-FACES* must be a positive integer", self->name);
     /* made before the mesh, which nothing would free if this signalled */
     const char *const *names;
     V box = NIL;
     GC_PROTECT(box);
-    box = bind_part_names("SUBDIVIDE", s, &names);
+    box = bind_part_names(self->name, s, &names);
     /* about 52 bytes per output face (rest positions included); each step multiplies the
      * faces by about 4 */
     double guess = 52.0 * s->m.mesh.nf * pow(4.0, levels);
     bind_make_room(guess > 1e15 ? (size_t)1e15 : (size_t)guess);
     Mesh out;
-    BIND_CHECK("SUBDIVIDE", mesh_subdivide(&s->m.mesh, levels, scheme, max_faces, &out));
+    BIND_CHECK(self->name, mesh_subdivide(&s->m.mesh, levels, scheme, max_faces, &out));
     /* joint-ring vertices (part -1 - j) are given to the joint's child part, or its parent */
     if (out.vpart)
         for (int v = 0; v < out.nv; v++)
@@ -320,7 +315,7 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
                 }
                 out.vpart[v] = part < 0 ? 0 : part;
             }
-    V r = bind_wrap_mesh("SUBDIVIDE", &out, s->name, names, s->m.nparts);
+    V r = bind_wrap_mesh(self->name, &out, s->name, names, s->m.nparts);
     GC_UNPROTECT(1);
     return r;
 }
@@ -330,18 +325,18 @@ DEFUN("RENAME-FACE", rename_face, 3, 3, "(solid old new)",
       "A's :end (or :at) face to B's :start, so renaming lets any face of B be the one glued:\n"
       "e.g. a pelvis skinned from side to side gets its top face renamed to \"start\".")
 {
-    const SolidObj *s = bind_solid_arg("RENAME-FACE", "SOLID", argv[0]);
-    const char *old = bind_name_text("RENAME-FACE", "OLD", argv[1]);
-    const char *new_text = bind_name_text("RENAME-FACE", "NEW", argv[2]);
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
+    const char *old = bind_name_text(self->name, "OLD", argv[1]);
+    const char *new_text = bind_name_text(self->name, "NEW", argv[2]);
     int from = model_find_face(&s->m, old), clash = model_find_face(&s->m, new_text);
     if (from < 0)
-        bind_unknown_name("RENAME-FACE", s, "face", old);
+        bind_unknown_name(self->name, s, "face", old);
     if (clash >= 0 && clash != from)
-        lisp_error("GEOMETRY-ERROR", "RENAME-FACE: %s already has a face named %s", s->name, new_text);
-    char *nw = bind_name("RENAME-FACE", "NEW", argv[2]);
+        lisp_error("GEOMETRY-ERROR", "%s: %s already has a face named %s", self->name, s->name, new_text);
+    char *nw = bind_name(self->name, "NEW", argv[2]);
     Model m;
     int rc = model_copy(&s->m, &m);
-    if (rc) { free(nw); bind_geom_error("RENAME-FACE", rc); }
+    if (rc) { free(nw); bind_geom_error(self->name, rc); }
     for (int i = 0; i < m.nnamed; i++)
         if (m.named[i].face == from) { free(m.named[i].name); m.named[i].name = nw; nw = NULL; break; }
     free(nw);
@@ -366,7 +361,7 @@ DEFUN("SOLID-PARTS", solid_parts, 1, 1, "(solid)",
       "Return the names of SOLID's parts, trunk first, as strings (a symbol given as a name\n"
       "gives its name in lower case).")
 {
-    const SolidObj *s = bind_solid_arg("SOLID-PARTS", "SOLID", argv[0]);
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     if (s->m.nparts == 0) return NIL;
     return name_list(s->m.nparts, &s->m.parts[0].name, sizeof(Part));
 }
@@ -374,7 +369,7 @@ DEFUN("SOLID-PARTS", solid_parts, 1, 1, "(solid)",
 DEFUN("SOLID-JOINTS", solid_joints, 1, 1, "(solid)",
       "Return the names of SOLID's joints, in the order they were glued, as strings.")
 {
-    const SolidObj *s = bind_solid_arg("SOLID-JOINTS", "SOLID", argv[0]);
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     if (s->m.njoints == 0) return NIL;
     return name_list(s->m.njoints, &s->m.joints[0].name, sizeof(Joint));
 }
@@ -382,48 +377,48 @@ DEFUN("SOLID-JOINTS", solid_joints, 1, 1, "(solid)",
 DEFUN("SOLID-FACE-NAMES", solid_face_names, 1, 1, "(solid)",
       "Return the names of SOLID's connection faces still free (e.g. \"start\" \"end\").")
 {
-    const SolidObj *s = bind_solid_arg("SOLID-FACE-NAMES", "SOLID", argv[0]);
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     if (s->m.nnamed == 0) return NIL;
     return name_list(s->m.nnamed, &s->m.named[0].name, sizeof(NamedFace));
 }
 
 DEFUN("SOLID-VERTEX-COUNT", solid_vertex_count, 1, 1, "(solid)", "Return the number of SOLID's vertices.")
 {
-    return MAKE_FIXNUM(bind_solid_arg("SOLID-VERTEX-COUNT", "SOLID", argv[0])->m.mesh.nv);
+    return MAKE_FIXNUM(bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh.nv);
 }
 
 DEFUN("SOLID-FACE-COUNT", solid_face_count, 1, 1, "(solid)", "Return the number of SOLID's faces.")
 {
-    return MAKE_FIXNUM(bind_solid_arg("SOLID-FACE-COUNT", "SOLID", argv[0])->m.mesh.nf);
+    return MAKE_FIXNUM(bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh.nf);
 }
 
 DEFUN("SOLID-EULER", solid_euler, 1, 1, "(solid)",
       "Return SOLID's Euler characteristic V - E + F (2 for a closed solid without holes).")
 {
     int e;
-    BIND_CHECK("SOLID-EULER", mesh_euler(&bind_solid_arg("SOLID-EULER", "SOLID", argv[0])->m.mesh, &e));
+    BIND_CHECK(self->name, mesh_euler(&bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh, &e));
     return MAKE_FIXNUM(e);
 }
 
 DEFUN("SOLID-EDGE-COUNT", solid_edge_count, 1, 1, "(solid)", "Return the number of SOLID's edges.")
 {
-    const Mesh *m = &bind_solid_arg("SOLID-EDGE-COUNT", "SOLID", argv[0])->m.mesh;
+    const Mesh *m = &bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh;
     int e;
-    BIND_CHECK("SOLID-EDGE-COUNT", mesh_euler(m, &e));
+    BIND_CHECK(self->name, mesh_euler(m, &e));
     return MAKE_FIXNUM(m->nv + m->nf - e);
 }
 
 DEFUN("SOLID-VERTICES", solid_vertices, 1, 1, "(solid)",
       "Return SOLID's posed vertices as a list of points (x y z), in vertex-index order.")
 {
-    const Mesh *m = &bind_solid_arg("SOLID-VERTICES", "SOLID", argv[0])->m.mesh;
+    const Mesh *m = &bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh;
     return bind_point_list(m->xyz, m->nv);
 }
 
 DEFUN("SOLID-FACES", solid_faces, 1, 1, "(solid)",
       "Return SOLID's faces as lists of vertex indices, each counter-clockwise seen from outside.")
 {
-    const Mesh *m = &bind_solid_arg("SOLID-FACES", "SOLID", argv[0])->m.mesh;
+    const Mesh *m = &bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh;
     V list = NIL, face = NIL;
     GC_PROTECT2(list, face);
     for (int f = m->nf - 1; f >= 0; f--) {
@@ -440,14 +435,14 @@ DEFUN("SOLID-VOLUME", solid_volume, 1, 1, "(solid)",
       "Return the signed volume of SOLID's posed polyhedron, face by face from each face's\n"
       "centroid c: the sum of det(c, v_i, v_i+1) / 6 (exact for planar faces).")
 {
-    return lisp_make_double(mesh_volume(&bind_solid_arg("SOLID-VOLUME", "SOLID", argv[0])->m.mesh));
+    return lisp_make_double(mesh_volume(&bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh));
 }
 
 DEFUN("SOLID-AREA", solid_area, 1, 1, "(solid)",
       "Return the surface area of SOLID's posed polyhedron: the sum over faces and edges of\n"
       "|(v_i - c) x (v_i+1 - c)| / 2, c the face centroid.")
 {
-    return lisp_make_double(mesh_area(&bind_solid_arg("SOLID-AREA", "SOLID", argv[0])->m.mesh));
+    return lisp_make_double(mesh_area(&bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh));
 }
 
 DEFUN("SOLID-CENTROID", solid_centroid, 1, 1, "(solid)",
@@ -455,7 +450,7 @@ DEFUN("SOLID-CENTROID", solid_centroid, 1, 1, "(solid)",
       "of no volume, such as a null solid).")
 {
     double c[3];
-    mesh_centroid(&bind_solid_arg("SOLID-CENTROID", "SOLID", argv[0])->m.mesh, c);
+    mesh_centroid(&bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh, c);
     return bind_make_point(c);
 }
 
@@ -463,7 +458,7 @@ DEFUN("SOLID-BOUNDS", solid_bounds, 1, 1, "(solid)",
       "Return the corners ((xmin ymin zmin) (xmax ymax zmax)) of SOLID's bounding box.")
 {
     double lo[3], hi[3];
-    mesh_bounds(&bind_solid_arg("SOLID-BOUNDS", "SOLID", argv[0])->m.mesh, lo, hi);
+    mesh_bounds(&bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh, lo, hi);
     V a = NIL, b = NIL;
     GC_PROTECT2(a, b);
     a = bind_make_point(lo);
@@ -476,13 +471,13 @@ DEFUN("SOLID-BOUNDS", solid_bounds, 1, 1, "(solid)",
 DEFUN("FACES-NEAR", faces_near, 3, 3, "(solid point radius)",
       "Return the indices of SOLID's faces that come within RADIUS of POINT, ascending.")
 {
-    const Mesh *m = &bind_solid_arg("FACES-NEAR", "SOLID", argv[0])->m.mesh;
+    const Mesh *m = &bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh;
     double p[3];
-    bind_point("FACES-NEAR", "POINT", argv[1], p);
-    double r = bind_real("FACES-NEAR", "RADIUS", argv[2]);
-    if (r < 0) lisp_error("GEOMETRY-ERROR", "FACES-NEAR: RADIUS must not be negative");
+    bind_point(self->name, "POINT", argv[1], p);
+    double r = bind_real(self->name, "RADIUS", argv[2]);
+    if (r < 0) lisp_error("GEOMETRY-ERROR", "%s: RADIUS must not be negative", self->name);
     int *faces = NULL, n = 0;
-    BIND_CHECK("FACES-NEAR", mesh_faces_near(m, p, r, &faces, &n));
+    BIND_CHECK(self->name, mesh_faces_near(m, p, r, &faces, &n));
     V list = NIL;
     GC_PROTECT(list);
     for (int i = n - 1; i >= 0; i--) list = lisp_cons(MAKE_FIXNUM(faces[i]), list);
@@ -494,9 +489,9 @@ DEFUN("FACES-NEAR", faces_near, 3, 3, "(solid point radius)",
 DEFUN("NEAREST-VERTEX", nearest_vertex, 2, 2, "(solid point)",
       "Return the index of SOLID's vertex nearest POINT (the lowest index on a tie).")
 {
-    const Mesh *m = &bind_solid_arg("NEAREST-VERTEX", "SOLID", argv[0])->m.mesh;
+    const Mesh *m = &bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh;
     double p[3];
-    bind_point("NEAREST-VERTEX", "POINT", argv[1], p);
+    bind_point(self->name, "POINT", argv[1], p);
     int v = mesh_nearest_vertex(m, p);
     return v < 0 ? NIL : MAKE_FIXNUM(v);
 }
@@ -537,23 +532,22 @@ DEFUN("SELF-CROSSINGS", self_crossings, 1, -1, "(solid &key (level 0) list)",
       "return instead the list of the distinct (face-a face-b) pairs of faces of that surface\n"
       "(face-a < face-b, ascending) whose triangles cross, at most the first 1000.")
 {
-    static const char *const keys[] = { "LEVEL", "LIST", NULL };
     V kv[2];
-    lisp_parse_keys("SELF-CROSSINGS", argc, argv, 1, keys, kv);
-    const SolidObj *s = bind_solid_arg("SELF-CROSSINGS", "SOLID", argv[0]);
+    lisp_keys(self, argc, argv, 1, kv);
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     int want_list = bind_flag(kv[1], 0);
     enum { MAX_LISTED = 1000 };
     V box = NIL, pairs_box = NIL, list = NIL, item = NIL;
     GC_PROTECT4(box, pairs_box, list, item);
     const Mesh *mesh;
-    box = surface_arg("SELF-CROSSINGS", s, kv[0], 0, &mesh);
+    box = surface_arg(self->name, s, kv[0], 0, &mesh);
     int *pairs = NULL, np = 0;
     if (want_list) {
-        pairs_box = bind_scratch(sizeof(int) * 2 * MAX_LISTED, "SELF-CROSSINGS");
+        pairs_box = bind_scratch(sizeof(int) * 2 * MAX_LISTED, self->name);
         pairs = bind_scratch_ptr(pairs_box);
     }
     long long count;
-    BIND_CHECK("SELF-CROSSINGS", mesh_self_crossings(mesh, &count, pairs, MAX_LISTED, &np));
+    BIND_CHECK(self->name, mesh_self_crossings(mesh, &count, pairs, MAX_LISTED, &np));
     V r;
     if (!want_list) r = lisp_make_integer(count);
     else {
@@ -584,22 +578,21 @@ DEFUN("CROSSING-PARTS", crossing_parts, 1, -1, "(solid &key (level 0))",
       "same part twice for a part crossing itself), most crossings first. A face's part is the\n"
       "part of most of its vertices. NIL when the surface does not cross itself.")
 {
-    static const char *const keys[] = { "LEVEL", NULL };
     V kv[1];
-    lisp_parse_keys("CROSSING-PARTS", argc, argv, 1, keys, kv);
-    const SolidObj *s = bind_solid_arg("CROSSING-PARTS", "SOLID", argv[0]);
+    lisp_keys(self, argc, argv, 1, kv);
+    const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     int np = s->m.nparts > 0 ? s->m.nparts : 1;
     V box = NIL, counts_box = NIL, list = NIL, item = NIL, name_a = NIL, name_b = NIL;
     GC_PROTECT4(box, counts_box, list, item);
     GC_PROTECT2(name_a, name_b);
     counts_box = bind_scratch(sizeof(long long) * (size_t)np * (size_t)np
-                              + sizeof(PartPairCount) * (size_t)np * (size_t)np, "CROSSING-PARTS");
+                              + sizeof(PartPairCount) * (size_t)np * (size_t)np, self->name);
     long long *counts = bind_scratch_ptr(counts_box);
     PartPairCount *rows = (PartPairCount *)(counts + (size_t)np * (size_t)np);
     const Mesh *mesh;
-    box = surface_arg("CROSSING-PARTS", s, kv[0], 0, &mesh);
+    box = surface_arg(self->name, s, kv[0], 0, &mesh);
     long long total;
-    BIND_CHECK("CROSSING-PARTS", mesh_self_crossing_parts(mesh, np, counts, &total));
+    BIND_CHECK(self->name, mesh_self_crossing_parts(mesh, np, counts, &total));
     int nrows = 0;
     for (int a = 0; a < np; a++)
         for (int b = a; b < np; b++)
@@ -640,11 +633,11 @@ static V part_mask_arg(const char *fn, const SolidObj *s, V v, const unsigned ch
 }
 
 /* The section of argv[0]'s surface at argv[1] by the keys LEVEL PART AXIS. */
-static void section_args(const char *fn, int argc, V *argv, Section *sec)
+static void section_args(const struct BuiltinSpec *self, int argc, V *argv, Section *sec)
 {
-    static const char *const keys[] = { "LEVEL", "PART", "AXIS", NULL };
+    const char *fn = self->name;
     V kv[3];
-    lisp_parse_keys(fn, argc, argv, 2, keys, kv);
+    lisp_keys(self, argc, argv, 2, kv);
     const SolidObj *s = bind_solid_arg(fn, "SOLID", argv[0]);
     double at = bind_real(fn, "AT", argv[1]);
     int axis = 2;
@@ -669,7 +662,7 @@ DEFUN("SECTION-GIRTH", section_girth, 2, -1, "(solid at &key (level 2) part (axi
       "planes without subdividing each time).")
 {
     Section sec;
-    section_args("SECTION-GIRTH", argc, argv, &sec);
+    section_args(self, argc, argv, &sec);
     return lisp_make_double(sec.girth);
 }
 
@@ -680,7 +673,7 @@ DEFUN("SECTION-EXTENT", section_extent, 2, -1, "(solid at &key (level 2) part (a
       "misses the surface.")
 {
     Section sec;
-    section_args("SECTION-EXTENT", argc, argv, &sec);
+    section_args(self, argc, argv, &sec);
     V a = NIL, b = NIL;
     GC_PROTECT2(a, b);
     a = lisp_make_double(sec.hi[0] - sec.lo[0]);
@@ -717,8 +710,8 @@ DEFUN("JOINT-INFO", joint_info, 2, 2, "(solid joint)",
       "the joint keeps no volume). A ring is (PART SEQ (x y z)): its part (the joint for a\n"
       "joint ring), its place along the part (-1 for a side face) and its centroid at rest.")
 {
-    SolidObj *s = bind_solid_arg("JOINT-INFO", "SOLID", argv[0]);
-    int j = bind_joint_arg("JOINT-INFO", s, argv[1]);
+    SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
+    int j = bind_joint_arg(self->name, s, argv[1]);
     const Model *m = &s->m;
     const Joint *J = &m->joints[j];
     static const char *const axis_kw[3] = { "X", "Y", "Z" };
@@ -759,7 +752,7 @@ DEFUN("JOINT-INFO", joint_info, 2, 2, "(solid joint)",
     PUT("REGION-RINGS", tmp);
     tmp = NIL;
     if (J->parent_part >= 0 && J->child_part >= 0) {
-        V box = bind_scratch(sizeof(int) * (size_t)(m->nrings + 1), "JOINT-INFO");
+        V box = bind_scratch(sizeof(int) * (size_t)(m->nrings + 1), self->name);
         GC_PROTECT(box);
         int *rings = bind_scratch_ptr(box);
         if (joint_control_rings(m, j, rings, m->nrings, &nctrl) == 0)

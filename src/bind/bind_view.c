@@ -652,31 +652,30 @@ DEFUN("SHOW", show, 1, -1, "(solid &rest more &key name level overlay wireframe)
 {
     int npos = 1;
     while (npos < argc && !is_keyword(argv[npos])) npos++;
-    static const char *const keys[] = { "NAME", "LEVEL", "OVERLAY", "WIREFRAME", NULL };
     V kv[4];
-    lisp_parse_keys("SHOW", argc, argv, npos, keys, kv);
-    if (npos > MAX_SHOWN) lisp_error("ERROR", "SHOW: at most %d solids at once", MAX_SHOWN);
-    for (int i = 0; i < npos; i++) bind_solid_arg("SHOW", i ? "MORE" : "SOLID", argv[i]);
+    lisp_keys(self, argc, argv, npos, kv);
+    if (npos > MAX_SHOWN) lisp_error("ERROR", "%s: at most %d solids at once", self->name, MAX_SHOWN);
+    for (int i = 0; i < npos; i++) bind_solid_arg(self->name, i ? "MORE" : "SOLID", argv[i]);
     int level = 0;
-    if (kv[1] != UNBOUND && !NILP(kv[1])) level = bind_count("SHOW", "LEVEL", kv[1], 8);
-    if (kv[0] != UNBOUND && !NILP(kv[0])) bind_name_text("SHOW", "NAME", kv[0]);   /* checked first */
+    if (kv[1] != UNBOUND && !NILP(kv[1])) level = bind_count(self->name, "LEVEL", kv[1], 8);
+    if (kv[0] != UNBOUND && !NILP(kv[0])) bind_name_text(self->name, "NAME", kv[0]);   /* checked first */
     int overlay = bind_flag(kv[2], level > 0), wireframe = bind_flag(kv[3], 0);
-    ensure_server("SHOW");
+    ensure_server(self->name);
     char *title = NULL;
-    if (kv[0] != UNBOUND && !NILP(kv[0])) title = bind_name("SHOW", "NAME", kv[0]);
+    if (kv[0] != UNBOUND && !NILP(kv[0])) title = bind_name(self->name, "NAME", kv[0]);
     /* everything is built before anything shown changes */
     Shown fresh[MAX_SHOWN];
     memset(fresh, 0, sizeof fresh);
     for (int i = 0; i < npos; i++) {
-        const SolidObj *s = bind_solid_arg("SHOW", "SOLID", argv[i]);
-        int rc = build_shown("SHOW", s, level, &fresh[i]);
+        const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[i]);
+        int rc = build_shown(self->name, s, level, &fresh[i]);
         /* NAME names a single solid; several keep their own names */
         const char *label = title && npos == 1 ? title : s->name ? s->name : "solid";
         if (!rc && !(fresh[i].label = strdup(label))) rc = geom_fail(GEOM_ENOMEM, "SHOW: out of memory");
         if (rc) {
             for (int k = 0; k <= i; k++) shown_free(&fresh[k]);
             free(title);
-            bind_geom_error("SHOW", rc);
+            bind_geom_error(self->name, rc);
         }
     }
     V vec = lisp_make_vector((size_t)npos, NIL);
@@ -691,7 +690,7 @@ DEFUN("SHOW", show, 1, -1, "(solid &rest more &key name level overlay wireframe)
     SYM(shown_sym())->value = vec;
     G.version++;
     ViewBlob *b = full_package();
-    if (!b) lisp_error("STORAGE-CONDITION", "SHOW: out of memory");
+    if (!b) lisp_error("STORAGE-CONDITION", "%s: out of memory", self->name);
     view_server_set_full(b);
     view_server_set_pose(NULL);
     scene_event("full", G.version);
@@ -705,8 +704,8 @@ DEFUN("VIEW-WAIT", view_wait, 0, 1, "(&optional seconds)",
 {
     double secs = -1;
     if (argc > 0 && !NILP(argv[0])) {
-        secs = bind_real("VIEW-WAIT", "SECONDS", argv[0]);
-        if (secs < 0) lisp_type_error("VIEW-WAIT", "SECONDS", argv[0], "(REAL 0)");
+        secs = bind_real(self->name, "SECONDS", argv[0]);
+        if (secs < 0) lisp_type_error(self->name, "SECONDS", argv[0], "(REAL 0)");
         if (secs > 1e7) secs = 1e7;
     }
     struct timespec t0;

@@ -150,7 +150,7 @@ int lisp_arglist_parse(const char *arglist, int *min, int *max, int *nkeys,
     return 0;
 }
 
-_Noreturn static void builtin_defect(const char *name, const char *what, const char *why)
+_Noreturn void lisp_builtin_defect(const char *name, const char *what, const char *why)
 {
     fprintf(stderr, "dessin: internal error: the builtin %s %s: %s\n", name, what, why);
     fflush(stderr);
@@ -163,13 +163,13 @@ void lisp_register(struct BuiltinSpec *spec)
         int min, max, nkeys;
         const char **keys, *why = NULL;
         if (lisp_arglist_parse(spec->arglist, &min, &max, &nkeys, &keys, &why) != 0)
-            builtin_defect(spec->name, "has an arglist that cannot be parsed", why);
+            lisp_builtin_defect(spec->name, "has an arglist that cannot be parsed", why);
         if (min != spec->min || max != spec->max) {
             char msg[160];
             snprintf(msg, sizeof msg, "the arglist takes %d to %d arguments, the definition %d to %d",
                      min, max, spec->min, spec->max);
             free(keys);
-            builtin_defect(spec->name, "disagrees with its arglist", msg);
+            lisp_builtin_defect(spec->name, "disagrees with its arglist", msg);
         }
         spec->nkeys = nkeys;
         spec->keys = keys;
@@ -214,11 +214,11 @@ void lisp_keys_n(const struct BuiltinSpec *self, int argc, V *argv, int start, V
                  size_t nout)
 {
     if (self->nkeys < 0)
-        builtin_defect(self->name, "parses keyword arguments", "its arglist has no &key");
+        lisp_builtin_defect(self->name, "parses keyword arguments", "its arglist has no &key");
     if (nout != (size_t)self->nkeys) {
         char msg[120];
         snprintf(msg, sizeof msg, "%zu slots for the %d keywords of its arglist", nout, self->nkeys);
-        builtin_defect(self->name, "parses keyword arguments", msg);
+        lisp_builtin_defect(self->name, "parses keyword arguments", msg);
     }
     match_keys(self->name, argc, argv, start, self->keys, self->nkeys, out);
 }
