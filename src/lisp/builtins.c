@@ -83,7 +83,7 @@ DEFUN_MV("MACROEXPAND", macroexpand, 1, 2, "(form &optional env)",
 DEFUN("MACRO-FUNCTION", macro_function, 1, 2, "(symbol &optional env)",
       "Return SYMBOL's macro expander, or NIL if it names no macro.")
 {
-    if (!IS_SYMBOL(argv[0])) lisp_type_error("MACRO-FUNCTION", "SYMBOL", argv[0], "SYMBOL");
+    if (!IS_SYMBOL(argv[0])) lisp_type_error(self->name, "SYMBOL", argv[0], "SYMBOL");
     return (SYM(argv[0])->h.flags & SYM_MACRO) ? SYM(argv[0])->function : NIL;
 }
 extern int lisp_special_form_p(V sym);
@@ -101,7 +101,7 @@ static void check_value_count(const char *fn, intptr_t n)
 
 DEFUN_MV("VALUES", values, 0, -1, "(&rest objects)", "Return OBJECTS as multiple values.")
 {
-    check_value_count("VALUES", argc);
+    check_value_count(self->name, argc);
     return lisp_values(argc, argv);
 }
 DEFUN_MV("VALUES-LIST", values_list, 1, 1, "(list)", "Return the elements of LIST as multiple values.")
@@ -109,8 +109,8 @@ DEFUN_MV("VALUES-LIST", values_list, 1, 1, "(list)", "Return the elements of LIS
     V vals[MV_LIMIT];
     int n = 0;
     intptr_t len = lisp_list_length(argv[0]);
-    if (len < 0) lisp_type_error("VALUES-LIST", "LIST", argv[0], "LIST");
-    check_value_count("VALUES-LIST", len);
+    if (len < 0) lisp_type_error(self->name, "LIST", argv[0], "LIST");
+    check_value_count(self->name, len);
     for (V l = argv[0]; IS_CONS(l) && n < MV_LIMIT; l = CDR(l)) vals[n++] = CAR(l);
     return lisp_values(n, vals);
 }
@@ -122,10 +122,10 @@ static V check_symbol(const char *fn, V v)
     return v;
 }
 DEFUN("SYMBOL-NAME", symbol_name, 1, 1, "(symbol)", "Return the name of SYMBOL, a string.")
-{ return SYM(check_symbol("SYMBOL-NAME", argv[0]))->name; }
+{ return SYM(check_symbol(self->name, argv[0]))->name; }
 DEFUN("SYMBOL-VALUE", symbol_value, 1, 1, "(symbol)", "Return the global (dynamic) value of SYMBOL.")
 {
-    V v = SYM(check_symbol("SYMBOL-VALUE", argv[0]))->value;
+    V v = SYM(check_symbol(self->name, argv[0]))->value;
     if (v == UNBOUND) lisp_error_with("UNBOUND-VARIABLE", "NAME", argv[0], "the variable %s is unbound", STR(SYM(argv[0])->name)->data);
     return v;
 }
@@ -137,21 +137,21 @@ static V set_symbol_value(const char *fn, V sym, V v)
     return v;
 }
 DEFUN("SET", set, 2, 2, "(symbol value)", "Set the dynamic value of SYMBOL to VALUE.")
-{ return set_symbol_value("SET", argv[0], argv[1]); }
+{ return set_symbol_value(self->name, argv[0], argv[1]); }
 DEFUN("%SET-SYMBOL-VALUE", set_symbol_value, 2, 2, "(symbol value)", "The setf expander of SYMBOL-VALUE.")
 { return set_symbol_value("(SETF SYMBOL-VALUE)", argv[0], argv[1]); }
 DEFUN("BOUNDP", boundp, 1, 1, "(symbol)", "True if SYMBOL has a global value.")
-{ return BOOL(SYM(check_symbol("BOUNDP", argv[0]))->value != UNBOUND); }
+{ return BOOL(SYM(check_symbol(self->name, argv[0]))->value != UNBOUND); }
 DEFUN("MAKUNBOUND", makunbound, 1, 1, "(symbol)", "Remove SYMBOL's global value; return SYMBOL.")
 {
-    check_symbol("MAKUNBOUND", argv[0]);
-    if (SYM(argv[0])->h.flags & SYM_CONSTANT) lisp_error("ERROR", "MAKUNBOUND: %s is a constant", STR(SYM(argv[0])->name)->data);
+    check_symbol(self->name, argv[0]);
+    if (SYM(argv[0])->h.flags & SYM_CONSTANT) lisp_error("ERROR", "%s: %s is a constant", self->name, STR(SYM(argv[0])->name)->data);
     SYM(argv[0])->value = UNBOUND;
     return argv[0];
 }
 DEFUN("FBOUNDP", fboundp, 1, 1, "(symbol)", "True if SYMBOL names a function, macro or special operator.")
 {
-    check_symbol("FBOUNDP", argv[0]);
+    check_symbol(self->name, argv[0]);
     /* as SBCL: the function itself for a function (a true value that prints as one) */
     V f = SYM(argv[0])->function;
     if (f != UNBOUND && IS_FUNCTION(f) && !(SYM(argv[0])->h.flags & SYM_MACRO) &&
@@ -161,14 +161,14 @@ DEFUN("FBOUNDP", fboundp, 1, 1, "(symbol)", "True if SYMBOL names a function, ma
 }
 DEFUN("FMAKUNBOUND", fmakunbound, 1, 1, "(symbol)", "Remove SYMBOL's function definition; return SYMBOL.")
 {
-    check_symbol("FMAKUNBOUND", argv[0]);
+    check_symbol(self->name, argv[0]);
     SYM(argv[0])->function = UNBOUND;
     SYM(argv[0])->h.flags &= (uint16_t)~SYM_MACRO;
     return argv[0];
 }
 DEFUN("SYMBOL-FUNCTION", symbol_function, 1, 1, "(symbol)", "Return the global function named SYMBOL.")
 {
-    check_symbol("SYMBOL-FUNCTION", argv[0]);
+    check_symbol(self->name, argv[0]);
     V f = SYM(argv[0])->function;
     if (f == UNBOUND) lisp_error_with("UNDEFINED-FUNCTION", "NAME", argv[0], "undefined function %s", STR(SYM(argv[0])->name)->data);
     return f;
@@ -186,11 +186,11 @@ DEFUN("%SET-SYMBOL-FUNCTION", set_symbol_function, 2, 2, "(symbol function)", "T
 DEFUN("%SET-FDEFINITION", set_fdefinition, 2, 2, "(symbol function)", "The setf expander of FDEFINITION.")
 { return bi_set_symbol_function(argc, argv); }
 DEFUN("SYMBOL-PLIST", symbol_plist, 1, 1, "(symbol)", "Return the property list of SYMBOL.")
-{ return SYM(check_symbol("SYMBOL-PLIST", argv[0]))->plist; }
+{ return SYM(check_symbol(self->name, argv[0]))->plist; }
 DEFUN("GET", get, 2, 3, "(symbol indicator &optional default)",
       "Return SYMBOL's property INDICATOR, or DEFAULT if it has none.")
 {
-    for (V p = SYM(check_symbol("GET", argv[0]))->plist; IS_CONS(p) && IS_CONS(CDR(p)); p = CDR(CDR(p)))
+    for (V p = SYM(check_symbol(self->name, argv[0]))->plist; IS_CONS(p) && IS_CONS(CDR(p)); p = CDR(CDR(p)))
         if (CAR(p) == argv[1]) return CAR(CDR(p));
     return argc > 2 ? argv[2] : NIL;
 }
@@ -218,7 +218,7 @@ DEFUN("GENSYM", gensym, 0, 1, "(&optional prefix)", "Return a new uninterned sym
 }
 DEFUN("MAKE-SYMBOL", make_symbol, 1, 1, "(name)", "Return a new uninterned symbol named NAME.")
 {
-    lisp_check_string("MAKE-SYMBOL", "NAME", argv[0]);
+    lisp_check_string(self->name, "NAME", argv[0]);
     V s = lisp_make_symbol(lisp_make_string(STR(argv[0])->data, STR(argv[0])->len));
     SYM(s)->plist = NIL;
     SYM(s)->doc_var = NIL;
@@ -236,7 +236,7 @@ DEFUN_MV("INTERN", intern, 1, 2, "(name &optional package)",
          "it is new, :INHERITED for one of the language's own, :INTERNAL for one of the program's\n"
          "(:EXTERNAL for an existing keyword).")
 {
-    lisp_check_string("INTERN", "NAME", argv[0]);
+    lisp_check_string(self->name, "NAME", argv[0]);
     const char *name = STR(argv[0])->data;
     size_t len = STR(argv[0])->len;
     int keyword = argc > 1 && lisp_designator_name(argv[1]) && !strcmp(lisp_designator_name(argv[1]), "KEYWORD");
@@ -512,20 +512,20 @@ static V coerce_condition(const char *fn, const char *deftype, int argc, V *argv
 DEFUN("ERROR", error, 1, -1, "(datum &rest arguments)",
       "Signal an error: DATUM is a format control (with ARGUMENTS), a condition type (with initargs) or a condition.")
 {
-    V c = coerce_condition("ERROR", "SIMPLE-ERROR", argc, argv);
+    V c = coerce_condition(self->name, "SIMPLE-ERROR", argc, argv);
     lisp_signal_condition(c);
 }
 DEFUN("SIGNAL", signal, 1, -1, "(datum &rest arguments)",
       "Signal a condition; return NIL if no handler takes it.")
 {
-    V c = coerce_condition("SIGNAL", "SIMPLE-CONDITION", argc, argv);
+    V c = coerce_condition(self->name, "SIMPLE-CONDITION", argc, argv);
     lisp_signal_to_handlers(c);
     return NIL;
 }
 DEFUN("WARN", warn, 1, -1, "(datum &rest arguments)",
       "Signal a warning; if no handler takes it, print \"WARNING: message\" on *error-output*. Return NIL.")
 {
-    V c = coerce_condition("WARN", "SIMPLE-WARNING", argc, argv);
+    V c = coerce_condition(self->name, "SIMPLE-WARNING", argc, argv);
     GC_PROTECT(c);
     lisp_signal_to_handlers(c);
     V m = lisp_condition_message(c);
@@ -542,7 +542,7 @@ DEFUN("WARN", warn, 1, -1, "(datum &rest arguments)",
 DEFUN("MAKE-CONDITION", make_condition, 1, -1, "(type &rest initargs)", "Return a new condition of TYPE.")
 {
     V rest = args_list(argc, argv, 1);
-    return make_condition_from("MAKE-CONDITION", check_symbol("MAKE-CONDITION", argv[0]), rest);
+    return make_condition_from(self->name, check_symbol(self->name, argv[0]), rest);
 }
 static V check_condition(const char *fn, V c)
 {
@@ -556,19 +556,19 @@ static V initarg(const char *fn, V c, V key)
 }
 DEFUN("SIMPLE-CONDITION-FORMAT-CONTROL", simple_condition_format_control, 1, 1, "(condition)",
       "Return the format control of CONDITION.")
-{ return initarg("SIMPLE-CONDITION-FORMAT-CONTROL", argv[0], K_FORMAT_CONTROL); }
+{ return initarg(self->name, argv[0], K_FORMAT_CONTROL); }
 DEFUN("SIMPLE-CONDITION-FORMAT-ARGUMENTS", simple_condition_format_arguments, 1, 1, "(condition)",
       "Return the format arguments of CONDITION.")
-{ return initarg("SIMPLE-CONDITION-FORMAT-ARGUMENTS", argv[0], K_FORMAT_ARGUMENTS); }
+{ return initarg(self->name, argv[0], K_FORMAT_ARGUMENTS); }
 DEFUN("TYPE-ERROR-DATUM", type_error_datum, 1, 1, "(condition)", "Return the offending value of a type-error.")
-{ return initarg("TYPE-ERROR-DATUM", argv[0], K_DATUM); }
+{ return initarg(self->name, argv[0], K_DATUM); }
 DEFUN("TYPE-ERROR-EXPECTED-TYPE", type_error_expected_type, 1, 1, "(condition)", "Return the type a type-error expected.")
-{ return initarg("TYPE-ERROR-EXPECTED-TYPE", argv[0], K_EXPECTED); }
+{ return initarg(self->name, argv[0], K_EXPECTED); }
 DEFUN("%CONDITION-SLOT", condition_slot, 3, 3, "(condition initarg default-function)",
       "The value CONDITION was made with for INITARG, else what DEFAULT-FUNCTION returns\n"
       "(the readers define-condition makes).")
 {
-    V v = plist_get(COND(check_condition("%CONDITION-SLOT", argv[0]))->initargs, argv[1]);
+    V v = plist_get(COND(check_condition(self->name, argv[0]))->initargs, argv[1]);
     if (v != UNBOUND) return v;
     return NILP(argv[2]) ? NIL : lisp_funcall(argv[2], 0, NULL);
 }
@@ -576,7 +576,7 @@ DEFUN("%CONDITION-SET-SLOT", condition_set_slot, 3, 3, "(condition initarg value
       "Make VALUE the value of CONDITION's slot of INITARG and return it (the accessors and\n"
       "writers define-condition makes).")
 {
-    Condition *c = COND(check_condition("%CONDITION-SET-SLOT", argv[0]));
+    Condition *c = COND(check_condition(self->name, argv[0]));
     for (V p = c->initargs; IS_CONS(p) && IS_CONS(CDR(p)); p = CDR(CDR(p)))
         if (CAR(p) == argv[1]) { CAR(CDR(p)) = argv[2]; return argv[2]; }
     c->initargs = lisp_cons(argv[1], lisp_cons(argv[2], c->initargs));
@@ -584,16 +584,16 @@ DEFUN("%CONDITION-SET-SLOT", condition_set_slot, 3, 3, "(condition initarg value
 }
 DEFUN("CELL-ERROR-NAME", cell_error_name, 1, 1, "(condition)",
       "Return the name of the unbound variable or undefined function of a cell-error.")
-{ return initarg("CELL-ERROR-NAME", argv[0], lisp_keyword("NAME")); }
+{ return initarg(self->name, argv[0], lisp_keyword("NAME")); }
 DEFUN("ARITHMETIC-ERROR-OPERATION", arithmetic_error_operation, 1, 1, "(condition)",
       "Return the function whose arithmetic failed (NIL when not known).")
-{ return initarg("ARITHMETIC-ERROR-OPERATION", argv[0], lisp_keyword("OPERATION")); }
+{ return initarg(self->name, argv[0], lisp_keyword("OPERATION")); }
 DEFUN("ARITHMETIC-ERROR-OPERANDS", arithmetic_error_operands, 1, 1, "(condition)",
       "Return the arguments of the failed arithmetic, as given to MAKE-CONDITION (else NIL).")
-{ return initarg("ARITHMETIC-ERROR-OPERANDS", argv[0], lisp_keyword("OPERANDS")); }
+{ return initarg(self->name, argv[0], lisp_keyword("OPERANDS")); }
 DEFUN("CONDITION-MESSAGE", condition_message, 1, 1, "(condition)",
       "Return the message of CONDITION, the text (format nil \"~a\" condition) gives.")
-{ return lisp_condition_message(check_condition("CONDITION-MESSAGE", argv[0])); }
+{ return lisp_condition_message(check_condition(self->name, argv[0])); }
 
 /* ---- documentation ---- */
 typedef struct { ObjHeader h; ExecFn exec; V body, name, doc, arglist; } LambdaHead;
@@ -631,7 +631,7 @@ DEFUN("DOCUMENTATION", documentation, 2, 2, "(name doc-type)",
 {
     V x = argv[0], kind = argv[1];
     if (IS_FUNCTION(x)) return lisp_function_doc(x);
-    check_symbol("DOCUMENTATION", x);
+    check_symbol(self->name, x);
     if (name_is(kind, "VARIABLE")) return SYM(x)->doc_var;
     if (SYM(x)->function == UNBOUND) return NIL;
     return lisp_function_doc(SYM(x)->function);
@@ -673,12 +673,12 @@ DEFUN("LOAD", load, 1, -1, "(filespec &key verbose print if-does-not-exist)",
       "Read and evaluate the forms of the file FILESPEC one at a time; return T.")
 {
     const char *path = lisp_designator_name(argv[0]);
-    if (!IS_STRING(argv[0])) lisp_type_error("LOAD", "FILESPEC", argv[0], "STRING");
+    if (!IS_STRING(argv[0])) lisp_type_error(self->name, "FILESPEC", argv[0], "STRING");
     if (strlen(STR(argv[0])->data) != STR(argv[0])->len)
-        lisp_error("FILE-ERROR", "LOAD: the pathname holds a NUL character");
+        lisp_error("FILE-ERROR", "%s: the pathname holds a NUL character", self->name);
     struct stat st;
     if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
-        lisp_error("FILE-ERROR", "LOAD: cannot load %s: Is a directory", path);
+        lisp_error("FILE-ERROR", "%s: cannot load %s: Is a directory", self->name, path);
     lisp_load_file(path);
     return T;
 }
@@ -687,10 +687,10 @@ DEFUN("REQUIRE", require, 1, 2, "(module &optional pathname)",
       "Load the library file MODULE.lisp from the library folder, unless it was already required.")
 {
     const char *nm = lisp_designator_name(argv[0]);
-    if (!nm) lisp_type_error("REQUIRE", "MODULE", argv[0], "STRING-DESIGNATOR");
+    if (!nm) lisp_type_error(self->name, "MODULE", argv[0], "STRING-DESIGNATOR");
     char low[256];
     size_t n = strlen(nm);
-    if (n >= sizeof low - 8) lisp_error("FILE-ERROR", "REQUIRE: module name too long");
+    if (n >= sizeof low - 8) lisp_error("FILE-ERROR", "%s: module name too long", self->name);
     for (size_t i = 0; i <= n; i++) low[i] = (char)((nm[i] >= 'A' && nm[i] <= 'Z') ? nm[i] + 32 : nm[i]);
     for (V l = SYM(S_MODULES)->value; IS_CONS(l); l = CDR(l))
         if (IS_STRING(CAR(l)) && !strcmp(STR(CAR(l))->data, low)) return NIL;
@@ -702,14 +702,14 @@ DEFUN("REQUIRE", require, 1, 2, "(module &optional pathname)",
     if (!f) {
         V msg = lisp_make_cstring(b.data);
         sb_free(&b);
-        lisp_error("FILE-ERROR", "REQUIRE: cannot find the module %s (looked for %s)", nm, STR(msg)->data);
+        lisp_error("FILE-ERROR", "%s: cannot find the module %s (looked for %s)", self->name, nm, STR(msg)->data);
     }
     fclose(f);
     struct stat st;
     if (stat(b.data, &st) == 0 && S_ISDIR(st.st_mode)) {
         V msg = lisp_make_cstring(b.data);
         sb_free(&b);
-        lisp_error("FILE-ERROR", "REQUIRE: cannot load %s: Is a directory", STR(msg)->data);
+        lisp_error("FILE-ERROR", "%s: cannot load %s: Is a directory", self->name, STR(msg)->data);
     }
     V name = lisp_make_cstring(low);
     SYM(S_MODULES)->value = lisp_cons(name, SYM(S_MODULES)->value);
@@ -747,7 +747,7 @@ DEFUN("%TIME-REPORT", time_report, 1, 1, "(start)", "Print the time since START 
 }
 DEFUN("QUIT", quit, 0, 1, "(&optional (code 0))", "Leave dessin with exit status CODE.")
 {
-    int code = argc ? (int)lisp_check_fixnum("QUIT", "CODE", argv[0]) : 0;
+    int code = argc ? (int)lisp_check_fixnum(self->name, "CODE", argv[0]) : 0;
     fflush(stdout);
     fflush(stderr);
     exit(code);
@@ -756,7 +756,7 @@ DEFUN("EXIT", exit, 0, -1, "(&key code)", "Leave dessin with exit status CODE (d
 {
     int code = 0;
     if (argc == 1 && IS_FIXNUM(argv[0])) code = (int)FIXNUM_VAL(argv[0]);
-    else if (argc >= 2) code = (int)lisp_check_fixnum("EXIT", "CODE", argv[1]);
+    else if (argc >= 2) code = (int)lisp_check_fixnum(self->name, "CODE", argv[1]);
     fflush(stdout);
     fflush(stderr);
     exit(code);

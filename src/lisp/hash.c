@@ -314,27 +314,25 @@ static int test_of(V t)
 }
 
 DEFUN("MAKE-HASH-TABLE", make_hash_table, 0, -1,
-      "(&key test size rehash-size rehash-threshold)",
+      "(&key test size rehash-size rehash-threshold weakness synchronized)",
       "Return a new hash table comparing keys with TEST: EQ, EQL (the default), EQUAL or "
       "EQUALP, given as a symbol or a function.")
 {
-    static const char *const kk[] = { "TEST", "SIZE", "REHASH-SIZE", "REHASH-THRESHOLD",
-                                      "WEAKNESS", "SYNCHRONIZED", NULL };
     V k[6];
-    lisp_parse_keys("MAKE-HASH-TABLE", argc, argv, 0, kk, k);
+    lisp_keys(self, argc, argv, 0, k);
     int test = HT_EQL;
     if (k[0] != UNBOUND) {
         int t = test_of(k[0]);
-        if (t < 0) lisp_type_error("MAKE-HASH-TABLE", "TEST", k[0], "(MEMBER EQ EQL EQUAL EQUALP)");
+        if (t < 0) lisp_type_error(self->name, "TEST", k[0], "(MEMBER EQ EQL EQUAL EQUALP)");
         test = t == 0 ? HT_EQ : t == 1 ? HT_EQL : t == 2 ? HT_EQUAL : HT_EQUALP;
     }
     size_t size = 14;
     if (k[1] != UNBOUND) {
         if (!IS_FIXNUM(k[1]) || FIXNUM_VAL(k[1]) < 0)
-            lisp_type_error("MAKE-HASH-TABLE", "SIZE", k[1], "(INTEGER 0)");
+            lisp_type_error(self->name, "SIZE", k[1], "(INTEGER 0)");
         size = (size_t)FIXNUM_VAL(k[1]);
         if (size > ((size_t)1 << 28))
-            lisp_error("STORAGE-CONDITION", "MAKE-HASH-TABLE: size %lu is too large",
+            lisp_error("STORAGE-CONDITION", "%s: size %lu is too large", self->name,
                        (unsigned long)size);
     }
     if (size < 8) size = 8;
@@ -370,7 +368,7 @@ DEFUN("MAPHASH", maphash, 2, 2, "(function hash-table)",
       "Call FUNCTION with each key and value of HASH-TABLE, in insertion order; return NIL.")
 {
     (void)argc;
-    HashTable *h = check_table("MAPHASH", argv[1]);
+    HashTable *h = check_table(self->name, argv[1]);
     V k = NIL, v = NIL;
     GC_PROTECT2(k, v);
     /* re-read the arrays each time: FUNCTION may change the table */
@@ -387,7 +385,7 @@ DEFUN("MAPHASH", maphash, 2, 2, "(function hash-table)",
 DEFUN("CLRHASH", clrhash, 1, 1, "(hash-table)", "Remove every entry of HASH-TABLE; return it.")
 {
     (void)argc;
-    HashTable *h = check_table("CLRHASH", argv[0]);
+    HashTable *h = check_table(self->name, argv[0]);
     for (size_t i = 0; i < h->cap; i++) { h->keys[i] = UNBOUND; h->vals[i] = NIL; }
     memset(index_of(h), 0, hidx(h)->icap * sizeof(uint32_t));
     hidx(h)->ndeleted = 0;
@@ -398,11 +396,11 @@ DEFUN("CLRHASH", clrhash, 1, 1, "(hash-table)", "Remove every entry of HASH-TABL
 
 DEFUN("HASH-TABLE-COUNT", hash_table_count, 1, 1, "(hash-table)",
       "The number of entries in HASH-TABLE.")
-{ (void)argc; return MAKE_FIXNUM(check_table("HASH-TABLE-COUNT", argv[0])->count); }
+{ (void)argc; return MAKE_FIXNUM(check_table(self->name, argv[0])->count); }
 
 DEFUN("HASH-TABLE-SIZE", hash_table_size, 1, 1, "(hash-table)",
       "The number of entries HASH-TABLE holds before it grows.")
-{ (void)argc; return MAKE_FIXNUM(check_table("HASH-TABLE-SIZE", argv[0])->cap); }
+{ (void)argc; return MAKE_FIXNUM(check_table(self->name, argv[0])->cap); }
 
 DEFUN("HASH-TABLE-P", hash_table_p, 1, 1, "(object)", "True if OBJECT is a hash table.")
 { (void)argc; return BOOL(IS_HASHTABLE(argv[0])); }
@@ -412,7 +410,7 @@ DEFUN("HASH-TABLE-TEST", hash_table_test, 1, 1, "(hash-table)",
 {
     (void)argc;
     static const char *const names[] = { "EQ", "EQL", "EQUAL", "EQUALP" };
-    HashTable *h = check_table("HASH-TABLE-TEST", argv[0]);
+    HashTable *h = check_table(self->name, argv[0]);
     return lisp_intern(names[h->test]);
 }
 

@@ -408,7 +408,7 @@ DEFUN("HELP", help, 1, 1, "(name)",
         sym = find_symbol(up.data);
     } else {
         sb_free(&up);
-        lisp_type_error("HELP", "NAME", x, "(OR SYMBOL STRING)");
+        lisp_type_error(self->name, "NAME", x, "(OR SYMBOL STRING)");
     }
     if (!help_name(out, sym, up.data)) {
         StrBuf b;
@@ -444,7 +444,7 @@ DEFUN_MV("DESCRIBE", describe, 1, 2, "(object &optional stream)",
          "them out. Returns no values.")
 {
     V x = argv[0];
-    V out = lisp_output_stream("DESCRIBE", argc > 1 ? argv[1] : NIL);
+    V out = lisp_output_stream(self->name, argc > 1 ? argv[1] : NIL);
     StrBuf b;
     sb_init(&b);
     V pr = lisp_print_to_string(x, 1);
@@ -551,7 +551,7 @@ DEFUN_MV("APROPOS", apropos, 1, 3, "(string &optional package external-only)",
 {
     V out = lisp_stdout();
     AproposCtx a = { 0 };
-    apropos_collect("APROPOS", argv[0], &a);
+    apropos_collect(self->name, argv[0], &a);
     StrBuf b;
     sb_init(&b);
     for (size_t i = 0; i < a.count; i++) {
@@ -581,7 +581,7 @@ DEFUN("APROPOS-LIST", apropos_list, 1, 3, "(string &optional package external-on
       "The symbols whose names contain STRING (any case), in alphabetical order.")
 {
     AproposCtx a = { 0 };
-    apropos_collect("APROPOS-LIST", argv[0], &a);
+    apropos_collect(self->name, argv[0], &a);
     V l = NIL;
     for (size_t i = a.count; i-- > 0;) l = lisp_cons(a.items[i], l);
     gc_inhibit--;

@@ -79,19 +79,19 @@ static void write_obj(V stream, V obj, int escape, int pretty)
 DEFUN("PRIN1", prin1, 1, 2, "(object &optional stream)",
       "Print OBJECT readably (strings quoted, characters as #\\c) to STREAM; return OBJECT.")
 {
-    write_obj(lisp_output_stream("PRIN1", argc > 1 ? argv[1] : NIL), argv[0], 1, pp_enabled());
+    write_obj(lisp_output_stream(self->name, argc > 1 ? argv[1] : NIL), argv[0], 1, pp_enabled());
     return argv[0];
 }
 DEFUN("PRINC", princ, 1, 2, "(object &optional stream)",
       "Print OBJECT for people (strings and characters bare) to STREAM; return OBJECT.")
 {
-    write_obj(lisp_output_stream("PRINC", argc > 1 ? argv[1] : NIL), argv[0], 0, pp_enabled());
+    write_obj(lisp_output_stream(self->name, argc > 1 ? argv[1] : NIL), argv[0], 0, pp_enabled());
     return argv[0];
 }
 DEFUN("PRINT", print, 1, 2, "(object &optional stream)",
       "Write a newline, then OBJECT as PRIN1 does, then a space, to STREAM; return OBJECT.")
 {
-    V s = lisp_output_stream("PRINT", argc > 1 ? argv[1] : NIL);
+    V s = lisp_output_stream(self->name, argc > 1 ? argv[1] : NIL);
     lisp_stream_write(s, "\n", 1);
     write_obj(s, argv[0], 1, pp_enabled());
     lisp_stream_write(s, " ", 1);
@@ -101,32 +101,32 @@ DEFUN_MV("PPRINT", pprint, 1, 2, "(object &optional stream)",
       "Write a newline, then OBJECT as PRIN1 does with *print-pretty* true, to STREAM; "
       "return no values.")
 {
-    V s = lisp_output_stream("PPRINT", argc > 1 ? argv[1] : NIL);
+    V s = lisp_output_stream(self->name, argc > 1 ? argv[1] : NIL);
     lisp_stream_write(s, "\n", 1);
     write_obj(s, argv[0], 1, 1);
     return lisp_values(0, NULL);
 }
-DEFUN("WRITE", write, 1, -1, "(object &key stream escape pretty)",
+DEFUN("WRITE", write, 1, -1, "(object &key stream escape readably pretty)",
       "Print OBJECT to STREAM, readably unless ESCAPE is NIL, broken across lines as the pretty "
       "printer does unless PRETTY (default *print-pretty*) is NIL; return OBJECT.")
 {
-    static const char *const keys[] = { "STREAM", "ESCAPE", "READABLY", "PRETTY", NULL };
     V kv[4];
-    lisp_parse_keys("WRITE", argc, argv, 1, keys, kv);
-    V s = lisp_output_stream("WRITE", kv[0] == UNBOUND ? NIL : kv[0]);
+    lisp_keys(self, argc, argv, 1, kv);
+    V s = lisp_output_stream(self->name, kv[0] == UNBOUND ? NIL : kv[0]);
     write_obj(s, argv[0], kv[1] == UNBOUND || !NILP(kv[1]),
               kv[3] == UNBOUND ? pp_enabled() : !NILP(kv[3]));
     return argv[0];
 }
 
-static void substring_args(const char *fn, int argc, V *argv, size_t len, size_t *start, size_t *end)
+static void substring_args(const struct BuiltinSpec *self, int argc, V *argv, size_t len,
+                           size_t *start, size_t *end)
 {
-    static const char *const keys[] = { "START", "END", NULL };
+    const char *fn = self->name;
     V kv[2];
     *start = 0;
     *end = len;
     if (argc <= 2) return;
-    lisp_parse_keys(fn, argc, argv, 2, keys, kv);
+    lisp_keys(self, argc, argv, 2, kv);
     if (kv[0] != UNBOUND) {
         if (!IS_FIXNUM(kv[0]) || FIXNUM_VAL(kv[0]) < 0 || (size_t)FIXNUM_VAL(kv[0]) > len)
             lisp_type_error(fn, "START", kv[0], "(INTEGER 0 length)");
@@ -142,20 +142,20 @@ static void substring_args(const char *fn, int argc, V *argv, size_t len, size_t
 DEFUN("WRITE-STRING", write_string, 1, -1, "(string &optional stream &key start end)",
       "Write the characters of STRING to STREAM; return STRING.")
 {
-    lisp_check_string("WRITE-STRING", "STRING", argv[0]);
-    V s = lisp_output_stream("WRITE-STRING", argc > 1 ? argv[1] : NIL);
+    lisp_check_string(self->name, "STRING", argv[0]);
+    V s = lisp_output_stream(self->name, argc > 1 ? argv[1] : NIL);
     size_t a, e;
-    substring_args("WRITE-STRING", argc, argv, STR(argv[0])->len, &a, &e);
+    substring_args(self, argc, argv, STR(argv[0])->len, &a, &e);
     lisp_stream_write(s, STR(argv[0])->data + a, e - a);
     return argv[0];
 }
 DEFUN("WRITE-LINE", write_line, 1, -1, "(string &optional stream &key start end)",
       "Write STRING and a newline to STREAM; return STRING.")
 {
-    lisp_check_string("WRITE-LINE", "STRING", argv[0]);
-    V s = lisp_output_stream("WRITE-LINE", argc > 1 ? argv[1] : NIL);
+    lisp_check_string(self->name, "STRING", argv[0]);
+    V s = lisp_output_stream(self->name, argc > 1 ? argv[1] : NIL);
     size_t a, e;
-    substring_args("WRITE-LINE", argc, argv, STR(argv[0])->len, &a, &e);
+    substring_args(self, argc, argv, STR(argv[0])->len, &a, &e);
     lisp_stream_write(s, STR(argv[0])->data + a, e - a);
     lisp_stream_write(s, "\n", 1);
     return argv[0];
@@ -163,34 +163,34 @@ DEFUN("WRITE-LINE", write_line, 1, -1, "(string &optional stream &key start end)
 DEFUN("WRITE-CHAR", write_char, 1, 2, "(character &optional stream)",
       "Write CHARACTER to STREAM; return it.")
 {
-    if (!IS_CHAR(argv[0])) lisp_type_error("WRITE-CHAR", "CHARACTER", argv[0], "CHARACTER");
-    V s = lisp_output_stream("WRITE-CHAR", argc > 1 ? argv[1] : NIL);
+    if (!IS_CHAR(argv[0])) lisp_type_error(self->name, "CHARACTER", argv[0], "CHARACTER");
+    V s = lisp_output_stream(self->name, argc > 1 ? argv[1] : NIL);
     char c = (char)CHAR_VAL(argv[0]);
     lisp_stream_write(s, &c, 1);
     return argv[0];
 }
 DEFUN("TERPRI", terpri, 0, 1, "(&optional stream)", "Write a newline to STREAM; return NIL.")
 {
-    lisp_stream_write(lisp_output_stream("TERPRI", argc ? argv[0] : NIL), "\n", 1);
+    lisp_stream_write(lisp_output_stream(self->name, argc ? argv[0] : NIL), "\n", 1);
     return NIL;
 }
 DEFUN("FRESH-LINE", fresh_line, 0, 1, "(&optional stream)",
       "Write a newline to STREAM unless it is at the start of a line; true if it wrote one.")
 {
-    V s = lisp_output_stream("FRESH-LINE", argc ? argv[0] : NIL);
+    V s = lisp_output_stream(self->name, argc ? argv[0] : NIL);
     if (STREAM(s)->column == 0) return NIL;
     lisp_stream_write(s, "\n", 1);
     return T;
 }
 DEFUN("FINISH-OUTPUT", finish_output, 0, 1, "(&optional stream)", "Flush STREAM's buffered output; return NIL.")
 {
-    V s = lisp_output_stream("FINISH-OUTPUT", argc ? argv[0] : NIL);
+    V s = lisp_output_stream(self->name, argc ? argv[0] : NIL);
     if (STREAM(s)->fp) fflush(STREAM(s)->fp);
     return NIL;
 }
 DEFUN("FORCE-OUTPUT", force_output, 0, 1, "(&optional stream)", "Flush STREAM's buffered output; return NIL.")
 {
-    V s = lisp_output_stream("FORCE-OUTPUT", argc ? argv[0] : NIL);
+    V s = lisp_output_stream(self->name, argc ? argv[0] : NIL);
     if (STREAM(s)->fp) fflush(STREAM(s)->fp);
     return NIL;
 }
@@ -202,7 +202,7 @@ DEFUN("GET-OUTPUT-STREAM-STRING", get_output_stream_string, 1, 1, "(stream)",
 {
     V s = argv[0];
     if (!IS_STREAM(s) || OBJ(s)->flags != ST_STRING_OUT)
-        lisp_type_error("GET-OUTPUT-STREAM-STRING", "STREAM", s, "STRING-OUTPUT-STREAM");
+        lisp_type_error(self->name, "STREAM", s, "STRING-OUTPUT-STREAM");
     V r = lisp_make_string(STREAM(s)->buf.data ? STREAM(s)->buf.data : "", STREAM(s)->buf.len);
     STREAM(s)->buf.len = 0;
     STREAM(s)->column = 0;
@@ -261,12 +261,12 @@ DEFUN("FORMAT", format, 2, -1, "(destination control-string &rest arguments)",
       "Write CONTROL-STRING with its directives filled from ARGUMENTS to DESTINATION "
       "(T: standard output, NIL: return a string, or a stream).")
 {
-    const char *ctl = lisp_check_string("FORMAT", "CONTROL-STRING", argv[1]);
+    const char *ctl = lisp_check_string(self->name, "CONTROL-STRING", argv[1]);
     V args = NIL;
     GC_PROTECT(args);
     for (int i = argc; i-- > 2;) args = lisp_cons(argv[i], args);
     V dest = argv[0];
-    V stream = NILP(dest) ? NIL : lisp_output_stream("FORMAT", dest);
+    V stream = NILP(dest) ? NIL : lisp_output_stream(self->name, dest);
     StrBuf b;
     sb_init(&b);
     lisp_format_minimal(&b, NILP(stream) ? 0 : STREAM(stream)->column, ctl, args);

@@ -22,13 +22,13 @@ static intptr_t proper_length(const char *fn, V l)
 DEFUN("CONS", cons, 2, 2, "(car cdr)", "Return a new cons of CAR and CDR.")
 { return lisp_cons(argv[0], argv[1]); }
 DEFUN("CAR", car, 1, 1, "(list)", "Return the first element of LIST (NIL for NIL).")
-{ return car_of("CAR", argv[0]); }
+{ return car_of(self->name, argv[0]); }
 DEFUN("CDR", cdr, 1, 1, "(list)", "Return LIST without its first element (NIL for NIL).")
-{ return cdr_of("CDR", argv[0]); }
+{ return cdr_of(self->name, argv[0]); }
 DEFUN("FIRST", first, 1, 1, "(list)", "Return the first element of LIST.")
-{ return car_of("FIRST", argv[0]); }
+{ return car_of(self->name, argv[0]); }
 DEFUN("REST", rest, 1, 1, "(list)", "Return LIST without its first element.")
-{ return cdr_of("REST", argv[0]); }
+{ return cdr_of(self->name, argv[0]); }
 
 /* c[ad]{2,3}r: the letters after C, applied right to left */
 static V cxr(const char *name, V v)
@@ -52,10 +52,10 @@ static V nth_of(const char *fn, intptr_t n, V l)
     for (intptr_t i = 0; i < n && IS_CONS(l); i++) l = CDR(l);
     return car_of(fn, l);
 }
-DEFUN("SECOND", second, 1, 1, "(list)", "Return the second element of LIST.") { return nth_of("SECOND", 1, argv[0]); }
-DEFUN("THIRD", third, 1, 1, "(list)", "Return the third element of LIST.") { return nth_of("THIRD", 2, argv[0]); }
-DEFUN("FOURTH", fourth, 1, 1, "(list)", "Return the fourth element of LIST.") { return nth_of("FOURTH", 3, argv[0]); }
-DEFUN("FIFTH", fifth, 1, 1, "(list)", "Return the fifth element of LIST.") { return nth_of("FIFTH", 4, argv[0]); }
+DEFUN("SECOND", second, 1, 1, "(list)", "Return the second element of LIST.") { return nth_of(self->name, 1, argv[0]); }
+DEFUN("THIRD", third, 1, 1, "(list)", "Return the third element of LIST.") { return nth_of(self->name, 2, argv[0]); }
+DEFUN("FOURTH", fourth, 1, 1, "(list)", "Return the fourth element of LIST.") { return nth_of(self->name, 3, argv[0]); }
+DEFUN("FIFTH", fifth, 1, 1, "(list)", "Return the fifth element of LIST.") { return nth_of(self->name, 4, argv[0]); }
 
 static intptr_t index_arg(const char *fn, V v)
 {
@@ -63,13 +63,13 @@ static intptr_t index_arg(const char *fn, V v)
     return FIXNUM_VAL(v);
 }
 DEFUN("NTH", nth, 2, 2, "(n list)", "Return element N (from 0) of LIST, or NIL past its end.")
-{ return nth_of("NTH", index_arg("NTH", argv[0]), check_list("NTH", argv[1])); }
+{ return nth_of(self->name, index_arg(self->name, argv[0]), check_list(self->name, argv[1])); }
 DEFUN("NTHCDR", nthcdr, 2, 2, "(n list)", "Return LIST after N applications of CDR.")
 {
-    intptr_t n = index_arg("NTHCDR", argv[0]);
+    intptr_t n = index_arg(self->name, argv[0]);
     V l = argv[1];
     /* stop at the end: a huge N on a short list must not spin through NILs */
-    for (intptr_t i = 0; i < n && !NILP(l); i++) l = cdr_of("NTHCDR", l);
+    for (intptr_t i = 0; i < n && !NILP(l); i++) l = cdr_of(self->name, l);
     return l;
 }
 
@@ -96,8 +96,8 @@ DEFUN("LENGTH", length, 1, 1, "(sequence)", "Return the number of elements of SE
     V s = argv[0];
     if (IS_STRING(s)) return MAKE_FIXNUM((intptr_t)STR(s)->len);
     if (IS_VECTOR(s)) return MAKE_FIXNUM((intptr_t)VEC(s)->len);
-    if (!NILP(s) && !IS_CONS(s)) lisp_type_error("LENGTH", "SEQUENCE", s, "SEQUENCE");
-    return MAKE_FIXNUM(proper_length("LENGTH", s));
+    if (!NILP(s) && !IS_CONS(s)) lisp_type_error(self->name, "SEQUENCE", s, "SEQUENCE");
+    return MAKE_FIXNUM(proper_length(self->name, s));
 }
 
 DEFUN("APPEND", append, 0, -1, "(&rest lists)",
@@ -107,7 +107,7 @@ DEFUN("APPEND", append, 0, -1, "(&rest lists)",
     V head = NIL, tail = NIL;
     GC_PROTECT2(head, tail);
     for (int i = 0; i < argc - 1; i++) {
-        proper_length("APPEND", argv[i]);
+        proper_length(self->name, argv[i]);
         for (V l = argv[i]; IS_CONS(l); l = CDR(l)) {
             V c = lisp_cons(CAR(l), NIL);
             if (NILP(head)) head = c; else CDR(tail) = c;
@@ -125,7 +125,7 @@ DEFUN("NCONC", nconc, 0, -1, "(&rest lists)", "Join LISTS destructively, changin
     for (int i = 0; i < argc; i++) {
         V l = argv[i];
         if (NILP(l)) continue;
-        if (i < argc - 1) check_list("NCONC", l);
+        if (i < argc - 1) check_list(self->name, l);
         if (NILP(head)) head = l; else CDR(tail) = l;
         if (!IS_CONS(l)) break;
         tail = l;
@@ -153,7 +153,7 @@ DEFUN("REVERSE", reverse, 1, 1, "(sequence)", "Return a new sequence of SEQUENCE
         for (size_t i = 0; i < n; i++) VEC(r)->items[i] = VEC(s)->items[n - 1 - i];
         return r;
     }
-    proper_length("REVERSE", s);
+    proper_length(self->name, s);
     V r = NIL;
     GC_PROTECT(r);
     for (V l = s; IS_CONS(l); l = CDR(l)) r = lisp_cons(CAR(l), r);
@@ -171,14 +171,14 @@ DEFUN("NREVERSE", nreverse, 1, 1, "(sequence)", "Reverse SEQUENCE destructively 
         }
         return s;
     }
-    proper_length("NREVERSE", s);
+    proper_length(self->name, s);
     return list_reverse_in_place(s);
 }
 
 DEFUN("LAST", last, 1, 2, "(list &optional (n 1))", "Return the last N conses of LIST.")
 {
-    V l = check_list("LAST", argv[0]);
-    intptr_t n = argc > 1 ? index_arg("LAST", argv[1]) : 1;
+    V l = check_list(self->name, argv[0]);
+    intptr_t n = argc > 1 ? index_arg(self->name, argv[1]) : 1;
     V lead = l;
     for (intptr_t i = 0; i < n && IS_CONS(lead); i++) lead = CDR(lead);
     while (IS_CONS(lead)) { lead = CDR(lead); l = CDR(l); }
@@ -186,8 +186,8 @@ DEFUN("LAST", last, 1, 2, "(list &optional (n 1))", "Return the last N conses of
 }
 DEFUN("BUTLAST", butlast, 1, 2, "(list &optional (n 1))", "Return a copy of LIST without its last N elements.")
 {
-    intptr_t len = proper_length("BUTLAST", argv[0]);
-    intptr_t n = argc > 1 ? index_arg("BUTLAST", argv[1]) : 1;
+    intptr_t len = proper_length(self->name, argv[0]);
+    intptr_t n = argc > 1 ? index_arg(self->name, argv[1]) : 1;
     V head = NIL, tail = NIL;
     GC_PROTECT2(head, tail);
     V l = argv[0];
@@ -201,7 +201,7 @@ DEFUN("BUTLAST", butlast, 1, 2, "(list &optional (n 1))", "Return a copy of LIST
 }
 DEFUN("COPY-LIST", copy_list, 1, 1, "(list)", "Return a copy of the conses of LIST's top level.")
 {
-    V head = NIL, tail = NIL, l = check_list("COPY-LIST", argv[0]);
+    V head = NIL, tail = NIL, l = check_list(self->name, argv[0]);
     GC_PROTECT2(head, tail);
     for (; IS_CONS(l); l = CDR(l)) {
         V c = lisp_cons(CAR(l), NIL);
@@ -266,19 +266,19 @@ static V map_lists(const char *name, int argc, V *argv, int on_tails, int mode)
 }
 DEFUN("MAPCAR", mapcar, 2, -1, "(function list &rest more-lists)",
       "Return the list of FUNCTION applied to successive elements of the lists, up to the shortest.")
-{ return map_lists("MAPCAR", argc, argv, 0, MAP_LIST); }
+{ return map_lists(self->name, argc, argv, 0, MAP_LIST); }
 DEFUN("MAPC", mapc, 2, -1, "(function list &rest more-lists)",
       "Apply FUNCTION to successive elements of the lists for effect; return the first list.")
-{ return map_lists("MAPC", argc, argv, 0, MAP_NONE); }
+{ return map_lists(self->name, argc, argv, 0, MAP_NONE); }
 DEFUN("MAPCAN", mapcan, 2, -1, "(function list &rest more-lists)",
       "Like MAPCAR, but join the results with NCONC.")
-{ return map_lists("MAPCAN", argc, argv, 0, MAP_NCONC); }
+{ return map_lists(self->name, argc, argv, 0, MAP_NCONC); }
 DEFUN("MAPLIST", maplist, 2, -1, "(function list &rest more-lists)",
       "Return the list of FUNCTION applied to successive tails of the lists.")
-{ return map_lists("MAPLIST", argc, argv, 1, MAP_LIST); }
+{ return map_lists(self->name, argc, argv, 1, MAP_LIST); }
 DEFUN("MAPL", mapl, 2, -1, "(function list &rest more-lists)",
       "Apply FUNCTION to successive tails of the lists for effect; return the first list.")
-{ return map_lists("MAPL", argc, argv, 1, MAP_NONE); }
+{ return map_lists(self->name, argc, argv, 1, MAP_NONE); }
 
 DEFUN_MV("FUNCALL", funcall, 1, -1, "(function &rest arguments)", "Call FUNCTION with ARGUMENTS.")
 {
@@ -289,7 +289,7 @@ DEFUN_MV("APPLY", apply, 1, -1, "(function &rest arguments)",
       "Call FUNCTION with ARGUMENTS, the last of which is a list of further arguments.")
 {
     V last = argv[argc - 1];
-    proper_length("APPLY", last);
+    proper_length(self->name, last);
     V *base = vs_sp;
     *vs_sp++ = argv[0];
     int n = 0;
@@ -310,7 +310,7 @@ DEFUN("NULL", null, 1, 1, "(object)", "True if OBJECT is NIL.") { return BOOL(NI
 DEFUN("NOT", not, 1, 1, "(object)", "True if OBJECT is NIL.") { return BOOL(NILP(argv[0])); }
 DEFUN("ENDP", endp, 1, 1, "(list)", "True if LIST is empty; an error if it is not a list.")
 {
-    if (!NILP(argv[0]) && !IS_CONS(argv[0])) lisp_type_error("ENDP", "LIST", argv[0], "LIST");
+    if (!NILP(argv[0]) && !IS_CONS(argv[0])) lisp_type_error(self->name, "LIST", argv[0], "LIST");
     return BOOL(NILP(argv[0]));
 }
 DEFUN("ATOM", atom, 1, 1, "(object)", "True if OBJECT is not a cons.") { return BOOL(!IS_CONS(argv[0])); }
@@ -335,9 +335,9 @@ DEFUN("EQUALP", equalp, 2, 2, "(x y)",
 { return BOOL(lisp_equalp(argv[0], argv[1])); }
 
 DEFUN("RPLACA", rplaca, 2, 2, "(cons object)", "Set the car of CONS to OBJECT; return CONS.")
-{ if (!IS_CONS(argv[0])) lisp_type_error("RPLACA", "CONS", argv[0], "CONS"); CAR(argv[0]) = argv[1]; return argv[0]; }
+{ if (!IS_CONS(argv[0])) lisp_type_error(self->name, "CONS", argv[0], "CONS"); CAR(argv[0]) = argv[1]; return argv[0]; }
 DEFUN("RPLACD", rplacd, 2, 2, "(cons object)", "Set the cdr of CONS to OBJECT; return CONS.")
-{ if (!IS_CONS(argv[0])) lisp_type_error("RPLACD", "CONS", argv[0], "CONS"); CDR(argv[0]) = argv[1]; return argv[0]; }
+{ if (!IS_CONS(argv[0])) lisp_type_error(self->name, "CONS", argv[0], "CONS"); CDR(argv[0]) = argv[1]; return argv[0]; }
 
 /* setf places of the list accessors: (%set-F args... value) */
 static V set_car(const char *fn, V c, V v)

@@ -379,19 +379,19 @@ static V divide_builtin(const char *fn, RoundMode mode, int argc, V *argv)
 
 DEFUN_MV("FLOOR", floor, 1, 2, "(number &optional (divisor 1))",
          "Return the greatest integer not above NUMBER/DIVISOR, and the remainder.")
-{ return divide_builtin("FLOOR", RM_FLOOR, argc, argv); }
+{ return divide_builtin(self->name, RM_FLOOR, argc, argv); }
 
 DEFUN_MV("CEILING", ceiling, 1, 2, "(number &optional (divisor 1))",
          "Return the least integer not below NUMBER/DIVISOR, and the remainder.")
-{ return divide_builtin("CEILING", RM_CEIL, argc, argv); }
+{ return divide_builtin(self->name, RM_CEIL, argc, argv); }
 
 DEFUN_MV("TRUNCATE", truncate, 1, 2, "(number &optional (divisor 1))",
          "Return NUMBER/DIVISOR rounded toward zero, and the remainder.")
-{ return divide_builtin("TRUNCATE", RM_TRUNC, argc, argv); }
+{ return divide_builtin(self->name, RM_TRUNC, argc, argv); }
 
 DEFUN_MV("ROUND", round, 1, 2, "(number &optional (divisor 1))",
          "Return NUMBER/DIVISOR rounded to the nearest integer (halves to even), and the remainder.")
-{ return divide_builtin("ROUND", RM_ROUND, argc, argv); }
+{ return divide_builtin(self->name, RM_ROUND, argc, argv); }
 
 DEFUN("MOD", mod, 2, 2, "(number divisor)",
       "Return the remainder of (floor NUMBER DIVISOR): it has the sign of DIVISOR.")
@@ -401,7 +401,7 @@ DEFUN("MOD", mod, 2, 2, "(number divisor)",
     if (IS_FIXNUM(argv[0]) && argv[1] == MAKE_FIXNUM(-1)) return MAKE_FIXNUM(0);
     V out[2] = { NIL, NIL };
     GC_PROTECT2(out[0], out[1]);
-    divide_q("MOD", RM_FLOOR, argv[0], argv[1], out, 0);
+    divide_q(self->name, RM_FLOOR, argv[0], argv[1], out, 0);
     GC_UNPROTECT(2);
     return out[1];
 }
@@ -414,7 +414,7 @@ DEFUN("REM", rem, 2, 2, "(number divisor)",
     if (IS_FIXNUM(argv[0]) && argv[1] == MAKE_FIXNUM(-1)) return MAKE_FIXNUM(0);
     V out[2] = { NIL, NIL };
     GC_PROTECT2(out[0], out[1]);
-    divide_q("REM", RM_TRUNC, argv[0], argv[1], out, 0);
+    divide_q(self->name, RM_TRUNC, argv[0], argv[1], out, 0);
     GC_UNPROTECT(2);
     return out[1];
 }
@@ -427,7 +427,7 @@ DEFUN("+", plus, 0, -1, "(&rest numbers)", "Return the sum of NUMBERS (0 for non
 {
     if (argc == 2) return num_add_fast(argv[0], argv[1]);
     if (argc == 0) return MAKE_FIXNUM(0);
-    check_number("+", argv[0]);
+    check_number(self->name, argv[0]);
     V acc = argv[0];
     GC_PROTECT(acc);
     for (int i = 1; i < argc; i++) acc = num_add_fast(acc, argv[i]);
@@ -451,7 +451,7 @@ DEFUN("*", times, 0, -1, "(&rest numbers)", "Return the product of NUMBERS (1 fo
 {
     if (argc == 2) return num_mul_fast(argv[0], argv[1]);
     if (argc == 0) return MAKE_FIXNUM(1);
-    check_number("*", argv[0]);
+    check_number(self->name, argv[0]);
     V acc = argv[0];
     GC_PROTECT(acc);
     for (int i = 1; i < argc; i++) acc = num_mul_fast(acc, argv[i]);
@@ -492,7 +492,7 @@ DEFUN("1-", one_minus, 1, 1, "(number)", "Return NUMBER minus one.")
 DEFUN("ABS", abs, 1, 1, "(number)", "Return the absolute value of NUMBER.")
 {
     V a = argv[0];
-    check_number("ABS", a);
+    check_number(self->name, a);
     if (IS_DOUBLE(a)) return signbit(DBL(a)) ? lisp_make_double(fabs(DBL(a))) : a;
     return sign_of(a) < 0 ? num_negate(a) : a;
 }
@@ -506,7 +506,7 @@ static void check_reals(const char *fn, int argc, V *argv)
 DEFUN("MAX", max, 1, -1, "(number &rest more-numbers)",
       "Return the greatest of the arguments (the first of equal ones).")
 {
-    check_reals("MAX", argc, argv);
+    check_reals(self->name, argc, argv);
     V best = argv[0];
     for (int i = 1; i < argc; i++) if (num_cmp(argv[i], best) > 0) best = argv[i];
     return best;
@@ -515,7 +515,7 @@ DEFUN("MAX", max, 1, -1, "(number &rest more-numbers)",
 DEFUN("MIN", min, 1, -1, "(number &rest more-numbers)",
       "Return the least of the arguments (the first of equal ones).")
 {
-    check_reals("MIN", argc, argv);
+    check_reals(self->name, argc, argv);
     V best = argv[0];
     for (int i = 1; i < argc; i++) if (num_cmp(argv[i], best) < 0) best = argv[i];
     return best;
@@ -528,14 +528,14 @@ DEFUN("MIN", min, 1, -1, "(number &rest more-numbers)",
 DEFUN("=", num_eq, 1, -1, "(number &rest more-numbers)", "True if all the arguments are numerically equal.")
 {
     if (argc == 2 && IS_FIXNUM(argv[0]) && IS_FIXNUM(argv[1])) return BOOL(argv[0] == argv[1]);
-    for (int i = 0; i < argc; i++) check_number("=", argv[i]);
+    for (int i = 0; i < argc; i++) check_number(self->name, argv[i]);
     for (int i = 1; i < argc; i++) if (num_cmp(argv[0], argv[i]) != 0) return NIL;
     return T;
 }
 
 DEFUN("/=", num_ne, 1, -1, "(number &rest more-numbers)", "True if no two arguments are numerically equal.")
 {
-    for (int i = 0; i < argc; i++) check_number("/=", argv[i]);
+    for (int i = 0; i < argc; i++) check_number(self->name, argv[i]);
     for (int i = 0; i < argc; i++)
         for (int j = i + 1; j < argc; j++)
             if (num_cmp(argv[i], argv[j]) == 0) return NIL;
@@ -563,25 +563,25 @@ DEFCMP(">=", num_ge, c >= 0, "True if the arguments are in non-increasing order.
  * ------------------------------------------------------------------------------------- */
 
 DEFUN("ZEROP", zerop, 1, 1, "(number)", "True if NUMBER is zero.")
-{ check_number("ZEROP", argv[0]); return BOOL(num_zerop(argv[0])); }
+{ check_number(self->name, argv[0]); return BOOL(num_zerop(argv[0])); }
 
 DEFUN("PLUSP", plusp, 1, 1, "(real)", "True if REAL is greater than zero.")
 {
-    if (!IS_NUMBER(argv[0])) lisp_type_error("PLUSP", "REAL", argv[0], "REAL");
+    if (!IS_NUMBER(argv[0])) lisp_type_error(self->name, "REAL", argv[0], "REAL");
     return BOOL(sign_of(argv[0]) > 0);
 }
 
 DEFUN("MINUSP", minusp, 1, 1, "(real)", "True if REAL is less than zero (-0.0 is not).")
 {
-    if (!IS_NUMBER(argv[0])) lisp_type_error("MINUSP", "REAL", argv[0], "REAL");
+    if (!IS_NUMBER(argv[0])) lisp_type_error(self->name, "REAL", argv[0], "REAL");
     return BOOL(sign_of(argv[0]) < 0);
 }
 
 DEFUN("EVENP", evenp, 1, 1, "(integer)", "True if INTEGER is even.")
-{ return BOOL((check_integer("EVENP", argv[0]) & 1) == 0); }
+{ return BOOL((check_integer(self->name, argv[0]) & 1) == 0); }
 
 DEFUN("ODDP", oddp, 1, 1, "(integer)", "True if INTEGER is odd.")
-{ return BOOL((check_integer("ODDP", argv[0]) & 1) != 0); }
+{ return BOOL((check_integer(self->name, argv[0]) & 1) != 0); }
 
 DEFUN("NUMBERP", numberp, 1, 1, "(object)", "True if OBJECT is a number.")
 { return BOOL(IS_NUMBER(argv[0])); }
@@ -605,7 +605,7 @@ DEFUN("REALP", realp, 1, 1, "(object)", "True if OBJECT is a real number (every 
 DEFUN("GCD", gcd, 0, -1, "(&rest integers)", "Return the greatest common divisor of INTEGERS (0 for none).")
 {
     i128 g = 0;
-    for (int i = 0; i < argc; i++) g = gcd128(g, check_integer("GCD", argv[i]));
+    for (int i = 0; i < argc; i++) g = gcd128(g, check_integer(self->name, argv[i]));
     return make_int128(g);
 }
 
@@ -613,7 +613,7 @@ DEFUN("LCM", lcm, 0, -1, "(&rest integers)", "Return the least common multiple o
 {
     i128 l = 1;
     for (int i = 0; i < argc; i++) {
-        i128 n = check_integer("LCM", argv[i]);
+        i128 n = check_integer(self->name, argv[i]);
         if (n < 0) n = -n;
         if (n == 0 || l == 0) { l = 0; continue; }
         l = l / gcd128(l, n) * n;
@@ -624,8 +624,8 @@ DEFUN("LCM", lcm, 0, -1, "(&rest integers)", "Return the least common multiple o
 
 DEFUN("ISQRT", isqrt, 1, 1, "(natural)", "Return the greatest integer whose square is not above NATURAL.")
 {
-    intptr_t n = check_integer("ISQRT", argv[0]);
-    if (n < 0) lisp_type_error("ISQRT", "NATURAL", argv[0], "(INTEGER 0)");
+    intptr_t n = check_integer(self->name, argv[0]);
+    if (n < 0) lisp_type_error(self->name, "NATURAL", argv[0], "(INTEGER 0)");
     i128 r = (i128)sqrt((double)n);
     while (r * r > n) r--;
     while ((r + 1) * (r + 1) <= n) r++;
@@ -634,20 +634,20 @@ DEFUN("ISQRT", isqrt, 1, 1, "(natural)", "Return the greatest integer whose squa
 
 DEFUN("NUMERATOR", numerator, 1, 1, "(rational)", "Return the numerator of RATIONAL in lowest terms.")
 {
-    check_rational("NUMERATOR", argv[0]);
+    check_rational(self->name, argv[0]);
     return IS_FIXNUM(argv[0]) ? argv[0] : MAKE_FIXNUM(RATIO(argv[0])->num);
 }
 
 DEFUN("DENOMINATOR", denominator, 1, 1, "(rational)", "Return the positive denominator of RATIONAL in lowest terms.")
 {
-    check_rational("DENOMINATOR", argv[0]);
+    check_rational(self->name, argv[0]);
     return IS_FIXNUM(argv[0]) ? MAKE_FIXNUM(1) : MAKE_FIXNUM(RATIO(argv[0])->den);
 }
 
 DEFUN("SIGNUM", signum, 1, 1, "(number)", "Return -1, 0 or 1 (of NUMBER's type) by NUMBER's sign.")
 {
     V a = argv[0];
-    check_number("SIGNUM", a);
+    check_number(self->name, a);
     if (IS_DOUBLE(a)) return DBL(a) == 0.0 ? a : lisp_make_double(DBL(a) > 0 ? 1.0 : -1.0);
     return MAKE_FIXNUM(sign_of(a));
 }
@@ -655,8 +655,8 @@ DEFUN("SIGNUM", signum, 1, 1, "(number)", "Return -1, 0 or 1 (of NUMBER's type) 
 DEFUN("FLOAT", float, 1, 2, "(number &optional prototype)",
       "Return NUMBER as a float. Every float is a double, so PROTOTYPE only has to be a float.")
 {
-    check_number("FLOAT", argv[0]);
-    if (argc > 1 && !IS_DOUBLE(argv[1])) lisp_type_error("FLOAT", "PROTOTYPE", argv[1], "FLOAT");
+    check_number(self->name, argv[0]);
+    if (argc > 1 && !IS_DOUBLE(argv[1])) lisp_type_error(self->name, "PROTOTYPE", argv[1], "FLOAT");
     return IS_DOUBLE(argv[0]) ? argv[0] : lisp_make_double(num_to_double(argv[0]));
 }
 
@@ -685,13 +685,13 @@ static double real_arg(const char *fn, V v)
 
 DEFUN("SQRT", sqrt, 1, 1, "(number)", "Return the square root of NUMBER as a float; NUMBER must not be negative.")
 {
-    double x = real_arg("SQRT", argv[0]);
-    if (x < 0) complex_result("SQRT", argv[0]);
+    double x = real_arg(self->name, argv[0]);
+    if (x < 0) complex_result(self->name, argv[0]);
     return lisp_make_double(sqrt(x));
 }
 
 DEFUN("EXP", exp, 1, 1, "(number)", "Return e raised to the power NUMBER.")
-{ return lisp_make_double(exp(real_arg("EXP", argv[0]))); }
+{ return lisp_make_double(exp(real_arg(self->name, argv[0]))); }
 
 static double log_of(V v)
 {
@@ -713,52 +713,52 @@ DEFUN("LOG", log, 1, 2, "(number &optional base)",
 {
     if (argc == 1) return lisp_make_double(log_of(argv[0]));
     V n = argv[0], b = argv[1];
-    double bx = real_arg("LOG", b);
-    real_arg("LOG", n);
+    double bx = real_arg(self->name, b);
+    real_arg(self->name, n);
     if (bx == 0.0) return lisp_make_double(0.0);
     if (IS_FIXNUM(n) && IS_FIXNUM(b) && FIXNUM_VAL(n) > 0 && FIXNUM_VAL(b) > 0)
     {
-        if (FIXNUM_VAL(b) == 1) div_by_zero("LOG");
+        if (FIXNUM_VAL(b) == 1) div_by_zero(self->name);
         return lisp_make_double(log2_of(n) / log2_of(b));
     }
     double ln = log_of(n), lb = log_of(b);
-    if (lb == 0.0) div_by_zero("LOG");
+    if (lb == 0.0) div_by_zero(self->name);
     return lisp_make_double(ln / lb);
 }
 
 DEFUN("SIN", sin, 1, 1, "(radians)", "Return the sine of RADIANS.")
-{ return lisp_make_double(sin(real_arg("SIN", argv[0]))); }
+{ return lisp_make_double(sin(real_arg(self->name, argv[0]))); }
 
 DEFUN("COS", cos, 1, 1, "(radians)", "Return the cosine of RADIANS.")
-{ return lisp_make_double(cos(real_arg("COS", argv[0]))); }
+{ return lisp_make_double(cos(real_arg(self->name, argv[0]))); }
 
 DEFUN("TAN", tan, 1, 1, "(radians)", "Return the tangent of RADIANS.")
-{ return lisp_make_double(tan(real_arg("TAN", argv[0]))); }
+{ return lisp_make_double(tan(real_arg(self->name, argv[0]))); }
 
 DEFUN("SINH", sinh, 1, 1, "(number)", "Return the hyperbolic sine of NUMBER.")
-{ return lisp_make_double(sinh(real_arg("SINH", argv[0]))); }
+{ return lisp_make_double(sinh(real_arg(self->name, argv[0]))); }
 
 DEFUN("COSH", cosh, 1, 1, "(number)", "Return the hyperbolic cosine of NUMBER.")
-{ return lisp_make_double(cosh(real_arg("COSH", argv[0]))); }
+{ return lisp_make_double(cosh(real_arg(self->name, argv[0]))); }
 
 DEFUN("TANH", tanh, 1, 1, "(number)", "Return the hyperbolic tangent of NUMBER.")
-{ return lisp_make_double(tanh(real_arg("TANH", argv[0]))); }
+{ return lisp_make_double(tanh(real_arg(self->name, argv[0]))); }
 
 DEFUN("ASINH", asinh, 1, 1, "(number)", "Return the inverse hyperbolic sine of NUMBER.")
-{ return lisp_make_double(asinh(real_arg("ASINH", argv[0]))); }
+{ return lisp_make_double(asinh(real_arg(self->name, argv[0]))); }
 
 DEFUN("ACOSH", acosh, 1, 1, "(number)", "Return the inverse hyperbolic cosine of NUMBER, at least 1.")
 {
-    double x = real_arg("ACOSH", argv[0]);
-    if (x < 1.0) complex_result("ACOSH", argv[0]);
+    double x = real_arg(self->name, argv[0]);
+    if (x < 1.0) complex_result(self->name, argv[0]);
     return lisp_make_double(acosh(x));
 }
 
 DEFUN("ATANH", atanh, 1, 1, "(number)", "Return the inverse hyperbolic tangent of NUMBER, in (-1, 1).")
 {
-    double x = real_arg("ATANH", argv[0]);
-    if (x < -1.0 || x > 1.0) complex_result("ATANH", argv[0]);
-    if (x == 1.0 || x == -1.0) div_by_zero("ATANH");
+    double x = real_arg(self->name, argv[0]);
+    if (x < -1.0 || x > 1.0) complex_result(self->name, argv[0]);
+    if (x == 1.0 || x == -1.0) div_by_zero(self->name);
     return lisp_make_double(atanh(x));
 }
 
@@ -781,28 +781,28 @@ static V bit_op(const char *fn, int argc, V *argv, int op, intptr_t identity)
 }
 
 DEFUN("LOGAND", logand, 0, -1, "(&rest integers)", "Return the bitwise and of INTEGERS (-1 for none).")
-{ return bit_op("LOGAND", argc, argv, 0, -1); }
+{ return bit_op(self->name, argc, argv, 0, -1); }
 DEFUN("LOGIOR", logior, 0, -1, "(&rest integers)", "Return the bitwise inclusive or of INTEGERS (0 for none).")
-{ return bit_op("LOGIOR", argc, argv, 1, 0); }
+{ return bit_op(self->name, argc, argv, 1, 0); }
 DEFUN("LOGXOR", logxor, 0, -1, "(&rest integers)", "Return the bitwise exclusive or of INTEGERS (0 for none).")
-{ return bit_op("LOGXOR", argc, argv, 2, 0); }
+{ return bit_op(self->name, argc, argv, 2, 0); }
 DEFUN("LOGNOT", lognot, 1, 1, "(integer)", "Return the bitwise complement of INTEGER.")
-{ return MAKE_FIXNUM(~int_arg("LOGNOT", "INTEGER", argv[0])); }
+{ return MAKE_FIXNUM(~int_arg(self->name, "INTEGER", argv[0])); }
 
 DEFUN("ASH", ash, 2, 2, "(integer count)",
       "Return INTEGER shifted left by COUNT bits (right when COUNT is negative, rounding down).")
 {
-    intptr_t x = int_arg("ASH", "INTEGER", argv[0]), n = int_arg("ASH", "COUNT", argv[1]);
+    intptr_t x = int_arg(self->name, "INTEGER", argv[0]), n = int_arg(self->name, "COUNT", argv[1]);
     if (n <= 0) return MAKE_FIXNUM(n <= -64 ? (x < 0 ? -1 : 0) : x >> -n);
     if (x == 0) return MAKE_FIXNUM(0);
-    if (n >= 63) lisp_error("ARITHMETIC-ERROR", "ASH: integer overflow");
+    if (n >= 63) lisp_error("ARITHMETIC-ERROR", "%s: integer overflow", self->name);
     return make_int128((i128)x * ((i128)1 << n));
 }
 
 DEFUN("INTEGER-LENGTH", integer_length, 1, 1, "(integer)",
       "Return the number of bits INTEGER needs in two's complement, without the sign bit.")
 {
-    intptr_t x = int_arg("INTEGER-LENGTH", "INTEGER", argv[0]);
+    intptr_t x = int_arg(self->name, "INTEGER", argv[0]);
     uint64_t u = (uint64_t)(x < 0 ? ~x : x);
     return MAKE_FIXNUM(u ? 64 - __builtin_clzll(u) : 0);
 }
@@ -810,37 +810,37 @@ DEFUN("INTEGER-LENGTH", integer_length, 1, 1, "(integer)",
 DEFUN("LOGCOUNT", logcount, 1, 1, "(integer)",
       "Return the number of one bits of a non-negative INTEGER (zero bits of a negative one).")
 {
-    intptr_t x = int_arg("LOGCOUNT", "INTEGER", argv[0]);
+    intptr_t x = int_arg(self->name, "INTEGER", argv[0]);
     return MAKE_FIXNUM(__builtin_popcountll((uint64_t)(x < 0 ? ~x : x)));
 }
 
 DEFUN("LOGBITP", logbitp, 2, 2, "(index integer)", "True if bit INDEX of INTEGER is one.")
 {
-    intptr_t i = int_arg("LOGBITP", "INDEX", argv[0]), x = int_arg("LOGBITP", "INTEGER", argv[1]);
-    if (i < 0) lisp_type_error("LOGBITP", "INDEX", argv[0], "(INTEGER 0)");
+    intptr_t i = int_arg(self->name, "INDEX", argv[0]), x = int_arg(self->name, "INTEGER", argv[1]);
+    if (i < 0) lisp_type_error(self->name, "INDEX", argv[0], "(INTEGER 0)");
     return BOOL(i >= 63 ? x < 0 : ((x >> i) & 1));
 }
 
 DEFUN("ASIN", asin, 1, 1, "(number)", "Return the arc sine of NUMBER, in [-pi/2, pi/2]; NUMBER in [-1, 1].")
 {
-    double x = real_arg("ASIN", argv[0]);
-    if (x < -1.0 || x > 1.0) complex_result("ASIN", argv[0]);
+    double x = real_arg(self->name, argv[0]);
+    if (x < -1.0 || x > 1.0) complex_result(self->name, argv[0]);
     return lisp_make_double(asin(x));
 }
 
 DEFUN("ACOS", acos, 1, 1, "(number)", "Return the arc cosine of NUMBER, in [0, pi]; NUMBER in [-1, 1].")
 {
-    double x = real_arg("ACOS", argv[0]);
-    if (x < -1.0 || x > 1.0) complex_result("ACOS", argv[0]);
+    double x = real_arg(self->name, argv[0]);
+    if (x < -1.0 || x > 1.0) complex_result(self->name, argv[0]);
     return lisp_make_double(acos(x));
 }
 
 DEFUN("ATAN", atan, 1, 2, "(y &optional (x 1))",
       "Return the arc tangent of Y, or with X the angle of the point (X, Y), in (-pi, pi].")
 {
-    double y = real_arg("ATAN", argv[0]);
+    double y = real_arg(self->name, argv[0]);
     if (argc == 1) return lisp_make_double(atan(y));
-    return lisp_make_double(atan2(y, real_arg("ATAN", argv[1])));
+    return lisp_make_double(atan2(y, real_arg(self->name, argv[1])));
 }
 
 /* base^power for a rational base and an integer power, exactly. Unless |base| is 0 or 1, the
@@ -874,8 +874,8 @@ DEFUN("EXPT", expt, 2, 2, "(base power)",
       "a float otherwise.")
 {
     V b = argv[0], p = argv[1];
-    check_number("EXPT", b);
-    check_number("EXPT", p);
+    check_number(self->name, b);
+    check_number(self->name, p);
     if (IS_FIXNUM(p)) {
         if (IS_RATIONAL(b)) return expt_exact(b, FIXNUM_VAL(p));
         if (FIXNUM_VAL(p) == 0) return lisp_make_double(1.0);
@@ -883,13 +883,13 @@ DEFUN("EXPT", expt, 2, 2, "(base power)",
     double x = num_to_double(b), y = num_to_double(p);
     /* a zero base to a float zero power is undefined in CL; SBCL signals a domain error */
     if (y == 0.0 && x == 0.0)
-        lisp_error("ARITHMETIC-ERROR", "EXPT: 0 to the power 0.0 is undefined (give an integer power for 1)");
+        lisp_error("ARITHMETIC-ERROR", "%s: 0 to the power 0.0 is undefined (give an integer power for 1)", self->name);
     if (y == 0.0) return lisp_make_double(1.0);
     if (x == 0.0) {
-        if (y < 0) div_by_zero("EXPT");
+        if (y < 0) div_by_zero(self->name);
         return lisp_make_double(0.0);
     }
-    if (x < 0 && y != floor(y)) complex_result("EXPT", b);
+    if (x < 0 && y != floor(y)) complex_result(self->name, b);
     return lisp_make_double(pow(x, y));
 }
 
@@ -917,10 +917,9 @@ DEFUN_MV("PARSE-INTEGER", parse_integer, 1, -1,
          "the first non-digit (and return NIL when there is no digit) instead of signalling "
          "a parse-error.")
 {
-    static const char *const keys[] = { "START", "END", "RADIX", "JUNK-ALLOWED", NULL };
     V kv[4];
-    if (!IS_STRING(argv[0])) lisp_type_error("PARSE-INTEGER", "STRING", argv[0], "STRING");
-    lisp_parse_keys("PARSE-INTEGER", argc, argv, 1, keys, kv);
+    if (!IS_STRING(argv[0])) lisp_type_error(self->name, "STRING", argv[0], "STRING");
+    lisp_keys(self, argc, argv, 1, kv);
     const char *s = STR(argv[0])->data;
     intptr_t len = (intptr_t)STR(argv[0])->len;
     intptr_t end = bound_arg("END", kv[1], len, len);
@@ -928,7 +927,7 @@ DEFUN_MV("PARSE-INTEGER", parse_integer, 1, -1,
     intptr_t radix = 10;
     if (kv[2] != UNBOUND) {
         if (!IS_FIXNUM(kv[2]) || FIXNUM_VAL(kv[2]) < 2 || FIXNUM_VAL(kv[2]) > 36)
-            lisp_type_error("PARSE-INTEGER", "RADIX", kv[2], "(INTEGER 2 36)");
+            lisp_type_error(self->name, "RADIX", kv[2], "(INTEGER 2 36)");
         radix = FIXNUM_VAL(kv[2]);
     }
     int junk = kv[3] != UNBOUND && !NILP(kv[3]);
@@ -953,7 +952,7 @@ DEFUN_MV("PARSE-INTEGER", parse_integer, 1, -1,
         intptr_t j = i;
         while (j < end && is_space((unsigned char)s[j])) j++;
         if (digits == 0 || j < end)
-            lisp_error("PARSE-ERROR", "PARSE-INTEGER: junk in string \"%.*s\"",
+            lisp_error("PARSE-ERROR", "%s: junk in string \"%.*s\"", self->name,
                        (int)(end - start > 80 ? 80 : end - start), s + start);
         i = j;
     }

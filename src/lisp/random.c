@@ -96,7 +96,7 @@ DEFUN("RANDOM", random, 1, 2, "(limit &optional (state *random-state*))",
       "draws from the same state, so a fresh program prints SBCL's sequence.")
 {
     V lim = argv[0];
-    RandomState *s = state_arg("RANDOM", "STATE",
+    RandomState *s = state_arg(self->name, "STATE",
                                argc > 1 ? argv[1] : SYM(random_state_symbol())->value);
     if (IS_FIXNUM(lim) && FIXNUM_VAL(lim) > 0) {
         uint64_t n = (uint64_t)FIXNUM_VAL(lim);
@@ -117,7 +117,7 @@ DEFUN("RANDOM", random, 1, 2, "(limit &optional (state *random-state*))",
         memcpy(&d, &bits, sizeof d);
         return lisp_make_double(DBL(lim) * (d - 1.0));
     }
-    lisp_type_error("RANDOM", "LIMIT", lim, "(OR (INTEGER 1) (FLOAT (0.0)))");
+    lisp_type_error(self->name, "LIMIT", lim, "(OR (INTEGER 1) (FLOAT (0.0)))");
 }
 
 /* A seed from the operating system, else from the clock and the process id. */
@@ -145,10 +145,10 @@ DEFUN("MAKE-RANDOM-STATE", make_random_state, 0, 1, "(&optional state)",
 {
     V st = argc > 0 ? argv[0] : NIL;
     RandomState s;
-    if (NILP(st)) s = *state_arg("MAKE-RANDOM-STATE", "*RANDOM-STATE*", SYM(random_state_symbol())->value);
+    if (NILP(st)) s = *state_arg(self->name, "*RANDOM-STATE*", SYM(random_state_symbol())->value);
     else if (st == T) seed_from_system(&s);
     else if (IS_OPAQUE_OF(st, &random_state_type)) s = *(RandomState *)OPAQUE_DATA(st);
-    else lisp_type_error("MAKE-RANDOM-STATE", "STATE", st, "(OR RANDOM-STATE BOOLEAN)");
+    else lisp_type_error(self->name, "STATE", st, "(OR RANDOM-STATE BOOLEAN)");
     return make_state(&s);
 }
 

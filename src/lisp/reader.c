@@ -944,12 +944,11 @@ DEFUN_MV("READ-FROM-STRING", read_from_string, 1, -1,
          "first character not read. At the end of the text, signal an error, or return "
          "EOF-VALUE when EOF-ERROR-P is NIL.")
 {
-    static const char *const keys[] = { "START", "END", "PRESERVE-WHITESPACE", NULL };
     V kv[3] = { UNBOUND, UNBOUND, UNBOUND };
-    if (!IS_STRING(argv[0])) lisp_type_error("READ-FROM-STRING", "STRING", argv[0], "STRING");
+    if (!IS_STRING(argv[0])) lisp_type_error(self->name, "STRING", argv[0], "STRING");
     int eof_error = argc < 2 || !NILP(argv[1]);
     V eof_value = argc >= 3 ? argv[2] : NIL;
-    if (argc > 3) lisp_parse_keys("READ-FROM-STRING", argc, argv, 3, keys, kv);
+    if (argc > 3) lisp_keys(self, argc, argv, 3, kv);
     String *str = STR(argv[0]);
     size_t end = index_arg(kv[1], str->len, str->len, "END");
     size_t start = index_arg(kv[0], 0, end, "START");
@@ -961,7 +960,7 @@ DEFUN_MV("READ-FROM-STRING", read_from_string, 1, -1,
     V vals[2];
     if (k == READ_EOF) {
         if (eof_error)
-            lisp_error("END-OF-FILE", "READ-FROM-STRING: end of file at index %zu", src.pos);
+            lisp_error("END-OF-FILE", "%s: end of file at index %zu", self->name, src.pos);
         vals[0] = eof_value;
     } else {
         vals[0] = form;

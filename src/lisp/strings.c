@@ -45,15 +45,14 @@ static V string_copy_of(StrView *sv) { return lisp_make_string(sv->s, sv->len); 
 
 enum { CMP_EQ, CMP_NE, CMP_LT, CMP_GT, CMP_LE, CMP_GE };
 
-static const char *const cmp_keys[] = { "START1", "END1", "START2", "END2", NULL };
-
-static V string_compare(const char *fn, int argc, V *argv, int op, int fold)
+static V string_compare(const struct BuiltinSpec *self, int argc, V *argv, int op, int fold)
 {
+    const char *fn = self->name;
     StrView a, b;
     designator(fn, "STRING1", argv[0], &a);
     designator(fn, "STRING2", argv[1], &b);
     V k[4];
-    lisp_parse_keys(fn, argc, argv, 2, cmp_keys, k);
+    lisp_keys(self, argc, argv, 2, k);
     size_t s1, e1, s2, e2;
     bounds(fn, argv[0], k[0], k[1], a.len, &s1, &e1);
     bounds(fn, argv[1], k[2], k[3], b.len, &s2, &e2);
@@ -82,7 +81,7 @@ static V string_compare(const char *fn, int argc, V *argv, int op, int fold)
 #define STRCMP_DOC " Arguments are string designators; :start1 :end1 :start2 :end2 select substrings."
 #define DEF_STRCMP(lname, cname, op, fold, doc) \
     DEFUN(lname, cname, 2, -1, "(string1 string2 &key start1 end1 start2 end2)", doc STRCMP_DOC) \
-    { return string_compare(lname, argc, argv, op, fold); }
+    { return string_compare(self, argc, argv, op, fold); }
 
 DEF_STRCMP("STRING=", string_eq, CMP_EQ, 0, "True when the strings are the same, case counting.")
 DEF_STRCMP("STRING/=", string_ne, CMP_NE, 0, "The index in STRING1 of the first difference, or NIL when equal.")
@@ -100,14 +99,13 @@ DEF_STRCMP("STRING-NOT-LESSP", string_not_lessp, CMP_GE, 1, "Like STRING>=, igno
 /* ---- case and trimming ------------------------------------------------------------------- */
 
 enum { CASE_UP, CASE_DOWN, CASE_CAP };
-static const char *const se_keys[] = { "START", "END", NULL };
-
-static V string_case(const char *fn, int argc, V *argv, int mode)
+static V string_case(const struct BuiltinSpec *self, int argc, V *argv, int mode)
 {
+    const char *fn = self->name;
     StrView sv;
     designator(fn, "STRING", argv[0], &sv);
     V k[2];
-    lisp_parse_keys(fn, argc, argv, 1, se_keys, k);
+    lisp_keys(self, argc, argv, 1, k);
     size_t s, e;
     bounds(fn, argv[0], k[0], k[1], sv.len, &s, &e);
     V r = string_copy_of(&sv);
@@ -128,13 +126,13 @@ static V string_case(const char *fn, int argc, V *argv, int mode)
 
 DEFUN("STRING-UPCASE", string_upcase, 1, -1, "(string &key start end)",
       "A new string like STRING (a string designator) with the letters in START..END upper-cased.")
-{ return string_case("STRING-UPCASE", argc, argv, CASE_UP); }
+{ return string_case(self, argc, argv, CASE_UP); }
 DEFUN("STRING-DOWNCASE", string_downcase, 1, -1, "(string &key start end)",
       "A new string like STRING (a string designator) with the letters in START..END lower-cased.")
-{ return string_case("STRING-DOWNCASE", argc, argv, CASE_DOWN); }
+{ return string_case(self, argc, argv, CASE_DOWN); }
 DEFUN("STRING-CAPITALIZE", string_capitalize, 1, -1, "(string &key start end)",
       "A new string like STRING with each word's first letter upper-cased and the rest lower-cased.")
-{ return string_case("STRING-CAPITALIZE", argc, argv, CASE_CAP); }
+{ return string_case(self, argc, argv, CASE_CAP); }
 
 /* Is byte c in the character bag (a string, list or vector of characters)? */
 static int in_bag(const char *fn, V bag, int c)
@@ -166,13 +164,13 @@ static V string_trim(const char *fn, V bag, V str, int left, int right)
 
 DEFUN("STRING-TRIM", string_trim, 2, 2, "(character-bag string)",
       "A new string: STRING without the leading and trailing characters found in CHARACTER-BAG.")
-{ return string_trim("STRING-TRIM", argv[0], argv[1], 1, 1); }
+{ return string_trim(self->name, argv[0], argv[1], 1, 1); }
 DEFUN("STRING-LEFT-TRIM", string_left_trim, 2, 2, "(character-bag string)",
       "A new string: STRING without the leading characters found in CHARACTER-BAG.")
-{ return string_trim("STRING-LEFT-TRIM", argv[0], argv[1], 1, 0); }
+{ return string_trim(self->name, argv[0], argv[1], 1, 0); }
 DEFUN("STRING-RIGHT-TRIM", string_right_trim, 2, 2, "(character-bag string)",
       "A new string: STRING without the trailing characters found in CHARACTER-BAG.")
-{ return string_trim("STRING-RIGHT-TRIM", argv[0], argv[1], 0, 1); }
+{ return string_trim(self->name, argv[0], argv[1], 0, 1); }
 
 /* ---- making and indexing strings --------------------------------------------------------- */
 
@@ -187,18 +185,16 @@ static V filled_string(size_t n, int c)
     return r;
 }
 
-static const char *const ms_keys[] = { "INITIAL-ELEMENT", "ELEMENT-TYPE", NULL };
-
 DEFUN("MAKE-STRING", make_string, 1, -1, "(size &key initial-element element-type)",
       "A new string of SIZE characters, each INITIAL-ELEMENT (default the character of code 0).")
 {
     V k[2];
-    lisp_parse_keys("MAKE-STRING", argc, argv, 1, ms_keys, k);
+    lisp_keys(self, argc, argv, 1, k);
     if (!IS_FIXNUM(argv[0]) || FIXNUM_VAL(argv[0]) < 0)
-        lisp_type_error("MAKE-STRING", "SIZE", argv[0], "(INTEGER 0)");
+        lisp_type_error(self->name, "SIZE", argv[0], "(INTEGER 0)");
     int c = 0;
     if (k[0] != UNBOUND) {
-        if (!IS_CHAR(k[0])) lisp_type_error("MAKE-STRING", "INITIAL-ELEMENT", k[0], "CHARACTER");
+        if (!IS_CHAR(k[0])) lisp_type_error(self->name, "INITIAL-ELEMENT", k[0], "CHARACTER");
         c = CHAR_VAL(k[0]);
     }
     return filled_string((size_t)FIXNUM_VAL(argv[0]), c);
@@ -219,15 +215,15 @@ static size_t check_index(const char *fn, V seq, V idx, size_t len)
 
 DEFUN("CHAR", char, 2, 2, "(string index)", "The character at INDEX of STRING.")
 {
-    if (!IS_STRING(argv[0])) lisp_type_error("CHAR", "STRING", argv[0], "STRING");
-    size_t i = check_index("CHAR", argv[0], argv[1], STR(argv[0])->len);
+    if (!IS_STRING(argv[0])) lisp_type_error(self->name, "STRING", argv[0], "STRING");
+    size_t i = check_index(self->name, argv[0], argv[1], STR(argv[0])->len);
     return MAKE_CHAR((unsigned char)STR(argv[0])->data[i]);
 }
 
 DEFUN("SCHAR", schar, 2, 2, "(string index)", "The character at INDEX of STRING.")
 {
-    if (!IS_STRING(argv[0])) lisp_type_error("SCHAR", "STRING", argv[0], "STRING");
-    size_t i = check_index("SCHAR", argv[0], argv[1], STR(argv[0])->len);
+    if (!IS_STRING(argv[0])) lisp_type_error(self->name, "STRING", argv[0], "STRING");
+    size_t i = check_index(self->name, argv[0], argv[1], STR(argv[0])->len);
     return MAKE_CHAR((unsigned char)STR(argv[0])->data[i]);
 }
 
@@ -249,7 +245,7 @@ DEFUN("STRING", string, 1, 1, "(x)",
 {
     if (IS_STRING(argv[0])) return argv[0];
     StrView sv;
-    designator("STRING", "X", argv[0], &sv);
+    designator(self->name, "X", argv[0], &sv);
     return string_copy_of(&sv);
 }
 
@@ -262,16 +258,16 @@ static int check_char(const char *fn, V v)
 }
 
 DEFUN("CHAR-CODE", char_code, 1, 1, "(character)", "The code of CHARACTER.")
-{ return MAKE_FIXNUM(check_char("CHAR-CODE", argv[0])); }
+{ return MAKE_FIXNUM(check_char(self->name, argv[0])); }
 
 DEFUN("CHAR-INT", char_int, 1, 1, "(character)", "The code of CHARACTER.")
-{ return MAKE_FIXNUM(check_char("CHAR-INT", argv[0])); }
+{ return MAKE_FIXNUM(check_char(self->name, argv[0])); }
 
 #define CHAR_CODE_LIMIT 1114112
 DEFUN("CODE-CHAR", code_char, 1, 1, "(code)", "The character whose code is CODE.")
 {
     if (!IS_FIXNUM(argv[0]) || FIXNUM_VAL(argv[0]) < 0 || FIXNUM_VAL(argv[0]) >= CHAR_CODE_LIMIT)
-        lisp_type_error("CODE-CHAR", "CODE", argv[0], "(INTEGER 0 (1114112))");
+        lisp_type_error(self->name, "CODE", argv[0], "(INTEGER 0 (1114112))");
     return MAKE_CHAR(FIXNUM_VAL(argv[0]));
 }
 
@@ -319,9 +315,9 @@ DEF_CHARCMP("CHAR-NOT-GREATERP", char_not_greaterp, CMP_LE, 1, "Like CHAR<=, ign
 DEF_CHARCMP("CHAR-NOT-LESSP", char_not_lessp, CMP_GE, 1, "Like CHAR>=, ignoring case.")
 
 DEFUN("CHAR-UPCASE", char_upcase, 1, 1, "(character)", "The upper-case form of CHARACTER.")
-{ int c = check_char("CHAR-UPCASE", argv[0]); return MAKE_CHAR(c < 128 ? toupper(c) : c); }
+{ int c = check_char(self->name, argv[0]); return MAKE_CHAR(c < 128 ? toupper(c) : c); }
 DEFUN("CHAR-DOWNCASE", char_downcase, 1, 1, "(character)", "The lower-case form of CHARACTER.")
-{ int c = check_char("CHAR-DOWNCASE", argv[0]); return MAKE_CHAR(c < 128 ? tolower(c) : c); }
+{ int c = check_char(self->name, argv[0]); return MAKE_CHAR(c < 128 ? tolower(c) : c); }
 
 static int check_radix(const char *fn, int argc, V *argv, int i)
 {
@@ -334,8 +330,8 @@ static int check_radix(const char *fn, int argc, V *argv, int i)
 DEFUN("DIGIT-CHAR-P", digit_char_p, 1, 2, "(character &optional (radix 10))",
       "The weight of CHARACTER as a digit of RADIX, or NIL when it is not one.")
 {
-    int c = check_char("DIGIT-CHAR-P", argv[0]);
-    int radix = check_radix("DIGIT-CHAR-P", argc, argv, 1);
+    int c = check_char(self->name, argv[0]);
+    int radix = check_radix(self->name, argc, argv, 1);
     int w = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'z' ? c - 'a' + 10
           : c >= 'A' && c <= 'Z' ? c - 'A' + 10 : 99;
     return w < radix ? MAKE_FIXNUM(w) : NIL;
@@ -345,8 +341,8 @@ DEFUN("DIGIT-CHAR", digit_char, 1, 2, "(weight &optional (radix 10))",
       "The character (upper case) for digit WEIGHT of RADIX, or NIL when WEIGHT >= RADIX.")
 {
     if (!IS_FIXNUM(argv[0]) || FIXNUM_VAL(argv[0]) < 0)
-        lisp_type_error("DIGIT-CHAR", "WEIGHT", argv[0], "(INTEGER 0)");
-    int radix = check_radix("DIGIT-CHAR", argc, argv, 1);
+        lisp_type_error(self->name, "WEIGHT", argv[0], "(INTEGER 0)");
+    int radix = check_radix(self->name, argc, argv, 1);
     intptr_t w = FIXNUM_VAL(argv[0]);
     if (w >= radix) return NIL;
     return MAKE_CHAR(w < 10 ? '0' + w : 'A' + w - 10);
@@ -365,14 +361,13 @@ DEF_CHARP("GRAPHIC-CHAR-P", graphic_char_p, c >= 32 && c < 127, "True when CHARA
 
 /* ---- printing to strings ----------------------------------------------------------------- */
 
-static const char *const wts_keys[] = { "ESCAPE", "PRETTY", NULL };
 DEFUN("WRITE-TO-STRING", write_to_string, 1, -1, "(object &key (escape t) pretty)",
       "The text WRITE would write for OBJECT, as a string: like PRIN1-TO-STRING, or "
       "PRINC-TO-STRING when :escape is NIL; :pretty (default *print-pretty*) chooses whether "
       "long forms are broken across lines.")
 {
     V k[2];
-    lisp_parse_keys("WRITE-TO-STRING", argc, argv, 1, wts_keys, k);
+    lisp_keys(self, argc, argv, 1, k);
     StrBuf b;
     sb_init(&b);
     pp_print_mode(&b, argv[0], k[0] == UNBOUND || !NILP(k[0]), 0,
@@ -469,15 +464,15 @@ DEFUN("CONCATENATE", concatenate, 1, -1, "(result-type &rest sequences)",
       "A new sequence of RESULT-TYPE (list, vector or string) holding the elements of "
       "SEQUENCES in order.")
 {
-    int type = result_type("CONCATENATE", argv[0], 0);
+    int type = result_type(self->name, argv[0], 0);
     size_t total = 0;
-    for (int i = 1; i < argc; i++) total += (size_t)seq_length("CONCATENATE", "SEQUENCE", argv[i]);
+    for (int i = 1; i < argc; i++) total += (size_t)seq_length(self->name, "SEQUENCE", argv[i]);
     Builder b;
     b.out = NIL;
     GC_PROTECT(b.out);
     builder_start(&b, "CONCATENATE", type, total);
     for (int i = 1; i < argc; i++) {
-        intptr_t n = seq_length("CONCATENATE", "SEQUENCE", argv[i]);
+        intptr_t n = seq_length(self->name, "SEQUENCE", argv[i]);
         Cursor c;
         cursor_init(&c, argv[i]);
         for (intptr_t j = 0; j < n; j++) builder_add(&b, cursor_next(&c));
@@ -492,12 +487,12 @@ DEFUN("MAP", map, 3, -1, "(result-type function sequence &rest sequences)",
       "for none).")
 {
     enum { MAX_SEQS = 32 };
-    int type = result_type("MAP", argv[0], 1);
+    int type = result_type(self->name, argv[0], 1);
     int nseq = argc - 2;
-    if (nseq > MAX_SEQS) lisp_error("PROGRAM-ERROR", "MAP: at most %d sequences", MAX_SEQS);
+    if (nseq > MAX_SEQS) lisp_error("PROGRAM-ERROR", "%s: at most %d sequences", self->name, MAX_SEQS);
     intptr_t n = -1;
     for (int i = 0; i < nseq; i++) {
-        intptr_t l = seq_length("MAP", "SEQUENCE", argv[2 + i]);
+        intptr_t l = seq_length(self->name, "SEQUENCE", argv[2 + i]);
         if (n < 0 || l < n) n = l;
     }
     Cursor cur[MAX_SEQS];
@@ -536,40 +531,40 @@ DEFUN("COERCE", coerce, 2, 2, "(object result-type)",
     if (type_named(type, "FLOAT") || type_named(type, "DOUBLE-FLOAT") ||
         type_named(type, "SINGLE-FLOAT") || type_named(type, "SHORT-FLOAT") ||
         type_named(type, "LONG-FLOAT") || type_named(type, "REAL") || type_named(type, "NUMBER")) {
-        if (!lisp_is_real(x)) lisp_type_error("COERCE", "OBJECT", x, "REAL");
+        if (!lisp_is_real(x)) lisp_type_error(self->name, "OBJECT", x, "REAL");
         if (type_named(type, "REAL") || type_named(type, "NUMBER") || IS_DOUBLE(x)) return x;
         return lisp_make_double(lisp_to_double(x));
     }
     if (type_named(type, "INTEGER") || type_named(type, "FIXNUM") || type_named(type, "RATIONAL")) {
         if (IS_FIXNUM(x) || (IS_RATIO(x) && type_named(type, "RATIONAL"))) return x;
-        lisp_type_error("COERCE", "OBJECT", x, STR(SYM(type)->name)->data);
+        lisp_type_error(self->name, "OBJECT", x, STR(SYM(type)->name)->data);
     }
     if (type_named(type, "CHARACTER")) {
         if (IS_CHAR(x)) return x;
         if ((IS_STRING(x) || IS_SYMBOL(x))) {
             StrView sv;
-            designator("COERCE", "OBJECT", x, &sv);
+            designator(self->name, "OBJECT", x, &sv);
             if (sv.len == 1) return MAKE_CHAR((unsigned char)sv.s[0]);
         }
-        lisp_type_error("COERCE", "OBJECT", x, "CHARACTER");
+        lisp_type_error(self->name, "OBJECT", x, "CHARACTER");
     }
     if (type_named(type, "FUNCTION")) {
         if (IS_FUNCTION(x)) return x;
         if (IS_SYMBOL(x) && SYM(x)->function != UNBOUND && !(SYM(x)->h.flags & SYM_MACRO))
             return SYM(x)->function;
-        lisp_type_error("COERCE", "OBJECT", x, "FUNCTION");
+        lisp_type_error(self->name, "OBJECT", x, "FUNCTION");
     }
     if (type_named(type, "SEQUENCE")) {
-        seq_length("COERCE", "OBJECT", x);
+        seq_length(self->name, "OBJECT", x);
         return x;
     }
-    int rt = result_type("COERCE", type, 0);
+    int rt = result_type(self->name, type, 0);
     if (!IS_STRING(x) && !IS_VECTOR(x) && !IS_CONS(x) && !NILP(x))
-        lisp_type_error("COERCE", "OBJECT", x, "SEQUENCE");
+        lisp_type_error(self->name, "OBJECT", x, "SEQUENCE");
     if ((rt == RT_LIST && (IS_CONS(x) || NILP(x))) || (rt == RT_STRING && IS_STRING(x)) ||
         (rt == RT_VECTOR && (IS_VECTOR(x) || IS_STRING(x))))
         return x;
-    intptr_t n = seq_length("COERCE", "OBJECT", x);
+    intptr_t n = seq_length(self->name, "OBJECT", x);
     Builder b;
     b.out = NIL;
     GC_PROTECT(b.out);
@@ -591,54 +586,51 @@ static intptr_t array_length(const char *fn, V a)
     lisp_type_error(fn, "ARRAY", a, "ARRAY");
 }
 DEFUN("ARRAY-DIMENSIONS", array_dimensions, 1, 1, "(array)", "Return the list of ARRAY's dimensions.")
-{ return lisp_cons(MAKE_FIXNUM(array_length("ARRAY-DIMENSIONS", argv[0])), NIL); }
+{ return lisp_cons(MAKE_FIXNUM(array_length(self->name, argv[0])), NIL); }
 DEFUN("ARRAY-DIMENSION", array_dimension, 2, 2, "(array axis)", "Return ARRAY's dimension AXIS (0).")
 {
-    intptr_t n = array_length("ARRAY-DIMENSION", argv[0]);
-    if (argv[1] != MAKE_FIXNUM(0)) lisp_type_error("ARRAY-DIMENSION", "AXIS", argv[1], "(INTEGER 0 0)");
+    intptr_t n = array_length(self->name, argv[0]);
+    if (argv[1] != MAKE_FIXNUM(0)) lisp_type_error(self->name, "AXIS", argv[1], "(INTEGER 0 0)");
     return MAKE_FIXNUM(n);
 }
 DEFUN("ARRAY-RANK", array_rank, 1, 1, "(array)", "Return the number of ARRAY's dimensions (1).")
-{ array_length("ARRAY-RANK", argv[0]); return MAKE_FIXNUM(1); }
+{ array_length(self->name, argv[0]); return MAKE_FIXNUM(1); }
 DEFUN("ARRAY-TOTAL-SIZE", array_total_size, 1, 1, "(array)", "Return the number of ARRAY's elements.")
-{ return MAKE_FIXNUM(array_length("ARRAY-TOTAL-SIZE", argv[0])); }
-
-static const char *const ma_keys[] = { "INITIAL-ELEMENT", "INITIAL-CONTENTS", "ELEMENT-TYPE",
-                                       "ADJUSTABLE", "FILL-POINTER", NULL };
+{ return MAKE_FIXNUM(array_length(self->name, argv[0])); }
 
 DEFUN("MAKE-ARRAY", make_array, 1, -1,
-      "(dimension &key initial-element initial-contents element-type)",
+      "(dimension &key initial-element initial-contents element-type adjustable fill-pointer)",
       "A new one-dimensional array of DIMENSION elements (an integer or a list of one), each "
       "INITIAL-ELEMENT (default 0) or taken from the sequence INITIAL-CONTENTS. With "
       ":element-type character it is a string.")
 {
     V k[5];
-    lisp_parse_keys("MAKE-ARRAY", argc, argv, 1, ma_keys, k);
+    lisp_keys(self, argc, argv, 1, k);
     V dim = argv[0];
     if (IS_CONS(dim)) {
         if (!NILP(CDR(dim)))
-            lisp_error("ERROR", "MAKE-ARRAY: only one-dimensional arrays are supported");
+            lisp_error("ERROR", "%s: only one-dimensional arrays are supported", self->name);
         dim = CAR(dim);
     }
     if (!IS_FIXNUM(dim) || FIXNUM_VAL(dim) < 0)
-        lisp_type_error("MAKE-ARRAY", "DIMENSION", argv[0], "(INTEGER 0)");
+        lisp_type_error(self->name, "DIMENSION", argv[0], "(INTEGER 0)");
     if ((k[3] != UNBOUND && !NILP(k[3])) || (k[4] != UNBOUND && !NILP(k[4])))
-        lisp_error("ERROR", "MAKE-ARRAY: adjustable arrays and fill pointers are not supported");
+        lisp_error("ERROR", "%s: adjustable arrays and fill pointers are not supported", self->name);
     size_t n = (size_t)FIXNUM_VAL(dim);
     int is_string = 0;
     if (k[2] != UNBOUND && (type_named(k[2], "CHARACTER") || type_named(k[2], "BASE-CHAR") ||
                             type_named(k[2], "STANDARD-CHAR")))
         is_string = 1;
     if (k[0] != UNBOUND && k[1] != UNBOUND)
-        lisp_error("ERROR", "MAKE-ARRAY: both :initial-element and :initial-contents given");
+        lisp_error("ERROR", "%s: both :initial-element and :initial-contents given", self->name);
     Builder b;
     b.out = NIL;
     GC_PROTECT(b.out);
     builder_start(&b, "MAKE-ARRAY", is_string ? RT_STRING : RT_VECTOR, n);
     if (k[1] != UNBOUND) {
-        intptr_t m = seq_length("MAKE-ARRAY", "INITIAL-CONTENTS", k[1]);
+        intptr_t m = seq_length(self->name, "INITIAL-CONTENTS", k[1]);
         if ((size_t)m != n)
-            lisp_error("ERROR", "MAKE-ARRAY: :initial-contents has %ld elements, not %zu",
+            lisp_error("ERROR", "%s: :initial-contents has %ld elements, not %zu", self->name,
                        (long)m, n);
         Cursor c;
         cursor_init(&c, k[1]);
@@ -673,12 +665,12 @@ static V vector_set(const char *fn, V a, V idx, V v)
 }
 
 DEFUN("AREF", aref, 2, 2, "(array index)", "The element at INDEX of the vector or string ARRAY.")
-{ return vector_ref("AREF", argv[0], argv[1]); }
+{ return vector_ref(self->name, argv[0], argv[1]); }
 
 DEFUN("SVREF", svref, 2, 2, "(vector index)", "The element at INDEX of VECTOR.")
 {
-    if (!IS_VECTOR(argv[0])) lisp_type_error("SVREF", "VECTOR", argv[0], "SIMPLE-VECTOR");
-    return vector_ref("SVREF", argv[0], argv[1]);
+    if (!IS_VECTOR(argv[0])) lisp_type_error(self->name, "VECTOR", argv[0], "SIMPLE-VECTOR");
+    return vector_ref(self->name, argv[0], argv[1]);
 }
 
 DEFUN("%SET-AREF", set_aref, 3, 3, "(array index new-value)",
@@ -702,9 +694,9 @@ static V list_cell_at(const char *fn, V seq, V idx)
 DEFUN("ELT", elt, 2, 2, "(sequence index)", "The element at INDEX of the list, vector or string SEQUENCE.")
 {
     V s = argv[0];
-    if (IS_CONS(s) || NILP(s)) return CAR(list_cell_at("ELT", s, argv[1]));
-    if (IS_STRING(s) || IS_VECTOR(s)) return vector_ref("ELT", s, argv[1]);
-    lisp_type_error("ELT", "SEQUENCE", s, "SEQUENCE");
+    if (IS_CONS(s) || NILP(s)) return CAR(list_cell_at(self->name, s, argv[1]));
+    if (IS_STRING(s) || IS_VECTOR(s)) return vector_ref(self->name, s, argv[1]);
+    lisp_type_error(self->name, "SEQUENCE", s, "SEQUENCE");
 }
 
 DEFUN("%SET-ELT", set_elt, 3, 3, "(sequence index new-value)",

@@ -95,7 +95,7 @@ DEFUN("%DEFSTRUCT-TYPE", defstruct_type, 2, 2, "(name slot-names)",
 DEFUN("%MAKE-STRUCT", make_struct, 1, -1, "(name &rest slot-values)",
       "A new structure of the type NAME holding SLOT-VALUES.")
 {
-    StructType *t = type_arg("%MAKE-STRUCT", argv[0]);
+    StructType *t = type_arg(self->name, argv[0]);
     int n = argc - 1;
     StructObj *s = malloc(sizeof *s + (size_t)(n ? n : 1) * sizeof(V));
     if (!s) lisp_error("STORAGE-CONDITION", "out of memory for a structure");
@@ -125,27 +125,27 @@ static int index_arg(V i, const StructObj *s)
 DEFUN("%STRUCT-REF", struct_ref, 4, 4, "(object name index accessor)",
       "Slot INDEX of OBJECT, a structure of type NAME (ACCESSOR names the function in errors).")
 {
-    StructObj *s = struct_arg(argv[0], type_arg("%STRUCT-REF", argv[1]), argv[3]);
+    StructObj *s = struct_arg(argv[0], type_arg(self->name, argv[1]), argv[3]);
     return s->slots[index_arg(argv[2], s)];
 }
 
 DEFUN("%STRUCT-SET", struct_set, 5, 5, "(object name index value accessor)",
       "Set slot INDEX of OBJECT, a structure of type NAME, to VALUE; return VALUE.")
 {
-    StructObj *s = struct_arg(argv[0], type_arg("%STRUCT-SET", argv[1]), argv[4]);
+    StructObj *s = struct_arg(argv[0], type_arg(self->name, argv[1]), argv[4]);
     s->slots[index_arg(argv[2], s)] = argv[3];
     return argv[3];
 }
 
 DEFUN("%STRUCT-P", struct_p, 2, 2, "(object name)", "True if OBJECT is a structure of type NAME.")
 {
-    return IS_OPAQUE_OF(argv[0], &type_arg("%STRUCT-P", argv[1])->ot) ? T : NIL;
+    return IS_OPAQUE_OF(argv[0], &type_arg(self->name, argv[1])->ot) ? T : NIL;
 }
 
 DEFUN("%STRUCT-COPY", struct_copy, 3, 3, "(object name copier)",
       "A new structure of type NAME with the slots of OBJECT.")
 {
-    StructType *t = type_arg("%STRUCT-COPY", argv[1]);
+    StructType *t = type_arg(self->name, argv[1]);
     StructObj *s = struct_arg(argv[0], t, argv[2]);
     StructObj *c = malloc(sizeof *c + (size_t)(s->n ? s->n : 1) * sizeof(V));
     if (!c) lisp_error("STORAGE-CONDITION", "out of memory for a structure");
