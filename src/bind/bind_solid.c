@@ -7,6 +7,7 @@
 #include "geom/selfcross.h"
 #include "geom/subdiv.h"
 
+#include <ctype.h>
 #include <math.h>
 
 #include <stdio.h>
@@ -289,9 +290,22 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
     lisp_parse_keys("SUBDIVIDE", argc, argv, first_key, keys, kv);
     int scheme = SUBDIV_DOO_SABIN;
     if (kv[0] != UNBOUND) {
-        if (kv[0] == lisp_keyword("DOO-SABIN")) scheme = SUBDIV_DOO_SABIN;
-        else if (kv[0] == lisp_keyword("CATMULL-CLARK")) scheme = SUBDIV_CATMULL_CLARK;
-        else lisp_type_error("SUBDIVIDE", "SCHEME", kv[0], "(MEMBER :DOO-SABIN :CATMULL-CLARK)");
+        /* the schemes of the table (subdiv.h), each the keyword of its name in upper case */
+        char key[64], expected[512] = "(MEMBER";
+        for (scheme = 0; scheme < subdiv_nschemes; scheme++) {
+            const char *name = subdiv_schemes[scheme]->name;
+            size_t k = 0;
+            for (; name[k] && k + 1 < sizeof key; k++) key[k] = (char)toupper((unsigned char)name[k]);
+            key[k] = 0;
+            if (kv[0] == lisp_keyword(key)) break;
+        }
+        if (scheme == subdiv_nschemes) {
+            for (int i = 0; i < subdiv_nschemes; i++)
+                for (const char *c = subdiv_schemes[i]->name, *sp = " :"; *c; c++, sp = "")
+                    snprintf(expected + strlen(expected), sizeof expected - strlen(expected), "%s%c",
+                             sp, toupper((unsigned char)*c));
+            lisp_type_error("SUBDIVIDE", "SCHEME", kv[0], strcat(expected, ")"));
+        }
     }
     V mf = bind_special("*MAX-FACES*");
     long long max_faces = 20000000LL;

@@ -13,13 +13,9 @@
 void topology_free(Topology *t)
 {
     if (!t) return;
-    recycle_free(t->cedge);
-    free(t->fanpos);
-    free(t->vstart);
-    free(t->vfan);
-    free(t->ev);
-    free(t->ef);
-    free(t->efi);
+    int *const tables[] = { t->fanpos, t->vstart, t->vfan, t->ev, t->ef, t->efi };
+    recycle_free(t->cedge);   /* a step's output tables may be a kept block */
+    for (size_t i = 0; i < sizeof tables / sizeof tables[0]; i++) free(tables[i]);
     memset(t, 0, sizeof *t);
 }
 

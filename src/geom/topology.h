@@ -1,5 +1,7 @@
-/* topology.h — adjacency of a Mesh as flat integer tables (no half-edge structs), built once
- * per mesh, and the validity check that reports every kind of defect with its count.
+/* topology.h — the topology of one level: adjacency of a Mesh as flat integer tables (no
+ * half-edge structs), built once per mesh, and the validity check that reports every kind of
+ * defect with its count. No scheme here: how a subdivision step makes the next level, and
+ * the compact tables it can give that level, are the scheme's (subdiv.h, doosabin.h).
  *
  * Corners: corner c is position c of mesh->fv, i.e. vertex fv[c] inside its face; it starts
  * the directed edge fv[c] -> fv[next(c)] of that face. An undirected edge has two corners
@@ -22,33 +24,14 @@ typedef struct Topology {
     int *ev;         /* 2*ne: edge endpoints, ev[2e] -> ev[2e+1] is side 0's direction */
     int *ef;         /* 2*ne: the face of side 0 and of side 1 */
     int *efi;        /* 2*ne: the edge's position in each face (it starts at that corner) */
-    /* Tables made by a Doo–Sabin step for its output (refined = 1) hold only what does not
-     * follow from the layout: fanpos and vstart are NULL (every vertex has valence 4, its
-     * fan at 4v .. 4v+3), and cedge lists the F-face corners [0, rf_nc) then the V-face
-     * corners (shifted down by 4 rf_ne); an E-face corner's edge is its own index among
-     * the E-face corners, side 0. rf_* are the counts of the mesh that step refined: faces
-     * [0, rf_nf) are F-faces, the next rf_ne E-faces, the rest V-faces. Read these tables
-     * through topology_cedge and topology_fanpos. */
+    /* A step that knows its output's tables gives them in its own compact layout instead:
+     * refined = 1, and rf_* are the counts of the level it refined. Only that scheme reads
+     * such tables (Doo–Sabin's: doosabin.h); anything else wants topology_build's. */
     int refined, rf_nf, rf_ne, rf_nc;
 } Topology;
 
+/* The valence of v: its fan's length (4 for every vertex in Doo–Sabin's compact tables). */
 #define TOPO_VALENCE(t, v) ((t)->vstart ? (t)->vstart[(v) + 1] - (t)->vstart[(v)] : 4)
-
-/* Corner c (position i in face f) of either kind of table set: its 2*edge + side, and its
- * place in the fans (the fan of v starts at vstart[v], or 4v). */
-static inline int topology_cedge(const Topology *t, int f, int c, int i)
-{
-    if (!t->refined || f < t->rf_nf) return t->cedge[c];
-    if (f < t->rf_nf + t->rf_ne) return 2 * (4 * (f - t->rf_nf) + i);
-    return t->cedge[c - 4 * t->rf_ne];
-}
-
-static inline int topology_fanpos(const Topology *t, const int *fv, int f, int c, int i)
-{
-    if (!t->refined) return t->fanpos[c];
-    int slot = f < t->rf_nf ? 0 : f < t->rf_nf + t->rf_ne ? (i & 1 ? 3 : 1) : 2;
-    return 4 * fv[c] + slot;
-}
 
 /* Counts of everything mesh_check looks at. The manifold-vertex and unused-vertex counts are
  * only computed when every edge is manifold and consistently oriented (else they are 0). */

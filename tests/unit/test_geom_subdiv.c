@@ -48,8 +48,8 @@ static void corner_tables(const Mesh *m, const Topology *t, int *ce, int *fp)
 {
     for (int f = 0; f < m->nf; f++)
         for (int c = m->fstart[f]; c < m->fstart[f + 1]; c++) {
-            ce[c] = topology_cedge(t, f, c, c - m->fstart[f]);
-            fp[c] = topology_fanpos(t, m->fv, f, c, c - m->fstart[f]);
+            ce[c] = doosabin_level_cedge(t, f, c, c - m->fstart[f]);
+            fp[c] = doosabin_level_fanpos(t, m->fv, f, c, c - m->fstart[f]);
         }
 }
 
@@ -524,6 +524,210 @@ static void two_sided_faces(void)
     mesh_free(&again);
 }
 
+/* Every entry of the scheme table goes through the same checks: found by its name, one step
+ * by its entry gives the counts its counts function predicts (vertices, edges, faces and
+ * corners, on meshes of face degree and valence 3 to 6), a closed oriented manifold with the
+ * same Euler characteristic, and the tables the step hands on (or, when it gives none, the
+ * built ones) equal to those built afresh; mesh_subdivide by the index equals the entry's
+ * step taken level after level. */
+static void table_checks(const char *name, Mesh m, int levels)
+{
+    for (int i = 0; i < subdiv_nschemes; i++) {
+        const SubdivScheme *sc = subdiv_scheme(i);
+        CHECK(L("table %d: an entry", i), sc && sc == subdiv_schemes[i]);
+        if (!sc) continue;
+        CHECK_INT(L("table %d: found by its name %s", i, sc->name), i, subdiv_scheme_find(sc->name));
+        Mesh cur = m;
+        Topology t;
+        long long euler0 = 0;
+        CHECK(L("%s %s: input is sound", sc->name, name), sound(&cur, &euler0) >= 0);
+        topology_build(&cur, &t);
+        for (int l = 1; l <= levels; l++) {
+            SubdivCounts k = { cur.nv, t.ne, cur.nf, t.nc }, want = sc->counts(k);
+            Mesh out;
+            Topology tn = {0}, tb;
+            CHECK_INT(L("%s %s L%d: step ok", sc->name, name, l), GEOM_OK, sc->step(&cur, &t, &out, &tn));
+            long long e2 = 0;
+            int ne2 = sound(&out, &e2);
+            CHECK_INT(L("%s %s L%d: vertices as counted", sc->name, name, l), want.nv, out.nv);
+            CHECK_INT(L("%s %s L%d: edges as counted", sc->name, name, l), want.ne, ne2);
+            CHECK_INT(L("%s %s L%d: faces as counted", sc->name, name, l), want.nf, out.nf);
+            CHECK_INT(L("%s %s L%d: corners as counted", sc->name, name, l), want.nc, out.fstart[out.nf]);
+            CHECK_INT(L("%s %s L%d: Euler characteristic kept", sc->name, name, l), euler0, e2);
+            CHECK_INT(L("%s %s L%d: tables build", sc->name, name, l), GEOM_OK, topology_build(&out, &tb));
+            if (tn.cedge) {
+                CHECK_INT(L("%s %s L%d: handed-on tables agree", sc->name, name, l), 0,
+                          refined_table_errors(&out, &tn, &tb));
+                topology_free(&tb);
+            } else {
+                tn = tb;
+            }
+            Mesh api;
+            CHECK_INT(L("%s %s L%d: mesh_subdivide by index", sc->name, name, l), GEOM_OK,
+                      mesh_subdivide(&m, l, i, 100000000, &api));
+            CHECK(L("%s %s L%d: mesh_subdivide is the entry's steps", sc->name, name, l),
+                  api.nv == out.nv && api.nf == out.nf &&
+                  memcmp(api.xyz, out.xyz, 3 * (size_t)out.nv * sizeof(double)) == 0 &&
+                  memcmp(api.fstart, out.fstart, ((size_t)out.nf + 1) * sizeof(int)) == 0 &&
+                  memcmp(api.fv, out.fv, (size_t)out.fstart[out.nf] * sizeof(int)) == 0);
+            CHECK_INT(L("%s %s L%d: subdivide_face_count by the counts", sc->name, name, l),
+                      api.nf, subdivide_face_count(&m, &t, 0, i, LLONG_MAX) >= 0 ? want.nf : -1);
+            mesh_free(&api);
+            topology_free(&t);
+            t = tn;
+            if (cur.xyz != m.xyz) mesh_free(&cur);
+            cur = out;
+        }
+        topology_free(&t);
+        if (cur.xyz != m.xyz) mesh_free(&cur);
+    }
+    mesh_free(&m);
+}
+
+static void scheme_table(void)
+{
+    CHECK_INT("table: two schemes", 2, subdiv_nschemes);
+    CHECK_STR("table: Doo-Sabin at its index", "doo-sabin", subdiv_scheme(SUBDIV_DOO_SABIN)->name);
+    CHECK_STR("table: Catmull-Clark at its index", "catmull-clark", subdiv_scheme(SUBDIV_CATMULL_CLARK)->name);
+    CHECK_INT("table: an unknown name", -1, subdiv_scheme_find("loop"));
+    CHECK_INT("table: no name", -1, subdiv_scheme_find(NULL));
+    CHECK("table: no entry below 0", subdiv_scheme(-1) == NULL);
+    CHECK("table: no entry past the end", subdiv_scheme(subdiv_nschemes) == NULL);
+    Mesh cube = shape_cube(0), out;
+    CHECK_INT("table: mesh_subdivide refuses an index past the end", GEOM_EINVAL,
+              mesh_subdivide(&cube, 1, subdiv_nschemes, 1000, &out));
+    CHECK_INT("table: subdivide_face_count of no scheme", -1,
+              subdivide_face_count(&cube, &(Topology){0}, 1, subdiv_nschemes, 1000));
+    mesh_free(&cube);
+    table_checks("cube", shape_cube(0), 3);
+    table_checks("split cube", shape_cube(1), 2);
+    table_checks("prism 5", shape_prism(5), 2);
+    table_checks("antiprism 6", shape_antiprism(6), 2);
+    table_checks("bipyramid 3", shape_bipyramid(3), 2);
+    table_checks("torus", shape_torus(6, 5, 3, 1), 2);
+}
+
+/* A vertex that only two faces share (valence 2: the two faces then share both its edges):
+ * a cube with a vertex put in the middle of one edge (its two faces become pentagons), and a
+ * triangle, a quad and a triangle where two vertices have valence 2. Doo-Sabin gives every
+ * F-face, every E-face and the V-face of every vertex of valence 3 or more -- only the
+ * two-sided V-faces are left out, so nothing around the vertex is lost -- with the points of
+ * formula (1), and a closed oriented manifold of the same Euler characteristic at every
+ * level; Catmull-Clark gives a quad per corner. Non-manifold meshes are refused. */
+static Mesh cube_with_edge_vertex(void)
+{
+    Mesh c = shape_cube(0);
+    const int a = c.fv[0], b = c.fv[1];
+    Builder B = {0};
+    for (int v = 0; v < c.nv; v++) sb_vertex(&B, c.xyz[3 * v], c.xyz[3 * v + 1], c.xyz[3 * v + 2]);
+    const int m = sb_vertex(&B, (c.xyz[3 * a] + c.xyz[3 * b]) / 2, (c.xyz[3 * a + 1] + c.xyz[3 * b + 1]) / 2,
+                            (c.xyz[3 * a + 2] + c.xyz[3 * b + 2]) / 2);
+    for (int f = 0; f < c.nf; f++) {
+        const int n = MESH_DEGREE(&c, f), *fv = MESH_FACE(&c, f);
+        int out[8], k = 0;
+        for (int i = 0; i < n; i++) {
+            out[k++] = fv[i];
+            const int nx = fv[(i + 1) % n];
+            if ((fv[i] == a && nx == b) || (fv[i] == b && nx == a)) out[k++] = m;
+        }
+        sb_face(&B, k, out);
+    }
+    mesh_free(&c);
+    return sb_done(&B);
+}
+
+static void valence_two_case(const char *name, Mesh m, int expect_two)
+{
+    Topology t;
+    CHECK_INT(L("%s: a closed oriented manifold", name), GEOM_OK, topology_build(&m, &t));
+    int two = 0, vfaces = 0;
+    long long vcorners = 0;
+    for (int v = 0; v < m.nv; v++) {
+        int n = TOPO_VALENCE(&t, v);
+        if (n == 2) two++;
+        else { vfaces++; vcorners += n; }
+    }
+    CHECK_INT(L("%s: vertices of valence 2", name), expect_two, two);
+    long long euler = m.nv - t.ne + m.nf;
+    Mesh one;
+    CHECK_INT(L("%s: Doo-Sabin subdivides", name), GEOM_OK, mesh_subdivide(&m, 1, SUBDIV_DOO_SABIN, 1000000, &one));
+    CHECK_INT(L("%s: a vertex per corner", name), t.nc, one.nv);
+    CHECK_INT(L("%s: F + E faces and a V-face per vertex of valence 3 or more", name),
+              (long long)m.nf + t.ne + vfaces, one.nf);
+    int fkept = 1, ekept = 1;
+    for (int f = 0; f < m.nf; f++) fkept &= MESH_DEGREE(&one, f) == MESH_DEGREE(&m, f);
+    for (int e = 0; e < t.ne; e++) ekept &= MESH_DEGREE(&one, m.nf + e) == 4;
+    CHECK(L("%s: every F-face keeps its degree", name), fkept);
+    CHECK(L("%s: every E-face is a quad", name), ekept);
+    CHECK_INT(L("%s: the V-faces hold every corner of the vertices of valence 3 or more", name),
+              vcorners, one.fstart[one.nf] - one.fstart[m.nf + t.ne]);
+    CHECK(L("%s: points of formula (1)", name), reference_error(&m, &one) < 1e-13);
+    long long e1 = 0;
+    CHECK(L("%s: the result is a closed oriented manifold", name), sound(&one, &e1) >= 0);
+    CHECK_INT(L("%s: Euler characteristic kept", name), euler, e1);
+    Mesh three;
+    CHECK_INT(L("%s: three levels", name), GEOM_OK, mesh_subdivide(&m, 3, SUBDIV_DOO_SABIN, 1000000, &three));
+    CHECK(L("%s: three levels are a closed oriented manifold", name), sound(&three, &e1) >= 0);
+    CHECK_INT(L("%s: three levels keep the Euler characteristic", name), euler, e1);
+    Mesh cc;
+    CHECK_INT(L("%s: Catmull-Clark subdivides", name), GEOM_OK, mesh_subdivide(&m, 1, SUBDIV_CATMULL_CLARK, 1000000, &cc));
+    CHECK_INT(L("%s: Catmull-Clark: a quad per corner", name), t.nc, cc.nf);
+    CHECK(L("%s: Catmull-Clark: a closed oriented manifold", name), sound(&cc, &e1) >= 0 && e1 == euler);
+    topology_free(&t);
+    mesh_free(&one);
+    mesh_free(&three);
+    mesh_free(&cc);
+    mesh_free(&m);
+}
+
+static void valence_two(void)
+{
+    valence_two_case("cube with an edge vertex", cube_with_edge_vertex(), 1);
+    Builder B = {0};
+    const int u = sb_vertex(&B, 0, 0, 0), v = sb_vertex(&B, 1, 0, 0.2), w = sb_vertex(&B, 1, 1, 0),
+              x = sb_vertex(&B, 0, 1, 0.3);
+    sb_tri(&B, u, v, w);
+    sb_quad(&B, w, v, u, x);
+    sb_tri(&B, u, w, x);
+    valence_two_case("two valence-2 vertices", sb_done(&B), 2);
+
+    /* two cubes sharing one vertex (it has two fans) and three faces on one edge */
+    Builder T = {0};
+    Mesh c = shape_cube(0);
+    for (int v2 = 0; v2 < c.nv; v2++) sb_vertex(&T, c.xyz[3 * v2], c.xyz[3 * v2 + 1], c.xyz[3 * v2 + 2]);
+    const int corner = c.fv[0];
+    int map[8];
+    for (int v2 = 0; v2 < 8; v2++)
+        map[v2] = v2 == corner ? corner
+                               : sb_vertex(&T, 2 * c.xyz[3 * corner] - c.xyz[3 * v2], 2 * c.xyz[3 * corner + 1] - c.xyz[3 * v2 + 1],
+                                           2 * c.xyz[3 * corner + 2] - c.xyz[3 * v2 + 2]);
+    for (int f = 0; f < c.nf; f++) {
+        sb_face(&T, 4, MESH_FACE(&c, f));
+        const int *fv = MESH_FACE(&c, f);
+        /* the point reflection keeps orientation outward */
+        int g[4] = { map[fv[0]], map[fv[1]], map[fv[2]], map[fv[3]] };
+        sb_face(&T, 4, g);
+    }
+    Mesh bow = sb_done(&T), out;
+    CHECK_INT("two cubes at one vertex: refused", GEOM_EINVAL, mesh_subdivide(&bow, 1, SUBDIV_DOO_SABIN, 1000000, &out));
+    CHECK("two cubes at one vertex: the message says why",
+          strstr(geom_error_message(), "1 non-manifold vertex") != NULL);
+    CHECK_INT("two cubes at one vertex: Catmull-Clark refuses too", GEOM_EINVAL,
+              mesh_subdivide(&bow, 1, SUBDIV_CATMULL_CLARK, 1000000, &out));
+    mesh_free(&bow);
+    Builder E = {0};
+    for (int v2 = 0; v2 < c.nv; v2++) sb_vertex(&E, c.xyz[3 * v2], c.xyz[3 * v2 + 1], c.xyz[3 * v2 + 2]);
+    for (int f = 0; f < c.nf; f++) sb_face(&E, 4, MESH_FACE(&c, f));
+    const int fin = sb_vertex(&E, 5, 5, 5);
+    sb_tri(&E, c.fv[0], c.fv[1], fin);
+    Mesh book = sb_done(&E);
+    CHECK_INT("a third face on an edge: refused", GEOM_EINVAL, mesh_subdivide(&book, 1, SUBDIV_DOO_SABIN, 1000000, &out));
+    CHECK("a third face on an edge: the message says why",
+          strstr(geom_error_message(), "non-manifold edge") != NULL);
+    mesh_free(&book);
+    mesh_free(&c);
+}
+
 int main(void)
 {
     weights();
@@ -553,6 +757,8 @@ int main(void)
     peak_memory();
     threads_agree();
     two_sided_faces();
+    scheme_table();
+    valence_two();
     volume_limit("cube", shape_cube(0));
     volume_limit("trunk", shape_trunk(22, 7));
     return check_status();
