@@ -8,7 +8,7 @@
 #include "base/lineedit.h"
 #include "base/waitio.h"
 #include "view/view.h"
-#include "geom/atomic.h"
+#include "geom/filereplace.h"
 #if __has_include("lisp/reader.h")
 #include "lisp/reader.h"
 #define HAVE_READER 1

@@ -2,9 +2,9 @@
  * which uses the very same camera as render. One parser turns the keywords into the
  * kernel's RenderOptions for all of them (write-apng too); each takes only the keywords that mean something to it. */
 #include "bind/bind_types.h"
-#include "geom/png.h"
+#include "geom/imagefile.h"
 #include "geom/raster.h"
-#include "geom/png.h"
+#include "geom/imagefile.h"
 #include "geom/svg.h"
 
 #include <stdlib.h>

@@ -4,7 +4,7 @@
 #include "geom/meshio.h"
 #include "geom/measure.h"
 #include "base/numfmt.h"
-#include "geom/atomic.h"
+#include "geom/filereplace.h"
 #include "base/interrupt.h"
 
 #include <errno.h>
@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* ----- buffered output into an atomic file (atomic.h) -------------------------------- */
+/* ----- buffered output into an atomic file (filereplace.h) -------------------------------- */
 
 typedef struct Out {
     const char *who;

@@ -2,7 +2,7 @@
  * writers; OFF and OBJ readers. Coordinates are written by numfmt_plain, the shortest text
  * that reads back to the same double, so write -> read gives identical coordinates.
  *
- * Writing is atomic (atomic.h): the text goes to a temporary file beside PATH that is
+ * Writing is atomic (filereplace.h): the text goes to a temporary file beside PATH that is
  * renamed over PATH only once complete; on any failure the temporary is removed and an
  * existing PATH is left untouched (GEOM_EIO, the message naming the file and the reason).
  * Readers return GEOM_EIO when the file cannot be read and GEOM_EFORMAT for malformed

@@ -5,7 +5,7 @@
  * stays bounded at any size, and each band goes straight to the file. */
 #include "geom/raster.h"
 #include "geom/measure.h"
-#include "geom/png.h"
+#include "geom/imagefile.h"
 #include "geom/recycle.h"
 #include "geom/vec3.h"
 #include "base/interrupt.h"

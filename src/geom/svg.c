@@ -2,7 +2,7 @@
  * into visible and hidden runs by a depth test against the mesh's own z-buffer, written as
  * SVG with fixed two-decimal coordinates (no locale, no floating-point printf). */
 #include "geom/svg.h"
-#include "geom/atomic.h"
+#include "geom/filereplace.h"
 #include "geom/raster.h"
 #include "base/interrupt.h"
 

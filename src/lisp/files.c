@@ -5,7 +5,7 @@
 #define _XOPEN_SOURCE 700   /* realpath */
 #include "core.h"
 #include "reader.h"
-#include "geom/atomic.h"
+#include "geom/filereplace.h"
 #include "geom/mesh.h"
 
 #include <errno.h>

@@ -9,7 +9,7 @@
 #include "lisp/core.h"
 #include "bind/bind_types.h"
 #include "geom/meshio.h"
-#include "geom/png.h"
+#include "geom/imagefile.h"
 #include "geom/raster.h"
 #include "geom/subdiv.h"
 #include "shapes.h"

@@ -1,5 +1,5 @@
 /* inflate.h — the tests' own zlib/PNG reader, written from RFC 1950/1951 and the PNG
- * specification and independent of src/geom/png.c: it decodes stored, fixed and dynamic
+ * specification and independent of src/geom/deflate.c: it decodes stored, fixed and dynamic
  * blocks, checks the Adler-32, and counts the block types it met. */
 #ifndef DESSIN_TEST_INFLATE_H
 #define DESSIN_TEST_INFLATE_H

@@ -8,7 +8,7 @@
 #include "shapes.h"
 #include "inflate.h"
 #include "files.h"
-#include "geom/png.h"
+#include "geom/imagefile.h"
 #include "geom/raster.h"
 
 #include <stdio.h>

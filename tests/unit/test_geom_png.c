@@ -4,9 +4,9 @@
 #include "check.h"
 #include "files.h"
 #include "inflate.h"
-#include "geom/atomic.h"
+#include "geom/filereplace.h"
 #include "geom/mesh.h"
-#include "geom/png.h"
+#include "geom/imagefile.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,6 +1,7 @@
-/* atomic.c — the one way dessin replaces a file: write a temporary in the target's folder
- * (so rename stays on one file system and is atomic), flush it to the disk, rename it over
- * the target when complete, then flush the folder; remove the temporary on failure.
+/* filereplace.c — atomic file replacement, the one way dessin replaces a file: write a
+ * temporary in the target's folder (so rename stays on one file system and is atomic), flush
+ * it to the disk, rename it over the target when complete, then flush the folder; remove the
+ * temporary on failure.
  * Conventions:
  *  - a symbolic link is written through: the file replaced is the link's final target, and
  *    the link stays a link;
@@ -11,7 +12,7 @@
  *    pipe (/dev/null) is written to in place, never replaced;
  *  - the temporaries alive at any moment are removed by SIGINT and SIGTERM (when those
  *    signals would otherwise end the process) and at exit. */
-#include "geom/atomic.h"
+#include "geom/filereplace.h"
 #include "geom/mesh.h"
 #include "base/interrupt.h"
 

@@ -1,10 +1,11 @@
-/* atomic.h — atomic file writes for every writer (pictures, meshes, models, WITH-OPEN-FILE):
- * the data goes to a temporary file in the target's folder, flushed to the disk and renamed
- * over the target only when complete, so a failed write leaves the old file untouched and no
- * temporary behind (not even after SIGINT or SIGTERM). A symbolic link is written through to
- * its target; the new file keeps the old one's permissions and, where allowed, its owner. */
-#ifndef DESSIN_ATOMIC_H
-#define DESSIN_ATOMIC_H
+/* filereplace.h — atomic file replacement for every writer (pictures, meshes, models,
+ * WITH-OPEN-FILE): the data goes to a temporary file in the target's folder, flushed to the
+ * disk and renamed over the target only when complete, so a failed write leaves the old
+ * file untouched and no temporary behind (not even after SIGINT or SIGTERM). A symbolic
+ * link is written through to its target; the new file keeps the old one's permissions and,
+ * where allowed, its owner. */
+#ifndef DESSIN_FILEREPLACE_H
+#define DESSIN_FILEREPLACE_H
 
 #include <stdio.h>
 
