@@ -1,7 +1,8 @@
 /* Tests of subdivision: the Doo–Sabin cube worked by hand, counts and histograms on meshes
  * of face degree and valence 3 to 8, closedness and orientation at every level, the step's
  * points against a slow reference sum, the refined tables against freshly built ones,
- * planarity, volume convergence, Catmull–Clark, the face guard and refused inputs. */
+ * planarity, volume convergence, Catmull–Clark, the face guard and refused inputs, every
+ * entry of the scheme table through the same checks, and vertices only two faces share. */
 #include "check.h"
 #include "geom/subdiv.h"
 #include "shapes.h"
@@ -608,29 +609,36 @@ static void scheme_table(void)
 }
 
 /* A vertex that only two faces share (valence 2: the two faces then share both its edges):
- * a cube with a vertex put in the middle of one edge (its two faces become pentagons), and a
- * triangle, a quad and a triangle where two vertices have valence 2. Doo-Sabin gives every
- * F-face, every E-face and the V-face of every vertex of valence 3 or more -- only the
- * two-sided V-faces are left out, so nothing around the vertex is lost -- with the points of
- * formula (1), and a closed oriented manifold of the same Euler characteristic at every
- * level; Catmull-Clark gives a quad per corner. Non-manifold meshes are refused. */
-static Mesh cube_with_edge_vertex(void)
+ * a cube with one vertex, or three in a row, put on one edge (its two faces become pentagons
+ * or heptagons), and a triangle, a quad and a triangle where two vertices have valence 2.
+ * Doo-Sabin gives every F-face, every E-face and the V-face of every vertex of valence 3 or
+ * more -- only the two-sided V-faces are left out, so nothing around the vertex is lost --
+ * with the points of formula (1), and a closed oriented manifold of the same Euler
+ * characteristic at every level; Catmull-Clark gives a quad per corner. Non-manifold meshes
+ * are refused. */
+static Mesh cube_with_edge_vertices(int k)
 {
     Mesh c = shape_cube(0);
     const int a = c.fv[0], b = c.fv[1];
     Builder B = {0};
     for (int v = 0; v < c.nv; v++) sb_vertex(&B, c.xyz[3 * v], c.xyz[3 * v + 1], c.xyz[3 * v + 2]);
-    const int m = sb_vertex(&B, (c.xyz[3 * a] + c.xyz[3 * b]) / 2, (c.xyz[3 * a + 1] + c.xyz[3 * b + 1]) / 2,
-                            (c.xyz[3 * a + 2] + c.xyz[3 * b + 2]) / 2);
+    int mid[4];
+    for (int j = 0; j < k; j++) {
+        const double s = (j + 1.0) / (k + 1.0);
+        mid[j] = sb_vertex(&B, c.xyz[3 * a] + s * (c.xyz[3 * b] - c.xyz[3 * a]),
+                           c.xyz[3 * a + 1] + s * (c.xyz[3 * b + 1] - c.xyz[3 * a + 1]),
+                           c.xyz[3 * a + 2] + s * (c.xyz[3 * b + 2] - c.xyz[3 * a + 2]));
+    }
     for (int f = 0; f < c.nf; f++) {
         const int n = MESH_DEGREE(&c, f), *fv = MESH_FACE(&c, f);
-        int out[8], k = 0;
+        int out[8], m = 0;
         for (int i = 0; i < n; i++) {
-            out[k++] = fv[i];
+            out[m++] = fv[i];
             const int nx = fv[(i + 1) % n];
-            if ((fv[i] == a && nx == b) || (fv[i] == b && nx == a)) out[k++] = m;
+            if (fv[i] == a && nx == b) for (int j = 0; j < k; j++) out[m++] = mid[j];
+            if (fv[i] == b && nx == a) for (int j = k - 1; j >= 0; j--) out[m++] = mid[j];
         }
-        sb_face(&B, k, out);
+        sb_face(&B, m, out);
     }
     mesh_free(&c);
     return sb_done(&B);
@@ -682,7 +690,8 @@ static void valence_two_case(const char *name, Mesh m, int expect_two)
 
 static void valence_two(void)
 {
-    valence_two_case("cube with an edge vertex", cube_with_edge_vertex(), 1);
+    valence_two_case("cube with an edge vertex", cube_with_edge_vertices(1), 1);
+    valence_two_case("cube with three vertices along an edge", cube_with_edge_vertices(3), 3);
     Builder B = {0};
     const int u = sb_vertex(&B, 0, 0, 0), v = sb_vertex(&B, 1, 0, 0.2), w = sb_vertex(&B, 1, 1, 0),
               x = sb_vertex(&B, 0, 1, 0.3);
