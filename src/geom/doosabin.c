@@ -163,7 +163,8 @@ typedef struct DsJob {
 /* The new points of one face of degree n, into op (3n doubles). */
 static inline void ds_points(const double *w, const double *xyz, const int *face, int n, double *op)
 {
-    if (n <= DS_TABLE_MAX) doosabin_face_points(w + TABLE_OFF(n), n, xyz, face, op);
+    if (n == 4) face_points_quad(w + TABLE_OFF(4), xyz, face, op);
+    else if (n <= DS_TABLE_MAX) face_points_table(w + TABLE_OFF(n), n, xyz, face, op);
     else face_points_large(n, xyz, face, op);
 }
 
