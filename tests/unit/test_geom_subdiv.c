@@ -147,6 +147,15 @@ static int sound(const Mesh *m, long long *euler)
     return r.ne;
 }
 
+/* the same vertices, bit for bit, and the same faces */
+static int same_mesh(const Mesh *a, const Mesh *b)
+{
+    return a->nv == b->nv && a->nf == b->nf &&
+           memcmp(a->xyz, b->xyz, 3 * (size_t)b->nv * sizeof(double)) == 0 &&
+           memcmp(a->fstart, b->fstart, ((size_t)b->nf + 1) * sizeof(int)) == 0 &&
+           memcmp(a->fv, b->fv, (size_t)b->fstart[b->nf] * sizeof(int)) == 0;
+}
+
 static void doosabin_levels(const char *name, Mesh m, int levels)
 {
     Mesh cur = m;
@@ -197,11 +206,7 @@ static void doosabin_levels(const char *name, Mesh m, int levels)
         Mesh viaapi;
         CHECK_INT(L("%s L%d: mesh_subdivide ok", name, l), GEOM_OK,
                   mesh_subdivide(&m, l, SUBDIV_DOO_SABIN, 100000000, &viaapi));
-        CHECK(L("%s L%d: mesh_subdivide gives the same mesh", name, l),
-              viaapi.nv == out.nv && viaapi.nf == out.nf &&
-              memcmp(viaapi.xyz, out.xyz, 3 * (size_t)out.nv * sizeof(double)) == 0 &&
-              memcmp(viaapi.fstart, out.fstart, ((size_t)out.nf + 1) * sizeof(int)) == 0 &&
-              memcmp(viaapi.fv, out.fv, (size_t)out.fstart[out.nf] * sizeof(int)) == 0);
+        CHECK(L("%s L%d: mesh_subdivide gives the same mesh", name, l), same_mesh(&viaapi, &out));
         mesh_free(&viaapi);
         topology_free(&t);
         t = tr;
@@ -539,10 +544,11 @@ static void table_checks(const char *name, Mesh m, int levels)
         if (!sc) continue;
         CHECK_INT(L("table %d: found by its name %s", i, sc->name), i, subdiv_scheme_find(sc->name));
         Mesh cur = m;
-        Topology t;
+        Topology t, t0;
         long long euler0 = 0;
         CHECK(L("%s %s: input is sound", sc->name, name), sound(&cur, &euler0) >= 0);
         topology_build(&cur, &t);
+        topology_build(&m, &t0);
         for (int l = 1; l <= levels; l++) {
             SubdivCounts k = { cur.nv, t.ne, cur.nf, t.nc }, want = sc->counts(k);
             Mesh out;
@@ -567,12 +573,9 @@ static void table_checks(const char *name, Mesh m, int levels)
             CHECK_INT(L("%s %s L%d: mesh_subdivide by index", sc->name, name, l), GEOM_OK,
                       mesh_subdivide(&m, l, i, 100000000, &api));
             CHECK(L("%s %s L%d: mesh_subdivide is the entry's steps", sc->name, name, l),
-                  api.nv == out.nv && api.nf == out.nf &&
-                  memcmp(api.xyz, out.xyz, 3 * (size_t)out.nv * sizeof(double)) == 0 &&
-                  memcmp(api.fstart, out.fstart, ((size_t)out.nf + 1) * sizeof(int)) == 0 &&
-                  memcmp(api.fv, out.fv, (size_t)out.fstart[out.nf] * sizeof(int)) == 0);
+                  same_mesh(&api, &out));
             CHECK_INT(L("%s %s L%d: subdivide_face_count by the counts", sc->name, name, l),
-                      api.nf, subdivide_face_count(&m, &t, 0, i, LLONG_MAX) >= 0 ? want.nf : -1);
+                      api.nf, subdivide_face_count(&m, &t0, l, i, LLONG_MAX));
             mesh_free(&api);
             topology_free(&t);
             t = tn;
@@ -580,6 +583,7 @@ static void table_checks(const char *name, Mesh m, int levels)
             cur = out;
         }
         topology_free(&t);
+        topology_free(&t0);
         if (cur.xyz != m.xyz) mesh_free(&cur);
     }
     mesh_free(&m);
