@@ -66,7 +66,8 @@ int catmull_clark_step(const Mesh *in, const Topology *t, Mesh *out)
 
 static SubdivCounts cc_counts(SubdivCounts k)
 {
-    return (SubdivCounts){ k.nv + k.ne + k.nf, 2 * k.ne + k.nc, k.nc, 4 * k.nc };
+    /* a vertex of valence 2 keeps it (its two faces become two quads each) */
+    return (SubdivCounts){ k.nv + k.ne + k.nf, 2 * k.ne + k.nc, k.nc, 4 * k.nc, k.nv2 };
 }
 
 /* The output's tables are not derived: tout stays zeroed, for mesh_subdivide to build. */

@@ -492,9 +492,13 @@ static int drop_two_sided_faces(Mesh *m)
 }
 
 
+/* V' = C, E' = 4E, F' = F + E + V, C' = 2C + 4E; each two-sided V-face left out takes one
+ * face, one edge (its two sides become one) and its two corners; no new vertex has valence
+ * 2 (4, or 3 beside a face left out). */
 static SubdivCounts ds_counts(SubdivCounts k)
 {
-    return (SubdivCounts){ k.nc, 4 * k.ne, k.nf + k.ne + k.nv, 2 * k.nc + 4 * k.ne };
+    return (SubdivCounts){ k.nc, 4 * k.ne - k.nv2, k.nf + k.ne + k.nv - k.nv2,
+                           2 * k.nc + 4 * k.ne - 2 * k.nv2, 0 };
 }
 
 /* A step as mesh_subdivide takes it: two-sided V-faces left out, at every level, so that two

@@ -62,7 +62,8 @@ int subdiv_alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int par
 static int count_levels(const Mesh *in, const Topology *t, int levels, const SubdivScheme *sc,
                         long long cap, long long cmax, long long *faces)
 {
-    SubdivCounts k = { in->nv, t->ne, in->nf, t->nc };
+    SubdivCounts k = { in->nv, t->ne, in->nf, t->nc, 0 };
+    for (int v = 0; v < t->nv; v++) k.nv2 += TOPO_VALENCE(t, v) == 2;
     *faces = k.nf;
     for (int l = 0; l < levels; l++) {
         k = sc->counts(k);

@@ -12,9 +12,8 @@
  * Adding a scheme touches two files:
  *   1. its own src/geom/NAME.c, which defines the entry
  *        const SubdivScheme subdiv_scheme_NAME = { "name", NAME_counts, NAME_step };
- *      counts gives the vertex, edge, face and corner counts of the next level from those of
- *      this one (exact, or an upper bound: mesh_subdivide refuses by them what would pass
- *      max_faces); step makes out from in and in's tables (every table of topology.h when the
+ *      counts gives the exact counts of the next level from those of this one (mesh_subdivide
+ *      refuses by them what would pass max_faces, before allocating); step makes out from in and in's tables (every table of topology.h when the
  *      level was built from a mesh, or what the scheme's own previous step left in tout) and,
  *      when tout is not NULL, either fills tout with the new level's tables or leaves it
  *      zeroed so that mesh_subdivide builds them (topology_build). The step allocates its
@@ -34,8 +33,9 @@
 #include "geom/doosabin.h"
 #include "geom/catmull_clark.h"
 
-/* The counts of one level: vertices, undirected edges, faces, corners (= fstart[nf]). */
-typedef struct SubdivCounts { long long nv, ne, nf, nc; } SubdivCounts;
+/* The counts of one level: vertices, undirected edges, faces, corners (= fstart[nf]), and
+ * the vertices of valence 2 (only two faces share them), which Doo–Sabin treats apart. */
+typedef struct SubdivCounts { long long nv, ne, nf, nc, nv2; } SubdivCounts;
 
 typedef struct SubdivScheme {
     const char *name;      /* lower case, words joined by '-': "doo-sabin" */

@@ -550,7 +550,9 @@ static void table_checks(const char *name, Mesh m, int levels)
         topology_build(&cur, &t);
         topology_build(&m, &t0);
         for (int l = 1; l <= levels; l++) {
-            SubdivCounts k = { cur.nv, t.ne, cur.nf, t.nc }, want = sc->counts(k);
+            SubdivCounts k = { cur.nv, t.ne, cur.nf, t.nc, 0 };
+            for (int v = 0; v < t.nv; v++) k.nv2 += TOPO_VALENCE(&t, v) == 2;
+            const SubdivCounts want = sc->counts(k);
             Mesh out;
             Topology tn = {0}, tb;
             CHECK_INT(L("%s %s L%d: step ok", sc->name, name, l), GEOM_OK, sc->step(&cur, &t, &out, &tn));
@@ -680,6 +682,16 @@ static void valence_two_case(const char *name, Mesh m, int expect_two)
     Mesh three;
     CHECK_INT(L("%s: three levels", name), GEOM_OK, mesh_subdivide(&m, 3, SUBDIV_DOO_SABIN, 1000000, &three));
     CHECK(L("%s: three levels are a closed oriented manifold", name), sound(&three, &e1) >= 0);
+    CHECK_INT(L("%s: the face count of one level is exact", name), one.nf,
+              subdivide_face_count(&m, &t, 1, SUBDIV_DOO_SABIN, LLONG_MAX));
+    CHECK_INT(L("%s: the face count of three levels is exact", name), three.nf,
+              subdivide_face_count(&m, &t, 3, SUBDIV_DOO_SABIN, LLONG_MAX));
+    Mesh capped;
+    CHECK_INT(L("%s: a limit of exactly the faces made is met", name), GEOM_OK,
+              mesh_subdivide(&m, 3, SUBDIV_DOO_SABIN, three.nf, &capped));
+    mesh_free(&capped);
+    CHECK_INT(L("%s: one face fewer is refused", name), GEOM_ETOOBIG,
+              mesh_subdivide(&m, 3, SUBDIV_DOO_SABIN, three.nf - 1, &capped));
     CHECK_INT(L("%s: three levels keep the Euler characteristic", name), euler, e1);
     Mesh cc;
     CHECK_INT(L("%s: Catmull-Clark subdivides", name), GEOM_OK, mesh_subdivide(&m, 1, SUBDIV_CATMULL_CLARK, 1000000, &cc));
@@ -703,6 +715,14 @@ static void valence_two(void)
     sb_quad(&B, w, v, u, x);
     sb_tri(&B, u, w, x);
     valence_two_case("two valence-2 vertices", sb_done(&B), 2);
+    table_checks("cube with an edge vertex", cube_with_edge_vertices(1), 3);
+    table_checks("cube with three vertices along an edge", cube_with_edge_vertices(3), 2);
+    Builder P = {0};
+    for (int i = 0; i < 5; i++) sb_vertex(&P, cos(2 * SHAPE_PI * i / 5), sin(2 * SHAPE_PI * i / 5), 0.1 * (i & 1));
+    const int up[5] = {0, 1, 2, 3, 4}, down[5] = {4, 3, 2, 1, 0};
+    sb_face(&P, 5, up);
+    sb_face(&P, 5, down);
+    table_checks("pentagon pillow", sb_done(&P), 3);
 
     /* two cubes sharing one vertex (it has two fans) and three faces on one edge */
     Builder T = {0};
