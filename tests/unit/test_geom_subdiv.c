@@ -591,6 +591,31 @@ static void table_checks(const char *name, Mesh m, int levels)
     mesh_free(&m);
 }
 
+/* doosabin_face_points, offered to posing's own refinement, gives the step's points to the
+ * bit for degrees up to 16 and to rounding above (where the step uses an O(n) form). */
+static void face_points_offered(const char *name, Mesh m)
+{
+    Topology t;
+    Mesh out;
+    topology_build(&m, &t);
+    CHECK_INT(L("%s: step", name), GEOM_OK, doosabin_step(&m, &t, &out));
+    int exact = 1;
+    double worst = 0, w[64], p[3 * 64];
+    for (int f = 0; f < m.nf; f++) {
+        const int n = MESH_DEGREE(&m, f);
+        doosabin_weights(n, w);
+        doosabin_face_points(w, n, m.xyz, MESH_FACE(&m, f), p);
+        const double *q = out.xyz + 3 * (size_t)m.fstart[f];
+        if (n <= 16) exact &= memcmp(p, q, 3 * (size_t)n * sizeof(double)) == 0;
+        else for (int i = 0; i < 3 * n; i++) worst = fmax(worst, fabs(p[i] - q[i]));
+    }
+    CHECK(L("%s: the step's points to the bit up to degree 16", name), exact);
+    CHECK(L("%s: and to rounding above", name), worst < 1e-13);
+    mesh_free(&out);
+    topology_free(&t);
+    mesh_free(&m);
+}
+
 static void scheme_table(void)
 {
     CHECK_INT("table: two schemes", 2, subdiv_nschemes);
@@ -612,6 +637,11 @@ static void scheme_table(void)
     table_checks("antiprism 6", shape_antiprism(6), 2);
     table_checks("bipyramid 3", shape_bipyramid(3), 2);
     table_checks("torus", shape_torus(6, 5, 3, 1), 2);
+    face_points_offered("prism 7", shape_prism(7));
+    face_points_offered("bipyramid 6", shape_bipyramid(6));
+    face_points_offered("torus", shape_torus(6, 5, 3, 1));
+    face_points_offered("prism 16", shape_prism(16));
+    face_points_offered("prism 40", shape_prism(40));
 }
 
 /* A vertex that only two faces share (valence 2: the two faces then share both its edges):
