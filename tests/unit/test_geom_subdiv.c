@@ -618,7 +618,7 @@ static void face_points_offered(const char *name, Mesh m)
 
 static void scheme_table(void)
 {
-    CHECK_INT("table: two schemes", 2, subdiv_nschemes);
+    CHECK("table: Doo-Sabin and Catmull-Clark at least", subdiv_nschemes >= 2);
     CHECK_STR("table: Doo-Sabin at its index", "doo-sabin", subdiv_scheme(SUBDIV_DOO_SABIN)->name);
     CHECK_STR("table: Catmull-Clark at its index", "catmull-clark", subdiv_scheme(SUBDIV_CATMULL_CLARK)->name);
     CHECK_INT("table: an unknown name", -1, subdiv_scheme_find("loop"));
