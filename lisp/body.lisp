@@ -377,42 +377,13 @@ the middle one is the control plate of the neck joint."
               (body-ring 8 '(0 0.1 152.5) 5.8 6.1 :normal '(0 0.35 1)))
         :name "neck"))
 
-;; Head plates from the neck to the crown, each the right half of a ring as control points
-;; (x y z), from the front (x = 0) round the right side to the back (x = 0); the left half is
-;; its mirror.  Ten-gons have a vertex straight ahead (for the nose) and at 54, 18, -18 and
-;; -54 degrees from the front; the crown is a smaller 10-gon (so the skin between it and the
-;; temples pairs vertex to vertex and stays its own mirror image).  The first ring is where
-;; the neck joins, from the throat up to the nape; the second is the jaw line, from the chin
-;; back and up to the angle of the jaw under the ear, so the strip between them is the
-;; underside of the chin and jaw.
-(defparameter *head*
-  '(((0 6.4 151.5) (3.6 5.4 152.2) (5.8 2.6 154.2) (6.2 -1.5 156.6) (4.1 -4.8 157.6) (0 -6.0 157.9))
-    ((0 10.0 152.6) (2.9 8.8 153.0) (5.4 5.0 155.0) (6.3 -0.9 157.3) (4.4 -5.6 158.6) (0 -6.9 158.9))
-    ((0 11.1 157.8) (4.0 10.2 158.0) (6.4 4.8 158.4) (7.0 -1.7 159.2) (4.5 -6.8 160.2) (0 -8.4 160.6))
-    ((0 11.0 163.0) (5.3 10.3 163.0) (7.6 5.2 163.0) (7.6 -2.2 163.0) (4.7 -7.3 163.0) (0 -9.2 163.0))
-    ((0 10.6 168.0) (5.4 10.0 168.0) (7.9 4.9 168.0) (7.9 -2.4 168.0) (4.9 -7.5 168.0) (0 -9.5 168.0))
-    ((0 9.0 172.5) (4.4 7.6 172.5) (7.0 3.3 172.5) (7.0 -2.1 172.5) (4.4 -6.6 172.5) (0 -8.1 172.5))
-    ((0 5.4 175.8) (2.6 4.7 175.8) (4.1 2.3 175.8) (4.1 -1.4 175.8) (2.6 -3.8 175.8) (0 -4.6 175.8))))
+;; The head, with its face and ears, is lisp/face.lisp: MAKE-HEAD, *HEAD* and BODY-HEAD-RING.
+(require "face")
 
-(defun body-head-ring (half)
-  "The plate through the right half-ring HALF and its mirror image."
-  (let ((right (body-slice half 1 (- (length half) 1))))
-    (plate (mapcar (lambda (p) (apply #'body-point p))
-                   (append (list (first half)) right (last half)
-                           (reverse (mapcar (lambda (p) (list (- (first p)) (second p) (third p)))
-                                            right)))))))
-
-(defun make-head ()
-  "The head, skinned through the rings of *HEAD*."
-  (skin (mapcar #'body-head-ring *head*) :name "head"))
-
-;; The paper fixes odd faces by picking a vertex on the display and moving it: so are the
-;; nose and the brow made, on the head's rings.  Each touch is (near (dx dy dz)): the
-;; control vertex nearest NEAR (figure centimetres) moves by (dx dy dz).
-(defparameter *touches*
-  '(((0 11.0 163.0) (0 2.2 -0.9))       ; the nose, at the eye ring's front vertex
-    ((0 11.3 158.5) (0 0.5 0))          ; the upper lip under it
-    ((0 10.6 168.0) (0 0.3 0))))        ; the brow
+;; The paper fixes odd faces by picking a vertex on the display and moving it.  Each touch
+;; is (near (dx dy dz)): the control vertex nearest NEAR (figure centimetres) moves by
+;; (dx dy dz).  The face's own moved vertices are made with the head (*FACE-TOUCHES*).
+(defparameter *touches* '())
 
 (defun body-touch-up (body)
   "BODY with the vertices of *TOUCHES* moved (scaled by *BODY-SCALE*)."

@@ -14,7 +14,8 @@
 
 (deftest body-parts-and-joints ()
   (is-equal '("chest" "right-upper-arm" "right-forearm" "right-hand"
-              "left-upper-arm" "left-forearm" "left-hand" "neck" "head" "abdomen" "pelvis"
+              "left-upper-arm" "left-forearm" "left-hand" "neck" "head" "right-ear" "left-ear"
+              "abdomen" "pelvis"
               "right-thigh" "right-shank" "right-foot" "left-thigh" "left-shank" "left-foot")
             (solid-parts *body*))
   (is-equal '("right-shoulder" "right-elbow" "right-wrist" "left-shoulder" "left-elbow"
@@ -32,8 +33,8 @@
             (apply #'+ (mapcar #'length (solid-faces *body*)))))
 
 (deftest body-counts ()
-  (is-equal 729 (solid-face-count *body*))
-  (is-equal 746 (solid-vertex-count *body*))
+  (is-equal 961 (solid-face-count *body*))
+  (is-equal 986 (solid-vertex-count *body*))
   (is-equal 151 (solid-face-count (make-trunk))))
 
 (deftest body-volume-is-a-persons ()
@@ -179,7 +180,7 @@ connectivity its own mirror image, so that every subdivision of it is too."
   (let ((s (subdivide *body* 2)))
     (is-equal 2 (solid-euler s))
     (is-equal (solid-parts *body*) (solid-parts s))
-    (is (< 10000 (solid-face-count s) 12000))
+    (is (< 14000 (solid-face-count s) 17000))
     (let ((litres (/ (solid-volume s) 1000)))
       (is (< 62 litres (/ (solid-volume *body*) 1000))))))
 

@@ -1,0 +1,176 @@
+;;; face.lisp -- the head with a face, loaded by body.lisp: the skull skinned through
+;;; sixteen-point rings from the neck to the crown, the face made on those rings by moving
+;;; control vertices (the paper designs relief by picking vertices and moving them): a nose
+;;; with its bridge, tip and the wings of the nostrils, eye sockets (a hollow under a brow
+;;; ridge), upper and lower lips with the mouth line between them, a chin and the jaw line;
+;;; and the ears, two small solids skinned from ovals and glued straight onto connection
+;;; faces on the sides of the skull.
+;;;
+;;; Numbers are centimetres in the figure's frame (x to its right, y to its front, z up),
+;;; an average man's: stature 175.6 at the crown, eyes 164.2, ear hole 162.5, chin 152.0.
+;;; Lengths scale with *BODY-SCALE*; breadths and depths also with *BODY-GIRTH-SCALE*,
+;;; fully where the head meets the neck and a quarter as much at the crown.
+
+(defvar *body-girth-scale* 1.0
+  "Every girth of the figure (its x and y about its axis) is multiplied by this while
+MAKE-BODY builds it; the head takes it fully at the neck and a quarter of it at the crown.")
+
+(defparameter *head-columns* '(0 12 25 40 58 80 110 145 180)
+  "Where the points of a head ring stand on its right half, in degrees round from the
+front (0) by the right side (90) to the back (180): close together in front, where the
+face needs them (the nose's side at 12, the eye and the corner of the mouth at 25).")
+
+;; Each ring is (zf zb a yf yb lift): the front point at height ZF, the back at ZB (the ring
+;; tilts between, as the jaw rises to the ear and the nape) and its sides LIFT higher still
+;; (the jaw line curves up to the angle of the jaw); A is the half breadth, YF and YB the
+;; front and the back.  Every ring has the points of *HEAD-COLUMNS*, sixteen in all.
+(defparameter *head-rings*
+  '((152.2 157.6 6.45 7.8 -6.1 0.8)      ; 0 where the neck joins: throat to nape
+    (152.0 158.3 6.4 9.4 -6.4 1.3)     ; 1 under the chin: the jaw line
+    (153.4 158.9 6.5 10.8 -6.8 1.2)    ; 2 the chin
+    (154.9 159.5 6.6 10.8 -7.2 1.1)    ; 3 the groove under the lower lip
+    (155.9 160.1 6.7 10.9 -7.6 0.9)    ; 4 the lower lip
+    (156.8 160.7 6.8 11.0 -7.9 0.7)    ; 5 the mouth line
+    (157.8 161.3 6.9 11.0 -8.2 0.5)    ; 6 the upper lip
+    (159.0 161.9 7.0 11.0 -8.5 0.3)    ; 7 the base of the nose
+    (160.6 162.6 7.2 11.0 -8.8 0.1)    ; 8 the tip of the nose
+    (162.6 163.4 7.4 10.8 -9.1 0)      ; 9 the bridge, the cheekbones
+    (164.4 164.9 7.6 10.5 -9.6 0)      ; 10 the eyes
+    (166.2 166.5 7.8 10.7 -9.9 0)      ; 11 the brow
+    (168.6 168.6 7.9 10.4 -10.0 0)     ; 12 the forehead
+    (171.5 171.5 7.2 8.8 -8.9 0)       ; 13 the top of the forehead
+    (174.4 174.4 4.8 5.6 -5.8 0)       ; 14 below the crown
+    (175.9 175.9 2.4 2.8 -2.9 0))      ; 15 the crown
+  "The head's rings from the neck to the crown, each (zf zb a yf yb lift).")
+
+;; The face: control vertices of the rings moved, each (ring column dx dy dz) on the right
+;; half (the left is its mirror; columns 0 and 8 lie on the midline).
+(defparameter *face-touches*
+  '((2 0 0 0.7 -0.2)     ; the point of the chin
+    (2 1 0 0.4 -0.2)
+    (3 0 0 -0.4 0)       ; the groove under the lower lip
+    (4 0 0 0.7 0)        ; the lower lip
+    (4 1 0 0.6 0)
+    (5 0 0 -0.8 0)       ; the mouth line
+    (5 1 0 -0.8 0)
+    (5 2 0 -0.2 0)       ; the corners of the mouth
+    (4 2 0 -0.2 0)
+    (6 2 0 -0.2 0)
+    (4 3 0 0.3 0)        ; the cheeks beside them
+    (5 3 0 0.3 0)
+    (6 3 0 0.3 0)
+    (6 0 0 0.9 0)        ; the upper lip
+    (6 1 0 0.7 0)
+    (7 0 0 -0.9 -0.2)     ; the columella, under the tip
+    (7 1 0.4 1.6 0)      ; the wings of the nostrils
+    (8 0 0 3.8 0)        ; the tip of the nose
+    (8 1 0 1.6 0)        ; its sides
+    (9 0 0 2.0 0)        ; the bridge
+    (9 1 0 0.6 0)
+    (10 0 0 -0.1 0)       ; the root of the nose, between the eyes
+    (10 1 0 -0.9 0)      ; the inner corner of the eye socket
+    (10 2 0 -2.8 0)      ; the eye socket's hollow
+    (10 3 0 -0.9 0)      ; its outer corner
+    (9 2 0 -0.6 0)       ; the cheek under the eye
+    (9 3 0 0.2 0)        ; the cheekbone
+    (9 4 0 0.3 0)
+    (11 0 0 0.3 0)       ; the glabella
+    (11 1 0 0.6 0)       ; the brow ridge over the eye
+    (11 2 0 1.0 0)
+    (11 3 0 0.5 0)
+    (1 4 0.3 0 0)        ; the angle of the jaw
+    (2 4 0.2 0 0))
+  "The control vertices that make the face, each (ring column dx dy dz).")
+
+(defun face-girth-scale (ring)
+  "The girth scale of head ring RING: *BODY-GIRTH-SCALE* at the neck, a quarter of its
+change at the crown."
+  (let ((w (- 1 (* 0.75 (/ ring (- (length *head-rings*) 1.0))))))
+    (+ 1 (* w (- *body-girth-scale* 1)))))
+
+(defun face-ring-half (index)
+  "The right half of head ring INDEX as points (x y z), front to back, touched."
+  (let* ((spec (nth index *head-rings*))
+         (zf (first spec)) (zb (second spec)) (a (third spec))
+         (yf (fourth spec)) (yb (fifth spec))
+         (yc (/ (+ yf yb) 2))
+         (g (face-girth-scale index))
+         (lift (nth 5 spec))
+         (col 0))
+    (mapcar (lambda (deg)
+              (let* ((th (* pi (/ deg 180)))
+                     (c (cos th))
+                     (x (* a (sin th)))
+                     (y (+ yc (* c (/ (- yf yb) 2))))
+                     (z (+ zf (* (- zb zf) (/ (- 1 c) 2)) (* lift (sin th))))
+                     (p (list (if (= deg 0) 0 (if (= deg 180) 0 x)) y z)))
+                (dolist (tch *face-touches*)
+                  (when (and (= (first tch) index) (= (second tch) col))
+                    (setq p (mapcar #'+ p (nthcdr 2 tch)))))
+                (setq col (+ col 1))
+                (list (* g (first p)) (* g (second p)) (third p))))
+            *head-columns*)))
+
+(defun body-head-ring (half)
+  "The plate through the right half-ring HALF (points (x y z) from the front on the
+midline round the right side to the back on the midline) and its mirror image."
+  (let ((right (body-slice half 1 (- (length half) 1))))
+    (plate (mapcar (lambda (p) (apply #'body-point p))
+                   (append (list (first half)) right (last half)
+                           (reverse (mapcar (lambda (p) (list (- (first p)) (second p) (third p)))
+                                            right)))))))
+
+(defparameter *head* nil
+  "The head's half-rings, as made from *HEAD-RINGS* and *FACE-TOUCHES* (set by MAKE-HEAD).")
+
+;; The ears: rings of the right ear as (dx dy dz ry rz), each offset from the centre of its
+;; connection face and its semi-axes along y and z; the left ear is the mirror.  The ear
+;; leans back (its rings move back as they go out) and stands off the skull at its rim.
+(defparameter *ear-rings*
+  '((0.35 0.0 0.3 1.5 1.6)
+    (1.1 -0.6 0.6 2.0 3.2)
+    (1.9 -1.1 0.6 1.8 3.1)
+    (2.3 -1.3 0.6 1.1 2.2))
+  "The right ear's rings, root to rim, each (dx dy dz ry rz) from its connection face.")
+
+(defparameter *ear-face* '((8 9 10) (5 6))
+  "The head's faces the ear is glued on: those between rings 8-10 and columns 5-6.")
+
+(defun face-ear (head side)
+  "HEAD with the ear of SIDE (:right or :left) glued on its side."
+  (let* ((sign (if (eq side :right) 1 -1))
+         (rings (mapcar (lambda (i) (nth i *head*)) (first *ear-face*)))
+         (cols (second *ear-face*))
+         (name (body-side-name side "ear"))
+         (pts (body-section-points (mapcar #'body-head-ring rings)
+                                   (mapcar (lambda (c) (if (> sign 0) c (- 16 c))) cols)))
+         (n (length pts))
+         (centre (mapcar (lambda (k) (/ (reduce #'+ (mapcar (lambda (p) (nth k p)) pts)) n))
+                         '(0 1 2)))
+         (plates (mapcar (lambda (r)
+                           (let ((c (list (+ (first centre) (* sign *body-scale* (first r)))
+                                          (+ (second centre) (* *body-scale* (second r)))
+                                          (+ (third centre) (* *body-scale* (third r))))))
+                             (plate (mapcar (lambda (k)
+                                              (let ((th (* pi (/ (+ 90 (* 60 k)) 180))))
+                                                (list (first c)
+                                                      (+ (second c) (* *body-scale* (fourth r) (cos th)))
+                                                      (+ (third c) (* *body-scale* (fifth r) (sin th))))))
+                                            '(0 1 2 3 4 5))
+                                    :center c)))
+                         *ear-rings*))
+         (ear (skin plates :name name)))
+    (glue (body-merge-faces head (mapcar #'body-head-ring rings)
+                            (mapcar (lambda (c) (if (> sign 0) c (- 16 c))) cols) name)
+          ear :at name)))
+
+(defun make-head ()
+  "The head: the skull skinned through the rings of *HEAD-RINGS* (from the ring where
+the neck joins to the crown), the face made by the control vertices
+*FACE-TOUCHES* moved on them, and the ears (parts right-ear and left-ear, *EAR-RINGS*)
+glued straight onto connection faces on its sides.  Its face \"start\" joins the neck."
+  (setq *head* (let ((rings nil))
+                 (dotimes (i (length *head-rings*) (nreverse rings))
+                   (push (face-ring-half i) rings))))
+  (let ((head (skin (mapcar #'body-head-ring *head*) :name "head")))
+    (face-ear (face-ear head :right) :left)))
