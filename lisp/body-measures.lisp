@@ -114,15 +114,79 @@ to Z1 every STEP centimetres."
 (defun pivot-distance (a b)
   (sqrt (reduce #'+ (mapcar (lambda (p q) (expt (- p q) 2)) a b))))
 
+(defparameter *body-references*
+  '((:male
+     :measures (("stature" 175.6) ("arm span" 181.4) ("chest girth" 105.9) ("chest depth" 25.4)
+                ("waist girth" 94.1) ("waist breadth" 32.6) ("hip breadth" 34.6)
+                ("buttock depth" 24.6) ("crotch height" 84.6) ("thigh girth" 62.5)
+                ("calf girth" 39.2) ("foot length" 27.1) ("neck girth" 39.8)
+                ("head breadth" 15.4) ("head length" 20.0)
+                ("thigh HJC-KJC" 42.6) ("shank KJC-AJC" 44.4) ("upper arm SJC-EJC" 28.4)
+                ("forearm EJC-WJC" 27.1))
+     ;; where to measure, cm above the floor: the nipple, the navel, the range of the hip's
+     ;; and buttock's widest sections, the calf's, the head's (breadth, length), the foot's
+     ;; section, and the point on the neck's axis below the larynx with its forward tilt
+     :at (:nipple 129.1 :navel 105.7 :hip (86 100) :calf (20 45) :head (160 172)
+          :head-length (166 172) :foot 5.6 :neck ((0 -0.2 150.0) 16.7)))
+    (:female
+     :measures (("stature" 162.8) ("arm span" 166.0) ("chest girth" 94.7) ("chest depth" 24.7)
+                ("waist girth" 86.1) ("waist breadth" 30.0) ("hip breadth" 35.4)
+                ("buttock depth" 23.3) ("crotch height" 78.2) ("thigh girth" 61.6)
+                ("calf girth" 37.3) ("foot length" 24.6) ("neck girth" 33.0)
+                ("head breadth" 14.8) ("head length" 19.0)
+                ("thigh HJC-KJC" 39.5) ("shank KJC-AJC" 42.7) ("upper arm SJC-EJC" 26.4)
+                ("forearm EJC-WJC" 24.4))
+     ;; the man's places moved to the woman's landmark heights (bustpoint 117.2, navel 98.0,
+     ;; crotch 78.2, chin 140.6, vertex 162.8, ...)
+     :at (:nipple 117.2 :navel 98.0 :hip (79.8 93.0) :calf (18.5 42.5) :head (148.1 159.4)
+          :head-length (153.8 159.4) :foot 4.8 :neck ((0 -0.17 138.8) 16.7))))
+  "The reference measures (cm) of MAKE-BODY's two sexes, and where each is taken.  The
+man's are the ANSUR II male means, his joint centres de Leva's (1996) scaled to 175.6 cm; the
+woman's the female means, and her joint centres his times the survey's female / male ratio
+of the same segment's landmark length (acromion-radiale, radiale-stylion,
+trochanterion-epicondyle, epicondyle-malleolus), de Leva's women not being the survey's.
+BODY-REFERENCE adds the volume: the mean mass over *BODY-DENSITY*.")
+
+(defun body-reference-entry (sex key)
+  (getf (rest (assoc sex *body-references*)) key))
+
+(defparameter *body-girth-measures*
+  '("chest girth" "chest depth" "waist girth" "waist breadth" "hip breadth" "buttock depth"
+    "thigh girth" "calf girth" "neck girth")
+  "The measures a figure's mass changes: for a mass other than its sex's at its height,
+BODY-REFERENCE gives them only as a guide.")
+
+(defparameter *body-mass-lengths* '("arm span")
+  "Lengths that a figure's mass changes too: the arms of a heavier figure leave wider
+shoulders (so that they hang clear of its flanks), which lengthens the span; for a mass other
+than the mean BODY-REFERENCE gives the mean's as a guide.")
+
+(defun body-reference (&key (sex :male) height mass)
+  "The reference measures of the figure (MAKE-BODY :SEX SEX :HEIGHT HEIGHT :MASS MASS), as
+(name value checked) in the order of BODY-MEASURES: the sex's means with the lengths scaled
+by the height over the sex's mean stature, and the volume MASS / *BODY-DENSITY* litres.  With
+a MASS other than the mean at that height (the mean mass times the cube of the height ratio),
+the girths, breadths and depths are a guide (CHECKED nil): the mean's scaled by the square
+root of the mass ratio, as if the figure widened evenly; so is the arm span (the mean's).  The
+lengths stay checked: a heavier figure is no taller, its head, feet and bones no longer."
+  (let* ((stature (body-sex-entry sex :stature))
+         (k (/ (or height stature) stature))
+         (mean (* (body-sex-entry sex :mass) k k k))
+         (mass (or mass mean))
+         (ratio (/ mass mean))
+         (even (< (abs (- ratio 1)) 1d-9)))
+    (append (mapcar (lambda (m)
+                      (let ((girth (member (first m) *body-girth-measures* :test #'string=))
+                            (span (member (first m) *body-mass-lengths* :test #'string=)))
+                        (list (first m)
+                              (* (second m) k (if girth (sqrt ratio) 1))
+                              (or even (not (or girth span))))))
+                    (body-reference-entry sex :measures))
+            (list (list "volume L" (/ mass *body-density*) t)))))
+
 (defparameter *body-reference*
-  '(("stature" 175.6) ("arm span" 181.4) ("chest girth" 105.9) ("chest depth" 25.4)
-    ("waist girth" 94.1) ("waist breadth" 32.6) ("hip breadth" 34.6) ("buttock depth" 24.6)
-    ("crotch height" 84.6) ("thigh girth" 62.5) ("calf girth" 39.2) ("foot length" 27.1)
-    ("neck girth" 39.8) ("head breadth" 15.4) ("head length" 20.0)
-    ("thigh HJC-KJC" 42.6) ("shank KJC-AJC" 44.4) ("upper arm SJC-EJC" 28.4)
-    ("forearm EJC-WJC" 27.1) ("volume L" 80.0))
-  "The ANSUR II male means (cm; joint centres after de Leva 1996 scaled to 175.6 cm; the
-volume of an 85.5 kg man) that MAKE-BODY is built to, as (name value).")
+  (mapcar (lambda (r) (list (first r) (second r))) (body-reference))
+  "The average man's reference measures as (name value): BODY-REFERENCE of the default figure.")
 
 (defun scan-max (f z0 z1 &optional (step 0.5))
   "The largest value of F (a function of a height) from Z0 to Z1 every STEP."
@@ -134,72 +198,91 @@ volume of an 85.5 kg man) that MAKE-BODY is built to, as (name value).")
 (defparameter *trunk-parts* '("chest" "neck" "head" "abdomen" "pelvis")
   "The parts on the midline, whose midsagittal section runs from the crown to the crotch.")
 
-(defun body-measures (body &key (scale 1.0))
-  "Measure BODY (a figure of MAKE-BODY at rest) as in *BODY-REFERENCE*, returning
-(name value) in the same order.  The surface is BODY subdivided twice; sections are the
-kernel's SECTION-GIRTH and SECTION-EXTENT (the convex hull of a plane section, as a tape
-spans hollows), joint centres its JOINT-PIVOT.  SCALE is the figure's height over 175.6:
-landmark heights are scaled by it.  Chest at the nipple (129.1), waist at the navel
-(105.7); hip breadth and buttock depth the widest and deepest sections from 86 to 100;
-the crotch where the midsagittal section of the trunk ends below; the thigh the largest
-girth of the right thigh within 6 cm below the crotch (the gluteal furrow), the calf the
-right shank's largest from 20 to 45; foot length along the right foot's midline plane;
-the neck perpendicular to the neck halfway up it (*NECK-MEASURE*); head breadth and
-length the largest extents of the head's sections through the brain case (from the brow
-up, so the nose does not count)."
-  (let* ((k scale)
+
+(defun body-measures (body &key (sex :male) height)
+  "Measure BODY (a figure of MAKE-BODY at rest, of SEX and HEIGHT) as in BODY-REFERENCE,
+returning (name value) in the same order.  The surface is BODY subdivided twice; sections are
+the kernel's SECTION-GIRTH and SECTION-EXTENT (the convex hull of a plane section, as a tape
+spans hollows), joint centres its JOINT-PIVOT.  The places are the sex's in
+*BODY-REFERENCES*, scaled by HEIGHT over the sex's mean stature: chest at the nipple, waist
+at the navel; hip breadth and buttock depth the widest and deepest sections of the hip
+range; the crotch where the midsagittal section of the trunk ends below; the thigh the
+largest girth of the right thigh within 6 cm below the crotch (the gluteal furrow), the calf
+the right shank's largest over the calf range; foot length along the right foot's midline
+plane; the neck perpendicular to the neck below the larynx; head breadth and length the
+largest extents of the head's sections through the brain case (from the brow up, so the nose
+does not count)."
+  (let* ((stature (body-sex-entry sex :stature))
+         (k (/ (or height stature) stature))
+         (at (body-reference-entry sex :at))
          (s (subdivide body 2))
          (bounds (solid-bounds s))
          (top (third (second bounds)))
          (crotch (- top (second (section-extent s 0 :level 0 :axis :x :part *trunk-parts*))))
-         (chest-z (* k 129.1))
-         (waist-z (* k 105.7))
+         (chest-z (* k (getf at :nipple)))
+         (waist-z (* k (getf at :navel)))
          (extent (lambda (z) (section-extent s z :level 0)))
          (head (lambda (z) (section-extent s z :level 0 :part "head")))
          (p (lambda (name) (joint-pivot body name))))
-    (list (list "stature" (- top (third (first bounds))))
-          (list "arm span" (- (first (second bounds)) (first (first bounds))))
-          (list "chest girth" (section-girth s chest-z :level 0))
-          (list "chest depth" (second (funcall extent chest-z)))
-          (list "waist girth" (section-girth s waist-z :level 0))
-          (list "waist breadth" (first (funcall extent waist-z)))
-          (list "hip breadth" (scan-max (lambda (z) (first (funcall extent z))) (* k 86) (* k 100)))
-          (list "buttock depth" (scan-max (lambda (z) (second (funcall extent z)))
-                                          (* k 86) (* k 100)))
-          (list "crotch height" crotch)
-          (list "thigh girth" (scan-max (lambda (z) (section-girth s z :level 0 :part "right-thigh"))
-                                        (- crotch (* k 6)) (- crotch (* k 1))))
-          (list "calf girth" (scan-max (lambda (z) (section-girth s z :level 0 :part "right-shank"))
-                                       (* k 20) (* k 45)))
-          (list "foot length" (first (section-extent s (* k 5.6) :level 0 :axis :x
-                                                     :part "right-foot")))
-          (list "neck girth" (neck-girth s k))
-          (list "head breadth" (scan-max (lambda (z) (first (funcall head z))) (* k 160) (* k 172) 0.25))
-          (list "head length" (scan-max (lambda (z) (second (funcall head z))) (* k 166) (* k 172) 0.25))
-          (list "thigh HJC-KJC" (pivot-distance (funcall p "right-hip") (funcall p "right-knee")))
-          (list "shank KJC-AJC" (pivot-distance (funcall p "right-knee") (funcall p "right-ankle")))
-          (list "upper arm SJC-EJC" (pivot-distance (funcall p "right-shoulder")
-                                                    (funcall p "right-elbow")))
-          (list "forearm EJC-WJC" (pivot-distance (funcall p "right-elbow")
-                                                  (funcall p "right-wrist")))
-          (list "volume L" (/ (solid-volume s) 1000)))))
+    (flet ((range (key) (mapcar (lambda (z) (* k z)) (getf at key))))
+      (list (list "stature" (- top (third (first bounds))))
+            (list "arm span" (- (first (second bounds)) (first (first bounds))))
+            (list "chest girth" (section-girth s chest-z :level 0))
+            (list "chest depth" (second (funcall extent chest-z)))
+            (list "waist girth" (section-girth s waist-z :level 0))
+            (list "waist breadth" (first (funcall extent waist-z)))
+            (list "hip breadth" (apply #'scan-max (lambda (z) (first (funcall extent z))) (range :hip)))
+            (list "buttock depth" (apply #'scan-max (lambda (z) (second (funcall extent z)))
+                                         (range :hip)))
+            (list "crotch height" crotch)
+            (list "thigh girth" (scan-max (lambda (z) (section-girth s z :level 0 :part "right-thigh"))
+                                          (- crotch (* k 6)) (- crotch (* k 1))))
+            (list "calf girth" (apply #'scan-max
+                                      (lambda (z) (section-girth s z :level 0 :part "right-shank"))
+                                      (range :calf)))
+            (list "foot length" (first (section-extent s (* k (getf at :foot)) :level 0 :axis :x
+                                                       :part "right-foot")))
+            (list "neck girth" (neck-girth s k (getf at :neck)))
+            (list "head breadth" (apply #'scan-max (lambda (z) (first (funcall head z)))
+                                        (append (range :head) '(0.25))))
+            (list "head length" (apply #'scan-max (lambda (z) (second (funcall head z)))
+                                       (append (range :head-length) '(0.25))))
+            (list "thigh HJC-KJC" (pivot-distance (funcall p "right-hip") (funcall p "right-knee")))
+            (list "shank KJC-AJC" (pivot-distance (funcall p "right-knee") (funcall p "right-ankle")))
+            (list "upper arm SJC-EJC" (pivot-distance (funcall p "right-shoulder")
+                                                      (funcall p "right-elbow")))
+            (list "forearm EJC-WJC" (pivot-distance (funcall p "right-elbow")
+                                                    (funcall p "right-wrist")))
+            (list "volume L" (/ (solid-volume s) 1000))))))
 
-(defparameter *neck-measure* '((0 -0.2 150.0) 16.7)
-  "Where the neck girth is taken: a point on the neck's axis below the larynx and the
-neck's forward tilt in degrees; the section is perpendicular to the tilted axis.")
+(defparameter *neck-measure* (getf (body-reference-entry :male :at) :neck)
+  "Where the average man's neck girth is taken: a point on the neck's axis below the larynx
+and the neck's forward tilt in degrees; the section is perpendicular to the tilted axis.")
 
-(defun neck-girth (surface &optional (scale 1.0))
-  "The girth of SURFACE's neck part (a subdivided figure) perpendicular to its axis, as
-*NECK-MEASURE* places it."
-  (let* ((c (mapcar (lambda (u) (* scale u)) (first *neck-measure*)))
-         (tilted (rotate surface :x (second *neck-measure*) :center c)))
+(defun neck-girth (surface &optional (scale 1.0) (place *neck-measure*))
+  "The girth of SURFACE's neck part (a subdivided figure) perpendicular to its axis at PLACE,
+(point tilt) in centimetres before SCALE (the man's place by default)."
+  (let* ((c (mapcar (lambda (u) (* scale u)) (first place)))
+         (tilted (rotate surface :x (second place) :center c)))
     (section-girth tilted (third c) :level 0 :part "neck")))
 
-(defun body-measure-table (&optional (body (make-body)) (stream t))
-  "Print the measures of BODY (at rest) against *BODY-REFERENCE*, one line each with the
-relative difference, and return the list (name measured reference)."
-  (let ((table (mapcar (lambda (r ref) (list (first r) (second r) (second ref)))
-                       (body-measures body) *body-reference*)))
+(defun body-measure-table (&key (sex :male) height mass
+                             (body (make-body :sex sex :height height :mass mass)) (stream t))
+  "Print the measures of BODY (at rest; by default MAKE-BODY of SEX, HEIGHT and MASS) against
+BODY-REFERENCE, one line each with the relative difference (a guide row marked so), and
+return the rows (name measured reference checked)."
+  (let ((table (mapcar (lambda (r ref) (list (first r) (second r) (second ref) (third ref)))
+                       (body-measures body :sex sex :height height)
+                       (body-reference :sex sex :height height :mass mass))))
     (dolist (row table table)
-      (format stream "~&~20a ~8,2f ~8,2f ~7,1f %~%" (first row) (second row) (third row)
-              (* 100 (/ (- (second row) (third row)) (third row)))))))
+      (format stream "~&~20a ~8,2f ~8,2f ~7,1f %~a~%" (first row) (second row) (third row)
+              (* 100 (/ (- (second row) (third row)) (third row)))
+              (if (fourth row) "" "  (guide)")))))
+
+(defun body-measures-off (table &optional (tolerance 0.03))
+  "The checked rows of TABLE (rows of BODY-MEASURE-TABLE) off their reference by more than
+TOLERANCE (relative)."
+  (remove-if-not (lambda (row)
+                   (and (fourth row)
+                        (> (abs (/ (- (second row) (third row)) (third row))) tolerance)))
+                 table))

@@ -11,11 +11,29 @@
 (require "muscles")
 
 (defvar *body-scale* 1.0
-  "Every coordinate of the figure is multiplied by this while MAKE-BODY builds it.")
+  "The figure's length scale while MAKE-BODY builds it: its stature over the average man's
+175.6 cm (the tables below are his).  Every coordinate of the average man's figure is
+multiplied by it.")
+
+(defvar *body-girth-scale* 1.0
+  "The figure's girth scale while MAKE-BODY builds it: the factor on the average man's
+breadths and girths of the hands and feet (it includes *BODY-SCALE*; 1 for him, about 0.87
+for the average woman, more for a heavy figure).")
+
+(defvar *body-morph* nil
+  "While MAKE-BODY builds any figure but the average man (at any height), the map from his
+tables to the figure (see BODY-MORPH-POINT); nil builds him, scaled by *BODY-SCALE*.")
+
+(defvar *body-part* nil
+  "The zone of the figure being built (:trunk, :neck, :head, :arm or :leg), which chooses
+the morph's factors; nil chooses it from the coordinates.")
 
 (defun body-point (x y z)
-  "A point of the figure, scaled by *BODY-SCALE*."
-  (list (* *body-scale* x) (* *body-scale* y) (* *body-scale* z)))
+  "A point of the figure, given in the average man's table coordinates: scaled by
+*BODY-SCALE*, or mapped by *BODY-MORPH*."
+  (if *body-morph*
+      (body-morph-point x y z)
+      (list (* *body-scale* x) (* *body-scale* y) (* *body-scale* z))))
 
 (defun body-fatten (r n)
   "The control radius that gives a subdivided N-gon ring of radius about R: Doo-Sabin
@@ -42,27 +60,40 @@ a point (x y z) in figure centimetres.  POWER 2 gives an ellipse; a larger POWER
 superellipse |u/RX|^POWER + |v/RY|^POWER = 1, boxier, as a waist or hip section is.
 The points run as REGULAR-PLATE's do: the first at START-ANGLE from u, counter-clockwise
 seen from the side NORMAL points to."
-  (if (= power 2)
-      (regular-plate n (* *body-scale* (body-fatten rx n))
-                     :radius-y (* *body-scale* (body-fatten ry n))
-                     :center (apply #'body-point center) :normal normal
-                     :control control :start-angle start-angle)
-      (let* ((w (body-unit normal))
-             (u (body-unit (if (> (abs (first w)) 0.9)
-                               (list 0 1 0)
-                               (let ((d (first w))) (list (- 1 (* d d)) (- (* d (second w))) (- (* d (third w))))))))
-             (v (body-cross w u))
-             (a (body-fatten rx n))
-             (b (body-fatten ry n))
-             (pts nil))
-        (dotimes (k n)
-          (let* ((th (* pi (/ (+ start-angle (/ (* 360d0 k) n)) 180)))
-                 (cu (* a (body-super (cos th) power)))
-                 (cv (* b (body-super (sin th) power))))
-            (push (apply #'body-point (mapcar (lambda (c0 e1 e2) (+ c0 (* cu e1) (* cv e2)))
-                                              center u v))
-                  pts)))
-        (plate (nreverse pts) :center (apply #'body-point center) :control control))))
+  (let* ((w (body-unit normal))
+         (u (body-unit (if (> (abs (first w)) 0.9)
+                           (list 0 1 0)
+                           (let ((d (first w))) (list (- 1 (* d d)) (- (* d (second w))) (- (* d (third w))))))))
+         (v (body-cross w u)))
+    (cond ((and (= power 2) (null *body-morph*))
+           (regular-plate n (* *body-scale* (body-fatten rx n))
+                          :radius-y (* *body-scale* (body-fatten ry n))
+                          :center (apply #'body-point center) :normal normal
+                          :control control :start-angle start-angle))
+          ((= power 2)
+           ;; a morphed ellipse: its centre mapped, its semi-axes stretched as the map
+           ;; stretches the directions u and v there
+           (let ((j (body-morph-stretch center)))
+             (regular-plate n (* (body-stretch-along j u) (body-fatten rx n))
+                            :radius-y (* (body-stretch-along j v) (body-fatten ry n))
+                            :center (apply #'body-point center) :normal normal
+                            :control control :start-angle start-angle)))
+          (t
+           (let ((a (body-fatten rx n))
+                 (b (body-fatten ry n))
+                 (j (and *body-morph* (body-morph-stretch center)))
+                 (pts nil))
+             (dotimes (k n)
+               (let* ((th (* pi (/ (+ start-angle (/ (* 360d0 k) n)) 180)))
+                      (cu (* a (body-super (cos th) power)))
+                      (cv (* b (body-super (sin th) power))))
+                 (push (if j
+                           (mapcar (lambda (c0 s e1 e2) (+ c0 (* s (+ (* cu e1) (* cv e2)))))
+                                   (apply #'body-point center) j u v)
+                           (apply #'body-point (mapcar (lambda (c0 e1 e2) (+ c0 (* cu e1) (* cv e2)))
+                                                       center u v)))
+                       pts)))
+             (plate (nreverse pts) :center (apply #'body-point center) :control control))))))
 
 (defun body-section (x yz &key control)
   "A sagittal section: the plate in the plane x = X through the points YZ, a list of (y z)."
@@ -444,31 +475,285 @@ and looking up 40 tips it back over the nape, neither passing into the neck."
 leg faces left closed.  (The paper's trunk polyhedron.)"
   (glue (make-chest) (make-abdomen) (make-waist-joint) (make-pelvis) :at "abdomen"))
 
-(defun make-body (&key (height 175.6))
+;;; ---------------------------------------------------------------------------------------
+;;; Women and men of any size: the morph from the average man's tables
+
+;; A figure is the average man's, mapped point by point.  Heights follow landmark heights
+;; (piecewise linear in z); across the body each zone scales x and y by factors that may
+;; change with the height (the trunk, the legs) or along the arm (the arm, out along x in
+;; the T-pose, scales its length segment by segment and its girth about its axis).  A
+;; chest or pelvis section lies in a plane x = const, so the trunk's x factor is constant
+;; over the chest (above 110) and over the pelvis (below 96), and the sections stay planar.
+;; Mass scales girths: zone factors are multiplied by G^W, G the figure's girth factor and W
+;; the zone's weight (fat goes to the belly more than to the head or the hands).
+
+(defparameter *body-sexes*
+  '((:male
+     :stature 175.6 :mass 85.5
+     :z ((0 0) (175.6 175.6))
+     ;; (z x y): trunk factors by height
+     :trunk ((83 1 1) (175.6 1 1))
+     :neck (1 1) :head (1 1) :shoulder 1
+     ;; (|x| length-factor girth-factor): the arm out along x, from the shoulder joint's ring
+     :arm ((19.5 1 1) (45.6 1 1) (72.7 1 1) (95 1 1))
+     ;; (z x y girth-x girth-y): the legs' positions and girths by height
+     :leg ((0 1 1 1 1) (84 1 1 1 1)))
+    (:female
+     :stature 162.8 :mass 67.8
+     ;; landmark heights, man -> woman: malleolus, knee centre, crotch, hip centre, navel,
+     ;; nipple / bustpoint, shoulder centre, acromion, chin, vertex (ANSUR II means)
+     :z ((0 0) (7.3 6.3) (48.8 46.2) (84.6 78.2) (89.4 83.8) (105.7 98.0) (129.1 117.2)
+         (139.5 129.2) (144.1 133.5) (152.0 140.6) (175.6 162.8))
+     ;; her hips as broad as his (35.4 / 34.6), her waist (30.0 x 21.3) and chest narrower
+     :trunk ((83 1.02 0.94) (96 1.02 0.94) (105.7 0.91 0.89) (110 0.85 0.93) (175.6 0.85 0.93))
+     ;; neck girth 33.0 / 39.8; head breadth 14.8 / 15.4 and length 19.0 / 20.0
+     :neck (0.84 0.84) :head (0.96 0.95)
+     ;; where her arms leave the chest: biacromial breadth 36.5 / 41.6, and room for the arms
+     ;; to hang clear of the chest
+     :shoulder 0.9
+     ;; the breasts: (forward z-centre z-half-height x-centre x-half-breadth), table cm
+     :bust (2.2 127 10 8 9)
+     ;; upper arm 31.1 / 33.5 (acromion-radiale), forearm 24.1 / 26.8, hand 18.1 / 19.3 long;
+     ;; girths: biceps 30.6 / 35.8, forearm 26.4 / 31.0, wrist 15.5 / 17.6, hand 7.8 / 8.8 broad
+     :arm ((19.5 0.928 0.86) (45.6 0.899 0.86) (72.7 0.938 0.88) (95 0.938 0.886))
+     ;; thigh girth 61.6 / 62.5, knees together at 5.6 / 5.9, calf 37.3 / 39.2, ankle 21.6 /
+     ;; 22.9, foot length 24.6 / 27.1 and breadth 9.3 / 10.2
+     :leg ((0 0.92 0.908 0.91 0.908) (6 0.92 0.908 0.91 0.908) (10 0.92 0.95 0.943 0.943)
+           (36 0.93 1 0.952 0.952) (48.6 0.95 1 0.95 0.95) (66 0.98 1 0.97 0.97)
+           (84 1 1 0.986 0.986))))
+  "The two sexes MAKE-BODY builds, as (sex :stature cm :mass kg :z :trunk :neck :head :arm
+:leg): mean stature and mass (ANSUR II), and the morph from the average man's tables.")
+
+(defparameter *body-mass-weights*
+  '(:trunk ((83 0.8) (96 0.8) (105.7 1.35) (110 1.0) (175.6 1.0))
+    :neck 0.4 :head 0.06
+    :arm ((19.5 0.6) (45.6 0.6) (72.7 0.3) (95 0.25))
+    ;; the legs' x positions and girths; their y positions keep (the foot its length), and
+    ;; the calves and knees fill out little, so a heavy figure can squat
+    :leg ((0 0.2) (48.6 0.1) (66 0.8) (84 0.9)))
+  "How much each zone's girth follows the figure's mass, as exponents of its girth factor:
+the belly most, the head and the hands least.")
+
+(defparameter *body-density* 1.07
+  "The density of the figure, kg per litre (the body's mean density, lungs included): MAKE-BODY
+gives a figure of MASS kg a volume of MASS / *BODY-DENSITY* litres.")
+
+(defparameter *body-mass-volumes*
+  '((0.51 0.6) (0.616 0.7) (0.673 0.75) (0.795 0.85) (0.929 0.95) (1 1) (1.075 1.05)
+    (1.235 1.15) (1.406 1.25) (1.589 1.35) (1.887 1.5) (2.326 1.7))
+  "The figure's volume over its sex's mean figure's (at the same height) against its girth
+factor G, as (volume-ratio G), measured on the level-2 surface of both sexes (they differ by
+less than 0.5 %): MAKE-BODY takes G for the mass ratio from it.")
+
+(defun body-sex-entry (sex key)
+  (getf (rest (assoc sex *body-sexes*)) key))
+
+(defun body-interpolate (knots at)
+  "The values of KNOTS, a list of (key value ...) sorted by key, interpolated linearly at
+AT and held constant beyond the first and the last."
+  (let ((prev (first knots)))
+    (cond ((<= at (first prev)) (rest prev))
+          (t (dolist (k (rest knots) (rest prev))
+               (when (<= at (first k))
+                 (let ((u (/ (- at (first prev)) (- (first k) (first prev)))))
+                   (return (mapcar (lambda (a b) (+ a (* u (- b a)))) (rest prev) (rest k)))))
+               (setq prev k))))))
+
+(defun body-morph-z (z)
+  "The figure's height (before *BODY-SCALE*) of the man's table height Z."
+  (first (body-interpolate (getf *body-morph* :z) z)))
+
+(defun body-morph-dz (z)
+  "The slope of BODY-MORPH-Z at Z."
+  (let ((knots (getf *body-morph* :z)))
+    (if (and (rest knots) (> z (first (first (last knots)))))
+        1
+        (let ((prev (first knots)))
+          (dolist (k (rest knots) 1)
+            (when (< z (first k))
+              (return (/ (- (second k) (second prev)) (- (first k) (first prev)))))
+            (setq prev k))))))
+
+(defun body-zone (x y z)
+  "The zone of the man's table point (X Y Z) when *BODY-PART* does not say it."
+  (declare (ignore y))
+  (cond (*body-part*)
+        ((and (> (abs x) 19.5) (> z 120)) :arm)
+        ((> z 152.5) :head)
+        ((< z 82) :leg)
+        (t :trunk)))
+
+(defun body-zone-factors (zone z)
+  "(x-position y-position x-girth y-girth) factors of ZONE (not :arm) at table height Z,
+the mass's share included."
+  (let* ((g (getf *body-morph* :girth))
+         (weights (getf *body-morph* :weights)))
+    (flet ((mass (w) (expt g w)))
+      (case zone
+        (:leg (let ((f (body-interpolate (getf *body-morph* :leg) z))
+                    (m (mass (first (body-interpolate (getf weights :leg) z)))))
+                (list (* m (first f)) (second f) (* m (third f)) (* m (fourth f)))))
+        ((:neck :head) (let ((f (getf *body-morph* zone))
+                             (m (mass (getf weights zone))))
+                         (list (* m (first f)) (* m (second f)) (* m (first f)) (* m (second f)))))
+        (t (let ((f (body-interpolate (getf *body-morph* :trunk) z))
+                 (m (mass (first (body-interpolate (getf weights :trunk) z)))))
+             (list (* m (first f)) (* m (second f)) (* m (first f)) (* m (second f)))))))))
+
+(defparameter *body-arm-axis* '(-1.0 140.5)
+  "The (y z) of the arm's axis in the man's tables (the T-pose).")
+
+(defparameter *body-shoulder-mass-weight* 1.0
+  "The mass weight of the shoulders' breadth, where the arms leave the chest: the deltoids
+widen with the mass, and the arms hanging at the sides must clear the flanks; a slimmer
+figure keeps more of its bony breadth (half the weight).")
+
+(defun body-arm-shoulder-factor ()
+  "The x factor where the arm leaves the shoulder: the sex's :shoulder factor, and
+*BODY-SHOULDER-MASS-WEIGHT* for the mass."
+  (let ((g (getf *body-morph* :girth)))
+    (* (getf *body-morph* :shoulder)
+       (expt g (if (< g 1) (/ *body-shoulder-mass-weight* 2) *body-shoulder-mass-weight*)))))
+
+(defun body-arm-x (ax)
+  "The figure's distance from the midline (before *BODY-SCALE*) of the arm's table point at
+distance AX: the shoulder scaled as the chest, then each segment by its length factor."
+  (let* ((knots (getf *body-morph* :arm))
+         (x0 (first (first knots)))
+         (out (* (body-arm-shoulder-factor) (min ax x0)))
+         (prev (first knots)))
+    (dolist (k (rest knots) (+ out (* (second prev) (max 0 (- ax (first prev))))))
+      (when (<= ax (first k))
+        (return (+ out (* (second prev) (max 0 (- ax (first prev)))))))
+      (setq out (+ out (* (second prev) (- (first k) (first prev)))) prev k))))
+
+(defun body-arm-girth-at (ax)
+  "The arm's girth factor at table distance AX from the midline, the mass's share included."
+  (let ((knots (getf *body-morph* :arm)))
+    (* (first (body-interpolate (mapcar (lambda (k) (list (first k) (third k))) knots) ax))
+       (expt (getf *body-morph* :girth)
+             (first (body-interpolate (getf (getf *body-morph* :weights) :arm) ax))))))
+
+(defun body-morph-point (x y z)
+  "The figure's point for the man's table point (X Y Z), by *BODY-MORPH*."
+  (let ((s (getf *body-morph* :scale)))
+    (if (eq (body-zone x y z) :arm)
+        (let* ((ax (abs x))
+               (g (body-arm-girth-at ax))
+               (yc (first *body-arm-axis*))
+               (zc (second *body-arm-axis*)))
+          (list (* s (if (< x 0) -1 1) (body-arm-x ax))
+                (* s (+ yc (* g (- y yc))))
+                (* s (+ (body-morph-z zc) (* g (- z zc))))))
+        (let* ((zone (body-zone x y z))
+               (f (body-zone-factors zone z)))
+          (list (* s (first f) x)
+                (* s (+ (* (second f) y) (if (eq zone :trunk) (body-bust x y z) 0)))
+                (* s (body-morph-z z)))))))
+
+(defun body-bust (x y z)
+  "How far forward the morph's :bust carries the front of the chest at the table point
+(X Y Z): nothing behind the midline plane y = 0, the most at the bust's centre, falling off
+as a parabola in height and in breadth."
+  (let ((b (getf *body-morph* :bust)))
+    (if (or (null b) (<= y 0))
+        0
+        (destructuring-bind (dy zc hz xc hx) b
+          (* dy (max 0 (- 1 (expt (/ (- z zc) hz) 2)))
+             (max 0 (- 1 (expt (/ (- (abs x) xc) hx) 2)))
+             (expt (getf *body-morph* :girth) 0.5))))))
+
+(defun body-morph-stretch (center)
+  "How the morph stretches the directions x, y and z about the table point CENTER, as a
+list of three factors (*BODY-SCALE* included): a ring about CENTER gets its semi-axes so."
+  (let* ((s (getf *body-morph* :scale)) (x (first center)) (y (second center)) (z (third center)))
+    (if (eq (body-zone x y z) :arm)
+        (let ((g (body-arm-girth-at (abs x))))
+          (list s (* s g) (* s g)))
+        (let ((f (body-zone-factors (body-zone x y z) z)))
+          (list (* s (third f)) (* s (fourth f)) (* s (body-morph-dz z)))))))
+
+(defun body-stretch-along (j e)
+  "The length of the unit vector E stretched by the axis factors J."
+  (sqrt (reduce #'+ (mapcar (lambda (a b) (* a a b b)) j e))))
+
+(defun body-check-arguments (sex height mass)
+  "Signal an error naming MAKE-BODY and the argument unless SEX, HEIGHT and MASS make a
+person: SEX :male or :female, HEIGHT from 50 to 300 cm, MASS positive with a body-mass index
+(kg / m^2 at the height) from 15 to 50."
+  (unless (assoc sex *body-sexes*)
+    (error "MAKE-BODY: SEX must be :male or :female, got ~s" sex))
+  (unless (or (null height) (and (realp height) (< 50 height 300)))
+    (error "MAKE-BODY: HEIGHT must be a stature in centimetres between 50 and 300, got ~s"
+           height))
+  (when mass
+    (unless (and (realp mass) (> mass 0))
+      (error "MAKE-BODY: MASS must be a positive mass in kilograms, got ~s" mass))
+    (let* ((h (/ (or height (body-sex-entry sex :stature)) 100))
+           (bmi (/ mass (* h h))))
+      (unless (<= 15 bmi 50)
+        (error "MAKE-BODY: MASS ~s kg at ~,1f cm is no person's (body-mass index ~,1f, outside 15 to 50)"
+               mass (* 100 h) bmi)))))
+
+(defun body-morph-for (sex height mass)
+  "The morph of the figure of SEX, HEIGHT and MASS: nil for the average man at any height
+with his mass scaled with it."
+  (let* ((stature (body-sex-entry sex :stature))
+         (k (/ height stature))
+         (ratio (if mass (/ mass (* (body-sex-entry sex :mass) k k k)) 1))
+         (g (first (body-interpolate *body-mass-volumes* ratio))))
+    (if (and (eq sex :male) (= ratio 1))
+        nil
+        (list :z (body-sex-entry sex :z) :trunk (body-sex-entry sex :trunk)
+              :neck (body-sex-entry sex :neck) :head (body-sex-entry sex :head)
+              :shoulder (body-sex-entry sex :shoulder) :bust (body-sex-entry sex :bust)
+              :arm (body-sex-entry sex :arm) :leg (body-sex-entry sex :leg)
+              :girth g :weights *body-mass-weights* :scale k))))
+
+(defun make-body (&key (sex :male) height mass)
   "Build the whole figure as one solid, standing with its ARMS OUT (a T-pose, palms down):
 head, neck, chest, abdomen, pelvis, upper arms, forearms, hands, thighs, shanks and feet,
 glued through the joints neck, waist, right-/left-shoulder, -elbow, -wrist, -hip, -knee
 and -ankle (coefficients, axes, limits and muscle functions from *joint-table* in
-muscles.lisp).  HEIGHT (cm, default 175.6) scales the whole figure.
+muscles.lisp).
+
+SEX is :male (default) or :female: the average man or woman of the US Army survey ANSUR II
+(175.6 cm and 85.5 kg; 162.8 cm and 67.8 kg).  HEIGHT (cm, default the sex's mean stature)
+scales every length.  MASS (kg) scales the girths, the belly's most and the head's and
+hands' least, so that the figure's volume is MASS / *BODY-DENSITY* litres; without it the
+figure has its sex's build at any height (the mean mass scaled by the height's cube).
+Every figure has the same parts, joints and names.
 
 The rest pose has the arms along x, so lowering the right arm to the side is +80 about y
 and the left arm's -80; a right elbow flexes forward with +z (upward with -y), a left with
 -z (+y); knees bend with negative x, hips lift the thigh forward with positive x, the head
 nods forward with negative x.  The joint tree runs from the chest: arms from the shoulders,
 the head from the neck joint, and pelvis and legs from the waist."
-  (unless (and (realp height) (< 50 height 300))
-    (error "make-body: HEIGHT must be a stature in centimetres between 50 and 300, got ~s"
-           height))
-  (let* ((*body-scale* (/ height 175.6))
-         (body (make-chest)))
-    (setq body (apply #'glue body (make-arm-chain :right)))
-    (setq body (apply #'glue body (append (make-arm-chain :left) (list :at "start"))))
-    ;; the neck is glued straight onto the chest and the joint is above it: parts glued
-    ;; without a null solid between them do not follow each other's joints
-    (setq body (glue body (make-neck) (make-neck-joint) (make-head) :at "neck"))
-    (setq body (glue body (make-abdomen) (make-waist-joint) (make-pelvis) :at "abdomen"))
-    (setq body (apply #'glue body (append (make-leg-chain :right) (list :at "right-leg"))))
-    (body-touch-up (apply #'glue body (append (make-leg-chain :left) (list :at "left-leg"))))))
+  (body-check-arguments sex height mass)
+  (let ((height (or height (body-sex-entry sex :stature))))
+    (let ((morph (body-morph-for sex height mass)))
+      (let* ((*body-scale* (/ height 175.6))
+             (*body-morph* morph)
+             (*body-girth-scale* (if morph
+                                     (* (getf morph :scale) (body-arm-girth-at 95))
+                                     *body-scale*))
+             (body (let ((*body-part* :trunk)) (make-chest))))
+        (let ((*body-part* :arm))
+          (setq body (apply #'glue body (make-arm-chain :right)))
+          (setq body (apply #'glue body (append (make-arm-chain :left) (list :at "start")))))
+        ;; the neck is glued straight onto the chest and the joint is above it: parts glued
+        ;; without a null solid between them do not follow each other's joints
+        (setq body (glue body (let ((*body-part* :neck)) (make-neck))
+                         ;; the neck joint's ring is the head's, so a neck slimmer or
+                         ;; fuller than the head widens or narrows below the joint
+                         (let ((*body-part* :head)) (make-neck-joint))
+                         (let ((*body-part* :head)) (make-head)) :at "neck"))
+        (let ((*body-part* :trunk))
+          (setq body (glue body (make-abdomen) (make-waist-joint) (make-pelvis) :at "abdomen")))
+        (let ((*body-part* :leg))
+          (setq body (apply #'glue body (append (make-leg-chain :right) (list :at "right-leg"))))
+          (setq body (apply #'glue body (append (make-leg-chain :left) (list :at "left-leg")))))
+        (body-touch-up body)))))
 
 ;;; ---------------------------------------------------------------------------------------
 

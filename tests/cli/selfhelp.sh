@@ -88,7 +88,7 @@ check "lisp-implementation-version is --version's" "dessin $("$D" -e '(princ (li
 
 # help: a symbol or a string, the library's functions before loading
 out=$("$D" -e '(help "make-body")')
-case $out in "(make-body &key (height 175.6))
+case $out in "(make-body &key (sex :male) height mass)
   Build the whole figure"*"(require \"body\") loads it
 T") echo "PASS help of a string names make-body before body.lisp is loaded" ;;
     *) echo "FAIL help \"make-body\": [$out]" ;; esac
@@ -112,7 +112,7 @@ out=$("$D" --doc car make-body)
 case $out in "(car list)
   Return the first element of LIST (NIL for NIL).
 
-(make-body &key (height 175.6))"*) echo "PASS --doc NAME... prints just those" ;;
+(make-body &key (sex :male) height mass)"*) echo "PASS --doc NAME... prints just those" ;;
     *) echo "FAIL --doc car make-body: [$(echo "$out" | head -n 5)]" ;; esac
 "$D" --doc car zq-nothing > "$t/out" 2> "$t/err"; rc=$?
 check "--doc of an unknown name exits 1" 1 $rc

@@ -5,18 +5,39 @@
 
 (require "body-measures")
 
-(defvar *measures* (body-measure-table (make-body)))
+(defvar *measures* (body-measure-table :body (make-body)))
 
 (deftest body-measures-cover-the-reference ()
   (is-equal (mapcar #'first *body-reference*) (mapcar #'first *measures*))
-  (is-equal 20 (length *measures*)))
+  (is-equal 20 (length *measures*))
+  ;; the man is his sex's mean: every measure is checked
+  (is (every #'fourth *measures*)))
 
 (deftest body-measures-within-3-percent ()
   (let ((off nil))
     (dolist (row *measures*)
       (unless (< (abs (/ (- (second row) (third row)) (third row))) 0.03)
         (push row off)))
-    (is-equal nil (nreverse off))))
+    (is-equal nil (nreverse off))
+    (is-equal nil (body-measures-off *measures* 0.03))))
+
+(deftest body-measures-off-finds-the-rows-off ()
+  ;; the check itself: a row 4 % off is off at 3 %, not at 5 %, and a guide row never is
+  (let ((rows '(("a" 104 100 t) ("b" 101 100 t) ("c" 150 100 nil))))
+    (is-equal '(("a" 104 100 t)) (body-measures-off rows 0.03))
+    (is-equal nil (body-measures-off rows 0.05))))
+
+(deftest the-reference-follows-height-and-mass ()
+  ;; lengths scale with the height; with another mass the girths become a guide and the
+  ;; volume follows the mass
+  (let ((tall (body-reference :height 193.16))
+        (heavy (body-reference :mass 110)))
+    (is-near (* 1.1 175.6) (second (assoc "stature" tall :test #'string=)) 1d-9)
+    (is-near (* 1.1 105.9) (second (assoc "chest girth" tall :test #'string=)) 1d-9)
+    (is (third (assoc "chest girth" tall :test #'string=)))
+    (is-equal nil (third (assoc "chest girth" heavy :test #'string=)))
+    (is (third (assoc "head length" heavy :test #'string=)))
+    (is-near (/ 110 *body-density*) (second (assoc "volume L" heavy :test #'string=)) 1d-9)))
 
 (deftest body-measures-are-measured ()
   ;; the measuring itself: a box 10 x 20 x 30 has girth 60 at any height inside it,
