@@ -13,7 +13,7 @@
  * still missing; each present file's init is called exactly once, in this order. */
 #define EARLY_INITS(X) X(init_numbers) X(init_reader) X(init_printer)
 #define LIBRARY_INITS(X) \
-    X(init_strings) X(init_characters) X(init_sequences) X(init_hash) X(init_format) \
+    X(init_strings) X(init_characters) X(init_sequences) X(init_conses) X(init_hash) X(init_format) \
     X(init_loop) X(init_files) X(init_random) X(init_structs) X(init_geometry_builtins) X(init_bind)
 #define DECLARE_WEAK(f) extern void f(void) __attribute__((weak));
 EARLY_INITS(DECLARE_WEAK)

@@ -1,7 +1,8 @@
-/* sequences.c — the CL sequence and list library over lists, vectors and strings: searching,
+/* sequences.c — the CL sequence library over lists, vectors and strings: searching,
  * removing, counting, reducing, sorting (SBCL's algorithms, so equal elements land where SBCL
- * puts them), subsequences, mapping predicates, property lists and list sets. */
-#include "core.h"
+ * puts them), subsequences and mapping predicates. The :test/:key machinery it shares with
+ * the list functions (conses.c) is declared in sequences.h. */
+#include "lisp/sequences.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -64,25 +65,23 @@ static V make_like(V s, size_t n)
 
 /* Loops that walk a list the user gave may never end (a circular list): they poll for
  * Ctrl-C as the evaluator does. */
-static void poll_interrupt(size_t *n)
+void seq_poll(size_t *n)
 {
     if ((++*n & 0xffff) == 0 && lisp_interrupted) lisp_check_interrupt();
 }
-#define POLL(n) poll_interrupt(&(n))
 
-static void check_list(const char *fn, const char *arg, V l)
+void seq_check_list(const char *fn, const char *arg, V l)
 {
     if (!NILP(l) && !IS_CONS(l)) lisp_type_error(fn, arg, l, "LIST");
 }
 
 /* dotted list tails are a type-error, as in SBCL */
-static V list_next(const char *fn, const char *arg, V l)
+V seq_list_next(const char *fn, const char *arg, V l)
 {
     l = CDR(l);
     if (!NILP(l) && !IS_CONS(l)) lisp_type_error(fn, arg, l, "LIST");
     return l;
 }
-#define LIST_NEXT(fn, arg, l) ((l) = list_next(fn, arg, l))
 
 /* :start / :end, checked against the length */
 static void bounds(const char *fn, V vstart, V vend, size_t len, size_t *start, size_t *end)
@@ -105,48 +104,47 @@ static void bounds(const char *fn, V vstart, V vend, size_t len, size_t *start, 
     *end = (size_t)e;
 }
 
+/* A list of n fresh conses that could not fit in the machine's memory is refused at once,
+ * as an array of that size is, instead of consing until the system gives out. */
+void seq_check_list_size(const char *fn, size_t n)
+{
+    if (n > lisp_memory_limit() / sizeof(Cons))
+        lisp_error("STORAGE-CONDITION", "%s: out of memory making a list of %zu elements", fn, n);
+}
+
 /* ---- tests and keys ----------------------------------------------------------------- */
 
-enum { TF_CALL, TF_EQL, TF_EQ, TF_EQUAL, TF_EQUALP };
-
-typedef struct {
-    V test;        /* function designator, when fast == TF_CALL */
-    V key;         /* NIL: identity */
-    int fast;
-    int negate;    /* :test-not */
-} Test;
-
-static int is_builtin_named(V f, const char *name)
+static int seq_is_builtin_named(V f, const char *name)
 {
     V sym = lisp_intern(name);
     return f == sym || f == SYM(sym)->function;
 }
 
-static V norm_key(V key)
+static V seq_norm_key(V key)
 {
-    if (key == UNBOUND || NILP(key) || is_builtin_named(key, "IDENTITY")) return NIL;
+    if (key == UNBOUND || NILP(key) || seq_is_builtin_named(key, "IDENTITY")) return NIL;
     return key;
 }
 
-static void make_test(const char *fn, V test, V test_not, V key, Test *t)
+void seq_make_test(const char *fn, V test, V test_not, V key, SeqTest *t)
 {
     if (test != UNBOUND && test_not != UNBOUND)
         lisp_error("PROGRAM-ERROR", "%s: both :TEST and :TEST-NOT were supplied", fn);
     t->negate = 0;
     if (test_not != UNBOUND) { test = test_not; t->negate = 1; }
-    t->key = norm_key(key);
+    t->key = seq_norm_key(key);
     t->test = test;
     t->fast = TF_CALL;
-    if (test == UNBOUND || is_builtin_named(test, "EQL")) t->fast = TF_EQL;
-    else if (is_builtin_named(test, "EQ")) t->fast = TF_EQ;
-    else if (is_builtin_named(test, "EQUAL")) t->fast = TF_EQUAL;
-    else if (is_builtin_named(test, "EQUALP")) t->fast = TF_EQUALP;
+    if (test == UNBOUND || seq_is_builtin_named(test, "EQL")) t->fast = TF_EQL;
+    else if (seq_is_builtin_named(test, "EQ")) t->fast = TF_EQ;
+    else if (seq_is_builtin_named(test, "EQUAL")) t->fast = TF_EQUAL;
+    else if (seq_is_builtin_named(test, "EQUALP")) t->fast = TF_EQUALP;
 }
 
-static V apply_key(V key, V x) { return NILP(key) ? x : lisp_funcall1(key, x); }
+V seq_apply_key(V key, V x) { return NILP(key) ? x : lisp_funcall1(key, x); }
 
 /* (test item keyed) where keyed already has the key applied */
-static int test2(Test *t, V item, V keyed)
+int seq_test2(SeqTest *t, V item, V keyed)
 {
     int r;
     switch (t->fast) {
@@ -159,28 +157,26 @@ static int test2(Test *t, V item, V keyed)
     return t->negate ? !r : r;
 }
 
-static int test_elt(Test *t, V item, V elt) { return test2(t, item, apply_key(t->key, elt)); }
+int seq_test_elt(SeqTest *t, V item, V elt) { return seq_test2(t, item, seq_apply_key(t->key, elt)); }
 
-/* -if / -if-not predicates are a Test whose item slot is unused */
-static void make_pred(V pred, V key, int negate, Test *t)
+/* -if / -if-not predicates are a SeqTest whose item slot is unused */
+void seq_make_pred(V pred, V key, int negate, SeqTest *t)
 {
     t->test = pred;
-    t->key = norm_key(key);
+    t->key = seq_norm_key(key);
     t->fast = TF_CALL;
     t->negate = negate;
 }
 
-static int pred_elt(Test *t, V elt)
+static int seq_pred_elt(SeqTest *t, V elt)
 {
-    int r = !NILP(lisp_funcall1(t->test, apply_key(t->key, elt)));
+    int r = !NILP(lisp_funcall1(t->test, seq_apply_key(t->key, elt)));
     return t->negate ? !r : r;
 }
 
-/* One matcher for the item/-if/-if-not families. */
-typedef struct { Test t; int is_pred; V item; } Match;
-static int match(Match *m, V elt) { return m->is_pred ? pred_elt(&m->t, elt) : test_elt(&m->t, m->item, elt); }
+int seq_match(SeqMatch *m, V elt) { return m->is_pred ? seq_pred_elt(&m->t, elt) : seq_test_elt(&m->t, m->item, elt); }
 
-static const char *const KEYS_TKN[] = { "TEST", "TEST-NOT", "KEY", NULL };
+const char *const SEQ_KEYS_TKN[] = { "TEST", "TEST-NOT", "KEY", NULL };
 
 /* Parses the keywords of an item function (with test/test-not) or predicate function. */
 enum { KI_FROM_END, KI_TEST, KI_TEST_NOT, KI_START, KI_END, KI_COUNT, KI_KEY, KI_N };
@@ -193,7 +189,7 @@ static const char *const KEYS_PRED_NC[] = { "FROM-END", "START", "END", "KEY", N
 
 /* kind: 0 item, 1 -if, 2 -if-not. Fills k[KI_*]. */
 static void parse_match(const char *fn, int argc, V *argv, int kind, int with_count,
-                        Match *m, V *k)
+                        SeqMatch *m, V *k)
 {
     V raw[KI_N];
     for (int i = 0; i < KI_N; i++) k[i] = UNBOUND;
@@ -202,14 +198,14 @@ static void parse_match(const char *fn, int argc, V *argv, int kind, int with_co
         k[KI_FROM_END] = raw[0]; k[KI_TEST] = raw[1]; k[KI_TEST_NOT] = raw[2];
         k[KI_START] = raw[3]; k[KI_END] = raw[4];
         if (with_count) { k[KI_COUNT] = raw[5]; k[KI_KEY] = raw[6]; } else k[KI_KEY] = raw[5];
-        make_test(fn, k[KI_TEST], k[KI_TEST_NOT], k[KI_KEY], &m->t);
+        seq_make_test(fn, k[KI_TEST], k[KI_TEST_NOT], k[KI_KEY], &m->t);
         m->is_pred = 0;
         m->item = argv[0];
     } else {
         lisp_parse_keys(fn, argc, argv, 2, with_count ? KEYS_PRED : KEYS_PRED_NC, raw);
         k[KI_FROM_END] = raw[0]; k[KI_START] = raw[1]; k[KI_END] = raw[2];
         if (with_count) { k[KI_COUNT] = raw[3]; k[KI_KEY] = raw[4]; } else k[KI_KEY] = raw[3];
-        make_pred(argv[0], k[KI_KEY], kind == 2, &m->t);
+        seq_make_pred(argv[0], k[KI_KEY], kind == 2, &m->t);
         m->is_pred = 1;
         m->item = NIL;
     }
@@ -234,92 +230,12 @@ static V list_to_vector(V l, size_t start, size_t end)
     return v;
 }
 
-/* ---- member, assoc, rassoc ---------------------------------------------------------- */
-
-/* ITEM LIST &key key test test-not (kind 0), or PREDICATE LIST &key key (kind 1: -if,
- * kind 2: -if-not), as member and assoc take them. */
-static void match_args(const char *fn, int argc, V *argv, int kind, Match *m)
-{
-    V k[3];
-    if (kind == 0) {
-        lisp_parse_keys(fn, argc, argv, 2, KEYS_TKN, k);
-        make_test(fn, k[0], k[1], k[2], &m->t);
-        m->is_pred = 0;
-        m->item = argv[0];
-    } else {
-        static const char *const kk[] = { "KEY", NULL };
-        lisp_parse_keys(fn, argc, argv, 2, kk, k);
-        make_pred(argv[0], k[0], kind == 2, &m->t);
-        m->is_pred = 1;
-    }
-}
-
-static V member_impl(const char *fn, int argc, V *argv, int kind)
-{
-    Match m;
-    match_args(fn, argc, argv, kind, &m);
-    V l = argv[1];
-    size_t polls = 0;
-    check_list(fn, "LIST", l);
-    for (; !NILP(l); LIST_NEXT(fn, "LIST", l)) {
-        if (match(&m, CAR(l))) return l;
-        POLL(polls);
-    }
-    return NIL;
-}
-
-DEFUN("MEMBER", member, 2, -1, "(item list &key key test test-not)",
-      "Return the tail of LIST whose first element satisfies the test against ITEM, or NIL.")
-{ return member_impl("MEMBER", argc, argv, 0); }
-DEFUN("MEMBER-IF", member_if, 2, -1, "(predicate list &key key)",
-      "Return the tail of LIST whose first element satisfies PREDICATE, or NIL.")
-{ return member_impl("MEMBER-IF", argc, argv, 1); }
-DEFUN("MEMBER-IF-NOT", member_if_not, 2, -1, "(predicate list &key key)",
-      "Return the tail of LIST whose first element does not satisfy PREDICATE, or NIL.")
-{ return member_impl("MEMBER-IF-NOT", argc, argv, 2); }
-
-static V assoc_impl(const char *fn, int argc, V *argv, int kind, int use_cdr)
-{
-    Match m;
-    match_args(fn, argc, argv, kind, &m);
-    V l = argv[1];
-    size_t polls = 0;
-    check_list(fn, "ALIST", l);
-    for (; !NILP(l); LIST_NEXT(fn, "ALIST", l)) {
-        POLL(polls);
-        V pair = CAR(l);
-        if (NILP(pair)) continue;
-        if (!IS_CONS(pair)) lisp_type_error(fn, "ALIST", pair, "LIST");
-        if (match(&m, use_cdr ? CDR(pair) : CAR(pair))) return pair;
-    }
-    return NIL;
-}
-
-DEFUN("ASSOC", assoc, 2, -1, "(item alist &key key test test-not)",
-      "Return the first pair of ALIST whose car satisfies the test against ITEM, or NIL.")
-{ return assoc_impl("ASSOC", argc, argv, 0, 0); }
-DEFUN("ASSOC-IF", assoc_if, 2, -1, "(predicate alist &key key)",
-      "Return the first pair of ALIST whose car satisfies PREDICATE, or NIL.")
-{ return assoc_impl("ASSOC-IF", argc, argv, 1, 0); }
-DEFUN("ASSOC-IF-NOT", assoc_if_not, 2, -1, "(predicate alist &key key)",
-      "Return the first pair of ALIST whose car does not satisfy PREDICATE, or NIL.")
-{ return assoc_impl("ASSOC-IF-NOT", argc, argv, 2, 0); }
-DEFUN("RASSOC", rassoc, 2, -1, "(item alist &key key test test-not)",
-      "Return the first pair of ALIST whose cdr satisfies the test against ITEM, or NIL.")
-{ return assoc_impl("RASSOC", argc, argv, 0, 1); }
-DEFUN("RASSOC-IF", rassoc_if, 2, -1, "(predicate alist &key key)",
-      "Return the first pair of ALIST whose cdr satisfies PREDICATE, or NIL.")
-{ return assoc_impl("RASSOC-IF", argc, argv, 1, 1); }
-DEFUN("RASSOC-IF-NOT", rassoc_if_not, 2, -1, "(predicate alist &key key)",
-      "Return the first pair of ALIST whose cdr does not satisfy PREDICATE, or NIL.")
-{ return assoc_impl("RASSOC-IF-NOT", argc, argv, 2, 1); }
-
 /* ---- find, position, count ---------------------------------------------------------- */
 
 /* mode 0: find, 1: position, 2: count */
 static V search_impl(const char *fn, int argc, V *argv, int kind, int mode)
 {
-    Match m;
+    SeqMatch m;
     V k[KI_N];
     parse_match(fn, argc, argv, kind, 0, &m, k);
     V seq = argv[1];
@@ -333,7 +249,7 @@ static V search_impl(const char *fn, int argc, V *argv, int kind, int mode)
         V l = seq;
         for (size_t i = 0; i < start; i++) l = CDR(l);
         for (size_t i = start; i < end; i++, l = CDR(l)) {
-            if (match(&m, CAR(l))) {
+            if (seq_match(&m, CAR(l))) {
                 count++;
                 found = (intptr_t)i;
                 found_elt = CAR(l);
@@ -343,12 +259,12 @@ static V search_impl(const char *fn, int argc, V *argv, int kind, int mode)
     } else if (from_end && mode != 2) {
         for (size_t i = end; i > start; i--) {
             V x = vref(seq, i - 1);
-            if (match(&m, x)) { found = (intptr_t)(i - 1); found_elt = x; break; }
+            if (seq_match(&m, x)) { found = (intptr_t)(i - 1); found_elt = x; break; }
         }
     } else {
         for (size_t i = start; i < end; i++) {
             V x = vref(seq, i);
-            if (match(&m, x)) {
+            if (seq_match(&m, x)) {
                 count++;
                 if (found < 0) { found = (intptr_t)i; found_elt = x; if (mode != 2) break; }
             }
@@ -397,7 +313,7 @@ static unsigned char *byte_marks(size_t n, V *holder)
 
 /* Marks which of the elements start..end go: at most `limit`, the last ones if from_end.
  * The marks are a byte array indexed from start. */
-static unsigned char *mark_matches(Match *m, V seq, int sk, size_t start, size_t end,
+static unsigned char *mark_matches(SeqMatch *m, V seq, int sk, size_t start, size_t end,
                                    size_t limit, int from_end, size_t *nmarked, V *holder)
 {
     size_t n = end - start, hits = 0;
@@ -406,7 +322,7 @@ static unsigned char *mark_matches(Match *m, V seq, int sk, size_t start, size_t
         V l = seq;
         for (size_t i = 0; i < start; i++) l = CDR(l);
         for (size_t i = 0; i < n; i++, l = CDR(l))
-            if (match(m, CAR(l))) { mk[i] = 1; hits++; }
+            if (seq_match(m, CAR(l))) { mk[i] = 1; hits++; }
         if (hits > limit) {
             /* keep only the first (or last) `limit` marks */
             size_t keep = 0;
@@ -421,10 +337,10 @@ static unsigned char *mark_matches(Match *m, V seq, int sk, size_t start, size_t
         }
     } else if (from_end) {
         for (size_t i = n; i > 0 && hits < limit; i--)
-            if (match(m, vref(seq, start + i - 1))) { mk[i - 1] = 1; hits++; }
+            if (seq_match(m, vref(seq, start + i - 1))) { mk[i - 1] = 1; hits++; }
     } else {
         for (size_t i = 0; i < n && hits < limit; i++)
-            if (match(m, vref(seq, start + i))) { mk[i] = 1; hits++; }
+            if (seq_match(m, vref(seq, start + i))) { mk[i] = 1; hits++; }
     }
     *nmarked = hits;
     return mk;
@@ -432,7 +348,7 @@ static unsigned char *mark_matches(Match *m, V seq, int sk, size_t start, size_t
 
 static V remove_impl(const char *fn, int argc, V *argv, int kind, int destructive)
 {
-    Match m;
+    SeqMatch m;
     V k[KI_N];
     parse_match(fn, argc, argv, kind, 1, &m, k);
     V seq = argv[1];
@@ -516,7 +432,7 @@ REMOVE_FN("DELETE-IF-NOT", delete_if_not, 2, 1,
 /* (substitute new old seq ...): argv[0] is NEW; matching is against argv[1]. */
 static V substitute_impl(const char *fn, int argc, V *argv, int kind, int destructive)
 {
-    Match m;
+    SeqMatch m;
     V k[KI_N];
     parse_match(fn, argc - 1, argv + 1, kind, 1, &m, k);
     V newv = argv[0], seq = argv[2];
@@ -579,8 +495,8 @@ static V remdup_impl(const char *fn, int argc, V *argv, int destructive)
     static const char *const kk[] = { "FROM-END", "TEST", "TEST-NOT", "START", "END", "KEY", NULL };
     V k[6];
     lisp_parse_keys(fn, argc, argv, 1, kk, k);
-    Test t;
-    make_test(fn, k[1], k[2], k[5], &t);
+    SeqTest t;
+    seq_make_test(fn, k[1], k[2], k[5], &t);
     V seq = argv[0], elts = NIL, keyed = NIL, result = NIL, marks = NIL;
     int sk = seq_kind(fn, seq);
     size_t len = seq_length(fn, seq), start, end;
@@ -592,7 +508,7 @@ static V remdup_impl(const char *fn, int argc, V *argv, int destructive)
     keyed = lisp_make_vector(n, NIL);
     for (size_t i = 0; i < n; i++) {
         V x = sk == SK_LIST ? VEC(elts)->items[i] : vref(seq, start + i);
-        VEC(keyed)->items[i] = apply_key(t.key, x);
+        VEC(keyed)->items[i] = seq_apply_key(t.key, x);
     }
     unsigned char *drop = byte_marks(n, &marks);
     size_t ndrop = 0;
@@ -601,11 +517,11 @@ static V remdup_impl(const char *fn, int argc, V *argv, int destructive)
         if (from_end) {
             /* drop i if an earlier element matches it */
             for (size_t j = 0; j < i; j++)
-                if (!drop[j] && test2(&t, kv[j], kv[i])) { drop[i] = 1; ndrop++; break; }
+                if (!drop[j] && seq_test2(&t, kv[j], kv[i])) { drop[i] = 1; ndrop++; break; }
         } else {
             /* drop i if a later element matches it */
             for (size_t j = i + 1; j < n; j++)
-                if (test2(&t, kv[i], kv[j])) { drop[i] = 1; ndrop++; break; }
+                if (seq_test2(&t, kv[i], kv[j])) { drop[i] = 1; ndrop++; break; }
         }
     }
     if (ndrop == 0 && destructive) { GC_UNPROTECT(4); return seq; }
@@ -660,7 +576,7 @@ DEFUN("REDUCE", reduce, 2, -1, "(function sequence &key key from-end start end i
     static const char *const kk[] = { "KEY", "FROM-END", "START", "END", "INITIAL-VALUE", NULL };
     V k[5];
     lisp_parse_keys("REDUCE", argc, argv, 2, kk, k);
-    V fn = argv[0], seq = argv[1], key = norm_key(k[0]), acc = NIL, elts = NIL, x = NIL;
+    V fn = argv[0], seq = argv[1], key = seq_norm_key(k[0]), acc = NIL, elts = NIL, x = NIL;
     int sk = seq_kind("REDUCE", seq);
     size_t len = seq_length("REDUCE", seq), start, end;
     bounds("REDUCE", k[2], k[3], len, &start, &end);
@@ -673,9 +589,9 @@ DEFUN("REDUCE", reduce, 2, -1, "(function sequence &key key from-end start end i
         for (size_t i = 0; i < start; i++) l = CDR(l);
         size_t i = 0;
         if (k[4] != UNBOUND) acc = k[4];
-        else { acc = apply_key(key, CAR(l)); l = CDR(l); i = 1; }
+        else { acc = seq_apply_key(key, CAR(l)); l = CDR(l); i = 1; }
         for (; i < n; i++, l = CDR(l)) {
-            x = apply_key(key, CAR(l));
+            x = seq_apply_key(key, CAR(l));
             acc = lisp_funcall2(fn, acc, x);
         }
     } else {
@@ -684,17 +600,17 @@ DEFUN("REDUCE", reduce, 2, -1, "(function sequence &key key from-end start end i
         if (!from_end) {
             size_t i = 0;
             if (k[4] != UNBOUND) acc = k[4];
-            else { acc = apply_key(key, vref(elts, off)); i = 1; }
+            else { acc = seq_apply_key(key, vref(elts, off)); i = 1; }
             for (; i < n; i++) {
-                x = apply_key(key, vref(elts, off + i));
+                x = seq_apply_key(key, vref(elts, off + i));
                 acc = lisp_funcall2(fn, acc, x);
             }
         } else {
             size_t i = n;
             if (k[4] != UNBOUND) acc = k[4];
-            else { acc = apply_key(key, vref(elts, off + n - 1)); i = n - 1; }
+            else { acc = seq_apply_key(key, vref(elts, off + n - 1)); i = n - 1; }
             for (; i > 0; i--) {
-                x = apply_key(key, vref(elts, off + i - 1));
+                x = seq_apply_key(key, vref(elts, off + i - 1));
                 acc = lisp_funcall2(fn, x, acc);
             }
         }
@@ -711,8 +627,8 @@ typedef struct { V pred, key; int fast; } Order;
 static void order_init(Order *o, V pred, V key)
 {
     o->pred = pred;
-    o->key = norm_key(key);
-    o->fast = is_builtin_named(pred, "<") ? 1 : is_builtin_named(pred, ">") ? 2 : 0;
+    o->key = seq_norm_key(key);
+    o->fast = seq_is_builtin_named(pred, "<") ? 1 : seq_is_builtin_named(pred, ">") ? 2 : 0;
 }
 
 static int before(Order *o, V a, V b)
@@ -1092,14 +1008,14 @@ static V seq_as_vector(const char *fn, V s, size_t *len)
 
 /* The arguments SEARCH and MISMATCH share: two sequences (as vectors, in *A and *B, which
  * the caller has rooted) and &key from-end test test-not key start1 end1 start2 end2. */
-static void two_sequence_args(const char *fn, int argc, V *argv, V *k, Test *t, V *a, V *b,
+static void two_sequence_args(const char *fn, int argc, V *argv, V *k, SeqTest *t, V *a, V *b,
                               size_t *a0, size_t *a1, size_t *b0, size_t *b1)
 {
     static const char *const kk[] = { "FROM-END", "TEST", "TEST-NOT", "KEY", "START1", "END1",
                                       "START2", "END2", NULL };
     size_t la, lb;
     lisp_parse_keys(fn, argc, argv, 2, kk, k);
-    make_test(fn, k[1], k[2], k[3], t);
+    seq_make_test(fn, k[1], k[2], k[3], t);
     *a = seq_as_vector(fn, argv[0], &la);
     *b = seq_as_vector(fn, argv[1], &lb);
     bounds(fn, k[4], k[5], la, a0, a1);
@@ -1111,7 +1027,7 @@ DEFUN("SEARCH", search, 2, -1,
       "Return the index in SEQUENCE2 where a subsequence matching SEQUENCE1 starts, or NIL.")
 {
     V k[8], a = NIL, b = NIL;
-    Test t;
+    SeqTest t;
     GC_PROTECT2(a, b);
     size_t a0, a1, b0, b1;
     two_sequence_args("SEARCH", argc, argv, k, &t, &a, &b, &a0, &a1, &b0, &b1);
@@ -1122,8 +1038,8 @@ DEFUN("SEARCH", search, 2, -1,
         for (; i < n; i++) {
             V ka = NIL;
             GC_PROTECT(ka);
-            ka = apply_key(t.key, vref(a, a0 + i));
-            int ok = test_elt(&t, ka, vref(b, s + i));
+            ka = seq_apply_key(t.key, vref(a, a0 + i));
+            int ok = seq_test_elt(&t, ka, vref(b, s + i));
             GC_UNPROTECT(1);
             if (!ok) break;
         }
@@ -1138,7 +1054,7 @@ DEFUN("MISMATCH", mismatch, 2, -1,
       "Return the index in SEQUENCE1 of the first place the sequences differ, or NIL.")
 {
     V k[8], a = NIL, b = NIL;
-    Test t;
+    SeqTest t;
     GC_PROTECT2(a, b);
     size_t a0, a1, b0, b1;
     two_sequence_args("MISMATCH", argc, argv, k, &t, &a, &b, &a0, &a1, &b0, &b1);
@@ -1149,8 +1065,8 @@ DEFUN("MISMATCH", mismatch, 2, -1,
         size_t ia = from_end ? a1 - 1 - i : a0 + i, ib = from_end ? b1 - 1 - i : b0 + i;
         V ka = NIL;
         GC_PROTECT(ka);
-        ka = apply_key(t.key, vref(a, ia));
-        int ok = test_elt(&t, ka, vref(b, ib));
+        ka = seq_apply_key(t.key, vref(a, ia));
+        int ok = seq_test_elt(&t, ka, vref(b, ib));
         GC_UNPROTECT(1);
         if (!ok) break;
     }
@@ -1210,495 +1126,6 @@ DEFUN("NOTEVERY", notevery, 2, -1, "(predicate sequence &rest sequences)",
       "True if PREDICATE is false of some element.")
 { return mapping_pred("NOTEVERY", argc, argv, 3); }
 
-/* ---- property lists ----------------------------------------------------------------- */
-
-static void plist_error(const char *fn, V plist)
-{
-    V s = lisp_print_to_string(plist, 1);
-    lisp_error("TYPE-ERROR", "%s: malformed property list: %s", fn, STR(s)->data);
-}
-
-DEFUN("GETF", getf, 2, 3, "(plist indicator &optional default)",
-      "The value after INDICATOR in the property list PLIST, or DEFAULT (NIL).")
-{
-    V l = argv[0];
-    size_t polls = 0;
-    for (; IS_CONS(l); l = CDR(CDR(l))) {
-        POLL(polls);
-        if (!IS_CONS(CDR(l))) plist_error("GETF", argv[0]);
-        if (CAR(l) == argv[1]) return CAR(CDR(l));
-    }
-    if (!NILP(l)) plist_error("GETF", argv[0]);
-    return argc > 2 ? argv[2] : NIL;
-}
-
-DEFUN("%PUTF", putf, 3, 3, "(plist indicator value)",
-      "Set INDICATOR's value in PLIST, destructively; return the plist (new if it grew).")
-{
-    (void)argc;
-    V l = argv[0];
-    size_t polls = 0;
-    for (; IS_CONS(l); l = CDR(CDR(l))) {
-        POLL(polls);
-        if (!IS_CONS(CDR(l))) plist_error("GETF", argv[0]);
-        if (CAR(l) == argv[1]) { CAR(CDR(l)) = argv[2]; return argv[0]; }
-    }
-    if (!NILP(l)) plist_error("GETF", argv[0]);
-    V tail = lisp_cons(argv[2], argv[0]);
-    GC_PROTECT(tail);
-    V r = lisp_cons(argv[1], tail);
-    GC_UNPROTECT(1);
-    return r;
-}
-
-DEFUN("%REMF", remf, 2, 2, "(plist indicator)",
-      "Remove INDICATOR from PLIST destructively: (new-plist . removed-p), for REMF.")
-{
-    (void)argc;
-    V l = argv[0], prev = NIL, result = argv[0];
-    int found = 0;
-    size_t polls = 0;
-    for (; IS_CONS(l); prev = CDR(l), l = CDR(CDR(l))) {
-        POLL(polls);
-        if (!IS_CONS(CDR(l))) plist_error("REMF", argv[0]);
-        if (CAR(l) == argv[1]) {
-            if (NILP(prev)) result = CDR(CDR(l)); else CDR(prev) = CDR(CDR(l));
-            found = 1;
-            break;
-        }
-    }
-    return lisp_cons(result, BOOL(found));
-}
-
-static V expand_remf(int argc, V *argv)
-{
-    (void)argc;
-    V form = argv[0];
-    if (lisp_list_length(form) != 3) lisp_error("PROGRAM-ERROR", "REMF: wants a place and an indicator");
-    V place = CAR(CDR(form)), ind = CAR(CDR(CDR(form)));
-    V g = lisp_funcall(lisp_intern("GENSYM"), 0, NULL), a = NIL, b = NIL, c = NIL;
-    GC_PROTECT4(g, a, b, c);
-    a = lisp_list(3, lisp_intern("%REMF"), place, ind);       /* (%remf place ind) */
-    a = lisp_list(1, lisp_list(2, g, a));                      /* ((g (%remf ...))) */
-    b = lisp_list(2, lisp_intern("CAR"), g);
-    b = lisp_list(3, lisp_intern("SETF"), place, b);           /* (setf place (car g)) */
-    c = lisp_list(2, lisp_intern("CDR"), g);
-    V r = lisp_list(4, lisp_intern("LET"), a, b, c);
-    GC_UNPROTECT(4);
-    return r;
-}
-
-DEFUN_MV("GET-PROPERTIES", get_properties, 2, 2, "(plist indicator-list)",
-         "Find the first indicator of PLIST that is in INDICATOR-LIST: its indicator, value "
-         "and tail.")
-{
-    (void)argc;
-    V l = argv[0];
-    size_t polls = 0;
-    for (; IS_CONS(l) && IS_CONS(CDR(l)); l = CDR(CDR(l)), POLL(polls))
-        for (V i = argv[1]; IS_CONS(i); i = CDR(i))
-            if (CAR(i) == CAR(l)) {
-                V vals[3] = { CAR(l), CAR(CDR(l)), l };
-                return lisp_values(3, vals);
-            }
-    V vals[3] = { NIL, NIL, NIL };
-    return lisp_values(3, vals);
-}
-
-/* ---- list sets ---------------------------------------------------------------------- */
-
-/* is (key x) in list under t (with t's key applied to list elements)? */
-static int in_set(Test *t, V kx, V list)
-{
-    size_t polls = 0;
-    for (V l = list; IS_CONS(l); l = CDR(l)) {
-        if (test_elt(t, kx, CAR(l))) return 1;
-        POLL(polls);
-    }
-    return 0;
-}
-
-static void set_args(const char *fn, int argc, V *argv, Test *t)
-{
-    V k[3];
-    lisp_parse_keys(fn, argc, argv, 2, KEYS_TKN, k);
-    make_test(fn, k[0], k[1], k[2], t);
-    check_list(fn, "LIST1", argv[0]);
-    check_list(fn, "LIST2", argv[1]);
-    if (lisp_list_length(argv[0]) < 0) lisp_type_error(fn, "LIST1", argv[0], "PROPER LIST");
-    if (lisp_list_length(argv[1]) < 0) lisp_type_error(fn, "LIST2", argv[1], "PROPER LIST");
-}
-
-/* the elements of `from` not in (or in) `other`, pushed onto `acc` in order */
-static V push_filtered(Test *t, V from, V other, int want_in, V acc)
-{
-    V kx = NIL;
-    GC_PROTECT2(acc, kx);
-    for (V l = from; IS_CONS(l); l = CDR(l)) {
-        kx = apply_key(t->key, CAR(l));
-        if (in_set(t, kx, other) == want_in) acc = lisp_cons(CAR(l), acc);
-    }
-    GC_UNPROTECT(2);
-    return acc;
-}
-
-/* SBCL's union: the shorter list is the start, and the longer one's new elements are pushed
- * onto it (so a large union comes out in the same order as a small one). */
-static V union_impl(const char *fn, int argc, V *argv)
-{
-    Test t;
-    set_args(fn, argc, argv, &t);
-    intptr_t n1 = lisp_list_length(argv[0]), n2 = lisp_list_length(argv[1]);
-    V shorter = n1 < n2 ? argv[0] : argv[1], longer = n1 < n2 ? argv[1] : argv[0];
-    /* elements pushed are tested against the original shorter list only */
-    V acc = shorter, kx = NIL;
-    GC_PROTECT2(acc, kx);
-    for (V l = longer; IS_CONS(l); l = CDR(l)) {
-        kx = apply_key(t.key, CAR(l));
-        if (!in_set(&t, kx, shorter)) acc = lisp_cons(CAR(l), acc);
-    }
-    GC_UNPROTECT(2);
-    return acc;
-}
-
-DEFUN("UNION", union, 2, -1, "(list1 list2 &key key test test-not)",
-      "A list of the elements in LIST1 or LIST2 (in SBCL's order).")
-{ return union_impl("UNION", argc, argv); }
-DEFUN("NUNION", nunion, 2, -1, "(list1 list2 &key key test test-not)",
-      "Like UNION; may reuse the lists.")
-{ return union_impl("NUNION", argc, argv); }
-
-DEFUN("INTERSECTION", intersection, 2, -1, "(list1 list2 &key key test test-not)",
-      "A list of the elements of LIST1 that are in LIST2 (in SBCL's order: reversed).")
-{
-    Test t;
-    set_args("INTERSECTION", argc, argv, &t);
-    return push_filtered(&t, argv[0], argv[1], 1, NIL);
-}
-DEFUN("NINTERSECTION", nintersection, 2, -1, "(list1 list2 &key key test test-not)",
-      "Like INTERSECTION; may reuse LIST1.")
-{
-    Test t;
-    set_args("NINTERSECTION", argc, argv, &t);
-    return push_filtered(&t, argv[0], argv[1], 1, NIL);
-}
-
-DEFUN("SET-DIFFERENCE", set_difference, 2, -1, "(list1 list2 &key key test test-not)",
-      "A list of the elements of LIST1 that are not in LIST2.")
-{
-    Test t;
-    set_args("SET-DIFFERENCE", argc, argv, &t);
-    if (NILP(argv[1])) return argv[0];
-    return push_filtered(&t, argv[0], argv[1], 0, NIL);
-}
-DEFUN("NSET-DIFFERENCE", nset_difference, 2, -1, "(list1 list2 &key key test test-not)",
-      "Like SET-DIFFERENCE; may reuse LIST1.")
-{
-    Test t;
-    set_args("NSET-DIFFERENCE", argc, argv, &t);
-    if (NILP(argv[1])) return argv[0];
-    return push_filtered(&t, argv[0], argv[1], 0, NIL);
-}
-
-DEFUN("SET-EXCLUSIVE-OR", set_exclusive_or, 2, -1, "(list1 list2 &key key test test-not)",
-      "A list of the elements in exactly one of LIST1 and LIST2.")
-{
-    Test t;
-    set_args("SET-EXCLUSIVE-OR", argc, argv, &t);
-    V acc = push_filtered(&t, argv[0], argv[1], 0, NIL);
-    GC_PROTECT(acc);
-    acc = push_filtered(&t, argv[1], argv[0], 0, acc);
-    GC_UNPROTECT(1);
-    return acc;
-}
-
-DEFUN("SUBSETP", subsetp, 2, -1, "(list1 list2 &key key test test-not)",
-      "True if every element of LIST1 is in LIST2.")
-{
-    Test t;
-    set_args("SUBSETP", argc, argv, &t);
-    V kx = NIL;
-    GC_PROTECT(kx);
-    for (V l = argv[0]; IS_CONS(l); l = CDR(l)) {
-        kx = apply_key(t.key, CAR(l));
-        if (!in_set(&t, kx, argv[1])) { GC_UNPROTECT(1); return NIL; }
-    }
-    GC_UNPROTECT(1);
-    return T;
-}
-
-DEFUN("ADJOIN", adjoin, 2, -1, "(item list &key key test test-not)",
-      "LIST with ITEM consed on the front unless already a member.")
-{
-    V k[3], kx = NIL;
-    Test t;
-    lisp_parse_keys("ADJOIN", argc, argv, 2, KEYS_TKN, k);
-    make_test("ADJOIN", k[0], k[1], k[2], &t);
-    check_list("ADJOIN", "LIST", argv[1]);
-    GC_PROTECT(kx);
-    kx = apply_key(t.key, argv[0]);
-    int present = in_set(&t, kx, argv[1]);
-    GC_UNPROTECT(1);
-    return present ? argv[1] : lisp_cons(argv[0], argv[1]);
-}
-
-DEFUN("ACONS", acons, 3, 3, "(key datum alist)", "Return ((KEY . DATUM) . ALIST).")
-{
-    (void)argc;
-    V pair = lisp_cons(argv[0], argv[1]);
-    GC_PROTECT(pair);
-    V r = lisp_cons(pair, argv[2]);
-    GC_UNPROTECT(1);
-    return r;
-}
-
-DEFUN("PAIRLIS", pairlis, 2, 3, "(keys data &optional alist)",
-      "Pair KEYS with DATA onto ALIST (the last key first, as SBCL does).")
-{
-    V acc = argc > 2 ? argv[2] : NIL, pair = NIL;
-    V ks = argv[0], ds = argv[1];
-    check_list("PAIRLIS", "KEYS", ks);
-    check_list("PAIRLIS", "DATA", ds);
-    if (lisp_list_length(ks) != lisp_list_length(ds) || lisp_list_length(ks) < 0)
-        lisp_error("SIMPLE-ERROR", "PAIRLIS: the lists of keys and data are of unequal length");
-    GC_PROTECT2(acc, pair);
-    for (; IS_CONS(ks); ks = CDR(ks), ds = CDR(ds)) {
-        pair = lisp_cons(CAR(ks), CAR(ds));
-        acc = lisp_cons(pair, acc);
-    }
-    GC_UNPROTECT(2);
-    return acc;
-}
-
-/* ---- list helpers ------------------------------------------------------------------ */
-
-/* A list of n fresh conses that could not fit in the machine's memory is refused at once,
- * as an array of that size is, instead of consing until the system gives out. */
-static void check_list_size(const char *fn, size_t n)
-{
-    if (n > lisp_memory_limit() / sizeof(Cons))
-        lisp_error("STORAGE-CONDITION", "%s: out of memory making a list of %zu elements", fn, n);
-}
-
-DEFUN("MAKE-LIST", make_list, 1, -1, "(size &key initial-element)",
-      "A fresh list of SIZE elements, each INITIAL-ELEMENT (NIL).")
-{
-    static const char *const kk[] = { "INITIAL-ELEMENT", NULL };
-    V k[1];
-    lisp_parse_keys("MAKE-LIST", argc, argv, 1, kk, k);
-    if (!IS_FIXNUM(argv[0]) || FIXNUM_VAL(argv[0]) < 0)
-        lisp_type_error("MAKE-LIST", "SIZE", argv[0], "(INTEGER 0)");
-    check_list_size("MAKE-LIST", (size_t)FIXNUM_VAL(argv[0]));
-    V init = k[0] == UNBOUND ? NIL : k[0], l = NIL;
-    GC_PROTECT(l);
-    for (intptr_t i = 0; i < FIXNUM_VAL(argv[0]); i++) l = lisp_cons(init, l);
-    GC_UNPROTECT(1);
-    return l;
-}
-
-DEFUN("LIST-LENGTH", list_length, 1, 1, "(list)",
-      "The length of LIST, or NIL if it is circular.")
-{
-    (void)argc;
-    check_list("LIST-LENGTH", "LIST", argv[0]);
-    V slow = argv[0], fast = argv[0];
-    intptr_t n = 0;
-    for (;;) {
-        if (NILP(fast)) return MAKE_FIXNUM(n);
-        if (!IS_CONS(fast)) lisp_type_error("LIST-LENGTH", "LIST", argv[0], "PROPER LIST");
-        fast = CDR(fast); n++;
-        if (NILP(fast)) return MAKE_FIXNUM(n);
-        if (!IS_CONS(fast)) lisp_type_error("LIST-LENGTH", "LIST", argv[0], "PROPER LIST");
-        fast = CDR(fast); n++;
-        slow = CDR(slow);
-        if (fast == slow) return NIL;
-    }
-}
-
-DEFUN("TAILP", tailp, 2, 2, "(object list)", "True if OBJECT is a tail of LIST (eql).")
-{
-    (void)argc;
-    V l = argv[1];
-    size_t polls = 0;
-    for (; IS_CONS(l); l = CDR(l), POLL(polls)) if (lisp_eql(l, argv[0])) return T;
-    return BOOL(lisp_eql(l, argv[0]));
-}
-
-DEFUN("LDIFF", ldiff, 2, 2, "(list object)",
-      "A fresh copy of LIST up to the tail OBJECT.")
-{
-    (void)argc;
-    V head = NIL, tail = NIL, l = argv[0];
-    GC_PROTECT(head);
-    size_t polls = 0;
-    for (; IS_CONS(l) && !lisp_eql(l, argv[1]); l = CDR(l), POLL(polls)) {
-        V c = lisp_cons(CAR(l), NIL);
-        if (NILP(head)) head = c; else CDR(tail) = c;
-        tail = c;
-    }
-    if (!NILP(tail) && !lisp_eql(l, argv[1])) CDR(tail) = l;
-    GC_UNPROTECT(1);
-    return head;
-}
-
-DEFUN("REVAPPEND", revappend, 2, 2, "(list tail)", "(append (reverse LIST) TAIL).")
-{
-    (void)argc;
-    check_list("REVAPPEND", "LIST", argv[0]);
-    V acc = argv[1];
-    GC_PROTECT(acc);
-    size_t polls = 0;
-    for (V l = argv[0]; IS_CONS(l); l = CDR(l), POLL(polls)) acc = lisp_cons(CAR(l), acc);
-    GC_UNPROTECT(1);
-    return acc;
-}
-
-DEFUN("NRECONC", nreconc, 2, 2, "(list tail)", "(nconc (nreverse LIST) TAIL).")
-{
-    (void)argc;
-    check_list("NRECONC", "LIST", argv[0]);
-    V acc = argv[1], l = argv[0];
-    /* (reversing in place ends even on a circular list: the walk meets the reversed part) */
-    while (IS_CONS(l)) { V n = CDR(l); CDR(l) = acc; acc = l; l = n; }
-    return acc;
-}
-
-DEFUN("COPY-ALIST", copy_alist, 1, 1, "(alist)", "A copy of ALIST with fresh pairs.")
-{
-    (void)argc;
-    check_list("COPY-ALIST", "ALIST", argv[0]);
-    V head = NIL, tail = NIL, p = NIL;
-    GC_PROTECT2(head, p);
-    size_t polls = 0;
-    for (V l = argv[0]; IS_CONS(l); l = CDR(l), POLL(polls)) {
-        p = IS_CONS(CAR(l)) ? lisp_cons(CAR(CAR(l)), CDR(CAR(l))) : CAR(l);
-        V c = lisp_cons(p, NIL);
-        if (NILP(head)) head = c; else CDR(tail) = c;
-        tail = c;
-    }
-    GC_UNPROTECT(2);
-    return head;
-}
-
-/* subst and friends: mode 0 subst (item test), 1 subst-if, 2 sublis */
-static V subst_tree(Match *m, V newv, V alist, int mode, V tree, int destructive, int depth)
-{
-    if (depth > 100000) lisp_error("STORAGE-CONDITION", "SUBST: the tree is too deep");
-    if (mode == 2) {
-        V kt = NIL;
-        GC_PROTECT(kt);
-        kt = apply_key(m->t.key, tree);
-        for (V l = alist; IS_CONS(l); l = CDR(l))
-            if (IS_CONS(CAR(l)) && test2(&m->t, CAR(CAR(l)), kt)) { GC_UNPROTECT(1); return CDR(CAR(l)); }
-        GC_UNPROTECT(1);
-    } else if (match(m, tree)) {
-        return newv;
-    }
-    if (!IS_CONS(tree)) return tree;
-    V a = NIL, d = NIL;
-    GC_PROTECT3(tree, a, d);
-    a = subst_tree(m, newv, alist, mode, CAR(tree), destructive, depth + 1);
-    d = subst_tree(m, newv, alist, mode, CDR(tree), destructive, depth + 1);
-    V r;
-    if (destructive) { CAR(tree) = a; CDR(tree) = d; r = tree; }
-    else r = (a == CAR(tree) && d == CDR(tree)) ? tree : lisp_cons(a, d);
-    GC_UNPROTECT(3);
-    return r;
-}
-
-static V subst_impl(const char *fn, int argc, V *argv, int mode, int destructive)
-{
-    Match m;
-    V k[3];
-    if (mode == 1) {
-        static const char *const kk[] = { "KEY", NULL };
-        lisp_parse_keys(fn, argc, argv, 3, kk, k);
-        make_pred(argv[1], k[0], 0, &m.t);
-        m.is_pred = 1;
-        m.item = NIL;
-    } else {
-        lisp_parse_keys(fn, argc, argv, mode == 2 ? 2 : 3, KEYS_TKN, k);
-        make_test(fn, k[0], k[1], k[2], &m.t);
-        m.is_pred = 0;
-        m.item = mode == 2 ? NIL : argv[1];
-    }
-    if (mode == 2) return subst_tree(&m, NIL, argv[0], 2, argv[1], destructive, 0);
-    return subst_tree(&m, argv[0], NIL, mode, argv[2], destructive, 0);
-}
-
-DEFUN("SUBST", subst, 3, -1, "(new old tree &key key test test-not)",
-      "A copy of TREE with every subtree matching OLD replaced by NEW.")
-{ return subst_impl("SUBST", argc, argv, 0, 0); }
-DEFUN("SUBST-IF", subst_if, 3, -1, "(new predicate tree &key key)",
-      "A copy of TREE with every subtree satisfying PREDICATE replaced by NEW.")
-{ return subst_impl("SUBST-IF", argc, argv, 1, 0); }
-DEFUN("NSUBST", nsubst, 3, -1, "(new old tree &key key test test-not)",
-      "Like SUBST, modifying TREE.")
-{ return subst_impl("NSUBST", argc, argv, 0, 1); }
-DEFUN("SUBLIS", sublis, 2, -1, "(alist tree &key key test test-not)",
-      "A copy of TREE with each subtree that is a key of ALIST replaced by its value.")
-{ return subst_impl("SUBLIS", argc, argv, 2, 0); }
-
-static int tree_equal(Test *t, V a, V b, int depth)
-{
-    if (depth > 100000) lisp_error("STORAGE-CONDITION", "TREE-EQUAL: the tree is too deep");
-    if (IS_CONS(a) && IS_CONS(b))
-        return tree_equal(t, CAR(a), CAR(b), depth + 1) && tree_equal(t, CDR(a), CDR(b), depth + 1);
-    if (IS_CONS(a) || IS_CONS(b)) return 0;
-    return test2(t, a, b);
-}
-
-DEFUN("TREE-EQUAL", tree_equal, 2, -1, "(tree1 tree2 &key test test-not)",
-      "True if the trees have the same shape and their leaves match under TEST (EQL).")
-{
-    static const char *const kk[] = { "TEST", "TEST-NOT", NULL };
-    V k[2];
-    Test t;
-    lisp_parse_keys("TREE-EQUAL", argc, argv, 2, kk, k);
-    make_test("TREE-EQUAL", k[0], k[1], UNBOUND, &t);
-    return BOOL(tree_equal(&t, argv[0], argv[1], 0));
-}
-
-DEFUN("NBUTLAST", nbutlast, 1, 2, "(list &optional n)",
-      "LIST without its last N (1) elements, cutting LIST itself.")
-{
-    check_list("NBUTLAST", "LIST", argv[0]);
-    intptr_t n = argc > 1 ? lisp_check_fixnum("NBUTLAST", "N", argv[1]) : 1;
-    intptr_t len = lisp_list_length(argv[0]);
-    if (len < 0) lisp_type_error("NBUTLAST", "LIST", argv[0], "PROPER LIST");
-    if (n < 0) lisp_type_error("NBUTLAST", "N", argv[1], "(INTEGER 0)");
-    if (n >= len) return NIL;
-    V l = argv[0];
-    for (intptr_t i = 1; i < len - n; i++) l = CDR(l);
-    CDR(l) = NIL;
-    return argv[0];
-}
-
-DEFUN("MAPCON", mapcon, 2, -1, "(function list &rest lists)",
-      "Call FUNCTION on successive tails of the lists and NCONC the results.")
-{
-    int nl = argc - 1;
-    V tails = lisp_make_vector((size_t)nl, NIL), result = NIL, last = NIL, r = NIL;
-    GC_PROTECT3(tails, result, r);
-    for (int i = 0; i < nl; i++) {
-        check_list("MAPCON", "LIST", argv[1 + i]);
-        VEC(tails)->items[i] = argv[1 + i];
-    }
-    for (;;) {
-        for (int i = 0; i < nl; i++) if (!IS_CONS(VEC(tails)->items[i])) goto done;
-        r = lisp_funcall(argv[0], nl, VEC(tails)->items);
-        for (int i = 0; i < nl; i++) VEC(tails)->items[i] = CDR(VEC(tails)->items[i]);
-        if (IS_CONS(r)) {
-            if (NILP(result)) result = r; else CDR(last) = r;
-            last = r;
-            while (IS_CONS(CDR(last))) last = CDR(last);
-        }
-    }
-done:
-    GC_UNPROTECT(3);
-    return result;
-}
-
 DEFUN("MAKE-SEQUENCE", make_sequence, 2, -1, "(type size &key initial-element)",
       "A new sequence of TYPE (LIST, VECTOR or STRING) and SIZE.")
 {
@@ -1712,7 +1139,7 @@ DEFUN("MAKE-SEQUENCE", make_sequence, 2, -1, "(type size &key initial-element)",
     const char *tn = IS_SYMBOL(type) ? STR(SYM(type)->name)->data : "";
     V init = k[0];
     if (!strcmp(tn, "LIST")) {
-        check_list_size("MAKE-SEQUENCE", n);
+        seq_check_list_size("MAKE-SEQUENCE", n);
         V l = NIL;
         GC_PROTECT(l);
         for (size_t i = 0; i < n; i++) l = lisp_cons(init == UNBOUND ? NIL : init, l);
@@ -1733,9 +1160,6 @@ DEFUN("MAKE-SEQUENCE", make_sequence, 2, -1, "(type size &key initial-element)",
 
 void init_sequences(void)
 {
-    REGISTER(member); REGISTER(member_if); REGISTER(member_if_not);
-    REGISTER(assoc); REGISTER(assoc_if); REGISTER(assoc_if_not);
-    REGISTER(rassoc); REGISTER(rassoc_if); REGISTER(rassoc_if_not);
     REGISTER(find); REGISTER(find_if); REGISTER(find_if_not);
     REGISTER(position); REGISTER(position_if); REGISTER(position_if_not);
     REGISTER(count); REGISTER(count_if); REGISTER(count_if_not);
@@ -1747,16 +1171,5 @@ void init_sequences(void)
     REGISTER(subseq); REGISTER(set_subseq); REGISTER(copy_seq); REGISTER(fill); REGISTER(replace);
     REGISTER(search); REGISTER(mismatch);
     REGISTER(every); REGISTER(some); REGISTER(notany); REGISTER(notevery);
-    REGISTER(getf); REGISTER(putf); REGISTER(remf);
-    lisp_define_macro("REMF", expand_remf, "(place indicator)",
-                      "Remove INDICATOR and its value from the property list in PLACE; true if "
-                      "it was there.");
-    REGISTER(get_properties);
-    REGISTER(union); REGISTER(nunion); REGISTER(intersection); REGISTER(nintersection);
-    REGISTER(set_difference); REGISTER(nset_difference); REGISTER(set_exclusive_or);
-    REGISTER(subsetp); REGISTER(adjoin); REGISTER(acons); REGISTER(pairlis);
-    REGISTER(make_list); REGISTER(list_length); REGISTER(tailp); REGISTER(ldiff);
-    REGISTER(revappend); REGISTER(nreconc); REGISTER(copy_alist); REGISTER(subst);
-    REGISTER(subst_if); REGISTER(nsubst); REGISTER(sublis); REGISTER(tree_equal);
-    REGISTER(nbutlast); REGISTER(mapcon); REGISTER(make_sequence);
+    REGISTER(make_sequence);
 }
