@@ -5,6 +5,8 @@
  * limit, never the C stack's end. */
 #include "lisp/core.h"
 #include "lisp/help.h"
+#include "lisp/builtins.h"
+#include "lisp/toplevel.h"
 #include "base/lineedit.h"
 #include "base/waitio.h"
 #include "view/view.h"
@@ -27,15 +29,6 @@
 #define DESSIN_VERSION help_version()
 #define EVAL_STACK_BYTES ((size_t)1 << 30)
 
-void lisp_set_library_dir(const char *dir);
-void lisp_set_cstack(char *top, size_t size);
-int lisp_run_script(FILE *fp, const char *name);
-int lisp_run_string(const char *text, const char *name, int print_values, V *last);
-int lisp_run_eval_option(const char *text);
-void lisp_report_error(V condition);
-void lisp_set_location(const char *file, int line, int col);
-void lisp_describe_function(V out, V sym);
-void symbols_each(void (*fn)(V sym, void *ctx), void *ctx);
 
 static int g_argc;
 static char **g_argv;

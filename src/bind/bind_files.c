@@ -2,6 +2,7 @@
  * write-stl, read-off, read-obj, and save-model / load-model, which keep a solid with its
  * parts, rings, joints and pose as a Lisp form. Every writer is atomic. */
 #include "bind/bind_types.h"
+#include "bind/bind_init.h"
 #include "geom/atomic.h"
 #include "geom/meshio.h"
 #include "geom/pose.h"

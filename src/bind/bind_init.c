@@ -1,21 +1,19 @@
-/* bind_init — registers every builtin over the geometry kernel; called once at start-up. */
+/* bind_init — the table of the geometry builtins' libraries, and lisp_init: the dessin
+ * program's start-up, the Lisp core (lisp_start) followed by this table. It lives here, in
+ * the builtin layer, so that a program linking only the Lisp core (src/lisp, src/base,
+ * src/geom) links without it and calls lisp_start(argc, argv, NULL). */
 #include "bind/bind.h"
+#include "bind/bind_init.h"
 
-void init_bind_plate(void);
-void init_bind_solid(void);
-void init_bind_pose(void);
-void init_bind_files(void);
-void init_bind_model(void);
-void init_bind_render(void);
-void init_bind_view(void);
+static const LispLib geometry_libs[] = {
+    { "plate", init_bind_plate },
+    { "solid", init_bind_solid },
+    { "pose", init_bind_pose },
+    { "files", init_bind_files },
+    { "model", init_bind_model },
+    { "render", init_bind_render },
+    { "view", init_bind_view },
+    { NULL, NULL }
+};
 
-void init_geometry_builtins(void)
-{
-    init_bind_plate();
-    init_bind_solid();
-    init_bind_pose();
-    init_bind_files();
-    init_bind_model();
-    init_bind_render();
-    init_bind_view();
-}
+void lisp_init(int argc, char **argv) { lisp_start(argc, argv, geometry_libs); }

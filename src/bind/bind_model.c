@@ -3,6 +3,7 @@
  * written in the shortest text that reads back to the same double; muscle functions are
  * saved by name. */
 #include "bind/bind_types.h"
+#include "bind/bind_init.h"
 #include "geom/atomic.h"
 #include "geom/topology.h"
 

@@ -1,6 +1,7 @@
 /* bind_plate — the plate builtins (README "Modelling") (plate, regular-plate, the plate-* readers,
  * resample-plate) and the rigid transforms translate/scale/rotate shared with solids. */
 #include "bind/bind_types.h"
+#include "bind/bind_init.h"
 #include "geom/measure.h"
 
 #include <stdlib.h>

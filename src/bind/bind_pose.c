@@ -2,6 +2,7 @@
  * joint-region-volume, move-vertex, skin-weights and the :lbs and :dqs methods. The muscle functions
  * are Lisp: they are all called first, so an error in one leaves the solid as it was. */
 #include "bind/bind_types.h"
+#include "bind/bind_init.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -2,6 +2,7 @@
  * which uses the very same camera as render. One parser turns the keywords into the
  * kernel's RenderOptions for all of them (write-apng too); each takes only the keywords that mean something to it. */
 #include "bind/bind_types.h"
+#include "bind/bind_init.h"
 #include "geom/png.h"
 #include "geom/raster.h"
 #include "geom/png.h"

@@ -1,6 +1,7 @@
 /* bind_solid — the solid builtins (README "Modelling", "Subdivision"): skin, null-solid, glue, connection,
  * subdivide, and the solid-* queries. Construction returns new solids; inputs are untouched. */
 #include "bind/bind_types.h"
+#include "bind/bind_init.h"
 #include "geom/measure.h"
 #include "geom/skin.h"
 #include "geom/glue.h"

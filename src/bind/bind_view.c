@@ -12,6 +12,7 @@
  *   each face, uint16 degree per face, uint16 part per vertex) and the control polyhedron
  *   (float32 xyz, uint32 edge pairs). After a pose only the float32 positions are sent. */
 #include "bind/bind_types.h"
+#include "bind/bind_init.h"
 #include "lisp/core.h"
 #include "base/interrupt.h"
 #include "base/lineedit.h"
@@ -607,7 +608,6 @@ DEFUN("%VIEW-SERVICE", view_service, 0, 0, "()",
     return NIL;
 }
 
-void lisp_report_error(V condition);
 
 static void service_cb(void *ctx)
 {

@@ -1,7 +1,8 @@
 /* boot.c — the macros of the language that are easiest to say in Lisp (when, cond, case,
  * dolist, dotimes, do, setf, incf, push, ...), read and compiled once at start-up. The
  * special forms they expand into are the evaluator's (eval.c). */
-#include "core.h"
+#include "lisp/boot.h"
+#include "lisp/core.h"
 #if __has_include("lisp/reader.h")
 #include "lisp/reader.h"
 #define HAVE_READER 1

@@ -1,35 +1,14 @@
-/* builtins.c — start-up (lisp_init calls every file's init function, in order: later ones
- * may replace earlier definitions) and the builtins of the core: eval and macroexpansion,
- * symbols, multiple values, types (typep, type-of), conditions, documentation and help,
- * load and require, time and quit. */
-#include "core.h"
+/* builtins.c — the builtins of the core (builtins.h): eval and macroexpansion, symbols,
+ * multiple values, types (typep, type-of), conditions, documentation and help, load and
+ * require, time and quit; and the start-up steps before the libraries (linit.c runs them). */
+#include "lisp/builtins.h"
+#include "lisp/core.h"
+#include "lisp/toplevel.h"
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
-
-/* Library files' init functions. Weak, so the program builds and runs while a file is
- * still missing; each present file's init is called exactly once, in this order. */
-#define EARLY_INITS(X) X(init_numbers) X(init_reader) X(init_printer)
-#define LIBRARY_INITS(X) \
-    X(init_strings) X(init_characters) X(init_sequences) X(init_conses) X(init_hash) X(init_format) \
-    X(init_loop) X(init_files) X(init_random) X(init_structs) X(init_geometry_builtins) X(init_bind)
-#define DECLARE_WEAK(f) extern void f(void) __attribute__((weak));
-EARLY_INITS(DECLARE_WEAK)
-LIBRARY_INITS(DECLARE_WEAK)
-
-void symbols_init(void);
-void conditions_init(void);
-void eval_init(void);
-void init_lists(void);
-void init_toplevel(void);
-void boot_load_prelude(void);
-int is_condition_type(V sym);
-void lisp_signal_to_handlers(V c);
-V lisp_condition_message(V c);
-V lisp_make_symbol(V name);
-V lisp_output_stream(const char *fn, V d);
 
 V S_QUOTE, S_FUNCTION, S_LAMBDA, S_AND_OPTIONAL, S_AND_REST, S_AND_KEY, S_AND_AUX,
     S_AND_BODY, S_AND_WHOLE, S_AND_ENVIRONMENT, S_AND_ALLOW, S_DECLARE, S_ERROR, S_CONDITION,
@@ -45,14 +24,6 @@ const char *lisp_library_dir(void)
 {
     const char *e = getenv("DESSIN_LISPDIR");
     return e && *e ? e : library_dir_default;
-}
-
-/* ---- C stack guard: the evaluator thread announces its stack ---- */
-void lisp_set_cstack(char *top, size_t size)
-{
-    size_t margin = size / 8 > (1u << 20) ? size / 8 : (1u << 20);
-    if (margin > (64u << 20)) margin = 64u << 20;
-    cstack_limit = top - size + margin;
 }
 
 /* ---- eval and macros ---- */
@@ -86,7 +57,6 @@ DEFUN("MACRO-FUNCTION", macro_function, 1, 2, "(symbol &optional env)",
     if (!IS_SYMBOL(argv[0])) lisp_type_error("MACRO-FUNCTION", "SYMBOL", argv[0], "SYMBOL");
     return (SYM(argv[0])->h.flags & SYM_MACRO) ? SYM(argv[0])->function : NIL;
 }
-extern int lisp_special_form_p(V sym);
 DEFUN("SPECIAL-OPERATOR-P", special_operator_p, 1, 1, "(symbol)", "True if SYMBOL names a special operator.")
 { return BOOL(lisp_special_form_p(argv[0])); }
 
@@ -225,10 +195,6 @@ DEFUN("MAKE-SYMBOL", make_symbol, 1, 1, "(name)", "Return a new uninterned symbo
     SYM(s)->h.flags |= SYM_UNINTERNED;
     return s;
 }
-extern V lisp_intern_n(const char *name, size_t n);
-extern size_t lisp_symbol_count(int keywords);
-extern void symbols_each(void (*fn)(V sym, void *ctx), void *ctx);
-extern V lisp_keyword_n(const char *name, size_t n);
 static void mark_standard(V sym, void *ctx) { (void)ctx; SYM(sym)->h.flags |= SYM_STANDARD; }
 
 DEFUN_MV("INTERN", intern, 1, 2, "(name &optional package)",
@@ -240,9 +206,9 @@ DEFUN_MV("INTERN", intern, 1, 2, "(name &optional package)",
     const char *name = STR(argv[0])->data;
     size_t len = STR(argv[0])->len;
     int keyword = argc > 1 && lisp_designator_name(argv[1]) && !strcmp(lisp_designator_name(argv[1]), "KEYWORD");
-    size_t before = lisp_symbol_count(keyword);
+    size_t before = symbols_count(keyword);
     V sym = keyword ? lisp_keyword_n(name, len) : lisp_intern_n(name, len);
-    V status = lisp_symbol_count(keyword) != before ? NIL
+    V status = symbols_count(keyword) != before ? NIL
              : keyword ? lisp_keyword("EXTERNAL")
              : SYM(sym)->h.flags & SYM_STANDARD ? lisp_keyword("INHERITED") : lisp_keyword("INTERNAL");
     V vals[2] = { sym, status };
@@ -257,7 +223,6 @@ DEFUN("CONSTANTP", constantp, 1, 2, "(form &optional env)", "True if FORM always
 }
 
 /* ---- types ---- */
-extern int condition_typep(V ctype, V want);
 
 static int name_is(V sym, const char *name)
 {
@@ -364,7 +329,7 @@ int lisp_typep(V v, V type)
         if (!strcmp(n, "VECTOR")) return IS_VECTOR(v) || IS_STRING(v);
         break;
     }
-    if (is_condition_type(type))
+    if (condition_is_type(type))
         return IS_PTR(v) && OBJ(v)->type == OT_CONDITION && condition_typep(COND(v)->type, type);
     if (IS_OPAQUE(v) && ((Opaque *)v)->type && !strcmp(((Opaque *)v)->type->name, n)) return 1;
     if (!strcmp(n, "STRUCTURE-OBJECT") || !strcmp(n, "STANDARD-OBJECT")) return 0;
@@ -434,11 +399,10 @@ static V plist_get(V plist, V key)
 }
 
 /* a condition of type TYPE from initargs ARGS (a list) */
-V condition_report(V type);
 
 static V make_condition_from(const char *fn, V type, V args)
 {
-    if (!is_condition_type(type)) {
+    if (!condition_is_type(type)) {
         V s = lisp_print_to_string(type, 1);
         lisp_error("TYPE-ERROR", "%s: %s does not name a condition type", fn, STR(s)->data);
     }
@@ -519,7 +483,7 @@ DEFUN("SIGNAL", signal, 1, -1, "(datum &rest arguments)",
       "Signal a condition; return NIL if no handler takes it.")
 {
     V c = coerce_condition("SIGNAL", "SIMPLE-CONDITION", argc, argv);
-    lisp_signal_to_handlers(c);
+    condition_signal_to_handlers(c);
     return NIL;
 }
 DEFUN("WARN", warn, 1, -1, "(datum &rest arguments)",
@@ -527,7 +491,7 @@ DEFUN("WARN", warn, 1, -1, "(datum &rest arguments)",
 {
     V c = coerce_condition("WARN", "SIMPLE-WARNING", argc, argv);
     GC_PROTECT(c);
-    lisp_signal_to_handlers(c);
+    condition_signal_to_handlers(c);
     V m = lisp_condition_message(c);
     V es = SYM(S_STDERR_VAR)->value;
     fflush(stdout);
@@ -668,7 +632,6 @@ void lisp_describe_function(V out, V sym)
 }
 
 /* ---- load and require ---- */
-extern int lisp_load_stream(FILE *fp, const char *name);
 DEFUN("LOAD", load, 1, -1, "(filespec &key verbose print if-does-not-exist)",
       "Read and evaluate the forms of the file FILESPEC one at a time; return T.")
 {
@@ -825,24 +788,9 @@ static V defvar_c(const char *name, V value)
     return s;
 }
 
-void lisp_init(int argc, char **argv)
+void builtins_boot(void)
 {
-    (void)argc; (void)argv;
-    static int done;
-    if (done) return;
-    done = 1;
     start_time = now_seconds();
-    if (!cstack_limit) {
-        char here;
-        struct rlimit rl;
-        size_t size = 8u << 20;
-        if (getrlimit(RLIMIT_STACK, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY && rl.rlim_cur < ((rlim_t)1 << 32))
-            size = (size_t)rl.rlim_cur;
-        lisp_set_cstack(&here, size - (256u << 10));
-    }
-    gc_inhibit++;
-    symbols_init();
-    eval_init();
     S_QUOTE = lisp_intern("QUOTE");
     S_FUNCTION = lisp_intern("FUNCTION");
     S_LAMBDA = lisp_intern("LAMBDA");
@@ -871,7 +819,7 @@ void lisp_init(int argc, char **argv)
     K_DATUM = lisp_keyword("DATUM");
     K_EXPECTED = lisp_keyword("EXPECTED-TYPE");
     last_condition = NIL;
-    conditions_init();
+    condition_init();
     io_init_streams();
     S_LOAD_PATHNAME = defvar_c("*LOAD-PATHNAME*", NIL);
     defvar_c("*LOAD-TRUENAME*", NIL);
@@ -889,7 +837,12 @@ void lisp_init(int argc, char **argv)
                                                S_AND_BODY, S_AND_WHOLE, S_AND_ENVIRONMENT, S_AND_ALLOW));
     defconst("CALL-ARGUMENTS-LIMIT", MAKE_FIXNUM(1 << 20));
     defconst("MULTIPLE-VALUES-LIMIT", MAKE_FIXNUM(MV_LIMIT));
-    init_lists();
+}
+
+void builtins_mark_standard(void) { symbols_each(mark_standard, NULL); }
+
+void init_builtins(void)
+{
     REGISTER(eval); REGISTER(macroexpand_1); REGISTER(macroexpand); REGISTER(macro_function);
     REGISTER(special_operator_p); REGISTER(values); REGISTER(values_list);
     REGISTER(symbol_name); REGISTER(symbol_value); REGISTER(set); REGISTER(set_symbol_value);
@@ -907,13 +860,5 @@ void lisp_init(int argc, char **argv)
     REGISTER(load); REGISTER(require);
     REGISTER(get_internal_real_time); REGISTER(get_internal_run_time); REGISTER(time_report);
     REGISTER(quit); REGISTER(exit); REGISTER(gc); REGISTER(room);
-    init_toplevel();
     REGISTER(setf_function_name); REGISTER(proclaim);
-#define CALL_IF_PRESENT(f) if (f) f();
-    EARLY_INITS(CALL_IF_PRESENT)
-    /* the prelude's macros (when, dolist, setf ...) exist before the library files' code */
-    boot_load_prelude();
-    LIBRARY_INITS(CALL_IF_PRESENT)
-    symbols_each(mark_standard, NULL);
-    gc_inhibit--;
 }

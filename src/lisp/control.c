@@ -1,7 +1,8 @@
 /* control.c — non-local exits, dynamic bindings and conditions: the chain of exit frames
  * (catch, block, tagbody, unwind-protect, handler-case, top level) that every longjmp goes
  * through, special-variable binding, the condition type hierarchy, error and signal. */
-#include "core.h"
+#include "lisp/control.h"
+#include "lisp/core.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -9,9 +10,6 @@
  * to clean by itself (64 MB), and the stale poison then gives false reports: clean the
  * skipped stack before jumping. */
 #if defined(__SANITIZE_ADDRESS__)
-/* the one entry point of the sanitizer's runtime we need, declared here rather than taken
- * from its header, so the sources include nothing beyond libc */
-void __asan_unpoison_memory_region(void const volatile *addr, size_t size);
 static void unpoison_to(void *target)
 {
     char here = 0;
@@ -138,7 +136,7 @@ static V condition_parent(V type)
     return UNBOUND;
 }
 
-int is_condition_type(V sym) { return IS_SYMBOL(sym) && condition_parent(sym) != UNBOUND; }
+int condition_is_type(V sym) { return IS_SYMBOL(sym) && condition_parent(sym) != UNBOUND; }
 
 /* the report of TYPE or of its first ancestor, depth first through the parents in order,
  * that has one; UNBOUND if none */
@@ -174,7 +172,7 @@ static int subtype_of(V t, V want, int depth)
 
 int condition_typep(V ctype, V want) { return want == T || subtype_of(ctype, want, 0); }
 
-void conditions_init(void)
+void condition_init(void)
 {
     S_PARENT = lisp_intern("%CONDITION-PARENT");
     static const char *const table[][3] = {
@@ -227,9 +225,8 @@ V lisp_condition_message(V c)
 }
 
 /* ---- backtrace: names of the closures active when an error was signalled ---- */
-extern V *call_stack;
 static char backtrace_text[512];
-const char *lisp_backtrace(void) { return backtrace_text; }
+const char *condition_backtrace(void) { return backtrace_text; }
 
 static void snapshot_backtrace(void)
 {
@@ -262,7 +259,7 @@ static int clause_matches(V spec, V ctype)
 }
 
 /* Hands c to the innermost handler-case clause that accepts it; returns if none does. */
-void lisp_signal_to_handlers(V c)
+void condition_signal_to_handlers(V c)
 {
     V ctype = COND(c)->type;
     for (ExitFrame *f = exit_top; f; f = f->prev) {
@@ -279,7 +276,7 @@ void lisp_signal_to_handlers(V c)
 
 _Noreturn void lisp_signal_condition(V c)
 {
-    lisp_signal_to_handlers(c);
+    condition_signal_to_handlers(c);
     snapshot_backtrace();
     eval_snapshot_location();
     last_condition = c;

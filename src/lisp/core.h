@@ -1,14 +1,20 @@
-/* core.h — what the interpreter's own files share beyond lisp.h: the value stack, the
- * dynamic state saved by every non-local exit point, compiled code nodes, closures, and the
- * well-known symbols. Library files (lists, streams, ...) may use it too. */
+/* core.h — what the interpreter's own files share beyond lisp.h: the evaluator's data (the
+ * value stack, compiled code nodes, closures) and its entry points for the other subsystems,
+ * and the runtime headers almost every file needs (gc.h, control.h, symbols.h, streams.h, lists.h),
+ * included here so a library file includes core.h and its own header. */
 #ifndef DESSIN_CORE_H
 #define DESSIN_CORE_H
 
-#include "lisp.h"
-#include <setjmp.h>
+#include "lisp/lisp.h"
+#include "lisp/gc.h"
+#include "lisp/control.h"
+#include "lisp/symbols.h"
+#include "lisp/streams.h"
+#include "lisp/lists.h"
 
 /* ---- the value stack: frames of compiled functions; scanned by the collector ---- */
 extern V *vs_base, *vs_sp, *vs_limit;
+extern V *call_stack;
 
 /* ---- compiled code: a node is a heap object whose h.aux first slots are traced ---- */
 typedef struct Node Node;
@@ -25,103 +31,21 @@ enum { CLO_MACRO = 1 };
 /* Internal heap objects (OT_INTERNAL) have their kind in h.flags. */
 enum { IK_NODE = 1, IK_HASLOC = 2 /* has an entry in the location table */ };
 
-/* ---- dynamic state and non-local exits ---- */
-typedef enum { FR_CATCH, FR_BLOCK, FR_TAGBODY, FR_UNWIND, FR_HANDLER, FR_TOPLEVEL } FrameKind;
-typedef struct ExitFrame {
-    jmp_buf jb;
-    struct ExitFrame *prev;
-    FrameKind kind;
-    V tag;                 /* catch tag, block/tagbody identity, handler-case clause types */
-    V *sp;                 /* saved value-stack top */
-    size_t roots;          /* saved gc_root_top */
-    size_t specials;       /* saved special-binding depth */
-    int depth;             /* saved call depth */
-    int inhibit;           /* saved gc inhibit count */
-    V result;              /* value carried by the jump */
-    int index;             /* tagbody: tag index; handler: clause index */
-    struct ExitFrame *target;   /* unwind-protect: where the interrupted jump was going */
-    V trace;               /* saved backtrace list */
-    int clevel;            /* saved compile nesting, compile roots and recording (eval.c) */
-    size_t croots;
-    int crecord;
-} ExitFrame;
-extern ExitFrame *exit_top;
-void frame_push(ExitFrame *f, FrameKind kind, V tag);
-void frame_pop(ExitFrame *f);
-/* After setjmp returned non-zero: restore the state saved in f (also pops frames above). */
-void frame_restore(ExitFrame *f);
-_Noreturn void unwind_to(ExitFrame *target, V value);
-extern V last_condition;   /* the condition that reached an FR_TOPLEVEL or handler frame */
-
-/* special bindings */
-void special_bind(V sym, V value);
-void special_unbind_to(size_t depth);
-extern size_t special_top;
-
-/* call depth and C stack guard */
-extern int call_depth;
-extern char *cstack_limit;
-_Noreturn void lisp_stack_overflow(void);
-#define CHECK_CSTACK() do { char probe_; if (&probe_ < cstack_limit) lisp_stack_overflow(); } while (0)
-
-/* the one Ctrl-C flag of the program (base/interrupt.h), which the kernel polls too */
-#include "base/interrupt.h"
-#define lisp_interrupted interrupt_flag
-void lisp_check_interrupt(void);
-
-/* GC internals */
-size_t lisp_memory_limit(void);   /* bytes of physical memory: larger requests are refused */
-extern int gc_inhibit;
-extern int gc_record;              /* while compiling: each new object is a root until done */
+/* ---- the evaluator (eval.c) ---- */
+void eval_init(void);
 void eval_record_alloc(V obj);
 void eval_compile_state(int *level, size_t *nroots, int *record);
 void eval_compile_unwind(int level, size_t nroots, int record);
-void gc_mark_frames(void);
 void eval_mark_roots(void);
-
-/* ---- symbols the core uses ---- */
-extern V S_QUOTE, S_FUNCTION, S_LAMBDA, S_AND_OPTIONAL, S_AND_REST, S_AND_KEY, S_AND_AUX,
-    S_AND_BODY, S_AND_WHOLE, S_AND_ENVIRONMENT, S_AND_ALLOW, S_DECLARE, S_STDOUT_VAR,
-    S_STDERR_VAR, S_ERROR, S_CONDITION, S_BACKQUOTE_DUMMY, S_SETF, S_LIST, S_APPEND,
-    S_LISTSTAR, S_STANDARD_INPUT, S_LOAD_PATHNAME, S_ARGS, S_STAR1, S_STAR2, S_STAR3,
-    S_FORMAT, S_OTHERWISE, S_KEY_INITIAL, S_DOCUMENTATION;
-V sym_of(const char *name);     /* intern, cached at init */
-
-/* ---- streams ---- */
-enum { ST_FILE_OUT = 1, ST_FILE_IN, ST_STRING_OUT, ST_STRING_IN };
-typedef struct {
-    ObjHeader h;           /* flags: stream kind */
-    FILE *fp;              /* file streams */
-    StrBuf buf;            /* string output buffer, or string input text */
-    size_t pos;            /* input position in buf */
-    int column;            /* output column, for fresh-line */
-    int owns_fp;           /* close fp when collected or closed */
-    V name;                /* file name string, or NIL */
-} Stream;
-#define STREAM(v) ((Stream *)(v))
-#define IS_STREAM(v) (IS_PTR(v) && OBJ(v)->type == OT_STREAM)
-void files_stream_freed(Stream *s);   /* an unclosed WITH-OPEN-FILE stream: drop its temporary */
-
-/* ---- conditions ---- */
-typedef struct { ObjHeader h; V type; V message; V initargs; } Condition;
-#define COND(v) ((Condition *)(v))
-int condition_typep(V ctype_sym, V want_sym);   /* subtype test on the condition hierarchy */
-
-/* ---- misc shared helpers ---- */
-V list_reverse_in_place(V l);
-int lisp_typep(V v, V type);
-V lisp_type_of(V v);
-V lisp_macroexpand_1(V form, int *expanded);
-V lisp_apply_list(V fn, V args);
-void io_init_streams(void);
-const char *lisp_func_name_cstr(V fn);
-void backtrace_push(V name);
-extern V backtrace_list;
-int lisp_run_toplevel_form(V form, V *result);
-void lisp_print_values(V r);   /* prin1 each value of the last form on its own line */
 void eval_forget_location(void *node);
 void eval_snapshot_location(void);
 void eval_begin_toplevel(void);
 int lisp_error_location(const char **file, int *line, int *col);
+V lisp_macroexpand_1(V form, int *expanded);
+V lisp_apply_list(V fn, V args);
+int lisp_special_form_p(V sym);
+const char *lisp_func_name_cstr(V fn);
+V lisp_function_name(V fn);              /* a closure's or builtin's name symbol, or NIL */
+V lisp_closure_lambda_list(V clo);
 
 #endif

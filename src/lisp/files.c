@@ -3,7 +3,8 @@
  * read-line/read-char/read from any input stream, probe-file, delete-file, and the macros
  * with-open-file and with-input-from-string. */
 #define _XOPEN_SOURCE 700   /* realpath */
-#include "core.h"
+#include "lisp/files.h"
+#include "lisp/core.h"
 #include "reader.h"
 #include "geom/atomic.h"
 #include "geom/mesh.h"

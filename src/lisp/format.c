@@ -1,6 +1,7 @@
 /* format.c — FORMAT: the control-string parser and the directive interpreter (~A ~S ~D ~B ~O
  * ~X ~F ~E ~G ~C ~P ~% ~& ~| ~~ ~T ~* ~? ~[ ~] ~{ ~} ~( ~) ~^ ~newline), and lisp_format_to,
  * the C entry the rest of the interpreter uses for messages built from a control string. */
+#include "lisp/format.h"
 #include "lisp/core.h"
 #include "lisp/fmtfloat.h"
 #include "lisp/pprint.h"
@@ -610,7 +611,6 @@ static void case_unwind(StrBuf *buf)
 }
 
 static int interpret(const Out *o, int from, int to, Args *a, Args *outer);
-V lisp_output_stream(const char *fn, V d);   /* io.c: checks that a stream is for output */
 
 /* Turns a list argument into an argument vector (the list stays reachable from the caller's
  * arguments, so its elements need no extra rooting). Whatever ends it other than NIL (the

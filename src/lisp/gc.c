@@ -1,7 +1,9 @@
 /* gc.c — heap allocation and the precise, non-moving mark-sweep collector. Small objects
  * live in size-class chunks with free lists; large ones are malloc'd one by one. Roots are
  * the value stack, the C root stack of lisp.h, interned symbols and the evaluator's state. */
-#include "core.h"
+#include "lisp/gc.h"
+#include "lisp/files.h"
+#include "lisp/core.h"
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -279,8 +281,6 @@ static void finalize(ObjHeader *h)
     default: break;
     }
 }
-
-extern void symbols_mark(void);
 
 void lisp_gc(void)
 {

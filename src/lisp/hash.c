@@ -1,7 +1,10 @@
 /* hash.c — hash tables with eq, eql, equal and equalp tests: the entries in insertion order
  * (keys/vals of HashTable, as SBCL keeps its pairs, so maphash visits them in SBCL's order,
  * freed slots reused last-freed-first) and an open-addressing index over them. */
-#include "lisp.h"
+#include "lisp/hash.h"
+#include "lisp/gc.h"
+#include "lisp/structs.h"
+#include "lisp/lisp.h"
 
 #include <math.h>
 #include <stdlib.h>

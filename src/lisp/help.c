@@ -6,7 +6,8 @@
  * Lisp reader, so nothing is interned and nothing runs) for its top-level defun, defmacro,
  * defvar, defparameter and defconstant forms, keeping each name, argument list and
  * docstring. The scan follows the files as they are now, so it never falls out of date. */
-#include "core.h"
+#include "lisp/builtins.h"
+#include "lisp/core.h"
 #include "lisp/help.h"
 #include <ctype.h>
 #include <dirent.h>
@@ -17,11 +18,6 @@
 #define DESSIN_VERSION "0.1"
 #endif
 
-V lisp_function_doc(V fn);
-V lisp_function_arglist(V fn);
-int lisp_special_form_p(V sym);
-void lisp_describe_function(V out, V sym);
-void symbols_each(void (*fn)(V sym, void *ctx), void *ctx);
 
 /* ---- the library's index ---- */
 typedef struct {
@@ -279,7 +275,6 @@ static int is_documented(V sym)
     return SYM(sym)->function != UNBOUND || SYM(sym)->value != UNBOUND || lisp_special_form_p(sym);
 }
 
-void help_complete(const char *prefix, size_t n, void (*add)(void *ctx, const char *name), void *ctx);
 
 typedef struct { const char *prefix; size_t n; void (*add)(void *, const char *); void *ctx; } CompCtx;
 static int prefix_of(const char *prefix, size_t n, const char *name)

@@ -12,4 +12,5 @@ void help_complete(const char *prefix, size_t n, void (*add)(void *ctx, const ch
 int help_doc_names(int n, char **names);
 /* "0.1": what --version and lisp-implementation-version say. */
 const char *help_version(void);
+void init_help(void);   /* help, apropos, describe ...; started by init_toplevel */
 #endif

@@ -2,7 +2,8 @@
  * with column tracking for fresh-line, and the printing functions print/prin1/princ/
  * write-string/write-line/terpri/fresh-line. A minimal FORMAT (~a ~s ~d ~% ~& ~~) stands
  * in until format.c, whose init runs later and replaces it. */
-#include "core.h"
+#include "lisp/streams.h"
+#include "lisp/core.h"
 #include "lisp/pprint.h"
 #include <errno.h>
 #include <string.h>
@@ -227,7 +228,7 @@ DEFUN("PRINC-TO-STRING", princ_to_string, 1, 1, "(object)", "Return the text PRI
 { return print_string_at0(argv[0], 0); }
 
 /* ---- the stand-in FORMAT ---- */
-void lisp_format_minimal(StrBuf *out, int column, const char *ctl, V args)
+static void lisp_format_minimal(StrBuf *out, int column, const char *ctl, V args)
 {
     for (const char *p = ctl; *p; p++) {
         if (*p != '~') { sb_putc(out, *p); continue; }

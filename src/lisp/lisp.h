@@ -1,6 +1,14 @@
-/* lisp.h — the interpreter's public interface: values, allocation and GC rooting, errors,
- * calling, printing, and the way builtins are defined. Every file of src/lisp and src/bind
- * file is written against this header; the geometry kernel never includes it. */
+/* lisp.h — the interpreter's embedding API: what a host program (src/main.c) and the builtin
+ * layer (src/bind, src/view) use. Values and their constructors, rooting, builtin definition,
+ * errors, calling, text, start-up. Every file of src/lisp, src/bind and src/view is written
+ * against this header; the geometry kernel never includes it.
+ *
+ * The interpreter's own subsystems have a header each, which opens with what it owns:
+ * core.h (the evaluator's data and the umbrella of the shared runtime headers gc.h,
+ * control.h, symbols.h, streams.h), numbers.h, lists.h, sequences.h, strings.h, hash.h,
+ * structs.h, files.h, reader.h, printer.h, pprint.h, format.h, fmtfloat.h, loop.h,
+ * random.h, builtins.h, toplevel.h, boot.h, help.h; linit.c starts them in order.
+ * value.c implements the constructors, checks and equality declared here. */
 #ifndef DESSIN_LISP_H
 #define DESSIN_LISP_H
 
@@ -144,8 +152,6 @@ void gc_root_grow(void);
 #define GC_UNPROTECT(n) (gc_root_top -= (n))
 /* Non-local exits (lisp errors) restore gc_root_top to the value saved by the handler. */
 
-/* A new heap object of `size` bytes (header included), header initialised, rest zeroed. */
-ObjHeader *lisp_alloc_object(ObjType type, size_t size);
 V lisp_cons(V car, V cdr);
 V lisp_make_double(double d);          /* signals floating-point-overflow on inf, error on NaN */
 V lisp_make_integer(intptr_t n);       /* fixnum, or "integer overflow" arithmetic-error */
@@ -154,9 +160,6 @@ V lisp_make_string(const char *s, size_t len);
 V lisp_make_cstring(const char *s);
 V lisp_make_vector(size_t len, V fill);
 V lisp_make_hashtable(int test, size_t cap);
-/* A structure made by defstruct: its type's symbol, the list of its slot names and its
- * slots; 0 when OBJ is no structure. */
-int lisp_struct_view(V obj, V *type_name, V *slot_names, const V **slots, int *n);
 V lisp_make_opaque(const OpaqueType *type, void *data);   /* owns data: freed by type->free_data
                                                           if the object cannot be made */
 V lisp_intern(const char *name);       /* in CL-USER; name is used as given (pass upper case) */
@@ -165,8 +168,6 @@ V lisp_list(int n, ...);               /* (list a b c) */
 V lisp_make_builtin(const char *name, BuiltinFn fn, int min, int max,
                     const char *arglist, const char *doc, int flags);
 void lisp_mark(V v);                   /* for OpaqueType.mark and evaluator internals */
-void *lisp_alloc_raw(size_t bytes);    /* malloc that counts toward the GC trigger and
-                                          signals storage-condition on failure */
 void lisp_gc(void);
 
 /* ---------------------------------------------------------------------------------------
@@ -221,6 +222,7 @@ _Noreturn void lisp_error_with(const char *ctype, const char *key, V value, cons
  * "SOLID-VOLUME: argument SOLID: the value 5 is not of type SOLID" */
 _Noreturn void lisp_signal_condition(V condition);
 V lisp_make_condition(const char *ctype, V message_string);
+V lisp_condition_message(V condition);   /* a string: what (format nil "~a" c) prints */
 
 /* ---------------------------------------------------------------------------------------
  * Checked argument access for builtins (signal type-error naming fn and arg).
@@ -266,28 +268,47 @@ V lisp_print_to_string(V v, int escape);
 
 V lisp_stdout(void);                                /* current *standard-output* stream */
 void lisp_stream_write(V stream, const char *s, size_t n);
+int lisp_stream_column(V stream);                   /* the column output is at, from 0 */
 
-/* ---------------------------------------------------------------------------------------
- * Start-up.
- * ------------------------------------------------------------------------------------- */
-void lisp_init(int argc, char **argv);
-const char *lisp_library_dir(void);     /* the folder of the Lisp library */
-int lisp_load_file(const char *path);   /* 0 ok; errors propagate as Lisp errors */
-
-/* ---------------------------------------------------------------------------------------
- * More of the core, for library files.
- * ------------------------------------------------------------------------------------- */
 /* A macro whose expander is C: expander(1, &form) returns the expansion of the whole form. */
 void lisp_define_macro(const char *name, BuiltinFn expander, const char *arglist, const char *doc);
-V lisp_condition_message(V condition);   /* a string: what (format nil "~a" c) prints */
-V lisp_function_name(V fn);              /* a closure's or builtin's name symbol, or NIL */
-/* Streams (struct Stream and the ST_* kinds are in core.h). NIL and T designate
- * *standard-output*; a non-output stream is a type-error naming fn. */
-V lisp_make_stream(int kind, FILE *fp, V name, int owns_fp);
-V lisp_output_stream(const char *fn, V designator);
-int lisp_stream_column(V stream);
-int lisp_typep(V v, V type);
-V lisp_apply_list(V fn, V args);
-V lisp_make_symbol(V name);              /* uninterned; the caller sets SYM_UNINTERNED */
+
+/* ---------------------------------------------------------------------------------------
+ * Start-up. The libraries start from one explicit table each (linit.c for the Lisp core,
+ * bind_init.c for the geometry builtins): a library whose init function is missing is a
+ * link error, never a silent gap.
+ *
+ * lisp_start starts the Lisp core and then each library of host_libs (NULL-ended, may be
+ * NULL): this is all a program linking only src/lisp (with src/base and src/geom) needs.
+ * lisp_init is the dessin program's start-up, lisp_start with the geometry builtins; it is
+ * defined by the builtin layer (src/bind/bind_init.c), so a program that calls it links the
+ * builtin layer too. Both run once; later calls do nothing.
+ * ------------------------------------------------------------------------------------- */
+typedef struct LispLib {
+    const char *name;      /* for a reader of the table, e.g. "sequences" */
+    void (*init)(void);    /* registers the library's builtins and variables */
+} LispLib;
+void lisp_start(int argc, char **argv, const LispLib *host_libs);
+void lisp_init(int argc, char **argv);
+void lisp_set_library_dir(const char *dir);   /* before start-up: the default library folder */
+const char *lisp_library_dir(void);     /* the folder of the Lisp library ($DESSIN_LISPDIR first) */
+/* The evaluator thread announces its C stack (top and size) so that deep recursion is an
+ * error before the stack's end. */
+void lisp_set_cstack(char *top, size_t size);
+
+/* ---------------------------------------------------------------------------------------
+ * Running code: files, scripts and strings, as the command line and the viewer do.
+ * The run functions report an error on stderr (with the form's location) and return 1.
+ * ------------------------------------------------------------------------------------- */
+int lisp_load_file(const char *path);   /* 0 ok; errors propagate as Lisp errors */
+/* One form, under a top-level frame: 0 with its value in *result (may be NULL), or 1 with
+ * the condition in last_condition (control.h), not yet reported. */
+int lisp_run_toplevel_form(V form, V *result);
+int lisp_run_script(FILE *fp, const char *name);
+/* Each form of text; print_values: prin1 each value as -e does; *last gets the last value. */
+int lisp_run_string(const char *text, const char *name, int print_values, V *last);
+int lisp_run_eval_option(const char *text);   /* --eval: an error ends the program as SBCL's */
+void lisp_report_error(V condition);          /* the message, location and backtrace on stderr */
+void lisp_set_location(const char *file, int line, int col);   /* of the form being run */
 
 #endif

@@ -1,7 +1,8 @@
 /* lists.c — conses and the basic list functions (car/cdr family, list, append, reverse,
  * nth, mapcar ...), the type predicates and eq/eql/equal/equalp, and funcall/apply.
  * Searching and sorting of sequences live in sequences.c. */
-#include "core.h"
+#include "lisp/lists.h"
+#include "lisp/core.h"
 #include <string.h>
 
 static V check_list(const char *fn, V v)
@@ -364,6 +365,13 @@ DEFUN("%SET-CDAR", set_cdar, 2, 2, "(list value)", "The setf expander of CDAR.")
 { return set_cdr("(SETF CDAR)", car_of("(SETF CDAR)", argv[0]), argv[1]); }
 DEFUN("%SET-NTH", set_nth, 3, 3, "(n list value)", "The setf expander of NTH.")
 { return set_car("(SETF NTH)", nthcons("(SETF NTH)", index_arg("(SETF NTH)", argv[0]), argv[1]), argv[2]); }
+
+V list_reverse_in_place(V l)
+{
+    V r = NIL;
+    while (IS_CONS(l)) { V next = CDR(l); CDR(l) = r; r = l; l = next; }
+    return r;
+}
 
 void init_lists(void)
 {

@@ -1,7 +1,8 @@
 /* loop.c — the LOOP macro, expanded in C into block, let* and tagbody with the shape SBCL's loop
  * has: a prologue of first-iteration tests, the body, then the stepping of each FOR clause
  * in order, so variables hold the values SBCL gives them (also in FINALLY). */
-#include "core.h"
+#include "lisp/loop.h"
+#include "lisp/core.h"
 
 #include <string.h>
 

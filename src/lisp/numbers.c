@@ -3,6 +3,7 @@
  * language. No bignums: an integer result outside the fixnum range is an arithmetic-error,
  * and no NaN or infinity is ever made. */
 #include "lisp/numbers.h"
+#include "lisp/gc.h"
 
 #include "base/numfmt.h"
 

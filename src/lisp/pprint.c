@@ -7,12 +7,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "lisp/format.h"
 #include "lisp/core.h"
 #include "lisp/printer.h"
+#include "lisp/structs.h"
 
-V lisp_closure_lambda_list(V clo);
-int lisp_special_form_p(V sym);
-void lisp_format_at(StrBuf *out, int column, const char *control, size_t len, int argc, V *argv);
 
 /* ---- the marked text ---- */
 

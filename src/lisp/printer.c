@@ -10,6 +10,7 @@
 #include "lisp/numbers.h"
 #include "lisp/pprint.h"
 #include "lisp/reader.h"
+#include "lisp/structs.h"
 
 /* Whether prin1 must write a symbol name between bars: it holds a character the reader
  * would not take as it is (lower case, whitespace, macro characters, ':', '#', bytes beyond

@@ -1,6 +1,7 @@
 /* protect — calling Lisp from C with every error caught, so the caller can restore its own
  * state and re-signal with context. Built on the handler frames handler-case uses. */
-#include "core.h"
+#include "lisp/control.h"
+#include "lisp/core.h"
 
 int lisp_funcall_catching(V fn, int argc, V *argv, V *result, V *condition)
 {

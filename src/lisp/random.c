@@ -3,7 +3,8 @@
  * integers by masking 32-bit (or 64-bit) chunks and rejecting those too large, doubles
  * from 52 random significand bits. A fresh program so prints the same "random" numbers
  * as a fresh SBCL. */
-#include "lisp.h"
+#include "lisp/random.h"
+#include "lisp/lisp.h"
 
 #include <fcntl.h>
 #include <stdint.h>

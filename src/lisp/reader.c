@@ -12,6 +12,7 @@
 #include <strings.h>
 
 #include "lisp/numbers.h"
+#include "lisp/symbols.h"
 
 /* Deeper nesting than this is an error rather than a risk to the C stack. */
 #define READ_DEPTH_LIMIT 2000

@@ -2,6 +2,7 @@
  * mismatch-index results, case conversion and trimming, char predicates, make-array/vector/
  * aref/elt, concatenate, coerce and map with their result types, and write-to-string. */
 #include "lisp/pprint.h"
+#include "lisp/strings.h"
 #include "lisp/core.h"
 
 #include <ctype.h>

@@ -2,7 +2,8 @@
  * (so typep, type-of and typecase know it by name) whose objects hold their slots, printed
  * #S(NAME :SLOT value ...) as SBCL prints them. The defstruct macro itself is in the
  * prelude (boot.c); it calls these %STRUCT- builtins. */
-#include "lisp.h"
+#include "lisp/structs.h"
+#include "lisp/lisp.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -1,7 +1,9 @@
 /* toplevel.c — evaluation of top-level forms as scripts, load and the REPL need it: read one
  * form at a time (so output comes before a later reader error), remember where each form
  * started, catch any error at the top and report it as FILE:LINE:COL: error: MESSAGE. */
-#include "core.h"
+#include "lisp/toplevel.h"
+#include "lisp/help.h"
+#include "lisp/core.h"
 #include "lisp/pprint.h"
 #if __has_include("lisp/reader.h")
 #include "lisp/reader.h"
@@ -10,8 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-V lisp_condition_message(V c);
-const char *lisp_backtrace(void);
 
 /* the start of the top-level form being evaluated, for error messages */
 typedef struct { char file[512]; int line, col; } Location;
@@ -52,7 +52,7 @@ void lisp_report_error(V condition)
     else if (cur_loc.line > 0) fprintf(stderr, "%s:%d:%d: error: %s\n", cur_loc.file, cur_loc.line, cur_loc.col, msg);
     else fprintf(stderr, "%s: error: %s\n", cur_loc.file[0] ? cur_loc.file : "dessin", msg);
 trace:
-    if (lisp_backtrace()[0]) fprintf(stderr, "  backtrace: %s\n", lisp_backtrace());
+    if (condition_backtrace()[0]) fprintf(stderr, "  backtrace: %s\n", condition_backtrace());
     fflush(stderr);
 }
 
@@ -297,7 +297,6 @@ DEFUN("%FORM-LOCATION", form_location, 1, 1, "(form)",
     return NIL;
 }
 
-void init_help(void);
 void init_toplevel(void)
 {
     REGISTER(form_location);

@@ -1,7 +1,9 @@
-/* value.c — the object constructors of lisp.h: symbols and their interning, strings,
- * vectors, builtins, multiple values, keyword parsing, checked argument access, equality
- * (eq/eql/equal/equalp) and the byte buffer StrBuf. */
-#include "core.h"
+/* value.c — the object constructors of lisp.h: strings, vectors, hash tables, lists,
+ * builtins, multiple values, keyword parsing, checked argument access, equality
+ * (eq/eql/equal/equalp) and the byte buffer StrBuf. Symbols and interning are in symbols.c. */
+#include "lisp/symbols.h"
+#include "lisp/core.h"
+#include "lisp/structs.h"
 #include "lisp/numbers.h"
 #include <stdlib.h>
 #include <string.h>
@@ -107,103 +109,6 @@ V lisp_list(int n, ...)
     for (int i = n; i-- > 0;) r = lisp_cons(items[i], r);
     GC_UNPROTECT(n + 1);
     return r;
-}
-
-/* ---- symbols: one table for CL-USER and one for keywords ---- */
-typedef struct { V *slots; size_t count, cap; } SymTable;
-static SymTable symtab, kwtab;
-
-static uint64_t hash_bytes(const char *s, size_t n)
-{
-    uint64_t h = 1469598103934665603ull;
-    for (size_t i = 0; i < n; i++) { h ^= (unsigned char)s[i]; h *= 1099511628211ull; }
-    return h;
-}
-
-static void table_insert(SymTable *t, V sym)
-{
-    String *nm = STR(SYM(sym)->name);
-    size_t i = hash_bytes(nm->data, nm->len) & (t->cap - 1);
-    while (t->slots[i]) i = (i + 1) & (t->cap - 1);
-    t->slots[i] = sym;
-    t->count++;
-}
-
-static void table_grow(SymTable *t)
-{
-    SymTable old = *t;
-    t->cap = old.cap ? old.cap * 2 : 4096;
-    t->slots = calloc(t->cap, sizeof(V));
-    if (!t->slots) { fputs("dessin: out of memory (symbols)\n", stderr); abort(); }
-    t->count = 0;
-    for (size_t i = 0; i < old.cap; i++) if (old.slots[i]) table_insert(t, old.slots[i]);
-    free(old.slots);
-}
-
-V lisp_make_symbol(V name)
-{
-    GC_PROTECT(name);
-    Symbol *s = (Symbol *)lisp_alloc_object(OT_SYMBOL, sizeof(Symbol));
-    s->name = name;
-    s->value = UNBOUND;
-    s->function = UNBOUND;
-    s->plist = NIL ? NIL : 0;
-    s->doc_var = NIL ? NIL : 0;
-    GC_UNPROTECT(1);
-    return (V)s;
-}
-
-static V intern_in(SymTable *t, const char *name, size_t n, int keyword)
-{
-    if ((t->count + 1) * 2 > t->cap) table_grow(t);
-    size_t i = hash_bytes(name, n) & (t->cap - 1);
-    while (t->slots[i]) {
-        String *nm = STR(SYM(t->slots[i])->name);
-        if (nm->len == n && memcmp(nm->data, name, n) == 0) return t->slots[i];
-        i = (i + 1) & (t->cap - 1);
-    }
-    gc_inhibit++;
-    V sym = lisp_make_symbol(lisp_make_string(name, n));
-    gc_inhibit--;
-    if (keyword) {
-        SYM(sym)->h.flags |= SYM_KEYWORD | SYM_CONSTANT;
-        SYM(sym)->value = sym;
-    }
-    t->slots[i] = sym;
-    t->count++;
-    return sym;
-}
-
-V lisp_intern_n(const char *name, size_t n) { return intern_in(&symtab, name, n, 0); }
-size_t lisp_symbol_count(int keywords) { return keywords ? kwtab.count : symtab.count; }
-V lisp_intern(const char *name) { return intern_in(&symtab, name, strlen(name), 0); }
-V lisp_keyword_n(const char *name, size_t n) { return intern_in(&kwtab, name, n, 1); }
-V lisp_keyword(const char *name) { return intern_in(&kwtab, name, strlen(name), 1); }
-
-void symbols_mark(void)
-{
-    for (size_t i = 0; i < symtab.cap; i++) if (symtab.slots[i]) lisp_mark(symtab.slots[i]);
-    for (size_t i = 0; i < kwtab.cap; i++) if (kwtab.slots[i]) lisp_mark(kwtab.slots[i]);
-}
-
-void symbols_each(void (*fn)(V sym, void *ctx), void *ctx)
-{
-    for (size_t i = 0; i < symtab.cap; i++) if (symtab.slots[i]) fn(symtab.slots[i], ctx);
-}
-
-/* NIL must exist before any symbol gets NIL as its plist */
-void symbols_init(void)
-{
-    NIL = lisp_intern("NIL");
-    SYM(NIL)->plist = NIL;
-    SYM(NIL)->doc_var = NIL;
-    SYM(NIL)->value = NIL;
-    SYM(NIL)->h.flags |= SYM_CONSTANT | SYM_SPECIAL;
-    T = lisp_intern("T");
-    SYM(T)->plist = NIL;
-    SYM(T)->doc_var = NIL;
-    SYM(T)->value = T;
-    SYM(T)->h.flags |= SYM_CONSTANT | SYM_SPECIAL;
 }
 
 /* ---- builtins ---- */
@@ -398,11 +303,4 @@ intptr_t lisp_list_length(V list)
         if (!(n & 1)) { slow = CDR(slow); if (slow == list && IS_CONS(list)) return -1; }
     }
     return NILP(list) ? n : -1;
-}
-
-V list_reverse_in_place(V l)
-{
-    V r = NIL;
-    while (IS_CONS(l)) { V next = CDR(l); CDR(l) = r; r = l; l = next; }
-    return r;
 }

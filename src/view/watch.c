@@ -17,7 +17,6 @@
 #include <sys/stat.h>
 #include <time.h>
 
-int lisp_run_script(FILE *fp, const char *name);
 
 int view_cli_options(int *argc, char ***argv)
 {

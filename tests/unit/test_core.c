@@ -3,6 +3,7 @@
  * and the error path. */
 #include "check.h"
 #include "lisp/core.h"
+#include "lisp/builtins.h"
 
 #include <string.h>
 

@@ -62,7 +62,6 @@ static const char *const known_types[] = {
 /* The global definitions before the fuzz. Mutated text may redefine a standard function
  * (as (defun 1+ ...) does); each text's definitions are undone so one text cannot change
  * what the next is tested against. The saved objects stay rooted in a Lisp vector. */
-void symbols_each(void (*fn)(V sym, void *ctx), void *ctx);
 static V saved;
 static size_t nsaved;
 static int redefinitions;
