@@ -21,6 +21,7 @@ VIEW_PAGE := $(sort $(wildcard src/view/page/*))
 LIB_SRC  := $(BASE_SRC) $(GEOM_SRC) $(LISP_SRC) $(BIND_SRC) $(VIEW_SRC)
 LIB_OBJ  := $(LIB_SRC:src/%.c=$(BUILD)/%.o) $(BUILD)/view/assets.o
 KERNEL_OBJ := $(filter $(BUILD)/base/% $(BUILD)/geom/%,$(LIB_OBJ))
+LISP_CORE_OBJ := $(filter $(BUILD)/base/% $(BUILD)/geom/% $(BUILD)/lisp/%,$(LIB_OBJ))
 
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
@@ -57,8 +58,13 @@ $(BUILD)/view/assets.o: $(BUILD)/view/assets.c src/view/assets.h
 	$(CC) $(CFLAGS) -c -o $@ $<
 
 # Unit tests named test_geom_* link the kernel alone (proof it needs no interpreter);
-# the others link the whole program but main.
+# test_lisp_* link the Lisp core without the builtin layer (src/bind, src/view) and start it
+# with lisp_start; the others link the whole program but main.
 $(BUILD)/tests/test_geom_%: tests/unit/test_geom_%.c $(KERNEL_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Itests/unit -o $@ $^ $(LDLIBS)
+
+$(BUILD)/tests/test_lisp_%: tests/unit/test_lisp_%.c $(LISP_CORE_OBJ)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -Itests/unit -o $@ $^ $(LDLIBS)
 

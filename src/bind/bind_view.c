@@ -55,7 +55,8 @@ static struct {
     int announced;
 } G;
 
-static V shown_sym(void) { return lisp_intern("%VIEW-SHOWN"); }
+/* The solids shown, a vector (or NIL): a registered GC root, added by init_bind_view. */
+static V shown = 0;
 
 void view_set_port(int port) { G.port = port; }
 
@@ -308,7 +309,7 @@ static void json_joints(StrBuf *b, const SolidObj *s, int full)
 
 static SolidObj *shown_solid(int i)
 {
-    V vec = SYM(shown_sym())->value;
+    V vec = shown;
     return OPAQUE_DATA(VEC(vec)->items[i]);
 }
 
@@ -501,7 +502,7 @@ static void do_pick(const char *body)
     }
     int si = 0;
     while (si < G.n - 1 && vertex >= shown_solid(si)->m.mesh.nv) { vertex -= shown_solid(si)->m.mesh.nv; si++; }
-    V vec = SYM(shown_sym())->value;
+    V vec = shown;
     V solid = VEC(vec)->items[si];
     const SolidObj *s = OPAQUE_DATA(solid);
     double pt[3];
@@ -536,7 +537,7 @@ static int apply_poses(const PoseReq *q, int nq)
 {
     int any = 0;
     for (int si = 0; si < G.n; si++) {
-        V settings = NIL, item = NIL, solid = VEC(SYM(shown_sym())->value)->items[si];
+        V settings = NIL, item = NIL, solid = VEC(shown)->items[si];
         GC_PROTECT3(settings, item, solid);
         int count = 0;
         for (int i = nq - 1; i >= 0; i--) {
@@ -688,7 +689,7 @@ DEFUN("SHOW", show, 1, -1, "(solid &rest more &key name level overlay wireframe)
     G.title = title;
     G.overlay = overlay;
     G.wireframe = wireframe;
-    SYM(shown_sym())->value = vec;
+    shown = vec;
     G.version++;
     ViewBlob *b = full_package();
     if (!b) lisp_error("STORAGE-CONDITION", "SHOW: out of memory");
@@ -731,7 +732,8 @@ void init_bind_view(void)
 {
     bind_define_special("*PICKED*", NIL,
         "The last vertex picked on the viewer's page: (solid index point), or NIL.");
-    SYM(shown_sym())->value = NIL;
+    shown = NIL;
+    gc_add_root(&shown);
     REGISTER(show);
     REGISTER(view_wait);
     REGISTER(view_service);

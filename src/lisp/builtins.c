@@ -743,6 +743,16 @@ DEFUN("%ROOM", room, 0, 0, "()", "Return the peak resident memory of the process
     return MAKE_FIXNUM(kb);
 }
 
+DEFUN_MV("%GC-STATISTICS", gc_statistics, 0, 0, "()",
+         "Return the number of garbage collections so far and the live heap size in bytes the\n"
+         "latest one found: each object's cell and the data it owns (a string's bytes, a\n"
+         "vector's items, ...), the size the next collection waits to double.")
+{
+    V vals[2] = { lisp_make_integer((intptr_t)gc_collections()),
+                  lisp_make_integer((intptr_t)gc_live_bytes()) };
+    return lisp_values(2, vals);
+}
+
 DEFUN("%SETF-FUNCTION-NAME", setf_function_name, 1, 1, "(symbol)",
       "The name of the function that (setf (SYMBOL ...) value) calls: %SET-SYMBOL.")
 {
@@ -859,6 +869,6 @@ void init_builtins(void)
     REGISTER(documentation); REGISTER(set_documentation);
     REGISTER(load); REGISTER(require);
     REGISTER(get_internal_real_time); REGISTER(get_internal_run_time); REGISTER(time_report);
-    REGISTER(quit); REGISTER(exit); REGISTER(gc); REGISTER(room);
+    REGISTER(quit); REGISTER(exit); REGISTER(gc); REGISTER(room); REGISTER(gc_statistics);
     REGISTER(setf_function_name); REGISTER(proclaim);
 }

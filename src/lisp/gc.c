@@ -1,6 +1,7 @@
-/* gc.c — heap allocation and the precise, non-moving mark-sweep collector. Small objects
- * live in size-class chunks with free lists; large ones are malloc'd one by one. Roots are
- * the value stack, the C root stack of lisp.h, interned symbols and the evaluator's state. */
+/* gc.c — heap allocation and the precise, non-moving mark-sweep collector (gc.h). Small
+ * objects live in size-class chunks with free lists; large ones are malloc'd one by one.
+ * Roots are the value stack, the C root stack and the root registry of lisp.h, interned
+ * symbols, the exit frames and the evaluator's state. */
 #include "lisp/gc.h"
 #include "lisp/files.h"
 #include "lisp/core.h"
@@ -18,8 +19,10 @@ typedef struct FreeObj { ObjHeader h; struct FreeObj *next; } FreeObj;
 
 static Chunk *chunks[NCLASSES];
 static FreeObj *freelist[NCLASSES];
-static ObjHeader **bigs;
+typedef struct { ObjHeader *h; size_t size; } Big;   /* a large object and its allocated size */
+static Big *bigs;
 static size_t nbigs, capbigs;
+static size_t collections;   /* how many times lisp_gc ran */
 
 static size_t bytes_since_gc, gc_threshold = 8u << 20, live_bytes;
 int gc_inhibit;
@@ -53,6 +56,33 @@ static void out_of_memory(void)
     lisp_error("STORAGE-CONDITION", "out of memory");
 }
 
+/* The root registry: slots of C variables that hold a heap value across calls (a cache, a
+ * value kept for a later call). Removed by the slot's address, the last one added first. */
+static V **reg_slots;
+static size_t reg_count, reg_cap;
+
+void gc_add_root(V *slot)
+{
+    if (reg_count == reg_cap) {
+        size_t cap = reg_cap ? reg_cap * 2 : 64;
+        V **s = realloc(reg_slots, cap * sizeof *s);
+        if (!s) { fputs("dessin: out of memory (root registry)\n", stderr); abort(); }
+        reg_slots = s;
+        reg_cap = cap;
+    }
+    reg_slots[reg_count++] = slot;
+}
+
+void gc_remove_root(V *slot)
+{
+    for (size_t i = reg_count; i-- > 0;)
+        if (reg_slots[i] == slot) {
+            memmove(reg_slots + i, reg_slots + i + 1, (reg_count - i - 1) * sizeof *reg_slots);
+            reg_count--;
+            return;
+        }
+}
+
 V lisp_make_opaque(const OpaqueType *type, void *data)
 {
     pending_type = type;
@@ -63,6 +93,13 @@ V lisp_make_opaque(const OpaqueType *type, void *data)
     o->type = type;
     o->data = data;
     return (V)o;
+}
+
+void lisp_opaque_bytes(V obj, size_t bytes)
+{
+    Opaque *o = (Opaque *)obj;
+    bytes_since_gc += bytes > o->bytes ? bytes - o->bytes : 0;
+    o->bytes = bytes;
 }
 
 static void refill(int cls)
@@ -120,14 +157,14 @@ ObjHeader *lisp_alloc_object(ObjType type, size_t size)
     } else {
         if (nbigs == capbigs) {
             size_t cap = capbigs ? capbigs * 2 : 256;
-            ObjHeader **nb = realloc(bigs, cap * sizeof *nb);
+            Big *nb = realloc(bigs, cap * sizeof *nb);
             if (!nb) out_of_memory();
             bigs = nb;
             capbigs = cap;
         }
         h = calloc(1, size);
         if (!h) out_of_memory();
-        bigs[nbigs++] = h;
+        bigs[nbigs++] = (Big){ h, size };
     }
     h->type = (uint8_t)type;
     if (gc_record) eval_record_alloc((V)h);
@@ -257,6 +294,23 @@ static void trace(V v)
     }
 }
 
+/* What a live object costs beyond its cell: the malloc'd data it owns. Counted into the
+ * live size, so that the next collection waits for as many new bytes as are in use. */
+static size_t data_bytes(ObjHeader *h)
+{
+    switch (h->type) {
+    case OT_STRING: return ((String *)h)->cap;
+    case OT_VECTOR: return VEC(h)->len * sizeof(V);
+    case OT_HASHTABLE: return ((HashTable *)h)->cap * 2 * sizeof(V);
+    case OT_OPAQUE: return ((Opaque *)h)->bytes;
+    case OT_STREAM: return STREAM(h)->buf.cap;
+    default: return 0;
+    }
+}
+
+size_t gc_collections(void) { return collections; }
+size_t gc_live_bytes(void) { return live_bytes; }
+
 static void finalize(ObjHeader *h)
 {
     switch (h->type) {
@@ -284,9 +338,11 @@ static void finalize(ObjHeader *h)
 
 void lisp_gc(void)
 {
+    collections++;
     ngray = 0;
     for (V *p = vs_base; p < vs_sp; p++) lisp_mark(*p);
     for (size_t i = 0; i < gc_root_top; i++) lisp_mark(*gc_root_stack[i]);
+    for (size_t i = 0; i < reg_count; i++) lisp_mark(*reg_slots[i]);
     for (int i = 0; i < MV_LIMIT; i++) lisp_mark(mv_values[i]);
     symbols_mark();
     gc_mark_frames();
@@ -299,7 +355,7 @@ void lisp_gc(void)
         for (Chunk *c = chunks[cls]; c; c = c->next) {
             for (size_t i = 0; i < c->count; i++) {
                 ObjHeader *h = (ObjHeader *)(c->data + i * c->objsize);
-                if (h->type && h->mark) { h->mark = 0; live += c->objsize; continue; }
+                if (h->type && h->mark) { h->mark = 0; live += c->objsize + data_bytes(h); continue; }
                 if (h->type) { finalize(h); h->type = 0; }
                 ((FreeObj *)h)->next = fl;
                 fl = (FreeObj *)h;
@@ -309,8 +365,8 @@ void lisp_gc(void)
     }
     size_t j = 0;
     for (size_t i = 0; i < nbigs; i++) {
-        ObjHeader *h = bigs[i];
-        if (h->mark) { h->mark = 0; bigs[j++] = h; live += 256; }
+        ObjHeader *h = bigs[i].h;
+        if (h->mark) { h->mark = 0; live += bigs[i].size + data_bytes(h); bigs[j++] = bigs[i]; }
         else { finalize(h); free(h); }
     }
     nbigs = j;

@@ -96,7 +96,7 @@ typedef struct OpaqueType {
     void (*mark)(void *data);                  /* call lisp_mark on held values */
     void (*free_data)(void *data);
 } OpaqueType;
-typedef struct { ObjHeader h; const OpaqueType *type; void *data; } Opaque;
+typedef struct { ObjHeader h; const OpaqueType *type; void *data; size_t bytes; } Opaque;
 
 /* Hash tables (open addressing; keys[i] == UNBOUND marks an empty slot, TOMBSTONE a deleted). */
 enum { HT_EQ, HT_EQL, HT_EQUAL, HT_EQUALP };
@@ -152,6 +152,11 @@ void gc_root_grow(void);
 #define GC_UNPROTECT(n) (gc_root_top -= (n))
 /* Non-local exits (lisp errors) restore gc_root_top to the value saved by the handler. */
 
+/* The root registry, for a C variable that holds a heap value across calls (a cache, a value
+ * kept for a later call): the collector marks *slot until the slot is removed. */
+void gc_add_root(V *slot);
+void gc_remove_root(V *slot);
+
 V lisp_cons(V car, V cdr);
 V lisp_make_double(double d);          /* signals floating-point-overflow on inf, error on NaN */
 V lisp_make_integer(intptr_t n);       /* fixnum, or "integer overflow" arithmetic-error */
@@ -162,6 +167,9 @@ V lisp_make_vector(size_t len, V fill);
 V lisp_make_hashtable(int test, size_t cap);
 V lisp_make_opaque(const OpaqueType *type, void *data);   /* owns data: freed by type->free_data
                                                           if the object cannot be made */
+/* The bytes of C memory an opaque object's data holds, counted toward the next collection
+ * and into the live size while the object lives (see gc.h). */
+void lisp_opaque_bytes(V obj, size_t bytes);
 V lisp_intern(const char *name);       /* in CL-USER; name is used as given (pass upper case) */
 V lisp_keyword(const char *name);      /* :NAME */
 V lisp_list(int n, ...);               /* (list a b c) */

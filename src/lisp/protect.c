@@ -8,7 +8,7 @@ int lisp_funcall_catching(V fn, int argc, V *argv, V *result, V *condition)
     static V catch_all = UNBOUND;
     if (catch_all == UNBOUND) {
         catch_all = lisp_list(1, lisp_intern("ERROR"));
-        SYM(lisp_intern("%CATCH-ALL-CLAUSES"))->value = catch_all;   /* keeps it alive */
+        gc_add_root(&catch_all);
     }
     ExitFrame f;
     frame_push(&f, FR_HANDLER, catch_all);

@@ -80,7 +80,9 @@ static V make_state(const RandomState *from)
     RandomState *s = malloc(sizeof *s);
     if (!s) lisp_error("STORAGE-CONDITION", "out of memory for a random state");
     *s = *from;
-    return lisp_make_opaque(&random_state_type, s);
+    V obj = lisp_make_opaque(&random_state_type, s);
+    lisp_opaque_bytes(obj, sizeof *s);
+    return obj;
 }
 
 static V random_state_symbol(void) { return lisp_intern("*RANDOM-STATE*"); }

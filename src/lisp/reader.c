@@ -19,7 +19,7 @@
 
 static V s_quote, s_function, s_list, s_list_star, s_append, s_apply, s_vector;
 static V s_comma, s_comma_at;   /* markers of , and ,@ inside a backquote, never seen outside */
-static V s_location_form;       /* a symbol whose value keeps the tracked form alive */
+static V loc_form_root;         /* keeps the tracked form alive: a registered GC root */
 
 typedef struct Reader {
     ReadSource *src;
@@ -31,7 +31,7 @@ typedef struct Reader {
 
 /* ---------------------------------------------------------------------------------------
  * The location table: cons -> line, column, for the latest tracked top-level form. The form
- * itself is kept alive through s_location_form, so no entry can name a freed cons. Reading
+ * itself is kept alive through loc_form_root, so no entry can name a freed cons. Reading
  * only appends to an array; the hash index over it is built when a lookup needs it, so a
  * large data form costs no hashing unless something asks where its inner conses were.
  * ------------------------------------------------------------------------------------- */
@@ -51,7 +51,7 @@ static void loc_clear(void)
     loc_count = 0;
     loc_indexed = 0;
     loc_top_form = 0;
-    if (s_location_form) SYM(s_location_form)->value = NIL;
+    loc_form_root = 0;
 }
 
 static void loc_record(V cons, int line, int col)
@@ -917,8 +917,8 @@ int reader_read(ReadSource *s, int flags, V *out)
     if (s->fp && s->peeked >= 0) { ungetc(s->peeked, s->fp); s->peeked = -2; }
     if (result == READ_FORM) {
         *out = v;
-        if ((flags & READ_TRACK) && s_location_form && IS_CONS(v)) {
-            SYM(s_location_form)->value = v;
+        if ((flags & READ_TRACK) && IS_CONS(v)) {
+            loc_form_root = v;
             loc_top_form = v;
             loc_top_line = top_line;
             loc_top_col = top_col;
@@ -982,7 +982,6 @@ void init_reader(void)
     s_vector = lisp_intern("VECTOR");
     s_comma = lisp_intern(",");
     s_comma_at = lisp_intern(",@");
-    s_location_form = lisp_intern("%READ-LOCATION-FORM");
-    SYM(s_location_form)->value = NIL;
+    gc_add_root(&loc_form_root);
     REGISTER(read_from_string);
 }

@@ -104,7 +104,9 @@ DEFUN("%MAKE-STRUCT", make_struct, 1, -1, "(name &rest slot-values)",
     s->n = n;
     for (int i = 0; i < n; i++) s->slots[i] = argv[i + 1];
     /* the values stay reachable from argv while the object is made */
-    return lisp_make_opaque(&t->ot, s);
+    V obj = lisp_make_opaque(&t->ot, s);
+    lisp_opaque_bytes(obj, sizeof *s + (size_t)(n ? n : 1) * sizeof(V));
+    return obj;
 }
 
 static StructObj *struct_arg(V obj, const StructType *t, V fn)
@@ -151,7 +153,9 @@ DEFUN("%STRUCT-COPY", struct_copy, 3, 3, "(object name copier)",
     StructObj *c = malloc(sizeof *c + (size_t)(s->n ? s->n : 1) * sizeof(V));
     if (!c) lisp_error("STORAGE-CONDITION", "out of memory for a structure");
     memcpy(c, s, sizeof *c + (size_t)s->n * sizeof(V));
-    return lisp_make_opaque(&t->ot, c);
+    V obj = lisp_make_opaque(&t->ot, c);
+    lisp_opaque_bytes(obj, sizeof *c + (size_t)(c->n ? c->n : 1) * sizeof(V));
+    return obj;
 }
 
 int lisp_struct_view(V obj, V *type_name, V *names, const V **slots, int *n)

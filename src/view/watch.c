@@ -94,14 +94,14 @@ static void forget_files(void)
 
 /* LOAD and REQUIRE, wrapped while watching: each notes the file it reads, then does what
  * the original does. The originals are kept as values of internal symbols (so rooted). */
-static V orig_load_sym, orig_require_sym;
+static V orig_load, orig_require, modules0;   /* registered GC roots */
 
 DEFUN("LOAD", watch_load, 1, -1, "(filespec &key verbose print if-does-not-exist)",
       "Read and evaluate the forms of the file FILESPEC one at a time; return T. (Under\n"
       "--watch, the file is watched too.)")
 {
     if (IS_STRING(argv[0])) watch_file(STR(argv[0])->data);
-    return lisp_funcall(SYM(orig_load_sym)->value, argc, argv);
+    return lisp_funcall(orig_load, argc, argv);
 }
 
 DEFUN("REQUIRE", watch_require, 1, 2, "(module &optional pathname)",
@@ -117,7 +117,7 @@ DEFUN("REQUIRE", watch_require, 1, 2, "(module &optional pathname)",
         snprintf(path, sizeof path, "%s/%s.lisp", lisp_library_dir(), low);
         watch_file(path);
     }
-    return lisp_funcall(SYM(orig_require_sym)->value, argc, argv);
+    return lisp_funcall(orig_require, argc, argv);
 }
 
 static volatile sig_atomic_t stop_watch;
@@ -156,15 +156,15 @@ int view_watch_main(int argc, char **argv, int first)
     for (int i = argc; i-- > first + 1;) args = lisp_cons(lisp_make_cstring(argv[i]), args);
     SYM(S_ARGS)->value = args;
     GC_UNPROTECT(1);
-    orig_load_sym = lisp_intern("%WATCH-ORIGINAL-LOAD");
-    orig_require_sym = lisp_intern("%WATCH-ORIGINAL-REQUIRE");
-    SYM(orig_load_sym)->value = SYM(lisp_intern("LOAD"))->function;
-    SYM(orig_require_sym)->value = SYM(lisp_intern("REQUIRE"))->function;
+    gc_add_root(&orig_load);
+    gc_add_root(&orig_require);
+    gc_add_root(&modules0);
+    orig_load = SYM(lisp_intern("LOAD"))->function;
+    orig_require = SYM(lisp_intern("REQUIRE"))->function;
     REGISTER(watch_load);
     REGISTER(watch_require);
     V modules = lisp_intern("*MODULES*");
-    V modules0 = lisp_intern("%WATCH-MODULES");
-    SYM(modules0)->value = SYM(modules)->value;
+    modules0 = SYM(modules)->value;
 
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
@@ -175,7 +175,7 @@ int view_watch_main(int argc, char **argv, int first)
     int status = 0;
     for (int run = 1; !stop_watch; run++) {
         /* every run requires its library files afresh, so a changed one is read again */
-        SYM(modules)->value = SYM(modules0)->value;
+        SYM(modules)->value = modules0;
         forget_files();
         watch_file(file);
         time_t now = time(NULL);
