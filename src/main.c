@@ -75,7 +75,7 @@ static void sigint_handler(int sig)
 
 LISP_UNUSED static void print_results(V r)
 {
-    lisp_print_values(r);
+    toplevel_print_values(r);
     fflush(stdout);
 }
 
@@ -337,7 +337,7 @@ static int print_doc(int argc, char **argv, int from)
             snprintf(expr, sizeof expr, "(require \"%.*s\")", (int)(n - 5), e->d_name);
             V out = SYM(S_STDOUT_VAR)->value;
             /* loading prints nothing of its own into the reference */
-            SYM(S_STDOUT_VAR)->value = lisp_make_stream(ST_STRING_OUT, NULL, NIL, 0);
+            SYM(S_STDOUT_VAR)->value = stream_make(ST_STRING_OUT, NULL, NIL, 0);
             lisp_run_string(expr, "--doc", 0, NULL);
             SYM(S_STDOUT_VAR)->value = out;
         }
@@ -348,7 +348,7 @@ static int print_doc(int argc, char **argv, int from)
     qsort(l.items, l.n, sizeof(V), cmp_sym);
     V out = lisp_stdout();
     for (size_t i = 0; i < l.n; i++) {
-        lisp_describe_function(out, l.items[i]);
+        builtins_describe_function(out, l.items[i]);
         lisp_stream_write(out, "\n", 1);
     }
     free(l.items);

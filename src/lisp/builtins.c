@@ -15,7 +15,6 @@ V S_QUOTE, S_FUNCTION, S_LAMBDA, S_AND_OPTIONAL, S_AND_REST, S_AND_KEY, S_AND_AU
     S_SETF, S_LIST, S_APPEND, S_LISTSTAR, S_LOAD_PATHNAME, S_ARGS, S_STAR1, S_STAR2, S_STAR3,
     S_FORMAT, S_OTHERWISE, S_DOCUMENTATION;
 
-V sym_of(const char *name) { return lisp_intern(name); }
 
 /* ---- library folder ---- */
 static const char *library_dir_default = "lisp";
@@ -207,7 +206,7 @@ DEFUN_MV("INTERN", intern, 1, 2, "(name &optional package)",
     size_t len = STR(argv[0])->len;
     int keyword = argc > 1 && lisp_designator_name(argv[1]) && !strcmp(lisp_designator_name(argv[1]), "KEYWORD");
     size_t before = symbols_count(keyword);
-    V sym = keyword ? lisp_keyword_n(name, len) : lisp_intern_n(name, len);
+    V sym = keyword ? symbols_keyword_n(name, len) : symbols_intern_n(name, len);
     V status = symbols_count(keyword) != before ? NIL
              : keyword ? lisp_keyword("EXTERNAL")
              : SYM(sym)->h.flags & SYM_STANDARD ? lisp_keyword("INHERITED") : lisp_keyword("INTERNAL");
@@ -336,7 +335,7 @@ int lisp_typep(V v, V type)
     return 0;
 }
 
-V lisp_type_of(V v)
+V builtins_type_of(V v)
 {
     if (IS_FIXNUM(v)) {
         if (FIXNUM_VAL(v) == 0 || FIXNUM_VAL(v) == 1) return lisp_intern("BIT");   /* as SBCL */
@@ -372,7 +371,7 @@ V lisp_type_of(V v)
 DEFUN("TYPEP", typep, 2, 3, "(object type &optional env)", "True if OBJECT is of TYPE.")
 { return BOOL(lisp_typep(argv[0], argv[1])); }
 DEFUN("TYPE-OF", type_of, 1, 1, "(object)", "Return a type specifier naming the type of OBJECT.")
-{ return lisp_type_of(argv[0]); }
+{ return builtins_type_of(argv[0]); }
 
 /* ---- conditions ---- */
 static V S_FORMAT_CONTROL, S_FORMAT_ARGUMENTS, K_FORMAT_CONTROL, K_FORMAT_ARGUMENTS, K_DATUM, K_EXPECTED;
@@ -562,7 +561,7 @@ DEFUN("CONDITION-MESSAGE", condition_message, 1, 1, "(condition)",
 /* ---- documentation ---- */
 typedef struct { ObjHeader h; ExecFn exec; V body, name, doc, arglist; } LambdaHead;
 
-V lisp_function_doc(V fn)
+V builtins_function_doc(V fn)
 {
     if (IS_PTR(fn) && OBJ(fn)->type == OT_BUILTIN && ((Builtin *)fn)->doc)
         return lisp_make_cstring(((Builtin *)fn)->doc);
@@ -572,7 +571,7 @@ V lisp_function_doc(V fn)
     }
     return NIL;
 }
-V lisp_function_arglist(V fn)
+V builtins_function_arglist(V fn)
 {
     if (IS_PTR(fn) && OBJ(fn)->type == OT_BUILTIN)
         return lisp_make_cstring(((Builtin *)fn)->arglist ? ((Builtin *)fn)->arglist : "()");
@@ -594,11 +593,11 @@ DEFUN("DOCUMENTATION", documentation, 2, 2, "(name doc-type)",
       "Return the docstring of NAME: DOC-TYPE FUNCTION for its function, VARIABLE for its variable.")
 {
     V x = argv[0], kind = argv[1];
-    if (IS_FUNCTION(x)) return lisp_function_doc(x);
+    if (IS_FUNCTION(x)) return builtins_function_doc(x);
     check_symbol("DOCUMENTATION", x);
     if (name_is(kind, "VARIABLE")) return SYM(x)->doc_var;
     if (SYM(x)->function == UNBOUND) return NIL;
-    return lisp_function_doc(SYM(x)->function);
+    return builtins_function_doc(SYM(x)->function);
 }
 DEFUN("%SET-DOCUMENTATION", set_documentation, 3, 3, "(name doc-type string)", "The setf expander of DOCUMENTATION.")
 {
@@ -607,14 +606,14 @@ DEFUN("%SET-DOCUMENTATION", set_documentation, 3, 3, "(name doc-type string)", "
     return argv[2];
 }
 
-void lisp_describe_function(V out, V sym)
+void builtins_describe_function(V out, V sym)
 {
     StrBuf b;
     sb_init(&b);
     V fn = SYM(sym)->function;
-    V al = lisp_function_arglist(fn);
+    V al = builtins_function_arglist(fn);
     GC_PROTECT(al);
-    V doc = lisp_function_doc(fn);
+    V doc = builtins_function_doc(fn);
     GC_UNPROTECT(1);
     const char *nm = STR(SYM(sym)->name)->data;
     const char *a = STR(al)->data;
@@ -761,7 +760,7 @@ DEFUN("%SETF-FUNCTION-NAME", setf_function_name, 1, 1, "(symbol)",
     sb_init(&b);
     sb_puts(&b, "%SET-");
     sb_puts(&b, STR(SYM(argv[0])->name)->data);
-    V s = lisp_intern_n(b.data, b.len);
+    V s = symbols_intern_n(b.data, b.len);
     sb_free(&b);
     return s;
 }
@@ -830,7 +829,7 @@ void builtins_boot(void)
     K_EXPECTED = lisp_keyword("EXPECTED-TYPE");
     last_condition = NIL;
     condition_init();
-    io_init_streams();
+    stream_init();
     S_LOAD_PATHNAME = defvar_c("*LOAD-PATHNAME*", NIL);
     defvar_c("*LOAD-TRUENAME*", NIL);
     S_ARGS = defvar_c("*ARGS*", NIL);

@@ -243,37 +243,29 @@ DEFUN("NUNION", nunion, 2, -1, "(list1 list2 &key key test test-not)",
       "Like UNION; may reuse the lists.")
 { return union_impl("NUNION", argc, argv); }
 
+/* keep 1: the elements of LIST1 that are in LIST2 (intersection), 0: those that are not
+ * (set-difference) */
+static V filter_impl(const char *fn, int argc, V *argv, int keep)
+{
+    SeqTest t;
+    set_args(fn, argc, argv, &t);
+    if (!keep && NILP(argv[1])) return argv[0];
+    return push_filtered(&t, argv[0], argv[1], keep, NIL);
+}
+
 DEFUN("INTERSECTION", intersection, 2, -1, "(list1 list2 &key key test test-not)",
       "A list of the elements of LIST1 that are in LIST2 (in SBCL's order: reversed).")
-{
-    SeqTest t;
-    set_args("INTERSECTION", argc, argv, &t);
-    return push_filtered(&t, argv[0], argv[1], 1, NIL);
-}
+{ return filter_impl("INTERSECTION", argc, argv, 1); }
 DEFUN("NINTERSECTION", nintersection, 2, -1, "(list1 list2 &key key test test-not)",
       "Like INTERSECTION; may reuse LIST1.")
-{
-    SeqTest t;
-    set_args("NINTERSECTION", argc, argv, &t);
-    return push_filtered(&t, argv[0], argv[1], 1, NIL);
-}
+{ return filter_impl("NINTERSECTION", argc, argv, 1); }
 
 DEFUN("SET-DIFFERENCE", set_difference, 2, -1, "(list1 list2 &key key test test-not)",
       "A list of the elements of LIST1 that are not in LIST2.")
-{
-    SeqTest t;
-    set_args("SET-DIFFERENCE", argc, argv, &t);
-    if (NILP(argv[1])) return argv[0];
-    return push_filtered(&t, argv[0], argv[1], 0, NIL);
-}
+{ return filter_impl("SET-DIFFERENCE", argc, argv, 0); }
 DEFUN("NSET-DIFFERENCE", nset_difference, 2, -1, "(list1 list2 &key key test test-not)",
       "Like SET-DIFFERENCE; may reuse LIST1.")
-{
-    SeqTest t;
-    set_args("NSET-DIFFERENCE", argc, argv, &t);
-    if (NILP(argv[1])) return argv[0];
-    return push_filtered(&t, argv[0], argv[1], 0, NIL);
-}
+{ return filter_impl("NSET-DIFFERENCE", argc, argv, 0); }
 
 DEFUN("SET-EXCLUSIVE-OR", set_exclusive_or, 2, -1, "(list1 list2 &key key test test-not)",
       "A list of the elements in exactly one of LIST1 and LIST2.")

@@ -99,7 +99,7 @@ static V open_file(int argc, V *argv, int atomic)
         }
         FILE *fp = fopen(path, "r");
         if (!fp) file_error("OPEN", path, "cannot open");
-        return lisp_make_stream(ST_FILE_IN, fp, argv[0], 1);
+        return stream_make(ST_FILE_IN, fp, argv[0], 1);
     }
     if (!kw_is(dir, "OUTPUT"))
         lisp_error("PROGRAM-ERROR", "OPEN: :DIRECTION %s is not supported (use :INPUT or :OUTPUT)",
@@ -118,7 +118,7 @@ static V open_file(int argc, V *argv, int atomic)
         if (kw_is(ie, "APPEND") || kw_is(ie, "OVERWRITE")) {
             FILE *fp = fopen(path, kw_is(ie, "APPEND") ? "a" : "r+");
             if (!fp) file_error("OPEN", path, "cannot open");
-            return lisp_make_stream(ST_FILE_OUT, fp, argv[0], 1);
+            return stream_make(ST_FILE_OUT, fp, argv[0], 1);
         }
         if (!(kw_is(ie, "SUPERSEDE") || kw_is(ie, "NEW-VERSION") || kw_is(ie, "RENAME") ||
               kw_is(ie, "RENAME-AND-DELETE")))
@@ -127,7 +127,7 @@ static V open_file(int argc, V *argv, int atomic)
     if (!atomic) {
         FILE *fp = fopen(path, "w");
         if (!fp) file_error("OPEN", path, "cannot write");
-        return lisp_make_stream(ST_FILE_OUT, fp, argv[0], 1);
+        return stream_make(ST_FILE_OUT, fp, argv[0], 1);
     }
     if (npending == cap_pending) {
         size_t nc = cap_pending ? cap_pending * 2 : 8;
@@ -140,7 +140,7 @@ static V open_file(int argc, V *argv, int atomic)
     if (atomic_open(&af, path, "OPEN")) lisp_error("FILE-ERROR", "%s", geom_error_message());
     /* CLOSE hands the FILE back to atomic_commit or atomic_abort; a stream collected
      * unclosed is aborted (files_stream_freed) */
-    V s = lisp_make_stream(ST_FILE_OUT, af.f, argv[0], 1);
+    V s = stream_make(ST_FILE_OUT, af.f, argv[0], 1);
     pending[npending++] = (Pending){ STREAM(s), af };
     return s;
 }
@@ -332,7 +332,7 @@ DEFUN("MAKE-STRING-INPUT-STREAM", make_string_input_stream, 1, 3,
         if (v < (intptr_t)start || (size_t)v > len) lisp_type_error("MAKE-STRING-INPUT-STREAM", "END", argv[2], "INDEX");
         end = (size_t)v;
     }
-    V s = lisp_make_stream(ST_STRING_IN, NULL, NIL, 0);
+    V s = stream_make(ST_STRING_IN, NULL, NIL, 0);
     text = STR(argv[0])->data;
     sb_write(&STREAM(s)->buf, text + start, end - start);
     return s;

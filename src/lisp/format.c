@@ -1,5 +1,5 @@
 /* format.c — FORMAT: the control-string parser and the directive interpreter (~A ~S ~D ~B ~O
- * ~X ~F ~E ~G ~C ~P ~% ~& ~| ~~ ~T ~* ~? ~[ ~] ~{ ~} ~( ~) ~^ ~newline), and lisp_format_to,
+ * ~X ~F ~E ~G ~C ~P ~% ~& ~| ~~ ~T ~* ~? ~[ ~] ~{ ~} ~( ~) ~^ ~newline), and format_to,
  * the C entry the rest of the interpreter uses for messages built from a control string. */
 #include "lisp/format.h"
 #include "lisp/core.h"
@@ -947,12 +947,12 @@ static void format_into(StrBuf *out, int base_col, const char *ctl, size_t len, 
     if (c.toks) scratch_done(c.toks);
 }
 
-void lisp_format_to(StrBuf *out, const char *control, int argc, V *argv)
+void format_to(StrBuf *out, const char *control, int argc, V *argv)
 {
     format_into(out, 0, control, strlen(control), argc, argv);
 }
 
-void lisp_format_at(StrBuf *out, int column, const char *control, size_t len, int argc, V *argv)
+void format_at(StrBuf *out, int column, const char *control, size_t len, int argc, V *argv)
 {
     format_into(out, column, control, len, argc, argv);
 }
@@ -972,7 +972,7 @@ DEFUN("FORMAT", format, 2, -1, "(destination control-string &rest args)",
     if (dest == T) stream = lisp_stdout();
     else if (!NILP(dest)) {
         if (!IS_STREAM(dest)) lisp_type_error("FORMAT", "DESTINATION", dest, "(OR BOOLEAN STREAM)");
-        stream = lisp_output_stream("FORMAT", dest);
+        stream = stream_output("FORMAT", dest);
     }
     scratch_sweep();
     case_unwind(NULL);

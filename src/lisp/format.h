@@ -7,8 +7,8 @@
 
 /* The text of control (len bytes) with argv as its arguments, for output that starts at
  * column (for ~& ~T and the pretty printer); errors name FORMAT. */
-void lisp_format_at(StrBuf *out, int column, const char *control, size_t len, int argc, V *argv);
-void lisp_format_to(StrBuf *out, const char *control, int argc, V *argv);   /* at column 0 */
+void format_at(StrBuf *out, int column, const char *control, size_t len, int argc, V *argv);
+void format_to(StrBuf *out, const char *control, int argc, V *argv);   /* at column 0 */
 void init_format(void);
 
 #endif

@@ -121,7 +121,7 @@ static uint32_t hash_equalp(V v, int depth)
     V type, names;
     const V *slots;
     int nslots;
-    if (lisp_struct_view(v, &type, &names, &slots, &nslots)) {
+    if (struct_view(v, &type, &names, &slots, &nslots)) {
         uint32_t h = hash_eq(type) + (uint32_t)nslots;
         for (int i = 0; i < nslots && i < 16; i++)
             h = h * 31 + (depth < 4 ? hash_equalp(slots[i], depth + 1) : 7);

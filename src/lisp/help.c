@@ -334,7 +334,7 @@ static int help_name(V out, V sym, const char *name)
     StrBuf b;
     sb_init(&b);
     if (!NILP(sym) && SYM(sym)->function != UNBOUND) {
-        lisp_describe_function(out, sym);
+        builtins_describe_function(out, sym);
         told = 1;
     } else if (!NILP(sym) && lisp_special_form_p(sym)) {
         sb_printf(&b, "%s is a special operator.\n", name);
@@ -439,7 +439,7 @@ DEFUN_MV("DESCRIBE", describe, 1, 2, "(object &optional stream)",
          "them out. Returns no values.")
 {
     V x = argv[0];
-    V out = lisp_output_stream("DESCRIBE", argc > 1 ? argv[1] : NIL);
+    V out = stream_output("DESCRIBE", argc > 1 ? argv[1] : NIL);
     StrBuf b;
     sb_init(&b);
     V pr = lisp_print_to_string(x, 1);
@@ -448,7 +448,7 @@ DEFUN_MV("DESCRIBE", describe, 1, 2, "(object &optional stream)",
     if (IS_FIXNUM(x)) sb_puts(&b, "fixnum");          /* SBCL's names for these two */
     else if (IS_STRING(x)) sb_puts(&b, "simple-string");
     else {
-        V ty = lisp_type_of(x);
+        V ty = builtins_type_of(x);
         V tys = lisp_print_to_string(IS_CONS(ty) ? CAR(ty) : ty, 0);
         for (const char *p = STR(tys)->data; *p; p++) sb_putc(&b, (char)tolower((unsigned char)*p));
     }
@@ -470,10 +470,10 @@ DEFUN_MV("DESCRIBE", describe, 1, 2, "(object &optional stream)",
             int macro = (SYM(x)->h.flags & SYM_MACRO) != 0;
             sb_printf(&b, "\n%s names a %s:\n  Lambda-list: ", nm,
                       macro ? "macro" : (IS_PTR(fn) && OBJ(fn)->type == OT_BUILTIN) ? "compiled function" : "function");
-            V al = lisp_function_arglist(fn);
+            V al = builtins_function_arglist(fn);
             put_upper(&b, STR(al)->data);
             sb_putc(&b, '\n');
-            doc_block(&b, lisp_function_doc(fn));
+            doc_block(&b, builtins_function_doc(fn));
         } else if (lisp_special_form_p(x)) {
             sb_printf(&b, "\n%s names a special operator.\n", nm);
         } else {

@@ -10,7 +10,7 @@
 
 V S_STDOUT_VAR, S_STDERR_VAR, S_STANDARD_INPUT;
 
-V lisp_make_stream(int kind, FILE *fp, V name, int owns_fp)
+V stream_make(int kind, FILE *fp, V name, int owns_fp)
 {
     GC_PROTECT(name);
     Stream *s = (Stream *)lisp_alloc_object(OT_STREAM, sizeof(Stream));
@@ -60,7 +60,7 @@ void lisp_stream_write(V stream, const char *s, size_t n)
 int lisp_stream_column(V stream) { return STREAM(stream)->column; }
 
 /* stream designators: NIL and T mean *standard-output* */
-V lisp_output_stream(const char *fn, V d)
+V stream_output(const char *fn, V d)
 {
     if (NILP(d) || d == T || d == UNBOUND) return lisp_stdout();
     if (!IS_STREAM(d) || (OBJ(d)->flags != ST_FILE_OUT && OBJ(d)->flags != ST_STRING_OUT))
@@ -80,19 +80,19 @@ static void write_obj(V stream, V obj, int escape, int pretty)
 DEFUN("PRIN1", prin1, 1, 2, "(object &optional stream)",
       "Print OBJECT readably (strings quoted, characters as #\\c) to STREAM; return OBJECT.")
 {
-    write_obj(lisp_output_stream("PRIN1", argc > 1 ? argv[1] : NIL), argv[0], 1, pp_enabled());
+    write_obj(stream_output("PRIN1", argc > 1 ? argv[1] : NIL), argv[0], 1, pp_enabled());
     return argv[0];
 }
 DEFUN("PRINC", princ, 1, 2, "(object &optional stream)",
       "Print OBJECT for people (strings and characters bare) to STREAM; return OBJECT.")
 {
-    write_obj(lisp_output_stream("PRINC", argc > 1 ? argv[1] : NIL), argv[0], 0, pp_enabled());
+    write_obj(stream_output("PRINC", argc > 1 ? argv[1] : NIL), argv[0], 0, pp_enabled());
     return argv[0];
 }
 DEFUN("PRINT", print, 1, 2, "(object &optional stream)",
       "Write a newline, then OBJECT as PRIN1 does, then a space, to STREAM; return OBJECT.")
 {
-    V s = lisp_output_stream("PRINT", argc > 1 ? argv[1] : NIL);
+    V s = stream_output("PRINT", argc > 1 ? argv[1] : NIL);
     lisp_stream_write(s, "\n", 1);
     write_obj(s, argv[0], 1, pp_enabled());
     lisp_stream_write(s, " ", 1);
@@ -102,7 +102,7 @@ DEFUN_MV("PPRINT", pprint, 1, 2, "(object &optional stream)",
       "Write a newline, then OBJECT as PRIN1 does with *print-pretty* true, to STREAM; "
       "return no values.")
 {
-    V s = lisp_output_stream("PPRINT", argc > 1 ? argv[1] : NIL);
+    V s = stream_output("PPRINT", argc > 1 ? argv[1] : NIL);
     lisp_stream_write(s, "\n", 1);
     write_obj(s, argv[0], 1, 1);
     return lisp_values(0, NULL);
@@ -114,7 +114,7 @@ DEFUN("WRITE", write, 1, -1, "(object &key stream escape pretty)",
     static const char *const keys[] = { "STREAM", "ESCAPE", "READABLY", "PRETTY", NULL };
     V kv[4];
     lisp_parse_keys("WRITE", argc, argv, 1, keys, kv);
-    V s = lisp_output_stream("WRITE", kv[0] == UNBOUND ? NIL : kv[0]);
+    V s = stream_output("WRITE", kv[0] == UNBOUND ? NIL : kv[0]);
     write_obj(s, argv[0], kv[1] == UNBOUND || !NILP(kv[1]),
               kv[3] == UNBOUND ? pp_enabled() : !NILP(kv[3]));
     return argv[0];
@@ -140,64 +140,60 @@ static void substring_args(const char *fn, int argc, V *argv, size_t len, size_t
     }
 }
 
+/* write-string and write-line (newline: 1): STRING's characters start..end, then a newline */
+static V write_substring(const char *fn, int argc, V *argv, int newline)
+{
+    lisp_check_string(fn, "STRING", argv[0]);
+    V s = stream_output(fn, argc > 1 ? argv[1] : NIL);
+    size_t a, e;
+    substring_args(fn, argc, argv, STR(argv[0])->len, &a, &e);
+    lisp_stream_write(s, STR(argv[0])->data + a, e - a);
+    if (newline) lisp_stream_write(s, "\n", 1);
+    return argv[0];
+}
 DEFUN("WRITE-STRING", write_string, 1, -1, "(string &optional stream &key start end)",
       "Write the characters of STRING to STREAM; return STRING.")
-{
-    lisp_check_string("WRITE-STRING", "STRING", argv[0]);
-    V s = lisp_output_stream("WRITE-STRING", argc > 1 ? argv[1] : NIL);
-    size_t a, e;
-    substring_args("WRITE-STRING", argc, argv, STR(argv[0])->len, &a, &e);
-    lisp_stream_write(s, STR(argv[0])->data + a, e - a);
-    return argv[0];
-}
+{ return write_substring("WRITE-STRING", argc, argv, 0); }
 DEFUN("WRITE-LINE", write_line, 1, -1, "(string &optional stream &key start end)",
       "Write STRING and a newline to STREAM; return STRING.")
-{
-    lisp_check_string("WRITE-LINE", "STRING", argv[0]);
-    V s = lisp_output_stream("WRITE-LINE", argc > 1 ? argv[1] : NIL);
-    size_t a, e;
-    substring_args("WRITE-LINE", argc, argv, STR(argv[0])->len, &a, &e);
-    lisp_stream_write(s, STR(argv[0])->data + a, e - a);
-    lisp_stream_write(s, "\n", 1);
-    return argv[0];
-}
+{ return write_substring("WRITE-LINE", argc, argv, 1); }
 DEFUN("WRITE-CHAR", write_char, 1, 2, "(character &optional stream)",
       "Write CHARACTER to STREAM; return it.")
 {
     if (!IS_CHAR(argv[0])) lisp_type_error("WRITE-CHAR", "CHARACTER", argv[0], "CHARACTER");
-    V s = lisp_output_stream("WRITE-CHAR", argc > 1 ? argv[1] : NIL);
+    V s = stream_output("WRITE-CHAR", argc > 1 ? argv[1] : NIL);
     char c = (char)CHAR_VAL(argv[0]);
     lisp_stream_write(s, &c, 1);
     return argv[0];
 }
 DEFUN("TERPRI", terpri, 0, 1, "(&optional stream)", "Write a newline to STREAM; return NIL.")
 {
-    lisp_stream_write(lisp_output_stream("TERPRI", argc ? argv[0] : NIL), "\n", 1);
+    lisp_stream_write(stream_output("TERPRI", argc ? argv[0] : NIL), "\n", 1);
     return NIL;
 }
 DEFUN("FRESH-LINE", fresh_line, 0, 1, "(&optional stream)",
       "Write a newline to STREAM unless it is at the start of a line; true if it wrote one.")
 {
-    V s = lisp_output_stream("FRESH-LINE", argc ? argv[0] : NIL);
+    V s = stream_output("FRESH-LINE", argc ? argv[0] : NIL);
     if (STREAM(s)->column == 0) return NIL;
     lisp_stream_write(s, "\n", 1);
     return T;
 }
 DEFUN("FINISH-OUTPUT", finish_output, 0, 1, "(&optional stream)", "Flush STREAM's buffered output; return NIL.")
 {
-    V s = lisp_output_stream("FINISH-OUTPUT", argc ? argv[0] : NIL);
+    V s = stream_output("FINISH-OUTPUT", argc ? argv[0] : NIL);
     if (STREAM(s)->fp) fflush(STREAM(s)->fp);
     return NIL;
 }
 DEFUN("FORCE-OUTPUT", force_output, 0, 1, "(&optional stream)", "Flush STREAM's buffered output; return NIL.")
 {
-    V s = lisp_output_stream("FORCE-OUTPUT", argc ? argv[0] : NIL);
+    V s = stream_output("FORCE-OUTPUT", argc ? argv[0] : NIL);
     if (STREAM(s)->fp) fflush(STREAM(s)->fp);
     return NIL;
 }
 DEFUN("MAKE-STRING-OUTPUT-STREAM", make_string_output_stream, 0, 0, "()",
       "Return a stream that collects what is written to it, for GET-OUTPUT-STREAM-STRING.")
-{ return lisp_make_stream(ST_STRING_OUT, NULL, NIL, 0); }
+{ return stream_make(ST_STRING_OUT, NULL, NIL, 0); }
 DEFUN("GET-OUTPUT-STREAM-STRING", get_output_stream_string, 1, 1, "(stream)",
       "Return what was written to the string output STREAM since the last call, and clear it.")
 {
@@ -267,7 +263,7 @@ DEFUN("FORMAT", format, 2, -1, "(destination control-string &rest arguments)",
     GC_PROTECT(args);
     for (int i = argc; i-- > 2;) args = lisp_cons(argv[i], args);
     V dest = argv[0];
-    V stream = NILP(dest) ? NIL : lisp_output_stream("FORMAT", dest);
+    V stream = NILP(dest) ? NIL : stream_output("FORMAT", dest);
     StrBuf b;
     sb_init(&b);
     lisp_format_minimal(&b, NILP(stream) ? 0 : STREAM(stream)->column, ctl, args);
@@ -279,7 +275,7 @@ DEFUN("FORMAT", format, 2, -1, "(destination control-string &rest arguments)",
     return r;
 }
 
-void io_init_streams(void)
+void stream_init(void)
 {
     S_STDOUT_VAR = lisp_intern("*STANDARD-OUTPUT*");
     S_STDERR_VAR = lisp_intern("*ERROR-OUTPUT*");
@@ -287,9 +283,9 @@ void io_init_streams(void)
     SYM(S_STDOUT_VAR)->h.flags |= SYM_SPECIAL;
     SYM(S_STDERR_VAR)->h.flags |= SYM_SPECIAL;
     SYM(S_STANDARD_INPUT)->h.flags |= SYM_SPECIAL;
-    SYM(S_STDOUT_VAR)->value = lisp_make_stream(ST_FILE_OUT, stdout, lisp_make_cstring("stdout"), 0);
-    SYM(S_STDERR_VAR)->value = lisp_make_stream(ST_FILE_OUT, stderr, lisp_make_cstring("stderr"), 0);
-    SYM(S_STANDARD_INPUT)->value = lisp_make_stream(ST_FILE_IN, stdin, lisp_make_cstring("stdin"), 0);
+    SYM(S_STDOUT_VAR)->value = stream_make(ST_FILE_OUT, stdout, lisp_make_cstring("stdout"), 0);
+    SYM(S_STDERR_VAR)->value = stream_make(ST_FILE_OUT, stderr, lisp_make_cstring("stderr"), 0);
+    SYM(S_STANDARD_INPUT)->value = stream_make(ST_FILE_IN, stdin, lisp_make_cstring("stdin"), 0);
     V tout = lisp_intern("*TERMINAL-IO*");
     SYM(tout)->h.flags |= SYM_SPECIAL;
     SYM(tout)->value = SYM(S_STDOUT_VAR)->value;

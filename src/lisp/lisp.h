@@ -7,7 +7,10 @@
  * core.h (the evaluator's data and the umbrella of the shared runtime headers gc.h,
  * control.h, symbols.h, streams.h), numbers.h, lists.h, sequences.h, strings.h, hash.h,
  * structs.h, files.h, reader.h, printer.h, pprint.h, format.h, fmtfloat.h, loop.h,
- * random.h, builtins.h, toplevel.h, boot.h, help.h; linit.c starts them in order.
+ * random.h, builtins.h, toplevel.h, boot.h, help.h; linit.c starts them in order. A
+ * header's functions carry its prefix (seq_, stream_, format_, toplevel_, symbols_, ...) and
+ * a library's start function is init_NAME; the evaluator's long-standing entry points keep
+ * their lisp_ names (core.h, control.h) until eval.c is split.
  * value.c implements the constructors, checks and equality declared here. */
 #ifndef DESSIN_LISP_H
 #define DESSIN_LISP_H

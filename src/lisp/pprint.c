@@ -923,7 +923,7 @@ static void object(PP *p, V v)
     V sname, snames;
     const V *sslots;
     int ns;
-    if (IS_PTR(v) && v != 0 && lisp_struct_view(v, &sname, &snames, &sslots, &ns)) {
+    if (IS_PTR(v) && v != 0 && struct_view(v, &sname, &snames, &sslots, &ns)) {
         if (p->level > PRINT_DEPTH_LIMIT) { text(p, "..."); return; }
         if (gave_up(p)) return;
         CHECK_CSTACK();
@@ -1197,7 +1197,7 @@ static int report_condition(StrBuf *out, V v, int column)
     for (V l = args; IS_CONS(l); l = CDR(l)) argv[n++] = CAR(l);
     StrBuf b;
     sb_init(&b);
-    lisp_format_at(&b, column, STR(ctl)->data, STR(ctl)->len, n, argv);
+    format_at(&b, column, STR(ctl)->data, STR(ctl)->len, n, argv);
     free(argv);
     sb_write(out, b.data ? b.data : "", b.len);
     sb_free(&b);
@@ -1213,7 +1213,7 @@ void pp_print_mode(StrBuf *out, V v, int escape, int column, int pretty)
     const V *ss_;
     int n_;
     if (!pretty || !IS_PTR(v) || v == 0 ||
-        (!IS_CONS(v) && !IS_VECTOR(v) && !lisp_struct_view(v, &sn_, &sl_, &ss_, &n_))) {
+        (!IS_CONS(v) && !IS_VECTOR(v) && !struct_view(v, &sn_, &sl_, &ss_, &n_))) {
         lisp_print_to(out, v, escape);
         return;
     }
@@ -1266,7 +1266,7 @@ int pp_needs_column(V v)
     const V *ss;
     int n;
     return IS_PTR(v) && v != 0 && (IS_CONS(v) || IS_VECTOR(v) || OBJ(v)->type == OT_CONDITION ||
-                                   lisp_struct_view(v, &sn, &sl, &ss, &n));
+                                   struct_view(v, &sn, &sl, &ss, &n));
 }
 
 void pp_print_at(StrBuf *out, V v, int escape, int column)

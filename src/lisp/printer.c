@@ -261,7 +261,7 @@ static void print_obj(StrBuf *out, V v, int escape, int depth)
         V sname, names;
         const V *slots;
         int ns;
-        if (lisp_struct_view(v, &sname, &names, &slots, &ns)) {
+        if (struct_view(v, &sname, &names, &slots, &ns)) {
             /* #S(NAME :SLOT value ...), the values under this print's escaping */
             sb_puts(out, "#S(");
             print_obj(out, sname, 1, depth + 1);

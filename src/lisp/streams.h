@@ -23,9 +23,9 @@ typedef struct {
 #define STREAM(v) ((Stream *)(v))
 #define IS_STREAM(v) (IS_PTR(v) && OBJ(v)->type == OT_STREAM)
 
-V lisp_make_stream(int kind, FILE *fp, V name, int owns_fp);
+V stream_make(int kind, FILE *fp, V name, int owns_fp);
 /* The stream an output designator names; a non-output stream is a type-error naming fn. */
-V lisp_output_stream(const char *fn, V designator);
-void io_init_streams(void);   /* the standard streams and the printing builtins */
+V stream_output(const char *fn, V designator);
+void stream_init(void);   /* the standard streams and the printing builtins */
 
 #endif

@@ -158,7 +158,7 @@ DEFUN("%STRUCT-COPY", struct_copy, 3, 3, "(object name copier)",
     return obj;
 }
 
-int lisp_struct_view(V obj, V *type_name, V *names, const V **slots, int *n)
+int struct_view(V obj, V *type_name, V *names, const V **slots, int *n)
 {
     if (!IS_OPAQUE(obj) || !((Opaque *)obj)->type || ((Opaque *)obj)->type->print != struct_print)
         return 0;

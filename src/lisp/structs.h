@@ -9,7 +9,7 @@
 
 /* A structure made by defstruct: its type's symbol, the list of its slot names and its
  * slots; 0 when OBJ is no structure. */
-int lisp_struct_view(V obj, V *type_name, V *slot_names, const V **slots, int *n);
+int struct_view(V obj, V *type_name, V *slot_names, const V **slots, int *n);
 void init_structs(void);
 
 #endif

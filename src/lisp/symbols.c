@@ -71,10 +71,10 @@ static V intern_in(SymTable *t, const char *name, size_t n, int keyword)
     return sym;
 }
 
-V lisp_intern_n(const char *name, size_t n) { return intern_in(&symtab, name, n, 0); }
+V symbols_intern_n(const char *name, size_t n) { return intern_in(&symtab, name, n, 0); }
 size_t symbols_count(int keywords) { return keywords ? kwtab.count : symtab.count; }
 V lisp_intern(const char *name) { return intern_in(&symtab, name, strlen(name), 0); }
-V lisp_keyword_n(const char *name, size_t n) { return intern_in(&kwtab, name, n, 1); }
+V symbols_keyword_n(const char *name, size_t n) { return intern_in(&kwtab, name, n, 1); }
 V lisp_keyword(const char *name) { return intern_in(&kwtab, name, strlen(name), 1); }
 
 void symbols_mark(void)

@@ -9,14 +9,14 @@
 
 #include "lisp/lisp.h"
 
-V lisp_intern_n(const char *name, size_t n);
-V lisp_keyword_n(const char *name, size_t n);
-V lisp_make_symbol(V name);              /* uninterned; the caller sets SYM_UNINTERNED */
+V symbols_intern_n(const char *name, size_t n);
+V symbols_keyword_n(const char *name, size_t n);
+V lisp_make_symbol(V name);              /* uninterned; the caller sets SYM_UNINTERNED
+                                            (the evaluator's name for it) */
 size_t symbols_count(int keywords);      /* interned symbols (keywords: the keyword table) */
 void symbols_each(void (*fn)(V sym, void *ctx), void *ctx);   /* every CL-USER symbol */
 void symbols_mark(void);                 /* for the collector */
 void symbols_init(void);                 /* NIL and T; first thing at start-up */
-V sym_of(const char *name);              /* lisp_intern, for tables of names */
 
 extern V S_QUOTE, S_FUNCTION, S_LAMBDA, S_AND_OPTIONAL, S_AND_REST, S_AND_KEY, S_AND_AUX,
     S_AND_BODY, S_AND_WHOLE, S_AND_ENVIRONMENT, S_AND_ALLOW, S_DECLARE, S_STDOUT_VAR,

@@ -58,7 +58,7 @@ trace:
 
 /* The values of the form just evaluated (R and mv_values), each printed with prin1 on a line
  * of its own, as the REPL and -e show results. */
-void lisp_print_values(V r)
+void toplevel_print_values(V r)
 {
     int n = mv_count;
     V out = lisp_stdout();
@@ -104,7 +104,7 @@ static void note_form_location(V form, ReadSource *src, int line, int col)
 
 /* Read and evaluate a stream of forms. Errors propagate; the file is closed and the
  * location restored on the way out. */
-int lisp_load_stream(FILE *fp, const char *name)
+int toplevel_load_stream(FILE *fp, const char *name)
 {
     Location saved = cur_loc;
     ReadSource src;
@@ -141,7 +141,7 @@ int lisp_load_file(const char *path)
 {
     FILE *fp = fopen(path, "r");
     if (!fp) lisp_error("FILE-ERROR", "LOAD: cannot open %s", path);
-    return lisp_load_stream(fp, path);
+    return toplevel_load_stream(fp, path);
 }
 
 /* A script: each form at the top level; the first error ends it. Returns the exit status. */
@@ -165,6 +165,26 @@ static void skip_shebang(FILE *fp, ReadSource *src)
     if (c1 != EOF) ungetc(c1, fp);
 }
 
+/* The next form of a script or string, read under a top-level frame (begin: as a new
+ * top-level form for the evaluator): READ_FORM with *form set and its location noted,
+ * READ_EOF, or -1 after reporting a reader error. */
+static int read_toplevel_form(ReadSource *src, V *form, int begin)
+{
+    int line = src->line, col = src->col;
+    ExitFrame f;
+    frame_push(&f, FR_TOPLEVEL, NIL);
+    if (setjmp(f.jb)) {
+        frame_restore(&f);
+        lisp_report_error(last_condition);
+        return -1;
+    }
+    if (begin) eval_begin_toplevel();
+    int k = reader_read(src, READ_TRACK, form);
+    frame_pop(&f);
+    if (k == READ_FORM) note_form_location(*form, src, line, col);
+    return k;
+}
+
 int lisp_run_script(FILE *fp, const char *name)
 {
     ReadSource src;
@@ -173,19 +193,9 @@ int lisp_run_script(FILE *fp, const char *name)
     special_bind(S_LOAD_PATHNAME, lisp_make_cstring(name));
     for (;;) {
         V form = NIL;
-        int line = src.line, col = src.col;
-        ExitFrame f;
-        frame_push(&f, FR_TOPLEVEL, NIL);
-        if (setjmp(f.jb)) {
-            frame_restore(&f);
-            lisp_report_error(last_condition);
-            return 1;
-        }
-        eval_begin_toplevel();
-        int k = reader_read(&src, READ_TRACK, &form);
-        frame_pop(&f);
+        int k = read_toplevel_form(&src, &form, 1);
+        if (k < 0) return 1;
         if (k != READ_FORM) break;
-        note_form_location(form, &src, line, col);
         if (lisp_run_toplevel_form(form, NULL)) {
             lisp_report_error(last_condition);
             return 1;
@@ -202,25 +212,16 @@ int lisp_run_string(const char *text, const char *name, int print_values, V *las
     reader_source_text(&src, name, text, strlen(text), 0);
     for (;;) {
         V form = NIL;
-        int line = src.line, col = src.col;
-        ExitFrame f;
-        frame_push(&f, FR_TOPLEVEL, NIL);
-        if (setjmp(f.jb)) {
-            frame_restore(&f);
-            lisp_report_error(last_condition);
-            return 1;
-        }
-        int k = reader_read(&src, READ_TRACK, &form);
-        frame_pop(&f);
+        int k = read_toplevel_form(&src, &form, 0);
+        if (k < 0) return 1;
         if (k != READ_FORM) break;
-        note_form_location(form, &src, line, col);
         V r = NIL;
         if (lisp_run_toplevel_form(form, &r)) {
             lisp_report_error(last_condition);
             return 1;
         }
         if (last) *last = r;
-        if (print_values) lisp_print_values(r);
+        if (print_values) toplevel_print_values(r);
     }
     return 0;
 }
@@ -262,7 +263,7 @@ int lisp_run_eval_option(const char *text)
     fputs("--eval: error: this build has no reader\n", stderr);
     return 1;
 }
-int lisp_load_stream(FILE *fp, const char *name)
+int toplevel_load_stream(FILE *fp, const char *name)
 {
     fclose(fp);
     lisp_error("ERROR", "LOAD: %s: this build has no reader", name);

@@ -10,8 +10,8 @@
 
 #include "lisp/lisp.h"
 
-void lisp_print_values(V r);   /* prin1 each value of the last form on its own line */
-int lisp_load_stream(FILE *fp, const char *name);
+void toplevel_print_values(V r);   /* prin1 each value of the last form on its own line */
+int toplevel_load_stream(FILE *fp, const char *name);
 void init_toplevel(void);
 
 #endif

@@ -263,7 +263,7 @@ int lisp_equalp(V a, V b)
     V ta, tb, na, nb;
     const V *sa, *sb;
     int ka, kb;
-    if (lisp_struct_view(a, &ta, &na, &sa, &ka) && lisp_struct_view(b, &tb, &nb, &sb, &kb)) {
+    if (struct_view(a, &ta, &na, &sa, &ka) && struct_view(b, &tb, &nb, &sb, &kb)) {
         if (ta != tb || ka != kb) return 0;
         CHECK_CSTACK();
         for (int i = 0; i < ka; i++)
