@@ -5,6 +5,8 @@
  * limit, never the C stack's end. */
 #include "lisp/core.h"
 #include "lisp/help.h"
+#include "lisp/builtins.h"
+#include "lisp/toplevel.h"
 #include "base/lineedit.h"
 #include "base/waitio.h"
 #include "view/view.h"
@@ -27,15 +29,6 @@
 #define DESSIN_VERSION help_version()
 #define EVAL_STACK_BYTES ((size_t)1 << 30)
 
-void lisp_set_library_dir(const char *dir);
-void lisp_set_cstack(char *top, size_t size);
-int lisp_run_script(FILE *fp, const char *name);
-int lisp_run_string(const char *text, const char *name, int print_values, V *last);
-int lisp_run_eval_option(const char *text);
-void lisp_report_error(V condition);
-void lisp_set_location(const char *file, int line, int col);
-void lisp_describe_function(V out, V sym);
-void symbols_each(void (*fn)(V sym, void *ctx), void *ctx);
 
 static int g_argc;
 static char **g_argv;
@@ -82,7 +75,7 @@ static void sigint_handler(int sig)
 
 LISP_UNUSED static void print_results(V r)
 {
-    lisp_print_values(r);
+    toplevel_print_values(r);
     fflush(stdout);
 }
 
@@ -394,7 +387,7 @@ static int print_doc(int argc, char **argv, int from)
             snprintf(expr, sizeof expr, "(require \"%.*s\")", (int)(n - 5), e->d_name);
             V out = SYM(S_STDOUT_VAR)->value;
             /* loading prints nothing of its own into the reference */
-            SYM(S_STDOUT_VAR)->value = lisp_make_stream(ST_STRING_OUT, NULL, NIL, 0);
+            SYM(S_STDOUT_VAR)->value = stream_make(ST_STRING_OUT, NULL, NIL, 0);
             lisp_run_string(expr, "--doc", 0, NULL);
             SYM(S_STDOUT_VAR)->value = out;
         }
@@ -405,7 +398,7 @@ static int print_doc(int argc, char **argv, int from)
     qsort(l.items, l.n, sizeof(V), cmp_sym);
     V out = lisp_stdout();
     for (size_t i = 0; i < l.n; i++) {
-        lisp_describe_function(out, l.items[i]);
+        builtins_describe_function(out, l.items[i]);
         lisp_stream_write(out, "\n", 1);
     }
     free(l.items);

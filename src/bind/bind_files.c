@@ -3,6 +3,7 @@
  * parts, rings, joints and pose as a Lisp form. Every writer is atomic. */
 #include "bind/bind_types.h"
 #include "geom/filereplace.h"
+#include "bind/bind_init.h"
 #include "geom/meshio.h"
 #include "geom/pose.h"
 

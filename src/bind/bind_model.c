@@ -4,6 +4,7 @@
  * saved by name. */
 #include "bind/bind_types.h"
 #include "geom/filereplace.h"
+#include "bind/bind_init.h"
 #include "geom/topology.h"
 
 #include <limits.h>

@@ -3,8 +3,8 @@
  * kernel's RenderOptions for all of them (write-apng too); each takes only the keywords that mean something to it. */
 #include "bind/bind_types.h"
 #include "geom/imagefile.h"
+#include "bind/bind_init.h"
 #include "geom/raster.h"
-#include "geom/imagefile.h"
 #include "geom/svg.h"
 
 #include <stdlib.h>

@@ -1,42 +1,21 @@
-/* builtins.c — start-up (lisp_init calls every file's init function, in order: later ones
- * may replace earlier definitions) and the builtins of the core: eval and macroexpansion,
- * symbols, multiple values, types (typep, type-of), conditions, documentation and help,
- * load and require, time and quit. */
-#include "core.h"
+/* builtins.c — the builtins of the core (builtins.h): eval and macroexpansion, symbols,
+ * multiple values, types (typep, type-of), conditions, documentation and help, load and
+ * require, time and quit; and the start-up steps before the libraries (linit.c runs them). */
+#include "lisp/builtins.h"
+#include "lisp/core.h"
 #include "lisp/eval.h"
+#include "lisp/toplevel.h"
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 
-/* Library files' init functions. Weak, so the program builds and runs while a file is
- * still missing; each present file's init is called exactly once, in this order. */
-#define EARLY_INITS(X) X(init_numbers) X(init_reader) X(init_printer)
-#define LIBRARY_INITS(X) \
-    X(init_strings) X(init_characters) X(init_sequences) X(init_hash) X(init_format) \
-    X(init_loop) X(init_files) X(init_random) X(init_structs) X(init_geometry_builtins) X(init_bind)
-#define DECLARE_WEAK(f) extern void f(void) __attribute__((weak));
-EARLY_INITS(DECLARE_WEAK)
-LIBRARY_INITS(DECLARE_WEAK)
-
-void symbols_init(void);
-void conditions_init(void);
-void init_lists(void);
-void init_toplevel(void);
-void boot_load_prelude(void);
-int is_condition_type(V sym);
-void lisp_signal_to_handlers(V c);
-V lisp_condition_message(V c);
-V lisp_make_symbol(V name);
-V lisp_output_stream(const char *fn, V d);
-
 V S_QUOTE, S_FUNCTION, S_LAMBDA, S_AND_OPTIONAL, S_AND_REST, S_AND_KEY, S_AND_AUX,
     S_AND_BODY, S_AND_WHOLE, S_AND_ENVIRONMENT, S_AND_ALLOW, S_DECLARE, S_ERROR, S_CONDITION,
     S_SETF, S_LIST, S_APPEND, S_LISTSTAR, S_LOAD_PATHNAME, S_ARGS, S_STAR1, S_STAR2, S_STAR3,
     S_FORMAT, S_OTHERWISE, S_DOCUMENTATION;
 
-V sym_of(const char *name) { return lisp_intern(name); }
 
 /* ---- library folder ---- */
 static const char *library_dir_default = "lisp";
@@ -45,14 +24,6 @@ const char *lisp_library_dir(void)
 {
     const char *e = getenv("DESSIN_LISPDIR");
     return e && *e ? e : library_dir_default;
-}
-
-/* ---- C stack guard: the evaluator thread announces its stack ---- */
-void lisp_set_cstack(char *top, size_t size)
-{
-    size_t margin = size / 8 > (1u << 20) ? size / 8 : (1u << 20);
-    if (margin > (64u << 20)) margin = 64u << 20;
-    cstack_limit = top - size + margin;
 }
 
 /* ---- eval and macros ---- */
@@ -224,10 +195,6 @@ DEFUN("MAKE-SYMBOL", make_symbol, 1, 1, "(name)", "Return a new uninterned symbo
     SYM(s)->h.flags |= SYM_UNINTERNED;
     return s;
 }
-extern V lisp_intern_n(const char *name, size_t n);
-extern size_t lisp_symbol_count(int keywords);
-extern void symbols_each(void (*fn)(V sym, void *ctx), void *ctx);
-extern V lisp_keyword_n(const char *name, size_t n);
 static void mark_standard(V sym, void *ctx) { (void)ctx; SYM(sym)->h.flags |= SYM_STANDARD; }
 
 DEFUN_MV("INTERN", intern, 1, 2, "(name &optional package)",
@@ -239,9 +206,9 @@ DEFUN_MV("INTERN", intern, 1, 2, "(name &optional package)",
     const char *name = STR(argv[0])->data;
     size_t len = STR(argv[0])->len;
     int keyword = argc > 1 && lisp_designator_name(argv[1]) && !strcmp(lisp_designator_name(argv[1]), "KEYWORD");
-    size_t before = lisp_symbol_count(keyword);
-    V sym = keyword ? lisp_keyword_n(name, len) : lisp_intern_n(name, len);
-    V status = lisp_symbol_count(keyword) != before ? NIL
+    size_t before = symbols_count(keyword);
+    V sym = keyword ? symbols_keyword_n(name, len) : symbols_intern_n(name, len);
+    V status = symbols_count(keyword) != before ? NIL
              : keyword ? lisp_keyword("EXTERNAL")
              : SYM(sym)->h.flags & SYM_STANDARD ? lisp_keyword("INHERITED") : lisp_keyword("INTERNAL");
     V vals[2] = { sym, status };
@@ -256,7 +223,6 @@ DEFUN("CONSTANTP", constantp, 1, 2, "(form &optional env)", "True if FORM always
 }
 
 /* ---- types ---- */
-extern int condition_typep(V ctype, V want);
 
 static int name_is(V sym, const char *name)
 {
@@ -363,14 +329,14 @@ int lisp_typep(V v, V type)
         if (!strcmp(n, "VECTOR")) return IS_VECTOR(v) || IS_STRING(v);
         break;
     }
-    if (is_condition_type(type))
+    if (condition_is_type(type))
         return IS_PTR(v) && OBJ(v)->type == OT_CONDITION && condition_typep(COND(v)->type, type);
     if (IS_OPAQUE(v) && ((Opaque *)v)->type && !strcmp(((Opaque *)v)->type->name, n)) return 1;
     if (!strcmp(n, "STRUCTURE-OBJECT") || !strcmp(n, "STANDARD-OBJECT")) return 0;
     return 0;
 }
 
-V lisp_type_of(V v)
+V builtins_type_of(V v)
 {
     if (IS_FIXNUM(v)) {
         if (FIXNUM_VAL(v) == 0 || FIXNUM_VAL(v) == 1) return lisp_intern("BIT");   /* as SBCL */
@@ -406,7 +372,7 @@ V lisp_type_of(V v)
 DEFUN("TYPEP", typep, 2, 3, "(object type &optional env)", "True if OBJECT is of TYPE.")
 { return BOOL(lisp_typep(argv[0], argv[1])); }
 DEFUN("TYPE-OF", type_of, 1, 1, "(object)", "Return a type specifier naming the type of OBJECT.")
-{ return lisp_type_of(argv[0]); }
+{ return builtins_type_of(argv[0]); }
 
 /* ---- conditions ---- */
 static V S_FORMAT_CONTROL, S_FORMAT_ARGUMENTS, K_FORMAT_CONTROL, K_FORMAT_ARGUMENTS, K_DATUM, K_EXPECTED;
@@ -433,11 +399,10 @@ static V plist_get(V plist, V key)
 }
 
 /* a condition of type TYPE from initargs ARGS (a list) */
-V condition_report(V type);
 
 static V make_condition_from(const char *fn, V type, V args)
 {
-    if (!is_condition_type(type)) {
+    if (!condition_is_type(type)) {
         V s = lisp_print_to_string(type, 1);
         lisp_error("TYPE-ERROR", "%s: %s does not name a condition type", fn, STR(s)->data);
     }
@@ -518,7 +483,7 @@ DEFUN("SIGNAL", signal, 1, -1, "(datum &rest arguments)",
       "Signal a condition; return NIL if no handler takes it.")
 {
     V c = coerce_condition(self->name, "SIMPLE-CONDITION", argc, argv);
-    lisp_signal_to_handlers(c);
+    condition_signal_to_handlers(c);
     return NIL;
 }
 DEFUN("WARN", warn, 1, -1, "(datum &rest arguments)",
@@ -526,7 +491,7 @@ DEFUN("WARN", warn, 1, -1, "(datum &rest arguments)",
 {
     V c = coerce_condition(self->name, "SIMPLE-WARNING", argc, argv);
     GC_PROTECT(c);
-    lisp_signal_to_handlers(c);
+    condition_signal_to_handlers(c);
     V m = lisp_condition_message(c);
     V es = SYM(S_STDERR_VAR)->value;
     fflush(stdout);
@@ -595,7 +560,7 @@ DEFUN("CONDITION-MESSAGE", condition_message, 1, 1, "(condition)",
 { return lisp_condition_message(check_condition(self->name, argv[0])); }
 
 /* ---- documentation ---- */
-V lisp_function_doc(V fn)
+V builtins_function_doc(V fn)
 {
     if (IS_PTR(fn) && OBJ(fn)->type == OT_BUILTIN && ((Builtin *)fn)->doc)
         return lisp_make_cstring(((Builtin *)fn)->doc);
@@ -605,7 +570,7 @@ V lisp_function_doc(V fn)
     }
     return NIL;
 }
-V lisp_function_arglist(V fn)
+V builtins_function_arglist(V fn)
 {
     if (IS_PTR(fn) && OBJ(fn)->type == OT_BUILTIN)
         return lisp_make_cstring(((Builtin *)fn)->arglist ? ((Builtin *)fn)->arglist : "()");
@@ -627,11 +592,11 @@ DEFUN("DOCUMENTATION", documentation, 2, 2, "(name doc-type)",
       "Return the docstring of NAME: DOC-TYPE FUNCTION for its function, VARIABLE for its variable.")
 {
     V x = argv[0], kind = argv[1];
-    if (IS_FUNCTION(x)) return lisp_function_doc(x);
+    if (IS_FUNCTION(x)) return builtins_function_doc(x);
     check_symbol(self->name, x);
     if (name_is(kind, "VARIABLE")) return SYM(x)->doc_var;
     if (SYM(x)->function == UNBOUND) return NIL;
-    return lisp_function_doc(SYM(x)->function);
+    return builtins_function_doc(SYM(x)->function);
 }
 DEFUN("%SET-DOCUMENTATION", set_documentation, 3, 3, "(name doc-type string)", "The setf expander of DOCUMENTATION.")
 {
@@ -640,14 +605,14 @@ DEFUN("%SET-DOCUMENTATION", set_documentation, 3, 3, "(name doc-type string)", "
     return argv[2];
 }
 
-void lisp_describe_function(V out, V sym)
+void builtins_describe_function(V out, V sym)
 {
     StrBuf b;
     sb_init(&b);
     V fn = SYM(sym)->function;
-    V al = lisp_function_arglist(fn);
+    V al = builtins_function_arglist(fn);
     GC_PROTECT(al);
-    V doc = lisp_function_doc(fn);
+    V doc = builtins_function_doc(fn);
     GC_UNPROTECT(1);
     const char *nm = STR(SYM(sym)->name)->data;
     const char *a = STR(al)->data;
@@ -665,7 +630,6 @@ void lisp_describe_function(V out, V sym)
 }
 
 /* ---- load and require ---- */
-extern int lisp_load_stream(FILE *fp, const char *name);
 DEFUN("LOAD", load, 1, -1, "(filespec &key verbose print if-does-not-exist)",
       "Read and evaluate the forms of the file FILESPEC one at a time; return T.")
 {
@@ -777,6 +741,16 @@ DEFUN("%ROOM", room, 0, 0, "()", "Return the peak resident memory of the process
     return MAKE_FIXNUM(kb);
 }
 
+DEFUN_MV("%GC-STATISTICS", gc_statistics, 0, 0, "()",
+         "Return the number of garbage collections so far and the live heap size in bytes the\n"
+         "latest one found: each object's cell and the data it owns (a string's bytes, a\n"
+         "vector's items, ...), the size the next collection waits to double.")
+{
+    V vals[2] = { lisp_make_integer((intptr_t)gc_collections()),
+                  lisp_make_integer((intptr_t)gc_live_bytes()) };
+    return lisp_values(2, vals);
+}
+
 DEFUN("%SETF-FUNCTION-NAME", setf_function_name, 1, 1, "(symbol)",
       "The name of the function that (setf (SYMBOL ...) value) calls: %SET-SYMBOL.")
 {
@@ -785,7 +759,7 @@ DEFUN("%SETF-FUNCTION-NAME", setf_function_name, 1, 1, "(symbol)",
     sb_init(&b);
     sb_puts(&b, "%SET-");
     sb_puts(&b, STR(SYM(argv[0])->name)->data);
-    V s = lisp_intern_n(b.data, b.len);
+    V s = symbols_intern_n(b.data, b.len);
     sb_free(&b);
     return s;
 }
@@ -822,24 +796,9 @@ static V defvar_c(const char *name, V value)
     return s;
 }
 
-void lisp_init(int argc, char **argv)
+void builtins_boot(void)
 {
-    (void)argc; (void)argv;
-    static int done;
-    if (done) return;
-    done = 1;
     start_time = now_seconds();
-    if (!cstack_limit) {
-        char here;
-        struct rlimit rl;
-        size_t size = 8u << 20;
-        if (getrlimit(RLIMIT_STACK, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY && rl.rlim_cur < ((rlim_t)1 << 32))
-            size = (size_t)rl.rlim_cur;
-        lisp_set_cstack(&here, size - (256u << 10));
-    }
-    gc_inhibit++;
-    symbols_init();
-    eval_init();
     S_QUOTE = lisp_intern("QUOTE");
     S_FUNCTION = lisp_intern("FUNCTION");
     S_LAMBDA = lisp_intern("LAMBDA");
@@ -868,8 +827,8 @@ void lisp_init(int argc, char **argv)
     K_DATUM = lisp_keyword("DATUM");
     K_EXPECTED = lisp_keyword("EXPECTED-TYPE");
     last_condition = NIL;
-    conditions_init();
-    io_init_streams();
+    condition_init();
+    stream_init();
     S_LOAD_PATHNAME = defvar_c("*LOAD-PATHNAME*", NIL);
     defvar_c("*LOAD-TRUENAME*", NIL);
     S_ARGS = defvar_c("*ARGS*", NIL);
@@ -886,7 +845,12 @@ void lisp_init(int argc, char **argv)
                                                S_AND_BODY, S_AND_WHOLE, S_AND_ENVIRONMENT, S_AND_ALLOW));
     defconst("CALL-ARGUMENTS-LIMIT", MAKE_FIXNUM(1 << 20));
     defconst("MULTIPLE-VALUES-LIMIT", MAKE_FIXNUM(MV_LIMIT));
-    init_lists();
+}
+
+void builtins_mark_standard(void) { symbols_each(mark_standard, NULL); }
+
+void init_builtins(void)
+{
     REGISTER(eval); REGISTER(macroexpand_1); REGISTER(macroexpand); REGISTER(macro_function);
     REGISTER(special_operator_p); REGISTER(values); REGISTER(values_list);
     REGISTER(symbol_name); REGISTER(symbol_value); REGISTER(set); REGISTER(set_symbol_value);
@@ -903,14 +867,6 @@ void lisp_init(int argc, char **argv)
     REGISTER(documentation); REGISTER(set_documentation);
     REGISTER(load); REGISTER(require);
     REGISTER(get_internal_real_time); REGISTER(get_internal_run_time); REGISTER(time_report);
-    REGISTER(quit); REGISTER(exit); REGISTER(gc); REGISTER(room);
-    init_toplevel();
+    REGISTER(quit); REGISTER(exit); REGISTER(gc); REGISTER(room); REGISTER(gc_statistics);
     REGISTER(setf_function_name); REGISTER(proclaim);
-#define CALL_IF_PRESENT(f) if (f) f();
-    EARLY_INITS(CALL_IF_PRESENT)
-    /* the prelude's macros (when, dolist, setf ...) exist before the library files' code */
-    boot_load_prelude();
-    LIBRARY_INITS(CALL_IF_PRESENT)
-    symbols_each(mark_standard, NULL);
-    gc_inhibit--;
 }

@@ -1,7 +1,10 @@
 /* hash.c — hash tables with eq, eql, equal and equalp tests: the entries in insertion order
  * (keys/vals of HashTable, as SBCL keeps its pairs, so maphash visits them in SBCL's order,
  * freed slots reused last-freed-first) and an open-addressing index over them. */
-#include "lisp.h"
+#include "lisp/hash.h"
+#include "lisp/gc.h"
+#include "lisp/structs.h"
+#include "lisp/lisp.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -118,7 +121,7 @@ static uint32_t hash_equalp(V v, int depth)
     V type, names;
     const V *slots;
     int nslots;
-    if (lisp_struct_view(v, &type, &names, &slots, &nslots)) {
+    if (struct_view(v, &type, &names, &slots, &nslots)) {
         uint32_t h = hash_eq(type) + (uint32_t)nslots;
         for (int i = 0; i < nslots && i < 16; i++)
             h = h * 31 + (depth < 4 ? hash_equalp(slots[i], depth + 1) : 7);

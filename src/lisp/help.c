@@ -6,8 +6,9 @@
  * Lisp reader, so nothing is interned and nothing runs) for its top-level defun, defmacro,
  * defvar, defparameter and defconstant forms, keeping each name, argument list and
  * docstring. The scan follows the files as they are now, so it never falls out of date. */
-#include "core.h"
+#include "lisp/core.h"
 #include "lisp/eval.h"
+#include "lisp/builtins.h"
 #include "lisp/help.h"
 #include <ctype.h>
 #include <dirent.h>
@@ -18,10 +19,6 @@
 #define DESSIN_VERSION "0.1"
 #endif
 
-V lisp_function_doc(V fn);
-V lisp_function_arglist(V fn);
-void lisp_describe_function(V out, V sym);
-void symbols_each(void (*fn)(V sym, void *ctx), void *ctx);
 
 /* ---- the library's index ---- */
 typedef struct {
@@ -279,7 +276,6 @@ static int is_documented(V sym)
     return SYM(sym)->function != UNBOUND || SYM(sym)->value != UNBOUND || eval_special_form_p(sym);
 }
 
-void help_complete(const char *prefix, size_t n, void (*add)(void *ctx, const char *name), void *ctx);
 
 typedef struct { const char *prefix; size_t n; void (*add)(void *, const char *); void *ctx; } CompCtx;
 static int prefix_of(const char *prefix, size_t n, const char *name)
@@ -339,7 +335,7 @@ static int help_name(V out, V sym, const char *name)
     StrBuf b;
     sb_init(&b);
     if (!NILP(sym) && SYM(sym)->function != UNBOUND) {
-        lisp_describe_function(out, sym);
+        builtins_describe_function(out, sym);
         told = 1;
     } else if (!NILP(sym) && eval_special_form_p(sym)) {
         sb_printf(&b, "%s is a special operator.\n", name);
@@ -444,7 +440,7 @@ DEFUN_MV("DESCRIBE", describe, 1, 2, "(object &optional stream)",
          "them out. Returns no values.")
 {
     V x = argv[0];
-    V out = lisp_output_stream(self->name, argc > 1 ? argv[1] : NIL);
+    V out = stream_output(self->name, argc > 1 ? argv[1] : NIL);
     StrBuf b;
     sb_init(&b);
     V pr = lisp_print_to_string(x, 1);
@@ -453,7 +449,7 @@ DEFUN_MV("DESCRIBE", describe, 1, 2, "(object &optional stream)",
     if (IS_FIXNUM(x)) sb_puts(&b, "fixnum");          /* SBCL's names for these two */
     else if (IS_STRING(x)) sb_puts(&b, "simple-string");
     else {
-        V ty = lisp_type_of(x);
+        V ty = builtins_type_of(x);
         V tys = lisp_print_to_string(IS_CONS(ty) ? CAR(ty) : ty, 0);
         for (const char *p = STR(tys)->data; *p; p++) sb_putc(&b, (char)tolower((unsigned char)*p));
     }
@@ -475,10 +471,10 @@ DEFUN_MV("DESCRIBE", describe, 1, 2, "(object &optional stream)",
             int macro = (SYM(x)->h.flags & SYM_MACRO) != 0;
             sb_printf(&b, "\n%s names a %s:\n  Lambda-list: ", nm,
                       macro ? "macro" : (IS_PTR(fn) && OBJ(fn)->type == OT_BUILTIN) ? "compiled function" : "function");
-            V al = lisp_function_arglist(fn);
+            V al = builtins_function_arglist(fn);
             put_upper(&b, STR(al)->data);
             sb_putc(&b, '\n');
-            doc_block(&b, lisp_function_doc(fn));
+            doc_block(&b, builtins_function_doc(fn));
         } else if (eval_special_form_p(x)) {
             sb_printf(&b, "\n%s names a special operator.\n", nm);
         } else {

@@ -10,6 +10,7 @@
 #include "lisp/numbers.h"
 #include "lisp/pprint.h"
 #include "lisp/reader.h"
+#include "lisp/structs.h"
 
 /* Whether prin1 must write a symbol name between bars: it holds a character the reader
  * would not take as it is (lower case, whitespace, macro characters, ':', '#', bytes beyond
@@ -260,7 +261,7 @@ static void print_obj(StrBuf *out, V v, int escape, int depth)
         V sname, names;
         const V *slots;
         int ns;
-        if (lisp_struct_view(v, &sname, &names, &slots, &ns)) {
+        if (struct_view(v, &sname, &names, &slots, &ns)) {
             /* #S(NAME :SLOT value ...), the values under this print's escaping */
             sb_puts(out, "#S(");
             print_obj(out, sname, 1, depth + 1);

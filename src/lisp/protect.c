@@ -1,13 +1,14 @@
 /* protect — calling Lisp from C with every error caught, so the caller can restore its own
  * state and re-signal with context. Built on the handler frames handler-case uses. */
-#include "core.h"
+#include "lisp/control.h"
+#include "lisp/core.h"
 
 int lisp_funcall_catching(V fn, int argc, V *argv, V *result, V *condition)
 {
     static V catch_all = UNBOUND;
     if (catch_all == UNBOUND) {
         catch_all = lisp_list(1, lisp_intern("ERROR"));
-        SYM(lisp_intern("%CATCH-ALL-CLAUSES"))->value = catch_all;   /* keeps it alive */
+        gc_add_root(&catch_all);
     }
     ExitFrame f;
     frame_push(&f, FR_HANDLER, catch_all);

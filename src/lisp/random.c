@@ -3,7 +3,8 @@
  * integers by masking 32-bit (or 64-bit) chunks and rejecting those too large, doubles
  * from 52 random significand bits. A fresh program so prints the same "random" numbers
  * as a fresh SBCL. */
-#include "lisp.h"
+#include "lisp/random.h"
+#include "lisp/lisp.h"
 
 #include <fcntl.h>
 #include <stdint.h>
@@ -79,7 +80,9 @@ static V make_state(const RandomState *from)
     RandomState *s = malloc(sizeof *s);
     if (!s) lisp_error("STORAGE-CONDITION", "out of memory for a random state");
     *s = *from;
-    return lisp_make_opaque(&random_state_type, s);
+    V obj = lisp_make_opaque(&random_state_type, s);
+    lisp_opaque_bytes(obj, sizeof *s);
+    return obj;
 }
 
 static V random_state_symbol(void) { return lisp_intern("*RANDOM-STATE*"); }

@@ -1,8 +1,10 @@
 /* toplevel.c — evaluation of top-level forms as scripts, load and the REPL need it: read one
  * form at a time (so output comes before a later reader error), remember where each form
  * started, catch any error at the top and report it as FILE:LINE:COL: error: MESSAGE. */
-#include "core.h"
+#include "lisp/core.h"
 #include "lisp/eval.h"
+#include "lisp/toplevel.h"
+#include "lisp/help.h"
 #include "lisp/pprint.h"
 #if __has_include("lisp/reader.h")
 #include "lisp/reader.h"
@@ -11,8 +13,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-V lisp_condition_message(V c);
-const char *lisp_backtrace(void);
 
 /* the start of the top-level form being evaluated, for error messages */
 typedef struct { char file[512]; int line, col; } Location;
@@ -53,13 +53,13 @@ void lisp_report_error(V condition)
     else if (cur_loc.line > 0) fprintf(stderr, "%s:%d:%d: error: %s\n", cur_loc.file, cur_loc.line, cur_loc.col, msg);
     else fprintf(stderr, "%s: error: %s\n", cur_loc.file[0] ? cur_loc.file : "dessin", msg);
 trace:
-    if (lisp_backtrace()[0]) fprintf(stderr, "  backtrace: %s\n", lisp_backtrace());
+    if (condition_backtrace()[0]) fprintf(stderr, "  backtrace: %s\n", condition_backtrace());
     fflush(stderr);
 }
 
 /* The values of the form just evaluated (R and mv_values), each printed with prin1 on a line
  * of its own, as the REPL and -e show results. */
-void lisp_print_values(V r)
+void toplevel_print_values(V r)
 {
     int n = mv_count;
     V out = lisp_stdout();
@@ -105,7 +105,7 @@ static void note_form_location(V form, ReadSource *src, int line, int col)
 
 /* Read and evaluate a stream of forms. Errors propagate; the file is closed and the
  * location restored on the way out. */
-int lisp_load_stream(FILE *fp, const char *name)
+int toplevel_load_stream(FILE *fp, const char *name)
 {
     Location saved = cur_loc;
     ReadSource src;
@@ -142,7 +142,7 @@ int lisp_load_file(const char *path)
 {
     FILE *fp = fopen(path, "r");
     if (!fp) lisp_error("FILE-ERROR", "LOAD: cannot open %s", path);
-    return lisp_load_stream(fp, path);
+    return toplevel_load_stream(fp, path);
 }
 
 /* A script: each form at the top level; the first error ends it. Returns the exit status. */
@@ -166,6 +166,26 @@ static void skip_shebang(FILE *fp, ReadSource *src)
     if (c1 != EOF) ungetc(c1, fp);
 }
 
+/* The next form of a script or string, read under a top-level frame (begin: as a new
+ * top-level form for the evaluator): READ_FORM with *form set and its location noted,
+ * READ_EOF, or -1 after reporting a reader error. */
+static int read_toplevel_form(ReadSource *src, V *form, int begin)
+{
+    int line = src->line, col = src->col;
+    ExitFrame f;
+    frame_push(&f, FR_TOPLEVEL, NIL);
+    if (setjmp(f.jb)) {
+        frame_restore(&f);
+        lisp_report_error(last_condition);
+        return -1;
+    }
+    if (begin) eval_begin_toplevel();
+    int k = reader_read(src, READ_TRACK, form);
+    frame_pop(&f);
+    if (k == READ_FORM) note_form_location(*form, src, line, col);
+    return k;
+}
+
 int lisp_run_script(FILE *fp, const char *name)
 {
     ReadSource src;
@@ -174,19 +194,9 @@ int lisp_run_script(FILE *fp, const char *name)
     special_bind(S_LOAD_PATHNAME, lisp_make_cstring(name));
     for (;;) {
         V form = NIL;
-        int line = src.line, col = src.col;
-        ExitFrame f;
-        frame_push(&f, FR_TOPLEVEL, NIL);
-        if (setjmp(f.jb)) {
-            frame_restore(&f);
-            lisp_report_error(last_condition);
-            return 1;
-        }
-        eval_begin_toplevel();
-        int k = reader_read(&src, READ_TRACK, &form);
-        frame_pop(&f);
+        int k = read_toplevel_form(&src, &form, 1);
+        if (k < 0) return 1;
         if (k != READ_FORM) break;
-        note_form_location(form, &src, line, col);
         if (lisp_run_toplevel_form(form, NULL)) {
             lisp_report_error(last_condition);
             return 1;
@@ -203,25 +213,16 @@ int lisp_run_string(const char *text, const char *name, int print_values, V *las
     reader_source_text(&src, name, text, strlen(text), 0);
     for (;;) {
         V form = NIL;
-        int line = src.line, col = src.col;
-        ExitFrame f;
-        frame_push(&f, FR_TOPLEVEL, NIL);
-        if (setjmp(f.jb)) {
-            frame_restore(&f);
-            lisp_report_error(last_condition);
-            return 1;
-        }
-        int k = reader_read(&src, READ_TRACK, &form);
-        frame_pop(&f);
+        int k = read_toplevel_form(&src, &form, 0);
+        if (k < 0) return 1;
         if (k != READ_FORM) break;
-        note_form_location(form, &src, line, col);
         V r = NIL;
         if (lisp_run_toplevel_form(form, &r)) {
             lisp_report_error(last_condition);
             return 1;
         }
         if (last) *last = r;
-        if (print_values) lisp_print_values(r);
+        if (print_values) toplevel_print_values(r);
     }
     return 0;
 }
@@ -263,7 +264,7 @@ int lisp_run_eval_option(const char *text)
     fputs("--eval: error: this build has no reader\n", stderr);
     return 1;
 }
-int lisp_load_stream(FILE *fp, const char *name)
+int toplevel_load_stream(FILE *fp, const char *name)
 {
     fclose(fp);
     lisp_error("ERROR", "LOAD: %s: this build has no reader", name);
@@ -298,7 +299,6 @@ DEFUN("%FORM-LOCATION", form_location, 1, 1, "(form)",
     return NIL;
 }
 
-void init_help(void);
 void init_toplevel(void)
 {
     REGISTER(form_location);
