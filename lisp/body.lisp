@@ -100,66 +100,12 @@ seen from the side NORMAL points to."
   (plate (mapcar (lambda (p) (body-point x (first p) (second p))) yz) :control control))
 
 ;;; ---------------------------------------------------------------------------------------
-;;; Small list helpers (the figure needs only these few)
+;;; Connection faces: a strip of a skinned part merged into one face
 
-(defun body-slice (list start end)
-  "The elements of LIST from index START up to, not including, END."
-  (let ((result nil) (i 0))
-    (dolist (x list)
-      (when (and (<= start i) (< i end)) (push x result))
-      (setq i (+ i 1)))
-    (nreverse result)))
-
-(defun body-any-p (predicate list)
-  "True when PREDICATE holds for some element of LIST."
-  (dolist (x list nil)
-    (when (funcall predicate x) (return t))))
-
-(defun body-all-p (predicate list)
-  "True when PREDICATE holds for every element of LIST."
-  (dolist (x list t)
-    (unless (funcall predicate x) (return nil))))
-
-(defun body-entry (key table)
-  "The element of TABLE whose first element is the symbol or string KEY, ignoring case."
-  (dolist (e table nil)
-    (when (string-equal (first e) key) (return e))))
-
-;;; ---------------------------------------------------------------------------------------
-;;; Picking faces by their vertices
-
-(defun body-same-point-p (a b)
-  (< (+ (abs (- (first a) (first b))) (abs (- (second a) (second b)))
-        (abs (- (third a) (third b))))
-     1d-6))
-
-(defun body-faces-among (solid points)
-  "Indices of SOLID's faces all of whose vertices are among POINTS."
-  (let* ((inside (coerce (mapcar (lambda (v) (body-any-p (lambda (p) (body-same-point-p v p)) points))
-                                 (solid-vertices solid))
-                         'vector))
-         (result nil)
-         (i 0))
-    (dolist (f (solid-faces solid))
-      (when (body-all-p (lambda (k) (aref inside k)) f)
-        (push i result))
-      (setq i (+ i 1)))
-    (nreverse result)))
-
-(defun body-section-points (sections indices)
-  "The points at positions INDICES of each plate in SECTIONS."
-  (let ((result nil))
-    (dolist (s sections)
-      (let ((pts (plate-points s)))
-        (dolist (k indices) (push (nth k pts) result))))
-    result))
-
-(defun body-merge-faces (solid sections indices name)
-  "SOLID with the faces spanned by the points INDICES of SECTIONS merged into the face NAME."
-  (let ((faces (body-faces-among solid (body-section-points sections indices))))
-    (when (null faces)
-      (error "make-body: no faces found for the connection face ~a" name))
-    (connection solid faces :name name)))
+(defun body-merge-faces (solid part first last from to name)
+  "SOLID with the faces of PART between its rings FIRST and LAST, at the positions FROM to
+TO of each ring (FACES-BETWEEN-RINGS), merged into the connection face NAME."
+  (connection solid (faces-between-rings solid part first last :from from :to to) :name name))
 
 ;;; ---------------------------------------------------------------------------------------
 ;;; The trunk
@@ -196,7 +142,7 @@ whole trunk."
 (defun chest-plates ()
   "The seven sagittal heptagons, from the figure's left side to its right, with the two
 control sections under the arms (nine plates)."
-  (let* ((secs (append (body-slice *chest-sections* 0 3)
+  (let* ((secs (append (subseq *chest-sections* 0 3)
                        (list (append (chest-control-section) '(t)))
                        (last *chest-sections*)))
          (right (mapcar (lambda (s) (body-section (first s) (second s) :control (third s))) secs))
@@ -208,12 +154,11 @@ control sections under the arms (nine plates)."
   "The chest: seven sagittal sections (and two control sections) skinned from left to
 right, the caps :start and :end the shoulder faces, and the connection faces neck (an
 octagon) and abdomen (a 10-gon)."
-  (let* ((plates (chest-plates))
-         (chest (skin plates :name "chest"))
-         (middle3 (body-slice plates 3 6))
-         (middle5 (body-slice plates 2 7)))
-    (setq chest (body-merge-faces chest middle3 '(2 3 4) "neck"))
-    (body-merge-faces chest middle5 '(0 6) "abdomen")))
+  ;; the neck: the top strip (points 2 to 4) of the middle three plates; the abdomen: the
+  ;; bottom strip (the last point and the first) of the middle five
+  (let ((chest (skin (chest-plates) :name "chest")))
+    (setq chest (body-merge-faces chest "chest" 3 5 2 4 "neck"))
+    (body-merge-faces chest "chest" 2 6 -1 0 "abdomen")))
 
 ;; The pelvis: seven sagittal hexagons from the left hip to the right, each running
 ;; top-front, front, bottom-front, bottom-back, buttock, top-back.  Its top strip is the waist
@@ -241,9 +186,11 @@ the faces left-leg and right-leg (three sections each) with the crotch between t
          (pelvis (skin plates :name "pelvis")))
     (setq pelvis (rename-face pelvis "start" "left-side"))
     (setq pelvis (rename-face pelvis "end" "right-side"))
-    (setq pelvis (body-merge-faces pelvis plates '(0 5) "start"))
-    (setq pelvis (body-merge-faces pelvis (body-slice plates 0 3) '(2 3) "left-leg"))
-    (body-merge-faces pelvis (body-slice plates 4 7) '(2 3) "right-leg")))
+    ;; the top strip (the last point and the first) of all seven plates, and the bottom
+    ;; strips (points 2 and 3) of the three plates of each side
+    (setq pelvis (body-merge-faces pelvis "pelvis" 0 6 -1 0 "start"))
+    (setq pelvis (body-merge-faces pelvis "pelvis" 0 2 2 3 "left-leg"))
+    (body-merge-faces pelvis "pelvis" 4 6 2 3 "right-leg")))
 
 (defparameter *waist-start* (- 90 (* 3 (/ 360 14)))
   "The start angle of the abdomen's and the waist's 14-gons: a vertex straight ahead and
@@ -311,7 +258,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
   "The solids of one arm, shoulder to fingertips, ready to glue onto the chest."
   (let ((sign (if (eq side :right) 1 -1)))
     (flet ((joint (kind)
-             (let* ((spec (body-entry kind *arm-joints*))
+             (let* ((spec (assoc kind *arm-joints*))
                     (x (* sign (second spec)))
                     (pivot (fifth spec))
                     (z (third pivot)))
@@ -378,7 +325,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
   "The solids of one leg, hip to toes, ready to glue below the pelvis."
   (let ((sign (if (eq side :right) 1 -1)))
     (flet ((joint (kind)
-             (let* ((spec (body-entry kind *leg-joints*))
+             (let* ((spec (assoc kind *leg-joints*))
                     (pivot (fifth spec))
                     (c (second spec)))
                (make-joint kind side
@@ -427,7 +374,7 @@ the middle one is the control plate of the neck joint."
 
 (defun body-head-ring (half)
   "The plate through the right half-ring HALF and its mirror image."
-  (let ((right (body-slice half 1 (- (length half) 1))))
+  (let ((right (subseq half 1 (- (length half) 1))))
     (plate (mapcar (lambda (p) (apply #'body-point p))
                    (append (list (first half)) right (last half)
                            (reverse (mapcar (lambda (p) (list (- (first p)) (second p) (third p)))

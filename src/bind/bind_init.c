@@ -8,6 +8,7 @@ void init_bind_files(void);
 void init_bind_model(void);
 void init_bind_render(void);
 void init_bind_view(void);
+void init_bind_select(void);
 
 void init_geometry_builtins(void)
 {
@@ -18,4 +19,5 @@ void init_geometry_builtins(void)
     init_bind_model();
     init_bind_render();
     init_bind_view();
+    init_bind_select();
 }

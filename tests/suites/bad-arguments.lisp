@@ -9,7 +9,7 @@
     (solid-parts 1) (solid-joints 1) (solid-vertex-count 1) (solid-face-count 1)
     (solid-edge-count 1) (solid-vertices 1) (solid-faces 1) (solid-face-names 1)
     (solid-volume 1) (solid-area 1) (solid-centroid 1) (solid-bounds 1) (solid-euler 1)
-    (faces-near 3) (nearest-vertex 2) (rotate-joint 4) (pose 2) (joint-angle 3)
+    (faces-near 3) (nearest-vertex 2) (faces-between-rings 4) (rotate-joint 4) (pose 2) (joint-angle 3)
     (reset-pose 1) (joint-region-volume 2) (move-vertex 5) (skin-weights 1)
     (write-obj 2) (write-off 2) (write-ply 2) (write-stl 2) (read-off 1) (read-obj 1)
     (save-model 2) (load-model 1) (render 2) (pick 3) (write-svg 2)))

@@ -77,6 +77,8 @@
         (:path (let ((p (tmp (format nil "~d.~a" (rnd 3) (pick-one '("obj" "off" "ply" "stl" "png" "ppm" "svg" "model"))))))
                  (push p *files*)
                  (pick-one (list p p p "" "/nonexistent-folder/x.off" *junk-file*))))
+        (:part (pick-one '("upper" "fore" "FORE" upper "nope")))
+        (:ring (pick-one '(0 1 2 0 1 2 100000)))
         (:any (pick-one (odd-values))))))
 
 ;; (name positional-kinds keywords)
@@ -94,6 +96,7 @@
     (solid-faces (:solid) ()) (solid-face-names (:solid) ()) (solid-volume (:solid) ())
     (solid-area (:solid) ()) (solid-centroid (:solid) ()) (solid-bounds (:solid) ()) (solid-euler (:solid) ())
     (faces-near (:solid :point :real) ()) (nearest-vertex (:solid :point) ())
+    (faces-between-rings (:limb :part :ring :ring) (:from :to))
     (rotate-joint (:limb :joint :axis :real) (:method)) (pose (:limb :settings) ())
     (joint-angle (:limb :joint :axis) ()) (reset-pose (:limb) ()) (joint-region-volume (:limb :joint) ())
     (move-vertex (:limb :index :real :real :real) ()) (skin-weights (:limb) (:falloff))
@@ -108,6 +111,7 @@
   (case key
     ((:width :height) (pick-one '(1 2 16 0 -1 16385 most-positive-fixnum 1.5)))
     (:samples (pick-one '(1 2 0 5)))
+    ((:from :to) (pick-one '(0 1 2 5 -1 -9)))
     (:view (pick-one '(:front :top :three-quarter :bogus nil)))
     (:scheme (pick-one '(:doo-sabin :catmull-clark :bogus)))
     (:method (pick-one '(:plates :lbs :bogus)))
