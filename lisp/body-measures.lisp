@@ -114,41 +114,40 @@ to Z1 every STEP centimetres."
 (defun pivot-distance (a b)
   (sqrt (reduce #'+ (mapcar (lambda (p q) (expt (- p q) 2)) a b))))
 
-(defparameter *body-references*
-  '((:male
-     :measures (("stature" 175.6) ("arm span" 181.4) ("chest girth" 105.9) ("chest depth" 25.4)
-                ("waist girth" 94.1) ("waist breadth" 32.6) ("hip breadth" 34.6)
-                ("buttock depth" 24.6) ("crotch height" 84.6) ("thigh girth" 62.5)
-                ("calf girth" 39.2) ("foot length" 27.1) ("neck girth" 39.8)
-                ("head breadth" 15.4) ("head length" 20.0)
-                ("thigh HJC-KJC" 42.6) ("shank KJC-AJC" 44.4) ("upper arm SJC-EJC" 28.4)
-                ("forearm EJC-WJC" 27.1))
-     ;; where to measure, cm above the floor: the nipple, the navel, the range of the hip's
-     ;; and buttock's widest sections, the calf's, the head's (breadth, length), the foot's
-     ;; section, and the point on the neck's axis below the larynx with its forward tilt
-     :at (:nipple 129.1 :navel 105.7 :hip (86 100) :calf (20 45) :head (160 172)
-          :head-length (166 172) :foot 5.6 :neck ((0 -0.2 150.0) 16.7)))
-    (:female
-     :measures (("stature" 162.8) ("arm span" 166.0) ("chest girth" 94.7) ("chest depth" 24.7)
-                ("waist girth" 86.1) ("waist breadth" 30.0) ("hip breadth" 35.4)
-                ("buttock depth" 23.3) ("crotch height" 78.2) ("thigh girth" 61.6)
-                ("calf girth" 37.3) ("foot length" 24.6) ("neck girth" 33.0)
-                ("head breadth" 14.8) ("head length" 19.0)
-                ("thigh HJC-KJC" 39.5) ("shank KJC-AJC" 42.7) ("upper arm SJC-EJC" 26.4)
-                ("forearm EJC-WJC" 24.4))
-     ;; the man's places moved to the woman's landmark heights (bustpoint 117.2, navel 98.0,
-     ;; crotch 78.2, chin 140.6, vertex 162.8, ...)
-     :at (:nipple 117.2 :navel 98.0 :hip (79.8 93.0) :calf (18.5 42.5) :head (148.1 159.4)
-          :head-length (153.8 159.4) :foot 4.8 :neck ((0 -0.17 138.8) 16.7))))
-  "The reference measures (cm) of MAKE-BODY's two sexes, and where each is taken.  The
-man's are the ANSUR II male means, his joint centres de Leva's (1996) scaled to 175.6 cm; the
+(defparameter *body-reference-measures*
+  ;; (name man woman), cm
+  '(("stature" 175.6 162.8) ("arm span" 181.4 166.0) ("chest girth" 105.9 94.7)
+    ("chest depth" 25.4 24.7) ("waist girth" 94.1 86.1) ("waist breadth" 32.6 30.0)
+    ("hip breadth" 34.6 35.4) ("buttock depth" 24.6 23.3) ("crotch height" 84.6 78.2)
+    ("thigh girth" 62.5 61.6) ("calf girth" 39.2 37.3) ("foot length" 27.1 24.6)
+    ("neck girth" 39.8 33.0) ("head breadth" 15.4 14.8) ("head length" 20.0 19.0)
+    ("thigh HJC-KJC" 42.6 39.5) ("shank KJC-AJC" 44.4 42.7) ("upper arm SJC-EJC" 28.4 26.4)
+    ("forearm EJC-WJC" 27.1 24.4))
+  "The reference measures of MAKE-BODY's two sexes, as (name man woman) in cm.  The man's
+are the ANSUR II male means, his joint centres de Leva's (1996) scaled to 175.6 cm; the
 woman's the female means, and her joint centres his times the survey's female / male ratio
 of the same segment's landmark length (acromion-radiale, radiale-stylion,
 trochanterion-epicondyle, epicondyle-malleolus), de Leva's women not being the survey's.
 BODY-REFERENCE adds the volume: the mean mass over *BODY-DENSITY*.")
 
+(defparameter *body-measure-places*
+  ;; cm above the floor: the nipple, the navel, the range of the hip's and buttock's widest
+  ;; sections, the calf's, the head's (breadth, length), the foot's section, and the point
+  ;; on the neck's axis below the larynx with its forward tilt; the woman's are the man's
+  ;; moved to her landmark heights (bustpoint 117.2, navel 98.0, crotch 78.2, chin 140.6,
+  ;; vertex 162.8, ...)
+  '((:male :nipple 129.1 :navel 105.7 :hip (86 100) :calf (20 45) :head (160 172)
+     :head-length (166 172) :foot 5.6 :neck ((0 -0.2 150.0) 16.7))
+    (:female :nipple 117.2 :navel 98.0 :hip (79.8 93.0) :calf (18.5 42.5) :head (148.1 159.4)
+     :head-length (153.8 159.4) :foot 4.8 :neck ((0 -0.17 138.8) 16.7)))
+  "Where BODY-MEASURES takes each measure of the two sexes, at their mean stature.")
+
 (defun body-reference-entry (sex key)
-  (getf (rest (assoc sex *body-references*)) key))
+  "The sex's :measures, as (name value), or its :at, the places of *BODY-MEASURE-PLACES*."
+  (if (eq key :measures)
+      (mapcar (lambda (m) (list (first m) (if (eq sex :female) (third m) (second m))))
+              *body-reference-measures*)
+      (rest (assoc sex *body-measure-places*))))
 
 (defparameter *body-girth-measures*
   '("chest girth" "chest depth" "waist girth" "waist breadth" "hip breadth" "buttock depth"
@@ -204,7 +203,7 @@ lengths stay checked: a heavier figure is no taller, its head, feet and bones no
 returning (name value) in the same order.  The surface is BODY subdivided twice; sections are
 the kernel's SECTION-GIRTH and SECTION-EXTENT (the convex hull of a plane section, as a tape
 spans hollows), joint centres its JOINT-PIVOT.  The places are the sex's in
-*BODY-REFERENCES*, scaled by HEIGHT over the sex's mean stature: chest at the nipple, waist
+*BODY-MEASURE-PLACES*, scaled by HEIGHT over the sex's mean stature: chest at the nipple, waist
 at the navel; hip breadth and buttock depth the widest and deepest sections of the hip
 range; the crotch where the midsagittal section of the trunk ends below; the thigh the
 largest girth of the right thigh within 6 cm below the crotch (the gluteal furrow), the calf

@@ -12,6 +12,8 @@ void bind_point(const char *fn, const char *arg, V v, double out[3]);
 V    bind_make_point(const double p[3]);
 /* The list of the n points xyz[0..3n-1]; xyz must stay put (owned by a rooted object). */
 V    bind_point_list(const double *xyz, int n);
+/* The list of the n integers v[0..n-1] (face or vertex indices). */
+V    bind_index_list(const int *v, int n);
 /* A double, and a point (x y z), written as the printer writes them, without allocating
  * (for print functions and files written as Lisp forms). */
 void bind_put_double(StrBuf *out, double d);

@@ -44,10 +44,7 @@ DEFUN("FACES-BETWEEN-RINGS", faces_between_rings, 4, -1, "(solid part first last
     }
     int *faces = NULL, n = 0;
     BIND_CHECK(fn, model_faces_between_rings(&s->m, &sp, &faces, &n));
-    V list = NIL;
-    GC_PROTECT(list);
-    for (int i = n - 1; i >= 0; i--) list = lisp_cons(MAKE_FIXNUM(faces[i]), list);
-    GC_UNPROTECT(1);
+    V list = bind_index_list(faces, n);
     free(faces);
     return list;
 }

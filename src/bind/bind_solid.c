@@ -483,10 +483,7 @@ DEFUN("FACES-NEAR", faces_near, 3, 3, "(solid point radius)",
     if (r < 0) lisp_error("GEOMETRY-ERROR", "FACES-NEAR: RADIUS must not be negative");
     int *faces = NULL, n = 0;
     BIND_CHECK("FACES-NEAR", mesh_faces_near(m, p, r, &faces, &n));
-    V list = NIL;
-    GC_PROTECT(list);
-    for (int i = n - 1; i >= 0; i--) list = lisp_cons(MAKE_FIXNUM(faces[i]), list);
-    GC_UNPROTECT(1);
+    V list = bind_index_list(faces, n);
     free(faces);
     return list;
 }

@@ -77,6 +77,15 @@ V bind_point_list(const double *xyz, int n)
     return list;
 }
 
+V bind_index_list(const int *v, int n)
+{
+    V list = NIL;
+    GC_PROTECT(list);
+    for (int i = n - 1; i >= 0; i--) list = lisp_cons(MAKE_FIXNUM(v[i]), list);
+    GC_UNPROTECT(1);
+    return list;
+}
+
 double *bind_points(const char *fn, const char *arg, V list, int *n)
 {
     intptr_t len = lisp_list_length(list);
