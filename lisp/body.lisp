@@ -6,7 +6,9 @@
 ;;;
 ;;; Numbers are centimetres in the figure's frame: x toward its right, y toward its front,
 ;;; z up, the origin on the floor between the feet.  They are an average man's (ANSUR II
-;;; means, 175.6 cm), placed by eye on the front and side views of the rendered figure.
+;;; means, 175.6 cm), placed by eye on the front and side views of the rendered figure; a
+;;; woman, or a figure of another mass, is his tables mapped point by point (*BODY-SEXES*,
+;;; BODY-MORPH-POINT), so every figure has the same parts, joints and faces.
 
 (require "muscles")
 
