@@ -114,7 +114,7 @@ change at the crown."
 (defun body-head-ring (half)
   "The plate through the right half-ring HALF (points (x y z) from the front on the
 midline round the right side to the back on the midline) and its mirror image."
-  (let ((right (body-slice half 1 (- (length half) 1))))
+  (let ((right (subseq half 1 (- (length half) 1))))
     (plate (mapcar (lambda (p) (apply #'body-point p))
                    (append (list (first half)) right (last half)
                            (reverse (mapcar (lambda (p) (list (- (first p)) (second p) (third p)))

@@ -13,6 +13,7 @@ static const LispLib geometry_libs[] = {
     { "model", init_bind_model },
     { "render", init_bind_render },
     { "view", init_bind_view },
+    { "select", init_bind_select },
     { NULL, NULL }
 };
 

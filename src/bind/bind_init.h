@@ -10,5 +10,6 @@ void init_bind_files(void);
 void init_bind_model(void);
 void init_bind_render(void);
 void init_bind_view(void);
+void init_bind_select(void);
 
 #endif
