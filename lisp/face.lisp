@@ -8,12 +8,8 @@
 ;;;
 ;;; Numbers are centimetres in the figure's frame (x to its right, y to its front, z up),
 ;;; an average man's: stature 175.6 at the crown, eyes 164.2, ear hole 162.5, chin 152.0.
-;;; Lengths scale with *BODY-SCALE*; breadths and depths also with *BODY-GIRTH-SCALE*,
-;;; fully where the head meets the neck and a quarter as much at the crown.
-
-(defvar *body-girth-scale* 1.0
-  "Every girth of the figure (its x and y about its axis) is multiplied by this while
-MAKE-BODY builds it; the head takes it fully at the neck and a quarter of it at the crown.")
+;;; Every point goes through BODY-POINT, so the head follows the figure MAKE-BODY builds:
+;;; its length scale, and for a woman or a given mass the head's own share of the change.
 
 (defparameter *head-columns* '(0 12 25 40 58 80 110 145 180)
   "Where the points of a head ring stand on its right half, in degrees round from the
@@ -82,19 +78,12 @@ face needs them (the nose's side at 12, the eye and the corner of the mouth at 2
     (2 4 0.2 0 0))
   "The control vertices that make the face, each (ring column dx dy dz).")
 
-(defun face-girth-scale (ring)
-  "The girth scale of head ring RING: *BODY-GIRTH-SCALE* at the neck, a quarter of its
-change at the crown."
-  (let ((w (- 1 (* 0.75 (/ ring (- (length *head-rings*) 1.0))))))
-    (+ 1 (* w (- *body-girth-scale* 1)))))
-
 (defun face-ring-half (index)
   "The right half of head ring INDEX as points (x y z), front to back, touched."
   (let* ((spec (nth index *head-rings*))
          (zf (first spec)) (zb (second spec)) (a (third spec))
          (yf (fourth spec)) (yb (fifth spec))
          (yc (/ (+ yf yb) 2))
-         (g (face-girth-scale index))
          (lift (nth 5 spec))
          (col 0))
     (mapcar (lambda (deg)
@@ -108,7 +97,7 @@ change at the crown."
                   (when (and (= (first tch) index) (= (second tch) col))
                     (setq p (mapcar #'+ p (nthcdr 2 tch)))))
                 (setq col (+ col 1))
-                (list (* g (first p)) (* g (second p)) (third p))))
+                p))
             *head-columns*)))
 
 (defun body-head-ring (half)
@@ -142,8 +131,11 @@ midline round the right side to the back on the midline) and its mirror image."
          (rings (mapcar (lambda (i) (nth i *head*)) (first *ear-face*)))
          (cols (second *ear-face*))
          (name (body-side-name side "ear"))
-         (pts (body-section-points (mapcar #'body-head-ring rings)
-                                   (mapcar (lambda (c) (if (> sign 0) c (- 16 c))) cols)))
+         (columns (mapcar (lambda (c) (if (> sign 0) c (- 16 c))) cols))
+         (pts (mapcan (lambda (r)
+                        (let ((ring (plate-points (body-head-ring r))))
+                          (mapcar (lambda (k) (nth k ring)) columns)))
+                      rings))
          (n (length pts))
          (centre (mapcar (lambda (k) (/ (reduce #'+ (mapcar (lambda (p) (nth k p)) pts)) n))
                          '(0 1 2)))
@@ -160,8 +152,8 @@ midline round the right side to the back on the midline) and its mirror image."
                                     :center c)))
                          *ear-rings*))
          (ear (skin plates :name name)))
-    (glue (body-merge-faces head (mapcar #'body-head-ring rings)
-                            (mapcar (lambda (c) (if (> sign 0) c (- 16 c))) cols) name)
+    (glue (body-merge-faces head "head" (first (first *ear-face*)) (car (last (first *ear-face*)))
+                            (reduce #'min columns) (reduce #'max columns) name)
           ear :at name)))
 
 (defun make-head ()

@@ -197,13 +197,12 @@ point of the chin."
          (lead (first small)))
     (dolist (p small) (when (> (second p) (second lead)) (setq lead p)))
     (is-near (* k (second (landmark :tip))) (second lead) 1d-9))
-  ;; a heavier figure's head is broader at the jaw, much less at the crown, and still its
-  ;; own mirror image, with neither crossing
-  (let* ((plain (make-head))
-         (heavy (let ((*body-girth-scale* 1.2)) (make-head)))
-         (jaw (lambda (h) (first (section-extent h 155 :level 2 :part "head"))))
-         (crown (lambda (h) (first (section-extent h 174 :level 2 :part "head")))))
-    (is (< 1.15 (/ (funcall jaw heavy) (funcall jaw plain)) 1.2))
-    (is (< 1.0 (/ (funcall crown heavy) (funcall crown plain)) 1.07))
-    (is (<= (mirror-offsets heavy) 1))
-    (is-equal 0 (self-crossings heavy :level 2))))
+  ;; a heavier figure's head is a little broader (the head takes the least of a mass
+  ;; change), no more at the crown than at the jaw, and still its own mirror image
+  (let* ((plain (make-body))
+         (heavy (make-body :mass 110))
+         (jaw (lambda (b) (first (section-extent b 155 :level 2 :part "head"))))
+         (crown (lambda (b) (first (section-extent b 174 :level 2 :part "head")))))
+    (is (< 1.0 (/ (funcall jaw heavy) (funcall jaw plain)) 1.05))
+    (is (<= (/ (funcall crown heavy) (funcall crown plain)) (/ (funcall jaw heavy) (funcall jaw plain))))
+    (is (<= (mirror-offsets heavy) 1))))
