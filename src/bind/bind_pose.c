@@ -90,57 +90,28 @@ static void apply_volume_level_default(const char *fn, SolidObj *s)
     if (IS_FIXNUM(vl) && FIXNUM_VAL(vl) >= 0 && FIXNUM_VAL(vl) <= POSE_MAX_VOLUME_LEVEL) level = (int)FIXNUM_VAL(vl);
     else if (vl != UNBOUND && !NILP(vl))
         lisp_error("TYPE-ERROR", "%s: *VOLUME-LEVEL* must be an integer from 0 to %d", fn, POSE_MAX_VOLUME_LEVEL);
-    for (int j = 0; j < s->m.njoints; j++)
-        if (!s->level_given || !s->level_given[j]) s->m.joints[j].volume_level = level;
+    BIND_CHECK(fn, pose_default_volume_level(&s->m, level));
 }
 
 static int method_arg(const char *fn, V v)
 {
-    if (v == UNBOUND || v == lisp_keyword("PLATES")) return 0;
-    if (v == lisp_keyword("LBS")) return 1;
-    if (v == lisp_keyword("DQS")) return 2;
+    if (v == UNBOUND || v == lisp_keyword("PLATES")) return POSE_PLATES;
+    if (v == lisp_keyword("LBS")) return POSE_LBS;
+    if (v == lisp_keyword("DQS")) return POSE_DQS;
     lisp_type_error(fn, "METHOD", v, "(MEMBER :PLATES :LBS :DQS)");
 }
 
-/* Skins s by its weights (computed once) for method 1 (LBS) or 2 (DQS). */
-static int skin_pose(SolidObj *s, int method)
-{
-    int rc = 0;
-    if (s->lbs.nv != s->m.mesh.nv) {
-        lbs_weights_free(&s->lbs);
-        rc = lbs_weights(&s->m, 0, &s->lbs);
-    }
-    if (rc == 0) rc = method == 2 ? pose_apply_dqs(&s->m, &s->lbs) : pose_apply_lbs(&s->m, &s->lbs);
-    return rc;
-}
-
-/* Poses s for the angles `angles` (3 per joint) by the method (0 plates, 1 LBS, 2 DQS; lbs
- * is that number); on failure the solid keeps its angles and pose. */
+/* Poses s for the angles `angles` (3 per joint) by the method (PoseMethod; lbs is that
+ * number); on failure the solid keeps its angles and pose (pose_set). */
 static void repose(const char *fn, SolidObj *s, const double *angles, int lbs)
 {
-    int nj = s->m.njoints;
     /* a bad *volume-level* signals before the muscle effects are allocated; the muscle
      * functions may signal too: call them all before the pose of the solid changes */
     if (!lbs) apply_volume_level_default(fn, s);
     MuscleEffect *eff = lbs ? NULL : muscle_effects(fn, s, angles);
-    double *old = malloc(sizeof(double) * 3 * (size_t)(nj ? nj : 1));
-    if (!old) { free(eff); lisp_error("STORAGE-CONDITION", "%s: out of memory", fn); }
-    for (int j = 0; j < nj; j++) memcpy(old + 3 * j, s->m.joints[j].angle, sizeof(double) * 3);
-    int rc = 0;
-    if (lbs) {
-        for (int j = 0; j < nj; j++) memcpy(s->m.joints[j].angle, angles + 3 * j, sizeof(double) * 3);
-        rc = skin_pose(s, lbs);
-    } else {
-        for (int j = 0; j < nj; j++) memcpy(s->m.joints[j].angle, angles + 3 * j, sizeof(double) * 3);
-        rc = pose_apply(&s->m, eff);
-    }
+    int rc = pose_set(&s->m, angles, lbs, eff, &s->lbs);
     free(eff);
-    if (rc) {
-        for (int j = 0; j < nj; j++) memcpy(s->m.joints[j].angle, old + 3 * j, sizeof(double) * 3);
-        free(old);
-        bind_geom_error(fn, rc);
-    }
-    free(old);
+    if (rc) bind_geom_error(fn, rc);
     s->lbs_posed = lbs;
 }
 
@@ -302,7 +273,7 @@ DEFUN("MOVE-VERTEX", move_vertex, 5, 5, "(solid index dx dy dz)",
     free(eff);
     if (rc == 0 && s->lbs_posed) {
         lbs_weights_free(&s->lbs);
-        rc = skin_pose(s, s->lbs_posed);
+        rc = pose_skin(&s->m, s->lbs_posed, &s->lbs);
     }
     GC_UNPROTECT(1);
     if (rc) bind_geom_error("MOVE-VERTEX", rc);

@@ -2,6 +2,7 @@
  * subdivide, and the solid-* queries. Construction returns new solids; inputs are untouched. */
 #include "bind/bind_types.h"
 #include "geom/measure.h"
+#include "geom/model.h"
 #include "geom/skin.h"
 #include "geom/glue.h"
 #include "geom/selfcross.h"
@@ -114,11 +115,10 @@ DEFUN("NULL-SOLID", null_solid, 1, -1,
             spec.limits[k][1] = hi;
         }
     }
-    int level_given = kv[6] != UNBOUND && !NILP(kv[6]);
-    if (level_given) spec.volume_level = bind_count("NULL-SOLID", "VOLUME-LEVEL", kv[6], POSE_MAX_VOLUME_LEVEL);
+    spec.level_given = kv[6] != UNBOUND && !NILP(kv[6]);
+    if (spec.level_given) spec.volume_level = bind_count("NULL-SOLID", "VOLUME-LEVEL", kv[6], POSE_MAX_VOLUME_LEVEL);
     char *name = name_arg("NULL-SOLID", kv[0], "joint");
     spec.name = name;
-    spec.muscle = 0;
     Model m;
     int rc = null_solid(p, &spec, &m);
     if (rc) { free(name); bind_geom_error("NULL-SOLID", rc); }
@@ -128,7 +128,6 @@ DEFUN("NULL-SOLID", null_solid, 1, -1,
     r = bind_wrap_solid(&m, name, muscles);
     GC_UNPROTECT(1);
     free(name);
-    ((SolidObj *)OPAQUE_DATA(r))->level_given[0] = (unsigned char)level_given;
     return r;
 }
 
@@ -195,21 +194,16 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
     int rc = glue(models, n, atname, &m);
     free(atname);
     if (rc) { free(models); free(objs); bind_geom_error("GLUE", rc); }
-    /* the joints were concatenated in argument order: so are their muscles and levels */
-    unsigned char *given = calloc((size_t)(njoints ? njoints : 1), 1);
+    /* the joints were concatenated in argument order: so are their muscles */
     V muscles = NIL, r = NIL;
     GC_PROTECT2(muscles, r);
     muscles = lisp_make_vector((size_t)njoints, NIL);
     int j = 0;
     for (int i = 0; i < n; i++)
-        for (int q = 0; q < models[i]->njoints; q++, j++) {
+        for (int q = 0; q < models[i]->njoints; q++, j++)
             VEC(muscles)->items[j] = VEC(objs[i]->muscles)->items[q];
-            if (given && objs[i]->level_given) given[j] = objs[i]->level_given[q];
-        }
     r = bind_wrap_solid(&m, objs[0]->name, muscles);
     SolidObj *s = OPAQUE_DATA(r);
-    if (given && s->level_given) memcpy(s->level_given, given, (size_t)njoints);
-    free(given);
     /* joints this glue completed (a part now on each side) that no control plate serves */
     V warn_box = bind_scratch((size_t)(njoints ? njoints : 1), "GLUE");   /* freed with it */
     GC_PROTECT(warn_box);
@@ -294,7 +288,7 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
         else lisp_type_error("SUBDIVIDE", "SCHEME", kv[0], "(MEMBER :DOO-SABIN :CATMULL-CLARK)");
     }
     V mf = bind_special("*MAX-FACES*");
-    long long max_faces = 20000000LL;
+    long long max_faces = GEOM_MAX_FACES;
     if (IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0) max_faces = (long long)FIXNUM_VAL(mf);
     else if (mf != UNBOUND && !NILP(mf))   /* as *volume-level* is checked when posing */
         lisp_error("TYPE-ERROR", "SUBDIVIDE: *MAX-FACES* must be a positive integer");
@@ -308,18 +302,7 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
     double guess = 52.0 * s->m.mesh.nf * pow(4.0, levels);
     bind_make_room(guess > 1e15 ? (size_t)1e15 : (size_t)guess);
     Mesh out;
-    BIND_CHECK("SUBDIVIDE", mesh_subdivide(&s->m.mesh, levels, scheme, max_faces, &out));
-    /* joint-ring vertices (part -1 - j) are given to the joint's child part, or its parent */
-    if (out.vpart)
-        for (int v = 0; v < out.nv; v++)
-            if (out.vpart[v] < 0) {
-                int j = -1 - out.vpart[v], part = -1;
-                if (j < s->m.njoints) {
-                    part = s->m.joints[j].child_part;
-                    if (part < 0) part = s->m.joints[j].parent_part;
-                }
-                out.vpart[v] = part < 0 ? 0 : part;
-            }
+    BIND_CHECK("SUBDIVIDE", model_subdivide(&s->m, levels, scheme, max_faces, &out));
     V r = bind_wrap_mesh("SUBDIVIDE", &out, s->name, names, s->m.nparts);
     GC_UNPROTECT(1);
     return r;
@@ -340,11 +323,9 @@ DEFUN("RENAME-FACE", rename_face, 3, 3, "(solid old new)",
         lisp_error("GEOMETRY-ERROR", "RENAME-FACE: %s already has a face named %s", s->name, new_text);
     char *nw = bind_name("RENAME-FACE", "NEW", argv[2]);
     Model m;
-    int rc = model_copy(&s->m, &m);
-    if (rc) { free(nw); bind_geom_error("RENAME-FACE", rc); }
-    for (int i = 0; i < m.nnamed; i++)
-        if (m.named[i].face == from) { free(m.named[i].name); m.named[i].name = nw; nw = NULL; break; }
+    int rc = model_rename_face(&s->m, old, nw, &m);
     free(nw);
+    if (rc) bind_geom_error("RENAME-FACE", rc);
     return bind_wrap_solid_like(&m, s);
 }
 
@@ -510,7 +491,7 @@ static long long max_faces_arg(const char *fn)
     V mf = bind_special("*MAX-FACES*");
     if (IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0) return (long long)FIXNUM_VAL(mf);
     if (mf != UNBOUND && !NILP(mf)) lisp_error("TYPE-ERROR", "%s: *MAX-FACES* must be a positive integer", fn);
-    return 20000000LL;
+    return GEOM_MAX_FACES;
 }
 
 /* S's level-LEVEL surface in a scratch object (root it); *mesh points into it. */
@@ -786,7 +767,7 @@ void init_bind_solid(void)
     REGISTER(connection);
     REGISTER(rename_face);
     REGISTER(subdivide);
-    bind_define_special("*MAX-FACES*", MAKE_FIXNUM(20000000),
+    bind_define_special("*MAX-FACES*", MAKE_FIXNUM(GEOM_MAX_FACES),
                         "The largest face count SUBDIVIDE will make; more is a storage-condition.");
     REGISTER(solid_parts);
     REGISTER(solid_joints);

@@ -67,7 +67,6 @@ static void solid_free_data(void *data)
     s->m.rest = NULL;
     model_free(&s->m);
     free(s->name);
-    free(s->level_given);
     lbs_weights_free(&s->lbs);
     free(s);
 }
@@ -108,14 +107,6 @@ V bind_wrap_solid(Model *m, const char *name, V muscles)
     }
     s->m = *m;
     s->name = nm;
-    if (m->njoints > 0) {
-        s->level_given = calloc((size_t)m->njoints, 1);
-        if (!s->level_given) {
-            free(s); free(nm);
-            model_free(m);
-            lisp_error("STORAGE-CONDITION", "out of memory for a solid");
-        }
-    }
     s->muscles = muscles;
     solids_bytes += model_bytes(&s->m);
     GC_PROTECT(muscles);
@@ -141,11 +132,7 @@ void bind_define_special(const char *name, V value, const char *doc)
 V bind_wrap_solid_like(Model *m, const SolidObj *like)
 {
     V muscles = like->muscles;
-    V r = bind_wrap_solid(m, like->name, muscles);
-    SolidObj *s = OPAQUE_DATA(r);
-    if (s->level_given && like->level_given && m->njoints == like->m.njoints)
-        memcpy(s->level_given, like->level_given, (size_t)m->njoints);
-    return r;
+    return bind_wrap_solid(m, like->name, muscles);
 }
 
 int bind_joint_arg(const char *fn, const SolidObj *s, V v)

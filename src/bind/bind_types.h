@@ -7,14 +7,12 @@
 #include "geom/pose.h"
 
 /* A solid: the kernel model plus what only Lisp knows — its name and the muscle function of
- * each joint (a vector of function designators or NIL, one per joint; joint.muscle indexes
- * it) — and the LBS weights once computed. */
+ * each joint (a vector of function designators or NIL, one per joint, in joint order) — and
+ * the LBS weights once computed. */
 typedef struct SolidObj {
     Model m;
     char *name;
     V muscles;
-    unsigned char *level_given;  /* per joint: 1 if :volume-level was given, else
-                                    the joint follows *volume-level* when posed */
     LbsWeights lbs;              /* skin-weights, once computed (lbs.nv == 0 before) */
     int lbs_posed;               /* the current pose's skinning: 1 :method :lbs, 2 :dqs, 0 plates */
 } SolidObj;
@@ -34,7 +32,7 @@ V bind_wrap_mesh(const char *fn, Mesh *mesh, const char *name, const char *const
  * last such call, collect garbage first, so that the memory of solids no longer reachable
  * is back in the kernel's kept blocks (recycle.h) for the result to reuse. */
 void bind_make_room(size_t bytes);
-/* A new solid object for model m that keeps LIKE's name, muscles and volume-level flags
+/* A new solid object for model m that keeps LIKE's name and muscles
  * (m has LIKE's joints, in the same order). */
 V bind_wrap_solid_like(Model *m, const SolidObj *like);
 /* The index of the joint named by v (a string or symbol, without regard to case, or an

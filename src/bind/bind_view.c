@@ -125,7 +125,7 @@ static long long max_faces(void)
 {
     V mf = bind_special("*MAX-FACES*");
     if (IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0) return (long long)FIXNUM_VAL(mf);
-    return 20000000LL;
+    return GEOM_MAX_FACES;
 }
 
 /* The displayed surface of s: its posed polyhedron subdivided `level` times (a copy when 0). */

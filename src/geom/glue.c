@@ -28,7 +28,6 @@ void null_solid_defaults(JointSpec *s)
     s->name = "joint";
     s->coefficient = 0.5;
     s->axes = AXIS_X | AXIS_Y | AXIS_Z;
-    s->muscle = -1;
 }
 
 int null_solid(const Plate *p, const JointSpec *spec, Model *out)
@@ -86,7 +85,7 @@ int null_solid(const Plate *p, const JointSpec *spec, Model *out)
     j->axes = spec->axes;
     memcpy(j->limits, spec->limits, sizeof j->limits);
     j->volume_level = spec->volume_level;
-    j->muscle = spec->muscle;
+    j->level_given = spec->level_given;
     *out = m;
     return GEOM_OK;
 nomem:

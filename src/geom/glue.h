@@ -15,7 +15,7 @@ typedef struct JointSpec {
     int axes;                /* AXIS_X | AXIS_Y | AXIS_Z */
     double limits[3][2];     /* [axis][min, max] degrees; min == max (the default 0, 0): no limit */
     int volume_level;        /* 0: hold the control polyhedron's region volume */
-    int muscle;              /* -1: none */
+    int level_given;         /* 0: volume_level is a default that posing may replace */
 } JointSpec;
 
 void null_solid_defaults(JointSpec *spec);

@@ -2,6 +2,7 @@
  * a point and the nearest vertex; the closed region between two rings of a solid, whose
  * volume posing holds; a solid's subdivided surface and its sections as a tape measures. */
 #include "geom/measure.h"
+#include "geom/model.h"
 #include "geom/subdiv.h"
 #include "geom/topology.h"
 #include "geom/vec3.h"
@@ -445,19 +446,7 @@ int model_region_volume(const Model *m, int ring_a, int ring_b, double *volume)
 
 int model_surface(const Model *m, int level, long long max_faces, Mesh *out)
 {
-    int rc = mesh_subdivide(&m->mesh, level, SUBDIV_DOO_SABIN, max_faces, out);
-    if (rc) return rc;
-    if (out->vpart)
-        for (int v = 0; v < out->nv; v++)
-            if (out->vpart[v] < 0) {
-                int j = -1 - out->vpart[v], part = -1;
-                if (j < m->njoints) {
-                    part = m->joints[j].child_part;
-                    if (part < 0) part = m->joints[j].parent_part;
-                }
-                out->vpart[v] = part < 0 ? 0 : part;
-            }
-    return GEOM_OK;
+    return model_subdivide(m, level, SUBDIV_DOO_SABIN, max_faces, out);
 }
 
 typedef struct Point2 { double u, v; } Point2;

@@ -19,6 +19,10 @@ enum {
     GEOM_EINTR       /* stopped by Ctrl-C (base/interrupt.h), nothing half-made kept   -> "interrupted" */
 };
 int geom_fail(int code, const char *fmt, ...);   /* sets the message, returns code */
+
+/* The face limit a result is held to unless its caller is given another (subdivision's
+ * default, a joint region refined for the volume rule). */
+#define GEOM_MAX_FACES 20000000LL
 const char *geom_error_message(void);
 
 /* ----- mesh ------------------------------------------------------------------------------
@@ -81,7 +85,8 @@ typedef struct Joint {
     double limits[3][2];     /* [axis][min,max] in degrees */
     double angle[3];         /* current angles about x, y, z, degrees */
     int volume_level;        /* hold the volume of the region after this many subdivisions */
-    int muscle;              /* handle of the muscle function, kept by the binding; -1 none */
+    int level_given;         /* 1: volume_level was chosen for this joint; 0: it follows the
+                                default level posing is given (pose_default_volume_level) */
 } Joint;
 
 typedef struct Model {

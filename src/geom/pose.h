@@ -30,7 +30,10 @@
  * surface's volume does not, overlapping or not. (A side connection ring is its region's end:
  * a parent shift or scale there deforms the part outside the region, whose volume is then
  * not kept; the region's is.) A joint glued on one side only (parent or child part -1) turns
- * its ring and anything below it, has no muscle effect on the missing side and no region. */
+ * its ring and anything below it, has no muscle effect on the missing side and no region.
+ *
+ * The code: pose.c poses and skins, region.c holds the volumes (region.h), both over the
+ * joint frames and ring layout of skeleton.c (skeleton.h). */
 #ifndef DESSIN_POSE_H
 #define DESSIN_POSE_H
 
@@ -39,7 +42,6 @@
 #define POSE_SCALE_MIN 0.2
 #define POSE_SCALE_MAX 5.0
 #define POSE_MAX_VOLUME_LEVEL 8
-#define POSE_MAX_FACES 20000000LL   /* a region refined past this is GEOM_ETOOBIG */
 
 /* The summed effect of a joint's muscle function over its non-zero axes. */
 typedef struct MuscleEffect {
@@ -150,5 +152,27 @@ int pose_apply_lbs(Model *m, const LbsWeights *w);
  * joint's angle about the pivot. No coefficient, no muscles, no volume holding. A joint turned
  * past 180 degrees blends the shorter way round. w NULL: lbs_weights(m, 0). */
 int pose_apply_dqs(Model *m, const LbsWeights *w);
+
+/* ----- setting a pose ---------------------------------------------------------------------- */
+
+/* The volume-level policy: every joint whose level was not chosen for it (level_given 0)
+ * holds its volume at `level` (0 .. POSE_MAX_VOLUME_LEVEL, else GEOM_EINVAL and nothing
+ * changes). The binding passes the level its *volume-level* names before posing. */
+int pose_default_volume_level(Model *m, int level);
+
+/* How a pose is made: the plates (pose_apply), or skinning by the weights (pose_apply_lbs,
+ * pose_apply_dqs). */
+enum PoseMethod { POSE_PLATES, POSE_LBS, POSE_DQS };
+
+/* Poses m by skinning (POSE_LBS or POSE_DQS) for its current angles; the weights in *w are
+ * computed first (lbs_weights(m, 0)) when they are not for m's vertex count. */
+int pose_skin(Model *m, int method, LbsWeights *w);
+
+/* Sets every joint's angles to angles[3 j .. 3 j + 2] and poses m by `method`: the plates with
+ * `effects` (as pose_apply; the muscle effects for these angles, or NULL), or skinning with
+ * the weights *w (as pose_skin). The angles are not checked against the joints' axes and
+ * limits (pose_check_angle does that first). On failure the angles and the posed positions
+ * are as they were before the call. */
+int pose_set(Model *m, const double *angles, int method, const MuscleEffect *effects, LbsWeights *w);
 
 #endif

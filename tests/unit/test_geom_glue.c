@@ -60,7 +60,7 @@ int main(void)
     CHECK_INT("ring owner joint 0", 0, n.rings[0].owner);
     CHECK_NEAR("pivot = centroid z", 2.5, n.joints[0].pivot[2], 0);
     CHECK_NEAR("coefficient 0.5", 0.5, n.joints[0].coefficient, 0);
-    CHECK_INT("muscle none", -1, n.joints[0].muscle);
+    CHECK_INT("volume level a default", 0, n.joints[0].level_given);
     CHECK_INT("parent part unset", -1, n.joints[0].parent_part);
     CHECK_INT("vpart = -1 - joint", -1, n.mesh.vpart[3]);
     CHECK_INT("start face", 0, model_find_face(&n, "START"));
