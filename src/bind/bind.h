@@ -38,9 +38,8 @@ int bind_axis(const char *fn, const char *arg, V v, double dir[3]);
 int bind_flag(V v, int dflt);
 /* A keyword value that must be T or NIL (UNBOUND gives dflt); anything else is a type-error. */
 int bind_boolean(const char *fn, const char *arg, V v, int dflt);
-/* A kernel message without the name of the function it came from (see bind_util.c). */
-const char *bind_kernel_text(const char *msg);
-/* Turn a kernel error code into the Lisp condition of its kind, named "FN: message". */
+/* Turn a kernel error code into the Lisp condition of its kind, "FN: message": the kernel's
+ * message names no function, so FN (the Lisp name) stands in it once. */
 _Noreturn void bind_geom_error(const char *fn, int code);
 #define BIND_CHECK(fn, call) do { int rc_ = (call); if (rc_) bind_geom_error(fn, rc_); } while (0)
 

@@ -25,7 +25,7 @@ DEFUN("PLATE", plate, 1, -1, "(points &key center control)",
         lisp_error("GEOMETRY-ERROR", "PLATE: POINTS has %d points; a plate needs at least 3", n);
     }
     Plate p;
-    int rc = plate_check_points("PLATE", xyz, n);
+    int rc = plate_check_points(NULL, xyz, n);
     if (rc == 0) rc = plate_make(xyz, n, cp, control, &p);
     free(xyz);
     if (rc) bind_geom_error("PLATE", rc);

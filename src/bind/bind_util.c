@@ -173,29 +173,10 @@ int bind_boolean(const char *fn, const char *arg, V v, int dflt)
     lisp_type_error(fn, arg, v, "T or NIL");
 }
 
-/* The seam between the kernel's messages and Lisp's: a kernel message may begin with the
- * name of the function that made it -- its own C name ("skin: ", "view_angles: ") or the
- * name a caller handed it ("RENDER: ", "write-svg: ") -- and the binding puts the Lisp name
- * in front once, so that leading name goes. A name is a run of letters, digits, '_' and '-'
- * of one case before ": "; a file name ("a.off: line 7") or a mixed-case word stays. */
-const char *bind_kernel_text(const char *msg)
-{
-    if (!msg) return "";
-    size_t k = 0;
-    int lower = 0, upper = 0;
-    for (;; k++) {
-        char c = msg[k];
-        if (c >= 'a' && c <= 'z') lower = 1;
-        else if (c >= 'A' && c <= 'Z') upper = 1;
-        else if (!((c >= '0' && c <= '9') || c == '_' || c == '-')) break;
-    }
-    if (k > 0 && !(lower && upper) && msg[k] == ':' && msg[k + 1] == ' ') msg += k + 2;
-    return msg;
-}
-
 void bind_geom_error(const char *fn, int code)
 {
-    const char *msg = bind_kernel_text(geom_error_message());
+    /* kernel messages name no function: the Lisp name goes in front, once */
+    const char *msg = geom_error_message();
     /* a Ctrl-C that stopped the kernel (or came while it failed otherwise) is the error */
     if (code == GEOM_EINTR || interrupt_pending()) {
         interrupt_clear();

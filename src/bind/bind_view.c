@@ -157,7 +157,7 @@ static int build_shown(const char *fn, const SolidObj *s, int level, Shown *sh)
     sh->nf = d.nf;
     long long ntri = 0;
     for (int f = 0; f < d.nf; f++) ntri += MESH_DEGREE(&d, f) - 2;
-    if (ntri > 0x7fffffff) { mesh_free(&d); return geom_fail(GEOM_ETOOBIG, "%s: too many triangles", fn); }
+    if (ntri > 0x7fffffff) { mesh_free(&d); return geom_fail(GEOM_ETOOBIG, "too many triangles"); }
     sh->ntri = (int)ntri;
     int ne = 0;
     for (int f = 0; f < c->nf; f++) {
@@ -176,7 +176,7 @@ static int build_shown(const char *fn, const SolidObj *s, int level, Shown *sh)
     if (!sh->pos || !sh->cpos || !sh->tri || !sh->fdeg || !sh->part || !sh->cedge) {
         mesh_free(&d);
         shown_free(sh);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     size_t t = 0;
     for (int f = 0; f < d.nf; f++) {
@@ -211,7 +211,7 @@ static int rebuild_positions(const char *fn, const SolidObj *s, Shown *sh)
     if (rc) return rc;
     if (d.nv != sh->nv || s->m.mesh.nv != sh->cnv) {
         mesh_free(&d);
-        return geom_fail(GEOM_EINVAL, "%s: the solid changed its vertices since SHOW", fn);
+        return geom_fail(GEOM_EINVAL, "the solid changed its vertices since SHOW");
     }
     for (int i = 0; i < 3 * d.nv; i++) sh->pos[i] = (float)d.xyz[i];
     for (int i = 0; i < 3 * sh->cnv; i++) sh->cpos[i] = (float)s->m.mesh.xyz[i];
@@ -413,6 +413,14 @@ static void notice(const char *text)
     sb_free(&b);
 }
 
+/* The kernel's last message as a notice, named once (kernel messages name no function). */
+static void notice_error(const char *fn)
+{
+    char text[600];
+    snprintf(text, sizeof text, "%s: %s", fn, geom_error_message());
+    notice(text);
+}
+
 /* The pick: "X Y WIDTH HEIGHT FITTED AZIMUTH ELEVATION DISTANCE FOV TX TY TZ". With FITTED
  * the camera is RENDER's own for that size and view (distance 0, fitted to the solids: 1
  * with their control polyhedra, as RENDER's :overlay frames them, 2 their surfaces alone);
@@ -493,7 +501,7 @@ static void do_pick(const char *body)
     int vertex = -1;
     int rc = render_pick(&m, &o, floor(a[0]), floor(a[1]), &vertex);
     free(m.xyz); free(m.fstart); free(m.fv); free(fit.xyz);
-    if (rc) { notice(geom_error_message()); return; }
+    if (rc) { notice_error("pick"); return; }
     if (vertex < 0) {
         view_server_event(VIEW_SLOT_NONE, "{\"kind\":\"picked\",\"solid\":-1}");
         return;
@@ -562,7 +570,7 @@ static int apply_poses(const PoseReq *q, int nq)
             GC_UNPROTECT(1);
             SolidObj *s = OPAQUE_DATA(solid);
             int rc = rebuild_positions("SHOW", s, &G.items[si]);
-            if (rc) notice(geom_error_message());
+            if (rc) notice_error("SHOW");
             else any = 1;
         }
         GC_UNPROTECT(3);
@@ -672,7 +680,7 @@ DEFUN("SHOW", show, 1, -1, "(solid &rest more &key name level overlay wireframe)
         int rc = build_shown("SHOW", s, level, &fresh[i]);
         /* NAME names a single solid; several keep their own names */
         const char *label = title && npos == 1 ? title : s->name ? s->name : "solid";
-        if (!rc && !(fresh[i].label = strdup(label))) rc = geom_fail(GEOM_ENOMEM, "SHOW: out of memory");
+        if (!rc && !(fresh[i].label = strdup(label))) rc = geom_fail(GEOM_ENOMEM, "out of memory");
         if (rc) {
             for (int k = 0; k <= i; k++) shown_free(&fresh[k]);
             free(title);

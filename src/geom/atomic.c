@@ -109,29 +109,30 @@ static char *resolve_links(const char *path)
 
 int atomic_open(AtomicFile *af, const char *path, const char *who)
 {
+    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     static unsigned counter;
     memset(af, 0, sizeof *af);
     size_t n = strlen(path);
     if (n == 0)
-        return geom_fail(GEOM_EIO, "%s: empty file name", who);
+        return geom_fail(GEOM_EIO, "empty file name");
     if (path[n - 1] == '/')
-        return geom_fail(GEOM_EIO, "%s: cannot write %s: the name ends in / (a folder's name, "
-                         "not a file's)", who, path);
+        return geom_fail(GEOM_EIO, "cannot write %s: the name ends in / (a folder's name, "
+                         "not a file's)", path);
     char *target = resolve_links(path);
     if (!target)
-        return geom_fail(GEOM_EIO, "%s: cannot write %s: %s", who, path, strerror(errno));
+        return geom_fail(GEOM_EIO, "cannot write %s: %s", path, strerror(errno));
     struct stat old;
     int have_old = stat(target, &old) == 0;
     if (have_old && S_ISDIR(old.st_mode)) {
         free(target);
-        return geom_fail(GEOM_EIO, "%s: cannot write %s: %s", who, path, strerror(EISDIR));
+        return geom_fail(GEOM_EIO, "cannot write %s: %s", path, strerror(EISDIR));
     }
     af->path = target;
     if (have_old && !S_ISREG(old.st_mode)) {
         /* a device or a pipe (/dev/null, /dev/stdout) is written to, not replaced */
         af->f = fopen(target, "wb");
         if (!af->f) {
-            int code = geom_fail(GEOM_EIO, "%s: cannot write %s: %s", who, path, strerror(errno));
+            int code = geom_fail(GEOM_EIO, "cannot write %s: %s", path, strerror(errno));
             free(af->path);
             memset(af, 0, sizeof *af);
             return code;
@@ -143,7 +144,7 @@ int atomic_open(AtomicFile *af, const char *path, const char *who)
     if (!af->tmp) {
         free(af->path);
         memset(af, 0, sizeof *af);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     watch_signals();
     /* O_EXCL with a fresh name each try: never clobbers someone else's temporary; the mode
@@ -170,7 +171,7 @@ int atomic_open(AtomicFile *af, const char *path, const char *who)
     }
     if (!af->f) {
         if (fd >= 0) { err = errno; close(fd); unlink(af->tmp); live_drop(af->tmp); }
-        int code = geom_fail(GEOM_EIO, "%s: cannot create %s: %s", who, path, strerror(err));
+        int code = geom_fail(GEOM_EIO, "cannot create %s: %s", path, strerror(err));
         free(af->path); free(af->tmp);
         memset(af, 0, sizeof *af);
         return code;
@@ -180,14 +181,15 @@ int atomic_open(AtomicFile *af, const char *path, const char *who)
 
 int atomic_write(AtomicFile *af, const void *p, size_t n, const char *who)
 {
+    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     if (af->failed) return GEOM_EIO;
     if (interrupt_pending()) {   /* Ctrl-C: every writer then drops its temporary */
         af->failed = 1;
-        return geom_fail(GEOM_EINTR, "%s: interrupted", who);
+        return geom_fail(GEOM_EINTR, "interrupted");
     }
     if (n && fwrite(p, 1, n, af->f) != n) {
         af->failed = errno ? errno : EIO;
-        return geom_fail(GEOM_EIO, "%s: cannot write %s: %s", who, af->path, strerror(af->failed));
+        return geom_fail(GEOM_EIO, "cannot write %s: %s", af->path, strerror(af->failed));
     }
     return 0;
 }
@@ -222,27 +224,28 @@ static void sync_folder(const char *path)
 
 int atomic_commit(AtomicFile *af, const char *who)
 {
+    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     int code = 0;
     if (af->failed) {
-        code = geom_fail(GEOM_EIO, "%s: cannot write %s: %s", who, af->path, strerror(af->failed));
+        code = geom_fail(GEOM_EIO, "cannot write %s: %s", af->path, strerror(af->failed));
         fclose(af->f);
     } else if (fflush(af->f) != 0 || ferror(af->f)) {
-        code = geom_fail(GEOM_EIO, "%s: cannot write %s: %s", who, af->path, strerror(errno));
+        code = geom_fail(GEOM_EIO, "cannot write %s: %s", af->path, strerror(errno));
         fclose(af->f);
     } else if (!af->tmp) {
         /* written in place (a device or a pipe) */
         if (fclose(af->f) != 0)
-            code = geom_fail(GEOM_EIO, "%s: cannot write %s: %s", who, af->path, strerror(errno));
+            code = geom_fail(GEOM_EIO, "cannot write %s: %s", af->path, strerror(errno));
         release(af);
         return code;
     } else if (fsync(fileno(af->f)) != 0 && errno != EINVAL && errno != EROFS) {
         /* the data must be on the disk before the rename makes it the file */
-        code = geom_fail(GEOM_EIO, "%s: cannot write %s: %s", who, af->path, strerror(errno));
+        code = geom_fail(GEOM_EIO, "cannot write %s: %s", af->path, strerror(errno));
         fclose(af->f);
     } else if (fclose(af->f) != 0) {
-        code = geom_fail(GEOM_EIO, "%s: cannot write %s: %s", who, af->path, strerror(errno));
+        code = geom_fail(GEOM_EIO, "cannot write %s: %s", af->path, strerror(errno));
     } else if (rename(af->tmp, af->path) != 0) {
-        code = geom_fail(GEOM_EIO, "%s: cannot replace %s: %s", who, af->path, strerror(errno));
+        code = geom_fail(GEOM_EIO, "cannot replace %s: %s", af->path, strerror(errno));
     } else {
         sync_folder(af->path);
     }

@@ -15,7 +15,7 @@ typedef struct AtomicFile {
     int failed;         /* the errno of a failed atomic_write, else 0 */
 } AtomicFile;
 
-/* Creates the temporary. WHO names the calling function in the error message. 0 or GEOM_EIO
+/* Creates the temporary. WHO is unused (messages name no function: mesh.h). 0 or GEOM_EIO
  * (also for a name ending in "/" or naming a directory). */
 int  atomic_open(AtomicFile *af, const char *path, const char *who);
 /* fwrite that remembers failure; returns 0 or GEOM_EIO (message set). */

@@ -34,11 +34,12 @@ int view_angles(int view, double *az, double *el)
     case VIEW_TOP: *az = 0; *el = 90; return 0;       /* looking down, the front at the bottom */
     case VIEW_THREE_QUARTER: *az = 30; *el = 15; return 0;   /* front, a little left, above */
     }
-    return geom_fail(GEOM_EINVAL, "view_angles: unknown view %d", view);
+    return geom_fail(GEOM_EINVAL, "unknown view %d", view);
 }
 
 int view_named(const char *name, double *az, double *el, const char *who)
 {
+    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     static const char *names[] = {"front", "back", "left", "right", "top", "three-quarter"};
     const char *given = name[0] == ':' ? name + 1 : name;     /* a keyword's printed name */
     for (int v = 0; v < 6; v++) {
@@ -46,34 +47,34 @@ int view_named(const char *name, double *az, double *el, const char *who)
         while (*a && tolower((unsigned char)*b) == *a) { a++; b++; }
         if (!*a && !*b) return view_angles(v, az, el);
     }
-    return geom_fail(GEOM_EINVAL, "%s: unknown view %s (front, back, left, right, top or "
-                     "three-quarter)", who, name);
+    return geom_fail(GEOM_EINVAL, "unknown view %s (front, back, left, right, top or "
+                     "three-quarter)", name);
 }
 
-static int check_color(const double *c, const char *what, const char *who)
+static int check_color(const double *c, const char *what)
 {
     for (int k = 0; k < 3; k++)
         if (!(c[k] >= 0 && c[k] <= 1))
-            return geom_fail(GEOM_EINVAL, "%s: %s component %d is not in 0..1", who, what, k);
+            return geom_fail(GEOM_EINVAL, "%s component %d is not in 0..1", what, k);
     return 0;
 }
 
-static int check_mesh(const Mesh *m, const char *what, const char *who)
+static int check_mesh(const Mesh *m, const char *what)
 {
     if (m->nv < 0 || m->nf < 0 || (m->nv && !m->xyz) || (m->nf && (!m->fstart || !m->fv)))
-        return geom_fail(GEOM_EINVAL, "%s: %s is not a mesh", who, what);
+        return geom_fail(GEOM_EINVAL, "%s is not a mesh", what);
     for (int i = 0; i < 3 * m->nv; i++)
         if (!isfinite(m->xyz[i]))
-            return geom_fail(GEOM_EINVAL, "%s: %s vertex %d is not finite", who, what, i / 3);
+            return geom_fail(GEOM_EINVAL, "%s vertex %d is not finite", what, i / 3);
     if (m->nf && m->fstart[0] != 0)
-        return geom_fail(GEOM_EINVAL, "%s: %s face table does not start at 0", who, what);
+        return geom_fail(GEOM_EINVAL, "%s face table does not start at 0", what);
     for (int f = 0; f < m->nf; f++) {
         if (MESH_DEGREE(m, f) < 3)
-            return geom_fail(GEOM_EINVAL, "%s: %s face %d has fewer than 3 vertices", who, what, f);
+            return geom_fail(GEOM_EINVAL, "%s face %d has fewer than 3 vertices", what, f);
         const int *fv = MESH_FACE(m, f);
         for (int k = 0; k < MESH_DEGREE(m, f); k++)
             if (fv[k] < 0 || fv[k] >= m->nv)
-                return geom_fail(GEOM_EINVAL, "%s: %s face %d refers to vertex %d of %d", who,
+                return geom_fail(GEOM_EINVAL, "%s face %d refers to vertex %d of %d",
                                  what, f, fv[k], m->nv);
     }
     return 0;
@@ -81,37 +82,38 @@ static int check_mesh(const Mesh *m, const char *what, const char *who)
 
 int render_check(const Mesh *m, const RenderOptions *o, const char *who)
 {
+    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     if (o->width < 1 || o->width > 16384)
-        return geom_fail(GEOM_EINVAL, "%s: width %d is not in 1..16384", who, o->width);
+        return geom_fail(GEOM_EINVAL, "width %d is not in 1..16384", o->width);
     if (o->height < 1 || o->height > 16384)
-        return geom_fail(GEOM_EINVAL, "%s: height %d is not in 1..16384", who, o->height);
+        return geom_fail(GEOM_EINVAL, "height %d is not in 1..16384", o->height);
     if (o->samples < 1 || o->samples > 4)
-        return geom_fail(GEOM_EINVAL, "%s: samples %d is not in 1..4", who, o->samples);
+        return geom_fail(GEOM_EINVAL, "samples %d is not in 1..4", o->samples);
     if (!isfinite(o->azimuth))
-        return geom_fail(GEOM_EINVAL, "%s: azimuth is not finite", who);
+        return geom_fail(GEOM_EINVAL, "azimuth is not finite");
     if (!(o->elevation >= -90 && o->elevation <= 90))
-        return geom_fail(GEOM_EINVAL, "%s: elevation %g is not in -90..90", who, o->elevation);
+        return geom_fail(GEOM_EINVAL, "elevation %g is not in -90..90", o->elevation);
     if (!(o->distance >= 0) || !isfinite(o->distance))
-        return geom_fail(GEOM_EINVAL, "%s: distance %g is not a positive number", who, o->distance);
+        return geom_fail(GEOM_EINVAL, "distance %g is not a positive number", o->distance);
     if (!(o->fov >= 0 && o->fov <= 170))
-        return geom_fail(GEOM_EINVAL, "%s: fov %g is not in 0..170", who, o->fov);
+        return geom_fail(GEOM_EINVAL, "fov %g is not in 0..170", o->fov);
     if (!(o->line_width >= 0 && o->line_width <= 64))
-        return geom_fail(GEOM_EINVAL, "%s: line width %g is not in 0..64", who, o->line_width);
+        return geom_fail(GEOM_EINVAL, "line width %g is not in 0..64", o->line_width);
     if (o->has_frame)
         for (int k = 0; k < 3; k++)
             if (!isfinite(o->frame[k]) || !isfinite(o->frame[k + 3]) || o->frame[k] > o->frame[k + 3])
-                return geom_fail(GEOM_EINVAL, "%s: the frame box needs finite corners, low <= high", who);
+                return geom_fail(GEOM_EINVAL, "the frame box needs finite corners, low <= high");
     if (o->npart_colors < 0 || (o->npart_colors > 0 && !o->part_colors))
-        return geom_fail(GEOM_EINVAL, "%s: bad part colour table", who);
+        return geom_fail(GEOM_EINVAL, "bad part colour table");
     int e;
-    if ((e = check_color(o->color, "color", who)) || (e = check_color(o->background, "background", who)) ||
-        (e = check_color(o->line_color, "line colour", who)) ||
-        (e = check_color(o->overlay_color, "overlay colour", who)))
+    if ((e = check_color(o->color, "color")) || (e = check_color(o->background, "background")) ||
+        (e = check_color(o->line_color, "line colour")) ||
+        (e = check_color(o->overlay_color, "overlay colour")))
         return e;
     for (int p = 0; p < o->npart_colors; p++)
-        if ((e = check_color(o->part_colors + 3 * p, "part colour", who))) return e;
-    if ((e = check_mesh(m, "solid", who))) return e;
-    if (o->overlay && (e = check_mesh(o->overlay, "overlay", who))) return e;
+        if ((e = check_color(o->part_colors + 3 * p, "part colour"))) return e;
+    if ((e = check_mesh(m, "solid"))) return e;
+    if (o->overlay && (e = check_mesh(o->overlay, "overlay"))) return e;
     return 0;
 }
 

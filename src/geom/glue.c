@@ -35,16 +35,16 @@ int null_solid(const Plate *p, const JointSpec *spec, Model *out)
     memset(out, 0, sizeof *out);
     JointSpec def;
     if (!spec) null_solid_defaults(&def), spec = &def;
-    if (!p || p->n < 3 || !p->xyz) return geom_fail(GEOM_EINVAL, "null-solid: PLATE is not a plate");
-    int bad = plate_check_points("null-solid: PLATE", p->xyz, p->n);
+    if (!p || p->n < 3 || !p->xyz) return geom_fail(GEOM_EINVAL, "PLATE is not a plate");
+    int bad = plate_check_points("PLATE", p->xyz, p->n);
     if (bad) return bad;
     if (!isfinite(spec->coefficient))
-        return geom_fail(GEOM_EINVAL, "null-solid: COEFFICIENT is not finite");
-    if (spec->has_pivot && !v3_finite(spec->pivot)) return geom_fail(GEOM_EINVAL, "null-solid: PIVOT is not finite");
+        return geom_fail(GEOM_EINVAL, "COEFFICIENT is not finite");
+    if (spec->has_pivot && !v3_finite(spec->pivot)) return geom_fail(GEOM_EINVAL, "PIVOT is not finite");
     for (int k = 0; k < 3; k++)
         if (!isfinite(spec->limits[k][0]) || !isfinite(spec->limits[k][1]) || spec->limits[k][0] > spec->limits[k][1])
-            return geom_fail(GEOM_EINVAL, "null-solid: LIMITS on axis %c are not a range", "xyz"[k]);
-    if (spec->volume_level < 0) return geom_fail(GEOM_EINVAL, "null-solid: VOLUME-LEVEL must be >= 0");
+            return geom_fail(GEOM_EINVAL, "LIMITS on axis %c are not a range", "xyz"[k]);
+    if (spec->volume_level < 0) return geom_fail(GEOM_EINVAL, "VOLUME-LEVEL must be >= 0");
     int n = p->n;
     Model m = {0};
     if (model_alloc(&m, n, 2, 2 * n)) goto nomem;
@@ -90,7 +90,7 @@ int null_solid(const Plate *p, const JointSpec *spec, Model *out)
     return GEOM_OK;
 nomem:
     model_free(&m);
-    return geom_fail(GEOM_ENOMEM, "null-solid: out of memory");
+    return geom_fail(GEOM_ENOMEM, "out of memory");
 }
 
 int model_find_face(const Model *m, const char *name)
@@ -203,7 +203,7 @@ static int grow_loop(Model *r, int fa, const ResamplePlan *plan)
 #undef EDGE_INSERT
     goto done;
 nomem:
-    rc = geom_fail(GEOM_ENOMEM, "glue: out of memory");
+    rc = geom_fail(GEOM_ENOMEM, "out of memory");
 done:
     free(loop);
     free(pos);
@@ -224,7 +224,7 @@ static int shrink_loop(Model *r, int *fa, const ResamplePlan *plan)
     int *to = malloc(sizeof(int) * (size_t)nv), *newv = malloc(sizeof(int) * (size_t)nv);
     int *fmap = malloc(sizeof(int) * (size_t)me->nf);
     int *fstart = malloc(sizeof(int) * (size_t)(me->nf + 1)), *fv = malloc(sizeof(int) * (size_t)(me->fstart[me->nf] + 1));
-    if (!to || !newv || !fmap || !fstart || !fv) { rc = geom_fail(GEOM_ENOMEM, "glue: out of memory"); goto done; }
+    if (!to || !newv || !fmap || !fstart || !fv) { rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
     for (int v = 0; v < nv; v++) to[v] = v;
     for (int k = 0; k < m - plan->n; k++) to[loop[plan->removed[k]]] = loop[plan->kept[k]];
     int nv2 = 0;
@@ -247,7 +247,7 @@ static int shrink_loop(Model *r, int *fa, const ResamplePlan *plan)
         if (at - s < 3) { at = s; fmap[f] = -1; continue; }
         for (int i = s; i < at; i++)
             for (int j = i + 1; j < at; j++)
-                if (fv[i] == fv[j]) { rc = geom_fail(GEOM_EINVAL, "glue: resampling the connection face pinches face %d", f); goto done; }
+                if (fv[i] == fv[j]) { rc = geom_fail(GEOM_EINVAL, "resampling the connection face pinches face %d", f); goto done; }
         fstart[nf2] = s;
         fmap[f] = nf2++;
     }
@@ -255,7 +255,7 @@ static int shrink_loop(Model *r, int *fa, const ResamplePlan *plan)
     for (int i = 0; i < r->nnamed; i++) {
         int f = r->named[i].face;
         if (f >= 0 && f < me->nf && fmap[f] < 0) {
-            rc = geom_fail(GEOM_EINVAL, "glue: resampling the connection face removes the face named %s", r->named[i].name);
+            rc = geom_fail(GEOM_EINVAL, "resampling the connection face removes the face named %s", r->named[i].name);
             goto done;
         }
     }
@@ -268,7 +268,7 @@ static int shrink_loop(Model *r, int *fa, const ResamplePlan *plan)
             g->v[cnt++] = x;
         }
         while (cnt > 1 && g->v[cnt - 1] == g->v[0]) cnt--;
-        if (cnt < 3) { rc = geom_fail(GEOM_EINVAL, "glue: resampling the connection face collapses ring %d", ri); goto done; }
+        if (cnt < 3) { rc = geom_fail(GEOM_EINVAL, "resampling the connection face collapses ring %d", ri); goto done; }
         g->n = cnt;
     }
     for (int i = 0; i < r->nnamed; i++) r->named[i].face = fmap[r->named[i].face];
@@ -297,7 +297,7 @@ static int resample_face(const Model *a, int fa, int n, Model *out, int *fa_out)
 {
     int m = MESH_DEGREE(&a->mesh, fa);
     double *pts = malloc(sizeof(double) * 3 * (size_t)m);
-    if (!pts) return geom_fail(GEOM_ENOMEM, "glue: out of memory");
+    if (!pts) return geom_fail(GEOM_ENOMEM, "out of memory");
     const double *rest = rest_of(a);
     for (int i = 0; i < m; i++) v3_copy(pts + 3 * i, rest + 3 * MESH_FACE(&a->mesh, fa)[i]);
     ResamplePlan plan;
@@ -367,7 +367,7 @@ static int turn_part(Model *m)
         if (strcasecmp(m->named[i].name, "start") == 0) s = i;
         else if (strcasecmp(m->named[i].name, "end") == 0) e = i;
     }
-    if (s < 0 || e < 0) return geom_fail(GEOM_EINVAL, "glue: a part to turn needs a start and an end");
+    if (s < 0 || e < 0) return geom_fail(GEOM_EINVAL, "a part to turn needs a start and an end");
     int t = m->named[s].face;
     m->named[s].face = m->named[e].face;
     m->named[e].face = t;
@@ -391,7 +391,7 @@ static int choose_turn(const Model *a, int fa, int may_turn_a, const Model *b, i
     if (b_ok && faces_meet(a, fa, b, eb)) { *turn_b = 1; return GEOM_OK; }
     if (a_ok && faces_meet(a, sa, b, fb)) { *turn_a = 1; return GEOM_OK; }
     if (a_ok && b_ok && faces_meet(a, sa, b, eb)) { *turn_a = *turn_b = 1; return GEOM_OK; }
-    return geom_fail(GEOM_EINVAL, "glue: solid %d's start face does not face the face it is glued to "
+    return geom_fail(GEOM_EINVAL, "solid %d's start face does not face the face it is glued to "
                      "(a part skinned the other way, or placed behind it): the band would turn the "
                      "solid inside out", step + 1);
 }
@@ -476,7 +476,7 @@ static int glue_pair(const Model *a0, int fa0, const Model *b, int fb, Model *ou
     int joint_b = ring_b >= 0 && b->rings[ring_b].role == RING_JOINT;
     if (joint_a && joint_b) {
         model_free(&a);
-        return geom_fail(GEOM_EINVAL, "glue: two joint solids cannot be glued to each other directly");
+        return geom_fail(GEOM_EINVAL, "two joint solids cannot be glued to each other directly");
     }
     int part_a = ring_a >= 0 && !joint_a ? a.rings[ring_a].owner : loop_part(&a, la, n);
     int part_b = ring_b >= 0 && !joint_b ? b->rings[ring_b].owner : loop_part(b, lb, n);
@@ -637,7 +637,7 @@ nomem_count:
 nomem:
     model_free(&r);
     model_free(&a);
-    return geom_fail(GEOM_ENOMEM, "glue: out of memory");
+    return geom_fail(GEOM_ENOMEM, "out of memory");
 }
 
 /* The Newell normal (not normalised) of face f at rest. */
@@ -668,10 +668,10 @@ static int orient_null_solid(const Model *a, int fa, const Model *b, int fb, Mod
 int glue(const Model *const *solids, int ns, const char *at, Model *out)
 {
     memset(out, 0, sizeof *out);
-    if (ns < 2) return geom_fail(GEOM_EINVAL, "glue: needs at least 2 solids, got %d", ns);
+    if (ns < 2) return geom_fail(GEOM_EINVAL, "needs at least 2 solids, got %d", ns);
     for (int i = 0; i < ns; i++)
         if (!solids[i] || !solids[i]->mesh.fstart)
-            return geom_fail(GEOM_EINVAL, "glue: argument %d is not a solid", i + 1);
+            return geom_fail(GEOM_EINVAL, "argument %d is not a solid", i + 1);
     Model cur;
     int rc = model_copy(solids[0], &cur);
     if (rc) return rc;
@@ -680,12 +680,12 @@ int glue(const Model *const *solids, int ns, const char *at, Model *out)
         int fa = model_find_face(&cur, face_name), fb = model_find_face(solids[i], "start");
         if (fa < 0) {
             model_free(&cur);
-            if (i == 1) return geom_fail(GEOM_EINVAL, "glue: solid 1 has no face named %s", face_name);
-            return geom_fail(GEOM_EINVAL, "glue: the solids glued before argument %d leave no face named end", i + 1);
+            if (i == 1) return geom_fail(GEOM_EINVAL, "solid 1 has no face named %s", face_name);
+            return geom_fail(GEOM_EINVAL, "the solids glued before argument %d leave no face named end", i + 1);
         }
         if (fb < 0) {
             model_free(&cur);
-            return geom_fail(GEOM_EINVAL, "glue: solid %d has no face named start", i + 1);
+            return geom_fail(GEOM_EINVAL, "solid %d has no face named start", i + 1);
         }
         Model next, flipped;
         int flip = orient_null_solid(&cur, fa, solids[i], fb, &flipped, &rc);
@@ -723,7 +723,7 @@ int glue(const Model *const *solids, int ns, const char *at, Model *out)
     if (!rc && !mesh_check_ok(&chk)) {
         char what[200];
         mesh_check_describe(&chk, what, sizeof what);
-        rc = geom_fail(GEOM_EINVAL, "glue: the result is not a closed oriented manifold (%s)", what);
+        rc = geom_fail(GEOM_EINVAL, "the result is not a closed oriented manifold (%s)", what);
     }
     if (rc) { model_free(&cur); return rc; }
     *out = cur;
@@ -756,12 +756,11 @@ static int uf_root(int *p, int x)
 
 int connection(const Model *m, const int *faces, int nsel, const char *name, Model *out)
 {
-    static const char *fn = "connection";
     memset(out, 0, sizeof *out);
     const Mesh *me = &m->mesh;
-    if (!name || !*name) return geom_fail(GEOM_EINVAL, "%s: NAME must not be empty", fn);
-    if (nsel < 1) return geom_fail(GEOM_EINVAL, "%s: FACES is empty", fn);
-    if (model_find_face(m, name) >= 0) return geom_fail(GEOM_EINVAL, "%s: a face named %s exists already", fn, name);
+    if (!name || !*name) return geom_fail(GEOM_EINVAL, "NAME must not be empty");
+    if (nsel < 1) return geom_fail(GEOM_EINVAL, "FACES is empty");
+    if (model_find_face(m, name) >= 0) return geom_fail(GEOM_EINVAL, "a face named %s exists already", name);
     int rc = GEOM_OK;
     char *sel = calloc((size_t)me->nf + 1, 1), *onb = calloc((size_t)me->nv + 1, 1), *used = calloc((size_t)me->nv + 1, 1);
     int *newv = malloc(sizeof(int) * ((size_t)me->nv + 1)), *uf = malloc(sizeof(int) * ((size_t)nsel + 1));
@@ -772,13 +771,13 @@ int connection(const Model *m, const int *faces, int nsel, const char *name, Mod
     int ne = 0;
     for (int i = 0; i < nsel; i++) {
         int f = faces[i];
-        if (f < 0 || f >= me->nf) { rc = geom_fail(GEOM_EINVAL, "%s: face %d is out of range (0 .. %d)", fn, f, me->nf - 1); goto done; }
-        if (sel[f]) { rc = geom_fail(GEOM_EINVAL, "%s: face %d is listed twice", fn, f); goto done; }
+        if (f < 0 || f >= me->nf) { rc = geom_fail(GEOM_EINVAL, "face %d is out of range (0 .. %d)", f, me->nf - 1); goto done; }
+        if (sel[f]) { rc = geom_fail(GEOM_EINVAL, "face %d is listed twice", f); goto done; }
         sel[f] = 1;
         ne += MESH_DEGREE(me, f);
     }
     for (int i = 0; i < m->nnamed; i++)
-        if (sel[m->named[i].face]) { rc = geom_fail(GEOM_EINVAL, "%s: face %d is the named face %s", fn, m->named[i].face, m->named[i].name); goto done; }
+        if (sel[m->named[i].face]) { rc = geom_fail(GEOM_EINVAL, "face %d is the named face %s", m->named[i].face, m->named[i].name); goto done; }
     if (!(e = malloc(sizeof(Edge2) * (size_t)ne))) goto nomem;
     int k = 0;
     for (int i = 0; i < nsel; i++) {
@@ -788,7 +787,7 @@ int connection(const Model *m, const int *faces, int nsel, const char *name, Mod
     }
     qsort(e, (size_t)ne, sizeof *e, edge2_cmp);
     for (int i = 1; i < ne; i++)
-        if (e[i].a == e[i - 1].a && e[i].b == e[i - 1].b) { rc = geom_fail(GEOM_EINVAL, "%s: the faces are not consistently oriented (edge %d-%d twice)", fn, e[i].a, e[i].b); goto done; }
+        if (e[i].a == e[i - 1].a && e[i].b == e[i - 1].b) { rc = geom_fail(GEOM_EINVAL, "the faces are not consistently oriented (edge %d-%d twice)", e[i].a, e[i].b); goto done; }
     /* connected across shared edges */
     for (int i = 0; i < nsel; i++) uf[i] = i;
     for (int i = 0; i < ne; i++) {
@@ -796,19 +795,19 @@ int connection(const Model *m, const int *faces, int nsel, const char *name, Mod
         if (t >= 0) { int x = uf_root(uf, e[i].f), y = uf_root(uf, e[t].f); uf[x] = y; }
     }
     for (int i = 1; i < nsel; i++)
-        if (uf_root(uf, i) != uf_root(uf, 0)) { rc = geom_fail(GEOM_EINVAL, "%s: the faces are not connected, so not a disk", fn); goto done; }
+        if (uf_root(uf, i) != uf_root(uf, 0)) { rc = geom_fail(GEOM_EINVAL, "the faces are not connected, so not a disk"); goto done; }
     /* boundary: directed edges without their reverse; one simple loop */
     int nb = 0, interior = 0, start = -1;
     for (int v = 0; v < me->nv; v++) next[v] = -1;
     for (int i = 0; i < ne; i++) {
         if (edge2_find(e, ne, e[i].b, e[i].a) >= 0) { interior++; continue; }
-        if (next[e[i].a] >= 0) { rc = geom_fail(GEOM_EINVAL, "%s: the faces meet at vertex %d only, so not a disk", fn, e[i].a); goto done; }
+        if (next[e[i].a] >= 0) { rc = geom_fail(GEOM_EINVAL, "the faces meet at vertex %d only, so not a disk", e[i].a); goto done; }
         next[e[i].a] = e[i].b;
         onb[e[i].a] = 1;
         nb++;
         if (start < 0 || e[i].a < start) start = e[i].a;
     }
-    if (nb < 3) { rc = geom_fail(GEOM_EINVAL, "%s: the faces have no boundary, so not a disk", fn); goto done; }
+    if (nb < 3) { rc = geom_fail(GEOM_EINVAL, "the faces have no boundary, so not a disk"); goto done; }
     if (!(loop = malloc(sizeof(int) * (size_t)nb))) goto nomem;
     int len = 0, v = start;
     do {
@@ -817,16 +816,16 @@ int connection(const Model *m, const int *faces, int nsel, const char *name, Mod
         v = next[v];
     } while (v != start);
     if (v != start) len = nb + 1;
-    if (len != nb) { rc = geom_fail(GEOM_EINVAL, "%s: the faces' boundary is %s loop, so not a disk", fn, len < nb ? "more than one" : "not a"); goto done; }
+    if (len != nb) { rc = geom_fail(GEOM_EINVAL, "the faces' boundary is %s loop, so not a disk", len < nb ? "more than one" : "not a"); goto done; }
     int nvs = 0;
     for (int v = 0; v < me->nv; v++) nvs += used[v];
-    if (nvs - (interior / 2 + nb) + nsel != 1) { rc = geom_fail(GEOM_EINVAL, "%s: the faces are not a disk (Euler characteristic %d)", fn, nvs - (interior / 2 + nb) + nsel); goto done; }
+    if (nvs - (interior / 2 + nb) + nsel != 1) { rc = geom_fail(GEOM_EINVAL, "the faces are not a disk (Euler characteristic %d)", nvs - (interior / 2 + nb) + nsel); goto done; }
     /* vertices inside the disk must be used by no other face */
     for (int f = 0; f < me->nf; f++) {
         if (sel[f]) continue;
         for (int i = 0; i < MESH_DEGREE(me, f); i++) {
             int v = MESH_FACE(me, f)[i];
-            if (used[v] && !onb[v]) { rc = geom_fail(GEOM_EINVAL, "%s: vertex %d inside the faces is used by face %d", fn, v, f); goto done; }
+            if (used[v] && !onb[v]) { rc = geom_fail(GEOM_EINVAL, "vertex %d inside the faces is used by face %d", v, f); goto done; }
         }
     }
     /* build */
@@ -894,7 +893,7 @@ int connection(const Model *m, const int *faces, int nsel, const char *name, Mod
         if (ringmap[j->ring] < 0) {
             free(ringmap);
             free(facemap);
-            rc = geom_fail(GEOM_EINVAL, "%s: the faces swallow the ring of joint %s", fn, j->name);
+            rc = geom_fail(GEOM_EINVAL, "the faces swallow the ring of joint %s", j->name);
             goto done;
         }
         j->ring = ringmap[j->ring];
@@ -917,7 +916,7 @@ int connection(const Model *m, const int *faces, int nsel, const char *name, Mod
     memset(&r, 0, sizeof r);
     goto done;
 nomem:
-    rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    rc = geom_fail(GEOM_ENOMEM, "out of memory");
 done:
     model_free(&r);
     free(sel);

@@ -243,14 +243,14 @@ int mesh_faces_near(const Mesh *m, const double p[3], double r, int **faces, int
 {
     *faces = NULL;
     *count = 0;
-    if (!v3_finite(p)) return geom_fail(GEOM_EINVAL, "faces-near: POINT is not finite");
-    if (!isfinite(r) || r < 0) return geom_fail(GEOM_EINVAL, "faces-near: RADIUS must be finite and >= 0");
+    if (!v3_finite(p)) return geom_fail(GEOM_EINVAL, "POINT is not finite");
+    if (!isfinite(r) || r < 0) return geom_fail(GEOM_EINVAL, "RADIUS must be finite and >= 0");
     int n = 0, *out = NULL;
     for (int f = 0; f < m->nf; f++) {
         if (face_distance(m, f, p) > r) continue;
         if (!out) {
             out = malloc(sizeof(int) * (size_t)m->nf);
-            if (!out) return geom_fail(GEOM_ENOMEM, "faces-near: out of memory");
+            if (!out) return geom_fail(GEOM_ENOMEM, "out of memory");
         }
         out[n++] = f;
     }
@@ -286,13 +286,12 @@ static int find_root(int *parent, int x)
 
 int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int **vmap)
 {
-    static const char *fn = "model_region";
     const Mesh *m = &model->mesh;
     memset(region, 0, sizeof *region);
     if (vmap) *vmap = NULL;
     if (ring_a < 0 || ring_a >= model->nrings || ring_b < 0 || ring_b >= model->nrings)
-        return geom_fail(GEOM_EINVAL, "%s: ring index out of range (%d, %d of %d)", fn, ring_a, ring_b, model->nrings);
-    if (ring_a == ring_b) return geom_fail(GEOM_EINVAL, "%s: the two rings are the same ring %d", fn, ring_a);
+        return geom_fail(GEOM_EINVAL, "ring index out of range (%d, %d of %d)", ring_a, ring_b, model->nrings);
+    if (ring_a == ring_b) return geom_fail(GEOM_EINVAL, "the two rings are the same ring %d", ring_a);
     const Ring *ring[2] = {&model->rings[ring_a], &model->rings[ring_b]};
     int ringno[2] = {ring_a, ring_b};
 
@@ -303,14 +302,14 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
     char *onring = calloc((size_t)(m->nv ? m->nv : 1), 1);
     int *newv = malloc(sizeof(int) * (size_t)(m->nv ? m->nv : 1));
     char *inreg = NULL, *open_face = calloc((size_t)(m->nf ? m->nf : 1), 1);
-    if (!e || !parent || !cut || !onring || !newv || !open_face) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (!e || !parent || !cut || !onring || !newv || !open_face) { rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
 
     for (int r = 0; r < 2; r++) {
-        if (ring[r]->n < 3) { rc = geom_fail(GEOM_EINVAL, "%s: ring %d has %d vertices", fn, ringno[r], ring[r]->n); goto done; }
+        if (ring[r]->n < 3) { rc = geom_fail(GEOM_EINVAL, "ring %d has %d vertices", ringno[r], ring[r]->n); goto done; }
         for (int i = 0; i < ring[r]->n; i++) {
             int v = ring[r]->v[i];
-            if (v < 0 || v >= m->nv) { rc = geom_fail(GEOM_EINVAL, "%s: ring %d has a bad vertex %d", fn, ringno[r], v); goto done; }
-            if (onring[v]) { rc = geom_fail(GEOM_EINVAL, "%s: vertex %d is on both rings (or twice on one)", fn, v); goto done; }
+            if (v < 0 || v >= m->nv) { rc = geom_fail(GEOM_EINVAL, "ring %d has a bad vertex %d", ringno[r], v); goto done; }
+            if (onring[v]) { rc = geom_fail(GEOM_EINVAL, "vertex %d is on both rings (or twice on one)", v); goto done; }
             onring[v] = (char)(r + 1);
         }
         for (int i = 0; i < ring[r]->n; i++) {
@@ -319,7 +318,7 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
                 int a = dir ? w : u, b = dir ? u : w;
                 for (int k = find_edge(e, ne, a, b); k >= 0 && k < ne && e[k].a == a && e[k].b == b; k++) cut[k] = 1, hit = 1;
             }
-            if (!hit) { rc = geom_fail(GEOM_EINVAL, "%s: ring %d is not a loop of edges (%d-%d is no edge)", fn, ringno[r], u, w); goto done; }
+            if (!hit) { rc = geom_fail(GEOM_EINVAL, "ring %d is not a loop of edges (%d-%d is no edge)", ringno[r], u, w); goto done; }
         }
     }
 
@@ -338,7 +337,7 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
     }
     /* The piece that borders both rings. */
     char *touch = calloc((size_t)(m->nf ? m->nf : 1), 1);   /* per root: bit 1 ring a, 2 ring b */
-    if (!touch) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (!touch) { rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
     for (int k = 0; k < ne; k++)
         if (cut[k]) touch[find_root(parent, e[k].f)] |= (char)onring[e[k].a];
     int piece = -1, pieces = 0;
@@ -346,17 +345,17 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
         if (parent[f] == f && touch[f] == 3) piece = f, pieces++;
     free(touch);
     if (pieces != 1) {
-        rc = geom_fail(GEOM_EINVAL, pieces ? "%s: rings %d and %d do not bound one region"
-                                           : "%s: no region lies between rings %d and %d", fn, ring_a, ring_b);
+        rc = geom_fail(GEOM_EINVAL, pieces ? "rings %d and %d do not bound one region"
+                                           : "no region lies between rings %d and %d", ring_a, ring_b);
         goto done;
     }
 
     inreg = calloc((size_t)(m->nf ? m->nf : 1), 1);
-    if (!inreg) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (!inreg) { rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
     int nf = 0, nfv = 0;
     for (int f = 0; f < m->nf; f++)
         if (find_root(parent, f) == piece) {
-            if (open_face[f]) { rc = geom_fail(GEOM_EINVAL, "%s: the region between rings %d and %d is not closed (face %d has an edge with no face across)", fn, ring_a, ring_b, f); goto done; }
+            if (open_face[f]) { rc = geom_fail(GEOM_EINVAL, "the region between rings %d and %d is not closed (face %d has an edge with no face across)", ring_a, ring_b, f); goto done; }
             inreg[f] = 1, nf++, nfv += MESH_DEGREE(m, f);
         }
 
@@ -369,10 +368,10 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
             int u = ring[r]->v[i], w = ring[r]->v[(i + 1) % n];
             int kf = find_edge(e, ne, u, w), kb = find_edge(e, ne, w, u);
             int uf = kf >= 0 && inreg[e[kf].f], ub = kb >= 0 && inreg[e[kb].f];
-            if (uf == ub) { rc = geom_fail(GEOM_EINVAL, "%s: rings %d and %d do not bound one region", fn, ring_a, ring_b); goto done; }
+            if (uf == ub) { rc = geom_fail(GEOM_EINVAL, "rings %d and %d do not bound one region", ring_a, ring_b); goto done; }
             if (uf) fwd++; else back++;
         }
-        if (fwd && back) { rc = geom_fail(GEOM_EINVAL, "%s: the region's faces are not consistently oriented at ring %d", fn, ringno[r]); goto done; }
+        if (fwd && back) { rc = geom_fail(GEOM_EINVAL, "the region's faces are not consistently oriented at ring %d", ringno[r]); goto done; }
         capdir[r] = fwd ? -1 : 1;
         nf++;
         nfv += n;
@@ -394,7 +393,7 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
     if (!region->xyz || !region->fstart || !region->fv || (m->vpart && !region->vpart) || (vmap && !map)) {
         free(map);
         mesh_free(region);
-        rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+        rc = geom_fail(GEOM_ENOMEM, "out of memory");
         goto done;
     }
     region->nv = nv;
@@ -486,7 +485,7 @@ int mesh_section(const Mesh *m, int axis, double at, const unsigned char *use_pa
 {
     static const int plane[3][2] = {{1, 2}, {0, 2}, {0, 1}};
     memset(out, 0, sizeof *out);
-    if (axis < 0 || axis > 2 || !isfinite(at)) return geom_fail(GEOM_EINVAL, "section: bad plane");
+    if (axis < 0 || axis > 2 || !isfinite(at)) return geom_fail(GEOM_EINVAL, "bad plane");
     int iu = plane[axis][0], iv = plane[axis][1], cap = 0, n = 0;
     Point2 *pts = NULL;
     for (int f = 0; f < m->nf; f++) {
@@ -517,7 +516,7 @@ int mesh_section(const Mesh *m, int axis, double at, const unsigned char *use_pa
                 if (n == cap) {
                     cap = cap ? 2 * cap : 256;
                     Point2 *grown = realloc(pts, sizeof(Point2) * (size_t)cap);
-                    if (!grown) { free(pts); return geom_fail(GEOM_ENOMEM, "section: out of memory"); }
+                    if (!grown) { free(pts); return geom_fail(GEOM_ENOMEM, "out of memory"); }
                     pts = grown;
                 }
                 pts[n++] = q[i];
@@ -527,7 +526,7 @@ int mesh_section(const Mesh *m, int axis, double at, const unsigned char *use_pa
     out->npoints = n;
     if (n == 0) return GEOM_OK;
     Point2 *hull = malloc(sizeof(Point2) * (size_t)(n + 1));
-    if (!hull) { free(pts); return geom_fail(GEOM_ENOMEM, "section: out of memory"); }
+    if (!hull) { free(pts); return geom_fail(GEOM_ENOMEM, "out of memory"); }
     qsort(pts, (size_t)n, sizeof *pts, point2_cmp);
     out->lo[0] = out->hi[0] = pts[0].u;
     out->lo[1] = out->hi[1] = pts[0].v;

@@ -57,7 +57,7 @@ int mesh_copy(const Mesh *src, Mesh *dst)
     Mesh m = {0};
     int ok = 1;
     if (!src || !dst || src->nv < 0 || src->nf < 0)
-        return geom_fail(GEOM_EINVAL, "mesh_copy: bad mesh argument");
+        return geom_fail(GEOM_EINVAL, "bad mesh argument");
     m.nv = src->nv;
     m.nf = src->nf;
     m.xyz = dup_bytes(src->xyz, 3 * (size_t)src->nv * sizeof(double), &ok);
@@ -69,7 +69,7 @@ int mesh_copy(const Mesh *src, Mesh *dst)
     if (!ok) {
         mesh_free(&m);
         memset(dst, 0, sizeof *dst);
-        return geom_fail(GEOM_ENOMEM, "mesh_copy: out of memory (%d vertices, %d faces)",
+        return geom_fail(GEOM_ENOMEM, "out of memory (%d vertices, %d faces)",
                          src->nv, src->nf);
     }
     *dst = m;
@@ -113,7 +113,7 @@ int model_copy(const Model *src, Model *dst)
     Model m = {0};
     int ok = 1;
     if (!src || !dst || src->nparts < 0 || src->nrings < 0 || src->nnamed < 0 || src->njoints < 0)
-        return geom_fail(GEOM_EINVAL, "model_copy: bad model argument");
+        return geom_fail(GEOM_EINVAL, "bad model argument");
     int rc = mesh_copy(&src->mesh, &m.mesh);
     if (rc) {
         memset(dst, 0, sizeof *dst);
@@ -151,7 +151,7 @@ int model_copy(const Model *src, Model *dst)
     if (!ok) {
         model_free(&m);
         memset(dst, 0, sizeof *dst);
-        return geom_fail(GEOM_ENOMEM, "model_copy: out of memory");
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     *dst = m;
     return GEOM_OK;

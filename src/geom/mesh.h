@@ -8,7 +8,10 @@
 
 /* ----- errors ----------------------------------------------------------------------------
  * Fallible kernel functions return 0 on success or one of these codes, and leave a message
- * for geom_error_message(). The binding turns them into Lisp conditions. */
+ * for geom_error_message(). The message says what is wrong ("face 3 is listed twice",
+ * "a.off: line 6: ...") and never names the function that failed or its caller; the binding
+ * turns the code into the Lisp condition of its kind and puts the Lisp name in front, once
+ * ("CONNECTION: face 3 is listed twice"). */
 enum {
     GEOM_OK = 0,
     GEOM_EINVAL,     /* bad geometry: degenerate plate, open mesh, unknown face name ... -> geometry-error */

@@ -30,7 +30,7 @@ static Out *out_open(const char *who, const char *path, int *rc)
 {
     Out *o = malloc(sizeof *o);
     if (!o) {
-        *rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+        *rc = geom_fail(GEOM_ENOMEM, "out of memory");
         return NULL;
     }
     if ((*rc = atomic_open(&o->af, path, who))) {
@@ -92,7 +92,7 @@ static int out_close(Out *o)
     int rc;
     if (o->err == 2) {
         atomic_abort(&o->af);
-        rc = geom_fail(GEOM_EINTR, "%s: interrupted", o->who);
+        rc = geom_fail(GEOM_EINTR, "interrupted");
     } else if (o->err) {
         char why[400];
         snprintf(why, sizeof why, "%s", geom_error_message());
@@ -106,21 +106,21 @@ static int out_close(Out *o)
 }
 
 /* What every writer needs of its mesh: indices in range, degrees >= 3, finite points. */
-static int check_writable(const Mesh *m, const char *who, const char *path)
+static int check_writable(const Mesh *m, const char *path)
 {
     if (!m || !path || m->nv < 0 || m->nf < 0 || (m->nv && !m->xyz) || !m->fstart ||
         (m->nf && !m->fv))
-        return geom_fail(GEOM_EINVAL, "%s: bad mesh or path argument", who);
+        return geom_fail(GEOM_EINVAL, "bad mesh or path argument");
     for (int v = 0; v < 3 * m->nv; v++)
         if (!isfinite(m->xyz[v]))
-            return geom_fail(GEOM_EINVAL, "%s: vertex %d has a non-finite coordinate", who, v / 3);
+            return geom_fail(GEOM_EINVAL, "vertex %d has a non-finite coordinate", v / 3);
     for (int f = 0; f < m->nf; f++) {
         if (MESH_DEGREE(m, f) < 3)
-            return geom_fail(GEOM_EINVAL, "%s: face %d has %d vertices", who, f, MESH_DEGREE(m, f));
+            return geom_fail(GEOM_EINVAL, "face %d has %d vertices", f, MESH_DEGREE(m, f));
         const int *fv = MESH_FACE(m, f);
         for (int i = 0; i < MESH_DEGREE(m, f); i++)
             if (fv[i] < 0 || fv[i] >= m->nv)
-                return geom_fail(GEOM_EINVAL, "%s: face %d names vertex %d of %d", who, f, fv[i], m->nv);
+                return geom_fail(GEOM_EINVAL, "face %d names vertex %d of %d", f, fv[i], m->nv);
     }
     return GEOM_OK;
 }
@@ -137,7 +137,7 @@ static void out_point(Out *o, const char *prefix, const double *p)
 
 int mesh_write_off(const Mesh *m, const char *path)
 {
-    int rc = check_writable(m, "mesh_write_off", path);
+    int rc = check_writable(m, path);
     if (rc) return rc;
     Out *o = out_open("mesh_write_off", path, &rc);
     if (!o) return rc;
@@ -196,17 +196,17 @@ int mesh_write_obj(const Mesh *m, const char *path, int normals,
                    const char *const *part_names, int nparts)
 {
     static const char *who = "mesh_write_obj";
-    int rc = check_writable(m, who, path);
+    int rc = check_writable(m, path);
     if (rc) return rc;
-    if (part_names && nparts < 0) return geom_fail(GEOM_EINVAL, "%s: nparts is %d", who, nparts);
+    if (part_names && nparts < 0) return geom_fail(GEOM_EINVAL, "nparts is %d", nparts);
     for (int i = 0; part_names && i < nparts; i++) {
         const char *s = part_names[i];
         if (!s || !*s || strpbrk(s, "\n\r"))
-            return geom_fail(GEOM_EINVAL, "%s: part name %d is empty or holds a line break", who, i);
+            return geom_fail(GEOM_EINVAL, "part name %d is empty or holds a line break", i);
     }
     for (int v = 0; part_names && m->vpart && v < m->nv; v++)
         if (m->vpart[v] >= nparts)
-            return geom_fail(GEOM_EINVAL, "%s: vertex %d is in part %d of %d", who, v, m->vpart[v], nparts);
+            return geom_fail(GEOM_EINVAL, "vertex %d is in part %d of %d", v, m->vpart[v], nparts);
     /* faces in groups: the faces of part 0, of part 1 ..., then those of no part, each
      * group in the faces' order */
     int ng = part_names ? nparts + 1 : 1;
@@ -214,7 +214,7 @@ int mesh_write_obj(const Mesh *m, const char *path, int normals,
     int *fgroup = malloc(sizeof(int) * ((size_t)m->nf + 1));
     if (!order || !gstart || !fgroup) {
         free(order); free(gstart); free(fgroup);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     for (int f = 0; f < m->nf; f++) {
         int g = part_names ? face_part(m, f) : 0;
@@ -228,7 +228,7 @@ int mesh_write_obj(const Mesh *m, const char *path, int normals,
     gstart[0] = 0;
     free(fgroup);
     double *nrm = NULL;
-    if (normals && !(nrm = vertex_normals(m))) { free(order); free(gstart); return geom_fail(GEOM_ENOMEM, "%s: out of memory", who); }
+    if (normals && !(nrm = vertex_normals(m))) { free(order); free(gstart); return geom_fail(GEOM_ENOMEM, "out of memory"); }
     Out *o = out_open(who, path, &rc);
     if (!o) { free(nrm); free(order); free(gstart); return rc; }
     for (int v = 0; v < m->nv && !o->err; v++) out_point(o, "v ", m->xyz + 3 * (size_t)v);
@@ -262,7 +262,7 @@ int mesh_write_obj(const Mesh *m, const char *path, int normals,
 
 int mesh_write_ply(const Mesh *m, const char *path, int binary)
 {
-    int rc = check_writable(m, "mesh_write_ply", path);
+    int rc = check_writable(m, path);
     if (rc) return rc;
     int maxdeg = 0;
     for (int f = 0; f < m->nf; f++) if (MESH_DEGREE(m, f) > maxdeg) maxdeg = MESH_DEGREE(m, f);
@@ -298,12 +298,12 @@ int mesh_write_ply(const Mesh *m, const char *path, int binary)
 
 int mesh_write_stl(const Mesh *m, const char *path)
 {
-    int rc = check_writable(m, "mesh_write_stl", path);
+    int rc = check_writable(m, path);
     if (rc) return rc;
     long long tris = 0;
     for (int f = 0; f < m->nf; f++) tris += MESH_DEGREE(m, f) - 2;
     if (tris > UINT32_MAX)
-        return geom_fail(GEOM_EINVAL, "mesh_write_stl: %lld triangles do not fit an STL file", tris);
+        return geom_fail(GEOM_EINVAL, "%lld triangles do not fit an STL file", tris);
     Out *o = out_open("mesh_write_stl", path, &rc);
     if (!o) return rc;
     char header[80];
@@ -349,7 +349,7 @@ static int parse_fail(Parse *ps, const char *what, ...)
     vsnprintf(msg, sizeof msg, what, ap);
     va_end(ap);
     mesh_free(&ps->m);
-    return geom_fail(GEOM_EFORMAT, "%s: %s: line %d: %s", ps->who, ps->name, ps->line ? ps->line : 1, msg);
+    return geom_fail(GEOM_EFORMAT, "%s: line %d: %s", ps->name, ps->line ? ps->line : 1, msg);
 }
 
 /* A Ctrl-C, polled every 16384 lines: the mesh read so far is dropped. */
@@ -357,7 +357,7 @@ static int parse_stopped(Parse *ps, int *rc)
 {
     if ((ps->line & 0x3fff) != 0 || !interrupt_pending()) return 0;
     mesh_free(&ps->m);
-    *rc = geom_fail(GEOM_EINTR, "%s: interrupted", ps->who);
+    *rc = geom_fail(GEOM_EINTR, "interrupted");
     return 1;
 }
 
@@ -505,7 +505,7 @@ int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
     char tok[TOKEN_MAX];
     long long counts[3] = {-1, -1, 0};
     int have = 0, rc, t;
-    if (!out) return geom_fail(GEOM_EINVAL, "mesh_read_off: no output mesh");
+    if (!out) return geom_fail(GEOM_EINVAL, "no output mesh");
     memset(out, 0, sizeof *out);
     parse_init(&ps, "mesh_read_off", name, text, len);
 
@@ -629,7 +629,7 @@ static int parse_obj(const char *text, size_t len, const char *name, const char 
     memset(&gr, 0, sizeof gr);
     gr.cur = gr.unnamed = -1;
     if (part_names) *part_names = NULL, *nparts = 0;
-    if (!out) return geom_fail(GEOM_EINVAL, "mesh_read_obj: no output mesh");
+    if (!out) return geom_fail(GEOM_EINVAL, "no output mesh");
     memset(out, 0, sizeof *out);
     parse_init(&ps, "mesh_read_obj", name, text, len);
 #define OBJ_FAIL(...) do { groups_free(&gr); return parse_fail(&ps, __VA_ARGS__); } while (0)
@@ -712,7 +712,7 @@ static int parse_obj(const char *text, size_t len, const char *name, const char 
         free(key);
         mesh_free(m);
         groups_free(&gr);
-        return geom_fail(GEOM_ENOMEM, "mesh_read_obj: out of memory");
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     for (int f = 0; f < m->nf; f++)
         for (int i = m->fstart[f]; i < m->fstart[f + 1]; i++)
@@ -724,7 +724,7 @@ static int parse_obj(const char *text, size_t len, const char *name, const char 
         free(key);
         mesh_free(m);
         groups_free(&gr);
-        return geom_fail(GEOM_ENOMEM, "mesh_read_obj: out of memory");
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     for (int i = 0; i < nc;) {
         int j = i;
@@ -752,7 +752,7 @@ int mesh_parse_obj(const char *text, size_t len, const char *name, Mesh *out)
 int mesh_parse_obj_parts(const char *text, size_t len, const char *name, const char *dflt,
                          Mesh *out, char ***part_names, int *nparts)
 {
-    if (!part_names || !nparts || !dflt) return geom_fail(GEOM_EINVAL, "mesh_read_obj: no part outputs");
+    if (!part_names || !nparts || !dflt) return geom_fail(GEOM_EINVAL, "no part outputs");
     return parse_obj(text, len, name, dflt, out, part_names, nparts);
 }
 
@@ -763,15 +763,15 @@ void mesh_free_part_names(char **names, int n)
 }
 
 /* The whole file in memory, NUL-ended. */
-static char *slurp(const char *who, const char *path, size_t *len, int *rc)
+static char *slurp(const char *path, size_t *len, int *rc)
 {
-    if (!path) { *rc = geom_fail(GEOM_EINVAL, "%s: no path", who); return NULL; }
+    if (!path) { *rc = geom_fail(GEOM_EINVAL, "no path"); return NULL; }
     FILE *f = fopen(path, "rb");
-    if (!f) { *rc = geom_fail(GEOM_EIO, "%s: cannot open \"%s\": %s", who, path, strerror(errno)); return NULL; }
+    if (!f) { *rc = geom_fail(GEOM_EIO, "cannot open \"%s\": %s", path, strerror(errno)); return NULL; }
     size_t cap = 1 << 16, n = 0;
     char *buf = malloc(cap);
     while (buf) {
-        if (interrupt_pending()) { free(buf); fclose(f); *rc = geom_fail(GEOM_EINTR, "%s: interrupted", who); return NULL; }
+        if (interrupt_pending()) { free(buf); fclose(f); *rc = geom_fail(GEOM_EINTR, "interrupted"); return NULL; }
         if (n + 1 >= cap) {
             char *b = realloc(buf, cap * 2);
             if (!b) { free(buf); buf = NULL; break; }
@@ -782,9 +782,9 @@ static char *slurp(const char *who, const char *path, size_t *len, int *rc)
         n += k;
         if (k == 0) break;
     }
-    if (!buf) { fclose(f); *rc = geom_fail(GEOM_ENOMEM, "%s: out of memory reading \"%s\"", who, path); return NULL; }
+    if (!buf) { fclose(f); *rc = geom_fail(GEOM_ENOMEM, "out of memory reading \"%s\"", path); return NULL; }
     if (ferror(f)) {
-        *rc = geom_fail(GEOM_EIO, "%s: cannot read \"%s\": %s", who, path, strerror(errno));
+        *rc = geom_fail(GEOM_EIO, "cannot read \"%s\": %s", path, strerror(errno));
         fclose(f); free(buf);
         return NULL;
     }
@@ -799,7 +799,7 @@ int mesh_read_off(const char *path, Mesh *out)
     size_t len;
     int rc;
     if (out) memset(out, 0, sizeof *out);
-    char *text = slurp("mesh_read_off", path, &len, &rc);
+    char *text = slurp(path, &len, &rc);
     if (!text) return rc;
     rc = mesh_parse_off(text, len, path, out);
     free(text);
@@ -811,7 +811,7 @@ int mesh_read_obj_parts(const char *path, const char *dflt, Mesh *out, char ***p
     size_t len;
     int rc;
     if (out) memset(out, 0, sizeof *out);
-    char *text = slurp("mesh_read_obj", path, &len, &rc);
+    char *text = slurp(path, &len, &rc);
     if (!text) return rc;
     rc = mesh_parse_obj_parts(text, len, path, dflt, out, part_names, nparts);
     free(text);
@@ -823,7 +823,7 @@ int mesh_read_obj(const char *path, Mesh *out)
     size_t len;
     int rc;
     if (out) memset(out, 0, sizeof *out);
-    char *text = slurp("mesh_read_obj", path, &len, &rc);
+    char *text = slurp(path, &len, &rc);
     if (!text) return rc;
     rc = mesh_parse_obj(text, len, path, out);
     free(text);

@@ -26,7 +26,7 @@ int model_subdivide(const Model *m, int levels, int scheme, long long max_faces,
 
 int model_rename_face(const Model *m, const char *old_name, const char *new_name, Model *out)
 {
-    if (!old_name || !new_name || !*new_name) return geom_fail(GEOM_EINVAL, "the new face name is empty");
+    if (!old_name || !new_name) return geom_fail(GEOM_EINVAL, "no face name");
     int from = model_find_face(m, old_name), clash = model_find_face(m, new_name);
     if (from < 0) return geom_fail(GEOM_EINVAL, "no face named %s", old_name);
     if (clash >= 0 && clash != from) return geom_fail(GEOM_EINVAL, "a face named %s exists already", new_name);

@@ -16,8 +16,8 @@
 int model_subdivide(const Model *m, int levels, int scheme, long long max_faces, Mesh *out);
 
 /* A copy of m in which the named face OLD (compared without case) is named NEW. OLD must be
- * a named face of m, NEW non-empty and not another face's name (it may be OLD's own in
- * another case). out is untouched on failure. */
+ * a named face of m and NEW not another face's name (it may be OLD's own in another case).
+ * out is untouched on failure. */
 int model_rename_face(const Model *m, const char *old_name, const char *new_name, Model *out);
 
 #endif

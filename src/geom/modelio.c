@@ -82,6 +82,15 @@ static void put_string(Buf *b, const char *s)
     puts_(b, "\"");
 }
 
+/* One ("name" value) entry of a list, after a space unless it is the first. */
+static void put_name_int(Buf *b, int first, const char *name, int value)
+{
+    puts_(b, first ? "(" : " (");
+    put_string(b, name);
+    put_int(b, " ", value);
+    puts_(b, ")");
+}
+
 int model_format(const Model *m, const char *name, const char *const *muscles, char **text, size_t *len)
 {
     Buf b = {0};
@@ -101,12 +110,7 @@ int model_format(const Model *m, const char *name, const char *const *muscles, c
     puts_(&b, ")\n :vertex-parts (");
     for (int v = 0; v < me->nv; v++) put_int(&b, v ? " " : "", me->vpart ? me->vpart[v] : 0);
     puts_(&b, ")\n :parts (");
-    for (int i = 0; i < m->nparts; i++) {
-        puts_(&b, i ? " (" : "(");
-        put_string(&b, m->parts[i].name);
-        put_int(&b, " ", m->parts[i].joint);
-        puts_(&b, ")");
-    }
+    for (int i = 0; i < m->nparts; i++) put_name_int(&b, i == 0, m->parts[i].name, m->parts[i].joint);
     puts_(&b, ")\n :rings (");
     for (int i = 0; i < m->nrings; i++) {
         const Ring *r = &m->rings[i];
@@ -119,12 +123,7 @@ int model_format(const Model *m, const char *name, const char *const *muscles, c
         puts_(&b, "))");
     }
     puts_(&b, ")\n :named (");
-    for (int i = 0; i < m->nnamed; i++) {
-        puts_(&b, i ? " (" : "(");
-        put_string(&b, m->named[i].name);
-        put_int(&b, " ", m->named[i].face);
-        puts_(&b, ")");
-    }
+    for (int i = 0; i < m->nnamed; i++) put_name_int(&b, i == 0, m->named[i].name, m->named[i].face);
     puts_(&b, ")\n :joints (");
     for (int j = 0; j < m->njoints; j++) {
         const Joint *J = &m->joints[j];
@@ -170,11 +169,11 @@ int model_save(const char *path, const Model *m, const char *name, const char *c
     int rc = model_format(m, name, muscles, &text, &len);
     if (rc) return rc;
     AtomicFile af;
-    rc = atomic_open(&af, path, "SAVE-MODEL");
+    rc = atomic_open(&af, path, NULL);
     if (rc == 0) {
-        rc = atomic_write(&af, text, len, "SAVE-MODEL");
+        rc = atomic_write(&af, text, len, NULL);
         if (rc) atomic_abort(&af);
-        else rc = atomic_commit(&af, "SAVE-MODEL");
+        else rc = atomic_commit(&af, NULL);
     }
     free(text);
     return rc;
@@ -545,8 +544,11 @@ static void build(Parse *P, int form, ModelFile *out)
         J->level_given = get_int(P, f[12], "joint volume level", 0, 1);
         if (P->rc) return;
         if (!is_nil(P, f[13]) && !(P->node[f[13]].kind == N_LIST && P->node[f[13]].n == 0)) {
-            if (P->node[f[13]].kind != N_SYMBOL) { bad(P, P->node[f[13]].line, "joint muscle"); return; }
-            if (!(out->muscles[i] = strdup(text_of(P, f[13])))) { nomem(P); return; }
+            int kw = P->node[f[13]].kind == N_KEYWORD;
+            if (P->node[f[13]].kind != N_SYMBOL && !kw) { bad(P, P->node[f[13]].line, "joint muscle"); return; }
+            size_t n = strlen(text_of(P, f[13])) + 2;
+            if (!(out->muscles[i] = malloc(n))) { nomem(P); return; }
+            snprintf(out->muscles[i], n, "%s%s", kw ? ":" : "", text_of(P, f[13]));
         }
     }
     if (P->rc) return;

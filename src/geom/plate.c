@@ -59,7 +59,7 @@ int plate_check_points(const char *fn, const double *xyz, int n)
     int k = n >= 3 && n <= PLATE_MAX_POINTS ? safe_exponent(max_abs_coord(xyz, n)) : 0;
     if (k == 0) return check_points(fn, xyz, n);
     double *q = scaled_copy(xyz, n, k);
-    if (!q) return geom_fail(GEOM_ENOMEM, "%s: out of memory for %d points", fn, n);
+    if (!q) return geom_fail(GEOM_ENOMEM, "out of memory for %d points", n);
     int rc = check_points(fn, q, n);
     free(q);
     return rc;
@@ -67,13 +67,15 @@ int plate_check_points(const char *fn, const double *xyz, int n)
 
 static int check_points(const char *fn, const double *xyz, int n)
 {
-    if (n < 3) return geom_fail(GEOM_EINVAL, "%s: a plate needs at least 3 points, got %d", fn, n);
+    const char *sep = fn ? ": " : "";   /* fn: what is checked, or NULL */
+    if (!fn) fn = "";
+    if (n < 3) return geom_fail(GEOM_EINVAL, "%s%sa plate needs at least 3 points, got %d", fn, sep, n);
     if (n > PLATE_MAX_POINTS)
-        return geom_fail(GEOM_EINVAL, "%s: %d points is more than a plate may have (%d)", fn, n, PLATE_MAX_POINTS);
+        return geom_fail(GEOM_EINVAL, "%s%s%d points is more than a plate may have (%d)", fn, sep, n, PLATE_MAX_POINTS);
     double lo[3], hi[3];
     for (int i = 0; i < n; i++) {
         const double *p = P(xyz, i);
-        if (!v3_finite(p)) return geom_fail(GEOM_EINVAL, "%s: point %d has a non-finite coordinate", fn, i);
+        if (!v3_finite(p)) return geom_fail(GEOM_EINVAL, "%s%spoint %d has a non-finite coordinate", fn, sep, i);
         for (int k = 0; k < 3; k++) {
             if (i == 0 || p[k] < lo[k]) lo[k] = p[k];
             if (i == 0 || p[k] > hi[k]) hi[k] = p[k];
@@ -83,7 +85,7 @@ static int check_points(const char *fn, const double *xyz, int n)
     for (int i = 0; i < n; i++) {
         int j = (i + 1) % n;
         if (v3_dist(P(xyz, i), P(xyz, j)) <= PLATE_EPS * diag)
-            return geom_fail(GEOM_EINVAL, "%s: point %d repeats point %d", fn, j, i);
+            return geom_fail(GEOM_EINVAL, "%s%spoint %d repeats point %d", fn, sep, j, i);
     }
     /* Collinear: every point within a relative hair of the line from point 0 to the point
      * farthest from it. */
@@ -103,22 +105,22 @@ static int check_points(const char *fn, const double *xyz, int n)
         double h = v3_len(c);
         if (h > off) off = h;
     }
-    if (off <= PLATE_EPS * alen) return geom_fail(GEOM_EINVAL, "%s: all %d points are collinear", fn, n);
+    if (off <= PLATE_EPS * alen) return geom_fail(GEOM_EINVAL, "%s%sall %d points are collinear", fn, sep, n);
     double nrm[3];
     polygon_newell(xyz, NULL, n, 1, nrm);
     if (v3_len(nrm) <= PLATE_EPS * diag * diag)
-        return geom_fail(GEOM_EINVAL, "%s: the points enclose no area (their Newell normal is zero)", fn);
+        return geom_fail(GEOM_EINVAL, "%s%sthe points enclose no area (their Newell normal is zero)", fn, sep);
     return GEOM_OK;
 }
 
 int plate_make(const double *xyz, int n, const double *center, int control, Plate *out)
 {
     memset(out, 0, sizeof *out);
-    int rc = plate_check_points("plate: POINTS", xyz, n);
+    int rc = plate_check_points("POINTS", xyz, n);
     if (rc) return rc;
-    if (center && !v3_finite(center)) return geom_fail(GEOM_EINVAL, "plate: the center is not finite");
+    if (center && !v3_finite(center)) return geom_fail(GEOM_EINVAL, "the center is not finite");
     out->xyz = malloc(sizeof(double) * 3 * (size_t)n);
-    if (!out->xyz) return geom_fail(GEOM_ENOMEM, "plate: out of memory for %d points", n);
+    if (!out->xyz) return geom_fail(GEOM_ENOMEM, "out of memory for %d points", n);
     memcpy(out->xyz, xyz, sizeof(double) * 3 * (size_t)n);
     out->n = n;
     out->control = control ? 1 : 0;
@@ -165,29 +167,29 @@ int plate_regular(int n, double radius, double radius_y, const double center[3],
                   const double normal[3], double start_deg, int control, Plate *out)
 {
     memset(out, 0, sizeof *out);
-    if (n < 3) return geom_fail(GEOM_EINVAL, "regular-plate: N must be at least 3, got %d", n);
-    if (n > PLATE_MAX_POINTS) return geom_fail(GEOM_EINVAL, "regular-plate: N = %d is too large", n);
+    if (n < 3) return geom_fail(GEOM_EINVAL, "N must be at least 3, got %d", n);
+    if (n > PLATE_MAX_POINTS) return geom_fail(GEOM_EINVAL, "N = %d is too large", n);
     if (!isfinite(radius) || radius <= 0)
-        return geom_fail(GEOM_EINVAL, "regular-plate: RADIUS must be a positive finite number");
-    if (!isfinite(radius_y)) return geom_fail(GEOM_EINVAL, "regular-plate: RADIUS-Y is not finite");
+        return geom_fail(GEOM_EINVAL, "RADIUS must be a positive finite number");
+    if (!isfinite(radius_y)) return geom_fail(GEOM_EINVAL, "RADIUS-Y is not finite");
     if (radius_y <= 0) radius_y = radius;
-    if (!isfinite(start_deg)) return geom_fail(GEOM_EINVAL, "regular-plate: START-ANGLE is not finite");
-    if (!v3_finite(center)) return geom_fail(GEOM_EINVAL, "regular-plate: CENTER is not finite");
+    if (!isfinite(start_deg)) return geom_fail(GEOM_EINVAL, "START-ANGLE is not finite");
+    if (!v3_finite(center)) return geom_fail(GEOM_EINVAL, "CENTER is not finite");
     double nrm[3];
     v3_copy(nrm, normal);
     if (!v3_finite(nrm) || v3_normalize(nrm) == 0)
-        return geom_fail(GEOM_EINVAL, "regular-plate: NORMAL must be a finite non-zero direction");
+        return geom_fail(GEOM_EINVAL, "NORMAL must be a finite non-zero direction");
     double u[3], v[3];
     plate_basis(nrm, u, v);
     double *xyz = malloc(sizeof(double) * 3 * (size_t)n);
-    if (!xyz) return geom_fail(GEOM_ENOMEM, "regular-plate: out of memory");
+    if (!xyz) return geom_fail(GEOM_ENOMEM, "out of memory");
     for (int k = 0; k < n; k++) {
         double c, s, p[3];
         cos_sin_deg(start_deg + 360.0 * k / n, &c, &s);
         v3_axpy(p, center, radius * c, u);
         v3_axpy(P(xyz, k), p, radius_y * s, v);
     }
-    int rc = plate_check_points("regular-plate: the points", xyz, n);
+    int rc = plate_check_points("the points", xyz, n);
     if (rc) { free(xyz); return rc; }
     out->n = n;
     out->xyz = xyz;
@@ -206,7 +208,7 @@ int plate_copy(const Plate *src, Plate *dst)
 {
     *dst = *src;
     dst->xyz = malloc(sizeof(double) * 3 * (size_t)src->n);
-    if (!dst->xyz) { memset(dst, 0, sizeof *dst); return geom_fail(GEOM_ENOMEM, "plate: out of memory"); }
+    if (!dst->xyz) { memset(dst, 0, sizeof *dst); return geom_fail(GEOM_ENOMEM, "out of memory"); }
     memcpy(dst->xyz, src->xyz, sizeof(double) * 3 * (size_t)src->n);
     return GEOM_OK;
 }
@@ -252,7 +254,7 @@ int resample_plan(const double *xyz, int m, int n, ResamplePlan *plan)
     if (n > m) {
         plan->insert = calloc((size_t)m, sizeof(int));
         double *len = malloc(sizeof(double) * (size_t)m);
-        if (!plan->insert || !len) { free(len); resample_plan_free(plan); return geom_fail(GEOM_ENOMEM, "resample: out of memory"); }
+        if (!plan->insert || !len) { free(len); resample_plan_free(plan); return geom_fail(GEOM_ENOMEM, "out of memory"); }
         for (int e = 0; e < m; e++) len[e] = v3_dist(P(xyz, e), P(xyz, (e + 1) % m));
         /* Quadratic in the count, which stays small (a connection face has tens of points). */
         for (int k = 0; k < n - m; k++) {
@@ -270,7 +272,7 @@ int resample_plan(const double *xyz, int m, int n, ResamplePlan *plan)
         plan->removed = malloc(sizeof(int) * (size_t)r);
         plan->kept = malloc(sizeof(int) * (size_t)r);
         int *live = malloc(sizeof(int) * (size_t)m);
-        if (!plan->removed || !plan->kept || !live) { free(live); resample_plan_free(plan); return geom_fail(GEOM_ENOMEM, "resample: out of memory"); }
+        if (!plan->removed || !plan->kept || !live) { free(live); resample_plan_free(plan); return geom_fail(GEOM_ENOMEM, "out of memory"); }
         for (int i = 0; i < m; i++) live[i] = i;
         int cur = m;
         for (int k = 0; k < r; k++) {
@@ -297,13 +299,13 @@ int resample_plan(const double *xyz, int m, int n, ResamplePlan *plan)
 int plate_resample(const Plate *p, int n, Plate *out)
 {
     memset(out, 0, sizeof *out);
-    if (n < 3) return geom_fail(GEOM_EINVAL, "resample-plate: N must be at least 3, got %d", n);
-    if (n > PLATE_MAX_POINTS) return geom_fail(GEOM_EINVAL, "resample-plate: N = %d is too large", n);
+    if (n < 3) return geom_fail(GEOM_EINVAL, "N must be at least 3, got %d", n);
+    if (n > PLATE_MAX_POINTS) return geom_fail(GEOM_EINVAL, "N = %d is too large", n);
     ResamplePlan plan;
     int rc = resample_plan(p->xyz, p->n, n, &plan);
     if (rc) return rc;
     double *xyz = malloc(sizeof(double) * 3 * (size_t)n);
-    if (!xyz) { resample_plan_free(&plan); return geom_fail(GEOM_ENOMEM, "resample-plate: out of memory"); }
+    if (!xyz) { resample_plan_free(&plan); return geom_fail(GEOM_ENOMEM, "out of memory"); }
     int m = p->n, k = 0;
     if (n >= m) {
         for (int e = 0; e < m; e++) {
@@ -318,14 +320,14 @@ int plate_resample(const Plate *p, int n, Plate *out)
         }
     } else {
         char *gone = calloc((size_t)m, 1);
-        if (!gone) { free(xyz); resample_plan_free(&plan); return geom_fail(GEOM_ENOMEM, "resample-plate: out of memory"); }
+        if (!gone) { free(xyz); resample_plan_free(&plan); return geom_fail(GEOM_ENOMEM, "out of memory"); }
         for (int i = 0; i < m - n; i++) gone[plan.removed[i]] = 1;
         for (int i = 0; i < m; i++)
             if (!gone[i]) v3_copy(P(xyz, k++), P(p->xyz, i));
         free(gone);
     }
     resample_plan_free(&plan);
-    rc = plate_check_points("resample-plate: the result", xyz, n);
+    rc = plate_check_points("the result", xyz, n);
     if (rc) { free(xyz); return rc; }
     out->n = n;
     out->xyz = xyz;
@@ -341,8 +343,8 @@ int geom_rotation(const double axis[3], double degrees, double r[9])
     double a[3];
     v3_copy(a, axis);
     if (!v3_finite(a) || v3_normalize(a) == 0)
-        return geom_fail(GEOM_EINVAL, "rotate: the axis must be a finite non-zero direction");
-    if (!isfinite(degrees)) return geom_fail(GEOM_EINVAL, "rotate: the angle is not finite");
+        return geom_fail(GEOM_EINVAL, "the axis must be a finite non-zero direction");
+    if (!isfinite(degrees)) return geom_fail(GEOM_EINVAL, "the angle is not finite");
     double c, s;
     cos_sin_deg(degrees, &c, &s);
     double t = 1 - c, x = a[0], y = a[1], z = a[2];
@@ -378,20 +380,20 @@ void points_scale(double *xyz, int n, double s, const double center[3])
 }
 
 /* After a transform: huge factors or offsets can overflow to infinity. */
-static int check_result(const char *fn, const double *xyz, int n)
+static int check_result(const double *xyz, int n)
 {
     for (int i = 0; i < n; i++)
-        if (!v3_finite(xyz + 3 * i)) return geom_fail(GEOM_EINVAL, "%s: the result has a non-finite coordinate", fn);
+        if (!v3_finite(xyz + 3 * i)) return geom_fail(GEOM_EINVAL, "the result has a non-finite coordinate");
     return GEOM_OK;
 }
 
 /* A huge offset or a tiny factor can also round distinct points onto one another (a unit
  * plate moved by 1e308): the result must still be a plate. */
-static int check_plate_result(const char *fn, const Plate *p)
+static int check_plate_result(const Plate *p)
 {
-    int rc = check_result(fn, p->xyz, p->n);
-    if (!rc) rc = check_result(fn, p->center, 1);
-    if (!rc) rc = plate_check_points(fn, p->xyz, p->n);
+    int rc = check_result(p->xyz, p->n);
+    if (!rc) rc = check_result(p->center, 1);
+    if (!rc) rc = plate_check_points(NULL, p->xyz, p->n);
     return rc;
 }
 
@@ -411,28 +413,28 @@ static int collapsed_edges(const Mesh *m, const double *xyz)
 }
 
 /* before: collapsed_edges of the posed points before the transform */
-static int check_model_result(const char *fn, const Model *m, int before)
+static int check_model_result(const Model *m, int before)
 {
-    int rc = check_result(fn, m->mesh.xyz, m->mesh.nv);
-    if (!rc && m->rest) rc = check_result(fn, m->rest, m->mesh.nv);
-    for (int j = 0; !rc && j < m->njoints; j++) rc = check_result(fn, m->joints[j].pivot, 1);
+    int rc = check_result(m->mesh.xyz, m->mesh.nv);
+    if (!rc && m->rest) rc = check_result(m->rest, m->mesh.nv);
+    for (int j = 0; !rc && j < m->njoints; j++) rc = check_result(m->joints[j].pivot, 1);
     if (!rc && collapsed_edges(&m->mesh, m->mesh.xyz) > before)
-        rc = geom_fail(GEOM_EINVAL, "%s: the result has edges of zero length (the transform is too large or too small for the solid)", fn);
+        rc = geom_fail(GEOM_EINVAL, "the result has edges of zero length (the transform is too large or too small for the solid)");
     return rc;
 }
 
 int plate_translate(Plate *p, const double d[3])
 {
-    if (!v3_finite(d)) return geom_fail(GEOM_EINVAL, "translate: the offset is not finite");
+    if (!v3_finite(d)) return geom_fail(GEOM_EINVAL, "the offset is not finite");
     points_translate(p->xyz, p->n, d);
     points_translate(p->center, 1, d);
-    return check_plate_result("translate", p);
+    return check_plate_result(p);
 }
 
 static int check_scale(double s, const double center[3])
 {
-    if (!isfinite(s) || s == 0) return geom_fail(GEOM_EINVAL, "scale: the factor must be finite and non-zero");
-    if (!v3_finite(center)) return geom_fail(GEOM_EINVAL, "scale: the center is not finite");
+    if (!isfinite(s) || s == 0) return geom_fail(GEOM_EINVAL, "the factor must be finite and non-zero");
+    if (!v3_finite(center)) return geom_fail(GEOM_EINVAL, "the center is not finite");
     return GEOM_OK;
 }
 
@@ -442,7 +444,7 @@ int plate_scale(Plate *p, double s, const double center[3])
     if (rc) return rc;
     points_scale(p->xyz, p->n, s, center);
     points_scale(p->center, 1, s, center);
-    return check_plate_result("scale", p);
+    return check_plate_result(p);
 }
 
 int plate_rotate(Plate *p, const double axis[3], double degrees, const double center[3])
@@ -450,20 +452,20 @@ int plate_rotate(Plate *p, const double axis[3], double degrees, const double ce
     double r[9];
     int rc = geom_rotation(axis, degrees, r);
     if (rc) return rc;
-    if (!v3_finite(center)) return geom_fail(GEOM_EINVAL, "rotate: the center is not finite");
+    if (!v3_finite(center)) return geom_fail(GEOM_EINVAL, "the center is not finite");
     points_rotate(p->xyz, p->n, r, center);
     points_rotate(p->center, 1, r, center);
-    return check_plate_result("rotate", p);
+    return check_plate_result(p);
 }
 
 int model_translate(Model *m, const double d[3])
 {
     int before = collapsed_edges(&m->mesh, m->mesh.xyz);
-    if (!v3_finite(d)) return geom_fail(GEOM_EINVAL, "translate: the offset is not finite");
+    if (!v3_finite(d)) return geom_fail(GEOM_EINVAL, "the offset is not finite");
     points_translate(m->mesh.xyz, m->mesh.nv, d);
     if (m->rest) points_translate(m->rest, m->mesh.nv, d);
     for (int j = 0; j < m->njoints; j++) points_translate(m->joints[j].pivot, 1, d);
-    return check_model_result("translate", m, before);
+    return check_model_result(m, before);
 }
 
 int model_scale(Model *m, double s, const double center[3])
@@ -481,7 +483,7 @@ int model_scale(Model *m, double s, const double center[3])
             for (int i = 1, j = d - 1; i < j; i++, j--) { int t = v[i]; v[i] = v[j]; v[j] = t; }
         }
     }
-    return check_model_result("scale", m, before);
+    return check_model_result(m, before);
 }
 
 int model_rotate(Model *m, const double axis[3], double degrees, const double center[3])
@@ -490,9 +492,9 @@ int model_rotate(Model *m, const double axis[3], double degrees, const double ce
     double r[9];
     int rc = geom_rotation(axis, degrees, r);
     if (rc) return rc;
-    if (!v3_finite(center)) return geom_fail(GEOM_EINVAL, "rotate: the center is not finite");
+    if (!v3_finite(center)) return geom_fail(GEOM_EINVAL, "the center is not finite");
     points_rotate(m->mesh.xyz, m->mesh.nv, r, center);
     if (m->rest) points_rotate(m->rest, m->mesh.nv, r, center);
     for (int j = 0; j < m->njoints; j++) points_rotate(m->joints[j].pivot, 1, r, center);
-    return check_model_result("rotate", m, before);
+    return check_model_result(m, before);
 }

@@ -21,7 +21,7 @@ typedef struct Plate {
 /* Checks a ring of points for use as a plate: n >= 3, finite coordinates, no repeated
  * consecutive points (the last and first count as consecutive), not all collinear, and a
  * non-zero Newell normal. Returns GEOM_EINVAL otherwise, the message starting with fn, which
- * names the function and the argument ("plate: POINTS", "skin: plate 2"). */
+ * names what is checked ("POINTS", "plate 2"; NULL: nothing), never the caller. */
 int plate_check_points(const char *fn, const double *xyz, int n);
 
 /* A plate through the n points xyz (copied). center NULL: the mean of the points. */

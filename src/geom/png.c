@@ -684,11 +684,11 @@ int zlib_compress(const unsigned char *in, size_t n, unsigned char **out, size_t
 {
     MemOut m = {0};
     Deflate *d = deflate_new(mem_emit, &m);
-    if (!d) return geom_fail(GEOM_ENOMEM, "zlib_compress: out of memory");
+    if (!d) return geom_fail(GEOM_ENOMEM, "out of memory");
     int e = deflate_feed(d, in, n);
     if (!e) e = deflate_finish(d);
     deflate_free(d);
-    if (e) { free(m.p); return geom_fail(e, "zlib_compress: out of memory"); }
+    if (e) { free(m.p); return geom_fail(e, "out of memory"); }
     *out = m.p;
     *outn = m.n;
     return 0;
@@ -791,9 +791,9 @@ static int begin(ImageFile **out, const char *path, int width, int height, int f
 {
     *out = NULL;
     if (width < 1 || height < 1 || width > 65535 || height > 65535)
-        return geom_fail(GEOM_EINVAL, "%s: image size %dx%d out of range", who, width, height);
+        return geom_fail(GEOM_EINVAL, "image size %dx%d out of range", width, height);
     ImageFile *im = calloc(1, sizeof *im);
-    if (!im) return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+    if (!im) return geom_fail(GEOM_ENOMEM, "out of memory");
     im->who = who;
     im->ppm = frames ? 0 : image_is_ppm(path);
     im->frames = frames;
@@ -809,7 +809,7 @@ static int begin(ImageFile **out, const char *path, int width, int height, int f
         im->z = deflate_new(idat_emit, im);
         if (!im->prior || !im->cand || !im->z) {
             deflate_free(im->z); free(im->prior); free(im->cand); free(im);
-            return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+            return geom_fail(GEOM_ENOMEM, "out of memory");
         }
     }
     int e = atomic_open(&im->af, path, who);
@@ -852,9 +852,9 @@ int image_begin_apng(ImageFile **out, const char *path, int width, int height, i
                      int delay_num, int delay_den, const char *who)
 {
     if (frames < 1)
-        return geom_fail(GEOM_EINVAL, "%s: an animation needs a frame at least", who);
+        return geom_fail(GEOM_EINVAL, "an animation needs a frame at least");
     if (delay_num < 0 || delay_num > 65535 || delay_den < 0 || delay_den > 65535)
-        return geom_fail(GEOM_EINVAL, "%s: frame delay %d/%d out of range", who, delay_num, delay_den);
+        return geom_fail(GEOM_EINVAL, "frame delay %d/%d out of range", delay_num, delay_den);
     return begin(out, path, width, height, frames, delay_num, delay_den, who);
 }
 
@@ -928,7 +928,7 @@ int image_row(ImageFile *im, const unsigned char *rgb)
     if (im->error) return im->error;
     int frames = im->frames ? im->frames : 1;
     if (im->rows >= im->height * frames)
-        return im->error = geom_fail(GEOM_EINVAL, "%s: more rows than the height", im->who);
+        return im->error = geom_fail(GEOM_EINVAL, "more rows than the height");
     size_t n = (size_t)im->width * 3;
     int e = 0;
     if (im->ppm) {
@@ -941,18 +941,18 @@ int image_row(ImageFile *im, const unsigned char *rgb)
             if (!e && im->frame > 0) {
                 memset(im->prior, 0, n + 1);
                 im->z = deflate_new(idat_emit, im);
-                if (!im->z) e = geom_fail(GEOM_ENOMEM, "%s: out of memory", im->who);
+                if (!im->z) e = geom_fail(GEOM_ENOMEM, "out of memory");
             }
         }
         if (!e) {
             const unsigned char *f = filter_row(im, rgb);
             e = deflate_feed(im->z, f, n + 1);
-            if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);
+            if (e == GEOM_ENOMEM) geom_fail(e, "out of memory");
             memcpy(im->prior + 1, rgb, n);
         }
         if (!e && im->frames && in_frame == im->height - 1 && im->frame < im->frames - 1) {
             e = deflate_finish(im->z);          /* the last frame's ends in image_end */
-            if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);
+            if (e == GEOM_ENOMEM) geom_fail(e, "out of memory");
             deflate_free(im->z);
             im->z = NULL;
         }
@@ -966,10 +966,10 @@ int image_end(ImageFile *im)
     int e = im->error;
     int total = im->height * (im->frames ? im->frames : 1);
     if (!e && im->rows != total)
-        e = geom_fail(GEOM_EINVAL, "%s: %d rows written of %d", im->who, im->rows, total);
+        e = geom_fail(GEOM_EINVAL, "%d rows written of %d", im->rows, total);
     if (!e && !im->ppm) {
         e = deflate_finish(im->z);
-        if (e == GEOM_ENOMEM) geom_fail(e, "%s: out of memory", im->who);
+        if (e == GEOM_ENOMEM) geom_fail(e, "out of memory");
         if (!e) e = write_chunk(im, "IEND", NULL, 0);
     }
     if (e) { image_abort(im); return e; }

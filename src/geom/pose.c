@@ -40,7 +40,7 @@ static void ring_shift_scale(const Ring *g, double *xyz, const double d[3], doub
     }
 }
 
-static int apply_muscles(const char *fn, const Model *m, const Layout *L,
+static int apply_muscles(const Model *m, const Layout *L,
                          const MuscleEffect *effects, double *local)
 {
     if (!effects) return GEOM_OK;
@@ -49,8 +49,7 @@ static int apply_muscles(const char *fn, const Model *m, const Layout *L,
         const Joint *J = &m->joints[j];
         if (!isfinite(e->parent_shift) || !isfinite(e->child_shift) || !isfinite(e->parent_scale)
             || !isfinite(e->child_scale) || e->parent_scale <= 0 || e->child_scale <= 0)
-            return geom_fail(GEOM_EINVAL, "%s: joint %s: the muscle effect needs finite shifts and positive scales",
-                             fn, joint_label(m, j));
+            return geom_fail(GEOM_EINVAL, "joint %s: the muscle effect needs finite shifts and positive scales", joint_label(m, j));
         double d[3];
         int side[2] = {J->parent_ring, J->child_ring};
         double shift[2] = {e->parent_shift, e->child_shift}, scale[2] = {e->parent_scale, e->child_scale};
@@ -58,8 +57,7 @@ static int apply_muscles(const char *fn, const Model *m, const Layout *L,
             if ((shift[k] == 0 && scale[k] == 1) || (k ? J->child_part : J->parent_part) < 0) continue;
             if (!toward_joint(m, L, side[k], j, d)) {
                 if (shift[k] != 0)
-                    return geom_fail(GEOM_EINVAL, "%s: joint %s: the %s part has no axis to shift along",
-                                     fn, joint_label(m, j), k ? "child" : "parent");
+                    return geom_fail(GEOM_EINVAL, "joint %s: the %s part has no axis to shift along", joint_label(m, j), k ? "child" : "parent");
                 d[0] = d[1] = d[2] = 0;
             }
             ring_shift_scale(&m->rings[side[k]], local, d, shift[k], scale[k]);
@@ -70,32 +68,32 @@ static int apply_muscles(const char *fn, const Model *m, const Layout *L,
 
 /* ----- posing -------------------------------------------------------------------------- */
 
-static int check_finite(const char *fn, const double *xyz, int nv)
+static int check_finite(const double *xyz, int nv)
 {
     for (int i = 0; i < 3 * nv; i++)
         if (!isfinite(xyz[i]))
-            return geom_fail(GEOM_EINVAL, "%s: the pose leaves vertex %d at a non-finite position", fn, i / 3);
+            return geom_fail(GEOM_EINVAL, "the pose leaves vertex %d at a non-finite position", i / 3);
     return GEOM_OK;
 }
 
-static int pose_compute(const char *fn, const Model *m, const MuscleEffect *effects, double *out)
+static int pose_compute(const Model *m, const MuscleEffect *effects, double *out)
 {
-    int rc = check_model(fn, m);
+    int rc = check_model(m);
     if (rc) return rc;
     int nv = m->mesh.nv;
     Layout L;
     Frames F;
-    if ((rc = layout_build(fn, m, &L))) return rc;
-    if ((rc = frames_compute(fn, m, &F))) { layout_free(&L); return rc; }
+    if ((rc = layout_build(m, &L))) return rc;
+    if ((rc = frames_compute(m, &F))) { layout_free(&L); return rc; }
     double *local = malloc(3 * ((size_t)nv + 1) * sizeof(double));
-    if (!local) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (!local) { rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
     memcpy(local, m->rest, 3 * (size_t)nv * sizeof(double));
-    if ((rc = apply_muscles(fn, m, &L, effects, local))) goto done;
+    if ((rc = apply_muscles(m, &L, effects, local))) goto done;
     for (int v = 0; v < nv; v++) xform_point(vertex_xform(m, &F, v), local + 3 * v, out + 3 * v);
-    if ((rc = check_finite(fn, out, nv))) goto done;
+    if ((rc = check_finite(out, nv))) goto done;
 
-    if ((rc = pose_hold_volumes(fn, m, &L, &F, out))) goto done;
-    if ((rc = check_finite(fn, out, nv))) goto done;
+    if ((rc = pose_hold_volumes(m, &L, &F, out))) goto done;
+    if ((rc = check_finite(out, nv))) goto done;
 done:
     free(local);
     frames_free(&F);
@@ -105,10 +103,10 @@ done:
 
 int pose_apply(Model *m, const MuscleEffect *effects)
 {
-    if (!m) return geom_fail(GEOM_EINVAL, "pose_apply: no solid");
+    if (!m) return geom_fail(GEOM_EINVAL, "no solid");
     double *out = malloc(3 * ((size_t)(m->mesh.nv > 0 ? m->mesh.nv : 0) + 1) * sizeof(double));
-    if (!out) return geom_fail(GEOM_ENOMEM, "pose_apply: out of memory");
-    int rc = pose_compute("pose_apply", m, effects, out);
+    if (!out) return geom_fail(GEOM_ENOMEM, "out of memory");
+    int rc = pose_compute(m, effects, out);
     if (!rc) memcpy(m->mesh.xyz, out, 3 * (size_t)m->mesh.nv * sizeof(double));
     free(out);
     return rc;
@@ -118,18 +116,18 @@ int pose_check_angle(const Model *m, int joint, int axis, double degrees)
 {
     static const char names[] = "xyz";
     if (!m || joint < 0 || joint >= m->njoints)
-        return geom_fail(GEOM_EINVAL, "pose_set_angle: no joint %d", joint);
+        return geom_fail(GEOM_EINVAL, "no joint %d", joint);
     const Joint *J = &m->joints[joint];
     if (axis < 0 || axis > 2)
-        return geom_fail(GEOM_EINVAL, "pose_set_angle: axis %d is not 0 (x), 1 (y) or 2 (z)", axis);
+        return geom_fail(GEOM_EINVAL, "axis %d is not 0 (x), 1 (y) or 2 (z)", axis);
     if (!isfinite(degrees))
-        return geom_fail(GEOM_EINVAL, "pose_set_angle: joint %s: the angle is not finite", joint_label(m, joint));
+        return geom_fail(GEOM_EINVAL, "joint %s: the angle is not finite", joint_label(m, joint));
     if (J->axes && !(J->axes & (1 << axis)))
-        return geom_fail(GEOM_EINVAL, "pose_set_angle: joint %s does not turn about %c",
+        return geom_fail(GEOM_EINVAL, "joint %s does not turn about %c",
                          joint_label(m, joint), names[axis]);
     const double *lim = J->limits[axis];
     if (lim[0] < lim[1] && (degrees < lim[0] || degrees > lim[1]))
-        return geom_fail(GEOM_EINVAL, "pose_set_angle: joint %s: %g degrees about %c is outside [%g, %g]",
+        return geom_fail(GEOM_EINVAL, "joint %s: %g degrees about %c is outside [%g, %g]",
                          joint_label(m, joint), degrees, names[axis], lim[0], lim[1]);
     return GEOM_OK;
 }
@@ -144,7 +142,7 @@ int pose_set_angle(Model *m, int joint, int axis, double degrees)
 int pose_rotate_joint(Model *m, int joint, int axis, double degrees, const MuscleEffect *effects)
 {
     if (!m || joint < 0 || joint >= m->njoints)
-        return geom_fail(GEOM_EINVAL, "pose_rotate_joint: no joint %d", joint);
+        return geom_fail(GEOM_EINVAL, "no joint %d", joint);
     double old = axis >= 0 && axis <= 2 ? m->joints[joint].angle[axis] : 0;
     int rc = pose_set_angle(m, joint, axis, degrees);
     if (rc) return rc;
@@ -165,13 +163,13 @@ void pose_reset(Model *m)
 int pose_move_vertex(Model *m, int index, const double d[3], const MuscleEffect *effects)
 {
     if (!m || index < 0 || index >= m->mesh.nv)
-        return geom_fail(GEOM_EINVAL, "pose_move_vertex: no vertex %d", index);
+        return geom_fail(GEOM_EINVAL, "no vertex %d", index);
     if (!d || !v3_finite(d))
-        return geom_fail(GEOM_EINVAL, "pose_move_vertex: the displacement is not finite");
+        return geom_fail(GEOM_EINVAL, "the displacement is not finite");
     double *p = m->rest + 3 * index, old[3] = {p[0], p[1], p[2]};
     for (int k = 0; k < 3; k++) p[k] += d[k];
     int rc = v3_finite(p) ? pose_apply(m, effects)
-                          : geom_fail(GEOM_EINVAL, "pose_move_vertex: vertex %d would leave the finite range", index);
+                          : geom_fail(GEOM_EINVAL, "vertex %d would leave the finite range", index);
     if (rc) memcpy(p, old, sizeof old);
     return rc;
 }
@@ -179,10 +177,10 @@ int pose_move_vertex(Model *m, int index, const double d[3], const MuscleEffect 
 int pose_joint_frame(const Model *m, int joint, double r[9], double pivot[3])
 {
     if (!m || joint < 0 || joint >= m->njoints)
-        return geom_fail(GEOM_EINVAL, "pose_joint_frame: no joint %d", joint);
-    int rc = check_model("pose_joint_frame", m);
+        return geom_fail(GEOM_EINVAL, "no joint %d", joint);
+    int rc = check_model(m);
     Frames F;
-    if (rc || (rc = frames_compute("pose_joint_frame", m, &F))) return rc;
+    if (rc || (rc = frames_compute(m, &F))) return rc;
     int pp = m->joints[joint].parent_part;
     const Xform *pa = pp >= 0 ? &F.part[pp] : &xform_identity;
     if (r) memcpy(r, pa->r, sizeof pa->r);
@@ -203,20 +201,19 @@ void lbs_weights_free(LbsWeights *w)
 
 int lbs_weights(const Model *m, double falloff, LbsWeights *out)
 {
-    static const char fn[] = "lbs_weights";
-    if (!m || !out) return geom_fail(GEOM_EINVAL, "%s: no solid", fn);
-    if (!isfinite(falloff)) return geom_fail(GEOM_EINVAL, "%s: falloff is not finite", fn);
-    int rc = check_model(fn, m);
+    if (!m || !out) return geom_fail(GEOM_EINVAL, "no solid");
+    if (!isfinite(falloff)) return geom_fail(GEOM_EINVAL, "falloff is not finite");
+    int rc = check_model(m);
     if (rc) return rc;
     Layout L;
-    if ((rc = layout_build(fn, m, &L))) return rc;
+    if ((rc = layout_build(m, &L))) return rc;
     int nv = m->mesh.nv;
     LbsWeights W = {nv, malloc(((size_t)nv + 1) * sizeof(int)), malloc(((size_t)nv + 1) * sizeof(double))};
     double *axis = malloc(3 * ((size_t)m->njoints + 1) * sizeof(double));
     double *width = malloc(((size_t)m->njoints + 1) * sizeof(double));
     if (!W.joint || !W.w || !axis || !width) {
         lbs_weights_free(&W); free(axis); free(width); layout_free(&L);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     for (int j = 0; j < m->njoints; j++) {
         const Joint *J = &m->joints[j];
@@ -263,10 +260,10 @@ int lbs_weights(const Model *m, double falloff, LbsWeights *out)
 
 /* What both skinnings start from: the model checked, the weights (w, or lbs_weights(m, 0)
  * into *own when w is NULL) and the frames. On failure nothing is left to free. */
-static int skinning_begin(const char *fn, Model *m, const LbsWeights **w, LbsWeights *own, Frames *F)
+static int skinning_begin(Model *m, const LbsWeights **w, LbsWeights *own, Frames *F)
 {
-    if (!m) return geom_fail(GEOM_EINVAL, "%s: no solid", fn);
-    int rc = check_model(fn, m);
+    if (!m) return geom_fail(GEOM_EINVAL, "no solid");
+    int rc = check_model(m);
     if (rc) return rc;
     if (!*w) {
         if ((rc = lbs_weights(m, 0, own))) return rc;
@@ -274,23 +271,33 @@ static int skinning_begin(const char *fn, Model *m, const LbsWeights **w, LbsWei
     }
     if ((*w)->nv != m->mesh.nv) {
         lbs_weights_free(own);
-        return geom_fail(GEOM_EINVAL, "%s: the weights are for %d vertices, the solid has %d", fn, (*w)->nv, m->mesh.nv);
+        return geom_fail(GEOM_EINVAL, "the weights are for %d vertices, the solid has %d", (*w)->nv, m->mesh.nv);
     }
-    if ((rc = frames_compute(fn, m, F))) { lbs_weights_free(own); return rc; }
+    if ((rc = frames_compute(m, F))) { lbs_weights_free(own); return rc; }
     return GEOM_OK;
+}
+
+/* Vertex v of a skinning: a vertex that follows no joint moves with its part (or joint ring)
+ * into o and gives -1; else the joint it follows. */
+static int skinned_joint(const Model *m, const Frames *F, const LbsWeights *w, int v, double *o)
+{
+    int j = w->joint[v];
+    if (j >= 0 && j < m->njoints) return j;
+    xform_point(vertex_xform(m, F, v), m->rest + 3 * v, o);
+    return -1;
 }
 
 int pose_apply_lbs(Model *m, const LbsWeights *w)
 {
     LbsWeights own = {0};
     Frames F;
-    int rc = skinning_begin("pose_apply_lbs", m, &w, &own, &F);
+    int rc = skinning_begin(m, &w, &own, &F);
     if (rc) return rc;
     for (int v = 0; v < m->mesh.nv; v++) {
-        int j = w->joint[v];
         const double *p = m->rest + 3 * v;
         double *o = m->mesh.xyz + 3 * v;
-        if (j < 0 || j >= m->njoints) { xform_point(vertex_xform(m, &F, v), p, o); continue; }
+        int j = skinned_joint(m, &F, w, v, o);
+        if (j < 0) continue;
         double a[3], b[3], t = w->w[v];
         int pp = m->joints[j].parent_part;
         xform_point(pp >= 0 ? &F.part[pp] : &xform_identity, p, a);
@@ -306,10 +313,9 @@ int pose_apply_lbs(Model *m, const LbsWeights *w)
 
 int pose_apply_dqs(Model *m, const LbsWeights *w)
 {
-    static const char fn[] = "pose_apply_dqs";
     LbsWeights own = {0};
     Frames F;
-    int rc = skinning_begin(fn, m, &w, &own, &F);
+    int rc = skinning_begin(m, &w, &own, &F);
     if (rc) return rc;
     /* per joint: the parent side's and the child side's dual quaternions */
     int nj = m->njoints;
@@ -317,7 +323,7 @@ int pose_apply_dqs(Model *m, const LbsWeights *w)
     if (!dq) {
         frames_free(&F);
         lbs_weights_free(&own);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     for (int j = 0; j < nj; j++) {
         int pp = m->joints[j].parent_part;
@@ -326,17 +332,16 @@ int pose_apply_dqs(Model *m, const LbsWeights *w)
         dq_from_rigid(F.child[j].r, F.child[j].t, &dq[2 * j + 1]);
     }
     double *out = malloc(3 * ((size_t)m->mesh.nv + 1) * sizeof(double));
-    if (!out) rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    if (!out) rc = geom_fail(GEOM_ENOMEM, "out of memory");
     for (int v = 0; v < m->mesh.nv && !rc; v++) {
-        int j = w->joint[v];
         const double *p = m->rest + 3 * v;
         double *o = out + 3 * v;
-        if (j < 0 || j >= nj) { xform_point(vertex_xform(m, &F, v), p, o); continue; }
+        int j = skinned_joint(m, &F, w, v, o);
+        if (j < 0) continue;
         double t = w->w[v], ws[2] = {1 - t, t};
         DualQuat b;
         if (!isfinite(t) || dq_blend(2, &dq[2 * j], ws, &b))
-            rc = geom_fail(GEOM_EINVAL, "%s: vertex %d's weight %g for joint %s gives no rotation",
-                           fn, v, t, joint_label(m, j));
+            rc = geom_fail(GEOM_EINVAL, "vertex %d's weight %g for joint %s gives no rotation", v, t, joint_label(m, j));
         else
             dq_apply(&b, p, o);
     }

@@ -963,7 +963,7 @@ static void scene_free(Scene *s)
 }
 
 static int scene_init(Scene *s, Cache *c, const Mesh *m, const RenderOptions *o,
-                      const Camera *cam, int samples, int depth_only, const char *who)
+                      const Camera *cam, int samples, int depth_only)
 {
     memset(s, 0, sizeof *s);
     s->m = m;
@@ -995,7 +995,7 @@ static int scene_init(Scene *s, Cache *c, const Mesh *m, const RenderOptions *o,
     }
     if (!ok) {
         scene_free(s);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory for a %dx%d picture", who, cam->width,
+        return geom_fail(GEOM_ENOMEM, "out of memory for a %dx%d picture", cam->width,
                          cam->height);
     }
     s->band = band;
@@ -1003,13 +1003,13 @@ static int scene_init(Scene *s, Cache *c, const Mesh *m, const RenderOptions *o,
     project_vertices(s);
     if (triangulate_faces(s) || bin_faces(s, c)) {
         scene_free(s);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     if (!depth_only) {
         compute_normals(s);
         if (compute_colors(s)) {
             scene_free(s);
-            return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+            return geom_fail(GEOM_ENOMEM, "out of memory");
         }
         setup_lights(s);
     }
@@ -1142,15 +1142,14 @@ static void *worker_main(void *arg)
     return NULL;
 }
 
-static int render_run(const Mesh *m, const RenderOptions *o, RowSink sink, void *ctx,
-                      const char *who)
+static int render_run(const Mesh *m, const RenderOptions *o, RowSink sink, void *ctx)
 {
     pthread_once(&srgb_once, make_srgb_lut);
     Camera cam;
     camera_fit(&cam, m, o);
     Cache own, *c = cache_take(&own);
     Scene s;
-    int e = scene_init(&s, c, m, o, &cam, o->samples, 0, who);
+    int e = scene_init(&s, c, m, o, &cam, o->samples, 0);
     if (e) { cache_give(c); return e; }
     int S = s.S, W = o->width, nthreads = render_threads;
     if (nthreads > s.nbands) nthreads = s.nbands;
@@ -1181,7 +1180,7 @@ static int render_run(const Mesh *m, const RenderOptions *o, RowSink sink, void 
         free((void *)p.wire_cv); free((void *)p.over_cv); free(p.ready);
         scene_free(&s);
         cache_give(c);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     pthread_mutex_init(&p.lock, NULL);
     pthread_cond_init(&p.cond, NULL);
@@ -1197,7 +1196,7 @@ static int render_run(const Mesh *m, const RenderOptions *o, RowSink sink, void 
          * bands are done, so the file is written while the other threads still draw */
         int out = p.round0;
         while (out < p.round1) {
-            if (!e && interrupt_pending()) e = geom_fail(GEOM_EINTR, "%s: interrupted", who);
+            if (!e && interrupt_pending()) e = geom_fail(GEOM_EINTR, "interrupted");
             pthread_mutex_lock(&p.lock);
             int have = p.ready[out - p.round0], left = p.next < p.round1;
             if (!have && !left) {
@@ -1246,7 +1245,7 @@ int render_file(const Mesh *m, const RenderOptions *o, const char *path)
     if (e) return e;
     ImageFile *im;
     if ((e = image_begin(&im, path, o->width, o->height, "render"))) return e;
-    e = render_run(m, o, file_sink, im, "render");
+    e = render_run(m, o, file_sink, im);
     if (e) { image_abort(im); return e; }
     return image_end(im);
 }
@@ -1255,9 +1254,9 @@ int render_apng(const Mesh *const *meshes, int n, const RenderOptions *o, double
                 const char *path)
 {
     const char *who = "write-apng";
-    if (n < 1) return geom_fail(GEOM_EINVAL, "%s: no solids to draw", who);
+    if (n < 1) return geom_fail(GEOM_EINVAL, "no solids to draw");
     if (!(delay >= 0 && delay <= 65.535))
-        return geom_fail(GEOM_EINVAL, "%s: the delay must be from 0 to 65.535 seconds, not %g", who, delay);
+        return geom_fail(GEOM_EINVAL, "the delay must be from 0 to 65.535 seconds, not %g", delay);
     for (int i = 0; i < n; i++) {
         int e = render_check(meshes[i], o, who);
         if (e) return e;
@@ -1286,7 +1285,7 @@ int render_apng(const Mesh *const *meshes, int n, const RenderOptions *o, double
     int ms = (int)floor(delay * 1000 + 0.5);
     int e = image_begin_apng(&im, path, o->width, o->height, n, ms, 1000, who);
     if (e) return e;
-    for (int i = 0; i < n && !e; i++) e = render_run(meshes[i], &one, file_sink, im, who);
+    for (int i = 0; i < n && !e; i++) e = render_run(meshes[i], &one, file_sink, im);
     if (e) { image_abort(im); return e; }
     return image_end(im);
 }
@@ -1306,8 +1305,8 @@ int render_pixels(const Mesh *m, const RenderOptions *o, unsigned char **rgb, co
     int e = render_check(m, o, who);
     if (e) return e;
     MemSink ms = {malloc((size_t)o->width * o->height * 3), (size_t)o->width * 3, 0};
-    if (!ms.p) return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
-    if ((e = render_run(m, o, mem_sink, &ms, who))) { free(ms.p); return e; }
+    if (!ms.p) return geom_fail(GEOM_ENOMEM, "out of memory");
+    if ((e = render_run(m, o, mem_sink, &ms))) { free(ms.p); return e; }
     *rgb = ms.p;
     return 0;
 }
@@ -1316,13 +1315,13 @@ int render_pixels(const Mesh *m, const RenderOptions *o, unsigned char **rgb, co
  * depths (+infinity where there is no surface). */
 typedef int (*DepthRows)(void *ctx, int y0, int y1, const float *depth);
 
-static int depth_bands(const Mesh *m, const Camera *c, DepthRows rows, void *ctx, const char *who)
+static int depth_bands(const Mesh *m, const Camera *c, DepthRows rows, void *ctx)
 {
     RenderOptions o;
     render_options_default(&o);
     Cache own, *cache = cache_take(&own);
     Scene s;
-    int e = scene_init(&s, cache, m, &o, c, 1, 1, who);
+    int e = scene_init(&s, cache, m, &o, c, 1, 1);
     if (e) { cache_give(cache); return e; }
     int band = s.band;
     size_t bs = (size_t)band * (size_t)s.SW;
@@ -1330,7 +1329,7 @@ static int depth_bands(const Mesh *m, const Camera *c, DepthRows rows, void *ctx
     s.zb = malloc(bs * sizeof *s.zb);
     if (!d || !s.zb) {
         free(d); free(s.zb); scene_free(&s); cache_give(cache);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     for (int b = 0; b < s.nbands && !e; b++) {
         s.by0 = b * band;
@@ -1362,10 +1361,11 @@ static int copy_rows(void *ctx, int y0, int y1, const float *depth)
 
 int render_depth_map(const Mesh *m, const Camera *c, float **depth, const char *who)
 {
+    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     *depth = NULL;
     FullMap fm = {malloc((size_t)c->width * (size_t)c->height * sizeof(float)), c->width};
-    if (!fm.map) return geom_fail(GEOM_ENOMEM, "%s: out of memory", who);
-    int e = depth_bands(m, c, copy_rows, &fm, who);
+    if (!fm.map) return geom_fail(GEOM_ENOMEM, "out of memory");
+    int e = depth_bands(m, c, copy_rows, &fm);
     if (e) { free(fm.map); return e; }
     *depth = fm.map;
     return 0;
@@ -1410,7 +1410,7 @@ int render_pick(const Mesh *m, const RenderOptions *o, double x, double y, int *
     int e = render_check(m, o, "pick");
     if (e) return e;
     if (!isfinite(x) || !isfinite(y))
-        return geom_fail(GEOM_EINVAL, "pick: the pixel position is not finite");
+        return geom_fail(GEOM_EINVAL, "the pixel position is not finite");
     Camera cam;
     camera_fit(&cam, m, o);
     int W = o->width, H = o->height;
@@ -1425,7 +1425,7 @@ int render_pick(const Mesh *m, const RenderOptions *o, double x, double y, int *
     ps.by_row = malloc(nv * sizeof *ps.by_row);
     double *fx = malloc(nv * sizeof *fx), *fy = malloc(nv * sizeof *fy);
     if (!ps.vertex || !ps.px || !ps.py || !ps.depth || !ps.seen || !ps.row_start || !ps.by_row || !fx || !fy) {
-        e = geom_fail(GEOM_ENOMEM, "pick: out of memory");
+        e = geom_fail(GEOM_ENOMEM, "out of memory");
         goto done;
     }
     for (int v = 0; v < m->nv; v++) {
@@ -1445,13 +1445,13 @@ int render_pick(const Mesh *m, const RenderOptions *o, double x, double y, int *
     for (int r = 0; r < H; r++) ps.row_start[r + 1] += ps.row_start[r];
     {
         int *fill = calloc((size_t)H + 1, sizeof *fill);
-        if (!fill) { e = geom_fail(GEOM_ENOMEM, "pick: out of memory"); goto done; }
+        if (!fill) { e = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
         for (int c = 0; c < ps.n; c++) ps.by_row[ps.row_start[ps.py[c]] + fill[ps.py[c]]++] = c;
         free(fill);
     }
     /* visible when the surface at some pixel around it is not nearer than the vertex: the
      * vertex lies on the surface, so its own pixel may show a neighbouring face */
-    if (ps.n && (e = depth_bands(m, &cam, pick_rows, &ps, "pick"))) goto done;
+    if (ps.n && (e = depth_bands(m, &cam, pick_rows, &ps))) goto done;
     double best = HUGE_VAL, best_depth = HUGE_VAL;
     for (int c = 0; c < ps.n; c++) {
         if (!ps.seen[c]) continue;

@@ -514,14 +514,13 @@ static int zone_shared_build(const Model *m, const Layout *L, ZoneShared *Z)
     memset(Z, 0, sizeof *Z);
     if (zone_labels(m, L, &Z->label) || !(Z->e = dedges_build(&m->mesh)) || !(Z->gc_rest = group_centres(m, NULL))) {
         zone_shared_free(Z);
-        return geom_fail(GEOM_ENOMEM, "zone: out of memory");
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     return GEOM_OK;
 }
 
 static int zone_build(const Model *m, const Layout *L, int j, const ZoneShared *Z, Region *R)
 {
-    static const char *fn = "zone";
     const Mesh *me = &m->mesh;
     const int *label = Z->label;
     const Dedge *e = Z->e;
@@ -601,7 +600,7 @@ static int zone_build(const Model *m, const Layout *L, int j, const ZoneShared *
                 for (int t = 0; t < hd; t++)
                     if (hv[t] == b && hv[(t + 1) % hd] == a) { g = h; break; }
             }
-            if (g < 0) { free(zone); free(vfs); free(vfl); rc = geom_fail(GEOM_EINVAL, "%s: the region's surface is open", fn); goto done; }
+            if (g < 0) { free(zone); free(vfs); free(vfl); rc = geom_fail(GEOM_EINVAL, "the region's surface is open"); goto done; }
             if (zone[g] == j) continue;
             int *z = R->zb + 3 * R->nzb++;
             z[0] = a, z[1] = b, z[2] = zone[g];
@@ -616,7 +615,7 @@ static int zone_build(const Model *m, const Layout *L, int j, const ZoneShared *
     R->rest_volume = region_measure(R, &s);
     goto done;
 nomem:
-    rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    rc = geom_fail(GEOM_ENOMEM, "out of memory");
 done:
     mesh_free(&s);
     free(inreg); free(near);
@@ -625,20 +624,19 @@ done:
 
 /* need_mesh 0 stops before cutting the region when no control plate serves the joint
  * (posing then has nothing to solve). */
-static int region_build(const char *fn, const Model *m, const Layout *L, int j, int level,
+static int region_build(const Model *m, const Layout *L, int j, int level,
                         int need_mesh, const ZoneShared *Z, Region *R)
 {
     memset(R, 0, sizeof *R);
     const Joint *J = &m->joints[j];
     R->level = level;
     R->ctrl = malloc(((size_t)m->nrings + 1) * sizeof(int));
-    if (!R->ctrl) return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    if (!R->ctrl) return geom_fail(GEOM_ENOMEM, "out of memory");
     if (J->parent_part < 0 || J->child_part < 0) {
         R->ring_a = R->ring_b = R->cut_a = R->cut_b = -1;
         if (!need_mesh) return GEOM_OK;
         region_free(R);
-        return geom_fail(GEOM_EINVAL, "%s: joint %s is not glued on both sides, so it has no region",
-                         fn, joint_label(m, j));
+        return geom_fail(GEOM_EINVAL, "joint %s is not glued on both sides, so it has no region", joint_label(m, j));
     }
     side_end(m, L, j, J->parent_ring, &R->ring_a, &R->cut_a, R->ctrl, &R->nctrl);
     side_end(m, L, j, J->child_ring, &R->ring_b, &R->cut_b, R->ctrl, &R->nctrl);
@@ -649,7 +647,7 @@ static int region_build(const char *fn, const Model *m, const Layout *L, int j, 
         char why[256];
         snprintf(why, sizeof why, "%s", geom_error_message());
         region_free(R);
-        return geom_fail(rc, "%s: joint %s: no joint region (%s)", fn, joint_label(m, j), why);
+        return geom_fail(rc, "joint %s: no joint region (%s)", joint_label(m, j), why);
     }
     return GEOM_OK;
 }
@@ -848,7 +846,7 @@ static double brent(ScaleProblem *P, double a, double b, double fa, double fb, d
 
 /* Finds the factor nearest 1 in [POSE_SCALE_MIN, POSE_SCALE_MAX] and leaves the control
  * rings of R scaled by it in xyz. */
-static int solve_scale(const char *fn, const Model *m, int j, Region *R,
+static int solve_scale(const Model *m, int j, Region *R,
                        double target, double *xyz, double *factor)
 {
     int nb = 0, rc = GEOM_OK;
@@ -921,14 +919,13 @@ static int solve_scale(const char *fn, const Model *m, int j, Region *R,
         vol = region_measure(R, t);
     } else if (found && (rc = region_volume(R, xyz, &vol))) goto done;
     if (!found || !(fabs(vol - target) <= 1e-10 * fabs(target))) {
-        rc = geom_fail(GEOM_EINVAL, "%s: joint %s: no control-plate scale in [%g, %g] keeps the joint region's volume",
-                       fn, joint_label(m, j), POSE_SCALE_MIN, POSE_SCALE_MAX);
+        rc = geom_fail(GEOM_EINVAL, "joint %s: no control-plate scale in [%g, %g] keeps the joint region's volume", joint_label(m, j), POSE_SCALE_MIN, POSE_SCALE_MAX);
         goto done;
     }
     *factor = s;
     goto done;
 nomem:
-    rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    rc = geom_fail(GEOM_ENOMEM, "out of memory");
 done:
     free(P.base); free(P.center); free(P.s1); free(P.ds);
     mesh_free(&P.surf);
@@ -1004,17 +1001,17 @@ static void key_fill(const Model *m, KeyBuf *k)
     }
 }
 
-static int pose_regions_build(const char *fn, const Model *m, const Layout *L, const Frames *F,
+static int pose_regions_build(const Model *m, const Layout *L, const Frames *F,
                               PoseRegions **out)
 {
     int nv = m->mesh.nv, rc = GEOM_OK, zoned = 0;
     PoseRegions *pr = calloc(1, sizeof *pr);
     int *owner = malloc(((size_t)nv + 1) * sizeof(int));
-    if (!pr || !owner) { free(pr); free(owner); return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); }
+    if (!pr || !owner) { free(pr); free(owner); return geom_fail(GEOM_ENOMEM, "out of memory"); }
     pr->njoints = m->njoints;
     pr->regions = calloc((size_t)m->njoints + 1, sizeof(Region));
     pr->target = calloc((size_t)m->njoints + 1, sizeof(double));
-    if (!pr->regions || !pr->target) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (!pr->regions || !pr->target) { rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
     for (int j = 0; j < m->njoints; j++) zoned |= m->joints[j].volume_level > 0;
     if (zoned && (rc = zone_shared_build(m, L, &pr->Z))) goto done;
     for (int v = 0; v < nv; v++) owner[v] = -1;
@@ -1022,11 +1019,11 @@ static int pose_regions_build(const char *fn, const Model *m, const Layout *L, c
         if (m->rings[r].role == RING_CONTROL && L->serves[r] >= 0)
             for (int i = 0; i < m->rings[r].n; i++) owner[m->rings[r].v[i]] = L->serves[r];
     for (int k = 0; k < m->njoints; k++) {
-        if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "%s: interrupted", fn); goto done; }
+        if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "interrupted"); goto done; }
         int j = F->order[k];
         int level = m->joints[j].volume_level;
         Region *R = &pr->regions[j];
-        if ((rc = region_build(fn, m, L, j, level, 0, &pr->Z, R))) goto done;
+        if ((rc = region_build(m, L, j, level, 0, &pr->Z, R))) goto done;
         if (R->nctrl == 0) continue;
         if (R->zoned) pr->target[j] = R->rest_volume;
         else if ((rc = region_volume(R, m->rest, &pr->target[j]))) goto done;
@@ -1040,7 +1037,7 @@ static int pose_regions_build(const char *fn, const Model *m, const Layout *L, c
     char *hit = calloc((size_t)nj * nj + 1, 1);
     pr->astart = calloc((size_t)nj + 1, sizeof(int));
     pr->alist = malloc(sizeof(int) * ((size_t)nj * nj + 1));
-    if (!hit || !pr->astart || !pr->alist) { free(hit); rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (!hit || !pr->astart || !pr->alist) { free(hit); rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
     for (int j = 0; j < nj; j++) {
         const Region *R = &pr->regions[j];
         if (R->nctrl == 0) continue;
@@ -1063,13 +1060,13 @@ done:
 }
 
 /* The kept regions of m, built when m's rest model is not the one kept. */
-static int pose_regions_get(const char *fn, const Model *m, const Layout *L, const Frames *F,
+static int pose_regions_get(const Model *m, const Layout *L, const Frames *F,
                             PoseRegions **out)
 {
     KeyBuf k = {NULL, 0};
     key_fill(m, &k);
     size_t n = k.n;
-    if (!(k.b = malloc(n + 1))) return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    if (!(k.b = malloc(n + 1))) return geom_fail(GEOM_ENOMEM, "out of memory");
     key_fill(m, &k);
     if (pose_kept.pr && pose_kept.nkey == n && !memcmp(pose_kept.key, k.b, n)) {
         free(k.b);
@@ -1077,7 +1074,7 @@ static int pose_regions_get(const char *fn, const Model *m, const Layout *L, con
         return GEOM_OK;
     }
     PoseRegions *pr = NULL;
-    int rc = pose_regions_build(fn, m, L, F, &pr);
+    int rc = pose_regions_build(m, L, F, &pr);
     if (rc) { free(k.b); return rc; }
     pose_regions_free(pose_kept.pr);
     free(pose_kept.key);
@@ -1102,26 +1099,26 @@ static int pose_regions_get(const char *fn, const Model *m, const Layout *L, con
 
 /* ----- holding the volumes of a pose -------------------------------------------------- */
 
-int pose_hold_volumes(const char *fn, const Model *m, const Layout *L, const Frames *F, double *out)
+int pose_hold_volumes(const Model *m, const Layout *L, const Frames *F, double *out)
 {
     int rc = GEOM_OK;
     double *gc_pose = group_centres(m, F);
     char *dirty = NULL;
     PoseRegions *pr = NULL;
-    if (!gc_pose) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (!gc_pose) { rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
     /* Volume: each joint with control plates, trunk outward. Regions that contain another
      * joint's control plates couple the solves; then sweep until all hold together. */
-    if ((rc = pose_regions_get(fn, m, L, F, &pr))) goto done;
+    if ((rc = pose_regions_get(m, L, F, &pr))) goto done;
     Region *regions = pr->regions;
     const double *target = pr->target;
     for (int j = 0; j < m->njoints; j++) regions[j].gc = gc_pose;
     /* A sweep after the first looks again only at the joints whose regions hold plates that
      * moved since their own solve: nothing else in their regions has changed. */
-    if (!(dirty = calloc((size_t)m->njoints + 1, 1))) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (!(dirty = calloc((size_t)m->njoints + 1, 1))) { rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
     for (int sweep = 0; sweep < (pr->coupled ? 50 : 1); sweep++) {
         int moved = 0;
         for (int k = 0; k < m->njoints; k++) {
-            if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "%s: interrupted", fn); goto done; }
+            if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "interrupted"); goto done; }
             int j = F->order[k];
             if (regions[j].nctrl == 0) continue;
             if (sweep > 0) {
@@ -1132,7 +1129,7 @@ int pose_hold_volumes(const char *fn, const Model *m, const Layout *L, const Fra
                 if (fabs(vol - target[j]) <= 1e-13 * fabs(target[j])) continue;
             }
             double s;
-            if ((rc = solve_scale(fn, m, j, &regions[j], target[j], out, &s))) goto done;
+            if ((rc = solve_scale(m, j, &regions[j], target[j], out, &s))) goto done;
             dirty[j] = 0;
             for (int q = pr->astart[j]; q < pr->astart[j + 1]; q++) dirty[pr->alist[q]] = 1;
             moved = 1;
@@ -1149,25 +1146,24 @@ done:
 
 int joint_region_volume(const Model *m, int joint, int level, const double *xyz, double *volume)
 {
-    static const char fn[] = "joint_region_volume";
     if (!m || joint < 0 || joint >= m->njoints)
-        return geom_fail(GEOM_EINVAL, "%s: no joint %d", fn, joint);
+        return geom_fail(GEOM_EINVAL, "no joint %d", joint);
     if (level < 0) level = m->joints[joint].volume_level;
     if (level > POSE_MAX_VOLUME_LEVEL)
-        return geom_fail(GEOM_EINVAL, "%s: level %d is not in 0..%d", fn, level, POSE_MAX_VOLUME_LEVEL);
-    int rc = check_model(fn, m);
+        return geom_fail(GEOM_EINVAL, "level %d is not in 0..%d", level, POSE_MAX_VOLUME_LEVEL);
+    int rc = check_model(m);
     if (rc) return rc;
     Layout L;
     Region R;
-    if ((rc = layout_build(fn, m, &L))) return rc;
+    if ((rc = layout_build(m, &L))) return rc;
     Frames F;
     int at_rest = xyz == m->rest;
-    if ((rc = frames_compute(fn, m, &F))) { layout_free(&L); return rc; }
+    if ((rc = frames_compute(m, &F))) { layout_free(&L); return rc; }
     double *gc = group_centres(m, at_rest ? NULL : &F);
     ZoneShared Z = {0};
-    if (!gc) rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+    if (!gc) rc = geom_fail(GEOM_ENOMEM, "out of memory");
     else if (level > 0 && (rc = zone_shared_build(m, &L, &Z))) {}
-    else if (!(rc = region_build(fn, m, &L, joint, level, 1, &Z, &R))) {
+    else if (!(rc = region_build(m, &L, joint, level, 1, &Z, &R))) {
         R.gc = gc;
         rc = region_volume(&R, xyz ? xyz : m->mesh.xyz, volume);
         region_free(&R);
@@ -1180,15 +1176,15 @@ int joint_region_volume(const Model *m, int joint, int level, const double *xyz,
 }
 
 /* The level-0 region of the joint without its mesh: its end rings and control plates. */
-static int region_sides(const char *fn, const Model *m, int joint, Region *R)
+static int region_sides(const Model *m, int joint, Region *R)
 {
     if (!m || joint < 0 || joint >= m->njoints)
-        return geom_fail(GEOM_EINVAL, "%s: no joint %d", fn, joint);
-    int rc = check_model(fn, m);
+        return geom_fail(GEOM_EINVAL, "no joint %d", joint);
+    int rc = check_model(m);
     if (rc) return rc;
     Layout L;
-    if ((rc = layout_build(fn, m, &L))) return rc;
-    rc = region_build(fn, m, &L, joint, 0, 0, NULL, R);
+    if ((rc = layout_build(m, &L))) return rc;
+    rc = region_build(m, &L, joint, 0, 0, NULL, R);
     layout_free(&L);
     return rc;
 }
@@ -1196,7 +1192,7 @@ static int region_sides(const char *fn, const Model *m, int joint, Region *R)
 int joint_region_rings(const Model *m, int joint, int *ring_a, int *ring_b, int *ncontrol)
 {
     Region R;
-    int rc = region_sides("joint_region_rings", m, joint, &R);
+    int rc = region_sides(m, joint, &R);
     if (rc) return rc;
     if (ring_a) *ring_a = R.ring_a;
     if (ring_b) *ring_b = R.ring_b;
@@ -1209,7 +1205,7 @@ int joint_control_rings(const Model *m, int joint, int *rings, int max, int *n)
 {
     Region R;
     *n = 0;
-    int rc = region_sides("joint_control_rings", m, joint, &R);
+    int rc = region_sides(m, joint, &R);
     if (rc) return rc;
     for (int i = 0; i < R.nctrl && i < max; i++) rings[i] = R.ctrl[i];
     *n = R.nctrl;

@@ -17,6 +17,6 @@
 /* Scales the control plates in `out` (the posed positions before volume keeping, for the
  * frames F of the model's current angles) so that every joint region holds its rest volume;
  * coupled regions (one holding another joint's plates) are swept until all hold together. */
-int pose_hold_volumes(const char *fn, const Model *m, const Layout *L, const Frames *F, double *out);
+int pose_hold_volumes(const Model *m, const Layout *L, const Frames *F, double *out);
 
 #endif

@@ -246,12 +246,11 @@ static int face_part(const Mesh *m, int f, int nparts)
 static int crossings(const Mesh *m, long long *count, int *pairs, int max_pairs, int *npairs,
                      long long *part_counts, int nparts)
 {
-    static const char *fn = "self-crossings";
     *count = 0;
     if (npairs) *npairs = 0;
     int ntri = m->fstart[m->nf];
     for (int v = 0; v < m->nv; v++)
-        if (!v3_finite(m->xyz + 3 * v)) return geom_fail(GEOM_EINVAL, "%s: vertex %d is not finite", fn, v);
+        if (!v3_finite(m->xyz + 3 * v)) return geom_fail(GEOM_EINVAL, "vertex %d is not finite", v);
     if (ntri == 0) return GEOM_OK;
 
     double *cen = malloc(sizeof(double) * 3 * (size_t)m->nf);
@@ -260,14 +259,14 @@ static int crossings(const Mesh *m, long long *count, int *pairs, int max_pairs,
     int *cellitem = NULL, *buf = NULL;
     int rc = GEOM_OK, nbuf = 0, kept = 0, bufcap = max_pairs > 1024 ? 4 * max_pairs : 4096;
     int *fpart = NULL;
-    if (!cen || !tri) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (!cen || !tri) { rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
     if (part_counts) {
         memset(part_counts, 0, sizeof(long long) * (size_t)nparts * (size_t)nparts);
-        if (!(fpart = malloc(sizeof(int) * ((size_t)m->nf + 1)))) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+        if (!(fpart = malloc(sizeof(int) * ((size_t)m->nf + 1)))) { rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
         for (int f = 0; f < m->nf; f++) fpart[f] = m->vpart ? face_part(m, f, nparts) : 0;
     }
     if (pairs && max_pairs > 0 && !(buf = malloc(sizeof(int) * 2 * (size_t)bufcap))) {
-        rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+        rc = geom_fail(GEOM_ENOMEM, "out of memory");
         goto done;
     }
 
@@ -313,7 +312,7 @@ static int crossings(const Mesh *m, long long *count, int *pairs, int max_pairs,
     }
     long long ncell = (long long)dim[0] * dim[1] * dim[2];
     cellstart = calloc((size_t)ncell + 1, sizeof(long long));
-    if (!cellstart) { rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); goto done; }
+    if (!cellstart) { rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
     long long nitems = 0;
     for (int pass = 0; pass < 2; pass++) {
         for (int i = 0; i < ntri; i++) {
@@ -331,7 +330,7 @@ static int crossings(const Mesh *m, long long *count, int *pairs, int max_pairs,
             for (long long c = 0; c < ncell; c++) cellstart[c + 1] += cellstart[c];
             nitems = cellstart[ncell];
             if (nitems > INT_MAX || !(cellitem = malloc(sizeof(int) * (size_t)(nitems ? nitems : 1)))) {
-                rc = geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+                rc = geom_fail(GEOM_ENOMEM, "out of memory");
                 goto done;
             }
         } else {
@@ -403,6 +402,6 @@ int mesh_self_crossings(const Mesh *m, long long *count, int *pairs, int max_pai
 
 int mesh_self_crossing_parts(const Mesh *m, int nparts, long long *counts, long long *count)
 {
-    if (nparts < 1) return geom_fail(GEOM_EINVAL, "self-crossings: no parts");
+    if (nparts < 1) return geom_fail(GEOM_EINVAL, "no parts");
     return crossings(m, count, NULL, 0, NULL, counts, nparts);
 }

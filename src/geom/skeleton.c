@@ -68,35 +68,35 @@ const char *joint_label(const Model *m, int j)
     return m->joints[j].name ? m->joints[j].name : "(unnamed)";
 }
 
-int check_model(const char *fn, const Model *m)
+int check_model(const Model *m)
 {
     const Mesh *me = &m->mesh;
     if (me->nv < 0 || (me->nv > 0 && (!me->xyz || !m->rest)))
-        return geom_fail(GEOM_EINVAL, "%s: the solid has no positions", fn);
+        return geom_fail(GEOM_EINVAL, "the solid has no positions");
     if (m->njoints > 0 && !me->vpart)
-        return geom_fail(GEOM_EINVAL, "%s: the solid has no part ids", fn);
+        return geom_fail(GEOM_EINVAL, "the solid has no part ids");
     if (m->nparts < 0 || m->nrings < 0 || m->njoints < 0 || (m->nparts && !m->parts)
         || (m->nrings && !m->rings) || (m->njoints && !m->joints))
-        return geom_fail(GEOM_EINVAL, "%s: malformed solid", fn);
+        return geom_fail(GEOM_EINVAL, "malformed solid");
     for (int p = 0; p < m->nparts; p++)
         if (m->parts[p].joint < -1 || m->parts[p].joint >= m->njoints)
-            return geom_fail(GEOM_EINVAL, "%s: part %d names joint %d of %d", fn, p,
+            return geom_fail(GEOM_EINVAL, "part %d names joint %d of %d", p,
                              m->parts[p].joint, m->njoints);
     if (me->vpart)
         for (int v = 0; v < me->nv; v++) {
             int q = me->vpart[v];
             if (q >= m->nparts || q < -m->njoints)
-                return geom_fail(GEOM_EINVAL, "%s: vertex %d has part id %d", fn, v, q);
+                return geom_fail(GEOM_EINVAL, "vertex %d has part id %d", v, q);
         }
     for (int r = 0; r < m->nrings; r++) {
         const Ring *g = &m->rings[r];
         int lim = g->role == RING_JOINT ? m->njoints : m->nparts;
         if (g->role < RING_PLATE || g->role > RING_JOINT || g->owner < 0 || g->owner >= lim
             || g->n < 1 || !g->v)
-            return geom_fail(GEOM_EINVAL, "%s: malformed ring %d", fn, r);
+            return geom_fail(GEOM_EINVAL, "malformed ring %d", r);
         for (int i = 0; i < g->n; i++)
             if (g->v[i] < 0 || g->v[i] >= me->nv)
-                return geom_fail(GEOM_EINVAL, "%s: ring %d names vertex %d of %d", fn, r,
+                return geom_fail(GEOM_EINVAL, "ring %d names vertex %d of %d", r,
                                  g->v[i], me->nv);
     }
     for (int j = 0; j < m->njoints; j++) {
@@ -105,29 +105,25 @@ int check_model(const char *fn, const Model *m)
         /* -1 on a side: a null solid not yet glued there (nothing to move or hold) */
         if (J->parent_part < -1 || J->parent_part >= m->nparts || J->child_part < -1
             || J->child_part >= m->nparts || (J->parent_part >= 0 && J->parent_part == J->child_part))
-            return geom_fail(GEOM_EINVAL, "%s: joint %s has bad parts %d and %d", fn, nm,
+            return geom_fail(GEOM_EINVAL, "joint %s has bad parts %d and %d", nm,
                              J->parent_part, J->child_part);
         if (J->child_part >= 0 && m->parts[J->child_part].joint != j)
-            return geom_fail(GEOM_EINVAL, "%s: joint %s: its child part %s hangs below another joint",
-                             fn, nm, m->parts[J->child_part].name ? m->parts[J->child_part].name : "?");
+            return geom_fail(GEOM_EINVAL, "joint %s: its child part %s hangs below another joint", nm, m->parts[J->child_part].name ? m->parts[J->child_part].name : "?");
         if (J->ring < 0 || J->ring >= m->nrings || m->rings[J->ring].role != RING_JOINT
             || m->rings[J->ring].owner != j)
-            return geom_fail(GEOM_EINVAL, "%s: joint %s has no joint ring", fn, nm);
+            return geom_fail(GEOM_EINVAL, "joint %s has no joint ring", nm);
         if (J->parent_part >= 0 && (J->parent_ring < 0 || J->parent_ring >= m->nrings
             || m->rings[J->parent_ring].role == RING_JOINT
             || m->rings[J->parent_ring].owner != J->parent_part))
-            return geom_fail(GEOM_EINVAL, "%s: joint %s: its parent connection ring is not a ring of its parent part",
-                             fn, nm);
+            return geom_fail(GEOM_EINVAL, "joint %s: its parent connection ring is not a ring of its parent part", nm);
         if (J->child_part >= 0 && (J->child_ring < 0 || J->child_ring >= m->nrings
             || m->rings[J->child_ring].role == RING_JOINT
             || m->rings[J->child_ring].owner != J->child_part))
-            return geom_fail(GEOM_EINVAL, "%s: joint %s: its child connection ring is not a ring of its child part",
-                             fn, nm);
+            return geom_fail(GEOM_EINVAL, "joint %s: its child connection ring is not a ring of its child part", nm);
         if (!v3_finite(J->pivot) || !isfinite(J->coefficient) || !v3_finite(J->angle))
-            return geom_fail(GEOM_EINVAL, "%s: joint %s has a non-finite pivot, coefficient or angle",
-                             fn, nm);
+            return geom_fail(GEOM_EINVAL, "joint %s has a non-finite pivot, coefficient or angle", nm);
         if (J->volume_level < 0 || J->volume_level > POSE_MAX_VOLUME_LEVEL)
-            return geom_fail(GEOM_EINVAL, "%s: joint %s: volume level %d is not in 0..%d", fn, nm,
+            return geom_fail(GEOM_EINVAL, "joint %s: volume level %d is not in 0..%d", nm,
                              J->volume_level, POSE_MAX_VOLUME_LEVEL);
     }
     return GEOM_OK;
@@ -142,7 +138,7 @@ void frames_free(Frames *f)
     memset(f, 0, sizeof *f);
 }
 
-int frames_compute(const char *fn, const Model *m, Frames *f)
+int frames_compute(const Model *m, Frames *f)
 {
     memset(f, 0, sizeof *f);
     int np = m->nparts, nj = m->njoints;
@@ -154,7 +150,7 @@ int frames_compute(const char *fn, const Model *m, Frames *f)
     if (!f->part || !f->child || !f->ring || !f->order || !done) {
         free(done);
         frames_free(f);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     /* A joint is ready once its parent part's joint is placed; each pass places at least one
      * joint unless the tree has a cycle. */
@@ -183,7 +179,7 @@ int frames_compute(const char *fn, const Model *m, Frames *f)
             while (done[j]) j++;
             free(done);
             frames_free(f);
-            return geom_fail(GEOM_EINVAL, "%s: the joints form a cycle through joint %s", fn,
+            return geom_fail(GEOM_EINVAL, "the joints form a cycle through joint %s",
                              joint_label(m, j));
         }
     }
@@ -238,7 +234,7 @@ static int ringkey_cmp(const void *a, const void *b)
     return (x->ring > y->ring) - (x->ring < y->ring);
 }
 
-int layout_build(const char *fn, const Model *m, Layout *L)
+int layout_build(const Model *m, Layout *L)
 {
     memset(L, 0, sizeof *L);
     int np = m->nparts, nr = m->nrings;
@@ -249,7 +245,7 @@ int layout_build(const char *fn, const Model *m, Layout *L)
     L->serves = malloc(((size_t)nr + 1) * sizeof(int));
     if (!L->pstart || !L->plist || !L->pos || !L->center || !L->serves) {
         layout_free(L);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn);
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     for (int r = 0; r < nr; r++) {
         L->pos[r] = -1;
@@ -260,7 +256,7 @@ int layout_build(const char *fn, const Model *m, Layout *L)
     for (int p = 0; p < np; p++) L->pstart[p + 1] += L->pstart[p];
     /* sorted by (part, seq, ring index), so equal seqs keep ring order */
     RingKey *keys = malloc(((size_t)nr + 1) * sizeof *keys);
-    if (!keys) { layout_free(L); return geom_fail(GEOM_ENOMEM, "%s: out of memory", fn); }
+    if (!keys) { layout_free(L); return geom_fail(GEOM_ENOMEM, "out of memory"); }
     int nk = 0;
     for (int r = 0; r < nr; r++)
         if (m->rings[r].role != RING_JOINT && m->rings[r].seq >= 0)

@@ -36,16 +36,16 @@ void xform_point(const Xform *x, const double p[3], double out[3]);
 const char *joint_label(const Model *m, int j);
 /* The model's parts, rings and joints are consistent (indices in range, one joint ring per
  * joint, finite pivots and angles, volume levels in range). */
-int check_model(const char *fn, const Model *m);
+int check_model(const Model *m);
 
 /* The frames of every part and joint for the joints' current angles; a cycle in the joint
  * tree is GEOM_EINVAL. */
-int  frames_compute(const char *fn, const Model *m, Frames *f);
+int  frames_compute(const Model *m, Frames *f);
 void frames_free(Frames *f);
 /* The transform of vertex v: its part's, or its joint ring's. */
 const Xform *vertex_xform(const Model *m, const Frames *f, int v);
 
-int  layout_build(const char *fn, const Model *m, Layout *L);
+int  layout_build(const Model *m, Layout *L);
 void layout_free(Layout *L);
 /* The number of ordered rings of part p. */
 static inline int part_count(const Layout *L, int p) { return L->pstart[p + 1] - L->pstart[p]; }

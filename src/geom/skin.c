@@ -104,20 +104,20 @@ static char *copy_name(const char *s)
 int skin(const Plate *const *plates, int np, const char *name, int caps, int align, Model *out)
 {
     memset(out, 0, sizeof *out);
-    if (np < 2) return geom_fail(GEOM_EINVAL, "skin: PLATES needs at least 2 plates, got %d", np);
+    if (np < 2) return geom_fail(GEOM_EINVAL, "PLATES needs at least 2 plates, got %d", np);
     if (!name) name = "part";
     int nv = 0, maxn = 0;
     for (int i = 0; i < np; i++) {
-        if (!plates[i] || plates[i]->n < 3 || !plates[i]->xyz) return geom_fail(GEOM_EINVAL, "skin: plate %d is not a plate", i);
+        if (!plates[i] || plates[i]->n < 3 || !plates[i]->xyz) return geom_fail(GEOM_EINVAL, "plate %d is not a plate", i);
         char who[40];
-        snprintf(who, sizeof who, "skin: plate %d", i);
+        snprintf(who, sizeof who, "plate %d", i);
         int bad = plate_check_points(who, plates[i]->xyz, plates[i]->n);
         if (bad) return bad;
-        if (!v3_finite(plates[i]->center)) return geom_fail(GEOM_EINVAL, "skin: plate %d has a non-finite centroid", i);
+        if (!v3_finite(plates[i]->center)) return geom_fail(GEOM_EINVAL, "plate %d has a non-finite centroid", i);
         nv += plates[i]->n;
         if (plates[i]->n > maxn) maxn = plates[i]->n;
         if (i > 0 && same_points(plates[i - 1], plates[i]))
-            return geom_fail(GEOM_EINVAL, "skin: plates %d and %d are the same points; a band between "
+            return geom_fail(GEOM_EINVAL, "plates %d and %d are the same points; a band between "
                              "them would enclose nothing", i - 1, i);
     }
     int rc = GEOM_OK;
@@ -251,7 +251,7 @@ int skin(const Plate *const *plates, int np, const char *name, int caps, int ali
     goto done;
 nomem:
     model_free(&m);
-    rc = geom_fail(GEOM_ENOMEM, "skin: out of memory");
+    rc = geom_fail(GEOM_ENOMEM, "out of memory");
 done:
     if (ord) for (int i = 0; i < np; i++) free(ord[i]);
     free(ord);

@@ -139,12 +139,12 @@ static long long topo_bytes(const Topology *t)
 static int alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int parts, const char *who,
                       int reused[4])
 {
+    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     int r[4] = {0, 0, 0, 0};
     memset(m, 0, sizeof *m);
     if (reused) memset(reused, 0, 4 * sizeof *reused);
     if (nv > INT_MAX || nf >= INT_MAX || nc > INT_MAX)
-        return geom_fail(GEOM_ETOOBIG, "%s: %lld faces / %lld corners exceed the index range",
-                         who, nf, nc);
+        return geom_fail(GEOM_ETOOBIG, "%lld faces / %lld corners exceed the index range", nf, nc);
     m->xyz = recycle_alloc((size_t)(3 * nv + 1) * sizeof(double), &r[0]);
     m->fstart = recycle_alloc((size_t)(nf + 1) * sizeof(int), &r[1]);
     m->fv = recycle_alloc((size_t)(nc + 1) * sizeof(int), &r[2]);
@@ -152,7 +152,7 @@ static int alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int par
     if (reused) memcpy(reused, r, sizeof r);
     if (!m->xyz || !m->fstart || !m->fv || (parts && !m->vpart)) {
         mesh_free(m);
-        return geom_fail(GEOM_ENOMEM, "%s: out of memory for %lld faces", who, nf);
+        return geom_fail(GEOM_ENOMEM, "out of memory for %lld faces", nf);
     }
     m->nv = (int)nv;
     m->nf = (int)nf;
@@ -434,7 +434,7 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
         cedge2 = recycle_alloc(2 * ((size_t)nc + 1) * sizeof(int), &reused[4]);
         if (!cedge2) {
             mesh_free(out);
-            return geom_fail(GEOM_ENOMEM, "doosabin_step: out of memory");
+            return geom_fail(GEOM_ENOMEM, "out of memory");
         }
     }
     Stencil st;
@@ -484,7 +484,7 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
     if (interrupt_pending()) {   /* a share stopped early on Ctrl-C: nothing half-made is kept */
         mesh_free(out);
         recycle_free(cedge2);
-        return geom_fail(GEOM_EINTR, "doosabin_step: interrupted");
+        return geom_fail(GEOM_EINTR, "interrupted");
     }
     if (tout) {
         tout->nv = nc;
@@ -621,12 +621,12 @@ static int drop_two_sided_faces(Mesh *m)
 int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, Mesh *out)
 {
     static const char *who = "mesh_subdivide";
-    if (!out) return geom_fail(GEOM_EINVAL, "%s: no output mesh", who);
+    if (!out) return geom_fail(GEOM_EINVAL, "no output mesh");
     memset(out, 0, sizeof *out);
-    if (!in) return geom_fail(GEOM_EINVAL, "%s: no input mesh", who);
-    if (levels < 0) return geom_fail(GEOM_EINVAL, "%s: levels must be >= 0, not %d", who, levels);
+    if (!in) return geom_fail(GEOM_EINVAL, "no input mesh");
+    if (levels < 0) return geom_fail(GEOM_EINVAL, "levels must be >= 0, not %d", levels);
     if (scheme != SUBDIV_DOO_SABIN && scheme != SUBDIV_CATMULL_CLARK)
-        return geom_fail(GEOM_EINVAL, "%s: unknown scheme %d", who, scheme);
+        return geom_fail(GEOM_EINVAL, "unknown scheme %d", scheme);
     if (max_faces < 0) max_faces = 0;
     peak_bytes = 0;
 
@@ -638,17 +638,14 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
         long long want = subdivide_face_count(in, &t, levels, scheme, LLONG_MAX);
         topology_free(&t);
         if (want < 0)
-            return geom_fail(GEOM_ETOOBIG, "%s: %d levels would make more faces than can be counted (limit %lld)",
-                             who, levels, max_faces);
-        return geom_fail(GEOM_ETOOBIG, "%s: %d levels would make %lld faces, over the limit of %lld",
-                         who, levels, want, max_faces);
+            return geom_fail(GEOM_ETOOBIG, "%d levels would make more faces than can be counted (limit %lld)", levels, max_faces);
+        return geom_fail(GEOM_ETOOBIG, "%d levels would make %lld faces, over the limit of %lld", levels, want, max_faces);
     }
     /* indices are int: every level's corner count must fit */
     long long fits;
     if (count_levels(in, &t, levels, scheme, INT_MAX - 1, INT_MAX - 1, &fits)) {
         topology_free(&t);
-        return geom_fail(GEOM_ETOOBIG, "%s: %d levels would make %lld faces, beyond the kernel's index range",
-                         who, levels, faces);
+        return geom_fail(GEOM_ETOOBIG, "%d levels would make %lld faces, beyond the kernel's index range", levels, faces);
     }
     if (levels == 0) {
         topology_free(&t);
@@ -659,7 +656,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
     int owned = 0;
     long long held = topo_bytes(&t);
     for (int l = 0; l < levels; l++) {
-        if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "%s: interrupted", who); break; }
+        if (interrupt_pending()) { rc = geom_fail(GEOM_EINTR, "interrupted"); break; }
         const int last = l == levels - 1;
         Mesh next;
         Topology tn = {0};

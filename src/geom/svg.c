@@ -87,7 +87,7 @@ static int write_group(AtomicFile *af, const SegList *l, const char *head)
     int e = atomic_write(af, head, strlen(head), WHO);
     char line[200], a[32], b[32], c[32], d[32];
     for (size_t i = 0; i < l->n && !e; i++) {
-        if ((i & 0xfff) == 0 && interrupt_pending()) { e = geom_fail(GEOM_EINTR, WHO ": interrupted"); break; }
+        if ((i & 0xfff) == 0 && interrupt_pending()) { e = geom_fail(GEOM_EINTR, "interrupted"); break; }
         put_num(a, l->s[i].x0); put_num(b, l->s[i].y0);
         put_num(c, l->s[i].x1); put_num(d, l->s[i].y1);
         int n = snprintf(line, sizeof line, "<line x1=\"%s\" y1=\"%s\" x2=\"%s\" y2=\"%s\"/>\n", a, b, c, d);
@@ -118,7 +118,7 @@ int svg_write(const Mesh *m, const RenderOptions *o, const char *path)
     size_t ne = 0, cap = (size_t)(m->nf ? m->fstart[m->nf] : 0);
     int64_t *edges = malloc((cap + 1) * sizeof *edges);
     SegList vis = {0}, hid = {0};
-    if (!edges) { free(depth); return geom_fail(GEOM_ENOMEM, WHO ": out of memory"); }
+    if (!edges) { free(depth); return geom_fail(GEOM_ENOMEM, "out of memory"); }
     for (int f = 0; f < m->nf; f++) {
         const int *fv = MESH_FACE(m, f);
         int n = MESH_DEGREE(m, f);
@@ -189,7 +189,7 @@ int svg_write(const Mesh *m, const RenderOptions *o, const char *path)
     free(depth);
     if (e) {
         free(vis.s); free(hid.s);
-        return geom_fail(e, e == GEOM_EINTR ? WHO ": interrupted" : WHO ": out of memory");
+        return geom_fail(e, e == GEOM_EINTR ? "interrupted" : "out of memory");
     }
 
     AtomicFile af;

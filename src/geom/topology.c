@@ -49,13 +49,13 @@ static int analyse(const Mesh *m, MeshCheck *r, Topology *t)
     memset(r, 0, sizeof *r);
     if (!m || m->nv < 0 || m->nf < 0 || (m->nf > 0 && (!m->fstart || !m->fv)) ||
         (m->nv > 0 && !m->xyz))
-        return geom_fail(GEOM_EINVAL, "mesh_check: bad mesh argument");
+        return geom_fail(GEOM_EINVAL, "bad mesh argument");
     const int nv = m->nv, nf = m->nf;
     if (nf > 0 && m->fstart[0] != 0)
-        return geom_fail(GEOM_EINVAL, "mesh_check: fstart[0] is %d, not 0", m->fstart[0]);
+        return geom_fail(GEOM_EINVAL, "fstart[0] is %d, not 0", m->fstart[0]);
     for (int f = 0; f < nf; f++)
         if (m->fstart[f + 1] < m->fstart[f])
-            return geom_fail(GEOM_EINVAL, "mesh_check: face %d has a negative degree", f);
+            return geom_fail(GEOM_EINVAL, "face %d has a negative degree", f);
     const int nc = nf > 0 ? m->fstart[nf] : 0;
     const int *fs = m->fstart, *fv = m->fv;
     r->nv = nv;
@@ -68,7 +68,7 @@ static int analyse(const Mesh *m, MeshCheck *r, Topology *t)
 
     int *stamp = calloc((size_t)nv + 1, sizeof *stamp);
     int *cface = malloc(((size_t)nc + 1) * sizeof *cface);
-    if (!stamp || !cface) { free(stamp); free(cface); return geom_fail(GEOM_ENOMEM, "mesh_check: out of memory"); }
+    if (!stamp || !cface) { free(stamp); free(cface); return geom_fail(GEOM_ENOMEM, "out of memory"); }
     for (int f = 0; f < nf; f++) {
         int n = fs[f + 1] - fs[f], bad = 0, rep = 0;
         if (n < 3) r->small_faces++;
@@ -89,7 +89,7 @@ static int analyse(const Mesh *m, MeshCheck *r, Topology *t)
     int *bstart = stamp;   /* reuse: nv+1 counters */
     memset(bstart, 0, ((size_t)nv + 1) * sizeof *bstart);
     unsigned long long *key = malloc(((size_t)nc + 1) * sizeof *key);
-    if (!key) { free(stamp); free(cface); return geom_fail(GEOM_ENOMEM, "mesh_check: out of memory"); }
+    if (!key) { free(stamp); free(cface); return geom_fail(GEOM_ENOMEM, "out of memory"); }
 #define NEXT(c) ((c) + 1 < fs[cface[c] + 1] ? (c) + 1 : fs[cface[c]])
 #define PREV(c) ((c) > fs[cface[c]] ? (c) - 1 : fs[cface[c] + 1] - 1)
     for (int c = 0; c < nc; c++) {
@@ -146,7 +146,7 @@ static int analyse(const Mesh *m, MeshCheck *r, Topology *t)
     T.efi = malloc(2 * ((size_t)ne + 1) * sizeof(int));
     if (!T.cedge || !T.fanpos || !T.vstart || !T.vfan || !T.ev || !T.ef || !T.efi) {
         topology_free(&T); free(stamp); free(key); free(cface);
-        return geom_fail(GEOM_ENOMEM, "mesh_check: out of memory");
+        return geom_fail(GEOM_ENOMEM, "out of memory");
     }
     /* every run is now a pair of corners in opposite directions */
     for (int e = 0, i = 0; e < ne; e++, i += 2) {
@@ -240,19 +240,20 @@ int topology_build(const Mesh *m, Topology *t)
 
 int topology_build_for(const Mesh *m, Topology *t, const char *who)
 {
+    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     MeshCheck r;
     memset(t, 0, sizeof *t);
     int rc = analyse(m, &r, t);
     if (rc == GEOM_EINVAL) {
         char why[300];
-        snprintf(why, sizeof why, "%s", geom_error_message() + strlen("mesh_check: "));
-        return geom_fail(rc, "%s: %s", who, why);
+        snprintf(why, sizeof why, "%s", geom_error_message());
+        return geom_fail(rc, "%s", why);
     }
     if (rc) return rc;
     if (!mesh_check_ok(&r)) {
         char why[400];
         mesh_check_describe(&r, why, sizeof why);
-        return geom_fail(GEOM_EINVAL, "%s: the mesh is not a closed oriented manifold: %s", who, why);
+        return geom_fail(GEOM_EINVAL, "the mesh is not a closed oriented manifold: %s", why);
     }
     return GEOM_OK;
 }

@@ -239,7 +239,7 @@ static void test_arm(void)
     double keep = w.w[36];
     w.w[36] = NAN;
     CHECK_INT("a NaN weight refused", GEOM_EINVAL, pose_apply_dqs(&m, &w));
-    CHECK("the message names the function", strstr(geom_error_message(), "pose_apply_dqs") != NULL);
+    CHECK("the message names the vertex, not the function", strncmp(geom_error_message(), "vertex 36's weight nan", 22) == 0);
     CHECK("a refused pose leaves the positions as they were",
           memcmp(before, m.mesh.xyz, 3 * (size_t)nv * sizeof(double)) == 0);
     w.w[36] = keep;

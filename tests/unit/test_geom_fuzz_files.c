@@ -76,7 +76,7 @@ static void parse_one(int obj, const char *text, size_t len, Tally *t)
         const char *msg = geom_error_message();
         int line = error_line(msg);
         if (line < 1 || line > lines_in(text, len)
-            || strncmp(msg, obj ? "mesh_read_obj: fuzz: line " : "mesh_read_off: fuzz: line ", 26) != 0) {
+            || strncmp(msg, "fuzz: line ", 11) != 0) {
             t->bad_lines++;
             problem(t, msg, text, len);
         }
@@ -234,31 +234,31 @@ static void expect(const char *name, int is_obj, const char *text, const char *m
 static void test_specific(void)
 {
     expect("huge vertex count", 0, "OFF\n2147483647 1 0\n0 0 0\n",
-           "mesh_read_off: x: line 3: the file ends after 1 of 2147483647 vertices");
+           "x: line 3: the file ends after 1 of 2147483647 vertices");
     expect("vertex count past int", 0, "OFF\n2147483648 1 0\n",
-           "mesh_read_off: x: line 2: expected the vertex, face and edge counts, found \"2147483648\"");
+           "x: line 2: expected the vertex, face and edge counts, found \"2147483648\"");
     expect("huge face count", 0, "OFF\n3 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
-           "mesh_read_off: x: line 6: the file ends after 1 of 2000000000 faces");
+           "x: line 6: the file ends after 1 of 2000000000 faces");
     expect("negative face count", 0, "OFF 3 -1 0\n",
-           "mesh_read_off: x: line 1: expected the vertex, face and edge counts, found \"-1\"");
+           "x: line 1: expected the vertex, face and edge counts, found \"-1\"");
     expect("huge face degree", 0, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2147483647 0 1 2\n",
-           "mesh_read_off: x: line 6: face 0 lists 3 of its 2147483647 vertices");
+           "x: line 6: face 0 lists 3 of its 2147483647 vertices");
     expect("negative face degree", 0, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n",
-           "mesh_read_off: x: line 6: face 0 has -3 vertices (3 or more needed)");
+           "x: line 6: face 0 has -3 vertices (3 or more needed)");
     expect("negative index", 0, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n",
-           "mesh_read_off: x: line 6: face 0: vertex index -1 out of range 0..2");
+           "x: line 6: face 0: vertex index -1 out of range 0..2");
     expect("infinity", 0, "OFF\n3 1 0\n0 0 0\ninf 0 0\n0 1 0\n3 0 1 2\n",
-           "mesh_read_off: x: line 4: vertex 1: \"inf\" is not a finite number");
+           "x: line 4: vertex 1: \"inf\" is not a finite number");
     expect("overflowing coordinate", 0, "OFF\n3 1 0\n0 0 0\n1e999 0 0\n0 1 0\n3 0 1 2\n",
-           "mesh_read_off: x: line 4: vertex 1: \"1e999\" is not a finite number");
-    expect("obj nan", 1, "v 0 0 0\nv NaN 0 0\n", "mesh_read_obj: x: line 2: v: \"NaN\" is not a finite number");
+           "x: line 4: vertex 1: \"1e999\" is not a finite number");
+    expect("obj nan", 1, "v 0 0 0\nv NaN 0 0\n", "x: line 2: v: \"NaN\" is not a finite number");
     expect("obj index past int", 1, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999\n",
-           "mesh_read_obj: x: line 4: f: \"99999999999\" is not a vertex reference");
+           "x: line 4: f: \"99999999999\" is not a vertex reference");
     expect("obj negative index too far back", 1, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -2147483648\n",
-           "mesh_read_obj: x: line 4: f: \"-2147483648\" is not a vertex reference");
+           "x: line 4: f: \"-2147483648\" is not a vertex reference");
     expect("obj face before its vertices", 1, "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n",
-           "mesh_read_obj: x: line 1: f: vertex 1 does not exist (0 defined so far)");
-    expect("obj truncated face", 1, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2", "mesh_read_obj: x: line 4: f has 2 vertices (3 or more needed)");
+           "x: line 1: f: vertex 1 does not exist (0 defined so far)");
+    expect("obj truncated face", 1, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2", "x: line 4: f has 2 vertices (3 or more needed)");
     /* a coordinate of 120 digits is a number like any other; a token of 600 characters is
      * refused, the message showing its start */
     char text[1000] = "v 0 0 ";
@@ -271,18 +271,18 @@ static void test_specific(void)
     if (m.nf) mesh_free(&m);
     memset(text + at, '2', 600);
     strcpy(text + at + 600, "\n");
-    expect("obj coordinate of 600 characters", 1, text, "mesh_read_obj: x: line 1: v: \"22222222222222222222\" is not a finite number");
+    expect("obj coordinate of 600 characters", 1, text, "x: line 1: v: \"22222222222222222222\" is not a finite number");
     memcpy(text + at - 4, "OFF\n", 4);
     expect("off count of 600 characters", 0, text + at - 4,
-           "mesh_read_off: x: line 2: expected the vertex, face and edge counts, found \"22222222222222222222\"");
+           "x: line 2: expected the vertex, face and edge counts, found \"22222222222222222222\"");
     /* a NUL byte inside a number */
     static const char nul_off[] = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\0junk\n3 0 1 2\n";
     Mesh m2;
     CHECK_INT("NUL inside a coordinate: format error", GEOM_EFORMAT, mesh_parse_off(nul_off, sizeof nul_off - 1, "x", &m2));
-    CHECK_STR("NUL inside a coordinate: message", "mesh_read_off: x: line 5: vertex 2: \"0\" is not a finite number", geom_error_message());
+    CHECK_STR("NUL inside a coordinate: message", "x: line 5: vertex 2: \"0\" is not a finite number", geom_error_message());
     static const char nul_obj[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\0 9\n";
     CHECK_INT("NUL inside an index: format error", GEOM_EFORMAT, mesh_parse_obj(nul_obj, sizeof nul_obj - 1, "x", &m2));
-    CHECK_STR("NUL inside an index: message", "mesh_read_obj: x: line 4: f: \"3\" is not a vertex reference", geom_error_message());
+    CHECK_STR("NUL inside an index: message", "x: line 4: f: \"3\" is not a vertex reference", geom_error_message());
 }
 
 int main(void)

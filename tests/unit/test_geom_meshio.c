@@ -229,21 +229,21 @@ static void readers(void)
     mesh_free(&m);
 
     static const struct { const char *text, *message; } bad_off[] = {
-        { "OF\n", "mesh_read_off: b.off: line 1: expected the header \"OFF\"" },
-        { "4OFF\n", "mesh_read_off: b.off: line 1: expected the header \"OFF\"" },
-        { "\n\nOFF BINARY\n", "mesh_read_off: b.off: line 3: binary OFF is not read, only text" },
-        { "", "mesh_read_off: b.off: line 1: expected the header \"OFF\"" },
-        { "OFF\n3 1 0\n0 0 0\n1 0 x\n0 1 0\n3 0 1 2\n", "mesh_read_off: b.off: line 4: vertex 1: \"x\" is not a finite number" },
-        { "OFF\n3 1 0\n0 0 0\n1 0\n", "mesh_read_off: b.off: line 4: vertex 1 needs 3 coordinates, found 2" },
-        { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 nan\n3 0 1 2\n", "mesh_read_off: b.off: line 5: vertex 2: \"nan\" is not a finite number" },
-        { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "mesh_read_off: b.off: line 6: face 0: vertex index 3 out of range 0..2" },
-        { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "mesh_read_off: b.off: line 6: face 0 has 2 vertices (3 or more needed)" },
-        { "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "mesh_read_off: b.off: line 6: the file ends after 1 of 2 faces" },
-        { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "mesh_read_off: b.off: line 6: face 0 lists 2 of its 3 vertices" },
-        { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", "mesh_read_off: b.off: line 7: unexpected text after the last face" },
-        { "OFF\n-3 1 0\n", "mesh_read_off: b.off: line 2: expected the vertex, face and edge counts, found \"-3\"" },
-        { "OFF\n3\n", "mesh_read_off: b.off: line 2: expected the face count after the vertex count" },
-        { "OFF\n0 0 0\n", "mesh_read_off: b.off: line 2: no faces in the file" },
+        { "OF\n", "b.off: line 1: expected the header \"OFF\"" },
+        { "4OFF\n", "b.off: line 1: expected the header \"OFF\"" },
+        { "\n\nOFF BINARY\n", "b.off: line 3: binary OFF is not read, only text" },
+        { "", "b.off: line 1: expected the header \"OFF\"" },
+        { "OFF\n3 1 0\n0 0 0\n1 0 x\n0 1 0\n3 0 1 2\n", "b.off: line 4: vertex 1: \"x\" is not a finite number" },
+        { "OFF\n3 1 0\n0 0 0\n1 0\n", "b.off: line 4: vertex 1 needs 3 coordinates, found 2" },
+        { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 nan\n3 0 1 2\n", "b.off: line 5: vertex 2: \"nan\" is not a finite number" },
+        { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "b.off: line 6: face 0: vertex index 3 out of range 0..2" },
+        { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "b.off: line 6: face 0 has 2 vertices (3 or more needed)" },
+        { "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "b.off: line 6: the file ends after 1 of 2 faces" },
+        { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "b.off: line 6: face 0 lists 2 of its 3 vertices" },
+        { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", "b.off: line 7: unexpected text after the last face" },
+        { "OFF\n-3 1 0\n", "b.off: line 2: expected the vertex, face and edge counts, found \"-3\"" },
+        { "OFF\n3\n", "b.off: line 2: expected the face count after the vertex count" },
+        { "OFF\n0 0 0\n", "b.off: line 2: no faces in the file" },
     };
     for (size_t i = 0; i < sizeof bad_off / sizeof bad_off[0]; i++) {
         int rc = mesh_parse_off(bad_off[i].text, strlen(bad_off[i].text), "b.off", &m);
@@ -252,13 +252,13 @@ static void readers(void)
         CHECK(L("malformed off %zu: no mesh", i), m.xyz == NULL && m.nf == 0);
     }
     static const struct { const char *text, *message; } bad_obj[] = {
-        { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "mesh_read_obj: b.obj: line 4: f: vertex 4 does not exist (3 defined so far)" },
-        { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "mesh_read_obj: b.obj: line 4: f has 2 vertices (3 or more needed)" },
-        { "v 0 0 0\nv 1 0\n", "mesh_read_obj: b.obj: line 2: v needs 3 coordinates, found 2" },
-        { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 0 2\n", "mesh_read_obj: b.obj: line 4: f: vertex index 0 (indices start at 1)" },
-        { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", "mesh_read_obj: b.obj: line 4: f: vertex -4 does not exist (3 defined so far)" },
-        { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 a/1\n", "mesh_read_obj: b.obj: line 4: f: \"a/1\" is not a vertex reference" },
-        { "# nothing\n", "mesh_read_obj: b.obj: line 1: no faces in the file" },
+        { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "b.obj: line 4: f: vertex 4 does not exist (3 defined so far)" },
+        { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "b.obj: line 4: f has 2 vertices (3 or more needed)" },
+        { "v 0 0 0\nv 1 0\n", "b.obj: line 2: v needs 3 coordinates, found 2" },
+        { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 0 2\n", "b.obj: line 4: f: vertex index 0 (indices start at 1)" },
+        { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", "b.obj: line 4: f: vertex -4 does not exist (3 defined so far)" },
+        { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 a/1\n", "b.obj: line 4: f: \"a/1\" is not a vertex reference" },
+        { "# nothing\n", "b.obj: line 1: no faces in the file" },
     };
     for (size_t i = 0; i < sizeof bad_obj / sizeof bad_obj[0]; i++) {
         int rc = mesh_parse_obj(bad_obj[i].text, strlen(bad_obj[i].text), "b.obj", &m);
@@ -344,7 +344,7 @@ static void atomic_writes(void)
 
     cube.xyz[5] = NAN;
     CHECK_INT("non-finite point refused", GEOM_EINVAL, mesh_write_obj(&cube, path_in("nan.obj"), 0, NULL, 0));
-    CHECK_STR("non-finite point: message", "mesh_write_obj: vertex 1 has a non-finite coordinate", geom_error_message());
+    CHECK_STR("non-finite point: message", "vertex 1 has a non-finite coordinate", geom_error_message());
     CHECK("non-finite point: no file", access(path_in("nan.obj"), F_OK) != 0);
     cube.xyz[5] = 0;
     cube.fv[3] = 8;

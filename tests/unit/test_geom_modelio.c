@@ -266,7 +266,7 @@ static void test_model_ops(void)
     CHECK_STR("clash message names no function", "a face named START exists already", geom_error_message());
     CHECK_INT("rename an unknown face", GEOM_EINVAL, model_rename_face(&k, "middle", "x", &r));
     CHECK_STR("unknown message", "no face named middle", geom_error_message());
-    CHECK_INT("rename to nothing", GEOM_EINVAL, model_rename_face(&k, "end", "", &r));
+    CHECK_INT("no new name", GEOM_EINVAL, model_rename_face(&k, "end", NULL, &r));
     model_free(&k);
     model_free(&arm);
 }

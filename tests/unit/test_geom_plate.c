@@ -189,12 +189,12 @@ int main(void)
         plate_copy(&h, &w);
         const double far[3] = {1e308, 1e308, 1e308};
         CHECK_INT("offset that collapses the plate rejected", GEOM_EINVAL, plate_translate(&w, far));
-        CHECK("collapse message names the repeat", contains(geom_error_message(), "translate: point 1 repeats point 0"));
+        CHECK("collapse message names the repeat", !strcmp(geom_error_message(), "point 1 repeats point 0"));
         plate_free(&w);
         plate_copy(&h, &w);
         CHECK_INT("a plate 1e-200 across is a plate", GEOM_OK, plate_scale(&w, 1e-200, o));
         CHECK_INT("factor that collapses the plate rejected", GEOM_EINVAL, plate_scale(&w, 1e-200, o));
-        CHECK("collapse by scale message", contains(geom_error_message(), "scale: point"));
+        CHECK("collapse by scale message", !strncmp(geom_error_message(), "point ", 6));
         plate_free(&w);
         plate_copy(&h, &w);
         const double big[3] = {1e6, -1e6, 3};

@@ -206,7 +206,7 @@ static void test_atomic(void)
     before = count_files(dir);
     const unsigned char px[3] = {0, 0, 0};
     CHECK_INT("writing over a directory is a file error", GEOM_EIO, image_write(sub, 1, 1, px, "test"));
-    CHECK("the message names the function", strstr(geom_error_message(), "test:") != NULL);
+    CHECK("the message does not name its caller", strstr(geom_error_message(), "test") == NULL);
     struct stat st;
     CHECK("the directory is still there", stat(sub, &st) == 0 && S_ISDIR(st.st_mode));
     CHECK_INT("no temporary left after a failed rename", before, count_files(dir));

@@ -130,7 +130,7 @@ static void test_views(void)
     CHECK("view names with a colon and in any case",
           view_named(":Three-Quarter", &az2, &el2, "render") == 0 && az2 == 30 && el2 == 15);
     CHECK_INT("unknown view refused", GEOM_EINVAL, view_named("side", &o.azimuth, &o.elevation, "render"));
-    CHECK("unknown view message names it", strstr(geom_error_message(), "render: unknown view side") != NULL);
+    CHECK_STR("unknown view message names it", "unknown view side (front, back, left, right, top or three-quarter)", geom_error_message());
 
     /* framing: every corner inside the picture, with the margin, and one of them touching it */
     const char *names[] = {"front", "back", "left", "right", "top", "three-quarter"};
@@ -379,7 +379,7 @@ static void test_determinism(void)
     RenderOptions bo;
     int refused = 0, total = 0;
 #define TRY(stmt) do { bo = o; stmt; total++; \
-        if (render_file(&s, &bo, a) == GEOM_EINVAL && strstr(geom_error_message(), "render:")) refused++; \
+        if (render_file(&s, &bo, a) == GEOM_EINVAL && !strstr(geom_error_message(), "render")) refused++; \
         else printf("not refused: %s\n", #stmt); } while (0)
     TRY(bo.width = 0);
     TRY(bo.width = 16385);
@@ -394,7 +394,7 @@ static void test_determinism(void)
     TRY(bo.background[1] = 1.5);
     TRY(bo.line_width = -1);
 #undef TRY
-    CHECK_INT("bad options refused with a message naming render", total, refused);
+    CHECK_INT("bad options refused with a message that does not name render", total, refused);
     size_t nc;
     unsigned char *fc = slurp(a, &nc);
     CHECK("bad options leave the old file untouched", fc && nc == na);
@@ -465,7 +465,7 @@ static void test_pick(void)
     CHECK_INT("pick at each visible corner's pixel gives that corner", 7, own);
     o.width = 0;
     CHECK_INT("pick with a bad size is refused", GEOM_EINVAL, render_pick(&cube, &o, 1, 1, &v));
-    CHECK("pick's message names pick", strncmp(geom_error_message(), "pick:", 5) == 0);
+    CHECK_STR("pick's message names the width, not pick", "width 0 is not in 1..16384", geom_error_message());
     mesh_free(&cube);
 }
 

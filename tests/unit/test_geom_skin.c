@@ -292,7 +292,7 @@ int main(void)
         broken.xyz[4] = NAN;
         const Plate *ab3[2] = {&a, &broken};
         CHECK_INT("a non-finite plate rejected", GEOM_EINVAL, skin(ab3, 2, "x", 1, 1, &m));
-        CHECK_STR("its message names skin and the plate", "skin: plate 1: point 1 has a non-finite coordinate", geom_error_message());
+        CHECK_STR("its message names the plate, not its caller", "plate 1: point 1 has a non-finite coordinate", geom_error_message());
         plate_free(&broken);
     }
     plate_free(&a);

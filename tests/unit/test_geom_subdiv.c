@@ -398,7 +398,7 @@ static void guard_and_refusals(void)
     CHECK_INT("guard: refused at the limit 385", GEOM_ETOOBIG,
               mesh_subdivide(&cube, 3, SUBDIV_DOO_SABIN, 385, &out));
     CHECK_STR("guard: message names the count",
-              "mesh_subdivide: 3 levels would make 386 faces, over the limit of 385", geom_error_message());
+              "3 levels would make 386 faces, over the limit of 385", geom_error_message());
     CHECK("guard: nothing allocated", out.xyz == NULL && out.fv == NULL && subdivide_peak_bytes() == 0);
     /* 25 levels would need about 10^16 faces: refused at once, without trying to allocate */
     CHECK_INT("guard: 25 levels under the largest limit refused", GEOM_ETOOBIG,
@@ -416,7 +416,7 @@ static void guard_and_refusals(void)
     cube.nf = 5;
     CHECK_INT("open mesh refused", GEOM_EINVAL, mesh_subdivide(&cube, 1, SUBDIV_DOO_SABIN, 1000, &out));
     CHECK_STR("open mesh: message names the count",
-              "mesh_subdivide: the mesh is not a closed oriented manifold: 4 boundary edges", geom_error_message());
+              "the mesh is not a closed oriented manifold: 4 boundary edges", geom_error_message());
     CHECK("open mesh: nothing returned", out.xyz == NULL && out.nf == 0);
     cube.nf = 6;
     mesh_free(&cube);
@@ -431,7 +431,7 @@ static void guard_and_refusals(void)
     Mesh finm = sb_done(&b);
     CHECK_INT("non-manifold mesh refused", GEOM_EINVAL, mesh_subdivide(&finm, 1, SUBDIV_CATMULL_CLARK, 1000, &out));
     CHECK_STR("non-manifold: message names the counts",
-              "mesh_subdivide: the mesh is not a closed oriented manifold: 2 boundary edges, 1 non-manifold edge",
+              "the mesh is not a closed oriented manifold: 2 boundary edges, 1 non-manifold edge",
               geom_error_message());
     mesh_free(&finm);
     mesh_free(&c2);

@@ -75,7 +75,7 @@ int main(void)
 
     o.width = 0;
     CHECK_INT("write-svg bad width refused", GEOM_EINVAL, svg_write(&cube, &o, path));
-    CHECK("the message names write-svg", strncmp(geom_error_message(), "write-svg:", 10) == 0);
+    CHECK_STR("the message names the width, not write-svg", "width 0 is not in 1..16384", geom_error_message());
     o.width = 300;
     o.elevation = 120;
     CHECK_INT("write-svg bad elevation refused", GEOM_EINVAL, svg_write(&cube, &o, path));
