@@ -8,6 +8,7 @@
 #include "base/numfmt.h"
 
 #include <ctype.h>
+#include <stddef.h>
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
@@ -82,13 +83,23 @@ static void put_string(Buf *b, const char *s)
     puts_(b, "\"");
 }
 
-/* One ("name" value) entry of a list, after a space unless it is the first. */
-static void put_name_int(Buf *b, int first, const char *name, int value)
+/* KEY and its list of ("name" value) entries from a table of n structs of `stride` bytes,
+ * each with a char * at name_at and an int at value_at (the parts, the named faces). */
+static void put_entries(Buf *b, const char *key, const void *table, int n, size_t stride,
+                        size_t name_at, size_t value_at)
 {
-    puts_(b, first ? "(" : " (");
-    put_string(b, name);
-    put_int(b, " ", value);
-    puts_(b, ")");
+    puts_(b, key);
+    for (int i = 0; i < n; i++) {
+        const char *e = (const char *)table + stride * (size_t)i;
+        int value;
+        char *name;
+        memcpy(&name, e + name_at, sizeof name);
+        memcpy(&value, e + value_at, sizeof value);
+        puts_(b, i ? " (" : "(");
+        put_string(b, name);
+        put_int(b, " ", value);
+        puts_(b, ")");
+    }
 }
 
 int model_format(const Model *m, const char *name, const char *const *muscles, char **text, size_t *len)
@@ -109,8 +120,7 @@ int model_format(const Model *m, const char *name, const char *const *muscles, c
     }
     puts_(&b, ")\n :vertex-parts (");
     for (int v = 0; v < me->nv; v++) put_int(&b, v ? " " : "", me->vpart ? me->vpart[v] : 0);
-    puts_(&b, ")\n :parts (");
-    for (int i = 0; i < m->nparts; i++) put_name_int(&b, i == 0, m->parts[i].name, m->parts[i].joint);
+    put_entries(&b, ")\n :parts (", m->parts, m->nparts, sizeof(Part), offsetof(Part, name), offsetof(Part, joint));
     puts_(&b, ")\n :rings (");
     for (int i = 0; i < m->nrings; i++) {
         const Ring *r = &m->rings[i];
@@ -122,8 +132,8 @@ int model_format(const Model *m, const char *name, const char *const *muscles, c
         for (int k = 0; k < r->n; k++) put_int(&b, k ? " " : "", r->v[k]);
         puts_(&b, "))");
     }
-    puts_(&b, ")\n :named (");
-    for (int i = 0; i < m->nnamed; i++) put_name_int(&b, i == 0, m->named[i].name, m->named[i].face);
+    put_entries(&b, ")\n :named (", m->named, m->nnamed, sizeof(NamedFace), offsetof(NamedFace, name),
+                offsetof(NamedFace, face));
     puts_(&b, ")\n :joints (");
     for (int j = 0; j < m->njoints; j++) {
         const Joint *J = &m->joints[j];
