@@ -34,6 +34,9 @@ int bind_axis_keyword(V v);
 /* An axis: :x :y :z or a direction (x y z); the unit direction in dir. Returns the axis index
  * 0..2 for :x :y :z, or -1 for a general direction. */
 int bind_axis(const char *fn, const char *arg, V v, double dir[3]);
+/* The face limit *max-faces* names (NIL or unbound: GEOM_MAX_FACES); anything but a positive
+ * integer is a type-error naming fn. */
+long long bind_max_faces(const char *fn);
 /* A generalised boolean from an optional keyword value (UNBOUND gives dflt). */
 int bind_flag(V v, int dflt);
 /* A keyword value that must be T or NIL (UNBOUND gives dflt); anything else is a type-error. */

@@ -287,11 +287,7 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
         else if (kv[0] == lisp_keyword("CATMULL-CLARK")) scheme = SUBDIV_CATMULL_CLARK;
         else lisp_type_error("SUBDIVIDE", "SCHEME", kv[0], "(MEMBER :DOO-SABIN :CATMULL-CLARK)");
     }
-    V mf = bind_special("*MAX-FACES*");
-    long long max_faces = GEOM_MAX_FACES;
-    if (IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0) max_faces = (long long)FIXNUM_VAL(mf);
-    else if (mf != UNBOUND && !NILP(mf))   /* as *volume-level* is checked when posing */
-        lisp_error("TYPE-ERROR", "SUBDIVIDE: *MAX-FACES* must be a positive integer");
+    long long max_faces = bind_max_faces("SUBDIVIDE");
     /* made before the mesh, which nothing would free if this signalled */
     const char *const *names;
     V box = NIL;
@@ -485,20 +481,11 @@ DEFUN("NEAREST-VERTEX", nearest_vertex, 2, 2, "(solid point)",
 
 /* ----- the subdivided surface: self-crossings and sections ------------------------------------ */
 
-/* *max-faces*, checked as SUBDIVIDE checks it. */
-static long long max_faces_arg(const char *fn)
-{
-    V mf = bind_special("*MAX-FACES*");
-    if (IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0) return (long long)FIXNUM_VAL(mf);
-    if (mf != UNBOUND && !NILP(mf)) lisp_error("TYPE-ERROR", "%s: *MAX-FACES* must be a positive integer", fn);
-    return GEOM_MAX_FACES;
-}
-
 /* S's level-LEVEL surface in a scratch object (root it); *mesh points into it. */
 static V surface_arg(const char *fn, const SolidObj *s, V level_arg, int dflt, const Mesh **mesh)
 {
     int level = level_arg == UNBOUND || NILP(level_arg) ? dflt : bind_count(fn, "LEVEL", level_arg, 16);
-    long long max_faces = max_faces_arg(fn);
+    long long max_faces = bind_max_faces(fn);
     V box = bind_model_scratch(fn);
     Model *m = bind_scratch_ptr(box);
     GC_PROTECT(box);

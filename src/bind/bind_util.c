@@ -159,6 +159,15 @@ int bind_axis(const char *fn, const char *arg, V v, double dir[3])
     return -1;
 }
 
+long long bind_max_faces(const char *fn)
+{
+    V mf = bind_special("*MAX-FACES*");
+    if (IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0) return (long long)FIXNUM_VAL(mf);
+    /* checked when used, as *volume-level* is when posing */
+    if (mf != UNBOUND && !NILP(mf)) lisp_error("TYPE-ERROR", "%s: *MAX-FACES* must be a positive integer", fn);
+    return GEOM_MAX_FACES;
+}
+
 int bind_flag(V v, int dflt)
 {
     if (v == UNBOUND) return dflt;
