@@ -3,6 +3,7 @@
 #include "bind/bind_types.h"
 #include "bind/bind_init.h"
 #include "geom/measure.h"
+#include "geom/model.h"
 #include "geom/skin.h"
 #include "geom/glue.h"
 #include "geom/selfcross.h"
@@ -113,11 +114,10 @@ DEFUN("NULL-SOLID", null_solid, 1, -1,
             spec.limits[k][1] = hi;
         }
     }
-    int level_given = kv[6] != UNBOUND && !NILP(kv[6]);
-    if (level_given) spec.volume_level = bind_count(self->name, "VOLUME-LEVEL", kv[6], POSE_MAX_VOLUME_LEVEL);
+    spec.level_given = kv[6] != UNBOUND && !NILP(kv[6]);
+    if (spec.level_given) spec.volume_level = bind_count(self->name, "VOLUME-LEVEL", kv[6], POSE_MAX_VOLUME_LEVEL);
     char *name = name_arg(self->name, kv[0], "joint");
     spec.name = name;
-    spec.muscle = 0;
     Model m;
     int rc = null_solid(p, &spec, &m);
     if (rc) { free(name); bind_geom_error(self->name, rc); }
@@ -127,7 +127,6 @@ DEFUN("NULL-SOLID", null_solid, 1, -1,
     r = bind_wrap_solid(&m, name, muscles);
     GC_UNPROTECT(1);
     free(name);
-    ((SolidObj *)OPAQUE_DATA(r))->level_given[0] = (unsigned char)level_given;
     return r;
 }
 
@@ -194,21 +193,16 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
     int rc = glue(models, n, atname, &m);
     free(atname);
     if (rc) { free(models); free(objs); bind_geom_error(self->name, rc); }
-    /* the joints were concatenated in argument order: so are their muscles and levels */
-    unsigned char *given = calloc((size_t)(njoints ? njoints : 1), 1);
+    /* the joints were concatenated in argument order: so are their muscles */
     V muscles = NIL, r = NIL;
     GC_PROTECT2(muscles, r);
     muscles = lisp_make_vector((size_t)njoints, NIL);
     int j = 0;
     for (int i = 0; i < n; i++)
-        for (int q = 0; q < models[i]->njoints; q++, j++) {
+        for (int q = 0; q < models[i]->njoints; q++, j++)
             VEC(muscles)->items[j] = VEC(objs[i]->muscles)->items[q];
-            if (given && objs[i]->level_given) given[j] = objs[i]->level_given[q];
-        }
     r = bind_wrap_solid(&m, objs[0]->name, muscles);
     SolidObj *s = OPAQUE_DATA(r);
-    if (given && s->level_given) memcpy(s->level_given, given, (size_t)njoints);
-    free(given);
     /* joints this glue completed (a part now on each side) that no control plate serves */
     V warn_box = bind_scratch((size_t)(njoints ? njoints : 1), self->name);   /* freed with it */
     GC_PROTECT(warn_box);
@@ -303,11 +297,7 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
             lisp_type_error(self->name, "SCHEME", kv[0], strcat(expected, ")"));
         }
     }
-    V mf = bind_special("*MAX-FACES*");
-    long long max_faces = 20000000LL;
-    if (IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0) max_faces = (long long)FIXNUM_VAL(mf);
-    else if (mf != UNBOUND && !NILP(mf))   /* as *volume-level* is checked when posing */
-        lisp_error("TYPE-ERROR", "%s: *MAX-FACES* must be a positive integer", self->name);
+    long long max_faces = bind_max_faces(self->name);
     /* made before the mesh, which nothing would free if this signalled */
     const char *const *names;
     V box = NIL;
@@ -318,18 +308,7 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
     double guess = 52.0 * s->m.mesh.nf * pow(4.0, levels);
     bind_make_room(guess > 1e15 ? (size_t)1e15 : (size_t)guess);
     Mesh out;
-    BIND_CHECK(self->name, mesh_subdivide(&s->m.mesh, levels, scheme, max_faces, &out));
-    /* joint-ring vertices (part -1 - j) are given to the joint's child part, or its parent */
-    if (out.vpart)
-        for (int v = 0; v < out.nv; v++)
-            if (out.vpart[v] < 0) {
-                int j = -1 - out.vpart[v], part = -1;
-                if (j < s->m.njoints) {
-                    part = s->m.joints[j].child_part;
-                    if (part < 0) part = s->m.joints[j].parent_part;
-                }
-                out.vpart[v] = part < 0 ? 0 : part;
-            }
+    BIND_CHECK(self->name, model_subdivide(&s->m, levels, scheme, max_faces, &out));
     V r = bind_wrap_mesh(self->name, &out, s->name, names, s->m.nparts);
     GC_UNPROTECT(1);
     return r;
@@ -350,11 +329,9 @@ DEFUN("RENAME-FACE", rename_face, 3, 3, "(solid old new)",
         lisp_error("GEOMETRY-ERROR", "%s: %s already has a face named %s", self->name, s->name, new_text);
     char *nw = bind_name(self->name, "NEW", argv[2]);
     Model m;
-    int rc = model_copy(&s->m, &m);
-    if (rc) { free(nw); bind_geom_error(self->name, rc); }
-    for (int i = 0; i < m.nnamed; i++)
-        if (m.named[i].face == from) { free(m.named[i].name); m.named[i].name = nw; nw = NULL; break; }
+    int rc = model_rename_face(&s->m, old, nw, &m);
     free(nw);
+    if (rc) bind_geom_error(self->name, rc);
     return bind_wrap_solid_like(&m, s);
 }
 
@@ -511,20 +488,11 @@ DEFUN("NEAREST-VERTEX", nearest_vertex, 2, 2, "(solid point)",
 
 /* ----- the subdivided surface: self-crossings and sections ------------------------------------ */
 
-/* *max-faces*, checked as SUBDIVIDE checks it. */
-static long long max_faces_arg(const char *fn)
-{
-    V mf = bind_special("*MAX-FACES*");
-    if (IS_FIXNUM(mf) && FIXNUM_VAL(mf) > 0) return (long long)FIXNUM_VAL(mf);
-    if (mf != UNBOUND && !NILP(mf)) lisp_error("TYPE-ERROR", "%s: *MAX-FACES* must be a positive integer", fn);
-    return 20000000LL;
-}
-
 /* S's level-LEVEL surface in a scratch object (root it); *mesh points into it. */
 static V surface_arg(const char *fn, const SolidObj *s, V level_arg, int dflt, const Mesh **mesh)
 {
     int level = level_arg == UNBOUND || NILP(level_arg) ? dflt : bind_count(fn, "LEVEL", level_arg, 16);
-    long long max_faces = max_faces_arg(fn);
+    long long max_faces = bind_max_faces(fn);
     V box = bind_model_scratch(fn);
     Model *m = bind_scratch_ptr(box);
     GC_PROTECT(box);
@@ -791,7 +759,7 @@ void init_bind_solid(void)
     REGISTER(connection);
     REGISTER(rename_face);
     REGISTER(subdivide);
-    bind_define_special("*MAX-FACES*", MAKE_FIXNUM(20000000),
+    bind_define_special("*MAX-FACES*", MAKE_FIXNUM(GEOM_MAX_FACES),
                         "The largest face count SUBDIVIDE will make; more is a storage-condition.");
     REGISTER(solid_parts);
     REGISTER(solid_joints);

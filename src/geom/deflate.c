@@ -679,11 +679,11 @@ int zlib_compress(const unsigned char *in, size_t n, unsigned char **out, size_t
 {
     MemOut m = {0};
     Deflate *d = deflate_new(mem_emit, &m);
-    if (!d) return geom_fail(GEOM_ENOMEM, "zlib_compress: out of memory");
+    if (!d) return geom_fail(GEOM_ENOMEM, "out of memory");
     int e = deflate_feed(d, in, n);
     if (!e) e = deflate_finish(d);
     deflate_free(d);
-    if (e) { free(m.p); return geom_fail(e, "zlib_compress: out of memory"); }
+    if (e) { free(m.p); return geom_fail(e, "out of memory"); }
     *out = m.p;
     *outn = m.n;
     return 0;

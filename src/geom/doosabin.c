@@ -392,7 +392,7 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
         cedge2 = recycle_alloc(2 * ((size_t)nc + 1) * sizeof(int), &reused[4]);
         if (!cedge2) {
             mesh_free(out);
-            return geom_fail(GEOM_ENOMEM, "doosabin_step: out of memory");
+            return geom_fail(GEOM_ENOMEM, "out of memory");
         }
     }
     Stencil st;
@@ -442,7 +442,7 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
     if (interrupt_pending()) {   /* a share stopped early on Ctrl-C: nothing half-made is kept */
         mesh_free(out);
         recycle_free(cedge2);
-        return geom_fail(GEOM_EINTR, "doosabin_step: interrupted");
+        return geom_fail(GEOM_EINTR, "interrupted");
     }
     if (tout) {
         tout->nv = nc;

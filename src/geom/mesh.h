@@ -8,7 +8,10 @@
 
 /* ----- errors ----------------------------------------------------------------------------
  * Fallible kernel functions return 0 on success or one of these codes, and leave a message
- * for geom_error_message(). The binding turns them into Lisp conditions. */
+ * for geom_error_message(). The message says what is wrong ("face 3 is listed twice",
+ * "a.off: line 6: ...") and never names the function that failed or its caller; the binding
+ * turns the code into the Lisp condition of its kind and puts the Lisp name in front, once
+ * ("CONNECTION: face 3 is listed twice"). */
 enum {
     GEOM_OK = 0,
     GEOM_EINVAL,     /* bad geometry: degenerate plate, open mesh, unknown face name ... -> geometry-error */
@@ -19,6 +22,10 @@ enum {
     GEOM_EINTR       /* stopped by Ctrl-C (base/interrupt.h), nothing half-made kept   -> "interrupted" */
 };
 int geom_fail(int code, const char *fmt, ...);   /* sets the message, returns code */
+
+/* The face limit a result is held to unless its caller is given another (subdivision's
+ * default, a joint region refined for the volume rule). */
+#define GEOM_MAX_FACES 20000000LL
 const char *geom_error_message(void);
 
 /* ----- mesh ------------------------------------------------------------------------------
@@ -81,7 +88,8 @@ typedef struct Joint {
     double limits[3][2];     /* [axis][min,max] in degrees */
     double angle[3];         /* current angles about x, y, z, degrees */
     int volume_level;        /* hold the volume of the region after this many subdivisions */
-    int muscle;              /* handle of the muscle function, kept by the binding; -1 none */
+    int level_given;         /* 1: volume_level was chosen for this joint; 0: it follows the
+                                default level posing is given (pose_default_volume_level) */
 } Joint;
 
 typedef struct Model {
