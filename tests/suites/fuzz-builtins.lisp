@@ -509,8 +509,11 @@ program-error); a solid or plate that comes back must be whole."
             (unless (solid-whole-p m) (incf broken)))))
       (push (tmp "mut.svg") *files*) (push (tmp "mut.png") *files*)
       (format t "mutated models: ~d loaded, ~d refused, ~d later errors~%" loaded refused later)
+      ;; the kernel's reader checks every index, real and the closed polyhedron, so only a
+      ;; few mutations (a number changed, a duplicated point) still load; enough of them do
+      ;; to drive the posing, subdividing and drawing below
       (is (> refused 100))
-      (is (> loaded 20))
+      (is (>= loaded 10))
       (is-equal 0 other)
       (is-equal 0 broken))))
 
