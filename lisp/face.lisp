@@ -20,18 +20,22 @@ MAKE-BODY builds it; the head takes it fully at the neck and a quarter of it at 
 front (0) by the right side (90) to the back (180): close together in front, where the
 face needs them (the nose's side at 12, the eye and the corner of the mouth at 25).")
 
+(defparameter *face-flatness* 2.4
+  "How flat the front half of each head ring is: 2 an ellipse, more a fuller front (as the
+superellipse of BODY-RING's POWER), so the cheeks come forward beside the nose and mouth.")
+
 ;; Each ring is (zf zb a yf yb lift): the front point at height ZF, the back at ZB (the ring
 ;; tilts between, as the jaw rises to the ear and the nape) and its sides LIFT higher still
 ;; (the jaw line curves up to the angle of the jaw); A is the half breadth, YF and YB the
 ;; front and the back.  Every ring has the points of *HEAD-COLUMNS*, sixteen in all.
 (defparameter *head-rings*
-  '((152.2 157.6 6.45 7.8 -6.1 0.8)      ; 0 where the neck joins: throat to nape
-    (152.0 158.3 6.4 9.4 -6.4 1.3)     ; 1 under the chin: the jaw line
-    (153.4 158.9 6.5 10.8 -6.8 1.2)    ; 2 the chin
-    (154.9 159.5 6.6 10.8 -7.2 1.1)    ; 3 the groove under the lower lip
-    (155.9 160.1 6.7 10.9 -7.6 0.9)    ; 4 the lower lip
-    (156.8 160.7 6.8 11.0 -7.9 0.7)    ; 5 the mouth line
-    (157.8 161.3 6.9 11.0 -8.2 0.5)    ; 6 the upper lip
+  '((152.2 158.2 6.45 7.8 -5.9 0.8)   ; 0 where the neck joins: throat to nape
+    (152.0 158.8 6.4 9.4 -6.1 1.3)     ; 1 under the chin: the jaw line
+    (153.4 159.3 6.5 10.8 -6.4 1.2)    ; 2 the chin
+    (154.9 159.8 6.6 10.8 -6.8 1.1)    ; 3 the groove under the lower lip
+    (155.9 160.3 6.7 10.9 -7.2 0.9)    ; 4 the lower lip
+    (156.8 160.8 6.8 11.0 -7.6 0.7)    ; 5 the mouth line
+    (157.8 161.3 6.9 11.0 -8.0 0.5)    ; 6 the upper lip
     (159.0 161.9 7.0 11.0 -8.5 0.3)    ; 7 the base of the nose
     (160.6 162.6 7.2 11.0 -8.8 0.1)    ; 8 the tip of the nose
     (162.6 163.4 7.4 10.8 -9.1 0)      ; 9 the bridge, the cheekbones
@@ -56,18 +60,18 @@ face needs them (the nose's side at 12, the eye and the corner of the mouth at 2
     (5 2 0 -0.2 0)       ; the corners of the mouth
     (4 2 0 -0.2 0)
     (6 2 0 -0.2 0)
-    (4 3 0 0.3 0)        ; the cheeks beside them
-    (5 3 0 0.3 0)
-    (6 3 0 0.3 0)
-    (6 0 0 0.9 0)        ; the upper lip
-    (6 1 0 0.7 0)
-    (7 0 0 -0.9 -0.2)     ; the columella, under the tip
+    (4 3 0 0.15 0)       ; the cheeks beside them
+    (5 3 0 0.15 0)
+    (6 3 0 0.15 0)
+    (6 0 0 0.8 0)        ; the upper lip
+    (6 1 0 0.3 0)
+    (7 0 0 -0.8 -0.2)    ; the columella, under the tip
     (7 1 0.4 1.6 0)      ; the wings of the nostrils
     (8 0 0 3.8 0)        ; the tip of the nose
     (8 1 0 1.6 0)        ; its sides
-    (9 0 0 2.0 0)        ; the bridge
-    (9 1 0 0.6 0)
-    (10 0 0 -0.1 0)       ; the root of the nose, between the eyes
+    (9 0 0 2.3 0)        ; the bridge
+    (9 1 0 0.8 0)
+    (10 0 0 -0.1 0)      ; the root of the nose, between the eyes
     (10 1 0 -0.9 0)      ; the inner corner of the eye socket
     (10 2 0 -2.8 0)      ; the eye socket's hollow
     (10 3 0 -0.9 0)      ; its outer corner
@@ -101,7 +105,7 @@ change at the crown."
               (let* ((th (* pi (/ deg 180)))
                      (c (cos th))
                      (x (* a (sin th)))
-                     (y (+ yc (* c (/ (- yf yb) 2))))
+                     (y (+ yc (* (if (> c 0) (body-super c *face-flatness*) c) (/ (- yf yb) 2))))
                      (z (+ zf (* (- zb zf) (/ (- 1 c) 2)) (* lift (sin th))))
                      (p (list (if (= deg 0) 0 (if (= deg 180) 0 x)) y z)))
                 (dolist (tch *face-touches*)
@@ -127,26 +131,40 @@ midline round the right side to the back on the midline) and its mirror image."
 ;; connection face and its semi-axes along y and z; the left ear is the mirror.  The ear
 ;; leans back (its rings move back as they go out) and stands off the skull at its rim.
 (defparameter *ear-rings*
-  '((0.35 0.0 0.3 1.5 1.6)
-    (1.1 -0.6 0.6 2.0 3.2)
-    (1.9 -1.1 0.6 1.8 3.1)
-    (2.3 -1.3 0.6 1.1 2.2))
+  '((0.35 0.0 0.0 1.5 1.6)
+    (1.1 -0.6 0.1 2.0 3.3)
+    (1.9 -1.1 0.1 1.8 3.2)
+    (2.3 -1.3 0.1 1.1 2.3))
   "The right ear's rings, root to rim, each (dx dy dz ry rz) from its connection face.")
 
 (defparameter *ear-face* '((8 9 10) (5 6))
   "The head's faces the ear is glued on: those between rings 8-10 and columns 5-6.")
 
+(defun face-mean (points)
+  "The mean of POINTS, a list of (x y z)."
+  (let ((n (length points)))
+    (mapcar (lambda (k) (/ (reduce #'+ (mapcar (lambda (p) (nth k p)) points)) n)) '(0 1 2))))
+
 (defun face-ear (head side)
-  "HEAD with the ear of SIDE (:right or :left) glued on its side."
+  "HEAD with the ear of SIDE (:right or :left) glued on its side: the faces of *EAR-FACE*
+merged into the connection face SIDE-ear (found by their centres, with FACES-NEAR) and the
+ear skinned through *EAR-RINGS* glued onto it."
   (let* ((sign (if (eq side :right) 1 -1))
-         (rings (mapcar (lambda (i) (nth i *head*)) (first *ear-face*)))
-         (cols (second *ear-face*))
          (name (body-side-name side "ear"))
-         (pts (body-section-points (mapcar #'body-head-ring rings)
-                                   (mapcar (lambda (c) (if (> sign 0) c (- 16 c))) cols)))
-         (n (length pts))
-         (centre (mapcar (lambda (k) (/ (reduce #'+ (mapcar (lambda (p) (nth k p)) pts)) n))
-                         '(0 1 2)))
+         (corner (lambda (ring col)
+                   (let ((p (nth col (nth ring *head*))))
+                     (body-point (* sign (first p)) (second p) (third p)))))
+         (rings (first *ear-face*))
+         (cols (second *ear-face*))
+         (centre (face-mean (mapcan (lambda (r) (mapcar (lambda (c) (funcall corner r c)) cols))
+                                    rings)))
+         (faces (mapcan (lambda (r0 r1)
+                          (faces-near head (face-mean (list (funcall corner r0 (first cols))
+                                                            (funcall corner r0 (second cols))
+                                                            (funcall corner r1 (first cols))
+                                                            (funcall corner r1 (second cols))))
+                                      (* *body-scale* 1d-3)))
+                        rings (rest rings)))
          (plates (mapcar (lambda (r)
                            (let ((c (list (+ (first centre) (* sign *body-scale* (first r)))
                                           (+ (second centre) (* *body-scale* (second r)))
@@ -158,11 +176,8 @@ midline round the right side to the back on the midline) and its mirror image."
                                                       (+ (third c) (* *body-scale* (fifth r) (sin th))))))
                                             '(0 1 2 3 4 5))
                                     :center c)))
-                         *ear-rings*))
-         (ear (skin plates :name name)))
-    (glue (body-merge-faces head (mapcar #'body-head-ring rings)
-                            (mapcar (lambda (c) (if (> sign 0) c (- 16 c))) cols) name)
-          ear :at name)))
+                         *ear-rings*)))
+    (glue (connection head faces :name name) (skin plates :name name) :at name)))
 
 (defun make-head ()
   "The head: the skull skinned through the rings of *HEAD-RINGS* (from the ring where
