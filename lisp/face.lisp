@@ -15,6 +15,27 @@
   "Every girth of the figure (its x and y about its axis) is multiplied by this while
 MAKE-BODY builds it; the head takes it fully at the neck and a quarter of it at the crown.")
 
+(defvar *head-scale* nil
+  "The head's own length scale, or NIL for *BODY-SCALE*: for a figure whose head is not in
+proportion to its stature (a woman's head, 14.8 x 19.0 cm at a stature of 162.8, is 0.96 of
+a man's where her stature is 0.93 of his).  The head is scaled by it about the neck joint's
+centre, which stays where *BODY-SCALE* puts it.")
+
+(defparameter *head-anchor* '(0 0.3 154.4)
+  "The point about which *HEAD-SCALE* scales the head: the neck joint's centre.")
+
+(defun head-point (x y z)
+  "A point of the head (figure centimetres), scaled by *BODY-SCALE*, or about
+*HEAD-ANCHOR* by *HEAD-SCALE* when that is set."
+  (if (null *head-scale*)
+      (body-point x y z)
+      (mapcar (lambda (c a) (+ (* *body-scale* a) (* *head-scale* (- c a))))
+              (list x y z) *head-anchor*)))
+
+(defun head-length (d)
+  "A length D of the head (centimetres), scaled as HEAD-POINT scales the head."
+  (* (or *head-scale* *body-scale*) d))
+
 (defparameter *head-columns* '(0 12 25 40 58 80 110 145 180)
   "Where the points of a head ring stand on its right half, in degrees round from the
 front (0) by the right side (90) to the back (180): close together in front, where the
@@ -119,7 +140,7 @@ change at the crown."
   "The plate through the right half-ring HALF (points (x y z) from the front on the
 midline round the right side to the back on the midline) and its mirror image."
   (let ((right (body-slice half 1 (- (length half) 1))))
-    (plate (mapcar (lambda (p) (apply #'body-point p))
+    (plate (mapcar (lambda (p) (apply #'head-point p))
                    (append (list (first half)) right (last half)
                            (reverse (mapcar (lambda (p) (list (- (first p)) (second p) (third p)))
                                             right)))))))
@@ -153,7 +174,7 @@ ear skinned through *EAR-RINGS* glued onto it."
          (name (body-side-name side "ear"))
          (corner (lambda (ring col)
                    (let ((p (nth col (nth ring *head*))))
-                     (body-point (* sign (first p)) (second p) (third p)))))
+                     (head-point (* sign (first p)) (second p) (third p)))))
          (rings (first *ear-face*))
          (cols (second *ear-face*))
          (centre (face-mean (mapcan (lambda (r) (mapcar (lambda (c) (funcall corner r c)) cols))
@@ -163,17 +184,17 @@ ear skinned through *EAR-RINGS* glued onto it."
                                                             (funcall corner r0 (second cols))
                                                             (funcall corner r1 (first cols))
                                                             (funcall corner r1 (second cols))))
-                                      (* *body-scale* 1d-3)))
+                                      (head-length 1d-3)))
                         rings (rest rings)))
          (plates (mapcar (lambda (r)
-                           (let ((c (list (+ (first centre) (* sign *body-scale* (first r)))
-                                          (+ (second centre) (* *body-scale* (second r)))
-                                          (+ (third centre) (* *body-scale* (third r))))))
+                           (let ((c (list (+ (first centre) (* sign (head-length (first r))))
+                                          (+ (second centre) (head-length (second r)))
+                                          (+ (third centre) (head-length (third r))))))
                              (plate (mapcar (lambda (k)
                                               (let ((th (* pi (/ (+ 90 (* 60 k)) 180))))
                                                 (list (first c)
-                                                      (+ (second c) (* *body-scale* (fourth r) (cos th)))
-                                                      (+ (third c) (* *body-scale* (fifth r) (sin th))))))
+                                                      (+ (second c) (* (head-length (fourth r)) (cos th)))
+                                                      (+ (third c) (* (head-length (fifth r)) (sin th))))))
                                             '(0 1 2 3 4 5))
                                     :center c)))
                          *ear-rings*)))

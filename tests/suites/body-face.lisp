@@ -209,6 +209,23 @@ point of the chin."
     (is-near (* k (second plain)) (second small) 1d-9)
     (is-near (* k (third plain)) (third small) 1d-9)
     (is-near (* k (second (landmark :tip))) (second small) 1d-9))
+  ;; a head out of proportion to the stature (*HEAD-SCALE*) is scaled about the neck
+  ;; joint's centre, which stays where the stature puts it: a woman's head, 0.96 of a man's
+  ;; on a stature 0.93 of his
+  (let* ((k (/ 162.8 175.6))
+         (plain (solid-bounds (subdivide *head-alone* 2)))
+         (hers (solid-bounds (subdivide (let ((*body-scale* k) (*head-scale* 0.96)) (make-head)) 2)))
+         (anchor *head-anchor*))
+    (dotimes (i 3)
+      (is-near (+ (* k (nth i anchor)) (* 0.96 (- (nth i (first plain)) (nth i anchor))))
+               (nth i (first hers)) 1d-9)
+      (is-near (* 0.96 (- (nth i (second plain)) (nth i (first plain))))
+               (- (nth i (second hers)) (nth i (first hers))) 1d-9))
+    ;; on the figure it joins the neck without a crossing, the crown 0.7 cm higher
+    (let* ((figure (let ((*head-scale* 0.96)) (make-body :height 162.8)))
+           (top (third (second (solid-bounds figure)))))
+      (is-equal 0 (self-crossings figure :level 2))
+      (is-near (+ (* k 154.4) (* 0.96 (- (third (second (solid-bounds *head-alone*))) 154.4))) top 1d-9)))
   ;; a heavier figure's head is broader at the jaw, much less at the crown, and still its
   ;; own mirror image, with neither crossing
   (let* ((plain *head-alone*)
