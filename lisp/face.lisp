@@ -45,12 +45,16 @@ face needs them (the nose's side at 12, the eye and the corner of the mouth at 2
   "How flat the front half of each head ring is: 2 an ellipse, more a fuller front (as the
 superellipse of BODY-RING's POWER), so the cheeks come forward beside the nose and mouth.")
 
-;; Each ring is (zf zb a yf yb lift): the front point at height ZF, the back at ZB (the ring
-;; tilts between, as the jaw rises to the ear and the nape) and its sides LIFT higher still
-;; (the jaw line curves up to the angle of the jaw); A is the half breadth, YF and YB the
-;; front and the back.  Every ring has the points of *HEAD-COLUMNS*, sixteen in all.
+;; Each ring is (zf zb a yf yb lift [columns]): the front point at height ZF, the back at
+;; ZB (the ring tilts between, as the jaw rises to the ear and the nape) and its sides LIFT
+;; higher still (the jaw line curves up to the angle of the jaw); A is the half breadth, YF
+;; and YB the front and the back.  Every ring has sixteen points, at *HEAD-COLUMNS* or at
+;; COLUMNS: the ring where the neck joins has its points halfway between the head's columns
+;; and the neck joint's (an octagon that glue resamples to sixteen, a point on each edge,
+;; every 22.5 degrees), so that neither the band from the joint nor the one to the jaw
+;; twists (a twisted band folds into a crease under the jaw).
 (defparameter *head-rings*
-  '((152.2 158.2 6.45 7.8 -5.9 0.8)   ; 0 where the neck joins: throat to nape
+  '((152.2 158.2 6.45 7.8 -5.9 0.8 (0 17 35 54 74 96 122 151 180)) ; 0 the neck's join
     (152.0 158.8 6.4 9.4 -6.1 1.3)     ; 1 under the chin: the jaw line
     (153.4 159.3 6.5 10.8 -6.4 1.2)    ; 2 the chin
     (154.9 159.8 6.6 10.8 -6.8 1.1)    ; 3 the groove under the lower lip
@@ -66,7 +70,7 @@ superellipse of BODY-RING's POWER), so the cheeks come forward beside the nose a
     (171.5 171.5 7.2 8.8 -8.9 0)       ; 13 the top of the forehead
     (174.4 174.4 4.8 5.6 -5.8 0)       ; 14 below the crown
     (175.9 175.9 2.4 2.8 -2.9 0))      ; 15 the crown
-  "The head's rings from the neck to the crown, each (zf zb a yf yb lift).")
+  "The head's rings from the neck to the crown, each (zf zb a yf yb lift [columns]).")
 
 ;; The face: control vertices of the rings moved, each (ring column dx dy dz) on the right
 ;; half (the left is its mirror; columns 0 and 8 lie on the midline).
@@ -121,6 +125,7 @@ change at the crown."
          (yc (/ (+ yf yb) 2))
          (g (face-girth-scale index))
          (lift (nth 5 spec))
+         (columns (or (nth 6 spec) *head-columns*))
          (col 0))
     (mapcar (lambda (deg)
               (let* ((th (* pi (/ deg 180)))
@@ -134,7 +139,7 @@ change at the crown."
                     (setq p (mapcar #'+ p (nthcdr 2 tch)))))
                 (setq col (+ col 1))
                 (list (* g (first p)) (* g (second p)) (third p))))
-            *head-columns*)))
+            columns)))
 
 (defun body-head-ring (half)
   "The plate through the right half-ring HALF (points (x y z) from the front on the

@@ -56,15 +56,15 @@ LISP
 out=$(cd "$(dirname "$0")/../.." && "$D" "$t/pics.lisp" "$t" 2>&1)
 check "pick on the body, a subdivision and an arm" "pick 27 9517 108" "$out"
 sum() { if [ -f "$t/$1" ]; then cksum < "$t/$1" | tr -s ' ' ' '; else echo missing; fi; }
-check "level-3 body, front, 512x512" "3684805273 786447" "$(sum b3-front.ppm)"
-check "level-3 body, three-quarter, 1 sample" "391418176 360015" "$(sum b3-tq.ppm)"
-check "level-2 body, right, part palette, overlay" "70941248 460815" "$(sum b2-parts.ppm)"
-check "level-1 body, top, flat, wireframe" "1534662750 180015" "$(sum b1-flat.ppm)"
-check "level-2 body, orthographic, 3x3 samples, colour function" "2865542497 196623" "$(sum b2-ortho.ppm)"
+check "level-3 body, front, 512x512" "3325540137 786447" "$(sum b3-front.ppm)"
+check "level-3 body, three-quarter, 1 sample" "1346356245 360015" "$(sum b3-tq.ppm)"
+check "level-2 body, right, part palette, overlay" "180962807 460815" "$(sum b2-parts.ppm)"
+check "level-1 body, top, flat, wireframe" "4030906377 180015" "$(sum b1-flat.ppm)"
+check "level-2 body, orthographic, 3x3 samples, colour function" "1111848837 196623" "$(sum b2-ortho.ppm)"
 check "level-2 body, camera at the near plane" "1962763098 120015" "$(sum b2-near.ppm)"
-check "level-2 body, 4x4 samples, from below" "3493817331 9229" "$(sum b2-s4.ppm)"
-check "control body, colour list, wireframe, fov 60" "818690836 172815" "$(sum b0-list.ppm)"
+check "level-2 body, 4x4 samples, from below" "2063166179 9229" "$(sum b2-s4.ppm)"
+check "control body, colour list, wireframe, fov 60" "2469152459 172815" "$(sum b0-list.ppm)"
 check "level-2 arm, framed, overlay" "57219377 270015" "$(sum a2-frame.ppm)"
-check "control body as SVG, hidden lines" "1878553984 109977" "$(sum b0.svg)"
+check "control body as SVG, hidden lines" "3323127041 109985" "$(sum b0.svg)"
 # the PNG file's bytes at level 4 (the encoder's only level before levels were added)
 check "level-2 arm as PNG at *png-level* 4: the same bytes as before" "1194127033 7824" "$(sum a2.png)"

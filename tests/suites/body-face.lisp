@@ -236,3 +236,40 @@ point of the chin."
     (is (< 1.0 (/ (funcall crown heavy) (funcall crown plain)) 1.07))
     (is (<= (mirror-offsets heavy) 1))
     (is-equal 0 (self-crossings heavy :level 2))))
+
+(defun face-normal (points)
+  "The unit normal of the face through POINTS (its first three), by the cross product."
+  (destructuring-bind (a b c &rest more) points
+    (declare (ignore more))
+    (let* ((u (mapcar #'- b a)) (v (mapcar #'- c a))
+           (n (list (- (* (second u) (third v)) (* (third u) (second v)))
+                    (- (* (third u) (first v)) (* (first u) (third v)))
+                    (- (* (first u) (second v)) (* (second u) (first v)))))
+           (len (sqrt (reduce #'+ (mapcar #'* n n)))))
+      (mapcar (lambda (c) (/ c len)) n))))
+
+(defun sharpest-fold (solid inside)
+  "The largest angle in degrees between the normals of two faces of SOLID that share an
+edge, among the faces whose first vertex (x y z) satisfies INSIDE."
+  (let ((points (coerce (solid-vertices solid) 'vector))
+        (edges (make-hash-table :test 'equal))
+        (worst 0))
+    (dolist (f (solid-faces solid) worst)
+      (when (apply inside (aref points (first f)))
+        (let ((n (face-normal (mapcar (lambda (i) (aref points i)) f))))
+          (loop for (a b) on (append f (list (first f))) while b
+                do (let* ((key (if (< a b) (list a b) (list b a)))
+                          (m (gethash key edges)))
+                     (if m
+                         (setq worst (max worst (* (/ 180 pi)
+                                                   (acos (max -1 (min 1 (reduce #'+ (mapcar #'* n m))))))))
+                         (setf (gethash key edges) n)))))))))
+
+(deftest no-slit-under-the-chin ()
+  ;; where the jaw and the chin meet the neck (in front of the nape, below the mouth) the
+  ;; level-1 surface folds by less than 50 degrees between neighbouring faces: the head
+  ;; this one replaced folded by 173 there (the dark slit under the chin), and one whose
+  ;; ring at the neck was not turned to meet the neck joint's by 71
+  (let ((fold (sharpest-fold (subdivide *figure* 1)
+                             (lambda (x y z) (and (< 149 z 158) (< -7.5 x 7.5) (< -1 y 9.5))))))
+    (is (< 10 fold 50))))
