@@ -278,6 +278,30 @@ static Cleanup *find(void *data)
     return NULL;
 }
 
+static void strbuf_release(void *p)
+{
+    sb_free(p);
+    free(p);
+}
+
+StrBuf *lisp_cleanup_strbuf(const char *fn)
+{
+    StrBuf *b = malloc(sizeof *b);
+    if (!b) lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
+    sb_init(b);
+    return lisp_cleanup_push(strbuf_release, b);
+}
+
+void *lisp_cleanup_realloc(void *data, size_t bytes, const char *fn)
+{
+    Cleanup *c = data ? find(data) : NULL;
+    void *p = realloc(data, bytes ? bytes : 1);
+    if (!p) lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
+    if (c) c->data = p;
+    else lisp_cleanup_push(free_block, p);
+    return p;
+}
+
 void lisp_cleanup_done(void *data)
 {
     Cleanup *c = find(data);

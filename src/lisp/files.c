@@ -75,13 +75,13 @@ static int kw_is(V v, const char *name)
 static const char *kw_name(V v) { return IS_SYMBOL(v) ? STR(SYM(v)->name)->data : "?"; }
 
 /* OPEN writes straight to the file, as SBCL does; WITH-OPEN-FILE opens through
- * %OPEN-ATOMIC, whose output goes to a temporary that replaces the file at close. */
+ * %OPEN-ATOMIC, whose output goes to a temporary that replaces the file at close. Both take
+ * OPEN's keywords and report errors as OPEN. */
+static struct BuiltinSpec spec_open;
 static V open_file(int argc, V *argv, int atomic)
 {
-    static const char *const kk[] = { "DIRECTION", "IF-EXISTS", "IF-DOES-NOT-EXIST",
-                                      "ELEMENT-TYPE", "EXTERNAL-FORMAT", NULL };
     V k[5];
-    lisp_parse_keys("OPEN", argc, argv, 1, kk, k);
+    lisp_keys(&spec_open, argc, argv, 1, k);
     const char *path = path_arg("OPEN", argv[0]);
     V dir = k[0] == UNBOUND ? lisp_keyword("INPUT") : k[0];
     int exists = file_exists(path);
@@ -181,10 +181,9 @@ DEFUN("CLOSE", close, 1, -1, "(stream &key abort)",
       "Close STREAM. An output file takes its new contents now, unless ABORT, which leaves the "
       "file as it was. Returns T.")
 {
-    static const char *const kk[] = { "ABORT", NULL };
     V k[1];
-    lisp_parse_keys("CLOSE", argc, argv, 1, kk, k);
-    if (!IS_STREAM(argv[0])) lisp_type_error("CLOSE", "STREAM", argv[0], "STREAM");
+    lisp_keys(self, argc, argv, 1, k);
+    if (!IS_STREAM(argv[0])) lisp_type_error(self->name, "STREAM", argv[0], "STREAM");
     Stream *s = STREAM(argv[0]);
     int abort = k[0] != UNBOUND && !NILP(k[0]);
     if (!s->fp || (s->h.flags != ST_FILE_OUT && s->h.flags != ST_FILE_IN)) return T;
@@ -209,7 +208,7 @@ DEFUN("CLOSE", close, 1, -1, "(stream &key abort)",
     s->owns_fp = 0;
     if (err && !abort) {
         errno = err;
-        file_error("CLOSE", IS_STRING(s->name) ? STR(s->name)->data : "the file", "cannot write");
+        file_error(self->name, IS_STRING(s->name) ? STR(s->name)->data : "the file", "cannot write");
     }
     return T;
 }
@@ -241,25 +240,22 @@ DEFUN_MV("READ-LINE", read_line, 0, 4, "(&optional stream eof-error-p eof-value 
          "Read a line from STREAM; the line without its newline, and true if the file ended "
          "before a newline.")
 {
-    V st = input_stream("READ-LINE", argc > 0 ? argv[0] : UNBOUND);
+    V st = input_stream(self->name, argc > 0 ? argv[0] : UNBOUND);
     Stream *s = STREAM(st);
-    StrBuf b;
-    sb_init(&b);
+    StrBuf *b = lisp_cleanup_strbuf(self->name);   /* freed on return or error */
     int c, any = 0;
     size_t polls = 0;
     while ((c = stream_getc(s)) != EOF && c != '\n') {
-        sb_putc(&b, (char)c);
+        sb_putc(b, (char)c);
         any = 1;
-        if ((++polls & 0xffff) == 0 && lisp_interrupted) { sb_free(&b); lisp_check_interrupt(); }
+        if ((++polls & 0xffff) == 0 && lisp_interrupted) lisp_check_interrupt();
     }
     if (c == EOF && !any) {
-        sb_free(&b);
-        V r = eof_result("READ-LINE", st, argc, argv, 1);
+        V r = eof_result(self->name, st, argc, argv, 1);
         V vals[2] = { r, T };
         return lisp_values(2, vals);
     }
-    V line = lisp_make_string(b.data ? b.data : "", b.len);
-    sb_free(&b);
+    V line = lisp_make_string(b->data ? b->data : "", b->len);
     V vals[2] = { line, BOOL(c == EOF) };
     return lisp_values(2, vals);
 }
@@ -267,21 +263,21 @@ DEFUN_MV("READ-LINE", read_line, 0, 4, "(&optional stream eof-error-p eof-value 
 DEFUN("READ-CHAR", read_char, 0, 4, "(&optional stream eof-error-p eof-value recursive-p)",
       "Read one character from STREAM.")
 {
-    V st = input_stream("READ-CHAR", argc > 0 ? argv[0] : UNBOUND);
+    V st = input_stream(self->name, argc > 0 ? argv[0] : UNBOUND);
     int c = stream_getc(STREAM(st));
-    if (c == EOF) return eof_result("READ-CHAR", st, argc, argv, 1);
+    if (c == EOF) return eof_result(self->name, st, argc, argv, 1);
     return MAKE_CHAR(c);
 }
 
 DEFUN("PEEK-CHAR", peek_char, 0, 5, "(&optional peek-type stream eof-error-p eof-value recursive-p)",
       "The next character of STREAM, left unread; with PEEK-TYPE T, after skipping whitespace.")
 {
-    V st = input_stream("PEEK-CHAR", argc > 1 ? argv[1] : UNBOUND);
+    V st = input_stream(self->name, argc > 1 ? argv[1] : UNBOUND);
     Stream *s = STREAM(st);
     int skip = argc > 0 && argv[0] == T;
     int c;
     do c = stream_getc(s); while (skip && (c == ' ' || c == '\t' || c == '\n' || c == '\r'));
-    if (c == EOF) return eof_result("PEEK-CHAR", st, argc, argv, 2);
+    if (c == EOF) return eof_result(self->name, st, argc, argv, 2);
     stream_ungetc(s, c);
     return MAKE_CHAR(c);
 }
@@ -289,8 +285,8 @@ DEFUN("PEEK-CHAR", peek_char, 0, 5, "(&optional peek-type stream eof-error-p eof
 DEFUN("UNREAD-CHAR", unread_char, 1, 2, "(character &optional stream)",
       "Put CHARACTER, the last one read, back on STREAM.")
 {
-    if (!IS_CHAR(argv[0])) lisp_type_error("UNREAD-CHAR", "CHARACTER", argv[0], "CHARACTER");
-    V st = input_stream("UNREAD-CHAR", argc > 1 ? argv[1] : UNBOUND);
+    if (!IS_CHAR(argv[0])) lisp_type_error(self->name, "CHARACTER", argv[0], "CHARACTER");
+    V st = input_stream(self->name, argc > 1 ? argv[1] : UNBOUND);
     stream_ungetc(STREAM(st), CHAR_VAL(argv[0]));
     return NIL;
 }
@@ -298,7 +294,7 @@ DEFUN("UNREAD-CHAR", unread_char, 1, 2, "(character &optional stream)",
 DEFUN("READ", read, 0, 4, "(&optional stream eof-error-p eof-value recursive-p)",
       "Read the next form from STREAM.")
 {
-    V st = input_stream("READ", argc > 0 ? argv[0] : UNBOUND);
+    V st = input_stream(self->name, argc > 0 ? argv[0] : UNBOUND);
     Stream *s = STREAM(st);
     ReadSource src;
     const char *name = IS_STRING(s->name) ? STR(s->name)->data : "stream";
@@ -312,23 +308,23 @@ DEFUN("READ", read, 0, 4, "(&optional stream eof-error-p eof-value recursive-p)"
         reader_source_file(&src, name, s->fp);
         r = reader_read(&src, 0, &out);
     }
-    if (r != READ_FORM) return eof_result("READ", st, argc, argv, 1);
+    if (r != READ_FORM) return eof_result(self->name, st, argc, argv, 1);
     return out;
 }
 
 DEFUN("MAKE-STRING-INPUT-STREAM", make_string_input_stream, 1, 3,
       "(string &optional start end)", "A stream reading the characters of STRING.")
 {
-    const char *text = lisp_check_string("MAKE-STRING-INPUT-STREAM", "STRING", argv[0]);
+    const char *text = lisp_check_string(self->name, "STRING", argv[0]);
     size_t len = STR(argv[0])->len, start = 0, end = len;
     if (argc > 1 && !NILP(argv[1])) {
-        intptr_t v = lisp_check_fixnum("MAKE-STRING-INPUT-STREAM", "START", argv[1]);
-        if (v < 0 || (size_t)v > len) lisp_type_error("MAKE-STRING-INPUT-STREAM", "START", argv[1], "INDEX");
+        intptr_t v = lisp_check_fixnum(self->name, "START", argv[1]);
+        if (v < 0 || (size_t)v > len) lisp_type_error(self->name, "START", argv[1], "INDEX");
         start = (size_t)v;
     }
     if (argc > 2 && !NILP(argv[2])) {
-        intptr_t v = lisp_check_fixnum("MAKE-STRING-INPUT-STREAM", "END", argv[2]);
-        if (v < (intptr_t)start || (size_t)v > len) lisp_type_error("MAKE-STRING-INPUT-STREAM", "END", argv[2], "INDEX");
+        intptr_t v = lisp_check_fixnum(self->name, "END", argv[2]);
+        if (v < (intptr_t)start || (size_t)v > len) lisp_type_error(self->name, "END", argv[2], "INDEX");
         end = (size_t)v;
     }
     V s = lisp_make_stream(ST_STRING_IN, NULL, NIL, 0);
@@ -343,20 +339,18 @@ DEFUN("PROBE-FILE", probe_file, 1, 1, "(pathname)",
       "The absolute name of the file PATHNAME if it exists, else NIL.")
 {
     (void)argc;
-    const char *path = path_arg("PROBE-FILE", argv[0]);
+    const char *path = path_arg(self->name, argv[0]);
     if (!file_exists(path)) return NIL;
     char *real = realpath(path, NULL);
     if (!real) return NIL;
-    V r = lisp_make_cstring(real);
-    free(real);
-    return r;
+    return lisp_make_cstring(lisp_cleanup_push(free, real));
 }
 
 DEFUN("DELETE-FILE", delete_file, 1, 1, "(pathname)", "Delete the file PATHNAME; return T.")
 {
     (void)argc;
-    const char *path = path_arg("DELETE-FILE", argv[0]);
-    if (unlink(path) != 0) file_error("DELETE-FILE", path, "cannot delete");
+    const char *path = path_arg(self->name, argv[0]);
+    if (unlink(path) != 0) file_error(self->name, path, "cannot delete");
     return T;
 }
 
@@ -364,7 +358,7 @@ DEFUN("FILE-LENGTH", file_length, 1, 1, "(stream)", "The length in bytes of a fi
 {
     (void)argc;
     if (!IS_STREAM(argv[0]) || !STREAM(argv[0])->fp)
-        lisp_type_error("FILE-LENGTH", "STREAM", argv[0], "FILE-STREAM");
+        lisp_type_error(self->name, "STREAM", argv[0], "FILE-STREAM");
     struct stat st;
     fflush(STREAM(argv[0])->fp);
     if (fstat(fileno(STREAM(argv[0])->fp), &st) != 0) return NIL;

@@ -10,63 +10,9 @@
 #include <string.h>
 
 /* ---- scratch memory that survives a non-local exit ---------------------------------------
- * A Lisp error inside a directive longjmps past our frees. Every buffer is registered with
- * the GC root depth at which it was made; a later call frees the entries made at or above its
- * own depth, which can only belong to calls that were abandoned (a live outer call always
- * sits strictly lower, since it roots a value after registering). */
-typedef struct { void *p; int is_buf; size_t level; } Scratch;
-static Scratch *scratch;
-static size_t scratch_n, scratch_cap;
-
-static void scratch_release(Scratch *s)
-{
-    if (s->is_buf) { sb_free((StrBuf *)s->p); }
-    free(s->p);
-}
-
-static void scratch_sweep(void)
-{
-    size_t keep = 0;
-    for (size_t i = 0; i < scratch_n; i++) {
-        if (scratch[i].level >= gc_root_top) scratch_release(&scratch[i]);
-        else scratch[keep++] = scratch[i];
-    }
-    scratch_n = keep;
-}
-
-static void *scratch_add(void *p, int is_buf)
-{
-    if (!p) lisp_error("STORAGE-CONDITION", "FORMAT: out of memory");
-    if (scratch_n == scratch_cap) {
-        size_t cap = scratch_cap ? scratch_cap * 2 : 16;
-        Scratch *ns = realloc(scratch, cap * sizeof *ns);
-        if (!ns) { free(p); lisp_error("STORAGE-CONDITION", "FORMAT: out of memory"); }
-        scratch = ns; scratch_cap = cap;
-    }
-    scratch[scratch_n].p = p;
-    scratch[scratch_n].is_buf = is_buf;
-    scratch[scratch_n].level = gc_root_top;
-    scratch_n++;
-    return p;
-}
-
-/* Frees p now (it must be the most recent entries' one, or anywhere in the list). */
-static void scratch_done(void *p)
-{
-    for (size_t i = scratch_n; i-- > 0;)
-        if (scratch[i].p == p) {
-            scratch_release(&scratch[i]);
-            scratch[i] = scratch[--scratch_n];
-            return;
-        }
-}
-
-static StrBuf *scratch_strbuf(void)
-{
-    StrBuf *b = malloc(sizeof *b);
-    if (b) sb_init(b);
-    return scratch_add(b, 1);
-}
+ * A Lisp error inside a directive longjmps past our frees: every buffer is on the cleanup
+ * stack (lisp.h), which the exit frame the error reaches unwinds. */
+static StrBuf *scratch_strbuf(void) { return lisp_cleanup_strbuf("FORMAT"); }
 
 /* ---- the control string, tokenised -------------------------------------------------------- */
 
@@ -103,12 +49,7 @@ static Tok *tok_new(Control *c)
 {
     if (c->n == c->cap) {
         int cap = c->cap ? c->cap * 2 : 16;
-        Tok *nt = realloc(c->toks, (size_t)cap * sizeof *nt);
-        if (!nt) lisp_error("STORAGE-CONDITION", "FORMAT: out of memory");
-        /* keep the scratch registry pointing at the live block */
-        for (size_t i = 0; i < scratch_n; i++)
-            if (scratch[i].p == c->toks) scratch[i].p = nt;
-        if (!c->toks) scratch_add(nt, 0);
+        Tok *nt = lisp_cleanup_realloc(c->toks, (size_t)cap * sizeof *nt, "FORMAT");
         c->toks = nt; c->cap = cap;
     }
     Tok *t = &c->toks[c->n++];
@@ -380,7 +321,7 @@ static void dir_print(const Out *o, const Tok *t, Args *a, int escape)
     if (t->colon && NILP(v)) sb_puts(tmp, "()");
     else pp_print_at(tmp, v, escape, 0);   /* CL pads the text princ-to-string makes */
     write_field(o->out, tmp->data, tmp->len, mincol, colinc, minpad, padchar, t->at);
-    scratch_done(tmp);
+    lisp_cleanup_done(tmp);
 }
 
 /* The digits of |n| in radix, least significant first; returns their count. */
@@ -509,7 +450,7 @@ static void dir_float(const Out *o, const Tok *t, Args *a)
         StrBuf *tmp = scratch_strbuf();
         lisp_print_to(tmp, v, 0);
         write_field(o->out, tmp->data, tmp->len, w == FMT_NONE ? 0 : w, 1, 0, (int)pad, 0);
-        scratch_done(tmp);
+        lisp_cleanup_done(tmp);
         return;
     }
     if (ch == 'F') fmtfloat_fixed(o->out, x, single, (int)w, (int)d, (int)k, (int)ovf, (int)pad, t->at);
@@ -578,8 +519,8 @@ static void case_convert(StrBuf *b, size_t from, int colon, int at)
 }
 
 /* The ~( regions being written, so that an error inside one still converts what it wrote
- * (CL converts as the characters go out). Entries carry the root depth of their call, like
- * the scratch memory, so those of abandoned calls are dropped. */
+ * (CL converts as the characters go out). Entries carry the root depth of their call, so
+ * those of abandoned calls are dropped. */
 #define CASE_NEST 64
 static struct { StrBuf *buf; size_t start, level; int colon, at; } case_stack[CASE_NEST];
 static int case_top, case_lost;
@@ -621,7 +562,7 @@ static void list_args(const Out *o, const Tok *t, V list, Args *res)
     intptr_t n = 0;
     V l = list;
     for (; IS_CONS(l); l = CDR(l)) n++;
-    res->v = n ? scratch_add(malloc((size_t)n * sizeof(V)), 0) : NULL;
+    res->v = n ? lisp_cleanup_alloc((size_t)n * sizeof(V), "FORMAT") : NULL;
     res->n = (int)n;
     res->pos = 0;
     res->tail = l;
@@ -663,7 +604,7 @@ static int dir_iterate(const Out *o, int ti, Args *a)
             /* CL finds a sublist that is not a list only when the body takes from it */
             list_args(o, t, next_arg(o, t, it), &one);
             int r = interpret(&so, from, to, &one, it);
-            if (one.v) scratch_done(one.v);
+            if (one.v) lisp_cleanup_done(one.v);
             if (r == UP_AND_OUT_ALL) break;
         } else {
             int before = it->pos;
@@ -674,8 +615,8 @@ static int dir_iterate(const Out *o, int ti, Args *a)
                 ctl_error(o->c, t->pos, "the body of ~{ uses no arguments, so it would never end");
         }
     }
-    if (!t->at && mine.v) scratch_done(mine.v);
-    if (sub_used && sub.toks) scratch_done(sub.toks);
+    if (!t->at && mine.v) lisp_cleanup_done(mine.v);
+    if (sub_used && sub.toks) lisp_cleanup_done(sub.toks);
     return GO_ON;
 }
 
@@ -832,9 +773,9 @@ static int interpret(const Out *o, int from, int to, Args *a, Args *outer)
                 Args sa;
                 list_args(o, t, next_arg(o, t, a), &sa);
                 interpret(&so, 0, sub.n, &sa, NULL);
-                if (sa.v) scratch_done(sa.v);
+                if (sa.v) lisp_cleanup_done(sa.v);
             }
-            if (sub.toks) scratch_done(sub.toks);
+            if (sub.toks) lisp_cleanup_done(sub.toks);
             break;
         }
         case '[': {
@@ -933,18 +874,17 @@ static void check_argument_count(const Control *c, int argc)
 /* Formats into out; base_col is the destination's current column (for ~& and ~T). */
 static void format_into(StrBuf *out, int base_col, const char *ctl, size_t len, int argc, V *argv)
 {
-    scratch_sweep();
     Control c;
     parse_control(&c, ctl, len);
     check_argument_count(&c, argc);
-    V guard = NIL;        /* rooted so that nested calls sit strictly above our scratch */
+    V guard = NIL;        /* rooted so that nested calls sit strictly above our ~( regions */
     GC_PROTECT(guard);
     Seen seen = { 0, base_col };
     Out o = { out, base_col, &c, &seen };
     Args a = { argv, argc, 0, NIL };
     interpret(&o, 0, c.n, &a, NULL);
     GC_UNPROTECT(1);
-    if (c.toks) scratch_done(c.toks);
+    if (c.toks) lisp_cleanup_done(c.toks);
 }
 
 void lisp_format_to(StrBuf *out, const char *control, int argc, V *argv)
@@ -967,14 +907,13 @@ DEFUN("FORMAT", format, 2, -1, "(destination control-string &rest args)",
       "of remaining arguments).")
 {
     V dest = argv[0], ctl = argv[1];
-    if (!IS_STRING(ctl)) lisp_type_error("FORMAT", "CONTROL-STRING", ctl, "STRING");
+    if (!IS_STRING(ctl)) lisp_type_error(self->name, "CONTROL-STRING", ctl, "STRING");
     V stream = NIL;
     if (dest == T) stream = lisp_stdout();
     else if (!NILP(dest)) {
-        if (!IS_STREAM(dest)) lisp_type_error("FORMAT", "DESTINATION", dest, "(OR BOOLEAN STREAM)");
-        stream = lisp_output_stream("FORMAT", dest);
+        if (!IS_STREAM(dest)) lisp_type_error(self->name, "DESTINATION", dest, "(OR BOOLEAN STREAM)");
+        stream = lisp_output_stream(self->name, dest);
     }
-    scratch_sweep();
     case_unwind(NULL);
     StrBuf *buf = scratch_strbuf();
     V guard = NIL;
@@ -994,7 +933,7 @@ DEFUN("FORMAT", format, 2, -1, "(destination control-string &rest args)",
             GC_PROTECT(carried);
             case_unwind(buf);
             if (buf->len) lisp_stream_write(stream, buf->data, buf->len);
-            scratch_done(buf);
+            lisp_cleanup_done(buf);
             unwind_to(target, carried);
         }
         format_into(buf, STREAM(stream)->column, STR(ctl)->data, STR(ctl)->len, argc - 2, argv + 2);
@@ -1002,7 +941,7 @@ DEFUN("FORMAT", format, 2, -1, "(destination control-string &rest args)",
         if (buf->len) lisp_stream_write(stream, buf->data, buf->len);
     }
     GC_UNPROTECT(1);
-    scratch_done(buf);
+    lisp_cleanup_done(buf);
     return result;
 }
 

@@ -35,29 +35,15 @@ void gc_root_grow(void)
     gc_root_cap = cap;
 }
 
-/* The C data of an opaque object being made: if its Lisp object cannot be allocated, the
- * data is released here, since nothing else holds it then. */
-static const OpaqueType *pending_type;
-static void *pending_data;
+static void out_of_memory(void) { lisp_error("STORAGE-CONDITION", "out of memory"); }
 
-static void out_of_memory(void)
-{
-    if (pending_type) {
-        const OpaqueType *t = pending_type;
-        pending_type = NULL;
-        if (t->free_data) t->free_data(pending_data);
-        pending_data = NULL;
-    }
-    lisp_error("STORAGE-CONDITION", "out of memory");
-}
-
+/* The C data of an opaque object being made is on the cleanup stack until the object
+ * holds it: if the object cannot be allocated, the error releases the data. */
 V lisp_make_opaque(const OpaqueType *type, void *data)
 {
-    pending_type = type;
-    pending_data = data;
+    if (type->free_data) lisp_cleanup_push(type->free_data, data);
     Opaque *o = (Opaque *)lisp_alloc_object(OT_OPAQUE, sizeof(Opaque));
-    pending_type = NULL;
-    pending_data = NULL;
+    if (type->free_data) lisp_cleanup_keep(data);
     o->type = type;
     o->data = data;
     return (V)o;

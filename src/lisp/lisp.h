@@ -236,12 +236,12 @@ int lisp_arglist_parse(const char *arglist, int *min, int *max, int *nkeys,
     lisp_keys_n((self), (argc), (argv), (start), (out), sizeof(out) / sizeof((out)[0]))
 void lisp_keys_n(const struct BuiltinSpec *self, int argc, V *argv, int start, V *out,
                  size_t nout);
-/* A defect in a builtin's definition: prints "the builtin NAME WHAT: WHY" and aborts. */
-_Noreturn void lisp_builtin_defect(const char *name, const char *what, const char *why);
-/* The same against an explicit NULL-terminated list of names, for callers that are not
+/* lisp_keys against an explicit NULL-terminated list of names, for callers that are not
  * builtins (the sequence functions' shared parsers). */
 void lisp_parse_keys(const char *fn, int argc, V *argv, int start,
                      const char *const *names, V *out);
+/* A defect in a builtin's definition: prints "the builtin NAME WHAT: WHY" and aborts. */
+_Noreturn void lisp_builtin_defect(const char *name, const char *what, const char *why);
 
 /* ---------------------------------------------------------------------------------------
  * C memory across non-local exits: one stack of cleanups. Each exit frame saves its depth
@@ -249,13 +249,17 @@ void lisp_parse_keys(const char *fn, int argc, V *argv, int start,
  * cleanups run when it returns. So C memory that a signal may strand is registered here
  * instead of freed by hand on each error path:
  *     char *buf = lisp_cleanup_alloc(n, self->name);   // zeroed; freed on return or error
- *     void *p = lisp_cleanup_push(free_fn, p);          // any release function
- *     lisp_cleanup_done(p);    // release now          lisp_cleanup_keep(p);  // caller owns it
+ *     Model *m = lisp_cleanup_push(release_model, m);   // any release function
+ *     lisp_cleanup_done(buf);   // release now;   lisp_cleanup_keep(buf);   // caller owns it
+ * Code outside a builtin that pushes must release (done or keep) before it returns.
  * ------------------------------------------------------------------------------------- */
 typedef void (*CleanupFn)(void *data);
 extern size_t lisp_cleanup_top;
 void *lisp_cleanup_push(CleanupFn fn, void *data);   /* data; on failure runs fn and signals */
 void *lisp_cleanup_alloc(size_t bytes, const char *fn);   /* calloc'd, freed by cleanup */
+/* realloc of lisp_cleanup_alloc'd memory (or NULL: a new block), kept on the stack */
+void *lisp_cleanup_realloc(void *data, size_t bytes, const char *fn);
+struct StrBuf *lisp_cleanup_strbuf(const char *fn);   /* an empty StrBuf, sb_free'd and freed */
 void lisp_cleanup_done(void *data);    /* runs data's cleanup now */
 void *lisp_cleanup_keep(void *data);   /* forgets data's cleanup; returns data */
 void lisp_cleanup_unwind(size_t depth);   /* runs the cleanups above depth */
