@@ -21,12 +21,9 @@ DEFUN("WRITE-OBJ", write_obj, 2, -1, "(solid path &key normals)",
     lisp_keys(self, argc, argv, 2, kv);
     const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     const char *path = bind_path(self->name, argv[1]);
-    const char *const *names;
-    V box = bind_part_names(self->name, s, &names);
-    GC_PROTECT(box);
+    const char *const *names = bind_part_names(self->name, s);
     BIND_CHECK(self->name, mesh_write_obj(&s->m.mesh, path, bind_flag(kv[0], 0),
                                            s->m.nparts ? names : NULL, s->m.nparts));
-    GC_UNPROTECT(1);
     return argv[1];
 }
 
@@ -106,7 +103,7 @@ DEFUN("READ-OBJ", read_obj, 1, 1, "(path)",
     int np = 0;
     BIND_CHECK(self->name, mesh_read_obj_parts(path, name, &mesh, &kn, &np));
     if (np == 0) return solid_from_mesh(self->name, &mesh, path);
-    /* the names move into one buffer a Lisp object owns, so an error frees them */
+    /* the names move into one buffer on the cleanup stack, so an error frees them */
     size_t bytes = sizeof(char *) * (size_t)np;
     for (int i = 0; i < np; i++) bytes += strlen(kn[i]) + 1;
     char *buf = malloc(bytes);
@@ -120,13 +117,8 @@ DEFUN("READ-OBJ", read_obj, 1, 1, "(path)",
         at += n;
     }
     mesh_free_part_names(kn, np);
-    V box = bind_scratch(0, self->name);
-    free(bind_scratch_take(box));
-    ((Opaque *)box)->data = buf;
-    GC_PROTECT(box);
-    V r = bind_wrap_mesh(self->name, &mesh, name, names, np);
-    GC_UNPROTECT(1);
-    return r;
+    lisp_cleanup_push(free, buf);
+    return bind_wrap_mesh(self->name, &mesh, name, names, np);
 }
 
 void init_bind_files(void)

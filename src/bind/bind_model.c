@@ -173,10 +173,10 @@ static char *get_string(V v, const char *what)
     return s;
 }
 
-/* Fills m (zeroed, inside a model scratch object, so that a signal part-way frees what was
- * built) from the form. *given_box (rooted by the caller) gets a scratch object of one byte
- * per joint, 1 where the joint's volume level was given; *muscles_out (rooted) the muscles. */
-static void build_model(V form, Model *m, V *given_box, V *muscles_out)
+/* Fills m (zeroed, on the cleanup stack, so that a signal part-way frees what was built)
+ * from the form. *given_out gets scratch memory of one byte per joint, 1 where the joint's
+ * volume level was given; *muscles_out (rooted) the muscles. */
+static void build_model(V form, Model *m, unsigned char **given_out, V *muscles_out)
 {
     V rest = plist_get(form, "REST"), posed = plist_get(form, "POSED"), faces = plist_get(form, "FACES");
     V vparts = plist_get(form, "VERTEX-PARTS"), parts = plist_get(form, "PARTS");
@@ -196,8 +196,7 @@ static void build_model(V form, Model *m, V *given_box, V *muscles_out)
     m->joints = calloc((size_t)(nj ? nj : 1), sizeof(Joint));
     if (rc || !m->parts || !m->rings || !m->named || !m->joints)
         lisp_error("STORAGE-CONDITION", "LOAD-MODEL: out of memory");
-    *given_box = bind_scratch((size_t)nj, "LOAD-MODEL");
-    unsigned char *given = bind_scratch_ptr(*given_box);
+    unsigned char *given = *given_out = lisp_cleanup_alloc((size_t)nj, "LOAD-MODEL");
     int i = 0;
     for (V p = rest; IS_CONS(p); p = CDR(p), i++) get_point(CAR(p), "REST", m->rest + 3 * i);
     i = 0;
@@ -314,21 +313,19 @@ DEFUN("LOAD-MODEL", load_model, 1, 1, "(path)",
         bad("no (:dessin-model 1 ...) form");
     V name = plist_get(form, "NAME");
     if (!IS_STRING(name)) bad("NAME");
-    /* the model under construction lives in a scratch object so a signal frees nothing twice
-     * and leaks nothing: its free function is model_free */
-    V box = bind_model_scratch(self->name);
-    GC_PROTECT(box);
-    Model *m = bind_scratch_ptr(box);
-    V given_box = NIL, muscles = NIL;
-    GC_PROTECT2(given_box, muscles);
-    build_model(form, m, &given_box, &muscles);
-    const unsigned char *given = bind_scratch_ptr(given_box);
+    /* the model under construction is on the cleanup stack so a signal frees nothing twice
+     * and leaks nothing: its release is model_free */
+    Model *m = bind_model_scratch(self->name);
+    unsigned char *given = NULL;
+    V muscles = NIL;
+    GC_PROTECT(muscles);
+    build_model(form, m, &given, &muscles);
     Model done = *m;
     memset(m, 0, sizeof *m);
     V r = bind_wrap_solid(&done, STR(name)->data, muscles);
     SolidObj *s = OPAQUE_DATA(r);
     if (s->level_given) memcpy(s->level_given, given, (size_t)done.njoints);
-    GC_UNPROTECT(6);
+    GC_UNPROTECT(4);
     return r;
 }
 

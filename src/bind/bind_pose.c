@@ -51,9 +51,7 @@ static MuscleEffect *muscle_effects(const char *fn, SolidObj *s, const double *a
 {
     int nj = s->m.njoints;
     if (nj == 0) return NULL;
-    V box = bind_scratch(sizeof(MuscleEffect) * (size_t)nj, fn);
-    GC_PROTECT(box);
-    MuscleEffect *eff = bind_scratch_ptr(box);
+    MuscleEffect *eff = lisp_cleanup_alloc(sizeof(MuscleEffect) * (size_t)nj, fn);
     for (int j = 0; j < nj; j++) {
         eff[j] = muscle_effect_none();
         V muscle = VEC(s->muscles)->items[j];
@@ -78,8 +76,7 @@ static MuscleEffect *muscle_effects(const char *fn, SolidObj *s, const double *a
             muscle_effect_add(&eff[j], &one);
         }
     }
-    GC_UNPROTECT(1);
-    return bind_scratch_take(box);
+    return lisp_cleanup_keep(eff);
 }
 
 /* Before posing: joints without their own :volume-level follow *volume-level*. */
@@ -144,22 +141,20 @@ static void repose(const char *fn, SolidObj *s, const double *angles, int lbs)
     s->lbs_posed = lbs;
 }
 
-/* The solid's current angles, copied (3 per joint) into a scratch object (root it). */
-static V current_angles(const char *fn, const SolidObj *s)
+/* The solid's current angles, copied (3 per joint) into scratch memory. */
+static double *current_angles(const char *fn, const SolidObj *s)
 {
     int nj = s->m.njoints;
-    V box = bind_scratch(sizeof(double) * 3 * (size_t)nj, fn);
-    double *a = bind_scratch_ptr(box);
+    double *a = lisp_cleanup_alloc(sizeof(double) * 3 * (size_t)nj, fn);
     for (int j = 0; j < nj; j++) memcpy(a + 3 * j, s->m.joints[j].angle, sizeof(double) * 3);
-    return box;
+    return a;
 }
 
 void bind_repose(const char *fn, SolidObj *s, int lbs)
 {
-    V box = current_angles(fn, s);
-    GC_PROTECT(box);
-    repose(fn, s, bind_scratch_ptr(box), lbs);
-    GC_UNPROTECT(1);
+    double *angles = current_angles(fn, s);
+    repose(fn, s, angles, lbs);
+    lisp_cleanup_done(angles);
 }
 
 /* Checks an angle against the joint's axes and limits (pose_set_angle's rule) on a scratch
@@ -179,12 +174,10 @@ static void set_joint_angle(const char *fn, V *argv, int lbs)
     int j = bind_joint_arg(fn, s, argv[1]);
     int axis = axis_arg(fn, argv[2]);
     double deg = bind_real(fn, "DEGREES", argv[3]);
-    V box = current_angles(fn, s);
-    GC_PROTECT(box);
-    double *angles = bind_scratch_ptr(box);
+    double *angles = current_angles(fn, s);
     check_angle(fn, s, j, axis, deg, angles);
     repose(fn, s, angles, lbs);
-    GC_UNPROTECT(1);
+    lisp_cleanup_done(angles);
 }
 
 DEFUN("ROTATE-JOINT", rotate_joint, 4, -1, "(solid joint axis degrees &key (method :plates))",
@@ -214,9 +207,7 @@ DEFUN("POSE", pose, 2, -1, "(solid settings &key (method :plates))",
     if (lisp_list_length(argv[1]) < 0) lisp_type_error(self->name, "SETTINGS", argv[1], "LIST of (joint axis degrees)");
     for (V l = argv[1]; IS_CONS(l); l = CDR(l))
         if (lisp_list_length(CAR(l)) != 3) lisp_type_error(self->name, "SETTINGS", CAR(l), "(joint axis degrees)");
-    V box = current_angles(self->name, s);
-    GC_PROTECT(box);
-    double *angles = bind_scratch_ptr(box);
+    double *angles = current_angles(self->name, s);
     for (V l = argv[1]; IS_CONS(l); l = CDR(l)) {
         V e = CAR(l);
         int j = bind_joint_arg(self->name, s, CAR(e));
@@ -225,7 +216,6 @@ DEFUN("POSE", pose, 2, -1, "(solid settings &key (method :plates))",
         check_angle(self->name, s, j, axis, deg, angles);
     }
     repose(self->name, s, angles, lbs);
-    GC_UNPROTECT(1);
     return argv[0];
 }
 
@@ -290,9 +280,7 @@ DEFUN("MOVE-VERTEX", move_vertex, 5, 5, "(solid index dx dy dz)",
     d[0] = bind_real(self->name, "DX", argv[2]);
     d[1] = bind_real(self->name, "DY", argv[3]);
     d[2] = bind_real(self->name, "DZ", argv[4]);
-    V box = current_angles(self->name, s);
-    GC_PROTECT(box);
-    double *angles = bind_scratch_ptr(box);
+    double *angles = current_angles(self->name, s);
     if (!s->lbs_posed) apply_volume_level_default(self->name, s);
     MuscleEffect *eff = s->lbs_posed ? NULL : muscle_effects(self->name, s, angles);
     int rc = pose_move_vertex(&s->m, (int)FIXNUM_VAL(argv[1]), d, eff);
@@ -301,7 +289,6 @@ DEFUN("MOVE-VERTEX", move_vertex, 5, 5, "(solid index dx dy dz)",
         lbs_weights_free(&s->lbs);
         rc = skin_pose(s, s->lbs_posed);
     }
-    GC_UNPROTECT(1);
     if (rc) bind_geom_error(self->name, rc);
     return argv[0];
 }

@@ -53,9 +53,9 @@ static int size_arg(const char *fn, const char *arg, V v)
     return (int)n;
 }
 
-/* Fills o from the keyword values kv (K_NKEYS of them). Part colours go into a scratch
- * object returned (rooted by the caller), or NIL. */
-static V parse_options(const char *fn, const SolidObj *s, V *kv, RenderOptions *o)
+/* Fills o from the keyword values kv (K_NKEYS of them). Part colours go into scratch
+ * memory, freed when the builtin returns. */
+static void parse_options(const char *fn, const SolidObj *s, V *kv, RenderOptions *o)
 {
     render_options_default(o);
     if (kv[K_WIDTH] != UNBOUND) o->width = size_arg(fn, "WIDTH", kv[K_WIDTH]);
@@ -99,18 +99,16 @@ static V parse_options(const char *fn, const SolidObj *s, V *kv, RenderOptions *
     if (kv[K_OVERLAY] != UNBOUND && !NILP(kv[K_OVERLAY]))
         o->overlay = &bind_solid_arg(fn, "OVERLAY", kv[K_OVERLAY])->m.mesh;
     V c = kv[K_COLOR];
-    if (c == UNBOUND || NILP(c)) return NIL;
-    if (c == lisp_keyword("PARTS")) { o->palette = 1; return NIL; }
+    if (c == UNBOUND || NILP(c)) return;
+    if (c == lisp_keyword("PARTS")) { o->palette = 1; return; }
     int np = s->m.nparts;
     if (IS_CONS(c) && lisp_is_real(CAR(c))) {      /* one colour (r g b) */
         color_arg(fn, "COLOR", c, o->color);
-        return NIL;
+        return;
     }
     if (!IS_CONS(c) && !IS_FUNCTION(c) && !IS_SYMBOL(c))
         lisp_type_error(fn, "COLOR", c, "colour (r g b), list of colours, :PARTS or function of a part name");
-    V box = bind_scratch(sizeof(double) * 3 * (size_t)(np ? np : 1), fn);
-    GC_PROTECT(box);
-    double *pc = bind_scratch_ptr(box);
+    double *pc = lisp_cleanup_alloc(sizeof(double) * 3 * (size_t)(np ? np : 1), fn);
     V l = c;
     for (int i = 0; i < np; i++) {
         double rgb[3] = { o->color[0], o->color[1], o->color[2] };
@@ -125,8 +123,6 @@ static V parse_options(const char *fn, const SolidObj *s, V *kv, RenderOptions *
     }
     o->part_colors = pc;
     o->npart_colors = np;
-    GC_UNPROTECT(1);
-    return box;
 }
 
 /* The PNG compression level *PNG-LEVEL* asks for (checked), to set around a write. */
@@ -139,16 +135,15 @@ static int png_level_arg(const char *fn)
 }
 
 /* What the three builtins share: the solid argv[0] in *s and, from the keywords from
- * argv[start] (those of self's arglist), the options in o. Returns the scratch object holding
- * the part colours, or NIL: the caller roots it while o is used. */
-static V picture_args(const struct BuiltinSpec *self, int argc, V *argv, int start,
+ * argv[start] (those of self's arglist), the options in o. */
+static void picture_args(const struct BuiltinSpec *self, int argc, V *argv, int start,
                       const SolidObj **s, RenderOptions *o)
 {
     const char *fn = self->name;
     V kv[K_NKEYS];
     parse_keys(self, argc, argv, start, kv);
     *s = bind_solid_arg(fn, "SOLID", argv[0]);
-    return parse_options(fn, *s, kv, o);
+    parse_options(fn, *s, kv, o);
 }
 
 DEFUN("RENDER", render, 2, -1,
@@ -173,13 +168,11 @@ DEFUN("RENDER", render, 2, -1,
         lisp_error("FILE-ERROR", "%s: cannot write %s: the pictures it writes are PNG (.png) and binary PPM (.ppm)", self->name, path);
     const SolidObj *s;
     RenderOptions o;
-    V box = picture_args(self, argc, argv, 2, &s, &o);
-    GC_PROTECT(box);
+    picture_args(self, argc, argv, 2, &s, &o);
     int level = png_set_level(png_level_arg(self->name));
     int e = render_file(&s->m.mesh, &o, path);
     png_set_level(level);
     BIND_CHECK(self->name, e);
-    GC_UNPROTECT(1);
     return argv[1];
 }
 
@@ -209,18 +202,14 @@ DEFUN("WRITE-APNG", write_apng, 2, -1,
             lisp_error("TYPE-ERROR", "%s: DELAY must be from 0 to 65.535 seconds, not %g", fn, delay);
     }
     RenderOptions o;
-    V box = parse_options(fn, bind_solid_arg(fn, "SOLIDS", CAR(list)), kv, &o);
-    GC_PROTECT(box);
-    V arr = bind_scratch(sizeof(const Mesh *) * (size_t)n, fn);
-    GC_PROTECT(arr);
-    const Mesh **meshes = bind_scratch_ptr(arr);
+    parse_options(fn, bind_solid_arg(fn, "SOLIDS", CAR(list)), kv, &o);
+    const Mesh **meshes = lisp_cleanup_alloc(sizeof(const Mesh *) * (size_t)n, fn);
     int i = 0;
     for (V l = list; IS_CONS(l); l = CDR(l)) meshes[i++] = &bind_solid_arg(fn, "SOLIDS", CAR(l))->m.mesh;
     int level = png_set_level(png_level_arg(fn));
     int e = render_apng(meshes, (int)n, &o, delay, path);
     png_set_level(level);
     BIND_CHECK(fn, e);
-    GC_UNPROTECT(2);
     return argv[1];
 }
 
@@ -234,11 +223,9 @@ DEFUN("PICK", pick, 3, -1,
     double x = bind_real(self->name, "X", argv[1]), y = bind_real(self->name, "Y", argv[2]);
     const SolidObj *s;
     RenderOptions o;
-    V box = picture_args(self, argc, argv, 3, &s, &o);
-    GC_PROTECT(box);
+    picture_args(self, argc, argv, 3, &s, &o);
     int v;
     BIND_CHECK(self->name, render_pick(&s->m.mesh, &o, x, y, &v));
-    GC_UNPROTECT(1);
     return v < 0 ? NIL : MAKE_FIXNUM(v);
 }
 
@@ -253,10 +240,8 @@ DEFUN("WRITE-SVG", write_svg, 2, -1,
     const char *path = bind_path(self->name, argv[1]);
     const SolidObj *s;
     RenderOptions o;
-    V box = picture_args(self, argc, argv, 2, &s, &o);
-    GC_PROTECT(box);
+    picture_args(self, argc, argv, 2, &s, &o);
     BIND_CHECK(self->name, svg_write(&s->m.mesh, &o, path));
-    GC_UNPROTECT(1);
     return argv[1];
 }
 

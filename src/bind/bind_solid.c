@@ -208,9 +208,7 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
     if (given && s->level_given) memcpy(s->level_given, given, (size_t)njoints);
     free(given);
     /* joints this glue completed (a part now on each side) that no control plate serves */
-    V warn_box = bind_scratch((size_t)(njoints ? njoints : 1), self->name);   /* freed with it */
-    GC_PROTECT(warn_box);
-    char *warn = bind_scratch_ptr(warn_box);
+    char *warn = lisp_cleanup_alloc((size_t)(njoints ? njoints : 1), self->name);
     j = 0;
     for (int i = 0; i < n; i++)
         for (int q = 0; q < models[i]->njoints; q++, j++) {
@@ -234,7 +232,7 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
         lisp_funcall(lisp_intern("WARN"), 2, args);
         GC_UNPROTECT(2);
     }
-    GC_UNPROTECT(3);
+    GC_UNPROTECT(2);
     return r;
 }
 
@@ -294,10 +292,7 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
     else if (mf != UNBOUND && !NILP(mf))   /* as *volume-level* is checked when posing */
         lisp_error("TYPE-ERROR", "%s: *MAX-FACES* must be a positive integer", self->name);
     /* made before the mesh, which nothing would free if this signalled */
-    const char *const *names;
-    V box = NIL;
-    GC_PROTECT(box);
-    box = bind_part_names(self->name, s, &names);
+    const char *const *names = bind_part_names(self->name, s);
     /* about 52 bytes per output face (rest positions included); each step multiplies the
      * faces by about 4 */
     double guess = 52.0 * s->m.mesh.nf * pow(4.0, levels);
@@ -315,9 +310,7 @@ DEFUN("SUBDIVIDE", subdivide, 1, -1, "(solid &optional (levels 1) &key (scheme :
                 }
                 out.vpart[v] = part < 0 ? 0 : part;
             }
-    V r = bind_wrap_mesh(self->name, &out, s->name, names, s->m.nparts);
-    GC_UNPROTECT(1);
-    return r;
+    return bind_wrap_mesh(self->name, &out, s->name, names, s->m.nparts);
 }
 
 DEFUN("RENAME-FACE", rename_face, 3, 3, "(solid old new)",
@@ -508,18 +501,14 @@ static long long max_faces_arg(const char *fn)
     return 20000000LL;
 }
 
-/* S's level-LEVEL surface in a scratch object (root it); *mesh points into it. */
-static V surface_arg(const char *fn, const SolidObj *s, V level_arg, int dflt, const Mesh **mesh)
+/* S's level-LEVEL surface, scratch (freed when the builtin returns). */
+static const Mesh *surface_arg(const char *fn, const SolidObj *s, V level_arg, int dflt)
 {
     int level = level_arg == UNBOUND || NILP(level_arg) ? dflt : bind_count(fn, "LEVEL", level_arg, 16);
     long long max_faces = max_faces_arg(fn);
-    V box = bind_model_scratch(fn);
-    Model *m = bind_scratch_ptr(box);
-    GC_PROTECT(box);
+    Model *m = bind_model_scratch(fn);
     BIND_CHECK(fn, model_surface(&s->m, level, max_faces, &m->mesh));
-    GC_UNPROTECT(1);
-    *mesh = &m->mesh;
-    return box;
+    return &m->mesh;
 }
 
 DEFUN("SELF-CROSSINGS", self_crossings, 1, -1, "(solid &key (level 0) list)",
@@ -537,15 +526,11 @@ DEFUN("SELF-CROSSINGS", self_crossings, 1, -1, "(solid &key (level 0) list)",
     const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     int want_list = bind_flag(kv[1], 0);
     enum { MAX_LISTED = 1000 };
-    V box = NIL, pairs_box = NIL, list = NIL, item = NIL;
-    GC_PROTECT4(box, pairs_box, list, item);
-    const Mesh *mesh;
-    box = surface_arg(self->name, s, kv[0], 0, &mesh);
+    V list = NIL, item = NIL;
+    GC_PROTECT2(list, item);
+    const Mesh *mesh = surface_arg(self->name, s, kv[0], 0);
     int *pairs = NULL, np = 0;
-    if (want_list) {
-        pairs_box = bind_scratch(sizeof(int) * 2 * MAX_LISTED, self->name);
-        pairs = bind_scratch_ptr(pairs_box);
-    }
+    if (want_list) pairs = lisp_cleanup_alloc(sizeof(int) * 2 * MAX_LISTED, self->name);
     long long count;
     BIND_CHECK(self->name, mesh_self_crossings(mesh, &count, pairs, MAX_LISTED, &np));
     V r;
@@ -557,7 +542,7 @@ DEFUN("SELF-CROSSINGS", self_crossings, 1, -1, "(solid &key (level 0) list)",
         }
         r = list;
     }
-    GC_UNPROTECT(4);
+    GC_UNPROTECT(2);
     return r;
 }
 
@@ -582,15 +567,12 @@ DEFUN("CROSSING-PARTS", crossing_parts, 1, -1, "(solid &key (level 0))",
     lisp_keys(self, argc, argv, 1, kv);
     const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     int np = s->m.nparts > 0 ? s->m.nparts : 1;
-    V box = NIL, counts_box = NIL, list = NIL, item = NIL, name_a = NIL, name_b = NIL;
-    GC_PROTECT4(box, counts_box, list, item);
-    GC_PROTECT2(name_a, name_b);
-    counts_box = bind_scratch(sizeof(long long) * (size_t)np * (size_t)np
+    V list = NIL, item = NIL, name_a = NIL, name_b = NIL;
+    GC_PROTECT4(list, item, name_a, name_b);
+    long long *counts = lisp_cleanup_alloc(sizeof(long long) * (size_t)np * (size_t)np
                               + sizeof(PartPairCount) * (size_t)np * (size_t)np, self->name);
-    long long *counts = bind_scratch_ptr(counts_box);
     PartPairCount *rows = (PartPairCount *)(counts + (size_t)np * (size_t)np);
-    const Mesh *mesh;
-    box = surface_arg(self->name, s, kv[0], 0, &mesh);
+    const Mesh *mesh = surface_arg(self->name, s, kv[0], 0);
     long long total;
     BIND_CHECK(self->name, mesh_self_crossing_parts(mesh, np, counts, &total));
     int nrows = 0;
@@ -605,18 +587,16 @@ DEFUN("CROSSING-PARTS", crossing_parts, 1, -1, "(solid &key (level 0))",
         item = lisp_list(3, name_a, name_b, item);
         list = lisp_cons(item, list);
     }
-    GC_UNPROTECT(6);
+    GC_UNPROTECT(4);
     return list;
 }
 
 /* The PART argument of the section functions: NIL (every part), a name or a list of names,
- * as a per-part mask in a scratch object (root it); *mask NULL for every part. */
-static V part_mask_arg(const char *fn, const SolidObj *s, V v, const unsigned char **mask)
+ * as a per-part mask in scratch memory; NULL for every part. */
+static const unsigned char *part_mask_arg(const char *fn, const SolidObj *s, V v)
 {
-    *mask = NULL;
-    if (v == UNBOUND || NILP(v)) return NIL;
-    V box = bind_scratch((size_t)(s->m.nparts ? s->m.nparts : 1), fn);
-    unsigned char *use = bind_scratch_ptr(box);
+    if (v == UNBOUND || NILP(v)) return NULL;
+    unsigned char *use = lisp_cleanup_alloc((size_t)(s->m.nparts ? s->m.nparts : 1), fn);
     int single = !IS_CONS(v);
     if (!single && lisp_list_length(v) < 0) lisp_type_error(fn, "PART", v, "part name or LIST of part names");
     for (V l = v; single || IS_CONS(l); l = CDR(l)) {
@@ -628,8 +608,7 @@ static V part_mask_arg(const char *fn, const SolidObj *s, V v, const unsigned ch
         use[found] = 1;
         if (single) break;
     }
-    *mask = use;
-    return box;
+    return use;
 }
 
 /* The section of argv[0]'s surface at argv[1] by the keys LEVEL PART AXIS. */
@@ -642,14 +621,9 @@ static void section_args(const struct BuiltinSpec *self, int argc, V *argv, Sect
     double at = bind_real(fn, "AT", argv[1]);
     int axis = 2;
     if (kv[2] != UNBOUND && (axis = bind_axis_keyword(kv[2])) < 0) lisp_type_error(fn, "AXIS", kv[2], "(MEMBER :X :Y :Z)");
-    const unsigned char *mask;
-    V mbox = NIL, box = NIL;
-    GC_PROTECT2(mbox, box);
-    mbox = part_mask_arg(fn, s, kv[1], &mask);
-    const Mesh *mesh;
-    box = surface_arg(fn, s, kv[0], 2, &mesh);
+    const unsigned char *mask = part_mask_arg(fn, s, kv[1]);
+    const Mesh *mesh = surface_arg(fn, s, kv[0], 2);
     BIND_CHECK(fn, mesh_section(mesh, axis, at, mask, s->m.nparts, sec));
-    GC_UNPROTECT(2);
 }
 
 DEFUN("SECTION-GIRTH", section_girth, 2, -1, "(solid at &key (level 2) part (axis :z))",
@@ -752,15 +726,13 @@ DEFUN("JOINT-INFO", joint_info, 2, 2, "(solid joint)",
     PUT("REGION-RINGS", tmp);
     tmp = NIL;
     if (J->parent_part >= 0 && J->child_part >= 0) {
-        V box = bind_scratch(sizeof(int) * (size_t)(m->nrings + 1), self->name);
-        GC_PROTECT(box);
-        int *rings = bind_scratch_ptr(box);
+        int *rings = lisp_cleanup_alloc(sizeof(int) * (size_t)(m->nrings + 1), self->name);
         if (joint_control_rings(m, j, rings, m->nrings, &nctrl) == 0)
             for (int i = (nctrl < m->nrings ? nctrl : m->nrings) - 1; i >= 0; i--) {
                 item = ring_entry(m, rings[i]);
                 tmp = lisp_cons(item, tmp);
             }
-        GC_UNPROTECT(1);
+        lisp_cleanup_done(rings);
     }
     PUT("CONTROL-PLATES", tmp);
 #undef PUT

@@ -183,48 +183,24 @@ void bind_unknown_name(const char *fn, const SolidObj *s, const char *kind, cons
     lisp_error("GEOMETRY-ERROR", "%s: %s has no %s named %s (%ss: %s)", fn, s->name, kind, name, kind, list);
 }
 
-static void scratch_print(V obj, StrBuf *out) { (void)obj; sb_puts(out, "#<scratch>"); }
-static void scratch_free(void *data) { free(data); }
-static const OpaqueType scratch_type = { "SCRATCH", scratch_print, NULL, scratch_free };
-
-V bind_scratch(size_t bytes, const char *fn)
+const char *const *bind_part_names(const char *fn, const SolidObj *s)
 {
-    void *p = calloc(1, bytes ? bytes : 1);
-    if (!p) lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
-    return lisp_make_opaque(&scratch_type, p);
-}
-
-void *bind_scratch_ptr(V scratch) { return OPAQUE_DATA(scratch); }
-
-void *bind_scratch_take(V scratch)
-{
-    void *p = OPAQUE_DATA(scratch);
-    ((Opaque *)scratch)->data = NULL;
-    return p;
-}
-
-V bind_part_names(const char *fn, const SolidObj *s, const char *const **names)
-{
-    V box = bind_scratch(sizeof(char *) * (size_t)s->m.nparts, fn);
-    const char **a = bind_scratch_ptr(box);
+    const char **a = lisp_cleanup_alloc(sizeof(char *) * (size_t)s->m.nparts, fn);
     for (int i = 0; i < s->m.nparts; i++) a[i] = s->m.parts[i].name;
-    *names = a;
-    return box;
+    return a;
 }
 
 static void model_scratch_free(void *data)
 {
-    if (!data) return;
     model_free(data);
     free(data);
 }
-static const OpaqueType model_scratch_type = { "SCRATCH", scratch_print, NULL, model_scratch_free };
 
-V bind_model_scratch(const char *fn)
+Model *bind_model_scratch(const char *fn)
 {
     Model *m = calloc(1, sizeof *m);
     if (!m) lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
-    return lisp_make_opaque(&model_scratch_type, m);
+    return lisp_cleanup_push(model_scratch_free, m);
 }
 
 V bind_wrap_mesh(const char *fn, Mesh *mesh, const char *name, const char *const *part_names, int nparts)

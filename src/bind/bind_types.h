@@ -46,17 +46,12 @@ _Noreturn void bind_unknown_name(const char *fn, const SolidObj *s, const char *
 /* Poses S again for its joints' current angles (after GLUE put posed solids together at
  * their rest positions), by linear blend skinning when lbs, else by the plates. */
 void bind_repose(const char *fn, SolidObj *s, int lbs);
-/* A malloc'd buffer owned by a Lisp object, so that a Lisp error between its allocation
- * and its release does not leak it: the collector frees it with the object. Keep the
- * object rooted while using the buffer; bind_scratch_take detaches the buffer. */
-V bind_scratch(size_t bytes, const char *fn);
-void *bind_scratch_ptr(V scratch);
-void *bind_scratch_take(V scratch);
-/* The part names of S as a C array (pointers borrowed from S) in *names, held by the scratch
- * object returned: root it, and S, while the array is used. */
-V bind_part_names(const char *fn, const SolidObj *s, const char *const **names);
-/* A scratch object holding a zeroed Model, freed with model_free. */
-V bind_model_scratch(const char *fn);
+/* Scratch memory is lisp_cleanup_alloc's (lisp.h): freed when the builtin returns or an
+ * error passes it, unless lisp_cleanup_keep hands it to the caller. */
+/* The part names of S as a C array (pointers borrowed from S: keep S rooted), scratch. */
+const char *const *bind_part_names(const char *fn, const SolidObj *s);
+/* A zeroed Model on the cleanup stack, released with model_free. */
+Model *bind_model_scratch(const char *fn);
 /* The value of a special variable the binding defines (*max-faces*, *volume-level*). */
 V bind_special(const char *name);
 void bind_define_special(const char *name, V value, const char *doc);

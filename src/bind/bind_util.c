@@ -81,16 +81,13 @@ double *bind_points(const char *fn, const char *arg, V list, int *n)
 {
     intptr_t len = lisp_list_length(list);
     if (len < 0) lisp_type_error(fn, arg, list, "LIST of points");
-    /* the array is owned by a Lisp object until every point has been read, so that a bad
+    /* the array is on the cleanup stack until every point has been read, so that a bad
      * point signals without leaking it */
-    V box = bind_scratch(sizeof(double) * 3 * (size_t)len, fn);
-    GC_PROTECT(box);
-    double *xyz = bind_scratch_ptr(box);
+    double *xyz = lisp_cleanup_alloc(sizeof(double) * 3 * (size_t)len, fn);
     int i = 0;
     for (V p = list; IS_CONS(p); p = CDR(p), i++) bind_point(fn, arg, CAR(p), xyz + 3 * i);
-    GC_UNPROTECT(1);
     *n = (int)len;
-    return bind_scratch_take(box);
+    return lisp_cleanup_keep(xyz);
 }
 
 /* The kernel takes names and paths as C strings: a NUL inside would cut them short, so that
