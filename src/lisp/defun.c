@@ -122,7 +122,8 @@ int lisp_arglist_parse(const char *arglist, int *min, int *max, int *nkeys,
             continue;
         }
         int optional = n > 1 && *w == '[' && w[n - 1] == ']';   /* "(key table [default] v)" */
-        if (!skip_element(&lx)) { *why = "a parameter is malformed"; return -1; }
+        if (n > 0) lx.s += n;
+        else if (!skip_element(&lx)) { *why = "a parameter is malformed"; return -1; }
         if (mode == REST && ++after_rest > 1) { *why = "&rest names more than one variable"; return -1; }
         if (mode == REQ && !optional) req++;
         else if (mode == REQ || mode == OPT) opt++;
