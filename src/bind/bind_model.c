@@ -48,12 +48,11 @@ DEFUN("LOAD-MODEL", load_model, 1, 1, "(path)",
       "pose and muscle function names. A file that is not such a form is a file-error.")
 {
     const char *path = bind_path(self->name, argv[0]);
-    /* the model read lives in a scratch object until it is a solid, so that a signal while
+    /* the model read is on the cleanup stack until it is a solid, so that a signal while
      * its muscles are read frees it; its name and muscle names become Lisp strings first */
-    V box = bind_model_scratch(self->name), names = NIL, name = NIL, sym = NIL, cond = NIL;
-    GC_PROTECT(box);
+    Model *m = bind_model_scratch(self->name);
+    V names = NIL, name = NIL, sym = NIL, cond = NIL;
     GC_PROTECT4(names, name, sym, cond);
-    Model *m = bind_scratch_ptr(box);
     ModelFile f;
     int rc = model_load(path, &f);
     if (rc) bind_geom_error(self->name, rc);
@@ -79,7 +78,7 @@ DEFUN("LOAD-MODEL", load_model, 1, 1, "(path)",
     Model done = *m;
     memset(m, 0, sizeof *m);
     V r = bind_wrap_solid(&done, STR(name)->data, names);
-    GC_UNPROTECT(5);
+    GC_UNPROTECT(4);
     return r;
 }
 

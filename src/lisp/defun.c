@@ -122,7 +122,8 @@ int lisp_arglist_parse(const char *arglist, int *min, int *max, int *nkeys,
             continue;
         }
         int optional = n > 1 && *w == '[' && w[n - 1] == ']';   /* "(key table [default] v)" */
-        if (!skip_element(&lx)) { *why = "a parameter is malformed"; return -1; }
+        if (n > 0) lx.s += n;
+        else if (!skip_element(&lx)) { *why = "a parameter is malformed"; return -1; }
         if (mode == REST && ++after_rest > 1) { *why = "&rest names more than one variable"; return -1; }
         if (mode == REQ && !optional) req++;
         else if (mode == REQ || mode == OPT) opt++;
@@ -276,6 +277,30 @@ static Cleanup *find(void *data)
     for (size_t i = lisp_cleanup_top; i-- > 0;)
         if (cleanups[i].fn && cleanups[i].data == data) return &cleanups[i];
     return NULL;
+}
+
+static void strbuf_release(void *p)
+{
+    sb_free(p);
+    free(p);
+}
+
+StrBuf *lisp_cleanup_strbuf(const char *fn)
+{
+    StrBuf *b = malloc(sizeof *b);
+    if (!b) lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
+    sb_init(b);
+    return lisp_cleanup_push(strbuf_release, b);
+}
+
+void *lisp_cleanup_realloc(void *data, size_t bytes, const char *fn)
+{
+    Cleanup *c = data ? find(data) : NULL;
+    void *p = realloc(data, bytes ? bytes : 1);
+    if (!p) lisp_error("STORAGE-CONDITION", "%s: out of memory", fn);
+    if (c) c->data = p;
+    else lisp_cleanup_push(free_block, p);
+    return p;
 }
 
 void lisp_cleanup_done(void *data)

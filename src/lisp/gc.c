@@ -41,21 +41,7 @@ void gc_root_grow(void)
     gc_root_cap = cap;
 }
 
-/* The C data of an opaque object being made: if its Lisp object cannot be allocated, the
- * data is released here, since nothing else holds it then. */
-static const OpaqueType *pending_type;
-static void *pending_data;
-
-static void out_of_memory(void)
-{
-    if (pending_type) {
-        const OpaqueType *t = pending_type;
-        pending_type = NULL;
-        if (t->free_data) t->free_data(pending_data);
-        pending_data = NULL;
-    }
-    lisp_error("STORAGE-CONDITION", "out of memory");
-}
+static void out_of_memory(void) { lisp_error("STORAGE-CONDITION", "out of memory"); }
 
 /* The root registry: slots of C variables that hold a heap value across calls (a cache, a
  * value kept for a later call). Removed by the slot's address, the last one added first. */
@@ -84,13 +70,13 @@ void gc_remove_root(V *slot)
         }
 }
 
+/* The C data of an opaque object being made is on the cleanup stack until the object
+ * holds it: if the object cannot be allocated, the error releases the data. */
 V lisp_make_opaque(const OpaqueType *type, void *data)
 {
-    pending_type = type;
-    pending_data = data;
+    if (type->free_data) lisp_cleanup_push(type->free_data, data);
     Opaque *o = (Opaque *)lisp_alloc_object(OT_OPAQUE, sizeof(Opaque));
-    pending_type = NULL;
-    pending_data = NULL;
+    if (type->free_data) lisp_cleanup_keep(data);
     o->type = type;
     o->data = data;
     return (V)o;
