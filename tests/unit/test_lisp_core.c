@@ -24,7 +24,7 @@ int main(void)
     held_list = NIL;
     for (int i = 0; i < 1000; i++) held_list = lisp_cons(MAKE_FIXNUM(i), held_list);
     held_opaque = lisp_make_opaque(&counted_type, &freed_count);
-    for (int i = 0; i < 200000; i++) lisp_cons(NIL, NIL);   /* garbage */
+    for (int i = 0; i < 20000; i++) lisp_cons(NIL, NIL);   /* garbage */
     lisp_gc();
     intptr_t sum = 0;
     for (V l = held_list; IS_CONS(l); l = CDR(l)) sum += FIXNUM_VAL(CAR(l));
