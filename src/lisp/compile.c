@@ -1144,7 +1144,8 @@ static V compile_loop(V form, Env *env, int mv, int variant)
 
 /* ---- the special forms: a symbol naming one holds its entry's number + 1 in h.aux ----
  * A form with fewer than min_args arguments is refused with `too_few` before its compiler
- * runs; variant tells a compiler serving several forms which one it has. */
+ * runs; variant tells a compiler serving several forms which one it has. A new special form
+ * is a compiler and a row here, plus an exec function (exec.c, node.h) if no node kind fits. */
 typedef V (*CompileFn)(V form, Env *env, int mv, int variant);
 typedef struct {
     const char *name;
@@ -1154,41 +1155,41 @@ typedef struct {
     const char *too_few;
 } SpecialForm;
 static const SpecialForm special_forms[] = {
-    { "QUOTE", compile_quote, 0, 1, "missing argument" },
-    { "FUNCTION", compile_function, 0, 0, NULL },
-    { "IF", compile_if, 0, 2, "too few arguments" },
-    { "PROGN", compile_progn, 0, 0, NULL },
-    { "LET", compile_let, 0, 0, NULL },
-    { "LET*", compile_let, 1, 0, NULL },
-    { "SETQ", compile_setq, 0, 0, NULL },
-    { "LAMBDA", compile_lambda_form, 0, 1, "missing lambda list" },
-    { "FLET", compile_flet, 0, 0, NULL },
-    { "LABELS", compile_flet, 1, 0, NULL },
-    { "BLOCK", compile_block, 0, 0, NULL },
-    { "RETURN-FROM", compile_return_from_form, 0, 1, "missing block name" },
-    { "CATCH", compile_form_and_body, 0, 1, "missing tag" },
-    { "THROW", compile_throw, 0, 2, "too few arguments" },
-    { "UNWIND-PROTECT", compile_form_and_body, 1, 1, "missing form" },
-    { "TAGBODY", compile_tagbody, 0, 0, NULL },
-    { "GO", compile_go_form, 0, 1, "missing tag" },
-    { "DEFUN", compile_defun, 0, 2, "malformed definition" },
-    { "DEFMACRO", compile_defmacro_form, 0, 0, NULL },
-    { "DEFVAR", compile_defvar, 0, 1, "malformed definition" },
-    { "DEFPARAMETER", compile_defvar, 1, 1, "malformed definition" },
-    { "DEFCONSTANT", compile_defvar, 2, 1, "malformed definition" },
-    { "AND", compile_and_or, 1, 0, NULL },
-    { "OR", compile_and_or, 0, 0, NULL },
-    { "MULTIPLE-VALUE-BIND", compile_mvbind, 0, 0, NULL },
-    { "MULTIPLE-VALUE-LIST", compile_mvlist, 0, 1, "missing form" },
-    { "MULTIPLE-VALUE-CALL", compile_mvcall, 0, 1, "missing function" },
-    { "MULTIPLE-VALUE-PROG1", compile_form_and_body, 2, 1, "missing form" },
-    { "THE", compile_the, 0, 2, "too few arguments" },
-    { "DECLARE", compile_declare, 0, 0, NULL },
-    { "%LOOP", compile_loop, 0, 3, "too few arguments" },
-    { "HANDLER-CASE", compile_handler_case, 0, 0, NULL },
-    { "DESTRUCTURING-BIND", compile_destructuring_bind, 0, 0, NULL },
-    { "LOCALLY", compile_progn, 0, 0, NULL },
-    { "EVAL-WHEN", compile_progn, 1, 0, NULL },
+    { "QUOTE", .compile = compile_quote, .min_args = 1, .too_few = "missing argument" },
+    { "FUNCTION", .compile = compile_function },
+    { "IF", .compile = compile_if, .min_args = 2, .too_few = "too few arguments" },
+    { "PROGN", .compile = compile_progn },
+    { "LET", .compile = compile_let },
+    { "LET*", .compile = compile_let, .variant = 1 },
+    { "SETQ", .compile = compile_setq },
+    { "LAMBDA", .compile = compile_lambda_form, .min_args = 1, .too_few = "missing lambda list" },
+    { "FLET", .compile = compile_flet },
+    { "LABELS", .compile = compile_flet, .variant = 1 },
+    { "BLOCK", .compile = compile_block },
+    { "RETURN-FROM", .compile = compile_return_from_form, .min_args = 1, .too_few = "missing block name" },
+    { "CATCH", .compile = compile_form_and_body, .min_args = 1, .too_few = "missing tag" },
+    { "THROW", .compile = compile_throw, .min_args = 2, .too_few = "too few arguments" },
+    { "UNWIND-PROTECT", .compile = compile_form_and_body, .variant = 1, .min_args = 1, .too_few = "missing form" },
+    { "TAGBODY", .compile = compile_tagbody },
+    { "GO", .compile = compile_go_form, .min_args = 1, .too_few = "missing tag" },
+    { "DEFUN", .compile = compile_defun, .min_args = 2, .too_few = "malformed definition" },
+    { "DEFMACRO", .compile = compile_defmacro_form },
+    { "DEFVAR", .compile = compile_defvar, .min_args = 1, .too_few = "malformed definition" },
+    { "DEFPARAMETER", .compile = compile_defvar, .variant = 1, .min_args = 1, .too_few = "malformed definition" },
+    { "DEFCONSTANT", .compile = compile_defvar, .variant = 2, .min_args = 1, .too_few = "malformed definition" },
+    { "AND", .compile = compile_and_or, .variant = 1 },
+    { "OR", .compile = compile_and_or },
+    { "MULTIPLE-VALUE-BIND", .compile = compile_mvbind },
+    { "MULTIPLE-VALUE-LIST", .compile = compile_mvlist, .min_args = 1, .too_few = "missing form" },
+    { "MULTIPLE-VALUE-CALL", .compile = compile_mvcall, .min_args = 1, .too_few = "missing function" },
+    { "MULTIPLE-VALUE-PROG1", .compile = compile_form_and_body, .variant = 2, .min_args = 1, .too_few = "missing form" },
+    { "THE", .compile = compile_the, .min_args = 2, .too_few = "too few arguments" },
+    { "DECLARE", .compile = compile_declare },
+    { "%LOOP", .compile = compile_loop, .min_args = 3, .too_few = "too few arguments" },
+    { "HANDLER-CASE", .compile = compile_handler_case },
+    { "DESTRUCTURING-BIND", .compile = compile_destructuring_bind },
+    { "LOCALLY", .compile = compile_progn },
+    { "EVAL-WHEN", .compile = compile_progn, .variant = 1 },
 };
 
 void compile_init(void)

@@ -15,14 +15,18 @@ V *eval_call_stack;
 
 static intptr_t unique_counter;   /* identities of block and tagbody entries */
 
+/* ---- the location of the call running: its node's last two slots (node.h) ---- */
+/* The call or primitive node most recently started in this activation. A primitive does
+ * not put back the one before it, so this may name code already done with (an inner eval's):
+ * it is a root, so that its slots stay readable. */
+static Node *cur_call;
+
 void eval_mark_roots(void)
 {
     for (int i = 0; i < call_depth && i < MAX_DEPTH; i++) lisp_mark(eval_call_stack[i]);
+    if (cur_call) lisp_mark((V)cur_call);
     compile_mark_roots();
 }
-
-/* ---- the location of the call running: its node's last two slots (node.h) ---- */
-static Node *cur_call;   /* the call or primitive node most recently started in this activation */
 
 /* a new top-level form: no call of an earlier one may be blamed for its errors */
 void eval_begin_toplevel(void) { cur_call = NULL; }

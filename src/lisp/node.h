@@ -40,6 +40,8 @@ typedef struct {
     V nreq, nslots;         /* required parameters, frame size (fixnums) */
 } LambdaNode;
 #define LAMBDA_FIELDS 9
+_Static_assert(sizeof(LambdaNode) == sizeof(Node) + LAMBDA_FIELDS * sizeof(V),
+               "LAMBDA_FIELDS counts the slots of a LambdaNode");
 enum { LF_SIMPLE = 1 /* required parameters only, none special */, LF_ALLOW_OTHER = 2 };
 #define LN(v) ((LambdaNode *)(v))
 
