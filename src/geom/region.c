@@ -2,6 +2,7 @@
  * the regions cut at level 0 and the zones of the level-K surface, the one-factor solve of
  * the control plates' scale, and the regions kept between calls for the last model posed. */
 #include "geom/region.h"
+#include "geom/doosabin.h"
 #include "geom/measure.h"
 #include "geom/plate.h"
 #include "geom/pose.h"
@@ -419,40 +420,12 @@ done:
  * face stencil, written as the kernel writes it (quads spelled out, the others by table). */
 static void ds_positions(const Region *R, const Mesh *in, double *out)
 {
-    const double *xyz = in->xyz;
     for (int f = 0; f < in->nf; f++) {
-        const int *fv = MESH_FACE(in, f);
         int n = MESH_DEGREE(in, f);
         double big[256];
         const double *w = R->w + n * (n - 1) / 2;
         if (n > 16) { doosabin_weights(n, big); w = big; }
-        double *o = out + 3 * (size_t)in->fstart[f];
-        if (n == 4) {
-            const double *p0 = xyz + 3 * (size_t)fv[0], *p1 = xyz + 3 * (size_t)fv[1];
-            const double *p2 = xyz + 3 * (size_t)fv[2], *p3 = xyz + 3 * (size_t)fv[3];
-            const double a = w[0], b = w[1], c = w[2];
-            for (int k = 0; k < 3; k++) {
-                double x0 = p0[k], x1 = p1[k], x2 = p2[k], x3 = p3[k];
-                o[0 + k] = a * x0 + b * (x1 + x3) + c * x2;
-                o[3 + k] = a * x1 + b * (x2 + x0) + c * x3;
-                o[6 + k] = a * x2 + b * (x3 + x1) + c * x0;
-                o[9 + k] = a * x3 + b * (x0 + x2) + c * x1;
-            }
-            continue;
-        }
-        for (int i = 0; i < n; i++) {
-            double x = 0, y = 0, z = 0;
-            for (int j = 0; j < n; j++) {
-                int k = i - j < 0 ? i - j + n : i - j;
-                const double *p = xyz + 3 * (size_t)fv[j];
-                x += w[k] * p[0];
-                y += w[k] * p[1];
-                z += w[k] * p[2];
-            }
-            o[3 * i] = x;
-            o[3 * i + 1] = y;
-            o[3 * i + 2] = z;
-        }
+        doosabin_face_points(w, n, in->xyz, MESH_FACE(in, f), out + 3 * (size_t)in->fstart[f]);
     }
 }
 
