@@ -9,6 +9,8 @@
 ;;; means, 175.6 cm), placed by eye on the front and side views of the rendered figure.
 
 (require "muscles")
+(require "hand")
+(require "foot")
 
 (defvar *body-scale* 1.0
   "Every coordinate of the figure is multiplied by this while MAKE-BODY builds it.")
@@ -258,8 +260,6 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
 (defparameter *forearm* '((47.7 -1.2 140.5 4.2 4.0 nil) (51.3 -1.0 140.5 4.8 4.3 t)
                           (61.3 -0.8 140.5 3.8 3.2 nil) (67.3 -0.6 140.5 3.0 2.3 t)
                           (70.8 -0.5 140.5 2.8 2.0 nil)))
-(defparameter *hand* '((74.9 -0.2 140.3 3.4 2.0 nil) (79.8 0.3 140.2 4.4 1.9 nil)
-                       (85.9 0.5 140.0 4.2 1.5 nil) (92.0 0.3 139.9 2.9 1.0 nil)))
 (defparameter *arm-joints*
   ;; (kind x depth height pivot): the joint ring at X with its semi-axes, and the pivot.
   ;; The joint centres are 28.4 (shoulder-elbow) and 27.1 (elbow-wrist) apart, as de Leva's
@@ -296,7 +296,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
                    :name (body-side-name side name))))
       (list (joint 'shoulder) (part *upper-arm* "upper-arm")
             (joint 'elbow) (part *forearm* "forearm")
-            (joint 'wrist) (part *hand* "hand")))))
+            (joint 'wrist) (make-hand side)))))
 
 ;; The right arm of the body on a stub of shoulder, for studying the arm alone.
 (defun make-arm ()
@@ -330,19 +330,6 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
     (knee (6.7 -1.0 48.6) 5.8 5.9 (6.5 -6.2 48.6))
     (ankle (5.2 -5.0 7.8) 3.5 3.9 (5.0 -5.0 5.0))))
 
-;; The foot: plates turning from horizontal (under the ankle) to vertical planes facing
-;; forward, as (x y z tilt width length): TILT 0 is horizontal, 90 faces +y; WIDTH is the
-;; semi-axis along x, LENGTH along the plate's other axis.  The first reaches back into
-;; the heel.
-(defparameter *foot* '((5.2 -6.6 3.6 22 3.6 7.6) (5.6 2.5 2.6 55 4.8 3.3)
-                       (6.0 9.0 2.0 90 5.0 2.0) (6.3 15.2 1.2 90 3.6 1.1)))
-
-(defun body-tilted-ring (spec sign)
-  (let* ((a (* pi (/ (fourth spec) 180)))
-         (normal (list 0 (sin a) (- (cos a)))))
-    (body-ring 8 (list (* sign (first spec)) (second spec) (third spec))
-               (fifth spec) (nth 5 spec) :normal normal)))
-
 (defun make-leg-chain (side)
   "The solids of one leg, hip to toes, ready to glue below the pelvis."
   (let ((sign (if (eq side :right) 1 -1)))
@@ -362,9 +349,7 @@ shoulder-stub, standing for the chest.  It lies along +x as in the T-pose of MAK
                    :name (body-side-name side name))))
       (list (joint 'hip) (part *thigh* "thigh")
             (joint 'knee) (part *shank* "shank")
-            (joint 'ankle)
-            (skin (mapcar (lambda (s) (body-tilted-ring s sign)) *foot*)
-                  :name (body-side-name side "foot"))))))
+            (joint 'ankle) (make-foot side)))))
 
 ;;; ---------------------------------------------------------------------------------------
 ;;; Neck and head

@@ -87,6 +87,23 @@ alone."
       (list :child-shift (* 0.3 (flex-fraction degrees 45)))
       nil))
 
+(defun finger-muscle (axis degrees)
+  "A finger's joint flexed (about y) draws the plate after it 1 mm toward its ring at 90
+degrees, so the crease folds on the palm side; the plate before it stays (the joint's region
+is short, and moving it too leaves the control plates no scale that keeps the volume).
+Spreading the finger (z) leaves the plates alone."
+  (if (eq axis :y)
+      (let ((f (flex-fraction degrees 90)))
+        (list :child-shift (* 0.1 f)))
+      nil))
+
+(defun thumb-muscle (axis degrees)
+  "The thumb's joints flex across the palm about z: like a finger's, the plate after the
+joint slides toward its ring.  The CMC's other axes leave the plates alone."
+  (if (eq axis :z)
+      (list :child-shift (* 0.15 (flex-fraction degrees 90)))
+      nil))
+
 (defun neck-muscle (axis degrees)
   "Nodding or tilting the head draws the jaw's plate in toward the neck ring a little."
   (if (eq axis :z)
@@ -125,6 +142,13 @@ shift there would deform the pelvis, so it is left alone.)"
 ;;;             lateral rotation 45.
 ;;;   knee      flexion 135 (-x), no hyperextension.
 ;;;   ankle     plantarflexion 50 (-x), dorsiflexion 20; inversion 35, eversion 25.
+;;;   fingers   (AAOS, Norkin & White) MCP flexion 90 (+y on the right: the palms face down,
+;;;             so the fingers curl toward -z), hyperextension 30, abduction and adduction
+;;;             20 (z); PIP flexion 100, no hyperextension; DIP flexion 90, extension 10.
+;;;   thumb     its nail faces the thumb's side at rest, so it flexes across the palm
+;;;             about z (-z on the right): CMC flexion 15, extension 45 (radial abduction),
+;;;             palmar abduction 60 (+y, toward the palm), opposition turns it 45 about
+;;;             x; MCP flexion 50, hyperextension 10; IP flexion 80, hyperextension 20.
 (defparameter *joint-table*
   '((neck     0.5 (:x :y :z) ((:x -45 45) (:y -45 45) (:z -60 60))    neck-muscle)
     (waist    0.5 (:x :y :z) ((:x -30 80) (:y -35 35) (:z -40 40))    waist-muscle)
@@ -134,7 +158,13 @@ shift there would deform the pelvis, so it is left alone.)"
     (wrist    0.5 (:x :y :z) ((:x -80 80) (:y -70 80) (:z -30 20))    wrist-muscle)
     (hip      0.5 (:x :y :z) ((:x -15 125) (:y -45 30) (:z -45 45))   hip-muscle)
     (knee     0.5 (:x)       ((:x -135 0))                            knee-muscle)
-    (ankle    0.5 (:x :y)    ((:x -50 20) (:y -25 35))                ankle-muscle))
+    (ankle    0.5 (:x :y)    ((:x -50 20) (:y -25 35))                ankle-muscle)
+    (finger-mcp 0.5 (:y :z)  ((:y -30 90) (:z -20 20))                finger-muscle)
+    (finger-pip 0.5 (:y)     ((:y 0 100))                             finger-muscle)
+    (finger-dip 0.5 (:y)     ((:y -10 90))                            finger-muscle)
+    (thumb-cmc  0.5 (:x :y :z) ((:x -45 10) (:y -10 60) (:z -15 45))  thumb-muscle)
+    (thumb-mcp  0.5 (:z)     ((:z -50 10))                            thumb-muscle)
+    (thumb-ip   0.5 (:z)     ((:z -80 20))                            thumb-muscle))
   "(joint coefficient axes limits muscle) for every kind of joint of the body, right side.")
 
 (defun joint-entry (kind)

@@ -12,14 +12,34 @@
         ((eq (first plist) key) (second plist))
         (t (plist-value (rest (rest plist)) key))))
 
+(defparameter *right-hand-parts*
+  '("right-carpus" "right-hand"
+    "right-index-knuckle" "right-index-proximal" "right-index-middle" "right-index-distal"
+    "right-middle-knuckle" "right-middle-proximal" "right-middle-middle" "right-middle-distal"
+    "right-ring-knuckle" "right-ring-proximal" "right-ring-middle" "right-ring-distal"
+    "right-little-knuckle" "right-little-proximal" "right-little-middle" "right-little-distal"
+    "right-thenar" "right-thumb-metacarpal" "right-thumb-proximal" "right-thumb-distal"))
+
+(defparameter *right-hand-joints*
+  '("right-index-mcp" "right-index-pip" "right-index-dip"
+    "right-middle-mcp" "right-middle-pip" "right-middle-dip"
+    "right-ring-mcp" "right-ring-pip" "right-ring-dip"
+    "right-little-mcp" "right-little-pip" "right-little-dip"
+    "right-thumb-cmc" "right-thumb-mcp" "right-thumb-ip"))
+
+(defun left-names (names)
+  (mapcar (lambda (n) (concatenate 'string "left-" (subseq n 6))) names))
+
 (deftest body-parts-and-joints ()
-  (is-equal '("chest" "right-upper-arm" "right-forearm" "right-hand"
-              "left-upper-arm" "left-forearm" "left-hand" "neck" "head" "abdomen" "pelvis"
-              "right-thigh" "right-shank" "right-foot" "left-thigh" "left-shank" "left-foot")
+  (is-equal (append '("chest" "right-upper-arm" "right-forearm") *right-hand-parts*
+                    '("left-upper-arm" "left-forearm") (left-names *right-hand-parts*)
+                    '("neck" "head" "abdomen" "pelvis"
+                      "right-thigh" "right-shank" "right-foot" "left-thigh" "left-shank" "left-foot"))
             (solid-parts *body*))
-  (is-equal '("right-shoulder" "right-elbow" "right-wrist" "left-shoulder" "left-elbow"
-              "left-wrist" "neck" "waist" "right-hip" "right-knee" "right-ankle"
-              "left-hip" "left-knee" "left-ankle")
+  (is-equal (append '("right-shoulder" "right-elbow" "right-wrist") *right-hand-joints*
+                    '("left-shoulder" "left-elbow" "left-wrist") (left-names *right-hand-joints*)
+                    '("neck" "waist" "right-hip" "right-knee" "right-ankle"
+                      "left-hip" "left-knee" "left-ankle"))
             (solid-joints *body*)))
 
 (deftest body-is-closed-genus-0 ()
@@ -32,8 +52,8 @@
             (apply #'+ (mapcar #'length (solid-faces *body*)))))
 
 (deftest body-counts ()
-  (is-equal 729 (solid-face-count *body*))
-  (is-equal 746 (solid-vertex-count *body*))
+  (is-equal 2063 (solid-face-count *body*))
+  (is-equal 2096 (solid-vertex-count *body*))
   (is-equal 151 (solid-face-count (make-trunk))))
 
 (deftest body-volume-is-a-persons ()
@@ -179,7 +199,7 @@ connectivity its own mirror image, so that every subdivision of it is too."
   (let ((s (subdivide *body* 2)))
     (is-equal 2 (solid-euler s))
     (is-equal (solid-parts *body*) (solid-parts s))
-    (is (< 10000 (solid-face-count s) 12000))
+    (is-equal 33258 (solid-face-count s))
     (let ((litres (/ (solid-volume s) 1000)))
       (is (< 62 litres (/ (solid-volume *body*) 1000))))))
 

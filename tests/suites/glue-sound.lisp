@@ -143,10 +143,11 @@ plates) set aside."
       (is-equal '("arm2-end" "end") (solid-face-names three))
       (is-near 8 (third (second (solid-bounds three))) 1d-12)
       (is-equal '("j1" "j2" "j3") (solid-joints three))))
-  ;; the whole figure: both hands, both feet and the head keep names of their own
+  ;; the whole figure: every fingertip, both feet and the head keep names of their own
   (require "body")
   (let ((names (solid-face-names (make-body))))
-    (dolist (n '("right-hand-end" "left-hand-end" "head-end" "right-foot-end" "end"))
+    (dolist (n '("right-index-distal-end" "right-thumb-distal-end" "left-little-distal-end"
+                 "left-thumb-distal-end" "head-end" "right-foot-end" "end"))
       (is (member n names :test #'string=)))
     (is-equal (length names) (length (remove-duplicates names :test #'string-equal)))))
 

@@ -24,12 +24,12 @@
     (write-obj *fine* path :normals t)
     (let* ((lines (file-lines path))
            (groups (starting "g " lines)))
-      ;; 17 parts, 17 g lines, in the parts' order
-      (is-equal 17 (length groups))
+      ;; 59 parts, 59 g lines, in the parts' order
+      (is-equal 59 (length groups))
       (is-equal (mapcar (lambda (p) (concatenate 'string "g " p)) (solid-parts *fine*)) groups)
       ;; every face written once; smooth shading for each group's faces
       (is-equal (solid-face-count *fine*) (length (starting "f " lines)))
-      (is-equal 17 (length (starting "s 1" lines)))
+      (is-equal 59 (length (starting "s 1" lines)))
       (is-equal (solid-vertex-count *fine*) (length (starting "vn " lines))))
     (delete-file path)))
 
@@ -39,7 +39,7 @@
     (let ((lines (file-lines path)))
       (is-equal 0 (length (starting "s " lines)))
       (is-equal 0 (length (starting "vn " lines)))
-      (is-equal 17 (length (starting "g " lines))))
+      (is-equal 59 (length (starting "g " lines))))
     (delete-file path)))
 
 (deftest a-written-body-reads-back-with-its-parts ()

@@ -7,6 +7,11 @@ from vlib import Dessin, Browser, Report
 
 exe = os.path.abspath(sys.argv[1])
 rep = Report()
+# make-arm's joints: shoulder, elbow and wrist, and the hand's fingers and thumb
+ARM_JOINTS = (['right-shoulder', 'right-elbow', 'right-wrist']
+              + ['right-%s-%s' % (f, j) for f in ('index', 'middle', 'ring', 'little')
+                 for j in ('mcp', 'pip', 'dip')]
+              + ['right-thumb-cmc', 'right-thumb-mcp', 'right-thumb-ip'])
 if not Browser.find():
     print('SKIP view browser tests: chromium is not installed (apt-get install -y chromium)')
     sys.exit(0)
@@ -44,7 +49,7 @@ try:
     else:
         rep.check('hovering names the part and face', False, 'no surface on the middle row')
     labels = b.js('[...document.querySelectorAll(".jl")].filter((e) => !e.hidden && e.id !== "pickmark").map((e) => e.textContent)')
-    rep.check('each joint is named at its pivot', sorted(labels) == sorted(['right-shoulder', 'right-elbow', 'right-wrist']), str(labels))
+    rep.check('each joint is named at its pivot', sorted(labels) == sorted(ARM_JOINTS), str(labels))
 
     # the page's Front view is render's: the same silhouette and about the same colours
     b.js('document.getElementById("t-overlay").click()')   # render draws no overlay here
@@ -184,7 +189,7 @@ try:
     st = b.js('window.__dessin.state()')
     joints = st['solids'][0]['joints']
     ji = [i for i, j in enumerate(joints) if j['name'] == 'right-elbow']
-    rep.check('the page lists the joints with their axes', ji and len(joints) == 3 and joints[ji[0]]['axes'], str(joints))
+    rep.check('the page lists the joints with their axes', ji and len(joints) == len(ARM_JOINTS) and joints[ji[0]]['axes'], str(joints))
     if ji:
         ji = ji[0]
         ax = joints[ji]['axes'][0]

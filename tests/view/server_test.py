@@ -124,7 +124,7 @@ try:
     r = req('/data' + T).partition(b'\r\n\r\n')[2]
     v = struct.unpack('<4I', r[:16])
     meta = json.loads(r[16:16 + v[3]])
-    rep.check('a later show replaces the model', v[2] == 2 and meta['solids'][0]['level'] == 0 and meta['solids'][0]['nf'] == 110, str(v))
+    rep.check('a later show replaces the model', v[2] == 2 and meta['solids'][0]['level'] == 0 and meta['solids'][0]['nf'] == 769, str(v))
     slow.close()
 
     # a second dessin takes the next port

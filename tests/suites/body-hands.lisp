@@ -1,0 +1,81 @@
+;;; The hand of hand.lisp on a stub of forearm (MAKE-HAND-ALONE): a palm, a thumb and four
+;;; fingers of three segments each, their joints named like the body's, the ANSUR II man's
+;;; hand length and breadth on the level-2 surface, and the hand poses of *HAND-POSES*
+;;; without a crossing of the level-2 surface.
+
+(require "body")
+
+(defvar *the-hand* (make-hand-alone :right))
+(defvar *hand-surface* (subdivide *the-hand* 2))
+(defvar *wrist-x* (first (joint-pivot *the-hand* "right-wrist")))
+
+(deftest hand-parts-and-joints ()
+  (is-equal 23 (length (solid-parts *the-hand*)))
+  (is (member "right-index-middle" (solid-parts *the-hand*) :test #'string=))
+  (is (member "right-thumb-metacarpal" (solid-parts *the-hand*) :test #'string=))
+  (is-equal '("right-wrist" "right-index-mcp" "right-index-pip" "right-index-dip"
+              "right-middle-mcp" "right-middle-pip" "right-middle-dip" "right-ring-mcp"
+              "right-ring-pip" "right-ring-dip" "right-little-mcp" "right-little-pip"
+              "right-little-dip" "right-thumb-cmc" "right-thumb-mcp" "right-thumb-ip")
+            (solid-joints *the-hand*))
+  (is-equal 2 (solid-euler *the-hand*))
+  ;; the limits are the table's: PIP flexion 100, DIP 90, MCP 90 and spread 20
+  (is-equal '((:y 0.0 100.0)) (getf (joint-info *the-hand* "right-middle-pip") :limits))
+  (is-equal '((:y -30.0 90.0) (:z -20.0 20.0)) (getf (joint-info *the-hand* "right-index-mcp") :limits))
+  (let ((h (make-hand-alone)))
+    (signals error (rotate-joint h "right-index-pip" :y 120)))
+  ;; the left hand's y and z limits are the right's mirrored
+  (is-equal '((:y -90.0 10.0)) (getf (joint-info (make-hand-alone :left) "left-ring-dip") :limits)))
+
+(deftest hand-fingers-are-resampled-onto-the-palm ()
+  ;; the palm's knuckle quads took the fingers' hexagons: each MCP ring has 6 vertices
+  ;; though the palm's section strips end in quads
+  (dolist (f '("index" "middle" "ring" "little"))
+    (let ((rings (getf (joint-info *the-hand* (format nil "right-~a-mcp" f)) :region-rings)))
+      (is-equal 2 (length rings)))))
+
+(deftest hand-measures-within-3-percent ()
+  (let* ((tip (first (second (solid-bounds *hand-surface*))))
+         (length (- tip *wrist-x*))
+         (breadth (first (section-extent *hand-surface* (+ *wrist-x* 8) :level 0 :axis :x
+                                         :part "right-hand")))
+         (palm (- (loop for d from 8 to 14 by 0.05
+                        when (< 0 (first (section-extent *hand-surface* (+ *wrist-x* d) :level 0
+                                                         :axis :x :part "right-hand")))
+                          maximize d)
+                  0)))
+    (format t "~&hand length ~,2f (19.3), breadth ~,2f (8.8), palm length ~,2f (11.7)~%"
+            length breadth palm)
+    (is (< (abs (- length 19.3)) (* 0.03 19.3)))
+    (is (< (abs (- breadth 8.8)) (* 0.03 8.8)))
+    (is (< (abs (- palm 11.7)) (* 0.03 11.7)))))
+
+(deftest hand-poses-do-not-cross ()
+  (is-equal 0 (self-crossings *the-hand* :level 2))
+  (dolist (p *hand-poses*)
+    (let ((h (make-hand-alone :right)))
+      (pose h (hand-pose (first p) '(:right)))
+      (let ((n (self-crossings h :level 2)))
+        (format t "~&~10a ~d crossing pairs~%" (first p) n)
+        (is-equal (list (first p) 0) (list (first p) n)))))
+  ;; the left hand in the mirrored poses too
+  (let ((h (make-hand-alone :left)))
+    (pose h (hand-pose "fist" '(:left)))
+    (is-equal 0 (self-crossings h :level 2))))
+
+(deftest hand-poses-bend-the-fingers ()
+  ;; a fist brings the index fingertip down below the palm, pointing leaves it straight out
+  (let ((tip (nearest-vertex *the-hand* (list (+ *wrist-x* 19) 2.7 140.4))))
+    (let ((h (make-hand-alone)))
+      (pose h (hand-pose "fist" '(:right)))
+      (is (< (third (nth tip (solid-vertices h))) 137)))
+    (let ((h (make-hand-alone)))
+      (pose h (hand-pose "pointing" '(:right)))
+      (is-near (third (nth tip (solid-vertices *the-hand*))) (third (nth tip (solid-vertices h))) 1d-9))))
+
+(deftest hand-pose-checks-its-arguments ()
+  (signals error (hand-pose "wave"))
+  (signals error (hand-pose "fist" '(:middle)))
+  (is-equal '("left-thumb-cmc" :z -10) (first (hand-pose "open" '(:left))))
+  (is-equal (* 2 (length (second (assoc "fist" *hand-poses* :test #'string=))))
+            (length (hand-pose "fist"))))
