@@ -252,7 +252,7 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
 ;;; ---------------------------------------------------------------------------------------
 ;;; Arms (out along x: the rest pose is a T-pose, palms down)
 
-;; Upper arm, forearm and hand plates of the right arm as (x y z depth height control):
+;; Upper arm and forearm plates of the right arm as (x y z depth height control):
 ;; each a hexagon facing x, DEPTH its semi-axis along y, HEIGHT along z.
 (defparameter *upper-arm* '((22.0 -1.0 140.5 5.9 5.8 nil) (29.0 -1.0 140.5 5.5 5.3 t)
                             (34.0 -1.0 140.5 5.3 5.0 nil) (40.0 -1.0 140.5 4.6 4.4 t)

@@ -328,7 +328,32 @@ of the wrist's joint region, so the palm moves rigidly with the hand."
                     (* (body-fatten (third spec) 6) (sin th)))
               pts)))))
 
+(defvar *hand-cache* nil
+  "The hands built lately, as ((key . hand) ...), newest first: MAKE-HAND builds a hand once
+for each side, scale and set of tables and hands out copies.")
+
+(defun hand-cache-key (side)
+  "What a hand of SIDE depends on: the scales, and every table it is built from (compared
+with EQUAL, so a number changed in a table builds the hand anew)."
+  (list side *body-scale* *body-girth-scale* *palm* *palm-profile* *fingers* *carpus*
+        *thenar* *thumb-cmc* *thumb-line* *thumb-phalanges* *thumb-joint-rings* *thumb-pivots*
+        *finger-joint-kinds* (hand-origin) *joint-table*))
+
 (defun make-hand (side)
+  "SIDE's hand (:right or :left), ready to glue beyond the wrist's joint at its face start
+(see BUILD-HAND, which makes it): a copy of the one built for the same scales and tables,
+so that building many figures builds each hand once."
+  (unless (member side '(:right :left))
+    (error "make-hand: SIDE must be :right or :left, got ~s" side))
+  (let* ((key (hand-cache-key side))
+         (hit (assoc key *hand-cache* :test #'equal)))
+    (unless hit
+      (setq hit (cons key (build-hand side)))
+      (setq *hand-cache* (cons hit (body-slice *hand-cache* 0 7))))
+    ;; a copy: posing changes the solid it is given, and the cached one stays at rest
+    (translate (cdr hit) 0 0 0)))
+
+(defun build-hand (side)
   "SIDE's hand (:right or :left), ready to glue beyond the wrist's joint at its face start:
 the palm (the part SIDE-hand) with its thenar (SIDE-thenar) and a thumb and four fingers of three segments each (the
 parts SIDE-thumb-metacarpal, -proximal, -distal and SIDE-index-, -middle-, -ring-,

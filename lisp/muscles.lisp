@@ -75,34 +75,32 @@ alone."
         (list :child-shift (* 0.8 f) :child-scale (- 1 (* 0.2 f))))
       nil))
 
+(defun slide-muscle (axis degrees axes shift full)
+  "The muscle of a joint that, turned about one of AXES, slides the plate after it SHIFT
+centimetres toward its ring per FULL degrees either way (about another axis, nothing)."
+  (if (member axis axes)
+      (list :child-shift (* shift (flex-fraction degrees full)))
+      nil))
+
 (defun wrist-muscle (axis degrees)
   "A bent wrist draws the hand's first plate in toward the wrist ring."
-  (if (eq axis :x)
-      nil
-      (list :child-shift (* 0.4 (flex-fraction degrees 90)))))
+  (slide-muscle axis degrees '(:y :z) 0.4 90))
 
 (defun ankle-muscle (axis degrees)
   "Pointing or lifting the foot draws its first plate in toward the ankle ring."
-  (if (eq axis :x)
-      (list :child-shift (* 0.3 (flex-fraction degrees 45)))
-      nil))
+  (slide-muscle axis degrees '(:x) 0.3 45))
 
 (defun finger-muscle (axis degrees)
   "A finger's joint flexed (about y) draws the plate after it 1 mm toward its ring at 90
 degrees, so the crease folds on the palm side; the plate before it stays (the joint's region
 is short, and moving it too leaves the control plates no scale that keeps the volume).
 Spreading the finger (z) leaves the plates alone."
-  (if (eq axis :y)
-      (let ((f (flex-fraction degrees 90)))
-        (list :child-shift (* 0.1 f)))
-      nil))
+  (slide-muscle axis degrees '(:y) 0.1 90))
 
 (defun thumb-muscle (axis degrees)
   "The thumb's joints flex across the palm about z: like a finger's, the plate after the
 joint slides toward its ring.  The CMC's other axes leave the plates alone."
-  (if (eq axis :z)
-      (list :child-shift (* 0.15 (flex-fraction degrees 90)))
-      nil))
+  (slide-muscle axis degrees '(:z) 0.15 90))
 
 (defun neck-muscle (axis degrees)
   "Nodding or tilting the head draws the jaw's plate in toward the neck ring a little."

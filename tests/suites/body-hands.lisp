@@ -79,3 +79,23 @@
   (is-equal '("left-thumb-cmc" :z -10) (first (hand-pose "open" '(:left))))
   (is-equal (* 2 (length (second (assoc "fist" *hand-poses* :test #'string=))))
             (length (hand-pose "fist"))))
+
+(deftest hands-are-built-once-and-handed-out-as-copies ()
+  ;; a hand posed by its user leaves the next hand and the next figure at rest
+  (let ((h (make-hand :right)))
+    (pose h (hand-pose "fist" '(:right)))
+    (let ((again (make-hand :right)))
+      (is-near 0 (joint-angle again "right-index-pip" :y) 0)
+      (is (not (equal (solid-vertices h) (solid-vertices again))))
+      (is-equal (solid-vertices (make-hand :right)) (solid-vertices again))))
+  (is-near 0 (joint-angle (make-body) "right-index-pip" :y) 0)
+  ;; a number changed in a table builds the hand anew
+  (let* ((before (first (second (solid-bounds (make-hand :right)))))
+         (*fingers* (mapcar (lambda (f) (if (eq (first f) 'middle)
+                                            (append (body-slice f 0 5) (list (+ (nth 5 f) 1))
+                                                    (last f 2))
+                                            f))
+                            *fingers*))
+         (after (first (second (solid-bounds (make-hand :right))))))
+    (is (< (+ before 0.5) after)))
+  (signals error (make-hand :middle)))
