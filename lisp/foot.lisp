@@ -51,10 +51,15 @@
 
 (defun foot-ring (spec side)
   "The plate of SIDE's foot for SPEC: the right foot's points, or their mirror image in
-the plane x = 0 for the left (reversed, to wind the same way about the foot)."
-  (let ((pts (mapcar (lambda (p)
-                       (body-point (if (eq side :left) (- (first p)) (first p)) (second p) (third p)))
-                     (foot-ring-points spec))))
+the plane x = 0 for the left (reversed, to wind the same way about the foot).  Lengths
+scale with *BODY-SCALE*; the breadth (about the plate's centre) and the height (above the
+floor) also with *BODY-GIRTH-SCALE*, so the sole stays on the floor."
+  (let* ((g *body-girth-scale*)
+         (cx (first spec))
+         (pts (mapcar (lambda (p)
+                        (let ((x (+ cx (* g (- (first p) cx)))))
+                          (body-point (if (eq side :left) (- x) x) (second p) (* g (third p)))))
+                      (foot-ring-points spec))))
     (plate (if (eq side :left) (reverse pts) pts) :control (nth 7 spec))))
 
 (defun make-foot (side)

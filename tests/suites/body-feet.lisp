@@ -70,3 +70,21 @@
     (let ((p (nth tip (solid-vertices b))))
       (is (< (third p) (- (third rest) 5)))
       (is (< (second p) (- (second rest) 3))))))
+
+(deftest feet-scale-with-the-figure ()
+  ;; a figure scaled by height has feet scaled alike; a girth scale widens and thickens the
+  ;; foot, not lengthens it, and keeps the sole on the floor
+  (let* ((k (/ 162.8 175.6))
+         (short (subdivide (make-body :height 162.8) 2))
+         (wide (let ((*body-girth-scale* 1.2)) (subdivide (make-foot :right) 2)))
+         (plain (subdivide (make-foot :right) 2)))
+    (is-near (* k (first (section-extent *surface* 5.6 :level 0 :axis :x :part "right-foot")))
+             (first (section-extent short (* k 5.6) :level 0 :axis :x :part "right-foot")) 1d-6)
+    (let ((b0 (solid-bounds plain)) (b1 (solid-bounds wide)))
+      ;; each plate widens about its own centre, the plates' centres stay: about 1.2 wider
+      (let ((ratio (/ (- (first (second b1)) (first (first b1)))
+                      (- (first (second b0)) (first (first b0))))))
+        (is (< 1.17 ratio 1.21)))
+      (is-near (- (second (second b0)) (second (first b0)))
+               (- (second (second b1)) (second (first b1))) 1d-6)
+      (is-near (* 1.2 (third (first b0))) (third (first b1)) 1d-6))))
