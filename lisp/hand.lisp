@@ -276,7 +276,7 @@ control plate -- stays off the palm and apart from its neighbours' and the wrist
     (skin (mapcar (lambda (r)
                     (hand-ring side (list (- base (first r)) v -0.1 0 (* (second r) w)
                                           (* (second r) h) (third r))))
-                  '((0.65 1.05 nil) (0.5 1.03 nil) (0.35 1.02 t) (0.2 1.0 nil)))
+                  '((0.65 1.05 nil) (0.5 1.03 t) (0.35 1.02 t) (0.2 1.0 nil)))
           :name (format nil "~(~a~)-~(~a~)-knuckle" side (first spec)))))
 
 (defun finger-chain (side spec)

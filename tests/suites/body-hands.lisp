@@ -115,3 +115,17 @@
                (first (section-extent wide at :level 0 :axis :x :part "right-hand")) 1d-6))
     (is-near (- (first (second b0)) (first (first b0)))
              (- (first (second b2)) (first (first b2))) 1d-6)))
+
+(deftest hand-joints-reach-these-angles-alone ()
+  ;; each joint alone, as far as the hand bends today without crossing its level-2 surface
+  ;; (README: past these the volume solve or the neighbouring finger stops it)
+  (let ((h (make-hand-alone)))
+    (dolist (j '(("right-index-mcp" :y 60) ("right-middle-mcp" :y 70) ("right-little-mcp" :y 70)
+                 ("right-index-mcp" :y -15) ("right-index-mcp" :z 20) ("right-little-mcp" :z -20)
+                 ("right-middle-pip" :y 100) ("right-little-pip" :y 90) ("right-ring-dip" :y 90)
+                 ("right-index-dip" :y -10)
+                 ("right-thumb-cmc" :x -45) ("right-thumb-cmc" :y 60) ("right-thumb-cmc" :z 20)
+                 ("right-thumb-mcp" :z -50) ("right-thumb-ip" :z -80) ("right-thumb-ip" :z 20)))
+      (reset-pose h)
+      (pose h (list j))
+      (is-equal (list j 0) (list j (self-crossings h :level 2))))))
