@@ -7,7 +7,8 @@
 # a PNG's bytes at the compression level that was the only one. The pictures are of the
 # library's body and arm: when their shapes change, the checksums are recorded again from a
 # build of the previous rasterizer drawing the new shapes (the last time: the head with a
-# face and ears, lisp/face.lisp, drawn by the same rasterizer as before).
+# face and ears, lisp/face.lisp, and the hands and feet, lisp/hand.lisp and foot.lisp, drawn by
+# the same rasterizer as before).
 # Usage: sh tests/cli/pictures.sh DESSIN
 D=${1:-./dessin}
 case $D in /*) ;; *) D=$(pwd)/$D ;; esac
@@ -54,17 +55,17 @@ cat > "$t/pics.lisp" <<'LISP'
             (pick arm 10 10 :width 300 :height 300))))
 LISP
 out=$(cd "$(dirname "$0")/../.." && "$D" "$t/pics.lisp" "$t" 2>&1)
-check "pick on the body, a subdivision and an arm" "pick 27 9517 108" "$out"
+check "pick on the body, a subdivision and an arm" "pick 27 442 399" "$out"
 sum() { if [ -f "$t/$1" ]; then cksum < "$t/$1" | tr -s ' ' ' '; else echo missing; fi; }
-check "level-3 body, front, 512x512" "3325540137 786447" "$(sum b3-front.ppm)"
-check "level-3 body, three-quarter, 1 sample" "1346356245 360015" "$(sum b3-tq.ppm)"
-check "level-2 body, right, part palette, overlay" "180962807 460815" "$(sum b2-parts.ppm)"
-check "level-1 body, top, flat, wireframe" "4030906377 180015" "$(sum b1-flat.ppm)"
-check "level-2 body, orthographic, 3x3 samples, colour function" "1111848837 196623" "$(sum b2-ortho.ppm)"
-check "level-2 body, camera at the near plane" "1962763098 120015" "$(sum b2-near.ppm)"
-check "level-2 body, 4x4 samples, from below" "2063166179 9229" "$(sum b2-s4.ppm)"
-check "control body, colour list, wireframe, fov 60" "2469152459 172815" "$(sum b0-list.ppm)"
-check "level-2 arm, framed, overlay" "57219377 270015" "$(sum a2-frame.ppm)"
-check "control body as SVG, hidden lines" "3323127041 109985" "$(sum b0.svg)"
+check "level-3 body, front, 512x512" "3720152179 786447" "$(sum b3-front.ppm)"
+check "level-3 body, three-quarter, 1 sample" "3048281363 360015" "$(sum b3-tq.ppm)"
+check "level-2 body, right, part palette, overlay" "90337453 460815" "$(sum b2-parts.ppm)"
+check "level-1 body, top, flat, wireframe" "2389694738 180015" "$(sum b1-flat.ppm)"
+check "level-2 body, orthographic, 3x3 samples, colour function" "47389659 196623" "$(sum b2-ortho.ppm)"
+check "level-2 body, camera at the near plane" "3032533826 120015" "$(sum b2-near.ppm)"
+check "level-2 body, 4x4 samples, from below" "220678595 9229" "$(sum b2-s4.ppm)"
+check "control body, colour list, wireframe, fov 60" "3455202013 172815" "$(sum b0-list.ppm)"
+check "level-2 arm, framed, overlay" "575379077 270015" "$(sum a2-frame.ppm)"
+check "control body as SVG, hidden lines" "140281818 259404" "$(sum b0.svg)"
 # the PNG file's bytes at level 4 (the encoder's only level before levels were added)
-check "level-2 arm as PNG at *png-level* 4: the same bytes as before" "1194127033 7824" "$(sum a2.png)"
+check "level-2 arm as PNG at *png-level* 4: the same bytes as before" "1401980790 7993" "$(sum a2.png)"
