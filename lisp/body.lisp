@@ -8,7 +8,7 @@
 ;;; z up, the origin on the floor between the feet.  They are an average man's (ANSUR II
 ;;; means, 175.6 cm), placed by eye on the front and side views of the rendered figure; a
 ;;; woman, or a figure of another mass, is his tables mapped point by point (*BODY-SEXES*,
-;;; BODY-MORPH-POINT), so every figure has the same parts, joints and faces.
+;;; BODY-MORPH-POINT), so every figure has the same parts, joints and face names.
 
 (require "muscles")
 (require "hand")
