@@ -295,9 +295,14 @@ static void trace(V v)
 }
 
 /* What a live object costs beyond its cell: the malloc'd data it owns. Counted into the
- * live size, so that the next collection waits for as many new bytes as are in use. */
-static size_t data_bytes(ObjHeader *h)
+ * live size, so that the next collection waits for as many new bytes as are in use. The
+ * sweep asks only for the types in OWNS_DATA (a test it predicts well: most cells are
+ * conses), not through the switch for every cell. */
+#define OWNS_DATA ((1u << OT_STRING) | (1u << OT_VECTOR) | (1u << OT_HASHTABLE) \
+                   | (1u << OT_OPAQUE) | (1u << OT_STREAM))
+static inline size_t data_bytes(ObjHeader *h)
 {
+    if (!((1u << h->type) & OWNS_DATA)) return 0;
     switch (h->type) {
     case OT_STRING: return ((String *)h)->cap;
     case OT_VECTOR: return VEC(h)->len * sizeof(V);
