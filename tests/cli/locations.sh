@@ -17,7 +17,7 @@ first_line() {   # name, expected start of the first stderr line, file
 }
 
 printf '(defun helper (x)\n  (+ 1 (car x)))\n' > "$t/lib.lisp"
-printf '(load "lib.lisp")\n(defun churn () (let ((l nil)) (dotimes (i 300000) (push (list i i) l)) (length l)))\n(churn)\n(gc)\n(defun g (y)\n   (helper y))\n(g 5)\n' > "$t/main.lisp"
+printf '(load "lib.lisp")\n(defun churn () (let ((l nil)) (dotimes (i 2000) (push (list i i) l)) (length l)))\n(churn)\n(gc)\n(defun g (y)\n   (helper y))\n(gc)\n(g 5)\n' > "$t/main.lisp"
 first_line "a call in a loaded file's function, after collections" \
     "lib.lisp:2:8: error: CAR: argument LIST: the value 5 is not of type LIST" main.lisp
 
