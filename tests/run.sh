@@ -8,6 +8,11 @@
 DESSIN=${1:-./dessin}
 UNITDIR=${2:-build/tests}
 export DESSIN
+# The time limits catch a test that hangs. The instrumented builds (make sanitize's
+# AddressSanitizer, make stress's collection at every allocation) run many times slower, so
+# their limits are three times as long.
+scale=1
+case $DESSIN in *-san|*-stress) scale=3 ;; esac
 pass=0
 fail=0
 tmp=${TMPDIR:-/tmp}/dessin-test.$$
@@ -44,7 +49,7 @@ for t in tests/conformance/*.lisp; do
     if [ ! -f "$exp" ]; then
         echo "$t: FAIL no expected output ${exp##*/}"; fail=$((fail + 1)); continue
     fi
-    (cd "${t%/*}" && timeout 60 "$OLDPWD/$DESSIN" "${t##*/}") > "$tmp/out" 2> "$tmp/err" < /dev/null
+    (cd "${t%/*}" && timeout $((60 * scale)) "$OLDPWD/$DESSIN" "${t##*/}") > "$tmp/out" 2> "$tmp/err" < /dev/null
     if cmp -s "$tmp/out" "$exp"; then
         pass=$((pass + 1))
     else
@@ -57,7 +62,7 @@ done
 
 for t in tests/suites/*.lisp; do
     [ -f "$t" ] || continue
-    timeout 600 "$DESSIN" --test "$t" > "$tmp/out" 2>&1 < /dev/null
+    timeout $((600 * scale)) "$DESSIN" --test "$t" > "$tmp/out" 2>&1 < /dev/null
     rc=$?
     last=$(tail -n 1 "$tmp/out")
     case $last in
@@ -76,7 +81,7 @@ done
 
 for t in tests/cli/*.sh; do
     [ -f "$t" ] || continue
-    timeout 600 sh "$t" "$DESSIN" > "$tmp/out" 2>&1 < /dev/null
+    timeout $((600 * scale)) sh "$t" "$DESSIN" > "$tmp/out" 2>&1 < /dev/null
     count "${t##*/}" "$tmp/out" $?
 done
 
