@@ -50,7 +50,7 @@
 (deftest ankle-range-does-not-cross ()
   (dolist (a '((:x -50) (:x 20) (:y 35) (:y -25)))
     (dolist (side '(:right :left))
-      (let ((b (make-body))
+      (let ((b (translate *body* 0 0 0))
             (deg (if (and (eq side :left) (eq (first a) :y)) (- (second a)) (second a))))
         (pose b (list (list (format nil "~(~a~)-ankle" side) (first a) deg)))
         (let ((n (self-crossings b :level 2)))

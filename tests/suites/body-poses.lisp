@@ -17,8 +17,9 @@
 (defvar *rest-volume-3* (solid-volume (subdivide *rest* 3)))
 
 (defun posed-body (name &optional (level 0))
+  "A copy of the figure at rest (TRANSLATE by nothing copies it), posed as NAME."
   (let ((*volume-level* level)
-        (b (make-body)))
+        (b (translate *rest* 0 0 0)))
     (pose b (second (assoc name *everyday-poses* :test #'string=)))
     b))
 

@@ -117,9 +117,11 @@ arm turns into the trapezius: it needs a shoulder girdle that rises with the arm
 
 (deftest everyday-poses-hold-for-every-figure ()
   (dolist (args *figures*)
-    (let ((counts nil))
+    (let ((counts nil)
+          (figure (apply #'make-body args)))
       (dolist (p *everyday-poses*)
-        (let ((b (apply #'make-body args))
+        ;; each pose on a fresh copy of the figure (TRANSLATE by nothing copies it)
+        (let ((b (translate figure 0 0 0))
               (*volume-level* 0))
           (let* ((v0 (solid-volume b))
                  (n (progn (pose b (second p)) (self-crossings b :level 2))))
