@@ -14,6 +14,17 @@
 
 (defvar *man* (make-body))
 
+(defvar *built* nil "(arguments . figure) of each figure built so far.")
+
+(defun figure-of (args)
+  "A copy (TRANSLATE by nothing) of the figure MAKE-BODY builds from ARGS, built once: the
+checks below pose and measure the same five figures again and again."
+  (let ((hit (assoc args *built* :test #'equal)))
+    (unless hit
+      (setq hit (cons args (apply #'make-body args)))
+      (push hit *built*))
+    (translate (cdr hit) 0 0 0)))
+
 (defvar *tables*
   (mapcar (lambda (args)
             (format t "~&~%~{~(~s~) ~}~%" args)
@@ -54,7 +65,7 @@
 
 (deftest every-figure-has-the-same-parts-joints-and-faces ()
   (dolist (args *figures*)
-    (let ((b (apply #'make-body args)))
+    (let ((b (figure-of args)))
       (is-equal (solid-parts *man*) (solid-parts b))
       (is-equal (solid-joints *man*) (solid-joints b))
       (is-equal (solid-face-names *man*) (solid-face-names b))
@@ -76,7 +87,7 @@ the vertex nearest it."
 
 (deftest every-figure-is-its-own-mirror-image ()
   (dolist (args *figures*)
-    (is-equal (list args t) (list args (< (mirror-gap (apply #'make-body args)) 1d-9)))))
+    (is-equal (list args t) (list args (< (mirror-gap (figure-of args)) 1d-9)))))
 
 (deftest the-mean-figures-are-the-defaults ()
   ;; the man's mean mass and stature, given, build the default figure itself
@@ -118,7 +129,7 @@ arm turns into the trapezius: it needs a shoulder girdle that rises with the arm
 (deftest everyday-poses-hold-for-every-figure ()
   (dolist (args *figures*)
     (let ((counts nil)
-          (figure (apply #'make-body args)))
+          (figure (figure-of args)))
       (dolist (p *everyday-poses*)
         ;; each pose on a fresh copy of the figure (TRANSLATE by nothing copies it)
         (let ((b (translate figure 0 0 0))
@@ -139,7 +150,7 @@ arm turns into the trapezius: it needs a shoulder girdle that rises with the arm
   (dolist (args '((:sex :female) (:sex :male :mass 110)))
     (dolist (name '("sitting" "elbows flexed"))
       (let* ((*volume-level* 3)
-             (b (apply #'make-body args))
+             (b (figure-of args))
              (v0 (solid-volume (subdivide b 3))))
         (pose b (second (assoc name *everyday-poses* :test #'string=)))
         (is-equal (list args name t)
