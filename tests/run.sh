@@ -17,7 +17,11 @@ pass=0
 fail=0
 tmp=${TMPDIR:-/tmp}/dessin-test.$$
 mkdir -p "$tmp"
-trap 'rm -rf "$tmp"' EXIT INT TERM
+trap 'rm -rf "$tmp"' EXIT
+# a signal ends the run (the EXIT trap then removes the folder): a trap that only cleaned up
+# would let the loop go on without its folder
+trap 'exit 130' INT
+trap 'exit 143' TERM
 
 # count PASS/FAIL lines of a test's output; a non-zero exit with no FAIL line counts as one failure
 count() {
