@@ -10,9 +10,10 @@ UNITDIR=${2:-build/tests}
 export DESSIN
 # The time limits catch a test that hangs. The instrumented builds (make sanitize's
 # AddressSanitizer, make stress's collection at every allocation) run many times slower, so
-# their limits are three times as long.
+# their limits are longer: three times for the sanitizer, six for the collection at every
+# allocation (the body suites build many figures, and building one is mostly allocation).
 scale=1
-case $DESSIN in *-san|*-stress) scale=3 ;; esac
+case $DESSIN in *-san) scale=3 ;; *-stress) scale=6 ;; esac
 pass=0
 fail=0
 tmp=${TMPDIR:-/tmp}/dessin-test.$$
