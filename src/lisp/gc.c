@@ -13,7 +13,13 @@
 #define CLASS_STEP 8
 #define MAX_SMALL 256
 #define NCLASSES (MAX_SMALL / CLASS_STEP + 1)
+/* A collection sweeps every chunk, so under STRESS_GC (a collection at every allocation)
+ * small chunks keep the heap, and each sweep, near the live size. */
+#ifdef STRESS_GC
+#define CHUNK_BYTES (8 * 1024)
+#else
 #define CHUNK_BYTES (128 * 1024)
+#endif
 
 typedef struct Chunk { struct Chunk *next; size_t objsize, count; char *data; } Chunk;
 typedef struct FreeObj { ObjHeader h; struct FreeObj *next; } FreeObj;

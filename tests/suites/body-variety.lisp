@@ -28,7 +28,7 @@ checks below pose and measure the same five figures again and again."
 (defvar *tables*
   (mapcar (lambda (args)
             (format t "~&~%~{~(~s~) ~}~%" args)
-            (list args (apply #'body-measure-table args)))
+            (list args (apply #'body-measure-table :body (figure-of args) args)))
           *figures*)
   "(make-body-arguments table) of every figure, the table from BODY-MEASURE-TABLE.")
 
@@ -79,10 +79,12 @@ checks below pose and measure the same five figures again and again."
 (defun mirror-gap (solid)
   "The largest distance from a vertex of SOLID's control polyhedron, mirrored in x = 0, to
 the vertex nearest it."
-  (let ((worst 0))
-    (dolist (p (solid-vertices solid) worst)
-      (let* ((m (list (- (first p)) (second p) (third p)))
-             (q (nth (nearest-vertex solid m) (solid-vertices solid))))
+  (let ((worst 0)
+        (points (coerce (solid-vertices solid) 'vector)))
+    (dotimes (i (length points) worst)
+      (let* ((p (aref points i))
+             (m (list (- (first p)) (second p) (third p)))
+             (q (aref points (nearest-vertex solid m))))
         (setq worst (max worst (reduce #'+ (mapcar (lambda (a b) (abs (- a b))) m q))))))))
 
 (deftest every-figure-is-its-own-mirror-image ()
@@ -92,10 +94,10 @@ the vertex nearest it."
 (deftest the-mean-figures-are-the-defaults ()
   ;; the man's mean mass and stature, given, build the default figure itself
   (is-equal (solid-vertices *man*) (solid-vertices (make-body :sex :male :height 175.6 :mass 85.5)))
-  (is-equal (solid-vertices (make-body :sex :female))
+  (is-equal (solid-vertices (figure-of '(:sex :female)))
             (solid-vertices (make-body :sex :female :height 162.8 :mass 67.8)))
   ;; without a mass, the figure keeps its build at any height: scaled as a whole
-  (let* ((w (make-body :sex :female)) (small (make-body :sex :female :height 150))
+  (let* ((w (figure-of '(:sex :female))) (small (make-body :sex :female :height 150))
          (k (/ 150 162.8)))
     (is-near (* k k k) (/ (solid-volume small) (solid-volume w)) 1d-9)
     (is-near (* k (third (second (solid-bounds w)))) (third (second (solid-bounds small))) 1d-9))

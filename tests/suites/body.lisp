@@ -69,47 +69,35 @@
     (is-near 181.4 (- (first (second bounds)) (first (first bounds))) 5.4)
     (is-near 0.0 (+ (first (second bounds)) (first (first bounds))) 1d-9)))
 
+(defun mirror-partners (solid)
+  "A vector holding, for each vertex of SOLID, the index of the vertex at its mirror image in
+the plane x = 0 (within 1e-9 cm in each coordinate), or NIL where there is none."
+  (let* ((pts (coerce (solid-vertices solid) 'vector))
+         (partners (make-array (length pts) :initial-element nil)))
+    (dotimes (i (length pts) partners)
+      (let* ((p (aref pts i))
+             (q (list (- (first p)) (second p) (third p)))
+             (j (nearest-vertex solid q)))
+        (when (< (reduce #'max (mapcar (lambda (a b) (abs (- a b))) (aref pts j) q)) 1d-9)
+          (setf (aref partners i) j))))))
+
 (defun mirror-misses (solid)
   "How many of SOLID's vertices have no vertex at their mirror image in the plane x = 0
-(within 1e-9 cm): each vertex is filed by its coordinates rounded to 1e-6, and the
-mirror image is looked for in its cell and the cells around it."
-  (let ((cells (make-hash-table :test 'equal)) (misses 0))
-    (flet ((key (p) (mapcar (lambda (c) (round c 1d-6)) p)))
-      (dolist (p (solid-vertices solid))
-        (push p (gethash (key p) cells)))
-      (dolist (p (solid-vertices solid) misses)
-        (let* ((q (list (- (first p)) (second p) (third p)))
-               (k (key q))
-               (found nil))
-          (dolist (dx '(0 -1 1))
-            (dolist (dy '(0 -1 1))
-              (dolist (dz '(0 -1 1))
-                (dolist (r (gethash (list (+ (first k) dx) (+ (second k) dy) (+ (third k) dz))
-                                    cells))
-                  (when (< (reduce #'max (mapcar (lambda (a b) (abs (- a b))) r q)) 1d-9)
-                    (setq found t))))))
-          (unless found (setq misses (+ misses 1))))))))
+(within 1e-9 cm)."
+  (count nil (mirror-partners solid)))
 
 (defun mirror-face-misses (solid)
   "How many of SOLID's faces have no face on the mirror images of their vertices (each
 vertex's mirror found as MIRROR-MISSES finds it): with its vertices, this makes SOLID's
 connectivity its own mirror image, so that every subdivision of it is too."
-  (let ((index (make-hash-table :test 'equal))
+  (let ((partners (mirror-partners solid))
         (faces (make-hash-table :test 'equal))
-        (misses 0)
-        (pts (coerce (solid-vertices solid) 'vector)))
-    (flet ((key (p) (mapcar (lambda (c) (round c 1d-6)) p))
-           (face-key (f) (sort (copy-list f) #'<)))
-      (dotimes (i (length pts))
-        (setf (gethash (key (aref pts i)) index) i))
+        (misses 0))
+    (flet ((face-key (f) (sort (copy-list f) #'<)))
       (dolist (f (solid-faces solid))
         (setf (gethash (face-key f) faces) t))
       (dolist (f (solid-faces solid) misses)
-        (let ((mirrored (mapcar (lambda (v)
-                                  (let ((p (aref pts v)))
-                                    (gethash (key (list (- (first p)) (second p) (third p)))
-                                             index)))
-                                f)))
+        (let ((mirrored (mapcar (lambda (v) (aref partners v)) f)))
           (unless (and (every #'identity mirrored) (gethash (face-key mirrored) faces))
             (setq misses (+ misses 1))))))))
 
@@ -126,13 +114,13 @@ connectivity its own mirror image, so that every subdivision of it is too."
   (is-equal 0 (mirror-misses (subdivide (make-trunk) 1)))
   ;; the checks can fail: one vertex moved off the mirror is missed twice (it and its
   ;; partner), and the faces round it lose their mirrored faces
-  (let ((b (make-body)))
+  (let ((b (translate *body* 0 0 0)))
     (move-vertex b (nearest-vertex b '(11 -15.8 88)) 0 0.01 0)
     (is-equal 2 (mirror-misses b))
     (is (< 0 (mirror-face-misses b))))
   ;; a pose given mirrored on the two sides keeps the mirror (posing moves vertices and
   ;; keeps the faces, so the level-2 surface of the pose is mirrored too)
-  (let ((b (make-body)))
+  (let ((b (translate *body* 0 0 0)))
     (pose b '(("right-shoulder" :y 85) ("left-shoulder" :y -85) ("right-elbow" :z 40)
               ("left-elbow" :z -40) ("right-hip" :x 60) ("left-hip" :x 60) ("right-knee" :x -70)
               ("left-knee" :x -70) ("waist" :x 40) ("neck" :x -20)))
@@ -150,7 +138,7 @@ connectivity its own mirror image, so that every subdivision of it is too."
   (signals error (make-body :weight 70)))
 
 (deftest body-every-joint-keeps-volume ()
-  (let* ((body (make-body))
+  (let* ((body (translate *body* 0 0 0))
          (v0 (solid-volume body))
          (regions (mapcar (lambda (j) (joint-region-volume body j)) (solid-joints body))))
     (pose body '(("right-shoulder" :y 60) ("left-shoulder" :y -60)
@@ -171,7 +159,7 @@ connectivity its own mirror image, so that every subdivision of it is too."
     (is-near v0 (solid-volume body) 1d-6)))
 
 (deftest body-limbs-follow-their-joints ()
-  (let* ((body (make-body))
+  (let* ((body (translate *body* 0 0 0))
          (pivot (joint-pivot body "right-shoulder"))
          (tip (nearest-vertex body '(95 0 140)))
          (left-tip (nearest-vertex body '(-95 0 140)))
