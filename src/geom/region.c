@@ -1072,6 +1072,33 @@ static int pose_regions_get(const Model *m, const Layout *L, const Frames *F,
 
 /* ----- holding the volumes of a pose -------------------------------------------------- */
 
+/* Whether every point region R measures has moved by the one rigid motion T from rest: its
+ * vertices (within 1e-12 of their size) and the centres of the rigid caps it closes with. A
+ * rigid motion keeps the volume of every level's surface, so such a region keeps its rest
+ * volume with its plates as they are, and the solve is skipped: a joint at rest inside a
+ * part that moves as a whole (a finger while the arm swings) costs a scan of its vertices. */
+static int region_moves_rigidly(const Model *m, const Frames *F, const Region *R, const Xform *T,
+                                const double *xyz)
+{
+    for (int k = 0; k < R->mesh.nv; k++) {
+        int v = R->vmap[k];
+        double p[3];
+        xform_point(T, m->rest + 3 * v, p);
+        for (int q = 0; q < 3; q++)
+            if (!(fabs(p[q] - xyz[3 * v + q]) <= 1e-12 * (1 + fabs(p[q])))) return 0;
+    }
+    for (int k = 0; k < R->nzb; k++) {
+        int z = R->zb[3 * k + 2];
+        if (z >= 0) continue;
+        int g = -2 - z + 1;   /* the cap's rigid group: 0 the root, g > 0 joint g - 1's child */
+        static const Xform identity = {{1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}};
+        const Xform *G = g > 0 ? &F->child[g - 1] : &identity;
+        for (int q = 0; q < 9; q++) if (!(fabs(G->r[q] - T->r[q]) <= 1e-12)) return 0;
+        for (int q = 0; q < 3; q++) if (!(fabs(G->t[q] - T->t[q]) <= 1e-12 * (1 + fabs(T->t[q])))) return 0;
+    }
+    return 1;
+}
+
 int pose_hold_volumes(const Model *m, const Layout *L, const Frames *F, double *out)
 {
     int rc = GEOM_OK;
@@ -1101,6 +1128,7 @@ int pose_hold_volumes(const Model *m, const Layout *L, const Frames *F, double *
                 dirty[j] = 0;
                 if (fabs(vol - target[j]) <= 1e-13 * fabs(target[j])) continue;
             }
+            if (sweep == 0 && region_moves_rigidly(m, F, &regions[j], &F->child[j], out)) continue;
             double s;
             if ((rc = solve_scale(m, j, &regions[j], target[j], out, &s))) goto done;
             dirty[j] = 0;

@@ -393,6 +393,47 @@ static void test_two_arms(void)
             CHECK(name, reld(z, z0) < 1e-9);
         }
     }
+    /* A joint at rest in a chain that moves as a whole: the right shoulder alone turns, the
+     * right elbow stays straight. The elbow's zone moves rigidly, so it keeps its volume
+     * with its plates as they are (the solve is skipped): every vertex of the elbow's
+     * child part keeps its rest distance to every other, and the zone its rest volume. */
+    for (int K = 0; K <= 3; K += 3) {
+        for (int j = 0; j < 4; j++) {
+            body.joints[j].volume_level = K;
+            body.joints[j].angle[0] = body.joints[j].angle[1] = body.joints[j].angle[2] = 0;
+            e[j] = muscle_effect_none();
+        }
+        body.joints[rs].angle[2] = 35;
+        body.joints[rs].angle[1] = -20;
+        e[rs] = (MuscleEffect){-0.3, 0.6, 1, 1.05};
+        snprintf(name, sizeof name, "the right shoulder alone turns, volume level %d", K);
+        CHECK_INT(name, GEOM_OK, pose_apply(&body, e));
+        int fore = body.joints[re].child_part, far = 0;
+        double worst = 0;
+        for (int a = 0; a < body.mesh.nv; a++) {
+            if (body.mesh.vpart[a] != fore) continue;
+            far++;
+            for (int b = 0; b < a; b++) {
+                if (body.mesh.vpart[b] != fore) continue;
+                double dr = 0, dp = 0;
+                for (int q = 0; q < 3; q++) {
+                    double x = body.rest[3 * a + q] - body.rest[3 * b + q];
+                    double y = body.mesh.xyz[3 * a + q] - body.mesh.xyz[3 * b + q];
+                    dr += x * x; dp += y * y;
+                }
+                worst = fmax(worst, fabs(sqrt(dp) - sqrt(dr)));
+            }
+        }
+        snprintf(name, sizeof name, "level %d: the straight elbow's forearm (%d vertices) moves rigidly (%.1e)", K, far, worst);
+        CHECK(name, far >= 12 && worst < 1e-12);
+        double z0, z, zs0, zs;
+        joint_region_volume(&body, re, K, body.rest, &z0);
+        joint_region_volume(&body, re, K, NULL, &z);
+        joint_region_volume(&body, rs, K, body.rest, &zs0);
+        joint_region_volume(&body, rs, K, NULL, &zs);
+        snprintf(name, sizeof name, "level %d: the straight elbow's zone keeps %.12g, the turned shoulder's %.12g", K, z0, zs0);
+        CHECK(name, reld(z, z0) < 1e-9 && reld(zs, zs0) < 1e-9);
+    }
     model_free(&chest); model_free(&c1); model_free(&c2); model_free(&b1); model_free(&body);
 }
 
