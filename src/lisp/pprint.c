@@ -180,191 +180,53 @@ static int next(PP *p, V *l, V *out)
 
 typedef void (*Layout)(PP *p, V list);
 
-/* elements separated by one kind of conditional newline (pprint-fill, pprint-linear) */
-static void sep_list(PP *p, V list, int kind)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    for (;;) {
-        OUT();
-        DONE_IF_END();
-        text(p, " ");
-        nl(p, kind);
-    }
-done:
-    end(p, ")");
-}
+/* ---- layouts as programs ----
+ * Most of SBCL's layouts are FORMAT strings (~:<...~:>) over the form's elements; here each is
+ * a string of steps of the same kind, run by run_layout inside a block "(...)":
+ *   o        the next element (~W); the block ends when there is none
+ *   ^        the block ends when the list is exhausted (~^)
+ *   ' '      a space
+ *   f l m M  a fill, linear, miser or mandatory newline (~:_ ~_ ~@_ ~:@_)
+ *   1 3 c    indent the block by 1 or 3, or to the current column (~1I ~3I ~0:I)
+ *   { }      the steps between, again and again until the block ends (~@{ ~})
+ *   T        the rest as TAGBODY's: tags at the block's indentation, forms one further,
+ *            each after a space and a linear newline
+ * and steps that print the next element with a layout of its own:
+ *   F N      filled or linear (pprint-fill, pprint-linear)
+ *   L        a lambda list
+ *   D        DOLIST's (var form result)
+ *   Q        a part of a LOOP: a clause's keyword after a mandatory newline
+ *   K I      a clause of CASE (keys filled) or of TYPECASE (as linear_items)
+ *   b g v    LET's bindings, FLET's definitions, DO's variables: a list of its own whose
+ *            items are one a line when they do not fit */
+static void run_layout(PP *p, V list, const char *prog);
 
-static void lay_fill(PP *p, V list) { sep_list(p, list, NL_FILL); }
-static void lay_linear(PP *p, V list) { sep_list(p, list, NL_LINEAR); }
+static void lay_fill(PP *p, V list) { run_layout(p, list, "^{o^ f}"); }
+static void lay_linear(PP *p, V list) { run_layout(p, list, "^{o^ l}"); }
 
-/* a function call: arguments filled after the operator, aligned with the first */
-static void call_with(PP *p, V list, int kind)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_FILL);
-    indent(p, IND_CURRENT, 0);
-    for (;;) {
-        OUT();
-        DONE_IF_END();
-        text(p, " ");
-        nl(p, kind);
-    }
-done:
-    end(p, ")");
-}
-
-static void lay_call(PP *p, V list) { call_with(p, list, NL_FILL); }
-static void lay_spread(PP *p, V list) { call_with(p, list, NL_MANDATORY); }
-
-/* the rest of the forms of a body, each after a linear newline */
-#define BODY_LINEAR() for (;;) { DONE_IF_END(); text(p, " "); nl(p, NL_LINEAR); OUT(); }
+/* a function call: arguments filled (or each on a line) after the operator, aligned */
+static void lay_call(PP *p, V list) { run_layout(p, list, "^o^ fc{o^ f}"); }
+static void lay_spread(PP *p, V list) { run_layout(p, list, "^o^ fc{o^ M}"); }
 
 /* (block name . body), (when test . body), (defvar name value doc), ... */
-static void lay_block(PP *p, V list)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    indent(p, IND_BLOCK, 3);
-    text(p, " ");
-    nl(p, NL_FILL);
-    OUT();
-    indent(p, IND_BLOCK, 1);
-    BODY_LINEAR();
-done:
-    end(p, ")");
-}
+static void lay_block(PP *p, V list) { run_layout(p, list, "^o^3 fo1{^ lo}"); }
+static void lay_lambda(PP *p, V list) { run_layout(p, list, "^o^3 fL1{^ lo}"); }
+static void lay_defun(PP *p, V list) { run_layout(p, list, "^o^ mco^ fL1{^ lo}"); }
 
-static void lambda_list(PP *p, V ll);
-
-static void lay_lambda(PP *p, V list)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    indent(p, IND_BLOCK, 3);
-    text(p, " ");
-    nl(p, NL_FILL);
-    V x;
-    POP(x);
-    lambda_list(p, x);
-    indent(p, IND_BLOCK, 1);
-    BODY_LINEAR();
-done:
-    end(p, ")");
-}
-
-static void lay_defun(PP *p, V list)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_MISER);
-    indent(p, IND_CURRENT, 0);
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_FILL);
-    V x;
-    POP(x);
-    lambda_list(p, x);
-    indent(p, IND_BLOCK, 1);
-    BODY_LINEAR();
-done:
-    end(p, ")");
-}
-
-/* a list whose elements are separated by linear newlines, as LET's bindings are */
-static void linear_items(PP *p, V v)
-{
-    LIST_BLOCK(v);
-    DONE_IF_END();
-    OUT();
-    BODY_LINEAR();
-done:
-    end(p, ")");
-}
-
-/* a body after a mandatory newline: ~1I~^~:@_~@{~W~^ ~_~} */
-#define BODY_MANDATORY() \
-    indent(p, IND_BLOCK, 1); \
-    DONE_IF_END(); \
-    nl(p, NL_MANDATORY); \
-    for (;;) { OUT(); DONE_IF_END(); text(p, " "); nl(p, NL_LINEAR); }
+/* a list whose elements are separated by linear newlines, as LET's bindings are; and one
+ * whose first element is filled, as a CASE clause's keys or an &key parameter's (var key) */
+static void linear_items(PP *p, V v) { run_layout(p, v, "^o{^ lo}"); }
+static void fill_head_items(PP *p, V v) { run_layout(p, v, "^F{^ lo}"); }
 
 /* (OP head (item ...) . body), as SBCL lays out LET and FLET: the items one a line when
- * they do not fit, each printed by ITEM, then the body on lines of its own */
-static void items_and_body(PP *p, V list, void (*item)(PP *p, V v))
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_MISER);
-    V items;
-    POP(items);
-    if (IS_CONS(items) || NILP(items)) {
-        V l2 = items;
-        begin(p, "(");
-        for (;;) {
-            if (NILP(l2)) break;
-            if (!IS_CONS(l2)) { text(p, ". "); object(p, l2); break; }
-            V it = CAR(l2);
-            l2 = CDR(l2);
-            item(p, it);
-            if (NILP(l2)) break;
-            text(p, " ");
-            nl(p, NL_LINEAR);
-        }
-        end(p, ")");
-    } else object(p, items);
-    BODY_MANDATORY();
-done:
-    end(p, ")");
-}
-
-static void lay_let(PP *p, V list) { items_and_body(p, list, linear_items); }
+ * they do not fit, then the body on lines of its own (~1I~^~:@_~@{~W~^ ~_~}) */
+static void lay_let(PP *p, V list) { run_layout(p, list, "^o^ mb1^M{o^ l}"); }
 
 /* one definition of FLET or LABELS: (name lambda-list . body) */
-static void flet_def(PP *p, V v)
-{
-    LIST_BLOCK(v);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    indent(p, IND_BLOCK, 3);
-    text(p, " ");
-    nl(p, NL_FILL);
-    V x;
-    POP(x);
-    lambda_list(p, x);
-    indent(p, IND_BLOCK, 1);
-    nl(p, NL_MANDATORY);
-    for (;;) { DONE_IF_END(); OUT(); DONE_IF_END(); text(p, " "); nl(p, NL_LINEAR); }
-done:
-    end(p, ")");
-}
+static void flet_def(PP *p, V v) { run_layout(p, v, "^o^3 fL1M{^o^ l}"); }
 
 /* FLET without a body (or a name like (FLET F :IN G)): the elements without breaks */
-static void flet_plain(PP *p, V list)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    for (;;) { DONE_IF_END(); text(p, " "); OUT(); }
-done:
-    end(p, ")");
-}
+static void flet_plain(PP *p, V list) { run_layout(p, list, "^o{^ o}"); }
 
 static void lay_flet(PP *p, V list)
 {
@@ -373,25 +235,10 @@ static void lay_flet(PP *p, V list)
         flet_plain(p, list);
         return;
     }
-    items_and_body(p, list, flet_def);
+    run_layout(p, list, "^o^ mg1^M{o^ l}");
 }
 
-static void lay_if(PP *p, V list)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    indent(p, IND_CURRENT, 0);
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_MANDATORY);
-    for (;;) { OUT(); DONE_IF_END(); text(p, " "); nl(p, NL_MANDATORY); }
-done:
-    end(p, ")");
-}
+static void lay_if(PP *p, V list) { run_layout(p, list, "^o^ co^ M{o^ M}"); }
 
 static void lay_quote(PP *p, V list)
 {
@@ -424,192 +271,34 @@ static void lay_setq(PP *p, V list)
     nl(p, NL_MISER);
     if (!IS_CONS(l)) { object(p, l); goto done; }
     begin(p, "");
-    for (;;) {
+    for (int value = 0;; value = !value) {   /* a place, then its value */
         V x;
-        indent(p, IND_BLOCK, 2);
+        indent(p, IND_BLOCK, value ? 0 : 2);
         if (!next(p, &l, &x)) break;
         object(p, x);
         if (NILP(l)) break;
         text(p, " ");
-        nl(p, NL_FILL);
-        indent(p, IND_BLOCK, 0);
-        if (!next(p, &l, &x)) break;
-        object(p, x);
-        if (NILP(l)) break;
-        text(p, " ");
-        nl(p, NL_MANDATORY);
+        nl(p, value ? NL_MANDATORY : NL_FILL);
     }
     end(p, "");
 done:
     end(p, ")");
 }
 
-/* tags at the block's indentation, forms one further, each after a linear newline */
-#define TAGBODY_GUTS() for (;;) { \
-        DONE_IF_END(); \
-        text(p, " "); \
-        V f_; POP(f_); \
-        indent(p, IND_BLOCK, IS_CONS(f_) ? 1 : 0); \
-        nl(p, NL_LINEAR); \
-        object(p, f_); \
-    }
+static void lay_tagbody(PP *p, V list) { run_layout(p, list, "^oT"); }
 
-static void lay_tagbody(PP *p, V list)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    TAGBODY_GUTS();
-done:
-    end(p, ")");
-}
+static void lay_case(PP *p, V list) { run_layout(p, list, "^o^ 3fo1{^ lK}"); }
+static void lay_typecase(PP *p, V list) { run_layout(p, list, "^o^ 3fo1{^ lI}"); }
 
-/* a clause of CASE or TYPECASE: the keys (filled, for CASE) then the forms */
-static void case_clause(PP *p, V v, int keys_fill)
-{
-    LIST_BLOCK(v);
-    DONE_IF_END();
-    V k;
-    POP(k);
-    if (keys_fill) lay_fill(p, k);
-    else object(p, k);
-    BODY_LINEAR();
-done:
-    end(p, ")");
-}
-
-static void case_with(PP *p, V list, int keys_fill)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    indent(p, IND_BLOCK, 3);
-    nl(p, NL_FILL);
-    OUT();
-    indent(p, IND_BLOCK, 1);
-    for (;;) {
-        DONE_IF_END();
-        text(p, " ");
-        nl(p, NL_LINEAR);
-        V c;
-        POP(c);
-        case_clause(p, c, keys_fill);
-    }
-done:
-    end(p, ")");
-}
-
-static void lay_case(PP *p, V list) { case_with(p, list, 1); }
-static void lay_typecase(PP *p, V list) { case_with(p, list, 0); }
-
-static void lay_dbind(PP *p, V list)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    indent(p, IND_BLOCK, 3);
-    text(p, " ");
-    nl(p, NL_LINEAR);
-    V x;
-    POP(x);
-    lambda_list(p, x);
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_LINEAR);
-    OUT();
-    DONE_IF_END();
-    indent(p, IND_BLOCK, 1);
-    BODY_LINEAR();
-done:
-    end(p, ")");
-}
+static void lay_dbind(PP *p, V list) { run_layout(p, list, "^o^3 lL^ lo^1{^ lo}"); }
 
 /* one variable of DO: (var init step) */
-static void do_var(PP *p, V v)
-{
-    LIST_BLOCK(v);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_MISER);
-    indent(p, IND_CURRENT, 0);
-    OUT();
-    BODY_LINEAR();
-done:
-    end(p, ")");
-}
-
-static void lay_do(PP *p, V list)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    indent(p, IND_CURRENT, 0);
-    V vars;
-    POP(vars);
-    if (IS_CONS(vars) || NILP(vars)) {
-        V l2 = vars;
-        begin(p, "(");
-        for (;;) {
-            if (NILP(l2)) break;
-            if (!IS_CONS(l2)) { text(p, ". "); object(p, l2); break; }
-            V d = CAR(l2);
-            l2 = CDR(l2);
-            do_var(p, d);
-            if (NILP(l2)) break;
-            nl(p, NL_MANDATORY);
-        }
-        end(p, ")");
-    } else object(p, vars);
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_LINEAR);
-    V test;
-    POP(test);
-    lay_linear(p, test);
-    TAGBODY_GUTS();
-done:
-    end(p, ")");
-}
+static void do_var(PP *p, V v) { run_layout(p, v, "^o^ mco{^ lo}"); }
+static void lay_do(PP *p, V list) { run_layout(p, list, "^o^ cv^ lNT"); }
 
 /* DOLIST's and DOTIMES's (var form result) */
-static void dolist_spec(PP *p, V v)
-{
-    LIST_BLOCK(v);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_FILL);
-    indent(p, IND_CURRENT, 0);
-    OUT();
-    BODY_LINEAR();
-done:
-    end(p, ")");
-}
-
-static void lay_dolist(PP *p, V list)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    indent(p, IND_BLOCK, 3);
-    text(p, " ");
-    nl(p, NL_FILL);
-    V spec;
-    POP(spec);
-    dolist_spec(p, spec);
-    TAGBODY_GUTS();
-done:
-    end(p, ")");
-}
+static void dolist_spec(PP *p, V v) { run_layout(p, v, "^o^ fco{^ lo}"); }
+static void lay_dolist(PP *p, V list) { run_layout(p, list, "^o^3 fDT"); }
 
 static const char *const loop_clauses[] = {
     "AND", "WITH", "FOR", "INITIALLY", "FINALLY", "DO", "DOING", "COLLECT", "COLLECTING",
@@ -631,83 +320,12 @@ static void lay_loop(PP *p, V list)
 {
     V clauses = CDR(list);
     if (!IS_CONS(clauses) || IS_CONS(CAR(clauses))) { lay_spread(p, list); return; }
-    LIST_BLOCK(list);
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    indent(p, IND_CURRENT, 0);
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    for (;;) {
-        V x;
-        POP(x);
-        if (loop_clause_p(x)) nl(p, NL_MANDATORY);
-        object(p, x);
-        DONE_IF_END();
-        text(p, " ");
-    }
-done:
-    end(p, ")");
+    run_layout(p, list, "o^ co^ {Q^ }");
 }
 
-static void lay_prog2(PP *p, V list)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    indent(p, IND_BLOCK, 3);
-    text(p, " ");
-    nl(p, NL_FILL);
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_LINEAR);
-    OUT();
-    DONE_IF_END();
-    indent(p, IND_BLOCK, 1);
-    BODY_LINEAR();
-done:
-    end(p, ")");
-}
-
-static void lay_progv(PP *p, V list)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    indent(p, IND_BLOCK, 3);
-    text(p, " ");
-    nl(p, NL_LINEAR);
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_LINEAR);
-    OUT();
-    DONE_IF_END();
-    indent(p, IND_BLOCK, 1);
-    BODY_LINEAR();
-done:
-    end(p, ")");
-}
-
-static void lay_prog(PP *p, V list)
-{
-    LIST_BLOCK(list);
-    DONE_IF_END();
-    OUT();
-    DONE_IF_END();
-    text(p, " ");
-    nl(p, NL_MISER);
-    V vars;
-    POP(vars);
-    lay_fill(p, vars);
-    TAGBODY_GUTS();
-done:
-    end(p, ")");
-}
+static void lay_prog2(PP *p, V list) { run_layout(p, list, "^o^3 fo^ lo^1{^ lo}"); }
+static void lay_progv(PP *p, V list) { run_layout(p, list, "^o^3 lo^ lo^1{^ lo}"); }
+static void lay_prog(PP *p, V list) { run_layout(p, list, "^o^ mFT"); }
 
 /* a call of a macro with &body after n other parameters: those on lines of their own
  * indented 3 after the first, the body on lines of its own indented 1 */
@@ -738,56 +356,101 @@ done:
 
 static void lay_define_condition(PP *p, V list) { call_form(p, list, 3); }
 
-/* elements of a lambda list inside its block: the lists are printed with linear newlines,
- * after &optional and &key their inner lists as well */
-static void ll_required(PP *p, V arg) { linear_items(p, arg); }
-
-static void ll_optional(PP *p, V arg, int key)
-{
-    LIST_BLOCK(arg);
-    DONE_IF_END();
-    if (key) {
-        V k;
-        POP(k);
-        if (IS_CONS(k) || NILP(k)) {
-            V l2 = k;
-            begin(p, "(");
-            V x;
-            if (!NILP(l2)) {
-                if (next(p, &l2, &x)) {
-                    object(p, x);
-                    while (!NILP(l2)) {
-                        text(p, " ");
-                        nl(p, NL_FILL);
-                        if (!next(p, &l2, &x)) break;
-                        object(p, x);
-                    }
-                }
-            }
-            end(p, ")");
-        } else object(p, k);
-    } else OUT();
-    BODY_LINEAR();
-done:
-    end(p, ")");
-}
-
+/* A lambda list: its parameters are printed with linear newlines, after &key their (var key)
+ * filled as well. */
 static void lambda_list(PP *p, V ll)
 {
     LIST_BLOCK(ll);
-    int state = 0, first = 1;   /* 0 required, 1 optional, 2 key */
+    int key = 0, first = 1;
     for (;;) {
         DONE_IF_END();
         if (!first) text(p, " ");
         V arg;
         POP(arg);
-        if (arg == S_AND_OPTIONAL || arg == S_AND_AUX) { state = 1; nl(p, NL_LINEAR); }
-        else if (arg == S_AND_REST || arg == S_AND_BODY) { state = 0; nl(p, NL_LINEAR); }
-        else if (arg == S_AND_KEY) { state = 2; nl(p, NL_LINEAR); }
-        else nl(p, NL_FILL);
-        if (state == 0) ll_required(p, arg);
-        else ll_optional(p, arg, state == 2);
+        if (arg == S_AND_OPTIONAL || arg == S_AND_AUX || arg == S_AND_REST || arg == S_AND_BODY) {
+            key = 0;
+            nl(p, NL_LINEAR);
+        } else if (arg == S_AND_KEY) {
+            key = 1;
+            nl(p, NL_LINEAR);
+        } else nl(p, NL_FILL);
+        if (key) fill_head_items(p, arg);
+        else linear_items(p, arg);
         first = 0;
+    }
+done:
+    end(p, ")");
+}
+
+/* The elements of list v in a block of their own, each printed by ITEM, with a space (when
+ * SPACE) and a newline of KIND between two: LET's bindings, FLET's definitions, DO's
+ * variables. A non-list is printed as it is. */
+static void item_list(PP *p, V v, Layout item, int space, int kind)
+{
+    if (!IS_CONS(v) && !NILP(v)) {
+        object(p, v);
+        return;
+    }
+    begin(p, "(");
+    for (;;) {
+        if (NILP(v)) break;
+        if (!IS_CONS(v)) { text(p, ". "); object(p, v); break; }
+        V it = CAR(v);
+        v = CDR(v);
+        item(p, it);
+        if (NILP(v)) break;
+        if (space) text(p, " ");
+        nl(p, kind);
+    }
+    end(p, ")");
+}
+
+/* Runs a layout program (above) over list. */
+static void run_layout(PP *p, V list, const char *prog)
+{
+    LIST_BLOCK(list);
+    const char *loop = prog;
+    for (const char *s = prog;; s++) {
+        V x;
+        switch (*s) {
+        case 0: goto done;
+        case 'o': OUT(); break;
+        case '^': DONE_IF_END(); break;
+        case ' ': text(p, " "); break;
+        case 'f': nl(p, NL_FILL); break;
+        case 'l': nl(p, NL_LINEAR); break;
+        case 'm': nl(p, NL_MISER); break;
+        case 'M': nl(p, NL_MANDATORY); break;
+        case '1': indent(p, IND_BLOCK, 1); break;
+        case '3': indent(p, IND_BLOCK, 3); break;
+        case 'c': indent(p, IND_CURRENT, 0); break;
+        case '{': loop = s; break;
+        case '}': s = loop; break;
+        case 'T':
+            for (;;) {
+                DONE_IF_END();
+                text(p, " ");
+                POP(x);
+                indent(p, IND_BLOCK, IS_CONS(x) ? 1 : 0);
+                nl(p, NL_LINEAR);
+                object(p, x);
+            }
+        case 'F': POP(x); lay_fill(p, x); break;
+        case 'N': POP(x); lay_linear(p, x); break;
+        case 'L': POP(x); lambda_list(p, x); break;
+        case 'D': POP(x); dolist_spec(p, x); break;
+        case 'K': POP(x); fill_head_items(p, x); break;
+        case 'I': POP(x); linear_items(p, x); break;
+        case 'Q':
+            POP(x);
+            if (loop_clause_p(x)) nl(p, NL_MANDATORY);
+            object(p, x);
+            break;
+        case 'b': POP(x); item_list(p, x, linear_items, 1, NL_LINEAR); break;
+        case 'g': POP(x); item_list(p, x, flet_def, 1, NL_LINEAR); break;
+        case 'v': POP(x); item_list(p, x, do_var, 0, NL_MANDATORY); break;
+        default: lisp_error("PROGRAM-ERROR", "pprint: no layout step '%c'", *s);
+        }
     }
 done:
     end(p, ")");
