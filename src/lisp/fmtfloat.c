@@ -358,6 +358,36 @@ static double scale_exponent(double x, int single, int *ex_out)
     return single ? (double)(float)z : z;
 }
 
+/* With a width w: takes the digits from the room left, and the zero before the point and the
+ * one after it where there is room for them (the one before is kept for the one after);
+ * returns the room left. */
+static int fit_zeros(FlonumText *ft, int w, int spaceleft)
+{
+    if (w == FMT_NONE) return spaceleft;
+    spaceleft -= (int)ft->s.len;
+    if (ft->lpoint) {
+        if (spaceleft > 0 || ft->tpoint) spaceleft--;
+        else ft->lpoint = 0;
+    }
+    if (ft->tpoint) {
+        if (spaceleft > 0) spaceleft--;
+        else ft->tpoint = 0;
+    }
+    return spaceleft;
+}
+
+/* The padding up to the width, the sign, then the digits with their zeros. */
+static void put_digits(StrBuf *out, const FlonumText *ft, int w, int spaceleft, int pad,
+                       int neg, int atsign)
+{
+    if (w != FMT_NONE) put_n(out, (char)pad, spaceleft);
+    if (neg) sb_putc(out, '-');
+    else if (atsign) sb_putc(out, '+');
+    if (ft->lpoint) sb_putc(out, '0');
+    sb_write(out, ft->s.data, ft->s.len);
+    if (ft->tpoint) sb_putc(out, '0');
+}
+
 /* ---- the directives -------------------------------------------------------------------- */
 
 int fmtfloat_fixed(StrBuf *out, double x, int single, int w, int d, int k, int ovf, int pad,
@@ -368,31 +398,13 @@ int fmtfloat_fixed(StrBuf *out, double x, int single, int w, int d, int k, int o
     if (w != FMT_NONE && (atsign || neg)) spaceleft--;
     FlonumText ft;
     flonum_to_string(&ft, fabs(x), single, spaceleft, d, k == FMT_NONE ? 0 : k, 0);
-    int lpoint = ft.lpoint, tpoint = ft.tpoint;
-    if (d == 0) tpoint = 0;
-    if (w != FMT_NONE) {
-        spaceleft -= (int)ft.s.len;
-        if (lpoint) {
-            if (spaceleft > 0 || tpoint) spaceleft--;
-            else lpoint = 0;
-        }
-        if (tpoint) {
-            if (spaceleft > 0) spaceleft--;
-            else tpoint = 0;
-        }
-    }
+    if (d == 0) ft.tpoint = 0;
+    spaceleft = fit_zeros(&ft, w, spaceleft);
     int overflow = 0;
     if (w != FMT_NONE && spaceleft < 0 && ovf >= 0) {
         put_n(out, (char)ovf, w);
         overflow = 1;
-    } else {
-        if (w != FMT_NONE) put_n(out, (char)pad, spaceleft);
-        if (neg) sb_putc(out, '-');
-        else if (atsign) sb_putc(out, '+');
-        if (lpoint) sb_putc(out, '0');
-        sb_write(out, ft.s.data, ft.s.len);
-        if (tpoint) sb_putc(out, '0');
-    }
+    } else put_digits(out, &ft, w, spaceleft, pad, neg, atsign);
     sb_free(&ft.s);
     return overflow;
 }
@@ -421,28 +433,12 @@ void fmtfloat_exp(StrBuf *out, double x, int single, int w, int d, int e, int k,
     int fmin = k < 0 ? 1 : fdig;
     FlonumText ft;
     flonum_to_string(&ft, num, single, spaceleft, fdig, k, fmin == FMT_NONE ? 0 : fmin);
-    int lpoint = ft.lpoint, tpoint = ft.tpoint;
-    if (fdig == 0) tpoint = 0;
-    if (w != FMT_NONE) {
-        spaceleft -= (int)ft.s.len;
-        if (lpoint) {
-            if (spaceleft > 0 || tpoint) spaceleft--;
-            else lpoint = 0;
-        }
-        if (tpoint) {
-            if (spaceleft <= 0) tpoint = 0;
-            else spaceleft--;
-        }
-    }
+    if (fdig == 0) ft.tpoint = 0;
+    spaceleft = fit_zeros(&ft, w, spaceleft);
     if (w != FMT_NONE && spaceleft < 0 && ovf >= 0) {
         put_n(out, (char)ovf, w);
     } else {
-        if (w != FMT_NONE) put_n(out, (char)pad, spaceleft);
-        if (neg) sb_putc(out, '-');
-        else if (atsign) sb_putc(out, '+');
-        if (lpoint) sb_putc(out, '0');
-        sb_write(out, ft.s.data, ft.s.len);
-        if (tpoint) sb_putc(out, '0');
+        put_digits(out, &ft, w, spaceleft, pad, neg, atsign);
         sb_putc(out, (char)(marker >= 0 ? marker : single ? 'f' : 'e'));
         sb_putc(out, expt < 0 ? '-' : '+');
         if (e != FMT_NONE) put_n(out, '0', e - elen0);
