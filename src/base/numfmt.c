@@ -129,17 +129,28 @@ int numfmt_digits(double x, char digits[20], int *exp10)
     return n;
 }
 
+/* The start of numfmt_plain and numfmt_lisp: a zero is written whole (its sign kept); another
+ * number's digits go in digits (n of them, the point after the e-th) and its sign in buf,
+ * and the rest is written where the returned pointer is. */
+static size_t put_zero(char *buf, const char *zero)
+{
+    strcpy(buf, zero);
+    return strlen(buf);
+}
+
+static char *sign_and_digits(double x, char *buf, char *digits, int *n, int *e)
+{
+    *n = numfmt_digits(x, digits, e);
+    if (x < 0) *buf++ = '-';
+    return buf;
+}
+
 size_t numfmt_plain(double x, char *buf)
 {
+    if (x == 0) return put_zero(buf, signbit(x) ? "-0" : "0");
     char digits[20];
     int e, n;
-    char *p = buf;
-    if (x == 0) {
-        strcpy(buf, signbit(x) ? "-0" : "0");
-        return strlen(buf);
-    }
-    n = numfmt_digits(x, digits, &e);
-    if (x < 0) *p++ = '-';
+    char *p = sign_and_digits(x, buf, digits, &n, &e);
     if (e > 0 && e <= 17 && n <= e) {            /* integer: digits then zeros */
         memcpy(p, digits, n); p += n;
         for (int i = n; i < e; i++) *p++ = '0';
@@ -161,15 +172,10 @@ size_t numfmt_plain(double x, char *buf)
 
 size_t numfmt_lisp(double x, char *buf)
 {
+    if (x == 0) return put_zero(buf, signbit(x) ? "-0.0" : "0.0");
     char digits[20];
     int e, n;
-    char *p = buf;
-    if (x == 0) {
-        strcpy(buf, signbit(x) ? "-0.0" : "0.0");
-        return strlen(buf);
-    }
-    n = numfmt_digits(x, digits, &e);
-    if (x < 0) *p++ = '-';
+    char *p = sign_and_digits(x, buf, digits, &n, &e);
     double ax = fabs(x);
     if (ax >= 1e-3 && ax < 1e7) {
         if (e > 0) {
