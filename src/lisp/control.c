@@ -39,13 +39,8 @@ size_t special_top;
 
 void special_bind(V sym, V value)
 {
-    if (special_top == special_cap) {
-        size_t cap = special_cap ? special_cap * 2 : 1024;
-        SpecialBinding *s = realloc(specials, cap * sizeof *s);
-        if (!s) lisp_error("STORAGE-CONDITION", "out of memory");
-        specials = s;
-        special_cap = cap;
-    }
+    if (special_top == special_cap)
+        specials = lisp_grow(specials, &special_cap, sizeof *specials, 1024);
     specials[special_top].sym = sym;
     specials[special_top].old = SYM(sym)->value;
     special_top++;

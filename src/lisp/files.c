@@ -129,13 +129,7 @@ static V open_file(int argc, V *argv, int atomic)
         if (!fp) file_error("OPEN", path, "cannot write");
         return stream_make(ST_FILE_OUT, fp, argv[0], 1);
     }
-    if (npending == cap_pending) {
-        size_t nc = cap_pending ? cap_pending * 2 : 8;
-        Pending *np = realloc(pending, nc * sizeof *np);
-        if (!np) lisp_error("STORAGE-CONDITION", "out of memory");
-        pending = np;
-        cap_pending = nc;
-    }
+    if (npending == cap_pending) pending = lisp_grow(pending, &cap_pending, sizeof *pending, 8);
     AtomicFile af;
     if (atomic_open(&af, path, "OPEN")) lisp_error("FILE-ERROR", "OPEN: %s", geom_error_message());
     /* CLOSE hands the FILE back to atomic_commit or atomic_abort; a stream collected

@@ -213,9 +213,7 @@ static V print_string_at0(V v, int escape)
     StrBuf b;
     sb_init(&b);
     pp_print_at(&b, v, escape, 0);
-    V s = lisp_make_string(b.data ? b.data : "", b.len);
-    sb_free(&b);
-    return s;
+    return sb_take_string(&b);
 }
 
 DEFUN("PRIN1-TO-STRING", prin1_to_string, 1, 1, "(object)", "Return the text PRIN1 would print for OBJECT.")
@@ -310,8 +308,6 @@ V lisp_print_to_string(V v, int escape)
     StrBuf b;
     sb_init(&b);
     lisp_print_to(&b, v, escape);
-    V s = lisp_make_string(b.data ? b.data : "", b.len);
-    sb_free(&b);
-    return s;
+    return sb_take_string(&b);
 }
 #endif

@@ -272,6 +272,10 @@ void *lisp_cleanup_push(CleanupFn fn, void *data);   /* data; on failure runs fn
 void *lisp_cleanup_alloc(size_t bytes, const char *fn);   /* calloc'd, freed by cleanup */
 /* realloc of lisp_cleanup_alloc'd memory (or NULL: a new block), kept on the stack */
 void *lisp_cleanup_realloc(void *data, size_t bytes, const char *fn);
+/* A full growing array (elements of elem bytes, *cap of them) reallocated with twice the
+ * capacity (first, when it had none), out of memory being a STORAGE-CONDITION: the caller
+ * checks for room, `if (n == cap) items = lisp_grow(items, &cap, sizeof *items, 64);`. */
+void *lisp_grow(void *items, size_t *cap, size_t elem, size_t first);
 struct StrBuf *lisp_cleanup_strbuf(const char *fn);   /* an empty StrBuf, sb_free'd and freed */
 void lisp_cleanup_done(void *data);    /* runs data's cleanup now */
 void *lisp_cleanup_keep(void *data);   /* forgets data's cleanup; returns data */
@@ -338,6 +342,7 @@ void sb_putc(StrBuf *b, char c);
 void sb_puts(StrBuf *b, const char *s);
 void sb_write(StrBuf *b, const char *s, size_t n);
 void sb_printf(StrBuf *b, const char *fmt, ...);
+V sb_take_string(StrBuf *b);   /* b's text as a new Lisp string; b is freed (empty again) */
 
 void lisp_print_to(StrBuf *out, V v, int escape);   /* escape=1: prin1, 0: princ */
 V lisp_print_to_string(V v, int escape);

@@ -56,11 +56,7 @@ static int gave_up(const PP *p) { return p->dry && (p->forced || p->text.len > p
 static void add_op(PP *p, int kind, int sub, int amount)
 {
     if (p->dry) return;
-    if (p->n == p->cap) {
-        p->cap = p->cap ? p->cap * 2 : 64;
-        p->ops = realloc(p->ops, p->cap * sizeof *p->ops);
-        if (!p->ops) lisp_error("STORAGE-CONDITION", "out of memory");
-    }
+    if (p->n == p->cap) p->ops = lisp_grow(p->ops, &p->cap, sizeof *p->ops, 64);
     Op *o = &p->ops[p->n++];
     o->pos = p->text.len;
     o->kind = kind;
@@ -74,11 +70,7 @@ static void add_op(PP *p, int kind, int sub, int amount)
 
 static void mark_write(PP *p)
 {
-    if (p->nw == p->wcap) {
-        p->wcap = p->wcap ? p->wcap * 2 : 64;
-        p->wends = realloc(p->wends, p->wcap * sizeof *p->wends);
-        if (!p->wends) lisp_error("STORAGE-CONDITION", "out of memory");
-    }
+    if (p->nw == p->wcap) p->wends = lisp_grow(p->wends, &p->wcap, sizeof *p->wends, 64);
     p->wends[p->nw++] = p->text.len;
 }
 

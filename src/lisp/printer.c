@@ -290,9 +290,7 @@ V lisp_print_to_string(V v, int escape)
     StrBuf b;
     sb_init(&b);
     print_obj(&b, v, escape, 0);
-    V s = lisp_make_string(b.data ? b.data : "", b.len);
-    sb_free(&b);
-    return s;
+    return sb_take_string(&b);
 }
 
 void init_printer(void)

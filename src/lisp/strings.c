@@ -373,9 +373,7 @@ DEFUN("WRITE-TO-STRING", write_to_string, 1, -1, "(object &key (escape t) pretty
     sb_init(&b);
     pp_print_mode(&b, argv[0], k[0] == UNBOUND || !NILP(k[0]), 0,
                   k[1] == UNBOUND ? pp_enabled() : !NILP(k[1]));
-    V s = lisp_make_string(b.data ? b.data : "", b.len);
-    sb_free(&b);
-    return s;
+    return sb_take_string(&b);
 }
 
 /* ---- sequences: a uniform view of lists, vectors and strings ------------------------------ */

@@ -26,6 +26,23 @@ static void sb_reserve(StrBuf *b, size_t extra)
     b->data = d;
     b->cap = cap;
 }
+
+V sb_take_string(StrBuf *b)
+{
+    V s = lisp_make_string(b->data ? b->data : "", b->len);
+    sb_free(b);
+    return s;
+}
+
+void *lisp_grow(void *items, size_t *cap, size_t elem, size_t first)
+{
+    size_t c = *cap ? *cap * 2 : first;
+    void *g = realloc(items, c * elem);
+    if (!g) lisp_error("STORAGE-CONDITION", "out of memory");
+    *cap = c;
+    return g;
+}
+
 void sb_write(StrBuf *b, const char *s, size_t n)
 {
     sb_reserve(b, n);
