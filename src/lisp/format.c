@@ -5,6 +5,7 @@
 #include "lisp/core.h"
 #include "lisp/fmtfloat.h"
 #include "lisp/pprint.h"
+#include "lisp/printer.h"
 
 #include <ctype.h>
 #include <stdlib.h>
@@ -360,35 +361,7 @@ static void print_in_radix(StrBuf *out, V v, int radix, int depth)
     if (radix == 10 || (!IS_CONS(v) && !IS_VECTOR(v))) { lisp_print_to(out, v, 0); return; }
     if (depth > 10000) { sb_puts(out, "..."); return; }
     CHECK_CSTACK();
-    if (IS_VECTOR(v)) {
-        sb_puts(out, "#(");
-        for (size_t i = 0; i < VEC(v)->len; i++) {
-            if (i) sb_putc(out, ' ');
-            print_in_radix(out, VEC(v)->items[i], radix, depth + 1);
-        }
-        sb_putc(out, ')');
-        return;
-    }
-    V head = CAR(v), rest = CDR(v);
-    if ((head == S_QUOTE || head == S_FUNCTION) && IS_CONS(rest) && NILP(CDR(rest))) {
-        sb_puts(out, head == S_QUOTE ? "'" : "#'");
-        print_in_radix(out, CAR(rest), radix, depth + 1);
-        return;
-    }
-    sb_putc(out, '(');
-    for (;;) {
-        print_in_radix(out, CAR(v), radix, depth + 1);
-        v = CDR(v);
-        if (NILP(v)) break;
-        if (!IS_CONS(v)) {
-            sb_puts(out, " . ");
-            print_in_radix(out, v, radix, depth + 1);
-            break;
-        }
-        sb_putc(out, ' ');
-        lisp_check_interrupt();
-    }
-    sb_putc(out, ')');
+    print_compound(out, v, print_in_radix, radix, depth);
 }
 
 static void dir_integer(const Out *o, const Tok *t, Args *a, int radix)

@@ -199,27 +199,36 @@ static void print_stream(StrBuf *out, V v)
     }
 }
 
-static void print_obj(StrBuf *out, V v, int escape, int depth);
-
-static void print_list(StrBuf *out, V v, int escape, int depth)
+void print_compound(StrBuf *out, V v, PrintElement elt, int arg, int depth)
 {
+    if (IS_VECTOR(v)) {
+        Vector *vec = VEC(v);
+        sb_puts(out, "#(");
+        for (size_t i = 0; i < vec->len; i++) {
+            if (i) sb_putc(out, ' ');
+            elt(out, vec->items[i], arg, depth + 1);
+        }
+        sb_putc(out, ')');
+        return;
+    }
     V head = CAR(v), rest = CDR(v);
     if ((head == S_QUOTE || head == S_FUNCTION) && IS_CONS(rest) && NILP(CDR(rest))) {
         sb_puts(out, head == S_QUOTE ? "'" : "#'");
-        print_obj(out, CAR(rest), escape, depth + 1);
+        elt(out, CAR(rest), arg, depth + 1);
         return;
     }
     sb_putc(out, '(');
     for (;;) {
-        print_obj(out, CAR(v), escape, depth + 1);
+        elt(out, CAR(v), arg, depth + 1);
         v = CDR(v);
         if (NILP(v)) break;
         if (!IS_CONS(v)) {
             sb_puts(out, " . ");
-            print_obj(out, v, escape, depth + 1);
+            elt(out, v, arg, depth + 1);
             break;
         }
         sb_putc(out, ' ');
+        lisp_check_interrupt();
     }
     sb_putc(out, ')');
 }
@@ -232,20 +241,10 @@ static void print_obj(StrBuf *out, V v, int escape, int depth)
     if (depth > PRINT_DEPTH_LIMIT) { sb_puts(out, "..."); return; }
     CHECK_CSTACK();
     switch (OBJ(v)->type) {
-    case OT_CONS: print_list(out, v, escape, depth); break;
+    case OT_CONS: case OT_VECTOR: print_compound(out, v, print_obj, escape, depth); break;
     case OT_SYMBOL: print_symbol(out, v, escape); break;
     case OT_STRING: print_string(out, v, escape); break;
     case OT_DOUBLE: case OT_RATIO: num_print(out, v); break;
-    case OT_VECTOR: {
-        Vector *vec = VEC(v);
-        sb_puts(out, "#(");
-        for (size_t i = 0; i < vec->len; i++) {
-            if (i) sb_putc(out, ' ');
-            print_obj(out, vec->items[i], escape, depth + 1);
-        }
-        sb_putc(out, ')');
-        break;
-    }
     case OT_BUILTIN: case OT_CLOSURE: print_function(out, v); break;
     case OT_HASHTABLE: {
         static const char *const tests[] = { "EQ", "EQL", "EQUAL", "EQUALP" };

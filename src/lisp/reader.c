@@ -229,6 +229,22 @@ static void tok_put(char c)
     tok[tok_len] = 0;
 }
 
+/* The characters up to the closing delim onto the token, a backslash escaping the next one
+ * (|...| in a symbol, "..." a string); the end of the input inside is an error about WHAT. */
+static void read_delimited(Reader *r, int line, int col, int delim, const char *what)
+{
+    for (;;) {
+        int c = getch(r);
+        if (c == EOF) read_eof_in(r, line, col, what);
+        if (c == delim) break;
+        if (c == '\\') {
+            c = getch(r);
+            if (c == EOF) read_eof_in(r, line, col, what);
+        }
+        tok_put((char)c);
+    }
+}
+
 typedef struct {
     int escaped;        /* some character was escaped: never a number */
     int colon;          /* index of the first unescaped ':' or -1 */
@@ -259,16 +275,7 @@ static void read_token(Reader *r, int c, int line, int col, TokenInfo *ti)
         } else if (c == '|') {
             ti->escaped = 1;
             ti->only_dots = 0;
-            for (;;) {
-                int e = getch(r);
-                if (e == EOF) read_eof_in(r, line, col, "a |...| symbol");
-                if (e == '|') break;
-                if (e == '\\') {
-                    e = getch(r);
-                    if (e == EOF) read_eof_in(r, line, col, "a |...| symbol");
-                }
-                tok_put((char)e);
-            }
+            read_delimited(r, line, col, '|', "a |...| symbol");
         } else {
             if (c == ':') {
                 if (ti->colon < 0) ti->colon = (int)tok_len;
@@ -574,16 +581,7 @@ static V read_string(Reader *r, int line, int col)
     tok_len = 0;
     tok_put(0);
     tok_len = 0;
-    for (;;) {
-        int c = getch(r);
-        if (c == EOF) read_eof_in(r, line, col, "a string");
-        if (c == '"') break;
-        if (c == '\\') {
-            c = getch(r);
-            if (c == EOF) read_eof_in(r, line, col, "a string");
-        }
-        tok_put((char)c);
-    }
+    read_delimited(r, line, col, '"', "a string");
     return lisp_make_string(tok, tok_len);
 }
 
