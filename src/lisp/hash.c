@@ -71,17 +71,22 @@ static uint32_t hash_eql(V v)
     return hash_eq(v);
 }
 
+/* A list's hash from seed and the hashes (by elt) of its first 16 elements, of those 4 deep at
+ * most, and of a dotted tail. */
+static uint32_t hash_list(V v, int depth, uint32_t seed, uint32_t (*elt)(V v, int depth))
+{
+    uint32_t h = seed;
+    int n = 0;
+    for (; IS_CONS(v) && n < 16; v = CDR(v), n++)
+        h = h * 31 + (depth < 4 ? elt(CAR(v), depth + 1) : 7);
+    if (!IS_CONS(v) && !NILP(v)) h = h * 31 + elt(v, depth + 1);
+    return mix64(h);
+}
+
 static uint32_t hash_equal(V v, int depth)
 {
     if (IS_STRING(v)) return hash_bytes(STR(v)->data, STR(v)->len, 0);
-    if (IS_CONS(v)) {
-        uint32_t h = 17;
-        int n = 0;
-        for (; IS_CONS(v) && n < 16; v = CDR(v), n++)
-            h = h * 31 + (depth < 4 ? hash_equal(CAR(v), depth + 1) : 7);
-        if (!IS_CONS(v) && !NILP(v)) h = h * 31 + hash_equal(v, depth + 1);
-        return mix64(h);
-    }
+    if (IS_CONS(v)) return hash_list(v, depth, 17, hash_equal);
     return hash_eql(v);
 }
 
@@ -108,14 +113,7 @@ static uint32_t hash_equalp(V v, int depth)
             h = h * 31 + (depth < 4 ? hash_equalp(VEC(v)->items[i], depth + 1) : 7);
         return mix64(h);
     }
-    if (IS_CONS(v)) {
-        uint32_t h = 19;
-        int n = 0;
-        for (; IS_CONS(v) && n < 16; v = CDR(v), n++)
-            h = h * 31 + (depth < 4 ? hash_equalp(CAR(v), depth + 1) : 7);
-        if (!IS_CONS(v) && !NILP(v)) h = h * 31 + hash_equalp(v, depth + 1);
-        return mix64(h);
-    }
+    if (IS_CONS(v)) return hash_list(v, depth, 19, hash_equalp);
     if (IS_HASHTABLE(v)) return mix64(((HashTable *)v)->count + 101);
     /* a structure: its type and its slots, as equalp compares them */
     V type, names;
