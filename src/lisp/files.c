@@ -75,6 +75,17 @@ static int kw_is(V v, const char *name)
 
 static const char *kw_name(V v) { return IS_SYMBOL(v) ? STR(SYM(v)->name)->data : "?"; }
 
+/* OPEN of a file that does not exist, by its :if-does-not-exist DNE: 1 when OPEN returns NIL,
+ * 0 for :CREATE; :ERROR and any other value signal. */
+static int open_missing(const char *path, V dne)
+{
+    if (NILP(dne)) return 1;
+    if (kw_is(dne, "ERROR")) { errno = ENOENT; file_error("OPEN", path, "cannot open"); }
+    if (!kw_is(dne, "CREATE"))
+        lisp_error("PROGRAM-ERROR", "OPEN: bad :IF-DOES-NOT-EXIST %s", kw_name(dne));
+    return 0;
+}
+
 /* OPEN writes straight to the file, as SBCL does; WITH-OPEN-FILE opens through
  * %OPEN-ATOMIC, whose output goes to a temporary that replaces the file at close. Both take
  * OPEN's keywords and report errors as OPEN. */
@@ -89,10 +100,7 @@ static V open_file(int argc, V *argv, int atomic)
     if (kw_is(dir, "INPUT")) {
         V dne = k[2] == UNBOUND ? lisp_keyword("ERROR") : k[2];
         if (!exists) {
-            if (NILP(dne)) return NIL;
-            if (kw_is(dne, "ERROR")) { errno = ENOENT; file_error("OPEN", path, "cannot open"); }
-            if (!kw_is(dne, "CREATE"))
-                lisp_error("PROGRAM-ERROR", "OPEN: bad :IF-DOES-NOT-EXIST %s", kw_name(dne));
+            if (open_missing(path, dne)) return NIL;
             FILE *c = fopen(path, "a");
             if (!c) file_error("OPEN", path, "cannot create");
             fclose(c);
@@ -108,10 +116,7 @@ static V open_file(int argc, V *argv, int atomic)
     V ie = k[1] == UNBOUND ? lisp_keyword("ERROR") : k[1];
     V dne = k[2] == UNBOUND ? lisp_keyword("CREATE") : k[2];
     if (!exists) {
-        if (NILP(dne)) return NIL;
-        if (kw_is(dne, "ERROR")) { errno = ENOENT; file_error("OPEN", path, "cannot open"); }
-        if (!kw_is(dne, "CREATE"))
-            lisp_error("PROGRAM-ERROR", "OPEN: bad :IF-DOES-NOT-EXIST %s", kw_name(dne));
+        if (open_missing(path, dne)) return NIL;
     } else {
         if (NILP(ie)) return NIL;
         if (kw_is(ie, "ERROR")) { errno = EEXIST; file_error("OPEN", path, "cannot open"); }
