@@ -530,6 +530,22 @@ static void skip_block_comment(Reader *r, int line, int col)
     }
 }
 
+/* The next item after a list's dot (items that read as nothing skipped, as a comment), with
+ * where it starts in *tl, *tc; the end of the input is an error about the list begun at
+ * line, col. */
+static int read_after_dot(Reader *r, int line, int col, V *item, int *tl, int *tc)
+{
+    for (;;) {
+        skip_whitespace_and_comments(r);
+        *tl = r->src->line;
+        *tc = r->src->col;
+        int k = read_item(r, item);
+        if (k == R_NONE) continue;
+        if (k == R_EOF) read_eof_in(r, line, col, "a list");
+        return k;
+    }
+}
+
 /* Elements up to ')' after '(' (or "#("); dotted tails only when dots_ok. */
 static V read_list_body(Reader *r, int line, int col, int dots_ok)
 {
@@ -544,27 +560,15 @@ static V read_list_body(Reader *r, int line, int col, int dots_ok)
         if (k == R_CLOSE) break;
         if (k == R_DOT) {
             if (!dots_ok || NILP(head)) read_error_at(r, il, ic, "dot context error");
-            for (;;) {
-                skip_whitespace_and_comments(r);
-                int tl = r->src->line, tc = r->src->col;
-                int k1 = read_item(r, &item);
-                if (k1 == R_OBJ) break;
-                if (k1 == R_NONE) continue;
-                if (k1 == R_EOF) read_eof_in(r, line, col, "a list");
+            int tl, tc;
+            int k1 = read_after_dot(r, line, col, &item, &tl, &tc);
+            if (k1 != R_OBJ)
                 read_error_at(r, tl, tc, k1 == R_CLOSE ? "nothing after the dot in a list"
                                                        : "two dots in a list");
-            }
             CDR(tail) = item;
-            for (;;) {
-                V extra = NIL;
-                skip_whitespace_and_comments(r);
-                int el = r->src->line, ec = r->src->col;
-                int k2 = read_item(r, &extra);
-                if (k2 == R_CLOSE) break;
-                if (k2 == R_NONE) continue;
-                if (k2 == R_EOF) read_eof_in(r, line, col, "a list");
-                read_error_at(r, el, ec, "more than one object after dot in a list");
-            }
+            V extra = NIL;
+            if (read_after_dot(r, line, col, &extra, &tl, &tc) != R_CLOSE)
+                read_error_at(r, tl, tc, "more than one object after dot in a list");
             break;
         }
         V cell = lisp_cons(item, NIL);
