@@ -194,8 +194,9 @@ void lisp_gc(void);
  *         }
  *     The body sees its own spec as `self` (self->name is "SKIN": never type it again).
  *  2. REGISTER(skin) in that file's init function, which a start-up table calls once: a
- *     new file of the core adds its init to linit.c's table, a new file of src/bind to
- *     bind_init.c's (and its prototype to bind_init.h).
+ *     new file of the core adds its init to src/lisp/linit.c's table (its prototype in the
+ *     library's header), a new file of src/bind to src/bind/bind_init.c's (and its
+ *     prototype to bind_init.h).
  * min/max count positional arguments (max -1: &rest or &key). At registration the arglist
  * is checked against min/max and its keywords derived; a malformed arglist, or lisp_keys
  * in a builtin whose arglist has no &key (or an out[] of another size), stops the program
