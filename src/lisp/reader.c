@@ -229,6 +229,22 @@ static void tok_put(char c)
     tok[tok_len] = 0;
 }
 
+/* The characters up to the closing delim onto the token, a backslash escaping the next one
+ * (|...| in a symbol, "..." a string); the end of the input inside is an error about WHAT. */
+static void read_delimited(Reader *r, int line, int col, int delim, const char *what)
+{
+    for (;;) {
+        int c = getch(r);
+        if (c == EOF) read_eof_in(r, line, col, what);
+        if (c == delim) break;
+        if (c == '\\') {
+            c = getch(r);
+            if (c == EOF) read_eof_in(r, line, col, what);
+        }
+        tok_put((char)c);
+    }
+}
+
 typedef struct {
     int escaped;        /* some character was escaped: never a number */
     int colon;          /* index of the first unescaped ':' or -1 */
@@ -259,16 +275,7 @@ static void read_token(Reader *r, int c, int line, int col, TokenInfo *ti)
         } else if (c == '|') {
             ti->escaped = 1;
             ti->only_dots = 0;
-            for (;;) {
-                int e = getch(r);
-                if (e == EOF) read_eof_in(r, line, col, "a |...| symbol");
-                if (e == '|') break;
-                if (e == '\\') {
-                    e = getch(r);
-                    if (e == EOF) read_eof_in(r, line, col, "a |...| symbol");
-                }
-                tok_put((char)e);
-            }
+            read_delimited(r, line, col, '|', "a |...| symbol");
         } else {
             if (c == ':') {
                 if (ti->colon < 0) ti->colon = (int)tok_len;
@@ -523,6 +530,22 @@ static void skip_block_comment(Reader *r, int line, int col)
     }
 }
 
+/* The next item after a list's dot (items that read as nothing skipped, as a comment), with
+ * where it starts in *tl, *tc; the end of the input is an error about the list begun at
+ * line, col. */
+static int read_after_dot(Reader *r, int line, int col, V *item, int *tl, int *tc)
+{
+    for (;;) {
+        skip_whitespace_and_comments(r);
+        *tl = r->src->line;
+        *tc = r->src->col;
+        int k = read_item(r, item);
+        if (k == R_NONE) continue;
+        if (k == R_EOF) read_eof_in(r, line, col, "a list");
+        return k;
+    }
+}
+
 /* Elements up to ')' after '(' (or "#("); dotted tails only when dots_ok. */
 static V read_list_body(Reader *r, int line, int col, int dots_ok)
 {
@@ -537,27 +560,15 @@ static V read_list_body(Reader *r, int line, int col, int dots_ok)
         if (k == R_CLOSE) break;
         if (k == R_DOT) {
             if (!dots_ok || NILP(head)) read_error_at(r, il, ic, "dot context error");
-            for (;;) {
-                skip_whitespace_and_comments(r);
-                int tl = r->src->line, tc = r->src->col;
-                int k1 = read_item(r, &item);
-                if (k1 == R_OBJ) break;
-                if (k1 == R_NONE) continue;
-                if (k1 == R_EOF) read_eof_in(r, line, col, "a list");
+            int tl, tc;
+            int k1 = read_after_dot(r, line, col, &item, &tl, &tc);
+            if (k1 != R_OBJ)
                 read_error_at(r, tl, tc, k1 == R_CLOSE ? "nothing after the dot in a list"
                                                        : "two dots in a list");
-            }
             CDR(tail) = item;
-            for (;;) {
-                V extra = NIL;
-                skip_whitespace_and_comments(r);
-                int el = r->src->line, ec = r->src->col;
-                int k2 = read_item(r, &extra);
-                if (k2 == R_CLOSE) break;
-                if (k2 == R_NONE) continue;
-                if (k2 == R_EOF) read_eof_in(r, line, col, "a list");
-                read_error_at(r, el, ec, "more than one object after dot in a list");
-            }
+            V extra = NIL;
+            if (read_after_dot(r, line, col, &extra, &tl, &tc) != R_CLOSE)
+                read_error_at(r, tl, tc, "more than one object after dot in a list");
             break;
         }
         V cell = lisp_cons(item, NIL);
@@ -574,16 +585,7 @@ static V read_string(Reader *r, int line, int col)
     tok_len = 0;
     tok_put(0);
     tok_len = 0;
-    for (;;) {
-        int c = getch(r);
-        if (c == EOF) read_eof_in(r, line, col, "a string");
-        if (c == '"') break;
-        if (c == '\\') {
-            c = getch(r);
-            if (c == EOF) read_eof_in(r, line, col, "a string");
-        }
-        tok_put((char)c);
-    }
+    read_delimited(r, line, col, '"', "a string");
     return lisp_make_string(tok, tok_len);
 }
 
