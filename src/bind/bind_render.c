@@ -64,7 +64,7 @@ static void parse_options(const char *fn, const SolidObj *s, V *kv, RenderOption
         const char *vn = lisp_designator_name(kv[K_VIEW]);
         if (!vn || !IS_SYMBOL(kv[K_VIEW]))
             lisp_type_error(fn, "VIEW", kv[K_VIEW], "(MEMBER :FRONT :BACK :LEFT :RIGHT :TOP :THREE-QUARTER)");
-        BIND_CHECK(fn, view_named(vn, &o->azimuth, &o->elevation, fn));
+        BIND_CHECK(fn, view_named(vn, &o->azimuth, &o->elevation));
     }
     if (kv[K_AZIMUTH] != UNBOUND) o->azimuth = bind_real(fn, "AZIMUTH", kv[K_AZIMUTH]);
     if (kv[K_ELEVATION] != UNBOUND) o->elevation = bind_real(fn, "ELEVATION", kv[K_ELEVATION]);

@@ -37,9 +37,8 @@ int view_angles(int view, double *az, double *el)
     return geom_fail(GEOM_EINVAL, "unknown view %d", view);
 }
 
-int view_named(const char *name, double *az, double *el, const char *who)
+int view_named(const char *name, double *az, double *el)
 {
-    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     static const char *names[] = {"front", "back", "left", "right", "top", "three-quarter"};
     const char *given = name[0] == ':' ? name + 1 : name;     /* a keyword's printed name */
     for (int v = 0; v < 6; v++) {
@@ -80,9 +79,8 @@ static int check_mesh(const Mesh *m, const char *what)
     return 0;
 }
 
-int render_check(const Mesh *m, const RenderOptions *o, const char *who)
+int render_check(const Mesh *m, const RenderOptions *o)
 {
-    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     if (o->width < 1 || o->width > 16384)
         return geom_fail(GEOM_EINVAL, "width %d is not in 1..16384", o->width);
     if (o->height < 1 || o->height > 16384)

@@ -44,13 +44,13 @@ void render_options_default(RenderOptions *o);
 
 /* The azimuth and elevation of a named view; NAME is "front", "back", "left", "right",
  * "top" or "three-quarter", without regard to case, with or without a leading colon.
- * 0, or GEOM_EINVAL (WHO is unused: messages name no function, mesh.h). */
+ * 0, or GEOM_EINVAL (messages name no function: mesh.h). */
 int view_angles(int view, double *azimuth, double *elevation);
-int view_named(const char *name, double *azimuth, double *elevation, const char *who);
+int view_named(const char *name, double *azimuth, double *elevation);
 
 /* Checks the options (sizes, samples, angles, colours, finiteness) and both meshes (face
- * indices in range, finite coordinates). 0, or GEOM_EINVAL (WHO is unused, as above). */
-int render_check(const Mesh *m, const RenderOptions *o, const char *who);
+ * indices in range, finite coordinates). 0, or GEOM_EINVAL. */
+int render_check(const Mesh *m, const RenderOptions *o);
 
 /* A camera fitted to a mesh. Image coordinates: x right, y down, pixel (i, j) covers
  * [i, i+1) x [j, j+1), so its centre is (i + 0.5, j + 0.5). */

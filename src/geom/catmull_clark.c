@@ -10,7 +10,7 @@ int catmull_clark_step(const Mesh *in, const Topology *t, Mesh *out)
 {
     const int nv = in->nv, nf = in->nf, nc = t->nc, ne = t->ne;
     const long long onv = (long long)nv + ne + nf;
-    int rc = subdiv_alloc_mesh(out, onv, nc, 4LL * nc, in->vpart != NULL, "catmull_clark_step", NULL);
+    int rc = subdiv_alloc_mesh(out, onv, nc, 4LL * nc, in->vpart != NULL, NULL);
     if (rc) return rc;
     const int *fs = in->fstart, *fv = in->fv, *cedge = t->cedge;
     const double *xyz = in->xyz;

@@ -384,7 +384,7 @@ int doosabin_refine(const Mesh *in, const Topology *t, Mesh *out, Topology *tout
     const int nv = in->nv, nf = in->nf, nc = t->nc, ne = t->ne;
     const long long onc = 2LL * nc + 4LL * ne;
     int reused[5] = {0};
-    int rc = subdiv_alloc_mesh(out, nc, (long long)nf + ne + nv, onc, in->vpart != NULL, "doosabin_step", reused);
+    int rc = subdiv_alloc_mesh(out, nc, (long long)nf + ne + nv, onc, in->vpart != NULL, reused);
     if (rc) return rc;
     int *cedge2 = NULL;
     if (tout) {

@@ -108,9 +108,8 @@ static char *resolve_links(const char *path)
     return NULL;
 }
 
-int atomic_open(AtomicFile *af, const char *path, const char *who)
+int atomic_open(AtomicFile *af, const char *path)
 {
-    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     static unsigned counter;
     memset(af, 0, sizeof *af);
     size_t n = strlen(path);
@@ -180,9 +179,8 @@ int atomic_open(AtomicFile *af, const char *path, const char *who)
     return 0;
 }
 
-int atomic_write(AtomicFile *af, const void *p, size_t n, const char *who)
+int atomic_write(AtomicFile *af, const void *p, size_t n)
 {
-    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     if (af->failed) return GEOM_EIO;
     if (interrupt_pending()) {   /* Ctrl-C: every writer then drops its temporary */
         af->failed = 1;
@@ -223,9 +221,8 @@ static void sync_folder(const char *path)
     close(fd);
 }
 
-int atomic_commit(AtomicFile *af, const char *who)
+int atomic_commit(AtomicFile *af)
 {
-    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     int code = 0;
     if (af->failed) {
         code = geom_fail(GEOM_EIO, "cannot write %s: %s", af->path, strerror(af->failed));

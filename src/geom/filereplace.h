@@ -16,15 +16,15 @@ typedef struct AtomicFile {
     int failed;         /* the errno of a failed atomic_write, else 0 */
 } AtomicFile;
 
-/* Creates the temporary. WHO is unused (messages name no function: mesh.h). 0 or GEOM_EIO
- * (also for a name ending in "/" or naming a directory). */
-int  atomic_open(AtomicFile *af, const char *path, const char *who);
+/* Creates the temporary. 0 or GEOM_EIO (also for a name ending in "/" or naming a
+ * directory); messages name no function (mesh.h). */
+int  atomic_open(AtomicFile *af, const char *path);
 /* fwrite that remembers failure; returns 0 or GEOM_EIO (message set). */
-int  atomic_write(AtomicFile *af, const void *p, size_t n, const char *who);
+int  atomic_write(AtomicFile *af, const void *p, size_t n);
 /* Flushes (fsync), closes and renames over the target, then flushes its folder; on any
  * failure removes the temporary and returns GEOM_EIO with the system's reason ("No space
  * left on device"). Either way af is released. */
-int  atomic_commit(AtomicFile *af, const char *who);
+int  atomic_commit(AtomicFile *af);
 /* Closes and removes the temporary; the target is untouched. */
 void atomic_abort(AtomicFile *af);
 /* Removes every temporary being written now (async-signal-safe: for a signal handler that

@@ -25,7 +25,6 @@ int png_set_level(int level)
 
 struct ImageFile {
     AtomicFile af;
-    const char *who;
     int ppm, width, height, rows;
     Deflate *z;
     unsigned char *prior, *cand;   /* previous row; 5 candidate filtered rows */
@@ -56,9 +55,9 @@ static int write_chunk_after(ImageFile *im, const char *type, const unsigned cha
     crc = crc32_update(crc, data, n);
     unsigned char t[4];
     put32(t, crc);
-    int e = atomic_write(&im->af, h, 8 + npre, im->who);
-    if (!e) e = atomic_write(&im->af, data, n, im->who);
-    if (!e) e = atomic_write(&im->af, t, 4, im->who);
+    int e = atomic_write(&im->af, h, 8 + npre);
+    if (!e) e = atomic_write(&im->af, data, n);
+    if (!e) e = atomic_write(&im->af, t, 4);
     return e;
 }
 
@@ -114,14 +113,13 @@ void image_abort(ImageFile *im)
 }
 
 static int begin(ImageFile **out, const char *path, int width, int height, int frames,
-                 int delay_num, int delay_den, const char *who)
+                 int delay_num, int delay_den)
 {
     *out = NULL;
     if (width < 1 || height < 1 || width > 65535 || height > 65535)
         return geom_fail(GEOM_EINVAL, "image size %dx%d out of range", width, height);
     ImageFile *im = calloc(1, sizeof *im);
     if (!im) return geom_fail(GEOM_ENOMEM, "out of memory");
-    im->who = who;
     im->ppm = frames ? 0 : image_is_ppm(path);
     im->frames = frames;
     im->filter = level_filter[deflate_set_level(-1)];
@@ -139,7 +137,7 @@ static int begin(ImageFile **out, const char *path, int width, int height, int f
             return geom_fail(GEOM_ENOMEM, "out of memory");
         }
     }
-    int e = atomic_open(&im->af, path, who);
+    int e = atomic_open(&im->af, path);
     if (e) {
         deflate_free(im->z); free(im->prior); free(im->cand); free(im);
         return e;
@@ -147,7 +145,7 @@ static int begin(ImageFile **out, const char *path, int width, int height, int f
     if (im->ppm) {
         char h[64];
         int n = snprintf(h, sizeof h, "P6\n%d %d\n255\n", width, height);
-        e = atomic_write(&im->af, h, (size_t)n, who);
+        e = atomic_write(&im->af, h, (size_t)n);
     } else {
         static const unsigned char sig[8] = {137, 80, 78, 71, 13, 10, 26, 10};
         unsigned char ihdr[13];
@@ -156,7 +154,7 @@ static int begin(ImageFile **out, const char *path, int width, int height, int f
         ihdr[8] = 8;      /* bits per sample */
         ihdr[9] = 2;      /* RGB */
         ihdr[10] = ihdr[11] = ihdr[12] = 0;   /* deflate, adaptive filters, no interlace */
-        e = atomic_write(&im->af, sig, 8, who);
+        e = atomic_write(&im->af, sig, 8);
         if (!e) e = write_chunk(im, "IHDR", ihdr, 13);
         if (!e && frames) {
             unsigned char actl[8];
@@ -170,19 +168,19 @@ static int begin(ImageFile **out, const char *path, int width, int height, int f
     return 0;
 }
 
-int image_begin(ImageFile **out, const char *path, int width, int height, const char *who)
+int image_begin(ImageFile **out, const char *path, int width, int height)
 {
-    return begin(out, path, width, height, 0, 0, 0, who);
+    return begin(out, path, width, height, 0, 0, 0);
 }
 
 int image_begin_apng(ImageFile **out, const char *path, int width, int height, int frames,
-                     int delay_num, int delay_den, const char *who)
+                     int delay_num, int delay_den)
 {
     if (frames < 1)
         return geom_fail(GEOM_EINVAL, "an animation needs a frame at least");
     if (delay_num < 0 || delay_num > 65535 || delay_den < 0 || delay_den > 65535)
         return geom_fail(GEOM_EINVAL, "frame delay %d/%d out of range", delay_num, delay_den);
-    return begin(out, path, width, height, frames, delay_num, delay_den, who);
+    return begin(out, path, width, height, frames, delay_num, delay_den);
 }
 
 static inline int paeth(int a, int b, int c)
@@ -259,7 +257,7 @@ int image_row(ImageFile *im, const unsigned char *rgb)
     size_t n = (size_t)im->width * 3;
     int e = 0;
     if (im->ppm) {
-        e = atomic_write(&im->af, rgb, n, im->who);
+        e = atomic_write(&im->af, rgb, n);
     } else {
         int in_frame = im->rows % im->height;
         if (im->frames && in_frame == 0) {      /* a frame begins: its control, a new stream */
@@ -300,7 +298,7 @@ int image_end(ImageFile *im)
         if (!e) e = write_chunk(im, "IEND", NULL, 0);
     }
     if (e) { image_abort(im); return e; }
-    e = atomic_commit(&im->af, im->who);
+    e = atomic_commit(&im->af);
     deflate_free(im->z);
     free(im->prior);
     free(im->cand);
@@ -308,11 +306,10 @@ int image_end(ImageFile *im)
     return e;
 }
 
-int image_write(const char *path, int width, int height, const unsigned char *rgb,
-                const char *who)
+int image_write(const char *path, int width, int height, const unsigned char *rgb)
 {
     ImageFile *im;
-    int e = image_begin(&im, path, width, height, who);
+    int e = image_begin(&im, path, width, height);
     if (e) return e;
     for (int y = 0; y < height && !e; y++)
         e = image_row(im, rgb + (size_t)y * (size_t)width * 3);

@@ -16,11 +16,11 @@
 int png_set_level(int level);
 
 /* Image files, written atomically. A path ending in ".ppm" (any case) gives a binary PPM
- * (P6), anything else a PNG (8-bit RGB). WHO names the calling function in messages.
+ * (P6), anything else a PNG (8-bit RGB).
  * image_row takes WIDTH*3 bytes, rows top to bottom; after HEIGHT rows image_end commits.
  * Any error leaves the target as it was; image_abort gives up without error. */
 typedef struct ImageFile ImageFile;
-int  image_begin(ImageFile **out, const char *path, int width, int height, const char *who);
+int  image_begin(ImageFile **out, const char *path, int width, int height);
 int  image_row(ImageFile *im, const unsigned char *rgb);
 int  image_end(ImageFile *im);
 void image_abort(ImageFile *im);
@@ -31,10 +31,9 @@ int  image_is_ppm(const char *path);
  * the other, and image_end commits. Each frame is a whole picture (its own zlib stream;
  * the first is also the still image for viewers without animation). */
 int  image_begin_apng(ImageFile **out, const char *path, int width, int height, int frames,
-                      int delay_num, int delay_den, const char *who);
+                      int delay_num, int delay_den);
 
 /* A whole picture at once (WIDTH*HEIGHT*3 bytes, rows top to bottom). */
-int  image_write(const char *path, int width, int height, const unsigned char *rgb,
-                 const char *who);
+int  image_write(const char *path, int width, int height, const unsigned char *rgb);
 
 #endif

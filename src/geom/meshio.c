@@ -19,25 +19,23 @@
 /* ----- buffered output into an atomic file (filereplace.h) -------------------------------- */
 
 typedef struct Out {
-    const char *who;
     AtomicFile af;
     int err;           /* a write failed (atomic_write has set the message) */
     size_t n;
     char buf[1 << 16];
 } Out;
 
-static Out *out_open(const char *who, const char *path, int *rc)
+static Out *out_open(const char *path, int *rc)
 {
     Out *o = malloc(sizeof *o);
     if (!o) {
         *rc = geom_fail(GEOM_ENOMEM, "out of memory");
         return NULL;
     }
-    if ((*rc = atomic_open(&o->af, path, who))) {
+    if ((*rc = atomic_open(&o->af, path))) {
         free(o);
         return NULL;
     }
-    o->who = who;
     o->err = 0;
     o->n = 0;
     return o;
@@ -46,7 +44,7 @@ static Out *out_open(const char *who, const char *path, int *rc)
 static void out_flush(Out *o)
 {
     if (!o->err && interrupt_pending()) o->err = 2;   /* Ctrl-C: out_close drops the temporary */
-    if (o->n && !o->err && atomic_write(&o->af, o->buf, o->n, o->who)) o->err = 1;
+    if (o->n && !o->err && atomic_write(&o->af, o->buf, o->n)) o->err = 1;
     o->n = 0;
 }
 
@@ -99,7 +97,7 @@ static int out_close(Out *o)
         atomic_abort(&o->af);
         rc = geom_fail(GEOM_EIO, "%s", why);
     } else {
-        rc = atomic_commit(&o->af, o->who);
+        rc = atomic_commit(&o->af);
     }
     free(o);
     return rc;
@@ -139,7 +137,7 @@ int mesh_write_off(const Mesh *m, const char *path)
 {
     int rc = check_writable(m, path);
     if (rc) return rc;
-    Out *o = out_open("mesh_write_off", path, &rc);
+    Out *o = out_open(path, &rc);
     if (!o) return rc;
     out_str(o, "OFF\n");
     out_int(o, m->nv); out_char(o, ' ');
@@ -195,7 +193,6 @@ static int face_part(const Mesh *m, int f)
 int mesh_write_obj(const Mesh *m, const char *path, int normals,
                    const char *const *part_names, int nparts)
 {
-    static const char *who = "mesh_write_obj";
     int rc = check_writable(m, path);
     if (rc) return rc;
     if (part_names && nparts < 0) return geom_fail(GEOM_EINVAL, "nparts is %d", nparts);
@@ -229,7 +226,7 @@ int mesh_write_obj(const Mesh *m, const char *path, int normals,
     free(fgroup);
     double *nrm = NULL;
     if (normals && !(nrm = vertex_normals(m))) { free(order); free(gstart); return geom_fail(GEOM_ENOMEM, "out of memory"); }
-    Out *o = out_open(who, path, &rc);
+    Out *o = out_open(path, &rc);
     if (!o) { free(nrm); free(order); free(gstart); return rc; }
     for (int v = 0; v < m->nv && !o->err; v++) out_point(o, "v ", m->xyz + 3 * (size_t)v);
     for (int v = 0; nrm && v < m->nv && !o->err; v++) out_point(o, "vn ", nrm + 3 * (size_t)v);
@@ -267,7 +264,7 @@ int mesh_write_ply(const Mesh *m, const char *path, int binary)
     int maxdeg = 0;
     for (int f = 0; f < m->nf; f++) if (MESH_DEGREE(m, f) > maxdeg) maxdeg = MESH_DEGREE(m, f);
     const int wide = maxdeg > 255;
-    Out *o = out_open("mesh_write_ply", path, &rc);
+    Out *o = out_open(path, &rc);
     if (!o) return rc;
     out_str(o, binary ? "ply\nformat binary_little_endian 1.0\n" : "ply\nformat ascii 1.0\n");
     out_str(o, "comment written by dessin\nelement vertex ");
@@ -304,7 +301,7 @@ int mesh_write_stl(const Mesh *m, const char *path)
     for (int f = 0; f < m->nf; f++) tris += MESH_DEGREE(m, f) - 2;
     if (tris > UINT32_MAX)
         return geom_fail(GEOM_EINVAL, "%lld triangles do not fit an STL file", tris);
-    Out *o = out_open("mesh_write_stl", path, &rc);
+    Out *o = out_open(path, &rc);
     if (!o) return rc;
     char header[80];
     memset(header, ' ', sizeof header);
@@ -333,7 +330,7 @@ int mesh_write_stl(const Mesh *m, const char *path)
 /* ----- readers ------------------------------------------------------------------------- */
 
 typedef struct Parse {
-    const char *who, *name;
+    const char *name;
     const char *p, *end;     /* the rest of the text */
     const char *ls, *le;     /* the current line, comment removed */
     int line;
@@ -479,10 +476,9 @@ static int finish(Parse *ps, Mesh *out)
     return GEOM_OK;
 }
 
-static void parse_init(Parse *ps, const char *who, const char *name, const char *text, size_t len)
+static void parse_init(Parse *ps, const char *name, const char *text, size_t len)
 {
     memset(ps, 0, sizeof *ps);
-    ps->who = who;
     ps->name = name ? name : "(text)";
     ps->p = text;
     ps->end = text + len;
@@ -507,7 +503,7 @@ int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
     int have = 0, rc, t;
     if (!out) return geom_fail(GEOM_EINVAL, "no output mesh");
     memset(out, 0, sizeof *out);
-    parse_init(&ps, "mesh_read_off", name, text, len);
+    parse_init(&ps, name, text, len);
 
     /* header: OFF, then nv nf [ne] on that line or the next non-blank one */
     while (next_line(&ps) && blank_line(&ps)) {}
@@ -631,7 +627,7 @@ static int parse_obj(const char *text, size_t len, const char *name, const char 
     if (part_names) *part_names = NULL, *nparts = 0;
     if (!out) return geom_fail(GEOM_EINVAL, "no output mesh");
     memset(out, 0, sizeof *out);
-    parse_init(&ps, "mesh_read_obj", name, text, len);
+    parse_init(&ps, name, text, len);
 #define OBJ_FAIL(...) do { groups_free(&gr); return parse_fail(&ps, __VA_ARGS__); } while (0)
 #define OBJ_RC(call) do { if ((rc = (call))) { groups_free(&gr); return rc; } } while (0)
     while (next_line(&ps)) {

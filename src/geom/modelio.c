@@ -179,11 +179,11 @@ int model_save(const char *path, const Model *m, const char *name, const char *c
     int rc = model_format(m, name, muscles, &text, &len);
     if (rc) return rc;
     AtomicFile af;
-    rc = atomic_open(&af, path, NULL);
+    rc = atomic_open(&af, path);
     if (rc == 0) {
-        rc = atomic_write(&af, text, len, NULL);
+        rc = atomic_write(&af, text, len);
         if (rc) atomic_abort(&af);
-        else rc = atomic_commit(&af, NULL);
+        else rc = atomic_commit(&af);
     }
     free(text);
     return rc;

@@ -1241,10 +1241,10 @@ static int file_sink(void *ctx, const unsigned char *rgb) { return image_row(ctx
 
 int render_file(const Mesh *m, const RenderOptions *o, const char *path)
 {
-    int e = render_check(m, o, "render");
+    int e = render_check(m, o);
     if (e) return e;
     ImageFile *im;
-    if ((e = image_begin(&im, path, o->width, o->height, "render"))) return e;
+    if ((e = image_begin(&im, path, o->width, o->height))) return e;
     e = render_run(m, o, file_sink, im);
     if (e) { image_abort(im); return e; }
     return image_end(im);
@@ -1253,12 +1253,11 @@ int render_file(const Mesh *m, const RenderOptions *o, const char *path)
 int render_apng(const Mesh *const *meshes, int n, const RenderOptions *o, double delay,
                 const char *path)
 {
-    const char *who = "write-apng";
     if (n < 1) return geom_fail(GEOM_EINVAL, "no solids to draw");
     if (!(delay >= 0 && delay <= 65.535))
         return geom_fail(GEOM_EINVAL, "the delay must be from 0 to 65.535 seconds, not %g", delay);
     for (int i = 0; i < n; i++) {
-        int e = render_check(meshes[i], o, who);
+        int e = render_check(meshes[i], o);
         if (e) return e;
     }
     /* one camera for every frame: the box given, else the box of every frame's vertices */
@@ -1283,7 +1282,7 @@ int render_apng(const Mesh *const *meshes, int n, const RenderOptions *o, double
     }
     ImageFile *im;
     int ms = (int)floor(delay * 1000 + 0.5);
-    int e = image_begin_apng(&im, path, o->width, o->height, n, ms, 1000, who);
+    int e = image_begin_apng(&im, path, o->width, o->height, n, ms, 1000);
     if (e) return e;
     for (int i = 0; i < n && !e; i++) e = render_run(meshes[i], &one, file_sink, im);
     if (e) { image_abort(im); return e; }
@@ -1299,10 +1298,10 @@ static int mem_sink(void *ctx, const unsigned char *rgb)
     return 0;
 }
 
-int render_pixels(const Mesh *m, const RenderOptions *o, unsigned char **rgb, const char *who)
+int render_pixels(const Mesh *m, const RenderOptions *o, unsigned char **rgb)
 {
     *rgb = NULL;
-    int e = render_check(m, o, who);
+    int e = render_check(m, o);
     if (e) return e;
     MemSink ms = {malloc((size_t)o->width * o->height * 3), (size_t)o->width * 3, 0};
     if (!ms.p) return geom_fail(GEOM_ENOMEM, "out of memory");
@@ -1359,9 +1358,8 @@ static int copy_rows(void *ctx, int y0, int y1, const float *depth)
     return 0;
 }
 
-int render_depth_map(const Mesh *m, const Camera *c, float **depth, const char *who)
+int render_depth_map(const Mesh *m, const Camera *c, float **depth)
 {
-    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     *depth = NULL;
     FullMap fm = {malloc((size_t)c->width * (size_t)c->height * sizeof(float)), c->width};
     if (!fm.map) return geom_fail(GEOM_ENOMEM, "out of memory");
@@ -1407,7 +1405,7 @@ static int pick_rows(void *ctx, int y0, int y1, const float *depth)
 int render_pick(const Mesh *m, const RenderOptions *o, double x, double y, int *vertex)
 {
     *vertex = -1;
-    int e = render_check(m, o, "pick");
+    int e = render_check(m, o);
     if (e) return e;
     if (!isfinite(x) || !isfinite(y))
         return geom_fail(GEOM_EINVAL, "the pixel position is not finite");

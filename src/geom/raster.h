@@ -29,8 +29,8 @@ int render_apng(const Mesh *const *meshes, int n, const RenderOptions *o, double
                 const char *path);
 
 /* The same picture in memory: *RGB gets width*height*3 bytes (rows top to bottom) that the
- * caller frees. WHO names the calling function in messages. */
-int render_pixels(const Mesh *m, const RenderOptions *o, unsigned char **rgb, const char *who);
+ * caller frees. */
+int render_pixels(const Mesh *m, const RenderOptions *o, unsigned char **rgb);
 
 /* `pick`: the vertex of M drawn nearest to the centre of pixel (X, Y) -- the point
  * (X + 0.5, Y + 0.5) in the coordinates of camera.h -- in the picture render_file would draw,
@@ -41,7 +41,7 @@ int render_pick(const Mesh *m, const RenderOptions *o, double x, double y, int *
 /* The depth (distance along the view axis) of the surface at each pixel centre of the
  * picture the camera sees, +infinity where there is no surface: width*height floats in
  * *DEPTH, rows top to bottom, freed by the caller. Used for visibility by pick and SVG. */
-int render_depth_map(const Mesh *m, const Camera *c, float **depth, const char *who);
+int render_depth_map(const Mesh *m, const Camera *c, float **depth);
 
 /* How far behind the surface a point on it may seem to be and still count as visible:
  * interpolation across a pixel moves the depth a little near edges and silhouettes. */

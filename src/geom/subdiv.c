@@ -33,10 +33,9 @@ static long long topo_bytes(const Topology *t)
 
 /* ----- what every step shares ---------------------------------------------------------- */
 
-int subdiv_alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int parts, const char *who,
+int subdiv_alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int parts,
                       int reused[4])
 {
-    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     int r[4] = {0, 0, 0, 0};
     memset(m, 0, sizeof *m);
     if (reused) memset(reused, 0, 4 * sizeof *reused);
@@ -85,7 +84,6 @@ long long subdivide_face_count(const Mesh *in, const Topology *t, int levels, in
 
 int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, Mesh *out)
 {
-    static const char *who = "mesh_subdivide";
     if (!out) return geom_fail(GEOM_EINVAL, "no output mesh");
     memset(out, 0, sizeof *out);
     if (!in) return geom_fail(GEOM_EINVAL, "no input mesh");
@@ -97,7 +95,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
     peak_bytes = 0;
 
     Topology t;
-    int rc = topology_build_for(in, &t, who);
+    int rc = topology_build(in, &t);
     if (rc) return rc;
     long long faces = subdivide_face_count(in, &t, levels, scheme, max_faces);
     if (faces < 0) {
@@ -139,7 +137,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
         /* a step that does not derive its output's tables leaves them to be built */
         if (!last && !tn.cedge) {
             topology_free(&tn);
-            rc = topology_build_for(&cur, &tn, who);
+            rc = topology_build(&cur, &tn);
             if (rc) { mesh_free(&cur); return rc; }
         }
         t = tn;

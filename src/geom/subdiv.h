@@ -67,10 +67,8 @@ long long subdivide_face_count(const Mesh *in, const Topology *t, int levels, in
 /* For a step: the arrays of its output mesh (nv vertices, nf faces, nc corners, vpart when
  * parts), from the kept blocks where possible (recycle.h); sets nv and nf, the contents are
  * undefined. reused[0..3] (if not NULL) says which of xyz, fstart, fv, vpart were kept ones
- * (their pages are mapped already). GEOM_ETOOBIG past the int index range, GEOM_ENOMEM;
- * who names the step in the message. */
-int subdiv_alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int parts,
-                      const char *who, int reused[4]);
+ * (their pages are mapped already). GEOM_ETOOBIG past the int index range, GEOM_ENOMEM. */
+int subdiv_alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int parts, int reused[4]);
 
 /* How many threads one large Doo–Sabin step may use, 1 to 8 (default 2). The result does
  * not depend on it: each output value is written by exactly one input corner. */

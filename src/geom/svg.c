@@ -12,7 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define WHO "write-svg"
 /* the z-buffer's resolution over the picture's: finer for better visibility near
  * silhouettes, but not for pictures so large that the buffer would not fit (16 M pixels) */
 static int depth_scale(int w, int h) { return (long long)w * h <= (1LL << 22) ? 2 : 1; }
@@ -84,22 +83,22 @@ static int visible_at(const float *depth, int w, int h, double x, double y, doub
 
 static int write_group(AtomicFile *af, const SegList *l, const char *head)
 {
-    int e = atomic_write(af, head, strlen(head), WHO);
+    int e = atomic_write(af, head, strlen(head));
     char line[200], a[32], b[32], c[32], d[32];
     for (size_t i = 0; i < l->n && !e; i++) {
         if ((i & 0xfff) == 0 && interrupt_pending()) { e = geom_fail(GEOM_EINTR, "interrupted"); break; }
         put_num(a, l->s[i].x0); put_num(b, l->s[i].y0);
         put_num(c, l->s[i].x1); put_num(d, l->s[i].y1);
         int n = snprintf(line, sizeof line, "<line x1=\"%s\" y1=\"%s\" x2=\"%s\" y2=\"%s\"/>\n", a, b, c, d);
-        e = atomic_write(af, line, (size_t)n, WHO);
+        e = atomic_write(af, line, (size_t)n);
     }
-    if (!e) e = atomic_write(af, "</g>\n", 5, WHO);
+    if (!e) e = atomic_write(af, "</g>\n", 5);
     return e;
 }
 
 int svg_write(const Mesh *m, const RenderOptions *o, const char *path)
 {
-    int e = render_check(m, o, WHO);
+    int e = render_check(m, o);
     if (e) return e;
     Camera cam, dcam;
     camera_fit(&cam, m, o);
@@ -111,7 +110,7 @@ int svg_write(const Mesh *m, const RenderOptions *o, const char *path)
     dcam.cx *= DS;
     dcam.cy *= DS;
     float *depth;
-    if ((e = render_depth_map(m, &dcam, &depth, WHO))) return e;
+    if ((e = render_depth_map(m, &dcam, &depth))) return e;
     double bias = render_depth_bias(&cam);
 
     /* each undirected edge once, in a fixed order */
@@ -193,7 +192,7 @@ int svg_write(const Mesh *m, const RenderOptions *o, const char *path)
     }
 
     AtomicFile af;
-    if ((e = atomic_open(&af, path, WHO))) { free(vis.s); free(hid.s); return e; }
+    if ((e = atomic_open(&af, path))) { free(vis.s); free(hid.s); return e; }
     char buf[512], bg[8], lc[8], hc[8], lw[32], hw[32];
     double hcol[3];
     for (int q = 0; q < 3; q++) hcol[q] = 0.45 * o->line_color[q] + 0.55 * o->background[q];
@@ -208,7 +207,7 @@ int svg_write(const Mesh *m, const RenderOptions *o, const char *path)
                      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" "
                      "viewBox=\"0 0 %d %d\">\n"
                      "<rect width=\"%d\" height=\"%d\" fill=\"%s\"/>\n", W, H, W, H, W, H, bg);
-    e = atomic_write(&af, buf, (size_t)n, WHO);
+    e = atomic_write(&af, buf, (size_t)n);
     if (!e && o->hidden) {
         char dash1[32], dash2[32];
         put_num(dash1, 4 * width);
@@ -222,9 +221,9 @@ int svg_write(const Mesh *m, const RenderOptions *o, const char *path)
                  "stroke-linecap=\"round\">\n", lc, lw);
         e = write_group(&af, &vis, buf);
     }
-    if (!e) e = atomic_write(&af, "</svg>\n", 7, WHO);
+    if (!e) e = atomic_write(&af, "</svg>\n", 7);
     free(vis.s);
     free(hid.s);
     if (e) { atomic_abort(&af); return e; }
-    return atomic_commit(&af, WHO);
+    return atomic_commit(&af);
 }

@@ -231,12 +231,6 @@ int mesh_check_describe(const MeshCheck *r, char *buf, size_t size)
 
 int topology_build(const Mesh *m, Topology *t)
 {
-    return topology_build_for(m, t, "topology_build");
-}
-
-int topology_build_for(const Mesh *m, Topology *t, const char *who)
-{
-    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     MeshCheck r;
     memset(t, 0, sizeof *t);
     int rc = analyse(m, &r, t);

@@ -59,8 +59,6 @@ int  mesh_check_describe(const MeshCheck *r, char *buf, size_t size);
 /* All tables of a closed oriented manifold mesh; otherwise GEOM_EINVAL naming the defects
  * with their counts ("topology_build: 4 boundary edges"). */
 int  topology_build(const Mesh *m, Topology *t);
-/* The same (who is unused: messages name no function, mesh.h). */
-int  topology_build_for(const Mesh *m, Topology *t, const char *who);
 void topology_free(Topology *t);
 
 /* The corner on the other side of corner c's edge, using the full tables. */

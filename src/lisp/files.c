@@ -137,7 +137,7 @@ static V open_file(int argc, V *argv, int atomic)
         cap_pending = nc;
     }
     AtomicFile af;
-    if (atomic_open(&af, path, "OPEN")) lisp_error("FILE-ERROR", "OPEN: %s", geom_error_message());
+    if (atomic_open(&af, path)) lisp_error("FILE-ERROR", "OPEN: %s", geom_error_message());
     /* CLOSE hands the FILE back to atomic_commit or atomic_abort; a stream collected
      * unclosed is aborted (files_stream_freed) */
     V s = stream_make(ST_FILE_OUT, af.f, argv[0], 1);
@@ -197,7 +197,7 @@ DEFUN("CLOSE", close, 1, -1, "(stream &key abort)",
         s->fp = NULL;
         s->owns_fp = 0;
         if (abort) atomic_abort(&af);
-        else if (atomic_commit(&af, "CLOSE")) lisp_error("FILE-ERROR", "CLOSE: %s", geom_error_message());
+        else if (atomic_commit(&af)) lisp_error("FILE-ERROR", "CLOSE: %s", geom_error_message());
         return T;
     }
     /* a plain output file: the data still buffered goes now, and a failure to write it (a

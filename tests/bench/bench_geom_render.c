@@ -77,7 +77,7 @@ int main(void)
     for (int k = 0; k < 3; k++) {
         unsigned char *rgb;
         double t0 = now_ms(), c0 = cpu_ms();
-        if (render_pixels(&m, &o, &rgb, "render")) { fprintf(stderr, "%s\n", geom_error_message()); return 1; }
+        if (render_pixels(&m, &o, &rgb)) { fprintf(stderr, "%s\n", geom_error_message()); return 1; }
         tm[k] = now_ms() - t0;
         cm[k] = cpu_ms() - c0;
         free(rgb);

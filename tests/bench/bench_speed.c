@@ -191,7 +191,7 @@ int main(int argc, char **argv)
     for (int k = 0; k < 9; k++) {
         unsigned char *rgb;
         double t0 = now_ms(), c0 = cpu_now_ms();
-        if (render_pixels(b3, &o, &rgb, "render")) return 1;
+        if (render_pixels(b3, &o, &rgb)) return 1;
         t[k] = now_ms() - t0;
         cpu[k] = cpu_now_ms() - c0;
         free(rgb);
@@ -209,7 +209,7 @@ int main(int argc, char **argv)
     for (int k = 0; k < 9; k++) {
         unsigned char *rgb;
         double t0 = now_ms();
-        if (render_pixels(b3, &o, &rgb, "render")) return 1;
+        if (render_pixels(b3, &o, &rgb)) return 1;
         one[k] = now_ms() - t0;
         free(rgb);
     }
@@ -220,7 +220,7 @@ int main(int argc, char **argv)
 
     /* PNG levels on that picture */
     unsigned char *rgb;
-    if (render_pixels(b3, &o, &rgb, "render")) return 1;
+    if (render_pixels(b3, &o, &rgb)) return 1;
     printf("PNG of that picture at each compression level (default %d):\n  level   bytes      ms  cpu ms\n",
            png_set_level(-1));
     for (int level = 0; level <= PNG_MAX_LEVEL; level++) {
@@ -228,7 +228,7 @@ int main(int argc, char **argv)
         double lt[5], lc[5];
         for (int k = 0; k < 5; k++) {
             double t0 = now_ms(), c0 = cpu_now_ms();
-            if (image_write(png, 1024, 1024, rgb, "bench")) return 1;
+            if (image_write(png, 1024, 1024, rgb)) return 1;
             lt[k] = now_ms() - t0;
             lc[k] = cpu_now_ms() - c0;
         }

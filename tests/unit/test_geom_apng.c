@@ -159,7 +159,7 @@ int main(void)
     for (int i = 0; i < 3 && p.ok; i++) {
         unsigned char *got = NULL, *want = NULL;
         int e = decode_frame(p.zs[i], p.zn[i], 96, 72, &got);
-        render_pixels(&t[i], &fo, &want, "render");
+        render_pixels(&t[i], &fo, &want);
         char what[80];
         snprintf(what, sizeof what, "frame %d decodes to the pixels render draws with that camera", i);
         CHECK(what, e == 0 && got && want && memcmp(got, want, 96 * 72 * 3) == 0);
@@ -189,7 +189,7 @@ int main(void)
     {
         unsigned char *got = NULL, *want = NULL;
         int e = p.ok ? decode_frame(p.zs[0], p.zn[0], 96, 72, &got) : -1;
-        render_pixels(&t[1], &bo, &want, "render");
+        render_pixels(&t[1], &bo, &want);
         CHECK("one frame, framed: structure and pixels", p.ok && p.frames == 1 && p.nframes_seen == 1 &&
               e == 0 && got && want && memcmp(got, want, 96 * 72 * 3) == 0);
         free(got); free(want);
@@ -209,13 +209,13 @@ int main(void)
 
     /* compression levels: the same pixels at every level, the same bytes twice */
     unsigned char *rgb = NULL;
-    render_pixels(&t[2], &o, &rgb, "render");
+    render_pixels(&t[2], &o, &rgb);
     long size[PNG_MAX_LEVEL + 1];
     int same_pixels = 1, same_bytes = 1;
     for (int level = 0; level <= PNG_MAX_LEVEL; level++) {
         int was = png_set_level(level);
-        image_write(path, 96, 72, rgb, "render");
-        image_write(path2, 96, 72, rgb, "render");
+        image_write(path, 96, 72, rgb);
+        image_write(path2, 96, 72, rgb);
         png_set_level(was);
         unsigned char *a = slurp(path, &n), *b = slurp(path2, &n2), *img = NULL;
         int w = 0, h = 0, bc = 0;

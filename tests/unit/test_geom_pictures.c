@@ -94,7 +94,7 @@ static void check_picture(const char *label, const Mesh *m, const RenderOptions 
     unsigned char *img, *again;
     char name[200];
     snprintf(name, sizeof name, "%s renders", label);
-    CHECK_INT(name, 0, render_pixels(m, o, &img, "render"));
+    CHECK_INT(name, 0, render_pixels(m, o, &img));
     const unsigned char white[3] = {255, 255, 255};
     int surface = 0;
     for (int i = 0; i < o->width * o->height; i++) surface += memcmp(img + 3 * i, white, 3) != 0;
@@ -108,7 +108,7 @@ static void check_picture(const char *label, const Mesh *m, const RenderOptions 
         snprintf(name, sizeof name, "%s: no speckles", label);
         CHECK_INT(name, 0, speckles(img, o->width, o->height, white, 12));
     }
-    render_pixels(m, o, &again, "render");
+    render_pixels(m, o, &again);
     snprintf(name, sizeof name, "%s: the same pixels twice", label);
     CHECK(name, memcmp(img, again, (size_t)o->width * o->height * 3) == 0);
     free(img);

@@ -116,7 +116,7 @@ static void test_png_exact(void)
     snprintf(path, sizeof path, "%s/red.png", dir);
     const unsigned char red[3] = {255, 0, 0};
     int level = png_set_level(4);
-    CHECK_INT("png 1x1 writes", 0, image_write(path, 1, 1, red, "test"));
+    CHECK_INT("png 1x1 writes", 0, image_write(path, 1, 1, red));
     png_set_level(level);
     size_t n = 0;
     unsigned char *f = slurp(path, &n);
@@ -140,7 +140,7 @@ static void test_png_readback(void)
         }
     char path[300];
     snprintf(path, sizeof path, "%s/pic.png", dir);
-    CHECK_INT("png 257x131 writes", 0, image_write(path, w, h, img, "test"));
+    CHECK_INT("png 257x131 writes", 0, image_write(path, w, h, img));
     size_t n = 0;
     unsigned char *f = slurp(path, &n), *rgb = NULL;
     int rw = 0, rh = 0, bad = -1, types[3] = {0};
@@ -156,7 +156,7 @@ static void test_png_readback(void)
     int tw = 300, th = 700;
     unsigned char *tall = malloc((size_t)tw * th * 3);
     for (size_t i = 0; i < (size_t)tw * th * 3; i++) tall[i] = (unsigned char)((i * 7 + i / 900) ^ (next_rand() & 1));
-    CHECK_INT("png 300x700 writes", 0, image_write(path, tw, th, tall, "test"));
+    CHECK_INT("png 300x700 writes", 0, image_write(path, tw, th, tall));
     f = slurp(path, &n);
     e = f ? png_read(f, n, &rw, &rh, &rgb, &bad, types) : -1;
     CHECK_INT("png 300x700 read back", 0, e);
@@ -167,7 +167,7 @@ static void test_png_readback(void)
     /* PPM by extension */
     char ppm[300];
     snprintf(ppm, sizeof ppm, "%s/pic.PPM", dir);
-    CHECK_INT("ppm writes", 0, image_write(ppm, w, h, img, "test"));
+    CHECK_INT("ppm writes", 0, image_write(ppm, w, h, img));
     f = slurp(ppm, &n);
     const char *head = "P6\n257 131\n255\n";
     CHECK("ppm header", f && n > 15 && memcmp(f, head, 15) == 0);
@@ -190,7 +190,7 @@ static void test_atomic(void)
     /* a stream given up halfway leaves the old file */
     ImageFile *im;
     unsigned char row[30] = {1, 2, 3};
-    CHECK_INT("image_begin", 0, image_begin(&im, path, 10, 2, "test"));
+    CHECK_INT("image_begin", 0, image_begin(&im, path, 10, 2));
     CHECK_INT("image_row", 0, image_row(im, row));
     CHECK_INT("image_end with a row missing fails", GEOM_EINVAL, image_end(im));
     size_t n;
@@ -205,7 +205,7 @@ static void test_atomic(void)
     mkdir(sub, 0755);
     before = count_files(dir);
     const unsigned char px[3] = {0, 0, 0};
-    CHECK_INT("writing over a directory is a file error", GEOM_EIO, image_write(sub, 1, 1, px, "test"));
+    CHECK_INT("writing over a directory is a file error", GEOM_EIO, image_write(sub, 1, 1, px));
     CHECK("the message does not name its caller", strstr(geom_error_message(), "test") == NULL);
     struct stat st;
     CHECK("the directory is still there", stat(sub, &st) == 0 && S_ISDIR(st.st_mode));
@@ -214,9 +214,9 @@ static void test_atomic(void)
 
     char missing[300];
     snprintf(missing, sizeof missing, "%s/no/such/dir/x.png", dir);
-    CHECK_INT("a missing folder is a file error", GEOM_EIO, image_write(missing, 1, 1, px, "render"));
+    CHECK_INT("a missing folder is a file error", GEOM_EIO, image_write(missing, 1, 1, px));
     CHECK("the message names the path", strstr(geom_error_message(), "no/such/dir") != NULL);
-    CHECK_INT("bad size refused", GEOM_EINVAL, image_write(path, 0, 5, px, "test"));
+    CHECK_INT("bad size refused", GEOM_EINVAL, image_write(path, 0, 5, px));
     c = slurp(path, &n);
     CHECK("old file kept after a refused size", c && n == 12);
     free(c);

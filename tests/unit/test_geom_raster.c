@@ -99,7 +99,7 @@ static void test_views(void)
     camera_project(&c, p, &x2, &y2, &d2);
     CHECK("front view looks from +y", d < d2);
 
-    CHECK_INT("view :top", 0, view_named("TOP", &o.azimuth, &o.elevation, "render"));
+    CHECK_INT("view :top", 0, view_named("TOP", &o.azimuth, &o.elevation));
     camera_fit(&c, &cube, &o);
     p[0] = 0; p[1] = 1; p[2] = 0;
     camera_project(&c, p, &x, &y, NULL);
@@ -108,28 +108,28 @@ static void test_views(void)
     camera_project(&c, p, &x, &y, NULL);
     CHECK("top view: the figure's right is on the left, as in front", x < 50);
 
-    view_named("right", &o.azimuth, &o.elevation, "render");
+    view_named("right", &o.azimuth, &o.elevation);
     camera_fit(&c, &cube, &o);
     p[0] = 1; p[1] = 0; p[2] = 0;
     camera_project(&c, p, &x, &y, &d);
     p[0] = -1;
     camera_project(&c, p, &x, &y, &d2);
     CHECK("right view looks from +x", d < d2);
-    view_named("left", &o.azimuth, &o.elevation, "render");
+    view_named("left", &o.azimuth, &o.elevation);
     camera_fit(&c, &cube, &o);
     camera_project(&c, p, &x, &y, &d2);
     p[0] = 1;
     camera_project(&c, p, &x, &y, &d);
     CHECK("left view looks from -x", d2 < d);
-    view_named("back", &o.azimuth, &o.elevation, "render");
+    view_named("back", &o.azimuth, &o.elevation);
     camera_fit(&c, &cube, &o);
     p[0] = 1; p[1] = 0;
     camera_project(&c, p, &x, &y, NULL);
     CHECK("back view: the figure's right is on the image's right", x > 50);
     double az2, el2;
     CHECK("view names with a colon and in any case",
-          view_named(":Three-Quarter", &az2, &el2, "render") == 0 && az2 == 30 && el2 == 15);
-    CHECK_INT("unknown view refused", GEOM_EINVAL, view_named("side", &o.azimuth, &o.elevation, "render"));
+          view_named(":Three-Quarter", &az2, &el2) == 0 && az2 == 30 && el2 == 15);
+    CHECK_INT("unknown view refused", GEOM_EINVAL, view_named("side", &o.azimuth, &o.elevation));
     CHECK_STR("unknown view message names it", "unknown view side (front, back, left, right, top or three-quarter)", geom_error_message());
 
     /* framing: every corner inside the picture, with the margin, and one of them touching it */
@@ -137,7 +137,7 @@ static void test_views(void)
     int all_in = 1, touches = 1;
     for (int v = 0; v < 6; v++)
         for (int pr = 0; pr < 2; pr++) {
-            view_named(names[v], &o.azimuth, &o.elevation, "render");
+            view_named(names[v], &o.azimuth, &o.elevation);
             o.fov = pr ? 0 : 30;
             camera_fit(&c, &cube, &o);
             double lo = 1e9, hi = -1e9;
@@ -160,9 +160,9 @@ static void test_cube_shading(void)
     RenderOptions o;
     render_options_default(&o);
     o.width = o.height = 120;
-    view_named("three-quarter", &o.azimuth, &o.elevation, "render");
+    view_named("three-quarter", &o.azimuth, &o.elevation);
     unsigned char *img;
-    CHECK_INT("render cube three-quarter", 0, render_pixels(&cube, &o, &img, "render"));
+    CHECK_INT("render cube three-quarter", 0, render_pixels(&cube, &o, &img));
     const int corners[4][2] = {{0, 0}, {119, 0}, {0, 119}, {119, 119}};
     int bg = 1;
     for (int i = 0; i < 4; i++) {
@@ -183,7 +183,7 @@ static void test_cube_shading(void)
      * centre only up to the normal averaging at corners: compare two points of one face */
     o.flat = 1;
     unsigned char *flat;
-    render_pixels(&cube, &o, &flat, "render");
+    render_pixels(&cube, &o, &flat);
     int ax, ay, bx, by;
     proj(&cube, &o, 0.5, 1, 0.5, &ax, &ay);
     proj(&cube, &o, -0.5, 1, -0.5, &bx, &by);
@@ -200,7 +200,7 @@ static void test_cube_shading(void)
     o.width = o.height = 100;
     o.part_colors = cols;
     o.npart_colors = 2;
-    render_pixels(&cube, &o, &img, "render");
+    render_pixels(&cube, &o, &img);
     const unsigned char *l = px(img, 100, 20, 50), *r = px(img, 100, 80, 50);
     CHECK("part colours: the figure's right part (red) on the image's left", l[0] > l[2] + 60);
     CHECK("part colours: the left part (blue) on the image's right", r[2] > r[0] + 60);
@@ -208,7 +208,7 @@ static void test_cube_shading(void)
     /* a joint ring vertex takes its neighbours' colour */
     for (int i = 0; i < 8; i++) cube.vpart[i] = 1;
     cube.vpart[7] = -1;
-    render_pixels(&cube, &o, &img, "render");
+    render_pixels(&cube, &o, &img);
     int jx, jy;
     proj(&cube, &o, 0.9, 1, 0.9, &jx, &jy);
     const unsigned char *c = px(img, 100, jx, jy);
@@ -241,9 +241,9 @@ static void test_antialiasing(void)
     t.xyz = xyz;
     unsigned char *one, *many;
     o.samples = 1;
-    render_pixels(&t, &o, &one, "render");
+    render_pixels(&t, &o, &one);
     o.samples = 4;
-    render_pixels(&t, &o, &many, "render");
+    render_pixels(&t, &o, &many);
     unsigned char face[3];
     memcpy(face, px(one, 64, 32, 32), 3);
     int others = 0, blends = 0, inside_same = 1;
@@ -278,7 +278,7 @@ static void test_concave_face(void)
     for (int rev = 0; rev < 2; rev++) {
         if (rev) for (int i = 0; i < 4; i++) { int t = fv[i]; fv[i] = fv[7 - i]; fv[7 - i] = t; }
         unsigned char *img;
-        render_pixels(&u, &o, &img, "render");
+        render_pixels(&u, &o, &img);
         int nx, ny, lx, ly, rx, ry, bx, by;
         proj(&u, &o, 1.5, 0, 1.6, &nx, &ny);    /* the notch */
         proj(&u, &o, 0.5, 0, 1.5, &lx, &ly);    /* a prong */
@@ -297,7 +297,7 @@ static void test_concave_face(void)
     int qs[2] = {0, 4}, qv[4] = {0, 1, 2, 3};
     Mesh q = {4, 1, dq, qs, qv, NULL};
     unsigned char *img;
-    render_pixels(&q, &o, &img, "render");
+    render_pixels(&q, &o, &img);
     int ox, oy, ix, iy;
     proj(&q, &o, 0.4, 0, 1, &ox, &oy);          /* in the dart's notch, outside the quad */
     proj(&q, &o, 1.2, 0, 1, &ix, &iy);          /* inside */
@@ -313,14 +313,14 @@ static void test_lines(void)
     render_options_default(&o);
     o.width = o.height = 160;
     o.line_width = 3;
-    view_named("three-quarter", &o.azimuth, &o.elevation, "render");
+    view_named("three-quarter", &o.azimuth, &o.elevation);
     unsigned char *plain, *over, *wire;
-    render_pixels(&cube, &o, &plain, "render");
+    render_pixels(&cube, &o, &plain);
     o.overlay = &cube;
-    CHECK_INT("render with overlay", 0, render_pixels(&cube, &o, &over, "render"));
+    CHECK_INT("render with overlay", 0, render_pixels(&cube, &o, &over));
     o.overlay = NULL;
     o.wireframe = 1;
-    CHECK_INT("render with wireframe", 0, render_pixels(&cube, &o, &wire, "render"));
+    CHECK_INT("render with wireframe", 0, render_pixels(&cube, &o, &wire));
     int vx, vy, hx, hy, mx, my;
     proj(&cube, &o, 0, 1, 1, &vx, &vy);      /* visible edge 6-7: front top */
     proj(&cube, &o, 1, -1, 0, &hx, &hy);     /* hidden edge 1-5: back right, behind the cube */
@@ -349,7 +349,7 @@ static void test_determinism(void)
     o.width = 150; o.height = 110;
     o.samples = 3;
     o.wireframe = 1;
-    view_named("three-quarter", &o.azimuth, &o.elevation, "render");
+    view_named("three-quarter", &o.azimuth, &o.elevation);
     char a[300], b[300];
     snprintf(a, sizeof a, "%s/a.png", dir);
     snprintf(b, sizeof b, "%s/b.png", dir);
@@ -363,7 +363,7 @@ static void test_determinism(void)
     CHECK_INT("the render reads back as PNG", 0, png_read(fa, na, &w, &h, &rgb, &bad, types));
     CHECK("the render's size and CRCs", w == 150 && h == 110 && bad == 0);
     unsigned char *mem;
-    render_pixels(&s, &o, &mem, "render");
+    render_pixels(&s, &o, &mem);
     CHECK("the file holds the pixels render_pixels gives", memcmp(mem, rgb, 150 * 110 * 3) == 0);
     free(fa); free(fb); free(rgb); free(mem);
     unlink(b);
@@ -438,7 +438,7 @@ static void test_pick(void)
     render_pick(&cube, &o, x, y, &v);
     CHECK("pick never returns a hidden vertex", v != 5 && v != 1 && v != 0 && v != 4);
     CHECK_INT("pick at a hidden vertex gives the visible one drawn nearest", 7, v);
-    view_named("three-quarter", &o.azimuth, &o.elevation, "render");
+    view_named("three-quarter", &o.azimuth, &o.elevation);
     proj(&cube, &o, 1, -1, -1, &x, &y);     /* vertex 1: the far corner */
     render_pick(&cube, &o, x, y, &v);
     CHECK("pick at three-quarter skips the far corner", v >= 0 && v != 1);
@@ -479,7 +479,7 @@ static void test_sphere(void)
     o.fov = 0;
     o.samples = 1;
     unsigned char *img;
-    CHECK_INT("render sphere", 0, render_pixels(&s, &o, &img, "render"));
+    CHECK_INT("render sphere", 0, render_pixels(&s, &o, &img));
     Camera c;
     camera_fit(&c, &s, &o);
     double R = c.focal * 1.0;
@@ -507,14 +507,14 @@ static void test_sphere(void)
     /* the eye inside the mesh, and a face filling far more than the picture: clipped */
     o.fov = 90;
     o.distance = 0.3;
-    CHECK_INT("eye inside the sphere renders", 0, render_pixels(&s, &o, &img, "render"));
+    CHECK_INT("eye inside the sphere renders", 0, render_pixels(&s, &o, &img));
     int bgc = 0;
     for (int i = 0; i < 400 * 400; i++) bgc += img[3 * i] == 255 && img[3 * i + 1] == 255 && img[3 * i + 2] == 255;
     CHECK_INT("seen from inside, the sphere fills the picture", 0, bgc);
     free(img);
     o.fov = 170;
     o.distance = 1.0001;
-    CHECK_INT("eye at the surface renders", 0, render_pixels(&s, &o, &img, "render"));
+    CHECK_INT("eye at the surface renders", 0, render_pixels(&s, &o, &img));
     free(img);
 
     const char *out = getenv("DESSIN_PICTURES");
@@ -524,7 +524,7 @@ static void test_sphere(void)
         make_sphere(&big, 256, 128, 1);
         make_sphere(&ctl, 8, 4, 1.15);
         render_options_default(&o);
-        view_named("three-quarter", &o.azimuth, &o.elevation, "render");
+        view_named("three-quarter", &o.azimuth, &o.elevation);
         snprintf(p, sizeof p, "%s/sphere.png", out);
         render_file(&big, &o, p);
         o.overlay = &ctl;
@@ -555,13 +555,13 @@ static void test_bands_and_sizes(void)
     o.samples = 3;
     o.wireframe = 1;
     o.overlay = &ctl;
-    view_named("three-quarter", &o.azimuth, &o.elevation, "render");
+    view_named("three-quarter", &o.azimuth, &o.elevation);
     unsigned char *whole, *thin, *odd;
-    render_pixels(&s, &o, &whole, "render");
+    render_pixels(&s, &o, &whole);
     render_set_band_limit(600 * 3);       /* one picture row per band */
-    render_pixels(&s, &o, &thin, "render");
+    render_pixels(&s, &o, &thin);
     render_set_band_limit(600 * 7);       /* two rows (6 sample rows) per band */
-    render_pixels(&s, &o, &odd, "render");
+    render_pixels(&s, &o, &odd);
     int v1, v2;
     render_pick(&s, &o, 90, 70, &v2);
     render_set_band_limit(0);
@@ -573,19 +573,19 @@ static void test_bands_and_sizes(void)
 
     unsigned char *img;
     o.width = 16384; o.height = 1; o.samples = 4;
-    CHECK_INT("a 16384x1 picture at 4x4 samples", 0, render_pixels(&s, &o, &img, "render"));
+    CHECK_INT("a 16384x1 picture at 4x4 samples", 0, render_pixels(&s, &o, &img));
     free(img);
     o.width = 1; o.height = 16384;
-    CHECK_INT("a 1x16384 picture", 0, render_pixels(&s, &o, &img, "render"));
+    CHECK_INT("a 1x16384 picture", 0, render_pixels(&s, &o, &img));
     free(img);
     o.width = o.height = 1; o.samples = 1;
-    CHECK_INT("a 1x1 picture", 0, render_pixels(&s, &o, &img, "render"));
+    CHECK_INT("a 1x1 picture", 0, render_pixels(&s, &o, &img));
     CHECK("a 1x1 picture of a sphere is surface", img && !(img[0] == 255 && img[1] == 255 && img[2] == 255));
     free(img);
     Mesh empty;
     memset(&empty, 0, sizeof empty);
     o.width = 8; o.height = 4; o.overlay = NULL;
-    CHECK_INT("an empty mesh renders", 0, render_pixels(&empty, &o, &img, "render"));
+    CHECK_INT("an empty mesh renders", 0, render_pixels(&empty, &o, &img));
     int allbg = 1;
     for (int i = 0; i < 8 * 4 * 3; i++) allbg &= img[i] == 255;
     CHECK("an empty mesh gives only background", allbg);
@@ -594,7 +594,7 @@ static void test_bands_and_sizes(void)
     CHECK_INT("pick on an empty mesh", 0, render_pick(&empty, &o, 1, 1, &v));
     CHECK_INT("pick on an empty mesh finds nothing", -1, v);
     o.background[0] = 0; o.background[1] = 0.5; o.background[2] = 1;
-    render_pixels(&empty, &o, &img, "render");
+    render_pixels(&empty, &o, &img);
     CHECK("background colour as given (sRGB)", img[0] == 0 && abs(img[1] - 128) <= 1 && img[2] == 255);
     free(img);
     mesh_free(&s);
@@ -611,9 +611,9 @@ static void test_bands_and_sizes(void)
             o.width = o.height = 64;
             o.fov = pr ? 30 : 0;
             o.wireframe = 1;
-            view_named("three-quarter", &o.azimuth, &o.elevation, "render");
+            view_named("three-quarter", &o.azimuth, &o.elevation);
             unsigned char *im;
-            if (render_pixels(&c, &o, &im, "render")) { ok = 0; mesh_free(&c); continue; }
+            if (render_pixels(&c, &o, &im)) { ok = 0; mesh_free(&c); continue; }
             if (e2 == -900) { ref[pr] = im; mesh_free(&c); continue; }
             if (!ref[pr] || memcmp(im, ref[pr], 64 * 64 * 3) != 0) same = 0;
             free(im);
@@ -663,9 +663,9 @@ static void test_frame(void)
     CHECK("perspective: one box, one camera", memcmp(&a, &b, sizeof a) == 0);
 
     o.frame[0] = 5;
-    CHECK_INT("a box whose low corner is above its high one is refused", GEOM_EINVAL, render_check(&cube, &o, "render"));
+    CHECK_INT("a box whose low corner is above its high one is refused", GEOM_EINVAL, render_check(&cube, &o));
     o.frame[0] = NAN;
-    CHECK_INT("a box with a NaN corner is refused", GEOM_EINVAL, render_check(&cube, &o, "render"));
+    CHECK_INT("a box with a NaN corner is refused", GEOM_EINVAL, render_check(&cube, &o));
     mesh_free(&cube);
     mesh_free(&moved);
 }

@@ -24,7 +24,7 @@ typedef struct Scene { const char *name; uint64_t hash; } Scene;
 static uint64_t picture_hash(const Mesh *m, const RenderOptions *o)
 {
     unsigned char *rgb;
-    if (render_pixels(m, o, &rgb, "render")) return 0;
+    if (render_pixels(m, o, &rgb)) return 0;
     uint64_t h = fnv(rgb, (size_t)o->width * o->height * 3);
     free(rgb);
     return h;

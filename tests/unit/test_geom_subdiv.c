@@ -517,7 +517,7 @@ static void two_sided_faces(void)
     for (int f = 0; f < one.nf; f++) small += MESH_DEGREE(&one, f) < 3;
     CHECK_INT("pillow: every face has 3 corners or more", 0, small);
     Topology t;
-    CHECK_INT("pillow: the result is a closed manifold", GEOM_OK, topology_build_for(&one, &t, "test"));
+    CHECK_INT("pillow: the result is a closed manifold", GEOM_OK, topology_build(&one, &t));
     CHECK_INT("pillow: Euler characteristic 2", 2, one.nv - t.ne + one.nf);
     topology_free(&t);
     CHECK_INT("pillow: two levels at once", GEOM_OK, mesh_subdivide(&m, 2, SUBDIV_DOO_SABIN, 1000000, &two));

@@ -41,7 +41,7 @@ int main(void)
     RenderOptions o;
     render_options_default(&o);
     o.width = 300; o.height = 200;
-    view_named("three-quarter", &o.azimuth, &o.elevation, "write-svg");
+    view_named("three-quarter", &o.azimuth, &o.elevation);
     o.hidden = 1;
     CHECK_INT("write-svg three-quarter", 0, svg_write(&cube, &o, path));
     char *s = (char *)slurp(path, NULL);
@@ -62,7 +62,7 @@ int main(void)
     CHECK("without hidden: no dashes", s && !strstr(s, "dasharray"));
     free(s);
 
-    view_named("front", &o.azimuth, &o.elevation, "write-svg");
+    view_named("front", &o.azimuth, &o.elevation);
     o.hidden = 1;
     svg_write(&cube, &o, path);
     s = (char *)slurp(path, NULL);
