@@ -150,6 +150,7 @@ static void set_joint_angle(const char *fn, V *argv, int lbs)
     check_angle(fn, s, j, axis, deg, angles);
     repose(fn, s, angles, lbs);
     lisp_cleanup_done(angles);
+    bind_count_solid(argv[0]);   /* posing by :lbs or :dqs may have made the weights */
 }
 
 DEFUN("ROTATE-JOINT", rotate_joint, 4, -1, "(solid joint axis degrees &key (method :plates))",
@@ -188,6 +189,7 @@ DEFUN("POSE", pose, 2, -1, "(solid settings &key (method :plates))",
         check_angle(self->name, s, j, axis, deg, angles);
     }
     repose(self->name, s, angles, lbs);
+    bind_count_solid(argv[0]);
     return argv[0];
 }
 
@@ -262,6 +264,7 @@ DEFUN("MOVE-VERTEX", move_vertex, 5, 5, "(solid index dx dy dz)",
         rc = pose_skin(&s->m, s->lbs_posed, &s->lbs);
     }
     if (rc) bind_geom_error(self->name, rc);
+    bind_count_solid(argv[0]);
     return argv[0];
 }
 
@@ -284,6 +287,7 @@ DEFUN("SKIN-WEIGHTS", skin_weights, 1, -1, "(solid &key falloff)",
     BIND_CHECK(self->name, lbs_weights(&s->m, falloff, &w));
     lbs_weights_free(&s->lbs);
     s->lbs = w;
+    bind_count_solid(argv[0]);
     V vec = lisp_make_vector((size_t)w.nv, NIL);
     GC_PROTECT(vec);
     for (int i = 0; i < w.nv; i++) {

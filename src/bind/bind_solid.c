@@ -218,7 +218,7 @@ DEFUN("GLUE", glue, 2, -1, "(a b &rest more &key at)",
     free(objs);
     /* posed solids were put together at their rest positions: pose the whole for its angles,
      * so that the new parts follow the joints they now hang below */
-    if (posed) bind_repose(self->name, s, lbs);
+    if (posed) { bind_repose(self->name, s, lbs); bind_count_solid(r); }
     for (j = 0; j < njoints; j++) {
         if (!warn[j]) continue;
         V args[2] = { NIL, NIL };

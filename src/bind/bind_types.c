@@ -35,17 +35,10 @@ static void solid_mark(void *data)
     lisp_mark(s->muscles);
 }
 
-/* The bytes of the solids alive, counted by their meshes: a solid's C data is invisible to
- * the collector's own accounting, so a program making large solids in a loop (posing,
- * animation) would pile up hundreds of megabytes of garbage before a collection came. */
+/* The bytes of the solids alive (model_bytes), for bind_make_room. Each solid also declares
+ * its bytes to the collector (bind_count_solid), so a program making large solids in a loop
+ * (posing, animation) collects in time instead of piling up garbage the collector cannot see. */
 static size_t solids_bytes, solids_bytes_after_gc;
-
-static size_t model_bytes(const Model *m)
-{
-    size_t nv = m->mesh.nv > 0 ? (size_t)m->mesh.nv : 0, nf = m->mesh.nf > 0 ? (size_t)m->mesh.nf : 0;
-    size_t nfv = nf && m->mesh.fstart ? (size_t)m->mesh.fstart[nf] : 0;
-    return nv * (3 * sizeof(double) * (m->rest ? 2 : 1) + sizeof(int)) + (nf + 1 + nfv) * sizeof(int);
-}
 
 void bind_make_room(size_t bytes)
 {
@@ -93,7 +86,9 @@ V bind_wrap_plate(Plate *p)
         lisp_error("STORAGE-CONDITION", "out of memory for a plate");
     }
     *box = *p;
-    return lisp_make_opaque(&plate_type, box);
+    V obj = lisp_make_opaque(&plate_type, box);
+    lisp_opaque_bytes(obj, sizeof *box + plate_bytes(box));
+    return obj;
 }
 
 V bind_wrap_solid(Model *m, const char *name, V muscles)
@@ -112,7 +107,14 @@ V bind_wrap_solid(Model *m, const char *name, V muscles)
     GC_PROTECT(muscles);
     V obj = lisp_make_opaque(&solid_type, s);
     GC_UNPROTECT(1);
+    bind_count_solid(obj);
     return obj;
+}
+
+void bind_count_solid(V obj)
+{
+    const SolidObj *s = OPAQUE_DATA(obj);
+    lisp_opaque_bytes(obj, sizeof *s + model_bytes(&s->m) + strlen(s->name) + 1 + lbs_weights_bytes(&s->lbs));
 }
 
 V bind_special(const char *name)

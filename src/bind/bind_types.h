@@ -25,6 +25,9 @@ SolidObj *bind_solid_arg(const char *fn, const char *arg, V v);
  * moved, not copied). */
 V bind_wrap_plate(Plate *p);
 V bind_wrap_solid(Model *m, const char *name, V muscles);
+/* Declares to the collector the bytes solid OBJ holds now (its model, name and LBS weights):
+ * bind_wrap_solid does it, and a builtin that computed a solid's LBS weights again. */
+void bind_count_solid(V obj);
 /* A solid without joints around MESH (moved into it, MESH zeroed): rest = posed positions,
  * parts named PART_NAMES (vpart all 0 when the mesh has none). */
 V bind_wrap_mesh(const char *fn, Mesh *mesh, const char *name, const char *const *part_names, int nparts);

@@ -108,6 +108,29 @@ void model_free(Model *m)
     memset(m, 0, sizeof *m);
 }
 
+size_t mesh_bytes(const Mesh *m)
+{
+    size_t nv = m->nv > 0 ? (size_t)m->nv : 0, nf = m->nf > 0 ? (size_t)m->nf : 0;
+    size_t b = m->xyz ? 3 * nv * sizeof(double) : 0;
+    if (m->fstart) b += (nf + 1) * sizeof(int) + (m->fv ? (size_t)m->fstart[nf] * sizeof(int) : 0);
+    if (m->vpart) b += nv * sizeof(int);
+    return b;
+}
+
+/* the bytes of a name: its text and terminator, or nothing */
+static size_t name_bytes(const char *s) { return s ? strlen(s) + 1 : 0; }
+
+size_t model_bytes(const Model *m)
+{
+    size_t b = mesh_bytes(&m->mesh);
+    if (m->rest && m->mesh.nv > 0) b += 3 * (size_t)m->mesh.nv * sizeof(double);
+    for (int i = 0; i < m->nparts; i++) b += sizeof(Part) + name_bytes(m->parts[i].name);
+    for (int i = 0; i < m->nrings; i++) b += sizeof(Ring) + (size_t)(m->rings[i].n > 0 ? m->rings[i].n : 0) * sizeof(int);
+    for (int i = 0; i < m->nnamed; i++) b += sizeof(NamedFace) + name_bytes(m->named[i].name);
+    for (int i = 0; i < m->njoints; i++) b += sizeof(Joint) + name_bytes(m->joints[i].name);
+    return b;
+}
+
 int model_copy(const Model *src, Model *dst)
 {
     Model m = {0};

@@ -45,6 +45,9 @@ typedef struct Mesh {
 void mesh_free(Mesh *m);                       /* frees the arrays (large ones are kept for
                                                   reuse, recycle.h), zeroes the struct */
 int  mesh_copy(const Mesh *src, Mesh *dst);    /* deep copy */
+/* The bytes of memory m's arrays hold (xyz, fstart, fv, vpart), for a collector that must
+ * know what an object holding the mesh costs. */
+size_t mesh_bytes(const Mesh *m);
 
 /* ----- solid (the modeller's object) -----------------------------------------------------
  * A Model is a closed oriented polyhedron -- the control polyhedron -- in its rest pose and
@@ -102,6 +105,9 @@ typedef struct Model {
 } Model;
 
 void model_free(Model *m);
+/* The bytes of memory m holds: its mesh (mesh_bytes), rest positions, and the arrays of parts,
+ * rings, named faces and joints with the names and vertex loops they own. */
+size_t model_bytes(const Model *m);
 int  model_copy(const Model *src, Model *dst);
 /* Allocates the arrays of a new model's polyhedron, contents undefined: xyz, rest and vpart
  * for nv vertices, fstart and fv for nf faces of ncorners corners in all; sets nv and nf.

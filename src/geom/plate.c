@@ -204,6 +204,11 @@ void plate_free(Plate *p)
     memset(p, 0, sizeof *p);
 }
 
+size_t plate_bytes(const Plate *p)
+{
+    return p->xyz && p->n > 0 ? 3 * (size_t)p->n * sizeof(double) : 0;
+}
+
 int plate_copy(const Plate *src, Plate *dst)
 {
     *dst = *src;

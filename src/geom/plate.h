@@ -41,6 +41,8 @@ int plate_regular(int n, double radius, double radius_y, const double center[3],
 void plate_basis(const double normal[3], double u[3], double v[3]);
 
 void plate_free(Plate *p);
+/* The bytes of memory p's points hold. */
+size_t plate_bytes(const Plate *p);
 int  plate_copy(const Plate *src, Plate *dst);
 
 /* The plate's unit Newell normal. */

@@ -199,6 +199,12 @@ void lbs_weights_free(LbsWeights *w)
     memset(w, 0, sizeof *w);
 }
 
+size_t lbs_weights_bytes(const LbsWeights *w)
+{
+    size_t nv = w->nv > 0 ? (size_t)w->nv : 0;
+    return (w->joint ? nv * sizeof(int) : 0) + (w->w ? nv * sizeof(double) : 0);
+}
+
 int lbs_weights(const Model *m, double falloff, LbsWeights *out)
 {
     if (!m || !out) return geom_fail(GEOM_EINVAL, "no solid");

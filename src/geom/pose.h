@@ -139,6 +139,8 @@ typedef struct LbsWeights {
 
 int  lbs_weights(const Model *m, double falloff, LbsWeights *out);
 void lbs_weights_free(LbsWeights *w);
+/* The bytes of memory w's arrays hold. */
+size_t lbs_weights_bytes(const LbsWeights *w);
 
 /* Poses by linear blend skinning from the rest positions and the joints' angles: no joint
  * ring coefficient, no muscles, no volume keeping. w NULL: lbs_weights(m, 0). */

@@ -16,13 +16,6 @@ static _Thread_local long long peak_bytes;
 
 long long subdivide_peak_bytes(void) { return peak_bytes; }
 
-static long long mesh_bytes(const Mesh *m)
-{
-    if (!m || !m->fstart) return 0;
-    return (long long)m->nv * (3 * sizeof(double) + (m->vpart ? sizeof(int) : 0)) +
-           ((long long)m->nf + 1 + m->fstart[m->nf]) * (long long)sizeof(int);
-}
-
 static long long topo_bytes(const Topology *t)
 {
     if (!t || !t->cedge) return 0;
@@ -126,7 +119,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
         Topology tn = {0};
         rc = sc->step(&cur, &t, &next, last ? NULL : &tn);
         if (!rc) {
-            long long now = held + mesh_bytes(&next) + topo_bytes(&tn);
+            long long now = held + (long long)mesh_bytes(&next) + topo_bytes(&tn);
             if (now > peak_bytes) peak_bytes = now;
         }
         topology_free(&t);
@@ -141,7 +134,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
             if (rc) { mesh_free(&cur); return rc; }
         }
         t = tn;
-        held = mesh_bytes(&cur) + topo_bytes(&t);
+        held = (long long)mesh_bytes(&cur) + topo_bytes(&t);
         if (held > peak_bytes) peak_bytes = held;
     }
     topology_free(&t);

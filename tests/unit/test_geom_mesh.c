@@ -54,6 +54,8 @@ int main(void)
     Mesh src = {4, 4, xyz, fstart, fv, vpart}, dst;
 
     CHECK_INT("mesh_copy returns ok", GEOM_OK, mesh_copy(&src, &dst));
+    CHECK_INT("mesh_bytes: 12 doubles, 5 offsets, 12 corners, 4 part ids",
+              (int)(sizeof xyz + sizeof fstart + sizeof fv + sizeof vpart), (int)mesh_bytes(&dst));
     CHECK("mesh_copy new arrays", dst.xyz != xyz && dst.fv != fv && dst.fstart != fstart && dst.vpart != vpart);
     CHECK("mesh_copy same coordinates", memcmp(dst.xyz, xyz, sizeof xyz) == 0);
     CHECK("mesh_copy same faces", memcmp(dst.fv, fv, sizeof fv) == 0 && memcmp(dst.fstart, fstart, sizeof fstart) == 0);
@@ -64,6 +66,7 @@ int main(void)
     CHECK("mesh_free zeroes", dst.nv == 0 && dst.nf == 0 && !dst.xyz && !dst.fv && !dst.fstart && !dst.vpart);
 
     Mesh novp = {4, 4, xyz, fstart, fv, NULL};
+    CHECK_INT("mesh_bytes without part ids", (int)(sizeof xyz + sizeof fstart + sizeof fv), (int)mesh_bytes(&novp));
     CHECK_INT("mesh_copy without parts", GEOM_OK, mesh_copy(&novp, &dst));
     CHECK("mesh_copy keeps NULL vpart", dst.vpart == NULL && dst.nf == 4);
     mesh_free(&dst);
