@@ -113,49 +113,6 @@ void mesh_centroid(const Mesh *m, double c[3])
     for (int k = 0; k < 3; k++) c[k] = o[k] + acc[k] / (4 * vol);
 }
 
-/* ----- edges ------------------------------------------------------------------------------
- * Directed edges as sorted (from, to, face) records: enough for finding the face across an
- * edge, and unlike the topology tables they tolerate the open or non-manifold meshes whose
- * defects region building reports. */
-typedef struct DirEdge { int a, b, f; } DirEdge;
-
-static int dir_edge_cmp(const void *x, const void *y)
-{
-    const DirEdge *p = x, *q = y;
-    if (p->a != q->a) return p->a < q->a ? -1 : 1;
-    if (p->b != q->b) return p->b < q->b ? -1 : 1;
-    return (p->f > q->f) - (p->f < q->f);
-}
-
-/* All directed edges of m, sorted; *count = fstart[nf]. NULL on allocation failure. */
-static DirEdge *directed_edges(const Mesh *m, int *count)
-{
-    int ne = m->fstart[m->nf];
-    DirEdge *e = malloc(sizeof(DirEdge) * (size_t)(ne ? ne : 1));
-    if (!e) return NULL;
-    int k = 0;
-    for (int f = 0; f < m->nf; f++) {
-        const int *fv = MESH_FACE(m, f);
-        int d = MESH_DEGREE(m, f);
-        for (int i = 0; i < d; i++) e[k++] = (DirEdge){fv[i], fv[(i + 1) % d], f};
-    }
-    qsort(e, (size_t)ne, sizeof *e, dir_edge_cmp);
-    *count = ne;
-    return e;
-}
-
-/* The first record of edge a->b, or -1. */
-static int find_edge(const DirEdge *e, int ne, int a, int b)
-{
-    int lo = 0, hi = ne;
-    while (lo < hi) {
-        int mid = lo + (hi - lo) / 2;
-        if (e[mid].a < a || (e[mid].a == a && e[mid].b < b)) lo = mid + 1;
-        else hi = mid;
-    }
-    return lo < ne && e[lo].a == a && e[lo].b == b ? lo : -1;
-}
-
 int mesh_euler(const Mesh *m, int *euler)
 {
     MeshCheck r;
@@ -296,7 +253,7 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
     int ringno[2] = {ring_a, ring_b};
 
     int ne = 0, rc = GEOM_OK;
-    DirEdge *e = directed_edges(m, &ne);
+    DirEdge *e = dir_edges_build(m, &ne);
     int *parent = malloc(sizeof(int) * (size_t)(m->nf ? m->nf : 1));
     char *cut = calloc((size_t)(ne ? ne : 1), 1);           /* per directed-edge record */
     char *onring = calloc((size_t)(m->nv ? m->nv : 1), 1);
@@ -316,7 +273,7 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
             int u = ring[r]->v[i], w = ring[r]->v[(i + 1) % ring[r]->n], hit = 0;
             for (int dir = 0; dir < 2; dir++) {
                 int a = dir ? w : u, b = dir ? u : w;
-                for (int k = find_edge(e, ne, a, b); k >= 0 && k < ne && e[k].a == a && e[k].b == b; k++) cut[k] = 1, hit = 1;
+                for (int k = dir_edge_find(e, ne, a, b); k >= 0 && k < ne && e[k].a == a && e[k].b == b; k++) cut[k] = 1, hit = 1;
             }
             if (!hit) { rc = geom_fail(GEOM_EINVAL, "ring %d is not a loop of edges (%d-%d is no edge)", ringno[r], u, w); goto done; }
         }
@@ -326,7 +283,7 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
     for (int f = 0; f < m->nf; f++) parent[f] = f;
     for (int k = 0; k < ne; k++) {
         if (cut[k]) continue;
-        int t = find_edge(e, ne, e[k].b, e[k].a);
+        int t = dir_edge_find(e, ne, e[k].b, e[k].a);
         if (t < 0) {
             /* an open edge matters only if it ends up inside the region */
             open_face[e[k].f] = 1;
@@ -366,7 +323,7 @@ int model_region(const Model *model, int ring_a, int ring_b, Mesh *region, int *
         int n = ring[r]->n, fwd = 0, back = 0;
         for (int i = 0; i < n; i++) {
             int u = ring[r]->v[i], w = ring[r]->v[(i + 1) % n];
-            int kf = find_edge(e, ne, u, w), kb = find_edge(e, ne, w, u);
+            int kf = dir_edge_find(e, ne, u, w), kb = dir_edge_find(e, ne, w, u);
             int uf = kf >= 0 && inreg[e[kf].f], ub = kb >= 0 && inreg[e[kb].f];
             if (uf == ub) { rc = geom_fail(GEOM_EINVAL, "rings %d and %d do not bound one region", ring_a, ring_b); goto done; }
             if (uf) fwd++; else back++;

@@ -154,45 +154,9 @@ static int region_cut(const Model *m, const Layout *L, int j, Region *R)
  * boundary loops closed by flat caps (grown by another layer of faces while a boundary
  * touches itself), subdivided K times. */
 
-typedef struct Dedge { int a, b, f; } Dedge;
-
-static int dedge_cmp(const void *x, const void *y)
-{
-    const Dedge *p = x, *q = y;
-    if (p->a != q->a) return p->a < q->a ? -1 : 1;
-    return (p->b > q->b) - (p->b < q->b);
-}
-
-/* The directed edges of m sorted (a, b); NULL on allocation failure. */
-static Dedge *dedges_build(const Mesh *m)
-{
-    int n = m->fstart[m->nf];
-    Dedge *e = malloc(sizeof(Dedge) * ((size_t)n + 1));
-    if (!e) return NULL;
-    for (int f = 0, k = 0; f < m->nf; f++) {
-        const int *v = MESH_FACE(m, f);
-        int d = MESH_DEGREE(m, f);
-        for (int i = 0; i < d; i++) e[k++] = (Dedge){v[i], v[(i + 1) % d], f};
-    }
-    qsort(e, (size_t)n, sizeof *e, dedge_cmp);
-    return e;
-}
-
-/* The face of edge a -> b, or -1. */
-static int dedge_face(const Dedge *e, int n, int a, int b)
-{
-    int lo = 0, hi = n;
-    while (lo < hi) {
-        int mid = lo + (hi - lo) / 2;
-        if (e[mid].a < a || (e[mid].a == a && e[mid].b < b)) lo = mid + 1;
-        else hi = mid;
-    }
-    return lo < n && e[lo].a == a && e[lo].b == b ? e[lo].f : -1;
-}
-
 /* What every zone of one pose shares: the labels, the control mesh's directed edges, the
  * rigid groups' cap centres at rest. */
-typedef struct ZoneShared { int *label; Dedge *e; double *gc_rest; } ZoneShared;
+typedef struct ZoneShared { int *label; DirEdge *e; double *gc_rest; } ZoneShared;
 
 /* Marks with j every unclaimed vertex of ring r (label >= 0 is a claim). */
 static void claim_ring(const Ring *g, int j, int *label)
@@ -337,7 +301,7 @@ static int zb_cmp(const void *x, const void *y)
 
 /* The capped region of faces `inreg` as R->mesh (labels in vpart) and R->vmap. Returns 1 if
  * a boundary touches itself (the caller grows the region), 0 done, < 0 out of memory. */
-static int region_from_faces(const Model *m, const Dedge *e, const char *inreg, const int *label, Region *R)
+static int region_from_faces(const Model *m, const DirEdge *e, const char *inreg, const int *label, Region *R)
 {
     const Mesh *me = &m->mesh;
     int nv = me->nv, ne = me->fstart[me->nf];
@@ -353,7 +317,7 @@ static int region_from_faces(const Model *m, const Dedge *e, const char *inreg, 
         int d = MESH_DEGREE(me, f);
         nf++, ncorner += d;
         for (int i = 0; i < d; i++) {
-            int a = v[i], b = v[(i + 1) % d], g = dedge_face(e, ne, b, a);
+            int a = v[i], b = v[(i + 1) % d], g = dir_edge_face(e, ne, b, a);
             newv[a] = 0;
             if (g >= 0 && inreg[g]) continue;
             if (next[a] >= 0) { rc = 1; goto done; }     /* two boundary edges leave a */
@@ -485,7 +449,7 @@ static void zone_shared_free(ZoneShared *Z)
 static int zone_shared_build(const Model *m, const Layout *L, ZoneShared *Z)
 {
     memset(Z, 0, sizeof *Z);
-    if (zone_labels(m, L, &Z->label) || !(Z->e = dedges_build(&m->mesh)) || !(Z->gc_rest = group_centres(m, NULL))) {
+    if (zone_labels(m, L, &Z->label) || !(Z->e = dir_edges_build(&m->mesh, NULL)) || !(Z->gc_rest = group_centres(m, NULL))) {
         zone_shared_free(Z);
         return geom_fail(GEOM_ENOMEM, "out of memory");
     }
@@ -496,7 +460,7 @@ static int zone_build(const Model *m, const Layout *L, int j, const ZoneShared *
 {
     const Mesh *me = &m->mesh;
     const int *label = Z->label;
-    const Dedge *e = Z->e;
+    const DirEdge *e = Z->e;
     const double *gc_rest = Z->gc_rest;
     int rc = GEOM_OK;
     char *inreg = NULL, *near = NULL;

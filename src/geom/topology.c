@@ -247,3 +247,46 @@ int topology_build(const Mesh *m, Topology *t)
     }
     return GEOM_OK;
 }
+
+/* ----- directed edges (topology.h) ------------------------------------------------------- */
+
+static int dir_edge_cmp(const void *x, const void *y)
+{
+    const DirEdge *p = x, *q = y;
+    if (p->a != q->a) return p->a < q->a ? -1 : 1;
+    if (p->b != q->b) return p->b < q->b ? -1 : 1;
+    return (p->f > q->f) - (p->f < q->f);
+}
+
+DirEdge *dir_edges_build(const Mesh *m, int *count)
+{
+    int ne = m->fstart[m->nf];
+    DirEdge *e = malloc(sizeof(DirEdge) * (size_t)(ne ? ne : 1));
+    if (!e) return NULL;
+    int k = 0;
+    for (int f = 0; f < m->nf; f++) {
+        const int *fv = MESH_FACE(m, f);
+        int d = MESH_DEGREE(m, f);
+        for (int i = 0; i < d; i++) e[k++] = (DirEdge){fv[i], fv[(i + 1) % d], f};
+    }
+    qsort(e, (size_t)ne, sizeof *e, dir_edge_cmp);
+    if (count) *count = ne;
+    return e;
+}
+
+int dir_edge_find(const DirEdge *e, int ne, int a, int b)
+{
+    int lo = 0, hi = ne;
+    while (lo < hi) {
+        int mid = lo + (hi - lo) / 2;
+        if (e[mid].a < a || (e[mid].a == a && e[mid].b < b)) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo < ne && e[lo].a == a && e[lo].b == b ? lo : -1;
+}
+
+int dir_edge_face(const DirEdge *e, int ne, int a, int b)
+{
+    int k = dir_edge_find(e, ne, a, b);
+    return k < 0 ? -1 : e[k].f;
+}

@@ -61,6 +61,19 @@ int  mesh_check_describe(const MeshCheck *r, char *buf, size_t size);
 int  topology_build(const Mesh *m, Topology *t);
 void topology_free(Topology *t);
 
+/* ----- directed edges ---------------------------------------------------------------------
+ * Every face's edges as (from a, to b, face f) records sorted by (a, b, f): enough for finding
+ * the face across an edge, and unlike the tables above they tolerate the open or
+ * non-manifold meshes whose defects region building reports. */
+typedef struct DirEdge { int a, b, f; } DirEdge;
+/* All fstart[nf] directed edges of m, sorted; their number in *count (if count is not NULL).
+ * NULL when memory runs out; the caller frees the array. */
+DirEdge *dir_edges_build(const Mesh *m, int *count);
+/* The index of the first record of edge a -> b (the others follow it), or -1. */
+int dir_edge_find(const DirEdge *e, int ne, int a, int b);
+/* The face of the first record of edge a -> b (the lowest such face), or -1. */
+int dir_edge_face(const DirEdge *e, int ne, int a, int b);
+
 /* The corner on the other side of corner c's edge, using the full tables. */
 static inline int topology_twin(const Mesh *m, const Topology *t, int c)
 {

@@ -161,6 +161,22 @@ int main(void)
     mesh_check(&finm, &r);
     CHECK_INT("fin: non-manifold edges", 1, r.nonmanifold_edges);
     CHECK_INT("fin: boundary edges", 2, r.boundary_edges);
+    /* its directed edges: 24 of the cube and 3 of the fin, the fin's 0 -> 1 after the cube's */
+    int nde = 0;
+    DirEdge *de = dir_edges_build(&finm, &nde);
+    CHECK_INT("fin: directed edges", 27, nde);
+    int ok = de != NULL;
+    for (int k = 1; ok && k < nde; k++)
+        ok = de[k - 1].a < de[k].a || (de[k - 1].a == de[k].a && de[k - 1].b <= de[k].b);
+    CHECK("fin: directed edges sorted by (from, to)", ok);
+    int k01 = dir_edge_find(de, nde, 0, 1);
+    CHECK("fin: edge 0 -> 1 twice, the cube's face first", k01 >= 0 && k01 + 1 < nde && de[k01].a == 0
+          && de[k01].b == 1 && de[k01 + 1].a == 0 && de[k01 + 1].b == 1 && de[k01].f < 6 && de[k01 + 1].f == 6);
+    CHECK_INT("fin: the face of edge 0 -> 1 is the lowest", de[k01].f, dir_edge_face(de, nde, 0, 1));
+    CHECK_INT("fin: the face of edge 1 -> fin", 6, dir_edge_face(de, nde, 1, fin));
+    CHECK_INT("fin: no edge fin -> 1", -1, dir_edge_face(de, nde, fin, 1));
+    CHECK_INT("fin: no edge 0 -> 7", -1, dir_edge_find(de, nde, 0, 7));
+    free(de);
     mesh_free(&finm);
 
     /* an unused vertex and a two-vertex face */
