@@ -52,6 +52,20 @@ static char *dup_string(const char *s, int *ok)
     return dup_bytes(s, strlen(s) + 1, ok);
 }
 
+/* A copy of the n structs of `size` bytes at src, each owning the string at offset `name`,
+ * which is copied too. *count is set only once the array exists, and the strings are NULL
+ * until copied, so model_free never walks garbage. */
+static void *dup_named(const void *src, int n, size_t size, size_t name, int *count, int *ok)
+{
+    char *a = dup_bytes(src, (size_t)n * size, ok);
+    if (!a) return NULL;
+    *count = n;
+    for (int i = 0; i < n; i++) *(char **)(a + (size_t)i * size + name) = NULL;
+    for (int i = 0; i < n; i++)
+        *(char **)(a + (size_t)i * size + name) = dup_string(*(char *const *)((const char *)src + (size_t)i * size + name), ok);
+    return a;
+}
+
 int mesh_copy(const Mesh *src, Mesh *dst)
 {
     Mesh m = {0};
@@ -146,12 +160,7 @@ int model_copy(const Model *src, Model *dst)
 
     /* Copy the arrays of structs first, then replace each owned pointer in them; the
      * counts are set only once the array exists, so model_free never walks garbage. */
-    m.parts = dup_bytes(src->parts, (size_t)src->nparts * sizeof(Part), &ok);
-    if (m.parts) {
-        m.nparts = src->nparts;
-        for (int i = 0; i < m.nparts; i++) m.parts[i].name = NULL;
-        for (int i = 0; i < m.nparts; i++) m.parts[i].name = dup_string(src->parts[i].name, &ok);
-    }
+    m.parts = dup_named(src->parts, src->nparts, sizeof(Part), offsetof(Part, name), &m.nparts, &ok);
     m.rings = dup_bytes(src->rings, (size_t)src->nrings * sizeof(Ring), &ok);
     if (m.rings) {
         m.nrings = src->nrings;
@@ -159,18 +168,8 @@ int model_copy(const Model *src, Model *dst)
         for (int i = 0; i < m.nrings; i++)
             m.rings[i].v = dup_bytes(src->rings[i].v, (size_t)src->rings[i].n * sizeof(int), &ok);
     }
-    m.named = dup_bytes(src->named, (size_t)src->nnamed * sizeof(NamedFace), &ok);
-    if (m.named) {
-        m.nnamed = src->nnamed;
-        for (int i = 0; i < m.nnamed; i++) m.named[i].name = NULL;
-        for (int i = 0; i < m.nnamed; i++) m.named[i].name = dup_string(src->named[i].name, &ok);
-    }
-    m.joints = dup_bytes(src->joints, (size_t)src->njoints * sizeof(Joint), &ok);
-    if (m.joints) {
-        m.njoints = src->njoints;
-        for (int i = 0; i < m.njoints; i++) m.joints[i].name = NULL;
-        for (int i = 0; i < m.njoints; i++) m.joints[i].name = dup_string(src->joints[i].name, &ok);
-    }
+    m.named = dup_named(src->named, src->nnamed, sizeof(NamedFace), offsetof(NamedFace, name), &m.nnamed, &ok);
+    m.joints = dup_named(src->joints, src->njoints, sizeof(Joint), offsetof(Joint, name), &m.njoints, &ok);
     if (!ok) {
         model_free(&m);
         memset(dst, 0, sizeof *dst);

@@ -495,6 +495,18 @@ static int off_header(const char *tok)
     return 1;
 }
 
+/* Goes to the next non-blank line, which holds record i of the n vertices or faces (WHAT):
+ * 0, or the code of an interrupt or of the file ending first. */
+static int off_record(Parse *ps, long long i, long long n, const char *what)
+{
+    int rc;
+    if (parse_stopped(ps, &rc)) return rc;
+    do {
+        if (!next_line(ps)) return parse_fail(ps, "the file ends after %lld of %lld %s", i, n, what);
+    } while (blank_line(ps));
+    return 0;
+}
+
 int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
 {
     Parse ps;
@@ -526,11 +538,7 @@ int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
     if (next_token(&ps, tok)) return parse_fail(&ps, "unexpected text after the counts");
     const long long nv = counts[0], nf = counts[1];
     for (long long v = 0; v < nv; v++) {
-        if (parse_stopped(&ps, &rc)) return rc;
-        do {
-            if (!next_line(&ps))
-                return parse_fail(&ps, "the file ends after %lld of %lld vertices", v, nv);
-        } while (blank_line(&ps));
+        if ((rc = off_record(&ps, v, nv, "vertices"))) return rc;
         double p[3];
         for (int k = 0; k < 3; k++) {
             t = next_token(&ps, tok);
@@ -541,11 +549,7 @@ int mesh_parse_off(const char *text, size_t len, const char *name, Mesh *out)
         if ((rc = add_vertex(&ps, p))) return rc;
     }
     for (long long f = 0; f < nf; f++) {
-        if (parse_stopped(&ps, &rc)) return rc;
-        do {
-            if (!next_line(&ps))
-                return parse_fail(&ps, "the file ends after %lld of %lld faces", f, nf);
-        } while (blank_line(&ps));
+        if ((rc = off_record(&ps, f, nf, "faces"))) return rc;
         long long n;
         t = next_token(&ps, tok);
         if (t != 1 || !parse_int(tok, tok + strlen(tok), &n))
@@ -790,38 +794,33 @@ static char *slurp(const char *path, size_t *len, int *rc)
     return buf;
 }
 
-int mesh_read_off(const char *path, Mesh *out)
+/* Reads PATH whole and parses it as OFF (format 0), OBJ (1) or OBJ with parts (2, as
+ * mesh_parse_obj_parts). */
+static int read_mesh_file(const char *path, int format, const char *dflt, Mesh *out, char ***part_names, int *nparts)
 {
     size_t len;
     int rc;
     if (out) memset(out, 0, sizeof *out);
     char *text = slurp(path, &len, &rc);
     if (!text) return rc;
-    rc = mesh_parse_off(text, len, path, out);
+    if (format == 0) rc = mesh_parse_off(text, len, path, out);
+    else if (format == 2) rc = mesh_parse_obj_parts(text, len, path, dflt, out, part_names, nparts);
+    else rc = mesh_parse_obj(text, len, path, out);
     free(text);
     return rc;
+}
+
+int mesh_read_off(const char *path, Mesh *out)
+{
+    return read_mesh_file(path, 0, NULL, out, NULL, NULL);
 }
 
 int mesh_read_obj_parts(const char *path, const char *dflt, Mesh *out, char ***part_names, int *nparts)
 {
-    size_t len;
-    int rc;
-    if (out) memset(out, 0, sizeof *out);
-    char *text = slurp(path, &len, &rc);
-    if (!text) return rc;
-    rc = mesh_parse_obj_parts(text, len, path, dflt, out, part_names, nparts);
-    free(text);
-    return rc;
+    return read_mesh_file(path, 2, dflt, out, part_names, nparts);
 }
 
 int mesh_read_obj(const char *path, Mesh *out)
 {
-    size_t len;
-    int rc;
-    if (out) memset(out, 0, sizeof *out);
-    char *text = slurp(path, &len, &rc);
-    if (!text) return rc;
-    rc = mesh_parse_obj(text, len, path, out);
-    free(text);
-    return rc;
+    return read_mesh_file(path, 1, NULL, out, NULL, NULL);
 }

@@ -554,23 +554,19 @@ static void wake(void)
     if (S.wake[1] >= 0 && write(S.wake[1], &one, 1) < 0) { /* full: a wake is pending */ }
 }
 
-void view_server_set_full(ViewBlob *full)
+/* Puts blob in *slot under the lock and lets the one it replaces go. */
+static void set_blob(ViewBlob **slot, ViewBlob *blob)
 {
     pthread_mutex_lock(&S.lock);
-    ViewBlob *old = S.full;
-    S.full = full;
+    ViewBlob *old = *slot;
+    *slot = blob;
     pthread_mutex_unlock(&S.lock);
     view_blob_unref(old);
 }
 
-void view_server_set_pose(ViewBlob *pose)
-{
-    pthread_mutex_lock(&S.lock);
-    ViewBlob *old = S.pose;
-    S.pose = pose;
-    pthread_mutex_unlock(&S.lock);
-    view_blob_unref(old);
-}
+void view_server_set_full(ViewBlob *full) { set_blob(&S.full, full); }
+
+void view_server_set_pose(ViewBlob *pose) { set_blob(&S.pose, pose); }
 
 void view_server_event(int slot, const char *data)
 {

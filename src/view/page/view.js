@@ -278,27 +278,22 @@
     for (const k of ['gPos', 'gNrm', 'gCol', 'gTri', 'gWire', 'gCpos', 'gCedge']) if (s[k]) gl.deleteBuffer(s[k]);
     for (const k of ['vaoSurf', 'vaoWire', 'vaoCtl']) if (s[k]) gl.deleteVertexArray(s[k]);
   }
-  function makeVaos(s) {
-    s.vaoSurf = gl.createVertexArray();
-    gl.bindVertexArray(s.vaoSurf);
-    [[s.gPos, 0], [s.gNrm, 1], [s.gCol, 2]].forEach(([b, i]) => {
+  // A vertex array of 3-float attributes ([buffer, location] pairs) drawn by an index buffer.
+  function makeVao(attribs, elements) {
+    const vao = gl.createVertexArray();
+    gl.bindVertexArray(vao);
+    attribs.forEach(([b, i]) => {
       gl.bindBuffer(gl.ARRAY_BUFFER, b);
       gl.enableVertexAttribArray(i);
       gl.vertexAttribPointer(i, 3, gl.FLOAT, false, 0, 0);
     });
-    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, s.gTri);
-    s.vaoWire = gl.createVertexArray();
-    gl.bindVertexArray(s.vaoWire);
-    gl.bindBuffer(gl.ARRAY_BUFFER, s.gPos);
-    gl.enableVertexAttribArray(0);
-    gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
-    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, s.gWire);
-    s.vaoCtl = gl.createVertexArray();
-    gl.bindVertexArray(s.vaoCtl);
-    gl.bindBuffer(gl.ARRAY_BUFFER, s.gCpos);
-    gl.enableVertexAttribArray(0);
-    gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
-    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, s.gCedge);
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, elements);
+    return vao;
+  }
+  function makeVaos(s) {
+    s.vaoSurf = makeVao([[s.gPos, 0], [s.gNrm, 1], [s.gCol, 2]], s.gTri);
+    s.vaoWire = makeVao([[s.gPos, 0]], s.gWire);
+    s.vaoCtl = makeVao([[s.gCpos, 0]], s.gCedge);
     gl.bindVertexArray(null);
   }
   function loadFull(pkg) {
