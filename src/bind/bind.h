@@ -10,6 +10,8 @@
 /* A point argument: a list (x y z) or a vector #(x y z) of finite reals. */
 void bind_point(const char *fn, const char *arg, V v, double out[3]);
 V    bind_make_point(const double p[3]);
+/* The list (item(ctx, 0) ... item(ctx, n - 1)), made from the back; item may allocate. */
+V    bind_list(int n, V (*item)(const void *ctx, int i), const void *ctx);
 /* The list of the n points xyz[0..3n-1]; xyz must stay put (owned by a rooted object). */
 V    bind_point_list(const double *xyz, int n);
 /* The list of the n integers v[0..n-1] (face or vertex indices). */

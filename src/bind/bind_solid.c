@@ -330,16 +330,19 @@ DEFUN("RENAME-FACE", rename_face, 3, 3, "(solid old new)",
 
 /* ----- queries ------------------------------------------------------------------------------ */
 
+typedef struct NameArray { char *const *names; size_t stride; } NameArray;
+
+static V name_item(const void *ctx, int i)
+{
+    const NameArray *a = ctx;
+    return lisp_make_cstring(*(char *const *)((const char *)a->names + a->stride * (size_t)i));
+}
+
+/* The strings names[0], names[stride], ... (n of them): the name fields of an array of structs. */
 static V name_list(int n, char *const *names, size_t stride)
 {
-    V list = NIL, s = NIL;
-    GC_PROTECT2(list, s);
-    for (int i = n - 1; i >= 0; i--) {
-        s = lisp_make_cstring(*(char *const *)((const char *)names + stride * (size_t)i));
-        list = lisp_cons(s, list);
-    }
-    GC_UNPROTECT(2);
-    return list;
+    NameArray a = { names, stride };
+    return bind_list(n, name_item, &a);
 }
 
 DEFUN("SOLID-PARTS", solid_parts, 1, 1, "(solid)",
@@ -400,20 +403,17 @@ DEFUN("SOLID-VERTICES", solid_vertices, 1, 1, "(solid)",
     return bind_point_list(m->xyz, m->nv);
 }
 
+static V face_item(const void *mesh, int f)
+{
+    const Mesh *m = mesh;
+    return bind_index_list(MESH_FACE(m, f), MESH_DEGREE(m, f));
+}
+
 DEFUN("SOLID-FACES", solid_faces, 1, 1, "(solid)",
       "Return SOLID's faces as lists of vertex indices, each counter-clockwise seen from outside.")
 {
     const Mesh *m = &bind_solid_arg(self->name, "SOLID", argv[0])->m.mesh;
-    V list = NIL, face = NIL;
-    GC_PROTECT2(list, face);
-    for (int f = m->nf - 1; f >= 0; f--) {
-        face = NIL;
-        const int *fv = MESH_FACE(m, f);
-        for (int k = MESH_DEGREE(m, f) - 1; k >= 0; k--) face = lisp_cons(MAKE_FIXNUM(fv[k]), face);
-        list = lisp_cons(face, list);
-    }
-    GC_UNPROTECT(2);
-    return list;
+    return bind_list(m->nf, face_item, m);
 }
 
 DEFUN("SOLID-VOLUME", solid_volume, 1, 1, "(solid)",
@@ -491,6 +491,13 @@ static const Mesh *surface_arg(const char *fn, const SolidObj *s, V level_arg, i
     return &m->mesh;
 }
 
+/* The pair (a b) of face indices i in pairs[2i], pairs[2i+1]. */
+static V pair_item(const void *pairs, int i)
+{
+    const int *p = (const int *)pairs + 2 * i;
+    return lisp_list(2, MAKE_FIXNUM(p[0]), MAKE_FIXNUM(p[1]));
+}
+
 DEFUN("SELF-CROSSINGS", self_crossings, 1, -1, "(solid &key (level 0) list)",
       "Return the number of pairs of triangles of SOLID's surface, subdivided LEVEL times\n"
       "(Doo-Sabin, posed), that share no vertex and pass through each other. Each face of\n"
@@ -506,24 +513,12 @@ DEFUN("SELF-CROSSINGS", self_crossings, 1, -1, "(solid &key (level 0) list)",
     const SolidObj *s = bind_solid_arg(self->name, "SOLID", argv[0]);
     int want_list = bind_flag(kv[1], 0);
     enum { MAX_LISTED = 1000 };
-    V list = NIL, item = NIL;
-    GC_PROTECT2(list, item);
     const Mesh *mesh = surface_arg(self->name, s, kv[0], 0);
     int *pairs = NULL, np = 0;
     if (want_list) pairs = lisp_cleanup_alloc(sizeof(int) * 2 * MAX_LISTED, self->name);
     long long count;
     BIND_CHECK(self->name, mesh_self_crossings(mesh, &count, pairs, MAX_LISTED, &np));
-    V r;
-    if (!want_list) r = lisp_make_integer(count);
-    else {
-        for (int i = np - 1; i >= 0; i--) {
-            item = lisp_list(2, MAKE_FIXNUM(pairs[2 * i]), MAKE_FIXNUM(pairs[2 * i + 1]));
-            list = lisp_cons(item, list);
-        }
-        r = list;
-    }
-    GC_UNPROTECT(2);
-    return r;
+    return want_list ? bind_list(np, pair_item, pairs) : lisp_make_integer(count);
 }
 
 typedef struct PartPairCount { int a, b; long long n; } PartPairCount;

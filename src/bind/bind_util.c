@@ -65,16 +65,23 @@ V bind_make_point(const double p[3])
     return r;
 }
 
-V bind_point_list(const double *xyz, int n)
+V bind_list(int n, V (*item)(const void *ctx, int i), const void *ctx)
 {
-    V list = NIL, pt = NIL;
-    GC_PROTECT2(list, pt);
+    V list = NIL, x = NIL;
+    GC_PROTECT2(list, x);
     for (int i = n - 1; i >= 0; i--) {
-        pt = bind_make_point(xyz + 3 * i);
-        list = lisp_cons(pt, list);
+        x = item(ctx, i);
+        list = lisp_cons(x, list);
     }
     GC_UNPROTECT(2);
     return list;
+}
+
+static V point_item(const void *xyz, int i) { return bind_make_point((const double *)xyz + 3 * i); }
+
+V bind_point_list(const double *xyz, int n)
+{
+    return bind_list(n, point_item, xyz);
 }
 
 V bind_index_list(const int *v, int n)

@@ -72,6 +72,15 @@ int view_port_wanted(void)
     return 7345;
 }
 
+void *view_grow(void *items, int *cap, int n, size_t size, int first)
+{
+    if (n < *cap) return items;
+    int c = *cap ? *cap * 2 : first;
+    void *p = realloc(items, size * (size_t)c);
+    if (p) *cap = c;
+    return p;
+}
+
 void view_json_string(StrBuf *b, const char *s)
 {
     sb_putc(b, '"');
@@ -597,13 +606,9 @@ DEFUN("%VIEW-SERVICE", view_service, 0, 0, "()",
             notice("pose: a malformed request");
             continue;
         }
-        if (nq == pose_cap) {
-            int cap = pose_cap ? pose_cap * 2 : 64;
-            PoseReq *n = realloc(pose_queue, sizeof *n * (size_t)cap);
-            if (!n) break;
-            pose_queue = n;
-            pose_cap = cap;
-        }
+        PoseReq *q = view_grow(pose_queue, &pose_cap, nq, sizeof *q, 64);
+        if (!q) break;
+        pose_queue = q;
         pose_queue[nq++] = (PoseReq){ si, j, axis, deg };
     }
     if (nq && apply_poses(pose_queue, nq)) {

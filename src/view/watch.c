@@ -73,13 +73,9 @@ static void watch_file(const char *path)
 {
     for (int i = 0; i < nfiles; i++)
         if (!strcmp(files[i].path, path)) return;
-    if (nfiles == capfiles) {
-        int cap = capfiles ? capfiles * 2 : 16;
-        Watched *n = realloc(files, sizeof *n * (size_t)cap);
-        if (!n) return;
-        files = n;
-        capfiles = cap;
-    }
+    Watched *grown = view_grow(files, &capfiles, nfiles, sizeof *grown, 16);
+    if (!grown) return;
+    files = grown;
     Watched *w = &files[nfiles];
     w->path = strdup(path);
     if (!w->path) return;
