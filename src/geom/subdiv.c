@@ -16,13 +16,6 @@ static _Thread_local long long peak_bytes;
 
 long long subdivide_peak_bytes(void) { return peak_bytes; }
 
-static long long mesh_bytes(const Mesh *m)
-{
-    if (!m || !m->fstart) return 0;
-    return (long long)m->nv * (3 * sizeof(double) + (m->vpart ? sizeof(int) : 0)) +
-           ((long long)m->nf + 1 + m->fstart[m->nf]) * (long long)sizeof(int);
-}
-
 static long long topo_bytes(const Topology *t)
 {
     if (!t || !t->cedge) return 0;
@@ -33,10 +26,9 @@ static long long topo_bytes(const Topology *t)
 
 /* ----- what every step shares ---------------------------------------------------------- */
 
-int subdiv_alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int parts, const char *who,
+int subdiv_alloc_mesh(Mesh *m, long long nv, long long nf, long long nc, int parts,
                       int reused[4])
 {
-    (void)who;   /* messages name no caller now; the parameter goes with its callers */
     int r[4] = {0, 0, 0, 0};
     memset(m, 0, sizeof *m);
     if (reused) memset(reused, 0, 4 * sizeof *reused);
@@ -85,7 +77,6 @@ long long subdivide_face_count(const Mesh *in, const Topology *t, int levels, in
 
 int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, Mesh *out)
 {
-    static const char *who = "mesh_subdivide";
     if (!out) return geom_fail(GEOM_EINVAL, "no output mesh");
     memset(out, 0, sizeof *out);
     if (!in) return geom_fail(GEOM_EINVAL, "no input mesh");
@@ -97,7 +88,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
     peak_bytes = 0;
 
     Topology t;
-    int rc = topology_build_for(in, &t, who);
+    int rc = topology_build(in, &t);
     if (rc) return rc;
     long long faces = subdivide_face_count(in, &t, levels, scheme, max_faces);
     if (faces < 0) {
@@ -128,7 +119,7 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
         Topology tn = {0};
         rc = sc->step(&cur, &t, &next, last ? NULL : &tn);
         if (!rc) {
-            long long now = held + mesh_bytes(&next) + topo_bytes(&tn);
+            long long now = held + (long long)mesh_bytes(&next) + topo_bytes(&tn);
             if (now > peak_bytes) peak_bytes = now;
         }
         topology_free(&t);
@@ -139,11 +130,11 @@ int mesh_subdivide(const Mesh *in, int levels, int scheme, long long max_faces, 
         /* a step that does not derive its output's tables leaves them to be built */
         if (!last && !tn.cedge) {
             topology_free(&tn);
-            rc = topology_build_for(&cur, &tn, who);
+            rc = topology_build(&cur, &tn);
             if (rc) { mesh_free(&cur); return rc; }
         }
         t = tn;
-        held = mesh_bytes(&cur) + topo_bytes(&t);
+        held = (long long)mesh_bytes(&cur) + topo_bytes(&t);
         if (held > peak_bytes) peak_bytes = held;
     }
     topology_free(&t);
