@@ -7,28 +7,40 @@
 
 /* ---- member, assoc, rassoc ---------------------------------------------------------- */
 
-/* ITEM LIST &key key test test-not (kind 0), or PREDICATE LIST &key key (kind 1: -if,
- * kind 2: -if-not), as member and assoc take them. */
-static void match_args(const char *fn, int argc, V *argv, int kind, SeqMatch *m)
+/* The test of a builtin whose arglist ends in &key key test test-not (in that order), from
+ * the keyword arguments at argv[start..]. */
+static void test_keys(const struct BuiltinSpec *self, int argc, V *argv, int start, SeqTest *t)
 {
     V k[3];
-    if (kind == 0) {
-        lisp_parse_keys(fn, argc, argv, 2, SEQ_KEYS_TKN, k);
-        seq_make_test(fn, k[0], k[1], k[2], &m->t);
-        m->is_pred = 0;
-        m->item = argv[0];
-    } else {
-        static const char *const kk[] = { "KEY", NULL };
-        lisp_parse_keys(fn, argc, argv, 2, kk, k);
-        seq_make_pred(argv[0], k[0], kind == 2, &m->t);
-        m->is_pred = 1;
-    }
+    lisp_keys(self, argc, argv, start, k);
+    seq_make_test(self->name, k[1], k[2], k[0], t);
 }
 
-static V member_impl(const char *fn, int argc, V *argv, int kind)
+/* The predicate PRED of a builtin whose arglist ends in &key key, as a SeqTest (negate for
+ * -if-not). */
+static void pred_keys(const struct BuiltinSpec *self, int argc, V *argv, int start, V pred,
+                      int negate, SeqTest *t)
 {
+    V k[1];
+    lisp_keys(self, argc, argv, start, k);
+    seq_make_pred(pred, k[0], negate, t);
+}
+
+/* ITEM LIST &key key test test-not (kind 0), or PREDICATE LIST &key key (kind 1: -if,
+ * kind 2: -if-not), as member and assoc take them. */
+static void match_args(const struct BuiltinSpec *self, int argc, V *argv, int kind, SeqMatch *m)
+{
+    if (kind == 0) test_keys(self, argc, argv, 2, &m->t);
+    else pred_keys(self, argc, argv, 2, argv[0], kind == 2, &m->t);
+    m->is_pred = kind != 0;
+    m->item = argv[0];
+}
+
+static V member_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind)
+{
+    const char *fn = self->name;
     SeqMatch m;
-    match_args(fn, argc, argv, kind, &m);
+    match_args(self, argc, argv, kind, &m);
     V l = argv[1];
     size_t polls = 0;
     seq_check_list(fn, "LIST", l);
@@ -41,18 +53,19 @@ static V member_impl(const char *fn, int argc, V *argv, int kind)
 
 DEFUN("MEMBER", member, 2, -1, "(item list &key key test test-not)",
       "Return the tail of LIST whose first element satisfies the test against ITEM, or NIL.")
-{ return member_impl("MEMBER", argc, argv, 0); }
+{ return member_impl(self, argc, argv, 0); }
 DEFUN("MEMBER-IF", member_if, 2, -1, "(predicate list &key key)",
       "Return the tail of LIST whose first element satisfies PREDICATE, or NIL.")
-{ return member_impl("MEMBER-IF", argc, argv, 1); }
+{ return member_impl(self, argc, argv, 1); }
 DEFUN("MEMBER-IF-NOT", member_if_not, 2, -1, "(predicate list &key key)",
       "Return the tail of LIST whose first element does not satisfy PREDICATE, or NIL.")
-{ return member_impl("MEMBER-IF-NOT", argc, argv, 2); }
+{ return member_impl(self, argc, argv, 2); }
 
-static V assoc_impl(const char *fn, int argc, V *argv, int kind, int use_cdr)
+static V assoc_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind, int use_cdr)
 {
+    const char *fn = self->name;
     SeqMatch m;
-    match_args(fn, argc, argv, kind, &m);
+    match_args(self, argc, argv, kind, &m);
     V l = argv[1];
     size_t polls = 0;
     seq_check_list(fn, "ALIST", l);
@@ -68,22 +81,22 @@ static V assoc_impl(const char *fn, int argc, V *argv, int kind, int use_cdr)
 
 DEFUN("ASSOC", assoc, 2, -1, "(item alist &key key test test-not)",
       "Return the first pair of ALIST whose car satisfies the test against ITEM, or NIL.")
-{ return assoc_impl("ASSOC", argc, argv, 0, 0); }
+{ return assoc_impl(self, argc, argv, 0, 0); }
 DEFUN("ASSOC-IF", assoc_if, 2, -1, "(predicate alist &key key)",
       "Return the first pair of ALIST whose car satisfies PREDICATE, or NIL.")
-{ return assoc_impl("ASSOC-IF", argc, argv, 1, 0); }
+{ return assoc_impl(self, argc, argv, 1, 0); }
 DEFUN("ASSOC-IF-NOT", assoc_if_not, 2, -1, "(predicate alist &key key)",
       "Return the first pair of ALIST whose car does not satisfy PREDICATE, or NIL.")
-{ return assoc_impl("ASSOC-IF-NOT", argc, argv, 2, 0); }
+{ return assoc_impl(self, argc, argv, 2, 0); }
 DEFUN("RASSOC", rassoc, 2, -1, "(item alist &key key test test-not)",
       "Return the first pair of ALIST whose cdr satisfies the test against ITEM, or NIL.")
-{ return assoc_impl("RASSOC", argc, argv, 0, 1); }
+{ return assoc_impl(self, argc, argv, 0, 1); }
 DEFUN("RASSOC-IF", rassoc_if, 2, -1, "(predicate alist &key key)",
       "Return the first pair of ALIST whose cdr satisfies PREDICATE, or NIL.")
-{ return assoc_impl("RASSOC-IF", argc, argv, 1, 1); }
+{ return assoc_impl(self, argc, argv, 1, 1); }
 DEFUN("RASSOC-IF-NOT", rassoc_if_not, 2, -1, "(predicate alist &key key)",
       "Return the first pair of ALIST whose cdr does not satisfy PREDICATE, or NIL.")
-{ return assoc_impl("RASSOC-IF-NOT", argc, argv, 2, 1); }
+{ return assoc_impl(self, argc, argv, 2, 1); }
 
 /* ---- property lists ----------------------------------------------------------------- */
 
@@ -100,10 +113,10 @@ DEFUN("GETF", getf, 2, 3, "(plist indicator &optional default)",
     size_t polls = 0;
     for (; IS_CONS(l); l = CDR(CDR(l))) {
         SEQ_POLL(polls);
-        if (!IS_CONS(CDR(l))) plist_error("GETF", argv[0]);
+        if (!IS_CONS(CDR(l))) plist_error(self->name, argv[0]);
         if (CAR(l) == argv[1]) return CAR(CDR(l));
     }
-    if (!NILP(l)) plist_error("GETF", argv[0]);
+    if (!NILP(l)) plist_error(self->name, argv[0]);
     return argc > 2 ? argv[2] : NIL;
 }
 
@@ -193,11 +206,10 @@ static int in_set(SeqTest *t, V kx, V list)
     return 0;
 }
 
-static void set_args(const char *fn, int argc, V *argv, SeqTest *t)
+static void set_args(const struct BuiltinSpec *self, int argc, V *argv, SeqTest *t)
 {
-    V k[3];
-    lisp_parse_keys(fn, argc, argv, 2, SEQ_KEYS_TKN, k);
-    seq_make_test(fn, k[0], k[1], k[2], t);
+    const char *fn = self->name;
+    test_keys(self, argc, argv, 2, t);
     seq_check_list(fn, "LIST1", argv[0]);
     seq_check_list(fn, "LIST2", argv[1]);
     if (lisp_list_length(argv[0]) < 0) lisp_type_error(fn, "LIST1", argv[0], "PROPER LIST");
@@ -219,10 +231,10 @@ static V push_filtered(SeqTest *t, V from, V other, int want_in, V acc)
 
 /* SBCL's union: the shorter list is the start, and the longer one's new elements are pushed
  * onto it (so a large union comes out in the same order as a small one). */
-static V union_impl(const char *fn, int argc, V *argv)
+static V union_impl(const struct BuiltinSpec *self, int argc, V *argv)
 {
     SeqTest t;
-    set_args(fn, argc, argv, &t);
+    set_args(self, argc, argv, &t);
     intptr_t n1 = lisp_list_length(argv[0]), n2 = lisp_list_length(argv[1]);
     V shorter = n1 < n2 ? argv[0] : argv[1], longer = n1 < n2 ? argv[1] : argv[0];
     /* elements pushed are tested against the original shorter list only */
@@ -238,40 +250,40 @@ static V union_impl(const char *fn, int argc, V *argv)
 
 DEFUN("UNION", union, 2, -1, "(list1 list2 &key key test test-not)",
       "A list of the elements in LIST1 or LIST2 (in SBCL's order).")
-{ return union_impl("UNION", argc, argv); }
+{ return union_impl(self, argc, argv); }
 DEFUN("NUNION", nunion, 2, -1, "(list1 list2 &key key test test-not)",
       "Like UNION; may reuse the lists.")
-{ return union_impl("NUNION", argc, argv); }
+{ return union_impl(self, argc, argv); }
 
 /* keep 1: the elements of LIST1 that are in LIST2 (intersection), 0: those that are not
  * (set-difference) */
-static V filter_impl(const char *fn, int argc, V *argv, int keep)
+static V filter_impl(const struct BuiltinSpec *self, int argc, V *argv, int keep)
 {
     SeqTest t;
-    set_args(fn, argc, argv, &t);
+    set_args(self, argc, argv, &t);
     if (!keep && NILP(argv[1])) return argv[0];
     return push_filtered(&t, argv[0], argv[1], keep, NIL);
 }
 
 DEFUN("INTERSECTION", intersection, 2, -1, "(list1 list2 &key key test test-not)",
       "A list of the elements of LIST1 that are in LIST2 (in SBCL's order: reversed).")
-{ return filter_impl("INTERSECTION", argc, argv, 1); }
+{ return filter_impl(self, argc, argv, 1); }
 DEFUN("NINTERSECTION", nintersection, 2, -1, "(list1 list2 &key key test test-not)",
       "Like INTERSECTION; may reuse LIST1.")
-{ return filter_impl("NINTERSECTION", argc, argv, 1); }
+{ return filter_impl(self, argc, argv, 1); }
 
 DEFUN("SET-DIFFERENCE", set_difference, 2, -1, "(list1 list2 &key key test test-not)",
       "A list of the elements of LIST1 that are not in LIST2.")
-{ return filter_impl("SET-DIFFERENCE", argc, argv, 0); }
+{ return filter_impl(self, argc, argv, 0); }
 DEFUN("NSET-DIFFERENCE", nset_difference, 2, -1, "(list1 list2 &key key test test-not)",
       "Like SET-DIFFERENCE; may reuse LIST1.")
-{ return filter_impl("NSET-DIFFERENCE", argc, argv, 0); }
+{ return filter_impl(self, argc, argv, 0); }
 
 DEFUN("SET-EXCLUSIVE-OR", set_exclusive_or, 2, -1, "(list1 list2 &key key test test-not)",
       "A list of the elements in exactly one of LIST1 and LIST2.")
 {
     SeqTest t;
-    set_args("SET-EXCLUSIVE-OR", argc, argv, &t);
+    set_args(self, argc, argv, &t);
     V acc = push_filtered(&t, argv[0], argv[1], 0, NIL);
     GC_PROTECT(acc);
     acc = push_filtered(&t, argv[1], argv[0], 0, acc);
@@ -283,7 +295,7 @@ DEFUN("SUBSETP", subsetp, 2, -1, "(list1 list2 &key key test test-not)",
       "True if every element of LIST1 is in LIST2.")
 {
     SeqTest t;
-    set_args("SUBSETP", argc, argv, &t);
+    set_args(self, argc, argv, &t);
     V kx = NIL;
     GC_PROTECT(kx);
     for (V l = argv[0]; IS_CONS(l); l = CDR(l)) {
@@ -297,11 +309,10 @@ DEFUN("SUBSETP", subsetp, 2, -1, "(list1 list2 &key key test test-not)",
 DEFUN("ADJOIN", adjoin, 2, -1, "(item list &key key test test-not)",
       "LIST with ITEM consed on the front unless already a member.")
 {
-    V k[3], kx = NIL;
+    V kx = NIL;
     SeqTest t;
-    lisp_parse_keys("ADJOIN", argc, argv, 2, SEQ_KEYS_TKN, k);
-    seq_make_test("ADJOIN", k[0], k[1], k[2], &t);
-    seq_check_list("ADJOIN", "LIST", argv[1]);
+    test_keys(self, argc, argv, 2, &t);
+    seq_check_list(self->name, "LIST", argv[1]);
     GC_PROTECT(kx);
     kx = seq_apply_key(t.key, argv[0]);
     int present = in_set(&t, kx, argv[1]);
@@ -324,10 +335,11 @@ DEFUN("PAIRLIS", pairlis, 2, 3, "(keys data &optional alist)",
 {
     V acc = argc > 2 ? argv[2] : NIL, pair = NIL;
     V ks = argv[0], ds = argv[1];
-    seq_check_list("PAIRLIS", "KEYS", ks);
-    seq_check_list("PAIRLIS", "DATA", ds);
+    seq_check_list(self->name, "KEYS", ks);
+    seq_check_list(self->name, "DATA", ds);
     if (lisp_list_length(ks) != lisp_list_length(ds) || lisp_list_length(ks) < 0)
-        lisp_error("SIMPLE-ERROR", "PAIRLIS: the lists of keys and data are of unequal length");
+        lisp_error("SIMPLE-ERROR", "%s: the lists of keys and data are of unequal length",
+                   self->name);
     GC_PROTECT2(acc, pair);
     for (; IS_CONS(ks); ks = CDR(ks), ds = CDR(ds)) {
         pair = lisp_cons(CAR(ks), CAR(ds));
@@ -342,12 +354,11 @@ DEFUN("PAIRLIS", pairlis, 2, 3, "(keys data &optional alist)",
 DEFUN("MAKE-LIST", make_list, 1, -1, "(size &key initial-element)",
       "A fresh list of SIZE elements, each INITIAL-ELEMENT (NIL).")
 {
-    static const char *const kk[] = { "INITIAL-ELEMENT", NULL };
     V k[1];
-    lisp_parse_keys("MAKE-LIST", argc, argv, 1, kk, k);
+    lisp_keys(self, argc, argv, 1, k);
     if (!IS_FIXNUM(argv[0]) || FIXNUM_VAL(argv[0]) < 0)
-        lisp_type_error("MAKE-LIST", "SIZE", argv[0], "(INTEGER 0)");
-    seq_check_list_size("MAKE-LIST", (size_t)FIXNUM_VAL(argv[0]));
+        lisp_type_error(self->name, "SIZE", argv[0], "(INTEGER 0)");
+    seq_check_list_size(self->name, (size_t)FIXNUM_VAL(argv[0]));
     V init = k[0] == UNBOUND ? NIL : k[0], l = NIL;
     GC_PROTECT(l);
     for (intptr_t i = 0; i < FIXNUM_VAL(argv[0]); i++) l = lisp_cons(init, l);
@@ -359,15 +370,15 @@ DEFUN("LIST-LENGTH", list_length, 1, 1, "(list)",
       "The length of LIST, or NIL if it is circular.")
 {
     (void)argc;
-    seq_check_list("LIST-LENGTH", "LIST", argv[0]);
+    seq_check_list(self->name, "LIST", argv[0]);
     V slow = argv[0], fast = argv[0];
     intptr_t n = 0;
     for (;;) {
         if (NILP(fast)) return MAKE_FIXNUM(n);
-        if (!IS_CONS(fast)) lisp_type_error("LIST-LENGTH", "LIST", argv[0], "PROPER LIST");
+        if (!IS_CONS(fast)) lisp_type_error(self->name, "LIST", argv[0], "PROPER LIST");
         fast = CDR(fast); n++;
         if (NILP(fast)) return MAKE_FIXNUM(n);
-        if (!IS_CONS(fast)) lisp_type_error("LIST-LENGTH", "LIST", argv[0], "PROPER LIST");
+        if (!IS_CONS(fast)) lisp_type_error(self->name, "LIST", argv[0], "PROPER LIST");
         fast = CDR(fast); n++;
         slow = CDR(slow);
         if (fast == slow) return NIL;
@@ -403,7 +414,7 @@ DEFUN("LDIFF", ldiff, 2, 2, "(list object)",
 DEFUN("REVAPPEND", revappend, 2, 2, "(list tail)", "(append (reverse LIST) TAIL).")
 {
     (void)argc;
-    seq_check_list("REVAPPEND", "LIST", argv[0]);
+    seq_check_list(self->name, "LIST", argv[0]);
     V acc = argv[1];
     GC_PROTECT(acc);
     size_t polls = 0;
@@ -415,7 +426,7 @@ DEFUN("REVAPPEND", revappend, 2, 2, "(list tail)", "(append (reverse LIST) TAIL)
 DEFUN("NRECONC", nreconc, 2, 2, "(list tail)", "(nconc (nreverse LIST) TAIL).")
 {
     (void)argc;
-    seq_check_list("NRECONC", "LIST", argv[0]);
+    seq_check_list(self->name, "LIST", argv[0]);
     V acc = argv[1], l = argv[0];
     /* (reversing in place ends even on a circular list: the walk meets the reversed part) */
     while (IS_CONS(l)) { V n = CDR(l); CDR(l) = acc; acc = l; l = n; }
@@ -425,7 +436,7 @@ DEFUN("NRECONC", nreconc, 2, 2, "(list tail)", "(nconc (nreverse LIST) TAIL).")
 DEFUN("COPY-ALIST", copy_alist, 1, 1, "(alist)", "A copy of ALIST with fresh pairs.")
 {
     (void)argc;
-    seq_check_list("COPY-ALIST", "ALIST", argv[0]);
+    seq_check_list(self->name, "ALIST", argv[0]);
     V head = NIL, tail = NIL, p = NIL;
     GC_PROTECT2(head, p);
     size_t polls = 0;
@@ -439,7 +450,8 @@ DEFUN("COPY-ALIST", copy_alist, 1, 1, "(alist)", "A copy of ALIST with fresh pai
     return head;
 }
 
-/* subst and friends: mode 0 subst (item test), 1 subst-if, 2 sublis */
+/* subst and friends: mode 0 subst (item test), 1 subst-if, 2 sublis. A tree too deep is
+ * an error naming SUBST whichever of them walks it. */
 static V subst_tree(SeqMatch *m, V newv, V alist, int mode, V tree, int destructive, int depth)
 {
     if (depth > 100000) lisp_error("STORAGE-CONDITION", "SUBST: the tree is too deep");
@@ -465,44 +477,36 @@ static V subst_tree(SeqMatch *m, V newv, V alist, int mode, V tree, int destruct
     return r;
 }
 
-static V subst_impl(const char *fn, int argc, V *argv, int mode, int destructive)
+static V subst_impl(const struct BuiltinSpec *self, int argc, V *argv, int mode, int destructive)
 {
     SeqMatch m;
-    V k[3];
-    if (mode == 1) {
-        static const char *const kk[] = { "KEY", NULL };
-        lisp_parse_keys(fn, argc, argv, 3, kk, k);
-        seq_make_pred(argv[1], k[0], 0, &m.t);
-        m.is_pred = 1;
-        m.item = NIL;
-    } else {
-        lisp_parse_keys(fn, argc, argv, mode == 2 ? 2 : 3, SEQ_KEYS_TKN, k);
-        seq_make_test(fn, k[0], k[1], k[2], &m.t);
-        m.is_pred = 0;
-        m.item = mode == 2 ? NIL : argv[1];
-    }
+    if (mode == 1) pred_keys(self, argc, argv, 3, argv[1], 0, &m.t);
+    else test_keys(self, argc, argv, mode == 2 ? 2 : 3, &m.t);
+    m.is_pred = mode == 1;
+    m.item = mode == 0 ? argv[1] : NIL;
     if (mode == 2) return subst_tree(&m, NIL, argv[0], 2, argv[1], destructive, 0);
     return subst_tree(&m, argv[0], NIL, mode, argv[2], destructive, 0);
 }
 
 DEFUN("SUBST", subst, 3, -1, "(new old tree &key key test test-not)",
       "A copy of TREE with every subtree matching OLD replaced by NEW.")
-{ return subst_impl("SUBST", argc, argv, 0, 0); }
+{ return subst_impl(self, argc, argv, 0, 0); }
 DEFUN("SUBST-IF", subst_if, 3, -1, "(new predicate tree &key key)",
       "A copy of TREE with every subtree satisfying PREDICATE replaced by NEW.")
-{ return subst_impl("SUBST-IF", argc, argv, 1, 0); }
+{ return subst_impl(self, argc, argv, 1, 0); }
 DEFUN("NSUBST", nsubst, 3, -1, "(new old tree &key key test test-not)",
       "Like SUBST, modifying TREE.")
-{ return subst_impl("NSUBST", argc, argv, 0, 1); }
+{ return subst_impl(self, argc, argv, 0, 1); }
 DEFUN("SUBLIS", sublis, 2, -1, "(alist tree &key key test test-not)",
       "A copy of TREE with each subtree that is a key of ALIST replaced by its value.")
-{ return subst_impl("SUBLIS", argc, argv, 2, 0); }
+{ return subst_impl(self, argc, argv, 2, 0); }
 
-static int tree_equal(SeqTest *t, V a, V b, int depth)
+static int tree_equal(const char *fn, SeqTest *t, V a, V b, int depth)
 {
-    if (depth > 100000) lisp_error("STORAGE-CONDITION", "TREE-EQUAL: the tree is too deep");
+    if (depth > 100000) lisp_error("STORAGE-CONDITION", "%s: the tree is too deep", fn);
     if (IS_CONS(a) && IS_CONS(b))
-        return tree_equal(t, CAR(a), CAR(b), depth + 1) && tree_equal(t, CDR(a), CDR(b), depth + 1);
+        return tree_equal(fn, t, CAR(a), CAR(b), depth + 1) &&
+               tree_equal(fn, t, CDR(a), CDR(b), depth + 1);
     if (IS_CONS(a) || IS_CONS(b)) return 0;
     return seq_test2(t, a, b);
 }
@@ -510,22 +514,21 @@ static int tree_equal(SeqTest *t, V a, V b, int depth)
 DEFUN("TREE-EQUAL", tree_equal, 2, -1, "(tree1 tree2 &key test test-not)",
       "True if the trees have the same shape and their leaves match under TEST (EQL).")
 {
-    static const char *const kk[] = { "TEST", "TEST-NOT", NULL };
     V k[2];
     SeqTest t;
-    lisp_parse_keys("TREE-EQUAL", argc, argv, 2, kk, k);
-    seq_make_test("TREE-EQUAL", k[0], k[1], UNBOUND, &t);
-    return BOOL(tree_equal(&t, argv[0], argv[1], 0));
+    lisp_keys(self, argc, argv, 2, k);
+    seq_make_test(self->name, k[0], k[1], UNBOUND, &t);
+    return BOOL(tree_equal(self->name, &t, argv[0], argv[1], 0));
 }
 
 DEFUN("NBUTLAST", nbutlast, 1, 2, "(list &optional n)",
       "LIST without its last N (1) elements, cutting LIST itself.")
 {
-    seq_check_list("NBUTLAST", "LIST", argv[0]);
-    intptr_t n = argc > 1 ? lisp_check_fixnum("NBUTLAST", "N", argv[1]) : 1;
+    seq_check_list(self->name, "LIST", argv[0]);
+    intptr_t n = argc > 1 ? lisp_check_fixnum(self->name, "N", argv[1]) : 1;
     intptr_t len = lisp_list_length(argv[0]);
-    if (len < 0) lisp_type_error("NBUTLAST", "LIST", argv[0], "PROPER LIST");
-    if (n < 0) lisp_type_error("NBUTLAST", "N", argv[1], "(INTEGER 0)");
+    if (len < 0) lisp_type_error(self->name, "LIST", argv[0], "PROPER LIST");
+    if (n < 0) lisp_type_error(self->name, "N", argv[1], "(INTEGER 0)");
     if (n >= len) return NIL;
     V l = argv[0];
     for (intptr_t i = 1; i < len - n; i++) l = CDR(l);
@@ -540,7 +543,7 @@ DEFUN("MAPCON", mapcon, 2, -1, "(function list &rest lists)",
     V tails = lisp_make_vector((size_t)nl, NIL), result = NIL, last = NIL, r = NIL;
     GC_PROTECT3(tails, result, r);
     for (int i = 0; i < nl; i++) {
-        seq_check_list("MAPCON", "LIST", argv[1 + i]);
+        seq_check_list(self->name, "LIST", argv[1 + i]);
         VEC(tails)->items[i] = argv[1 + i];
     }
     for (;;) {

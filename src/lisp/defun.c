@@ -224,14 +224,6 @@ void lisp_keys_n(const struct BuiltinSpec *self, int argc, V *argv, int start, V
     match_keys(self->name, argc, argv, start, self->keys, self->nkeys, out);
 }
 
-void lisp_parse_keys(const char *fn, int argc, V *argv, int start,
-                     const char *const *names, V *out)
-{
-    int n = 0;
-    while (names[n]) n++;
-    match_keys(fn, argc, argv, start, names, n, out);
-}
-
 /* ---- the cleanup stack ---------------------------------------------------------------- */
 
 typedef struct { CleanupFn fn; void *data; } Cleanup;

@@ -249,10 +249,6 @@ int lisp_arglist_parse(const char *arglist, int *min, int *max, int *nkeys,
     lisp_keys_n((self), (argc), (argv), (start), (out), sizeof(out) / sizeof((out)[0]))
 void lisp_keys_n(const struct BuiltinSpec *self, int argc, V *argv, int start, V *out,
                  size_t nout);
-/* lisp_keys against an explicit NULL-terminated list of names, for callers that are not
- * builtins (the sequence functions' shared parsers). */
-void lisp_parse_keys(const char *fn, int argc, V *argv, int start,
-                     const char *const *names, V *out);
 /* A defect in a builtin's definition: prints "the builtin NAME WHAT: WHY" and aborts. */
 _Noreturn void lisp_builtin_defect(const char *name, const char *what, const char *why);
 

@@ -176,39 +176,28 @@ static int seq_pred_elt(SeqTest *t, V elt)
 
 int seq_match(SeqMatch *m, V elt) { return m->is_pred ? seq_pred_elt(&m->t, elt) : seq_test_elt(&m->t, m->item, elt); }
 
-const char *const SEQ_KEYS_TKN[] = { "TEST", "TEST-NOT", "KEY", NULL };
-
-/* Parses the keywords of an item function (with test/test-not) or predicate function. */
+/* Reads the keywords of an item function (kind 0: &key from-end test test-not start end
+ * [count] key) or a predicate function (kind 1 -if, 2 -if-not: &key from-end start end
+ * [count] key), in that order in self's arglist, into k[KI_*]; UNBOUND where absent. */
 enum { KI_FROM_END, KI_TEST, KI_TEST_NOT, KI_START, KI_END, KI_COUNT, KI_KEY, KI_N };
-static const char *const KEYS_ITEM[] = { "FROM-END", "TEST", "TEST-NOT", "START", "END",
-                                         "COUNT", "KEY", NULL };
-static const char *const KEYS_PRED[] = { "FROM-END", "START", "END", "COUNT", "KEY", NULL };
-static const char *const KEYS_ITEM_NC[] = { "FROM-END", "TEST", "TEST-NOT", "START", "END",
-                                            "KEY", NULL };
-static const char *const KEYS_PRED_NC[] = { "FROM-END", "START", "END", "KEY", NULL };
-
-/* kind: 0 item, 1 -if, 2 -if-not. Fills k[KI_*]. */
-static void parse_match(const char *fn, int argc, V *argv, int kind, int with_count,
-                        SeqMatch *m, V *k)
+static void parse_match(const struct BuiltinSpec *self, int argc, V *argv, int kind,
+                        int with_count, SeqMatch *m, V *k)
 {
+    const char *fn = self->name;
     V raw[KI_N];
+    int at = 0;
     for (int i = 0; i < KI_N; i++) k[i] = UNBOUND;
-    if (kind == 0) {
-        lisp_parse_keys(fn, argc, argv, 2, with_count ? KEYS_ITEM : KEYS_ITEM_NC, raw);
-        k[KI_FROM_END] = raw[0]; k[KI_TEST] = raw[1]; k[KI_TEST_NOT] = raw[2];
-        k[KI_START] = raw[3]; k[KI_END] = raw[4];
-        if (with_count) { k[KI_COUNT] = raw[5]; k[KI_KEY] = raw[6]; } else k[KI_KEY] = raw[5];
-        seq_make_test(fn, k[KI_TEST], k[KI_TEST_NOT], k[KI_KEY], &m->t);
-        m->is_pred = 0;
-        m->item = argv[0];
-    } else {
-        lisp_parse_keys(fn, argc, argv, 2, with_count ? KEYS_PRED : KEYS_PRED_NC, raw);
-        k[KI_FROM_END] = raw[0]; k[KI_START] = raw[1]; k[KI_END] = raw[2];
-        if (with_count) { k[KI_COUNT] = raw[3]; k[KI_KEY] = raw[4]; } else k[KI_KEY] = raw[3];
-        seq_make_pred(argv[0], k[KI_KEY], kind == 2, &m->t);
-        m->is_pred = 1;
-        m->item = NIL;
-    }
+    lisp_keys_n(self, argc, argv, 2, raw, (size_t)((kind == 0 ? 6 : 4) + with_count));
+    k[KI_FROM_END] = raw[at++];
+    if (kind == 0) { k[KI_TEST] = raw[at++]; k[KI_TEST_NOT] = raw[at++]; }
+    k[KI_START] = raw[at++];
+    k[KI_END] = raw[at++];
+    if (with_count) k[KI_COUNT] = raw[at++];
+    k[KI_KEY] = raw[at];
+    if (kind == 0) seq_make_test(fn, k[KI_TEST], k[KI_TEST_NOT], k[KI_KEY], &m->t);
+    else seq_make_pred(argv[0], k[KI_KEY], kind == 2, &m->t);
+    m->is_pred = kind != 0;
+    m->item = kind == 0 ? argv[0] : NIL;
 }
 
 static int truthy(V v) { return v != UNBOUND && !NILP(v); }
@@ -233,11 +222,12 @@ static V list_to_vector(V l, size_t start, size_t end)
 /* ---- find, position, count ---------------------------------------------------------- */
 
 /* mode 0: find, 1: position, 2: count */
-static V search_impl(const char *fn, int argc, V *argv, int kind, int mode)
+static V search_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind, int mode)
 {
+    const char *fn = self->name;
     SeqMatch m;
     V k[KI_N];
-    parse_match(fn, argc, argv, kind, 0, &m, k);
+    parse_match(self, argc, argv, kind, 0, &m, k);
     V seq = argv[1];
     int sk = seq_kind(fn, seq);
     size_t len = seq_length(fn, seq), start, end;
@@ -276,7 +266,7 @@ static V search_impl(const char *fn, int argc, V *argv, int kind, int mode)
 }
 
 #define SEARCH_FN(LN, CN, KIND, MODE, ARGS, DOC) \
-    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return search_impl(LN, argc, argv, KIND, MODE); }
+    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return search_impl(self, argc, argv, KIND, MODE); }
 
 SEARCH_FN("FIND", find, 0, 0, "(item sequence &key from-end test test-not start end key)",
           "Return the first element of SEQUENCE satisfying the test against ITEM, or NIL.")
@@ -346,11 +336,12 @@ static unsigned char *mark_matches(SeqMatch *m, V seq, int sk, size_t start, siz
     return mk;
 }
 
-static V remove_impl(const char *fn, int argc, V *argv, int kind, int destructive)
+static V remove_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind, int destructive)
 {
+    const char *fn = self->name;
     SeqMatch m;
     V k[KI_N];
-    parse_match(fn, argc, argv, kind, 1, &m, k);
+    parse_match(self, argc, argv, kind, 1, &m, k);
     V seq = argv[1];
     int sk = seq_kind(fn, seq);
     size_t len = seq_length(fn, seq), start, end, nm;
@@ -412,7 +403,7 @@ static V remove_impl(const char *fn, int argc, V *argv, int kind, int destructiv
 }
 
 #define REMOVE_FN(LN, CN, KIND, DESTR, ARGS, DOC) \
-    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return remove_impl(LN, argc, argv, KIND, DESTR); }
+    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return remove_impl(self, argc, argv, KIND, DESTR); }
 
 REMOVE_FN("REMOVE", remove, 0, 0, "(item sequence &key from-end test test-not start end count key)",
           "Return a copy of SEQUENCE without the elements satisfying the test against ITEM.")
@@ -430,11 +421,12 @@ REMOVE_FN("DELETE-IF-NOT", delete_if_not, 2, 1,
           "Like REMOVE-IF-NOT, but may modify SEQUENCE.")
 
 /* (substitute new old seq ...): argv[0] is NEW; matching is against argv[1]. */
-static V substitute_impl(const char *fn, int argc, V *argv, int kind, int destructive)
+static V substitute_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind, int destructive)
 {
+    const char *fn = self->name;
     SeqMatch m;
     V k[KI_N];
-    parse_match(fn, argc - 1, argv + 1, kind, 1, &m, k);
+    parse_match(self, argc - 1, argv + 1, kind, 1, &m, k);
     V newv = argv[0], seq = argv[2];
     int sk = seq_kind(fn, seq);
     size_t len = seq_length(fn, seq), start, end, nm;
@@ -474,27 +466,27 @@ static V substitute_impl(const char *fn, int argc, V *argv, int kind, int destru
 DEFUN("SUBSTITUTE", substitute, 3, -1,
       "(new old sequence &key from-end test test-not start end count key)",
       "Return a copy of SEQUENCE with the elements matching OLD replaced by NEW.")
-{ return substitute_impl("SUBSTITUTE", argc, argv, 0, 0); }
+{ return substitute_impl(self, argc, argv, 0, 0); }
 DEFUN("SUBSTITUTE-IF", substitute_if, 3, -1,
       "(new predicate sequence &key from-end start end count key)",
       "Return a copy of SEQUENCE with the elements satisfying PREDICATE replaced by NEW.")
-{ return substitute_impl("SUBSTITUTE-IF", argc, argv, 1, 0); }
+{ return substitute_impl(self, argc, argv, 1, 0); }
 DEFUN("NSUBSTITUTE", nsubstitute, 3, -1,
       "(new old sequence &key from-end test test-not start end count key)",
       "Like SUBSTITUTE, modifying SEQUENCE.")
-{ return substitute_impl("NSUBSTITUTE", argc, argv, 0, 1); }
+{ return substitute_impl(self, argc, argv, 0, 1); }
 DEFUN("NSUBSTITUTE-IF", nsubstitute_if, 3, -1,
       "(new predicate sequence &key from-end start end count key)",
       "Like SUBSTITUTE-IF, modifying SEQUENCE.")
-{ return substitute_impl("NSUBSTITUTE-IF", argc, argv, 1, 1); }
+{ return substitute_impl(self, argc, argv, 1, 1); }
 
 /* ---- remove-duplicates -------------------------------------------------------------- */
 
-static V remdup_impl(const char *fn, int argc, V *argv, int destructive)
+static V remdup_impl(const struct BuiltinSpec *self, int argc, V *argv, int destructive)
 {
-    static const char *const kk[] = { "FROM-END", "TEST", "TEST-NOT", "START", "END", "KEY", NULL };
+    const char *fn = self->name;
     V k[6];
-    lisp_parse_keys(fn, argc, argv, 1, kk, k);
+    lisp_keys(self, argc, argv, 1, k);
     SeqTest t;
     seq_make_test(fn, k[1], k[2], k[5], &t);
     V seq = argv[0], elts = NIL, keyed = NIL, result = NIL, marks = NIL;
@@ -561,11 +553,11 @@ static V remdup_impl(const char *fn, int argc, V *argv, int destructive)
 DEFUN("REMOVE-DUPLICATES", remove_duplicates, 1, -1,
       "(sequence &key from-end test test-not start end key)",
       "Return a copy of SEQUENCE without duplicates; the last occurrence stays unless FROM-END.")
-{ return remdup_impl("REMOVE-DUPLICATES", argc, argv, 0); }
+{ return remdup_impl(self, argc, argv, 0); }
 DEFUN("DELETE-DUPLICATES", delete_duplicates, 1, -1,
       "(sequence &key from-end test test-not start end key)",
       "Like REMOVE-DUPLICATES, but may modify SEQUENCE.")
-{ return remdup_impl("DELETE-DUPLICATES", argc, argv, 1); }
+{ return remdup_impl(self, argc, argv, 1); }
 
 /* ---- reduce ------------------------------------------------------------------------- */
 
@@ -573,13 +565,12 @@ DEFUN("REDUCE", reduce, 2, -1, "(function sequence &key key from-end start end i
       "Combine the elements of SEQUENCE with FUNCTION, left to right (or right to left with "
       "FROM-END), starting from INITIAL-VALUE when given.")
 {
-    static const char *const kk[] = { "KEY", "FROM-END", "START", "END", "INITIAL-VALUE", NULL };
     V k[5];
-    lisp_parse_keys("REDUCE", argc, argv, 2, kk, k);
+    lisp_keys(self, argc, argv, 2, k);
     V fn = argv[0], seq = argv[1], key = seq_norm_key(k[0]), acc = NIL, elts = NIL, x = NIL;
-    int sk = seq_kind("REDUCE", seq);
-    size_t len = seq_length("REDUCE", seq), start, end;
-    bounds("REDUCE", k[2], k[3], len, &start, &end);
+    int sk = seq_kind(self->name, seq);
+    size_t len = seq_length(self->name, seq), start, end;
+    bounds(self->name, k[2], k[3], len, &start, &end);
     int from_end = truthy(k[1]);
     size_t n = end - start;
     if (n == 0) return k[4] != UNBOUND ? k[4] : lisp_funcall(fn, 0, NULL);
@@ -806,11 +797,11 @@ static void stable_sort_vec(Order *o, V vec, size_t len)
     GC_UNPROTECT(1);
 }
 
-static V sort_impl(const char *fn, int argc, V *argv, int stable)
+static V sort_impl(const struct BuiltinSpec *self, int argc, V *argv, int stable)
 {
-    static const char *const kk[] = { "KEY", NULL };
+    const char *fn = self->name;
     V k[1];
-    lisp_parse_keys(fn, argc, argv, 2, kk, k);
+    lisp_keys(self, argc, argv, 2, k);
     Order o;
     order_init(&o, argv[1], k[0]);
     V seq = argv[0];
@@ -834,10 +825,10 @@ static V sort_impl(const char *fn, int argc, V *argv, int stable)
 
 DEFUN("SORT", sort, 2, -1, "(sequence predicate &key key)",
       "Sort SEQUENCE destructively by PREDICATE and return it; lists sort stably, vectors not.")
-{ return sort_impl("SORT", argc, argv, 0); }
+{ return sort_impl(self, argc, argv, 0); }
 DEFUN("STABLE-SORT", stable_sort, 2, -1, "(sequence predicate &key key)",
       "Sort SEQUENCE destructively by PREDICATE, keeping equal elements in their order.")
-{ return sort_impl("STABLE-SORT", argc, argv, 1); }
+{ return sort_impl(self, argc, argv, 1); }
 
 /* a fresh list of the elements of a sequence */
 static V seq_to_list(const char *fn, V s)
@@ -860,9 +851,8 @@ DEFUN("MERGE", merge, 4, -1, "(result-type sequence1 sequence2 predicate &key ke
       "Merge two sorted sequences into one of RESULT-TYPE (LIST, VECTOR or STRING); lists "
       "merged into a list are reused.")
 {
-    static const char *const kk[] = { "KEY", NULL };
     V k[1];
-    lisp_parse_keys("MERGE", argc, argv, 4, kk, k);
+    lisp_keys(self, argc, argv, 4, k);
     Order o;
     order_init(&o, argv[3], k[0]);
     V rt = IS_CONS(argv[0]) ? CAR(argv[0]) : argv[0];
@@ -871,17 +861,17 @@ DEFUN("MERGE", merge, 4, -1, "(result-type sequence1 sequence2 predicate &key ke
         !strcmp(rtn, "SIMPLE-STRING");
     int to_vector = !strcmp(rtn, "VECTOR") || !strcmp(rtn, "SIMPLE-VECTOR");
     if (!to_list && !to_string && !to_vector)
-        lisp_type_error("MERGE", "RESULT-TYPE", argv[0], "(MEMBER LIST VECTOR STRING)");
+        lisp_type_error(self->name, "RESULT-TYPE", argv[0], "(MEMBER LIST VECTOR STRING)");
     V a = argv[1], b = argv[2], merged = NIL, result = NIL;
-    seq_kind("MERGE", a);
-    seq_kind("MERGE", b);
+    seq_kind(self->name, a);
+    seq_kind(self->name, b);
     GC_PROTECT4(a, b, merged, result);
     if (!(to_list && (NILP(a) || IS_CONS(a)) && (NILP(b) || IS_CONS(b)))) {
-        a = seq_to_list("MERGE", a);
-        b = seq_to_list("MERGE", b);
+        a = seq_to_list(self->name, a);
+        b = seq_to_list(self->name, b);
     } else {
-        if (lisp_list_length(a) < 0) lisp_type_error("MERGE", "SEQUENCE1", a, "PROPER LIST");
-        if (lisp_list_length(b) < 0) lisp_type_error("MERGE", "SEQUENCE2", b, "PROPER LIST");
+        if (lisp_list_length(a) < 0) lisp_type_error(self->name, "SEQUENCE1", a, "PROPER LIST");
+        if (lisp_list_length(b) < 0) lisp_type_error(self->name, "SEQUENCE2", b, "PROPER LIST");
     }
     merged = NILP(a) ? b : NILP(b) ? a : merge_lists(&o, a, b, NULL);
     if (to_list) {
@@ -890,7 +880,7 @@ DEFUN("MERGE", merge, 4, -1, "(result-type sequence1 sequence2 predicate &key ke
         size_t n = (size_t)lisp_list_length(merged);
         result = to_string ? make_like(lisp_make_string("", 0), n) : lisp_make_vector(n, NIL);
         size_t i = 0;
-        for (V l = merged; IS_CONS(l); l = CDR(l)) vset("MERGE", result, i++, CAR(l));
+        for (V l = merged; IS_CONS(l); l = CDR(l)) vset(self->name, result, i++, CAR(l));
     }
     GC_UNPROTECT(4);
     return result;
@@ -927,47 +917,47 @@ static V subseq(const char *fn, V seq, V vstart, V vend)
 DEFUN("SUBSEQ", subseq, 2, 3, "(sequence start &optional end)",
       "Return a fresh copy of the elements of SEQUENCE from START below END.")
 {
-    if (!IS_FIXNUM(argv[1])) lisp_type_error("SUBSEQ", "START", argv[1], "(INTEGER 0)");
-    return subseq("SUBSEQ", argv[0], argv[1], argc > 2 ? argv[2] : NIL);
+    if (!IS_FIXNUM(argv[1])) lisp_type_error(self->name, "START", argv[1], "(INTEGER 0)");
+    return subseq(self->name, argv[0], argv[1], argc > 2 ? argv[2] : NIL);
 }
 
 DEFUN("%SET-SUBSEQ", set_subseq, 3, 4, "(sequence start [end] new)",
       "Replace the elements of SEQUENCE from START with those of NEW; return NEW.")
 {
+    const char *fn = "SUBSEQ";   /* errors name the place the program wrote, (setf (subseq ..)) */
     V seq = argv[0], newv = argv[argc - 1];
     V vend = argc == 4 ? argv[2] : NIL;
-    size_t len = seq_length("SUBSEQ", seq), start, end;
-    bounds("SUBSEQ", argv[1], vend, len, &start, &end);
-    size_t nlen = seq_length("SUBSEQ", newv);
-    int nk = seq_kind("SUBSEQ", newv);
+    size_t len = seq_length(fn, seq), start, end;
+    bounds(fn, argv[1], vend, len, &start, &end);
+    size_t nlen = seq_length(fn, newv);
+    int nk = seq_kind(fn, newv);
     V nl = newv, l = seq;
     if (IS_CONS(seq)) for (size_t i = 0; i < start; i++) l = CDR(l);
     for (size_t i = 0; i < nlen && start + i < end; i++) {
         V x;
         if (nk == SK_LIST) { x = CAR(nl); nl = CDR(nl); } else x = vref(newv, i);
-        if (IS_CONS(seq)) { CAR(l) = x; l = CDR(l); } else vset("SUBSEQ", seq, start + i, x);
+        if (IS_CONS(seq)) { CAR(l) = x; l = CDR(l); } else vset(fn, seq, start + i, x);
     }
     return newv;
 }
 
 DEFUN("COPY-SEQ", copy_seq, 1, 1, "(sequence)", "Return a fresh copy of SEQUENCE.")
-{ (void)argc; return subseq("COPY-SEQ", argv[0], MAKE_FIXNUM(0), NIL); }
+{ (void)argc; return subseq(self->name, argv[0], MAKE_FIXNUM(0), NIL); }
 
 DEFUN("FILL", fill, 2, -1, "(sequence item &key start end)",
       "Set the elements of SEQUENCE from START below END to ITEM; return SEQUENCE.")
 {
-    static const char *const kk[] = { "START", "END", NULL };
     V k[2];
-    lisp_parse_keys("FILL", argc, argv, 2, kk, k);
+    lisp_keys(self, argc, argv, 2, k);
     V seq = argv[0];
-    int sk = seq_kind("FILL", seq);
+    int sk = seq_kind(self->name, seq);
     size_t start, end;
-    bounds("FILL", k[0], k[1], seq_length("FILL", seq), &start, &end);
+    bounds(self->name, k[0], k[1], seq_length(self->name, seq), &start, &end);
     if (sk == SK_LIST) {
         V l = seq;
         for (size_t i = 0; i < end; i++, l = CDR(l)) if (i >= start) CAR(l) = argv[1];
     } else {
-        for (size_t i = start; i < end; i++) vset("FILL", seq, i, argv[1]);
+        for (size_t i = start; i < end; i++) vset(self->name, seq, i, argv[1]);
     }
     return seq;
 }
@@ -975,23 +965,22 @@ DEFUN("FILL", fill, 2, -1, "(sequence item &key start end)",
 DEFUN("REPLACE", replace, 2, -1, "(sequence1 sequence2 &key start1 end1 start2 end2)",
       "Copy elements of SEQUENCE2 into SEQUENCE1; return SEQUENCE1.")
 {
-    static const char *const kk[] = { "START1", "END1", "START2", "END2", NULL };
     V k[4], src = NIL;
-    lisp_parse_keys("REPLACE", argc, argv, 2, kk, k);
+    lisp_keys(self, argc, argv, 2, k);
     V s1 = argv[0], s2 = argv[1];
     size_t a0, a1, b0, b1;
-    bounds("REPLACE", k[0], k[1], seq_length("REPLACE", s1), &a0, &a1);
-    bounds("REPLACE", k[2], k[3], seq_length("REPLACE", s2), &b0, &b1);
+    bounds(self->name, k[0], k[1], seq_length(self->name, s1), &a0, &a1);
+    bounds(self->name, k[2], k[3], seq_length(self->name, s2), &b0, &b1);
     size_t n = a1 - a0 < b1 - b0 ? a1 - a0 : b1 - b0;
     GC_PROTECT(src);
     /* copy the source first so that overlapping ranges of one sequence work */
-    src = seq_kind("REPLACE", s2) == SK_LIST ? list_to_vector(s2, b0, b0 + n) : subseq("REPLACE", s2, MAKE_FIXNUM(b0), MAKE_FIXNUM(b0 + n));
-    if (seq_kind("REPLACE", s1) == SK_LIST) {
+    src = seq_kind(self->name, s2) == SK_LIST ? list_to_vector(s2, b0, b0 + n) : subseq(self->name, s2, MAKE_FIXNUM(b0), MAKE_FIXNUM(b0 + n));
+    if (seq_kind(self->name, s1) == SK_LIST) {
         V l = s1;
         for (size_t i = 0; i < a0; i++) l = CDR(l);
         for (size_t i = 0; i < n; i++, l = CDR(l)) CAR(l) = vref(src, i);
     } else {
-        for (size_t i = 0; i < n; i++) vset("REPLACE", s1, a0 + i, vref(src, i));
+        for (size_t i = 0; i < n; i++) vset(self->name, s1, a0 + i, vref(src, i));
     }
     GC_UNPROTECT(1);
     return s1;
@@ -1008,13 +997,13 @@ static V seq_as_vector(const char *fn, V s, size_t *len)
 
 /* The arguments SEARCH and MISMATCH share: two sequences (as vectors, in *A and *B, which
  * the caller has rooted) and &key from-end test test-not key start1 end1 start2 end2. */
-static void two_sequence_args(const char *fn, int argc, V *argv, V *k, SeqTest *t, V *a, V *b,
-                              size_t *a0, size_t *a1, size_t *b0, size_t *b1)
+static void two_sequence_args(const struct BuiltinSpec *self, int argc, V *argv, V k[8],
+                              SeqTest *t, V *a, V *b, size_t *a0, size_t *a1, size_t *b0,
+                              size_t *b1)
 {
-    static const char *const kk[] = { "FROM-END", "TEST", "TEST-NOT", "KEY", "START1", "END1",
-                                      "START2", "END2", NULL };
+    const char *fn = self->name;
     size_t la, lb;
-    lisp_parse_keys(fn, argc, argv, 2, kk, k);
+    lisp_keys_n(self, argc, argv, 2, k, 8);
     seq_make_test(fn, k[1], k[2], k[3], t);
     *a = seq_as_vector(fn, argv[0], &la);
     *b = seq_as_vector(fn, argv[1], &lb);
@@ -1030,7 +1019,7 @@ DEFUN("SEARCH", search, 2, -1,
     SeqTest t;
     GC_PROTECT2(a, b);
     size_t a0, a1, b0, b1;
-    two_sequence_args("SEARCH", argc, argv, k, &t, &a, &b, &a0, &a1, &b0, &b1);
+    two_sequence_args(self, argc, argv, k, &t, &a, &b, &a0, &a1, &b0, &b1);
     size_t n = a1 - a0;
     intptr_t found = -1;
     for (size_t s = b0; s + n <= b1; s++) {
@@ -1057,7 +1046,7 @@ DEFUN("MISMATCH", mismatch, 2, -1,
     SeqTest t;
     GC_PROTECT2(a, b);
     size_t a0, a1, b0, b1;
-    two_sequence_args("MISMATCH", argc, argv, k, &t, &a, &b, &a0, &a1, &b0, &b1);
+    two_sequence_args(self, argc, argv, k, &t, &a, &b, &a0, &a1, &b0, &b1);
     V result = NIL;
     int from_end = truthy(k[0]);
     size_t na = a1 - a0, nb = b1 - b0, n = na < nb ? na : nb, i;
@@ -1115,31 +1104,30 @@ static V mapping_pred(const char *fn, int argc, V *argv, int mode)
 
 DEFUN("EVERY", every, 2, -1, "(predicate sequence &rest sequences)",
       "True if PREDICATE is true of every element (of every set of elements, taken in step).")
-{ return mapping_pred("EVERY", argc, argv, 0); }
+{ return mapping_pred(self->name, argc, argv, 0); }
 DEFUN("SOME", some, 2, -1, "(predicate sequence &rest sequences)",
       "The first true value of PREDICATE over the elements, or NIL.")
-{ return mapping_pred("SOME", argc, argv, 1); }
+{ return mapping_pred(self->name, argc, argv, 1); }
 DEFUN("NOTANY", notany, 2, -1, "(predicate sequence &rest sequences)",
       "True if PREDICATE is false of every element.")
-{ return mapping_pred("NOTANY", argc, argv, 2); }
+{ return mapping_pred(self->name, argc, argv, 2); }
 DEFUN("NOTEVERY", notevery, 2, -1, "(predicate sequence &rest sequences)",
       "True if PREDICATE is false of some element.")
-{ return mapping_pred("NOTEVERY", argc, argv, 3); }
+{ return mapping_pred(self->name, argc, argv, 3); }
 
 DEFUN("MAKE-SEQUENCE", make_sequence, 2, -1, "(type size &key initial-element)",
       "A new sequence of TYPE (LIST, VECTOR or STRING) and SIZE.")
 {
-    static const char *const kk[] = { "INITIAL-ELEMENT", NULL };
     V k[1];
-    lisp_parse_keys("MAKE-SEQUENCE", argc, argv, 2, kk, k);
+    lisp_keys(self, argc, argv, 2, k);
     if (!IS_FIXNUM(argv[1]) || FIXNUM_VAL(argv[1]) < 0)
-        lisp_type_error("MAKE-SEQUENCE", "SIZE", argv[1], "(INTEGER 0)");
+        lisp_type_error(self->name, "SIZE", argv[1], "(INTEGER 0)");
     size_t n = (size_t)FIXNUM_VAL(argv[1]);
     V type = IS_CONS(argv[0]) ? CAR(argv[0]) : argv[0];
     const char *tn = IS_SYMBOL(type) ? STR(SYM(type)->name)->data : "";
     V init = k[0];
     if (!strcmp(tn, "LIST")) {
-        seq_check_list_size("MAKE-SEQUENCE", n);
+        seq_check_list_size(self->name, n);
         V l = NIL;
         GC_PROTECT(l);
         for (size_t i = 0; i < n; i++) l = lisp_cons(init == UNBOUND ? NIL : init, l);
@@ -1148,14 +1136,14 @@ DEFUN("MAKE-SEQUENCE", make_sequence, 2, -1, "(type size &key initial-element)",
     }
     if (!strcmp(tn, "STRING") || !strcmp(tn, "SIMPLE-STRING")) {
         if (init != UNBOUND && !IS_CHAR(init))
-            lisp_type_error("MAKE-SEQUENCE", "INITIAL-ELEMENT", init, "CHARACTER");
+            lisp_type_error(self->name, "INITIAL-ELEMENT", init, "CHARACTER");
         V r = make_like(lisp_make_string("", 0), n);
         if (init != UNBOUND) memset(STR(r)->data, CHAR_VAL(init), n);
         return r;
     }
     if (!strcmp(tn, "VECTOR") || !strcmp(tn, "SIMPLE-VECTOR") || !strcmp(tn, "ARRAY"))
         return lisp_make_vector(n, init == UNBOUND ? MAKE_FIXNUM(0) : init);
-    lisp_type_error("MAKE-SEQUENCE", "TYPE", argv[0], "(MEMBER LIST VECTOR STRING)");
+    lisp_type_error(self->name, "TYPE", argv[0], "(MEMBER LIST VECTOR STRING)");
 }
 
 void init_sequences(void)

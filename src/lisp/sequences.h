@@ -24,9 +24,6 @@ typedef struct {
 /* One matcher for the item/-if/-if-not families. */
 typedef struct { SeqTest t; int is_pred; V item; } SeqMatch;
 
-/* The keywords of a function that takes :test, :test-not and :key only. */
-extern const char *const SEQ_KEYS_TKN[];
-
 /* :test / :test-not / :key of function fn (UNBOUND when absent); both tests is a
  * program-error. */
 void seq_make_test(const char *fn, V test, V test_not, V key, SeqTest *t);
