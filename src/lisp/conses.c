@@ -536,31 +536,6 @@ DEFUN("NBUTLAST", nbutlast, 1, 2, "(list &optional n)",
     return argv[0];
 }
 
-DEFUN("MAPCON", mapcon, 2, -1, "(function list &rest lists)",
-      "Call FUNCTION on successive tails of the lists and NCONC the results.")
-{
-    int nl = argc - 1;
-    V tails = lisp_make_vector((size_t)nl, NIL), result = NIL, last = NIL, r = NIL;
-    GC_PROTECT3(tails, result, r);
-    for (int i = 0; i < nl; i++) {
-        seq_check_list(self->name, "LIST", argv[1 + i]);
-        VEC(tails)->items[i] = argv[1 + i];
-    }
-    for (;;) {
-        for (int i = 0; i < nl; i++) if (!IS_CONS(VEC(tails)->items[i])) goto done;
-        r = lisp_funcall(argv[0], nl, VEC(tails)->items);
-        for (int i = 0; i < nl; i++) VEC(tails)->items[i] = CDR(VEC(tails)->items[i]);
-        if (IS_CONS(r)) {
-            if (NILP(result)) result = r; else CDR(last) = r;
-            last = r;
-            while (IS_CONS(CDR(last))) last = CDR(last);
-        }
-    }
-done:
-    GC_UNPROTECT(3);
-    return result;
-}
-
 void init_conses(void)
 {
     REGISTER(member); REGISTER(member_if); REGISTER(member_if_not);
@@ -577,5 +552,5 @@ void init_conses(void)
     REGISTER(make_list); REGISTER(list_length); REGISTER(tailp); REGISTER(ldiff);
     REGISTER(revappend); REGISTER(nreconc); REGISTER(copy_alist); REGISTER(subst);
     REGISTER(subst_if); REGISTER(nsubst); REGISTER(sublis); REGISTER(tree_equal);
-    REGISTER(nbutlast); REGISTER(mapcon);
+    REGISTER(nbutlast);
 }

@@ -230,7 +230,11 @@ DEFUN("COPY-TREE", copy_tree, 1, 1, "(tree)", "Return a copy of TREE: every cons
 { return copy_tree(argv[0]); }
 
 /* ---- mapping ---- */
-/* Calls fn on the cars (or, with on_tails, the tails) of the lists; collects per mode. */
+/* Calls fn on the cars (or, with on_tails, the tails) of the lists; collects per mode.
+ * MAP_NCONC joins the results as SBCL's MAPCAN function does: a NIL result is passed over,
+ * any other becomes the cdr of the last cons collected so far (the head while there is none),
+ * and a cons result's last cons is the next place; so an atom result is replaced by the next
+ * non-NIL one, and kept only at the end. */
 enum { MAP_LIST, MAP_NONE, MAP_NCONC };
 static V map_lists(const char *name, int argc, V *argv, int on_tails, int mode)
 {
@@ -257,9 +261,11 @@ static V map_lists(const char *name, int argc, V *argv, int on_tails, int mode)
             if (NILP(head)) head = c; else CDR(tail) = c;
             tail = c;
         } else if (mode == MAP_NCONC && !NILP(item)) {
-            if (NILP(head)) head = item; else CDR(tail) = item;
-            tail = item;
-            while (IS_CONS(CDR(tail))) tail = CDR(tail);
+            if (NILP(tail)) head = item; else CDR(tail) = item;
+            if (IS_CONS(item)) {
+                tail = item;
+                while (IS_CONS(CDR(tail))) tail = CDR(tail);
+            }
         }
     }
     GC_UNPROTECT(3);
@@ -281,6 +287,9 @@ DEFUN("MAPLIST", maplist, 2, -1, "(function list &rest more-lists)",
 DEFUN("MAPL", mapl, 2, -1, "(function list &rest more-lists)",
       "Apply FUNCTION to successive tails of the lists for effect; return the first list.")
 { return map_lists(self->name, argc, argv, 1, MAP_NONE); }
+DEFUN("MAPCON", mapcon, 2, -1, "(function list &rest lists)",
+      "Call FUNCTION on successive tails of the lists and NCONC the results.")
+{ return map_lists(self->name, argc, argv, 1, MAP_NCONC); }
 
 DEFUN_MV("FUNCALL", funcall, 1, -1, "(function &rest arguments)", "Call FUNCTION with ARGUMENTS.")
 {
@@ -385,6 +394,7 @@ void init_lists(void)
     REGISTER(append); REGISTER(nconc); REGISTER(reverse); REGISTER(nreverse); REGISTER(last);
     REGISTER(butlast); REGISTER(copy_list); REGISTER(copy_tree);
     REGISTER(mapcar); REGISTER(mapc); REGISTER(mapcan); REGISTER(maplist); REGISTER(mapl);
+    REGISTER(mapcon);
     REGISTER(funcall); REGISTER(apply); REGISTER(identity);
     REGISTER(null); REGISTER(not); REGISTER(endp); REGISTER(atom); REGISTER(consp); REGISTER(listp);
     REGISTER(symbolp); REGISTER(stringp); REGISTER(characterp); REGISTER(functionp);
