@@ -378,98 +378,84 @@ static V divide_builtin(const char *fn, RoundMode mode, int argc, V *argv)
     return r;
 }
 
-DEFUN_MV("FLOOR", floor, 1, 2, "(number &optional (divisor 1))",
-         "Return the greatest integer not above NUMBER/DIVISOR, and the remainder.")
-{ return divide_builtin(self->name, RM_FLOOR, argc, argv); }
+#define DIVIDE_FN(LN, CN, MODE, DOC) \
+    DEFUN_MV(LN, CN, 1, 2, "(number &optional (divisor 1))", DOC) \
+    { return divide_builtin(self->name, MODE, argc, argv); }
 
-DEFUN_MV("CEILING", ceiling, 1, 2, "(number &optional (divisor 1))",
-         "Return the least integer not below NUMBER/DIVISOR, and the remainder.")
-{ return divide_builtin(self->name, RM_CEIL, argc, argv); }
+DIVIDE_FN("FLOOR", floor, RM_FLOOR,
+          "Return the greatest integer not above NUMBER/DIVISOR, and the remainder.")
+DIVIDE_FN("CEILING", ceiling, RM_CEIL,
+          "Return the least integer not below NUMBER/DIVISOR, and the remainder.")
+DIVIDE_FN("TRUNCATE", truncate, RM_TRUNC,
+          "Return NUMBER/DIVISOR rounded toward zero, and the remainder.")
+DIVIDE_FN("ROUND", round, RM_ROUND,
+          "Return NUMBER/DIVISOR rounded to the nearest integer (halves to even), and the remainder.")
 
-DEFUN_MV("TRUNCATE", truncate, 1, 2, "(number &optional (divisor 1))",
-         "Return NUMBER/DIVISOR rounded toward zero, and the remainder.")
-{ return divide_builtin(self->name, RM_TRUNC, argc, argv); }
-
-DEFUN_MV("ROUND", round, 1, 2, "(number &optional (divisor 1))",
-         "Return NUMBER/DIVISOR rounded to the nearest integer (halves to even), and the remainder.")
-{ return divide_builtin(self->name, RM_ROUND, argc, argv); }
+/* The remainder of NUMBER by DIVISOR once the quotient is rounded by mode (MOD, REM). */
+static V remainder_of(const char *fn, RoundMode mode, V number, V divisor)
+{
+    /* the remainder by -1 is 0 even where the quotient (of the most negative fixnum)
+     * would overflow */
+    if (IS_FIXNUM(number) && divisor == MAKE_FIXNUM(-1)) return MAKE_FIXNUM(0);
+    V out[2] = { NIL, NIL };
+    GC_PROTECT2(out[0], out[1]);
+    divide_q(fn, mode, number, divisor, out, 0);
+    GC_UNPROTECT(2);
+    return out[1];
+}
 
 DEFUN("MOD", mod, 2, 2, "(number divisor)",
       "Return the remainder of (floor NUMBER DIVISOR): it has the sign of DIVISOR.")
-{
-    /* the remainder by -1 is 0 even where the quotient (of the most negative fixnum)
-     * would overflow */
-    if (IS_FIXNUM(argv[0]) && argv[1] == MAKE_FIXNUM(-1)) return MAKE_FIXNUM(0);
-    V out[2] = { NIL, NIL };
-    GC_PROTECT2(out[0], out[1]);
-    divide_q(self->name, RM_FLOOR, argv[0], argv[1], out, 0);
-    GC_UNPROTECT(2);
-    return out[1];
-}
+{ return remainder_of(self->name, RM_FLOOR, argv[0], argv[1]); }
 
 DEFUN("REM", rem, 2, 2, "(number divisor)",
       "Return the remainder of (truncate NUMBER DIVISOR): it has the sign of NUMBER.")
-{
-    /* the remainder by -1 is 0 even where the quotient (of the most negative fixnum)
-     * would overflow */
-    if (IS_FIXNUM(argv[0]) && argv[1] == MAKE_FIXNUM(-1)) return MAKE_FIXNUM(0);
-    V out[2] = { NIL, NIL };
-    GC_PROTECT2(out[0], out[1]);
-    divide_q(self->name, RM_TRUNC, argv[0], argv[1], out, 0);
-    GC_UNPROTECT(2);
-    return out[1];
-}
+{ return remainder_of(self->name, RM_TRUNC, argv[0], argv[1]); }
 
 /* ---------------------------------------------------------------------------------------
  * Arithmetic builtins
  * ------------------------------------------------------------------------------------- */
 
-DEFUN("+", plus, 0, -1, "(&rest numbers)", "Return the sum of NUMBERS (0 for none).")
+/* argv[0] combined with argv[1], the result with argv[2], and so on, by step. */
+static V fold_left(int argc, V *argv, V (*step)(V, V))
 {
-    if (argc == 2) return num_add_fast(argv[0], argv[1]);
-    if (argc == 0) return MAKE_FIXNUM(0);
-    check_number(self->name, argv[0]);
     V acc = argv[0];
     GC_PROTECT(acc);
-    for (int i = 1; i < argc; i++) acc = num_add_fast(acc, argv[i]);
+    for (int i = 1; i < argc; i++) acc = step(acc, argv[i]);
     GC_UNPROTECT(1);
     return acc;
 }
+
+/* + and *: step on two arguments (the common case, inline), none for no argument, else the
+ * first argument checked and the others folded in by step. */
+static inline V sum_or_product(const char *fn, int argc, V *argv, V (*step)(V, V), V none)
+{
+    if (argc == 2) return step(argv[0], argv[1]);
+    if (argc == 0) return none;
+    check_number(fn, argv[0]);
+    return fold_left(argc, argv, step);
+}
+
+DEFUN("+", plus, 0, -1, "(&rest numbers)", "Return the sum of NUMBERS (0 for none).")
+{ return sum_or_product(self->name, argc, argv, num_add_fast, MAKE_FIXNUM(0)); }
 
 DEFUN("-", minus, 1, -1, "(number &rest more-numbers)",
       "Return NUMBER minus the sum of MORE-NUMBERS, or the negation of NUMBER alone.")
 {
     if (argc == 2) return num_sub_fast(argv[0], argv[1]);
     if (argc == 1) return num_negate(argv[0]);
-    V acc = argv[0];
-    GC_PROTECT(acc);
-    for (int i = 1; i < argc; i++) acc = num_sub_fast(acc, argv[i]);
-    GC_UNPROTECT(1);
-    return acc;
+    return fold_left(argc, argv, num_sub_fast);
 }
 
 DEFUN("*", times, 0, -1, "(&rest numbers)", "Return the product of NUMBERS (1 for none).")
-{
-    if (argc == 2) return num_mul_fast(argv[0], argv[1]);
-    if (argc == 0) return MAKE_FIXNUM(1);
-    check_number(self->name, argv[0]);
-    V acc = argv[0];
-    GC_PROTECT(acc);
-    for (int i = 1; i < argc; i++) acc = num_mul_fast(acc, argv[i]);
-    GC_UNPROTECT(1);
-    return acc;
-}
+{ return sum_or_product(self->name, argc, argv, num_mul_fast, MAKE_FIXNUM(1)); }
 
 DEFUN("/", divide, 1, -1, "(number &rest more-numbers)",
       "Return NUMBER divided by each of MORE-NUMBERS, or the reciprocal of NUMBER alone. "
       "Integers divide exactly to ratios: (/ 1 3) is 1/3.")
 {
     if (argc == 1) return num_div(MAKE_FIXNUM(1), argv[0]);
-    V acc = argv[0];
-    GC_PROTECT(acc);
-    for (int i = 1; i < argc; i++) acc = num_div(acc, argv[i]);
-    GC_UNPROTECT(1);
-    return acc;
+    return fold_left(argc, argv, num_div);
 }
 
 V num_one_plus(V a)
@@ -727,26 +713,17 @@ DEFUN("LOG", log, 1, 2, "(number &optional base)",
     return lisp_make_double(ln / lb);
 }
 
-DEFUN("SIN", sin, 1, 1, "(radians)", "Return the sine of RADIANS.")
-{ return lisp_make_double(sin(real_arg(self->name, argv[0]))); }
+/* A builtin that is a libm function of one real: (LN x) is CN(x), a double. */
+#define REAL_FN(LN, CN, ARGS, DOC) \
+    DEFUN(LN, CN, 1, 1, ARGS, DOC) { return lisp_make_double(CN(real_arg(self->name, argv[0]))); }
 
-DEFUN("COS", cos, 1, 1, "(radians)", "Return the cosine of RADIANS.")
-{ return lisp_make_double(cos(real_arg(self->name, argv[0]))); }
-
-DEFUN("TAN", tan, 1, 1, "(radians)", "Return the tangent of RADIANS.")
-{ return lisp_make_double(tan(real_arg(self->name, argv[0]))); }
-
-DEFUN("SINH", sinh, 1, 1, "(number)", "Return the hyperbolic sine of NUMBER.")
-{ return lisp_make_double(sinh(real_arg(self->name, argv[0]))); }
-
-DEFUN("COSH", cosh, 1, 1, "(number)", "Return the hyperbolic cosine of NUMBER.")
-{ return lisp_make_double(cosh(real_arg(self->name, argv[0]))); }
-
-DEFUN("TANH", tanh, 1, 1, "(number)", "Return the hyperbolic tangent of NUMBER.")
-{ return lisp_make_double(tanh(real_arg(self->name, argv[0]))); }
-
-DEFUN("ASINH", asinh, 1, 1, "(number)", "Return the inverse hyperbolic sine of NUMBER.")
-{ return lisp_make_double(asinh(real_arg(self->name, argv[0]))); }
+REAL_FN("SIN", sin, "(radians)", "Return the sine of RADIANS.")
+REAL_FN("COS", cos, "(radians)", "Return the cosine of RADIANS.")
+REAL_FN("TAN", tan, "(radians)", "Return the tangent of RADIANS.")
+REAL_FN("SINH", sinh, "(number)", "Return the hyperbolic sine of NUMBER.")
+REAL_FN("COSH", cosh, "(number)", "Return the hyperbolic cosine of NUMBER.")
+REAL_FN("TANH", tanh, "(number)", "Return the hyperbolic tangent of NUMBER.")
+REAL_FN("ASINH", asinh, "(number)", "Return the inverse hyperbolic sine of NUMBER.")
 
 DEFUN("ACOSH", acosh, 1, 1, "(number)", "Return the inverse hyperbolic cosine of NUMBER, at least 1.")
 {
