@@ -272,24 +272,20 @@ static V map_lists(const char *name, int argc, V *argv, int on_tails, int mode)
     vs_sp = cur;
     return mode == MAP_NONE ? argv[1] : head;
 }
-DEFUN("MAPCAR", mapcar, 2, -1, "(function list &rest more-lists)",
-      "Return the list of FUNCTION applied to successive elements of the lists, up to the shortest.")
-{ return map_lists(self->name, argc, argv, 0, MAP_LIST); }
-DEFUN("MAPC", mapc, 2, -1, "(function list &rest more-lists)",
-      "Apply FUNCTION to successive elements of the lists for effect; return the first list.")
-{ return map_lists(self->name, argc, argv, 0, MAP_NONE); }
-DEFUN("MAPCAN", mapcan, 2, -1, "(function list &rest more-lists)",
-      "Like MAPCAR, but join the results with NCONC.")
-{ return map_lists(self->name, argc, argv, 0, MAP_NCONC); }
-DEFUN("MAPLIST", maplist, 2, -1, "(function list &rest more-lists)",
-      "Return the list of FUNCTION applied to successive tails of the lists.")
-{ return map_lists(self->name, argc, argv, 1, MAP_LIST); }
-DEFUN("MAPL", mapl, 2, -1, "(function list &rest more-lists)",
-      "Apply FUNCTION to successive tails of the lists for effect; return the first list.")
-{ return map_lists(self->name, argc, argv, 1, MAP_NONE); }
-DEFUN("MAPCON", mapcon, 2, -1, "(function list &rest lists)",
-      "Call FUNCTION on successive tails of the lists and NCONC the results.")
-{ return map_lists(self->name, argc, argv, 1, MAP_NCONC); }
+#define MAP_FN(LN, CN, ARGS, ON_TAILS, MODE, DOC) \
+    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return map_lists(self->name, argc, argv, ON_TAILS, MODE); }
+#define MAP_ARGS "(function list &rest more-lists)"
+MAP_FN("MAPCAR", mapcar, MAP_ARGS, 0, MAP_LIST,
+       "Return the list of FUNCTION applied to successive elements of the lists, up to the shortest.")
+MAP_FN("MAPC", mapc, MAP_ARGS, 0, MAP_NONE,
+       "Apply FUNCTION to successive elements of the lists for effect; return the first list.")
+MAP_FN("MAPCAN", mapcan, MAP_ARGS, 0, MAP_NCONC, "Like MAPCAR, but join the results with NCONC.")
+MAP_FN("MAPLIST", maplist, MAP_ARGS, 1, MAP_LIST,
+       "Return the list of FUNCTION applied to successive tails of the lists.")
+MAP_FN("MAPL", mapl, MAP_ARGS, 1, MAP_NONE,
+       "Apply FUNCTION to successive tails of the lists for effect; return the first list.")
+MAP_FN("MAPCON", mapcon, "(function list &rest lists)", 1, MAP_NCONC,
+       "Call FUNCTION on successive tails of the lists and NCONC the results.")
 
 DEFUN_MV("FUNCALL", funcall, 1, -1, "(function &rest arguments)", "Call FUNCTION with ARGUMENTS.")
 {
