@@ -36,67 +36,54 @@ static void match_args(const struct BuiltinSpec *self, int argc, V *argv, int ki
     m->item = argv[0];
 }
 
-static V member_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind)
+/* What member, assoc and rassoc match in each element of their list: the element (member,
+ * which returns the tail it heads), or the car or cdr of a pair (assoc and rassoc, which
+ * return the pair and pass over NIL elements). */
+enum { IN_TAIL, IN_CAR, IN_CDR };
+
+static V list_find(const struct BuiltinSpec *self, int argc, V *argv, int kind, int part)
 {
-    const char *fn = self->name;
+    const char *fn = self->name, *arg = part == IN_TAIL ? "LIST" : "ALIST";
     SeqMatch m;
     match_args(self, argc, argv, kind, &m);
     V l = argv[1];
     size_t polls = 0;
-    seq_check_list(fn, "LIST", l);
-    for (; !NILP(l); SEQ_LIST_NEXT(fn, "LIST", l)) {
-        if (seq_match(&m, CAR(l))) return l;
+    seq_check_list(fn, arg, l);
+    for (; !NILP(l); SEQ_LIST_NEXT(fn, arg, l)) {
         SEQ_POLL(polls);
+        V x = CAR(l);
+        if (part == IN_TAIL) {
+            if (seq_match(&m, x)) return l;
+            continue;
+        }
+        if (NILP(x)) continue;
+        if (!IS_CONS(x)) lisp_type_error(fn, arg, x, "LIST");
+        if (seq_match(&m, part == IN_CDR ? CDR(x) : CAR(x))) return x;
     }
     return NIL;
 }
 
-DEFUN("MEMBER", member, 2, -1, "(item list &key key test test-not)",
-      "Return the tail of LIST whose first element satisfies the test against ITEM, or NIL.")
-{ return member_impl(self, argc, argv, 0); }
-DEFUN("MEMBER-IF", member_if, 2, -1, "(predicate list &key key)",
-      "Return the tail of LIST whose first element satisfies PREDICATE, or NIL.")
-{ return member_impl(self, argc, argv, 1); }
-DEFUN("MEMBER-IF-NOT", member_if_not, 2, -1, "(predicate list &key key)",
-      "Return the tail of LIST whose first element does not satisfy PREDICATE, or NIL.")
-{ return member_impl(self, argc, argv, 2); }
+#define FIND_FN(LN, CN, ARGS, KIND, PART, DOC) \
+    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return list_find(self, argc, argv, KIND, PART); }
 
-static V assoc_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind, int use_cdr)
-{
-    const char *fn = self->name;
-    SeqMatch m;
-    match_args(self, argc, argv, kind, &m);
-    V l = argv[1];
-    size_t polls = 0;
-    seq_check_list(fn, "ALIST", l);
-    for (; !NILP(l); SEQ_LIST_NEXT(fn, "ALIST", l)) {
-        SEQ_POLL(polls);
-        V pair = CAR(l);
-        if (NILP(pair)) continue;
-        if (!IS_CONS(pair)) lisp_type_error(fn, "ALIST", pair, "LIST");
-        if (seq_match(&m, use_cdr ? CDR(pair) : CAR(pair))) return pair;
-    }
-    return NIL;
-}
-
-DEFUN("ASSOC", assoc, 2, -1, "(item alist &key key test test-not)",
-      "Return the first pair of ALIST whose car satisfies the test against ITEM, or NIL.")
-{ return assoc_impl(self, argc, argv, 0, 0); }
-DEFUN("ASSOC-IF", assoc_if, 2, -1, "(predicate alist &key key)",
-      "Return the first pair of ALIST whose car satisfies PREDICATE, or NIL.")
-{ return assoc_impl(self, argc, argv, 1, 0); }
-DEFUN("ASSOC-IF-NOT", assoc_if_not, 2, -1, "(predicate alist &key key)",
-      "Return the first pair of ALIST whose car does not satisfy PREDICATE, or NIL.")
-{ return assoc_impl(self, argc, argv, 2, 0); }
-DEFUN("RASSOC", rassoc, 2, -1, "(item alist &key key test test-not)",
-      "Return the first pair of ALIST whose cdr satisfies the test against ITEM, or NIL.")
-{ return assoc_impl(self, argc, argv, 0, 1); }
-DEFUN("RASSOC-IF", rassoc_if, 2, -1, "(predicate alist &key key)",
-      "Return the first pair of ALIST whose cdr satisfies PREDICATE, or NIL.")
-{ return assoc_impl(self, argc, argv, 1, 1); }
-DEFUN("RASSOC-IF-NOT", rassoc_if_not, 2, -1, "(predicate alist &key key)",
-      "Return the first pair of ALIST whose cdr does not satisfy PREDICATE, or NIL.")
-{ return assoc_impl(self, argc, argv, 2, 1); }
+FIND_FN("MEMBER", member, "(item list &key key test test-not)", 0, IN_TAIL,
+        "Return the tail of LIST whose first element satisfies the test against ITEM, or NIL.")
+FIND_FN("MEMBER-IF", member_if, "(predicate list &key key)", 1, IN_TAIL,
+        "Return the tail of LIST whose first element satisfies PREDICATE, or NIL.")
+FIND_FN("MEMBER-IF-NOT", member_if_not, "(predicate list &key key)", 2, IN_TAIL,
+        "Return the tail of LIST whose first element does not satisfy PREDICATE, or NIL.")
+FIND_FN("ASSOC", assoc, "(item alist &key key test test-not)", 0, IN_CAR,
+        "Return the first pair of ALIST whose car satisfies the test against ITEM, or NIL.")
+FIND_FN("ASSOC-IF", assoc_if, "(predicate alist &key key)", 1, IN_CAR,
+        "Return the first pair of ALIST whose car satisfies PREDICATE, or NIL.")
+FIND_FN("ASSOC-IF-NOT", assoc_if_not, "(predicate alist &key key)", 2, IN_CAR,
+        "Return the first pair of ALIST whose car does not satisfy PREDICATE, or NIL.")
+FIND_FN("RASSOC", rassoc, "(item alist &key key test test-not)", 0, IN_CDR,
+        "Return the first pair of ALIST whose cdr satisfies the test against ITEM, or NIL.")
+FIND_FN("RASSOC-IF", rassoc_if, "(predicate alist &key key)", 1, IN_CDR,
+        "Return the first pair of ALIST whose cdr satisfies PREDICATE, or NIL.")
+FIND_FN("RASSOC-IF-NOT", rassoc_if_not, "(predicate alist &key key)", 2, IN_CDR,
+        "Return the first pair of ALIST whose cdr does not satisfy PREDICATE, or NIL.")
 
 /* ---- property lists ----------------------------------------------------------------- */
 
@@ -231,80 +218,71 @@ static V push_filtered(SeqTest *t, V from, V other, int want_in, V acc)
 
 /* SBCL's union: the shorter list is the start, and the longer one's new elements are pushed
  * onto it (so a large union comes out in the same order as a small one). */
-static V union_impl(const struct BuiltinSpec *self, int argc, V *argv)
+static V union_of(SeqTest *t, V list1, V list2)
 {
-    SeqTest t;
-    set_args(self, argc, argv, &t);
-    intptr_t n1 = lisp_list_length(argv[0]), n2 = lisp_list_length(argv[1]);
-    V shorter = n1 < n2 ? argv[0] : argv[1], longer = n1 < n2 ? argv[1] : argv[0];
+    intptr_t n1 = lisp_list_length(list1), n2 = lisp_list_length(list2);
+    V shorter = n1 < n2 ? list1 : list2, longer = n1 < n2 ? list2 : list1;
     /* elements pushed are tested against the original shorter list only */
     V acc = shorter, kx = NIL;
     GC_PROTECT2(acc, kx);
     for (V l = longer; IS_CONS(l); l = CDR(l)) {
-        kx = seq_apply_key(t.key, CAR(l));
-        if (!in_set(&t, kx, shorter)) acc = lisp_cons(CAR(l), acc);
+        kx = seq_apply_key(t->key, CAR(l));
+        if (!in_set(t, kx, shorter)) acc = lisp_cons(CAR(l), acc);
     }
     GC_UNPROTECT(2);
     return acc;
 }
 
-DEFUN("UNION", union, 2, -1, "(list1 list2 &key key test test-not)",
-      "A list of the elements in LIST1 or LIST2 (in SBCL's order).")
-{ return union_impl(self, argc, argv); }
-DEFUN("NUNION", nunion, 2, -1, "(list1 list2 &key key test test-not)",
-      "Like UNION; may reuse the lists.")
-{ return union_impl(self, argc, argv); }
-
-/* keep 1: the elements of LIST1 that are in LIST2 (intersection), 0: those that are not
- * (set-difference) */
-static V filter_impl(const struct BuiltinSpec *self, int argc, V *argv, int keep)
+static int is_subset(SeqTest *t, V list1, V list2)
 {
-    SeqTest t;
-    set_args(self, argc, argv, &t);
-    if (!keep && NILP(argv[1])) return argv[0];
-    return push_filtered(&t, argv[0], argv[1], keep, NIL);
-}
-
-DEFUN("INTERSECTION", intersection, 2, -1, "(list1 list2 &key key test test-not)",
-      "A list of the elements of LIST1 that are in LIST2 (in SBCL's order: reversed).")
-{ return filter_impl(self, argc, argv, 1); }
-DEFUN("NINTERSECTION", nintersection, 2, -1, "(list1 list2 &key key test test-not)",
-      "Like INTERSECTION; may reuse LIST1.")
-{ return filter_impl(self, argc, argv, 1); }
-
-DEFUN("SET-DIFFERENCE", set_difference, 2, -1, "(list1 list2 &key key test test-not)",
-      "A list of the elements of LIST1 that are not in LIST2.")
-{ return filter_impl(self, argc, argv, 0); }
-DEFUN("NSET-DIFFERENCE", nset_difference, 2, -1, "(list1 list2 &key key test test-not)",
-      "Like SET-DIFFERENCE; may reuse LIST1.")
-{ return filter_impl(self, argc, argv, 0); }
-
-DEFUN("SET-EXCLUSIVE-OR", set_exclusive_or, 2, -1, "(list1 list2 &key key test test-not)",
-      "A list of the elements in exactly one of LIST1 and LIST2.")
-{
-    SeqTest t;
-    set_args(self, argc, argv, &t);
-    V acc = push_filtered(&t, argv[0], argv[1], 0, NIL);
-    GC_PROTECT(acc);
-    acc = push_filtered(&t, argv[1], argv[0], 0, acc);
-    GC_UNPROTECT(1);
-    return acc;
-}
-
-DEFUN("SUBSETP", subsetp, 2, -1, "(list1 list2 &key key test test-not)",
-      "True if every element of LIST1 is in LIST2.")
-{
-    SeqTest t;
-    set_args(self, argc, argv, &t);
     V kx = NIL;
     GC_PROTECT(kx);
-    for (V l = argv[0]; IS_CONS(l); l = CDR(l)) {
-        kx = seq_apply_key(t.key, CAR(l));
-        if (!in_set(&t, kx, argv[1])) { GC_UNPROTECT(1); return NIL; }
+    for (V l = list1; IS_CONS(l); l = CDR(l)) {
+        kx = seq_apply_key(t->key, CAR(l));
+        if (!in_set(t, kx, list2)) { GC_UNPROTECT(1); return 0; }
     }
     GC_UNPROTECT(1);
-    return T;
+    return 1;
 }
+
+/* The list-set functions, all (list1 list2 &key key test test-not). The destructive ones
+ * (nunion, ...) do as the others do, and modify nothing. */
+enum { SET_UNION, SET_INTERSECTION, SET_DIFFERENCE, SET_XOR, SET_SUBSETP };
+
+static V set_op(const struct BuiltinSpec *self, int argc, V *argv, int op)
+{
+    SeqTest t;
+    set_args(self, argc, argv, &t);
+    V a = argv[0], b = argv[1], acc;
+    switch (op) {
+    case SET_UNION: return union_of(&t, a, b);
+    case SET_INTERSECTION: return push_filtered(&t, a, b, 1, NIL);
+    case SET_DIFFERENCE: return NILP(b) ? a : push_filtered(&t, a, b, 0, NIL);
+    case SET_XOR:
+        acc = push_filtered(&t, a, b, 0, NIL);
+        GC_PROTECT(acc);
+        acc = push_filtered(&t, b, a, 0, acc);
+        GC_UNPROTECT(1);
+        return acc;
+    default: return BOOL(is_subset(&t, a, b));
+    }
+}
+
+#define SET_FN(LN, CN, OP, DOC) \
+    DEFUN(LN, CN, 2, -1, "(list1 list2 &key key test test-not)", DOC) \
+    { return set_op(self, argc, argv, OP); }
+
+SET_FN("UNION", union, SET_UNION, "A list of the elements in LIST1 or LIST2 (in SBCL's order).")
+SET_FN("NUNION", nunion, SET_UNION, "Like UNION; may reuse the lists.")
+SET_FN("INTERSECTION", intersection, SET_INTERSECTION,
+       "A list of the elements of LIST1 that are in LIST2 (in SBCL's order: reversed).")
+SET_FN("NINTERSECTION", nintersection, SET_INTERSECTION, "Like INTERSECTION; may reuse LIST1.")
+SET_FN("SET-DIFFERENCE", set_difference, SET_DIFFERENCE,
+       "A list of the elements of LIST1 that are not in LIST2.")
+SET_FN("NSET-DIFFERENCE", nset_difference, SET_DIFFERENCE, "Like SET-DIFFERENCE; may reuse LIST1.")
+SET_FN("SET-EXCLUSIVE-OR", set_exclusive_or, SET_XOR,
+       "A list of the elements in exactly one of LIST1 and LIST2.")
+SET_FN("SUBSETP", subsetp, SET_SUBSETP, "True if every element of LIST1 is in LIST2.")
 
 DEFUN("ADJOIN", adjoin, 2, -1, "(item list &key key test test-not)",
       "LIST with ITEM consed on the front unless already a member.")
@@ -356,14 +334,8 @@ DEFUN("MAKE-LIST", make_list, 1, -1, "(size &key initial-element)",
 {
     V k[1];
     lisp_keys(self, argc, argv, 1, k);
-    if (!IS_FIXNUM(argv[0]) || FIXNUM_VAL(argv[0]) < 0)
-        lisp_type_error(self->name, "SIZE", argv[0], "(INTEGER 0)");
-    seq_check_list_size(self->name, (size_t)FIXNUM_VAL(argv[0]));
-    V init = k[0] == UNBOUND ? NIL : k[0], l = NIL;
-    GC_PROTECT(l);
-    for (intptr_t i = 0; i < FIXNUM_VAL(argv[0]); i++) l = lisp_cons(init, l);
-    GC_UNPROTECT(1);
-    return l;
+    size_t n = seq_size_arg(self->name, argv[0]);
+    return seq_fresh_list(self->name, n, k[0] == UNBOUND ? NIL : k[0]);
 }
 
 DEFUN("LIST-LENGTH", list_length, 1, 1, "(list)",
@@ -488,18 +460,17 @@ static V subst_impl(const struct BuiltinSpec *self, int argc, V *argv, int mode,
     return subst_tree(&m, argv[0], NIL, mode, argv[2], destructive, 0);
 }
 
-DEFUN("SUBST", subst, 3, -1, "(new old tree &key key test test-not)",
-      "A copy of TREE with every subtree matching OLD replaced by NEW.")
-{ return subst_impl(self, argc, argv, 0, 0); }
-DEFUN("SUBST-IF", subst_if, 3, -1, "(new predicate tree &key key)",
-      "A copy of TREE with every subtree satisfying PREDICATE replaced by NEW.")
-{ return subst_impl(self, argc, argv, 1, 0); }
-DEFUN("NSUBST", nsubst, 3, -1, "(new old tree &key key test test-not)",
-      "Like SUBST, modifying TREE.")
-{ return subst_impl(self, argc, argv, 0, 1); }
-DEFUN("SUBLIS", sublis, 2, -1, "(alist tree &key key test test-not)",
-      "A copy of TREE with each subtree that is a key of ALIST replaced by its value.")
-{ return subst_impl(self, argc, argv, 2, 0); }
+#define SUBST_FN(LN, CN, MIN, ARGS, MODE, DESTRUCTIVE, DOC) \
+    DEFUN(LN, CN, MIN, -1, ARGS, DOC) { return subst_impl(self, argc, argv, MODE, DESTRUCTIVE); }
+
+SUBST_FN("SUBST", subst, 3, "(new old tree &key key test test-not)", 0, 0,
+         "A copy of TREE with every subtree matching OLD replaced by NEW.")
+SUBST_FN("SUBST-IF", subst_if, 3, "(new predicate tree &key key)", 1, 0,
+         "A copy of TREE with every subtree satisfying PREDICATE replaced by NEW.")
+SUBST_FN("NSUBST", nsubst, 3, "(new old tree &key key test test-not)", 0, 1,
+         "Like SUBST, modifying TREE.")
+SUBST_FN("SUBLIS", sublis, 2, "(alist tree &key key test test-not)", 2, 0,
+         "A copy of TREE with each subtree that is a key of ALIST replaced by its value.")
 
 static int tree_equal(const char *fn, SeqTest *t, V a, V b, int depth)
 {

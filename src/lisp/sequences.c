@@ -104,12 +104,24 @@ static void bounds(const char *fn, V vstart, V vend, size_t len, size_t *start, 
     *end = (size_t)e;
 }
 
+size_t seq_size_arg(const char *fn, V size)
+{
+    if (!IS_FIXNUM(size) || FIXNUM_VAL(size) < 0)
+        lisp_type_error(fn, "SIZE", size, "(INTEGER 0)");
+    return (size_t)FIXNUM_VAL(size);
+}
+
 /* A list of n fresh conses that could not fit in the machine's memory is refused at once,
  * as an array of that size is, instead of consing until the system gives out. */
-void seq_check_list_size(const char *fn, size_t n)
+V seq_fresh_list(const char *fn, size_t n, V init)
 {
     if (n > lisp_memory_limit() / sizeof(Cons))
         lisp_error("STORAGE-CONDITION", "%s: out of memory making a list of %zu elements", fn, n);
+    V l = NIL;
+    GC_PROTECT(l);
+    for (size_t i = 0; i < n; i++) l = lisp_cons(init, l);
+    GC_UNPROTECT(1);
+    return l;
 }
 
 /* ---- tests and keys ----------------------------------------------------------------- */
@@ -176,15 +188,26 @@ static int seq_pred_elt(SeqTest *t, V elt)
 
 int seq_match(SeqMatch *m, V elt) { return m->is_pred ? seq_pred_elt(&m->t, elt) : seq_test_elt(&m->t, m->item, elt); }
 
-/* Reads the keywords of an item function (kind 0: &key from-end test test-not start end
- * [count] key) or a predicate function (kind 1 -if, 2 -if-not: &key from-end start end
- * [count] key), in that order in self's arglist, into k[KI_*]; UNBOUND where absent. */
+/* The arguments of an item function (ITEM SEQUENCE &key from-end test test-not start end
+ * [count] key, kind 0) or a predicate function (PREDICATE SEQUENCE &key from-end start end
+ * [count] key, kind 1 -if, 2 -if-not): the matcher, the keywords in k[KI_*] (UNBOUND where
+ * absent), and the sequence with its kind and the bounds :start and :end give. */
 enum { KI_FROM_END, KI_TEST, KI_TEST_NOT, KI_START, KI_END, KI_COUNT, KI_KEY, KI_N };
+typedef struct {
+    SeqMatch m;
+    V k[KI_N];
+    V seq;
+    int sk;
+    size_t len, start, end;
+} MatchCall;
+
+/* Reads them from argv in that order (the keywords as self's arglist names them). */
 static void parse_match(const struct BuiltinSpec *self, int argc, V *argv, int kind,
-                        int with_count, SeqMatch *m, V *k)
+                        int with_count, MatchCall *c)
 {
     const char *fn = self->name;
-    V raw[KI_N];
+    SeqMatch *m = &c->m;
+    V raw[KI_N], *k = c->k;
     int at = 0;
     for (int i = 0; i < KI_N; i++) k[i] = UNBOUND;
     lisp_keys_n(self, argc, argv, 2, raw, (size_t)((kind == 0 ? 6 : 4) + with_count));
@@ -198,6 +221,10 @@ static void parse_match(const struct BuiltinSpec *self, int argc, V *argv, int k
     else seq_make_pred(argv[0], k[KI_KEY], kind == 2, &m->t);
     m->is_pred = kind != 0;
     m->item = kind == 0 ? argv[0] : NIL;
+    c->seq = argv[1];
+    c->sk = seq_kind(fn, c->seq);
+    c->len = seq_length(fn, c->seq);
+    bounds(fn, k[KI_START], k[KI_END], c->len, &c->start, &c->end);
 }
 
 static int truthy(V v) { return v != UNBOUND && !NILP(v); }
@@ -224,22 +251,19 @@ static V list_to_vector(V l, size_t start, size_t end)
 /* mode 0: find, 1: position, 2: count */
 static V search_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind, int mode)
 {
-    const char *fn = self->name;
-    SeqMatch m;
-    V k[KI_N];
-    parse_match(self, argc, argv, kind, 0, &m, k);
-    V seq = argv[1];
-    int sk = seq_kind(fn, seq);
-    size_t len = seq_length(fn, seq), start, end;
-    bounds(fn, k[KI_START], k[KI_END], len, &start, &end);
-    int from_end = truthy(k[KI_FROM_END]);
+    MatchCall c;
+    parse_match(self, argc, argv, kind, 0, &c);
+    SeqMatch *m = &c.m;
+    V seq = c.seq;
+    size_t start = c.start, end = c.end;
+    int from_end = truthy(c.k[KI_FROM_END]);
     intptr_t found = -1, count = 0;
     V found_elt = NIL;
-    if (sk == SK_LIST) {
+    if (c.sk == SK_LIST) {
         V l = seq;
         for (size_t i = 0; i < start; i++) l = CDR(l);
         for (size_t i = start; i < end; i++, l = CDR(l)) {
-            if (seq_match(&m, CAR(l))) {
+            if (seq_match(m, CAR(l))) {
                 count++;
                 found = (intptr_t)i;
                 found_elt = CAR(l);
@@ -249,12 +273,12 @@ static V search_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind
     } else if (from_end && mode != 2) {
         for (size_t i = end; i > start; i--) {
             V x = vref(seq, i - 1);
-            if (seq_match(&m, x)) { found = (intptr_t)(i - 1); found_elt = x; break; }
+            if (seq_match(m, x)) { found = (intptr_t)(i - 1); found_elt = x; break; }
         }
     } else {
         for (size_t i = start; i < end; i++) {
             V x = vref(seq, i);
-            if (seq_match(&m, x)) {
+            if (seq_match(m, x)) {
                 count++;
                 if (found < 0) { found = (intptr_t)i; found_elt = x; if (mode != 2) break; }
             }
@@ -336,24 +360,29 @@ static unsigned char *mark_matches(SeqMatch *m, V seq, int sk, size_t start, siz
     return mk;
 }
 
+/* parse_match for a function with :count, and the marks of the elements it changes (in
+ * *holder, which the caller roots); *nmarked counts them. */
+static unsigned char *match_marks(const struct BuiltinSpec *self, int argc, V *argv, int kind,
+                                  MatchCall *c, size_t *nmarked, V *holder)
+{
+    parse_match(self, argc, argv, kind, 1, c);
+    size_t limit = count_limit(self->name, c->k[KI_COUNT]);
+    return mark_matches(&c->m, c->seq, c->sk, c->start, c->end, limit,
+                        truthy(c->k[KI_FROM_END]), nmarked, holder);
+}
+
 static V remove_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind, int destructive)
 {
     const char *fn = self->name;
-    SeqMatch m;
-    V k[KI_N];
-    parse_match(self, argc, argv, kind, 1, &m, k);
-    V seq = argv[1];
-    int sk = seq_kind(fn, seq);
-    size_t len = seq_length(fn, seq), start, end, nm;
-    bounds(fn, k[KI_START], k[KI_END], len, &start, &end);
-    size_t limit = count_limit(fn, k[KI_COUNT]);
+    MatchCall c;
+    size_t nm;
     V marks = NIL;
     GC_PROTECT(marks);
-    unsigned char *mk = mark_matches(&m, seq, sk, start, end, limit, truthy(k[KI_FROM_END]), &nm,
-                                     &marks);
-    V result;
+    unsigned char *mk = match_marks(self, argc, argv, kind, &c, &nm, &marks);
+    V seq = c.seq, result;
+    size_t len = c.len, start = c.start, end = c.end;
     if (nm == 0 && destructive) { GC_UNPROTECT(1); return seq; }
-    if (sk == SK_LIST) {
+    if (c.sk == SK_LIST) {
         if (destructive) {
             /* splice the marked cells out, keeping the others in place */
             V head = seq, prev = NIL, l = seq;
@@ -424,19 +453,15 @@ REMOVE_FN("DELETE-IF-NOT", delete_if_not, 2, 1,
 static V substitute_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind, int destructive)
 {
     const char *fn = self->name;
-    SeqMatch m;
-    V k[KI_N];
-    parse_match(self, argc - 1, argv + 1, kind, 1, &m, k);
-    V newv = argv[0], seq = argv[2];
-    int sk = seq_kind(fn, seq);
-    size_t len = seq_length(fn, seq), start, end, nm;
-    bounds(fn, k[KI_START], k[KI_END], len, &start, &end);
-    size_t limit = count_limit(fn, k[KI_COUNT]);
-    V marks = NIL, result = seq;
+    MatchCall c;
+    size_t nm;
+    V marks = NIL, result = NIL;
     GC_PROTECT2(marks, result);
-    unsigned char *mk = mark_matches(&m, seq, sk, start, end, limit, truthy(k[KI_FROM_END]), &nm,
-                                     &marks);
-    if (sk == SK_LIST) {
+    unsigned char *mk = match_marks(self, argc - 1, argv + 1, kind, &c, &nm, &marks);
+    V newv = argv[0], seq = c.seq;
+    size_t len = c.len, start = c.start, end = c.end;
+    result = seq;
+    if (c.sk == SK_LIST) {
         if (destructive) {
             V l = seq;
             for (size_t i = 0; i < end; i++, l = CDR(l))
@@ -463,22 +488,21 @@ static V substitute_impl(const struct BuiltinSpec *self, int argc, V *argv, int 
     return result;
 }
 
-DEFUN("SUBSTITUTE", substitute, 3, -1,
-      "(new old sequence &key from-end test test-not start end count key)",
-      "Return a copy of SEQUENCE with the elements matching OLD replaced by NEW.")
-{ return substitute_impl(self, argc, argv, 0, 0); }
-DEFUN("SUBSTITUTE-IF", substitute_if, 3, -1,
-      "(new predicate sequence &key from-end start end count key)",
-      "Return a copy of SEQUENCE with the elements satisfying PREDICATE replaced by NEW.")
-{ return substitute_impl(self, argc, argv, 1, 0); }
-DEFUN("NSUBSTITUTE", nsubstitute, 3, -1,
-      "(new old sequence &key from-end test test-not start end count key)",
-      "Like SUBSTITUTE, modifying SEQUENCE.")
-{ return substitute_impl(self, argc, argv, 0, 1); }
-DEFUN("NSUBSTITUTE-IF", nsubstitute_if, 3, -1,
-      "(new predicate sequence &key from-end start end count key)",
-      "Like SUBSTITUTE-IF, modifying SEQUENCE.")
-{ return substitute_impl(self, argc, argv, 1, 1); }
+#define SUBSTITUTE_FN(LN, CN, KIND, DESTR, ARGS, DOC) \
+    DEFUN(LN, CN, 3, -1, ARGS, DOC) { return substitute_impl(self, argc, argv, KIND, DESTR); }
+
+SUBSTITUTE_FN("SUBSTITUTE", substitute, 0, 0,
+              "(new old sequence &key from-end test test-not start end count key)",
+              "Return a copy of SEQUENCE with the elements matching OLD replaced by NEW.")
+SUBSTITUTE_FN("SUBSTITUTE-IF", substitute_if, 1, 0,
+              "(new predicate sequence &key from-end start end count key)",
+              "Return a copy of SEQUENCE with the elements satisfying PREDICATE replaced by NEW.")
+SUBSTITUTE_FN("NSUBSTITUTE", nsubstitute, 0, 1,
+              "(new old sequence &key from-end test test-not start end count key)",
+              "Like SUBSTITUTE, modifying SEQUENCE.")
+SUBSTITUTE_FN("NSUBSTITUTE-IF", nsubstitute_if, 1, 1,
+              "(new predicate sequence &key from-end start end count key)",
+              "Like SUBSTITUTE-IF, modifying SEQUENCE.")
 
 /* ---- remove-duplicates -------------------------------------------------------------- */
 
@@ -550,14 +574,14 @@ static V remdup_impl(const struct BuiltinSpec *self, int argc, V *argv, int dest
     return result;
 }
 
-DEFUN("REMOVE-DUPLICATES", remove_duplicates, 1, -1,
-      "(sequence &key from-end test test-not start end key)",
-      "Return a copy of SEQUENCE without duplicates; the last occurrence stays unless FROM-END.")
-{ return remdup_impl(self, argc, argv, 0); }
-DEFUN("DELETE-DUPLICATES", delete_duplicates, 1, -1,
-      "(sequence &key from-end test test-not start end key)",
-      "Like REMOVE-DUPLICATES, but may modify SEQUENCE.")
-{ return remdup_impl(self, argc, argv, 1); }
+#define REMDUP_FN(LN, CN, DESTR, DOC) \
+    DEFUN(LN, CN, 1, -1, "(sequence &key from-end test test-not start end key)", DOC) \
+    { return remdup_impl(self, argc, argv, DESTR); }
+
+REMDUP_FN("REMOVE-DUPLICATES", remove_duplicates, 0,
+          "Return a copy of SEQUENCE without duplicates; the last occurrence stays unless FROM-END.")
+REMDUP_FN("DELETE-DUPLICATES", delete_duplicates, 1,
+          "Like REMOVE-DUPLICATES, but may modify SEQUENCE.")
 
 /* ---- reduce ------------------------------------------------------------------------- */
 
@@ -615,10 +639,14 @@ DEFUN("REDUCE", reduce, 2, -1, "(function sequence &key key from-end start end i
 /* fast: 1 when the predicate is the builtin < and 2 when it is >, compared inline on fixnums */
 typedef struct { V pred, key; int fast; } Order;
 
-static void order_init(Order *o, V pred, V key)
+/* PRED, and the &key key of self (its only keyword) from argv[start..]. */
+static void order_args(const struct BuiltinSpec *self, int argc, V *argv, int start, V pred,
+                       Order *o)
 {
+    V k[1];
+    lisp_keys(self, argc, argv, start, k);
     o->pred = pred;
-    o->key = seq_norm_key(key);
+    o->key = seq_norm_key(k[0]);
     o->fast = seq_is_builtin_named(pred, "<") ? 1 : seq_is_builtin_named(pred, ">") ? 2 : 0;
 }
 
@@ -800,10 +828,8 @@ static void stable_sort_vec(Order *o, V vec, size_t len)
 static V sort_impl(const struct BuiltinSpec *self, int argc, V *argv, int stable)
 {
     const char *fn = self->name;
-    V k[1];
-    lisp_keys(self, argc, argv, 2, k);
     Order o;
-    order_init(&o, argv[1], k[0]);
+    order_args(self, argc, argv, 2, argv[1], &o);
     V seq = argv[0];
     int sk = seq_kind(fn, seq);
     size_t len = seq_length(fn, seq);
@@ -823,12 +849,14 @@ static V sort_impl(const struct BuiltinSpec *self, int argc, V *argv, int stable
     return seq;
 }
 
-DEFUN("SORT", sort, 2, -1, "(sequence predicate &key key)",
-      "Sort SEQUENCE destructively by PREDICATE and return it; lists sort stably, vectors not.")
-{ return sort_impl(self, argc, argv, 0); }
-DEFUN("STABLE-SORT", stable_sort, 2, -1, "(sequence predicate &key key)",
-      "Sort SEQUENCE destructively by PREDICATE, keeping equal elements in their order.")
-{ return sort_impl(self, argc, argv, 1); }
+#define SORT_FN(LN, CN, STABLE, DOC) \
+    DEFUN(LN, CN, 2, -1, "(sequence predicate &key key)", DOC) \
+    { return sort_impl(self, argc, argv, STABLE); }
+
+SORT_FN("SORT", sort, 0,
+        "Sort SEQUENCE destructively by PREDICATE and return it; lists sort stably, vectors not.")
+SORT_FN("STABLE-SORT", stable_sort, 1,
+        "Sort SEQUENCE destructively by PREDICATE, keeping equal elements in their order.")
 
 /* a fresh list of the elements of a sequence */
 static V seq_to_list(const char *fn, V s)
@@ -851,10 +879,8 @@ DEFUN("MERGE", merge, 4, -1, "(result-type sequence1 sequence2 predicate &key ke
       "Merge two sorted sequences into one of RESULT-TYPE (LIST, VECTOR or STRING); lists "
       "merged into a list are reused.")
 {
-    V k[1];
-    lisp_keys(self, argc, argv, 4, k);
     Order o;
-    order_init(&o, argv[3], k[0]);
+    order_args(self, argc, argv, 4, argv[3], &o);
     V rt = IS_CONS(argv[0]) ? CAR(argv[0]) : argv[0];
     const char *rtn = IS_SYMBOL(rt) ? STR(SYM(rt)->name)->data : "";
     int to_list = !strcmp(rtn, "LIST"), to_string = !strcmp(rtn, "STRING") ||
@@ -1102,38 +1128,26 @@ static V mapping_pred(const char *fn, int argc, V *argv, int mode)
     return result;
 }
 
-DEFUN("EVERY", every, 2, -1, "(predicate sequence &rest sequences)",
-      "True if PREDICATE is true of every element (of every set of elements, taken in step).")
-{ return mapping_pred(self->name, argc, argv, 0); }
-DEFUN("SOME", some, 2, -1, "(predicate sequence &rest sequences)",
-      "The first true value of PREDICATE over the elements, or NIL.")
-{ return mapping_pred(self->name, argc, argv, 1); }
-DEFUN("NOTANY", notany, 2, -1, "(predicate sequence &rest sequences)",
-      "True if PREDICATE is false of every element.")
-{ return mapping_pred(self->name, argc, argv, 2); }
-DEFUN("NOTEVERY", notevery, 2, -1, "(predicate sequence &rest sequences)",
-      "True if PREDICATE is false of some element.")
-{ return mapping_pred(self->name, argc, argv, 3); }
+#define MAPPING_FN(LN, CN, MODE, DOC) \
+    DEFUN(LN, CN, 2, -1, "(predicate sequence &rest sequences)", DOC) \
+    { return mapping_pred(self->name, argc, argv, MODE); }
+
+MAPPING_FN("EVERY", every, 0,
+           "True if PREDICATE is true of every element (of every set of elements, taken in step).")
+MAPPING_FN("SOME", some, 1, "The first true value of PREDICATE over the elements, or NIL.")
+MAPPING_FN("NOTANY", notany, 2, "True if PREDICATE is false of every element.")
+MAPPING_FN("NOTEVERY", notevery, 3, "True if PREDICATE is false of some element.")
 
 DEFUN("MAKE-SEQUENCE", make_sequence, 2, -1, "(type size &key initial-element)",
       "A new sequence of TYPE (LIST, VECTOR or STRING) and SIZE.")
 {
     V k[1];
     lisp_keys(self, argc, argv, 2, k);
-    if (!IS_FIXNUM(argv[1]) || FIXNUM_VAL(argv[1]) < 0)
-        lisp_type_error(self->name, "SIZE", argv[1], "(INTEGER 0)");
-    size_t n = (size_t)FIXNUM_VAL(argv[1]);
+    size_t n = seq_size_arg(self->name, argv[1]);
     V type = IS_CONS(argv[0]) ? CAR(argv[0]) : argv[0];
     const char *tn = IS_SYMBOL(type) ? STR(SYM(type)->name)->data : "";
     V init = k[0];
-    if (!strcmp(tn, "LIST")) {
-        seq_check_list_size(self->name, n);
-        V l = NIL;
-        GC_PROTECT(l);
-        for (size_t i = 0; i < n; i++) l = lisp_cons(init == UNBOUND ? NIL : init, l);
-        GC_UNPROTECT(1);
-        return l;
-    }
+    if (!strcmp(tn, "LIST")) return seq_fresh_list(self->name, n, init == UNBOUND ? NIL : init);
     if (!strcmp(tn, "STRING") || !strcmp(tn, "SIMPLE-STRING")) {
         if (init != UNBOUND && !IS_CHAR(init))
             lisp_type_error(self->name, "INITIAL-ELEMENT", init, "CHARACTER");

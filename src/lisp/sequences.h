@@ -40,8 +40,12 @@ V seq_list_next(const char *fn, const char *arg, V l);
 #define SEQ_LIST_NEXT(fn, arg, l) ((l) = seq_list_next(fn, arg, l))
 void seq_poll(size_t *n);
 #define SEQ_POLL(n) seq_poll(&(n))
-/* A list of n fresh conses that cannot fit in memory is a storage-condition naming fn. */
-void seq_check_list_size(const char *fn, size_t n);
+/* The SIZE argument of a make- function: a non-negative fixnum (else a type-error naming fn
+ * and SIZE) as a count. */
+size_t seq_size_arg(const char *fn, V size);
+/* A fresh list of n elements, each init; a list that cannot fit in memory is a
+ * storage-condition naming fn. */
+V seq_fresh_list(const char *fn, size_t n, V init);
 
 void init_sequences(void);
 void init_conses(void);
