@@ -63,27 +63,28 @@ static V list_find(const struct BuiltinSpec *self, int argc, V *argv, int kind, 
     return NIL;
 }
 
-#define FIND_FN(LN, CN, ARGS, KIND, PART, DOC) \
-    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return list_find(self, argc, argv, KIND, PART); }
+/* NAME (ITEM LIST-ARG &key key test test-not), NAME-IF and NAME-IF-NOT (PREDICATE LIST-ARG
+ * &key key), matching PART of each element. */
+#define FIND_FAMILY(LN, CN, LIST_ARG, PART, DOC, DOC_IF, DOC_IF_NOT) \
+    DEFUN(LN, CN, 2, -1, "(item " LIST_ARG " &key key test test-not)", DOC) \
+    { return list_find(self, argc, argv, 0, PART); } \
+    DEFUN(LN "-IF", CN##_if, 2, -1, "(predicate " LIST_ARG " &key key)", DOC_IF) \
+    { return list_find(self, argc, argv, 1, PART); } \
+    DEFUN(LN "-IF-NOT", CN##_if_not, 2, -1, "(predicate " LIST_ARG " &key key)", DOC_IF_NOT) \
+    { return list_find(self, argc, argv, 2, PART); }
 
-FIND_FN("MEMBER", member, "(item list &key key test test-not)", 0, IN_TAIL,
-        "Return the tail of LIST whose first element satisfies the test against ITEM, or NIL.")
-FIND_FN("MEMBER-IF", member_if, "(predicate list &key key)", 1, IN_TAIL,
-        "Return the tail of LIST whose first element satisfies PREDICATE, or NIL.")
-FIND_FN("MEMBER-IF-NOT", member_if_not, "(predicate list &key key)", 2, IN_TAIL,
-        "Return the tail of LIST whose first element does not satisfy PREDICATE, or NIL.")
-FIND_FN("ASSOC", assoc, "(item alist &key key test test-not)", 0, IN_CAR,
-        "Return the first pair of ALIST whose car satisfies the test against ITEM, or NIL.")
-FIND_FN("ASSOC-IF", assoc_if, "(predicate alist &key key)", 1, IN_CAR,
-        "Return the first pair of ALIST whose car satisfies PREDICATE, or NIL.")
-FIND_FN("ASSOC-IF-NOT", assoc_if_not, "(predicate alist &key key)", 2, IN_CAR,
-        "Return the first pair of ALIST whose car does not satisfy PREDICATE, or NIL.")
-FIND_FN("RASSOC", rassoc, "(item alist &key key test test-not)", 0, IN_CDR,
-        "Return the first pair of ALIST whose cdr satisfies the test against ITEM, or NIL.")
-FIND_FN("RASSOC-IF", rassoc_if, "(predicate alist &key key)", 1, IN_CDR,
-        "Return the first pair of ALIST whose cdr satisfies PREDICATE, or NIL.")
-FIND_FN("RASSOC-IF-NOT", rassoc_if_not, "(predicate alist &key key)", 2, IN_CDR,
-        "Return the first pair of ALIST whose cdr does not satisfy PREDICATE, or NIL.")
+FIND_FAMILY("MEMBER", member, "list", IN_TAIL,
+            "Return the tail of LIST whose first element satisfies the test against ITEM, or NIL.",
+            "Return the tail of LIST whose first element satisfies PREDICATE, or NIL.",
+            "Return the tail of LIST whose first element does not satisfy PREDICATE, or NIL.")
+FIND_FAMILY("ASSOC", assoc, "alist", IN_CAR,
+            "Return the first pair of ALIST whose car satisfies the test against ITEM, or NIL.",
+            "Return the first pair of ALIST whose car satisfies PREDICATE, or NIL.",
+            "Return the first pair of ALIST whose car does not satisfy PREDICATE, or NIL.")
+FIND_FAMILY("RASSOC", rassoc, "alist", IN_CDR,
+            "Return the first pair of ALIST whose cdr satisfies the test against ITEM, or NIL.",
+            "Return the first pair of ALIST whose cdr satisfies PREDICATE, or NIL.",
+            "Return the first pair of ALIST whose cdr does not satisfy PREDICATE, or NIL.")
 
 /* ---- property lists ----------------------------------------------------------------- */
 

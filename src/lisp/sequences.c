@@ -289,28 +289,32 @@ static V search_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind
     return mode == 0 ? found_elt : MAKE_FIXNUM(found);
 }
 
-#define SEARCH_FN(LN, CN, KIND, MODE, ARGS, DOC) \
-    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return search_impl(self, argc, argv, KIND, MODE); }
+/* NAME (ITEM SEQUENCE &key ...), NAME-IF and NAME-IF-NOT (PREDICATE SEQUENCE &key ...),
+ * calling IMPL(self, argc, argv, kind, MODE) with kind 0, 1 and 2; COUNT_KEY is " count" for
+ * the functions that take :count. */
+#define MATCH_FAMILY(LN, CN, IMPL, MODE, COUNT_KEY, DOC, DOC_IF, DOC_IF_NOT) \
+    DEFUN(LN, CN, 2, -1, \
+          "(item sequence &key from-end test test-not start end" COUNT_KEY " key)", DOC) \
+    { return IMPL(self, argc, argv, 0, MODE); } \
+    DEFUN(LN "-IF", CN##_if, 2, -1, \
+          "(predicate sequence &key from-end start end" COUNT_KEY " key)", DOC_IF) \
+    { return IMPL(self, argc, argv, 1, MODE); } \
+    DEFUN(LN "-IF-NOT", CN##_if_not, 2, -1, \
+          "(predicate sequence &key from-end start end" COUNT_KEY " key)", DOC_IF_NOT) \
+    { return IMPL(self, argc, argv, 2, MODE); }
 
-SEARCH_FN("FIND", find, 0, 0, "(item sequence &key from-end test test-not start end key)",
-          "Return the first element of SEQUENCE satisfying the test against ITEM, or NIL.")
-SEARCH_FN("FIND-IF", find_if, 1, 0, "(predicate sequence &key from-end start end key)",
-          "Return the first element of SEQUENCE satisfying PREDICATE, or NIL.")
-SEARCH_FN("FIND-IF-NOT", find_if_not, 2, 0, "(predicate sequence &key from-end start end key)",
-          "Return the first element of SEQUENCE not satisfying PREDICATE, or NIL.")
-SEARCH_FN("POSITION", position, 0, 1, "(item sequence &key from-end test test-not start end key)",
-          "Return the index of the first element of SEQUENCE satisfying the test, or NIL.")
-SEARCH_FN("POSITION-IF", position_if, 1, 1, "(predicate sequence &key from-end start end key)",
-          "Return the index of the first element of SEQUENCE satisfying PREDICATE, or NIL.")
-SEARCH_FN("POSITION-IF-NOT", position_if_not, 2, 1,
-          "(predicate sequence &key from-end start end key)",
-          "Return the index of the first element of SEQUENCE not satisfying PREDICATE, or NIL.")
-SEARCH_FN("COUNT", count, 0, 2, "(item sequence &key from-end test test-not start end key)",
-          "Return how many elements of SEQUENCE satisfy the test against ITEM.")
-SEARCH_FN("COUNT-IF", count_if, 1, 2, "(predicate sequence &key from-end start end key)",
-          "Return how many elements of SEQUENCE satisfy PREDICATE.")
-SEARCH_FN("COUNT-IF-NOT", count_if_not, 2, 2, "(predicate sequence &key from-end start end key)",
-          "Return how many elements of SEQUENCE do not satisfy PREDICATE.")
+MATCH_FAMILY("FIND", find, search_impl, 0, "",
+             "Return the first element of SEQUENCE satisfying the test against ITEM, or NIL.",
+             "Return the first element of SEQUENCE satisfying PREDICATE, or NIL.",
+             "Return the first element of SEQUENCE not satisfying PREDICATE, or NIL.")
+MATCH_FAMILY("POSITION", position, search_impl, 1, "",
+             "Return the index of the first element of SEQUENCE satisfying the test, or NIL.",
+             "Return the index of the first element of SEQUENCE satisfying PREDICATE, or NIL.",
+             "Return the index of the first element of SEQUENCE not satisfying PREDICATE, or NIL.")
+MATCH_FAMILY("COUNT", count, search_impl, 2, "",
+             "Return how many elements of SEQUENCE satisfy the test against ITEM.",
+             "Return how many elements of SEQUENCE satisfy PREDICATE.",
+             "Return how many elements of SEQUENCE do not satisfy PREDICATE.")
 
 /* ---- remove, delete, substitute ----------------------------------------------------- */
 
@@ -431,23 +435,13 @@ static V remove_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind
     return result;
 }
 
-#define REMOVE_FN(LN, CN, KIND, DESTR, ARGS, DOC) \
-    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return remove_impl(self, argc, argv, KIND, DESTR); }
-
-REMOVE_FN("REMOVE", remove, 0, 0, "(item sequence &key from-end test test-not start end count key)",
-          "Return a copy of SEQUENCE without the elements satisfying the test against ITEM.")
-REMOVE_FN("REMOVE-IF", remove_if, 1, 0, "(predicate sequence &key from-end start end count key)",
-          "Return a copy of SEQUENCE without the elements satisfying PREDICATE.")
-REMOVE_FN("REMOVE-IF-NOT", remove_if_not, 2, 0,
-          "(predicate sequence &key from-end start end count key)",
-          "Return a copy of SEQUENCE keeping only the elements satisfying PREDICATE.")
-REMOVE_FN("DELETE", delete, 0, 1, "(item sequence &key from-end test test-not start end count key)",
-          "Like REMOVE, but may modify SEQUENCE.")
-REMOVE_FN("DELETE-IF", delete_if, 1, 1, "(predicate sequence &key from-end start end count key)",
-          "Like REMOVE-IF, but may modify SEQUENCE.")
-REMOVE_FN("DELETE-IF-NOT", delete_if_not, 2, 1,
-          "(predicate sequence &key from-end start end count key)",
-          "Like REMOVE-IF-NOT, but may modify SEQUENCE.")
+MATCH_FAMILY("REMOVE", remove, remove_impl, 0, " count",
+             "Return a copy of SEQUENCE without the elements satisfying the test against ITEM.",
+             "Return a copy of SEQUENCE without the elements satisfying PREDICATE.",
+             "Return a copy of SEQUENCE keeping only the elements satisfying PREDICATE.")
+MATCH_FAMILY("DELETE", delete, remove_impl, 1, " count", "Like REMOVE, but may modify SEQUENCE.",
+             "Like REMOVE-IF, but may modify SEQUENCE.",
+             "Like REMOVE-IF-NOT, but may modify SEQUENCE.")
 
 /* (substitute new old seq ...): argv[0] is NEW; matching is against argv[1]. */
 static V substitute_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind, int destructive)
@@ -488,21 +482,20 @@ static V substitute_impl(const struct BuiltinSpec *self, int argc, V *argv, int 
     return result;
 }
 
-#define SUBSTITUTE_FN(LN, CN, KIND, DESTR, ARGS, DOC) \
-    DEFUN(LN, CN, 3, -1, ARGS, DOC) { return substitute_impl(self, argc, argv, KIND, DESTR); }
+/* NAME (NEW OLD SEQUENCE &key ...) and NAME-IF (NEW PREDICATE SEQUENCE &key ...). */
+#define SUBSTITUTE_FAMILY(LN, CN, DESTR, DOC, DOC_IF) \
+    DEFUN(LN, CN, 3, -1, "(new old sequence &key from-end test test-not start end count key)", \
+          DOC) \
+    { return substitute_impl(self, argc, argv, 0, DESTR); } \
+    DEFUN(LN "-IF", CN##_if, 3, -1, "(new predicate sequence &key from-end start end count key)", \
+          DOC_IF) \
+    { return substitute_impl(self, argc, argv, 1, DESTR); }
 
-SUBSTITUTE_FN("SUBSTITUTE", substitute, 0, 0,
-              "(new old sequence &key from-end test test-not start end count key)",
-              "Return a copy of SEQUENCE with the elements matching OLD replaced by NEW.")
-SUBSTITUTE_FN("SUBSTITUTE-IF", substitute_if, 1, 0,
-              "(new predicate sequence &key from-end start end count key)",
-              "Return a copy of SEQUENCE with the elements satisfying PREDICATE replaced by NEW.")
-SUBSTITUTE_FN("NSUBSTITUTE", nsubstitute, 0, 1,
-              "(new old sequence &key from-end test test-not start end count key)",
-              "Like SUBSTITUTE, modifying SEQUENCE.")
-SUBSTITUTE_FN("NSUBSTITUTE-IF", nsubstitute_if, 1, 1,
-              "(new predicate sequence &key from-end start end count key)",
-              "Like SUBSTITUTE-IF, modifying SEQUENCE.")
+SUBSTITUTE_FAMILY("SUBSTITUTE", substitute, 0,
+                  "Return a copy of SEQUENCE with the elements matching OLD replaced by NEW.",
+                  "Return a copy of SEQUENCE with the elements satisfying PREDICATE replaced by NEW.")
+SUBSTITUTE_FAMILY("NSUBSTITUTE", nsubstitute, 1, "Like SUBSTITUTE, modifying SEQUENCE.",
+                  "Like SUBSTITUTE-IF, modifying SEQUENCE.")
 
 /* ---- remove-duplicates -------------------------------------------------------------- */
 
@@ -574,14 +567,13 @@ static V remdup_impl(const struct BuiltinSpec *self, int argc, V *argv, int dest
     return result;
 }
 
-#define REMDUP_FN(LN, CN, DESTR, DOC) \
-    DEFUN(LN, CN, 1, -1, "(sequence &key from-end test test-not start end key)", DOC) \
-    { return remdup_impl(self, argc, argv, DESTR); }
-
-REMDUP_FN("REMOVE-DUPLICATES", remove_duplicates, 0,
-          "Return a copy of SEQUENCE without duplicates; the last occurrence stays unless FROM-END.")
-REMDUP_FN("DELETE-DUPLICATES", delete_duplicates, 1,
-          "Like REMOVE-DUPLICATES, but may modify SEQUENCE.")
+#define REMDUP_ARGS "(sequence &key from-end test test-not start end key)"
+DEFUN("REMOVE-DUPLICATES", remove_duplicates, 1, -1, REMDUP_ARGS,
+      "Return a copy of SEQUENCE without duplicates; the last occurrence stays unless FROM-END.")
+{ return remdup_impl(self, argc, argv, 0); }
+DEFUN("DELETE-DUPLICATES", delete_duplicates, 1, -1, REMDUP_ARGS,
+      "Like REMOVE-DUPLICATES, but may modify SEQUENCE.")
+{ return remdup_impl(self, argc, argv, 1); }
 
 /* ---- reduce ------------------------------------------------------------------------- */
 
@@ -1021,74 +1013,87 @@ static V seq_as_vector(const char *fn, V s, size_t *len)
     return s;
 }
 
-/* The arguments SEARCH and MISMATCH share: two sequences (as vectors, in *A and *B, which
- * the caller has rooted) and &key from-end test test-not key start1 end1 start2 end2. */
-static void two_sequence_args(const struct BuiltinSpec *self, int argc, V *argv, V k[8],
-                              SeqTest *t, V *a, V *b, size_t *a0, size_t *a1, size_t *b0,
-                              size_t *b1)
+/* The arguments SEARCH and MISMATCH share: &key from-end test test-not key start1 end1
+ * start2 end2 (in k), the test, and the two sequences as vectors (a and b, which the caller
+ * roots) with their bounds. */
+typedef struct {
+    V k[8];
+    SeqTest t;
+    V a, b;
+    size_t a0, a1, b0, b1;
+} TwoSeqs;
+
+static void two_sequence_args(const struct BuiltinSpec *self, int argc, V *argv, TwoSeqs *c)
 {
     const char *fn = self->name;
     size_t la, lb;
-    lisp_keys_n(self, argc, argv, 2, k, 8);
-    seq_make_test(fn, k[1], k[2], k[3], t);
-    *a = seq_as_vector(fn, argv[0], &la);
-    *b = seq_as_vector(fn, argv[1], &lb);
-    bounds(fn, k[4], k[5], la, a0, a1);
-    bounds(fn, k[6], k[7], lb, b0, b1);
+    lisp_keys(self, argc, argv, 2, c->k);
+    seq_make_test(fn, c->k[1], c->k[2], c->k[3], &c->t);
+    c->a = seq_as_vector(fn, argv[0], &la);
+    c->b = seq_as_vector(fn, argv[1], &lb);
+    bounds(fn, c->k[4], c->k[5], la, &c->a0, &c->a1);
+    bounds(fn, c->k[6], c->k[7], lb, &c->b0, &c->b1);
 }
 
-DEFUN("SEARCH", search, 2, -1,
-      "(sequence1 sequence2 &key from-end test test-not key start1 end1 start2 end2)",
-      "Return the index in SEQUENCE2 where a subsequence matching SEQUENCE1 starts, or NIL.")
+/* Whether element ia of the first sequence matches element ib of the second. */
+static int elements_match(TwoSeqs *c, size_t ia, size_t ib)
 {
-    V k[8], a = NIL, b = NIL;
-    SeqTest t;
-    GC_PROTECT2(a, b);
-    size_t a0, a1, b0, b1;
-    two_sequence_args(self, argc, argv, k, &t, &a, &b, &a0, &a1, &b0, &b1);
-    size_t n = a1 - a0;
+    V ka = NIL;
+    GC_PROTECT(ka);
+    ka = seq_apply_key(c->t.key, vref(c->a, ia));
+    int ok = seq_test_elt(&c->t, ka, vref(c->b, ib));
+    GC_UNPROTECT(1);
+    return ok;
+}
+
+/* SEARCH: the index in the second sequence where the first matches, or NIL. */
+static V search_of(TwoSeqs *c)
+{
+    size_t n = c->a1 - c->a0;
     intptr_t found = -1;
-    for (size_t s = b0; s + n <= b1; s++) {
+    for (size_t s = c->b0; s + n <= c->b1; s++) {
         size_t i = 0;
-        for (; i < n; i++) {
-            V ka = NIL;
-            GC_PROTECT(ka);
-            ka = seq_apply_key(t.key, vref(a, a0 + i));
-            int ok = seq_test_elt(&t, ka, vref(b, s + i));
-            GC_UNPROTECT(1);
-            if (!ok) break;
-        }
-        if (i == n) { found = (intptr_t)s; if (!truthy(k[0])) break; }
+        while (i < n && elements_match(c, c->a0 + i, s + i)) i++;
+        if (i == n) { found = (intptr_t)s; if (!truthy(c->k[0])) break; }
     }
-    GC_UNPROTECT(2);
     return found < 0 ? NIL : MAKE_FIXNUM(found);
 }
 
-DEFUN("MISMATCH", mismatch, 2, -1,
-      "(sequence1 sequence2 &key from-end test test-not key start1 end1 start2 end2)",
-      "Return the index in SEQUENCE1 of the first place the sequences differ, or NIL.")
+/* MISMATCH: the index in the first sequence where the two differ, or NIL. */
+static V mismatch_of(TwoSeqs *c)
 {
-    V k[8], a = NIL, b = NIL;
-    SeqTest t;
-    GC_PROTECT2(a, b);
-    size_t a0, a1, b0, b1;
-    two_sequence_args(self, argc, argv, k, &t, &a, &b, &a0, &a1, &b0, &b1);
-    V result = NIL;
-    int from_end = truthy(k[0]);
+    int from_end = truthy(c->k[0]);
+    size_t a0 = c->a0, a1 = c->a1, b0 = c->b0, b1 = c->b1;
     size_t na = a1 - a0, nb = b1 - b0, n = na < nb ? na : nb, i;
     for (i = 0; i < n; i++) {
         size_t ia = from_end ? a1 - 1 - i : a0 + i, ib = from_end ? b1 - 1 - i : b0 + i;
-        V ka = NIL;
-        GC_PROTECT(ka);
-        ka = seq_apply_key(t.key, vref(a, ia));
-        int ok = seq_test_elt(&t, ka, vref(b, ib));
-        GC_UNPROTECT(1);
-        if (!ok) break;
+        if (!elements_match(c, ia, ib)) break;
     }
-    if (i < n || na != nb) result = MAKE_FIXNUM(from_end ? a1 - i : a0 + i);
-    GC_UNPROTECT(2);
-    return result;
+    if (i < n || na != nb) return MAKE_FIXNUM(from_end ? a1 - i : a0 + i);
+    return NIL;
 }
+
+static V two_sequences(const struct BuiltinSpec *self, int argc, V *argv, V (*op)(TwoSeqs *))
+{
+    TwoSeqs c;
+    c.a = c.b = NIL;
+    GC_PROTECT2(c.a, c.b);
+    two_sequence_args(self, argc, argv, &c);
+    V r = op(&c);
+    GC_UNPROTECT(2);
+    return r;
+}
+
+#define TWO_SEQUENCES_FN(LN, CN, OP, DOC) \
+    DEFUN(LN, CN, 2, -1, \
+          "(sequence1 sequence2 &key from-end test test-not key start1 end1 start2 end2)", DOC) \
+    { return two_sequences(self, argc, argv, OP); }
+
+TWO_SEQUENCES_FN("SEARCH", search, search_of,
+                 "Return the index in SEQUENCE2 where a subsequence matching SEQUENCE1 starts, "
+                 "or NIL.")
+TWO_SEQUENCES_FN("MISMATCH", mismatch, mismatch_of,
+                 "Return the index in SEQUENCE1 of the first place the sequences differ, or NIL.")
 
 /* ---- every, some, notany, notevery -------------------------------------------------- */
 
