@@ -276,7 +276,8 @@ static V map_lists(const char *name, int argc, V *argv, int on_tails, int mode)
     DEFUN(LN, CN, 2, -1, ARGS, DOC) { return map_lists(self->name, argc, argv, ON_TAILS, MODE); }
 #define MAP_ARGS "(function list &rest more-lists)"
 MAP_FN("MAPCAR", mapcar, MAP_ARGS, 0, MAP_LIST,
-       "Return the list of FUNCTION applied to successive elements of the lists, up to the shortest.")
+       "Return the list of FUNCTION applied to successive elements of the lists, up to the "
+       "shortest.")
 MAP_FN("MAPC", mapc, MAP_ARGS, 0, MAP_NONE,
        "Apply FUNCTION to successive elements of the lists for effect; return the first list.")
 MAP_FN("MAPCAN", mapcan, MAP_ARGS, 0, MAP_NCONC, "Like MAPCAR, but join the results with NCONC.")

@@ -389,7 +389,8 @@ DIVIDE_FN("CEILING", ceiling, RM_CEIL,
 DIVIDE_FN("TRUNCATE", truncate, RM_TRUNC,
           "Return NUMBER/DIVISOR rounded toward zero, and the remainder.")
 DIVIDE_FN("ROUND", round, RM_ROUND,
-          "Return NUMBER/DIVISOR rounded to the nearest integer (halves to even), and the remainder.")
+          "Return NUMBER/DIVISOR rounded to the nearest integer (halves to even), and the "
+          "remainder.")
 
 /* The remainder of NUMBER by DIVISOR once the quotient is rounded by mode (MOD, REM). */
 static V remainder_of(const char *fn, RoundMode mode, V number, V divisor)

@@ -444,7 +444,8 @@ MATCH_FAMILY("DELETE", delete, remove_impl, 1, " count", "Like REMOVE, but may m
              "Like REMOVE-IF-NOT, but may modify SEQUENCE.")
 
 /* (substitute new old seq ...): argv[0] is NEW; matching is against argv[1]. */
-static V substitute_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind, int destructive)
+static V substitute_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind,
+                         int destructive)
 {
     const char *fn = self->name;
     MatchCall c;
@@ -493,7 +494,8 @@ static V substitute_impl(const struct BuiltinSpec *self, int argc, V *argv, int 
 
 SUBSTITUTE_FAMILY("SUBSTITUTE", substitute, 0,
                   "Return a copy of SEQUENCE with the elements matching OLD replaced by NEW.",
-                  "Return a copy of SEQUENCE with the elements satisfying PREDICATE replaced by NEW.")
+                  "Return a copy of SEQUENCE with the elements satisfying PREDICATE replaced "
+                  "by NEW.")
 SUBSTITUTE_FAMILY("NSUBSTITUTE", nsubstitute, 1, "Like SUBSTITUTE, modifying SEQUENCE.",
                   "Like SUBSTITUTE-IF, modifying SEQUENCE.")
 
@@ -992,7 +994,9 @@ DEFUN("REPLACE", replace, 2, -1, "(sequence1 sequence2 &key start1 end1 start2 e
     size_t n = a1 - a0 < b1 - b0 ? a1 - a0 : b1 - b0;
     GC_PROTECT(src);
     /* copy the source first so that overlapping ranges of one sequence work */
-    src = seq_kind(self->name, s2) == SK_LIST ? list_to_vector(s2, b0, b0 + n) : subseq(self->name, s2, MAKE_FIXNUM(b0), MAKE_FIXNUM(b0 + n));
+    src = seq_kind(self->name, s2) == SK_LIST
+              ? list_to_vector(s2, b0, b0 + n)
+              : subseq(self->name, s2, MAKE_FIXNUM(b0), MAKE_FIXNUM(b0 + n));
     if (seq_kind(self->name, s1) == SK_LIST) {
         V l = s1;
         for (size_t i = 0; i < a0; i++) l = CDR(l);
