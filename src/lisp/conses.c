@@ -112,14 +112,15 @@ DEFUN("%PUTF", putf, 3, 3, "(plist indicator value)",
       "Set INDICATOR's value in PLIST, destructively; return the plist (new if it grew).")
 {
     (void)argc;
+    const char *fn = "GETF";   /* errors name the place the program wrote, (setf (getf ..)) */
     V l = argv[0];
     size_t polls = 0;
     for (; IS_CONS(l); l = CDR(CDR(l))) {
         SEQ_POLL(polls);
-        if (!IS_CONS(CDR(l))) plist_error("GETF", argv[0]);
+        if (!IS_CONS(CDR(l))) plist_error(fn, argv[0]);
         if (CAR(l) == argv[1]) { CAR(CDR(l)) = argv[2]; return argv[0]; }
     }
-    if (!NILP(l)) plist_error("GETF", argv[0]);
+    if (!NILP(l)) plist_error(fn, argv[0]);
     V tail = lisp_cons(argv[2], argv[0]);
     GC_PROTECT(tail);
     V r = lisp_cons(argv[1], tail);
@@ -136,7 +137,7 @@ DEFUN("%REMF", remf, 2, 2, "(plist indicator)",
     size_t polls = 0;
     for (; IS_CONS(l); prev = CDR(l), l = CDR(CDR(l))) {
         SEQ_POLL(polls);
-        if (!IS_CONS(CDR(l))) plist_error("REMF", argv[0]);
+        if (!IS_CONS(CDR(l))) plist_error("REMF", argv[0]);   /* the macro the program wrote */
         if (CAR(l) == argv[1]) {
             if (NILP(prev)) result = CDR(CDR(l)); else CDR(prev) = CDR(CDR(l));
             found = 1;
