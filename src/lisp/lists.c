@@ -230,7 +230,11 @@ DEFUN("COPY-TREE", copy_tree, 1, 1, "(tree)", "Return a copy of TREE: every cons
 { return copy_tree(argv[0]); }
 
 /* ---- mapping ---- */
-/* Calls fn on the cars (or, with on_tails, the tails) of the lists; collects per mode. */
+/* Calls fn on the cars (or, with on_tails, the tails) of the lists; collects per mode.
+ * MAP_NCONC joins the results as SBCL's MAPCAN function does: a NIL result is passed over,
+ * any other becomes the cdr of the last cons collected so far (the head while there is none),
+ * and a cons result's last cons is the next place; so an atom result is replaced by the next
+ * non-NIL one, and kept only at the end. */
 enum { MAP_LIST, MAP_NONE, MAP_NCONC };
 static V map_lists(const char *name, int argc, V *argv, int on_tails, int mode)
 {
@@ -257,30 +261,32 @@ static V map_lists(const char *name, int argc, V *argv, int on_tails, int mode)
             if (NILP(head)) head = c; else CDR(tail) = c;
             tail = c;
         } else if (mode == MAP_NCONC && !NILP(item)) {
-            if (NILP(head)) head = item; else CDR(tail) = item;
-            tail = item;
-            while (IS_CONS(CDR(tail))) tail = CDR(tail);
+            if (NILP(tail)) head = item; else CDR(tail) = item;
+            if (IS_CONS(item)) {
+                tail = item;
+                while (IS_CONS(CDR(tail))) tail = CDR(tail);
+            }
         }
     }
     GC_UNPROTECT(3);
     vs_sp = cur;
     return mode == MAP_NONE ? argv[1] : head;
 }
-DEFUN("MAPCAR", mapcar, 2, -1, "(function list &rest more-lists)",
-      "Return the list of FUNCTION applied to successive elements of the lists, up to the shortest.")
-{ return map_lists(self->name, argc, argv, 0, MAP_LIST); }
-DEFUN("MAPC", mapc, 2, -1, "(function list &rest more-lists)",
-      "Apply FUNCTION to successive elements of the lists for effect; return the first list.")
-{ return map_lists(self->name, argc, argv, 0, MAP_NONE); }
-DEFUN("MAPCAN", mapcan, 2, -1, "(function list &rest more-lists)",
-      "Like MAPCAR, but join the results with NCONC.")
-{ return map_lists(self->name, argc, argv, 0, MAP_NCONC); }
-DEFUN("MAPLIST", maplist, 2, -1, "(function list &rest more-lists)",
-      "Return the list of FUNCTION applied to successive tails of the lists.")
-{ return map_lists(self->name, argc, argv, 1, MAP_LIST); }
-DEFUN("MAPL", mapl, 2, -1, "(function list &rest more-lists)",
-      "Apply FUNCTION to successive tails of the lists for effect; return the first list.")
-{ return map_lists(self->name, argc, argv, 1, MAP_NONE); }
+#define MAP_FN(LN, CN, ARGS, ON_TAILS, MODE, DOC) \
+    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return map_lists(self->name, argc, argv, ON_TAILS, MODE); }
+#define MAP_ARGS "(function list &rest more-lists)"
+MAP_FN("MAPCAR", mapcar, MAP_ARGS, 0, MAP_LIST,
+       "Return the list of FUNCTION applied to successive elements of the lists, up to the "
+       "shortest.")
+MAP_FN("MAPC", mapc, MAP_ARGS, 0, MAP_NONE,
+       "Apply FUNCTION to successive elements of the lists for effect; return the first list.")
+MAP_FN("MAPCAN", mapcan, MAP_ARGS, 0, MAP_NCONC, "Like MAPCAR, but join the results with NCONC.")
+MAP_FN("MAPLIST", maplist, MAP_ARGS, 1, MAP_LIST,
+       "Return the list of FUNCTION applied to successive tails of the lists.")
+MAP_FN("MAPL", mapl, MAP_ARGS, 1, MAP_NONE,
+       "Apply FUNCTION to successive tails of the lists for effect; return the first list.")
+MAP_FN("MAPCON", mapcon, "(function list &rest lists)", 1, MAP_NCONC,
+       "Call FUNCTION on successive tails of the lists and NCONC the results.")
 
 DEFUN_MV("FUNCALL", funcall, 1, -1, "(function &rest arguments)", "Call FUNCTION with ARGUMENTS.")
 {
@@ -385,6 +391,7 @@ void init_lists(void)
     REGISTER(append); REGISTER(nconc); REGISTER(reverse); REGISTER(nreverse); REGISTER(last);
     REGISTER(butlast); REGISTER(copy_list); REGISTER(copy_tree);
     REGISTER(mapcar); REGISTER(mapc); REGISTER(mapcan); REGISTER(maplist); REGISTER(mapl);
+    REGISTER(mapcon);
     REGISTER(funcall); REGISTER(apply); REGISTER(identity);
     REGISTER(null); REGISTER(not); REGISTER(endp); REGISTER(atom); REGISTER(consp); REGISTER(listp);
     REGISTER(symbolp); REGISTER(stringp); REGISTER(characterp); REGISTER(functionp);

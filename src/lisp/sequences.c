@@ -104,12 +104,24 @@ static void bounds(const char *fn, V vstart, V vend, size_t len, size_t *start, 
     *end = (size_t)e;
 }
 
+size_t seq_size_arg(const char *fn, V size)
+{
+    if (!IS_FIXNUM(size) || FIXNUM_VAL(size) < 0)
+        lisp_type_error(fn, "SIZE", size, "(INTEGER 0)");
+    return (size_t)FIXNUM_VAL(size);
+}
+
 /* A list of n fresh conses that could not fit in the machine's memory is refused at once,
  * as an array of that size is, instead of consing until the system gives out. */
-void seq_check_list_size(const char *fn, size_t n)
+V seq_fresh_list(const char *fn, size_t n, V init)
 {
     if (n > lisp_memory_limit() / sizeof(Cons))
         lisp_error("STORAGE-CONDITION", "%s: out of memory making a list of %zu elements", fn, n);
+    V l = NIL;
+    GC_PROTECT(l);
+    for (size_t i = 0; i < n; i++) l = lisp_cons(init, l);
+    GC_UNPROTECT(1);
+    return l;
 }
 
 /* ---- tests and keys ----------------------------------------------------------------- */
@@ -176,39 +188,43 @@ static int seq_pred_elt(SeqTest *t, V elt)
 
 int seq_match(SeqMatch *m, V elt) { return m->is_pred ? seq_pred_elt(&m->t, elt) : seq_test_elt(&m->t, m->item, elt); }
 
-const char *const SEQ_KEYS_TKN[] = { "TEST", "TEST-NOT", "KEY", NULL };
-
-/* Parses the keywords of an item function (with test/test-not) or predicate function. */
+/* The arguments of an item function (ITEM SEQUENCE &key from-end test test-not start end
+ * [count] key, kind 0) or a predicate function (PREDICATE SEQUENCE &key from-end start end
+ * [count] key, kind 1 -if, 2 -if-not): the matcher, the keywords in k[KI_*] (UNBOUND where
+ * absent), and the sequence with its kind and the bounds :start and :end give. */
 enum { KI_FROM_END, KI_TEST, KI_TEST_NOT, KI_START, KI_END, KI_COUNT, KI_KEY, KI_N };
-static const char *const KEYS_ITEM[] = { "FROM-END", "TEST", "TEST-NOT", "START", "END",
-                                         "COUNT", "KEY", NULL };
-static const char *const KEYS_PRED[] = { "FROM-END", "START", "END", "COUNT", "KEY", NULL };
-static const char *const KEYS_ITEM_NC[] = { "FROM-END", "TEST", "TEST-NOT", "START", "END",
-                                            "KEY", NULL };
-static const char *const KEYS_PRED_NC[] = { "FROM-END", "START", "END", "KEY", NULL };
+typedef struct {
+    SeqMatch m;
+    V k[KI_N];
+    V seq;
+    int sk;
+    size_t len, start, end;
+} MatchCall;
 
-/* kind: 0 item, 1 -if, 2 -if-not. Fills k[KI_*]. */
-static void parse_match(const char *fn, int argc, V *argv, int kind, int with_count,
-                        SeqMatch *m, V *k)
+/* Reads them from argv in that order (the keywords as self's arglist names them). */
+static void parse_match(const struct BuiltinSpec *self, int argc, V *argv, int kind,
+                        int with_count, MatchCall *c)
 {
-    V raw[KI_N];
+    const char *fn = self->name;
+    SeqMatch *m = &c->m;
+    V raw[KI_N], *k = c->k;
+    int at = 0;
     for (int i = 0; i < KI_N; i++) k[i] = UNBOUND;
-    if (kind == 0) {
-        lisp_parse_keys(fn, argc, argv, 2, with_count ? KEYS_ITEM : KEYS_ITEM_NC, raw);
-        k[KI_FROM_END] = raw[0]; k[KI_TEST] = raw[1]; k[KI_TEST_NOT] = raw[2];
-        k[KI_START] = raw[3]; k[KI_END] = raw[4];
-        if (with_count) { k[KI_COUNT] = raw[5]; k[KI_KEY] = raw[6]; } else k[KI_KEY] = raw[5];
-        seq_make_test(fn, k[KI_TEST], k[KI_TEST_NOT], k[KI_KEY], &m->t);
-        m->is_pred = 0;
-        m->item = argv[0];
-    } else {
-        lisp_parse_keys(fn, argc, argv, 2, with_count ? KEYS_PRED : KEYS_PRED_NC, raw);
-        k[KI_FROM_END] = raw[0]; k[KI_START] = raw[1]; k[KI_END] = raw[2];
-        if (with_count) { k[KI_COUNT] = raw[3]; k[KI_KEY] = raw[4]; } else k[KI_KEY] = raw[3];
-        seq_make_pred(argv[0], k[KI_KEY], kind == 2, &m->t);
-        m->is_pred = 1;
-        m->item = NIL;
-    }
+    lisp_keys_n(self, argc, argv, 2, raw, (size_t)((kind == 0 ? 6 : 4) + with_count));
+    k[KI_FROM_END] = raw[at++];
+    if (kind == 0) { k[KI_TEST] = raw[at++]; k[KI_TEST_NOT] = raw[at++]; }
+    k[KI_START] = raw[at++];
+    k[KI_END] = raw[at++];
+    if (with_count) k[KI_COUNT] = raw[at++];
+    k[KI_KEY] = raw[at];
+    if (kind == 0) seq_make_test(fn, k[KI_TEST], k[KI_TEST_NOT], k[KI_KEY], &m->t);
+    else seq_make_pred(argv[0], k[KI_KEY], kind == 2, &m->t);
+    m->is_pred = kind != 0;
+    m->item = kind == 0 ? argv[0] : NIL;
+    c->seq = argv[1];
+    c->sk = seq_kind(fn, c->seq);
+    c->len = seq_length(fn, c->seq);
+    bounds(fn, k[KI_START], k[KI_END], c->len, &c->start, &c->end);
 }
 
 static int truthy(V v) { return v != UNBOUND && !NILP(v); }
@@ -233,23 +249,21 @@ static V list_to_vector(V l, size_t start, size_t end)
 /* ---- find, position, count ---------------------------------------------------------- */
 
 /* mode 0: find, 1: position, 2: count */
-static V search_impl(const char *fn, int argc, V *argv, int kind, int mode)
+static V search_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind, int mode)
 {
-    SeqMatch m;
-    V k[KI_N];
-    parse_match(fn, argc, argv, kind, 0, &m, k);
-    V seq = argv[1];
-    int sk = seq_kind(fn, seq);
-    size_t len = seq_length(fn, seq), start, end;
-    bounds(fn, k[KI_START], k[KI_END], len, &start, &end);
-    int from_end = truthy(k[KI_FROM_END]);
+    MatchCall c;
+    parse_match(self, argc, argv, kind, 0, &c);
+    SeqMatch *m = &c.m;
+    V seq = c.seq;
+    size_t start = c.start, end = c.end;
+    int from_end = truthy(c.k[KI_FROM_END]);
     intptr_t found = -1, count = 0;
     V found_elt = NIL;
-    if (sk == SK_LIST) {
+    if (c.sk == SK_LIST) {
         V l = seq;
         for (size_t i = 0; i < start; i++) l = CDR(l);
         for (size_t i = start; i < end; i++, l = CDR(l)) {
-            if (seq_match(&m, CAR(l))) {
+            if (seq_match(m, CAR(l))) {
                 count++;
                 found = (intptr_t)i;
                 found_elt = CAR(l);
@@ -259,12 +273,12 @@ static V search_impl(const char *fn, int argc, V *argv, int kind, int mode)
     } else if (from_end && mode != 2) {
         for (size_t i = end; i > start; i--) {
             V x = vref(seq, i - 1);
-            if (seq_match(&m, x)) { found = (intptr_t)(i - 1); found_elt = x; break; }
+            if (seq_match(m, x)) { found = (intptr_t)(i - 1); found_elt = x; break; }
         }
     } else {
         for (size_t i = start; i < end; i++) {
             V x = vref(seq, i);
-            if (seq_match(&m, x)) {
+            if (seq_match(m, x)) {
                 count++;
                 if (found < 0) { found = (intptr_t)i; found_elt = x; if (mode != 2) break; }
             }
@@ -275,28 +289,32 @@ static V search_impl(const char *fn, int argc, V *argv, int kind, int mode)
     return mode == 0 ? found_elt : MAKE_FIXNUM(found);
 }
 
-#define SEARCH_FN(LN, CN, KIND, MODE, ARGS, DOC) \
-    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return search_impl(LN, argc, argv, KIND, MODE); }
+/* NAME (ITEM SEQUENCE &key ...), NAME-IF and NAME-IF-NOT (PREDICATE SEQUENCE &key ...),
+ * calling IMPL(self, argc, argv, kind, MODE) with kind 0, 1 and 2; COUNT_KEY is " count" for
+ * the functions that take :count. */
+#define MATCH_FAMILY(LN, CN, IMPL, MODE, COUNT_KEY, DOC, DOC_IF, DOC_IF_NOT) \
+    DEFUN(LN, CN, 2, -1, \
+          "(item sequence &key from-end test test-not start end" COUNT_KEY " key)", DOC) \
+    { return IMPL(self, argc, argv, 0, MODE); } \
+    DEFUN(LN "-IF", CN##_if, 2, -1, \
+          "(predicate sequence &key from-end start end" COUNT_KEY " key)", DOC_IF) \
+    { return IMPL(self, argc, argv, 1, MODE); } \
+    DEFUN(LN "-IF-NOT", CN##_if_not, 2, -1, \
+          "(predicate sequence &key from-end start end" COUNT_KEY " key)", DOC_IF_NOT) \
+    { return IMPL(self, argc, argv, 2, MODE); }
 
-SEARCH_FN("FIND", find, 0, 0, "(item sequence &key from-end test test-not start end key)",
-          "Return the first element of SEQUENCE satisfying the test against ITEM, or NIL.")
-SEARCH_FN("FIND-IF", find_if, 1, 0, "(predicate sequence &key from-end start end key)",
-          "Return the first element of SEQUENCE satisfying PREDICATE, or NIL.")
-SEARCH_FN("FIND-IF-NOT", find_if_not, 2, 0, "(predicate sequence &key from-end start end key)",
-          "Return the first element of SEQUENCE not satisfying PREDICATE, or NIL.")
-SEARCH_FN("POSITION", position, 0, 1, "(item sequence &key from-end test test-not start end key)",
-          "Return the index of the first element of SEQUENCE satisfying the test, or NIL.")
-SEARCH_FN("POSITION-IF", position_if, 1, 1, "(predicate sequence &key from-end start end key)",
-          "Return the index of the first element of SEQUENCE satisfying PREDICATE, or NIL.")
-SEARCH_FN("POSITION-IF-NOT", position_if_not, 2, 1,
-          "(predicate sequence &key from-end start end key)",
-          "Return the index of the first element of SEQUENCE not satisfying PREDICATE, or NIL.")
-SEARCH_FN("COUNT", count, 0, 2, "(item sequence &key from-end test test-not start end key)",
-          "Return how many elements of SEQUENCE satisfy the test against ITEM.")
-SEARCH_FN("COUNT-IF", count_if, 1, 2, "(predicate sequence &key from-end start end key)",
-          "Return how many elements of SEQUENCE satisfy PREDICATE.")
-SEARCH_FN("COUNT-IF-NOT", count_if_not, 2, 2, "(predicate sequence &key from-end start end key)",
-          "Return how many elements of SEQUENCE do not satisfy PREDICATE.")
+MATCH_FAMILY("FIND", find, search_impl, 0, "",
+             "Return the first element of SEQUENCE satisfying the test against ITEM, or NIL.",
+             "Return the first element of SEQUENCE satisfying PREDICATE, or NIL.",
+             "Return the first element of SEQUENCE not satisfying PREDICATE, or NIL.")
+MATCH_FAMILY("POSITION", position, search_impl, 1, "",
+             "Return the index of the first element of SEQUENCE satisfying the test, or NIL.",
+             "Return the index of the first element of SEQUENCE satisfying PREDICATE, or NIL.",
+             "Return the index of the first element of SEQUENCE not satisfying PREDICATE, or NIL.")
+MATCH_FAMILY("COUNT", count, search_impl, 2, "",
+             "Return how many elements of SEQUENCE satisfy the test against ITEM.",
+             "Return how many elements of SEQUENCE satisfy PREDICATE.",
+             "Return how many elements of SEQUENCE do not satisfy PREDICATE.")
 
 /* ---- remove, delete, substitute ----------------------------------------------------- */
 
@@ -346,23 +364,29 @@ static unsigned char *mark_matches(SeqMatch *m, V seq, int sk, size_t start, siz
     return mk;
 }
 
-static V remove_impl(const char *fn, int argc, V *argv, int kind, int destructive)
+/* parse_match for a function with :count, and the marks of the elements it changes (in
+ * *holder, which the caller roots); *nmarked counts them. */
+static unsigned char *match_marks(const struct BuiltinSpec *self, int argc, V *argv, int kind,
+                                  MatchCall *c, size_t *nmarked, V *holder)
 {
-    SeqMatch m;
-    V k[KI_N];
-    parse_match(fn, argc, argv, kind, 1, &m, k);
-    V seq = argv[1];
-    int sk = seq_kind(fn, seq);
-    size_t len = seq_length(fn, seq), start, end, nm;
-    bounds(fn, k[KI_START], k[KI_END], len, &start, &end);
-    size_t limit = count_limit(fn, k[KI_COUNT]);
+    parse_match(self, argc, argv, kind, 1, c);
+    size_t limit = count_limit(self->name, c->k[KI_COUNT]);
+    return mark_matches(&c->m, c->seq, c->sk, c->start, c->end, limit,
+                        truthy(c->k[KI_FROM_END]), nmarked, holder);
+}
+
+static V remove_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind, int destructive)
+{
+    const char *fn = self->name;
+    MatchCall c;
+    size_t nm;
     V marks = NIL;
     GC_PROTECT(marks);
-    unsigned char *mk = mark_matches(&m, seq, sk, start, end, limit, truthy(k[KI_FROM_END]), &nm,
-                                     &marks);
-    V result;
+    unsigned char *mk = match_marks(self, argc, argv, kind, &c, &nm, &marks);
+    V seq = c.seq, result;
+    size_t len = c.len, start = c.start, end = c.end;
     if (nm == 0 && destructive) { GC_UNPROTECT(1); return seq; }
-    if (sk == SK_LIST) {
+    if (c.sk == SK_LIST) {
         if (destructive) {
             /* splice the marked cells out, keeping the others in place */
             V head = seq, prev = NIL, l = seq;
@@ -411,40 +435,28 @@ static V remove_impl(const char *fn, int argc, V *argv, int kind, int destructiv
     return result;
 }
 
-#define REMOVE_FN(LN, CN, KIND, DESTR, ARGS, DOC) \
-    DEFUN(LN, CN, 2, -1, ARGS, DOC) { return remove_impl(LN, argc, argv, KIND, DESTR); }
-
-REMOVE_FN("REMOVE", remove, 0, 0, "(item sequence &key from-end test test-not start end count key)",
-          "Return a copy of SEQUENCE without the elements satisfying the test against ITEM.")
-REMOVE_FN("REMOVE-IF", remove_if, 1, 0, "(predicate sequence &key from-end start end count key)",
-          "Return a copy of SEQUENCE without the elements satisfying PREDICATE.")
-REMOVE_FN("REMOVE-IF-NOT", remove_if_not, 2, 0,
-          "(predicate sequence &key from-end start end count key)",
-          "Return a copy of SEQUENCE keeping only the elements satisfying PREDICATE.")
-REMOVE_FN("DELETE", delete, 0, 1, "(item sequence &key from-end test test-not start end count key)",
-          "Like REMOVE, but may modify SEQUENCE.")
-REMOVE_FN("DELETE-IF", delete_if, 1, 1, "(predicate sequence &key from-end start end count key)",
-          "Like REMOVE-IF, but may modify SEQUENCE.")
-REMOVE_FN("DELETE-IF-NOT", delete_if_not, 2, 1,
-          "(predicate sequence &key from-end start end count key)",
-          "Like REMOVE-IF-NOT, but may modify SEQUENCE.")
+MATCH_FAMILY("REMOVE", remove, remove_impl, 0, " count",
+             "Return a copy of SEQUENCE without the elements satisfying the test against ITEM.",
+             "Return a copy of SEQUENCE without the elements satisfying PREDICATE.",
+             "Return a copy of SEQUENCE keeping only the elements satisfying PREDICATE.")
+MATCH_FAMILY("DELETE", delete, remove_impl, 1, " count", "Like REMOVE, but may modify SEQUENCE.",
+             "Like REMOVE-IF, but may modify SEQUENCE.",
+             "Like REMOVE-IF-NOT, but may modify SEQUENCE.")
 
 /* (substitute new old seq ...): argv[0] is NEW; matching is against argv[1]. */
-static V substitute_impl(const char *fn, int argc, V *argv, int kind, int destructive)
+static V substitute_impl(const struct BuiltinSpec *self, int argc, V *argv, int kind,
+                         int destructive)
 {
-    SeqMatch m;
-    V k[KI_N];
-    parse_match(fn, argc - 1, argv + 1, kind, 1, &m, k);
-    V newv = argv[0], seq = argv[2];
-    int sk = seq_kind(fn, seq);
-    size_t len = seq_length(fn, seq), start, end, nm;
-    bounds(fn, k[KI_START], k[KI_END], len, &start, &end);
-    size_t limit = count_limit(fn, k[KI_COUNT]);
-    V marks = NIL, result = seq;
+    const char *fn = self->name;
+    MatchCall c;
+    size_t nm;
+    V marks = NIL, result = NIL;
     GC_PROTECT2(marks, result);
-    unsigned char *mk = mark_matches(&m, seq, sk, start, end, limit, truthy(k[KI_FROM_END]), &nm,
-                                     &marks);
-    if (sk == SK_LIST) {
+    unsigned char *mk = match_marks(self, argc - 1, argv + 1, kind, &c, &nm, &marks);
+    V newv = argv[0], seq = c.seq;
+    size_t len = c.len, start = c.start, end = c.end;
+    result = seq;
+    if (c.sk == SK_LIST) {
         if (destructive) {
             V l = seq;
             for (size_t i = 0; i < end; i++, l = CDR(l))
@@ -471,30 +483,29 @@ static V substitute_impl(const char *fn, int argc, V *argv, int kind, int destru
     return result;
 }
 
-DEFUN("SUBSTITUTE", substitute, 3, -1,
-      "(new old sequence &key from-end test test-not start end count key)",
-      "Return a copy of SEQUENCE with the elements matching OLD replaced by NEW.")
-{ return substitute_impl("SUBSTITUTE", argc, argv, 0, 0); }
-DEFUN("SUBSTITUTE-IF", substitute_if, 3, -1,
-      "(new predicate sequence &key from-end start end count key)",
-      "Return a copy of SEQUENCE with the elements satisfying PREDICATE replaced by NEW.")
-{ return substitute_impl("SUBSTITUTE-IF", argc, argv, 1, 0); }
-DEFUN("NSUBSTITUTE", nsubstitute, 3, -1,
-      "(new old sequence &key from-end test test-not start end count key)",
-      "Like SUBSTITUTE, modifying SEQUENCE.")
-{ return substitute_impl("NSUBSTITUTE", argc, argv, 0, 1); }
-DEFUN("NSUBSTITUTE-IF", nsubstitute_if, 3, -1,
-      "(new predicate sequence &key from-end start end count key)",
-      "Like SUBSTITUTE-IF, modifying SEQUENCE.")
-{ return substitute_impl("NSUBSTITUTE-IF", argc, argv, 1, 1); }
+/* NAME (NEW OLD SEQUENCE &key ...) and NAME-IF (NEW PREDICATE SEQUENCE &key ...). */
+#define SUBSTITUTE_FAMILY(LN, CN, DESTR, DOC, DOC_IF) \
+    DEFUN(LN, CN, 3, -1, "(new old sequence &key from-end test test-not start end count key)", \
+          DOC) \
+    { return substitute_impl(self, argc, argv, 0, DESTR); } \
+    DEFUN(LN "-IF", CN##_if, 3, -1, "(new predicate sequence &key from-end start end count key)", \
+          DOC_IF) \
+    { return substitute_impl(self, argc, argv, 1, DESTR); }
+
+SUBSTITUTE_FAMILY("SUBSTITUTE", substitute, 0,
+                  "Return a copy of SEQUENCE with the elements matching OLD replaced by NEW.",
+                  "Return a copy of SEQUENCE with the elements satisfying PREDICATE replaced "
+                  "by NEW.")
+SUBSTITUTE_FAMILY("NSUBSTITUTE", nsubstitute, 1, "Like SUBSTITUTE, modifying SEQUENCE.",
+                  "Like SUBSTITUTE-IF, modifying SEQUENCE.")
 
 /* ---- remove-duplicates -------------------------------------------------------------- */
 
-static V remdup_impl(const char *fn, int argc, V *argv, int destructive)
+static V remdup_impl(const struct BuiltinSpec *self, int argc, V *argv, int destructive)
 {
-    static const char *const kk[] = { "FROM-END", "TEST", "TEST-NOT", "START", "END", "KEY", NULL };
+    const char *fn = self->name;
     V k[6];
-    lisp_parse_keys(fn, argc, argv, 1, kk, k);
+    lisp_keys(self, argc, argv, 1, k);
     SeqTest t;
     seq_make_test(fn, k[1], k[2], k[5], &t);
     V seq = argv[0], elts = NIL, keyed = NIL, result = NIL, marks = NIL;
@@ -558,14 +569,13 @@ static V remdup_impl(const char *fn, int argc, V *argv, int destructive)
     return result;
 }
 
-DEFUN("REMOVE-DUPLICATES", remove_duplicates, 1, -1,
-      "(sequence &key from-end test test-not start end key)",
+#define REMDUP_ARGS "(sequence &key from-end test test-not start end key)"
+DEFUN("REMOVE-DUPLICATES", remove_duplicates, 1, -1, REMDUP_ARGS,
       "Return a copy of SEQUENCE without duplicates; the last occurrence stays unless FROM-END.")
-{ return remdup_impl("REMOVE-DUPLICATES", argc, argv, 0); }
-DEFUN("DELETE-DUPLICATES", delete_duplicates, 1, -1,
-      "(sequence &key from-end test test-not start end key)",
+{ return remdup_impl(self, argc, argv, 0); }
+DEFUN("DELETE-DUPLICATES", delete_duplicates, 1, -1, REMDUP_ARGS,
       "Like REMOVE-DUPLICATES, but may modify SEQUENCE.")
-{ return remdup_impl("DELETE-DUPLICATES", argc, argv, 1); }
+{ return remdup_impl(self, argc, argv, 1); }
 
 /* ---- reduce ------------------------------------------------------------------------- */
 
@@ -573,13 +583,12 @@ DEFUN("REDUCE", reduce, 2, -1, "(function sequence &key key from-end start end i
       "Combine the elements of SEQUENCE with FUNCTION, left to right (or right to left with "
       "FROM-END), starting from INITIAL-VALUE when given.")
 {
-    static const char *const kk[] = { "KEY", "FROM-END", "START", "END", "INITIAL-VALUE", NULL };
     V k[5];
-    lisp_parse_keys("REDUCE", argc, argv, 2, kk, k);
+    lisp_keys(self, argc, argv, 2, k);
     V fn = argv[0], seq = argv[1], key = seq_norm_key(k[0]), acc = NIL, elts = NIL, x = NIL;
-    int sk = seq_kind("REDUCE", seq);
-    size_t len = seq_length("REDUCE", seq), start, end;
-    bounds("REDUCE", k[2], k[3], len, &start, &end);
+    int sk = seq_kind(self->name, seq);
+    size_t len = seq_length(self->name, seq), start, end;
+    bounds(self->name, k[2], k[3], len, &start, &end);
     int from_end = truthy(k[1]);
     size_t n = end - start;
     if (n == 0) return k[4] != UNBOUND ? k[4] : lisp_funcall(fn, 0, NULL);
@@ -624,10 +633,14 @@ DEFUN("REDUCE", reduce, 2, -1, "(function sequence &key key from-end start end i
 /* fast: 1 when the predicate is the builtin < and 2 when it is >, compared inline on fixnums */
 typedef struct { V pred, key; int fast; } Order;
 
-static void order_init(Order *o, V pred, V key)
+/* PRED, and the &key key of self (its only keyword) from argv[start..]. */
+static void order_args(const struct BuiltinSpec *self, int argc, V *argv, int start, V pred,
+                       Order *o)
 {
+    V k[1];
+    lisp_keys(self, argc, argv, start, k);
     o->pred = pred;
-    o->key = seq_norm_key(key);
+    o->key = seq_norm_key(k[0]);
     o->fast = seq_is_builtin_named(pred, "<") ? 1 : seq_is_builtin_named(pred, ">") ? 2 : 0;
 }
 
@@ -806,13 +819,11 @@ static void stable_sort_vec(Order *o, V vec, size_t len)
     GC_UNPROTECT(1);
 }
 
-static V sort_impl(const char *fn, int argc, V *argv, int stable)
+static V sort_impl(const struct BuiltinSpec *self, int argc, V *argv, int stable)
 {
-    static const char *const kk[] = { "KEY", NULL };
-    V k[1];
-    lisp_parse_keys(fn, argc, argv, 2, kk, k);
+    const char *fn = self->name;
     Order o;
-    order_init(&o, argv[1], k[0]);
+    order_args(self, argc, argv, 2, argv[1], &o);
     V seq = argv[0];
     int sk = seq_kind(fn, seq);
     size_t len = seq_length(fn, seq);
@@ -832,12 +843,14 @@ static V sort_impl(const char *fn, int argc, V *argv, int stable)
     return seq;
 }
 
-DEFUN("SORT", sort, 2, -1, "(sequence predicate &key key)",
-      "Sort SEQUENCE destructively by PREDICATE and return it; lists sort stably, vectors not.")
-{ return sort_impl("SORT", argc, argv, 0); }
-DEFUN("STABLE-SORT", stable_sort, 2, -1, "(sequence predicate &key key)",
-      "Sort SEQUENCE destructively by PREDICATE, keeping equal elements in their order.")
-{ return sort_impl("STABLE-SORT", argc, argv, 1); }
+#define SORT_FN(LN, CN, STABLE, DOC) \
+    DEFUN(LN, CN, 2, -1, "(sequence predicate &key key)", DOC) \
+    { return sort_impl(self, argc, argv, STABLE); }
+
+SORT_FN("SORT", sort, 0,
+        "Sort SEQUENCE destructively by PREDICATE and return it; lists sort stably, vectors not.")
+SORT_FN("STABLE-SORT", stable_sort, 1,
+        "Sort SEQUENCE destructively by PREDICATE, keeping equal elements in their order.")
 
 /* a fresh list of the elements of a sequence */
 static V seq_to_list(const char *fn, V s)
@@ -860,28 +873,25 @@ DEFUN("MERGE", merge, 4, -1, "(result-type sequence1 sequence2 predicate &key ke
       "Merge two sorted sequences into one of RESULT-TYPE (LIST, VECTOR or STRING); lists "
       "merged into a list are reused.")
 {
-    static const char *const kk[] = { "KEY", NULL };
-    V k[1];
-    lisp_parse_keys("MERGE", argc, argv, 4, kk, k);
     Order o;
-    order_init(&o, argv[3], k[0]);
+    order_args(self, argc, argv, 4, argv[3], &o);
     V rt = IS_CONS(argv[0]) ? CAR(argv[0]) : argv[0];
     const char *rtn = IS_SYMBOL(rt) ? STR(SYM(rt)->name)->data : "";
     int to_list = !strcmp(rtn, "LIST"), to_string = !strcmp(rtn, "STRING") ||
         !strcmp(rtn, "SIMPLE-STRING");
     int to_vector = !strcmp(rtn, "VECTOR") || !strcmp(rtn, "SIMPLE-VECTOR");
     if (!to_list && !to_string && !to_vector)
-        lisp_type_error("MERGE", "RESULT-TYPE", argv[0], "(MEMBER LIST VECTOR STRING)");
+        lisp_type_error(self->name, "RESULT-TYPE", argv[0], "(MEMBER LIST VECTOR STRING)");
     V a = argv[1], b = argv[2], merged = NIL, result = NIL;
-    seq_kind("MERGE", a);
-    seq_kind("MERGE", b);
+    seq_kind(self->name, a);
+    seq_kind(self->name, b);
     GC_PROTECT4(a, b, merged, result);
     if (!(to_list && (NILP(a) || IS_CONS(a)) && (NILP(b) || IS_CONS(b)))) {
-        a = seq_to_list("MERGE", a);
-        b = seq_to_list("MERGE", b);
+        a = seq_to_list(self->name, a);
+        b = seq_to_list(self->name, b);
     } else {
-        if (lisp_list_length(a) < 0) lisp_type_error("MERGE", "SEQUENCE1", a, "PROPER LIST");
-        if (lisp_list_length(b) < 0) lisp_type_error("MERGE", "SEQUENCE2", b, "PROPER LIST");
+        if (lisp_list_length(a) < 0) lisp_type_error(self->name, "SEQUENCE1", a, "PROPER LIST");
+        if (lisp_list_length(b) < 0) lisp_type_error(self->name, "SEQUENCE2", b, "PROPER LIST");
     }
     merged = NILP(a) ? b : NILP(b) ? a : merge_lists(&o, a, b, NULL);
     if (to_list) {
@@ -890,7 +900,7 @@ DEFUN("MERGE", merge, 4, -1, "(result-type sequence1 sequence2 predicate &key ke
         size_t n = (size_t)lisp_list_length(merged);
         result = to_string ? make_like(lisp_make_string("", 0), n) : lisp_make_vector(n, NIL);
         size_t i = 0;
-        for (V l = merged; IS_CONS(l); l = CDR(l)) vset("MERGE", result, i++, CAR(l));
+        for (V l = merged; IS_CONS(l); l = CDR(l)) vset(self->name, result, i++, CAR(l));
     }
     GC_UNPROTECT(4);
     return result;
@@ -927,47 +937,47 @@ static V subseq(const char *fn, V seq, V vstart, V vend)
 DEFUN("SUBSEQ", subseq, 2, 3, "(sequence start &optional end)",
       "Return a fresh copy of the elements of SEQUENCE from START below END.")
 {
-    if (!IS_FIXNUM(argv[1])) lisp_type_error("SUBSEQ", "START", argv[1], "(INTEGER 0)");
-    return subseq("SUBSEQ", argv[0], argv[1], argc > 2 ? argv[2] : NIL);
+    if (!IS_FIXNUM(argv[1])) lisp_type_error(self->name, "START", argv[1], "(INTEGER 0)");
+    return subseq(self->name, argv[0], argv[1], argc > 2 ? argv[2] : NIL);
 }
 
 DEFUN("%SET-SUBSEQ", set_subseq, 3, 4, "(sequence start [end] new)",
       "Replace the elements of SEQUENCE from START with those of NEW; return NEW.")
 {
+    const char *fn = "SUBSEQ";   /* errors name the place the program wrote, (setf (subseq ..)) */
     V seq = argv[0], newv = argv[argc - 1];
     V vend = argc == 4 ? argv[2] : NIL;
-    size_t len = seq_length("SUBSEQ", seq), start, end;
-    bounds("SUBSEQ", argv[1], vend, len, &start, &end);
-    size_t nlen = seq_length("SUBSEQ", newv);
-    int nk = seq_kind("SUBSEQ", newv);
+    size_t len = seq_length(fn, seq), start, end;
+    bounds(fn, argv[1], vend, len, &start, &end);
+    size_t nlen = seq_length(fn, newv);
+    int nk = seq_kind(fn, newv);
     V nl = newv, l = seq;
     if (IS_CONS(seq)) for (size_t i = 0; i < start; i++) l = CDR(l);
     for (size_t i = 0; i < nlen && start + i < end; i++) {
         V x;
         if (nk == SK_LIST) { x = CAR(nl); nl = CDR(nl); } else x = vref(newv, i);
-        if (IS_CONS(seq)) { CAR(l) = x; l = CDR(l); } else vset("SUBSEQ", seq, start + i, x);
+        if (IS_CONS(seq)) { CAR(l) = x; l = CDR(l); } else vset(fn, seq, start + i, x);
     }
     return newv;
 }
 
 DEFUN("COPY-SEQ", copy_seq, 1, 1, "(sequence)", "Return a fresh copy of SEQUENCE.")
-{ (void)argc; return subseq("COPY-SEQ", argv[0], MAKE_FIXNUM(0), NIL); }
+{ (void)argc; return subseq(self->name, argv[0], MAKE_FIXNUM(0), NIL); }
 
 DEFUN("FILL", fill, 2, -1, "(sequence item &key start end)",
       "Set the elements of SEQUENCE from START below END to ITEM; return SEQUENCE.")
 {
-    static const char *const kk[] = { "START", "END", NULL };
     V k[2];
-    lisp_parse_keys("FILL", argc, argv, 2, kk, k);
+    lisp_keys(self, argc, argv, 2, k);
     V seq = argv[0];
-    int sk = seq_kind("FILL", seq);
+    int sk = seq_kind(self->name, seq);
     size_t start, end;
-    bounds("FILL", k[0], k[1], seq_length("FILL", seq), &start, &end);
+    bounds(self->name, k[0], k[1], seq_length(self->name, seq), &start, &end);
     if (sk == SK_LIST) {
         V l = seq;
         for (size_t i = 0; i < end; i++, l = CDR(l)) if (i >= start) CAR(l) = argv[1];
     } else {
-        for (size_t i = start; i < end; i++) vset("FILL", seq, i, argv[1]);
+        for (size_t i = start; i < end; i++) vset(self->name, seq, i, argv[1]);
     }
     return seq;
 }
@@ -975,23 +985,24 @@ DEFUN("FILL", fill, 2, -1, "(sequence item &key start end)",
 DEFUN("REPLACE", replace, 2, -1, "(sequence1 sequence2 &key start1 end1 start2 end2)",
       "Copy elements of SEQUENCE2 into SEQUENCE1; return SEQUENCE1.")
 {
-    static const char *const kk[] = { "START1", "END1", "START2", "END2", NULL };
     V k[4], src = NIL;
-    lisp_parse_keys("REPLACE", argc, argv, 2, kk, k);
+    lisp_keys(self, argc, argv, 2, k);
     V s1 = argv[0], s2 = argv[1];
     size_t a0, a1, b0, b1;
-    bounds("REPLACE", k[0], k[1], seq_length("REPLACE", s1), &a0, &a1);
-    bounds("REPLACE", k[2], k[3], seq_length("REPLACE", s2), &b0, &b1);
+    bounds(self->name, k[0], k[1], seq_length(self->name, s1), &a0, &a1);
+    bounds(self->name, k[2], k[3], seq_length(self->name, s2), &b0, &b1);
     size_t n = a1 - a0 < b1 - b0 ? a1 - a0 : b1 - b0;
     GC_PROTECT(src);
     /* copy the source first so that overlapping ranges of one sequence work */
-    src = seq_kind("REPLACE", s2) == SK_LIST ? list_to_vector(s2, b0, b0 + n) : subseq("REPLACE", s2, MAKE_FIXNUM(b0), MAKE_FIXNUM(b0 + n));
-    if (seq_kind("REPLACE", s1) == SK_LIST) {
+    src = seq_kind(self->name, s2) == SK_LIST
+              ? list_to_vector(s2, b0, b0 + n)
+              : subseq(self->name, s2, MAKE_FIXNUM(b0), MAKE_FIXNUM(b0 + n));
+    if (seq_kind(self->name, s1) == SK_LIST) {
         V l = s1;
         for (size_t i = 0; i < a0; i++) l = CDR(l);
         for (size_t i = 0; i < n; i++, l = CDR(l)) CAR(l) = vref(src, i);
     } else {
-        for (size_t i = 0; i < n; i++) vset("REPLACE", s1, a0 + i, vref(src, i));
+        for (size_t i = 0; i < n; i++) vset(self->name, s1, a0 + i, vref(src, i));
     }
     GC_UNPROTECT(1);
     return s1;
@@ -1006,74 +1017,87 @@ static V seq_as_vector(const char *fn, V s, size_t *len)
     return s;
 }
 
-/* The arguments SEARCH and MISMATCH share: two sequences (as vectors, in *A and *B, which
- * the caller has rooted) and &key from-end test test-not key start1 end1 start2 end2. */
-static void two_sequence_args(const char *fn, int argc, V *argv, V *k, SeqTest *t, V *a, V *b,
-                              size_t *a0, size_t *a1, size_t *b0, size_t *b1)
+/* The arguments SEARCH and MISMATCH share: &key from-end test test-not key start1 end1
+ * start2 end2 (in k), the test, and the two sequences as vectors (a and b, which the caller
+ * roots) with their bounds. */
+typedef struct {
+    V k[8];
+    SeqTest t;
+    V a, b;
+    size_t a0, a1, b0, b1;
+} TwoSeqs;
+
+static void two_sequence_args(const struct BuiltinSpec *self, int argc, V *argv, TwoSeqs *c)
 {
-    static const char *const kk[] = { "FROM-END", "TEST", "TEST-NOT", "KEY", "START1", "END1",
-                                      "START2", "END2", NULL };
+    const char *fn = self->name;
     size_t la, lb;
-    lisp_parse_keys(fn, argc, argv, 2, kk, k);
-    seq_make_test(fn, k[1], k[2], k[3], t);
-    *a = seq_as_vector(fn, argv[0], &la);
-    *b = seq_as_vector(fn, argv[1], &lb);
-    bounds(fn, k[4], k[5], la, a0, a1);
-    bounds(fn, k[6], k[7], lb, b0, b1);
+    lisp_keys(self, argc, argv, 2, c->k);
+    seq_make_test(fn, c->k[1], c->k[2], c->k[3], &c->t);
+    c->a = seq_as_vector(fn, argv[0], &la);
+    c->b = seq_as_vector(fn, argv[1], &lb);
+    bounds(fn, c->k[4], c->k[5], la, &c->a0, &c->a1);
+    bounds(fn, c->k[6], c->k[7], lb, &c->b0, &c->b1);
 }
 
-DEFUN("SEARCH", search, 2, -1,
-      "(sequence1 sequence2 &key from-end test test-not key start1 end1 start2 end2)",
-      "Return the index in SEQUENCE2 where a subsequence matching SEQUENCE1 starts, or NIL.")
+/* Whether element ia of the first sequence matches element ib of the second. */
+static int elements_match(TwoSeqs *c, size_t ia, size_t ib)
 {
-    V k[8], a = NIL, b = NIL;
-    SeqTest t;
-    GC_PROTECT2(a, b);
-    size_t a0, a1, b0, b1;
-    two_sequence_args("SEARCH", argc, argv, k, &t, &a, &b, &a0, &a1, &b0, &b1);
-    size_t n = a1 - a0;
+    V ka = NIL;
+    GC_PROTECT(ka);
+    ka = seq_apply_key(c->t.key, vref(c->a, ia));
+    int ok = seq_test_elt(&c->t, ka, vref(c->b, ib));
+    GC_UNPROTECT(1);
+    return ok;
+}
+
+/* SEARCH: the index in the second sequence where the first matches, or NIL. */
+static V search_of(TwoSeqs *c)
+{
+    size_t n = c->a1 - c->a0;
     intptr_t found = -1;
-    for (size_t s = b0; s + n <= b1; s++) {
+    for (size_t s = c->b0; s + n <= c->b1; s++) {
         size_t i = 0;
-        for (; i < n; i++) {
-            V ka = NIL;
-            GC_PROTECT(ka);
-            ka = seq_apply_key(t.key, vref(a, a0 + i));
-            int ok = seq_test_elt(&t, ka, vref(b, s + i));
-            GC_UNPROTECT(1);
-            if (!ok) break;
-        }
-        if (i == n) { found = (intptr_t)s; if (!truthy(k[0])) break; }
+        while (i < n && elements_match(c, c->a0 + i, s + i)) i++;
+        if (i == n) { found = (intptr_t)s; if (!truthy(c->k[0])) break; }
     }
-    GC_UNPROTECT(2);
     return found < 0 ? NIL : MAKE_FIXNUM(found);
 }
 
-DEFUN("MISMATCH", mismatch, 2, -1,
-      "(sequence1 sequence2 &key from-end test test-not key start1 end1 start2 end2)",
-      "Return the index in SEQUENCE1 of the first place the sequences differ, or NIL.")
+/* MISMATCH: the index in the first sequence where the two differ, or NIL. */
+static V mismatch_of(TwoSeqs *c)
 {
-    V k[8], a = NIL, b = NIL;
-    SeqTest t;
-    GC_PROTECT2(a, b);
-    size_t a0, a1, b0, b1;
-    two_sequence_args("MISMATCH", argc, argv, k, &t, &a, &b, &a0, &a1, &b0, &b1);
-    V result = NIL;
-    int from_end = truthy(k[0]);
+    int from_end = truthy(c->k[0]);
+    size_t a0 = c->a0, a1 = c->a1, b0 = c->b0, b1 = c->b1;
     size_t na = a1 - a0, nb = b1 - b0, n = na < nb ? na : nb, i;
     for (i = 0; i < n; i++) {
         size_t ia = from_end ? a1 - 1 - i : a0 + i, ib = from_end ? b1 - 1 - i : b0 + i;
-        V ka = NIL;
-        GC_PROTECT(ka);
-        ka = seq_apply_key(t.key, vref(a, ia));
-        int ok = seq_test_elt(&t, ka, vref(b, ib));
-        GC_UNPROTECT(1);
-        if (!ok) break;
+        if (!elements_match(c, ia, ib)) break;
     }
-    if (i < n || na != nb) result = MAKE_FIXNUM(from_end ? a1 - i : a0 + i);
-    GC_UNPROTECT(2);
-    return result;
+    if (i < n || na != nb) return MAKE_FIXNUM(from_end ? a1 - i : a0 + i);
+    return NIL;
 }
+
+static V two_sequences(const struct BuiltinSpec *self, int argc, V *argv, V (*op)(TwoSeqs *))
+{
+    TwoSeqs c;
+    c.a = c.b = NIL;
+    GC_PROTECT2(c.a, c.b);
+    two_sequence_args(self, argc, argv, &c);
+    V r = op(&c);
+    GC_UNPROTECT(2);
+    return r;
+}
+
+#define TWO_SEQUENCES_FN(LN, CN, OP, DOC) \
+    DEFUN(LN, CN, 2, -1, \
+          "(sequence1 sequence2 &key from-end test test-not key start1 end1 start2 end2)", DOC) \
+    { return two_sequences(self, argc, argv, OP); }
+
+TWO_SEQUENCES_FN("SEARCH", search, search_of,
+                 "Return the index in SEQUENCE2 where a subsequence matching SEQUENCE1 starts, "
+                 "or NIL.")
+TWO_SEQUENCES_FN("MISMATCH", mismatch, mismatch_of,
+                 "Return the index in SEQUENCE1 of the first place the sequences differ, or NIL.")
 
 /* ---- every, some, notany, notevery -------------------------------------------------- */
 
@@ -1113,49 +1137,36 @@ static V mapping_pred(const char *fn, int argc, V *argv, int mode)
     return result;
 }
 
-DEFUN("EVERY", every, 2, -1, "(predicate sequence &rest sequences)",
-      "True if PREDICATE is true of every element (of every set of elements, taken in step).")
-{ return mapping_pred("EVERY", argc, argv, 0); }
-DEFUN("SOME", some, 2, -1, "(predicate sequence &rest sequences)",
-      "The first true value of PREDICATE over the elements, or NIL.")
-{ return mapping_pred("SOME", argc, argv, 1); }
-DEFUN("NOTANY", notany, 2, -1, "(predicate sequence &rest sequences)",
-      "True if PREDICATE is false of every element.")
-{ return mapping_pred("NOTANY", argc, argv, 2); }
-DEFUN("NOTEVERY", notevery, 2, -1, "(predicate sequence &rest sequences)",
-      "True if PREDICATE is false of some element.")
-{ return mapping_pred("NOTEVERY", argc, argv, 3); }
+#define MAPPING_FN(LN, CN, MODE, DOC) \
+    DEFUN(LN, CN, 2, -1, "(predicate sequence &rest sequences)", DOC) \
+    { return mapping_pred(self->name, argc, argv, MODE); }
+
+MAPPING_FN("EVERY", every, 0,
+           "True if PREDICATE is true of every element (of every set of elements, taken in step).")
+MAPPING_FN("SOME", some, 1, "The first true value of PREDICATE over the elements, or NIL.")
+MAPPING_FN("NOTANY", notany, 2, "True if PREDICATE is false of every element.")
+MAPPING_FN("NOTEVERY", notevery, 3, "True if PREDICATE is false of some element.")
 
 DEFUN("MAKE-SEQUENCE", make_sequence, 2, -1, "(type size &key initial-element)",
       "A new sequence of TYPE (LIST, VECTOR or STRING) and SIZE.")
 {
-    static const char *const kk[] = { "INITIAL-ELEMENT", NULL };
     V k[1];
-    lisp_parse_keys("MAKE-SEQUENCE", argc, argv, 2, kk, k);
-    if (!IS_FIXNUM(argv[1]) || FIXNUM_VAL(argv[1]) < 0)
-        lisp_type_error("MAKE-SEQUENCE", "SIZE", argv[1], "(INTEGER 0)");
-    size_t n = (size_t)FIXNUM_VAL(argv[1]);
+    lisp_keys(self, argc, argv, 2, k);
+    size_t n = seq_size_arg(self->name, argv[1]);
     V type = IS_CONS(argv[0]) ? CAR(argv[0]) : argv[0];
     const char *tn = IS_SYMBOL(type) ? STR(SYM(type)->name)->data : "";
     V init = k[0];
-    if (!strcmp(tn, "LIST")) {
-        seq_check_list_size("MAKE-SEQUENCE", n);
-        V l = NIL;
-        GC_PROTECT(l);
-        for (size_t i = 0; i < n; i++) l = lisp_cons(init == UNBOUND ? NIL : init, l);
-        GC_UNPROTECT(1);
-        return l;
-    }
+    if (!strcmp(tn, "LIST")) return seq_fresh_list(self->name, n, init == UNBOUND ? NIL : init);
     if (!strcmp(tn, "STRING") || !strcmp(tn, "SIMPLE-STRING")) {
         if (init != UNBOUND && !IS_CHAR(init))
-            lisp_type_error("MAKE-SEQUENCE", "INITIAL-ELEMENT", init, "CHARACTER");
+            lisp_type_error(self->name, "INITIAL-ELEMENT", init, "CHARACTER");
         V r = make_like(lisp_make_string("", 0), n);
         if (init != UNBOUND) memset(STR(r)->data, CHAR_VAL(init), n);
         return r;
     }
     if (!strcmp(tn, "VECTOR") || !strcmp(tn, "SIMPLE-VECTOR") || !strcmp(tn, "ARRAY"))
         return lisp_make_vector(n, init == UNBOUND ? MAKE_FIXNUM(0) : init);
-    lisp_type_error("MAKE-SEQUENCE", "TYPE", argv[0], "(MEMBER LIST VECTOR STRING)");
+    lisp_type_error(self->name, "TYPE", argv[0], "(MEMBER LIST VECTOR STRING)");
 }
 
 void init_sequences(void)
