@@ -1092,7 +1092,10 @@ int pose_hold_volumes(const Model *m, const Layout *L, const Frames *F, double *
                 dirty[j] = 0;
                 if (fabs(vol - target[j]) <= 1e-13 * fabs(target[j])) continue;
             }
-            if (sweep == 0 && region_moves_rigidly(m, F, &regions[j], &F->child[j], out)) continue;
+            /* (a rest volume that overflowed, from a vertex moved out of range, is left to the
+             * solve, which refuses it) */
+            if (sweep == 0 && isfinite(target[j])
+                && region_moves_rigidly(m, F, &regions[j], &F->child[j], out)) continue;
             double s;
             if ((rc = solve_scale(m, j, &regions[j], target[j], out, &s))) goto done;
             dirty[j] = 0;

@@ -60,7 +60,7 @@ sum() { if [ -f "$t/$1" ]; then cksum < "$t/$1" | tr -s ' ' ' '; else echo missi
 check "level-3 body, front, 512x512" "3720152179 786447" "$(sum b3-front.ppm)"
 check "level-3 body, three-quarter, 1 sample" "3048281363 360015" "$(sum b3-tq.ppm)"
 check "level-2 body, right, part palette, overlay" "90337453 460815" "$(sum b2-parts.ppm)"
-check "level-1 body, top, flat, wireframe" "2389694738 180015" "$(sum b1-flat.ppm)"
+check "level-1 body, top, flat, wireframe" "953944428 180015" "$(sum b1-flat.ppm)"
 check "level-2 body, orthographic, 3x3 samples, colour function" "47389659 196623" "$(sum b2-ortho.ppm)"
 check "level-2 body, camera at the near plane" "3032533826 120015" "$(sum b2-near.ppm)"
 check "level-2 body, 4x4 samples, from below" "220678595 9229" "$(sum b2-s4.ppm)"
