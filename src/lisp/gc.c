@@ -32,6 +32,7 @@ static size_t nbigs, capbigs;
 static size_t collections;   /* how many times lisp_gc ran */
 
 static size_t bytes_since_gc, gc_threshold = 8u << 20, live_bytes;
+static size_t traced_live;   /* of live_bytes, what the last collection traced (STRESS_GC) */
 int gc_inhibit;
 int gc_record;   /* record each new object as a compile-time root (compile.c) */
 
@@ -115,12 +116,21 @@ static void refill(int cls)
 }
 
 #ifdef STRESS_GC
-/* a collection at every allocation, but while compiling (whose allocations are all rooted
- * and many) at every 64th, so a suite that compiles much still ends in time */
+/* A collection at every allocation while the live heap a collection walks (cells, vector
+ * items, hash slots) is under STRESS_LIVE bytes (every program at start-up, and most
+ * geometry: the whole library and a figure hold about 0.5 MB), then at every
+ * (walked / STRESS_LIVE + 1)-th, so that one collection's marking stays near
+ * STRESS_LIVE and a program that holds a large list (the 37,000 points of a level-2 body)
+ * costs in proportion to its allocations, not to their square. While compiling (whose
+ * allocations are all rooted, and many) at every 64th, so a suite that compiles much still
+ * ends in time. */
+#define STRESS_LIVE (1u << 20)
 static inline int stress_due(void)
 {
-    static unsigned tick;
-    return !gc_record || (++tick & 63) == 0;
+    static unsigned long tick;
+    if (gc_record) return (++tick & 63) == 0;
+    size_t every = traced_live / STRESS_LIVE + 1;
+    return every == 1 || ++tick % every == 0;
 }
 #endif
 
@@ -306,6 +316,17 @@ static inline size_t data_bytes(ObjHeader *h)
     }
 }
 
+/* What marking a live object costs beyond its cell: the slots it traces (a vector's items,
+ * a hash table's keys and values), not the bytes it only owns (a string's, a solid's). */
+static inline size_t traced_bytes(ObjHeader *h)
+{
+    switch (h->type) {
+    case OT_VECTOR: return VEC(h)->len * sizeof(V);
+    case OT_HASHTABLE: return ((HashTable *)h)->cap * 2 * sizeof(V);
+    default: return 0;
+    }
+}
+
 size_t gc_collections(void) { return collections; }
 size_t gc_live_bytes(void) { return live_bytes; }
 
@@ -344,13 +365,18 @@ void lisp_gc(void)
     eval_mark_roots();
     while (ngray) trace(gray[--ngray]);
 
-    size_t live = 0;
+    size_t live = 0, traced = 0;
     for (int cls = 1; cls < NCLASSES; cls++) {
         FreeObj *fl = NULL;
         for (Chunk *c = chunks[cls]; c; c = c->next) {
             for (size_t i = 0; i < c->count; i++) {
                 ObjHeader *h = (ObjHeader *)(c->data + i * c->objsize);
-                if (h->type && h->mark) { h->mark = 0; live += c->objsize + data_bytes(h); continue; }
+                if (h->type && h->mark) {
+                    h->mark = 0;
+                    live += c->objsize + data_bytes(h);
+                    traced += c->objsize + traced_bytes(h);
+                    continue;
+                }
                 if (h->type) { finalize(h); h->type = 0; }
                 ((FreeObj *)h)->next = fl;
                 fl = (FreeObj *)h;
@@ -361,11 +387,17 @@ void lisp_gc(void)
     size_t j = 0;
     for (size_t i = 0; i < nbigs; i++) {
         ObjHeader *h = bigs[i].h;
-        if (h->mark) { h->mark = 0; live += bigs[i].size + data_bytes(h); bigs[j++] = bigs[i]; }
+        if (h->mark) {
+            h->mark = 0;
+            live += bigs[i].size + data_bytes(h);
+            traced += bigs[i].size + traced_bytes(h);
+            bigs[j++] = bigs[i];
+        }
         else { finalize(h); free(h); }
     }
     nbigs = j;
     live_bytes = live;
+    traced_live = traced;
     bytes_since_gc = 0;
     gc_threshold = live * 2 > (8u << 20) ? live * 2 : (8u << 20);
 }
