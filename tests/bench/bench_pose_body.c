@@ -10,8 +10,6 @@
 #include <stdlib.h>
 #include <time.h>
 
-void lisp_set_library_dir(const char *dir);
-int lisp_run_string(const char *text, const char *name, int print_values, V *last);
 
 enum { REPS = 61 };
 

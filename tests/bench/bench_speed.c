@@ -21,8 +21,6 @@
 #include <time.h>
 #include <unistd.h>
 
-void lisp_set_library_dir(const char *dir);
-int lisp_run_string(const char *text, const char *name, int print_values, V *last);
 
 static double now_ms(void)
 {
