@@ -10,7 +10,6 @@
 #include <stdlib.h>
 #include <time.h>
 
-
 enum { REPS = 61 };
 
 static double clock_ms(clockid_t id)

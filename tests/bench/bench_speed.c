@@ -21,7 +21,6 @@
 #include <time.h>
 #include <unistd.h>
 
-
 static double now_ms(void)
 {
     struct timespec t;
