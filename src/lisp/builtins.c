@@ -377,7 +377,9 @@ DEFUN("TYPE-OF", type_of, 1, 1, "(object)", "Return a type specifier naming the 
 /* ---- conditions ---- */
 static V S_FORMAT_CONTROL, S_FORMAT_ARGUMENTS, K_FORMAT_CONTROL, K_FORMAT_ARGUMENTS, K_DATUM, K_EXPECTED;
 
-static V format_message(V control, V args)
+/* The arguments go on the value stack, as many as it has room for: a circular list of them
+ * would otherwise run past its end. */
+static V format_message(const char *fn, V control, V args)
 {
     V *base = vs_sp;
     *vs_sp++ = S_FORMAT;
@@ -385,7 +387,15 @@ static V format_message(V control, V args)
     *vs_sp++ = NIL;
     *vs_sp++ = control;
     int n = 2;
-    for (V l = args; IS_CONS(l); l = CDR(l)) { *vs_sp++ = CAR(l); n++; }
+    for (V l = args; IS_CONS(l); l = CDR(l)) {
+        if (vs_sp + 8 >= vs_limit) {
+            vs_sp = base;
+            lisp_error("ERROR", "%s: the :format-arguments are a circular list or too long "
+                       "(more than %d)", fn, n - 2);
+        }
+        *vs_sp++ = CAR(l);
+        n++;
+    }
     V r = lisp_funcall(S_FORMAT, n, a);
     vs_sp = base;
     return r;
@@ -415,7 +425,7 @@ static V make_condition_from(const char *fn, V type, V args)
     V msg = NIL;
     if (ctl != UNBOUND) {
         V fa = plist_get(args, K_FORMAT_ARGUMENTS);
-        msg = IS_STRING(ctl) ? format_message(ctl, fa == UNBOUND ? NIL : fa) : lisp_print_to_string(ctl, 0);
+        msg = IS_STRING(ctl) ? format_message(fn, ctl, fa == UNBOUND ? NIL : fa) : lisp_print_to_string(ctl, 0);
     } else if (condition_typep(type, lisp_intern("TYPE-ERROR")) && plist_get(args, K_DATUM) != UNBOUND) {
         V d = lisp_print_to_string(plist_get(args, K_DATUM), 1);
         GC_PROTECT(d);

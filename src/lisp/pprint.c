@@ -1180,7 +1180,9 @@ static int int_setting(V sym, int def)
 }
 
 /* princ of a condition made with a format control writes its report again, as CL does, so
- * that a list in it is laid out for the column and the printer settings of now */
+ * that a list in it is laid out for the column and the printer settings of now. A type with
+ * a :report of its own (define-condition) has its message written by that instead, and
+ * arguments made circular since keep the message they gave when the condition was made. */
 static int report_condition(StrBuf *out, V v, int column)
 {
     V ctl = UNBOUND, args = NIL;
@@ -1189,8 +1191,11 @@ static int report_condition(StrBuf *out, V v, int column)
         else if (CAR(l) == K_FORMAT_ARGUMENTS) args = CAR(CDR(l));
     }
     if (!IS_STRING(ctl)) return 0;
+    V rep = condition_report(COND(v)->type);
+    if (rep != UNBOUND && !NILP(rep)) return 0;
     int n = 0;
-    for (V l = args; IS_CONS(l); l = CDR(l)) n++;
+    for (V l = args, slow = args; IS_CONS(l); l = CDR(l))
+        if (++n % 2 == 0 && (slow = CDR(slow)) == CDR(l)) return 0;
     /* the arguments stay reachable from v, which the caller holds */
     V *argv = malloc((size_t)(n ? n : 1) * sizeof *argv);
     if (!argv) lisp_error("STORAGE-CONDITION", "out of memory");

@@ -1,9 +1,9 @@
 #!/bin/sh
 # Runs one libFuzzer target of `make fuzz` for SECONDS (default 300), one job, its corpus
 # kept in build-fuzz/corpus/TARGET and findings written to build-fuzz/findings/.
-# Seeds: the conformance cases and the Lisp suites (eval), the mesh files of tests/fuzz/seeds
-# (files), the requests of tests/fuzz/seeds-http (http), nothing (geom). The targets work in a
-# scratch folder, so every path is absolute.
+# Seeds: the conformance cases, the Lisp suites and tests/fuzz/seeds-eval (eval), the mesh
+# files of tests/fuzz/seeds (files), the requests of tests/fuzz/seeds-http (http), nothing
+# (geom). The targets work in a scratch folder, so every path is absolute.
 #   sh tests/fuzz/run.sh eval|files|geom|http [SECONDS] [more libFuzzer options, e.g. -fork=1]
 set -e
 cd "$(dirname "$0")/../.."
@@ -16,7 +16,7 @@ bin=$root/build-fuzz/fuzz-$target
 mkdir -p "$root/build-fuzz/corpus/$target" "$root/build-fuzz/findings"
 seeds=
 case $target in
-    eval) seeds="$root/tests/conformance $root/tests/suites" ;;
+    eval) seeds="$root/tests/conformance $root/tests/suites $root/tests/fuzz/seeds-eval" ;;
     files) seeds="$root/tests/fuzz/seeds" ;;
     http) seeds="$root/tests/fuzz/seeds-http" ;;
 esac

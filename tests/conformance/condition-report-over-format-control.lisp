@@ -1,0 +1,17 @@
+;; a define-condition :report writes the message of its type even when the condition was
+;; made with a format control: princ, princ-to-string and format ~a at a column all use it
+(define-condition custom-error (simple-error) ()
+  (:report (lambda (c s) (format s "custom report of ~a" (simple-condition-format-arguments c)))))
+(define-condition fixed-error (simple-error) () (:report "a fixed report"))
+(defvar *c* (make-condition 'custom-error :format-control "raw ~a" :format-arguments (list (loop for i below 30 collect i))))
+(defvar *f* (make-condition 'fixed-error :format-control "raw ~a" :format-arguments (list 1 2)))
+(print (princ-to-string *c*))
+(print (princ-to-string *f*))
+(format t "~%at column twelve: ~a~%" *f*)
+(princ "column five: ")
+(princ *f*)
+(terpri)
+(print (handler-case (error 'fixed-error :format-control "raw ~s" :format-arguments '(x))
+         (simple-error (e) (format nil "caught: ~a" e))))
+(print (handler-case (error "plain ~s and ~a" '(a b) "text")
+         (simple-error (e) (format nil "caught: ~a" e))))
