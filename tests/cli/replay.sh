@@ -5,7 +5,7 @@
 # the pretty printer's buffers, collected objects) must not change what a later one prints,
 # and the process must neither crash nor stop before the last program. Run under make
 # sanitize and make stress, this is the whole suite replayed in one process under
-# AddressSanitizer and under a collection at every allocation.
+# AddressSanitizer and (in the sorted order only) under a collection at every allocation.
 # Left out: intern-status.lisp, which asks whether INTERN finds a symbol new; dessin has
 # one package and no UNINTERN, so a symbol an earlier program read stays interned.
 # Usage: sh tests/cli/replay.sh DESSIN
@@ -28,7 +28,11 @@ seeded dessin-replay-2 > "$tmp/seed2"
 shuf --random-source="$tmp/seed1" "$tmp/sorted" > "$tmp/shuffled-1"
 shuf --random-source="$tmp/seed2" "$tmp/sorted" > "$tmp/shuffled-2"
 
-for order in sorted reversed shuffled-1 shuffled-2; do
+orders="sorted reversed shuffled-1 shuffled-2"
+# a collection at every allocation makes one order take as long as the conformance programs
+# each in a process of its own: make stress replays the sorted order only
+case $D in *-stress) orders=sorted ;; esac
+for order in $orders; do
     # shellcheck disable=SC2046
     (cd "$conf" && ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0} \
         "$D" "$here/replay.lisp" $(cat "$tmp/$order")) > "$tmp/out" 2> "$tmp/err" < /dev/null
