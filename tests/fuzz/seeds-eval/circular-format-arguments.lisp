@@ -1,6 +1,6 @@
 (defvar *l* (list 1 (list 2 3)))
 (defvar *c* (make-condition 'simple-error :format-control "~a and ~a" :format-arguments *l*))
-(setf (cdr (last *l*)) *l*)
+(progn (setf (cdr (last *l*)) *l*) nil)
 (format nil "column: ~a" *c*)
 (princ-to-string *c*)
 (make-condition 'simple-error :format-control "~a" :format-arguments *l*)
