@@ -1,0 +1,6 @@
+(let* ((l (list 1 (list 2 3)))
+       (c (make-condition 'simple-error :format-control "~a and ~a" :format-arguments l)))
+  (setf (cdr (last l)) l)
+  (list (format nil "column: ~a" c) (princ-to-string c)
+        (ignore-errors (make-condition 'simple-error :format-control "~a" :format-arguments l))))
+(let ((l (list 'a))) (setf (cdr l) l) (ignore-errors (error 'simple-error :format-control "~a" :format-arguments l)) nil)
