@@ -3,10 +3,11 @@
 ;;; the figure, pose it, render, look.
 ;;;
 ;;; A muscle function takes the joint's axis and angle in degrees and returns the property
-;;; list (:parent-shift m1 :child-shift m2 :parent-scale s1 :child-scale s2) the modeller
-;;; applies to the connection plates on either side of the joint: a shift moves a plate along
-;;; its part's axis, positive toward the joint; a scale grows it about its centroid.  The
-;;; control plates then rescale so that the joint region keeps its volume.
+;;; list (:parent-shift m1 :child-shift m2 :parent-scale s1 :child-scale s2 :pivot-shift
+;;; (dx dy dz)) the modeller applies: a shift moves the connection plate on that side of the
+;;; joint along its part's axis, positive toward the joint; a scale grows it about its
+;;; centroid; the pivot shift moves the point the joint turns about (the shoulder's girdle).
+;;; The control plates then rescale so that the joint region keeps its volume.
 ;;;
 ;;; Angles are those of the right side.  The figure's left side is its mirror image in the
 ;;; plane x = 0, and a mirror keeps a rotation about x but turns one about y or z the other
@@ -41,27 +42,73 @@ and the shank's plate slides up onto the knee ring (the crease at the back of th
 
 (defun left-shoulder-muscle (axis degrees)
   "The left shoulder's muscle: SHOULDER-MUSCLE given the angle the right side would have
-(a mirror keeps rotations about x and reverses those about y and z)."
-  (shoulder-muscle axis (if (eq axis :x) degrees (- degrees))))
+(a mirror keeps rotations about x and reverses those about y and z), its pivot shift
+mirrored in x."
+  (let* ((e (shoulder-muscle axis (if (eq axis :x) degrees (- degrees))))
+         (p (getf e :pivot-shift)))
+    (when p
+      (setf (getf e :pivot-shift) (list (- (first p)) (second p) (third p))))
+    e))
+
+(defparameter *shoulder-girdle*
+  '(:glenoid (2.0 -5.0 11.0) :clavicle (-10.0 -1.0 11.0) :share 1/3)
+  "How the shoulder girdle carries a rising arm, as offsets in the average man's
+centimetres from the shoulder joint's pivot (which lies below and in front of the arm, for
+the lowered arm): the humerus turns about :GLENOID, the top of the arm at the joint ring,
+and the clavicle with the scapula turns the glenoid up about :CLAVICLE, 12 cm nearer the
+midline, by :SHARE of the elevation (the scapulohumeral rhythm: about one degree of the
+girdle for two of the humerus).")
+
+(defun turn-about-y (degrees v)
+  "The vector V = (x y z) turned DEGREES about the y axis (right-handed)."
+  (let* ((a (* pi (/ degrees 180))) (c (cos a)) (s (sin a)))
+    (list (+ (* c (first v)) (* s (third v)))
+          (second v)
+          (- (* c (third v)) (* s (first v))))))
+
+(defun girdle-pivot-shift (degrees)
+  "The pivot shift that turns a rising arm as the shoulder girdle does (*SHOULDER-GIRDLE*):
+the humerus by (1 - share) DEGREES about the glenoid, then the glenoid with it by share
+DEGREES about the clavicle's centre.  Two turns about parallel axes are one turn by their
+sum about a third centre C, the fixed point of the composite map p -> R p + t, i.e. the
+solution of (I - R) C = t in the plane of the turn; C is returned as the offset from the
+pivot (y 0: a turn about y does not see it)."
+  (let* ((g (getf *shoulder-girdle* :glenoid))
+         (k (getf *shoulder-girdle* :clavicle))
+         (share (getf *shoulder-girdle* :share))
+         ;; the pivot itself (the origin of the offsets) carried by both turns
+         (q (mapcar #'+ g (turn-about-y (* (- 1 share) degrees) (mapcar #'- g))))
+         (tr (mapcar #'+ k (turn-about-y (* share degrees) (mapcar #'- q k))))
+         (a (* pi (/ degrees 180)))
+         (c (- 1 (cos a)))
+         (s (sin a))
+         ;; I - R in (x z) is ((c -s) (s c)); its determinant is c^2 + s^2 = 2 (1 - cos a)
+         (det (+ (* c c) (* s s))))
+    (list (/ (+ (* c (first tr)) (* s (third tr))) det)
+          0
+          (/ (- (* c (third tr)) (* s (first tr))) det))))
 
 (defun shoulder-muscle (axis degrees)
-  "The shoulder turns its arm about a pivot a little below the arm's axis and in front of
-it (see *ARM-JOINTS*), so a lowered arm hangs clear of the chest, and its joint ring does
-not turn (coefficient 0): the whole bend is taken by the band between the ring and the
-arm's first plate.  Lowering the arm about y shrinks the chest's shoulder cap by a quarter
-and moves it 1 cm out over the arm, so the top of the shoulder rounds over the deltoid
-instead of standing as a corner above it, and slides the arm's first plate 3.5 cm away
-from the joint along the arm, so the underside of the band stretches into a soft armpit
-instead of folding into the chest; raising it (y < 0 on the right) only slides that plate
-1 cm out.  The angles are the right side's: the left shoulder's muscle is
-LEFT-SHOULDER-MUSCLE, which mirrors them.  Swinging the arm forward or back (z) slides and
-slims that plate likewise, so the arm's inner side does not fold into the pectoral."
+  "The shoulder turns a lowered arm about a pivot a little below the arm's axis and in
+front of it (see *ARM-JOINTS*), so a lowered arm hangs clear of the chest, and its joint
+ring does not turn (coefficient 0): the whole bend is taken by the band between the ring
+and the arm's first plate.  Lowering the arm about y shrinks the chest's shoulder cap by a
+quarter and moves it 1 cm out over the arm, so the top of the shoulder rounds over the
+deltoid instead of standing as a corner above it, and slides the arm's first plate 3.5 cm
+away from the joint along the arm, so the underside of the band stretches into a soft
+armpit instead of folding into the chest.  Raising it (y < 0 on the right) slides that
+plate 1 cm out and moves the pivot to where the shoulder girdle turns the arm
+(GIRDLE-PIVOT-SHIFT): about the top of the arm, whose root the girdle lifts, so the raised
+arm rises clear of the trapezius and the neck instead of turning into them.  The angles
+are the right side's: the left shoulder's muscle is LEFT-SHOULDER-MUSCLE, which mirrors
+them.  Swinging the arm forward or back (z) slides and slims that plate likewise, so the
+arm's inner side does not fold into the pectoral."
   (let ((f (flex-fraction degrees 90)))
     (case axis
       (:y (if (>= degrees 0)
               (list :parent-shift (* 1.0 f) :parent-scale (- 1 (* 0.25 f))
                     :child-shift (* -3.5 f))
-              (list :child-shift (* -1.0 f))))
+              (list :child-shift (* -1.0 f) :pivot-shift (girdle-pivot-shift degrees))))
       (:z (list :child-shift (* -3.0 f) :child-scale (- 1 (* 0.1 f))))
       (t nil))))
 

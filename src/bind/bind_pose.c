@@ -20,7 +20,8 @@ static int axis_arg(const char *fn, V v)
 /* Reads one muscle function's answer, a property list, into e; fn and joint name it. */
 static void read_muscle_plist(const char *fn, const char *joint, V plist, MuscleEffect *e)
 {
-    static const char *const keys[] = { "PARENT-SHIFT", "CHILD-SHIFT", "PARENT-SCALE", "CHILD-SCALE" };
+    static const char *const keys[] = { "PARENT-SHIFT", "CHILD-SHIFT", "PARENT-SCALE", "CHILD-SCALE",
+                                        "PIVOT-SHIFT" };
     *e = muscle_effect_none();
     intptr_t len = lisp_list_length(plist);
     if (len < 0 || len % 2)
@@ -28,10 +29,23 @@ static void read_muscle_plist(const char *fn, const char *joint, V plist, Muscle
     for (V p = plist; IS_CONS(p); p = CDR(CDR(p))) {
         V key = CAR(p), val = CAR(CDR(p));
         int k = -1;
-        for (int i = 0; i < 4; i++)
+        for (int i = 0; i < 5; i++)
             if (key == lisp_keyword(keys[i])) k = i;
         if (k < 0)
-            lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned an unknown key (expected :parent-shift :child-shift :parent-scale :child-scale)", fn, joint);
+            lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned an unknown key (expected :parent-shift :child-shift :parent-scale :child-scale :pivot-shift)", fn, joint);
+        if (k == 4) {
+            double d[3];
+            if (lisp_list_length(val) != 3)
+                lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned a PIVOT-SHIFT that is not a list (dx dy dz) of finite reals", fn, joint);
+            V q = val;
+            for (int i = 0; i < 3; i++, q = CDR(q)) {
+                if (!lisp_is_real(CAR(q)) || !isfinite(lisp_to_double(CAR(q))))
+                    lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned a PIVOT-SHIFT that is not a list (dx dy dz) of finite reals", fn, joint);
+                d[i] = lisp_to_double(CAR(q));
+            }
+            memcpy(e->pivot_shift, d, sizeof d);
+            continue;
+        }
         if (!lisp_is_real(val) || !isfinite(lisp_to_double(val)))
             lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned a %s that is not a finite real", fn, joint, keys[k]);
         double d = lisp_to_double(val);

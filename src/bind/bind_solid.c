@@ -76,7 +76,7 @@ DEFUN("NULL-SOLID", null_solid, 1, -1,
       "and :end) on one ring, carrying a joint named NAME. PIVOT is the rotation origin\n"
       "(default the plate's centroid); the ring turns by COEFFICIENT times the joint angle;\n"
       "MUSCLE is a function of (axis degrees) returning a property list (:parent-shift m1\n"
-      ":child-shift m2 :parent-scale s1 :child-scale s2); AXES a list of the allowed axes\n"
+      ":child-shift m2 :parent-scale s1 :child-scale s2 :pivot-shift (dx dy dz)); AXES a list of the allowed axes\n"
       "(:x :y :z; default all); LIMITS a list of (axis min max) in degrees; VOLUME-LEVEL K\n"
       "holds the volume of the joint region after K subdivision steps (default\n"
       "*volume-level*, read when the solid is posed). A joint keeps its region's volume only\n"

@@ -90,6 +90,9 @@ typedef struct Joint {
     int axes;                /* AXIS_* mask of allowed axes */
     double limits[3][2];     /* [axis][min,max] in degrees */
     double angle[3];         /* current angles about x, y, z, degrees */
+    double shift[3];         /* posed: how far the pivot the joint turns about stands from
+                                `pivot` (parent's rest frame), as the muscle effect gave it
+                                for the current angles; 0 at rest */
     int volume_level;        /* hold the volume of the region after this many subdivisions */
     int level_given;         /* 1: volume_level was chosen for this joint; 0: it follows the
                                 default level posing is given (pose_default_volume_level) */

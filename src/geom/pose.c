@@ -16,7 +16,7 @@
 
 MuscleEffect muscle_effect_none(void)
 {
-    MuscleEffect e = {0, 0, 1, 1};
+    MuscleEffect e = {0, 0, 1, 1, {0, 0, 0}};
     return e;
 }
 
@@ -26,6 +26,23 @@ void muscle_effect_add(MuscleEffect *sum, const MuscleEffect *axis)
     sum->child_shift += axis->child_shift;
     sum->parent_scale += axis->parent_scale - 1;
     sum->child_scale += axis->child_scale - 1;
+    for (int k = 0; k < 3; k++) sum->pivot_shift[k] += axis->pivot_shift[k];
+}
+
+/* Every joint's shift: the effects' pivot shifts (NULL: none), saved to `old` (3 per joint)
+ * when old is not NULL, so that a failed pose can put them back. */
+static void set_shifts(Model *m, const MuscleEffect *effects, double *old)
+{
+    for (int j = 0; j < m->njoints; j++) {
+        double *s = m->joints[j].shift;
+        if (old) memcpy(old + 3 * j, s, 3 * sizeof(double));
+        for (int k = 0; k < 3; k++) s[k] = effects ? effects[j].pivot_shift[k] : 0;
+    }
+}
+
+static void restore_shifts(Model *m, const double *old)
+{
+    for (int j = 0; j < m->njoints; j++) memcpy(m->joints[j].shift, old + 3 * j, 3 * sizeof(double));
 }
 
 /* Moves ring r by `shift` along d and scales it about its centroid by s, in place on local
@@ -104,11 +121,19 @@ done:
 int pose_apply(Model *m, const MuscleEffect *effects)
 {
     if (!m) return geom_fail(GEOM_EINVAL, "no solid");
+    if (effects)
+        for (int j = 0; j < m->njoints; j++)
+            if (!v3_finite(effects[j].pivot_shift))
+                return geom_fail(GEOM_EINVAL, "joint %s: the muscle effect's pivot shift is not finite", joint_label(m, j));
     double *out = malloc(3 * ((size_t)(m->mesh.nv > 0 ? m->mesh.nv : 0) + 1) * sizeof(double));
-    if (!out) return geom_fail(GEOM_ENOMEM, "out of memory");
+    double *old = malloc(3 * ((size_t)m->njoints + 1) * sizeof(double));
+    if (!out || !old) { free(out); free(old); return geom_fail(GEOM_ENOMEM, "out of memory"); }
+    set_shifts(m, effects, old);
     int rc = pose_compute(m, effects, out);
     if (!rc) memcpy(m->mesh.xyz, out, 3 * (size_t)m->mesh.nv * sizeof(double));
+    else restore_shifts(m, old);
     free(out);
+    free(old);
     return rc;
 }
 
@@ -156,6 +181,7 @@ void pose_reset(Model *m)
     if (!m) return;
     for (int j = 0; j < m->njoints; j++)
         m->joints[j].angle[0] = m->joints[j].angle[1] = m->joints[j].angle[2] = 0;
+    set_shifts(m, NULL, NULL);
     if (m->mesh.nv > 0 && m->mesh.xyz && m->rest)
         memcpy(m->mesh.xyz, m->rest, 3 * (size_t)m->mesh.nv * sizeof(double));
 }
@@ -184,7 +210,11 @@ int pose_joint_frame(const Model *m, int joint, double r[9], double pivot[3])
     int pp = m->joints[joint].parent_part;
     const Xform *pa = pp >= 0 ? &F.part[pp] : &xform_identity;
     if (r) memcpy(r, pa->r, sizeof pa->r);
-    if (pivot) xform_point(pa, m->joints[joint].pivot, pivot);
+    if (pivot) {
+        const Joint *J = &m->joints[joint];
+        double p[3] = {J->pivot[0] + J->shift[0], J->pivot[1] + J->shift[1], J->pivot[2] + J->shift[2]};
+        xform_point(pa, p, pivot);
+    }
     frames_free(&F);
     return GEOM_OK;
 }
@@ -279,6 +309,8 @@ static int skinning_begin(Model *m, const LbsWeights **w, LbsWeights *own, Frame
         lbs_weights_free(own);
         return geom_fail(GEOM_EINVAL, "the weights are for %d vertices, the solid has %d", (*w)->nv, m->mesh.nv);
     }
+    /* skinning turns the bones about their own pivots: no muscle moves them */
+    set_shifts(m, NULL, NULL);
     if ((rc = frames_compute(m, F))) { lbs_weights_free(own); return rc; }
     return GEOM_OK;
 }
@@ -384,13 +416,17 @@ int pose_skin(Model *m, int method, LbsWeights *w)
 int pose_set(Model *m, const double *angles, int method, const MuscleEffect *effects, LbsWeights *w)
 {
     int nj = m->njoints;
-    double *old = malloc(sizeof(double) * 3 * (size_t)(nj ? nj : 1));
+    double *old = malloc(sizeof(double) * 6 * (size_t)(nj ? nj : 1));
     if (!old) return geom_fail(GEOM_ENOMEM, "out of memory");
+    double *old_shift = old + 3 * (size_t)nj;
     for (int j = 0; j < nj; j++) memcpy(old + 3 * j, m->joints[j].angle, sizeof(double) * 3);
     for (int j = 0; j < nj; j++) memcpy(m->joints[j].angle, angles + 3 * j, sizeof(double) * 3);
+    for (int j = 0; j < nj; j++) memcpy(old_shift + 3 * j, m->joints[j].shift, sizeof(double) * 3);
     int rc = method == POSE_PLATES ? pose_apply(m, effects) : pose_skin(m, method, w);
-    if (rc)
+    if (rc) {
         for (int j = 0; j < nj; j++) memcpy(m->joints[j].angle, old + 3 * j, sizeof(double) * 3);
+        restore_shifts(m, old_shift);
+    }
     free(old);
     return rc;
 }

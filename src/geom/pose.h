@@ -13,7 +13,13 @@
  * The rule, for each joint J between parent part A and child part B:
  *  1. every vertex of a part hanging below J (B and all beyond) turns by R_J about the pivot,
  *     composed with A's own motion;
- *  2. J's ring turns about the pivot by R(coefficient x angles), composed with A's motion;
+ *  2. J's ring turns about the pivot by R(coefficient x angles), composed with A's motion.
+ *     The pivot of steps 1 and 2 is J.pivot moved by the muscle effect's pivot_shift (a
+ *     vector in A's rest frame; 0 without a muscle), kept in J.shift while posed: turning
+ *     about a moved pivot is the turn about J.pivot followed by a translation
+ *     (I - R)(pivot_shift), so it moves nothing at angle 0, and a pivot_shift that grows
+ *     with the angle moves the joint's centre as the joint turns (a shoulder girdle that
+ *     carries the arm up and in as the arm rises);
  *  3. the muscle effect: A's connection ring (J.parent_ring) moves by parent_shift along A's
  *     axis and B's (J.child_ring) by child_shift along B's axis, positive toward the joint,
  *     each then scaled about its centroid by parent_scale / child_scale. A part's axis is the
@@ -47,12 +53,13 @@
 typedef struct MuscleEffect {
     double parent_shift, child_shift;   /* along the part axes, positive toward the joint */
     double parent_scale, child_scale;   /* about the ring centroids; 1 = unchanged */
+    double pivot_shift[3];              /* the joint turns about pivot + pivot_shift */
 } MuscleEffect;
 
 /* The effect of no muscle: shifts 0, scales 1. */
 MuscleEffect muscle_effect_none(void);
-/* Adds one axis's effect to a sum started at muscle_effect_none(): shifts add, and scales
- * add their departures from 1 (scale = 1 + sum(s_axis - 1)). */
+/* Adds one axis's effect to a sum started at muscle_effect_none(): shifts add (the pivot
+ * shifts as vectors), and scales add their departures from 1 (scale = 1 + sum(s_axis - 1)). */
 void muscle_effect_add(MuscleEffect *sum, const MuscleEffect *axis);
 
 /* Recomputes m->mesh.xyz from m->rest and every joint's angle[] by the rule above.
@@ -78,7 +85,8 @@ void pose_reset(Model *m);
 int pose_move_vertex(Model *m, int index, const double d[3], const MuscleEffect *effects);
 
 /* The joint's frame as posed now: its rotation (the parent part's, row-major, without the
- * joint's own angles) and its pivot's posed position. Either output may be NULL. */
+ * joint's own angles) and its pivot's posed position (pivot + shift carried by the parent
+ * part's motion). Either output may be NULL. */
 int pose_joint_frame(const Model *m, int joint, double r[9], double pivot[3]);
 
 /* ----- joint regions -----------------------------------------------------------------------

@@ -120,7 +120,7 @@ int check_model(const Model *m)
             || m->rings[J->child_ring].role == RING_JOINT
             || m->rings[J->child_ring].owner != J->child_part))
             return geom_fail(GEOM_EINVAL, "joint %s: its child connection ring is not a ring of its child part", nm);
-        if (!v3_finite(J->pivot) || !isfinite(J->coefficient) || !v3_finite(J->angle))
+        if (!v3_finite(J->pivot) || !isfinite(J->coefficient) || !v3_finite(J->angle) || !v3_finite(J->shift))
             return geom_fail(GEOM_EINVAL, "joint %s has a non-finite pivot, coefficient or angle", nm);
         if (J->volume_level < 0 || J->volume_level > POSE_MAX_VOLUME_LEVEL)
             return geom_fail(GEOM_EINVAL, "joint %s: volume level %d is not in 0..%d", nm,
@@ -163,12 +163,13 @@ int frames_compute(const Model *m, Frames *f)
             int pj = J->parent_part >= 0 ? m->parts[J->parent_part].joint : -1;
             if (pj >= 0 && !done[pj]) continue;
             const Xform *pa = pj >= 0 ? &f->child[pj] : &xform_identity;
-            double r[9];
+            double r[9], pivot[3];
+            for (int k = 0; k < 3; k++) pivot[k] = J->pivot[k] + J->shift[k];
             joint_matrix(J->angle, 1.0, r);
-            Xform local = xform_about(r, J->pivot);
+            Xform local = xform_about(r, pivot);
             f->child[j] = xform_compose(pa, &local);
             joint_matrix(J->angle, J->coefficient, r);
-            local = xform_about(r, J->pivot);
+            local = xform_about(r, pivot);
             f->ring[j] = xform_compose(pa, &local);
             done[j] = 1;
             f->order[placed++] = j;

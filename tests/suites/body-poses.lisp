@@ -1,16 +1,8 @@
 ;;; The ten everyday poses of the figure: each succeeds, keeps the volume, and leaves the
 ;;; level-2 surface free of crossing triangles (SELF-CROSSINGS counts the pairs of triangles
-;;; sharing no vertex that pass through each other), except the one noted below.
+;;; sharing no vertex that pass through each other).
 
 (require "body")
-
-(defparameter *not-yet-clear*
-  ;; reaching up: with one pivot per shoulder the raised arm turns into the trapezius (the
-  ;; pivot that lets a lowered arm hang clear of the chest moves a raised one inward); it
-  ;; needs a shoulder girdle that rises with the arm.  The count is a bound, so that it can
-  ;; only get better.
-  '(("reaching up" 700))
-  "Poses whose level-2 surface still crosses itself, with the most crossing pairs allowed.")
 
 (defvar *rest* (make-body) "The figure at rest, built once.")
 (defvar *rest-volume* (solid-volume *rest*))
@@ -40,13 +32,10 @@ at volume level 0, the level-3 surface's at volume level 3; and the posed figure
 
 (deftest everyday-poses-do-not-cross ()
   (dolist (r *pose-results*)
-    (let* ((name (first r))
-           (n (second r))
-           (bound (second (assoc name *not-yet-clear* :test #'string=))))
+    (let ((name (first r))
+          (n (second r)))
       (format t "~&~20a ~5d crossing pairs~%" name n)
-      (if bound
-          (is-equal (list name t) (list name (<= n bound)))
-          (is-equal (list name 0) (list name n))))))
+      (is-equal (list name 0) (list name n)))))
 
 (deftest everyday-poses-keep-the-volume ()
   ;; the paper's rule holds the control polyhedron's volume; with *volume-level* 3 the

@@ -3,7 +3,7 @@
 ;;; a light and a heavy man and woman keep their lengths within 3 % and weigh what they
 ;;; should (volume = mass / *body-density*); every figure has the same parts, joints and
 ;;; faces, is its own mirror image, and takes the ten everyday poses without crossing
-;;; itself (reaching up within the bound the man has).  The tables are printed.
+;;; itself.  The tables are printed.
 
 (require "body-measures")
 
@@ -124,10 +124,6 @@ the vertex nearest it."
 
 ;;; The ten everyday poses on every figure
 
-(defparameter *reaching-up-bound* 700
-  "The crossing pairs allowed in the pose reaching up, as for the average man (whose raised
-arm turns into the trapezius: it needs a shoulder girdle that rises with the arm).")
-
 (deftest everyday-poses-hold-for-every-figure ()
   (dolist (args *figures*)
     (let ((counts nil)
@@ -142,9 +138,7 @@ arm turns into the trapezius: it needs a shoulder girdle that rises with the arm
             ;; the paper's rule keeps the control polyhedron's volume
             (is-equal (list args (first p) t)
                       (list args (first p) (< (abs (/ (- (solid-volume b) v0) v0)) 1d-9)))
-            (if (string= (first p) "reaching up")
-                (is-equal (list args (first p) t) (list args (first p) (<= n *reaching-up-bound*)))
-                (is-equal (list args (first p) 0) (list args (first p) n))))))
+            (is-equal (list args (first p) 0) (list args (first p) n)))))
       (format t "~&~{~(~s~) ~}crossing pairs: ~{~d~^ ~}~%" args (nreverse counts)))))
 
 (deftest the-volume-rule-holds-at-level-3-on-every-figure ()
