@@ -65,3 +65,33 @@ at volume level 0, the level-3 surface's at volume level 3; and the posed figure
   (let ((b (make-body)))
     (pose b '(("right-shoulder" :z 90) ("right-elbow" :z 150)))
     (is (< 0 (self-crossings b :level 2)))))
+
+(deftest the-girdle-is-two-turns-in-one ()
+  ;; GIRDLE-PIVOT-SHIFT's centre C turns any point as the humerus's turn about the glenoid
+  ;; followed by the girdle's about the clavicle's centre
+  (let ((g (getf *shoulder-girdle* :glenoid))
+        (k (getf *shoulder-girdle* :clavicle))
+        (share (getf *shoulder-girdle* :share)))
+    (dolist (deg '(-5 -30 -80 -90))
+      (let ((c (girdle-pivot-shift deg)))
+        (dolist (v '((3 1 -2) (30 0 5) (-7 4 12)))
+          (let ((one (mapcar #'+ c (turn-about-y deg (mapcar #'- v c))))
+                (two (let ((q (mapcar #'+ g (turn-about-y (* (- 1 share) deg) (mapcar #'- v g)))))
+                       (mapcar #'+ k (turn-about-y (* share deg) (mapcar #'- q k))))))
+            (is-near (first two) (first one) 1d-9)
+            (is-near (second two) (second one) 1d-9)
+            (is-near (third two) (third one) 1d-9)))))))
+
+(deftest a-raised-arm-turns-about-the-girdle ()
+  ;; reaching up: the shoulder's pivot moves up to the top of the arm and the girdle lifts it;
+  ;; the left's is the right's mirror image; lowering the arm keeps the pivot below the arm
+  (let ((b (fifth (assoc "reaching up" *pose-results* :test #'string=)))
+        (down (fifth (assoc "arms at the sides" *pose-results* :test #'string=))))
+    (let ((r (joint-pivot b "right-shoulder"))
+          (l (joint-pivot b "left-shoulder"))
+          (rest (joint-pivot *rest* "right-shoulder")))
+      (is-near (- (first r)) (first l) 1d-9)
+      (is-near (second r) (second l) 1d-9)
+      (is-near (third r) (third l) 1d-9)
+      (is (> (third r) (+ (third rest) 10)))
+      (is-equal rest (joint-pivot down "right-shoulder")))))

@@ -137,3 +137,39 @@
     (rotate-joint arm "elbow" :y 90)
     ;; (1 0 26) about (0 0 10) by +90 about y goes to (16 0 9)
     (is-equal '(16.0 0.8660254037844387 11.0) (second (solid-bounds arm)))))
+
+;;; A muscle's :pivot-shift moves the point the joint turns about
+
+(defun raised-pivot-muscle (axis degrees)
+  (declare (ignore axis degrees))
+  (list :pivot-shift '(0 0 2)))
+
+(defun bad-pivot-muscle (axis degrees)
+  (declare (ignore axis degrees))
+  (list :pivot-shift '(1 2)))
+
+(deftest pivot-shift-moves-the-turning-point ()
+  (let* ((arm (make-arm :muscle 'raised-pivot-muscle))
+         (tip (nearest-vertex arm '(1 0 20))))
+    (rotate-joint arm "elbow" :y 90)
+    ;; (1 0 20) about (0 0 12) by +90 about y: (1 0 8) -> (8 0 -1), plus (0 0 12)
+    (let ((p (nth tip (solid-vertices arm))))
+      (is-near 8.0 (first p) 1d-9)
+      (is-near 0.0 (second p) 1d-9)
+      (is-near 11.0 (third p) 1d-9))
+    (is-equal '(0.0d0 0.0d0 12.0d0) (mapcar (lambda (c) (float c 1d0)) (joint-pivot arm "elbow")))
+    ;; saved and read back: the same pivot and the same positions
+    (let* ((path "/tmp/dessin-pivot-shift.model")
+           (b (progn (save-model arm path) (load-model path))))
+      (is-equal (joint-pivot arm "elbow") (joint-pivot b "elbow"))
+      (is-equal (solid-vertices arm) (solid-vertices b))
+      (delete-file path))
+    (reset-pose arm)
+    (is-equal '(0.0d0 0.0d0 10.0d0) (mapcar (lambda (c) (float c 1d0)) (joint-pivot arm "elbow")))))
+
+(deftest pivot-shift-must-be-three-reals ()
+  (let ((a (make-arm :muscle 'bad-pivot-muscle)))
+    (is-equal "POSE: the muscle function of joint elbow returned a PIVOT-SHIFT that is not a list (dx dy dz) of finite reals"
+              (handler-case (pose a '(("elbow" :y 30)))
+                (geometry-error (e) (princ-to-string e))))
+    (is-equal 0 (joint-angle a "elbow" :y))))

@@ -104,6 +104,28 @@ static void test_exact_text(void)
     model_free(&m);
 }
 
+/* A joint posed about a moved pivot (Joint.shift) writes the shift as a 15th item and reads
+ * it back; a joint without one writes 14 (the exact text above). */
+static void test_pivot_shift_kept(void)
+{
+    Model arm;
+    arm_make(&arm, 1.5);
+    arm.joints[0].angle[1] = -45;
+    arm.joints[0].shift[0] = 0.5; arm.joints[0].shift[1] = -1.25; arm.joints[0].shift[2] = 0.1 + 0.2;
+    char *text = NULL;
+    size_t len = 0;
+    CHECK_INT("format with a shift", GEOM_OK, model_format(&arm, "arm", NULL, &text, &len));
+    CHECK("the shift follows the muscle", strstr(text, " nil (0.5 -1.25 0.30000000000000004))") != NULL);
+    ModelFile f;
+    CHECK_INT("reads the shift", GEOM_OK, model_parse(text, len, "arm", &f));
+    CHECK("shift read back exactly", f.m.joints[0].shift[0] == 0.5 && f.m.joints[0].shift[1] == -1.25
+          && f.m.joints[0].shift[2] == 0.1 + 0.2);
+    CHECK("the arm comes back identical", same_model(&arm, &f.m));
+    model_file_free(&f);
+    free(text);
+    model_free(&arm);
+}
+
 static void test_round_trip_arm(void)
 {
     Model arm;
@@ -275,6 +297,7 @@ int main(void)
 {
     test_exact_text();
     test_round_trip_arm();
+    test_pivot_shift_kept();
     test_malformed();
     test_model_ops();
     return check_status();

@@ -149,7 +149,7 @@ static void test_reproducible(void)
     Model m;
     arm_make(&m, 2);
     int nv = m.mesh.nv;
-    MuscleEffect e1 = {0.3, 0.7, 1.1, 0.9}, e2 = {-1.0, 1.5, 0.95, 1.05};
+    MuscleEffect e1 = {0.3, 0.7, 1.1, 0.9, {0, 0, 0}}, e2 = {-1.0, 1.5, 0.95, 1.05, {0, 0, 0}};
     double *direct = malloc(3 * (size_t)nv * sizeof(double));
     m.joints[0].angle[1] = 120;
     m.joints[0].angle[0] = 10;
@@ -173,7 +173,7 @@ static void test_muscle_shifts(void)
 {
     Model m;
     arm_make(&m, 2);
-    MuscleEffect e = {1.5, 2.0, 1.2, 1.0};
+    MuscleEffect e = {1.5, 2.0, 1.2, 1.0, {0, 0, 0}};
     CHECK_INT("muscle at 0 degrees", GEOM_OK, pose_apply(&m, &e));
     double c[3];
     ring_center(&m, 4, c);
@@ -199,11 +199,74 @@ static void test_muscle_shifts(void)
     CHECK("child plate (22,0,0) turned: (20,0,-2)", fabs(c[0] - 20) < 1e-13 && fabs(c[1]) < 1e-13 && fabs(c[2] + 2) < 1e-13);
 
     /* sums over axes */
-    MuscleEffect s = muscle_effect_none(), ax = {0.5, -0.25, 1.1, 0.8};
+    MuscleEffect s = muscle_effect_none(), ax = {0.5, -0.25, 1.1, 0.8, {0, 0, 0}};
     muscle_effect_add(&s, &ax);
     muscle_effect_add(&s, &ax);
     CHECK("effects summed over axes",
           s.parent_shift == 1.0 && s.child_shift == -0.5 && fabs(s.parent_scale - 1.2) < 1e-15 && fabs(s.child_scale - 0.6) < 1e-15);
+    model_free(&m);
+}
+
+/* A muscle's pivot shift: the joint turns about pivot + shift, which moves nothing at angle
+ * 0; the shift is kept with the joint while posed, reported by the joint frame, put back by a
+ * failed pose and cleared by reset and by skinning. */
+static void test_pivot_shift(void)
+{
+    enum { P = RING_PLATE, N = RING_CONNECTION, J = RING_JOINT };
+    const RingSpec rs[] = {{-8, 1, 0, P}, {-4, 1, 0, N}, {0, 1, 0, J}, {1, 1, 1, N}, {5, 1, 1, P}};
+    static const char *const parts[] = {"a", "b"};
+    static const char *const joints[] = {"j"};
+    Model m;
+    arm_build(&m, rs, 5, 6, parts, 2, joints, 1);
+    MuscleEffect e = muscle_effect_none();
+    e.pivot_shift[0] = 1;
+    CHECK_INT("a shift at angle 0", GEOM_OK, pose_apply(&m, &e));
+    CHECK("at angle 0 nothing moves", same_points(m.mesh.xyz, m.rest, m.mesh.nv, 0));
+    m.joints[0].angle[2] = 90;
+    CHECK_INT("z 90 about (1,0,0)", GEOM_OK, pose_apply(&m, &e));
+    /* (5,1,0) - (1,0,0) = (4,1,0) -> Rz 90 (-1,4,0) -> + (1,0,0) = (0,4,0) */
+    const double *v = m.mesh.xyz + 3 * (4 * 6 + 0);
+    CHECK("child vertex (5,1,0) -> (0,4,0)", v[0] == 0 && v[1] == 4 && v[2] == 0);
+    v = m.mesh.xyz + 3 * (3 * 6 + 0);                   /* rest (1, 1, 0) -> (0,0,0) */
+    CHECK("child vertex (1,1,0) -> (0,0,0)", v[0] == 0 && v[1] == 0 && v[2] == 0);
+    /* the joint ring turns 45 about the moved pivot: (0,1,0) -> (1 - sqrt 2, 0, 0) */
+    v = m.mesh.xyz + 3 * (2 * 6 + 0);
+    CHECK_NEAR("joint ring x", 1 - sqrt(2), v[0], 1e-15);
+    CHECK_NEAR("joint ring y", 0, v[1], 1e-15);
+    CHECK("parent part does not move", same_points(m.mesh.xyz, m.rest, 12, 0));
+    double p[3];
+    CHECK_INT("joint frame", GEOM_OK, pose_joint_frame(&m, 0, NULL, p));
+    CHECK("the frame's pivot is the moved one", p[0] == 1 && p[1] == 0 && p[2] == 0);
+    CHECK("the shift is kept with the joint", m.joints[0].shift[0] == 1 && m.joints[0].shift[1] == 0);
+    /* a failed pose keeps the shift and the positions */
+    double before[3 * 30];
+    memcpy(before, m.mesh.xyz, sizeof before);
+    MuscleEffect bad = e;
+    bad.pivot_shift[1] = NAN;
+    CHECK_INT("a non-finite shift fails", GEOM_EINVAL, pose_apply(&m, &bad));
+    CHECK("the shift stays", m.joints[0].shift[0] == 1 && m.joints[0].shift[1] == 0);
+    CHECK("the pose stays", same_points(m.mesh.xyz, before, 30, 0));
+    bad = e;
+    bad.child_scale = -1;
+    CHECK_INT("a bad scale fails after the shift is set", GEOM_EINVAL, pose_apply(&m, &bad));
+    CHECK("the shift is put back", m.joints[0].shift[0] == 1);
+    /* summed over axes as vectors */
+    MuscleEffect s = muscle_effect_none();
+    muscle_effect_add(&s, &e);
+    muscle_effect_add(&s, &e);
+    CHECK("pivot shifts add", s.pivot_shift[0] == 2 && s.pivot_shift[1] == 0 && s.pivot_shift[2] == 0);
+    /* skinning turns about the joint's own pivot: (5,1,0) about the origin -> (-1,5,0) */
+    LbsWeights w = {0};
+    CHECK_INT("LBS weights", GEOM_OK, lbs_weights(&m, 0, &w));
+    CHECK_INT("LBS pose", GEOM_OK, pose_apply_lbs(&m, &w));
+    CHECK("skinning clears the shift", m.joints[0].shift[0] == 0);
+    v = m.mesh.xyz + 3 * (4 * 6 + 0);
+    CHECK_NEAR("LBS: far child vertex about the pivot, x", -1, v[0], 1e-12);
+    CHECK_NEAR("LBS: far child vertex about the pivot, y", 5, v[1], 1e-12);
+    lbs_weights_free(&w);
+    CHECK_INT("shifted again", GEOM_OK, pose_apply(&m, &e));
+    pose_reset(&m);
+    CHECK("reset clears the shift", m.joints[0].shift[0] == 0);
     model_free(&m);
 }
 
@@ -219,7 +282,7 @@ static void test_volume_kept(void)
     CHECK_INT("lbs weights", GEOM_OK, lbs_weights(&lbs, 0, &w));
     for (int a = 0; a <= 150; a += 30) {
         /* a muscle as in the paper: the upper plate moves away, the forearm's toward */
-        MuscleEffect e = {-0.5 * a / 90.0, 1.0 * a / 90.0, 1, 1};
+        MuscleEffect e = {-0.5 * a / 90.0, 1.0 * a / 90.0, 1, 1, {0, 0, 0}};
         m.joints[0].angle[1] = a;
         char name[120];
         snprintf(name, sizeof name, "pose elbow %d", a);
@@ -323,11 +386,11 @@ static void test_errors(void)
     CHECK_INT("inside the limits", GEOM_OK, pose_rotate_joint(&m, 0, 1, 30, NULL));
     double *before = malloc(3 * (size_t)nv * sizeof(double));
     memcpy(before, m.mesh.xyz, 3 * (size_t)nv * sizeof(double));
-    MuscleEffect zero = {0, 0, 0, 1};
+    MuscleEffect zero = {0, 0, 0, 1, {0, 0, 0}};
     CHECK_INT("zero muscle scale", GEOM_EINVAL, pose_rotate_joint(&m, 0, 1, 60, &zero));
     CHECK("failed pose leaves the pose and the angle", memcmp(before, m.mesh.xyz, 3 * (size_t)nv * sizeof(double)) == 0
           && m.joints[0].angle[1] == 30);
-    MuscleEffect huge = {0, 0, 5, 5};
+    MuscleEffect huge = {0, 0, 5, 5, {0, 0, 0}};
     int rc = pose_rotate_joint(&m, 0, 1, 60, &huge);
     CHECK_INT("no volume-keeping scale in range", GEOM_EINVAL, rc);
     CHECK("its message names the joint", strstr(geom_error_message(), "elbow") != NULL);
@@ -385,7 +448,7 @@ static void test_coupled_regions(void)
     m.joints[0].angle[1] = 100;
     m.joints[1].angle[1] = 60;
     m.joints[1].angle[0] = 20;
-    MuscleEffect e[2] = {{-0.5, 1, 1, 1}, {0.3, 0.6, 1, 0.9}};
+    MuscleEffect e[2] = {{-0.5, 1, 1, 1, {0, 0, 0}}, {0.3, 0.6, 1, 0.9, {0, 0, 0}}};
     CHECK_INT("coupled pose", GEOM_OK, pose_apply(&m, e));
     for (int j = 0; j < 2; j++) {
         double v;
@@ -437,6 +500,7 @@ int main(void)
     test_child_turns_and_regions();
     test_reproducible();
     test_muscle_shifts();
+    test_pivot_shift();
     test_volume_kept();
     test_no_control_plates();
     test_volume_level();
