@@ -215,7 +215,9 @@ deformation-control plate that keeps the waist's volume."
 
 (defun make-joint (kind side plate pivot)
   "The null solid of joint KIND (a symbol of the joint table) on SIDE (:right, :left or
-nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
+nil for the midline) at PLATE, turning about PIVOT (figure centimetres).  The muscle
+functions give their lengths in the average man's centimetres: the joint's muscle scale is
+the figure's *BODY-SCALE*, so a figure of any height bends as he does."
   (null-solid plate
               :name (if side
                         (format nil "~(~a~)-~(~a~)" side kind)
@@ -224,7 +226,8 @@ nil for the midline) at PLATE, turning about PIVOT (figure centimetres)."
               :coefficient (joint-coefficient kind)
               :axes (joint-axes kind)
               :limits (joint-limits kind (or side :right))
-              :muscle (joint-muscle kind (or side :right))))
+              :muscle (joint-muscle kind (or side :right))
+              :muscle-scale *body-scale*))
 
 (defun body-side-name (side part)
   (format nil "~(~a~)-~a" side part))

@@ -71,7 +71,7 @@ static int allowed_axis(const char *fn, V v)
 }
 
 DEFUN("NULL-SOLID", null_solid, 1, -1,
-      "(plate &key name pivot (coefficient 0.5) muscle axes limits volume-level)",
+      "(plate &key name pivot (coefficient 0.5) muscle axes limits volume-level (muscle-scale 1))",
       "Return the joint solid on PLATE: a zero-thickness polyhedron of two faces (:start\n"
       "and :end) on one ring, carrying a joint named NAME. PIVOT is the rotation origin\n"
       "(default the plate's centroid); the ring turns by COEFFICIENT times the joint angle;\n"
@@ -80,9 +80,11 @@ DEFUN("NULL-SOLID", null_solid, 1, -1,
       "(:x :y :z; default all); LIMITS a list of (axis min max) in degrees; VOLUME-LEVEL K\n"
       "holds the volume of the joint region after K subdivision steps (default\n"
       "*volume-level*, read when the solid is posed). A joint keeps its region's volume only\n"
-      "if a control plate lies on at least one side of it.")
+      "if a control plate lies on at least one side of it. MUSCLE-SCALE, a positive real,\n"
+      "multiplies the lengths the muscle gives (its shifts), so that one muscle function\n"
+      "serves figures of any size; scaling the solid scales it too.")
 {
-    V kv[7];
+    V kv[8];
     lisp_keys(self, argc, argv, 1, kv);
     const Plate *p = bind_plate_arg(self->name, "PLATE", argv[0]);
     JointSpec spec;
@@ -113,6 +115,11 @@ DEFUN("NULL-SOLID", null_solid, 1, -1,
             spec.limits[k][0] = lo;
             spec.limits[k][1] = hi;
         }
+    }
+    if (kv[7] != UNBOUND) {
+        spec.muscle_scale = bind_real(self->name, "MUSCLE-SCALE", kv[7]);
+        if (!(spec.muscle_scale > 0) || !isfinite(spec.muscle_scale))
+            lisp_type_error(self->name, "MUSCLE-SCALE", kv[7], "(REAL (0))");
     }
     spec.level_given = kv[6] != UNBOUND && !NILP(kv[6]);
     if (spec.level_given) spec.volume_level = bind_count(self->name, "VOLUME-LEVEL", kv[6], POSE_MAX_VOLUME_LEVEL);

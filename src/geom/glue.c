@@ -28,6 +28,7 @@ void null_solid_defaults(JointSpec *s)
     s->name = "joint";
     s->coefficient = 0.5;
     s->axes = AXIS_X | AXIS_Y | AXIS_Z;
+    s->muscle_scale = 1;
 }
 
 int null_solid(const Plate *p, const JointSpec *spec, Model *out)
@@ -86,6 +87,7 @@ int null_solid(const Plate *p, const JointSpec *spec, Model *out)
     memcpy(j->limits, spec->limits, sizeof j->limits);
     j->volume_level = spec->volume_level;
     j->level_given = spec->level_given;
+    j->muscle_scale = spec->muscle_scale;
     *out = m;
     return GEOM_OK;
 nomem:

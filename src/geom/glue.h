@@ -16,6 +16,7 @@ typedef struct JointSpec {
     double limits[3][2];     /* [axis][min, max] degrees; min == max (the default 0, 0): no limit */
     int volume_level;        /* 0: hold the control polyhedron's region volume */
     int level_given;         /* 0: volume_level is a default that posing may replace */
+    double muscle_scale;     /* 1: the muscle effect's shifts as the muscle gives them */
 } JointSpec;
 
 void null_solid_defaults(JointSpec *spec);

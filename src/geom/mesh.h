@@ -90,6 +90,9 @@ typedef struct Joint {
     int axes;                /* AXIS_* mask of allowed axes */
     double limits[3][2];     /* [axis][min,max] in degrees */
     double angle[3];         /* current angles about x, y, z, degrees */
+    double muscle_scale;     /* the muscle effect's lengths (its shifts) are multiplied by it:
+                                1 takes them as given, a figure built at another size gives
+                                its size, and scaling the solid scales it; > 0 */
     double shift[3];         /* posed: how far the pivot the joint turns about stands from
                                 `pivot` (parent's rest frame), as the muscle effect gave it
                                 for the current angles; 0 at rest */

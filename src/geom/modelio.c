@@ -163,9 +163,13 @@ int model_format(const Model *m, const char *name, const char *const *muscles, c
         put_int(&b, " ", J->level_given);
         puts_(&b, " ");
         puts_(&b, muscles && muscles[j] ? muscles[j] : "nil");
-        if (J->shift[0] != 0 || J->shift[1] != 0 || J->shift[2] != 0) {
+        if (J->shift[0] != 0 || J->shift[1] != 0 || J->shift[2] != 0 || J->muscle_scale != 1) {
             puts_(&b, " ");
             put_point(&b, J->shift);
+        }
+        if (J->muscle_scale != 1) {
+            puts_(&b, " ");
+            put_double(&b, J->muscle_scale);
         }
         puts_(&b, ")");
     }
@@ -533,9 +537,9 @@ static void build(Parse *P, int form, ModelFile *out)
     }
     i = 0;
     for (int p = first(P, joints); p >= 0 && !P->rc; p = next(P, p), i++) {
-        int f[15];
+        int f[16];
         int nf = list_len(P, p, "JOINTS");
-        if (items(P, p, "JOINTS", nf == 15 ? 15 : 14, f)) return;
+        if (items(P, p, "JOINTS", nf >= 14 && nf <= 16 ? nf : 14, f)) return;
         Joint *J = &m->joints[i];
         J->name = get_string(P, f[0], "joint name");
         J->ring = get_int(P, f[1], "joint ring", -1, nr - 1);
@@ -555,7 +559,9 @@ static void build(Parse *P, int form, ModelFile *out)
             J->limits[a][1] = get_real(P, pair[1], "joint limits");
         }
         get_point(P, f[10], "joint angles", J->angle);
-        if (nf == 15) get_point(P, f[14], "joint pivot shift", J->shift);
+        if (nf >= 15) get_point(P, f[14], "joint pivot shift", J->shift);
+        J->muscle_scale = nf == 16 ? get_real(P, f[15], "joint muscle scale") : 1;
+        if (!P->rc && !(J->muscle_scale > 0)) { bad(P, P->node[f[15]].line, "joint muscle scale"); return; }
         J->volume_level = get_int(P, f[11], "joint volume level", 0, POSE_MAX_VOLUME_LEVEL);
         J->level_given = get_int(P, f[12], "joint volume level", 0, 1);
         if (P->rc) return;

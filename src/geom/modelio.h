@@ -16,7 +16,8 @@
  *    :named (("name" face) ...)
  *    :joints (("name" ring parent-part child-part parent-ring child-ring (pivot) coefficient
  *              axes ((min max) (min max) (min max)) (angles) volume-level level-given
- *              muscle [(shift)]) ...))   shift: Joint.shift, written when not 0
+ *              muscle [(shift) [muscle-scale]]) ...))   Joint.shift and .muscle_scale,
+ *              written when not 0 and 1
  * Reals are written in the shortest text that reads back to the same double (numfmt_lisp),
  * strings with `"` and `\` escaped; a muscle is NIL or the printed name of a symbol, which
  * the reader returns as text for the binding to read. On reading, every index is checked

@@ -480,7 +480,11 @@ int model_scale(Model *m, double s, const double center[3])
     if (rc) return rc;
     points_scale(m->mesh.xyz, m->mesh.nv, s, center);
     if (m->rest) points_scale(m->rest, m->mesh.nv, s, center);
-    for (int j = 0; j < m->njoints; j++) points_scale(m->joints[j].pivot, 1, s, center);
+    for (int j = 0; j < m->njoints; j++) {
+        points_scale(m->joints[j].pivot, 1, s, center);
+        points_scale(m->joints[j].shift, 1, s, (const double[3]){0, 0, 0});
+        m->joints[j].muscle_scale *= fabs(s);
+    }
     if (s < 0) {
         /* A point reflection turns the solid inside out; reversing each loop turns it back. */
         for (int f = 0; f < m->mesh.nf; f++) {
@@ -500,6 +504,9 @@ int model_rotate(Model *m, const double axis[3], double degrees, const double ce
     if (!v3_finite(center)) return geom_fail(GEOM_EINVAL, "the center is not finite");
     points_rotate(m->mesh.xyz, m->mesh.nv, r, center);
     if (m->rest) points_rotate(m->rest, m->mesh.nv, r, center);
-    for (int j = 0; j < m->njoints; j++) points_rotate(m->joints[j].pivot, 1, r, center);
+    for (int j = 0; j < m->njoints; j++) {
+        points_rotate(m->joints[j].pivot, 1, r, center);
+        points_rotate(m->joints[j].shift, 1, r, (const double[3]){0, 0, 0});
+    }
     return check_model_result(m, before);
 }

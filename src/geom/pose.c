@@ -36,7 +36,7 @@ static void set_shifts(Model *m, const MuscleEffect *effects, double *old)
     for (int j = 0; j < m->njoints; j++) {
         double *s = m->joints[j].shift;
         if (old) memcpy(old + 3 * j, s, 3 * sizeof(double));
-        for (int k = 0; k < 3; k++) s[k] = effects ? effects[j].pivot_shift[k] : 0;
+        for (int k = 0; k < 3; k++) s[k] = effects ? m->joints[j].muscle_scale * effects[j].pivot_shift[k] : 0;
     }
 }
 
@@ -69,7 +69,8 @@ static int apply_muscles(const Model *m, const Layout *L,
             return geom_fail(GEOM_EINVAL, "joint %s: the muscle effect needs finite shifts and positive scales", joint_label(m, j));
         double d[3];
         int side[2] = {J->parent_ring, J->child_ring};
-        double shift[2] = {e->parent_shift, e->child_shift}, scale[2] = {e->parent_scale, e->child_scale};
+        double shift[2] = {J->muscle_scale * e->parent_shift, J->muscle_scale * e->child_shift};
+        double scale[2] = {e->parent_scale, e->child_scale};
         for (int k = 0; k < 2; k++) {
             if ((shift[k] == 0 && scale[k] == 1) || (k ? J->child_part : J->parent_part) < 0) continue;
             if (!toward_joint(m, L, side[k], j, d)) {

@@ -122,6 +122,8 @@ int check_model(const Model *m)
             return geom_fail(GEOM_EINVAL, "joint %s: its child connection ring is not a ring of its child part", nm);
         if (!v3_finite(J->pivot) || !isfinite(J->coefficient) || !v3_finite(J->angle) || !v3_finite(J->shift))
             return geom_fail(GEOM_EINVAL, "joint %s has a non-finite pivot, coefficient or angle", nm);
+        if (!(J->muscle_scale > 0) || !isfinite(J->muscle_scale))
+            return geom_fail(GEOM_EINVAL, "joint %s has a muscle scale that is not a positive number", nm);
         if (J->volume_level < 0 || J->volume_level > POSE_MAX_VOLUME_LEVEL)
             return geom_fail(GEOM_EINVAL, "joint %s: volume level %d is not in 0..%d", nm,
                              J->volume_level, POSE_MAX_VOLUME_LEVEL);

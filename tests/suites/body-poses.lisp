@@ -95,3 +95,21 @@ at volume level 0, the level-3 surface's at volume level 3; and the posed figure
       (is-near (third r) (third l) 1d-9)
       (is (> (third r) (+ (third rest) 10)))
       (is-equal rest (joint-pivot down "right-shoulder")))))
+
+(deftest a-figure-of-another-height-poses-as-the-man-does ()
+  ;; the muscles' lengths scale with the figure (each joint's muscle scale is the figure's
+  ;; height over the man's), so a shorter man posed is the man posed, scaled: every vertex
+  ;; of the posed control polyhedron, and no crossing in any everyday pose
+  (let* ((h 155)
+         (k (/ h 175.6))
+         (short (make-body :height h)))
+    (dolist (r *pose-results*)
+      (let ((name (first r)))
+        (reset-pose short)
+        (pose short (second (assoc name *everyday-poses* :test #'string=)))
+        (let ((worst 0))
+          (mapc (lambda (p q)
+                  (setq worst (max worst (reduce #'max (mapcar (lambda (a b) (abs (- (* k a) b))) p q)))))
+                (solid-vertices (fifth r)) (solid-vertices short))
+          (is-equal (list name t) (list name (< worst 1d-9))))
+        (is-equal (list name 0) (list name (self-crossings short :level 2)))))))

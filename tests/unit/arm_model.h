@@ -84,6 +84,7 @@ static void arm_build(Model *m, const RingSpec *rs, int nrings, int sides,
             J->child_ring = k + 1;  J->child_part = rs[k + 1].owner;
             J->pivot[0] = rs[k].x;
             J->coefficient = 0.5;
+            J->muscle_scale = 1;
             m->parts[rs[k + 1].owner].joint = rs[k].owner;
         }
     }

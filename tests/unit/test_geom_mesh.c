@@ -83,7 +83,7 @@ int main(void)
     m.nnamed = 1; m.named = calloc(1, sizeof(NamedFace));
     m.named[0].name = str("end"); m.named[0].face = 3;
     m.njoints = 1; m.joints = calloc(1, sizeof(Joint));
-    m.joints[0].name = str("elbow"); m.joints[0].coefficient = 0.5;
+    m.joints[0].name = str("elbow"); m.joints[0].coefficient = 0.5; m.joints[0].muscle_scale = 1;
 
     CHECK_INT("model_copy returns ok", GEOM_OK, model_copy(&m, &c));
     CHECK_STR("model_copy part name", "arm", c.parts[1].name);

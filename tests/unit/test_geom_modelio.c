@@ -123,6 +123,19 @@ static void test_pivot_shift_kept(void)
     CHECK("the arm comes back identical", same_model(&arm, &f.m));
     model_file_free(&f);
     free(text);
+    /* a muscle scale other than 1 is a 16th item (after the shift, written even when 0) */
+    arm.joints[0].shift[0] = arm.joints[0].shift[1] = arm.joints[0].shift[2] = 0;
+    arm.joints[0].muscle_scale = 0.875;
+    CHECK_INT("format with a muscle scale", GEOM_OK, model_format(&arm, "arm", NULL, &text, &len));
+    CHECK("shift and muscle scale written", strstr(text, " nil (0.0 0.0 0.0) 0.875)") != NULL);
+    CHECK_INT("reads the muscle scale", GEOM_OK, model_parse(text, len, "arm", &f));
+    CHECK("muscle scale read back", f.m.joints[0].muscle_scale == 0.875 && same_model(&arm, &f.m));
+    model_file_free(&f);
+    char *neg = strstr(text, " 0.875)");
+    neg[1] = '-';
+    CHECK_INT("a muscle scale below 0 is no saved model", GEOM_EFORMAT, model_parse(text, len, "arm", &f));
+    model_file_free(&f);
+    free(text);
     model_free(&arm);
 }
 

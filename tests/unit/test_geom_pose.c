@@ -4,6 +4,7 @@
 #include "check.h"
 #include "arm_model.h"
 #include "geom/measure.h"
+#include "geom/plate.h"
 #include "geom/pose.h"
 
 #include <stdio.h>
@@ -267,6 +268,21 @@ static void test_pivot_shift(void)
     CHECK_INT("shifted again", GEOM_OK, pose_apply(&m, &e));
     pose_reset(&m);
     CHECK("reset clears the shift", m.joints[0].shift[0] == 0);
+    /* the muscle scale multiplies the muscle's lengths: the pivot (0,0,0) + 2 x (1,0,0) */
+    m.joints[0].muscle_scale = 2;
+    m.joints[0].angle[2] = 90;
+    CHECK_INT("z 90 about (2,0,0)", GEOM_OK, pose_apply(&m, &e));
+    v = m.mesh.xyz + 3 * (4 * 6 + 0);                   /* (3,1,0) -> (-1,3,0) -> (1,3,0) */
+    CHECK("muscle scale 2: (5,1,0) -> (1,3,0)", v[0] == 1 && v[1] == 3 && v[2] == 0);
+    CHECK("the kept shift is scaled", m.joints[0].shift[0] == 2);
+    /* scaling the solid scales the muscle scale, the pivot and the kept shift */
+    CHECK_INT("scale by 3", GEOM_OK, model_scale(&m, 3, (const double[3]){0, 0, 0}));
+    CHECK("muscle scale 6", m.joints[0].muscle_scale == 6 && m.joints[0].shift[0] == 6);
+    CHECK_INT("posed again", GEOM_OK, pose_apply(&m, &e));
+    v = m.mesh.xyz + 3 * (4 * 6 + 0);
+    CHECK("the scaled solid bends as the solid did, scaled", v[0] == 3 && v[1] == 9 && v[2] == 0);
+    m.joints[0].muscle_scale = 0;
+    CHECK_INT("a muscle scale of 0 is refused", GEOM_EINVAL, pose_apply(&m, &e));
     model_free(&m);
 }
 
