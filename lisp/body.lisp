@@ -436,9 +436,11 @@ leg faces left closed.  (The paper's trunk polyhedron.)"
   '(:trunk ((83 0.8) (96 0.8) (105.7 1.35) (110 1.0) (175.6 1.0))
     :neck 0.4 :head 0.06
     :arm ((19.5 0.6) (45.6 0.6) (72.7 0.3) (95 0.25))
-    ;; the legs' x positions and girths; their y positions keep (the foot its length), and
-    ;; the calves and knees fill out little, so a heavy figure can squat
-    :leg ((0 0.2) (48.6 0.1) (66 0.8) (84 0.9)))
+    ;; the legs' x positions and girths; their y positions keep (the foot its length); the
+    ;; calves fill out with the mass (a heavy figure's calves are within about 5 % of the
+    ;; mean's girth scaled by the root of the mass ratio), the knee little, so a heavy figure
+    ;; can squat without the calf passing into the thigh
+    :leg ((0 0.2) (25 0.5) (36 0.6) (44 0.3) (48.6 0.1) (66 0.8) (84 0.9)))
   "How much each zone's girth follows the figure's mass, as exponents of its girth factor:
 the belly most, the head and the hands least.")
 
@@ -447,8 +449,8 @@ the belly most, the head and the hands least.")
 gives a figure of MASS kg a volume of MASS / *BODY-DENSITY* litres.")
 
 (defparameter *body-mass-volumes*
-  '((0.51 0.6) (0.616 0.7) (0.673 0.75) (0.795 0.85) (0.929 0.95) (1 1) (1.075 1.05)
-    (1.235 1.15) (1.406 1.25) (1.589 1.35) (1.887 1.5) (2.326 1.7))
+  '((0.488 0.6) (0.599 0.7) (0.659 0.75) (0.787 0.85) (0.926 0.95) (1 1) (1.078 1.05)
+    (1.244 1.15) (1.422 1.25) (1.612 1.35) (1.920 1.5) (2.374 1.7))
   "The figure's volume over its sex's mean figure's (at the same height) against its girth
 factor G, as (volume-ratio G), measured on the level-2 surface of both sexes (they differ by
 less than 0.5 %): MAKE-BODY takes G for the mass ratio from it.")
@@ -562,14 +564,15 @@ distance AX: the shoulder scaled as the chest, then each segment by its length f
 (defun body-bust (x y z)
   "How far forward the morph's :bust carries the front of the chest at the table point
 (X Y Z): nothing behind the midline plane y = 0, the most at the bust's centre, falling off
-as a parabola in height and in breadth."
+as a parabola in height and in breadth; it grows with the girth factor to the power 1.5, so
+a heavy woman's breasts stand further out than the mean woman's and a light one's less."
   (let ((b (getf *body-morph* :bust)))
     (if (or (null b) (<= y 0))
         0
         (destructuring-bind (dy zc hz xc hx) b
           (* dy (max 0 (- 1 (expt (/ (- z zc) hz) 2)))
              (max 0 (- 1 (expt (/ (- (abs x) xc) hx) 2)))
-             (expt (getf *body-morph* :girth) 0.5))))))
+             (expt (getf *body-morph* :girth) 1.5))))))
 
 (defun body-morph-stretch (center)
   "How the morph stretches the directions x, y and z about the table point CENTER, as a
