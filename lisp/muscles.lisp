@@ -4,9 +4,11 @@
 ;;;
 ;;; A muscle function takes the joint's axis and angle in degrees and returns the property
 ;;; list (:parent-shift m1 :child-shift m2 :parent-scale s1 :child-scale s2 :pivot-shift
-;;; (dx dy dz)) the modeller applies: a shift moves the connection plate on that side of the
-;;; joint along its part's axis, positive toward the joint; a scale grows it about its
-;;; centroid; the pivot shift moves the point the joint turns about (the shoulder's girdle).
+;;; (dx dy dz) :coefficient c) the modeller applies: a shift moves the connection plate on
+;;; that side of the joint along its part's axis, positive toward the joint; a scale grows it
+;;; about its centroid; the pivot shift moves the point the joint turns about (the shoulder's
+;;; girdle); a coefficient turns the joint ring by c times this axis's angle instead of the
+;;; joint's coefficient.
 ;;; The control plates then rescale so that the joint region keeps its volume.
 ;;;
 ;;; Angles are those of the right side.  The figure's left side is its mirror image in the
@@ -99,7 +101,10 @@ away from the joint along the arm, so the underside of the band stretches into a
 armpit instead of folding into the chest.  Raising it (y < 0 on the right) slides that
 plate 1 cm out and moves the pivot to where the shoulder girdle turns the arm
 (GIRDLE-PIVOT-SHIFT): about the top of the arm, whose root the girdle lifts, so the raised
-arm rises clear of the trapezius and the neck instead of turning into them.  The angles
+arm rises clear of the trapezius and the neck instead of turning into them; the joint ring
+turns with the rising arm by 0.3 of its angle (:coefficient), so that it does not stand out
+under the arm as a disc, and the chest's shoulder cap narrows by up to a half, so that the
+band from the cap to the turned ring does not swell (the joint region keeps its volume).  The angles
 are the right side's: the left shoulder's muscle is LEFT-SHOULDER-MUSCLE, which mirrors
 them.  Swinging the arm forward or back (z) slides and slims that plate likewise, so the
 arm's inner side does not fold into the pectoral."
@@ -108,7 +113,8 @@ arm's inner side does not fold into the pectoral."
       (:y (if (>= degrees 0)
               (list :parent-shift (* 1.0 f) :parent-scale (- 1 (* 0.25 f))
                     :child-shift (* -3.5 f))
-              (list :child-shift (* -1.0 f) :pivot-shift (girdle-pivot-shift degrees))))
+              (list :child-shift (* -1.0 f) :pivot-shift (girdle-pivot-shift degrees)
+                    :coefficient 0.3 :parent-scale (- 1 (* 0.5 f)))))
       (:z (list :child-shift (* -3.0 f) :child-scale (- 1 (* 0.1 f))))
       (t nil))))
 

@@ -17,11 +17,12 @@ static int axis_arg(const char *fn, V v)
     return axis;
 }
 
-/* Reads one muscle function's answer, a property list, into e; fn and joint name it. */
-static void read_muscle_plist(const char *fn, const char *joint, V plist, MuscleEffect *e)
+/* Reads one muscle function's answer for axis (0-2), a property list, into e; fn and joint
+ * name it. */
+static void read_muscle_plist(const char *fn, const char *joint, int axis, V plist, MuscleEffect *e)
 {
     static const char *const keys[] = { "PARENT-SHIFT", "CHILD-SHIFT", "PARENT-SCALE", "CHILD-SCALE",
-                                        "PIVOT-SHIFT" };
+                                        "PIVOT-SHIFT", "COEFFICIENT" };
     *e = muscle_effect_none();
     intptr_t len = lisp_list_length(plist);
     if (len < 0 || len % 2)
@@ -29,10 +30,10 @@ static void read_muscle_plist(const char *fn, const char *joint, V plist, Muscle
     for (V p = plist; IS_CONS(p); p = CDR(CDR(p))) {
         V key = CAR(p), val = CAR(CDR(p));
         int k = -1;
-        for (int i = 0; i < 5; i++)
+        for (int i = 0; i < 6; i++)
             if (key == lisp_keyword(keys[i])) k = i;
         if (k < 0)
-            lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned an unknown key (expected :parent-shift :child-shift :parent-scale :child-scale :pivot-shift)", fn, joint);
+            lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned an unknown key (expected :parent-shift :child-shift :parent-scale :child-scale :pivot-shift :coefficient)", fn, joint);
         if (k == 4) {
             double d[3];
             if (lisp_list_length(val) != 3)
@@ -49,13 +50,14 @@ static void read_muscle_plist(const char *fn, const char *joint, V plist, Muscle
         if (!lisp_is_real(val) || !isfinite(lisp_to_double(val)))
             lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned a %s that is not a finite real", fn, joint, keys[k]);
         double d = lisp_to_double(val);
-        if (k >= 2 && !(d > 0))
+        if ((k == 2 || k == 3) && !(d > 0))
             lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned a %s that is not positive", fn, joint, keys[k]);
         switch (k) {
         case 0: e->parent_shift = d; break;
         case 1: e->child_shift = d; break;
         case 2: e->parent_scale = d; break;
-        default: e->child_scale = d; break;
+        case 3: e->child_scale = d; break;
+        default: e->coefficient[axis] = d; e->coefficient_axes |= 1 << axis; break;
         }
     }
 }
@@ -86,7 +88,7 @@ static MuscleEffect *muscle_effects(const char *fn, SolidObj *s, const double *a
                            fn, s->m.joints[j].name, STR(msg)->data);
             }
             MuscleEffect one;
-            read_muscle_plist(fn, s->m.joints[j].name, plist, &one);
+            read_muscle_plist(fn, s->m.joints[j].name, a, plist, &one);
             GC_UNPROTECT(3);
             muscle_effect_add(&eff[j], &one);
         }

@@ -16,7 +16,7 @@
 
 MuscleEffect muscle_effect_none(void)
 {
-    MuscleEffect e = {0, 0, 1, 1, {0, 0, 0}};
+    MuscleEffect e = {0, 0, 1, 1, {0, 0, 0}, 0, {0, 0, 0}};
     return e;
 }
 
@@ -26,7 +26,13 @@ void muscle_effect_add(MuscleEffect *sum, const MuscleEffect *axis)
     sum->child_shift += axis->child_shift;
     sum->parent_scale += axis->parent_scale - 1;
     sum->child_scale += axis->child_scale - 1;
-    for (int k = 0; k < 3; k++) sum->pivot_shift[k] += axis->pivot_shift[k];
+    for (int k = 0; k < 3; k++) {
+        sum->pivot_shift[k] += axis->pivot_shift[k];
+        if (axis->coefficient_axes & (1 << k)) {
+            sum->coefficient[k] = axis->coefficient[k];
+            sum->coefficient_axes |= 1 << k;
+        }
+    }
 }
 
 /* Every joint's shift: the effects' pivot shifts (NULL: none), saved to `old` (3 per joint)
@@ -101,8 +107,18 @@ static int pose_compute(const Model *m, const MuscleEffect *effects, double *out
     int nv = m->mesh.nv;
     Layout L;
     Frames F;
-    if ((rc = layout_build(m, &L))) return rc;
-    if ((rc = frames_compute(m, &F))) { layout_free(&L); return rc; }
+    double *turns = NULL;
+    if (effects) {
+        if (!(turns = malloc(3 * ((size_t)m->njoints + 1) * sizeof(double))))
+            return geom_fail(GEOM_ENOMEM, "out of memory");
+        for (int j = 0; j < m->njoints; j++)
+            for (int k = 0; k < 3; k++)
+                turns[3 * j + k] = effects[j].coefficient_axes & (1 << k) ? effects[j].coefficient[k] : m->joints[j].coefficient;
+    }
+    if ((rc = layout_build(m, &L))) { free(turns); return rc; }
+    rc = frames_compute_turns(m, turns, &F);
+    free(turns);
+    if (rc) { layout_free(&L); return rc; }
     double *local = malloc(3 * ((size_t)nv + 1) * sizeof(double));
     if (!local) { rc = geom_fail(GEOM_ENOMEM, "out of memory"); goto done; }
     memcpy(local, m->rest, 3 * (size_t)nv * sizeof(double));
@@ -124,8 +140,8 @@ int pose_apply(Model *m, const MuscleEffect *effects)
     if (!m) return geom_fail(GEOM_EINVAL, "no solid");
     if (effects)
         for (int j = 0; j < m->njoints; j++)
-            if (!v3_finite(effects[j].pivot_shift))
-                return geom_fail(GEOM_EINVAL, "joint %s: the muscle effect's pivot shift is not finite", joint_label(m, j));
+            if (!v3_finite(effects[j].pivot_shift) || !v3_finite(effects[j].coefficient))
+                return geom_fail(GEOM_EINVAL, "joint %s: the muscle effect's pivot shift or coefficient is not finite", joint_label(m, j));
     double *out = malloc(3 * ((size_t)(m->mesh.nv > 0 ? m->mesh.nv : 0) + 1) * sizeof(double));
     double *old = malloc(3 * ((size_t)m->njoints + 1) * sizeof(double));
     if (!out || !old) { free(out); free(old); return geom_fail(GEOM_ENOMEM, "out of memory"); }

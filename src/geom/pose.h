@@ -13,7 +13,9 @@
  * The rule, for each joint J between parent part A and child part B:
  *  1. every vertex of a part hanging below J (B and all beyond) turns by R_J about the pivot,
  *     composed with A's own motion;
- *  2. J's ring turns about the pivot by R(coefficient x angles), composed with A's motion.
+ *  2. J's ring turns about the pivot by R(coefficient x angles), composed with A's motion
+ *     (per axis, the muscle effect's coefficient where it gives one: a ring may turn with a
+ *     rising arm and not with a lowered one).
  *     The pivot of steps 1 and 2 is J.pivot moved by the muscle effect's pivot_shift (a
  *     vector in A's rest frame; 0 without a muscle), kept in J.shift while posed: turning
  *     about a moved pivot is the turn about J.pivot followed by a translation
@@ -54,12 +56,16 @@ typedef struct MuscleEffect {
     double parent_shift, child_shift;   /* along the part axes, positive toward the joint */
     double parent_scale, child_scale;   /* about the ring centroids; 1 = unchanged */
     double pivot_shift[3];              /* the joint turns about pivot + pivot_shift */
+    int coefficient_axes;               /* AXIS_* mask: axes whose ring coefficient is given */
+    double coefficient[3];              /* for those axes, the ring's coefficient instead of
+                                           the joint's (per axis, for this pose) */
 } MuscleEffect;
 
 /* The effect of no muscle: shifts 0, scales 1. */
 MuscleEffect muscle_effect_none(void);
 /* Adds one axis's effect to a sum started at muscle_effect_none(): shifts add (the pivot
- * shifts as vectors), and scales add their departures from 1 (scale = 1 + sum(s_axis - 1)). */
+ * shifts as vectors), scales add their departures from 1 (scale = 1 + sum(s_axis - 1)), and
+ * a ring coefficient given for an axis replaces the sum's for that axis. */
 void muscle_effect_add(MuscleEffect *sum, const MuscleEffect *axis);
 
 /* Recomputes m->mesh.xyz from m->rest and every joint's angle[] by the rule above.

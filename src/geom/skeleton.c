@@ -39,15 +39,15 @@ static Xform xform_compose(const Xform *a, const Xform *b)
     return c;
 }
 
-/* R = Rz(k az) Ry(k ay) Rx(k ax): x applied first. geom_rotation is exact at multiples of
- * 90 degrees, so quarter turns give the coordinates one computes by hand. */
-static void joint_matrix(const double deg[3], double k, double r[9])
+/* R = Rz(k[2] az) Ry(k[1] ay) Rx(k[0] ax): x applied first. geom_rotation is exact at
+ * multiples of 90 degrees, so quarter turns give the coordinates one computes by hand. */
+static void joint_matrix(const double deg[3], const double k[3], double r[9])
 {
     static const double ax[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     double rx[9], ry[9], rz[9], t[9];
-    geom_rotation(ax[0], k * deg[0], rx);
-    geom_rotation(ax[1], k * deg[1], ry);
-    geom_rotation(ax[2], k * deg[2], rz);
+    geom_rotation(ax[0], k[0] * deg[0], rx);
+    geom_rotation(ax[1], k[1] * deg[1], ry);
+    geom_rotation(ax[2], k[2] * deg[2], rz);
     mat_mul(ry, rx, t);
     mat_mul(rz, t, r);
 }
@@ -142,6 +142,11 @@ void frames_free(Frames *f)
 
 int frames_compute(const Model *m, Frames *f)
 {
+    return frames_compute_turns(m, NULL, f);
+}
+
+int frames_compute_turns(const Model *m, const double *coefficients, Frames *f)
+{
     memset(f, 0, sizeof *f);
     int np = m->nparts, nj = m->njoints;
     f->part = malloc(((size_t)np + 1) * sizeof(Xform));
@@ -165,12 +170,15 @@ int frames_compute(const Model *m, Frames *f)
             int pj = J->parent_part >= 0 ? m->parts[J->parent_part].joint : -1;
             if (pj >= 0 && !done[pj]) continue;
             const Xform *pa = pj >= 0 ? &f->child[pj] : &xform_identity;
-            double r[9], pivot[3];
-            for (int k = 0; k < 3; k++) pivot[k] = J->pivot[k] + J->shift[k];
-            joint_matrix(J->angle, 1.0, r);
+            double r[9], pivot[3], one[3] = {1, 1, 1}, ring[3];
+            for (int k = 0; k < 3; k++) {
+                pivot[k] = J->pivot[k] + J->shift[k];
+                ring[k] = coefficients ? coefficients[3 * j + k] : J->coefficient;
+            }
+            joint_matrix(J->angle, one, r);
             Xform local = xform_about(r, pivot);
             f->child[j] = xform_compose(pa, &local);
-            joint_matrix(J->angle, J->coefficient, r);
+            joint_matrix(J->angle, ring, r);
             local = xform_about(r, pivot);
             f->ring[j] = xform_compose(pa, &local);
             done[j] = 1;

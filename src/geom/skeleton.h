@@ -41,6 +41,9 @@ int check_model(const Model *m);
 /* The frames of every part and joint for the joints' current angles; a cycle in the joint
  * tree is GEOM_EINVAL. */
 int  frames_compute(const Model *m, Frames *f);
+/* The same with the joint rings turned by coefficients[3 j + axis] times each angle instead
+ * of their joints' coefficient (NULL: the joints' own), as a pose's muscle effect gives. */
+int  frames_compute_turns(const Model *m, const double *coefficients, Frames *f);
 void frames_free(Frames *f);
 /* The transform of vertex v: its part's, or its joint ring's. */
 const Xform *vertex_xform(const Model *m, const Frames *f, int v);

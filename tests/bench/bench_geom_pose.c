@@ -64,7 +64,7 @@ static void time_body(int level)
         m.joints[j].angle[1] = 30 + 5 * (j % 3);
         m.joints[j].angle[2] = 10;
         m.joints[j].volume_level = level;
-        e[j] = (MuscleEffect){-0.2, 0.3, 1, 1.05, {0, 0, 0}};
+        e[j] = (MuscleEffect){-0.2, 0.3, 1, 1.05, {0, 0, 0}, 0, {0, 0, 0}};
     }
     double v0 = mesh_volume(&m.mesh);
     int reps = level ? 3 : 200, rc = 0;

@@ -167,6 +167,19 @@
     (reset-pose arm)
     (is-equal '(0.0d0 0.0d0 10.0d0) (mapcar (lambda (c) (float c 1d0)) (joint-pivot arm "elbow")))))
 
+(defun whole-ring-muscle (axis degrees)
+  (declare (ignore degrees))
+  (if (eq axis :y) (list :coefficient 1) nil))
+
+(deftest a-muscle-coefficient-turns-the-ring ()
+  ;; the ring turns by the muscle's coefficient (1) instead of the joint's (0.5)
+  (let* ((arm (make-arm :muscle 'whole-ring-muscle))
+         (v (nearest-vertex arm '(1 0 10))))
+    (rotate-joint arm "elbow" :y 90)
+    (let ((p (nth v (solid-vertices arm))))
+      (is-near 0.0 (first p) 1d-9)
+      (is-near 9.0 (third p) 1d-9))))
+
 (deftest pivot-shift-must-be-three-reals ()
   (let ((a (make-arm :muscle 'bad-pivot-muscle)))
     (is-equal "POSE: the muscle function of joint elbow returned a PIVOT-SHIFT that is not a list (dx dy dz) of finite reals"

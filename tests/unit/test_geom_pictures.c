@@ -40,7 +40,7 @@ static int bent_arm(Model *arm, double degrees)
     model_free(&u); model_free(&e); model_free(&f);
     if (rc) return rc;
     arm->joints[0].angle[1] = degrees;
-    MuscleEffect eff = {-0.5 * degrees / 90.0, 1.0 * degrees / 90.0, 1, 1, {0, 0, 0}};
+    MuscleEffect eff = {-0.5 * degrees / 90.0, 1.0 * degrees / 90.0, 1, 1, {0, 0, 0}, 0, {0, 0, 0}};
     return pose_apply(arm, &eff);
 }
 

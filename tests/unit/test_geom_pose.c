@@ -150,7 +150,7 @@ static void test_reproducible(void)
     Model m;
     arm_make(&m, 2);
     int nv = m.mesh.nv;
-    MuscleEffect e1 = {0.3, 0.7, 1.1, 0.9, {0, 0, 0}}, e2 = {-1.0, 1.5, 0.95, 1.05, {0, 0, 0}};
+    MuscleEffect e1 = {0.3, 0.7, 1.1, 0.9, {0, 0, 0}, 0, {0, 0, 0}}, e2 = {-1.0, 1.5, 0.95, 1.05, {0, 0, 0}, 0, {0, 0, 0}};
     double *direct = malloc(3 * (size_t)nv * sizeof(double));
     m.joints[0].angle[1] = 120;
     m.joints[0].angle[0] = 10;
@@ -174,7 +174,7 @@ static void test_muscle_shifts(void)
 {
     Model m;
     arm_make(&m, 2);
-    MuscleEffect e = {1.5, 2.0, 1.2, 1.0, {0, 0, 0}};
+    MuscleEffect e = {1.5, 2.0, 1.2, 1.0, {0, 0, 0}, 0, {0, 0, 0}};
     CHECK_INT("muscle at 0 degrees", GEOM_OK, pose_apply(&m, &e));
     double c[3];
     ring_center(&m, 4, c);
@@ -200,7 +200,7 @@ static void test_muscle_shifts(void)
     CHECK("child plate (22,0,0) turned: (20,0,-2)", fabs(c[0] - 20) < 1e-13 && fabs(c[1]) < 1e-13 && fabs(c[2] + 2) < 1e-13);
 
     /* sums over axes */
-    MuscleEffect s = muscle_effect_none(), ax = {0.5, -0.25, 1.1, 0.8, {0, 0, 0}};
+    MuscleEffect s = muscle_effect_none(), ax = {0.5, -0.25, 1.1, 0.8, {0, 0, 0}, 0, {0, 0, 0}};
     muscle_effect_add(&s, &ax);
     muscle_effect_add(&s, &ax);
     CHECK("effects summed over axes",
@@ -281,6 +281,24 @@ static void test_pivot_shift(void)
     CHECK_INT("posed again", GEOM_OK, pose_apply(&m, &e));
     v = m.mesh.xyz + 3 * (4 * 6 + 0);
     CHECK("the scaled solid bends as the solid did, scaled", v[0] == 3 && v[1] == 9 && v[2] == 0);
+    /* a coefficient for z from the muscle: the ring turns 90 x 1 = 90 about the moved pivot
+     * (6,0,0) instead of 45: (0,3,0) - (6,0,0) = (-6,3,0) -> (-3,-6,0) -> (3,-6,0) */
+    MuscleEffect ez = e, c = muscle_effect_none();
+    ez.coefficient_axes = AXIS_Z;
+    ez.coefficient[2] = 1;
+    muscle_effect_add(&c, &ez);
+    CHECK("a coefficient given replaces the sum's", c.coefficient_axes == AXIS_Z && c.coefficient[2] == 1);
+    CHECK_INT("ring coefficient 1 about z", GEOM_OK, pose_apply(&m, &ez));
+    v = m.mesh.xyz + 3 * (2 * 6 + 0);
+    CHECK_NEAR("the ring turned 90: x", 3, v[0], 1e-13);
+    CHECK_NEAR("the ring turned 90: y", -6, v[1], 1e-13);
+    ez.coefficient_axes = AXIS_X;                       /* given for x only: z keeps 0.5 */
+    CHECK_INT("a coefficient for another axis", GEOM_OK, pose_apply(&m, &ez));
+    v = m.mesh.xyz + 3 * (2 * 6 + 0);
+    CHECK_NEAR("z keeps the joint's coefficient: (-6,3,0) turned 45, x", 6 - 9 * sqrt(0.5), v[0], 1e-13);
+    CHECK_NEAR("z keeps the joint's coefficient: (-6,3,0) turned 45, y", -3 * sqrt(0.5), v[1], 1e-13);
+    ez.coefficient[0] = INFINITY;
+    CHECK_INT("a non-finite coefficient is refused", GEOM_EINVAL, pose_apply(&m, &ez));
     m.joints[0].muscle_scale = 0;
     CHECK_INT("a muscle scale of 0 is refused", GEOM_EINVAL, pose_apply(&m, &e));
     model_free(&m);
@@ -298,7 +316,7 @@ static void test_volume_kept(void)
     CHECK_INT("lbs weights", GEOM_OK, lbs_weights(&lbs, 0, &w));
     for (int a = 0; a <= 150; a += 30) {
         /* a muscle as in the paper: the upper plate moves away, the forearm's toward */
-        MuscleEffect e = {-0.5 * a / 90.0, 1.0 * a / 90.0, 1, 1, {0, 0, 0}};
+        MuscleEffect e = {-0.5 * a / 90.0, 1.0 * a / 90.0, 1, 1, {0, 0, 0}, 0, {0, 0, 0}};
         m.joints[0].angle[1] = a;
         char name[120];
         snprintf(name, sizeof name, "pose elbow %d", a);
@@ -402,11 +420,11 @@ static void test_errors(void)
     CHECK_INT("inside the limits", GEOM_OK, pose_rotate_joint(&m, 0, 1, 30, NULL));
     double *before = malloc(3 * (size_t)nv * sizeof(double));
     memcpy(before, m.mesh.xyz, 3 * (size_t)nv * sizeof(double));
-    MuscleEffect zero = {0, 0, 0, 1, {0, 0, 0}};
+    MuscleEffect zero = {0, 0, 0, 1, {0, 0, 0}, 0, {0, 0, 0}};
     CHECK_INT("zero muscle scale", GEOM_EINVAL, pose_rotate_joint(&m, 0, 1, 60, &zero));
     CHECK("failed pose leaves the pose and the angle", memcmp(before, m.mesh.xyz, 3 * (size_t)nv * sizeof(double)) == 0
           && m.joints[0].angle[1] == 30);
-    MuscleEffect huge = {0, 0, 5, 5, {0, 0, 0}};
+    MuscleEffect huge = {0, 0, 5, 5, {0, 0, 0}, 0, {0, 0, 0}};
     int rc = pose_rotate_joint(&m, 0, 1, 60, &huge);
     CHECK_INT("no volume-keeping scale in range", GEOM_EINVAL, rc);
     CHECK("its message names the joint", strstr(geom_error_message(), "elbow") != NULL);
@@ -464,7 +482,7 @@ static void test_coupled_regions(void)
     m.joints[0].angle[1] = 100;
     m.joints[1].angle[1] = 60;
     m.joints[1].angle[0] = 20;
-    MuscleEffect e[2] = {{-0.5, 1, 1, 1, {0, 0, 0}}, {0.3, 0.6, 1, 0.9, {0, 0, 0}}};
+    MuscleEffect e[2] = {{-0.5, 1, 1, 1, {0, 0, 0}, 0, {0, 0, 0}}, {0.3, 0.6, 1, 0.9, {0, 0, 0}, 0, {0, 0, 0}}};
     CHECK_INT("coupled pose", GEOM_OK, pose_apply(&m, e));
     for (int j = 0; j < 2; j++) {
         double v;

@@ -77,7 +77,7 @@ static void test_glued_elbow(const double *pivot, const char *label)
     LbsWeights w;
     lbs_weights(&lbs, 16, &w);
     for (int a = 0; a <= 150; a += 30) {
-        MuscleEffect e = {-0.5 * a / 90.0, 1.0 * a / 90.0, 1, 1, {0, 0, 0}};
+        MuscleEffect e = {-0.5 * a / 90.0, 1.0 * a / 90.0, 1, 1, {0, 0, 0}, 0, {0, 0, 0}};
         m.joints[0].angle[1] = a;
         snprintf(name, sizeof name, "%s: pose elbow %d", label, a);
         CHECK_INT(name, GEOM_OK, pose_apply(&m, &e));
@@ -174,7 +174,7 @@ static void test_side_shoulder(void)
         body.joints[0].angle[2] = a / 3.0;
         /* A side ring is its region's end: a parent shift there would deform the chest
          * outside the region, so only the arm's plate moves here. */
-        MuscleEffect e = {0, 0.5 * a / 90, 1, 1.1, {0, 0, 0}};
+        MuscleEffect e = {0, 0.5 * a / 90, 1, 1.1, {0, 0, 0}, 0, {0, 0, 0}};
         char name[160];
         snprintf(name, sizeof name, "pose shoulder %d", a);
         CHECK_INT(name, GEOM_OK, pose_apply(&body, &e));
@@ -187,7 +187,7 @@ static void test_side_shoulder(void)
     }
     /* the chest's ring moved toward the joint ring's centroid (its side-face axis) */
     body.joints[0].angle[1] = body.joints[0].angle[2] = 0;
-    MuscleEffect e = {0.5, 0, 1, 1, {0, 0, 0}};
+    MuscleEffect e = {0.5, 0, 1, 1, {0, 0, 0}, 0, {0, 0, 0}};
     double before[3], after[3], jr[3];
     const Ring *g = &body.rings[body.joints[0].parent_ring], *jg = &body.rings[body.joints[0].ring];
     before[0] = before[1] = before[2] = after[0] = after[1] = after[2] = jr[0] = jr[1] = jr[2] = 0;
@@ -345,8 +345,8 @@ static void test_two_arms(void)
     body.joints[le].angle[1] = 60;
     MuscleEffect e[4];
     for (int j = 0; j < 4; j++) e[j] = muscle_effect_none();
-    e[re] = (MuscleEffect){-0.4, 0.8, 1, 1, {0, 0, 0}};
-    e[le] = (MuscleEffect){-0.3, 0.5, 0.95, 1.05, {0, 0, 0}};
+    e[re] = (MuscleEffect){-0.4, 0.8, 1, 1, {0, 0, 0}, 0, {0, 0, 0}};
+    e[le] = (MuscleEffect){-0.3, 0.5, 0.95, 1.05, {0, 0, 0}, 0, {0, 0, 0}};
     e[rs].child_shift = 0.3;
     CHECK_INT("pose both arms", GEOM_OK, pose_apply(&body, e));
     for (int j = 0; j < 4; j++) {
@@ -405,7 +405,7 @@ static void test_two_arms(void)
         }
         body.joints[rs].angle[2] = 35;
         body.joints[rs].angle[1] = -20;
-        e[rs] = (MuscleEffect){-0.3, 0.6, 1, 1.05, {0, 0, 0}};
+        e[rs] = (MuscleEffect){-0.3, 0.6, 1, 1.05, {0, 0, 0}, 0, {0, 0, 0}};
         snprintf(name, sizeof name, "the right shoulder alone turns, volume level %d", K);
         CHECK_INT(name, GEOM_OK, pose_apply(&body, e));
         int fore = body.joints[re].child_part, far = 0;

@@ -33,7 +33,7 @@ static void bend(Model *m, int level, double deg)
 
 int main(void)
 {
-    MuscleEffect e = {-0.4, 0.6, 1, 1.1, {0, 0, 0}};
+    MuscleEffect e = {-0.4, 0.6, 1, 1.1, {0, 0, 0}, 0, {0, 0, 0}};
     Model a, b, c;
     arm_make(&a, 2);
     arm_make(&b, 3);

@@ -33,14 +33,14 @@ static void test_pose_set_and_rollback(void)
     CHECK("no weights made for the plates", w.nv == 0);
     /* a failing pose: a muscle scale of 0 is refused; angles and positions stay */
     double more[3] = {0, 70, 0};
-    MuscleEffect zero = {0, 0, 0, 1, {0, 0, 0}};
+    MuscleEffect zero = {0, 0, 0, 1, {0, 0, 0}, 0, {0, 0, 0}};
     CHECK_INT("a bad muscle effect fails", GEOM_EINVAL, pose_set(&m, more, POSE_PLATES, &zero, &w));
     CHECK_STR("its message names the joint, not a function",
               "joint elbow: the muscle effect needs finite shifts and positive scales", geom_error_message());
     CHECK_NEAR("the angle rolled back", 40, m.joints[0].angle[1], 0);
     CHECK("the positions rolled back", same(plates, m.mesh.xyz, nv));
     /* no plate scale in range keeps the volume: also rolled back */
-    MuscleEffect huge = {0, 0, 5, 5, {0, 0, 0}};
+    MuscleEffect huge = {0, 0, 5, 5, {0, 0, 0}, 0, {0, 0, 0}};
     CHECK_INT("no volume-keeping scale", GEOM_EINVAL, pose_set(&m, more, POSE_PLATES, &huge, &w));
     CHECK_NEAR("angle kept after the volume failure", 40, m.joints[0].angle[1], 0);
     CHECK("positions kept after the volume failure", same(plates, m.mesh.xyz, nv));
