@@ -660,7 +660,8 @@ static V ring_entry(const Model *m, int r)
 DEFUN("JOINT-INFO", joint_info, 2, 2, "(solid joint)",
       "Return what SOLID knows of JOINT (a name or an index) as a property list:\n"
       ":name, :pivot (x y z) at rest, :coefficient, :axes (the allowed axes), :limits (a list of\n"
-      "(axis min max) for the limited axes), :angles (x y z) now, :parent and :child (the parts\n"
+      "(axis min max) for the limited axes), :angles (x y z) now, :muscle-scale, :pivot-shift\n"
+      "(dx dy dz: how far the muscle has moved the pivot for the angles now), :parent and :child (the parts\n"
       "on either side, NIL until glued), :region-rings (the two rings that bound the region\n"
       "whose volume posing keeps) and :control-plates (the control plates that keep it; NIL:\n"
       "the joint keeps no volume). A ring is (PART SEQ (x y z)): its part (the joint for a\n"
@@ -695,6 +696,8 @@ DEFUN("JOINT-INFO", joint_info, 2, 2, "(solid joint)",
     }
     PUT("LIMITS", tmp);
     PUT("ANGLES", bind_make_point(J->angle));
+    PUT("MUSCLE-SCALE", lisp_make_double(J->muscle_scale));
+    PUT("PIVOT-SHIFT", bind_make_point(J->shift));
     PUT("PARENT", J->parent_part >= 0 ? lisp_make_cstring(m->parts[J->parent_part].name) : NIL);
     PUT("CHILD", J->child_part >= 0 ? lisp_make_cstring(m->parts[J->child_part].name) : NIL);
     int ra = -1, rb = -1, nctrl = 0;

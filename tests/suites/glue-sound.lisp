@@ -182,6 +182,9 @@ plates) set aside."
     (is-equal '(:x :z) (getf info :axes))
     (is-equal '((:x -10.0 120.0)) (getf info :limits))
     (is-equal '(0.0 0.0 0.0) (getf info :angles))
+    (is-equal 1.0 (getf info :muscle-scale))
+    (is-equal '(0.0 0.0 0.0) (getf info :pivot-shift))
+    (is-equal 2.5 (getf (joint-info (scale (null-solid (hexz 0) :muscle-scale 1.25) 2) 0) :muscle-scale))
     (is-equal "upper" (getf info :parent))
     (is-equal "fore" (getf info :child))
     ;; the region runs from the far end of the control plate below to the far end above
