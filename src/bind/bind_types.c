@@ -35,26 +35,21 @@ static void solid_mark(void *data)
     lisp_mark(s->muscles);
 }
 
-/* The bytes of the solids alive (model_bytes), for bind_make_room. Each solid also declares
- * its bytes to the collector (bind_count_solid), so a program making large solids in a loop
- * (posing, animation) collects in time instead of piling up garbage the collector cannot see. */
-static size_t solids_bytes, solids_bytes_after_gc;
-
+/* Each solid declares its bytes to the collector (bind_count_solid), so a program making
+ * large solids in a loop (posing, animation) collects in time instead of piling up garbage
+ * the collector cannot see; bind_make_room asks it whether any were made since. */
 void bind_make_room(size_t bytes)
 {
     /* only for results large enough that fresh memory costs more than a collection (about
-     * 0.2 ms with the body library loaded), and only when solids were made since the last */
-    if (bytes < ((size_t)8 << 20) || solids_bytes <= solids_bytes_after_gc) return;
+     * 0.2 ms with the body library loaded), and only when solids or plates were made since
+     * the last */
+    if (bytes < ((size_t)8 << 20) || lisp_opaque_bytes_since_gc() == 0) return;
     lisp_gc();
-    solids_bytes_after_gc = solids_bytes;
 }
 
 static void solid_free_data(void *data)
 {
     SolidObj *s = data;
-    size_t b = model_bytes(&s->m);
-    solids_bytes = solids_bytes > b ? solids_bytes - b : 0;
-    if (solids_bytes_after_gc > solids_bytes) solids_bytes_after_gc = solids_bytes;
     /* large arrays go back to the kernel's kept blocks for the next large result */
     recycle_free(s->m.rest);
     s->m.rest = NULL;
@@ -103,7 +98,6 @@ V bind_wrap_solid(Model *m, const char *name, V muscles)
     s->m = *m;
     s->name = nm;
     s->muscles = muscles;
-    solids_bytes += model_bytes(&s->m);
     GC_PROTECT(muscles);
     V obj = lisp_make_opaque(&solid_type, s);
     GC_UNPROTECT(1);

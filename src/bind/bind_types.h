@@ -31,8 +31,8 @@ void bind_count_solid(V obj);
 /* A solid without joints around MESH (moved into it, MESH zeroed): rest = posed positions,
  * parts named PART_NAMES (vpart all 0 when the mesh has none). */
 V bind_wrap_mesh(const char *fn, Mesh *mesh, const char *name, const char *const *part_names, int nparts);
-/* Before making a result of about BYTES: when it is large and solids were made since the
- * last such call, collect garbage first, so that the memory of solids no longer reachable
+/* Before making a result of about BYTES: when it is large and solids or plates were made
+ * since the last collection, collect garbage first, so that the memory of solids no longer reachable
  * is back in the kernel's kept blocks (recycle.h) for the result to reuse. */
 void bind_make_room(size_t bytes);
 /* A new solid object for model m that keeps LIKE's name and muscles

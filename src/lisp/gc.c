@@ -32,7 +32,13 @@ static size_t nbigs, capbigs;
 static size_t collections;   /* how many times lisp_gc ran */
 
 static size_t bytes_since_gc, gc_threshold = 8u << 20, live_bytes;
-static size_t traced_live;   /* of live_bytes, what the last collection traced (STRESS_GC) */
+static size_t opaque_since_gc;     /* the C bytes opaque objects declared since the last one */
+#ifdef STRESS_GC
+static size_t traced_live;   /* of live_bytes, what the last collection traced */
+#define COUNT_TRACED(n) (traced += (n))
+#else
+#define COUNT_TRACED(n) ((void)0)  /* only the stress build paces its collections by it */
+#endif
 int gc_inhibit;
 int gc_record;   /* record each new object as a compile-time root (compile.c) */
 
@@ -92,8 +98,15 @@ V lisp_make_opaque(const OpaqueType *type, void *data)
 void lisp_opaque_bytes(V obj, size_t bytes)
 {
     Opaque *o = (Opaque *)obj;
-    bytes_since_gc += bytes > o->bytes ? bytes - o->bytes : 0;
+    size_t more = bytes > o->bytes ? bytes - o->bytes : 0;
+    bytes_since_gc += more;
+    opaque_since_gc += more;
     o->bytes = bytes;
+}
+
+size_t lisp_opaque_bytes_since_gc(void)
+{
+    return opaque_since_gc;
 }
 
 static void refill(int cls)
@@ -374,7 +387,7 @@ void lisp_gc(void)
                 if (h->type && h->mark) {
                     h->mark = 0;
                     live += c->objsize + data_bytes(h);
-                    traced += c->objsize + traced_bytes(h);
+                    COUNT_TRACED(c->objsize + traced_bytes(h));
                     continue;
                 }
                 if (h->type) { finalize(h); h->type = 0; }
@@ -390,14 +403,19 @@ void lisp_gc(void)
         if (h->mark) {
             h->mark = 0;
             live += bigs[i].size + data_bytes(h);
-            traced += bigs[i].size + traced_bytes(h);
+            COUNT_TRACED(bigs[i].size + traced_bytes(h));
             bigs[j++] = bigs[i];
         }
         else { finalize(h); free(h); }
     }
     nbigs = j;
     live_bytes = live;
+#ifdef STRESS_GC
     traced_live = traced;
+#else
+    (void)traced;
+#endif
     bytes_since_gc = 0;
+    opaque_since_gc = 0;
     gc_threshold = live * 2 > (8u << 20) ? live * 2 : (8u << 20);
 }

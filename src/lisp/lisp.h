@@ -173,6 +173,8 @@ V lisp_make_opaque(const OpaqueType *type, void *data);   /* owns data: freed by
 /* The bytes of C memory an opaque object's data holds, counted toward the next collection
  * and into the live size while the object lives (see gc.h). */
 void lisp_opaque_bytes(V obj, size_t bytes);
+/* The bytes opaque objects declared (lisp_opaque_bytes) since the last collection. */
+size_t lisp_opaque_bytes_since_gc(void);
 V lisp_intern(const char *name);       /* in CL-USER; name is used as given (pass upper case) */
 V lisp_keyword(const char *name);      /* :NAME */
 V lisp_list(int n, ...);               /* (list a b c) */
