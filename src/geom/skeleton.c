@@ -41,15 +41,17 @@ static Xform xform_compose(const Xform *a, const Xform *b)
 
 /* R = Rz(k[2] az) Ry(k[1] ay) Rx(k[0] ax): x applied first. geom_rotation is exact at
  * multiples of 90 degrees, so quarter turns give the coordinates one computes by hand. */
-static void joint_matrix(const double deg[3], const double k[3], double r[9])
+static int joint_matrix(const double deg[3], const double k[3], double r[9])
 {
     static const double ax[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     double rx[9], ry[9], rz[9], t[9];
-    geom_rotation(ax[0], k[0] * deg[0], rx);
-    geom_rotation(ax[1], k[1] * deg[1], ry);
-    geom_rotation(ax[2], k[2] * deg[2], rz);
+    /* a huge coefficient times an angle overflows: no rotation */
+    if (geom_rotation(ax[0], k[0] * deg[0], rx) || geom_rotation(ax[1], k[1] * deg[1], ry)
+        || geom_rotation(ax[2], k[2] * deg[2], rz))
+        return GEOM_EINVAL;
     mat_mul(ry, rx, t);
     mat_mul(rz, t, r);
+    return GEOM_OK;
 }
 
 /* Rotation about pivot p: x -> p + R (x - p). */
@@ -175,10 +177,15 @@ int frames_compute_turns(const Model *m, const double *coefficients, Frames *f)
                 pivot[k] = J->pivot[k] + J->shift[k];
                 ring[k] = coefficients ? coefficients[3 * j + k] : J->coefficient;
             }
-            joint_matrix(J->angle, one, r);
+            double rr[9];
+            if (joint_matrix(J->angle, one, r) || joint_matrix(J->angle, ring, rr)) {
+                free(done);
+                frames_free(f);
+                return geom_fail(GEOM_EINVAL, "joint %s: its ring's coefficient times the angle is not a finite angle", joint_label(m, j));
+            }
             Xform local = xform_about(r, pivot);
             f->child[j] = xform_compose(pa, &local);
-            joint_matrix(J->angle, ring, r);
+            memcpy(r, rr, sizeof r);
             local = xform_about(r, pivot);
             f->ring[j] = xform_compose(pa, &local);
             done[j] = 1;

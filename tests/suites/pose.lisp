@@ -180,6 +180,22 @@
       (is-near 0.0 (first p) 1d-9)
       (is-near 9.0 (third p) 1d-9))))
 
+(deftest muscle-scale-and-coefficient-errors ()
+  ;; a muscle scale must be a positive real; a coefficient so large that times the angle it
+  ;; overflows is refused, naming the joint, and the pose stays
+  (dolist (bad '(0 -1 "big" nil))
+    (is-equal "NULL-SOLID"
+              (handler-case (progn (null-solid (hexz 0) :muscle-scale bad) nil)
+                (type-error (e) (subseq (princ-to-string e) 0 10)))))
+  (let ((a (make-arm :muscle nil)))
+    (let ((b (glue (skin (list (hexz 0) (hexz 4 :control t) (hexz 8)) :name "upper")
+                   (null-solid (hexz 10) :name "elbow" :coefficient 1d307 :axes '(:y))
+                   (skin (list (hexz 12) (hexz 16 :control t) (hexz 20)) :name "fore"))))
+      (is-equal "ROTATE-JOINT: joint elbow: its ring's coefficient times the angle is not a finite angle"
+                (handler-case (rotate-joint b "elbow" :y 90) (geometry-error (e) (princ-to-string e))))
+      (is-equal 0 (joint-angle b "elbow" :y)))
+    (is (rotate-joint a "elbow" :y 90))))
+
 (deftest pivot-shift-must-be-three-reals ()
   (let ((a (make-arm :muscle 'bad-pivot-muscle)))
     (is-equal "POSE: the muscle function of joint elbow returned a PIVOT-SHIFT that is not a list (dx dy dz) of finite reals"
