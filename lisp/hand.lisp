@@ -39,15 +39,31 @@ and foot the figure's girth."
   '((0 1.45) (3.6 1.55) (0 1.2) (0.8 -1.05) (3.9 -1.65) (0 -1.3)))
 
 (defparameter *fingers*
-  ;; (name v mcp pip dip tip width height): the finger's line V across the hand, its joint
-  ;; centres' U and the tip's, and its proximal phalanx's semi-axes (across, and back to
+  ;; (name v mcp pip dip tip width height): the finger's line V across the hand, its joints'
+  ;; pivots' U and the tip's, and its proximal phalanx's semi-axes (across, and back to
   ;; palm).  The middle finger is 19.3 from the wrist's centre to its tip (the hand length
-  ;; of the ANSUR II men), its knuckle 8.7 (de Leva's wrist to third metacarpale); the
-  ;; phalanges of each are about 0.5, 0.3 and 0.2 of the finger, as a hand's are.
-  '((index   3.25 9.4 13.8 16.05 18.6 0.98 0.88)
-    (middle  1.05 9.6 14.4 16.95 19.6 1.0 0.9)
-    (ring   -1.2 9.3 13.8 16.25 18.7 0.95 0.86)
-    (little -3.4 8.6 13.4 15.05 16.8 0.82 0.76)))
+  ;; of the ANSUR II men); the phalanges of each are about 0.5, 0.3 and 0.2 of the finger,
+  ;; as a hand's are.  The MCP's pivot is not the metacarpal head's centre (de Leva's wrist
+  ;; to third metacarpale, 8.7, about 9.6 here) but 0.8 to 1.6 cm beyond it, near the palm's
+  ;; knuckle edge: the palm is rigid out to that edge, so a finger turning about a pivot
+  ;; deeper in the palm swings its base out of the rigid palm and stretches the MCP's short
+  ;; joint region into a thin web; nearer the edge the fist closes with its tips short of
+  ;; the palm (each pivot as far forward as lets its fingertip clear the palm in the fist).
+  '((index   3.25 10.4 13.8 16.05 18.6 0.98 0.88)
+    (middle  1.05 10.6 14.4 16.95 19.6 1.0 0.9)
+    (ring   -1.2 10.2 13.8 16.25 18.7 0.95 0.86)
+    (little -3.4 10.0 13.4 15.05 16.8 0.82 0.76)))
+
+(defparameter *finger-pivot-depths* '(0.6 0.7 0.6)
+  "How far toward the palm the pivots of a finger's MCP, PIP and DIP lie, in the finger's
+half-height (a pivot's w is minus this times the HEIGHT of *FINGERS*; the finger's axis is
+at w = -0.1).  Bending about a pivot below the axis grows the joint region's volume
+(the region's cross-section sweeps an arc about the pivot: about the bend's angle times its
+area times the pivot's depth), which the control plates must take back; at the depths
+0.9, 0.85 and 0.75 that grew the regions (only 1.5 to 2 cm long) by 63 % (MCP at 90), 47 %
+(PIP at 100) and 24 % (DIP at 90) of their rest volume, more than shrinking the plates to
+0.2 takes away.  A pivot on the axis grows nothing, but then the palm sides of the two
+segments pass through each other when bent far: these depths keep the palm side clear.")
 
 ;; The thumb.  Its nail faces the thumb's side, so it bends across the palm about z.  The
 ;; CMC's joint ring lies on the palm's thumb face and the MCP's beyond the thenar; the
@@ -97,18 +113,23 @@ control plates."
 
 (defparameter *hand-poses*
   '(("open" (("thumb-cmc" :z 10) ("index-mcp" :z 12) ("ring-mcp" :z -8) ("little-mcp" :z -16)))
-    ("fist" (("index-mcp" :y 45) ("index-pip" :y 95) ("index-dip" :y 50)
-             ("middle-mcp" :y 45) ("middle-pip" :y 95) ("middle-dip" :y 50)
-             ("ring-mcp" :y 45) ("ring-pip" :y 95) ("ring-dip" :y 50)
-             ("little-mcp" :y 45) ("little-pip" :y 80) ("little-dip" :y 35)
-             ("thumb-cmc" :y 10) ("thumb-mcp" :z -45) ("thumb-ip" :z -50)))
-    ("pointing" (("middle-mcp" :y 45) ("middle-pip" :y 95) ("middle-dip" :y 50)
-                 ("ring-mcp" :y 45) ("ring-pip" :y 95) ("ring-dip" :y 50)
-                 ("little-mcp" :y 45) ("little-pip" :y 80) ("little-dip" :y 35)
-                 ("thumb-cmc" :y 10) ("thumb-mcp" :z -45) ("thumb-ip" :z -50))))
+    ("fist" (("index-mcp" :y 90) ("index-pip" :y 100) ("index-dip" :y 65)
+             ("middle-mcp" :y 90) ("middle-pip" :y 100) ("middle-dip" :y 65)
+             ("ring-mcp" :y 90) ("ring-pip" :y 100) ("ring-dip" :y 65)
+             ("little-mcp" :y 90) ("little-pip" :y 100) ("little-dip" :y 65)
+             ("thumb-cmc" :x -40) ("thumb-cmc" :y 35) ("thumb-cmc" :z -5)
+             ("thumb-mcp" :z -48) ("thumb-ip" :z -55)))
+    ("pointing" (("middle-mcp" :y 90) ("middle-pip" :y 100) ("middle-dip" :y 65)
+                 ("ring-mcp" :y 90) ("ring-pip" :y 100) ("ring-dip" :y 65)
+                 ("little-mcp" :y 90) ("little-pip" :y 100) ("little-dip" :y 65)
+                 ("thumb-cmc" :x -40) ("thumb-cmc" :y 35) ("thumb-cmc" :z -5)
+                 ("thumb-mcp" :z -48) ("thumb-ip" :z -55))))
   "The hand poses, as (name angles), ANGLES a list (joint axis degrees) of the right hand's
 joints without their side (index-mcp for right-index-mcp): an open hand with the fingers
-spread, a fist, and a hand pointing with its index finger.  HAND-POSE makes a POSE list of
+spread; a fist, every finger's MCP at 90, PIP 100 and DIP 65, the thumb turned across the
+palm (CMC -40 about x, 35 about y, -5 about z) and bent (MCP -48, IP -55) over the index
+and middle fingers; and a hand pointing with its index finger, the fist with the index
+straight.  HAND-POSE makes a POSE list of
 one for either hand or both.")
 
 (defun hand-pose (name &optional (sides '(:right :left)))
@@ -296,9 +317,9 @@ control plate -- stays off the palm and apart from its neighbours' and the wrist
     (cons (finger-knuckle side spec)
           (digit-chain side (first spec) (first parts) (second parts)
                        ;; the pivots on the palm side of the finger, the inside of its bend
-                       (list (list (third spec) v (* -0.9 h))
-                             (list (fourth spec) v (* -0.85 h))
-                             (list (fifth spec) v (* -0.75 h)))
+                       (mapcar (lambda (u depth) (list u v (* -1 depth h)))
+                               (list (third spec) (fourth spec) (fifth spec))
+                               *finger-pivot-depths*)
                        *finger-joint-kinds* *finger-segment-names*))))
 
 (defun thumb-chain (side)
@@ -344,7 +365,7 @@ for each side, scale and set of tables and hands out copies.")
 (defun hand-cache-key (side)
   "What a hand of SIDE depends on: the scales, and every table it is built from (compared
 with EQUAL, so a number changed in a table builds the hand anew)."
-  (list side *body-scale* *body-girth-scale* *body-morph* *palm* *palm-profile* *fingers* *carpus*
+  (list side *body-scale* *body-girth-scale* *body-morph* *palm* *palm-profile* *fingers* *finger-pivot-depths* *carpus*
         *thenar* *thumb-cmc* *thumb-line* *thumb-phalanges* *thumb-joint-rings* *thumb-pivots*
         *finger-joint-kinds* (hand-origin) *joint-table*))
 

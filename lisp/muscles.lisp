@@ -90,12 +90,25 @@ centimetres toward its ring per FULL degrees either way (about another axis, not
   "Pointing or lifting the foot draws its first plate in toward the ankle ring."
   (slide-muscle axis degrees '(:x) 0.3 45))
 
-(defun finger-muscle (axis degrees)
-  "A finger's joint flexed (about y) draws the plate after it 1 mm toward its ring at 90
-degrees, so the crease folds on the palm side; the plate before it stays (the joint's region
-is short, and moving it too leaves the control plates no scale that keeps the volume).
-Spreading the finger (z) leaves the plates alone."
+(defun finger-mcp-muscle (axis degrees)
+  "A finger's MCP flexed (about y) draws the plate after it 1 mm toward its ring at 90
+degrees, so the crease folds on the palm side.  Spreading the finger (z) leaves the plates
+alone."
   (slide-muscle axis degrees '(:y) 0.1 90))
+
+(defun finger-muscle (axis degrees)
+  "A finger's PIP or DIP flexed (about y) slims the plates on either side of it, each by a
+fifth at 90 degrees, and moves each 1 mm away from the joint.  The joint's pivot lies on the
+palm side, so the bend swings the back of the finger round a wide arc and grows the joint
+region's volume (by a third at 100 degrees); slimming the plates next to the joint takes
+much of that back, so the control plates keep the rest with a scale near 0.9 instead of
+shrinking to a wasp waist, and moving the plates apart keeps the two segments' palm sides
+from meeting in the crease."
+  (if (eq axis :y)
+      (let ((f (flex-fraction degrees 90)))
+        (list :parent-shift (* -0.1 f) :child-shift (* -0.1 f)
+              :parent-scale (- 1 (* 0.2 f)) :child-scale (- 1 (* 0.2 f))))
+      nil))
 
 (defun thumb-muscle (axis degrees)
   "The thumb's joints flex across the palm about z: like a finger's, the plate after the
@@ -157,7 +170,7 @@ shift there would deform the pelvis, so it is left alone.)"
     (hip      0.5 (:x :y :z) ((:x -15 125) (:y -45 30) (:z -45 45))   hip-muscle)
     (knee     0.5 (:x)       ((:x -135 0))                            knee-muscle)
     (ankle    0.5 (:x :y)    ((:x -50 20) (:y -25 35))                ankle-muscle)
-    (finger-mcp 0.5 (:y :z)  ((:y -30 90) (:z -20 20))                finger-muscle)
+    (finger-mcp 0.5 (:y :z)  ((:y -30 90) (:z -20 20))                finger-mcp-muscle)
     (finger-pip 0.5 (:y)     ((:y 0 100))                             finger-muscle)
     (finger-dip 0.5 (:y)     ((:y -10 90))                            finger-muscle)
     (thumb-cmc  0.5 (:x :y :z) ((:x -45 10) (:y -10 60) (:z -15 45))  thumb-muscle)

@@ -64,14 +64,126 @@
     (is-equal 0 (self-crossings h :level 2))))
 
 (deftest hand-poses-bend-the-fingers ()
-  ;; a fist brings the index fingertip down below the palm, pointing leaves it straight out
+  ;; a fist curls the index fingertip back under the palm, 6.9 cm from the wrist's pivot
+  ;; (18.4 at rest) and 1.6 below its rest height; pointing leaves it straight out
   (let ((tip (nearest-vertex *the-hand* (list (+ *wrist-x* 19) 2.7 140.4))))
     (let ((h (make-hand-alone)))
       (pose h (hand-pose "fist" '(:right)))
-      (is (< (third (nth tip (solid-vertices h))) 137)))
+      (let ((p (nth tip (solid-vertices h))) (p0 (nth tip (solid-vertices *the-hand*))))
+        (is (< (- (first p) *wrist-x*) 8))
+        (is (< (third p) (- (third p0) 1.2)))))
     (let ((h (make-hand-alone)))
       (pose h (hand-pose "pointing" '(:right)))
       (is-near (third (nth tip (solid-vertices *the-hand*))) (third (nth tip (solid-vertices h))) 1d-9))))
+
+;;; The fist closes: every finger's MCP at 90, PIP 100 and DIP 65, the thumb over the index
+;;; and middle fingers, posed at every volume level on either hand and on other figures
+;;; without a crossing of the level-2 surface, its fingertips just short of the palm.
+
+(defun hand-pose-angle (name joint axis)
+  "The angle the hand pose NAME gives the right hand's JOINT (without its side) about AXIS."
+  (third (find-if (lambda (a) (and (string= (first a) joint) (eq (second a) axis)))
+                  (second (assoc name *hand-poses* :test #'string=)))))
+
+(deftest fist-angles-are-a-closed-fist ()
+  (dolist (f '("index" "middle" "ring" "little"))
+    (is-equal (list f 90 100 65)
+              (list f (hand-pose-angle "fist" (format nil "~a-mcp" f) :y)
+                    (hand-pose-angle "fist" (format nil "~a-pip" f) :y)
+                    (hand-pose-angle "fist" (format nil "~a-dip" f) :y))))
+  ;; the thumb's angles lie within its joints' limits
+  (let ((h (make-hand-alone)))
+    (dolist (a (hand-pose "fist" '(:right)))
+      (when (search "thumb" (first a))
+        (let ((range (assoc (second a) (getf (joint-info h (first a)) :limits))))
+          (is (<= (second range) (third a) (third range))))))))
+
+(defun pose-or-message (solid settings level)
+  "Poses SOLID at *VOLUME-LEVEL* LEVEL: NIL, or the error's message."
+  (let ((*volume-level* level))
+    (reset-pose solid)
+    (handler-case (progn (pose solid settings) nil)
+      (error (e) (format nil "~a" e)))))
+
+(deftest fist-poses-at-every-volume-level ()
+  (dolist (side '(:right :left))
+    (let ((h (make-hand-alone side)))
+      (dolist (level '(0 1 2 3))
+        (is-equal (list side level nil) (list side level (pose-or-message h (hand-pose "fist" (list side)) level)))
+        (is-near 100 (abs (joint-angle h (format nil "~(~a~)-ring-pip" side) :y)) 0)
+        (is-equal (list side level 0) (list side level (self-crossings h :level 2)))))))
+
+(deftest hand-poses-on-other-figures ()
+  ;; both hands at once, on the average man, the average woman and a 110 kg man
+  (dolist (b (list (make-body) (make-body :sex :female) (make-body :mass 110)))
+    (dolist (p *hand-poses*)
+      (dolist (level (if (string= (first p) "fist") '(0 1 2 3) '(0 3)))
+        (let ((e (pose-or-message b (hand-pose (first p)) level)))
+          (is-equal (list (first p) level nil) (list (first p) level e))
+          (unless e
+            (is-equal (list (first p) level 0) (list (first p) level (self-crossings b :level 2)))))))))
+
+(defun still-faces (rest posed)
+  "One flag per face of POSED (a posed solid's level-K surface; REST the same surface at
+rest): true when none of the face's vertices moved."
+  (let ((rv (coerce (solid-vertices rest) 'vector))
+        (pv (coerce (solid-vertices posed) 'vector)))
+    (map 'vector (lambda (f) (every (lambda (i) (equal (aref rv i) (aref pv i))) f))
+         (solid-faces posed))))
+
+(defun gap-to-faces (surface flags points)
+  "The distance, to 0.01, from the nearest of POINTS to a face of SURFACE flagged in FLAGS,
+or NIL when none comes within 2."
+  (flet ((near (r pts)
+           (remove-if-not (lambda (p) (some (lambda (f) (aref flags f)) (faces-near surface p r)))
+                          pts)))
+    (let* ((hi (find-if (lambda (r) (near r points)) '(0.25 0.5 1.0 2.0)))
+           (lo (if (eql hi 0.25) 0 (and hi (/ hi 2))))
+           (pts (and hi (near hi points))))
+      (when pts
+        (loop while (> (- hi lo) 0.01)
+              do (let* ((mid (/ (+ lo hi) 2)) (in (near mid pts)))
+                   (if in (setq hi mid pts in) (setq lo mid))))
+        hi))))
+
+(deftest fist-fingertips-come-to-the-palm ()
+  ;; the distance from each fingertip (the level-2 surface's points of the distal phalanx
+  ;; beyond its middle) to the part of the hand the fist leaves still (palm, knuckles,
+  ;; carpus): measured 0.13 (index), 0.27 (middle), 0.22 (ring) and 0.90 (little); no
+  ;; crossing, so no fingertip passes through the palm
+  (let* ((h (make-hand-alone))
+         (rest (subdivide h 2))
+         (rv (solid-vertices rest)))
+    (pose h (hand-pose "fist" '(:right)))
+    (let* ((posed (subdivide h 2))
+           (pv (coerce (solid-vertices posed) 'vector))
+           (still (still-faces rest posed)))
+      (is-equal 0 (self-crossings h :level 2))
+      (dolist (f *fingers*)
+        (let* ((v (+ (second (hand-origin)) (second f)))
+               (from (+ *wrist-x* (/ (+ (fifth f) (nth 5 f)) 2)))
+               (k 0)
+               (tip nil))
+          (loop for p in rv for i from 0
+                when (and (> (first p) from) (< (abs (- (second p) v)) 1.2) (evenp (incf k)))
+                  do (push (aref pv i) tip))
+          (let ((gap (gap-to-faces posed still tip)))
+            (format t "~&~(~a~) fingertip to palm ~,2f~%" (first f) gap)
+            (is (> (length tip) 40))
+            (is (and gap (< gap 2.0)))))))))
+
+(deftest finger-joints-pose-at-their-limits ()
+  ;; every finger joint alone at each end of each of its ranges, at volume levels 0 and 3
+  (let ((h (make-hand-alone)))
+    (dolist (f '("index" "middle" "ring" "little"))
+      (dolist (j '("mcp" "pip" "dip"))
+        (let ((name (format nil "right-~a-~a" f j)))
+          (dolist (range (getf (joint-info h name) :limits))
+            (dolist (angle (rest range))
+              (dolist (level '(0 3))
+                (is-equal (list name (first range) angle level nil)
+                          (list name (first range) angle level
+                                (pose-or-message h (list (list name (first range) angle)) level)))))))))))
 
 (deftest hand-pose-checks-its-arguments ()
   (signals error (hand-pose "wave"))
@@ -117,12 +229,13 @@
              (- (first (second b2)) (first (first b2))) 1d-6)))
 
 (deftest hand-joints-reach-these-angles-alone ()
-  ;; each joint alone, as far as the hand bends today without crossing its level-2 surface
-  ;; (README: past these the volume solve or the neighbouring finger stops it)
+  ;; each joint alone, as far as it bends without crossing its level-2 surface (README:
+  ;; spreading a finger toward the middle one passes through it)
   (let ((h (make-hand-alone)))
-    (dolist (j '(("right-index-mcp" :y 60) ("right-middle-mcp" :y 70) ("right-little-mcp" :y 70)
-                 ("right-index-mcp" :y -15) ("right-index-mcp" :z 20) ("right-little-mcp" :z -20)
-                 ("right-middle-pip" :y 100) ("right-little-pip" :y 90) ("right-ring-dip" :y 90)
+    (dolist (j '(("right-index-mcp" :y 90) ("right-middle-mcp" :y 90) ("right-ring-mcp" :y 90)
+                 ("right-little-mcp" :y 90) ("right-index-mcp" :y -15) ("right-little-mcp" :y -30)
+                 ("right-index-mcp" :z 20) ("right-little-mcp" :z -20)
+                 ("right-middle-pip" :y 100) ("right-little-pip" :y 100) ("right-ring-dip" :y 90)
                  ("right-index-dip" :y -10)
                  ("right-thumb-cmc" :x -45) ("right-thumb-cmc" :y 60) ("right-thumb-cmc" :z 20)
                  ("right-thumb-mcp" :z -50) ("right-thumb-ip" :z -80) ("right-thumb-ip" :z 20)))
