@@ -1,7 +1,8 @@
 ;;; hands.lisp -- the hands and feet as they are checked: the right hand (on a stub of
 ;;; forearm, MAKE-HAND-ALONE) in each pose of *HAND-POSES* -- open, fist, pointing -- from
 ;;; the palm side, the back and the side, and the three poses as one animated picture,
-;;; hand-poses.png; the right foot of MAKE-BODY from the outside (foot.png), from the
+;;; hand-poses.png; the fist close up from the front (its knuckles and fingers, fist-front.png)
+;;; and from the thumb's side (fist-side.png); the right foot of MAKE-BODY from the outside (foot.png), from the
 ;;; inside (the left leg swung out of the way) and from below.  Every surface is subdivided
 ;;; twice; the script prints each pose's crossing pairs of the level-2 surface.
 ;;; Run from the repository root:  ./dessin examples/hands.lisp [OUTPUT-FOLDER]
@@ -39,6 +40,14 @@
   (write-apng (mapcar #'second *posed-hands*) path :delay 1.0 :azimuth 25 :elevation 30
               :width 320 :height 320 :frame *hand-box*)
   (format t "wrote ~a~%" path))
+
+(defparameter *fist-box* '((80 -5 133.5) (89 7 142))
+  "The box the fist's close-ups frame: the knuckles, the curled fingers and the thumb.")
+
+(let ((fist (second (assoc "fist" *posed-hands* :test #'string=))))
+  (picture fist "fist-front.png" :azimuth 270 :elevation 15 :width 240 :height 240
+           :frame *fist-box*)
+  (picture fist "fist-side.png" :view :front :width 240 :height 240 :frame *fist-box*))
 
 (let ((surface (subdivide (make-body) 2))
       (box '((-1 -16 -1) (12 16 12))))
