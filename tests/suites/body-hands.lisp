@@ -114,14 +114,17 @@
         (is-equal (list side level 0) (list side level (self-crossings h :level 2)))))))
 
 (deftest hand-poses-on-other-figures ()
-  ;; both hands at once, on the average man, the average woman and a 110 kg man
-  (dolist (b (list (make-body) (make-body :sex :female) (make-body :mass 110)))
-    (dolist (p *hand-poses*)
-      (dolist (level (if (string= (first p) "fist") '(0 1 2 3) '(0 3)))
-        (let ((e (pose-or-message b (hand-pose (first p)) level)))
-          (is-equal (list (first p) level nil) (list (first p) level e))
-          (unless e
-            (is-equal (list (first p) level 0) (list (first p) level (self-crossings b :level 2)))))))))
+  ;; both hands at once: on the average man every pose at every level; on the average woman
+  ;; and a 110 kg man the fist at every level, the others at levels 0 and 3
+  (loop for b in (list (make-body) (make-body :sex :female) (make-body :mass 110))
+        for every-level in '(t nil nil)
+        do (dolist (p *hand-poses*)
+             (dolist (level (if (or every-level (string= (first p) "fist")) '(0 1 2 3) '(0 3)))
+               (let ((e (pose-or-message b (hand-pose (first p)) level)))
+                 (is-equal (list (first p) level nil) (list (first p) level e))
+                 (unless e
+                   (is-equal (list (first p) level 0)
+                             (list (first p) level (self-crossings b :level 2)))))))))
 
 (defun still-faces (rest posed)
   "One flag per face of POSED (a posed solid's level-K surface; REST the same surface at
