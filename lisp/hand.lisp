@@ -44,7 +44,7 @@ and foot the figure's girth."
   ;; palm).  The middle finger is 19.3 from the wrist's centre to its tip (the hand length
   ;; of the ANSUR II men); the phalanges of each are about 0.5, 0.3 and 0.2 of the finger,
   ;; as a hand's are.  The MCP's pivot is not the metacarpal head's centre (de Leva's wrist
-  ;; to third metacarpale, 8.7, about 9.6 here) but 0.8 to 1.6 cm beyond it, near the palm's
+  ;; to third metacarpale, 8.7, about 9.6 here) but 0.9 to 1.4 cm beyond it, near the palm's
   ;; knuckle edge: the palm is rigid out to that edge, so a finger turning about a pivot
   ;; deeper in the palm swings its base out of the rigid palm and stretches the MCP's short
   ;; joint region into a thin web; nearer the edge the fist closes with its tips short of
