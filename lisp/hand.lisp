@@ -193,14 +193,16 @@ ring: the first point on the back, then counter-clockwise about the line."
 
 (defun hand-joint (kind side name plate pivot)
   "The null solid of the hand joint KIND (a row of *JOINT-TABLE*) named SIDE-NAME, at
-PLATE, turning about the hand point PIVOT."
+PLATE, turning about the hand point PIVOT; its muscle scale is the figure's *BODY-SCALE*,
+as the body's joints' (the finger muscles' millimetres are the average man's)."
   (null-solid plate
               :name (format nil "~(~a~)-~a" side name)
               :pivot (hand-point side (first pivot) (second pivot) (third pivot))
               :coefficient (joint-coefficient kind)
               :axes (joint-axes kind)
               :limits (joint-limits kind side)
-              :muscle (joint-muscle kind side)))
+              :muscle (joint-muscle kind side)
+              :muscle-scale *body-scale*))
 
 ;;; ---------------------------------------------------------------------------------------
 ;;; The palm
