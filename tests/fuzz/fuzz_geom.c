@@ -46,7 +46,11 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     (void)argc; (void)argv;
     fz_init_with("(defvar p0) (defvar p1) (defvar p2) (defvar p3) (defvar s0) (defvar s1) (defvar s2) (defvar s3)"
-                 "(setq *max-faces* 200000)");
+                 "(setq *max-faces* 200000)"
+                 /* a muscle that moves the pivot and turns the ring by its own coefficient */
+                 "(defun fz-muscle (axis degrees) (declare (ignore axis))"
+                 "  (list :child-shift (* 0.01 degrees) :pivot-shift (list (* 0.02 degrees) 0 (* -0.01 degrees))"
+                 "        :coefficient (if (< degrees 0) 0.3 0)))");
     return 0;
 }
 
@@ -68,7 +72,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n)
         case 4: put(&t, "(setq p%u (resample-plate p%u %u))", a, b, c & 15); break;
         case 5: put(&t, "(setq s%u (skin (list p%u p%u) :name \"k%u\"))", a, b, c & 3, a); break;
         case 6: put(&t, "(setq s%u (skin (list p%u p%u p%u) :caps %s :align %s))", a, b, c & 3, (c >> 2) & 3, c & 16 ? "t" : "nil", c & 32 ? "t" : "nil"); break;
-        case 7: put(&t, "(setq s%u (null-solid p%u :name %s :coefficient %g))", a, b, joint(c), num(x)); break;
+        case 7:
+            if (c & 4)
+                put(&t, "(setq s%u (null-solid p%u :name %s :muscle 'fz-muscle :muscle-scale %g))", a, b, joint(c), num(x));
+            else
+                put(&t, "(setq s%u (null-solid p%u :name %s :coefficient %g))", a, b, joint(c), num(x));
+            break;
         case 8: put(&t, "(setq s%u (glue s%u s%u))", a, b, c & 3); break;
         case 9: put(&t, "(setq s%u (glue s%u s%u s%u))", a, b, c & 3, (c >> 2) & 3); break;
         case 10: put(&t, "(setq s%u (glue s%u s%u :at %s))", a, b, c & 3, face(x)); break;
