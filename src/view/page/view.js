@@ -27,19 +27,26 @@
   const stats = window.__dessin = {
     version: 0, poseVersion: 0, frames: 0, drawnVersion: 0, drawnPose: 0, drawnAt: 0,
     loadedAt: 0, errors: [], lastPick: null, poseSentAt: 0, poseLatency: [], camera: null,
+    poseFrames: 0, frameLog: [], lowFrames: 0, lowFrame: false,
   };
+  // Where a posed frame's time goes (milliseconds): from the announcement heard to the
+  // worker's fetch of /pos, the fetch, the normals (both in the worker), the hand-over to the
+  // page, the upload, the wait for the animation frame, the GL calls, the joint labels, the
+  // GPU (measured only with stats.sync). The last 200 posed frames, in frameLog.
+  let heardAt = 0;
 
-  const gl = canvas.getContext('webgl2', { antialias: true, preserveDrawingBuffer: true });
+  // no antialiasing of the canvas's own: draw antialiases the still picture in a framebuffer
+  const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true });
   if (!gl) { setBanner('This browser has no WebGL 2: the viewer cannot draw.'); return; }
 
   const state = {
     meta: null, solids: [], version: 0, poseVersion: 0, banner: '',
     parts: false, overlay: false, wireframe: false,
     az: 0, el: 0, fitted: true, d: 1, target: [0, 0, 0], fov: 30,
-    cam: null, dirty: false, box: null,
+    cam: null, dirty: false, box: null, movingUntil: 0,
   };
 
-  function setStatus(text) { statusEl.textContent = text; }
+  function setStatus(text) { if (statusEl.textContent !== text) statusEl.textContent = text; }
   function setBanner(text) {
     state.banner = text || '';
     bannerEl.textContent = state.banner;
@@ -51,6 +58,7 @@
   const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
   const norm = (a) => { const l = Math.hypot(a[0], a[1], a[2]); return l > 0 ? [a[0] / l, a[1] / l, a[2] / l] : a; };
+  const { parsePackage, normals } = self.dessinMesh;
   const srgbToLinear = (c) => (c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055) / 1.055, 2.4));
 
   // ----- GL programs
@@ -204,41 +212,6 @@
   }
 
   // ----- model data
-  function parsePackage(buf) {
-    const dv = new DataView(buf);
-    if (buf.byteLength < 16 || dv.getUint32(0, true) !== 0x31565344) throw new Error('not a dessin package');
-    const jl = dv.getUint32(12, true);
-    const meta = JSON.parse(new TextDecoder().decode(new Uint8Array(buf, 16, jl)));
-    return { meta, base: 16 + jl, buf };
-  }
-  function normals(s) {
-    // each vertex: the sum of the area vectors (Newell) of the faces round it, as render does
-    const pos = s.pos, tri = s.tri, fdeg = s.fdeg;
-    const acc = new Float64Array(pos.length);
-    let t = 0;
-    for (let f = 0; f < fdeg.length; f++) {
-      const nt = fdeg[f] - 2;
-      let nx = 0, ny = 0, nz = 0;
-      for (let k = 0; k < nt; k++) {
-        const a = 3 * tri[3 * (t + k)], b = 3 * tri[3 * (t + k) + 1], c = 3 * tri[3 * (t + k) + 2];
-        const ux = pos[b] - pos[a], uy = pos[b + 1] - pos[a + 1], uz = pos[b + 2] - pos[a + 2];
-        const vx = pos[c] - pos[a], vy = pos[c + 1] - pos[a + 1], vz = pos[c + 2] - pos[a + 2];
-        nx += uy * vz - uz * vy; ny += uz * vx - ux * vz; nz += ux * vy - uy * vx;
-      }
-      const add = (v) => { acc[3 * v] += nx; acc[3 * v + 1] += ny; acc[3 * v + 2] += nz; };
-      add(tri[3 * t]);
-      for (let k = 0; k < nt; k++) add(tri[3 * (t + k) + 1]);
-      if (nt > 0) add(tri[3 * (t + nt - 1) + 2]);
-      t += nt;
-    }
-    const n = new Float32Array(pos.length);
-    for (let i = 0; i < pos.length; i += 3) {
-      const l = Math.hypot(acc[i], acc[i + 1], acc[i + 2]);
-      if (l > 0) { n[i] = acc[i] / l; n[i + 1] = acc[i + 1] / l; n[i + 2] = acc[i + 2] / l; }
-      else { n[i + 2] = 1; }
-    }
-    return n;
-  }
   function colours(s) {
     const c = new Float32Array(s.pos.length);
     const lin = (rgb) => rgb.map(srgbToLinear);
@@ -275,8 +248,8 @@
     return b;
   }
   function freeSolid(s) {
-    for (const k of ['gPos', 'gNrm', 'gCol', 'gTri', 'gWire', 'gCpos', 'gCedge']) if (s[k]) gl.deleteBuffer(s[k]);
-    for (const k of ['vaoSurf', 'vaoWire', 'vaoCtl']) if (s[k]) gl.deleteVertexArray(s[k]);
+    for (const k of ['gPos', 'gNrm', 'gCol', 'gTri', 'gWire', 'gCpos', 'gCedge', 'gLowTri']) if (s[k]) gl.deleteBuffer(s[k]);
+    for (const k of ['vaoSurf', 'vaoWire', 'vaoCtl', 'vaoLow']) if (s[k]) gl.deleteVertexArray(s[k]);
   }
   // A vertex array of 3-float attributes ([buffer, location] pairs) drawn by an index buffer.
   function makeVao(attribs, elements) {
@@ -325,6 +298,13 @@
     state.meta = meta;
     state.version = meta.v;
     state.poseVersion = 0;
+    state.coarseCell = 0;
+    // the worker gets the topology (and rest places and parts, for the coarse list) of each
+    // solid that can be posed
+    const topo = state.solids.map((s) => (s.joints.length ? { nv: s.nv, tri: s.tri.slice(), fdeg: s.fdeg.slice(), rest: s.pos.slice(), part: s.part.slice() } : { nv: s.nv }));
+    const box = bounds();
+    const cell = Math.hypot(box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]) / COARSE_DIV;
+    worker.postMessage({ kind: 'solids', v: meta.v, solids: topo, cell }, topo.flatMap((t) => (t.tri ? [t.tri.buffer, t.fdeg.buffer, t.rest.buffer, t.part.buffer] : [])));
     state.overlay = !!meta.overlay;
     state.wireframe = !!meta.wireframe;
     $('t-overlay').checked = state.overlay;
@@ -339,7 +319,8 @@
     updateStatus();
     redraw();
   }
-  function loadPose(pkg) {
+  // a pose from the worker: the /pos package and each solid's normals, computed there
+  function loadPose(pkg, nrm, prof) {
     const { meta, base, buf } = pkg;
     if (meta.base !== state.version) return false;
     meta.solids.forEach((m, i) => {
@@ -350,14 +331,19 @@
       s.joints.forEach((j, k) => { j.pivot = m.joints[k].pivot; j.angles = m.joints[k].angles; });
       gl.bindBuffer(gl.ARRAY_BUFFER, s.gPos);
       gl.bufferSubData(gl.ARRAY_BUFFER, 0, s.pos);
-      gl.bindBuffer(gl.ARRAY_BUFFER, s.gNrm);
-      gl.bufferSubData(gl.ARRAY_BUFFER, 0, normals(s));
+      if (nrm[i]) {
+        gl.bindBuffer(gl.ARRAY_BUFFER, s.gNrm);
+        gl.bufferSubData(gl.ARRAY_BUFFER, 0, nrm[i]);
+      }
       gl.bindBuffer(gl.ARRAY_BUFFER, s.gCpos);
       gl.bufferSubData(gl.ARRAY_BUFFER, 0, s.cpos);
     });
     state.poseVersion = meta.v;
     stats.poseVersion = meta.v;
     state.poseArrived = true;
+    prof.loaded = performance.now();
+    state.poseProf = prof;
+    if (posting || posePending.size) moved();   // more of this drag is on its way
     if (state.fitted) { state.box = bounds(); state.cam = null; }
     syncSliders();
     updateStatus();
@@ -373,8 +359,44 @@
     setStatus(text);
   }
 
-  // ----- fetching what the events announce; one fetch at a time, the latest wins
+  // ----- fetching what the events announce; one fetch at a time, the latest wins: the
+  // whole model here, poses by the worker (posefetch.js), told of each one announced
   let fetching = false, wantFull = 0, wantPose = 0;
+  const worker = new Worker(url('/posefetch.js'));
+  function askPose() {
+    if (wantPose > state.poseVersion && !(wantFull && wantFull !== state.version)) worker.postMessage({ kind: 'want', v: wantPose });
+  }
+  worker.onmessage = (ev) => {
+    const m = ev.data;
+    if (m.kind === 'pose') {
+      const arrived = performance.now(), fetch0 = m.fetch0 - performance.timeOrigin;
+      const prof = { heard: heardAt ? fetch0 - heardAt : 0, fetch: m.fetchMs, normals: m.normalsMs,
+                     hand: arrived - fetch0 - m.fetchMs - m.normalsMs };
+      heardAt = 0;
+      let pkg = null;
+      try { pkg = parsePackage(m.buf); } catch (e) { stats.errors.push(String(e)); return; }
+      if (loadPose(pkg, m.nrm, prof)) prof.upload = performance.now() - arrived;
+      worker.postMessage({ kind: 'recycle', nrm: m.nrm }, m.nrm.filter((n) => n).map((n) => n.buffer));
+    } else if (m.kind === 'coarse') {
+      if (m.v !== state.version) return;
+      m.tris.forEach((t, i) => {
+        const s = state.solids[i];
+        if (!t || !s) return;
+        s.gLowTri = buffer(gl.ELEMENT_ARRAY_BUFFER, t);
+        s.nLowTri = t.length / 3;
+        s.vaoLow = makeVao([[s.gPos, 0], [s.gNrm, 1], [s.gCol, 2]], s.gLowTri);
+        gl.bindVertexArray(null);
+      });
+      state.coarseCell = m.cell;
+      stats.coarse = state.solids.map((s) => s.nLowTri || 0);
+    } else if (m.kind === 'stale') {
+      if (m.base > state.version) { wantFull = m.base; wantPose = m.v; pump(); }
+    } else if (m.kind === 'error') {
+      stats.errors.push(m.text);
+      setStatus('fetch failed: ' + m.text);
+    }
+  };
+  worker.onerror = (e) => { stats.errors.push('pose worker: ' + (e.message || 'failed')); };
   async function fetchBin(path) {
     const t0 = performance.now();
     const r = await fetch(url(path), { cache: 'no-store' });
@@ -412,13 +434,6 @@
           if (pkg.meta.v === want || pkg.meta.v > want) wantFull = pkg.meta.v;
           continue;
         }
-        if (wantPose && wantPose > state.poseVersion) {
-          const pkg = await fetchBin('/pos');
-          if (pkg.meta.base !== state.version) { wantFull = pkg.meta.base; continue; }
-          loadPose(pkg);
-          if (pkg.meta.v >= wantPose) wantPose = pkg.meta.v; else break;
-          continue;
-        }
         break;
       }
     } catch (e) {
@@ -426,15 +441,17 @@
       setStatus('fetch failed: ' + e.message);
     }
     fetching = false;
+    askPose();
   }
   function onEvent(ev) {
     let m;
     try { m = JSON.parse(ev.data); } catch (e) { return; }
     if (m.kind === 'full') { wantFull = m.v; wantPose = 0; pump(); }
     else if (m.kind === 'pose') {
+      if (!heardAt) heardAt = performance.now();
       if (m.base !== state.version) wantFull = m.base;
       wantPose = m.v;
-      pump();
+      if (wantFull && wantFull !== state.version) pump(); else askPose();
     } else if (m.kind === 'banner') setBanner(m.text);
     else if (m.kind === 'picked') {
       stats.lastPick = m;
@@ -478,7 +495,7 @@
           input.title = `${j.name} about ${'xyz'[ax.axis]}, ${ax.min}..${ax.max} degrees`;
           const val = document.createElement('span');
           val.textContent = (+j.angles[ax.axis]).toFixed(1);
-          input.addEventListener('input', () => { val.textContent = (+input.value).toFixed(1); sendPose(si, ji, ax.axis, +input.value); });
+          input.addEventListener('input', () => { moved(); val.textContent = (+input.value).toFixed(1); sendPose(si, ji, ax.axis, +input.value); });
           row.append(name, input, val);
           jointsEl.appendChild(row);
           j.sliders.push({ axis: ax.axis, input, val });
@@ -493,8 +510,10 @@
       for (const j of s.joints)
         for (const sl of j.sliders || [])
           if (document.activeElement !== sl.input && !posePending.has(sl.input.id)) {
-            sl.input.value = j.angles[sl.axis];
-            sl.val.textContent = (+j.angles[sl.axis]).toFixed(1);
+            // only what changed: a write costs the page a new layout
+            const a = j.angles[sl.axis], text = (+a).toFixed(1);
+            if (+sl.input.value !== a) sl.input.value = a;
+            if (sl.val.textContent !== text) sl.val.textContent = text;
           }
   }
   // one POST in flight; the newest value of each slider goes next
@@ -545,14 +564,64 @@
     gl.depthFunc(gl.LESS);
     gl.disable(gl.BLEND);
   }
+  // Pictures are drawn into a framebuffer of their own, then copied to the canvas (whose
+  // own buffer has no antialiasing): the still picture at the canvas's size with 4 samples a
+  // pixel, resolved by the copy. While a slider or the camera moves (and for MOVING_MS after
+  // the last move) each frame is drawn at half the canvas's size, one sample a pixel, without
+  // wireframe, overlay or new label places, from the coarse triangle list while its cells
+  // stay under COARSE_PX of that picture's pixels, and scaled up by the copy; once the moves
+  // stop the still picture is drawn again, exactly as without the move. On a CPU-drawn WebGL
+  // such a frame of the level-2 body costs a fifth of the still one.
+  const MOVING_MS = 200, COARSE_DIV = 200, COARSE_PX = 2.5;
+  // the side of the coarse list's cells in the half-size picture's pixels, at the model's centre
+  function cellPixels(cam) {
+    const depth = -dot(sub(cam.centre, cam.eye), cam.back);
+    return depth > 0 ? 0.5 * cam.focal * state.coarseCell / depth : Infinity;
+  }
+  const targets = {};
+  let settleTimer = 0;
+  function moved() { state.movingUntil = performance.now() + MOVING_MS; }
+  // the framebuffer NAME ('full' or 'low') of W x H pixels and SAMPLES samples, null if
+  // this WebGL cannot make it
+  function target(name, w, h, samples) {
+    let t = targets[name];
+    if (t && t.w === w && t.h === h) return t.ok ? t : null;
+    if (!t) t = targets[name] = { fbo: gl.createFramebuffer(), color: gl.createRenderbuffer(), depth: gl.createRenderbuffer() };
+    t.w = w; t.h = h;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, t.fbo);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, t.color);
+    gl.renderbufferStorageMultisample(gl.RENDERBUFFER, samples, gl.RGBA8, w, h);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, t.color);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, t.depth);
+    gl.renderbufferStorageMultisample(gl.RENDERBUFFER, samples, gl.DEPTH_COMPONENT24, w, h);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, t.depth);
+    t.ok = gl.checkFramebufferStatus(gl.FRAMEBUFFER) === gl.FRAMEBUFFER_COMPLETE;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, null);
+    return t.ok ? t : null;
+  }
+  // the full picture once the moves have stopped
+  function settle() {
+    const left = state.movingUntil - performance.now();
+    if (left > 0) { settleTimer = setTimeout(settle, left + 1); return; }
+    settleTimer = 0;
+    if (stats.lowFrame) redraw();
+  }
   function draw() {
     const t0 = performance.now();
     state.dirty = false;
-    gl.viewport(0, 0, canvas.width, canvas.height);
+    const fast = t0 < state.movingUntil && !!state.solids.length;
+    let [W, H] = fullSize();
+    if (fast) { W = Math.ceil(W / 2); H = Math.ceil(H / 2); }
+    if (canvas.width !== W || canvas.height !== H) { canvas.width = W; canvas.height = H; state.cam = null; }
+    const into = fast ? null : target('full', W, H, Math.min(4, gl.getParameter(gl.MAX_SAMPLES)));
+    gl.bindFramebuffer(gl.FRAMEBUFFER, into ? into.fbo : null);
+    gl.viewport(0, 0, W, H);
+    stats.lowFrame = fast;
     gl.clearColor(1, 1, 1, 1);
     gl.clearDepth(1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    if (!state.solids.length || !surfProg) { stats.frames++; return; }
+    if (!state.solids.length || !surfProg) { show(into); stats.frames++; return; }
     const cam = camera();
     const L = lights(cam);
     gl.enable(gl.DEPTH_TEST);
@@ -565,12 +634,21 @@
     gl.uniform3fv(surfProg.u.uL1, L.L1);
     gl.uniform3fv(surfProg.u.uL2, L.L2);
     gl.uniform3fv(surfProg.u.uH1, L.H1);
+    // a moving picture draws the coarse list while its cells stay under COARSE_PX of its pixels
+    const coarse = fast && state.coarseCell && cellPixels(cam) <= COARSE_PX;
+    stats.coarseFrame = !!coarse;
+    gl.uniform1i(surfProg.u.uTwoSided, coarse ? 0 : 1);
     for (const s of state.solids) {
-      gl.bindVertexArray(s.vaoSurf);
-      gl.drawElements(gl.TRIANGLES, 3 * s.ntri, gl.UNSIGNED_INT, 0);
+      const c = coarse && s.vaoLow;
+      gl.bindVertexArray(c ? s.vaoLow : s.vaoSurf);
+      gl.drawElements(gl.TRIANGLES, 3 * (c ? s.nLowTri : s.ntri), gl.UNSIGNED_INT, 0);
     }
     gl.disable(gl.POLYGON_OFFSET_FILL);
-    if (state.wireframe) {
+    if (fast) {
+      stats.lowFrames++;
+      if (!settleTimer) settleTimer = setTimeout(settle, state.movingUntil - t0 + 1);
+    }
+    if (state.wireframe && !fast) {
       for (const s of state.solids)
         if (!s.wire) {
           s.wire = wireEdges(s);
@@ -580,7 +658,7 @@
         }
       drawLines('vaoWire', (s) => s.wire.length, LINE, cam);
     }
-    if (state.overlay) {
+    if (state.overlay && !fast) {
       for (const s of state.solids)
         if (!s.cedge) {
           s.cedge = s.wire || wireEdges(s);
@@ -591,8 +669,12 @@
       drawLines('vaoCtl', (s) => s.cedge.length, OVERLAY, cam);
     }
     gl.bindVertexArray(null);
-    placeLabels(cam);
+    show(into);
+    const tg = performance.now();
+    if (!fast) placeLabels(cam);
+    const tl = performance.now();
     if (stats.sync) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));   // wait for the GPU: timing only
+    const tp = performance.now();
     stats.frames++;
     stats.drawnVersion = state.version;
     stats.drawnPose = state.poseVersion;
@@ -600,12 +682,25 @@
     stats.drawMs = performance.now() - t0;
     if (state.poseArrived) {
       state.poseArrived = false;
+      stats.poseFrames++;
+      const p = state.poseProf;
+      stats.frameLog.push({ heard: p.heard, fetch: p.fetch, normals: p.normals, hand: p.hand, upload: p.upload,
+                            wait: t0 - p.loaded, gl: tg - t0, labels: tl - tg, gpu: tp - tl, at: tp, low: !!fast });
+      if (stats.frameLog.length > 200) stats.frameLog.shift();
       if (stats.poseSentAt) stats.poseLatency.push(performance.now() - stats.poseSentAt);
       stats.poseSentAt = 0;
     }
   }
+  // the picture drawn into T (antialiased) resolved into the canvas
+  function show(t) {
+    if (!t) return;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, t.fbo);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+    gl.blitFramebuffer(0, 0, t.w, t.h, 0, 0, t.w, t.h, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  }
   function placeLabels(cam) {
-    const sx = canvas.clientWidth / canvas.width, sy = canvas.clientHeight / canvas.height;
+    const sx = state.client[0] / canvas.width, sy = state.client[1] / canvas.height;
     for (const s of state.solids)
       for (const j of s.joints) {
         const p = project(cam, j.pivot);
@@ -628,13 +723,20 @@
     state.dirty = true;
     requestAnimationFrame(draw);
   }
-  function resize() {
+  // the canvas's size is set by draw: its pixels on the screen (this full size), or half as
+  // many each way while things move
+  function fullSize() {
+    if (!state.client) state.client = [canvas.clientWidth, canvas.clientHeight];
     const dpr = window.devicePixelRatio || 1;
-    const w = Math.max(1, Math.round(canvas.clientWidth * dpr)), h = Math.max(1, Math.round(canvas.clientHeight * dpr));
-    if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; state.cam = null; }
+    return [Math.max(1, Math.round(state.client[0] * dpr)), Math.max(1, Math.round(state.client[1] * dpr))];
+  }
+  function resize() {
+    state.client = null;   // read again (a layout) by the next draw
+    state.cam = null;
     redraw();
   }
   window.addEventListener('resize', resize);
+  if (window.ResizeObserver) new ResizeObserver(resize).observe(canvas);
 
   // ----- views and interaction
   function setView(name) {
@@ -664,9 +766,10 @@
   $('t-overlay').onchange = (e) => { state.overlay = e.target.checked; redraw(); };
   $('t-wire').onchange = (e) => { state.wireframe = e.target.checked; redraw(); };
 
+  // where the pointer is, in the pixels of the full-size canvas (whatever size it has now)
   function canvasPixel(ev) {
-    const r = canvas.getBoundingClientRect();
-    return [(ev.clientX - r.left) * canvas.width / r.width, (ev.clientY - r.top) * canvas.height / r.height];
+    const r = canvas.getBoundingClientRect(), [W, H] = fullSize();
+    return [(ev.clientX - r.left) * W / r.width, (ev.clientY - r.top) * H / r.height];
   }
   const pointers = new Map();
   let drag = null;
@@ -700,11 +803,12 @@
       state.el = Math.max(-90, Math.min(90, state.el + dy * 0.4));
     }
     state.cam = null;
+    moved();
     redraw();
   });
   function pan(dx, dy) {
     const c = camera();
-    const k = state.d / c.focal;
+    const k = state.d / (c.focal * fullSize()[0] / canvas.width);
     for (let i = 0; i < 3; i++) state.target[i] += (-dx * c.right[i] + dy * c.up[i]) * k;
   }
   function endPointer(ev) {
@@ -721,6 +825,7 @@
     unfit();
     state.d *= Math.exp(ev.deltaY * 0.0015);
     state.cam = null;
+    moved();
     redraw();
   }, { passive: false });
   canvas.addEventListener('pointerleave', () => { hoverEl.hidden = true; });
@@ -730,9 +835,10 @@
     if (!state.solids.length) return;
     const x = Math.floor(p[0]), y = Math.floor(p[1]);
     const t = state.target;
-    const body = [x, y, canvas.width, canvas.height, state.fitted ? (state.overlay || !hasControl() ? 1 : 2) : 0, state.az, state.el,
+    const [W, H] = fullSize();
+    const body = [x, y, W, H, state.fitted ? (state.overlay || !hasControl() ? 1 : 2) : 0, state.az, state.el,
                   state.fitted ? 0 : state.d, state.fitted ? 30 : state.fov, t[0], t[1], t[2]].join(' ');
-    stats.pickSent = { x, y, W: canvas.width, H: canvas.height, fitted: state.fitted };
+    stats.pickSent = { x, y, W, H, fitted: state.fitted };
     fetch(url('/pick'), { method: 'POST', body, headers: { 'Content-Type': 'text/plain' } })
       .catch((e) => stats.errors.push(String(e)));
   }
@@ -743,7 +849,8 @@
     if (hoverTimer) return;
     hoverTimer = setTimeout(() => {
       hoverTimer = 0;
-      const hit = rayHit(p);
+      const [W, H] = fullSize();
+      const hit = rayHit([p[0] * canvas.width / W, p[1] * canvas.height / H]);
       if (!hit) { hoverEl.hidden = true; return; }
       const s = state.solids[hit.solid];
       const part = s.parts[s.part[s.tri[3 * hit.tri]]] || 'part ' + s.part[s.tri[3 * hit.tri]];
