@@ -60,16 +60,33 @@ try:
     lat = b.js('window.__dessin.poseLatency')
     print('view: slider move to redraw, body at level 2 (%d faces): median %.0f ms in the page, %.1f moves/s one after another'
           % (b.js('window.__dessin.state().solids[0].nf'), statistics.median(lat[-n:]), n / total))
-    # a drag: input events every 10 ms for 3 s; how many poses the page draws
-    p0 = b.js('window.__dessin.drawnPose')
-    b.js('''(() => { const el = document.getElementById("j-0-%d-%d"); let k = 0;
-             const t = setInterval(() => { el.value = %f + (%f) * (k %% 50) / 50; el.dispatchEvent(new Event("input"));
-                                           if (++k >= 300) clearInterval(t); }, 10); })()''' % (ji, ax['axis'], ax['min'] + 0.2 * (ax['max'] - ax['min']), 0.6 * (ax['max'] - ax['min'])))
+    # a drag: input events every 10 ms for 3 s by the clock; how many distinct poses the page
+    # draws in that time (and until the last one is drawn), where a posed frame's time goes,
+    # and that the still picture after it is at the canvas's full size
+    full = b.js('[document.getElementById("view").width, document.getElementById("view").height]')
+    f0, p0, l0 = b.js('[window.__dessin.poseFrames, window.__dessin.drawnPose, window.__dessin.lowFrames]')
+    b.js('''(() => { const el = document.getElementById("j-0-%d-%d"), t0 = performance.now(); let k = 0; window.__dragDone = 0;
+             const t = setInterval(() => { el.value = %f + (%f) * (k++ %% 50) / 50; el.dispatchEvent(new Event("input"));
+                                           if (performance.now() - t0 >= 3000) { clearInterval(t); window.__dragDone = k; } }, 10); })()'''
+         % (ji, ax['axis'], ax['min'] + 0.2 * (ax['max'] - ax['min']), 0.6 * (ax['max'] - ax['min'])))
     t0 = time.time()
-    time.sleep(3.2)
+    time.sleep(3.0)
+    b.wait_js('window.__dragDone', 10, 0.01)
+    time.sleep(0.05)   # the last POST
     b.wait_js('window.__dessin.drawnPose === window.__dessin.poseVersion', 10, 0.01)
-    p1 = b.js('window.__dessin.drawnPose')
-    print('view: dragging a slider, body at level 2: %.1f poses drawn a second in the page (SwiftShader)' % ((p1 - p0) / (time.time() - t0)))
+    el = time.time() - t0
+    f1, p1, l1, inputs = b.js('[window.__dessin.poseFrames, window.__dessin.drawnPose, window.__dessin.lowFrames, window.__dragDone]')
+    log = b.js('window.__dessin.frameLog')[-(f1 - f0):] if f1 > f0 else []
+    print('view: dragging a slider, body at level 2: %.1f poses drawn a second in the page (SwiftShader; %d of %d drawn at half size;'
+          ' %.1f pose versions a second reached; %d input events)' % ((f1 - f0) / el, l1 - l0, f1 - f0, (p1 - p0) / el, inputs))
+    if log:
+        keys = ('fetch', 'normals', 'hand', 'upload', 'wait', 'gl', 'gpu')
+        print('view: a posed frame while dragging, median ms: ' + ', '.join('%s %.1f' % (k, statistics.median([f.get(k) or 0 for f in log])) for k in keys)
+              + '; one every %.1f ms' % statistics.median([b2['at'] - a2['at'] for a2, b2 in zip(log, log[1:])] or [0]))
+    settled = b.wait_js('!window.__dessin.lowFrame && document.getElementById("view").width === %d && document.getElementById("view").height === %d' % tuple(full), 10, 0.02)
+    if not settled:
+        print('view: FAIL the picture after the drag is not the full-size one')
+        status = 1
     # dessin's side alone: poses posted one after another, each waited for on the event stream
     port = int(re.search(r':(\d+)/', url).group(1))
     token = url.split('token=')[1]

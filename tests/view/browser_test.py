@@ -134,6 +134,8 @@ try:
         b.call('Input.dispatchMouseEvent', type='mouseReleased', x=x0 + 40, y=y0 + 20, button='left', buttons=0, clickCount=1)
         b.call('Input.dispatchMouseEvent', type='mouseWheel', x=x0, y=y0, deltaX=0, deltaY=-200)
         time.sleep(0.5)
+        rep.check('after an orbit the still picture is drawn at full size again',
+                  b.wait_js('!window.__dessin.lowFrame && window.__dessin.camera.W === %d' % W, 10, 0.02), str(b.js('window.__dessin.camera')))
         view = b.js('window.__dessin.view()')
         rep.check('dragging orbits the camera', not view['fitted'] and abs(view['az']) > 1 and abs(view['el']) > 1, str(view))
         hit = b.js('''(() => {
@@ -207,6 +209,44 @@ try:
         a = d.eval('(print (joint-angle *b* "right-elbow" :%s))' % 'xyz'[ax['axis']])
         rep.check('joint-angle reads the pose made in the page', a and abs(float(a.split()[0]) - target) < 1e-9,
                   'wanted %s, got %s' % (target, a))
+        # a drag: input events every 10 ms for a second and a half; moving frames are drawn at
+        # half size from the coarse list, and the picture after the drag is the full-size one,
+        # the very pixels a fresh draw gives
+        ntri = b.js('window.__dessin.state().solids[0].ntri')
+        coarse = b.wait_js('window.__dessin.coarse', 10)
+        rep.check('the coarse list for moving frames is made, smaller than the surface',
+                  coarse and 0 < coarse[0] < ntri, '%s of %s triangles' % (coarse, ntri))
+        start = len(d.out)
+        d.send('(view-wait 8)')
+        time.sleep(0.3)
+        l0 = b.js('window.__dessin.lowFrames')
+        last = round((ax['min'] + 0.6 * (ax['max'] - ax['min'])) * 2) / 2
+        b.js('''(() => { const el = document.getElementById("j-0-%d-%d"), t0 = performance.now(); let k = 0; window.__dragDone = 0;
+                 window.__sizes = [];
+                 const t = setInterval(() => {
+                   const end = performance.now() - t0 >= 1500;
+                   el.value = end ? %s : %s + (%s) * (k++ %% 20) / 20; el.dispatchEvent(new Event("input"));
+                   window.__sizes.push(document.getElementById("view").width);
+                   if (end) { clearInterval(t); window.__dragDone = 1; } }, 10); })()'''
+             % (ji, ax['axis'], last, ax['min'], 0.5 * (ax['max'] - ax['min'])))
+        b.wait_js('window.__dragDone', 15, 0.05)
+        sizes = b.js('window.__sizes')
+        settled = b.wait_js('window.__dessin.drawnPose === window.__dessin.poseVersion && !window.__dessin.lowFrame', 15, 0.02)
+        low = b.js('window.__dessin.lowFrames') - l0
+        rep.check('a drag draws moving frames at half the canvas\'s size', low > 0 and min(sizes) == (W + 1) // 2,
+                  '%d low frames, canvas widths %s, full %d' % (low, sorted(set(sizes)), W))
+        still = b.js('window.__dessin.pixels()')
+        rep.check('after the drag the canvas is at full size and shows the solid',
+                  settled and still['W'] == W and still['H'] == H and still['covered'] > 0.01 * W * H, '%s %s' % (still, (W, H)))
+        f = b.js('window.__dessin.frames')
+        b.js('window.dispatchEvent(new Event("resize"))')
+        b.wait_js('window.__dessin.frames > %d' % f, 10, 0.02)
+        fresh = b.js('window.__dessin.pixels()')
+        rep.check('the picture after the drag is the one a fresh full draw makes', fresh == still, '%s %s' % (still, fresh))
+        d.wait_for(r'NIL\n', 15, start=start)
+        a = d.eval('(print (joint-angle *b* "right-elbow" :%s))' % 'xyz'[ax['axis']])
+        rep.check('the drag leaves the joint at the slider\'s last angle', a and abs(float(a.split()[0]) - last) < 1e-9,
+                  'wanted %s, got %s' % (last, a))
         if os.environ.get('VIEW_SCREENSHOT'):
             b.js('document.getElementById("t-parts").click()')
             time.sleep(0.5)

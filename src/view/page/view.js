@@ -929,7 +929,7 @@
   };
   stats.hover = (x, y) => rayHit([x, y]);
   stats.view = () => ({ az: state.az, el: state.el, d: state.d, fov: state.fov, target: state.target, fitted: state.fitted });
-  stats.state = () => ({ version: state.version, poseVersion: state.poseVersion, fitted: state.fitted, solids: state.solids.map((s) => ({ name: s.name, nv: s.nv, nf: s.nf, joints: s.joints.map((j) => ({ name: j.name, angles: j.angles, axes: j.axes })) })), banner: state.banner });
+  stats.state = () => ({ version: state.version, poseVersion: state.poseVersion, fitted: state.fitted, solids: state.solids.map((s) => ({ name: s.name, nv: s.nv, nf: s.nf, ntri: s.ntri, joints: s.joints.map((j) => ({ name: j.name, angles: j.angles, axes: j.axes })) })), banner: state.banner });
 
   // ----- start: the shaders, then the event stream
   Promise.all(['surface.vert', 'surface.frag', 'line.vert', 'line.frag'].map((n) => fetch(url('/' + n)).then((r) => {
