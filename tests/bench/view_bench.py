@@ -63,8 +63,9 @@ try:
     # a drag: input events every 10 ms for 3 s by the clock; how many distinct poses the page
     # draws in that time (and until the last one is drawn), where a posed frame's time goes,
     # and that the still picture after it is at the canvas's full size
+    b.wait_js('!window.__dessin.lowFrame', 10, 0.02)
     full = b.js('[document.getElementById("view").width, document.getElementById("view").height]')
-    f0, p0, l0 = b.js('[window.__dessin.poseFrames, window.__dessin.drawnPose, window.__dessin.lowFrames]')
+    f0, p0, l0 = b.js('[window.__dessin.poseFrames, window.__dessin.drawnPose, window.__dessin.lowFrames || 0]')
     b.js('''(() => { const el = document.getElementById("j-0-%d-%d"), t0 = performance.now(); let k = 0; window.__dragDone = 0;
              const t = setInterval(() => { el.value = %f + (%f) * (k++ %% 50) / 50; el.dispatchEvent(new Event("input"));
                                            if (performance.now() - t0 >= 3000) { clearInterval(t); window.__dragDone = k; } }, 10); })()'''
@@ -75,8 +76,8 @@ try:
     time.sleep(0.05)   # the last POST
     b.wait_js('window.__dessin.drawnPose === window.__dessin.poseVersion', 10, 0.01)
     el = time.time() - t0
-    f1, p1, l1, inputs = b.js('[window.__dessin.poseFrames, window.__dessin.drawnPose, window.__dessin.lowFrames, window.__dragDone]')
-    log = b.js('window.__dessin.frameLog')[-(f1 - f0):] if f1 > f0 else []
+    f1, p1, l1, inputs = b.js('[window.__dessin.poseFrames, window.__dessin.drawnPose, window.__dessin.lowFrames || 0, window.__dragDone]')
+    log = (b.js('window.__dessin.frameLog') or [])[-(f1 - f0):] if f1 and f1 > f0 else []
     print('view: dragging a slider, body at level 2: %.1f poses drawn a second in the page (SwiftShader; %d of %d drawn at half size;'
           ' %.1f pose versions a second reached; %d input events)' % ((f1 - f0) / el, l1 - l0, f1 - f0, (p1 - p0) / el, inputs))
     if log:
@@ -137,8 +138,9 @@ try:
         got += len(c)
     t2 = time.time()
     s.close()
-    print('view: a %d-face mesh: %.1f MB reaches the page in %.0f ms (fetch to ArrayBuffer; a plain client %.0f ms); show to drawn %.2f s'
-          % (b.js('window.__dessin.state().solids[0].nf'), f['bytes'] / 1e6, f['ms'], (t2 - t1) * 1000, drawn - t0))
+    print('view: a %d-face mesh: %.1f MB reaches the page in %.0f ms (fetch to ArrayBuffer; a plain client %.0f ms); show to drawn %.2f s (loaded by %.2f s, in %.0f ms; one draw %.0f ms)'
+          % (b.js('window.__dessin.state().solids[0].nf'), f['bytes'] / 1e6, f['ms'], (t2 - t1) * 1000, drawn - t0,
+             b.js('window.__dessin.loadedAt') / 1000.0 - t0, b.js('window.__dessin.loadMs'), b.js('window.__dessin.drawMs')))
 except Exception as e:
     print('view: FAIL %s' % e)
     status = 1

@@ -736,7 +736,10 @@
     redraw();
   }
   window.addEventListener('resize', resize);
-  if (window.ResizeObserver) new ResizeObserver(resize).observe(canvas);
+  // (a layout that changed the canvas's size since the last draw read it: not a change that
+  // draw itself met, which would cost a second draw)
+  if (window.ResizeObserver)
+    new ResizeObserver(() => { if (!state.client || state.client[0] !== canvas.clientWidth || state.client[1] !== canvas.clientHeight) resize(); }).observe(canvas);
 
   // ----- views and interaction
   function setView(name) {
