@@ -564,30 +564,31 @@
     gl.depthFunc(gl.LESS);
     gl.disable(gl.BLEND);
   }
-  // Pictures are drawn into a framebuffer of their own, then copied to the canvas (whose
-  // own buffer has no antialiasing): the still picture at the canvas's size with 4 samples a
-  // pixel, resolved by the copy. While a slider or the camera moves (and for MOVING_MS after
-  // the last move) each frame is drawn at half the canvas's size, one sample a pixel, without
-  // wireframe, overlay or new label places, from the coarse triangle list while its cells
-  // stay under COARSE_PX of that picture's pixels, and scaled up by the copy; once the moves
-  // stop the still picture is drawn again, exactly as without the move. On a CPU-drawn WebGL
-  // such a frame of the level-2 body costs a fifth of the still one.
+  // The still picture is drawn at the canvas's full size into a framebuffer of 4 samples a
+  // pixel, resolved into the canvas (whose own buffer has no antialiasing). While a slider or
+  // the camera moves (and for MOVING_MS after the last move) the canvas has half that size
+  // each way, scaled up by the browser, and each frame is drawn straight into it, one sample a
+  // pixel, without wireframe, overlay or new label places, from the coarse triangle list while
+  // its cells stay under COARSE_PX of those pixels; once the moves stop the still picture is
+  // drawn again, the same pixels as without the move. On SwiftShader (WebGL on the CPU) such
+  // a frame of the level-2 body costs about a fifth of the still one.
   const MOVING_MS = 200, COARSE_DIV = 200, COARSE_PX = 2.5;
   // the side of the coarse list's cells in the half-size picture's pixels, at the model's centre
   function cellPixels(cam) {
     const depth = -dot(sub(cam.centre, cam.eye), cam.back);
     return depth > 0 ? 0.5 * cam.focal * state.coarseCell / depth : Infinity;
   }
-  const targets = {};
-  let settleTimer = 0;
+  let msaa = null, settleTimer = 0;
   function moved() { state.movingUntil = performance.now() + MOVING_MS; }
-  // the framebuffer NAME ('full' or 'low') of W x H pixels and SAMPLES samples, null if
-  // this WebGL cannot make it
-  function target(name, w, h, samples) {
-    let t = targets[name];
+  // the still picture's framebuffer of W x H pixels, null if this WebGL cannot make it (the
+  // picture is then drawn into the canvas, without antialiasing)
+  function msaaTarget(w, h) {
+    let t = msaa;
     if (t && t.w === w && t.h === h) return t.ok ? t : null;
-    if (!t) t = targets[name] = { fbo: gl.createFramebuffer(), color: gl.createRenderbuffer(), depth: gl.createRenderbuffer() };
+    if (!t) t = msaa = { fbo: gl.createFramebuffer(), color: gl.createRenderbuffer(), depth: gl.createRenderbuffer(),
+                         samples: Math.min(4, gl.getParameter(gl.MAX_SAMPLES)) };
     t.w = w; t.h = h;
+    const samples = t.samples;
     gl.bindFramebuffer(gl.FRAMEBUFFER, t.fbo);
     gl.bindRenderbuffer(gl.RENDERBUFFER, t.color);
     gl.renderbufferStorageMultisample(gl.RENDERBUFFER, samples, gl.RGBA8, w, h);
@@ -614,7 +615,7 @@
     let [W, H] = fullSize();
     if (fast) { W = Math.ceil(W / 2); H = Math.ceil(H / 2); }
     if (canvas.width !== W || canvas.height !== H) { canvas.width = W; canvas.height = H; state.cam = null; }
-    const into = fast ? null : target('full', W, H, Math.min(4, gl.getParameter(gl.MAX_SAMPLES)));
+    const into = fast ? null : msaaTarget(W, H);
     gl.bindFramebuffer(gl.FRAMEBUFFER, into ? into.fbo : null);
     gl.viewport(0, 0, W, H);
     stats.lowFrame = fast;
