@@ -300,11 +300,13 @@
     state.poseVersion = 0;
     state.coarseCell = 0;
     // the worker gets the topology (and rest places and parts, for the coarse list) of each
-    // solid that can be posed
+    // solid that can be posed, once this model's first picture is drawn (so that the coarse
+    // list is not made while it is)
     const topo = state.solids.map((s) => (s.joints.length ? { nv: s.nv, tri: s.tri.slice(), fdeg: s.fdeg.slice(), rest: s.pos.slice(), part: s.part.slice() } : { nv: s.nv }));
     const box = bounds();
     const cell = Math.hypot(box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]) / COARSE_DIV;
-    worker.postMessage({ kind: 'solids', v: meta.v, solids: topo, cell }, topo.flatMap((t) => (t.tri ? [t.tri.buffer, t.fdeg.buffer, t.rest.buffer, t.part.buffer] : [])));
+    state.topo = { msg: { kind: 'solids', v: meta.v, solids: topo, cell },
+                   transfer: topo.flatMap((t) => (t.tri ? [t.tri.buffer, t.fdeg.buffer, t.rest.buffer, t.part.buffer] : [])) };
     state.overlay = !!meta.overlay;
     state.wireframe = !!meta.wireframe;
     $('t-overlay').checked = state.overlay;
@@ -363,7 +365,14 @@
   // whole model here, poses by the worker (posefetch.js), told of each one announced
   let fetching = false, wantFull = 0, wantPose = 0;
   const worker = new Worker(url('/posefetch.js'));
+  function sendTopology() {
+    if (!state.topo) return;
+    worker.postMessage(state.topo.msg, state.topo.transfer);
+    state.topo = null;
+    askPose();
+  }
   function askPose() {
+    if (state.topo) return;   // the worker is told of poses once it has the model (sendTopology)
     if (wantPose > state.poseVersion && !(wantFull && wantFull !== state.version)) worker.postMessage({ kind: 'want', v: wantPose });
   }
   worker.onmessage = (ev) => {
@@ -622,7 +631,12 @@
     gl.clearColor(1, 1, 1, 1);
     gl.clearDepth(1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    if (!state.solids.length || !surfProg) { show(into); stats.frames++; return; }
+    if (!state.solids.length || !surfProg) {
+      show(into);
+      stats.frames++;
+      if (state.topo) setTimeout(sendTopology, 0);
+      return;
+    }
     const cam = camera();
     const L = lights(cam);
     gl.enable(gl.DEPTH_TEST);
@@ -681,6 +695,7 @@
     stats.drawnPose = state.poseVersion;
     stats.drawnAt = Date.now();
     stats.drawMs = performance.now() - t0;
+    if (state.topo) setTimeout(sendTopology, 0);
     if (state.poseArrived) {
       state.poseArrived = false;
       stats.poseFrames++;
