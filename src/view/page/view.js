@@ -385,6 +385,7 @@
       let pkg = null;
       try { pkg = parsePackage(m.buf); } catch (e) { stats.errors.push(String(e)); return; }
       if (loadPose(pkg, m.nrm, prof)) prof.upload = performance.now() - arrived;
+      poseIn();
       worker.postMessage({ kind: 'recycle', nrm: m.nrm }, m.nrm.filter((n) => n).map((n) => n.buffer));
     } else if (m.kind === 'coarse') {
       if (m.v !== state.version) return;
@@ -535,14 +536,29 @@
     postNext();
   }
   async function postNext() {
-    if (posting || !posePending.size) return;
+    if (posting || ahead >= AHEAD || !posePending.size) return;
     posting = true;
     const [key, body] = posePending.entries().next().value;
     posePending.delete(key);
+    let ok = false;
     try {
-      await fetch(url('/pose'), { method: 'POST', body, headers: { 'Content-Type': 'text/plain' } });
+      ok = (await fetch(url('/pose'), { method: 'POST', body, headers: { 'Content-Type': 'text/plain' } })).ok;
     } catch (e) { stats.errors.push(String(e)); }
+    // at most AHEAD poses asked for and not yet in the page (each counted for POSE_WAIT_MS at
+    // the most, in case it makes none): dessin poses no more often than the page takes poses in
     posting = false;
+    if (ok) {
+      ahead++;
+      clearTimeout(postTimer);
+      postTimer = setTimeout(() => { ahead = 0; postNext(); }, POSE_WAIT_MS);
+    }
+    postNext();
+  }
+  const POSE_WAIT_MS = 250, AHEAD = 1;
+  let postTimer = 0, ahead = 0;
+  function poseIn() {
+    if (ahead > 0) ahead--;
+    if (!ahead) { clearTimeout(postTimer); postTimer = 0; }
     postNext();
   }
 
