@@ -26,14 +26,21 @@ static int same_points(const double *a, const double *b, int n, double tol)
 
 static double reld(double a, double b) { return fabs(a - b) / fabs(b); }
 
-static void test_quarter_turn_about_origin(void)
+/* Parts "a" (x -8 to -4) and "b" (1 to 5) of hexagons of radius 1 through joint "j", its
+ * ring and pivot at the origin. */
+static void two_part_arm(Model *m)
 {
     enum { P = RING_PLATE, N = RING_CONNECTION, J = RING_JOINT };
     const RingSpec rs[] = {{-8, 1, 0, P}, {-4, 1, 0, N}, {0, 1, 0, J}, {1, 1, 1, N}, {5, 1, 1, P}};
     static const char *const parts[] = {"a", "b"};
     static const char *const joints[] = {"j"};
+    arm_build(m, rs, 5, 6, parts, 2, joints, 1);
+}
+
+static void test_quarter_turn_about_origin(void)
+{
     Model m;
-    arm_build(&m, rs, 5, 6, parts, 2, joints, 1);
+    two_part_arm(&m);
     CHECK_INT("rotate-joint z 90 ok", GEOM_OK, pose_rotate_joint(&m, 0, 2, 90, NULL));
     double c[3];
     ring_center(&m, 3, c);
@@ -213,12 +220,8 @@ static void test_muscle_shifts(void)
  * failed pose and cleared by reset and by skinning. */
 static void test_pivot_shift(void)
 {
-    enum { P = RING_PLATE, N = RING_CONNECTION, J = RING_JOINT };
-    const RingSpec rs[] = {{-8, 1, 0, P}, {-4, 1, 0, N}, {0, 1, 0, J}, {1, 1, 1, N}, {5, 1, 1, P}};
-    static const char *const parts[] = {"a", "b"};
-    static const char *const joints[] = {"j"};
     Model m;
-    arm_build(&m, rs, 5, 6, parts, 2, joints, 1);
+    two_part_arm(&m);
     MuscleEffect e = muscle_effect_none();
     e.pivot_shift[0] = 1;
     CHECK_INT("a shift at angle 0", GEOM_OK, pose_apply(&m, &e));
