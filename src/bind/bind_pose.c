@@ -35,16 +35,14 @@ static void read_muscle_plist(const char *fn, const char *joint, int axis, V pli
         if (k < 0)
             lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned an unknown key (expected :parent-shift :child-shift :parent-scale :child-scale :pivot-shift :coefficient)", fn, joint);
         if (k == 4) {
-            double d[3];
-            if (lisp_list_length(val) != 3)
-                lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned a PIVOT-SHIFT that is not a list (dx dy dz) of finite reals", fn, joint);
+            int ok = lisp_list_length(val) == 3;
             V q = val;
-            for (int i = 0; i < 3; i++, q = CDR(q)) {
-                if (!lisp_is_real(CAR(q)) || !isfinite(lisp_to_double(CAR(q))))
-                    lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned a PIVOT-SHIFT that is not a list (dx dy dz) of finite reals", fn, joint);
-                d[i] = lisp_to_double(CAR(q));
+            for (int i = 0; ok && i < 3; i++, q = CDR(q)) {
+                ok = lisp_is_real(CAR(q)) && isfinite(lisp_to_double(CAR(q)));
+                if (ok) e->pivot_shift[i] = lisp_to_double(CAR(q));
             }
-            memcpy(e->pivot_shift, d, sizeof d);
+            if (!ok)
+                lisp_error("GEOMETRY-ERROR", "%s: the muscle function of joint %s returned a PIVOT-SHIFT that is not a list (dx dy dz) of finite reals", fn, joint);
             continue;
         }
         if (!lisp_is_real(val) || !isfinite(lisp_to_double(val)))

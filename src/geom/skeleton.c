@@ -185,8 +185,7 @@ int frames_compute_turns(const Model *m, const double *coefficients, Frames *f)
             }
             Xform local = xform_about(r, pivot);
             f->child[j] = xform_compose(pa, &local);
-            memcpy(r, rr, sizeof r);
-            local = xform_about(r, pivot);
+            local = xform_about(rr, pivot);
             f->ring[j] = xform_compose(pa, &local);
             done[j] = 1;
             f->order[placed++] = j;
